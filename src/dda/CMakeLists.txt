@@ -1,0 +1,52 @@
+# The DDA rigid-disc library: plain C++17 + Eigen (libccd only for the
+# optional polygon bodies). It never includes an OpenFOAM header.
+cmake_minimum_required(VERSION 3.16)
+project(dda LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)   # linked into OpenFOAM shared objects
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(DDA_BUILD_TESTS "Build the GoogleTest unit tests" ON)
+option(DDA_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# One concept per file under src/; every .cpp there is part of the library.
+file(GLOB DDA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(dda STATIC ${DDA_SOURCES})
+target_include_directories(dda PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dda PUBLIC Eigen3::Eigen)
+target_compile_options(dda PRIVATE -Wall -Wextra)
+
+if(DDA_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB DDA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
+  add_executable(ddaTests ${DDA_TESTS})
+  target_link_libraries(ddaTests PRIVATE dda GTest::gtest_main)
+  target_compile_definitions(ddaTests PRIVATE
+    DDA_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+  gtest_discover_tests(ddaTests DISCOVERY_TIMEOUT 60)
+endif()
+
+if(DDA_BUILD_BENCH)
+  file(GLOB DDA_BENCH CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  foreach(src ${DDA_BENCH})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE dda)
+  endforeach()
+endif()
+
+install(TARGETS dda ARCHIVE DESTINATION lib)
