@@ -1,0 +1,132 @@
+// Benchmark (issue 7, "Side by side with LIGGGHTS and LAMMPS"): the library's half of the
+// scene that tests/benchmarks/peerComparison.sh also builds for LAMMPS and LIGGGHTS.
+//
+//   peerComparisonBench key=value ...
+//     integrator=explicit|energyConsistent   (explicit)
+//     nBase=44       base row of the triangular pile (dda::makeHexPile, base row fixed)
+//     steps=5000     timed steps
+//     dt=4e-6        time step [s]
+//     d=0.01 rho=2650 kn=1e6 kt=1e6 mu=0.5 zeta=0.3   (sphere shape, gravity -9.81 m/s^2)
+//     out=FILE       final state, one line per disc: id x y vx vy omega (written after timing)
+//
+// Prints, in LAMMPS's words so that one parser reads all three codes,
+//     Loop time of X on 1 procs for N steps with M atoms
+// where X is the wall-clock time of the step loop only: the World's set-up and the first
+// contact evaluation (LAMMPS: "Setting up Verlet run") are outside the clock, like the output.
+// Peak memory is left to /usr/bin/time -v (the script wraps every code the same way).
+
+#include "dda/ContactPass.hpp"
+#include "dda/ExplicitIntegrator.hpp"
+#include "dda/HexPile.hpp"
+#include "dda/World.hpp"
+
+#if __has_include("dda/EnergyConsistentIntegrator.hpp")
+#include "dda/EnergyConsistentIntegrator.hpp"
+#define DDA_HAVE_ENERGY_CONSISTENT 1
+#endif
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+std::map<std::string, std::string> parseArgs(int argc, char** argv)
+{
+    std::map<std::string, std::string> a;
+    for (int i = 1; i < argc; ++i)
+    {
+        const char* eq = std::strchr(argv[i], '=');
+        if (!eq)
+        {
+            std::fprintf(stderr, "peerComparisonBench: expected key=value, got '%s'\n", argv[i]);
+            std::exit(2);
+        }
+        a[std::string(argv[i], std::size_t(eq - argv[i]))] = eq + 1;
+    }
+    return a;
+}
+
+double num(const std::map<std::string, std::string>& a, const char* key, double def)
+{
+    const auto it = a.find(key);
+    return it == a.end() ? def : std::stod(it->second);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    const auto args = parseArgs(argc, argv);
+    const std::string integratorName = args.count("integrator") ? args.at("integrator") : "explicit";
+    const int nBase = int(num(args, "nBase", 44));
+    const long steps = long(num(args, "steps", 5000));
+    const double dt = num(args, "dt", 4e-6);
+    const double d = num(args, "d", 0.01);
+    const double rho = num(args, "rho", 2650);
+    const std::string out = args.count("out") ? args.at("out") : "";
+
+    dda::SceneSettings s;
+    s.shape = dda::ParticleShape::sphere;
+    s.gx = 0.0;
+    s.gy = -9.81;
+    s.contact = {num(args, "kn", 1e6), num(args, "kt", 1e6), num(args, "mu", 0.5),
+                 num(args, "zeta", 0.3)};
+
+    dda::World world(s, dda::makeHexPile(nBase, nBase, d, rho));
+    std::unique_ptr<dda::Integrator> integrator;
+    if (integratorName == "explicit") integrator = std::make_unique<dda::ExplicitIntegrator>();
+#ifdef DDA_HAVE_ENERGY_CONSISTENT
+    else if (integratorName == "energyConsistent")
+        integrator = std::make_unique<dda::EnergyConsistentIntegrator>(dda::ImplicitSettings{});
+#endif
+    else
+    {
+        std::fprintf(stderr, "peerComparisonBench: unknown integrator '%s'\n", integratorName.c_str());
+        return 2;
+    }
+
+    // set-up, outside the clock: contacts at t = 0 (the pile touches with gap 0)
+    dda::evaluateContacts(world);
+    const double e0 = world.energy.total();
+
+    long done = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    try
+    {
+        for (; done < steps; ++done) integrator->step(world, dt);
+    }
+    catch (const std::exception& e)
+    {
+        std::printf("ERROR after %ld steps: %s\n", done, e.what());
+    }
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    std::printf("Loop time of %.6g on 1 procs for %ld steps with %zu atoms\n", secs, done,
+                world.discs.size());
+    std::printf("integrator %s dt %.6e kn %.6e kt %.6e mu %g zeta %g contacts %zu\n",
+                integratorName.c_str(), dt, s.contact.kn, s.contact.kt, s.contact.mu,
+                s.contact.normalDamping, world.contacts.size());
+    std::printf("energy kinetic %.6e total %.6e initialTotal %.6e largestOverlapRatio %.6e\n",
+                world.energy.kinetic, world.energy.total(), e0,
+                world.diagnostics.largestOverlapRatio);
+
+    if (!out.empty())
+    {
+        std::FILE* f = std::fopen(out.c_str(), "w");
+        if (!f) { std::perror(out.c_str()); return 1; }
+        std::fprintf(f, "# id x y vx vy omega\n");
+        for (std::size_t i = 0; i < world.discs.size(); ++i)
+        {
+            const dda::Disc& q = world.discs[i];
+            std::fprintf(f, "%zu %.17g %.17g %.17g %.17g %.17g\n", i + 1, q.x, q.y, q.vx, q.vy, q.omega);
+        }
+        std::fclose(f);
+    }
+    return done == steps ? 0 : 1;
+}

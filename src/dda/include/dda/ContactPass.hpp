@@ -1,0 +1,46 @@
+#pragma once
+// The contact pass: broad phase -> narrow phase -> contact law, producing the new contact list
+// from the old one (history) and the current state of the discs. Shared by the integrators.
+//
+// Stages, in this order:
+//   1. candidate pairs (BroadPhase.hpp), sorted by key
+//   2. gap and normal of each (NarrowPhase.hpp); pairs with g_N >= 0 are not contacts
+//   3. history: g_T of the same key in the old list (0 for a new contact); old contacts that
+//      are gone release their tangential spring energy into friction dissipation (the Coulomb
+//      cap takes g_T to 0 with f_N as the pair separates)
+//   4. the law (PenaltyCoulombContact.hpp) with the discs' current velocities taken as the
+//      step's mean velocity: dg_T = v_t dt, damping with v_n
+//   5. the new list, sorted by key, with the forces of this evaluation
+
+#include "dda/BroadPhase.hpp"
+#include "dda/Contact.hpp"
+#include "dda/World.hpp"
+
+#include <vector>
+
+namespace dda {
+
+struct ContactPassResult
+{
+    //! Over the step [J]: work of the average of the start- and end-of-step tangential forces
+    //! over the step's relative tangential displacement, less the change of the springs'
+    //! energy, plus the spring energy of contacts that opened. >= 0 up to O(dt^2) per step.
+    double frictionDissipation = 0.0;
+    //! Over the step [J]: -(f_D,start + f_D,end)/2 (g_N,end - g_N,start); about c v_n^2 dt.
+    double dampingDissipation  = 0.0;
+    double largestOverlapRatio = 0.0;  //!< max -g_N/min(d_i, d_k) [-]
+};
+
+//! See the file comment. dt = 0 evaluates without history increment or dissipation.
+//! next may not alias previous.
+ContactPassResult updateContacts(const World& world, const ContactList& previous, double dt,
+                                 BroadPhase& broadPhase, std::vector<CandidatePair>& scratch,
+                                 ContactList& next);
+
+//! Evaluates world.contacts at the current state (dt = 0, history kept), sets
+//! world.contactsCurrent, world.diagnostics.largestOverlapRatio and the energy state terms.
+//! Integrators call it before their first step; an adapter may call it at set-up to report
+//! the initial overlap and energy.
+void evaluateContacts(World& world);
+
+} // namespace dda

@@ -1,0 +1,155 @@
+#pragma once
+// The discrete-gradient contact forces of the energy-consistent integrator
+// (physics.md, "Time integration (paper 3.2.2)", "The discrete-gradient contact force",
+// "Friction and DDA's own practice"; Gonzalez & Simo 1996, Laursen & Chawla 1997,
+// Bravo, Perez-Aparicio & Laursen 2010).
+//
+// Free functions, one contact at a time, over one step n -> n+1. The integrator
+// (EnergyConsistentIntegrator) calls them inside its Newton loop with the trial end-of-step
+// positions, and assembles the derivatives given here into its Jacobian.
+//
+// Conventions (all SI):
+//  - pair (A, B); relative position x = x_B - x_A [m]; r = |x|; gap g = r - (r_A + r_B) [m],
+//    negative = overlap. For a wall, A is the (fixed) segment and x = c - p(c), with p(c) the
+//    point of the segment closest to the disc centre c; gap g = |x| - r_disc.
+//  - the algorithmic normal force acts on B along +w with magnitude fN >= 0 (on A: minus it),
+//    where w is the discrete-gradient direction, w . (x_{n+1} - x_n) = g_{n+1} - g_n exactly.
+//    Hence work(normal) = -(Pi(g_{n+1}) - Pi(g_n)) exactly, whatever the step.
+//  - tangent t = perp(n) = (-n_y, n_x) with n = w/|w| the mid-step normal (A -> B);
+//    tangential relative displacement of the contact points over the step (B relative to A)
+//        dgT = t . (dx_B - dx_A) - r_A dtheta_A - r_B dtheta_B      [m]
+//    (theta counter-clockwise positive, lever arm = disc radius). The generalised tangential
+//    force is  Q_A = ( fT t,  fT r_A),  Q_B = (-fT t,  fT r_B), so that Q . dq = -fT dgT.
+//
+// Public types are plain structs (no Eigen fixed-size types in public headers: style.md).
+
+namespace dda {
+namespace dg {
+
+//! A 2-vector [m] or [N] or [-], as the field says.
+struct P2 { double x = 0.0, y = 0.0; };
+
+//! A 2x2 matrix, row-major: (xx xy; yx yy). Here always a derivative d(force)/d(position).
+struct M22 { double xx = 0.0, xy = 0.0, yx = 0.0, yy = 0.0; };
+
+// ---------------------------------------------------------------------------------------------
+// Normal penalty, Pi(g) = (kn/2) <-g>^2   (physics.md, "Contact")
+
+//! Pi(g) [J] (or [J/m] for cylinders), kn [N/m].
+double penaltyEnergy(double kn, double g);
+
+//! Pi'(g) = -kn <-g>  [N] (<= 0: the potential decreases as the gap opens).
+double penaltyDerivative(double kn, double g);
+
+//! The discrete derivative (Pi(g1) - Pi(g0)) / (g1 - g0) [N], <= 0.
+//! Pi is piecewise quadratic, so it is evaluated in closed form with no division by
+//! (g1 - g0) when both gaps are on the same side of 0: kn (g0 + g1)/2 in overlap, 0 when open.
+//! Its limit g1 -> g0 is therefore Pi'(g0) exactly (no threshold is needed); when the
+//! contact opens or closes in the step the denominator is at least the overlap, never tiny.
+//! The result is C1 in g1 for fixed g0 != 0 (Newton sees no kink when a contact opens/closes).
+double penaltyDiscreteDerivative(double kn, double g0, double g1);
+
+//! d/dg1 of penaltyDiscreteDerivative [N/m].
+double penaltyDiscreteDerivativeDg1(double kn, double g0, double g1);
+
+//! One pair's normal part over a step.
+struct NormalStep
+{
+    double g0 = 0.0, g1 = 0.0;        //!< gaps at n and n+1 [m]
+    double energy0 = 0.0;             //!< Pi(g0) [J]
+    double energy1 = 0.0;             //!< Pi(g1) [J]
+    double dPi = 0.0;                 //!< discrete derivative of Pi [N], <= 0
+    double fN = 0.0;                  //!< algorithmic normal force magnitude = -dPi [N], >= 0
+    P2 w;                             //!< discrete-gradient direction [-]: w.(x1 - x0) = g1 - g0
+    P2 n1;                            //!< grad of the gap at the end of the step [-] (unit)
+    P2 forceB;                        //!< force on B = fN w [N] (on A: -forceB)
+    M22 dForceB;                      //!< d forceB / d x1 [N/m] (x0 held fixed)
+    M22 dW;                           //!< d w / d x1 [1/m]
+    bool touching = false;            //!< overlap at n or n+1 (g0 < 0 or g1 < 0)
+};
+
+//! Disc-disc. x0, x1 = x_B - x_A at n and n+1 [m]; radiusSum = r_A + r_B [m].
+//! w = x_{n+1/2} / rbar, rbar = (r_n + r_{n+1})/2 (physics.md).
+NormalStep discDiscNormal(double kn, double radiusSum, P2 x0, P2 x1);
+
+//! Disc-segment (two-sided segment [a, b] fixed in space; B is the disc, centre c).
+//! Both centres in the segment's face region, same side: w = the segment's unit normal.
+//! Both in the region of the same end point: the disc-disc formula with that point.
+//! Otherwise (the closest feature changes during the step): Gonzalez's midpoint discrete
+//! gradient of the distance, w = grad d(c_mid) + (d1 - d0 - grad d(c_mid).dc) dc/|dc|^2,
+//! whose dW is taken by central finite differences (a rare case: a disc passing a segment end).
+double segmentDistance(P2 a, P2 b, P2 c, P2* closest = nullptr, int* region = nullptr);
+NormalStep discSegmentNormal(double kn, double radius, P2 a, P2 b, P2 c0, P2 c1);
+
+// ---------------------------------------------------------------------------------------------
+// Tangential spring with Coulomb limit, (kt/2) gT^2 while stuck, |fT| <= mu fN.
+
+//! dgT of the step (see the conventions above). t = perp of the mid-step normal.
+double tangentialIncrement(P2 t, P2 dxA, double dthetaA, double rA,
+                           P2 dxB, double dthetaB, double rB);
+
+//! perp(n/|n|) = (-n_y, n_x)/|n|; zero vector if n = 0.
+P2 unitTangent(P2 n);
+
+//! Which piece of the (piecewise smooth) tangential law a step is on. The law has two kinks,
+//! |gT0| = cap and |trial| = cap; Newton iterations that straddle them can cycle, so the
+//! integrator freezes the branch after a few iterations, converges on the smooth piece and
+//! then checks that the branch is consistent (DDA's open-close iteration on contact states).
+struct TangentialBranch
+{
+    int clamp = 0;  //!< 0: gT0' = gT0;  +-1: gT0' = +-cap (the spring held more than the cap)
+    int slip  = 0;  //!< 0: stick, gT1 = trial;  +-1: slip, gT1 = +-cap
+    bool operator==(const TangentialBranch& o) const { return clamp == o.clamp && slip == o.slip; }
+};
+
+struct TangentialStep
+{
+    double gT0 = 0.0;          //!< spring elongation at n (the pair's history) [m]
+    double gT1 = 0.0;          //!< spring elongation at n+1 (new history) [m]
+    double trial = 0.0;        //!< gT0' + dgT [m]
+    double cap = 0.0;          //!< mu fN/kt [m] (infinite when mu < 0)
+    double fT = 0.0;           //!< algorithmic tangential force [N]: Q . dq = -fT dgT
+    double energy0 = 0.0;      //!< (kt/2) gT0^2 [J]
+    double energy1 = 0.0;      //!< (kt/2) gT1^2 [J]
+    double dissipated = 0.0;   //!< fT dgT - (energy1 - energy0) [J], >= 0 (0 while stuck)
+    bool slipping = false;     //!< the Coulomb limit was reached in this step
+    TangentialBranch branch;   //!< the piece evaluated
+    bool consistent = true;    //!< branch agrees with the data (always, when not forced)
+};
+
+//! Stick: the discrete gradient of (kt/2) gT^2, fT = kt (gT0 + gT1)/2 (the midpoint rule is the
+//! exact discrete gradient of a quadratic), gT1 = gT0 + dgT, so fT dgT = energy1 - energy0.
+//! Slip (return mapping), with cap = mu fN / kt, fN the step's algorithmic normal force:
+//!   1. gT0' = clamp(gT0, -cap, cap) (the spring cannot hold more than the new limit: the excess
+//!      (kt/2)(gT0^2 - gT0'^2) >= 0 is released by slip and dissipated);
+//!   2. trial gT0' + dgT; if |trial| > cap: gT1 = sign(trial) cap, else gT1 = trial;
+//!   3. fT = kt (gT0' + gT1)/2, |fT| <= mu fN.
+//! Then dissipated = kt (gT0' + gT1)/2 * (trial - gT1) + (kt/2)(gT0^2 - gT0'^2) >= 0: the
+//! first factor has the sign of the plastic slip (trial - gT1) since |gT0'| <= cap.
+//! fT is continuous in dgT and fN (kinks only), so Newton sees no jump.
+//! mu < 0 means "no Coulomb limit" (pure spring); mu = 0 or fN = 0 gives fT = 0, gT1 = 0.
+TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, double dgT);
+
+//! The same law on a given branch (extended smoothly beyond its range). consistent tells
+//! whether the branch is the one the free law picks, to a relative 1e-9 of cap; on a
+//! consistent branch dissipated >= -1e-9 kt cap^2.
+TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, double dgT,
+                              const TangentialBranch& forced);
+
+// ---------------------------------------------------------------------------------------------
+// Normal viscous damping, force on B = -c (o1 - o0)/dt w with o = min(g, 0) the overlap part
+// of the gap: c times the mid-step normal relative velocity consistent with the discrete
+// gradient (w . dx = dg) while the pair overlaps all the step, and continuous in g1 when the
+// contact opens or closes within the step (no jump for Newton). Its work over the step is
+// -c (o1 - o0)(g1 - g0)/dt <= 0 exactly (o is non-decreasing in g).
+
+struct DampingStep
+{
+    double fD = 0.0;          //!< c (o1 - o0)/dt [N]; force on B = -fD w
+    double dfD_dg1 = 0.0;     //!< c/dt while g1 < 0, else 0 [N/m]
+    double dissipated = 0.0;  //!< c (o1 - o0)(g1 - g0)/dt [J] >= 0
+};
+DampingStep normalDampingStep(double c, double g0, double g1, double dt);
+
+} // namespace dg
+} // namespace dda

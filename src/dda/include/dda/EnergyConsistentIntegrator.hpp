@@ -1,0 +1,74 @@
+#pragma once
+// The implicit energy-consistent integrator of the paper's section 3.2.2 (reference [1]:
+// Bravo, Perez-Aparicio & Laursen 2010) as physics.md fixes it ("Time integration",
+// "The discrete-gradient contact force", "Friction and DDA's own practice"). Issue 3.
+//
+// Unknowns: q_{n+1} = (x, y, theta) of every free disc. Implicit midpoint structure
+//     q_{n+1} - q_n = dt v_{n+1/2},   v_{n+1/2} = (v_n + v_{n+1})/2,
+//     M (v_{n+1} - v_n) = dt F_alg(q_n, q_{n+1}),
+// eliminated to the residual  R(q_{n+1}) = M (q_{n+1} - q_n - dt v_n) - dt^2/2 F_alg = 0.
+// F_alg (DiscreteGradient.hpp) = discrete-gradient normal penalty forces + effective weight +
+// external loads (constant over the step) + tangential spring (stick: discrete gradient of
+// kt/2 gT^2; slip: return mapped, work <= 0) + optional normal damping (at the step's mean
+// normal velocity). With R = 0, F_alg . (q_{n+1} - q_n) is exactly minus the change of the
+// penalty, spring and gravity energies minus the dissipation, plus the external work: the
+// World's EnergyBudget total is conserved to the Newton tolerance at any dt (frictionless,
+// undamped) and never grows otherwise.
+//
+// One step, in this order:
+//   1. contacts evaluated at the start (evaluateContacts) if the World has not done it
+//   2. predictor q = q_n + dt v_n + dt^2/2 M^-1 (weight + external loads)
+//   3. candidate pairs from the broad phase at q_n with its margin widened to cover the step's
+//      motion (a pair that can close during the step is a candidate)
+//   4. Newton: assemble R and the sparse Jacobian J = M - dt^2/2 dF/dq (normal part analytic;
+//      tangential and damping blocks by central differences of the per-pair force), solve with
+//      SparseLU (J is not symmetric with friction), backtrack if the residual grows;
+//      re-detect the pairs if a disc moved further than the margin
+//   5. not converged within the cap -> the step is cut in two halves, recursively (DDA's
+//      practice), down to maxStepCuts halvings; beyond, throw dda::Error (step, time, residual,
+//      iterations) with the World as it was before the step
+//   6. commit: positions, v_{n+1} = 2 (q_{n+1} - q_n)/dt - v_n, new contact list (pairs that
+//      overlap at n+1, with their new g_T), energy accumulators, time, diagnostics
+
+#include "dda/BroadPhase.hpp"
+#include "dda/Integrator.hpp"
+
+#include <string>
+#include <vector>
+
+namespace dda {
+
+class EnergyConsistentIntegrator : public Integrator
+{
+public:
+    //! maxStepCuts: when Newton does not converge on a step, the step is done as two halves,
+    //! recursively, down to deltaT/2^maxStepCuts (0: never cut, throw at once).
+    explicit EnergyConsistentIntegrator(ImplicitSettings settings = {}, int maxStepCuts = 6);
+
+    //! Advances world by dt [s]. Throws dda::Error (world unchanged) when Newton fails, also
+    //! on the cut steps. report.message says when the step was cut.
+    StepReport step(World& world, double dt) override;
+    const char* name() const override { return "energyConsistent"; }
+
+    const ImplicitSettings& settings() const { return settings_; }
+
+    //! Relative residual after each Newton iteration of the last step (index 0: predictor).
+    const std::vector<double>& residualHistory() const { return history_; }
+
+    //! Number of candidate pairs of the last step (after any re-detection).
+    std::size_t candidatePairs() const { return pairs_.size(); }
+
+    int maxStepCuts() const { return maxStepCuts_; }
+
+private:
+    //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
+    StepReport attempt(World& world, double dt, std::string& failure);
+
+    ImplicitSettings           settings_;
+    int                        maxStepCuts_ = 6;
+    BroadPhase                 broadPhase_;
+    std::vector<CandidatePair> pairs_;
+    std::vector<double>        history_;
+};
+
+} // namespace dda

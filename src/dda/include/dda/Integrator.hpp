@@ -1,0 +1,46 @@
+#pragma once
+// Time integrators advance a World by one step (issue 3, "Integrators").
+//   ExplicitIntegrator (ExplicitIntegrator.hpp): velocity Verlet, critical-step check
+//   EnergyConsistentIntegrator (EnergyConsistentIntegrator.hpp): implicit, discrete gradient
+//
+// Contract of step(world, dt):
+//   - advances world.discs, world.contacts (history and forces), world.time by dt;
+//   - updates world.energy (state terms and the cumulative dissipation / external work) and
+//     world.diagnostics;
+//   - external loads Disc::extFx/extFy/extTorque are held constant over the step;
+//   - on failure throws dda::Error and leaves the world in its state before the step.
+
+#include <string>
+
+namespace dda {
+
+class World;
+
+struct StepReport
+{
+    int         newtonIterations = 0;     //!< 0 for explicit schemes
+    double      residual = 0.0;           //!< final relative residual (0 for explicit)
+    bool        converged = true;
+    std::string message;                  //!< empty when all is well
+};
+
+//! Settings of the implicit (energyConsistent) integrator.
+struct ImplicitSettings
+{
+    double tolerance = 1.0e-10;  //!< relative residual at which Newton stops [-]
+    int    maxIterations = 25;   //!< Newton iteration cap per step
+};
+
+class Integrator
+{
+public:
+    virtual ~Integrator() = default;
+
+    //! Advances world by dt [s]. Throws dda::Error (world unchanged) when it cannot.
+    virtual StepReport step(World& world, double dt) = 0;
+
+    //! "explicit" / "energyConsistent"
+    virtual const char* name() const = 0;
+};
+
+} // namespace dda

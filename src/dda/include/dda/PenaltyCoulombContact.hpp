@@ -1,0 +1,51 @@
+#pragma once
+// The penalty / Coulomb contact law of ContactLaw.hpp, evaluated for one pair, and the
+// accumulation of contact forces onto the discs. Shared by the integrators.
+
+#include "dda/Contact.hpp"
+#include "dda/ContactLaw.hpp"
+#include "dda/World.hpp"
+
+#include <vector>
+
+namespace dda {
+
+//! Result of evaluating the law for one active contact over one step.
+struct ContactLawResult
+{
+    double fN = 0.0;                  //!< normal force [N], compression positive (incl. damping)
+    double fT = 0.0;                  //!< tangential force on i along t [N]
+    double gT = 0.0;                  //!< new tangential elongation [m] (after return mapping)
+    bool   slipping = false;          //!< Coulomb cap active
+    double frictionDissipation = 0.0; //!< kt/2 (gT_trial^2 - gT^2) [J], >= 0: the energy the
+                                      //!< return mapping takes from the spring (the budget's
+                                      //!< work-consistent value is in ContactPass)
+    double dampingCoefficient = 0.0;  //!< c = 2 zeta sqrt(kn m_eff) [N s/m]
+};
+
+//! Evaluates the law of ContactLaw.hpp.
+//!   gN    gap at the end of the step [m] (< 0)
+//!   gTold elongation at the start of the step [m]
+//!   dgT   relative tangential displacement of the contact points over the step [m]
+//!   vn    normal relative velocity (v_k - v_i).n used for damping [m/s]
+//!   mEff  effective mass for damping [kg] (contactEffectiveMass)
+ContactLawResult evaluatePenaltyCoulomb(const ContactSettings& law, const ActiveModels& models,
+                                        double gN, double gTold, double dgT, double vn,
+                                        double mEff);
+
+//! m_i m_k/(m_i + m_k) for two free discs; the free one's mass if the other is fixed or a
+//! wall (k == nullptr).
+double contactEffectiveMass(const Disc& i, const Disc* k);
+
+//! Net force and torque on every disc [N], [N m].
+struct DiscForces
+{
+    std::vector<double> fx, fy, torque;
+    void resize(std::size_t n) { fx.assign(n, 0.0); fy.assign(n, 0.0); torque.assign(n, 0.0); }
+};
+
+//! forces = contact forces of world.contacts (from their stored fN, fT, n, lever arms)
+//! + effective weight + external loads, summed in contact-key order (deterministic).
+void accumulateForces(const World& world, DiscForces& forces);
+
+} // namespace dda

@@ -1,0 +1,111 @@
+#pragma once
+// A disc scene: bodies, walls, loads, contact law, contact history, time and diagnostics.
+// Integrators (Integrator.hpp) advance it; I/O (DiscIo.hpp, ContactIo.hpp, VtkWriter.hpp)
+// reads and writes it. Building a World:
+//
+//     dda::SceneSettings s;            // from constant/ddaProperties
+//     s.shape = dda::ParticleShape::sphere;  s.gx = 0;  s.gy = -9.81;
+//     s.fluid = dda::Fluid{1000, 1e-6};      // optional: buoyancy
+//     s.contact = {1e7, 1e7, 0.5, 0.0};
+//     dda::World world(s, dda::readDiscsCsv("constant/discs.csv", defaults), walls);
+//
+// The constructor validates everything (throws dda::Error naming the entry and value),
+// derives mass, inertia and volume of every disc and selects the models the scene uses.
+// Then
+//     dda::evaluateContacts(world);             // ContactPass.hpp: contacts at t = 0
+//     world.diagnostics.largestOverlapRatio     // reject a start that overlaps too much
+//     dda::ExplicitIntegrator integrator;       // or EnergyConsistentIntegrator
+//     for (...) { set disc.extFx/extFy/extTorque; integrator.step(world, deltaT); }
+//     world.energy.total(), world.energy.*      // EnergyBudget.hpp; EnergyLog.hpp writes it
+//     dda::writeRestart(timeDir, world);        // Restart.hpp; readRestart to continue
+//     dda::writeVtk(file, world);               // VtkWriter.hpp, with writeVtkSeries
+
+#include "dda/Contact.hpp"
+#include "dda/ContactLaw.hpp"
+#include "dda/Disc.hpp"
+#include "dda/EnergyBudget.hpp"
+#include "dda/Fluid.hpp"
+#include "dda/ParticleShape.hpp"
+#include "dda/Wall.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace dda {
+
+//! How candidate pairs are found (BroadPhase.hpp).
+enum class BroadPhaseKind
+{
+    allPairs,  //!< every pair: for a handful of discs
+    cellGrid   //!< hashed uniform grid, O(N) per step
+};
+
+struct SceneSettings
+{
+    ParticleShape shape = ParticleShape::sphere;  //!< sets mass, inertia, volume
+    double gx = 0.0;                              //!< gravity [m/s^2]
+    double gy = -9.81;                            //!< gravity [m/s^2]
+    std::optional<Fluid> fluid;                   //!< buoyancy (and later fluid forces) when set
+    ContactSettings contact;
+
+    //! Scenes with at most this many discs use all pairs instead of the cell grid.
+    int allPairsMaxDiscs = 8;
+    //! Broad-phase margin as a fraction of the largest diameter [-] (cell size = (1+m) d_max).
+    double broadPhaseMargin = 0.1;
+};
+
+//! Which models are built: decided once, at set-up, from the scene.
+struct ActiveModels
+{
+    bool walls     = false;  //!< any wall: disc-wall pass
+    bool friction  = false;  //!< kt > 0 and mu > 0: tangential springs
+    bool damping   = false;  //!< normalDamping > 0
+    bool buoyancy  = false;  //!< a fluid is given
+    BroadPhaseKind broadPhase = BroadPhaseKind::cellGrid;
+};
+
+//! Diagnostics of the last step.
+struct StepDiagnostics
+{
+    double largestOverlapRatio = 0.0;  //!< max over contacts of -g_N / min(d_i, d_k) [-]
+    long   steps = 0;                  //!< steps taken since set-up / restart
+};
+
+class World
+{
+public:
+    //! Validates and sets up. Throws dda::Error on bad settings, discs or walls.
+    World(const SceneSettings& settings, std::vector<Disc> discs, std::vector<Wall> walls = {});
+
+    // --- scene -------------------------------------------------------------------------
+    SceneSettings      settings;
+    ActiveModels       models;
+    std::vector<Disc>  discs;
+    std::vector<Wall>  walls;
+
+    // --- state besides the discs ---------------------------------------------------------
+    ContactList contacts;       //!< active contacts with history, sorted by key
+    bool   contactsCurrent = false;  //!< contacts (incl. forces) evaluated at the current state
+    double time = 0.0;          //!< [s]
+
+    // --- diagnostics ---------------------------------------------------------------------
+    EnergyBudget    energy;      //!< updated every step (and by updateEnergy())
+    StepDiagnostics diagnostics;
+
+    // --- derived ---------------------------------------------------------------------------
+    double largestDiameter = 0.0;  //!< [m]
+    double smallestFreeMass = 0.0; //!< [kg]; 0 when no disc is free
+
+    //! Effective gravity force on disc i: (m - rho_f V) g [N]; zero for fixed discs.
+    double weightX(const Disc& disc) const;
+    double weightY(const Disc& disc) const;
+
+    //! Recomputes the state terms of the energy budget (kinetic, gravitational, elastic)
+    //! from the discs and the contact list. The cumulative terms are left alone.
+    void updateEnergy();
+
+    //! Clears the cumulative terms of the energy budget (dissipation, external work).
+    void resetEnergyAccumulators();
+};
+
+} // namespace dda

@@ -1,0 +1,164 @@
+#include "dda/BroadPhase.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dda {
+
+namespace {
+
+//! Half-width inflation of every bounding box [m].
+double inflation(const World& world)
+{
+    return 0.5*world.settings.broadPhaseMargin*world.largestDiameter;
+}
+
+bool boxesOverlap(const Disc& a, const Disc& b, double h)
+{
+    const double reach = a.radius() + b.radius() + 2.0*h;
+    return std::abs(b.x - a.x) < reach && std::abs(b.y - a.y) < reach;
+}
+
+bool boxMeetsWall(const Disc& a, const Wall& w, double h)
+{
+    const double r = a.radius() + h;
+    return a.x + r > std::min(w.x0, w.x1) && a.x - r < std::max(w.x0, w.x1)
+        && a.y + r > std::min(w.y0, w.y1) && a.y - r < std::max(w.y0, w.y1);
+}
+
+void wallPairs(const World& world, int i, double h, std::vector<CandidatePair>& out)
+{
+    const Disc& a = world.discs[i];
+    if (a.fixed) return;
+    for (int w = 0; w < int(world.walls.size()); ++w)
+        if (boxMeetsWall(a, world.walls[w], h)) out.push_back({i, w, true});
+}
+
+// Cell coordinate, clamped so that far-away discs cannot overflow.
+std::int64_t cellCoord(double x, double invCell)
+{
+    const double c = std::floor(x*invCell);
+    return std::int64_t(std::max(-1.0e15, std::min(1.0e15, c)));
+}
+
+std::uint32_t cellHash(std::int64_t cx, std::int64_t cy, std::uint32_t mask)
+{
+    const std::uint64_t h = std::uint64_t(cx)*0x9E3779B97F4A7C15ull
+                          ^ std::uint64_t(cy)*0xC2B2AE3D27D4EB4Full;
+    return std::uint32_t((h ^ (h >> 29)) & mask);
+}
+
+} // namespace
+
+void allPairs(const World& world, std::vector<CandidatePair>& out)
+{
+    out.clear();
+    const double h = inflation(world);
+    const int n = int(world.discs.size());
+    for (int i = 0; i < n; ++i)
+    {
+        const Disc& a = world.discs[i];
+        for (int k = i + 1; k < n; ++k)
+        {
+            const Disc& b = world.discs[k];
+            if (a.fixed && b.fixed) continue;
+            if (boxesOverlap(a, b, h)) out.push_back({i, k, false});
+        }
+        if (world.models.walls) wallPairs(world, i, h, out);
+    }
+}
+
+void BroadPhase::findPairs(const World& world, std::vector<CandidatePair>& out)
+{
+    if (world.models.broadPhase == BroadPhaseKind::allPairs) allPairs(world, out);
+    else gridDiscPairs(world, out);
+}
+
+void BroadPhase::gridDiscPairs(const World& world, std::vector<CandidatePair>& out)
+{
+    out.clear();
+    const std::size_t n = world.discs.size();
+    if (n == 0) return;
+    const double h = inflation(world);
+    // A box is at most d_max + 2h = cell wide: overlapping boxes sit in neighbouring cells.
+    const double cell = world.largestDiameter + 2.0*h;
+    const double invCell = 1.0/cell;
+
+    // Dense row-major grid over the discs' bounding box when it has at most 4N cells
+    // (neighbouring cells are neighbours in memory); otherwise (a few discs far apart) a
+    // hashed grid of 2N..4N buckets. Either way O(N) memory and work.
+    std::int64_t cx0 = 0, cy0 = 0, cx1 = 0, cy1 = 0;
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        const std::int64_t cx = cellCoord(world.discs[a].x, invCell);
+        const std::int64_t cy = cellCoord(world.discs[a].y, invCell);
+        if (a == 0) { cx0 = cx1 = cx; cy0 = cy1 = cy; }
+        cx0 = std::min(cx0, cx); cx1 = std::max(cx1, cx);
+        cy0 = std::min(cy0, cy); cy1 = std::max(cy1, cy);
+    }
+    const double denseCells = double(cx1 - cx0 + 1)*double(cy1 - cy0 + 1);
+    const bool dense = denseCells <= 4.0*double(n) + 16.0;
+    const std::int64_t nx = cx1 - cx0 + 1, ny = cy1 - cy0 + 1;
+
+    std::uint32_t tableSize = 1, mask = 0;
+    if (dense) tableSize = std::uint32_t(nx*ny);
+    else
+    {
+        while (tableSize < 2*n) tableSize <<= 1;
+        mask = tableSize - 1;
+    }
+    // cell of (cx, cy); tableSize for a dense cell outside the grid
+    auto cellIndex = [&](std::int64_t cx, std::int64_t cy) -> std::uint32_t {
+        if (!dense) return cellHash(cx, cy, mask);
+        if (cx < cx0 || cx > cx1 || cy < cy0 || cy > cy1) return tableSize;
+        return std::uint32_t((cy - cy0)*nx + (cx - cx0));
+    };
+
+    // counting sort of the discs by cell
+    cellOfDisc_.resize(n);
+    cellStart_.assign(std::size_t(tableSize) + 2, 0);
+    sortedDiscs_.resize(n);
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        const Disc& d = world.discs[a];
+        cellOfDisc_[a] = cellIndex(cellCoord(d.x, invCell), cellCoord(d.y, invCell));
+        ++cellStart_[cellOfDisc_[a] + 1];
+    }
+    for (std::uint32_t c = 0; c <= tableSize; ++c) cellStart_[c + 1] += cellStart_[c];
+    {
+        // fill, using the start of the next bucket as running cursor, then shift back
+        std::vector<std::uint32_t>& cursor = cellStart_;
+        for (std::size_t a = 0; a < n; ++a) sortedDiscs_[cursor[cellOfDisc_[a]]++] = std::uint32_t(a);
+        for (std::uint32_t c = tableSize + 1; c > 0; --c) cursor[c] = cursor[c - 1];
+        cursor[0] = 0;
+    }
+    // (bucket tableSize, "outside the dense grid", stays empty: its start equals its end)
+
+    for (int i = 0; i < int(n); ++i)
+    {
+        const Disc& a = world.discs[i];
+        const std::int64_t cx = cellCoord(a.x, invCell), cy = cellCoord(a.y, invCell);
+        neighbours_.clear();
+        for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dx = -1; dx <= 1; ++dx)
+        {
+            const std::uint32_t c = cellIndex(cx + dx, cy + dy);
+            for (std::uint32_t s = cellStart_[c]; s < cellStart_[c + 1]; ++s)
+            {
+                const int k = int(sortedDiscs_[s]);
+                if (k <= i) continue;
+                const Disc& b = world.discs[k];
+                if (a.fixed && b.fixed) continue;
+                if (boxesOverlap(a, b, h)) neighbours_.push_back(k);
+            }
+        }
+        // sorted, and unique: two neighbouring cells may share a hash bucket
+        std::sort(neighbours_.begin(), neighbours_.end());
+        if (!dense)
+            neighbours_.erase(std::unique(neighbours_.begin(), neighbours_.end()), neighbours_.end());
+        for (int k : neighbours_) out.push_back({i, k, false});
+        if (world.models.walls) wallPairs(world, i, h, out);
+    }
+}
+
+} // namespace dda

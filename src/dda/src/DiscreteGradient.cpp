@@ -1,0 +1,245 @@
+// Discrete-gradient contact forces (physics.md, "The discrete-gradient contact force").
+#include "dda/DiscreteGradient.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace dda {
+namespace dg {
+
+namespace {
+
+inline P2 operator+(P2 a, P2 b) { return {a.x + b.x, a.y + b.y}; }
+inline P2 operator-(P2 a, P2 b) { return {a.x - b.x, a.y - b.y}; }
+inline P2 operator*(double s, P2 a) { return {s*a.x, s*a.y}; }
+inline double dot(P2 a, P2 b) { return a.x*b.x + a.y*b.y; }
+inline double norm(P2 a) { return std::hypot(a.x, a.y); }
+inline M22 outer(P2 a, P2 b) { return {a.x*b.x, a.x*b.y, a.y*b.x, a.y*b.y}; }
+inline M22 operator+(M22 a, M22 b) { return {a.xx + b.xx, a.xy + b.xy, a.yx + b.yx, a.yy + b.yy}; }
+inline M22 operator*(double s, M22 a) { return {s*a.xx, s*a.xy, s*a.yx, s*a.yy}; }
+
+// Fill the force and its derivative from dPi, w, dW (all pairs share this).
+void finish(NormalStep& s, double kn)
+{
+    s.energy0 = penaltyEnergy(kn, s.g0);
+    s.energy1 = penaltyEnergy(kn, s.g1);
+    s.dPi = penaltyDiscreteDerivative(kn, s.g0, s.g1);
+    s.fN = -s.dPi;
+    s.forceB = s.fN*s.w;
+    // forceB = -dPi(g1) w(x1):  d/dx1 = -dPi'(g1) w (x) n1  - dPi dW
+    const double ddPi = penaltyDiscreteDerivativeDg1(kn, s.g0, s.g1);
+    s.dForceB = (-ddPi)*outer(s.w, s.n1) + (-s.dPi)*s.dW;
+    s.touching = s.g0 < 0.0 || s.g1 < 0.0;
+}
+
+// The "endpoint" formula, w = (x0 + x1)/(r0 + r1), shared by disc-disc and disc-segment end.
+void pointPair(NormalStep& s, P2 x0, P2 x1)
+{
+    const double r0 = norm(x0), r1 = norm(x1);
+    const double rs = r0 + r1;
+    s.n1 = r1 > 0.0 ? (1.0/r1)*x1 : P2{};
+    if (rs > 0.0) {
+        const P2 xs = x0 + x1;
+        s.w = (1.0/rs)*xs;
+        // d/dx1 [ xs / rs ] = I/rs - xs (x) n1 / rs^2
+        s.dW = (1.0/rs)*M22{1.0, 0.0, 0.0, 1.0} + (-1.0/(rs*rs))*outer(xs, s.n1);
+    }
+}
+
+// grad of the distance to the segment at c (unit vector from the closest point to c).
+P2 distanceGradient(P2 a, P2 b, P2 c)
+{
+    P2 p;
+    const double d = segmentDistance(a, b, c, &p);
+    return d > 0.0 ? (1.0/d)*(c - p) : P2{};
+}
+
+// Gonzalez's midpoint discrete gradient of the segment distance (any change of feature).
+P2 gonzalezDirection(P2 a, P2 b, P2 c0, P2 c1)
+{
+    const P2 dc = c1 - c0;
+    const P2 gm = distanceGradient(a, b, 0.5*(c0 + c1));
+    const double dc2 = dot(dc, dc);
+    const double d0 = segmentDistance(a, b, c0), d1 = segmentDistance(a, b, c1);
+    const double scale = std::max({d0, d1, norm(b - a)});
+    // For |dc| below ~1e-7 of the scale the correction is O(|dc|^2) (midpoint rule on a
+    // smooth function) and only round-off noise of order eps*scale/|dc| would be added.
+    if (dc2 <= 1e-14*scale*scale) return gm;
+    return gm + ((d1 - d0 - dot(gm, dc))/dc2)*dc;
+}
+
+} // namespace
+
+double penaltyEnergy(double kn, double g)
+{
+    return g < 0.0 ? 0.5*kn*g*g : 0.0;
+}
+
+double penaltyDerivative(double kn, double g)
+{
+    return g < 0.0 ? kn*g : 0.0;
+}
+
+double penaltyDiscreteDerivative(double kn, double g0, double g1)
+{
+    if (g0 <= 0.0 && g1 <= 0.0) return 0.5*kn*(g0 + g1);      // (g1^2 - g0^2)/(2(g1 - g0))
+    if (g0 >= 0.0 && g1 >= 0.0) return 0.0;
+    // One gap on each side of 0: |g1 - g0| >= the overlap, never a small denominator.
+    return (penaltyEnergy(kn, g1) - penaltyEnergy(kn, g0))/(g1 - g0);
+}
+
+double penaltyDiscreteDerivativeDg1(double kn, double g0, double g1)
+{
+    if (g0 <= 0.0 && g1 <= 0.0) return 0.5*kn;
+    if (g0 >= 0.0 && g1 >= 0.0) return 0.0;
+    // d/dg1 (Pi1 - Pi0)/(g1 - g0) = (Pi'(g1) - DPi)/(g1 - g0)
+    return (penaltyDerivative(kn, g1) - penaltyDiscreteDerivative(kn, g0, g1))/(g1 - g0);
+}
+
+NormalStep discDiscNormal(double kn, double radiusSum, P2 x0, P2 x1)
+{
+    NormalStep s;
+    s.g0 = norm(x0) - radiusSum;
+    s.g1 = norm(x1) - radiusSum;
+    pointPair(s, x0, x1);
+    finish(s, kn);
+    return s;
+}
+
+double segmentDistance(P2 a, P2 b, P2 c, P2* closest, int* region)
+{
+    const P2 u = b - a;
+    const double L2 = dot(u, u);
+    double s = L2 > 0.0 ? dot(c - a, u)/L2 : 0.0;
+    int reg = 1;
+    if (s <= 0.0) { s = 0.0; reg = 0; }
+    else if (s >= 1.0) { s = 1.0; reg = 2; }
+    const P2 p = a + s*u;
+    if (closest) *closest = p;
+    if (region) *region = reg;
+    return norm(c - p);
+}
+
+NormalStep discSegmentNormal(double kn, double radius, P2 a, P2 b, P2 c0, P2 c1)
+{
+    NormalStep s;
+    P2 p0, p1;
+    int reg0 = 0, reg1 = 0;
+    const double d0 = segmentDistance(a, b, c0, &p0, &reg0);
+    const double d1 = segmentDistance(a, b, c1, &p1, &reg1);
+    s.g0 = d0 - radius;
+    s.g1 = d1 - radius;
+    s.n1 = d1 > 0.0 ? (1.0/d1)*(c1 - p1) : P2{};
+
+    const P2 u = b - a;
+    const double L = norm(u);
+    const P2 nf = L > 0.0 ? P2{-u.y/L, u.x/L} : P2{};
+    const double side0 = dot(c0 - a, nf), side1 = dot(c1 - a, nf);
+
+    if (reg0 == 1 && reg1 == 1 && side0*side1 > 0.0) {
+        // Flat face, same side: d = |nf.(c - a)| is linear, w = +-nf exactly, dW = 0.
+        s.w = side0 > 0.0 ? nf : -1.0*nf;
+    } else if (reg0 == reg1 && reg0 != 1) {
+        const P2 q = reg0 == 0 ? a : b;
+        pointPair(s, c0 - q, c1 - q);
+        s.n1 = d1 > 0.0 ? (1.0/d1)*(c1 - q) : P2{};
+    } else {
+        s.w = gonzalezDirection(a, b, c0, c1);
+        // dW by central differences (see header: the rare change-of-feature case).
+        const double h = 1e-7*std::max({L, d0, d1, 1e-12});
+        const P2 wxp = gonzalezDirection(a, b, c0, c1 + P2{h, 0.0});
+        const P2 wxm = gonzalezDirection(a, b, c0, c1 - P2{h, 0.0});
+        const P2 wyp = gonzalezDirection(a, b, c0, c1 + P2{0.0, h});
+        const P2 wym = gonzalezDirection(a, b, c0, c1 - P2{0.0, h});
+        const double k = 0.5/h;
+        s.dW = {k*(wxp.x - wxm.x), k*(wyp.x - wym.x), k*(wxp.y - wxm.y), k*(wyp.y - wym.y)};
+    }
+    finish(s, kn);
+    return s;
+}
+
+double tangentialIncrement(P2 t, P2 dxA, double dthetaA, double rA,
+                           P2 dxB, double dthetaB, double rB)
+{
+    return dot(t, dxB - dxA) - rA*dthetaA - rB*dthetaB;
+}
+
+P2 unitTangent(P2 n)
+{
+    const double l = norm(n);
+    return l > 0.0 ? P2{-n.y/l, n.x/l} : P2{};
+}
+
+namespace {
+
+// Evaluate the law on branch b (DiscreteGradient.hpp).
+TangentialStep tangentialOnBranch(double kt, double mu, double fN, double gT0, double dgT,
+                                  const TangentialBranch& b)
+{
+    TangentialStep s;
+    s.gT0 = gT0;
+    s.branch = b;
+    s.energy0 = 0.5*kt*gT0*gT0;
+    const bool limited = mu >= 0.0;
+    s.cap = limited ? std::max(0.0, mu*fN/kt) : std::numeric_limits<double>::infinity();
+    const double g0c = limited && b.clamp != 0 ? b.clamp*s.cap : gT0;
+    s.trial = g0c + dgT;
+    s.gT1 = limited && b.slip != 0 ? b.slip*s.cap : s.trial;
+    s.slipping = b.clamp != 0 || b.slip != 0;
+    s.fT = 0.5*kt*(g0c + s.gT1);
+    s.energy1 = 0.5*kt*s.gT1*s.gT1;
+    // Written as a sum of the two non-negative parts (not fT dgT - dE) so it is >= 0 to
+    // round-off; equal to fT dgT - (energy1 - energy0) up to round-off.
+    s.dissipated = s.fT*(s.trial - s.gT1) + 0.5*kt*(gT0*gT0 - g0c*g0c);
+    return s;
+}
+
+} // namespace
+
+TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, double dgT)
+{
+    if (kt <= 0.0) {
+        TangentialStep s;
+        s.gT0 = gT0;
+        s.energy0 = s.dissipated = 0.5*kt*gT0*gT0;
+        return s;
+    }
+    TangentialBranch b;
+    if (mu >= 0.0) {
+        const double cap = std::max(0.0, mu*fN/kt);
+        if (std::abs(gT0) > cap) b.clamp = gT0 > 0.0 ? 1 : -1;
+        const double g0c = b.clamp != 0 ? b.clamp*cap : gT0;
+        const double trial = g0c + dgT;
+        if (std::abs(trial) > cap) b.slip = trial > 0.0 ? 1 : -1;
+    }
+    return tangentialOnBranch(kt, mu, fN, gT0, dgT, b);
+}
+
+TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, double dgT,
+                              const TangentialBranch& forced)
+{
+    if (kt <= 0.0 || mu < 0.0) return tangentialStep(kt, mu, fN, gT0, dgT);
+    TangentialStep s = tangentialOnBranch(kt, mu, fN, gT0, dgT, forced);
+    const double tol = 1e-9*s.cap;
+    const bool clampOk = forced.clamp == 0 ? std::abs(gT0) <= s.cap + tol
+                                           : forced.clamp*gT0 >= s.cap - tol;
+    const bool slipOk = forced.slip == 0 ? std::abs(s.trial) <= s.cap + tol
+                                         : forced.slip*s.trial >= s.cap - tol;
+    s.consistent = clampOk && slipOk;
+    return s;
+}
+
+DampingStep normalDampingStep(double c, double g0, double g1, double dt)
+{
+    DampingStep s;
+    if (c <= 0.0 || dt <= 0.0) return s;
+    const double o0 = std::min(g0, 0.0), o1 = std::min(g1, 0.0);
+    s.fD = c*(o1 - o0)/dt;
+    s.dfD_dg1 = g1 < 0.0 ? c/dt : 0.0;
+    s.dissipated = s.fD*(g1 - g0);
+    return s;
+}
+
+} // namespace dg
+} // namespace dda

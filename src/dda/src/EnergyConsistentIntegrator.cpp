@@ -1,0 +1,557 @@
+// The energy-consistent implicit integrator (EnergyConsistentIntegrator.hpp for the stages;
+// physics.md "Time integration (paper 3.2.2)").
+#include "dda/EnergyConsistentIntegrator.hpp"
+
+#include "dda/ContactPass.hpp"
+#include "dda/DiscreteGradient.hpp"
+#include "dda/Error.hpp"
+#include "dda/PenaltyCoulombContact.hpp"
+#include "dda/World.hpp"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace dda {
+
+namespace {
+
+using dg::P2;
+
+// Start-of-step data of one pair, fixed during the Newton iterations.
+struct PairData
+{
+    int i = 0, k = 0;
+    bool wall = false;
+    int dofI = -1, dofK = -1;  // first unknown of i / k, -1 when fixed (or a wall)
+    double ri = 0.0, rk = 0.0;
+    double gT0 = 0.0;          // tangential history at n
+    double c = 0.0;            // damping coefficient c = 2 zeta sqrt(kn m_eff) [N s/m]
+    P2 a, b;                   // the wall's end points
+    bool frozen = false;       // tangential branch held fixed (see the Newton loop)
+    dg::TangentialBranch branch;
+};
+
+// What one pair does over the step, for trial end positions.
+struct PairEval
+{
+    double Q[6] = {0, 0, 0, 0, 0, 0};  // generalised forces (fx, fy, torque) on i, then on k
+    dg::NormalStep normal;
+    dg::TangentialStep tangential;
+    dg::DampingStep damping;
+    P2 n;                              // unit mid-step normal from i to k (ContactLaw.hpp)
+    double li = 0.0, lk = 0.0;         // mid-step lever arms [m]
+};
+
+// Position (x, y, theta) of a body at n and its trial increment over the step. The Newton
+// unknowns are the increments, not the end positions: q_{n+1} - q_n is then free of the
+// round-off of |q| (a resting pile moves by 1e-9 of its coordinates in a step).
+struct Pose { double x0, y0, th0, dx, dy, dth; };
+
+enum Parts { normalPart = 1, tangentialPart = 2, dampingPart = 4, allParts = 7 };
+
+// The pair's algorithmic forces (DiscreteGradient.hpp for the conventions). For disc-disc the
+// discrete-gradient "B" is k and w points from i to k; for a wall the disc (i) is "B" and w
+// points from the wall to the disc, so the ContactLaw normal (from i to k) is -w.
+void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const ContactSettings& law,
+                  bool friction, bool damping, double dt, int parts, PairEval& e)
+{
+    for (double& q : e.Q) q = 0.0;
+    P2 w;
+    const double dxi = I.dx, dyi = I.dy;
+    double dxk = 0.0, dyk = 0.0, dthk = 0.0;
+    if (!p.wall) {
+        const P2 x0{K.x0 - I.x0, K.y0 - I.y0};
+        const P2 x1{x0.x + (K.dx - I.dx), x0.y + (K.dy - I.dy)};
+        e.normal = dg::discDiscNormal(law.kn, p.ri + p.rk, x0, x1);
+        w = e.normal.w;
+        const double wl = std::hypot(w.x, w.y);
+        e.n = wl > 0.0 ? P2{w.x/wl, w.y/wl} : P2{0.0, 1.0};
+        // Lever arms: ContactLaw's middle of the overlap at the mid-step distance, so that
+        // l_i + l_k = |x_{n+1/2}| and the tangential forces conserve angular momentum.
+        const double xm = x0.x + 0.5*(K.dx - I.dx), ym = x0.y + 0.5*(K.dy - I.dy);
+        const double gm = std::hypot(xm, ym) - (p.ri + p.rk);
+        e.li = p.ri + 0.5*gm;
+        e.lk = p.rk + 0.5*gm;
+        dxk = K.dx; dyk = K.dy; dthk = K.dth;
+    } else {
+        e.normal = dg::discSegmentNormal(law.kn, p.ri, p.a, p.b, {I.x0, I.y0},
+                                         {I.x0 + I.dx, I.y0 + I.dy});
+        w = e.normal.w;
+        const double wl = std::hypot(w.x, w.y);
+        e.n = wl > 0.0 ? P2{-w.x/wl, -w.y/wl} : P2{0.0, -1.0};
+        e.li = p.ri + 0.5*(e.normal.g0 + e.normal.g1);  // centre to the wall, mid-step
+        e.lk = 0.0;
+    }
+    // (fN - fD) w on "B"
+    double fAlongW = 0.0;
+    if (parts & normalPart) fAlongW += e.normal.fN;
+    e.damping = damping ? dg::normalDampingStep(p.c, e.normal.g0, e.normal.g1, dt)
+                        : dg::DampingStep{};
+    if (parts & dampingPart) fAlongW -= e.damping.fD;
+    if (!p.wall) {
+        e.Q[0] = -fAlongW*w.x; e.Q[1] = -fAlongW*w.y;
+        e.Q[3] =  fAlongW*w.x; e.Q[4] =  fAlongW*w.y;
+    } else {
+        e.Q[0] = fAlongW*w.x; e.Q[1] = fAlongW*w.y;
+    }
+
+    if (friction) {
+        const P2 t{-e.n.y, e.n.x};
+        const double dgT = dg::tangentialIncrement(t, {dxi, dyi}, I.dth, e.li,
+                                                   {dxk, dyk}, dthk, e.lk);
+        // Coulomb cap with the step's compressive normal force incl. damping (ContactLaw.hpp).
+        const double fNcap = std::max(0.0, e.normal.fN - e.damping.fD);
+        e.tangential = p.frozen ? dg::tangentialStep(law.kt, law.mu, fNcap, p.gT0, dgT, p.branch)
+                                : dg::tangentialStep(law.kt, law.mu, fNcap, p.gT0, dgT);
+        if (parts & tangentialPart) {
+            const double fT = e.tangential.fT;   // on i along +t, on k along -t
+            e.Q[0] += fT*t.x;  e.Q[1] += fT*t.y;  e.Q[2] += fT*e.li;
+            if (!p.wall) { e.Q[3] -= fT*t.x;  e.Q[4] -= fT*t.y;  e.Q[5] += fT*e.lk; }
+        }
+    } else {
+        e.tangential = dg::TangentialStep{};
+        e.tangential.gT0 = p.gT0;
+    }
+}
+
+std::string str(double v)
+{
+    std::ostringstream os;
+    os.precision(6);
+    os << v;
+    return os.str();
+}
+
+} // namespace
+
+EnergyConsistentIntegrator::EnergyConsistentIntegrator(ImplicitSettings settings, int maxStepCuts)
+:
+    settings_(settings), maxStepCuts_(maxStepCuts)
+{
+    if (!(settings_.tolerance > 0.0) || settings_.maxIterations < 1)
+        throw Error("energyConsistent: tolerance must be > 0 and maxIterations >= 1, got "
+                    + str(settings_.tolerance) + " and " + std::to_string(settings_.maxIterations));
+}
+
+StepReport EnergyConsistentIntegrator::step(World& world, double dt)
+{
+    if (!(dt > 0.0) || !std::isfinite(dt))
+        throw Error("energyConsistent: deltaT must be > 0, got " + str(dt));
+    std::string failure;
+    StepReport report = attempt(world, dt, failure);
+    if (failure.empty()) return report;
+    if (maxStepCuts_ <= 0) throw Error(failure);
+
+    // DDA's practice (physics.md, "Friction and DDA's own practice"): cut the step when the
+    // contact states do not settle. Each part is itself energy consistent, so the step is.
+    const World backup = world;
+    const double t0 = world.time;
+    const long steps0 = world.diagnostics.steps;
+    report = StepReport{};
+    int deepest = 0;
+    double overlap = 0.0;
+    // pieces still to do, by depth: a piece of depth d has the size dt/2^d
+    std::vector<int> todo{1, 1};
+    while (!todo.empty()) {
+        const int depth = todo.back();
+        todo.pop_back();
+        const double h = std::ldexp(dt, -depth);
+        std::string f;
+        const StepReport r = attempt(world, h, f);
+        if (!f.empty()) {
+            if (depth >= maxStepCuts_) {
+                world = backup;
+                throw Error(failure + "; also with the step cut to deltaT/"
+                            + std::to_string(1L << depth) + ": " + f);
+            }
+            todo.push_back(depth + 1);
+            todo.push_back(depth + 1);
+            continue;
+        }
+        deepest = std::max(deepest, depth);
+        overlap = std::max(overlap, world.diagnostics.largestOverlapRatio);
+        report.newtonIterations += r.newtonIterations;
+        report.residual = std::max(report.residual, r.residual);
+    }
+    world.time = t0 + dt;
+    world.diagnostics.steps = steps0 + 1;
+    world.diagnostics.largestOverlapRatio = overlap;
+    report.converged = true;
+    report.message = "step cut to deltaT/" + std::to_string(1L << deepest)
+                   + " (Newton did not converge on the whole step)";
+    return report;
+}
+
+StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::string& failure)
+{
+    failure.clear();
+
+    // 1. contacts at the start
+    if (!world.contactsCurrent) evaluateContacts(world);
+
+    const ContactSettings& law = world.settings.contact;
+    const bool friction = world.models.friction;
+    const bool damping = world.models.damping;
+    const int nd = int(world.discs.size());
+
+    // Unknowns: 3 per free disc.
+    std::vector<int> dof(nd, -1);
+    int n = 0;
+    for (int j = 0; j < nd; ++j) if (!world.discs[j].fixed) { dof[j] = n; n += 3; }
+
+    Eigen::VectorXd q0(n), v0(n), mass(n), fConst(n), rowWeight(n);
+    for (int j = 0; j < nd; ++j) {
+        if (dof[j] < 0) continue;
+        const Disc& d = world.discs[j];
+        const int a = dof[j];
+        q0.segment<3>(a) << d.x, d.y, d.theta;
+        v0.segment<3>(a) << d.vx, d.vy, d.omega;
+        mass.segment<3>(a) << d.mass, d.mass, d.inertia;
+        fConst.segment<3>(a) << world.weightX(d) + d.extFx, world.weightY(d) + d.extFy,
+                                d.extTorque;
+        // rotation rows in force units (divided by r) for the norms
+        rowWeight.segment<3>(a) << 1.0, 1.0, 1.0/d.radius();
+    }
+
+    // 2. predictor: exact for constant forces
+    const double h2 = 0.5*dt*dt;
+    // q1 holds the increments q_{n+1} - q_n (see Pose)
+    Eigen::VectorXd q1 = dt*v0 + h2*fConst.cwiseQuotient(mass);
+
+    // 3. candidate pairs, margin covering the motion
+    auto largestMove = [&](const Eigen::VectorXd& q) {
+        double m = 0.0;
+        for (int j = 0; j < nd; ++j)
+            if (dof[j] >= 0) m = std::max(m, std::hypot(q[dof[j]], q[dof[j] + 1]));
+        return m;
+    };
+    const double baseMargin = world.settings.broadPhaseMargin;
+    const double dmax = std::max(world.largestDiameter, 1e-300);
+    double reach = 0.0;  // displacement of a disc [m] the candidates cover
+    int pairSet = 0;     // bumped by every detection: the Jacobian's pattern follows the pairs
+    std::vector<PairData> pd;
+    auto detect = [&](double move) {
+        // the broad phase inflates every box by h = margin dmax/2: two discs that each move by
+        // at most h cannot meet unless their inflated boxes at q_n overlap
+        const double h = std::max(0.5*baseMargin*dmax, move);
+        world.settings.broadPhaseMargin = 2.0*h/dmax;
+        try { broadPhase_.findPairs(world, pairs_); }
+        catch (...) { world.settings.broadPhaseMargin = baseMargin; throw; }
+        world.settings.broadPhaseMargin = baseMargin;
+        reach = h;
+        ++pairSet;
+        pd.clear();
+        pd.reserve(pairs_.size());
+        for (const CandidatePair& cp : pairs_) {
+            PairData p;
+            p.i = cp.i; p.k = cp.k; p.wall = cp.wall;
+            const Disc& di = world.discs[cp.i];
+            p.ri = di.radius();
+            p.dofI = dof[cp.i];
+            if (cp.wall) {
+                const Wall& wl = world.walls[cp.k];
+                p.a = {wl.x0, wl.y0};
+                p.b = {wl.x1, wl.y1};
+            } else {
+                p.rk = world.discs[cp.k].radius();
+                p.dofK = dof[cp.k];
+            }
+            if (p.dofI < 0 && p.dofK < 0) continue;
+            if (const Contact* c = world.contacts.find(cp.i, cp.k, cp.wall)) p.gT0 = c->gT;
+            if (damping)
+                p.c = 2.0*law.normalDamping*std::sqrt(law.kn*contactEffectiveMass(
+                          di, cp.wall ? nullptr : &world.discs[cp.k]));
+            pd.push_back(p);
+        }
+    };
+    detect(1.5*largestMove(q1) + 1e-12*dmax);
+
+    auto pose = [&](int j, int dofj, const Eigen::VectorXd& q) {
+        const Disc& d = world.discs[j];
+        if (dofj < 0) return Pose{d.x, d.y, d.theta, 0.0, 0.0, 0.0};
+        return Pose{d.x, d.y, d.theta, q[dofj], q[dofj + 1], q[dofj + 2]};
+    };
+    const Pose wallPose{0, 0, 0, 0, 0, 0};
+
+    // R(u) = M (u - dt v0) - dt^2/2 F(q); scale = the size of its terms (for the
+    // relative residual).
+    // The round-off floor: the gaps carry an error ~ eps (r_i + r_k + |coordinates|), which
+    // the stiffnesses turn into a force noise; a relative residual below it is unreachable
+    // (stiff contacts in a resting pile). Newton stops at max(tolerance, floor).
+    std::vector<PairEval> evals;
+    double floorRel = 0.0;
+    Eigen::VectorXd noise(n);
+    auto residual = [&](const Eigen::VectorXd& q, Eigen::VectorXd& R, double& scale) {
+        Eigen::VectorXd F = fConst, Fabs = fConst.cwiseAbs();
+        noise.setZero();
+        const double eps = std::numeric_limits<double>::epsilon();
+        evals.resize(pd.size());
+        for (std::size_t c = 0; c < pd.size(); ++c) {
+            const PairData& p = pd[c];
+            const Pose I = pose(p.i, p.dofI, q);
+            const Pose K = p.wall ? wallPose : pose(p.k, p.dofK, q);
+            evaluatePair(p, I, K, law, friction, damping, dt, allParts, evals[c]);
+            const PairEval& e = evals[c];
+            const double L = p.ri + p.rk + (p.wall ? std::abs(I.x0) + std::abs(I.y0)
+                                          + std::abs(p.a.x) + std::abs(p.a.y) : 0.0);
+            const double nz = 4.0*eps*L*(law.kn + (friction ? law.kt : 0.0));
+            for (int s = 0; s < 2; ++s) {
+                if (p.dofI >= 0) noise[p.dofI + s] += nz;
+                if (p.dofK >= 0) noise[p.dofK + s] += nz;
+            }
+            for (int s = 0; s < 3; ++s) {
+                if (p.dofI >= 0) { F[p.dofI + s] += e.Q[s]; Fabs[p.dofI + s] += std::abs(e.Q[s]); }
+                if (p.dofK >= 0) { F[p.dofK + s] += e.Q[3 + s]; Fabs[p.dofK + s] += std::abs(e.Q[3 + s]); }
+            }
+        }
+        const Eigen::VectorXd inertial = mass.cwiseProduct(q - dt*v0);
+        R = inertial - h2*F;
+        scale = std::max({rowWeight.cwiseProduct(inertial).lpNorm<Eigen::Infinity>(),
+                          rowWeight.cwiseProduct(mass.cwiseProduct(dt*v0)).lpNorm<Eigen::Infinity>(),
+                          h2*rowWeight.cwiseProduct(Fabs).lpNorm<Eigen::Infinity>()});
+        const double r = n > 0 ? rowWeight.cwiseProduct(R).lpNorm<Eigen::Infinity>() : 0.0;
+        const double nzMax = n > 0 ? h2*noise.lpNorm<Eigen::Infinity>() : 0.0;
+        floorRel = scale > 0.0 ? nzMax/scale : 0.0;
+        return scale > 0.0 ? r/scale : r;
+    };
+
+    // J = M - dt^2/2 dF/dq. Normal blocks analytic (DiscreteGradient.hpp); tangential and
+    // damping blocks by central differences of evaluatePair over the pair's free unknowns:
+    // their analytic form (stick/slip branches, the turning tangent, the cap's dependence
+    // on fN) is long and error-prone, the difference costs 12 pair evaluations per pair.
+    std::vector<Eigen::Triplet<double>> trip;
+    Eigen::VectorXd qq;
+    auto jacobian = [&](const Eigen::VectorXd& q, Eigen::SparseMatrix<double>& J) {
+        trip.clear();
+        qq = q;
+        for (int a = 0; a < n; ++a) trip.emplace_back(a, a, mass[a]);
+        for (std::size_t c = 0; c < pd.size(); ++c) {
+            const PairData& p = pd[c];
+            const dg::M22& D = evals[c].normal.dForceB;  // d(force on "B")/d(x_B - x_A)
+            const double Dm[2][2] = {{D.xx, D.xy}, {D.yx, D.yy}};
+            // disc-disc: F_k = f(x_k - x_i), F_i = -F_k; wall: F_i = f(x_i)
+            const int ia = p.wall ? -1 : p.dofI, kb = p.wall ? p.dofI : p.dofK;
+            for (int r = 0; r < 2; ++r)
+                for (int s = 0; s < 2; ++s) {
+                    const double v = -h2*Dm[r][s];
+                    if (kb >= 0) trip.emplace_back(kb + r, kb + s, v);
+                    if (ia >= 0) trip.emplace_back(ia + r, ia + s, v);
+                    if (ia >= 0 && kb >= 0) {
+                        trip.emplace_back(ia + r, kb + s, -v);
+                        trip.emplace_back(kb + r, ia + s, -v);
+                    }
+                }
+            if (!friction && !damping) continue;
+            // a candidate that is open at both ends (beyond the difference step) carries no
+            // force on any nearby iterate: nothing to differentiate
+            const dg::NormalStep& ns = evals[c].normal;
+            if (ns.g0 >= 0.0 && ns.g1 > 1e-6*(p.ri + p.rk)) continue;
+            const int parts = (friction ? tangentialPart : 0) | (damping ? dampingPart : 0);
+            const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
+            for (int body = 0; body < 2; ++body) {
+                if (dofs[body] < 0) continue;
+                for (int s = 0; s < 3; ++s) {
+                    const int col = dofs[body] + s;
+                    const double r = body == 0 ? p.ri : p.rk;
+                    const double hstep = s < 2 ? 1e-7*r : 1e-7;
+                    PairEval ep, em;
+                    qq[col] = q[col] + hstep;
+                    evaluatePair(p, pose(p.i, p.dofI, qq), p.wall ? wallPose : pose(p.k, p.dofK, qq),
+                                 law, friction, damping, dt, parts, ep);
+                    qq[col] = q[col] - hstep;
+                    evaluatePair(p, pose(p.i, p.dofI, qq), p.wall ? wallPose : pose(p.k, p.dofK, qq),
+                                 law, friction, damping, dt, parts, em);
+                    qq[col] = q[col];
+                    for (int rb = 0; rb < 2; ++rb) {
+                        if (dofs[rb] < 0) continue;
+                        for (int t = 0; t < 3; ++t) {
+                            const double dQ = (ep.Q[3*rb + t] - em.Q[3*rb + t])/(2.0*hstep);
+                            // zeros kept: the pattern depends on the pairs only
+                            trip.emplace_back(dofs[rb] + t, col, -h2*dQ);
+                        }
+                    }
+                }
+            }
+        }
+        J.resize(n, n);
+        J.setFromTriplets(trip.begin(), trip.end());
+    };
+
+    // 4. Newton. The tangential law is piecewise smooth (stick/slip, and the clamp of an
+    // old spring to a smaller cap); iterates that straddle its kinks can cycle, which a
+    // resting pile with contacts at the Coulomb limit does readily. So, as in DDA's
+    // open-close iteration: the first freeIterations iterations pick each pair's branch
+    // afresh; then the branches are frozen, Newton converges on the smooth piece, and the
+    // branches are checked; inconsistent ones are switched and Newton continues.
+    const int freeIterations = 4;
+    history_.clear();
+    Eigen::VectorXd R(n), Rtrial(n), qTrial(n), delta(n);
+    double scale = 0.0;
+    double res = residual(q1, R, scale);
+    history_.push_back(res);
+    int iterations = 0;
+    bool frozen = false;
+    auto freezeBranches = [&]() {
+        // the branches the free law picks at the current iterate (evals are current)
+        for (std::size_t c = 0; c < pd.size(); ++c) {
+            pd[c].branch = evals[c].tangential.branch;
+            pd[c].frozen = true;
+        }
+    };
+    Eigen::SparseMatrix<double> J;
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+    int analysedSet = -1;
+    for (;;) {
+        if (res <= std::max(settings_.tolerance, floorRel)) {
+            if (!frozen || !friction) break;
+            bool consistent = true;
+            for (const PairEval& e : evals) consistent = consistent && e.tangential.consistent;
+            if (consistent) break;
+            // Switch the inconsistent branches, one kink at a time: a slip whose trial turned
+            // back inside the cone sticks (rather than slipping the other way: that is how
+            // a pile at rest would cycle between the two slip directions), a stick outside
+            // the cone slips along its trial, a clamp that no longer applies is released.
+            for (std::size_t c = 0; c < pd.size(); ++c) {
+                const dg::TangentialStep& t = evals[c].tangential;
+                if (t.consistent) continue;
+                dg::TangentialBranch& b = pd[c].branch;
+                const double tol = 1e-9*t.cap;
+                if (b.clamp != 0 && b.clamp*t.gT0 < t.cap - tol) b.clamp = 0;
+                else if (b.clamp == 0 && std::abs(t.gT0) > t.cap + tol) b.clamp = t.gT0 > 0 ? 1 : -1;
+                if (b.slip != 0 && b.slip*t.trial < t.cap - tol) b.slip = 0;
+                else if (b.slip == 0 && std::abs(t.trial) > t.cap + tol) b.slip = t.trial > 0 ? 1 : -1;
+            }
+            res = residual(q1, R, scale);
+            if (res <= std::max(settings_.tolerance, floorRel)) break;   // the switch changed nothing measurable
+        }
+        if (iterations >= settings_.maxIterations) break;
+        if (friction && !frozen && iterations >= freeIterations) {
+            freezeBranches();
+            frozen = true;
+        }
+        ++iterations;
+        jacobian(q1, J);
+        if (analysedSet != pairSet) {   // the symbolic analysis is redone only for new pairs
+            lu.analyzePattern(J);
+            analysedSet = pairSet;
+        }
+        lu.factorize(J);
+        if (lu.info() != Eigen::Success) break;
+        delta = lu.solve(-R);
+        if (lu.info() != Eigen::Success || !delta.allFinite()) break;
+        // Backtracking on the weighted 2-norm of R (the Newton direction descends it): full
+        // steps unless they make things worse (a contact opening or closing can send the
+        // first iterate far at large dt).
+        const double merit = rowWeight.cwiseProduct(R).squaredNorm();
+        double lambda = 1.0, resTrial = 0.0, scaleTrial = 0.0;
+        for (int ls = 0; ls < 10; ++ls, lambda *= 0.5) {
+            qTrial = q1 + lambda*delta;
+            resTrial = residual(qTrial, Rtrial, scaleTrial);
+            const double m = rowWeight.cwiseProduct(Rtrial).squaredNorm();
+            if (std::isfinite(m) && m < (1.0 - 1e-4*lambda)*merit) break;
+        }
+        q1 = qTrial;
+        R = Rtrial;
+        res = resTrial;
+        scale = scaleTrial;
+        const double move = largestMove(q1);
+        if (move > reach) {
+            // a disc left the region the candidates cover: widen and re-evaluate (the new
+            // pairs start free; the branches are then frozen again)
+            detect(1.5*move);
+            res = residual(q1, R, scale);
+            if (frozen) { freezeBranches(); res = residual(q1, R, scale); }
+        }
+        history_.push_back(res);
+    }
+
+    // 5. failure: the World is as it was
+    if (!(res <= std::max(settings_.tolerance, floorRel))) {
+        std::ostringstream os;
+        os.precision(6);
+        os << "energyConsistent: Newton did not converge in step " << world.diagnostics.steps + 1
+           << " (time " << world.time << " -> " << world.time + dt << ", deltaT " << dt
+           << "): relative residual " << res << " after " << iterations
+           << " iterations (tolerance " << settings_.tolerance << ", cap "
+           << settings_.maxIterations << ")";
+        failure = os.str();
+        return StepReport{};
+    }
+
+    // 6. commit
+    double frictionDissipation = 0.0, dampingDissipation = 0.0, externalWork = 0.0;
+    for (int j = 0; j < nd; ++j) {
+        if (dof[j] < 0) continue;
+        Disc& d = world.discs[j];
+        const int a = dof[j];
+        externalWork += d.extFx*q1[a] + d.extFy*q1[a + 1] + d.extTorque*q1[a + 2];
+        const Eigen::Vector3d v1 = 2.0*q1.segment<3>(a)/dt - v0.segment<3>(a);
+        d.x = q0[a] + q1[a]; d.y = q0[a + 1] + q1[a + 1]; d.theta = q0[a + 2] + q1[a + 2];
+        d.vx = v1[0]; d.vy = v1[1]; d.omega = v1[2];
+    }
+    ContactList next;
+    next.contacts.reserve(pd.size());
+    double largestOverlap = 0.0;
+    for (std::size_t c = 0; c < pd.size(); ++c) {
+        const PairData& p = pd[c];
+        const PairEval& e = evals[c];
+        frictionDissipation += e.tangential.dissipated;
+        dampingDissipation += e.damping.dissipated;
+        if (!(e.normal.g1 < 0.0)) {
+            // separated at n+1: the contact is dropped and its spring released by slip
+            frictionDissipation += e.tangential.energy1;
+            continue;
+        }
+        Contact ct;
+        ct.i = p.i; ct.k = p.k; ct.wall = p.wall;
+        ct.gT = friction ? e.tangential.gT1 : 0.0;
+        ct.gN = e.normal.g1;
+        // geometry of the end of the step, as NarrowPhase.hpp defines it (normal from i to k,
+        // lever arms to the middle of the overlap / to the wall); the forces are the step's
+        // algorithmic ones (they moved the discs from n to n+1)
+        const double nsign = p.wall ? -1.0 : 1.0;
+        ct.nx = nsign*e.normal.n1.x; ct.ny = nsign*e.normal.n1.y;
+        ct.li = p.wall ? p.ri + e.normal.g1 : p.ri + 0.5*e.normal.g1;
+        ct.lk = p.wall ? 0.0 : p.rk + 0.5*e.normal.g1;
+        ct.fN = e.normal.fN - e.damping.fD;
+        ct.fT = e.tangential.fT;
+        ct.slipping = e.tangential.slipping;
+        next.contacts.push_back(ct);
+        const double dmin = p.wall ? 2.0*p.ri : 2.0*std::min(p.ri, p.rk);
+        largestOverlap = std::max(largestOverlap, -e.normal.g1/dmin);
+    }
+    // contacts of the old list the candidates missed (cannot happen: they overlap at n)
+    // (both lists are sorted by key: one merge walk)
+    {
+        std::size_t c = 0;
+        for (const Contact& old : world.contacts.contacts) {
+            const std::uint64_t key = old.key();
+            while (c < pd.size() && Contact::makeKey(pd[c].i, pd[c].k, pd[c].wall) < key) ++c;
+            const bool found = c < pd.size()
+                            && Contact::makeKey(pd[c].i, pd[c].k, pd[c].wall) == key;
+            if (!found) frictionDissipation += 0.5*law.kt*old.gT*old.gT;
+        }
+    }
+    world.contacts = std::move(next);
+    world.contactsCurrent = true;
+    world.time += dt;
+    world.energy.dissipatedFriction += frictionDissipation;
+    world.energy.dissipatedDamping += dampingDissipation;
+    world.energy.externalWork += externalWork;
+    world.updateEnergy();
+    world.diagnostics.largestOverlapRatio = largestOverlap;
+    ++world.diagnostics.steps;
+
+    StepReport report;
+    report.newtonIterations = iterations;
+    report.residual = res;
+    report.converged = true;
+    return report;
+}
+
+} // namespace dda

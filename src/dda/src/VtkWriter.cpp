@@ -1,0 +1,82 @@
+#include "dda/VtkWriter.hpp"
+#include "dda/Error.hpp"
+#include "dda/World.hpp"
+
+#include <cstdio>
+#include <memory>
+
+namespace dda {
+
+namespace {
+
+using File = std::unique_ptr<std::FILE, int(*)(std::FILE*)>;
+
+File open(const std::string& path, const char* who)
+{
+    File f(std::fopen(path.c_str(), "w"), &std::fclose);
+    if (!f) throw Error(std::string(who) + ": cannot write " + path);
+    return f;
+}
+
+// JSON string escaping for file names
+std::string jsonString(const std::string& s)
+{
+    std::string o = "\"";
+    for (char c : s)
+    {
+        if (c == '"' || c == '\\') { o += '\\'; o += c; }
+        else if (static_cast<unsigned char>(c) < 0x20)
+        {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c);
+            o += buf;
+        }
+        else o += c;
+    }
+    return o + "\"";
+}
+
+} // namespace
+
+void writeVtk(const std::string& path, const World& world)
+{
+    File f = open(path, "dda::writeVtk");
+    std::FILE* o = f.get();
+    const std::vector<Disc>& discs = world.discs;
+    const std::size_t n = discs.size();
+    std::fprintf(o, "# vtk DataFile Version 3.0\nddaFoam discs, time %.17g\nASCII\nDATASET POLYDATA\n",
+                 world.time);
+    std::fprintf(o, "POINTS %zu double\n", n);
+    for (const Disc& d : discs) std::fprintf(o, "%.17g %.17g 0\n", d.x, d.y);
+    std::fprintf(o, "VERTICES %zu %zu\n", n, 2*n);
+    for (std::size_t a = 0; a < n; ++a) std::fprintf(o, "1 %zu\n", a);
+    std::fprintf(o, "POINT_DATA %zu\n", n);
+    std::fputs("SCALARS radius double 1\nLOOKUP_TABLE default\n", o);
+    for (const Disc& d : discs) std::fprintf(o, "%.17g\n", d.radius());
+    std::fputs("VECTORS velocity double\n", o);
+    for (const Disc& d : discs) std::fprintf(o, "%.17g %.17g 0\n", d.vx, d.vy);
+    std::fputs("SCALARS omega double 1\nLOOKUP_TABLE default\n", o);
+    for (const Disc& d : discs) std::fprintf(o, "%.17g\n", d.omega);
+    std::fputs("SCALARS theta double 1\nLOOKUP_TABLE default\n", o);
+    for (const Disc& d : discs) std::fprintf(o, "%.17g\n", d.theta);
+    std::fputs("SCALARS fixed int 1\nLOOKUP_TABLE default\n", o);
+    for (const Disc& d : discs) std::fprintf(o, "%d\n", d.fixed ? 1 : 0);
+    std::fputs("SCALARS id int 1\nLOOKUP_TABLE default\n", o);
+    for (std::size_t a = 0; a < n; ++a) std::fprintf(o, "%zu\n", a);
+    if (std::ferror(o)) throw Error("dda::writeVtk: error writing " + path);
+}
+
+void writeVtkSeries(const std::string& path, const std::vector<SeriesEntry>& files)
+{
+    File f = open(path, "dda::writeVtkSeries");
+    std::FILE* o = f.get();
+    std::fputs("{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n", o);
+    for (std::size_t a = 0; a < files.size(); ++a)
+        std::fprintf(o, "    { \"name\" : %s, \"time\" : %.17g }%s\n",
+                     jsonString(files[a].name).c_str(), files[a].time,
+                     a + 1 < files.size() ? "," : "");
+    std::fputs("  ]\n}\n", o);
+    if (std::ferror(o)) throw Error("dda::writeVtkSeries: error writing " + path);
+}
+
+} // namespace dda

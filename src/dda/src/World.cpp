@@ -1,0 +1,137 @@
+#include "dda/World.hpp"
+#include "dda/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace dda {
+
+namespace {
+
+std::string str(double v)
+{
+    std::ostringstream os;
+    os.precision(17);
+    os << v;
+    return os.str();
+}
+
+void require(bool ok, const std::string& message)
+{
+    if (!ok) throw Error(message);
+}
+
+void validate(const SceneSettings& s, const std::vector<Disc>& discs, const std::vector<Wall>& walls)
+{
+    const ContactSettings& c = s.contact;
+    require(std::isfinite(c.kn) && c.kn > 0.0, "dda::World: contact kn must be > 0, got " + str(c.kn));
+    require(std::isfinite(c.kt) && c.kt >= 0.0, "dda::World: contact kt must be >= 0, got " + str(c.kt));
+    require(std::isfinite(c.mu) && c.mu >= 0.0, "dda::World: contact mu must be >= 0, got " + str(c.mu));
+    require(std::isfinite(c.normalDamping) && c.normalDamping >= 0.0 && c.normalDamping < 1.0,
+            "dda::World: contact normalDamping (damping ratio) must be in [0, 1), got "
+            + str(c.normalDamping));
+    require(std::isfinite(s.gx) && std::isfinite(s.gy), "dda::World: gravity must be finite");
+    require(s.broadPhaseMargin > 0.0 && std::isfinite(s.broadPhaseMargin),
+            "dda::World: broadPhaseMargin must be > 0, got " + str(s.broadPhaseMargin));
+    if (s.fluid)
+    {
+        require(s.fluid->rho > 0.0 && std::isfinite(s.fluid->rho),
+                "dda::World: fluid rho must be > 0, got " + str(s.fluid->rho));
+        require(s.fluid->nu > 0.0 && std::isfinite(s.fluid->nu),
+                "dda::World: fluid nu must be > 0, got " + str(s.fluid->nu));
+    }
+    for (std::size_t a = 0; a < discs.size(); ++a)
+    {
+        const Disc& d = discs[a];
+        const std::string id = "dda::World: disc " + std::to_string(a) + ": ";
+        require(std::isfinite(d.d) && d.d > 0.0, id + "d must be > 0, got " + str(d.d));
+        require(std::isfinite(d.rho) && d.rho > 0.0, id + "rho must be > 0, got " + str(d.rho));
+        require(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.theta)
+             && std::isfinite(d.vx) && std::isfinite(d.vy) && std::isfinite(d.omega),
+                id + "position and velocity must be finite");
+    }
+    for (std::size_t w = 0; w < walls.size(); ++w)
+    {
+        const Wall& wall = walls[w];
+        const std::string id = "dda::World: wall " + std::to_string(w)
+                             + (wall.name.empty() ? "" : " (" + wall.name + ")") + ": ";
+        require(std::isfinite(wall.x0) && std::isfinite(wall.y0)
+             && std::isfinite(wall.x1) && std::isfinite(wall.y1), id + "end points must be finite");
+        require(wall.length() > 0.0, id + "zero length (start = end = ("
+                + str(wall.x0) + " " + str(wall.y0) + "))");
+    }
+}
+
+} // namespace
+
+World::World(const SceneSettings& s, std::vector<Disc> d, std::vector<Wall> w)
+:
+    settings(s), discs(std::move(d)), walls(std::move(w))
+{
+    validate(settings, discs, walls);
+
+    for (Disc& disc : discs)
+    {
+        disc.volume  = grainVolume(settings.shape, disc.d);
+        disc.mass    = grainMass(settings.shape, disc.d, disc.rho);
+        disc.inertia = grainInertia(settings.shape, disc.d, disc.rho);
+        largestDiameter = std::max(largestDiameter, disc.d);
+        if (!disc.fixed && (smallestFreeMass == 0.0 || disc.mass < smallestFreeMass))
+            smallestFreeMass = disc.mass;
+    }
+
+    models.walls    = !walls.empty();
+    models.friction = settings.contact.hasFriction();
+    models.damping  = settings.contact.hasDamping();
+    models.buoyancy = settings.fluid.has_value();
+    models.broadPhase = int(discs.size()) <= settings.allPairsMaxDiscs
+                      ? BroadPhaseKind::allPairs : BroadPhaseKind::cellGrid;
+
+    updateEnergy();
+}
+
+double World::weightX(const Disc& disc) const
+{
+    if (disc.fixed) return 0.0;
+    const double m = models.buoyancy ? disc.mass - settings.fluid->rho*disc.volume : disc.mass;
+    return m*settings.gx;
+}
+
+double World::weightY(const Disc& disc) const
+{
+    if (disc.fixed) return 0.0;
+    const double m = models.buoyancy ? disc.mass - settings.fluid->rho*disc.volume : disc.mass;
+    return m*settings.gy;
+}
+
+void World::updateEnergy()
+{
+    double kin = 0.0, grav = 0.0;
+    for (const Disc& d : discs)
+    {
+        if (d.fixed) continue;
+        kin += 0.5*d.mass*(d.vx*d.vx + d.vy*d.vy) + 0.5*d.inertia*d.omega*d.omega;
+        grav -= weightX(d)*d.x + weightY(d)*d.y;
+    }
+    double en = 0.0, et = 0.0;
+    const double kn = settings.contact.kn, kt = settings.contact.kt;
+    for (const Contact& c : contacts.contacts)
+    {
+        en += 0.5*kn*c.gN*c.gN;
+        et += 0.5*kt*c.gT*c.gT;
+    }
+    energy.kinetic = kin;
+    energy.gravitational = grav;
+    energy.elasticNormal = en;
+    energy.elasticTangential = et;
+}
+
+void World::resetEnergyAccumulators()
+{
+    energy.dissipatedFriction = 0.0;
+    energy.dissipatedDamping = 0.0;
+    energy.externalWork = 0.0;
+}
+
+} // namespace dda
