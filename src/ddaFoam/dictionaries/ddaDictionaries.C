@@ -1,0 +1,290 @@
+/*---------------------------------------------------------------------------*\
+  ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
+\*---------------------------------------------------------------------------*/
+
+#include "ddaDictionaries.H"
+#include "scalarList.H"
+#include "StringStream.H"
+
+#include <cmath>
+#include <string>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+bool positiveFinite(const Foam::scalar x)
+{
+    // !(x > 0) also catches NaN
+    return x > 0 && std::isfinite(x);
+}
+
+
+//- "(a b c)": a list as written in a dictionary (flatOutput would print
+//- "2(a b)", and a uniform list as "2{0}")
+template<class T>
+std::string listText(const Foam::UList<T>& list)
+{
+    Foam::OStringStream os;
+    os  << '(';
+    forAll(list, i)
+    {
+        if (i) os << ' ';
+        os  << list[i];
+    }
+    os  << ')';
+    return os.str();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+Foam::ITstream& Foam::ddaFoam::entryStream
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    return dict.lookupEntry(key, keyType::LITERAL).stream();
+}
+
+
+Foam::scalar Foam::ddaFoam::getPositive
+(
+    const dictionary& dict,
+    const word& key,
+    const char* what
+)
+{
+    const scalar value = dict.get<scalar>(key, keyType::LITERAL);
+
+    if (!positiveFinite(value))
+    {
+        FatalIOErrorInFunction(entryStream(dict, key))
+            << "Entry '" << key << "' (" << what
+            << ") must be a finite number > 0, found: "
+            << key << ' ' << value << ';' << nl
+            << exit(FatalIOError);
+    }
+
+    return value;
+}
+
+
+Foam::scalar Foam::ddaFoam::getPositiveOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const char* what
+)
+{
+    if (!dict.found(key, keyType::LITERAL))
+    {
+        return deflt;
+    }
+
+    return getPositive(dict, key, what);
+}
+
+
+Foam::word Foam::ddaFoam::getChoice
+(
+    const dictionary& dict,
+    const word& key,
+    const wordList& valid
+)
+{
+    const word value(dict.get<word>(key, keyType::LITERAL));
+
+    if (!valid.found(value))
+    {
+        FatalIOErrorInFunction(entryStream(dict, key))
+            << "Unknown " << key << " '" << value << "'." << nl
+            << "Valid " << key << " names: " << listText(valid).c_str() << nl
+            << exit(FatalIOError);
+    }
+
+    return value;
+}
+
+
+Foam::word Foam::ddaFoam::getChoiceOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const word& deflt,
+    const wordList& valid
+)
+{
+    if (!dict.found(key, keyType::LITERAL))
+    {
+        return deflt;
+    }
+
+    return getChoice(dict, key, valid);
+}
+
+
+Foam::wordList Foam::ddaFoam::particleShapeNames()
+{
+    // Every value of dda::ParticleShape, in the library's spelling
+    return wordList
+    ({
+        dda::toString(dda::ParticleShape::sphere),
+        dda::toString(dda::ParticleShape::cylinder)
+    });
+}
+
+
+Foam::wordList Foam::ddaFoam::velocityModelNames()
+{
+    // Every value of dda::VelocityModel, in the library's spelling
+    return wordList
+    ({
+        dda::toString(dda::VelocityModel::lingSwitch),
+        dda::toString(dda::VelocityModel::spalding)
+    });
+}
+
+
+dda::Fluid Foam::ddaFoam::readFluid(const dictionary& ddaProperties)
+{
+    const dictionary& dict = ddaProperties.subDict("fluid", keyType::LITERAL);
+
+    dda::Fluid fluid;
+    fluid.rho = getPositive(dict, "rho", "fluid density [kg/m^3]");
+    fluid.nu = getPositive(dict, "nu", "kinematic viscosity [m^2/s]");
+    return fluid;
+}
+
+
+dda::FluidForceSettings Foam::ddaFoam::readFluidForces
+(
+    const dictionary& ddaProperties
+)
+{
+    dda::FluidForceSettings settings;
+
+    if (!ddaProperties.found("fluidForces", keyType::LITERAL))
+    {
+        return settings;
+    }
+    if (!ddaProperties.isDict("fluidForces", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(entryStream(ddaProperties, "fluidForces"))
+            << "Entry 'fluidForces' must be a sub-dictionary"
+            << " { laminarLimit ..; liftCoefficient ..; velocityModel ..; }"
+            << nl << exit(FatalIOError);
+    }
+
+    const dictionary& dict =
+        ddaProperties.subDict("fluidForces", keyType::LITERAL);
+
+    settings.laminarLimit = getPositiveOrDefault
+    (
+        dict, "laminarLimit", settings.laminarLimit,
+        "Re* of the laminar-turbulent switch [-]"
+    );
+    settings.liftCoefficient = getPositiveOrDefault
+    (
+        dict, "liftCoefficient", settings.liftCoefficient,
+        "lift coefficient C_L [-]"
+    );
+    settings.newtonDragCd = getPositiveOrDefault
+    (
+        dict, "newtonDragCd", settings.newtonDragCd,
+        "drag coefficient above newtonReynolds [-]"
+    );
+    settings.newtonReynolds = getPositiveOrDefault
+    (
+        dict, "newtonReynolds", settings.newtonReynolds,
+        "grain Reynolds number where C_d becomes newtonDragCd [-]"
+    );
+
+    const word model = getChoiceOrDefault
+    (
+        dict,
+        "velocityModel",
+        dda::toString(settings.velocityModel),
+        velocityModelNames()
+    );
+    dda::parseVelocityModel(model, settings.velocityModel);
+
+    return settings;
+}
+
+
+dda::ParticleShape Foam::ddaFoam::readParticleShape
+(
+    const dictionary& ddaProperties,
+    const dda::ParticleShape deflt
+)
+{
+    const word name = getChoiceOrDefault
+    (
+        ddaProperties,
+        "particleShape",
+        dda::toString(deflt),
+        particleShapeNames()
+    );
+
+    dda::ParticleShape shape = deflt;
+    dda::parseParticleShape(name, shape);
+    return shape;
+}
+
+
+Foam::vector2D Foam::ddaFoam::readGravity(const dictionary& ddaProperties)
+{
+    const scalarList g
+    (
+        ddaProperties.get<scalarList>("gravity", keyType::LITERAL)
+    );
+
+    if (g.size() != 2 && g.size() != 3)
+    {
+        FatalIOErrorInFunction(entryStream(ddaProperties, "gravity"))
+            << "Entry 'gravity' must be (gx gy) or (gx gy gz) [m/s^2],"
+            << " found: gravity " << listText(g).c_str() << ';' << nl
+            << exit(FatalIOError);
+    }
+    // The discs move in the x-y plane: a z component would be dropped.
+    if (g.size() == 3 && g[2] != 0)
+    {
+        FatalIOErrorInFunction(entryStream(ddaProperties, "gravity"))
+            << "Entry 'gravity': the discs move in the x-y plane, gz must be 0,"
+            << " found: gravity " << listText(g).c_str() << ';' << nl
+            << exit(FatalIOError);
+    }
+
+    const vector2D gravity(g[0], g[1]);
+
+    if
+    (
+        !std::isfinite(gravity.x()) || !std::isfinite(gravity.y())
+     || !positiveFinite(mag(gravity))
+    )
+    {
+        FatalIOErrorInFunction(entryStream(ddaProperties, "gravity"))
+            << "Entry 'gravity' [m/s^2] must have a finite magnitude > 0,"
+            << " found: gravity " << listText(g).c_str() << ';' << nl
+            << exit(FatalIOError);
+    }
+
+    return gravity;
+}
+
+
+Foam::scalar Foam::ddaFoam::readGrainDensity(const dictionary& ddaProperties)
+{
+    const dictionary& dict = ddaProperties.subDict("discs", keyType::LITERAL);
+
+    return getPositive(dict, "rho", "grain density [kg/m^3]");
+}
+
+
+// ************************************************************************* //

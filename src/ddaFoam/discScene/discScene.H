@@ -1,0 +1,152 @@
+/*---------------------------------------------------------------------------*\
+  ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
+-------------------------------------------------------------------------------
+Class
+    Foam::ddaFoam::discScene
+
+Description
+    A disc scene of an OpenFOAM case: reads constant/ddaProperties and the
+    discs' csv file (or, on a restart, the state in the start time folder),
+    builds the dda::World and its integrator, advances it, and writes its
+    state into the case's time folders.
+
+    \verbatim
+    particleShape   cylinder;              // cylinder | sphere
+    gravity         (0 -9.81);
+    fluid           { rho 1000; nu 1e-6; } // optional: buoyancy
+    integrator      energyConsistent;      // energyConsistent | explicit
+    energyConsistent { tolerance 1e-10; maxIterations 25; }   // optional
+    explicit        { safetyFactor 0.3; }                     // optional
+    contact         { kn 1e7; kt 1e7; mu 0.5; normalDamping 0; }
+    discs           { file "constant/discs.csv"; rho 2650; }
+    walls           ( floor { start (-1 0); end (1 0); } );  // optional
+    maxInitialOverlap 0.01;                // optional, fraction of d
+    \endverbatim
+
+    Output, per write time:
+        <time>/discs.csv        id,x,y,theta,vx,vy,omega,d,fixed,rho
+        <time>/contacts.csv     contact list with tangential history
+        <time>/ddaState.csv     time, step count and the energy accumulators
+        VTK/discs_<time>.vtk and VTK/discs.vtk.series
+    and every step a row of postProcessing/dda/<startTime>/energy.dat.
+
+    Everything is read and checked in the constructor, before any output.
+    A step that fails (Newton does not converge, explicit step above the
+    stable step, non-finite state) leaves the World at its last good state,
+    which is written to its time folder before the FatalError.
+
+    In a parallel run (ddaPisoFoam -parallel) every rank holds the whole
+    scene and advances it identically; files are read from and written to
+    the global case folder (not processorN), by the master only.
+
+SourceFiles
+    discScene.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ddaFoam_discScene_H
+#define ddaFoam_discScene_H
+
+#include "Time.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
+#include "autoPtr.H"
+#include "clockTime.H"
+#include "cpuTime.H"
+
+#include "dda/World.hpp"
+#include "dda/Integrator.hpp"
+#include "dda/VtkWriter.hpp"
+#include "dda/EnergyLog.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace Foam
+{
+namespace ddaFoam
+{
+
+class discScene
+{
+    // Private data
+
+        const Time& runTime_;
+        IOdictionary ddaProperties_;
+        std::unique_ptr<dda::World> world_;
+        std::unique_ptr<dda::Integrator> integrator_;
+
+        //- Energy total at the start of this run, and the largest
+        //  kinetic + elastic energy seen (the scale of the drift)
+        scalar startTotal_;
+        scalar energyScale_;
+        scalar largestOverlap_;
+        label stepsThisRun_;
+        label newtonIterations_;
+        cpuTime cpu_;
+
+        fileName outDir_;
+        std::unique_ptr<dda::EnergyLog> energyLog_;
+        std::vector<dda::SeriesEntry> vtkSeries_;
+
+
+    // Private Member Functions
+
+        //- Reads settings, discs and walls; restarts from the start time
+        void read();
+
+        //- Writes the state of the World into the folder of time t
+        void writeState(const word& timeName) const;
+
+        void writeEnergyRow(const dda::StepReport& report);
+
+        //- The 'explicit' integrator's step check, before any output
+        void checkStableStep(scalar deltaT) const;
+
+        //- One DDA step, without the energy row
+        dda::StepReport stepOnce(scalar dt);
+
+        //- The case folder: the global one in a parallel run
+        fileName casePath() const { return runTime_.globalPath(); }
+
+
+public:
+
+    //- Reads constant/ddaProperties of runTime's case; FatalError on any
+    //  bad entry, before any output is written.  subStepping: the caller
+    //  steps with its own sub-steps (advance), so controlDict's deltaT is
+    //  not checked against the explicit integrator's stable step.
+    explicit discScene(const Time& runTime, const bool subStepping = false);
+
+    //- Access
+    dda::World& world() { return *world_; }
+    const dda::World& world() const { return *world_; }
+    const dda::Integrator& integrator() const { return *integrator_; }
+    const IOdictionary& dict() const { return ddaProperties_; }
+
+    //- Advances the discs by dt.  FatalError (after writing the last good
+    //  state) when the step fails.
+    void step(scalar dt);
+
+    //- Advances the discs by dt in nSub equal steps; one energy row at
+    //  the end (its Newton count the sum over the sub-steps)
+    void advance(scalar dt, label nSub);
+
+    //- Total DDA steps taken in this run
+    label stepsThisRun() const { return stepsThisRun_; }
+
+    //- Writes the state at the current time (call at write times)
+    void write();
+
+    //- The error-against-run-time line: energy drift, largest overlap, CPU
+    //  seconds and disc-steps per second; also written to
+    //  postProcessing/dda/<startTime>/summary.dat
+    void summary() const;
+};
+
+} // End namespace ddaFoam
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
