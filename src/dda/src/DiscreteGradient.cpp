@@ -14,7 +14,9 @@ inline P2 operator+(P2 a, P2 b) { return {a.x + b.x, a.y + b.y}; }
 inline P2 operator-(P2 a, P2 b) { return {a.x - b.x, a.y - b.y}; }
 inline P2 operator*(double s, P2 a) { return {s*a.x, s*a.y}; }
 inline double dot(P2 a, P2 b) { return a.x*b.x + a.y*b.y; }
-inline double norm(P2 a) { return std::hypot(a.x, a.y); }
+// sqrt(x^2 + y^2), not std::hypot: lengths here are O(1) m, far from overflow, and hypot
+// was the largest single cost of a Newton iteration
+inline double norm(P2 a) { return std::sqrt(a.x*a.x + a.y*a.y); }
 inline M22 outer(P2 a, P2 b) { return {a.x*b.x, a.x*b.y, a.y*b.x, a.y*b.y}; }
 inline M22 operator+(M22 a, M22 b) { return {a.xx + b.xx, a.xy + b.xy, a.yx + b.yx, a.yy + b.yy}; }
 inline M22 operator*(double s, M22 a) { return {s*a.xx, s*a.xy, s*a.yx, s*a.yy}; }
@@ -159,10 +161,10 @@ NormalStep discSegmentNormal(double kn, double radius, P2 a, P2 b, P2 c0, P2 c1)
     return s;
 }
 
-double tangentialIncrement(P2 t, P2 dxA, double dthetaA, double rA,
-                           P2 dxB, double dthetaB, double rB)
+double tangentialIncrement(P2 t, P2 dxA, double dthetaA, double lA,
+                           P2 dxB, double dthetaB, double lB)
 {
-    return dot(t, dxB - dxA) - rA*dthetaA - rB*dthetaB;
+    return dot(t, dxB - dxA) - lA*dthetaA - lB*dthetaB;
 }
 
 P2 unitTangent(P2 n)
@@ -197,21 +199,25 @@ TangentialStep tangentialOnBranch(double kt, double mu, double fN, double gT0, d
 
 } // namespace
 
+namespace {
+constexpr double slipTolerance = 1e-9;   // relative to cap: energy
+constexpr double stickTolerance = 1e-6;  // relative to cap: Coulomb (energy exact)
+int signOf(double v) { return v > 0.0 ? 1 : -1; }
+} // namespace
+
 TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, double dgT)
 {
     if (kt <= 0.0) {
         TangentialStep s;
         s.gT0 = gT0;
-        s.energy0 = s.dissipated = 0.5*kt*gT0*gT0;
         return s;
     }
     TangentialBranch b;
     if (mu >= 0.0) {
         const double cap = std::max(0.0, mu*fN/kt);
-        if (std::abs(gT0) > cap) b.clamp = gT0 > 0.0 ? 1 : -1;
-        const double g0c = b.clamp != 0 ? b.clamp*cap : gT0;
-        const double trial = g0c + dgT;
-        if (std::abs(trial) > cap) b.slip = trial > 0.0 ? 1 : -1;
+        if (std::abs(gT0) > cap) b.clamp = signOf(gT0);
+        const double trial = (b.clamp != 0 ? b.clamp*cap : gT0) + dgT;
+        if (std::abs(trial) > cap) b.slip = signOf(trial);
     }
     return tangentialOnBranch(kt, mu, fN, gT0, dgT, b);
 }
@@ -221,13 +227,35 @@ TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, doubl
 {
     if (kt <= 0.0 || mu < 0.0) return tangentialStep(kt, mu, fN, gT0, dgT);
     TangentialStep s = tangentialOnBranch(kt, mu, fN, gT0, dgT, forced);
-    const double tol = 1e-9*s.cap;
-    const bool clampOk = forced.clamp == 0 ? std::abs(gT0) <= s.cap + tol
-                                           : forced.clamp*gT0 >= s.cap - tol;
-    const bool slipOk = forced.slip == 0 ? std::abs(s.trial) <= s.cap + tol
-                                         : forced.slip*s.trial >= s.cap - tol;
-    s.consistent = clampOk && slipOk;
+    const double cap = s.cap;
+    // clamp: energy (a clamp that raises the spring to the cap would create energy)
+    const bool clampOk = forced.clamp == 0 ? std::abs(gT0) <= cap*(1.0 + slipTolerance)
+                                           : forced.clamp*gT0 >= cap*(1.0 - slipTolerance);
+    // With cap = 0 (no normal force in the step) both slip directions are the same function
+    // (gT1 = 0, fT = kt gT0'/2 = 0): either is consistent.
+    const bool slipOk = forced.slip == 0 ? std::abs(s.trial) <= cap*(1.0 + stickTolerance)
+                      : cap == 0.0 || forced.slip*s.trial >= cap*(1.0 - slipTolerance);
+    s.consistent = slipOk && clampOk;
     return s;
+}
+
+TangentialBranch nextBranch(const TangentialStep& s)
+{
+    TangentialBranch b = s.branch;
+    const double cap = s.cap;
+    if (std::abs(s.gT0) > cap*(1.0 + slipTolerance)) b.clamp = signOf(s.gT0);
+    else if (b.clamp != 0 && b.clamp*s.gT0 < cap*(1.0 - slipTolerance)) b.clamp = 0;
+    // the trial of the new clamp
+    const double trial = s.trial - (s.branch.clamp != 0 ? s.branch.clamp*cap : s.gT0)
+                       + (b.clamp != 0 ? b.clamp*cap : s.gT0);
+    if (cap == 0.0) {
+        b.slip = signOf(trial);              // no normal force: never stick
+    } else if (b.slip != 0 && b.slip*trial < cap*(1.0 - slipTolerance)) {
+        b.slip = 0;                          // fell back inside the cone: stick
+    } else if (b.slip == 0 && std::abs(trial) > cap*(1.0 + stickTolerance)) {
+        b.slip = signOf(trial);              // left the cone: slip along the trial
+    }
+    return b;
 }
 
 DampingStep normalDampingStep(double c, double g0, double g1, double dt)

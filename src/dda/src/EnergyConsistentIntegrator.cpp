@@ -8,6 +8,7 @@
 #include "dda/PenaltyCoulombContact.hpp"
 #include "dda/World.hpp"
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
 
@@ -69,12 +70,12 @@ void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const Contact
         const P2 x1{x0.x + (K.dx - I.dx), x0.y + (K.dy - I.dy)};
         e.normal = dg::discDiscNormal(law.kn, p.ri + p.rk, x0, x1);
         w = e.normal.w;
-        const double wl = std::hypot(w.x, w.y);
+        const double wl = std::sqrt(w.x*w.x + w.y*w.y);
         e.n = wl > 0.0 ? P2{w.x/wl, w.y/wl} : P2{0.0, 1.0};
         // Lever arms: ContactLaw's middle of the overlap at the mid-step distance, so that
         // l_i + l_k = |x_{n+1/2}| and the tangential forces conserve angular momentum.
         const double xm = x0.x + 0.5*(K.dx - I.dx), ym = x0.y + 0.5*(K.dy - I.dy);
-        const double gm = std::hypot(xm, ym) - (p.ri + p.rk);
+        const double gm = std::sqrt(xm*xm + ym*ym) - (p.ri + p.rk);
         e.li = p.ri + 0.5*gm;
         e.lk = p.rk + 0.5*gm;
         dxk = K.dx; dyk = K.dy; dthk = K.dth;
@@ -82,7 +83,7 @@ void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const Contact
         e.normal = dg::discSegmentNormal(law.kn, p.ri, p.a, p.b, {I.x0, I.y0},
                                          {I.x0 + I.dx, I.y0 + I.dy});
         w = e.normal.w;
-        const double wl = std::hypot(w.x, w.y);
+        const double wl = std::sqrt(w.x*w.x + w.y*w.y);
         e.n = wl > 0.0 ? P2{-w.x/wl, -w.y/wl} : P2{0.0, -1.0};
         e.li = p.ri + 0.5*(e.normal.g0 + e.normal.g1);  // centre to the wall, mid-step
         e.lk = 0.0;
@@ -129,9 +130,31 @@ std::string str(double v)
 
 } // namespace
 
+struct EnergyConsistentIntegrator::Workspace
+{
+    Eigen::SparseMatrix<double> J;
+    // direct solver for small systems, and the fallback of the iterative one
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+    // large systems: BiCGSTAB preconditioned by an incomplete LU (J = M - dt^2/2 K is
+    // dominated by the mass matrix unless dt is many contact times; the LU's fill-in grows
+    // quickly with N in a packing)
+    Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::DiagonalPreconditioner<double>> bicg;
+    std::vector<Eigen::Triplet<double>> triplets;
+};
+
+namespace {
+// Unknowns above which the iterative solver is tried first.
+constexpr int iterativeFrom = 600;
+}
+
+EnergyConsistentIntegrator::~EnergyConsistentIntegrator() = default;
+EnergyConsistentIntegrator::EnergyConsistentIntegrator(EnergyConsistentIntegrator&&) noexcept = default;
+EnergyConsistentIntegrator&
+EnergyConsistentIntegrator::operator=(EnergyConsistentIntegrator&&) noexcept = default;
+
 EnergyConsistentIntegrator::EnergyConsistentIntegrator(ImplicitSettings settings, int maxStepCuts)
 :
-    settings_(settings), maxStepCuts_(maxStepCuts)
+    settings_(settings), maxStepCuts_(maxStepCuts), ws_(std::make_unique<Workspace>())
 {
     if (!(settings_.tolerance > 0.0) || settings_.maxIterations < 1)
         throw Error("energyConsistent: tolerance must be > 0 and maxIterations >= 1, got "
@@ -227,7 +250,7 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
     auto largestMove = [&](const Eigen::VectorXd& q) {
         double m = 0.0;
         for (int j = 0; j < nd; ++j)
-            if (dof[j] >= 0) m = std::max(m, std::hypot(q[dof[j]], q[dof[j] + 1]));
+            if (dof[j] >= 0) m = std::max(m, std::sqrt(q[dof[j]]*q[dof[j]] + q[dof[j] + 1]*q[dof[j] + 1]));
         return m;
     };
     const double baseMargin = world.settings.broadPhaseMargin;
@@ -403,31 +426,23 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
             pd[c].frozen = true;
         }
     };
-    Eigen::SparseMatrix<double> J;
-    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+    Eigen::SparseMatrix<double>& J = ws_->J;
+    auto& lu = ws_->lu;
     int analysedSet = -1;
+    bool done = false;       // converged, on consistent branches
+    int quietSwitches = 0;   // branch switches since the last Newton iteration
     for (;;) {
         if (res <= std::max(settings_.tolerance, floorRel)) {
-            if (!frozen || !friction) break;
             bool consistent = true;
-            for (const PairEval& e : evals) consistent = consistent && e.tangential.consistent;
-            if (consistent) break;
-            // Switch the inconsistent branches, one kink at a time: a slip whose trial turned
-            // back inside the cone sticks (rather than slipping the other way: that is how
-            // a pile at rest would cycle between the two slip directions), a stick outside
-            // the cone slips along its trial, a clamp that no longer applies is released.
-            for (std::size_t c = 0; c < pd.size(); ++c) {
-                const dg::TangentialStep& t = evals[c].tangential;
-                if (t.consistent) continue;
-                dg::TangentialBranch& b = pd[c].branch;
-                const double tol = 1e-9*t.cap;
-                if (b.clamp != 0 && b.clamp*t.gT0 < t.cap - tol) b.clamp = 0;
-                else if (b.clamp == 0 && std::abs(t.gT0) > t.cap + tol) b.clamp = t.gT0 > 0 ? 1 : -1;
-                if (b.slip != 0 && b.slip*t.trial < t.cap - tol) b.slip = 0;
-                else if (b.slip == 0 && std::abs(t.trial) > t.cap + tol) b.slip = t.trial > 0 ? 1 : -1;
-            }
+            if (frozen)
+                for (const PairEval& e : evals) consistent = consistent && e.tangential.consistent;
+            if (consistent) { done = true; break; }
+            // Switch the inconsistent branches (dg::nextBranch: one kink at a time)
+            for (std::size_t c = 0; c < pd.size(); ++c)
+                if (!evals[c].tangential.consistent) pd[c].branch = dg::nextBranch(evals[c].tangential);
             res = residual(q1, R, scale);
-            if (res <= std::max(settings_.tolerance, floorRel)) break;   // the switch changed nothing measurable
+            // a switch that changed nothing measurable: check the new branches at once
+            if (res <= std::max(settings_.tolerance, floorRel) && ++quietSwitches < 4) continue;
         }
         if (iterations >= settings_.maxIterations) break;
         if (friction && !frozen && iterations >= freeIterations) {
@@ -435,15 +450,29 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
             frozen = true;
         }
         ++iterations;
+        quietSwitches = 0;
         jacobian(q1, J);
-        if (analysedSet != pairSet) {   // the symbolic analysis is redone only for new pairs
-            lu.analyzePattern(J);
-            analysedSet = pairSet;
+        bool solved = false;
+        if (n >= iterativeFrom) {
+            auto& it = ws_->bicg;
+            it.setTolerance(1e-12);
+            it.setMaxIterations(200);
+            it.compute(J);
+            if (it.info() == Eigen::Success) {
+                delta = it.solve(-R);
+                solved = it.info() == Eigen::Success && delta.allFinite();
+            }
         }
-        lu.factorize(J);
-        if (lu.info() != Eigen::Success) break;
-        delta = lu.solve(-R);
-        if (lu.info() != Eigen::Success || !delta.allFinite()) break;
+        if (!solved) {
+            if (analysedSet != pairSet) {   // the symbolic analysis is redone only for new pairs
+                lu.analyzePattern(J);
+                analysedSet = pairSet;
+            }
+            lu.factorize(J);
+            if (lu.info() != Eigen::Success) break;
+            delta = lu.solve(-R);
+            if (lu.info() != Eigen::Success || !delta.allFinite()) break;
+        }
         // Backtracking on the weighted 2-norm of R (the Newton direction descends it): full
         // steps unless they make things worse (a contact opening or closing can send the
         // first iterate far at large dt).
@@ -471,7 +500,7 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
     }
 
     // 5. failure: the World is as it was
-    if (!(res <= std::max(settings_.tolerance, floorRel))) {
+    if (!done) {
         std::ostringstream os;
         os.precision(6);
         os << "energyConsistent: Newton did not converge in step " << world.diagnostics.steps + 1
@@ -479,6 +508,8 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
            << "): relative residual " << res << " after " << iterations
            << " iterations (tolerance " << settings_.tolerance << ", cap "
            << settings_.maxIterations << ")";
+        if (res <= std::max(settings_.tolerance, floorRel))
+            os << ": the contacts' stick/slip states did not settle";
         failure = os.str();
         return StepReport{};
     }

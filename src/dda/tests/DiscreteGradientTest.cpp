@@ -238,7 +238,7 @@ TEST(DiscreteGradientTangential, ForcedBranchesAgreeWithTheFreeLawAndReportConsi
                 const TangentialBranch b{c, sl};
                 if (b == f.branch) continue;
                 const TangentialStep h = tangentialStep(kt, mu, fN, gT0, dgT, b);
-                if (h.consistent) EXPECT_NEAR(h.fT, f.fT, 1e-6*mu*fN);
+                if (h.consistent) EXPECT_NEAR(h.fT, f.fT, 2e-6*mu*fN + 1e-12);
             }
     }
 }

@@ -9,8 +9,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <cstdio>
 #include <cmath>
 
 namespace {
@@ -59,6 +57,7 @@ struct ImpactResult
     double deflectionDeg = 0.0;    // angle between relative velocities in and out
     double worstEnergyError = 0.0; // max |E - E0|/E0 over the steps
     double worstMomentum = 0.0;    // max |p_x| + |p_y| over the steps (starts at 0)
+    double worstAngular = 0.0;     // max |L - L0|, L about the origin incl. spins
     double peakOverlap = 0.0;      // max -g [m]
     int maxIterations = 0;
     long steps = 0;
@@ -75,6 +74,13 @@ ImpactResult impact(double kn, double dt, double b, double kt = 0.0, double mu =
     const double vin[2] = {world.discs[1].vx - world.discs[0].vx,
                            world.discs[1].vy - world.discs[0].vy};
     ImpactResult r;
+    auto angular = [&world]() {
+        double l = 0.0;
+        for (const dda::Disc& d : world.discs)
+            l += d.mass*(d.x*d.vy - d.y*d.vx) + d.inertia*d.omega;
+        return l;
+    };
+    const double L0 = angular();
     bool touched = false;
     for (long n = 0; n < 1000000; ++n) {
         const dda::StepReport rep = ec.step(world, dt);
@@ -83,6 +89,7 @@ ImpactResult impact(double kn, double dt, double b, double kt = 0.0, double mu =
         const double px = world.discs[0].mass*world.discs[0].vx + world.discs[1].mass*world.discs[1].vx;
         const double py = world.discs[0].mass*world.discs[0].vy + world.discs[1].mass*world.discs[1].vy;
         r.worstMomentum = std::max(r.worstMomentum, std::abs(px) + std::abs(py));
+        r.worstAngular = std::max(r.worstAngular, std::abs(angular() - L0));
         const double g = gapOf(world);
         r.peakOverlap = std::max(r.peakOverlap, -g);
         touched = touched || g < 0.0;
@@ -141,6 +148,7 @@ TEST(EnergyConsistentObliqueImpact, DeflectionMatchesTheOrbitIntegral)
     EXPECT_NEAR(a.deflectionDeg, 104.717, 0.005);
     EXPECT_NEAR(a.restitution, 1.0, 1e-8);
     EXPECT_LT(a.worstEnergyError, 1e-9);
+    EXPECT_LT(a.worstAngular, 1e-8);
     const ImpactResult b = impact(1e6, 2e-4, 0.6);
     EXPECT_NEAR(b.deflectionDeg, 106.107, 0.005);
     EXPECT_NEAR(b.restitution, 1.0, 1e-8);
@@ -157,6 +165,9 @@ TEST(EnergyConsistentObliqueImpact, FrictionDissipatesAndTheBudgetBalances)
     EXPECT_LT(r.worstEnergyError, 1e-9);
     EXPECT_LT(r.restitution, 1.0 - 1e-3);
     EXPECT_LT(r.worstMomentum, 1e-12);
+    // the lever arms add up to the mid-step distance of the centres: the tangential forces
+    // conserve angular momentum (L0 = 0.6 here), to the Newton tolerance
+    EXPECT_LT(r.worstAngular, 1e-8);
 }
 
 TEST(EnergyConsistentWallBounce, FastDiscMovingPastTheBroadPhaseMarginStillBounces)
@@ -327,6 +338,25 @@ TEST(EnergyConsistentPile, FrictionalPileStaysAtRestAndEnergyNeverGrows)
     EXPECT_LT(world.diagnostics.largestOverlapRatio, 1e-4);
 }
 
+TEST(EnergyConsistentPile, LargePileOnTheIterativeSolverConservesEnergy)
+{
+    // 253 grains, 231 free: 693 unknowns, above the size where BiCGSTAB (Jacobi) replaces the
+    // sparse LU. Frictional and undamped: the budget must hold to the tolerance.
+    const double d = 0.01;
+    dda::SceneSettings s = scene(1e5, 1e5, 0.5, -9.81);
+    s.shape = dda::ParticleShape::sphere;
+    dda::World world(s, dda::makeHexPile(22, 22, d, 2650.0, true));
+    dda::evaluateContacts(world);
+    dda::EnergyConsistentIntegrator ec;
+    const double e0 = world.energy.total();
+    const double dt = 0.1*pi*std::sqrt(world.discs[0].mass/s.contact.kn);
+    for (int n = 0; n < 8; ++n) {
+        ec.step(world, dt);
+        EXPECT_NEAR(world.energy.total(), e0, 1e-9*std::abs(e0));
+    }
+    EXPECT_LT(world.diagnostics.largestOverlapRatio, 1e-3);
+}
+
 TEST(EnergyConsistentNewton, ConvergesQuadraticallyWithFrictionJacobianByDifferences)
 {
     // A frictional oblique impact at a large step: the Jacobian has the analytic normal blocks
@@ -379,6 +409,32 @@ TEST(EnergyConsistentNewton, FailureThrowsAndLeavesTheWorldUnchanged)
     EXPECT_EQ(world.contacts.size(), before.contacts.size());
     EXPECT_EQ(world.energy.total(), before.energy.total());
     EXPECT_EQ(world.settings.broadPhaseMargin, before.settings.broadPhaseMargin);
+}
+
+TEST(EnergyConsistentNewton, StepCutWhenNewtonStallsKeepsTheEnergy)
+{
+    // With an iteration cap of 2 a stiff closing contact cannot be solved in one step of
+    // 4.5 contact times; the integrator halves the step (DDA's practice) and still conserves
+    // the energy and gives restitution 1.
+    dda::World world(scene(1e8, 0.0, 0.0),
+                     {disc(-0.5015, 0.0, 1.0, unitRho, 1.0), disc(0.5015, 0.0, 1.0, unitRho, -1.0)});
+    dda::ImplicitSettings is;
+    is.maxIterations = 2;
+    dda::EnergyConsistentIntegrator ec(is);
+    const double e0 = world.energy.total();
+    int cut = 0;
+    bool touched = false;
+    for (int n = 0; n < 20; ++n) {
+        const dda::StepReport r = ec.step(world, 1e-3);
+        if (!r.message.empty()) ++cut;
+        EXPECT_NEAR(world.energy.total(), e0, 1e-9*e0);
+        EXPECT_NEAR(world.time, (n + 1)*1e-3, 1e-15);
+        EXPECT_EQ(world.diagnostics.steps, n + 1);
+        touched = touched || gapOf(world) < 0.0;
+        if (touched && gapOf(world) > 0.0) break;
+    }
+    EXPECT_GT(cut, 0);
+    EXPECT_NEAR(world.discs[1].vx - world.discs[0].vx, 2.0, 2e-8);
 }
 
 TEST(EnergyConsistentDamping, RestitutionOfTheDampingRatioAndBalancedBudget)

@@ -17,9 +17,12 @@
 //    Hence work(normal) = -(Pi(g_{n+1}) - Pi(g_n)) exactly, whatever the step.
 //  - tangent t = perp(n) = (-n_y, n_x) with n = w/|w| the mid-step normal (A -> B);
 //    tangential relative displacement of the contact points over the step (B relative to A)
-//        dgT = t . (dx_B - dx_A) - r_A dtheta_A - r_B dtheta_B      [m]
-//    (theta counter-clockwise positive, lever arm = disc radius). The generalised tangential
-//    force is  Q_A = ( fT t,  fT r_A),  Q_B = (-fT t,  fT r_B), so that Q . dq = -fT dgT.
+//        dgT = t . (dx_B - dx_A) - l_A dtheta_A - l_B dtheta_B      [m]
+//    (theta counter-clockwise positive; l the lever arms, centre to contact point: the
+//    integrator passes ContactLaw's, to the middle of the overlap at mid-step, so that
+//    l_A + l_B = |x_{n+1/2}| and the tangential forces conserve angular momentum). The
+//    generalised tangential force is  Q_A = ( fT t,  fT l_A),  Q_B = (-fT t,  fT l_B), so
+//    that Q . dq = -fT dgT exactly (t held at its mid-step value).
 //
 // Public types are plain structs (no Eigen fixed-size types in public headers: style.md).
 
@@ -85,16 +88,16 @@ NormalStep discSegmentNormal(double kn, double radius, P2 a, P2 b, P2 c0, P2 c1)
 // Tangential spring with Coulomb limit, (kt/2) gT^2 while stuck, |fT| <= mu fN.
 
 //! dgT of the step (see the conventions above). t = perp of the mid-step normal.
-double tangentialIncrement(P2 t, P2 dxA, double dthetaA, double rA,
-                           P2 dxB, double dthetaB, double rB);
+double tangentialIncrement(P2 t, P2 dxA, double dthetaA, double lA,
+                           P2 dxB, double dthetaB, double lB);
 
 //! perp(n/|n|) = (-n_y, n_x)/|n|; zero vector if n = 0.
 P2 unitTangent(P2 n);
 
-//! Which piece of the (piecewise smooth) tangential law a step is on. The law has two kinks,
-//! |gT0| = cap and |trial| = cap; Newton iterations that straddle them can cycle, so the
-//! integrator freezes the branch after a few iterations, converges on the smooth piece and
-//! then checks that the branch is consistent (DDA's open-close iteration on contact states).
+//! Which piece of the (piecewise smooth) tangential law a step is on. Newton iterations
+//! that straddle its kinks can cycle, so the integrator freezes the branch after a few
+//! iterations, converges on the smooth piece and then checks that the branch is consistent
+//! (DDA's open-close iteration on contact states), switching with nextBranch() if not.
 struct TangentialBranch
 {
     int clamp = 0;  //!< 0: gT0' = gT0;  +-1: gT0' = +-cap (the spring held more than the cap)
@@ -126,15 +129,26 @@ struct TangentialStep
 //!   3. fT = kt (gT0' + gT1)/2, |fT| <= mu fN.
 //! Then dissipated = kt (gT0' + gT1)/2 * (trial - gT1) + (kt/2)(gT0^2 - gT0'^2) >= 0: the
 //! first factor has the sign of the plastic slip (trial - gT1) since |gT0'| <= cap.
-//! fT is continuous in dgT and fN (kinks only), so Newton sees no jump.
-//! mu < 0 means "no Coulomb limit" (pure spring); mu = 0 or fN = 0 gives fT = 0, gT1 = 0.
+//! fT is continuous in dgT and fN (kinks only, at |gT0| = cap and |trial| = cap), so Newton
+//! sees no jump. mu < 0 means "no Coulomb limit" (pure spring); mu = 0 or fN = 0 gives
+//! fT = 0, gT1 = 0.
 TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, double dgT);
 
 //! The same law on a given branch (extended smoothly beyond its range). consistent tells
-//! whether the branch is the one the free law picks, to a relative 1e-9 of cap; on a
-//! consistent branch dissipated >= -1e-9 kt cap^2.
+//! whether the data agree with the branch: the clamp and slip need their inequalities to a
+//! relative 1e-9 of cap (so that dissipated >= -1e-9 kt cap^2); stick is accepted up to
+//! |trial| <= cap (1 + 1e-6) (elastic: the energy stays exact, the Coulomb limit is exceeded
+//! by at most 1e-6 relative) -- this slack keeps a contact resting at the Coulomb limit from
+//! cycling between stick and slip. With cap = 0 both slip directions are consistent (they
+//! are the same function).
 TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, double dgT,
                               const TangentialBranch& forced);
+
+//! The branch to try after an inconsistent forced evaluation s: the clamp the data ask for;
+//! then one kink at a time, a slip whose trial fell back inside the cone sticks (rather than
+//! slipping the other way: that is how a resting pile would cycle between the two slip
+//! directions), a stick outside the cone slips along its trial; with cap = 0, never stick.
+TangentialBranch nextBranch(const TangentialStep& s);
 
 // ---------------------------------------------------------------------------------------------
 // Normal viscous damping, force on B = -c (o1 - o0)/dt w with o = min(g, 0) the overlap part

@@ -3,7 +3,7 @@
 // Bravo, Perez-Aparicio & Laursen 2010) as physics.md fixes it ("Time integration",
 // "The discrete-gradient contact force", "Friction and DDA's own practice"). Issue 3.
 //
-// Unknowns: q_{n+1} = (x, y, theta) of every free disc. Implicit midpoint structure
+// Unknowns: q_{n+1} = (x, y, theta) of every free disc (fixed discs and walls do not move). Implicit midpoint structure
 //     q_{n+1} - q_n = dt v_{n+1/2},   v_{n+1/2} = (v_n + v_{n+1})/2,
 //     M (v_{n+1} - v_n) = dt F_alg(q_n, q_{n+1}),
 // eliminated to the residual  R(q_{n+1}) = M (q_{n+1} - q_n - dt v_n) - dt^2/2 F_alg = 0.
@@ -20,10 +20,18 @@
 //   2. predictor q = q_n + dt v_n + dt^2/2 M^-1 (weight + external loads)
 //   3. candidate pairs from the broad phase at q_n with its margin widened to cover the step's
 //      motion (a pair that can close during the step is a candidate)
-//   4. Newton: assemble R and the sparse Jacobian J = M - dt^2/2 dF/dq (normal part analytic;
-//      tangential and damping blocks by central differences of the per-pair force), solve with
-//      SparseLU (J is not symmetric with friction), backtrack if the residual grows;
-//      re-detect the pairs if a disc moved further than the margin
+//   4. Newton on the increments u = q_{n+1} - q_n (free of the round-off of |q|): assemble R
+//      and the sparse Jacobian J = M - dt^2/2 dF/du (normal blocks analytic; tangential and
+//      damping blocks by central differences of the per-pair force), solve with SparseLU
+//      (J is not symmetric with friction; the symbolic analysis is reused while the pairs do
+//      not change), or from 600 unknowns with BiCGSTAB + Jacobi (SparseLU if it fails),
+//      backtrack on |R| if a full step makes it worse; re-detect the pairs if a
+//      disc moved further than the margin. Friction is piecewise smooth (stick/slip, clamp):
+//      after 4 iterations each pair's branch is frozen, Newton converges on the smooth piece,
+//      the branches are checked and the inconsistent ones switched (DDA's open-close
+//      iteration, DiscreteGradient.hpp nextBranch), until all agree. Converged when the
+//      relative residual |R|/(size of its terms) is below the tolerance, or below the
+//      round-off floor eps (r_i + r_k + |x|)(kn + kt) of the contacts when that is larger.
 //   5. not converged within the cap -> the step is cut in two halves, recursively (DDA's
 //      practice), down to maxStepCuts halvings; beyond, throw dda::Error (step, time, residual,
 //      iterations) with the World as it was before the step
@@ -33,6 +41,7 @@
 #include "dda/BroadPhase.hpp"
 #include "dda/Integrator.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -44,6 +53,9 @@ public:
     //! maxStepCuts: when Newton does not converge on a step, the step is done as two halves,
     //! recursively, down to deltaT/2^maxStepCuts (0: never cut, throw at once).
     explicit EnergyConsistentIntegrator(ImplicitSettings settings = {}, int maxStepCuts = 6);
+    ~EnergyConsistentIntegrator() override;
+    EnergyConsistentIntegrator(EnergyConsistentIntegrator&&) noexcept;
+    EnergyConsistentIntegrator& operator=(EnergyConsistentIntegrator&&) noexcept;
 
     //! Advances world by dt [s]. Throws dda::Error (world unchanged) when Newton fails, also
     //! on the cut steps. report.message says when the step was cut.
@@ -64,8 +76,14 @@ private:
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);
 
+    //! The sparse solver and its buffers, kept from step to step (Eigen stays out of this
+    //! header; a fresh SparseLU per step returned its workspace to the OS and page-faulted
+    //! it back every step, which cost more than the factorisation itself on small scenes).
+    struct Workspace;
+
     ImplicitSettings           settings_;
     int                        maxStepCuts_ = 6;
+    std::unique_ptr<Workspace> ws_;
     BroadPhase                 broadPhase_;
     std::vector<CandidatePair> pairs_;
     std::vector<double>        history_;
