@@ -58,6 +58,7 @@ Usage
 #include "ListOps.H"
 
 #include "ddaDictionaries.H"
+#include "ddaSceneDictionaries.H"
 
 #include "dda/LingCriterion.hpp"
 #include "dda/ShieldsCurves.hpp"
@@ -76,78 +77,6 @@ using namespace Foam;
 
 namespace
 {
-
-//- Grain sizes from lingCriterionDict, checked, in increasing order.
-scalarList readGrainSizes(const dictionary& dict)
-{
-    const bool hasList = dict.found("d", keyType::LITERAL);
-    const bool hasRange =
-        dict.found("dMin", keyType::LITERAL)
-     || dict.found("dMax", keyType::LITERAL)
-     || dict.found("nD", keyType::LITERAL);
-
-    if (hasList == hasRange)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Give the grain sizes either as 'd (d1 d2 ...);' or as"
-            << " 'dMin ..; dMax ..; nD ..;' (log-spaced), "
-            << (hasList ? "not both" : "found neither") << nl
-            << exit(FatalIOError);
-    }
-
-    if (hasList)
-    {
-        scalarList d(dict.get<scalarList>("d", keyType::LITERAL));
-        if (d.empty())
-        {
-            FatalIOErrorInFunction(ddaFoam::entryStream(dict, "d"))
-                << "Entry 'd' (grain diameters [m]) is empty, found: d ();"
-                << nl << exit(FatalIOError);
-        }
-        forAll(d, i)
-        {
-            if (!(d[i] > 0) || !std::isfinite(d[i]))
-            {
-                FatalIOErrorInFunction(ddaFoam::entryStream(dict, "d"))
-                    << "Entry 'd' (grain diameters [m]): element " << i
-                    << " must be a finite number > 0, found: " << d[i] << nl
-                    << exit(FatalIOError);
-            }
-        }
-        Foam::sort(d);
-        return d;
-    }
-
-    const scalar dMin =
-        ddaFoam::getPositive(dict, "dMin", "smallest grain diameter [m]");
-    const scalar dMax =
-        ddaFoam::getPositive(dict, "dMax", "largest grain diameter [m]");
-    const label nD = dict.get<label>("nD", keyType::LITERAL);
-
-    if (!(dMin < dMax))
-    {
-        FatalIOErrorInFunction(ddaFoam::entryStream(dict, "dMax"))
-            << "Entry 'dMin' must be smaller than 'dMax', found: dMin "
-            << dMin << "; dMax " << dMax << ';' << nl
-            << exit(FatalIOError);
-    }
-    if (nD < 2)
-    {
-        FatalIOErrorInFunction(ddaFoam::entryStream(dict, "nD"))
-            << "Entry 'nD' (number of log-spaced sizes) must be >= 2,"
-            << " found: nD " << nD << ';' << nl
-            << exit(FatalIOError);
-    }
-
-    scalarList d(nD);
-    forAll(d, i)
-    {
-        d[i] = dMin*std::pow(dMax/dMin, scalar(i)/scalar(nD - 1));
-    }
-    d.last() = dMax;
-    return d;
-}
-
 
 const char* regimeName(const dda::CriticalShear& c)
 {
@@ -235,7 +164,7 @@ int main(int argc, char *argv[])
         ddaFoam::readFluidForces(ddaProperties);
     dda::LingCriterionSettings criterion;
     criterion.shape = ddaFoam::readParticleShape(ddaProperties);
-    const scalarList sizes = readGrainSizes(lingCriterionDict);
+    const scalarList sizes = ddaFoam::readGrainSizes(lingCriterionDict);
 
     if (!(rhoS > fluid.rho))
     {

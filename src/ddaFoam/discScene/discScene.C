@@ -4,6 +4,7 @@
 
 #include "discScene.H"
 #include "ddaDictionaries.H"
+#include "ddaSceneDictionaries.H"
 #include "OSspecific.H"
 #include "vector2D.H"
 
@@ -24,18 +25,6 @@ namespace
 {
 
 using namespace Foam;
-
-scalar getNonNegative(const dictionary& dict, const word& key)
-{
-    const scalar value = dict.get<scalar>(key);
-    if (!(value >= 0))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' must be >= 0, found " << value
-            << exit(FatalIOError);
-    }
-    return value;
-}
 
 //- The time value of "discs_<time>.vtk", or -1
 scalar vtkFileTime(const fileName& name)
@@ -66,22 +55,7 @@ void Foam::ddaFoam::discScene::read()
         settings.fluid = readFluid(dict);
     }
 
-    const dictionary& contactDict = dict.subDict("contact");
-    settings.contact.kn = getPositive(contactDict, "kn", "normal penalty stiffness");
-    settings.contact.kt = getNonNegative(contactDict, "kt");
-    settings.contact.mu = getNonNegative(contactDict, "mu");
-    settings.contact.normalDamping =
-        contactDict.getOrDefault<scalar>("normalDamping", 0);
-    if
-    (
-        !(settings.contact.normalDamping >= 0)
-     || !(settings.contact.normalDamping < 1)
-    )
-    {
-        FatalIOErrorInFunction(contactDict)
-            << "Entry 'normalDamping' (damping ratio) must be in [0, 1), found "
-            << settings.contact.normalDamping << exit(FatalIOError);
-    }
+    settings.contact = readContactSettings(dict);
 
     // --- walls -----------------------------------------------------------
     std::vector<dda::Wall> walls;
@@ -215,45 +189,11 @@ void Foam::ddaFoam::discScene::read()
     }
 
     // --- integrator ------------------------------------------------------
-    wordList integratorNames;
-    for (const std::string& name : dda::integratorNames()) integratorNames.append(name);
-    const word integratorName = getChoice(dict, "integrator", integratorNames);
-    if (integratorName == "explicit")
-    {
-        dda::ExplicitSettings es;
-        const dictionary* sub = dict.findDict("explicit");
-        if (sub)
-        {
-            es.safetyFactor = sub->getOrDefault<scalar>("safetyFactor", es.safetyFactor);
-            if (!(es.safetyFactor > 0 && es.safetyFactor <= 1))
-            {
-                FatalIOErrorInFunction(*sub)
-                    << "Entry 'safetyFactor' must be in (0, 1], found "
-                    << es.safetyFactor << exit(FatalIOError);
-            }
-        }
-        integrator_ = dda::makeIntegrator(integratorName, es);
-    }
-    else
-    {
-        dda::ImplicitSettings is;
-        const dictionary* sub = dict.findDict("energyConsistent");
-        if (sub)
-        {
-            is.tolerance = getPositiveOrDefault
-            (
-                *sub, "tolerance", is.tolerance, "Newton tolerance"
-            );
-            is.maxIterations = sub->getOrDefault<label>("maxIterations", is.maxIterations);
-            if (is.maxIterations < 1)
-            {
-                FatalIOErrorInFunction(*sub)
-                    << "Entry 'maxIterations' must be >= 1, found "
-                    << is.maxIterations << exit(FatalIOError);
-            }
-        }
-        integrator_ = dda::makeIntegrator(integratorName, {}, is);
-    }
+    const integratorSettings integrator = readIntegrator(dict);
+    integrator_ = dda::makeIntegrator
+    (
+        integrator.name, integrator.explicitSettings, integrator.implicitSettings
+    );
 }
 
 
@@ -304,7 +244,7 @@ void Foam::ddaFoam::discScene::writeEnergyRow(const dda::StepReport& report)
 Foam::ddaFoam::discScene::discScene
 (
     const Time& runTime,
-    const bool subStepping
+    const scalar checkedStep
 )
 :
     runTime_(runTime),
@@ -326,7 +266,8 @@ Foam::ddaFoam::discScene::discScene
     newtonIterations_(0)
 {
     read();
-    if (!subStepping) checkStableStep(runTime_.deltaTValue());
+    if (checkedStep < 0) checkStableStep(runTime_.deltaTValue());
+    else if (checkedStep > 0) checkStableStep(checkedStep);
 
     // --- checks done: outputs from here on
     world_->updateEnergy();

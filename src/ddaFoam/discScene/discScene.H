@@ -113,10 +113,11 @@ class discScene
 public:
 
     //- Reads constant/ddaProperties of runTime's case; FatalError on any
-    //  bad entry, before any output is written.  subStepping: the caller
-    //  steps with its own sub-steps (advance), so controlDict's deltaT is
-    //  not checked against the explicit integrator's stable step.
-    explicit discScene(const Time& runTime, const bool subStepping = false);
+    //  bad entry, before any output is written.  checkedStep: the step
+    //  the 'explicit' integrator's stable step is checked against: < 0
+    //  controlDict's deltaT (ddaSolver), 0 none (the caller chooses its
+    //  sub-steps from the stable step), > 0 that step.
+    explicit discScene(const Time& runTime, const scalar checkedStep = -1);
 
     //- Access
     dda::World& world() { return *world_; }

@@ -1,0 +1,485 @@
+/*---------------------------------------------------------------------------*\
+  ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
+-------------------------------------------------------------------------------
+Application
+    shieldsCurve
+
+Group
+    grpDdaFoamUtilities
+
+Description
+    The Shields diagram of a single grain from first principles (paper 7.1,
+    Fig. 5; issue 4): for each grain size, the set-up of the paper's Fig. 1
+    (grain 3 resting on grains 1 and 2 of the same diameter, touching,
+    fixed) is run with the DDA under Ling's drag and lift for a friction
+    velocity u*, and the critical u* is searched for: bisection (default) or
+    the paper's ramp u* += du* (7.1.2). dda::SingleGrainThreshold
+    (src/dda/include/dda/SingleGrainThreshold.hpp) documents the set-up, the
+    detection of motion, the time scales and the searches.
+
+    Reads constant/ddaProperties (particleShape, gravity, fluid, discs.rho,
+    contact, integrator with its optional sub-dictionary, fluidForces; the
+    set-up is built in its own frame: flow along the bed, gravity of
+    magnitude |gravity| along the bed normal) and system/shieldsCurveDict:
+    \verbatim
+    d       (1e-5 1e-4 1e-3);       // grain diameters [m], or
+    dMin    1e-5;  dMax 1e-2;  nD 40;   // nD log-spaced sizes
+
+    search          bisection;      // bisection | ramp
+    relativeWidth   0.002;          // bisection: (theta_hi - theta_lo)/theta
+    deltaUStar      0.001;          // ramp: u* step, fraction of the estimate
+    rampStart       0.5;            // ramp: first u*, fraction of the estimate
+    maxRuns         200;            // bisection: runs per size at most
+
+    motionTolerance 0.02;           // motion: displacement > tol d [-]
+    window          20;             // at full load [t_g = sqrt(d/g')]
+    rampTime        1;              // load ramp-in [t_g]
+    stepsPerContactTime 20;         // deltaT = t_c/this
+    knScaled        1e4;            // kn = knScaled W/d per size (optional;
+                                    // absent: contact.kn as given)
+    maxStepsPerRun  5000000;
+    maxStaticOverlap 0.01;          // [d]
+    \endverbatim
+    The estimate of u*_cr that places the search's start (bisection: theta
+    0.3x .. 3x of it, expanded as needed; ramp: its start and step) is Ling's
+    analytic rolling limit; the result is the DDA's own bracket.
+
+    Output, rows in increasing d,
+    postProcessing/shieldsCurve/<startTime>/shieldsCurve.dat, a '#' line
+    naming the columns, a '#' line with the settings, then one row per size:
+    \verbatim
+    d Re_star theta theta_lo theta_hi theta_ling_rolling theta_ling_lifting
+    theta_shields cpu_s mode runs regime Re_star_lo Re_star_hi
+    Re_star_ling_rolling Re_star_ling_lifting theta_ling_penalty kn deltaT
+    steps
+    \endverbatim
+    d [m]; theta = (theta_lo + theta_hi)/2 the DDA's critical Shields number
+    and [theta_lo, theta_hi] its bracket (still at lo, moving at hi); Re_star
+    = u* d/nu at theta; theta_ling_* Ling's analytic limits (physics.md,
+    "Single grain on a bed") at their own Re* (Re_star_ling_*);
+    theta_shields the Paphitis (2001) curve at Re_star; cpu_s the CPU
+    seconds of the search; mode rolling | sliding | lifting (how the grain
+    moved at theta_hi); runs the DDA runs; regime laminar | turbulent |
+    switch (the bracket straddles Re* = laminarLimit, where the Ling laws
+    jump: the threshold is the switch itself; velocityModel spalding is
+    smooth and never reports switch); theta_ling_penalty Ling's
+    rolling limit at the contact angle of the penalty contact at its
+    threshold (SingleGrainThreshold.hpp); kn [N/m] (cylinder: per m) and
+    deltaT [s] of the runs; steps the DDA steps of the search.
+
+    All input is checked, and every size's set-up built, before any DDA run
+    or output.
+
+Usage
+    shieldsCurve [-case dir]
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
+#include "OSspecific.H"
+#include "scalarList.H"
+
+#include "ddaDictionaries.H"
+#include "ddaSceneDictionaries.H"
+
+#include "dda/Error.hpp"
+#include "dda/LingCriterion.hpp"
+#include "dda/ShieldsCurves.hpp"
+#include "dda/SingleGrainThreshold.hpp"
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <ctime>
+#include <exception>
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+std::string format(const char* fmt, ...)
+    __attribute__((format(printf, 1, 2)));
+
+std::string format(const char* fmt, ...)
+{
+    char buf[512];
+    va_list args;
+    va_start(args, fmt);
+    std::vsnprintf(buf, sizeof(buf), fmt, args);
+    va_end(args);
+    return buf;
+}
+
+//- A scalar entry >= 0 (deflt when absent)
+scalar getNonNegativeOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const char* what
+)
+{
+    if (!dict.found(key, keyType::LITERAL)) return deflt;
+    const scalar value = dict.get<scalar>(key, keyType::LITERAL);
+    if (!(value >= 0) || !std::isfinite(value))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' (" << what
+            << ") must be a finite number >= 0, found: " << key << ' '
+            << value << ';' << nl << exit(FatalIOError);
+    }
+    return value;
+}
+
+//- A label entry >= 1 (deflt when absent)
+label getCountOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const char* what
+)
+{
+    if (!dict.found(key, keyType::LITERAL)) return deflt;
+    const label value = dict.get<label>(key, keyType::LITERAL);
+    if (value < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' (" << what << ") must be >= 1, found: "
+            << key << ' ' << value << ';' << nl << exit(FatalIOError);
+    }
+    return value;
+}
+
+struct Row
+{
+    scalar d;
+    dda::ThresholdSearch search;
+    dda::CriticalShear rolling;
+    dda::CriticalShear lifting;
+    scalar ReStar, ReStarLo, ReStarHi;
+    scalar thetaShields;
+    scalar thetaPenalty;
+    scalar kn, deltaT;
+    scalar cpu;
+    std::string regime;
+};
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Critical Shields number of a grain resting on two fixed grains,"
+        " found with the DDA under Ling's drag and lift (bisection or the"
+        " paper's ramp of u*), for the sizes in system/shieldsCurveDict;"
+        " writes postProcessing/shieldsCurve/<time>/shieldsCurve.dat"
+    );
+    argList::noParallel();
+    argList::noFunctionObjects();
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    IOdictionary ddaProperties
+    (
+        IOobject
+        (
+            "ddaProperties",
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+
+    IOdictionary dict
+    (
+        IOobject
+        (
+            "shieldsCurveDict",
+            runTime.system(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+
+    // --- input, all checked before any run or output -----------------------
+    dda::SingleGrainSettings settings;
+    settings.shape = ddaFoam::readParticleShape(ddaProperties);
+    settings.g = mag(ddaFoam::readGravity(ddaProperties));
+    settings.fluid = ddaFoam::readFluid(ddaProperties);
+    settings.rhoS = ddaFoam::readGrainDensity(ddaProperties);
+    settings.contact = ddaFoam::readContactSettings(ddaProperties);
+    settings.forces = ddaFoam::readFluidForces(ddaProperties);
+    {
+        const ddaFoam::integratorSettings integrator =
+            ddaFoam::readIntegrator(ddaProperties);
+        settings.integrator = integrator.name;
+        settings.explicitSettings = integrator.explicitSettings;
+        settings.implicitSettings = integrator.implicitSettings;
+    }
+    if (!(settings.rhoS > settings.fluid.rho))
+    {
+        FatalIOErrorInFunction(ddaProperties)
+            << "Entry 'rho' of 'discs' (grain density, " << settings.rhoS
+            << " kg/m^3) must exceed 'rho' of 'fluid' (" << settings.fluid.rho
+            << " kg/m^3): a grain that floats has no threshold of motion"
+            << nl << exit(FatalIOError);
+    }
+
+    const scalarList sizes = ddaFoam::readGrainSizes(dict);
+    const word search = ddaFoam::getChoiceOrDefault
+    (
+        dict, "search", "bisection", wordList({"bisection", "ramp"})
+    );
+    const scalar relativeWidth = ddaFoam::getPositiveOrDefault
+    (
+        dict, "relativeWidth", 0.002,
+        "bisection: requested (theta_hi - theta_lo)/theta [-]"
+    );
+    const scalar deltaUStar = ddaFoam::getPositiveOrDefault
+    (
+        dict, "deltaUStar", 0.001,
+        "ramp: u* step as a fraction of the estimated critical u* [-]"
+    );
+    const scalar rampStart = ddaFoam::getPositiveOrDefault
+    (
+        dict, "rampStart", 0.5,
+        "ramp: first u* as a fraction of the estimated critical u* [-]"
+    );
+    const label maxRuns = getCountOrDefault
+    (
+        dict, "maxRuns", 200, "bisection: DDA runs per grain size at most"
+    );
+    settings.motionTolerance = ddaFoam::getPositiveOrDefault
+    (
+        dict, "motionTolerance", settings.motionTolerance,
+        "displacement that counts as motion, fraction of d [-]"
+    );
+    settings.window = ddaFoam::getPositiveOrDefault
+    (
+        dict, "window", settings.window,
+        "detection window at full load, in t_g = sqrt(d/g') [-]"
+    );
+    settings.rampTime = getNonNegativeOrDefault
+    (
+        dict, "rampTime", settings.rampTime,
+        "ramp-in of the fluid load, in t_g = sqrt(d/g') [-]"
+    );
+    settings.stepsPerContactTime = ddaFoam::getPositiveOrDefault
+    (
+        dict, "stepsPerContactTime", settings.stepsPerContactTime,
+        "DDA steps per contact time pi sqrt(m/kn) [-]"
+    );
+    settings.knScaled = dict.found("knScaled", keyType::LITERAL)
+      ? ddaFoam::getPositive
+        (
+            dict, "knScaled", "dimensionless stiffness kn d/W [-]"
+        )
+      : 0;
+    settings.maxStepsPerRun = getCountOrDefault
+    (
+        dict, "maxStepsPerRun", settings.maxStepsPerRun,
+        "DDA steps per run at most"
+    );
+    settings.maxStaticOverlap = ddaFoam::getPositiveOrDefault
+    (
+        dict, "maxStaticOverlap", settings.maxStaticOverlap,
+        "largest static overlap of the seated grain, fraction of d [-]"
+    );
+
+    // Every size's set-up (static seat, time scales, step counts)
+    std::vector<std::unique_ptr<dda::SingleGrainThreshold>> setups;
+    for (const scalar d : sizes)
+    {
+        try
+        {
+            setups.emplace_back(new dda::SingleGrainThreshold(settings, d));
+        }
+        catch (const std::exception& e)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Grain diameter d = " << d << " m: " << e.what() << nl
+                << "    (settings in " << dict.objectPath() << " and "
+                << ddaProperties.objectPath() << ")" << nl
+                << exit(FatalIOError);
+        }
+    }
+
+    const scalar s = settings.rhoS/settings.fluid.rho;
+    const dda::SingleGrainThreshold& first = *setups.front();
+    Info<< "Grain on two fixed grains, found with the DDA" << nl
+        << "    particleShape   " << dda::toString(settings.shape) << nl
+        << "    gravity         " << settings.g << " m/s^2" << nl
+        << "    fluid           rho " << settings.fluid.rho << " kg/m^3, nu "
+        << settings.fluid.nu << " m^2/s" << nl
+        << "    discs           rho " << settings.rhoS << " kg/m^3 (s = " << s
+        << ")" << nl
+        << "    fluidForces     velocityModel "
+        << dda::toString(settings.forces.velocityModel)
+        << ", laminarLimit " << settings.forces.laminarLimit
+        << ", liftCoefficient " << settings.forces.liftCoefficient << nl
+        << "    integrator      " << settings.integrator.c_str() << nl
+        << "    contact         "
+        << (settings.knScaled > 0
+            ? "kn = " + format("%g", settings.knScaled) + " W/d per size"
+            : "kn = " + format("%g", settings.contact.kn) + " N/m").c_str()
+        << ", mu " << settings.contact.mu << ", static overlap "
+        << first.staticOverlap() << " d (first size)" << nl
+        << "    search          " << search
+        << (search == "bisection"
+            ? " to relativeWidth " + format("%g", relativeWidth)
+            : " in steps of " + format("%g", deltaUStar) + " u*_estimate").c_str()
+        << nl
+        << "    detection       motion > " << settings.motionTolerance
+        << " d within a window of " << settings.window << " t_g after a "
+        << settings.rampTime << " t_g ramp; " << settings.stepsPerContactTime
+        << " steps per contact time ("
+        << first.rampSteps() + first.windowSteps() << " steps per run)" << nl
+        << "    grain sizes     " << sizes.size() << " from " << sizes.first()
+        << " to " << sizes.last() << " m" << nl << endl;
+
+    Info<< format
+        (
+            "%11s %10s %9s %9s %9s %9s %5s %8s %8s %10s\n",
+            "d [m]", "Re*", "theta", "th_lo", "th_hi", "th_Ling", "runs",
+            "mode", "cpu [s]", "regime"
+        ).c_str();
+
+    // --- the searches ---------------------------------------------------------
+    const dda::Fluid& fluid = settings.fluid;
+    std::vector<Row> rows;
+    scalar cpuTotal = 0;
+    label runsTotal = 0;
+    forAll(sizes, i)
+    {
+        const scalar d = sizes[i];
+        const dda::SingleGrainThreshold& setup = *setups[i];
+        Row r;
+        r.d = d;
+        try
+        {
+            r.rolling = dda::lingCriticalShear
+            (
+                dda::ThresholdLimit::rolling, d, settings.rhoS, settings.g,
+                fluid, settings.forces
+            );
+            r.lifting = dda::lingCriticalShear
+            (
+                dda::ThresholdLimit::lifting, d, settings.rhoS, settings.g,
+                fluid, settings.forces
+            );
+            const std::clock_t c0 = std::clock();
+            r.search = search == "bisection"
+              ? setup.bisection(relativeWidth, r.rolling.uStar, maxRuns)
+              : setup.ramp
+                (
+                    rampStart*r.rolling.uStar, deltaUStar*r.rolling.uStar
+                );
+            r.cpu = scalar(std::clock() - c0)/CLOCKS_PER_SEC;
+            r.thetaPenalty = setup.penaltyRollingTheta();
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction
+                << "Grain diameter d = " << d << " m: " << e.what() << nl
+                << exit(FatalError);
+        }
+        r.ReStar = r.search.uStar*d/fluid.nu;
+        r.ReStarLo = r.search.uStarLo*d/fluid.nu;
+        r.ReStarHi = r.search.uStarHi*d/fluid.nu;
+        r.thetaShields = dda::paphitisTheta(r.ReStar);
+        r.kn = setup.kn();
+        r.deltaT = setup.deltaT();
+        // The Ling laws jump at Re* = laminarLimit; Spalding's law is smooth,
+        // its regime is for information only (Re* < laminarLimit)
+        const scalar lam = settings.forces.laminarLimit;
+        const bool smooth =
+            settings.forces.velocityModel == dda::VelocityModel::spalding;
+        r.regime =
+            (!smooth && r.ReStarLo < lam && r.ReStarHi >= lam) ? "switch"
+          : ((smooth ? r.ReStar : r.ReStarHi) < lam ? "laminar" : "turbulent");
+        cpuTotal += r.cpu;
+        runsTotal += r.search.runs;
+
+        Info<< format
+            (
+                "%11.4e %10.4g %9.5f %9.5f %9.5f %9.5f %5d %8s %8.3f %10s\n",
+                d, r.ReStar, r.search.theta, r.search.thetaLo,
+                r.search.thetaHi, r.rolling.theta, r.search.runs,
+                dda::toString(r.search.mode), r.cpu, r.regime.c_str()
+            ).c_str();
+        rows.push_back(r);
+    }
+    Info<< nl << "Total: " << runsTotal << " DDA runs, " << cpuTotal
+        << " CPU s" << nl << endl;
+
+    // --- the table --------------------------------------------------------------
+    const fileName outDir
+    (
+        runTime.globalPath()/"postProcessing"/"shieldsCurve"/runTime.timeName()
+    );
+    mkDir(outDir);
+    const fileName outFile(outDir/"shieldsCurve.dat");
+    {
+        OFstream os(outFile);
+        if (!os.good())
+        {
+            FatalErrorInFunction
+                << "Cannot write " << outFile << exit(FatalError);
+        }
+        os  << "# d Re_star theta theta_lo theta_hi theta_ling_rolling"
+            << " theta_ling_lifting theta_shields cpu_s mode runs regime"
+            << " Re_star_lo Re_star_hi Re_star_ling_rolling"
+            << " Re_star_ling_lifting theta_ling_penalty kn deltaT steps" << nl;
+        os  << "# settings: s " << s << " g " << settings.g << " nu "
+            << fluid.nu << " rho_f " << fluid.rho << " shape "
+            << dda::toString(settings.shape) << " integrator "
+            << settings.integrator.c_str() << " search " << search
+            << " relativeWidth " << relativeWidth << " deltaUStar "
+            << deltaUStar << " knScaled " << settings.knScaled << " mu "
+            << settings.contact.mu << " motionTolerance "
+            << settings.motionTolerance << " window " << settings.window
+            << " rampTime " << settings.rampTime << " stepsPerContactTime "
+            << settings.stepsPerContactTime << " laminarLimit "
+            << settings.forces.laminarLimit << " velocityModel "
+            << dda::toString(settings.forces.velocityModel) << nl;
+        for (const Row& r : rows)
+        {
+            os  << format
+                (
+                    "%.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.4g"
+                    " %s %d %s %.10g %.10g %.10g %.10g %.10g %.6g %.6g %ld",
+                    r.d, r.ReStar, r.search.theta, r.search.thetaLo,
+                    r.search.thetaHi, r.rolling.theta, r.lifting.theta,
+                    r.thetaShields, r.cpu, dda::toString(r.search.mode),
+                    r.search.runs, r.regime.c_str(), r.ReStarLo, r.ReStarHi,
+                    r.rolling.ReStar, r.lifting.ReStar, r.thetaPenalty, r.kn,
+                    r.deltaT, r.search.steps
+                ).c_str() << nl;
+        }
+    }
+
+    Info<< "Wrote " << runTime.relativePath(outFile) << nl << nl
+        << "End" << nl << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,386 @@
+#include "dda/SingleGrainThreshold.hpp"
+#include "dda/ContactPass.hpp"
+#include "dda/Error.hpp"
+#include "dda/IntegratorFactory.hpp"
+#include "dda/LingCriterion.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace dda {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+[[noreturn]] void fail(const std::string& what)
+{
+    throw Error("dda::SingleGrainThreshold: " + what);
+}
+
+template<class T>
+std::string str(const T& x)
+{
+    std::ostringstream os;
+    os.precision(6);
+    os << x;
+    return os.str();
+}
+
+void requirePositive(double x, const char* name)
+{
+    if (!(x > 0.0) || !std::isfinite(x)) fail(std::string(name) + " must be > 0, got " + str(x));
+}
+
+bool touches(const World& world, int disc)
+{
+    for (const Contact& c : world.contacts.contacts)
+        if (c.i == disc || (!c.wall && c.k == disc)) return true;
+    return false;
+}
+
+constexpr int grainIndex = 2;  // grain 3 of the paper's Fig. 1
+
+} // namespace
+
+const char* toString(MotionMode mode)
+{
+    switch (mode)
+    {
+        case MotionMode::rolling: return "rolling";
+        case MotionMode::sliding: return "sliding";
+        case MotionMode::lifting: return "lifting";
+        default: return "none";
+    }
+}
+
+SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings, double d)
+:
+    settings_(settings),
+    d_(d),
+    fluidForces_(settings.fluid, settings.forces, settings.shape)
+{
+    const SingleGrainSettings& s = settings_;
+    requirePositive(d, "grain diameter d");
+    requirePositive(s.g, "gravity |g|");
+    if (!(s.rhoS > s.fluid.rho) || !std::isfinite(s.rhoS))
+        fail("grain density " + str(s.rhoS) + " kg/m^3 must exceed the fluid's " + str(s.fluid.rho)
+             + " kg/m^3 (a grain that floats has no threshold of motion)");
+    requirePositive(s.stepsPerContactTime, "stepsPerContactTime");
+    requirePositive(s.window, "window");
+    requirePositive(s.motionTolerance, "motionTolerance");
+    requirePositive(s.maxStaticOverlap, "maxStaticOverlap");
+    if (!(s.rampTime >= 0.0) || !std::isfinite(s.rampTime))
+        fail("rampTime must be >= 0, got " + str(s.rampTime));
+    if (s.maxStepsPerRun < 1) fail("maxStepsPerRun must be >= 1, got " + str(s.maxStepsPerRun));
+
+    m_ = grainMass(s.shape, d, s.rhoS);
+    W_ = submergedWeight(s.shape, d, s.rhoS, s.g, s.fluid);
+    const double r = 0.5*d;
+
+    // --- stiffness: knScaled = kn d/W, or kn as given -------------------------------------
+    ContactSettings contact = s.contact;
+    if (std::isfinite(s.knScaled) && s.knScaled > 0.0)
+    {
+        requirePositive(contact.kn, "contact kn (for the ratio kt/kn)");
+        const double ratio = contact.kt/contact.kn;
+        contact.kn = s.knScaled*W_/d;
+        contact.kt = ratio*contact.kn;
+    }
+    requirePositive(contact.kn, "contact kn");
+    kn_ = contact.kn;
+    kt_ = contact.kt;
+
+    // --- static seat: N = W/(2 sin a), |x3 - x_1,2| = d - N/kn -----------------------------
+    double delta = 0.0;
+    for (int it = 0; it < 100; ++it)
+    {
+        const double l = d - delta;
+        const double sinA = std::sqrt(l*l - r*r)/l;
+        const double next = W_/(2.0*sinA)/kn_;
+        if (!(next < 0.5*d)) { delta = next; break; }  // hopelessly soft
+        if (std::abs(next - delta) <= 1e-15*d) { delta = next; break; }
+        delta = next;
+    }
+    delta_ = delta;
+    if (!(delta_/d <= s.maxStaticOverlap))
+        fail("the static overlap of the grain, " + str(delta_/d) + " d (d = " + str(d)
+             + " m, kn = " + str(kn_) + " N/m), exceeds maxStaticOverlap " + str(s.maxStaticOverlap)
+             + ": raise " + (s.knScaled > 0 ? std::string("knScaled")
+                             : std::string("contact kn (or give knScaled, kn = knScaled W/d)")));
+    const double l = d - delta_;
+    const double h = std::sqrt(l*l - r*r);
+
+    // --- the scene --------------------------------------------------------------------------
+    SceneSettings scene;
+    scene.shape = s.shape;
+    scene.gx = 0.0;
+    scene.gy = -s.g;
+    scene.fluid = s.fluid;
+    scene.contact = contact;
+    Disc a, b, c;
+    a.x = -r; b.x = r; c.x = 0.0;
+    a.y = b.y = 0.0; c.y = h;
+    a.d = b.d = c.d = d;
+    a.rho = b.rho = c.rho = s.rhoS;
+    a.fixed = b.fixed = true;
+    try
+    {
+        scene_.emplace(scene, std::vector<Disc>{a, b, c});
+        evaluateContacts(*scene_);
+    }
+    catch (const Error& e)
+    {
+        fail(std::string("building the set-up: ") + e.what());
+    }
+
+    // --- time scales ----------------------------------------------------------------------
+    const Disc& grain = scene_->discs[grainIndex];
+    double mk = m_/kn_;                                      // normal, against a fixed grain
+    if (scene_->models.friction)
+    {
+        const double mT = m_/(1.0 + m_*r*r/grain.inertia);    // contact point with spin
+        mk = std::min(mk, mT/kt_);
+    }
+    tc_ = pi*std::sqrt(mk);
+    tg_ = std::sqrt(d*m_/W_);                                // sqrt(d/g'), g' = W/m
+    dt_ = tc_/s.stepsPerContactTime;
+
+    std::unique_ptr<Integrator> probe;
+    try
+    {
+        probe = makeIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
+    }
+    catch (const Error& e)
+    {
+        fail(e.what());
+    }
+    if (const auto* expl = dynamic_cast<const ExplicitIntegrator*>(probe.get()))
+    {
+        const double stable = expl->stableStep(*scene_);
+        if (dt_ > stable)
+            fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the explicit"
+                 " integrator's stable step " + str(stable) + " s: raise stepsPerContactTime"
+                 " above " + str(tc_/stable));
+    }
+
+    nRamp_ = long(std::ceil(s.rampTime*tg_/dt_));
+    nWindow_ = long(std::ceil(s.window*tg_/dt_));
+    const double total = double(nRamp_) + double(nWindow_);
+    if (total > double(s.maxStepsPerRun))
+        fail("a run needs " + str(total) + " steps (rampTime + window = "
+             + str(s.rampTime + s.window) + " t_g, t_g = " + str(tg_) + " s, deltaT = " + str(dt_)
+             + " s, kn = " + str(kn_) + " N/m, kn d/W = " + str(kn_*d/W_)
+             + "), more than maxStepsPerRun " + str(s.maxStepsPerRun) + ": lower "
+             + (s.knScaled > 0 ? "knScaled" : "contact kn (or give knScaled, kn = knScaled W/d)")
+             + ", stepsPerContactTime or window, or raise maxStepsPerRun");
+
+    // --- the penalty's contact angle at the threshold -------------------------------------
+    // F/W does not depend on the shape (GrainFluidForces.hpp): solve with the sphere's laws.
+    LingCriterionSettings ling;
+    ling.shape = ParticleShape::sphere;
+    const double Wsph = submergedWeight(ParticleShape::sphere, d, s.rhoS, s.g, s.fluid);
+    double angle = pi/3.0;
+    for (int it = 0; it < 20; ++it)
+    {
+        ling.compacityAngle = angle;
+        const CriticalShear crit = lingCriticalShear(ThresholdLimit::rolling, d, s.rhoS, s.g,
+                                                     s.fluid, s.forces, ling);
+        const GrainFlowForces f = lingForces(crit.uStar, d, s.fluid, s.forces);
+        const double N2overW = std::hypot(f.drag, Wsph - f.lift)/Wsph;
+        const double eps = N2overW*W_/(kn_*d);
+        const double next = std::acos(std::min(1.0, 0.5*(1.0 - eps)));
+        if (std::abs(next - angle) < 1e-14) { angle = next; break; }
+        angle = next;
+    }
+    penaltyAngle_ = angle;
+}
+
+double SingleGrainThreshold::theta(double uStar) const
+{
+    const SingleGrainSettings& s = settings_;
+    return s.fluid.rho*uStar*uStar/((s.rhoS - s.fluid.rho)*s.g*d_);
+}
+
+double SingleGrainThreshold::uStarOfTheta(double th) const
+{
+    const SingleGrainSettings& s = settings_;
+    return std::sqrt(th*(s.rhoS - s.fluid.rho)*s.g*d_/s.fluid.rho);
+}
+
+double SingleGrainThreshold::penaltyRollingTheta() const
+{
+    const SingleGrainSettings& s = settings_;
+    LingCriterionSettings ling;
+    ling.shape = ParticleShape::sphere;
+    ling.compacityAngle = penaltyAngle_;
+    return lingCriticalShear(ThresholdLimit::rolling, d_, s.rhoS, s.g, s.fluid, s.forces, ling)
+        .theta;
+}
+
+MotionResult SingleGrainThreshold::isMoving(double uStar) const
+{
+    if (!(uStar >= 0.0) || !std::isfinite(uStar)) fail("u* must be >= 0, got " + str(uStar));
+    World world = *scene_;
+    std::unique_ptr<Integrator> integrator =
+        makeIntegrator(settings_.integrator, settings_.explicitSettings, settings_.implicitSettings);
+
+    ExposedGrain exposed;       // flow along +x, bed normal +y (see the header)
+    exposed.disc = grainIndex;
+    exposed.uStar = uStar;
+    const GrainLoad load = fluidForces_.load(d_, exposed);
+
+    const Disc& start = scene_->discs[grainIndex];
+    const double tolerance = settings_.motionTolerance*d_;
+    const long total = nRamp_ + nWindow_;
+
+    MotionResult result;
+    result.uStar = uStar;
+    double displacement = 0.0;
+    long n = 0;
+    for (; n < total; ++n)
+    {
+        // smooth ramp (1 - cos)/2 at the step's mid time, then the full load
+        const double f = n < nRamp_ ? 0.5*(1.0 - std::cos(pi*(n + 0.5)/double(nRamp_))) : 1.0;
+        Disc& grain = world.discs[grainIndex];
+        grain.extFx = f*load.fx;
+        grain.extFy = f*load.fy;
+        try
+        {
+            integrator->step(world, dt_);
+        }
+        catch (const Error& e)
+        {
+            fail("d = " + str(d_) + " m, u* = " + str(uStar) + " m/s, step " + str(n + 1)
+                 + " of " + str(total) + ": " + e.what());
+        }
+        const Disc& now = world.discs[grainIndex];
+        displacement = std::hypot(now.x - start.x, now.y - start.y);
+        if (displacement > tolerance)
+        {
+            ++n;
+            result.moving = true;
+            break;
+        }
+    }
+
+    const Disc& end = world.discs[grainIndex];
+    result.steps = n;
+    result.time = n*dt_;
+    result.displacement = displacement/d_;
+    result.rotation = end.theta - start.theta;
+    if (result.moving)
+    {
+        if (!touches(world, grainIndex))
+            result.mode = MotionMode::lifting;
+        else if (std::abs(result.rotation)*0.5*d_ > 0.5*displacement)
+            result.mode = MotionMode::rolling;
+        else
+            result.mode = MotionMode::sliding;
+    }
+    return result;
+}
+
+MotionResult SingleGrainThreshold::run(double uStar, ThresholdSearch& s) const
+{
+    const MotionResult r = isMoving(uStar);
+    ++s.runs;
+    s.steps += r.steps;
+    return r;
+}
+
+void SingleGrainThreshold::finish(ThresholdSearch& s, const MotionResult& atHi) const
+{
+    s.thetaLo = theta(s.uStarLo);
+    s.thetaHi = theta(s.uStarHi);
+    s.theta = 0.5*(s.thetaLo + s.thetaHi);
+    s.uStar = uStarOfTheta(s.theta);
+    s.relativeWidth = (s.thetaHi - s.thetaLo)/s.theta;
+    s.mode = atHi.mode;
+}
+
+ThresholdSearch SingleGrainThreshold::bisection(double relativeWidth, double uStarEstimate,
+                                                int maxRuns) const
+{
+    requirePositive(relativeWidth, "relativeWidth");
+    requirePositive(uStarEstimate, "the u* estimate");
+    ThresholdSearch s;
+    const auto budget = [&](const char* what) {
+        if (s.runs >= maxRuns)
+            fail("d = " + str(d_) + " m: " + what + " within " + str(maxRuns)
+                 + " runs (last bracket u* " + str(s.uStarLo) + " .. " + str(s.uStarHi)
+                 + " m/s); check motionTolerance and window");
+    };
+
+    // start bracket: theta 0.3x .. 3x of the estimate; expand by 4x in theta (2x in u*)
+    double lo = uStarEstimate*std::sqrt(0.3), hi = uStarEstimate*std::sqrt(3.0);
+    MotionResult atHi;
+    bool haveHi = false;
+    MotionResult r = run(lo, s);
+    while (r.moving)
+    {
+        hi = lo; atHi = r; haveHi = true;
+        lo *= 0.5;
+        s.uStarLo = lo; s.uStarHi = hi;
+        budget("no u* without motion found");
+        r = run(lo, s);
+    }
+    if (!haveHi)
+    {
+        atHi = run(hi, s);
+        while (!atHi.moving)
+        {
+            lo = hi;
+            hi *= 2.0;
+            s.uStarLo = lo; s.uStarHi = hi;
+            budget("no u* with motion found");
+            atHi = run(hi, s);
+        }
+    }
+
+    // halve in log u* until the bracket in theta is narrow enough
+    const auto width = [&] {
+        const double tl = theta(lo), th = theta(hi);
+        return (th - tl)/(0.5*(th + tl));
+    };
+    while (width() > relativeWidth)
+    {
+        s.uStarLo = lo; s.uStarHi = hi;
+        budget("the bracket did not narrow to relativeWidth");
+        const double mid = std::sqrt(lo*hi);
+        r = run(mid, s);
+        if (r.moving) { hi = mid; atHi = r; }
+        else lo = mid;
+    }
+    s.uStarLo = lo;
+    s.uStarHi = hi;
+    finish(s, atHi);
+    return s;
+}
+
+ThresholdSearch SingleGrainThreshold::ramp(double uStarStart, double deltaUStar, int maxRuns) const
+{
+    requirePositive(uStarStart, "the ramp's start u*");
+    requirePositive(deltaUStar, "deltaUStar");
+    ThresholdSearch s;
+    MotionResult r = run(uStarStart, s);
+    if (r.moving)
+        fail("d = " + str(d_) + " m: the grain moves already at the ramp's start u* = "
+             + str(uStarStart) + " m/s: start lower");
+    long k = 0;
+    while (!r.moving)
+    {
+        if (s.runs >= maxRuns)
+            fail("d = " + str(d_) + " m: no motion within " + str(maxRuns) + " ramp runs (u* up to "
+                 + str(uStarStart + k*deltaUStar) + " m/s): raise deltaUStar");
+        ++k;
+        r = run(uStarStart + k*deltaUStar, s);
+    }
+    s.uStarLo = uStarStart + (k - 1)*deltaUStar;
+    s.uStarHi = uStarStart + k*deltaUStar;
+    finish(s, r);
+    return s;
+}
+
+} // namespace dda

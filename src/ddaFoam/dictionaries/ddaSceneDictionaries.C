@@ -1,0 +1,187 @@
+/*---------------------------------------------------------------------------*\
+  ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
+\*---------------------------------------------------------------------------*/
+
+#include "ddaSceneDictionaries.H"
+#include "ddaDictionaries.H"
+#include "ListOps.H"
+
+#include "dda/IntegratorFactory.hpp"
+
+#include <cmath>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+Foam::scalar getNonNegative(const Foam::dictionary& dict, const Foam::word& key)
+{
+    using namespace Foam;
+    const scalar value = dict.get<scalar>(key);
+    if (!(value >= 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' must be >= 0, found " << value
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+dda::ContactSettings Foam::ddaFoam::readContactSettings
+(
+    const dictionary& ddaProperties
+)
+{
+    const dictionary& contactDict = ddaProperties.subDict("contact");
+
+    dda::ContactSettings contact;
+    contact.kn = getPositive(contactDict, "kn", "normal penalty stiffness");
+    contact.kt = getNonNegative(contactDict, "kt");
+    contact.mu = getNonNegative(contactDict, "mu");
+    contact.normalDamping =
+        contactDict.getOrDefault<scalar>("normalDamping", 0);
+    if
+    (
+        !(contact.normalDamping >= 0)
+     || !(contact.normalDamping < 1)
+    )
+    {
+        FatalIOErrorInFunction(contactDict)
+            << "Entry 'normalDamping' (damping ratio) must be in [0, 1), found "
+            << contact.normalDamping << exit(FatalIOError);
+    }
+    return contact;
+}
+
+
+Foam::ddaFoam::integratorSettings Foam::ddaFoam::readIntegrator
+(
+    const dictionary& dict
+)
+{
+    integratorSettings settings;
+
+    wordList integratorNames;
+    for (const std::string& name : dda::integratorNames())
+    {
+        integratorNames.append(name);
+    }
+    settings.name = getChoice(dict, "integrator", integratorNames);
+    if (settings.name == "explicit")
+    {
+        dda::ExplicitSettings& es = settings.explicitSettings;
+        const dictionary* sub = dict.findDict("explicit");
+        if (sub)
+        {
+            es.safetyFactor =
+                sub->getOrDefault<scalar>("safetyFactor", es.safetyFactor);
+            if (!(es.safetyFactor > 0 && es.safetyFactor <= 1))
+            {
+                FatalIOErrorInFunction(*sub)
+                    << "Entry 'safetyFactor' must be in (0, 1], found "
+                    << es.safetyFactor << exit(FatalIOError);
+            }
+        }
+    }
+    else
+    {
+        dda::ImplicitSettings& is = settings.implicitSettings;
+        const dictionary* sub = dict.findDict("energyConsistent");
+        if (sub)
+        {
+            is.tolerance = getPositiveOrDefault
+            (
+                *sub, "tolerance", is.tolerance, "Newton tolerance"
+            );
+            is.maxIterations =
+                sub->getOrDefault<label>("maxIterations", is.maxIterations);
+            if (is.maxIterations < 1)
+            {
+                FatalIOErrorInFunction(*sub)
+                    << "Entry 'maxIterations' must be >= 1, found "
+                    << is.maxIterations << exit(FatalIOError);
+            }
+        }
+    }
+    return settings;
+}
+
+
+Foam::scalarList Foam::ddaFoam::readGrainSizes(const dictionary& dict)
+{
+    const bool hasList = dict.found("d", keyType::LITERAL);
+    const bool hasRange =
+        dict.found("dMin", keyType::LITERAL)
+     || dict.found("dMax", keyType::LITERAL)
+     || dict.found("nD", keyType::LITERAL);
+
+    if (hasList == hasRange)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Give the grain sizes either as 'd (d1 d2 ...);' or as"
+            << " 'dMin ..; dMax ..; nD ..;' (log-spaced), "
+            << (hasList ? "not both" : "found neither") << nl
+            << exit(FatalIOError);
+    }
+
+    if (hasList)
+    {
+        scalarList d(dict.get<scalarList>("d", keyType::LITERAL));
+        if (d.empty())
+        {
+            FatalIOErrorInFunction(ddaFoam::entryStream(dict, "d"))
+                << "Entry 'd' (grain diameters [m]) is empty, found: d ();"
+                << nl << exit(FatalIOError);
+        }
+        forAll(d, i)
+        {
+            if (!(d[i] > 0) || !std::isfinite(d[i]))
+            {
+                FatalIOErrorInFunction(ddaFoam::entryStream(dict, "d"))
+                    << "Entry 'd' (grain diameters [m]): element " << i
+                    << " must be a finite number > 0, found: " << d[i] << nl
+                    << exit(FatalIOError);
+            }
+        }
+        Foam::sort(d);
+        return d;
+    }
+
+    const scalar dMin =
+        getPositive(dict, "dMin", "smallest grain diameter [m]");
+    const scalar dMax =
+        getPositive(dict, "dMax", "largest grain diameter [m]");
+    const label nD = dict.get<label>("nD", keyType::LITERAL);
+
+    if (!(dMin < dMax))
+    {
+        FatalIOErrorInFunction(ddaFoam::entryStream(dict, "dMax"))
+            << "Entry 'dMin' must be smaller than 'dMax', found: dMin "
+            << dMin << "; dMax " << dMax << ';' << nl
+            << exit(FatalIOError);
+    }
+    if (nD < 2)
+    {
+        FatalIOErrorInFunction(ddaFoam::entryStream(dict, "nD"))
+            << "Entry 'nD' (number of log-spaced sizes) must be >= 2,"
+            << " found: nD " << nD << ';' << nl
+            << exit(FatalIOError);
+    }
+
+    scalarList d(nD);
+    forAll(d, i)
+    {
+        d[i] = dMin*std::pow(dMax/dMin, scalar(i)/scalar(nD - 1));
+    }
+    d.last() = dMax;
+    return d;
+}
+
+
+// ************************************************************************* //
