@@ -7,12 +7,64 @@ Group
 
 Description
     Transient incompressible flow over a sediment bed with pisoFoam's PISO
-    algorithm and turbulence choices (laminar, RAS, LES).  The coupling to
-    the DDA disc library (bed wall shear stress -> drag and lift on the
-    exposed grains) is built on this loop; without it the solver is pisoFoam.
+    algorithm and turbulence choices (laminar, RAS, LES), coupled one way to
+    the DDA disc library: the wall shear stress of the bed drives drag and
+    lift on the exposed grains, which the DDA advances in sub-steps of each
+    fluid step.
 
     pisoFoam's createFields.H, UEqn.H and pEqn.H are used unchanged from the
     OpenFOAM source tree (see Make/options).
+
+    The coupling is read from constant/ddaProperties (the disc scene of
+    src/ddaFoam/discScene/discScene.H plus):
+    \verbatim
+    fluid       { rho 1000; nu 1e-6; }  // nu as in transportProperties
+    coupling
+    {
+        couple          on;         // on | off
+        bedPatches      (bed);      // wall patches over the discs
+        bedNormal       (0 1);      // optional; default -gravity/|gravity|
+        substeps        auto;       // auto | N: DDA steps per fluid step
+        stepsPerContact 20;         // optional, auto + energyConsistent
+        maxSubsteps     1000000;    // optional, auto: stop above this
+    }
+    fluidForces { ... }             // optional (Ling laws' settings)
+    \endverbatim
+    No constant/ddaProperties, no coupling dictionary or 'couple off': the
+    solver is pisoFoam (nothing of the coupling is built).
+
+    Each time step, in this order:
+      1. PISO: momentum predictor, pressure correctors; turbulence->correct()
+      2. bed shear: wallShearStress = (-Sf/|Sf|) & turbulence->devReff() on
+         the bed faces, exactly OpenFOAM's wallShearStress function object
+         (kinematic [m^2/s^2], the stress of the wall on the fluid)
+      3. exposure: the discs on the upper envelope of the assembly, seen
+         along -bedNormal, and their exposed widths
+      4. mapping: a disc's shear is the area-weighted mean of the bed faces
+         above its exposed width (each face's area shared out by the part
+         of its span along the bed over each disc); per-disc sums over this
+         rank's faces, summed over the ranks (listCombineGather/Scatter)
+      5. forces: u* = sqrt(|tau|), Ling drag along the bed in the direction
+         of the flow (-tau) and lift along bedNormal, at the centre
+      6. DDA: n sub-steps of deltaT/n with these loads (explicit:
+         n = ceil(deltaT/stableStep); energyConsistent:
+         n = ceil(deltaT stepsPerContact/t_c), t_c the contact time);
+         skipped when every disc is fixed
+      7. write: the flow fields and wallShearStress; the discs
+         (<time>/discs.csv, contacts.csv, uniform/ddaState) and
+         <time>/grainForces.csv, by the master only, into the case folder
+
+    Parallel: each rank holds the whole disc scene and advances it with the
+    same reduced loads, so the disc state is identical on every rank.
+    startFrom latestTime continues from the discs in the start time folder.
+
+    A wallShearStress function object in the same run finds the solver's
+    field (same name) and fills the same values on its patches;
+    'ddaPisoFoam -postProcess -func wallShearStress' on written times gives
+    the same values (tests/flatBed).
+
+Usage
+    ddaPisoFoam [-case DIR] [-parallel] [-postProcess ...]
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
@@ -20,6 +72,7 @@ Description
 #include "turbulentTransportModel.H"
 #include "pisoControl.H"
 #include "fvOptions.H"
+#include "bedCoupling.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -27,8 +80,8 @@ int main(int argc, char *argv[])
 {
     argList::addNote
     (
-        "Transient incompressible flow over a sediment bed (PISO), the flow"
-        " part of ddaFoam's coupled flow-grain solver."
+        "Transient incompressible flow over a sediment bed (PISO), coupled to"
+        " the DDA discs through the bed wall shear stress."
     );
 
     #include "postProcess.H"
@@ -41,6 +94,16 @@ int main(int argc, char *argv[])
     #include "initContinuityErrs.H"
 
     turbulence->validate();
+
+    // The coupling, or nothing (pisoFoam)
+    autoPtr<ddaFoam::bedCoupling> coupling
+    (
+        ddaFoam::bedCoupling::New
+        (
+            mesh,
+            gAverage(laminarTransport.nu()().primitiveField())
+        )
+    );
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -63,8 +126,24 @@ int main(int argc, char *argv[])
         laminarTransport.correct();
         turbulence->correct();
 
+        // Bed shear -> exposed grains -> forces -> DDA sub-steps
+        if (coupling.valid())
+        {
+            coupling->update(turbulence->devReff());
+        }
+
         runTime.write();
+        if (coupling.valid() && runTime.writeTime())
+        {
+            coupling->write();
+        }
+
         runTime.printExecutionTime(Info);
+    }
+
+    if (coupling.valid())
+    {
+        coupling->summary();
     }
 
     Info<< "End\n" << endl;

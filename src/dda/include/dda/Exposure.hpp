@@ -1,0 +1,112 @@
+#pragma once
+// Which grains the flow acts on, and the bed shear each one receives (issue 5, "Exposure and
+// mapping"). Pure geometry: no mesh, no OpenFOAM; the adapter (src/ddaFoam/coupling) feeds it
+// the bed faces.
+//
+// Frame. The bed has a unit normal n = (nx, ny) in the disc plane, pointing into the fluid
+// (default: against gravity), and the tangent t = (ny, -nx) (n = (0,1) gives t = (1,0)). A point
+// p has the bed coordinate s = p.t and the height h = p.n.
+//
+// Exposure. Seen from the fluid along -n, the assembly's outline is the upper envelope
+//     H(s) = max_i  h_i + sqrt(r_i^2 - (s - s_i)^2)     over the discs with |s - s_i| <= r_i.
+// Disc i is exposed where it is the maximiser; its exposed set E_i is a union of s-intervals
+// and its exposed width |E_i| their total length. Fixed discs take part like free ones.
+// Computed exactly: the owner of H can only change at an end of a disc's span (s_i +- r_i) or
+// where two circles cross, so these s are the breakpoints; between two consecutive breakpoints
+// the owner is the highest disc at the midpoint (ties: the lower index). Pairs and owners are
+// found through a bucket grid of width 2 r_max along s: O(N k) for k discs per bucket.
+//
+// Mapping (bed faces -> discs). A bed face f, with area A_f, shear vector tau_f and span
+// [s0_f, s1_f] (the extent of its points projected on t), gives disc i the weight
+//     w_fi = A_f |[s0_f, s1_f] ∩ E_i| / (s1_f - s0_f),
+// i.e. its area shared out in proportion to the part of its span over each exposed disc (the
+// faces "above" the disc along n). A disc's shear is the weighted mean
+//     tau_i = sum_f w_fi tau_f / sum_f w_fi,
+// so a face wholly above one disc counts with its full area, one that straddles two is split,
+// and a disc narrower than a face still gets the shear of the face over it. Face parts over a
+// gap of the envelope count for no disc. The sums are additive over faces, hence over
+// processors: each rank adds its own faces, then the sums are reduced.
+
+#include "dda/Disc.hpp"
+
+#include <vector>
+
+namespace dda {
+
+//! One piece of the upper envelope: [s0, s1] along t, owned by disc (-1: no disc below).
+struct EnvelopeSegment
+{
+    double s0;  //!< [m]
+    double s1;  //!< [m], > s0
+    int disc;   //!< index in the disc list, -1 for a gap
+};
+
+class Exposure
+{
+public:
+    //! Unit bed normal (nx, ny), into the fluid; it is normalised here. Throws dda::Error
+    //! when it is zero or not finite.
+    Exposure(double nx, double ny);
+
+    //! Recomputes the envelope of discs (all of them, fixed included).
+    void update(const std::vector<Disc>& discs);
+
+    double nx() const { return nx_; }
+    double ny() const { return ny_; }
+    double tx() const { return ny_; }   //!< tangent t = (ny, -nx)
+    double ty() const { return -nx_; }
+    double s(double x, double y) const { return x*tx() + y*ty(); }  //!< [m]
+    double h(double x, double y) const { return x*nx_ + y*ny_; }    //!< [m]
+
+    //! The envelope, sorted and contiguous from the leftmost to the rightmost disc edge,
+    //! neighbouring segments of the same owner merged.
+    const std::vector<EnvelopeSegment>& segments() const { return segments_; }
+
+    //! |E_i| [m] per disc (0: buried).
+    const std::vector<double>& exposedWidth() const { return width_; }
+    bool exposed(int i) const { return width_[i] > 0.0; }
+    int nExposed() const;
+
+    //! Calls f(disc, length) for each disc with length = |[s0, s1] ∩ E_disc| > 0, in order
+    //! of s. O(log M + overlapping segments).
+    template<class F>
+    void forEachOverlap(double s0, double s1, F&& f) const;
+
+private:
+    double nx_, ny_;
+    std::vector<EnvelopeSegment> segments_;
+    std::vector<double> width_;
+
+    // work space
+    std::vector<double> breaks_;
+    std::vector<int> order_;
+    std::vector<std::vector<int>> buckets_;
+
+    std::size_t firstSegmentEndingAfter(double s) const;
+};
+
+
+//! Per-disc sums of the mapping, laid out for one reduction over processors:
+//! sums[4 i] = sum_f w_fi [m^2], sums[4 i + 1 + c] = sum_f w_fi tau_f,c (c = x, y, z).
+//! Adds face (area [m^2], span [s0, s1] [m], shear tau [any unit]) of one bed face.
+//! A face with s1 - s0 below 1e-12 of its area's square root counts as the point s0.
+void addBedFace(const Exposure& exposure, double s0, double s1, double area,
+                double tauX, double tauY, double tauZ, std::vector<double>& sums);
+
+
+// ---------------------------------------------------------------------------------------------
+
+template<class F>
+void Exposure::forEachOverlap(double s0, double s1, F&& f) const
+{
+    for (std::size_t k = firstSegmentEndingAfter(s0); k < segments_.size(); ++k)
+    {
+        const EnvelopeSegment& seg = segments_[k];
+        if (seg.s0 >= s1) break;
+        const double a = seg.s0 > s0 ? seg.s0 : s0;
+        const double b = seg.s1 < s1 ? seg.s1 : s1;
+        if (seg.disc >= 0 && b > a) f(seg.disc, b - a);
+    }
+}
+
+} // namespace dda

@@ -1,0 +1,176 @@
+// The upper envelope of the disc assembly and the bed-face mapping (Exposure.hpp).
+
+#include "dda/Exposure.hpp"
+#include "dda/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace dda {
+
+Exposure::Exposure(double nx, double ny)
+{
+    const double m = std::hypot(nx, ny);
+    if (!(m > 0.0) || !std::isfinite(m))
+    {
+        std::ostringstream os;
+        os << "bed normal (" << nx << ' ' << ny << ") must be a non-zero finite vector";
+        throw Error(os.str());
+    }
+    nx_ = nx/m;
+    ny_ = ny/m;
+}
+
+
+int Exposure::nExposed() const
+{
+    int n = 0;
+    for (double w : width_) n += w > 0.0 ? 1 : 0;
+    return n;
+}
+
+
+std::size_t Exposure::firstSegmentEndingAfter(double s) const
+{
+    const auto it = std::upper_bound
+    (
+        segments_.begin(), segments_.end(), s,
+        [](double v, const EnvelopeSegment& seg) { return v < seg.s1; }
+    );
+    return static_cast<std::size_t>(it - segments_.begin());
+}
+
+
+void Exposure::update(const std::vector<Disc>& discs)
+{
+    const int n = static_cast<int>(discs.size());
+    segments_.clear();
+    width_.assign(n, 0.0);
+    if (n == 0) return;
+
+    std::vector<double> cs(n), ch(n), r(n);
+    double rMax = 0.0, sMin = INFINITY, sMax = -INFINITY;
+    for (int i = 0; i < n; ++i)
+    {
+        cs[i] = s(discs[i].x, discs[i].y);
+        ch[i] = h(discs[i].x, discs[i].y);
+        r[i] = discs[i].radius();
+        rMax = std::max(rMax, r[i]);
+        sMin = std::min(sMin, cs[i] - r[i]);
+        sMax = std::max(sMax, cs[i] + r[i]);
+    }
+
+    // --- bucket grid along s, width 2 r_max: a disc's span touches at most 2 buckets
+    const double w = 2.0*rMax;
+    const int nb = std::max(1, static_cast<int>(std::ceil((sMax - sMin)/w)) + 1);
+    buckets_.assign(nb, {});
+    auto bucketOf = [&](double v)
+    {
+        return std::clamp(static_cast<int>(std::floor((v - sMin)/w)), 0, nb - 1);
+    };
+    for (int i = 0; i < n; ++i)
+    {
+        const int b0 = bucketOf(cs[i] - r[i]), b1 = bucketOf(cs[i] + r[i]);
+        for (int b = b0; b <= b1; ++b) buckets_[b].push_back(i);
+    }
+
+    // --- breakpoints: span ends, and every crossing of two circles (in s)
+    breaks_.clear();
+    for (int i = 0; i < n; ++i)
+    {
+        breaks_.push_back(cs[i] - r[i]);
+        breaks_.push_back(cs[i] + r[i]);
+    }
+    order_.resize(n);
+    for (int i = 0; i < n; ++i) order_[i] = i;
+    std::sort(order_.begin(), order_.end(), [&](int a, int b)
+    {
+        return cs[a] < cs[b] || (cs[a] == cs[b] && a < b);
+    });
+    for (int a = 0; a < n; ++a)
+    {
+        const int i = order_[a];
+        for (int b = a + 1; b < n; ++b)
+        {
+            const int j = order_[b];
+            if (cs[j] - cs[i] >= r[i] + rMax) break;
+            const double ds = cs[j] - cs[i], dh = ch[j] - ch[i];
+            const double dist = std::hypot(ds, dh);
+            if (!(dist > 0.0) || dist >= r[i] + r[j] || dist <= std::abs(r[i] - r[j])) continue;
+            // chord: distance a0 from centre i along the line of centres, half-length hc
+            const double a0 = (r[i]*r[i] - r[j]*r[j] + dist*dist)/(2.0*dist);
+            const double hc = std::sqrt(std::max(0.0, r[i]*r[i] - a0*a0));
+            const double es = ds/dist, eh = dh/dist;
+            // points: centre_i + a0 e +- hc e_perp, e_perp = (-eh, es); only s is needed
+            breaks_.push_back(cs[i] + a0*es - hc*eh);
+            breaks_.push_back(cs[i] + a0*es + hc*eh);
+        }
+    }
+    std::sort(breaks_.begin(), breaks_.end());
+    breaks_.erase(std::unique(breaks_.begin(), breaks_.end()), breaks_.end());
+
+    // --- owner of each elementary interval: the highest disc at its midpoint
+    for (std::size_t k = 0; k + 1 < breaks_.size(); ++k)
+    {
+        const double s0 = breaks_[k], s1 = breaks_[k + 1];
+        if (!(s1 > s0)) continue;
+        const double m = 0.5*(s0 + s1);
+        int owner = -1;
+        double best = -INFINITY;
+        for (int i : buckets_[bucketOf(m)])
+        {
+            const double q = r[i]*r[i] - (m - cs[i])*(m - cs[i]);
+            if (q <= 0.0) continue;
+            const double top = ch[i] + std::sqrt(q);
+            if (top > best || (top == best && i < owner)) { best = top; owner = i; }
+        }
+        if (!segments_.empty() && segments_.back().disc == owner && segments_.back().s1 == s0)
+        {
+            segments_.back().s1 = s1;
+        }
+        else
+        {
+            segments_.push_back({s0, s1, owner});
+        }
+    }
+    for (const EnvelopeSegment& seg : segments_)
+    {
+        if (seg.disc >= 0) width_[seg.disc] += seg.s1 - seg.s0;
+    }
+}
+
+
+void addBedFace(const Exposure& exposure, double s0, double s1, double area,
+                double tauX, double tauY, double tauZ, std::vector<double>& sums)
+{
+    if (s1 < s0) std::swap(s0, s1);
+    auto add = [&](int i, double weight)
+    {
+        double* p = &sums[4*static_cast<std::size_t>(i)];
+        p[0] += weight;
+        p[1] += weight*tauX;
+        p[2] += weight*tauY;
+        p[3] += weight*tauZ;
+    };
+    const double span = s1 - s0;
+    if (span > 1e-12*std::sqrt(std::abs(area)))
+    {
+        exposure.forEachOverlap(s0, s1, [&](int i, double len) { add(i, area*len/span); });
+    }
+    else
+    {
+        // A point: the owner of the envelope there
+        const auto& segs = exposure.segments();
+        for (const EnvelopeSegment& seg : segs)
+        {
+            if (seg.s0 <= s0 && s0 < seg.s1)
+            {
+                if (seg.disc >= 0) add(seg.disc, area);
+                break;
+            }
+        }
+    }
+}
+
+} // namespace dda

@@ -1,0 +1,576 @@
+/*---------------------------------------------------------------------------*\
+  ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
+\*---------------------------------------------------------------------------*/
+
+#include "bedCoupling.H"
+#include "ddaDictionaries.H"
+#include "Switch.H"
+#include "OSspecific.H"
+#include "vector2D.H"
+
+#include "dda/Error.hpp"
+#include "dda/ExplicitIntegrator.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+//- The coupling sub-dictionary, or nullptr
+const dictionary* couplingDict(const dictionary& ddaProperties)
+{
+    return ddaProperties.findDict("coupling", keyType::LITERAL);
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Selector  * * * * * * * * * * * * * * * //
+
+Foam::autoPtr<Foam::ddaFoam::bedCoupling>
+Foam::ddaFoam::bedCoupling::New(const fvMesh& mesh, const scalar nuFlow)
+{
+    IOobject io
+    (
+        "ddaProperties",
+        mesh.time().constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        Info<< "ddaPisoFoam: no constant/ddaProperties: flow only (pisoFoam)"
+            << nl << endl;
+        return nullptr;
+    }
+    const IOdictionary props(io);
+    const dictionary* dict = couplingDict(props);
+    if (!dict)
+    {
+        Info<< "ddaPisoFoam: constant/ddaProperties has no coupling"
+            << " dictionary: flow only (pisoFoam)" << nl << endl;
+        return nullptr;
+    }
+    if (!dict->get<Switch>("couple"))
+    {
+        Info<< "ddaPisoFoam: coupling { couple off; }: flow only (pisoFoam)"
+            << nl << endl;
+        return nullptr;
+    }
+    return autoPtr<bedCoupling>(new bedCoupling(mesh, nuFlow));
+}
+
+
+Foam::label Foam::ddaFoam::bedCoupling::readSubsteps(const dictionary& dict)
+{
+    ITstream& is = dict.lookupEntry("substeps", keyType::LITERAL).stream();
+    const token tok(is);
+    if (tok.isWord() && tok.wordToken() == "auto") return 0;
+    if (tok.isLabel() && tok.labelToken() >= 1) return tok.labelToken();
+    FatalIOErrorInFunction(is)
+        << "Entry 'substeps' must be 'auto' or an integer >= 1, found "
+        << tok << exit(FatalIOError);
+    return 0;
+}
+
+
+Foam::scalar Foam::ddaFoam::bedCoupling::validate
+(
+    const fvMesh& mesh,
+    const scalar nuFlow
+)
+{
+    const IOdictionary props
+    (
+        IOobject
+        (
+            "ddaProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    const dictionary& dict = props.subDict("coupling");
+
+    bedShear::findPatches(mesh, dict.get<wordRes>("bedPatches"), dict);
+
+    if (!props.found("fluid", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(props)
+            << "The coupling needs the fluid: fluid { rho ..; nu ..; }"
+            << exit(FatalIOError);
+    }
+    const dda::Fluid fluid = readFluid(props);
+    if (mag(nuFlow - fluid.nu) > 1e-9*fluid.nu)
+    {
+        FatalIOErrorInFunction(props)
+            << "fluid { nu " << fluid.nu << "; } differs from the flow's"
+            << " kinematic viscosity " << nuFlow
+            << " (constant/transportProperties)" << exit(FatalIOError);
+    }
+    readFluidForces(props);
+
+    if (dict.found("bedNormal", keyType::LITERAL))
+    {
+        const vector2D n = dict.get<vector2D>("bedNormal", keyType::LITERAL);
+        if (!(mag(n) > 0) || !std::isfinite(mag(n)))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'bedNormal' must be a non-zero vector (nx ny),"
+                << " found " << n << exit(FatalIOError);
+        }
+    }
+    getPositiveOrDefault
+    (
+        dict, "stepsPerContact", 20,
+        "energyConsistent sub-steps per contact time [-]"
+    );
+    if (dict.getOrDefault<label>("maxSubsteps", 1) < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'maxSubsteps' must be >= 1, found "
+            << dict.get<label>("maxSubsteps") << exit(FatalIOError);
+    }
+
+    const label n = readSubsteps(dict);
+    return n > 0 ? mesh.time().deltaTValue()/n : 0;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
+
+Foam::ddaFoam::bedCoupling::bedCoupling
+(
+    const fvMesh& mesh,
+    const scalar nuFlow
+)
+:
+    mesh_(mesh),
+    scene_(mesh.time(), validate(mesh, nuFlow)),
+    shear_
+    (
+        mesh,
+        scene_.dict().subDict("coupling").get<wordRes>("bedPatches"),
+        scene_.dict().subDict("coupling")
+    ),
+    exposure_(0, 1),
+    forces_(),
+    rule_(substepRule::automatic),
+    fixedSubsteps_(1),
+    stepsPerContact_(20),
+    maxSubsteps_(1000000),
+    anyFree_(false),
+    exposureCurrent_(false),
+    lastSubsteps_(0),
+    lastExit_(clock::now()),
+    tFlow_(0), tShear_(0), tMap_(0), tDda_(0),
+    sumFlow_(0), sumShear_(0), sumMap_(0), sumDda_(0),
+    nSteps_(0)
+{
+    readSettings(scene_.dict());
+    collectFaces();
+
+    for (const dda::Disc& d : scene_.world().discs)
+    {
+        anyFree_ = anyFree_ || !d.fixed;
+        x0_.push_back(d.x);
+        y0_.push_back(d.y);
+    }
+
+    Info<< "ddaPisoFoam: coupling on: " << scene_.world().discs.size()
+        << " discs (" << (anyFree_ ? "some free" : "all fixed: no DDA steps")
+        << "), bed patches";
+    for (const label patchi : shear_.patchIDs())
+    {
+        Info<< ' ' << mesh_.boundary()[patchi].name();
+    }
+    Info<< " (" << returnReduce(shear_.nFaces(), sumOp<label>()) << " faces)"
+        << ", bed normal (" << exposure_.nx() << ' ' << exposure_.ny() << ")"
+        << nl << endl;
+
+    if (Pstream::master())
+    {
+        const fileName dir =
+            mesh_.time().globalPath()/"postProcessing"/"ddaCoupling"
+           /mesh_.time().timeName();
+        mkDir(dir);
+        log_.reset(new OFstream(dir/"coupling.dat"));
+        log_().precision(15);
+        log_()
+            << "# time substeps exposedGrains loadedGrains meanBedShear"
+            << " maxBedShear maxUStar maxDisplacement flow_s shear_s"
+            << " mapping_s dda_s\n"
+            << "# shear [m^2/s^2] (kinematic), u* [m/s], displacement of a"
+            << " free disc since the start of the run [m]; wall-clock"
+            << " seconds of this step's parts\n";
+    }
+    lastExit_ = clock::now();
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::ddaFoam::bedCoupling::readSettings(const dictionary& props)
+{
+    const dictionary& dict = props.subDict("coupling");
+
+    // --- the fluid and its forces
+    if (!props.found("fluid", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(props)
+            << "The coupling needs the fluid: fluid { rho ..; nu ..; }"
+            << exit(FatalIOError);
+    }
+    const dda::Fluid fluid = readFluid(props);
+    try
+    {
+        forces_.reset
+        (
+            new dda::GrainFluidForces
+            (
+                fluid, readFluidForces(props), scene_.world().settings.shape
+            )
+        );
+    }
+    catch (const dda::Error& e)
+    {
+        FatalIOErrorInFunction(props) << e.what() << exit(FatalIOError);
+    }
+
+    // --- bed normal: default against gravity
+    // (+ 0.0: no "-0" in the messages)
+    vector2D n(-scene_.world().settings.gx + 0.0, -scene_.world().settings.gy + 0.0);
+    if (dict.found("bedNormal", keyType::LITERAL))
+    {
+        n = dict.get<vector2D>("bedNormal", keyType::LITERAL);
+    }
+    try
+    {
+        exposure_ = dda::Exposure(n.x(), n.y());
+    }
+    catch (const dda::Error& e)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'bedNormal': " << e.what() << exit(FatalIOError);
+    }
+
+    // --- sub-steps
+    fixedSubsteps_ = readSubsteps(dict);
+    rule_ = fixedSubsteps_ > 0 ? substepRule::fixed : substepRule::automatic;
+    fixedSubsteps_ = max(fixedSubsteps_, label(1));
+    stepsPerContact_ = getPositiveOrDefault
+    (
+        dict, "stepsPerContact", stepsPerContact_,
+        "energyConsistent sub-steps per contact time [-]"
+    );
+    maxSubsteps_ = dict.getOrDefault<label>("maxSubsteps", maxSubsteps_);
+    if (maxSubsteps_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'maxSubsteps' must be >= 1, found " << maxSubsteps_
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::ddaFoam::bedCoupling::collectFaces()
+{
+    const pointField& points = mesh_.points();
+    const vector t(exposure_.tx(), exposure_.ty(), 0);
+
+    DynamicList<scalar> s0, s1, area;
+    for (const label patchi : shear_.patchIDs())
+    {
+        const polyPatch& pp = mesh_.boundaryMesh()[patchi];
+        const scalarField& magSf = mesh_.magSf().boundaryField()[patchi];
+        forAll(pp, facei)
+        {
+            scalar lo = GREAT, hi = -GREAT;
+            for (const label pointi : pp[facei])
+            {
+                const scalar s = points[pointi] & t;
+                lo = min(lo, s);
+                hi = max(hi, s);
+            }
+            s0.append(lo);
+            s1.append(hi);
+            area.append(magSf[facei]);
+        }
+    }
+    faceS0_.transfer(s0);
+    faceS1_.transfer(s1);
+    faceArea_.transfer(area);
+}
+
+
+Foam::label Foam::ddaFoam::bedCoupling::substeps(scalar deltaT) const
+{
+    if (rule_ == substepRule::fixed)
+    {
+        const auto* expl =
+            dynamic_cast<const dda::ExplicitIntegrator*>(&scene_.integrator());
+        if (expl && deltaT/fixedSubsteps_ > expl->stableStep(scene_.world()))
+        {
+            FatalErrorInFunction
+                << "coupling { substeps " << fixedSubsteps_ << "; }: the DDA"
+                << " step deltaT/substeps = " << deltaT/fixedSubsteps_
+                << " is above the explicit integrator's stable step "
+                << expl->stableStep(scene_.world())
+                << "; use 'substeps auto;'" << exit(FatalError);
+        }
+        return fixedSubsteps_;
+    }
+
+    // automatic: explicit from its own stable step, energyConsistent from
+    // the contact time
+    const dda::World& world = scene_.world();
+    scalar h = GREAT;
+    if
+    (
+        const auto* expl =
+            dynamic_cast<const dda::ExplicitIntegrator*>(&scene_.integrator())
+    )
+    {
+        h = expl->stableStep(world);
+    }
+    else if (world.smallestFreeMass > 0)
+    {
+        const scalar mEff = 0.5*world.smallestFreeMass;
+        const scalar tc =
+            constant::mathematical::pi*std::sqrt(mEff/world.settings.contact.kn);
+        h = tc/stepsPerContact_;
+    }
+    if (!(h > 0) || !std::isfinite(h)) return 1;
+
+    const double ratio = deltaT/h;
+    if (ratio > double(maxSubsteps_))
+    {
+        FatalErrorInFunction
+            << "The fluid step " << deltaT << " needs "
+            << ratio << " DDA sub-steps of at most " << h
+            << ", more than coupling { maxSubsteps " << maxSubsteps_
+            << "; }. Lower deltaT, soften kn, or raise maxSubsteps."
+            << exit(FatalError);
+    }
+    label n = max(label(1), label(std::ceil(ratio)));
+    if (deltaT/n > h) ++n;     // round-off at an exact ratio
+    return n;
+}
+
+
+void Foam::ddaFoam::bedCoupling::map()
+{
+    const std::vector<dda::Disc>& discs = scene_.world().discs;
+    const label nDiscs = label(discs.size());
+
+    if (!exposureCurrent_ || anyFree_)
+    {
+        exposure_.update(discs);
+        exposureCurrent_ = true;
+    }
+
+    // --- this rank's faces, then the sum over the ranks
+    List<scalar> sums(4*nDiscs, Zero);
+    {
+        std::vector<double> local(4*nDiscs, 0.0);
+        label facei = 0;
+        for (const label patchi : shear_.patchIDs())
+        {
+            const vectorField& tau = shear_.field().boundaryField()[patchi];
+            forAll(tau, i)
+            {
+                dda::addBedFace
+                (
+                    exposure_, faceS0_[facei], faceS1_[facei],
+                    faceArea_[facei], tau[i].x(), tau[i].y(), tau[i].z(),
+                    local
+                );
+                ++facei;
+            }
+        }
+        forAll(sums, k) sums[k] = local[k];
+    }
+    Pstream::listCombineGather(sums, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sums);
+
+    // --- the grains and their flow
+    grains_.clear();
+    tau_.clear();
+    for (label i = 0; i < nDiscs; ++i)
+    {
+        const scalar w = sums[4*i];
+        if (!(w > 0)) continue;
+        const vector tau(sums[4*i + 1]/w, sums[4*i + 2]/w, sums[4*i + 3]/w);
+        const scalar along = -(tau.x()*exposure_.tx() + tau.y()*exposure_.ty());
+        dda::ExposedGrain g;
+        g.disc = std::size_t(i);
+        g.uStar = std::sqrt(mag(tau));
+        const scalar sign = along < 0 ? -1 : 1;
+        g.flowX = sign*exposure_.tx();
+        g.flowY = sign*exposure_.ty();
+        g.normalX = exposure_.nx();
+        g.normalY = exposure_.ny();
+        grains_.push_back(g);
+        tau_.push_back(tau.x());
+        tau_.push_back(tau.y());
+        tau_.push_back(tau.z());
+    }
+
+    // --- loads: zero everywhere, then on the exposed grains
+    dda::World& world = scene_.world();
+    for (dda::Disc& d : world.discs)
+    {
+        d.extFx = 0;
+        d.extFy = 0;
+        d.extTorque = 0;
+    }
+    try
+    {
+        loads_ = forces_->apply(world, grains_);
+    }
+    catch (const dda::Error& e)
+    {
+        FatalErrorInFunction
+            << "Fluid forces at time " << mesh_.time().timeName() << ": "
+            << e.what() << exit(FatalError);
+    }
+}
+
+
+void Foam::ddaFoam::bedCoupling::writeGrainForces() const
+{
+    if (!Pstream::master()) return;
+    const fileName file =
+        mesh_.time().globalPath()/mesh_.time().timeName()/"grainForces.csv";
+    mkDir(file.path());
+    OFstream os(file);
+    os  << "id,x,y,exposedWidth,tauX,tauY,tauZ,uStar,drag,lift,Fx,Fy\n";
+    const std::vector<dda::Disc>& discs = scene_.world().discs;
+    char buf[512];
+    for (std::size_t k = 0; k < grains_.size(); ++k)
+    {
+        const std::size_t i = grains_[k].disc;
+        const dda::GrainLoad& l = loads_[k];
+        std::snprintf
+        (
+            buf, sizeof(buf),
+            "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+            i, discs[i].x, discs[i].y, exposure_.exposedWidth()[i],
+            tau_[3*k], tau_[3*k + 1], tau_[3*k + 2], grains_[k].uStar,
+            l.drag, l.lift, l.fx, l.fy
+        );
+        os  << buf;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
+
+void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
+{
+    const Time& runTime = mesh_.time();
+    auto seconds = [](clock::time_point a, clock::time_point b)
+    {
+        return std::chrono::duration<scalar>(b - a).count();
+    };
+    const clock::time_point t0 = clock::now();
+
+    // 1. shear
+    shear_.update(devReff);
+    const clock::time_point t1 = clock::now();
+
+    // 2.-4. exposure, mapping (with the reduction), forces
+    map();
+    const clock::time_point t2 = clock::now();
+
+    // 5. DDA sub-steps to the fluid's new time
+    const scalar deltaT = runTime.deltaTValue();
+    lastSubsteps_ = 0;
+    if (anyFree_)
+    {
+        lastSubsteps_ = substeps(deltaT);
+        scene_.advance(deltaT, lastSubsteps_);
+    }
+    scene_.world().time = runTime.value();
+    const clock::time_point t3 = clock::now();
+
+    tFlow_ = seconds(lastExit_, t0);
+    tShear_ = seconds(t0, t1);
+    tMap_ = seconds(t1, t2);
+    tDda_ = seconds(t2, t3);
+    if (nSteps_ > 0)        // the first flow step includes the set-up
+    {
+        sumFlow_ += tFlow_; sumShear_ += tShear_;
+        sumMap_ += tMap_; sumDda_ += tDda_;
+    }
+    ++nSteps_;
+
+    if (log_.valid())
+    {
+        scalar meanTau = 0, maxTau = 0, maxU = 0;
+        shear_.stats(meanTau, maxTau);
+        for (const dda::ExposedGrain& g : grains_) maxU = max(maxU, g.uStar);
+        scalar maxDisp = 0;
+        const std::vector<dda::Disc>& discs = scene_.world().discs;
+        for (std::size_t i = 0; i < discs.size(); ++i)
+        {
+            if (discs[i].fixed) continue;
+            maxDisp = max(maxDisp, std::hypot(discs[i].x - x0_[i], discs[i].y - y0_[i]));
+        }
+        log_()
+            << runTime.value() << ' ' << lastSubsteps_ << ' '
+            << exposure_.nExposed() << ' ' << label(grains_.size()) << ' '
+            << meanTau << ' ' << maxTau << ' ' << maxU << ' ' << maxDisp << ' '
+            << tFlow_ << ' ' << tShear_ << ' ' << tMap_ << ' ' << tDda_ << '\n';
+    }
+    else
+    {
+        scalar meanTau = 0, maxTau = 0;
+        shear_.stats(meanTau, maxTau);   // collective: every rank takes part
+    }
+
+    if (lastSubsteps_ > 0)
+    {
+        Info<< "DDA: " << lastSubsteps_ << " sub-steps of "
+            << deltaT/lastSubsteps_ << " s, " << grains_.size()
+            << " grains loaded" << endl;
+    }
+    lastExit_ = clock::now();
+}
+
+
+void Foam::ddaFoam::bedCoupling::write()
+{
+    scene_.write();
+    writeGrainForces();
+    if (log_.valid()) log_().flush();
+}
+
+
+void Foam::ddaFoam::bedCoupling::summary() const
+{
+    if (anyFree_) scene_.summary();
+    const label n = max(nSteps_ - 1, label(1));
+    const scalar coupling = sumShear_ + sumMap_ + sumDda_;
+    Info<< nl << "ddaPisoFoam: mean wall-clock per fluid step over "
+        << nSteps_ - 1 << " steps (master):" << nl
+        << "    flow (PISO, turbulence) " << 1e3*sumFlow_/n << " ms" << nl
+        << "    coupling " << 1e3*coupling/n << " ms: shear "
+        << 1e3*sumShear_/n << ", exposure+mapping+reduction "
+        << 1e3*sumMap_/n << ", DDA sub-steps " << 1e3*sumDda_/n << nl
+        << "    coupling/flow " << (sumFlow_ > 0 ? coupling/sumFlow_ : 0)
+        << endl;
+}
+
+
+// ************************************************************************* //

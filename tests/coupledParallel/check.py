@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""Serial against 2-rank run of the same coupled case: the loose grain's
+trajectory (discs.csv at every write time, coupling.dat every step), its
+loads (grainForces.csv) and the bed shear (reconstructed) agree to
+round-off. The two runs differ only in the order of floating-point sums
+(the per-disc reduction, the parallel linear solvers, converged to 1e-14):
+the tolerances are 1e-9 of the grain size and 1e-9 of the loads."""
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from foamio import patch_values, read_csv  # noqa: E402
+
+serial, parallel, latest = sys.argv[1], sys.argv[2], sys.argv[3]
+d = 2e-4
+failed = 0
+
+
+def check(name, ok, detail):
+    global failed
+    print(("PASS " if ok else "FAIL ") + name + ": " + detail)
+    failed += 0 if ok else 1
+
+
+def rows(case):
+    return [[float(v) for v in l.split()] for l in
+            open(os.path.join(case, "postProcessing", "ddaCoupling", "0", "coupling.dat")) if not l.startswith("#")]
+
+
+s, p = rows(serial), rows(parallel)
+moved = s[-1][7]
+check("grainMoves", 0.5 * d < moved < 5 * d, f"loose grain displaced {moved / d:.3g} d by t = {s[-1][0]:g} s")
+check("sameSteps", len(s) == len(p) and all(a[1] == b[1] for a, b in zip(s, p)),
+      f"{len(s)} and {len(p)} fluid steps, same sub-step counts")
+eDisp = max(abs(a[7] - b[7]) for a, b in zip(s, p)) / d
+eU = max(abs(a[6] - b[6]) for a, b in zip(s, p)) / max(a[6] for a in s)
+check("sameTrajectoryEveryStep", eDisp < 1e-9 and eU < 1e-9,
+      f"max |displacement difference| {eDisp:.1e} d, max u* difference {eU:.1e} of the largest u*")
+for t in ("0.025", latest):
+    ds_, dp = read_csv(os.path.join(serial, t, "discs.csv")), read_csv(os.path.join(parallel, t, "discs.csv"))
+    e = max(max(abs(a[k] - b[k]) for k in ("x", "y")) for a, b in zip(ds_, dp)) / d
+    ev = max(max(abs(a["vx"] - b["vx"]), abs(a["vy"] - b["vy"]), abs(a["omega"] - b["omega"]) * 0.5 * d) for a, b in zip(ds_, dp))
+    vScale = max(max(abs(a["vx"]), abs(a["vy"])) for a in ds_) or 1.0
+    check(f"sameDiscs_t{t}", len(ds_) == len(dp) == 11 and e < 1e-9 and ev < 1e-9 * vScale,
+          f"max |x difference| {e:.1e} d, max velocity difference {ev / vScale:.1e} of {vScale:.3g} m/s")
+gs, gp = read_csv(os.path.join(serial, latest, "grainForces.csv")), read_csv(os.path.join(parallel, latest, "grainForces.csv"))
+eF = max(max(abs(a[k] - b[k]) for k in ("Fx", "Fy")) / max(abs(a["Fx"]), 1e-300) for a, b in zip(gs, gp))
+check("sameGrainLoads", len(gs) == len(gp) and eF < 1e-9, f"{len(gs)} loaded grains, max rel load difference {eF:.1e}")
+ts = patch_values(os.path.join(serial, latest, "wallShearStress"), "bed", 40)
+tp = patch_values(os.path.join(parallel, latest, "wallShearStress"), "bed", 40)
+eT = max(abs(a[0] - b[0]) for a, b in zip(ts, tp)) / max(abs(a[0]) for a in ts)
+check("sameBedShear", eT < 1e-10, f"max rel difference of the reconstructed bed shear {eT:.1e}")
+check("ranMpi", os.path.isdir(os.path.join(parallel, "processor1")) and
+      not os.path.exists(os.path.join(parallel, "processor0", latest, "discs.csv")),
+      "2 ranks; discs written once, into the case folder")
+sys.exit(1 if failed else 0)
