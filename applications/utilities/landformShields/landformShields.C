@@ -1,0 +1,473 @@
+/*---------------------------------------------------------------------------*\
+  ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
+-------------------------------------------------------------------------------
+Application
+    landformShields
+
+Group
+    grpDdaFoamUtilities
+
+Description
+    The Shields diagram of a triangular bedform (paper 7.2, Figs. 6 and 7;
+    physics.md "Bedforms"; issue 6) under a PRESCRIBED bed shear (no CFD):
+    for every side angle alpha and grain size d, a heap of nBase base grains
+    (dda/Landform.hpp) is built, settled, and its threshold friction velocity
+    u*_0 is found by bisection on the sediment-flux criterion of
+    dda/LandformThreshold.hpp (which documents the shear model, the flux
+    q* = N d^2/(T L sqrt((s-1) g d)) and its threshold). The flat-bed
+    single-grain curve (Ling's rolling limit, dda/LingCriterion.hpp) and the
+    Paphitis (2001) fit are written next to it.
+
+    Reads constant/ddaProperties (particleShape, gravity, fluid, discs.rho,
+    contact: mu, kt/kn, normalDamping; integrator; fluidForces) and
+    system/landformShieldsDict:
+    \verbatim
+    alpha       (10 15 20 25);      // side angles [deg], each < atan(mu)
+    d           (1e-4 1e-3);        // grain sizes [m], or dMin/dMax/nD
+    nBase       61;                 // base grains of every heap
+    fixedBase   yes;
+    relativeWidth 0.05;             // bisection: (theta_hi - theta_lo)/theta
+    maxRuns     60;                 // runs per point at most
+    nThreads    2;                  // points computed concurrently
+    // the threshold search (landformDictionaries.H): knScaled, settleTime,
+    // restTime, settleDamping, settleViscousRate, rampTime, window,
+    // shear { profile; speedUp; leeFactor; ... }, flux { leaveFraction;
+    // threshold; }
+    snapshots                       // optional: Fig. 7 analogue
+    {
+        alpha       20;             // one of the sweep's points
+        d           1e-3;
+        instants    8;              // snapshots over the run
+        uStarFactor 1.05;           // run at this x u*_hi of the bracket
+    }
+    \endverbatim
+
+    Output (postProcessing/landformShields/<startTime>/):
+        landformShields.dat  '#' header naming the columns, then one row per
+                             (alpha, d), alpha outer, d increasing:
+            alpha d Re_star theta theta_lo theta_hi uStar uStar_lo uStar_hi
+            theta_flat Re_star_flat theta_flat_at_Re theta_paphitis_at_Re
+            theta_max discs rows exposed runs left qStar
+            first_x first_zeta first_upstream first_upwards first_rolling
+            first_lifted frac_upstream frac_upwards frac_rolling frac_lifted
+            rest_displacement rest_speed cpu_s
+          alpha [deg]; d [m]; theta = (theta_lo + theta_hi)/2 with u*_0 (the
+          upstream u*); Re_star = u*_0 d/nu; theta_flat, Re_star_flat: Ling's
+          flat-bed rolling limit for the same d; theta_flat_at_Re: Ling's
+          rolling limit at the landform's Re_star; theta_paphitis_at_Re the
+          Paphitis fit there; theta_max the Shields number of the largest
+          u* on the heap (the crest's, crestSpeedUp); exposed: exposed free grains; left, qStar: the
+          run at u*_hi; first_*: the first grain to leave its place in that
+          run (x [d] from the crest, zeta its height 0 toe .. 1 crest, 1/0
+          flags), frac_*: fractions of all grains that left in it;
+          rest_displacement [d], rest_speed [m/s]: residual motion of the
+          settled heap over the no-flow rest window; cpu_s of the point.
+        flatBed.dat          Re_star theta_ling_rolling theta_paphitis, for
+                             the plot's flat-bed curves
+        snapshots/alpha<A>_d<D>/discs_<k>.vtk, discs.vtk.series (ParaView;
+            point data displacement [d]), snapshot_<k>.csv (x y d
+            displacement_over_d fixed), departures.csv
+
+Usage
+    landformShields [-case dir]
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
+#include "OSspecific.H"
+#include "scalarList.H"
+#include "Switch.H"
+
+#include "ddaDictionaries.H"
+#include "ddaSceneDictionaries.H"
+#include "landformDictionaries.H"
+
+#include "dda/Error.hpp"
+#include "dda/LandformThreshold.hpp"
+#include "dda/LingCriterion.hpp"
+#include "dda/ShieldsCurves.hpp"
+#include "dda/VtkWriter.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+constexpr double pi = 3.14159265358979323846;
+
+struct Point
+{
+    double alphaDeg = 0, d = 0;
+    dda::LandformSearch search;
+    dda::CriticalShear flat{};
+    double thetaFlatAtRe = 0, paphitisAtRe = 0;
+    std::size_t discs = 0;
+    int rows = 0;
+    dda::SettleReport rest;
+    double cpu = 0;
+    double shearMax = 1;
+    std::string error;
+};
+
+std::string fmt(const char* f, double x)
+{
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), f, x);
+    return buf;
+}
+
+//- Legacy VTK of the discs with their displacement [d]
+void writeSnapshotVtk
+(
+    const std::string& path,
+    const dda::World& world,
+    const std::vector<double>& displacement
+)
+{
+    std::ofstream os(path);
+    if (!os) throw dda::Error("cannot write " + path);
+    const std::size_t n = world.discs.size();
+    os << "# vtk DataFile Version 3.0\nlandform snapshot, t = " << world.time
+       << "\nASCII\nDATASET POLYDATA\nPOINTS " << n << " double\n";
+    os.precision(10);
+    for (const dda::Disc& d : world.discs) os << d.x << ' ' << d.y << " 0\n";
+    os << "VERTICES " << n << ' ' << 2*n << '\n';
+    for (std::size_t i = 0; i < n; ++i) os << "1 " << i << '\n';
+    os << "POINT_DATA " << n << "\nSCALARS radius double 1\nLOOKUP_TABLE default\n";
+    for (const dda::Disc& d : world.discs) os << d.radius() << '\n';
+    os << "SCALARS displacement double 1\nLOOKUP_TABLE default\n";
+    for (std::size_t i = 0; i < n; ++i) os << displacement[i]/world.discs[i].d << '\n';
+    os << "SCALARS fixed int 1\nLOOKUP_TABLE default\n";
+    for (const dda::Disc& d : world.discs) os << (d.fixed ? 1 : 0) << '\n';
+    os << "VECTORS velocity double\n";
+    for (const dda::Disc& d : world.discs) os << d.vx << ' ' << d.vy << " 0\n";
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Threshold Shields number of triangular bedforms under a prescribed"
+        " bed shear, by bisection on a sediment-flux criterion, for the side"
+        " angles and grain sizes of system/landformShieldsDict; writes"
+        " postProcessing/landformShields/<time>/landformShields.dat"
+    );
+    argList::noParallel();
+    argList::noFunctionObjects();
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    IOdictionary ddaProperties
+    (
+        IOobject
+        (
+            "ddaProperties", runTime.constant(), runTime,
+            IOobject::MUST_READ, IOobject::NO_WRITE
+        )
+    );
+    IOdictionary dict
+    (
+        IOobject
+        (
+            "landformShieldsDict", runTime.system(), runTime,
+            IOobject::MUST_READ, IOobject::NO_WRITE
+        )
+    );
+
+    // --- input, all checked before anything is computed ---------------------
+    dda::LandformThresholdSettings s;
+    s.shape = ddaFoam::readParticleShape(ddaProperties);
+    const vector2D gravity = ddaFoam::readGravity(ddaProperties);
+    s.g = mag(gravity);
+    s.fluid = ddaFoam::readFluid(ddaProperties);
+    s.rhoS = ddaFoam::readGrainDensity(ddaProperties);
+    s.forces = ddaFoam::readFluidForces(ddaProperties);
+    s.contact = ddaFoam::readContactSettings(ddaProperties);
+    {
+        const ddaFoam::integratorSettings integ = ddaFoam::readIntegrator(ddaProperties);
+        s.integrator = integ.name;
+        s.explicitSettings = integ.explicitSettings;
+        s.implicitSettings = integ.implicitSettings;
+    }
+    if (!(s.rhoS > s.fluid.rho))
+    {
+        FatalIOErrorInFunction(ddaProperties)
+            << "The grain density " << s.rhoS << " kg/m^3 must exceed the"
+            << " fluid's " << s.fluid.rho << " kg/m^3" << nl << exit(FatalIOError);
+    }
+    ddaFoam::readLandformThreshold(dict, s);
+
+    const scalarList alphas(dict.get<scalarList>("alpha", keyType::LITERAL));
+    if (alphas.empty())
+    {
+        FatalIOErrorInFunction(ddaFoam::entryStream(dict, "alpha"))
+            << "Entry 'alpha' (side angles [deg]) is empty" << nl
+            << exit(FatalIOError);
+    }
+    for (const scalar a : alphas) ddaFoam::checkLandformAngle(dict, a, s.contact);
+    const scalarList sizes = ddaFoam::readGrainSizes(dict);
+    const label nBase = ddaFoam::getLabelOrDefault(dict, "nBase", 61, 2, "base grains");
+    const bool fixedBase = dict.getOrDefault<Switch>("fixedBase", true);
+    const scalar relativeWidth = ddaFoam::getPositiveOrDefault
+        (dict, "relativeWidth", 0.05, "bisection width [-]");
+    const label maxRuns = ddaFoam::getLabelOrDefault(dict, "maxRuns", 60, 2, "runs");
+    const label nThreads = ddaFoam::getLabelOrDefault(dict, "nThreads", 1, 1, "threads");
+
+    const dictionary* snapDict = dict.findDict("snapshots", keyType::LITERAL);
+    scalar snapAlpha = 0, snapD = 0, snapFactor = 1;
+    label snapInstants = 0;
+    if (snapDict)
+    {
+        snapAlpha = snapDict->get<scalar>("alpha", keyType::LITERAL);
+        snapD = ddaFoam::getPositive(*snapDict, "d", "grain size [m]");
+        snapInstants = ddaFoam::getLabelOrDefault(*snapDict, "instants", 8, 2, "snapshots");
+        snapFactor = ddaFoam::getPositiveOrDefault
+            (*snapDict, "uStarFactor", 1.05, "u* of the run / u*_hi");
+        ddaFoam::checkLandformAngle(*snapDict, snapAlpha, s.contact);
+    }
+
+    const scalar sRatio = s.rhoS/s.fluid.rho;
+    Info<< "Landform Shields diagram, prescribed shear" << nl
+        << "    alpha       " << alphas << " deg" << nl
+        << "    d           " << sizes << " m" << nl
+        << "    heap        nBase " << nBase << ", base "
+        << (fixedBase ? "fixed" : "free on a floor") << nl
+        << "    material    s = " << sRatio << ", mu " << s.contact.mu
+        << " (friction angle " << std::atan(s.contact.mu)*180/pi << " deg), kt/kn "
+        << s.contact.kt/s.contact.kn << ", normalDamping " << s.contact.normalDamping
+        << ", knScaled " << s.knScaled << nl
+        << "    shear       " << dda::toString(s.shear.profile)
+        << " (speedUp " << s.shear.speedUp << "), leeFactor " << s.shear.leeFactor
+        << nl
+        << "    flux        leaves its place beyond " << s.leaveFraction
+        << " d; threshold q* = " << s.fluxThreshold << nl
+        << "    runs        settle " << s.settleTime << " + rest " << s.restTime
+        << " t_g; ramp " << s.rampTime << " + window " << s.window << " t_g" << nl
+        << "    bisection   relativeWidth " << relativeWidth << ", " << nThreads
+        << " thread(s)" << nl << endl;
+
+    // --- the sweep ---------------------------------------------------------------
+    std::vector<Point> points;
+    for (const scalar a : alphas)
+        for (const scalar d : sizes)
+        {
+            Point p;
+            p.alphaDeg = a;
+            p.d = d;
+            points.push_back(p);
+        }
+
+    std::mutex printMutex;
+    std::atomic<std::size_t> next(0);
+    const auto work = [&]()
+    {
+        for (std::size_t k = next++; k < points.size(); k = next++)
+        {
+            Point& p = points[k];
+            const auto t0 = std::chrono::steady_clock::now();
+            try
+            {
+                dda::LandformGeometry g;
+                g.alpha = p.alphaDeg*pi/180;
+                g.d = p.d;
+                g.nBase = int(nBase);
+                g.fixedBase = fixedBase;
+                g.rho = s.rhoS;
+                const dda::LandformThreshold lt(s, g);
+                p.discs = lt.heap().discs.size();
+                p.rows = lt.heap().rows;
+                p.rest = lt.restReport();
+                p.shearMax = lt.largestShearFactor();
+                dda::LingCriterionSettings ling;
+                p.flat = dda::lingCriticalShear
+                    (dda::ThresholdLimit::rolling, p.d, s.rhoS, s.g, s.fluid, s.forces, ling);
+                p.search = lt.bisection(relativeWidth, p.flat.uStar, int(maxRuns));
+                const double Re = lt.ReStar(p.search.uStar);
+                p.thetaFlatAtRe = dda::lingThetaAtReStar(dda::ThresholdLimit::rolling, Re, s.forces);
+                p.paphitisAtRe = dda::paphitisTheta(Re);
+            }
+            catch (const std::exception& e)
+            {
+                p.error = e.what();
+            }
+            p.cpu = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            std::lock_guard<std::mutex> lock(printMutex);
+            if (p.error.empty())
+                std::printf("    alpha %5.1f d %-9.3g %6zu discs: theta %.4f [%.4f %.4f],"
+                            " flat %.4f, %d runs, %.1f s\n", p.alphaDeg, p.d, p.discs,
+                            p.search.theta, p.search.thetaLo, p.search.thetaHi,
+                            p.flat.theta, p.search.runs, p.cpu);
+            else
+                std::printf("    alpha %5.1f d %-9.3g failed: %s\n", p.alphaDeg, p.d,
+                            p.error.c_str());
+            std::fflush(stdout);
+        }
+    };
+    {
+        std::vector<std::thread> pool;
+        for (label t = 0; t < nThreads; ++t) pool.emplace_back(work);
+        for (std::thread& t : pool) t.join();
+    }
+    for (const Point& p : points)
+    {
+        if (!p.error.empty())
+        {
+            FatalErrorInFunction
+                << "alpha " << p.alphaDeg << " deg, d " << p.d << " m: " << p.error
+                << nl << exit(FatalError);
+        }
+    }
+
+    // --- output ------------------------------------------------------------------
+    const fileName outDir =
+        runTime.globalPath()/"postProcessing"/"landformShields"/runTime.timeName();
+    mkDir(outDir);
+    {
+        OFstream os(outDir/"landformShields.dat");
+        os  << "# alpha d Re_star theta theta_lo theta_hi uStar uStar_lo uStar_hi"
+            << " theta_flat Re_star_flat theta_flat_at_Re theta_paphitis_at_Re theta_max"
+            << " discs rows exposed runs left qStar"
+            << " first_x first_zeta first_upstream first_upwards first_rolling"
+            << " first_lifted frac_upstream frac_upwards frac_rolling frac_lifted"
+            << " rest_displacement rest_speed cpu_s" << nl;
+        os  << "# nBase " << nBase << " fixedBase " << (fixedBase ? 1 : 0)
+            << " shear " << dda::toString(s.shear.profile) << " speedUp "
+            << s.shear.speedUp << " leeFactor " << s.shear.leeFactor
+            << " leaveFraction " << s.leaveFraction << " fluxThreshold "
+            << s.fluxThreshold << " mu " << s.contact.mu << " knScaled " << s.knScaled
+            << " window " << s.window << " rampTime " << s.rampTime << nl;
+        for (const Point& p : points)
+        {
+            const dda::LandformSearch& r = p.search;
+            const dda::LandformRun& hi = r.atHi;
+            const double nu = s.fluid.nu;
+            int up = 0, upw = 0, roll = 0, lift = 0;
+            for (const dda::Departure& dep : hi.departures)
+            {
+                up += dep.upstreamFace(); upw += dep.upwards();
+                roll += dep.rolling(p.d); lift += dep.lifted;
+            }
+            const double nDep = std::max<std::size_t>(1, hi.departures.size());
+            dda::Departure first;
+            if (!hi.departures.empty()) first = hi.departures.front();
+            os  << p.alphaDeg << ' ' << p.d << ' ' << r.uStar*p.d/nu << ' '
+                << r.theta << ' ' << r.thetaLo << ' ' << r.thetaHi << ' '
+                << r.uStar << ' ' << r.uStarLo << ' ' << r.uStarHi << ' '
+                << p.flat.theta << ' ' << p.flat.ReStar << ' ' << p.thetaFlatAtRe << ' '
+                << p.paphitisAtRe << ' ' << r.theta*p.shearMax*p.shearMax << ' '
+                << label(p.discs) << ' ' << p.rows << ' '
+                << hi.exposed << ' ' << r.runs << ' ' << hi.left << ' ' << hi.qStar << ' '
+                << first.x0/p.d << ' ' << first.zeta << ' ' << int(first.upstreamFace())
+                << ' ' << int(first.upwards()) << ' ' << int(first.rolling(p.d)) << ' '
+                << int(first.lifted) << ' ' << up/nDep << ' ' << upw/nDep << ' '
+                << roll/nDep << ' ' << lift/nDep << ' ' << p.rest.largestDisplacement
+                << ' ' << p.rest.largestSpeed << ' ' << p.cpu << nl;
+        }
+    }
+    {
+        OFstream os(outDir/"flatBed.dat");
+        os  << "# Re_star theta_ling_rolling theta_paphitis" << nl;
+        for (int k = 0; k <= 200; ++k)
+        {
+            const double Re = std::pow(10.0, -2.0 + 6.0*k/200.0);
+            os  << Re << ' '
+                << dda::lingThetaAtReStar(dda::ThresholdLimit::rolling, Re, s.forces)
+                << ' ' << dda::paphitisTheta(Re) << nl;
+        }
+    }
+    Info<< nl << "Wrote " << (outDir/"landformShields.dat") << nl;
+
+    // --- snapshots (Fig. 7 analogue) ------------------------------------------------
+    if (snapDict)
+    {
+        const Point* match = nullptr;
+        for (const Point& p : points)
+            if (std::abs(p.alphaDeg - snapAlpha) < 1e-9
+             && std::abs(p.d - snapD) < 1e-9*snapD) match = &p;
+        dda::LandformGeometry g;
+        g.alpha = snapAlpha*pi/180;
+        g.d = snapD;
+        g.nBase = int(nBase);
+        g.fixedBase = fixedBase;
+        g.rho = s.rhoS;
+        try
+        {
+            const dda::LandformThreshold lt(s, g);
+            dda::LandformSearch search;
+            if (match) search = match->search;
+            else
+            {
+                const dda::CriticalShear flat = dda::lingCriticalShear
+                    (dda::ThresholdLimit::rolling, snapD, s.rhoS, s.g, s.fluid, s.forces);
+                search = lt.bisection(relativeWidth, flat.uStar, int(maxRuns));
+            }
+            const double uStar = snapFactor*search.uStarHi;
+            const std::string tag = "alpha" + fmt("%g", snapAlpha) + "_d" + fmt("%g", snapD);
+            const fileName dir = outDir/"snapshots"/tag;
+            mkDir(dir);
+            std::vector<dda::SeriesEntry> series;
+            int k = 0;
+            const long interval = std::max(1L, lt.stepsPerRun()/snapInstants);
+            const auto observer = [&](const dda::World& w, double t, const std::vector<double>& disp)
+            {
+                const std::string name = "discs_" + std::to_string(k) + ".vtk";
+                writeSnapshotVtk(dir/name, w, disp);
+                series.push_back({name, t});
+                std::ofstream csv(dir/("snapshot_" + std::to_string(k) + ".csv"));
+                csv << "# t = " << t << " s = " << t/lt.grainTime() << " t_g; u*_0 = "
+                    << uStar << " m/s, theta = " << lt.theta(uStar) << "\nx,y,d,displacement_over_d,fixed\n";
+                csv.precision(10);
+                for (std::size_t i = 0; i < w.discs.size(); ++i)
+                    csv << w.discs[i].x << ',' << w.discs[i].y << ',' << w.discs[i].d << ','
+                        << disp[i]/w.discs[i].d << ',' << (w.discs[i].fixed ? 1 : 0) << '\n';
+                ++k;
+            };
+            const dda::LandformRun run = lt.run(uStar, observer, interval, false);
+            dda::writeVtkSeries(dir/"discs.vtk.series", series);
+            std::ofstream dep(dir/"departures.csv");
+            dep << "disc,time,time_over_tg,x0_over_d,y0_over_d,zeta,dx_over_d,dy_over_d,"
+                   "rotation,upstream,upwards,rolling,lifted\n";
+            for (const dda::Departure& d : run.departures)
+                dep << d.disc << ',' << d.time << ',' << d.time/lt.grainTime() << ','
+                    << d.x0/snapD << ',' << d.y0/snapD << ',' << d.zeta << ','
+                    << d.dx/snapD << ',' << d.dy/snapD << ',' << d.rotation << ','
+                    << d.upstreamFace() << ',' << d.upwards() << ',' << d.rolling(snapD)
+                    << ',' << d.lifted << '\n';
+            Info<< "Snapshots: alpha " << snapAlpha << " deg, d " << snapD << " m, u*_0 "
+                << uStar << " m/s (theta " << lt.theta(uStar) << ", " << snapFactor
+                << " x u*_hi): " << run.left << " grains left their place in "
+                << run.time/lt.grainTime() << " t_g; " << series.size()
+                << " snapshots in " << dir << nl;
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction << "snapshots: " << e.what() << nl << exit(FatalError);
+        }
+    }
+
+    Info<< nl << "End" << nl << endl;
+    return 0;
+}
+
+// ************************************************************************* //

@@ -1,0 +1,203 @@
+/*---------------------------------------------------------------------------*\
+  ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
+\*---------------------------------------------------------------------------*/
+
+#include "landformDictionaries.H"
+#include "ddaDictionaries.H"
+#include "Switch.H"
+
+#include <cmath>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+constexpr double pi = 3.14159265358979323846;
+}
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::ddaFoam::getNonNegativeOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const char* what
+)
+{
+    if (!dict.found(key, keyType::LITERAL)) return deflt;
+    const scalar value = dict.get<scalar>(key, keyType::LITERAL);
+    if (!(value >= 0) || !std::isfinite(value))
+    {
+        FatalIOErrorInFunction(entryStream(dict, key))
+            << "Entry '" << key << "' (" << what
+            << ") must be a finite number >= 0, found: "
+            << key << ' ' << value << ';' << nl
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+Foam::label Foam::ddaFoam::getLabelOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const label lowest,
+    const char* what
+)
+{
+    if (!dict.found(key, keyType::LITERAL)) return deflt;
+    const label value = dict.get<label>(key, keyType::LITERAL);
+    if (value < lowest)
+    {
+        FatalIOErrorInFunction(entryStream(dict, key))
+            << "Entry '" << key << "' (" << what << ") must be >= " << lowest
+            << ", found: " << key << ' ' << value << ';' << nl
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+void Foam::ddaFoam::checkLandformAngle
+(
+    const dictionary& dict,
+    const scalar alphaDeg,
+    const dda::ContactSettings& contact
+)
+{
+    if (!(alphaDeg > 0) || !(alphaDeg <= 60) || !std::isfinite(alphaDeg))
+    {
+        FatalIOErrorInFunction(entryStream(dict, "alpha"))
+            << "Entry 'alpha' (side angle of the landform [deg]) must be in"
+            << " (0, 60] (the densest packing has 60-degree faces), found: "
+            << alphaDeg << nl << exit(FatalIOError);
+    }
+    const scalar phi = std::atan(contact.mu)*180/pi;
+    if (!(alphaDeg < phi))
+    {
+        FatalIOErrorInFunction(entryStream(dict, "alpha"))
+            << "Entry 'alpha' (" << alphaDeg << " deg) is not below the"
+            << " friction angle atan(mu) = " << phi << " deg (contact mu "
+            << contact.mu << " in constant/ddaProperties): the heap would"
+            << " collapse (paper 7.2.1: alpha must be lower than phi)."
+            << " Lower alpha or raise mu." << nl << exit(FatalIOError);
+    }
+    if (alphaDeg > phi - 3)
+    {
+        WarningInFunction
+            << "alpha = " << alphaDeg << " deg is within 3 deg of the friction"
+            << " angle atan(mu) = " << phi << " deg: the faces are close to"
+            << " collapse (paper 7.2.1), grains may creep while settling"
+            << endl;
+    }
+}
+
+
+dda::LandformGeometry Foam::ddaFoam::readLandformGeometry(const dictionary& dict)
+{
+    dda::LandformGeometry g;
+    g.alpha = dict.get<scalar>("alpha", keyType::LITERAL)*pi/180;
+    g.d = getPositive(dict, "d", "grain diameter [m]");
+    const bool hasHeight = dict.found("height", keyType::LITERAL);
+    const bool hasBase = dict.found("nBase", keyType::LITERAL);
+    if (hasHeight == hasBase)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Give the size of the landform either as 'height' [m] or as"
+            << " 'nBase' (number of base grains), "
+            << (hasHeight ? "not both" : "found neither") << nl
+            << exit(FatalIOError);
+    }
+    if (hasHeight)
+    {
+        g.height = getPositive(dict, "height", "landform height [m]");
+        if (!(g.height >= 2*g.d))
+        {
+            FatalIOErrorInFunction(entryStream(dict, "height"))
+                << "Entry 'height' (" << g.height << " m) must be at least"
+                << " two grain diameters (2 d = " << 2*g.d << " m)" << nl
+                << exit(FatalIOError);
+        }
+    }
+    else
+    {
+        g.nBase = getLabelOrDefault(dict, "nBase", 0, 2, "number of base grains");
+    }
+    g.fixedBase = dict.getOrDefault<Switch>("fixedBase", true);
+    return g;
+}
+
+
+void Foam::ddaFoam::readLandformThreshold
+(
+    const dictionary& dict,
+    dda::LandformThresholdSettings& s
+)
+{
+    s.knScaled = getPositiveOrDefault(dict, "knScaled", s.knScaled, "kn d/W [-]");
+    s.settleTime = getNonNegativeOrDefault(dict, "settleTime", s.settleTime, "[t_g]");
+    s.restTime = getPositiveOrDefault(dict, "restTime", s.restTime, "[t_g]");
+    s.settleDamping = getNonNegativeOrDefault
+    (
+        dict, "settleDamping", s.settleDamping, "damping ratio while settling [-]"
+    );
+    if (!(s.settleDamping < 1))
+    {
+        FatalIOErrorInFunction(entryStream(dict, "settleDamping"))
+            << "Entry 'settleDamping' must be below 1, found: "
+            << s.settleDamping << nl << exit(FatalIOError);
+    }
+    s.settleViscousRate = getNonNegativeOrDefault
+    (
+        dict, "settleViscousRate", s.settleViscousRate, "[1/t_g]"
+    );
+    s.rampTime = getNonNegativeOrDefault(dict, "rampTime", s.rampTime, "[t_g]");
+    s.window = getPositiveOrDefault(dict, "window", s.window, "[t_g]");
+
+    if (const dictionary* sh = dict.findDict("shear", keyType::LITERAL))
+    {
+        const word profile = getChoiceOrDefault
+        (
+            *sh, "profile", dda::toString(s.shear.profile),
+            wordList({"uniform", "crestSpeedUp"})
+        );
+        dda::parseShearProfile(profile, s.shear.profile);
+        s.shear.speedUp = getNonNegativeOrDefault
+        (
+            *sh, "speedUp", s.shear.speedUp, "crest speed-up k [-]"
+        );
+        s.shear.leeFactor = getNonNegativeOrDefault
+        (
+            *sh, "leeFactor", s.shear.leeFactor, "u* multiplier on the lee face [-]"
+        );
+        s.shear.tangentNeighbours = getLabelOrDefault
+        (
+            *sh, "tangentNeighbours", s.shear.tangentNeighbours, 1,
+            "exposed neighbours for the tangent"
+        );
+        s.shear.minExposedWidth = getNonNegativeOrDefault
+        (
+            *sh, "minExposedWidth", s.shear.minExposedWidth, "[d]"
+        );
+        s.shear.exposureInterval = getLabelOrDefault
+        (
+            *sh, "exposureInterval", s.shear.exposureInterval, 1, "[steps]"
+        );
+    }
+    if (const dictionary* fl = dict.findDict("flux", keyType::LITERAL))
+    {
+        s.leaveFraction = getPositiveOrDefault
+        (
+            *fl, "leaveFraction", s.leaveFraction, "displacement that leaves a place [d]"
+        );
+        s.fluxThreshold = getPositiveOrDefault
+        (
+            *fl, "threshold", s.fluxThreshold, "dimensionless flux q*_c [-]"
+        );
+    }
+}
+
+// ************************************************************************* //

@@ -1,0 +1,114 @@
+/*---------------------------------------------------------------------------*\
+  ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
+-------------------------------------------------------------------------------
+Namespace
+    Foam::ddaFoam
+
+Description
+    Readers of the triangular bedform (dda/Landform.hpp) and of the
+    prescribed-shear threshold search (dda/LandformThreshold.hpp), shared by
+    createLandform and landformShields.
+
+    Landform geometry (system/createLandformDict; landformShields has alpha
+    and d as lists and the size as nBase):
+    \verbatim
+    alpha       20;         // side angle [deg], 0 < alpha <= 60, < atan(mu)
+    d           1e-3;       // grain diameter [m]
+    height      0.02;       // [m] bed to heap top, or
+    nBase       61;         // number of base grains (>= 2)
+    fixedBase   yes;        // base row fixed (no: free, on a floor wall y = 0)
+    \endverbatim
+
+    Threshold search (system/landformShieldsDict), every entry optional
+    with the defaults of dda::LandformThresholdSettings:
+    \verbatim
+    knScaled        1e4;    // kn d/W [-]
+    settleTime      10;     // [t_g]
+    restTime        2;      // [t_g]
+    settleDamping   0.3;    // contact damping ratio while settling [-]
+    settleViscousRate 2;    // background damping while settling [1/t_g]
+    rampTime        1;      // [t_g]
+    window          5;      // [t_g]
+    shear
+    {
+        profile         uniform;    // uniform | crestSpeedUp
+        speedUp         0.5;        // k in u* = u*_0 (1 + k zeta)
+        leeFactor       0;          // u* multiplier on the lee face
+        tangentNeighbours 2;
+        minExposedWidth 0.25;       // [d]
+        exposureInterval 10;        // [steps]
+    }
+    flux
+    {
+        leaveFraction   0.5;        // left its place: moved > this d
+        threshold       1e-3;       // q*_c (see dda/LandformThreshold.hpp)
+    }
+    \endverbatim
+
+    The friction check (paper 7.2.1): alpha >= atan(mu) stops with a
+    FatalIOError on the alpha entry (the heap would collapse); within
+    collapseWarning (3 degrees) below it a warning is printed.
+
+SourceFiles
+    landformDictionaries.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ddaFoam_landformDictionaries_H
+#define ddaFoam_landformDictionaries_H
+
+#include "dictionary.H"
+
+#include "dda/ContactLaw.hpp"
+#include "dda/Landform.hpp"
+#include "dda/LandformThreshold.hpp"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace ddaFoam
+{
+
+//- The scalar entry key of dict, >= 0; deflt when absent.
+scalar getNonNegativeOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const char* what
+);
+
+//- The integer entry key of dict, >= lowest; deflt when absent.
+label getLabelOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const label lowest,
+    const char* what
+);
+
+//- Checks a side angle [deg] (the entry 'alpha' of dict; value given so that
+//- a list element can be checked): 0 < alpha <= 60, alpha < atan(mu)
+//- (FatalIOError: the heap would collapse, paper 7.2.1); warns within 3
+//- degrees of atan(mu).
+void checkLandformAngle
+(
+    const dictionary& dict,
+    const scalar alphaDeg,
+    const dda::ContactSettings& contact
+);
+
+//- alpha [deg], d, height or nBase (exactly one), fixedBase of dict.
+dda::LandformGeometry readLandformGeometry(const dictionary& dict);
+
+//- The optional entries of the threshold search (see above) into s.
+void readLandformThreshold(const dictionary& dict, dda::LandformThresholdSettings& s);
+
+} // End namespace ddaFoam
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
