@@ -26,6 +26,7 @@
 #endif
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -50,6 +51,14 @@ std::map<std::string, std::string> parseArgs(int argc, char** argv)
         a[std::string(argv[i], std::size_t(eq - argv[i]))] = eq + 1;
     }
     return a;
+}
+
+//! CPU time of this process [s]: less disturbed than the wall clock by other processes.
+double processCpuSeconds()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9*double(t.tv_nsec);
 }
 
 double num(const std::map<std::string, std::string>& a, const char* key, double def)
@@ -95,23 +104,27 @@ int main(int argc, char** argv)
     dda::evaluateContacts(world);
     const double e0 = world.energy.total();
 
-    long done = 0;
+    long done = 0, newton = 0;
+    const double c0 = processCpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
     try
     {
-        for (; done < steps; ++done) integrator->step(world, dt);
+        for (; done < steps; ++done) newton += integrator->step(world, dt).newtonIterations;
     }
     catch (const std::exception& e)
     {
         std::printf("ERROR after %ld steps: %s\n", done, e.what());
     }
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpuSecs = processCpuSeconds() - c0;
 
     std::printf("Loop time of %.6g on 1 procs for %ld steps with %zu atoms\n", secs, done,
                 world.discs.size());
+    std::printf("Loop CPU time %.6g s\n", cpuSecs);
     std::printf("integrator %s dt %.6e kn %.6e kt %.6e mu %g zeta %g contacts %zu\n",
                 integratorName.c_str(), dt, s.contact.kn, s.contact.kt, s.contact.mu,
                 s.contact.normalDamping, world.contacts.size());
+    std::printf("newton iterations %ld (%.3g per step)\n", newton, done ? double(newton)/done : 0.0);
     std::printf("energy kinetic %.6e total %.6e initialTotal %.6e largestOverlapRatio %.6e\n",
                 world.energy.kinetic, world.energy.total(), e0,
                 world.diagnostics.largestOverlapRatio);
