@@ -40,6 +40,36 @@ if(DDA_BUILD_TESTS)
   gtest_discover_tests(ddaTests DISCOVERY_TIMEOUT 60)
 endif()
 
+# Optional convex polygon bodies (issue 8): libccd is linked into dda_polygons only, never into
+# dda, so a scene of discs only never reaches it (PolygonLibrary tests check both).
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CCD QUIET IMPORTED_TARGET ccd)
+endif()
+option(DDA_BUILD_POLYGONS "Build dda_polygons (needs libccd)" ${CCD_FOUND})
+if(DDA_BUILD_POLYGONS)
+  file(GLOB DDA_POLYGON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/polygons/*.cpp)
+  add_library(dda_polygons STATIC ${DDA_POLYGON_SOURCES})
+  target_link_libraries(dda_polygons PUBLIC dda PRIVATE PkgConfig::CCD)
+  target_compile_options(dda_polygons PRIVATE -Wall -Wextra)
+  install(TARGETS dda_polygons ARCHIVE DESTINATION lib)
+  if(DDA_BUILD_TESTS)
+    file(GLOB DDA_POLYGON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/polygons/*.cpp)
+    add_executable(ddaPolygonTests ${DDA_POLYGON_TESTS})
+    target_link_libraries(ddaPolygonTests PRIVATE dda_polygons GTest::gtest_main)
+    target_include_directories(ddaPolygonTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    gtest_discover_tests(ddaPolygonTests DISCOVERY_TIMEOUT 60)
+    # target dda must not reference libccd: no undefined ccd* symbol in libdda.a
+    find_program(NM_PROGRAM NAMES nm)
+    if(NM_PROGRAM)
+      add_test(NAME PolygonLibrary.DiscLibraryLinksNoLibccd
+               COMMAND sh -c "! '${NM_PROGRAM}' -u '$<TARGET_FILE:dda>' | grep -E 'ccd(GJK|MPR|FirstDir)'")
+      add_test(NAME PolygonLibrary.PolygonLibraryDoesLinkLibccd
+               COMMAND sh -c "'${NM_PROGRAM}' -u '$<TARGET_FILE:dda_polygons>' | grep -q -E 'ccdGJKPenetration'")
+    endif()
+  endif()
+endif()
+
 if(DDA_BUILD_BENCH)
   file(GLOB DDA_BENCH CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   foreach(src ${DDA_BENCH})

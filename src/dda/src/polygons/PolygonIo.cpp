@@ -1,0 +1,242 @@
+#include "dda/polygons/PolygonIo.hpp"
+#include "dda/polygons/PolygonScene.hpp"
+#include "dda/ContactIo.hpp"
+#include "dda/Restart.hpp"
+#include "../CsvTable.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <sstream>
+
+namespace dda {
+
+namespace {
+
+using File = std::unique_ptr<std::FILE, int(*)(std::FILE*)>;
+
+File open(const std::string& path, const char* who)
+{
+    File f(std::fopen(path.c_str(), "w"), &std::fclose);
+    if (!f) throw Error(std::string(who) + ": cannot write " + path);
+    return f;
+}
+
+} // namespace
+
+std::vector<PolygonBody> readPolygonsCsv(const std::string& path)
+{
+    enum { ID, X, Y, THETA, VX, VY, OMEGA, FIXED, RHO, NV, VERTS };
+    const csv::Table t = csv::read(path);
+    const std::vector<int> col = csv::columns(t,
+        {"id", "x", "y", "theta", "vx", "vy", "omega", "fixed", "rho", "nVertices", "vertices"},
+        {"x", "y", "theta", "vx", "vy", "omega", "fixed", "rho", "nVertices", "vertices"});
+    std::vector<PolygonBody> polys;
+    for (const csv::Row& r : t.rows)
+    {
+        if (col[ID] >= 0 && csv::integer(t, r, col[ID]) != long(polys.size()))
+            throw CsvError(path, r.line, "id", r.fields[col[ID]],
+                           "ids must count 0, 1, 2, ... in file order (expected "
+                           + std::to_string(polys.size()) + ")");
+        const double rho = csv::number(t, r, col[RHO]);
+        if (!(rho > 0.0)) throw CsvError(path, r.line, "rho", r.fields[col[RHO]], "density must be > 0");
+        const std::string& f = r.fields[col[FIXED]];
+        if (f != "0" && f != "1") throw CsvError(path, r.line, "fixed", f, "must be 0 or 1");
+        const long nv = csv::integer(t, r, col[NV]);
+        if (nv < 3) throw CsvError(path, r.line, "nVertices", r.fields[col[NV]], "must be >= 3");
+        const std::string& vs = r.fields[col[VERTS]];
+        std::vector<double> nums;
+        const char* s = vs.c_str();
+        for (;;)
+        {
+            while (*s == ' ' || *s == '\t') ++s;
+            if (!*s) break;
+            char* end = nullptr;
+            errno = 0;
+            const double v = std::strtod(s, &end);
+            if (end == s || errno == ERANGE || !std::isfinite(v))
+                throw CsvError(path, r.line, "vertices", vs, "not a list of finite numbers");
+            nums.push_back(v);
+            s = end;
+        }
+        if (long(nums.size()) != 2*nv)
+            throw CsvError(path, r.line, "vertices", vs,
+                           "expected " + std::to_string(2*nv) + " numbers (nVertices "
+                           + std::to_string(nv) + "), found " + std::to_string(nums.size()));
+        std::vector<Point2> local(nv);
+        for (long j = 0; j < nv; ++j) local[j] = {nums[2*j], nums[2*j + 1]};
+        PolygonBody p;
+        try
+        {
+            p = polygonFromBodyFrame(local, csv::number(t, r, col[X]), csv::number(t, r, col[Y]),
+                                     csv::number(t, r, col[THETA]), rho, f == "1");
+        }
+        catch (const CsvError&) { throw; }
+        catch (const Error& e)
+        {
+            throw CsvError(path, r.line, "vertices", vs, e.what());
+        }
+        p.vx = csv::number(t, r, col[VX]);
+        p.vy = csv::number(t, r, col[VY]);
+        p.omega = csv::number(t, r, col[OMEGA]);
+        polys.push_back(std::move(p));
+    }
+    if (polys.empty()) throw CsvError(path, 0, "", "", "no polygons (header only)");
+    return polys;
+}
+
+void writePolygonsCsv(const std::string& path, const std::vector<PolygonBody>& polys)
+{
+    File f = open(path, "dda::writePolygonsCsv");
+    std::FILE* o = f.get();
+    std::fputs("id,x,y,theta,vx,vy,omega,fixed,rho,nVertices,vertices\n", o);
+    for (std::size_t a = 0; a < polys.size(); ++a)
+    {
+        const PolygonBody& p = polys[a];
+        std::fprintf(o, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%zu,", a, p.x, p.y,
+                     p.theta, p.vx, p.vy, p.omega, p.fixed ? 1 : 0, p.rho, p.local.size());
+        for (std::size_t j = 0; j < p.local.size(); ++j)
+            std::fprintf(o, "%s%.17g %.17g", j ? " " : "", p.local[j].x, p.local[j].y);
+        std::fputc('\n', o);
+    }
+    if (std::ferror(o)) throw Error("dda::writePolygonsCsv: error writing " + path);
+}
+
+void writePolygonsVtk(const std::string& path, const std::vector<PolygonBody>& polys, double time)
+{
+    File f = open(path, "dda::writePolygonsVtk");
+    std::FILE* o = f.get();
+    std::size_t nPoints = 0;
+    for (const PolygonBody& p : polys) nPoints += p.local.size();
+    std::fprintf(o, "# vtk DataFile Version 3.0\nddaFoam polygons, time %.17g\nASCII\nDATASET POLYDATA\n",
+                 time);
+    std::fprintf(o, "POINTS %zu double\n", nPoints);
+    std::vector<Point2> w;
+    for (const PolygonBody& p : polys)
+    {
+        p.worldVertices(w);
+        for (const Point2& v : w) std::fprintf(o, "%.17g %.17g 0\n", v.x, v.y);
+    }
+    std::fprintf(o, "POLYGONS %zu %zu\n", polys.size(), nPoints + polys.size());
+    std::size_t start = 0;
+    for (const PolygonBody& p : polys)
+    {
+        std::fprintf(o, "%zu", p.local.size());
+        for (std::size_t j = 0; j < p.local.size(); ++j) std::fprintf(o, " %zu", start + j);
+        std::fputc('\n', o);
+        start += p.local.size();
+    }
+    const std::size_t n = polys.size();
+    std::fprintf(o, "CELL_DATA %zu\n", n);
+    std::fputs("VECTORS velocity double\n", o);
+    for (const PolygonBody& p : polys) std::fprintf(o, "%.17g %.17g 0\n", p.vx, p.vy);
+    std::fputs("SCALARS omega double 1\nLOOKUP_TABLE default\n", o);
+    for (const PolygonBody& p : polys) std::fprintf(o, "%.17g\n", p.omega);
+    std::fputs("SCALARS theta double 1\nLOOKUP_TABLE default\n", o);
+    for (const PolygonBody& p : polys) std::fprintf(o, "%.17g\n", p.theta);
+    std::fputs("SCALARS fixed int 1\nLOOKUP_TABLE default\n", o);
+    for (const PolygonBody& p : polys) std::fprintf(o, "%d\n", p.fixed ? 1 : 0);
+    std::fputs("SCALARS id int 1\nLOOKUP_TABLE default\n", o);
+    for (std::size_t a = 0; a < n; ++a) std::fprintf(o, "%zu\n", a);
+    if (std::ferror(o)) throw Error("dda::writePolygonsVtk: error writing " + path);
+}
+
+void writePolygonContactsCsv(const std::string& path, const PolygonContactList& list)
+{
+    File f = open(path, "dda::writePolygonContactsCsv");
+    std::fputs("i,kind,k,feature,gT,gN,nx,ny,px,py,fN,fT,slipping\n", f.get());
+    for (const PolygonContact& c : list.contacts)
+        std::fprintf(f.get(), "%d,%d,%d,%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n",
+                     c.i, int(c.kind), c.k, unsigned(c.feature), c.gT, c.gN, c.nx, c.ny, c.px,
+                     c.py, c.fN, c.fT, c.slipping ? 1 : 0);
+    if (std::ferror(f.get())) throw Error("dda::writePolygonContactsCsv: error writing " + path);
+}
+
+PolygonContactList readPolygonContactsCsv(const std::string& path, const PolygonScene& scene)
+{
+    enum { I, KIND, K, FEAT, GT, GN, NX, NY, PX, PY, FN, FT, SLIP };
+    const std::vector<std::string> names =
+        {"i", "kind", "k", "feature", "gT", "gN", "nx", "ny", "px", "py", "fN", "fT", "slipping"};
+    const csv::Table t = csv::read(path);
+    const std::vector<int> col = csv::columns(t, names, names);
+    PolygonContactList list;
+    const long nP = long(scene.polygons.size()), nD = long(scene.world.discs.size()),
+               nW = long(scene.world.walls.size());
+    for (const csv::Row& r : t.rows)
+    {
+        PolygonContact c;
+        const long i = csv::integer(t, r, col[I]), kind = csv::integer(t, r, col[KIND]),
+                   k = csv::integer(t, r, col[K]), feat = csv::integer(t, r, col[FEAT]);
+        if (i < 0 || i >= nP) throw CsvError(path, r.line, "i", r.fields[col[I]], "no such polygon");
+        if (kind < 0 || kind > 2)
+            throw CsvError(path, r.line, "kind", r.fields[col[KIND]], "must be 0, 1 or 2");
+        const bool ok = kind == 0 ? (k > i && k < nP) : kind == 1 ? (k >= 0 && k < nD) : (k >= 0 && k < nW);
+        if (!ok) throw CsvError(path, r.line, "k", r.fields[col[K]], "no such body");
+        if (feat < 0 || feat > 0xffffffffL)
+            throw CsvError(path, r.line, "feature", r.fields[col[FEAT]], "not a feature id");
+        c.i = int(i); c.kind = PolygonContactKind(kind); c.k = int(k);
+        c.feature = std::uint32_t(feat);
+        c.gT = csv::number(t, r, col[GT]);
+        c.gN = csv::number(t, r, col[GN]);
+        c.nx = csv::number(t, r, col[NX]);
+        c.ny = csv::number(t, r, col[NY]);
+        c.px = csv::number(t, r, col[PX]);
+        c.py = csv::number(t, r, col[PY]);
+        c.fN = csv::number(t, r, col[FN]);
+        c.fT = csv::number(t, r, col[FT]);
+        const long sl = csv::integer(t, r, col[SLIP]);
+        if (sl != 0 && sl != 1) throw CsvError(path, r.line, "slipping", r.fields[col[SLIP]], "must be 0 or 1");
+        c.slipping = sl == 1;
+        if (!list.contacts.empty() && !(list.contacts.back() < c))
+            throw CsvError(path, r.line, "", "",
+                           "contacts must be sorted by (i, kind, k, feature) without repeats");
+        list.contacts.push_back(c);
+    }
+    return list;
+}
+
+void writePolygonRestart(const std::string& dir, const PolygonScene& scene)
+{
+    writeRestart(dir, scene.world);
+    writePolygonsCsv(dir + "/polygons.csv", scene.polygons);
+    writePolygonContactsCsv(dir + "/polygonContacts.csv", scene.contacts);
+    const std::string path = dir + "/polygonState.csv";
+    File f = open(path, "dda::writePolygonRestart");
+    const EnergyBudget& e = scene.polygonEnergy;
+    std::fprintf(f.get(), "dissipatedFriction,dissipatedDamping,externalWork\n%.17g,%.17g,%.17g\n",
+                 e.dissipatedFriction, e.dissipatedDamping, e.externalWork);
+    if (std::ferror(f.get())) throw Error("dda::writePolygonRestart: error writing " + path);
+}
+
+PolygonScene readPolygonRestart(const std::string& dir, const SceneSettings& settings,
+                                const std::vector<Wall>& walls)
+{
+    const World w = readRestart(dir, settings, walls);
+    PolygonScene scene(settings, w.discs, walls, readPolygonsCsv(dir + "/polygons.csv"));
+    scene.world.contacts = w.contacts;
+    scene.world.contactsCurrent = true;
+    scene.world.time = w.time;
+    scene.world.diagnostics.steps = w.diagnostics.steps;
+    scene.world.energy = w.energy;
+    scene.contacts = readPolygonContactsCsv(dir + "/polygonContacts.csv", scene);
+    scene.contactsCurrent = true;
+    const csv::Table t = csv::read(dir + "/polygonState.csv");
+    const std::vector<std::string> names = {"dissipatedFriction", "dissipatedDamping", "externalWork"};
+    const std::vector<int> col = csv::columns(t, names, names);
+    if (t.rows.size() != 1)
+        throw CsvError(t.path, 0, "", "", "expected exactly one row, found " + std::to_string(t.rows.size()));
+    scene.polygonEnergy.dissipatedFriction = csv::number(t, t.rows[0], col[0]);
+    scene.polygonEnergy.dissipatedDamping = csv::number(t, t.rows[0], col[1]);
+    scene.polygonEnergy.externalWork = csv::number(t, t.rows[0], col[2]);
+    scene.updateEnergy();
+    return scene;
+}
+
+void writePolygonsVtk(const std::string& path, const PolygonScene& scene)
+{
+    writePolygonsVtk(path, scene.polygons, scene.world.time);
+}
+
+} // namespace dda

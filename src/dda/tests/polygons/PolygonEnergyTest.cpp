@@ -1,0 +1,178 @@
+// Frictionless polygon impacts with the explicit scheme conserve energy to second order in the
+// step, with no drift (issue 8, "Tests"). The bound, measured on the cases below:
+//     max over the run of |E(t) - E_0| / E_0  <=  (dt / dt_crit)^2   (measured: 0.1 to 0.55)
+// with dt_crit = polygonSceneCriticalStep (the pair's stable step). energyConsistent
+// (frictionless) conserves it to the Newton tolerance at any step.
+#include "PolygonTestScenes.hpp"
+#include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+using namespace ddaPolyTest;
+
+namespace {
+
+constexpr double side = 0.01;
+
+struct RunResult { double worstEnergyError = 0.0, finalEnergyError = 0.0; };
+
+RunResult runScene(dda::PolygonScene& scene, double ratio, double duration)
+{
+    dda::PolygonExplicitIntegrator verlet(dda::ExplicitSettings{1.0});
+    const double dt = ratio*verlet.stableStep(scene);
+    const double e0 = scene.energy().total();
+    RunResult r;
+    for (long n = 0; n < long(duration/dt); ++n)
+    {
+        verlet.step(scene, dt);
+        r.worstEnergyError = std::max(r.worstEnergyError, std::abs(scene.energy().total() - e0)/e0);
+    }
+    r.finalEnergyError = std::abs(scene.energy().total() - e0)/e0;
+    return r;
+}
+
+struct Momentum { double px = 0, py = 0, L = 0; };
+
+Momentum momentum(const dda::PolygonScene& s)
+{
+    Momentum m;
+    for (const dda::PolygonBody& p : s.polygons)
+    {
+        if (p.fixed) continue;
+        m.px += p.mass*p.vx; m.py += p.mass*p.vy;
+        m.L += p.mass*(p.x*p.vy - p.y*p.vx) + p.inertia*p.omega;
+    }
+    for (const dda::Disc& d : s.world.discs)
+    {
+        if (d.fixed) continue;
+        m.px += d.mass*d.vx; m.py += d.mass*d.vy;
+        m.L += d.mass*(d.x*d.vy - d.y*d.vx) + d.inertia*d.omega;
+    }
+    return m;
+}
+
+} // namespace
+
+TEST(PolygonEnergy, FrictionlessBlockBouncingOnAFloorConservesEnergyToSecondOrder)
+{
+    for (double tilt : {0.0, 5.0, 30.0})
+        for (double ratio : {0.2, 0.1, 0.05})
+        {
+            dda::SceneSettings s = settings(1e6, 0.0, 0.0, 0.0, 0.0, -g);
+            dda::PolygonBody block = dda::rectanglePolygon(side, 0.6*side, 0.0, side, 2650, false);
+            block.theta = tilt*pi/180.0;
+            dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+            const RunResult r = runScene(scene, ratio, 0.1);   // several bounces
+            std::printf("block tilt %4.1f deg, dt/dt_crit %.2f: worst |dE|/E0 %.2e (bound %.2e)\n",
+                        tilt, ratio, r.worstEnergyError, ratio*ratio);
+            EXPECT_LT(r.worstEnergyError, ratio*ratio) << "tilt " << tilt << " ratio " << ratio;
+        }
+}
+
+TEST(PolygonEnergy, FrictionlessPolygonImpactsConserveEnergyAndMomentum)
+{
+    for (double ratio : {0.2, 0.05})
+    {
+        // a spinning hexagon hits a square off-centre, and a disc hits the square's other side
+        dda::SceneSettings s = settings(1e6, 0.0, 0.0, 0.0, 0.0, 0.0);
+        dda::PolygonBody hex = dda::regularPolygon(6, 0.6*side, -1.2*side, 0.3*side, 2650, false);
+        hex.vx = 0.5; hex.omega = 20.0;
+        dda::PolygonBody sq = dda::rectanglePolygon(side, side, 0.0, 0.0, 2650, false);
+        dda::Disc disc;
+        disc.x = 1.2*side; disc.y = -0.2*side; disc.d = 0.8*side; disc.rho = 2650; disc.vx = -0.4;
+        dda::PolygonScene scene(s, {disc}, {}, {hex, sq});
+        const Momentum m0 = momentum(scene);
+        const RunResult r = runScene(scene, ratio, 0.03);
+        const Momentum m1 = momentum(scene);
+        const double p0 = std::hypot(m0.px, m0.py) + 1e-30;
+        std::printf("hexagon/square/disc, dt/dt_crit %.2f: worst |dE|/E0 %.2e, after %.2e (bound %.2e), "
+                    "momentum change %.1e, angular %.1e\n", ratio, r.worstEnergyError,
+                    r.finalEnergyError, ratio*ratio, std::hypot(m1.px - m0.px, m1.py - m0.py)/p0,
+                    std::abs(m1.L - m0.L)/std::abs(m0.L));
+        EXPECT_LT(r.worstEnergyError, ratio*ratio);
+        EXPECT_NEAR(m1.px, m0.px, 1e-12*p0);
+        EXPECT_NEAR(m1.py, m0.py, 1e-12*p0);
+        EXPECT_NEAR(m1.L, m0.L, 1e-10*std::abs(m0.L));
+        // the impacts happened: the square moves
+        EXPECT_GT(std::hypot(scene.polygons[1].vx, scene.polygons[1].vy), 0.05);
+    }
+}
+
+TEST(PolygonEnergy, FrictionBudgetClosesToSecondOrder)
+{
+    // a block dropped turned by 20 deg, friction without damping: what the state loses is in
+    // dissipatedFriction (the explicit scheme's work-consistent estimate, ContactPass.hpp)
+    for (double ratio : {0.1, 0.05})
+    {
+        dda::SceneSettings s = settings(1e6, 1e6, 0.5, 0.0, 0.0, -g);
+        dda::PolygonBody block = dda::rectanglePolygon(side, 0.6*side, 0.0, 2.0*side, 2650, false);
+        block.theta = 20.0*pi/180.0;
+        dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+        const RunResult r = runScene(scene, ratio, 0.3);
+        std::printf("friction budget, dt/dt_crit %.2f: |total - E0|/E0 %.2e, friction %.3e J\n",
+                    ratio, r.finalEnergyError, scene.energy().dissipatedFriction);
+        EXPECT_GT(scene.energy().dissipatedFriction, 0.5*scene.energy().total());
+        EXPECT_LT(r.finalEnergyError, ratio*ratio);
+    }
+}
+
+TEST(PolygonEnergy, EnergyConsistentConservesEnergyToNewtonToleranceInFrictionlessImpacts)
+{
+    // the same impacts as above, at steps up to twice the explicit scheme's critical step
+    for (double ratio : {0.5, 2.0})
+    {
+        {
+            dda::SceneSettings s = settings(1e6, 0.0, 0.0, 0.0, 0.0, -g);
+            dda::PolygonBody block = dda::rectanglePolygon(side, 0.6*side, 0.0, side, 2650, false);
+            block.theta = 30.0*pi/180.0;
+            dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+            dda::PolygonEnergyConsistentIntegrator implicit;
+            const double dt = ratio*polygonSceneCriticalStep(scene);
+            const double e0 = scene.energy().total();
+            double worst = 0.0;
+            long contactSteps = 0;
+            for (long n = 0; n < long(0.06/dt); ++n)
+            {
+                implicit.step(scene, dt);
+                worst = std::max(worst, std::abs(scene.energy().total() - e0)/e0);
+                contactSteps += scene.contacts.empty() ? 0 : 1;
+            }
+            std::printf("energyConsistent block, dt/dt_crit %.1f: worst |dE|/E0 %.2e (%ld steps in contact)\n",
+                        ratio, worst, contactSteps);
+            EXPECT_GT(contactSteps, 0);
+            EXPECT_LT(worst, 1e-8);
+        }
+        {
+            dda::SceneSettings s = settings(1e6, 0.0, 0.0, 0.0, 0.0, 0.0);
+            dda::PolygonBody hex = dda::regularPolygon(6, 0.6*side, -1.2*side, 0.3*side, 2650, false);
+            hex.vx = 0.5; hex.omega = 20.0;
+            dda::PolygonBody sq = dda::rectanglePolygon(side, side, 0.0, 0.0, 2650, false);
+            dda::Disc disc;
+            disc.x = 1.2*side; disc.y = -0.2*side; disc.d = 0.8*side; disc.rho = 2650; disc.vx = -0.4;
+            dda::PolygonScene scene(s, {disc}, {}, {hex, sq});
+            dda::PolygonEnergyConsistentIntegrator implicit;
+            const double dt = ratio*polygonSceneCriticalStep(scene);
+            const Momentum m0 = momentum(scene);
+            const double e0 = scene.energy().total();
+            double worst = 0.0;
+            for (long n = 0; n < long(0.03/dt); ++n)
+            {
+                implicit.step(scene, dt);
+                worst = std::max(worst, std::abs(scene.energy().total() - e0)/e0);
+            }
+            const Momentum m1 = momentum(scene);
+            const double p0 = std::hypot(m0.px, m0.py);
+            std::printf("energyConsistent hexagon/square/disc, dt/dt_crit %.1f: worst |dE|/E0 %.2e, "
+                        "momentum change %.1e, angular %.1e\n", ratio, worst,
+                        std::hypot(m1.px - m0.px, m1.py - m0.py)/p0, std::abs(m1.L - m0.L)/std::abs(m0.L));
+            EXPECT_LT(worst, 1e-8);
+            EXPECT_GT(std::hypot(scene.polygons[1].vx, scene.polygons[1].vy), 0.05);
+            // the pairwise central correction keeps momentum (to round-off and Newton tolerance)
+            EXPECT_NEAR(m1.px, m0.px, 1e-12*p0);
+            EXPECT_NEAR(m1.py, m0.py, 1e-12*p0);
+            EXPECT_NEAR(m1.L, m0.L, 1e-8*std::abs(m0.L));
+        }
+    }
+}
