@@ -133,9 +133,14 @@ run() {
         return
     fi
     motion=$("$py" "$here/peer/pile.py" analyse "$nb" $d $rho "$dump")
+    case $code in
+    lammps|liggghts) planar=" neighbourBuilds=$(sed -n 's/^Neighbor list builds = *\([0-9]*\).*/\1/p' "$log" | tail -1)" ;;
+    lean) planar=" listBuilds=$(sed -n 's/^list builds \([0-9]*\).*/\1/p' "$log")" ;;
+    dda) planar=" broadPhase=every-step" ;;
+    esac
     if [ "$code" = liggghts ]; then
         # one layer of spheres: every z must still be exactly 0 (column 7 of the dump)
-        planar=" zNonZero=$(awk '$1 ~ /^[0-9]+$/ && NF >= 7 && $7 != 0 {n++} END {print n+0}' "$dump")"
+        planar="$planar zNonZero=$(awk '$1 ~ /^[0-9]+$/ && NF >= 7 && $7 != 0 {n++} END {print n+0}' "$dump")"
     fi
     set -- $loop
     awk -v c="$code" -v nb="$nb" -v r="$rep" -v t="$1" -v s="$2" -v n="$3" -v rss="$rss" \

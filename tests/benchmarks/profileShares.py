@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Groups `perf report --no-children --stdio --sort symbol` output (stdin) into the stages of
-the explicit step (ExplicitIntegrator.hpp, ContactPass.hpp) and prints their shares.
+the explicit step (ExplicitIntegrator.hpp, ContactPass.hpp), or with --implicit of the
+energy-consistent step (EnergyConsistentIntegrator.cpp), and prints their shares.
 
-    perf report ... | profileShares.py N
+    perf report ... | profileShares.py N [--implicit]
 """
 import re
 import sys
@@ -18,6 +19,18 @@ STAGES = [
     ("kernel", r"\[k\]"),
 ]
 
+IMPLICIT = [
+    ("Newton assembly: Jacobian (lambda, finite differences of the per-pair force)", r"lambda\(Eigen::Matrix<double, -1, 1, 0, -1, 1> const&, Eigen::SparseMatrix"),
+    ("Newton assembly: residual (lambda)", r"lambda\(Eigen::Matrix<double, -1, 1, 0, -1, 1> const&, Eigen::Matrix"),
+    ("per-pair discrete-gradient force (residual + Jacobian)", r"evaluatePair|pointPair|discDiscNormal|tangentialStep|penalty|normalDampingStep|tangentialIncrement|dg::"),
+    ("sparse matrix build (triplets, conversion)", r"Triplet|SparseMatrix<double, 0, int>::operator=|setFromTriplets|set_from_triplets"),
+    ("linear solve (BiCGSTAB / SparseLU)", r"bicgstab|SparseLU|IncompleteLUT|DiagonalPreconditioner|sparse_time_dense|SparseLUImpl"),
+    ("broad phase, contact list", r"BroadPhase|ContactList|updateContacts|introsort"),
+    ("kernel (page faults of re-allocated buffers, ...)", r"\[k\]"),
+]
+if "--implicit" in sys.argv:
+    STAGES = IMPLICIT
+    sys.argv.remove("--implicit")
 shares = {name: 0.0 for name, _ in STAGES}
 other = 0.0
 for line in sys.stdin:
@@ -34,5 +47,5 @@ for line in sys.stdin:
 n = sys.argv[1] if len(sys.argv) > 1 else "?"
 print(f"# profile, N = {n} discs (perf, share of samples):")
 for name, _ in STAGES:
-    print(f"#   {name:45s} {shares[name]:5.1f} %")
-print(f"#   {'other':45s} {other:5.1f} %")
+    print(f"#   {name:78s} {shares[name]:5.1f} %")
+print(f"#   {'other':78s} {other:5.1f} %")

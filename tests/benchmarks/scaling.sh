@@ -5,11 +5,14 @@
 # (same scene, law and dt), N from 100 to 100,000. Fits the exponent b of
 # cost/step ~ N^b and draws results/scaling.png.
 #
-#   tests/benchmarks/scaling.sh [-n "100 300 ... 100000"] [-w 3e7] [-r 3] [-c 1] [-p] [-l]
+#   tests/benchmarks/scaling.sh [-n "100 300 ... 100000"] [-w 3e7] [-r 3] [-c 1] [-p] [-l] [-i] [-I 5]
 #     -n  disc counts (each rounded up to a full triangular pile)
 #     -w  work per run in disc-steps: steps = clamp(w / N, 100, 20000)
 #     -r  repetitions (the fastest is kept)
 #     -c  core to pin to
+#     -i  also time the energyConsistent integrator (same heap and dt, -I steps at
+#         N = 100 ... 10,000; with -p its profile at 10,000 split into Newton assembly,
+#         linear solve, ...); appended to the same results file
 #     -l  also time src/dda/bench/leanExplicitBench.cpp, the prototype of the proposed
 #         optimisations (docs/performance.md), for comparison; it is not the library
 #     -p  also profile (perf record) at 1,000, 10,000 and 100,000 discs and print the
@@ -23,8 +26,8 @@ root=$PWD
 here=$root/tests/benchmarks
 py=${DDAFOAM_PYTHON:-/usr/bin/python3}
 
-sizes="100 300 1000 3000 10000 30000 100000" work=3e7 reps=3 core=1 profile=false lean=false
-while getopts "n:w:r:c:plh" opt; do
+sizes="100 300 1000 3000 10000 30000 100000" work=3e7 reps=3 core=1 profile=false lean=false implicit=false implicitSteps=5
+while getopts "n:w:r:c:pliI:h" opt; do
     case "$opt" in
     n) sizes=$OPTARG ;;
     w) work=$OPTARG ;;
@@ -32,6 +35,8 @@ while getopts "n:w:r:c:plh" opt; do
     c) core=$OPTARG ;;
     p) profile=true ;;
     l) lean=true ;;
+    i) implicit=true ;;
+    I) implicitSteps=$OPTARG ;;
     h) sed -n '3,/^#-----/p' "$self"; exit 0 ;;
     *) exit 2 ;;
     esac
@@ -87,6 +92,20 @@ done
 
 "$py" "$here/scaling.py" "$out" "$here/results/scaling.png" | tee -a "$out"
 
+if $implicit; then
+    echo "# energyConsistent, $implicitSteps steps from rest, dt=$DT s: discs CPU-s/step newton-iterations/step CPU-s/(newton iteration) load1" | tee -a "$out"
+    for target in 100 300 1000 3000 10000; do
+        nb=1; while [ $((nb*(nb + 1)/2)) -lt "$target" ]; do nb=$((nb + 1)); done
+        l0=$(cut -d' ' -f1 /proc/loadavg)
+        taskset -c "$core" "$bench" integrator=energyConsistent nBase=$nb steps="$implicitSteps" dt="$DT" \
+            d=$d rho=$rho kn=$kn kt=$kt mu=$mu zeta=$zeta >"$work_dir/log" 2>&1 \
+            || { echo "# scaling: energyConsistent failed at nBase=$nb: $(grep -m1 ERROR "$work_dir/log")" | tee -a "$out"; continue; }
+        awk -v nb="$nb" -v s="$implicitSteps" -v l="$l0" '
+            /^Loop CPU time/ { c = $4 } /^newton iterations/ { it = $3 }
+            END { n = nb*(nb + 1)/2; printf "#   %7d %11.4e %6.2f %11.4e %5s\n", n, c/s, it/s, c/it, l }' "$work_dir/log" | tee -a "$out"
+    done
+fi
+
 if $profile; then
     command -v perf >/dev/null || { echo "scaling: perf missing, no profile"; exit 0; }
     for target in 1000 10000 100000; do
@@ -97,4 +116,12 @@ if $profile; then
         perf report -i "$work_dir/perf.data" --no-children --stdio --sort symbol 2>/dev/null \
             | "$py" "$here/profileShares.py" "$((nb*(nb + 1)/2))" | tee -a "$out"
     done
+    if $implicit; then
+        nb=141   # 10,011 discs
+        perf record -q -o "$work_dir/perf.data" taskset -c "$core" "$bench" integrator=energyConsistent \
+            nBase=$nb steps="$implicitSteps" dt="$DT" d=$d rho=$rho kn=$kn kt=$kt mu=$mu zeta=$zeta >/dev/null 2>&1
+        echo "# energyConsistent:" | tee -a "$out"
+        perf report -i "$work_dir/perf.data" --no-children --stdio --sort symbol 2>/dev/null \
+            | "$py" "$here/profileShares.py" "$((nb*(nb + 1)/2))" --implicit | tee -a "$out"
+    fi
 fi

@@ -76,6 +76,7 @@ run() {
 {
     echo "# stiffHeap.sh, $(date -u '+%Y-%m-%d %H:%M UTC'), host $host, core $core"
     echo "# cpu: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc --all) cores"
+    echo "# library: $(git -C "$root" rev-parse --short HEAD 2>/dev/null) + working tree"
     echo "# heap nBase=$nb ($((nb*(nb + 1)/2)) discs), kn=$kn kt=$kt mu=$mu zeta=$zeta, t_c=$TC s, T=$T s"
     echo "# reference: explicit, dt=$dtRef s; error = max_i |x_i - x_i,ref| (over d, and over the reference's largest settlement)"
     echo "# columns: integrator dt[s] dt/t_c steps loop[s] loopCPU[s] cost[CPU s per simulated s] newton/step err/d err/settlement KE[J] load1"

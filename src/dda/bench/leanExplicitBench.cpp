@@ -15,7 +15,10 @@
 // Walls, buoyancy and external loads are left out (the heap has none).
 //
 //   leanExplicitBench nBase=44 steps=5000 dt=4e-6 d=0.01 rho=2650 kn=1e6 kt=1e6 mu=0.5
-//                     zeta=0.3 out=FILE
+//                     zeta=0.3 out=FILE [rebuildEveryStep=1] [hypot=1]
+// rebuildEveryStep=1 rebuilds the pair list every step (as the library's broad phase does)
+// and hypot=1 takes the gap with std::hypot (as NarrowPhase.cpp): to price proposals 1 and 3
+// one at a time.
 // Prints "Loop time of X on 1 procs for N steps with M atoms" (clock around the step loop
 // only) and the number of list builds; out= writes "id x y vx vy omega" like
 // peerComparisonBench.
@@ -52,6 +55,7 @@ struct Lean
     std::vector<Pair> pairs, scratch;
     double kn, kt, mu, zeta, skin, dMax;
     long builds = 0;
+    bool rebuildEveryStep = false, useHypot = false;
 
     // cell grid buffers
     std::vector<std::uint32_t> cellStart, sorted, cellOf;
@@ -145,7 +149,7 @@ struct Lean
             const double rs = r[i] + r[k];
             const double d2 = dx*dx + dy*dy;
             if (d2 >= rs*rs) { p.gT = 0.0; continue; }   // open: history dropped
-            const double dist = std::sqrt(d2);
+            const double dist = useHypot ? std::hypot(dx, dy) : std::sqrt(d2);
             const double inv = 1.0/dist;
             const double nx = dx*inv, ny = dy*inv;
             const double gN = dist - rs;
@@ -177,7 +181,7 @@ struct Lean
             x[a]  += dt*vx[a];
             y[a]  += dt*vy[a];
         }
-        if (listStale()) buildList();
+        if (rebuildEveryStep || listStale()) buildList();
         contactPass(dt);
         for (std::size_t a = 0; a < n; ++a)
         {
@@ -227,6 +231,8 @@ int main(int argc, char** argv)
     Lean L;
     L.kn = s.contact.kn; L.kt = s.contact.kt; L.mu = s.contact.mu; L.zeta = s.contact.normalDamping;
     L.dMax = world.largestDiameter;
+    L.rebuildEveryStep = num(args, "rebuildEveryStep", 0) != 0;
+    L.useHypot = num(args, "hypot", 0) != 0;
     L.skin = s.broadPhaseMargin*world.largestDiameter;
     const std::size_t n = world.discs.size();
     for (auto* v : {&L.x, &L.y, &L.vx, &L.vy, &L.w, &L.fx, &L.fy, &L.tq, &L.invM, &L.invI, &L.r, &L.wy})
