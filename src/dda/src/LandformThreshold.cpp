@@ -91,7 +91,7 @@ LandformThreshold::LandformThreshold(const LandformThresholdSettings& settings,
     if (s.shear.exposureInterval < 1) fail("exposureInterval must be >= 1");
     if (!(s.settleDamping >= 0.0 && s.settleDamping < 1.0))
         fail("settleDamping must be in [0, 1), got " + str(s.settleDamping));
-    if (s.contact.mu > 0.0 && !(geometry.alpha < std::atan(s.contact.mu)))
+    if (!(geometry.alpha < std::atan(s.contact.mu)))
         fail("alpha = " + str(geometry.alpha*180/pi) + " degrees is not below the friction angle"
              " atan(mu) = " + str(std::atan(s.contact.mu)*180/pi) + " degrees: the heap would"
              " collapse (paper 7.2.1)");
@@ -270,18 +270,21 @@ LandformRun LandformThreshold::run(double uStar, const RunObserver& observer,
         }
         loads.resize(grains.size());
         std::fill(touching.begin(), touching.end(), 0);
+        // supported: touching a wall or a disc that has not left its place (two grains in
+        // flight that touch each other are not on the bed)
         for (const Contact& c : world.contacts.contacts)
         {
-            touching[c.i] = 1;
-            if (!c.wall) touching[c.k] = 1;
+            if (c.wall) { touching[c.i] = 1; continue; }
+            if (!left[c.k]) touching[c.i] = 1;
+            if (!left[c.i]) touching[c.k] = 1;
         }
         for (std::size_t k = 0; k < grains.size(); ++k)
         {
             loads[k] = forces_.load(world.discs[grains[k].disc].d, grains[k]);
             if (!touching[grains[k].disc])
             {
-                // airborne: Ling's lift is that of a grain at the bed; keep the drag only,
-                // along the mean flow (+x)
+                // not on the bed: Ling's lift is that of a grain at the bed; keep the drag
+                // only, along the mean flow (+x)
                 loads[k].fx = loads[k].drag;
                 loads[k].fy = 0.0;
             }

@@ -193,3 +193,29 @@ TEST(LandformThreshold, BracketIsReproducibleAndBracketsTheOnset)
     EXPECT_TRUE(lt.run(a.uStarHi).moving);
     EXPECT_GE(a.atHi.left, lt.thresholdCount());
 }
+
+TEST(LandformThreshold, FluxCountAndShearProfileAsDocumented)
+{
+    dda::LandformThresholdSettings s = smallHeapSettings();
+    s.shear.profile = dda::ShearProfile::crestSpeedUp;
+    s.shear.speedUp = 0.5;
+    s.shear.leeFactor = 0.2;
+    s.fluxThreshold = 2e-2;   // large, so that the count is above 1
+    const double d = 1e-3;
+    const dda::LandformThreshold lt(s, {20*deg, d, 21, 0.0, true, 2650});
+    // q* = N d^2/(T L sqrt((s-1) g d)) >= q*_c  <=>  N >= q*_c T L sqrt((s-1) g d)/d^2
+    const double T = std::ceil(s.window*lt.grainTime()/lt.deltaT())*lt.deltaT();
+    const double nc = s.fluxThreshold*T*lt.bedLength()*std::sqrt(1.65*9.81*d)/(d*d);
+    EXPECT_EQ(lt.thresholdCount(), int(std::ceil(nc)));
+    EXPECT_GT(lt.thresholdCount(), 1);
+    EXPECT_DOUBLE_EQ(lt.bedLength(), 21*d);
+    // u*/u*_0 = (1 + k zeta) upstream, times leeFactor on the lee face, zeta clipped to [0, 1]
+    EXPECT_DOUBLE_EQ(lt.shearFactor(0.0, false), 1.0);
+    EXPECT_DOUBLE_EQ(lt.shearFactor(0.5, false), 1.25);
+    EXPECT_DOUBLE_EQ(lt.shearFactor(2.0, false), 1.5);
+    EXPECT_DOUBLE_EQ(lt.shearFactor(1.0, true), 0.3);
+    EXPECT_DOUBLE_EQ(lt.largestShearFactor(), 1.5);
+    // theta and u* are inverse
+    EXPECT_NEAR(lt.theta(lt.uStarOfTheta(0.05)), 0.05, 1e-15);
+    EXPECT_NEAR(lt.theta(0.02), 1000*0.02*0.02/(1650*9.81*d), 1e-15);
+}

@@ -29,13 +29,19 @@ def read_table(path):
         lines = [l for l in f if l.strip()]
     header = lines[0].lstrip("#").split()
     rows = [l.split() for l in lines if not l.startswith("#")]
-    return {h: np.array([float(r[i]) for r in rows]) for i, h in enumerate(header)}
+    table = {}
+    for i, h in enumerate(header):
+        try:
+            table[h] = np.array([float(r[i]) for r in rows])
+        except (ValueError, IndexError):  # a word column (mode, regime): not plotted
+            pass
+    return table
 
 
 def shields_plot(out, case):
     t = read_table(os.path.join(out, "landformShields.dat"))
     flat = read_table(os.path.join(out, "flatBed.dat"))
-    fig, ax = plt.subplots(figsize=(7.5, 5.2))
+    fig, ax = plt.subplots(figsize=(11, 5.2))
     for a in sorted(set(t["alpha"])):
         m = t["alpha"] == a
         order = np.argsort(t["Re_star"][m])
@@ -64,7 +70,7 @@ def shields_plot(out, case):
                  "threshold: sediment flux q* >= q*_c (see landformShieldsDict)",
                  fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7.5, loc="upper right")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(os.path.join(out, "landformShields.png"), dpi=130)
     plt.close(fig)
@@ -87,8 +93,13 @@ def snapshot_plot(folder, panels=6):
     fig, axes = plt.subplots(len(pick), 1, figsize=(10, 1.9*len(pick)), sharex=True)
     axes = np.atleast_1d(axes)
     vmax = 1.0
-    for ax, k in zip(axes, pick):
-        title, c = read_snapshot(files[k])
+    snaps = [read_snapshot(files[k]) for k in pick]
+    first = snaps[0][1]
+    d0 = first["d"][0]
+    xlim = (first["x"].min() - d0, first["x"].max() + d0)
+    ytop = max(np.max(np.where(np.abs(c["x"]) < xlim[1], c["y"], 0)) for _, c in snaps)
+    ylim = (0, min(ytop, 2*first["y"].max()) + 2*d0)
+    for ax, (title, c) in zip(axes, snaps):
         col = EllipseCollection(c["d"], c["d"], np.zeros_like(c["d"]), units="xy",
                                 offsets=np.column_stack([c["x"], c["y"]]),
                                 transOffset=ax.transData, cmap="viridis",
@@ -97,8 +108,8 @@ def snapshot_plot(folder, panels=6):
         col.set_clim(0, vmax)
         ax.add_collection(col)
         ax.set_aspect("equal")
-        ax.set_xlim(c["x"].min() - c["d"][0], c["x"].max() + c["d"][0])
-        ax.set_ylim(0, c["y"].max() + 2*c["d"][0])
+        ax.set_xlim(*xlim)
+        ax.set_ylim(*ylim)
         ax.set_title(title, fontsize=8)
         ax.tick_params(labelsize=7)
     fig.colorbar(col, ax=list(axes), label="displacement / d (clipped at 1)", shrink=0.8)

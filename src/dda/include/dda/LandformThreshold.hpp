@@ -34,8 +34,9 @@
 //   leeFactor < 1 stands for the sheltering by flow separation in the lee of a bedform
 //   (separation for lee slopes steeper than about 10-20 degrees); 1 = no sheltering.
 //   Loads: drag along t (downstream), lift along n, at the centre (GrainFluidForces.hpp, both
-//   shapes); an exposed grain that touches nothing (airborne, after it left) gets the drag
-//   alone, along +x (Ling's lift is that of a grain at the bed); ramped in smoothly over rampTime t_g ((1 - cos)/2, as SingleGrainThreshold.hpp,
+//   shapes); an exposed grain that is not on the bed (touches no wall and no disc that is
+//   still in its place: in flight after it left) gets the drag alone, along +x (Ling's lift
+//   is that of a grain at the bed); ramped in smoothly over rampTime t_g ((1 - cos)/2, as SingleGrainThreshold.hpp,
 //   so that the contact springs stay quasi-static), then held for window t_g.
 //
 // The flux criterion (paper 7.2.2: motion "when the particles flux is greater than a given
@@ -179,7 +180,8 @@ using RunObserver = std::function<void(const World&, double, const std::vector<d
 class LandformThreshold
 {
 public:
-    //! Builds, checks and settles the heap. Throws dda::Error naming the bad setting.
+    //! Builds, checks and settles the heap. Throws dda::Error naming the bad setting, and for
+    //! alpha >= atan(mu): the heap would collapse (paper 7.2.1; also refused when mu = 0).
     LandformThreshold(const LandformThresholdSettings& settings, const LandformGeometry& geometry);
 
     //! One run at u*_0 [m/s]; observer (optional) every observeInterval steps.
