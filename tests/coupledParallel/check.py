@@ -11,7 +11,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from foamio import patch_values, read_csv  # noqa: E402
 
-serial, parallel, latest = sys.argv[1], sys.argv[2], sys.argv[3]
+serial, parallel, latest, restart = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
 d = 2e-4
 failed = 0
 
@@ -53,4 +53,9 @@ check("sameBedShear", eT < 1e-10, f"max rel difference of the reconstructed bed 
 check("ranMpi", os.path.isdir(os.path.join(parallel, "processor1")) and
       not os.path.exists(os.path.join(parallel, "processor0", latest, "discs.csv")),
       "2 ranks; discs written once, into the case folder")
+dr = read_csv(os.path.join(restart, latest, "discs.csv"))
+ds_ = read_csv(os.path.join(serial, latest, "discs.csv"))
+e = max(max(abs(a[k] - b[k]) for k in ("x", "y")) for a, b in zip(ds_, dr)) / d
+check("parallelRestart", len(dr) == 11 and e < 1e-9,
+      f"2 ranks, stopped at 0.025 s and continued: max |x difference| to the serial run {e:.1e} d")
 sys.exit(1 if failed else 0)

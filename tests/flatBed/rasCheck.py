@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """RAS variant of the flatBed check: the solver's bed wallShearStress against
-the function object's on the same fields (pisoFoam -postProcess), and both
-against the laminar part alone (nu dU/dy at the wall): under k-epsilon wall
-functions the effective viscosity at the wall differs from nu."""
+the function object's on the same fields (pisoFoam -postProcess), to
+round-off. The k-epsilon model must have changed the flow: the bed shear
+is required to exceed 10 times the laminar Couette value nu U/H (the
+turbulent viscosity flattens the core profile)."""
 import os
 import sys
 
@@ -15,7 +16,8 @@ ref = patch_values(os.path.join(fo, t, "wallShearStress"), "bed", 40)
 nut = patch_values(os.path.join(case, t, "nut"), "bed", 40)
 scale = max(abs(s[0]) for s in solver)
 err = max(max(abs(a - b) for a, b in zip(s, r)) for s, r in zip(solver, ref)) / scale
-ok = err < 1e-12 and scale > 0
+lam = 1e-6 * 0.01 / 0.005
+ok = err < 1e-12 and scale > 10 * lam
 print(("PASS " if ok else "FAIL ") + f"bedShearFunctionObjectRAS: k-epsilon, max |solver - FO| = {err:.1e} of "
-      f"{scale:.4g} m^2/s^2 (nut on the bed {max(nut):.3g}, nu 1e-6)")
+      f"{scale:.4g} m^2/s^2 (nut on the bed up to {max(nut):.3g} m^2/s, nu 1e-6; laminar nu U/H {lam:.3g})")
 sys.exit(0 if ok else 1)

@@ -25,15 +25,23 @@ Description
         bedPatches      (bed);      // wall patches over the discs
         bedNormal       (0 1);      // optional; default -gravity/|gravity|
         substeps        auto;       // auto | N: DDA steps per fluid step
+        moveBed         no;         // optional; yes: the bed follows
         stepsPerContact 20;         // optional, auto + energyConsistent
         maxSubsteps     1000000;    // optional, auto: stop above this
     }
     fluidForces { ... }             // optional (Ling laws' settings)
     \endverbatim
     No constant/ddaProperties, no coupling dictionary or 'couple off': the
-    solver is pisoFoam (nothing of the coupling is built).
+    solver is pisoFoam (nothing of the coupling is built).  The mesh is a
+    dynamicFvMesh: without constant/dynamicMeshDict a staticFvMesh, i.e. the
+    plain fvMesh; only 'moveBed yes' moves it (a dynamicMotionSolverFvMesh
+    with a displacement motion solver, see src/ddaFoam/bedMotion).
 
     Each time step, in this order:
+      0. moveBed yes: bed patch pointDisplacement = the change of the discs'
+         envelope since constant/discs.csv (smoothed over a grain), the
+         motion solver's new points checked (stops before a cell inverts),
+         the mesh moved, phi made relative
       1. PISO: momentum predictor, pressure correctors; turbulence->correct()
       2. bed shear: wallShearStress = (-Sf/|Sf|) & turbulence->devReff() on
          the bed faces, exactly OpenFOAM's wallShearStress function object
@@ -51,7 +59,7 @@ Description
          n = ceil(deltaT stepsPerContact/t_c), t_c the contact time);
          skipped when every disc is fixed
       7. write: the flow fields and wallShearStress; the discs
-         (<time>/discs.csv, contacts.csv, uniform/ddaState) and
+         (<time>/discs.csv and the disc scene's other restart files) and
          <time>/grainForces.csv, by the master only, into the case folder
 
     Parallel: each rank holds the whole disc scene and advances it with the
@@ -60,14 +68,15 @@ Description
 
     A wallShearStress function object in the same run finds the solver's
     field (same name) and fills the same values on its patches;
-    'ddaPisoFoam -postProcess -func wallShearStress' on written times gives
-    the same values (tests/flatBed).
+    'pisoFoam -postProcess -func wallShearStress' on written times gives
+    the same values, bit for bit (tests/flatBed).
 
 Usage
     ddaPisoFoam [-case DIR] [-parallel] [-postProcess ...]
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "dynamicFvMesh.H"
 #include "singlePhaseTransportModel.H"
 #include "turbulentTransportModel.H"
 #include "pisoControl.H"
@@ -88,7 +97,7 @@ int main(int argc, char *argv[])
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
-    #include "createMesh.H"
+    #include "createDynamicFvMesh.H"
     #include "createControl.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"
@@ -112,6 +121,19 @@ int main(int argc, char *argv[])
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         #include "CourantNo.H"
+
+        // moveBed: the bed patch follows the discs, the flux is made
+        // relative to the moving mesh for the momentum equation (pEqn.H
+        // returns it absolute)
+        if (coupling.valid() && coupling->moveBed())
+        {
+            // the old-time flux is the absolute one (on a restart it would
+            // otherwise be taken from the relative flux on first use)
+            phi.oldTime();
+            coupling->setBedDisplacement();
+            coupling->moveMesh(mesh);   // mesh.update(), checked first
+            fvc::makeRelative(phi, U);
+        }
 
         // Momentum predictor, then the PISO pressure correctors
         {

@@ -31,6 +31,16 @@ int Exposure::nExposed() const
 }
 
 
+double Exposure::height(double s) const
+{
+    const std::size_t k = firstSegmentEndingAfter(s);
+    if (k >= segments_.size() || segments_[k].s0 > s || segments_[k].disc < 0) return -INFINITY;
+    const int i = segments_[k].disc;
+    const double q = r_[i]*r_[i] - (s - cs_[i])*(s - cs_[i]);
+    return ch_[i] + std::sqrt(std::max(0.0, q));
+}
+
+
 std::size_t Exposure::firstSegmentEndingAfter(double s) const
 {
     const auto it = std::upper_bound
@@ -49,7 +59,10 @@ void Exposure::update(const std::vector<Disc>& discs)
     width_.assign(n, 0.0);
     if (n == 0) return;
 
-    std::vector<double> cs(n), ch(n), r(n);
+    cs_.assign(n, 0.0); ch_.assign(n, 0.0); r_.assign(n, 0.0);
+    std::vector<double>& cs = cs_;
+    std::vector<double>& ch = ch_;
+    std::vector<double>& r = r_;
     double rMax = 0.0, sMin = INFINITY, sMax = -INFINITY;
     for (int i = 0; i < n; ++i)
     {
@@ -59,6 +72,48 @@ void Exposure::update(const std::vector<Disc>& discs)
         rMax = std::max(rMax, r[i]);
         sMin = std::min(sMin, cs[i] - r[i]);
         sMax = std::max(sMax, cs[i] + r[i]);
+    }
+
+    // --- drop the discs that lie strictly below the envelope over all of their span (most
+    // of a deep heap): columns of width r_min/4; over column k, H >= LB_k, the largest over
+    // the discs spanning the whole column of the lowest point of their arc there (an
+    // endpoint: the arc is concave). Disc i is buried if its highest point over every
+    // column it touches is below that column's LB (strictly: ties stay).
+    double rMin = rMax;
+    for (int i = 0; i < n; ++i) rMin = std::min(rMin, r[i]);
+    const double c = 0.25*rMin;
+    const int nc = std::max(1, static_cast<int>(std::ceil((sMax - sMin)/c)));
+    std::vector<double> lb(nc, -INFINITY);
+    auto arc = [&](int i, double v)
+    {
+        const double q = r[i]*r[i] - (v - cs[i])*(v - cs[i]);
+        return ch[i] + std::sqrt(std::max(0.0, q));
+    };
+    for (int i = 0; i < n; ++i)
+    {
+        const int k0 = static_cast<int>(std::ceil((cs[i] - r[i] - sMin)/c));
+        const int k1 = static_cast<int>(std::floor((cs[i] + r[i] - sMin)/c)) - 1;
+        for (int k = std::max(k0, 0); k <= std::min(k1, nc - 1); ++k)
+        {
+            const double a = sMin + k*c, b = a + c;
+            lb[k] = std::max(lb[k], std::min(arc(i, a), arc(i, b)));
+        }
+    }
+    std::vector<char> live(n, 1);
+    for (int i = 0; i < n; ++i)
+    {
+        const double a0 = cs[i] - r[i], b0 = cs[i] + r[i];
+        const int k0 = std::clamp(static_cast<int>(std::floor((a0 - sMin)/c)), 0, nc - 1);
+        const int k1 = std::clamp(static_cast<int>(std::floor((b0 - sMin)/c)), 0, nc - 1);
+        bool buried = true;
+        for (int k = k0; k <= k1 && buried; ++k)
+        {
+            const double a = std::max(a0, sMin + k*c), b = std::min(b0, sMin + (k + 1)*c);
+            const double top = (a <= cs[i] && cs[i] <= b) ? ch[i] + r[i]
+                             : arc(i, cs[i] < a ? a : b);
+            buried = top < lb[k];
+        }
+        live[i] = buried ? 0 : 1;
     }
 
     // --- bucket grid along s, width 2 r_max: a disc's span touches at most 2 buckets
@@ -71,27 +126,30 @@ void Exposure::update(const std::vector<Disc>& discs)
     };
     for (int i = 0; i < n; ++i)
     {
+        if (!live[i]) continue;
         const int b0 = bucketOf(cs[i] - r[i]), b1 = bucketOf(cs[i] + r[i]);
         for (int b = b0; b <= b1; ++b) buckets_[b].push_back(i);
     }
 
     // --- breakpoints: span ends, and every crossing of two circles (in s)
     breaks_.clear();
+    order_.clear();
     for (int i = 0; i < n; ++i)
     {
+        if (!live[i]) continue;
         breaks_.push_back(cs[i] - r[i]);
         breaks_.push_back(cs[i] + r[i]);
+        order_.push_back(i);
     }
-    order_.resize(n);
-    for (int i = 0; i < n; ++i) order_[i] = i;
+    const int nLive = static_cast<int>(order_.size());
     std::sort(order_.begin(), order_.end(), [&](int a, int b)
     {
         return cs[a] < cs[b] || (cs[a] == cs[b] && a < b);
     });
-    for (int a = 0; a < n; ++a)
+    for (int a = 0; a < nLive; ++a)
     {
         const int i = order_[a];
-        for (int b = a + 1; b < n; ++b)
+        for (int b = a + 1; b < nLive; ++b)
         {
             const int j = order_[b];
             if (cs[j] - cs[i] >= r[i] + rMax) break;

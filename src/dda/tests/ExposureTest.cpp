@@ -184,3 +184,63 @@ TEST(BedFaceMapping, StraddlingFaceIsSharedInProportionToItsSpan)
     dda::addBedFace(en, 2, 3, 1.0, 3, 0, 0, s2);
     EXPECT_EQ(s2[0], 0.0);
 }
+
+TEST(Exposure, DeepRandomHeapMatchesBruteForceSampling)
+{
+    // 6 jittered layers of mixed sizes (most discs buried: the pruning pass drops them);
+    // widths against the owner of 400,000 sample points.
+    std::vector<dda::Disc> discs;
+    unsigned seed = 12345;
+    auto uniform = [&seed]() { seed = seed*1103515245u + 12345u; return (seed >> 8)*(1.0/16777216.0); };
+    for (int layer = 0; layer < 6; ++layer)
+    {
+        double x = 0.0;
+        while (x < 40.0)
+        {
+            const double d = 0.6 + 0.8*uniform();
+            discs.push_back(at(x, 0.8*layer + 0.3*uniform(), d));
+            x += (0.5 + 0.5*uniform())*d;
+        }
+    }
+    dda::Exposure e(0, 1);
+    e.update(discs);
+
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& c : discs) { lo = std::min(lo, c.x - 0.5*c.d); hi = std::max(hi, c.x + 0.5*c.d); }
+    const int N = 400000;
+    const double ds = (hi - lo)/N;
+    std::vector<double> sampled(discs.size(), 0.0);
+    for (int k = 0; k < N; ++k)
+    {
+        const double s = lo + (k + 0.5)*ds;
+        int owner = -1;
+        double best = -INFINITY;
+        for (std::size_t i = 0; i < discs.size(); ++i)
+        {
+            const double r = 0.5*discs[i].d, q = r*r - (s - discs[i].x)*(s - discs[i].x);
+            if (q > 0 && discs[i].y + std::sqrt(q) > best) { best = discs[i].y + std::sqrt(q); owner = int(i); }
+        }
+        if (owner >= 0) sampled[owner] += ds;
+    }
+    int buried = 0;
+    for (std::size_t i = 0; i < discs.size(); ++i)
+    {
+        EXPECT_NEAR(e.exposedWidth()[i], sampled[i], 8*ds) << "disc " << i;
+        buried += e.exposedWidth()[i] == 0.0 ? 1 : 0;
+    }
+    EXPECT_GT(buried, int(discs.size())/2);
+}
+
+TEST(Exposure, HeightIsTheEnvelopeAndMinusInfinityOverGaps)
+{
+    const double r = 1.0;
+    const std::vector<dda::Disc> discs{at(-r, 0, 2*r), at(r, 0, 2*r), at(0, std::sqrt(3.0)*r, 2*r),
+                                       at(10, 0, 2*r)};
+    dda::Exposure e(0, 1);
+    e.update(discs);
+    EXPECT_NEAR(e.height(0.0), std::sqrt(3.0)*r + r, 1e-14);                      // grain 3's top
+    EXPECT_NEAR(e.height(-1.5*r), std::sqrt(r*r - 0.25*r*r), 1e-14);              // grain 1's arc
+    EXPECT_NEAR(e.height(0.5*r), std::sqrt(3.0)*r + std::sqrt(0.75)*r, 1e-14);   // grain 3's arc
+    EXPECT_EQ(e.height(5.0), -INFINITY);                                          // gap
+    EXPECT_EQ(e.height(-3.0), -INFINITY);                                         // beyond
+}

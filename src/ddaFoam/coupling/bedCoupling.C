@@ -8,6 +8,7 @@
 #include "OSspecific.H"
 #include "vector2D.H"
 
+#include "dda/DiscIo.hpp"
 #include "dda/Error.hpp"
 #include "dda/ExplicitIntegrator.hpp"
 
@@ -102,7 +103,20 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
     );
     const dictionary& dict = props.subDict("coupling");
 
-    bedShear::findPatches(mesh, dict.get<wordRes>("bedPatches"), dict);
+    if (props.found("polygons", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(props)
+            << "The coupling drives discs only: a scene with 'polygons' is"
+            << " not supported by ddaPisoFoam's coupling (use couple off)"
+            << exit(FatalIOError);
+    }
+
+    const labelList bed =
+        bedShear::findPatches(mesh, dict.get<wordRes>("bedPatches"), dict);
+    if (dict.getOrDefault<Switch>("moveBed", false))
+    {
+        bedMotion::checkMesh(mesh, bed, dict);
+    }
 
     if (!props.found("fluid", keyType::LITERAL))
     {
@@ -179,6 +193,31 @@ Foam::ddaFoam::bedCoupling::bedCoupling
 {
     readSettings(scene_.dict());
     collectFaces();
+
+    const dictionary& cdict = scene_.dict().subDict("coupling");
+    if (cdict.getOrDefault<Switch>("moveBed", false))
+    {
+        // the reference: the discs the initial mesh was made for
+        const dictionary& discsDict = scene_.dict().subDict("discs");
+        fileName file = discsDict.get<fileName>("file");
+        file.expand();
+        if (!file.isAbsolute()) file = mesh_.time().globalPath()/file;
+        std::vector<dda::Disc> reference;
+        try
+        {
+            reference = dda::readDiscsCsv(file, dda::DiscDefaults());
+        }
+        catch (const dda::Error& e)
+        {
+            FatalErrorInFunction
+                << "moveBed: reading the reference discs: " << e.what()
+                << exit(FatalError);
+        }
+        motion_.reset
+        (
+            new bedMotion(mesh_, shear_.patchIDs(), exposure_, reference, cdict)
+        );
+    }
 
     for (const dda::Disc& d : scene_.world().discs)
     {
@@ -378,6 +417,7 @@ void Foam::ddaFoam::bedCoupling::map()
         exposure_.update(discs);
         exposureCurrent_ = true;
     }
+    if (motion_) collectFaces();    // the bed faces have moved
 
     // --- this rank's faces, then the sum over the ranks
     List<scalar> sums(4*nDiscs, Zero);
@@ -546,6 +586,19 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
             << " grains loaded" << endl;
     }
     lastExit_ = clock::now();
+}
+
+
+void Foam::ddaFoam::bedCoupling::setBedDisplacement()
+{
+    exposure_.update(scene_.world().discs);
+    motion_->setDisplacement(exposure_);
+}
+
+
+void Foam::ddaFoam::bedCoupling::moveMesh(dynamicFvMesh& mesh)
+{
+    motion_->move(mesh);
 }
 
 

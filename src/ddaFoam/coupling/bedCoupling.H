@@ -18,6 +18,8 @@ Description
         bedNormal       (0 1);      // optional, into the fluid;
                                     // default -gravity/|gravity|
         substeps        auto;       // auto | N: DDA steps per fluid step
+        moveBed         no;         // yes: bed patch follows the discs
+                                    // (bedMotion.H)
         stepsPerContact 20;         // auto + energyConsistent [-]
         maxSubsteps     1000000;    // auto: stop above this [-]
     }
@@ -71,6 +73,7 @@ SourceFiles
 #include "OFstream.H"
 
 #include "bedShear.H"
+#include "bedMotion.H"
 #include "discScene.H"
 
 #include "dda/Exposure.hpp"
@@ -104,6 +107,7 @@ private:
         bedShear shear_;
         dda::Exposure exposure_;
         std::unique_ptr<dda::GrainFluidForces> forces_;
+        std::unique_ptr<bedMotion> motion_;
 
         substepRule rule_;
         label fixedSubsteps_;
@@ -177,6 +181,16 @@ public:
 
         //- The end-of-run lines
         void summary() const;
+
+        //- moveBed yes
+        bool moveBed() const { return bool(motion_); }
+
+        //- moveBed: the bed patches' pointDisplacement from the envelope of
+        //  the discs now (call before moveMesh)
+        void setBedDisplacement();
+
+        //- moveBed: moves mesh with its motion solver, checked (bedMotion.H)
+        void moveMesh(dynamicFvMesh& mesh);
 
         const bedShear& shear() const { return shear_; }
         const discScene& scene() const { return scene_; }

@@ -13,8 +13,10 @@
 // and its exposed width |E_i| their total length. Fixed discs take part like free ones.
 // Computed exactly: the owner of H can only change at an end of a disc's span (s_i +- r_i) or
 // where two circles cross, so these s are the breakpoints; between two consecutive breakpoints
-// the owner is the highest disc at the midpoint (ties: the lower index). Pairs and owners are
-// found through a bucket grid of width 2 r_max along s: O(N k) for k discs per bucket.
+// the owner is the highest disc at the midpoint (ties: the lower index). Discs that lie
+// strictly below a lower bound of the envelope over their whole span are dropped first
+// (columns of width r_min/4; exact, no disc that could own a point is dropped); pairs and
+// owners of the rest are found through a bucket grid of width 2 r_max along s.
 //
 // Mapping (bed faces -> discs). A bed face f, with area A_f, shear vector tau_f and span
 // [s0_f, s1_f] (the extent of its points projected on t), gives disc i the weight
@@ -67,6 +69,10 @@ public:
     bool exposed(int i) const { return width_[i] > 0.0; }
     int nExposed() const;
 
+    //! H(s) [m], the height of the envelope along n at bed coordinate s; -infinity where no
+    //! disc is below (a gap, or beyond the assembly).
+    double height(double s) const;
+
     //! Calls f(disc, length) for each disc with length = |[s0, s1] ∩ E_disc| > 0, in order
     //! of s. O(log M + overlapping segments).
     template<class F>
@@ -76,6 +82,7 @@ private:
     double nx_, ny_;
     std::vector<EnvelopeSegment> segments_;
     std::vector<double> width_;
+    std::vector<double> cs_, ch_, r_;   // discs in the (s, h) frame, from the last update
 
     // work space
     std::vector<double> breaks_;

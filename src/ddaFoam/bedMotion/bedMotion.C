@@ -1,0 +1,255 @@
+/*---------------------------------------------------------------------------*\
+  ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
+\*---------------------------------------------------------------------------*/
+
+#include "bedMotion.H"
+#include "fixedValuePointPatchFields.H"
+#include "unitConversion.H"
+#include "dynamicMotionSolverFvMesh.H"
+#include "motionSolver.H"
+
+#include <cmath>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
+
+Foam::ddaFoam::bedMotion::bedMotion
+(
+    const fvMesh& mesh,
+    const labelList& bedPatches,
+    const dda::Exposure& frame,
+    const std::vector<dda::Disc>& referenceDiscs,
+    const dictionary& couplingDict
+)
+:
+    mesh_(mesh),
+    patchIDs_(bedPatches),
+    reference_(frame.nx(), frame.ny()),
+    width_(0),
+    minVolumeRatio_(0.1),
+    maxNonOrthogonality_(75),
+    V0_(cellVolumes(mesh, mesh.points())),
+    largestDisplacement_(0)
+{
+    const dictionary* q = couplingDict.findDict("meshQuality");
+    if (q)
+    {
+        minVolumeRatio_ = q->getOrDefault<scalar>("minVolumeRatio", minVolumeRatio_);
+        maxNonOrthogonality_ =
+            q->getOrDefault<scalar>("maxNonOrthogonality", maxNonOrthogonality_);
+        if (!(minVolumeRatio_ > 0 && minVolumeRatio_ < 1))
+        {
+            FatalIOErrorInFunction(*q)
+                << "Entry 'minVolumeRatio' must be in (0, 1), found "
+                << minVolumeRatio_ << exit(FatalIOError);
+        }
+        if (!(maxNonOrthogonality_ > 0 && maxNonOrthogonality_ < 90))
+        {
+            FatalIOErrorInFunction(*q)
+                << "Entry 'maxNonOrthogonality' must be in (0, 90) degrees,"
+                << " found " << maxNonOrthogonality_ << exit(FatalIOError);
+        }
+    }
+
+    checkMesh(mesh, patchIDs_, couplingDict);
+    for (const dda::Disc& d : referenceDiscs) width_ = max(width_, d.d);
+    width_ = couplingDict.getOrDefault<scalar>("smoothingWidth", width_);
+    if (!(width_ >= 0))
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "Entry 'smoothingWidth' must be >= 0, found " << width_
+            << exit(FatalIOError);
+    }
+    reference_.update(referenceDiscs);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
+
+void Foam::ddaFoam::bedMotion::checkMesh
+(
+    const fvMesh& mesh,
+    const labelList& bedPatches,
+    const dictionary& dict
+)
+{
+    if (!mesh.foundObject<pointVectorField>("pointDisplacement"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "moveBed yes needs a moving mesh with a displacement motion"
+            << " solver: constant/dynamicMeshDict with"
+            << " 'dynamicFvMesh dynamicMotionSolverFvMesh;', 'motionSolver"
+            << " displacementLaplacian;' (libs (\"libfvMotionSolvers.so\"))"
+            << " and 0/pointDisplacement, fixedValue on the bed patches"
+            << exit(FatalIOError);
+    }
+    const pointVectorField& pd =
+        mesh.lookupObject<pointVectorField>("pointDisplacement");
+    for (const label patchi : bedPatches)
+    {
+        if (!isA<fixedValuePointPatchVectorField>(pd.boundaryField()[patchi]))
+        {
+            FatalIOErrorInFunction(dict)
+                << "moveBed yes: pointDisplacement on the bed patch '"
+                << mesh.boundaryMesh()[patchi].name() << "' must be"
+                << " fixedValue, found " << pd.boundaryField()[patchi].type()
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::ddaFoam::bedMotion::setDisplacement(const dda::Exposure& current)
+{
+    pointVectorField& pd =
+        const_cast<fvMesh&>(mesh_).lookupObjectRef<pointVectorField>
+        (
+            "pointDisplacement"
+        );
+    const vector n(reference_.nx(), reference_.ny(), 0);
+    const vector t(reference_.tx(), reference_.ty(), 0);
+
+    largestDisplacement_ = 0;
+    for (const label patchi : patchIDs_)
+    {
+        const polyPatch& pp = mesh_.boundaryMesh()[patchi];
+        const pointField& localPoints = pp.localPoints();
+        vectorField disp(localPoints.size(), Zero);
+        forAll(localPoints, i)
+        {
+            const scalar s = localPoints[i] & t;
+            constexpr int m = 16;
+            scalar sum = 0;
+            for (int k = 0; k < m; ++k)
+            {
+                const scalar sk = s + width_*((k + 0.5)/m - 0.5);
+                const scalar h = current.height(sk), h0 = reference_.height(sk);
+                if (std::isfinite(h) && std::isfinite(h0)) sum += h - h0;
+            }
+            disp[i] = (sum/m)*n;
+            largestDisplacement_ = max(largestDisplacement_, mag(sum/m));
+        }
+        pointPatchVectorField& ppf = pd.boundaryFieldRef()[patchi];
+        refCast<fixedValuePointPatchVectorField>(ppf) == disp;
+    }
+    reduce(largestDisplacement_, maxOp<scalar>());
+}
+
+
+Foam::scalarField Foam::ddaFoam::bedMotion::cellVolumes
+(
+    const polyMesh& mesh,
+    const pointField& p
+)
+{
+    const faceList& faces = mesh.faces();
+    const labelList& own = mesh.faceOwner();
+    const labelList& nei = mesh.faceNeighbour();
+    scalarField V(mesh.nCells(), Zero);
+    forAll(faces, facei)
+    {
+        const scalar c = (faces[facei].centre(p) & faces[facei].areaNormal(p))/3;
+        V[own[facei]] += c;
+        if (facei < nei.size()) V[nei[facei]] -= c;
+    }
+    return V;
+}
+
+
+Foam::scalar Foam::ddaFoam::bedMotion::nonOrthogonality
+(
+    const polyMesh& mesh,
+    const pointField& p
+)
+{
+    // cell centres as the mean of their face centres (enough for a check)
+    const faceList& faces = mesh.faces();
+    const labelList& own = mesh.faceOwner();
+    const labelList& nei = mesh.faceNeighbour();
+    vectorField C(mesh.nCells(), Zero);
+    labelList n(mesh.nCells(), Zero);
+    pointField Cf(faces.size());
+    forAll(faces, facei)
+    {
+        Cf[facei] = faces[facei].centre(p);
+        C[own[facei]] += Cf[facei];
+        ++n[own[facei]];
+        if (facei < nei.size())
+        {
+            C[nei[facei]] += Cf[facei];
+            ++n[nei[facei]];
+        }
+    }
+    forAll(C, celli) C[celli] /= max(n[celli], label(1));
+    scalar minCos = 1;
+    forAll(nei, facei)
+    {
+        const vector d = C[nei[facei]] - C[own[facei]];
+        const vector S = faces[facei].areaNormal(p);
+        minCos = min(minCos, (d & S)/(mag(d)*mag(S) + VSMALL));
+    }
+    reduce(minCos, minOp<scalar>());
+    return radToDeg(std::acos(max(-1.0, min(1.0, minCos))));
+}
+
+
+void Foam::ddaFoam::bedMotion::move(dynamicFvMesh& mesh)
+{
+    auto* dm = dynamic_cast<dynamicMotionSolverFvMesh*>(&mesh);
+    if (!dm)
+    {
+        FatalErrorInFunction
+            << "moveBed yes needs 'dynamicFvMesh dynamicMotionSolverFvMesh;'"
+            << " in constant/dynamicMeshDict, found " << mesh.type()
+            << exit(FatalError);
+    }
+
+    // --- the new points, checked before the mesh moves
+    const tmp<pointField> tnewPoints =
+        const_cast<motionSolver&>(dm->motion()).newPoints();
+    const pointField& newPoints = tnewPoints();
+    const scalarField V(cellVolumes(mesh, newPoints));
+    scalar minRatio = GREAT;
+    label worst = -1;
+    forAll(V, celli)
+    {
+        const scalar ratio = V[celli]/V0_[celli];
+        if (ratio < minRatio) { minRatio = ratio; worst = celli; }
+    }
+    const scalar angle = nonOrthogonality(mesh, newPoints);
+    const scalar localMin = minRatio;
+    reduce(minRatio, minOp<scalar>());
+    if (minRatio < minVolumeRatio_ || angle > maxNonOrthogonality_)
+    {
+        if (localMin == minRatio && worst >= 0)
+        {
+            Pout<< "bedMotion: cell " << worst << " at "
+                << mesh.C()[worst] << " would keep " << minRatio
+                << " of its start volume" << endl;
+        }
+        FatalErrorInFunction
+            << "Mesh quality at time " << mesh.time().timeName()
+            << ": moving the bed (largest bed displacement "
+            << largestDisplacement_ << " m) would leave a cell with "
+            << minRatio << " of its volume at the start (meshQuality"
+            << " minVolumeRatio " << minVolumeRatio_ << ") and a"
+            << " non-orthogonality of " << angle << " degrees"
+            << " (maxNonOrthogonality " << maxNonOrthogonality_ << ")." << nl
+            << "    Stopping before a cell inverts: the bed has moved too far"
+            << " for this mesh (finer or taller cells near the bed, or a"
+            << " larger smoothingWidth). The mesh was not moved."
+            << exit(FatalError);
+    }
+
+    // --- move (as dynamicMotionSolverFvMesh::update)
+    mesh.fvMesh::movePoints(tnewPoints());
+    volVectorField* Uptr = mesh.getObjectPtr<volVectorField>("U");
+    if (Uptr) Uptr->correctBoundaryConditions();
+
+    Info<< "moveBed: largest bed displacement " << largestDisplacement_
+        << " m, smallest volume ratio " << minRatio
+        << ", largest non-orthogonality " << angle << " deg" << endl;
+
+}
+
+
+// ************************************************************************* //
