@@ -15,6 +15,11 @@
 #include "dda/DiscIo.hpp"
 #include "dda/Error.hpp"
 #include "dda/ExplicitIntegrator.hpp"
+#include "dda/polygons/PolygonCollision.hpp"
+#include "dda/polygons/PolygonIo.hpp"
+#include "dda/polygons/PolygonSceneRestart.hpp"
+#include "polygonDictionaries.H"
+#include "libccdFpeGuard.H"
 
 #include <algorithm>
 #include <cmath>
@@ -26,13 +31,41 @@ namespace
 
 using namespace Foam;
 
-//- The time value of "discs_<time>.vtk", or -1
-scalar vtkFileTime(const fileName& name)
+//- The time value of "<prefix><time>.vtk" (prefix "discs_" or
+//- "polygons_"), or -1
+scalar vtkFileTime(const fileName& name, const word& prefix = "discs_")
 {
     const word stem = name.lessExt();
-    if (name.ext() != "vtk" || stem.compare(0, 6, "discs_") != 0) return -1;
+    if (name.ext() != "vtk" || stem.compare(0, prefix.size(), prefix) != 0)
+    {
+        return -1;
+    }
     scalar t = -1;
-    return readScalar(stem.substr(6), t) ? t : -1;
+    return readScalar(stem.substr(prefix.size()), t) ? t : -1;
+}
+
+//- The VTK files "<prefix><time>.vtk" of vtkDir before time tStart, sorted
+std::vector<dda::SeriesEntry> earlierVtkFiles
+(
+    const fileName& vtkDir,
+    const word& prefix,
+    const scalar tStart
+)
+{
+    std::vector<dda::SeriesEntry> series;
+    if (!isDir(vtkDir)) return series;
+    for (const fileName& f : readDir(vtkDir, fileName::FILE))
+    {
+        const scalar t = vtkFileTime(f, prefix);
+        if (t >= 0 && t < tStart) series.push_back({f, t});
+    }
+    std::sort
+    (
+        series.begin(), series.end(),
+        [](const dda::SeriesEntry& a, const dda::SeriesEntry& b)
+        { return a.time < b.time; }
+    );
+    return series;
 }
 
 } // End anonymous namespace
@@ -85,6 +118,14 @@ void Foam::ddaFoam::discScene::read()
             }
             walls.push_back(w);
         }
+    }
+
+    // --- polygons (optional): a PolygonScene, built by its own reader; a
+    //     scene without them takes the path below, unchanged
+    if (dict.found("polygons"))
+    {
+        readPolygonScene(settings, std::move(walls));
+        return;
     }
 
     // --- discs: the start time folder on a restart, else discs.file -------
@@ -197,8 +238,203 @@ void Foam::ddaFoam::discScene::read()
 }
 
 
+void Foam::ddaFoam::discScene::readPolygonScene
+(
+    const dda::SceneSettings& settings,
+    std::vector<dda::Wall> walls
+)
+{
+    const dictionary& dict = ddaProperties_;
+    const fileName startDir = casePath()/runTime_.timeName();
+    const bool restart = isFile(startDir/"polygons.csv");
+
+    // Read and checked also on a restart, so that bad input reads the same
+    std::vector<dda::PolygonBody> polygons = readPolygons(dict, casePath());
+
+    // discs are optional next to polygons
+    std::vector<dda::Disc> discs;
+    fileName discsFile;
+    if (dict.found("discs"))
+    {
+        const dictionary& discsDict = dict.subDict("discs");
+        dda::DiscDefaults defaults;
+        defaults.rho = readGrainDensity(dict);
+        defaults.fixed = discsDict.getOrDefault<bool>("fixed", false);
+        discsFile = discsDict.get<fileName>("file");
+        discsFile.expand();
+        if (!discsFile.isAbsolute()) discsFile = casePath()/discsFile;
+        if (!isFile(discsFile))
+        {
+            FatalIOErrorInFunction(discsDict)
+                << "Entry 'file': cannot find " << discsFile
+                << exit(FatalIOError);
+        }
+        try
+        {
+            discs = dda::readDiscsCsv(discsFile, defaults);
+        }
+        catch (const dda::Error& e)
+        {
+            FatalErrorInFunction
+                << "Reading the discs: " << e.what() << exit(FatalError);
+        }
+    }
+
+    try
+    {
+        polygonScene_.reset
+        (
+            new dda::PolygonScene(settings, std::move(discs), walls, std::move(polygons))
+        );
+    }
+    catch (const dda::Error& e)
+    {
+        FatalIOErrorInFunction(dict)
+            << e.what() << exit(FatalIOError);
+    }
+
+    // --- integrator: energyConsistent only frictionless and undamped here
+    //     (PolygonEnergyConsistentIntegrator.hpp); said now, before output
+    const integratorSettings integrator = readIntegrator(dict);
+    const dda::ActiveModels& models = polygonScene_->world.models;
+    if (integrator.name == "energyConsistent" && (models.friction || models.damping))
+    {
+        const dda::ContactSettings& c = settings.contact;
+        FatalIOErrorInFunction(entryStream(dict, "integrator"))
+            << "Entry 'integrator' energyConsistent: a scene with polygons"
+            << " is integrated energy-consistently only without friction and"
+            << " damping; found contact { kt " << c.kt << "; mu " << c.mu
+            << "; normalDamping " << c.normalDamping << "; }." << nl
+            << "    Use 'integrator explicit;', or set kt 0 (or mu 0) and"
+            << " normalDamping 0" << exit(FatalIOError);
+    }
+    integrator_ = dda::makeIntegrator
+    (
+        integrator.name, integrator.explicitSettings, integrator.implicitSettings
+    );
+    polygonIntegrator_ = dda::makePolygonIntegrator
+    (
+        integrator.name, integrator.explicitSettings, integrator.implicitSettings
+    );
+
+    dda::PolygonScene& scene = *polygonScene_;
+    if (restart)
+    {
+        // discs, contacts, ddaState, polygons, polygonContacts, polygonState
+        try
+        {
+            libccdFpeGuard guard;
+            scene = dda::readPolygonSceneRestart(startDir, settings, walls);
+        }
+        catch (const dda::Error& e)
+        {
+            FatalErrorInFunction
+                << "Restart from " << startDir << ": " << e.what()
+                << exit(FatalError);
+        }
+        Info<< "ddaSolver: restart from " << startDir << ", "
+            << scene.polygons.size() << " polygons, "
+            << scene.world.discs.size() << " discs, "
+            << scene.contacts.size() + scene.world.contacts.size()
+            << " contacts" << endl;
+        return;
+    }
+
+    scene.world.time = runTime_.value();
+    {
+        libccdFpeGuard guard;
+        dda::evaluateContacts(scene);
+    }
+    const scalar maxOverlap =
+        dict.getOrDefault<scalar>("maxInitialOverlap", 0.01);
+    if (scene.world.diagnostics.largestOverlapRatio > maxOverlap)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Discs overlap at the start by "
+            << scene.world.diagnostics.largestOverlapRatio
+            << " of their diameter, more than maxInitialOverlap "
+            << maxOverlap << " (discs of " << discsFile << ")"
+            << exit(FatalIOError);
+    }
+    if (scene.largestPolygonOverlapRatio > maxOverlap)
+    {
+        // name the worst polygon contact
+        const dda::PolygonContact* worst = nullptr;
+        for (const dda::PolygonContact& c : scene.contacts.contacts)
+        {
+            if (!worst || c.gN < worst->gN) worst = &c;
+        }
+        const char* kinds[] = {"polygon", "disc", "wall"};
+        FatalIOErrorInFunction(entryStream(dict, "polygons"))
+            << "Entry 'polygons': polygons overlap at the start by "
+            << scene.largestPolygonOverlapRatio << " of the smaller size,"
+            << " more than maxInitialOverlap " << maxOverlap << ": polygon "
+            << worst->i << " and " << kinds[int(worst->kind)] << ' '
+            << worst->k << " (gap " << worst->gN << " m)"
+            << exit(FatalIOError);
+    }
+    Info<< "ddaSolver: " << scene.polygons.size() << " polygons, "
+        << scene.world.discs.size() << " discs, " << scene.world.walls.size()
+        << " walls; integrator " << polygonIntegrator_->name() << endl;
+}
+
+
+dda::EnergyBudget Foam::ddaFoam::discScene::energy() const
+{
+    return polygonScene_ ? polygonScene_->energy() : world_->energy;
+}
+
+
+Foam::scalar Foam::ddaFoam::discScene::largestOverlapRatio() const
+{
+    const scalar discs = world().diagnostics.largestOverlapRatio;
+    return polygonScene_
+        ? max(discs, polygonScene_->largestPolygonOverlapRatio) : discs;
+}
+
+
+void Foam::ddaFoam::discScene::writePolygonVtk(const word& timeName)
+{
+    if (!Pstream::master() || !polygonScene_) return;
+    const fileName vtkDir = casePath()/"VTK";
+    mkDir(vtkDir);
+    const word name = "polygons_" + timeName + ".vtk";
+    try
+    {
+        dda::writePolygonsVtk(vtkDir/name, *polygonScene_);
+        polygonVtkSeries_.push_back({name, world().time});
+        dda::writeVtkSeries(vtkDir/"polygons.vtk.series", polygonVtkSeries_);
+    }
+    catch (const dda::Error& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+}
+
+
 void Foam::ddaFoam::discScene::checkStableStep(scalar deltaT) const
 {
+    if (polygonScene_)
+    {
+        const auto* expl = dynamic_cast<const dda::PolygonExplicitIntegrator*>
+        (
+            polygonIntegrator_.get()
+        );
+        if (!expl) return;
+        const scalar stable = expl->stableStep(*polygonScene_);
+        if (deltaT > stable)
+        {
+            FatalIOErrorInFunction(runTime_.controlDict())
+                << "Entry 'deltaT' " << deltaT << " is above the stable step "
+                << stable << " of the explicit integrator (critical step "
+                << dda::polygonSceneCriticalStep(*polygonScene_)
+                << " of the stiffest contact of the polygon scene, kn "
+                << world().settings.contact.kn << ")." << nl
+                << "    Lower deltaT in " << runTime_.controlDict().name()
+                << exit(FatalIOError);
+        }
+        return;
+    }
     const auto* expl = dynamic_cast<const dda::ExplicitIntegrator*>(integrator_.get());
     if (!expl) return;
     const scalar stable = expl->stableStep(*world_);
@@ -223,7 +459,8 @@ void Foam::ddaFoam::discScene::writeState(const word& timeName) const
     mkDir(dir);
     try
     {
-        dda::writeRestart(dir, *world_);
+        if (polygonScene_) dda::writePolygonRestart(dir, *polygonScene_);
+        else dda::writeRestart(dir, *world_);
     }
     catch (const dda::Error& e)
     {
@@ -235,7 +472,21 @@ void Foam::ddaFoam::discScene::writeState(const word& timeName) const
 void Foam::ddaFoam::discScene::writeEnergyRow(const dda::StepReport& report)
 {
     if (!energyLog_) return;   // not the master
-    energyLog_->write(*world_, report);
+    if (!polygonScene_)
+    {
+        energyLog_->write(*world_, report);
+        return;
+    }
+    // The same row for the whole scene: the World's energy and overlap are
+    // replaced by those of discs and polygons for the write, then restored.
+    dda::World& w = polygonScene_->world;
+    const dda::EnergyBudget discEnergy = w.energy;
+    const double discOverlap = w.diagnostics.largestOverlapRatio;
+    w.energy = polygonScene_->energy();
+    w.diagnostics.largestOverlapRatio = largestOverlapRatio();
+    energyLog_->write(w, report);
+    w.energy = discEnergy;
+    w.diagnostics.largestOverlapRatio = discOverlap;
 }
 
 
@@ -270,10 +521,11 @@ Foam::ddaFoam::discScene::discScene
     else if (checkedStep > 0) checkStableStep(checkedStep);
 
     // --- checks done: outputs from here on
-    world_->updateEnergy();
-    startTotal_ = world_->energy.total();
-    energyScale_ = world_->energy.kinetic + world_->energy.elastic();
-    largestOverlap_ = world_->diagnostics.largestOverlapRatio;
+    if (polygonScene_) polygonScene_->updateEnergy();
+    else world_->updateEnergy();
+    startTotal_ = energy().total();
+    energyScale_ = energy().kinetic + energy().elastic();
+    largestOverlap_ = largestOverlapRatio();
 
     outDir_ = casePath()/"postProcessing"/"dda"/runTime_.timeName();
     if (!Pstream::master())
@@ -294,29 +546,23 @@ Foam::ddaFoam::discScene::discScene
 
     // VTK series: keep the files of earlier runs up to the start time
     const fileName vtkDir = casePath()/"VTK";
-    if (isDir(vtkDir))
+    const scalar tStart = runTime_.value() - 0.5*runTime_.deltaTValue();
+    vtkSeries_ = earlierVtkFiles(vtkDir, "discs_", tStart);
+    if (polygonScene_)
     {
-        for (const fileName& f : readDir(vtkDir, fileName::FILE))
+        polygonVtkSeries_ = earlierVtkFiles(vtkDir, "polygons_", tStart);
+        if (runTime_.timeIndex() == 0 || polygonVtkSeries_.empty())
         {
-            const scalar t = vtkFileTime(f);
-            if (t >= 0 && t < runTime_.value() - 0.5*runTime_.deltaTValue())
-            {
-                vtkSeries_.push_back({f, t});
-            }
+            writePolygonVtk(runTime_.timeName());
         }
-        std::sort
-        (
-            vtkSeries_.begin(), vtkSeries_.end(),
-            [](const dda::SeriesEntry& a, const dda::SeriesEntry& b)
-            { return a.time < b.time; }
-        );
     }
-    if (runTime_.timeIndex() == 0 || vtkSeries_.empty())
+    const bool discsVtk = !polygonScene_ || !world().discs.empty();
+    if (discsVtk && (runTime_.timeIndex() == 0 || vtkSeries_.empty()))
     {
         // the start state in the series (its time folder already exists)
         mkDir(vtkDir);
         const word name = "discs_" + runTime_.timeName() + ".vtk";
-        dda::writeVtk(vtkDir/name, *world_);
+        dda::writeVtk(vtkDir/name, world());
         vtkSeries_.push_back({name, runTime_.value()});
         dda::writeVtkSeries(vtkDir/"discs.vtk.series", vtkSeries_);
     }
@@ -351,16 +597,24 @@ dda::StepReport Foam::ddaFoam::discScene::stepOnce(scalar dt)
     dda::StepReport report;
     try
     {
-        report = integrator_->step(*world_, dt);
+        if (polygonScene_)
+        {
+            libccdFpeGuard guard;
+            report = polygonIntegrator_->step(*polygonScene_, dt);
+        }
+        else
+        {
+            report = integrator_->step(*world_, dt);
+        }
     }
     catch (const dda::Error& e)
     {
         // The World is still at its last good state: keep it on disk.
-        const word lastGood = Time::timeName(world_->time);
+        const word lastGood = Time::timeName(world().time);
         writeState(lastGood);
         FatalErrorInFunction
-            << "The DDA step from time " << world_->time << " (step "
-            << label(world_->diagnostics.steps) + 1 << ", deltaT " << dt
+            << "The DDA step from time " << world().time << " (step "
+            << label(world().diagnostics.steps) + 1 << ", deltaT " << dt
             << ") failed:" << nl << "    " << e.what() << nl
             << "    The last good state is written in "
             << casePath()/lastGood << exit(FatalError);
@@ -370,9 +624,9 @@ dda::StepReport Foam::ddaFoam::discScene::stepOnce(scalar dt)
     energyScale_ = max
     (
         energyScale_,
-        world_->energy.kinetic + world_->energy.elastic()
+        energy().kinetic + energy().elastic()
     );
-    largestOverlap_ = max(largestOverlap_, world_->diagnostics.largestOverlapRatio);
+    largestOverlap_ = max(largestOverlap_, largestOverlapRatio());
     return report;
 }
 
@@ -382,11 +636,13 @@ void Foam::ddaFoam::discScene::write()
     const word timeName = runTime_.timeName();
     writeState(timeName);
     if (!Pstream::master()) return;
+    writePolygonVtk(timeName);
+    if (polygonScene_ && world().discs.empty()) return;
     const word name = "discs_" + timeName + ".vtk";
     const fileName vtkDir = casePath()/"VTK";
     mkDir(vtkDir);
-    dda::writeVtk(vtkDir/name, *world_);
-    vtkSeries_.push_back({name, world_->time});
+    dda::writeVtk(vtkDir/name, world());
+    vtkSeries_.push_back({name, world().time});
     dda::writeVtkSeries(vtkDir/"discs.vtk.series", vtkSeries_);
 }
 
@@ -395,20 +651,36 @@ void Foam::ddaFoam::discScene::summary() const
 {
     const scalar cpu = const_cast<cpuTime&>(cpu_).elapsedCpuTime();
     label nFree = 0;
-    for (const dda::Disc& d : world_->discs) nFree += d.fixed ? 0 : 1;
-    const scalar drift = world_->energy.total() - startTotal_;
+    for (const dda::Disc& d : world().discs) nFree += d.fixed ? 0 : 1;
+    label nFreePolygons = 0;
+    if (polygonScene_)
+    {
+        for (const dda::PolygonBody& p : polygonScene_->polygons)
+        {
+            nFreePolygons += p.fixed ? 0 : 1;
+        }
+    }
+    const scalar drift = energy().total() - startTotal_;
     const scalar scale = max(energyScale_, VSMALL);
-    const scalar rate = cpu > 0 ? nFree*stepsThisRun_/cpu : 0;
+    // body-steps: free discs and free polygons
+    const scalar rate =
+        cpu > 0 ? (nFree + nFreePolygons)*stepsThisRun_/cpu : 0;
     const scalar newtonPerStep =
         stepsThisRun_ > 0 ? scalar(newtonIterations_)/stepsThisRun_ : 0;
 
     Info<< nl << "ddaSolver: " << integrator_->name() << ", " << stepsThisRun_
-        << " steps of " << nFree << " free discs:" << nl
+        << " steps of " << nFree << " free discs";
+    if (polygonScene_)
+    {
+        Info<< " and " << nFreePolygons << " free polygons";
+    }
+    Info<< ":" << nl
         << "    energy drift " << drift << " J (" << drift/scale
         << " of the largest kinetic+elastic energy " << scale << " J)" << nl
         << "    largest overlap " << largestOverlap_ << " d" << nl
         << "    Newton iterations per step " << newtonPerStep << nl
-        << "    CPU " << cpu << " s, " << rate << " disc-steps/s" << endl;
+        << "    CPU " << cpu << " s, " << rate << " disc-steps/s" << nl
+        << "    libccd calls " << dda::poly::libccdCalls() << endl;
 
     if (!Pstream::master()) return;
     OFstream os(outDir_/"summary.dat");

@@ -21,7 +21,22 @@ Description
     discs           { file "constant/discs.csv"; rho 2650; }
     walls           ( floor { start (-1 0); end (1 0); } );  // optional
     maxInitialOverlap 0.01;                // optional, fraction of d
+    polygons        ( { vertices ((0 0) (0.01 0) (0.01 0.01) (0 0.01));
+                        rho 2650; fixed no; } );                // optional
     \endverbatim
+
+    Polygons (optional; issue 8, physics.md "Polygon bodies"): with a
+    'polygons' entry (polygonDictionaries.H: the list above or
+    polygons { file "constant/polygons.csv"; }) the scene is a
+    dda::PolygonScene advanced by the polygon integrators (energyConsistent
+    only for frictionless, undamped contacts: anything else is a FatalIOError
+    on 'integrator' before any output), 'discs' becomes optional, and every
+    write time also holds polygons.csv, polygonContacts.csv and
+    polygonState.csv (restart), with VTK/polygons_<time>.vtk and
+    VTK/polygons.vtk.series. Without 'polygons' nothing of this is built:
+    the scene is a dda::World as before and libccd (linked into
+    libddaFoam.so through libdda_polygons.a) is never called; the summary
+    prints the number of libccd calls of the run.
 
     Output, per write time:
         <time>/discs.csv        id,x,y,theta,vx,vy,omega,d,fixed,rho
@@ -58,6 +73,8 @@ SourceFiles
 #include "dda/Integrator.hpp"
 #include "dda/VtkWriter.hpp"
 #include "dda/EnergyLog.hpp"
+#include "dda/polygons/PolygonIntegrator.hpp"
+#include "dda/polygons/PolygonScene.hpp"
 
 #include <memory>
 #include <vector>
@@ -75,6 +92,12 @@ class discScene
         IOdictionary ddaProperties_;
         std::unique_ptr<dda::World> world_;
         std::unique_ptr<dda::Integrator> integrator_;
+
+        //- Only when the case has 'polygons': the scene (its World holds the
+        //  discs; world_ is then empty) and its integrator
+        std::unique_ptr<dda::PolygonScene> polygonScene_;
+        std::unique_ptr<dda::PolygonIntegrator> polygonIntegrator_;
+        std::vector<dda::SeriesEntry> polygonVtkSeries_;
 
         //- Energy total at the start of this run, and the largest
         //  kinetic + elastic energy seen (the scale of the drift)
@@ -94,6 +117,23 @@ class discScene
 
         //- Reads settings, discs and walls; restarts from the start time
         void read();
+
+        //- The polygon scene of read(): polygons, discs (optional), walls,
+        //  integrator; restarts from the start time
+        void readPolygonScene
+        (
+            const dda::SceneSettings& settings,
+            std::vector<dda::Wall> walls
+        );
+
+        //- Energy of the whole scene (discs and polygons)
+        dda::EnergyBudget energy() const;
+
+        //- Largest overlap ratio of the last step (discs and polygons)
+        scalar largestOverlapRatio() const;
+
+        //- Writes the polygons' VTK file of the current time, and the series
+        void writePolygonVtk(const word& timeName);
 
         //- Writes the state of the World into the folder of time t
         void writeState(const word& timeName) const;
@@ -120,8 +160,16 @@ public:
     explicit discScene(const Time& runTime, const scalar checkedStep = -1);
 
     //- Access
-    dda::World& world() { return *world_; }
-    const dda::World& world() const { return *world_; }
+    dda::World& world()
+    {
+        return polygonScene_ ? polygonScene_->world : *world_;
+    }
+    const dda::World& world() const
+    {
+        return polygonScene_ ? polygonScene_->world : *world_;
+    }
+    //- The polygon scene, nullptr for a scene of discs only
+    const dda::PolygonScene* polygonScene() const { return polygonScene_.get(); }
     const dda::Integrator& integrator() const { return *integrator_; }
     const IOdictionary& dict() const { return ddaProperties_; }
 

@@ -210,8 +210,15 @@ PolygonContactPassResult updatePolygonContacts(const PolygonScene& scene,
             if (dx*dx + dy*dy > reach*reach) continue;
             const poly::ConvexShape sp{verts[a].data(), int(verts[a].size()), {}, 0.0};
             const poly::ConvexShape sd{nullptr, 0, {D.x, D.y}, D.radius()};
-            if (!poly::ccdIntersect(sp, sd)) continue;
+            // The exact closest feature decides, not libccd's GJK: on the disc's round support
+            // GJK misses shallow overlaps (a square seated on two discs at -g_N = 1e-4 d: GJK
+            // said "apart" for one of the two mirror-image contacts, which then carried no
+            // force; PolygonGrainThresholdTest). A GJK answer that disagrees is counted as a
+            // fallback (ccdFallbacks).
+            const bool ccdHit = poly::ccdIntersect(sp, sd);
             poly::Manifold m = poly::polygonDiscManifold(verts[a], {D.x, D.y}, D.radius());
+            if (m.count == 0) continue;
+            if (!ccdHit) m.ccdFailed = true;
             addAll(int(a), PolygonContactKind::polygonDisc, int(d), m, std::min(2.0*Ra, D.d));
         }
         // polygon-wall: the part of the wall within 2 R of the centroid, a 2-vertex polygon

@@ -29,9 +29,10 @@
 //      at the middle of the overlap, q - g n_ref/2, with a feature id (reference body and face,
 //      and the incident vertex or the reference vertex whose side plane clipped it) under
 //      which its tangential history persists (Shi's vertex-to-edge contacts of DDA).
-// For a polygon and a disc libccd answers the intersection (GJK with the disc's support
-// function); depth, normal and point are then the exact closest feature (EPA on a round shape
-// converges only to its tolerance), one contact point per pair.
+// For a polygon and a disc the exact closest feature gives depth, normal and point (EPA on a
+// round shape converges only to its tolerance), one contact point per pair, and decides the
+// intersection too: libccd's GJK (with the disc's support function) misses shallow overlaps
+// (~1e-4 of the size); PolygonScene.cpp still asks it and counts a disagreement.
 //
 // Every call into libccd goes through this file and is counted (libccdCalls), so that a test
 // can show a scene of discs only never reaches it.
@@ -99,8 +100,7 @@ Manifold polygonManifold(const std::vector<Point2>& a, const std::vector<Point2>
                          bool preferB = false);
 
 //! Exact contact of a polygon (a) and a disc (centre c, radius r): n from the polygon to the
-//! disc centre, at most one point (feature id 0). Only called when libccd's GJK says the two
-//! intersect (the caller does that, see PolygonScene.cpp).
+//! disc centre, at most one point (feature id 0); count 0 when they do not overlap.
 Manifold polygonDiscManifold(const std::vector<Point2>& a, Point2 c, double r);
 
 //! Separating-axis reference (tests): the largest over the faces of a and of b of the

@@ -1,0 +1,360 @@
+#include "dda/polygons/PolygonGrainThreshold.hpp"
+#include "dda/Error.hpp"
+#include "dda/LingCriterion.hpp"
+#include "dda/polygons/PolygonIntegrator.hpp"
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+namespace dda {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+[[noreturn]] void fail(const std::string& what)
+{
+    throw Error("dda::PolygonGrainThreshold: " + what);
+}
+
+template<class T>
+std::string str(const T& x)
+{
+    std::ostringstream os;
+    os.precision(6);
+    os << x;
+    return os.str();
+}
+
+void requirePositive(double x, const char* name)
+{
+    if (!(x > 0.0) || !std::isfinite(x)) fail(std::string(name) + " must be > 0, got " + str(x));
+}
+
+//! Vertical contact force on polygon 0 [N] at the current state (dt = 0: no history).
+double contactLift(PolygonScene& scene)
+{
+    evaluateContacts(scene);
+    double fy = 0.0;
+    for (const PolygonContact& c : scene.contacts.contacts)
+        fy += -c.fN*c.ny + c.fT*c.nx;     // force on i (PolygonIntegrator.cpp)
+    return fy;
+}
+
+} // namespace
+
+std::string describe(const PolygonGrainShape& shape)
+{
+    if (shape.kind == PolygonGrainShape::Kind::rectangle)
+        return "rectangle (aspect ratio " + str(shape.aspectRatio) + ")";
+    return "regular " + std::to_string(shape.sides) + "-gon";
+}
+
+PolygonBody makeGrainPolygon(const PolygonGrainShape& shape, double dEq, double x, double y,
+                             double rho, bool fixed)
+{
+    requirePositive(dEq, "equivalent diameter d");
+    const double A = 0.25*pi*dEq*dEq;
+    if (shape.kind == PolygonGrainShape::Kind::rectangle)
+    {
+        requirePositive(shape.aspectRatio, "aspectRatio");
+        const double h = std::sqrt(A/shape.aspectRatio);
+        return rectanglePolygon(shape.aspectRatio*h, h, x, y, rho, fixed);
+    }
+    const int n = shape.sides;
+    if (n < 3) fail("sides must be >= 3, got " + std::to_string(n));
+    const double R = std::sqrt(2.0*A/(n*std::sin(2.0*pi/n)));
+    // vertices 0 and 1 at -pi/2 -+ pi/n: the face between them is horizontal, at the bottom
+    return regularPolygon(n, R, x, y, rho, fixed, -0.5*pi - pi/n);
+}
+
+PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings,
+                                             const PolygonGrainShape& shape, double d)
+:
+    settings_(settings),
+    shape_(shape),
+    d_(d),
+    fluidForces_(settings.fluid, settings.forces, settings.shape)
+{
+    const SingleGrainSettings& s = settings_;
+    requirePositive(d, "equivalent diameter d");
+    requirePositive(s.g, "gravity |g|");
+    if (!(s.rhoS > s.fluid.rho) || !std::isfinite(s.rhoS))
+        fail("grain density " + str(s.rhoS) + " kg/m^3 must exceed the fluid's " + str(s.fluid.rho)
+             + " kg/m^3");
+    requirePositive(s.stepsPerContactTime, "stepsPerContactTime");
+    requirePositive(s.window, "window");
+    requirePositive(s.motionTolerance, "motionTolerance");
+    requirePositive(s.maxStaticOverlap, "maxStaticOverlap");
+    if (!(s.rampTime >= 0.0) || !std::isfinite(s.rampTime))
+        fail("rampTime must be >= 0, got " + str(s.rampTime));
+
+    // W: the polygon's volume is the disc's of diameter d (A = pi d^2/4, PolygonBody.hpp)
+    W_ = submergedWeight(s.shape, d, s.rhoS, s.g, s.fluid);
+    ContactSettings contact = s.contact;
+    if (std::isfinite(s.knScaled) && s.knScaled > 0.0)
+    {
+        requirePositive(contact.kn, "contact kn (for the ratio kt/kn)");
+        const double ratio = contact.kt/contact.kn;
+        contact.kn = s.knScaled*W_/d;
+        contact.kt = ratio*contact.kn;
+    }
+    requirePositive(contact.kn, "contact kn");
+    kn_ = contact.kn;
+
+    SceneSettings scene;
+    scene.shape = s.shape;
+    scene.gx = 0.0;
+    scene.gy = -s.g;
+    scene.fluid = s.fluid;
+    scene.contact = contact;
+    const double r = 0.5*d;
+    Disc a, b;
+    a.x = -r; b.x = r;
+    a.d = b.d = d;
+    a.rho = b.rho = s.rhoS;
+    a.fixed = b.fixed = true;
+    PolygonBody grain = makeGrainPolygon(shape, d, 0.0, 0.0, s.rhoS, false);
+    const double R = grain.boundingRadius;
+    try
+    {
+        scene_.emplace(scene, std::vector<Disc>{a, b}, std::vector<Wall>{},
+                       std::vector<PolygonBody>{grain});
+    }
+    catch (const Error& e)
+    {
+        fail(std::string("building the set-up: ") + e.what());
+    }
+    PolygonScene& sc = *scene_;
+    PolygonBody& p = sc.polygons[0];
+
+    // --- seat: the height at which the contacts carry W ---------------------------------
+    // first contact: bisection between a height clear of the discs and y = 0
+    double yFree = r + R + 0.01*d, yIn = 0.0;
+    for (int it = 0; it < 200 && yFree - yIn > 1e-14*d; ++it)
+    {
+        const double y = 0.5*(yFree + yIn);
+        p.y = y;
+        evaluateContacts(sc);
+        (sc.contacts.empty() ? yFree : yIn) = y;
+    }
+    // then the overlap that carries W (the force grows monotonically as y drops)
+    double yHi = yFree, yLo = yFree - 0.05*d;
+    p.y = yLo;
+    if (!(contactLift(sc) > W_)) fail("seating the grain: no equilibrium within 0.05 d overlap");
+    for (int it = 0; it < 200 && yHi - yLo > 1e-15*d; ++it)
+    {
+        const double y = 0.5*(yHi + yLo);
+        p.y = y;
+        (contactLift(sc) > W_ ? yLo : yHi) = y;
+    }
+    p.y = 0.5*(yHi + yLo);
+    evaluateContacts(sc);
+    overlap_ = 0.0;
+    const PolygonContact* pivot = nullptr;
+    for (const PolygonContact& c : sc.contacts.contacts)
+    {
+        overlap_ = std::max(overlap_, -c.gN/d);
+        if (c.kind == PolygonContactKind::polygonDisc && c.k == 1 && (!pivot || c.px > pivot->px))
+            pivot = &c;
+    }
+    if (!pivot) fail("seating the grain: it does not touch the downstream grain");
+    if (!(overlap_ <= s.maxStaticOverlap))
+        fail("the static overlap of the grain, " + str(overlap_) + " d (d = " + str(d)
+             + " m, kn = " + str(kn_) + " N/m), exceeds maxStaticOverlap " + str(s.maxStaticOverlap)
+             + ": raise knScaled");
+    beta_ = std::atan2(p.y - pivot->py, pivot->px - p.x);
+    pivotNx_ = pivot->nx;
+    pivotNy_ = pivot->ny;
+
+    // --- time scales (SingleGrainThreshold.hpp), the polygon's effective contact mass ----------
+    const double mEff = 1.0/(1.0/p.mass + R*R/p.inertia);
+    double mk = mEff/kn_;
+    if (sc.world.models.friction) mk = std::min(mk, mEff/contact.kt);
+    tc_ = pi*std::sqrt(mk);
+    tg_ = std::sqrt(d*p.mass/W_);
+    dt_ = tc_/s.stepsPerContactTime;
+    std::unique_ptr<PolygonIntegrator> probe;
+    try
+    {
+        probe = makePolygonIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
+    }
+    catch (const Error& e)
+    {
+        fail(e.what());
+    }
+    if (const auto* expl = dynamic_cast<const PolygonExplicitIntegrator*>(probe.get()))
+    {
+        const double stable = expl->stableStep(sc);
+        if (dt_ > stable)
+            fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the explicit"
+                 " integrator's stable step " + str(stable) + " s: raise stepsPerContactTime"
+                 " above " + str(tc_/stable));
+    }
+    nRamp_ = long(std::ceil(s.rampTime*tg_/dt_));
+    nWindow_ = long(std::ceil(s.window*tg_/dt_));
+    if (double(nRamp_) + double(nWindow_) > double(s.maxStepsPerRun))
+        fail("a run needs " + str(nRamp_ + nWindow_) + " steps, more than maxStepsPerRun "
+             + str(s.maxStepsPerRun) + ": lower knScaled, stepsPerContactTime or window");
+}
+
+double PolygonGrainThreshold::theta(double uStar) const
+{
+    const SingleGrainSettings& s = settings_;
+    return s.fluid.rho*uStar*uStar/((s.rhoS - s.fluid.rho)*s.g*d_);
+}
+
+double PolygonGrainThreshold::uStarOfTheta(double th) const
+{
+    const SingleGrainSettings& s = settings_;
+    return std::sqrt(th*(s.rhoS - s.fluid.rho)*s.g*d_/s.fluid.rho);
+}
+
+double PolygonGrainThreshold::tippingTheta() const
+{
+    const SingleGrainSettings& s = settings_;
+    LingCriterionSettings ling;
+    ling.shape = ParticleShape::sphere;   // F/W does not depend on the shape
+    ling.compacityAngle = beta_;
+    return lingCriticalShear(ThresholdLimit::rolling, d_, s.rhoS, s.g, s.fluid, s.forces, ling)
+        .theta;
+}
+
+double PolygonGrainThreshold::tippingFriction() const
+{
+    const SingleGrainSettings& s = settings_;
+    const double u = uStarOfTheta(tippingTheta());
+    const GrainFlowForces f = lingForces(u, d_, s.fluid, s.forces);
+    const double W = submergedWeight(ParticleShape::sphere, d_, s.rhoS, s.g, s.fluid);
+    // force of the downstream grain on the polygon: (-F_d, W - F_l); n from polygon to disc
+    const double Fx = -f.drag, Fy = W - f.lift;
+    const double Fn = Fx*pivotNx_ + Fy*pivotNy_, Ft = -Fx*pivotNy_ + Fy*pivotNx_;
+    return std::abs(Ft)/std::abs(Fn);
+}
+
+MotionResult PolygonGrainThreshold::isMoving(double uStar) const
+{
+    if (!(uStar >= 0.0) || !std::isfinite(uStar)) fail("u* must be >= 0, got " + str(uStar));
+    PolygonScene scene = *scene_;
+    std::unique_ptr<PolygonIntegrator> integrator =
+        makePolygonIntegrator(settings_.integrator, settings_.explicitSettings,
+                              settings_.implicitSettings);
+    ExposedGrain exposed;       // flow along +x, bed normal +y
+    exposed.uStar = uStar;
+    const GrainLoad load = fluidForces_.load(d_, exposed);
+
+    const PolygonBody& start = scene_->polygons[0];
+    const double tolerance = settings_.motionTolerance*d_;
+    const long total = nRamp_ + nWindow_;
+    MotionResult result;
+    result.uStar = uStar;
+    double displacement = 0.0;
+    long n = 0;
+    for (; n < total; ++n)
+    {
+        const double f = n < nRamp_ ? 0.5*(1.0 - std::cos(pi*(n + 0.5)/double(nRamp_))) : 1.0;
+        PolygonBody& grain = scene.polygons[0];
+        grain.extFx = f*load.fx;
+        grain.extFy = f*load.fy;
+        try
+        {
+            integrator->step(scene, dt_);
+        }
+        catch (const Error& e)
+        {
+            fail("d = " + str(d_) + " m, u* = " + str(uStar) + " m/s, step " + str(n + 1)
+                 + " of " + str(total) + ": " + e.what());
+        }
+        const PolygonBody& now = scene.polygons[0];
+        displacement = std::hypot(now.x - start.x, now.y - start.y);
+        if (displacement > tolerance)
+        {
+            ++n;
+            result.moving = true;
+            break;
+        }
+    }
+    const PolygonBody& end = scene.polygons[0];
+    result.steps = n;
+    result.time = n*dt_;
+    result.displacement = displacement/d_;
+    result.rotation = end.theta - start.theta;
+    if (result.moving)
+    {
+        if (scene.contacts.empty())
+            result.mode = MotionMode::lifting;
+        else if (std::abs(result.rotation)*0.5*d_ > 0.5*displacement)
+            result.mode = MotionMode::rolling;
+        else
+            result.mode = MotionMode::sliding;
+    }
+    return result;
+}
+
+MotionResult PolygonGrainThreshold::run(double uStar, ThresholdSearch& s) const
+{
+    const MotionResult r = isMoving(uStar);
+    ++s.runs;
+    s.steps += r.steps;
+    return r;
+}
+
+ThresholdSearch PolygonGrainThreshold::bisection(double relativeWidth, double uStarEstimate,
+                                                 int maxRuns) const
+{
+    // SingleGrainThreshold::bisection, for the polygon's runs
+    requirePositive(relativeWidth, "relativeWidth");
+    requirePositive(uStarEstimate, "the u* estimate");
+    ThresholdSearch s;
+    const auto budget = [&](const char* what) {
+        if (s.runs >= maxRuns)
+            fail("d = " + str(d_) + " m: " + what + " within " + str(maxRuns) + " runs");
+    };
+    double lo = uStarEstimate*std::sqrt(0.3), hi = uStarEstimate*std::sqrt(3.0);
+    MotionResult atHi;
+    bool haveHi = false;
+    MotionResult r = run(lo, s);
+    while (r.moving)
+    {
+        hi = lo; atHi = r; haveHi = true;
+        lo *= 0.5;
+        budget("no u* without motion found");
+        r = run(lo, s);
+    }
+    if (!haveHi)
+    {
+        atHi = run(hi, s);
+        while (!atHi.moving)
+        {
+            lo = hi;
+            hi *= 2.0;
+            budget("no u* with motion found");
+            atHi = run(hi, s);
+        }
+    }
+    const auto width = [&] {
+        const double tl = theta(lo), th = theta(hi);
+        return (th - tl)/(0.5*(th + tl));
+    };
+    while (width() > relativeWidth)
+    {
+        budget("the bracket did not narrow to relativeWidth");
+        const double mid = std::sqrt(lo*hi);
+        r = run(mid, s);
+        if (r.moving) { hi = mid; atHi = r; }
+        else lo = mid;
+    }
+    s.uStarLo = lo;
+    s.uStarHi = hi;
+    s.thetaLo = theta(lo);
+    s.thetaHi = theta(hi);
+    s.theta = 0.5*(s.thetaLo + s.thetaHi);
+    s.uStar = uStarOfTheta(s.theta);
+    s.relativeWidth = (s.thetaHi - s.thetaLo)/s.theta;
+    s.mode = atHi.mode;
+    return s;
+}
+
+} // namespace dda
