@@ -7,31 +7,63 @@ namespace dda {
 
 namespace {
 
-//! Half-width inflation of every bounding box [m].
-double inflation(const World& world)
+double inflation(const World& world) { return broadPhaseInflation(world); }
+
+//! Disc centres: those of world.discs, or given arrays (the explicit integrator's state).
+struct WorldCentres
 {
-    return 0.5*world.settings.broadPhaseMargin*world.largestDiameter;
+    const World& world;
+    double x(std::size_t a) const { return world.discs[a].x; }
+    double y(std::size_t a) const { return world.discs[a].y; }
+};
+
+struct GivenCentres
+{
+    const std::vector<double>& xs;
+    const std::vector<double>& ys;
+    double x(std::size_t a) const { return xs[a]; }
+    double y(std::size_t a) const { return ys[a]; }
+};
+
+template<class Centres>
+bool boxesOverlap(const World& world, const Centres& c, int a, int b, double h)
+{
+    const double reach = world.discs[a].radius() + world.discs[b].radius() + 2.0*h;
+    return std::abs(c.x(b) - c.x(a)) < reach && std::abs(c.y(b) - c.y(a)) < reach;
 }
 
-bool boxesOverlap(const Disc& a, const Disc& b, double h)
+bool boxMeetsWall(double x, double y, double radius, const Wall& w, double h)
 {
-    const double reach = a.radius() + b.radius() + 2.0*h;
-    return std::abs(b.x - a.x) < reach && std::abs(b.y - a.y) < reach;
+    const double r = radius + h;
+    return x + r > std::min(w.x0, w.x1) && x - r < std::max(w.x0, w.x1)
+        && y + r > std::min(w.y0, w.y1) && y - r < std::max(w.y0, w.y1);
 }
 
-bool boxMeetsWall(const Disc& a, const Wall& w, double h)
-{
-    const double r = a.radius() + h;
-    return a.x + r > std::min(w.x0, w.x1) && a.x - r < std::max(w.x0, w.x1)
-        && a.y + r > std::min(w.y0, w.y1) && a.y - r < std::max(w.y0, w.y1);
-}
-
-void wallPairs(const World& world, int i, double h, std::vector<CandidatePair>& out)
+template<class Centres>
+void wallPairs(const World& world, const Centres& c, int i, double h, std::vector<CandidatePair>& out)
 {
     const Disc& a = world.discs[i];
     if (a.fixed) return;
     for (int w = 0; w < int(world.walls.size()); ++w)
-        if (boxMeetsWall(a, world.walls[w], h)) out.push_back({i, w, true});
+        if (boxMeetsWall(c.x(i), c.y(i), a.radius(), world.walls[w], h)) out.push_back({i, w, true});
+}
+
+template<class Centres>
+void allPairsAt(const World& world, const Centres& c, std::vector<CandidatePair>& out)
+{
+    out.clear();
+    const double h = inflation(world);
+    const int n = int(world.discs.size());
+    for (int i = 0; i < n; ++i)
+    {
+        const Disc& a = world.discs[i];
+        for (int k = i + 1; k < n; ++k)
+        {
+            if (a.fixed && world.discs[k].fixed) continue;
+            if (boxesOverlap(world, c, i, k, h)) out.push_back({i, k, false});
+        }
+        if (world.models.walls) wallPairs(world, c, i, h, out);
+    }
 }
 
 // Cell coordinate, clamped so that far-away discs cannot overflow.
@@ -50,31 +82,33 @@ std::uint32_t cellHash(std::int64_t cx, std::int64_t cy, std::uint32_t mask)
 
 } // namespace
 
+double broadPhaseInflation(const World& world)
+{
+    return 0.5*world.settings.broadPhaseMargin*world.largestDiameter;
+}
+
 void allPairs(const World& world, std::vector<CandidatePair>& out)
 {
-    out.clear();
-    const double h = inflation(world);
-    const int n = int(world.discs.size());
-    for (int i = 0; i < n; ++i)
-    {
-        const Disc& a = world.discs[i];
-        for (int k = i + 1; k < n; ++k)
-        {
-            const Disc& b = world.discs[k];
-            if (a.fixed && b.fixed) continue;
-            if (boxesOverlap(a, b, h)) out.push_back({i, k, false});
-        }
-        if (world.models.walls) wallPairs(world, i, h, out);
-    }
+    allPairsAt(world, WorldCentres{world}, out);
 }
 
 void BroadPhase::findPairs(const World& world, std::vector<CandidatePair>& out)
 {
-    if (world.models.broadPhase == BroadPhaseKind::allPairs) allPairs(world, out);
-    else gridDiscPairs(world, out);
+    if (world.models.broadPhase == BroadPhaseKind::allPairs) allPairsAt(world, WorldCentres{world}, out);
+    else gridDiscPairs(world, WorldCentres{world}, out);
 }
 
-void BroadPhase::gridDiscPairs(const World& world, std::vector<CandidatePair>& out)
+void BroadPhase::findPairs(const World& world, const std::vector<double>& x,
+                           const std::vector<double>& y, std::vector<CandidatePair>& out)
+{
+    const GivenCentres c{x, y};
+    if (world.models.broadPhase == BroadPhaseKind::allPairs) allPairsAt(world, c, out);
+    else gridDiscPairs(world, c, out);
+}
+
+template<class Centres>
+void BroadPhase::gridDiscPairs(const World& world, const Centres& centres,
+                               std::vector<CandidatePair>& out)
 {
     out.clear();
     const std::size_t n = world.discs.size();
@@ -90,8 +124,8 @@ void BroadPhase::gridDiscPairs(const World& world, std::vector<CandidatePair>& o
     std::int64_t cx0 = 0, cy0 = 0, cx1 = 0, cy1 = 0;
     for (std::size_t a = 0; a < n; ++a)
     {
-        const std::int64_t cx = cellCoord(world.discs[a].x, invCell);
-        const std::int64_t cy = cellCoord(world.discs[a].y, invCell);
+        const std::int64_t cx = cellCoord(centres.x(a), invCell);
+        const std::int64_t cy = cellCoord(centres.y(a), invCell);
         if (a == 0) { cx0 = cx1 = cx; cy0 = cy1 = cy; }
         cx0 = std::min(cx0, cx); cx1 = std::max(cx1, cx);
         cy0 = std::min(cy0, cy); cy1 = std::max(cy1, cy);
@@ -120,8 +154,7 @@ void BroadPhase::gridDiscPairs(const World& world, std::vector<CandidatePair>& o
     sortedDiscs_.resize(n);
     for (std::size_t a = 0; a < n; ++a)
     {
-        const Disc& d = world.discs[a];
-        cellOfDisc_[a] = cellIndex(cellCoord(d.x, invCell), cellCoord(d.y, invCell));
+        cellOfDisc_[a] = cellIndex(cellCoord(centres.x(a), invCell), cellCoord(centres.y(a), invCell));
         ++cellStart_[cellOfDisc_[a] + 1];
     }
     for (std::uint32_t c = 0; c <= tableSize; ++c) cellStart_[c + 1] += cellStart_[c];
@@ -137,7 +170,7 @@ void BroadPhase::gridDiscPairs(const World& world, std::vector<CandidatePair>& o
     for (int i = 0; i < int(n); ++i)
     {
         const Disc& a = world.discs[i];
-        const std::int64_t cx = cellCoord(a.x, invCell), cy = cellCoord(a.y, invCell);
+        const std::int64_t cx = cellCoord(centres.x(i), invCell), cy = cellCoord(centres.y(i), invCell);
         neighbours_.clear();
         for (std::int64_t dy = -1; dy <= 1; ++dy)
         for (std::int64_t dx = -1; dx <= 1; ++dx)
@@ -147,9 +180,8 @@ void BroadPhase::gridDiscPairs(const World& world, std::vector<CandidatePair>& o
             {
                 const int k = int(sortedDiscs_[s]);
                 if (k <= i) continue;
-                const Disc& b = world.discs[k];
-                if (a.fixed && b.fixed) continue;
-                if (boxesOverlap(a, b, h)) neighbours_.push_back(k);
+                if (a.fixed && world.discs[k].fixed) continue;
+                if (boxesOverlap(world, centres, i, k, h)) neighbours_.push_back(k);
             }
         }
         // sorted, and unique: two neighbouring cells may share a hash bucket
@@ -157,7 +189,7 @@ void BroadPhase::gridDiscPairs(const World& world, std::vector<CandidatePair>& o
         if (!dense)
             neighbours_.erase(std::unique(neighbours_.begin(), neighbours_.end()), neighbours_.end());
         for (int k : neighbours_) out.push_back({i, k, false});
-        if (world.models.walls) wallPairs(world, i, h, out);
+        if (world.models.walls) wallPairs(world, centres, i, h, out);
     }
 }
 

@@ -4,27 +4,14 @@
 
 namespace dda {
 
-ContactGeometry discDiscGeometry(const Disc& i, const Disc& k)
+ContactGeometry discWallGeometry(double x, double y, double r, const Wall& w)
 {
     ContactGeometry g;
-    const double dx = k.x - i.x, dy = k.y - i.y;
-    const double dist = std::hypot(dx, dy);
-    if (dist > 0.0) { g.nx = dx/dist; g.ny = dy/dist; }
-    else            { g.nx = 0.0;     g.ny = 1.0; }
-    g.gN = dist - (i.radius() + k.radius());
-    g.li = i.radius() + 0.5*g.gN;
-    g.lk = k.radius() + 0.5*g.gN;
-    return g;
-}
-
-ContactGeometry discWallGeometry(const Disc& i, const Wall& w)
-{
-    ContactGeometry g;
-    const WallClosestPoint c = closestPoint(w, i.x, i.y);
+    const WallClosestPoint c = closestPoint(w, x, y);
     if (c.distance > 0.0)
     {
-        g.nx = (c.cx - i.x)/c.distance;
-        g.ny = (c.cy - i.y)/c.distance;
+        g.nx = (c.cx - x)/c.distance;
+        g.ny = (c.cy - y)/c.distance;
     }
     else
     {
@@ -33,7 +20,7 @@ ContactGeometry discWallGeometry(const Disc& i, const Wall& w)
         g.nx =  (w.y1 - w.y0)/L;
         g.ny = -(w.x1 - w.x0)/L;
     }
-    g.gN = c.distance - i.radius();
+    g.gN = c.distance - r;
     g.li = c.distance;
     g.lk = 0.0;
     return g;

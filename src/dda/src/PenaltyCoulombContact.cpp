@@ -4,37 +4,6 @@
 
 namespace dda {
 
-ContactLawResult evaluatePenaltyCoulomb(const ContactSettings& law, const ActiveModels& models,
-                                        double gN, double gTold, double dgT, double vn,
-                                        double mEff)
-{
-    ContactLawResult r;
-    r.fN = -law.kn*gN;                                   // kn <-g_N>, g_N < 0 here
-    if (models.damping)
-    {
-        r.dampingCoefficient = 2.0*law.normalDamping*std::sqrt(law.kn*mEff);
-        r.fN -= r.dampingCoefficient*vn;                 // vn = dg_N/dt
-    }
-    if (models.friction)
-    {
-        const double trial = gTold + dgT;
-        const double cap = law.mu*std::max(r.fN, 0.0);   // |f_T| <= mu f_N
-        if (law.kt*std::abs(trial) > cap)
-        {
-            // return mapping: rescale g_T onto the Coulomb cone
-            r.gT = std::copysign(cap/law.kt, trial);
-            r.slipping = true;
-            r.frictionDissipation = 0.5*law.kt*(trial*trial - r.gT*r.gT);
-        }
-        else
-        {
-            r.gT = trial;
-        }
-        r.fT = law.kt*r.gT;
-    }
-    return r;
-}
-
 double contactEffectiveMass(const Disc& i, const Disc* k)
 {
     const bool kFree = k && !k->fixed;

@@ -10,6 +10,10 @@
 // 4N cells, else hashed into 2N..4N buckets (a disc flying far away costs nothing).
 // allPairs checks every pair (for a handful of discs). Both give the same pairs, sorted by
 // Contact key (i, wall, k), k > i for disc pairs.
+//
+// The explicit integrator keeps the pairs as a Verlet list: since the boxes are inflated by h,
+// the pairs found at some state still contain every touching pair as long as no disc has moved
+// more than h from where it was then (two discs close in by at most 2h = the margin).
 
 #include "dda/World.hpp"
 
@@ -31,8 +35,14 @@ public:
     //! Candidate pairs of the world's current state, sorted by key; out is overwritten.
     void findPairs(const World& world, std::vector<CandidatePair>& out);
 
+    //! The same with the disc centres taken from x, y [m] (one entry per disc) instead of
+    //! world.discs: the explicit integrator's state inside a step.
+    void findPairs(const World& world, const std::vector<double>& x, const std::vector<double>& y,
+                   std::vector<CandidatePair>& out);
+
 private:
-    void gridDiscPairs(const World& world, std::vector<CandidatePair>& out);
+    template<class Centres>
+    void gridDiscPairs(const World& world, const Centres& centres, std::vector<CandidatePair>& out);
 
     // cell grid buffers, reused from step to step
     std::vector<std::uint32_t> cellOfDisc_;
@@ -43,5 +53,9 @@ private:
 
 //! Reference: the same candidates by checking all pairs (tests, small scenes).
 void allPairs(const World& world, std::vector<CandidatePair>& out);
+
+//! Half the margin of the boxes, h = broadPhaseMargin d_max / 2 [m]: the pairs found stay
+//! complete while no disc has moved farther than this.
+double broadPhaseInflation(const World& world);
 
 } // namespace dda

@@ -6,6 +6,8 @@
 #include "dda/ContactLaw.hpp"
 #include "dda/World.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace dda {
@@ -23,15 +25,53 @@ struct ContactLawResult
     double dampingCoefficient = 0.0;  //!< c = 2 zeta sqrt(kn m_eff) [N s/m]
 };
 
-//! Evaluates the law of ContactLaw.hpp.
+//! Damping coefficient c = 2 zeta sqrt(kn m_eff) [N s/m] of ContactLaw.hpp; 0 without damping.
+inline double dampingCoefficient(const ContactSettings& law, const ActiveModels& models, double mEff)
+{
+    return models.damping ? 2.0*law.normalDamping*std::sqrt(law.kn*mEff) : 0.0;
+}
+
+//! THE CONTACT LAW (ContactLaw.hpp), for one active contact over one step, with the pair's
+//! damping coefficient c given (dampingCoefficient). Inline: the explicit integrator calls it
+//! from its fused loop over the pair list.
 //!   gN    gap at the end of the step [m] (< 0)
 //!   gTold elongation at the start of the step [m]
 //!   dgT   relative tangential displacement of the contact points over the step [m]
 //!   vn    normal relative velocity (v_k - v_i).n used for damping [m/s]
+inline ContactLawResult penaltyCoulomb(const ContactSettings& law, const ActiveModels& models,
+                                       double gN, double gTold, double dgT, double vn, double c)
+{
+    ContactLawResult r;
+    r.fN = -law.kn*gN;                                   // kn <-g_N>, g_N < 0 here
+    if (models.damping)
+    {
+        r.dampingCoefficient = c;
+        r.fN -= c*vn;                                    // f_D = -c dg_N/dt, vn = dg_N/dt
+    }
+    if (models.friction)
+    {
+        const double trial = gTold + dgT;
+        const double cap = law.mu*std::max(r.fN, 0.0);   // |f_T| <= mu f_N
+        // slip: return mapping, g_T rescaled onto the Coulomb cone. (Written as selects, not
+        // an if: slip comes and goes at random in a packing, and a mispredicted branch at the
+        // end of the pair's chain of dependent operations costs more than the division.)
+        r.slipping = law.kt*std::abs(trial) > cap;
+        const double onCone = std::copysign(cap/law.kt, trial);
+        r.gT = r.slipping ? onCone : trial;
+        r.frictionDissipation = r.slipping ? 0.5*law.kt*(trial*trial - r.gT*r.gT) : 0.0;
+        r.fT = law.kt*r.gT;
+    }
+    return r;
+}
+
+//! The same law with the effective mass for damping given instead of c:
 //!   mEff  effective mass for damping [kg] (contactEffectiveMass)
-ContactLawResult evaluatePenaltyCoulomb(const ContactSettings& law, const ActiveModels& models,
-                                        double gN, double gTold, double dgT, double vn,
-                                        double mEff);
+inline ContactLawResult evaluatePenaltyCoulomb(const ContactSettings& law, const ActiveModels& models,
+                                               double gN, double gTold, double dgT, double vn,
+                                               double mEff)
+{
+    return penaltyCoulomb(law, models, gN, gTold, dgT, vn, dampingCoefficient(law, models, mEff));
+}
 
 //! m_i m_k/(m_i + m_k) for two free discs; the free one's mass if the other is fixed or a
 //! wall (k == nullptr).
