@@ -1,0 +1,142 @@
+#pragma once
+// Blow-up guard (issue 7, "Stiff and extreme cases"): checked by the caller after each step,
+// it says whether the World is still a trustworthy solution and, when not, what went wrong and
+// what to change. It never modifies the World; it can keep a copy of the last state that
+// passed (keepLastGood) for the caller to write out or restart from.
+//
+// Checks, in this order (the first that fails is reported):
+//   1. finite    every state and load of every disc (x, y, theta, vx, vy, omega, extFx, extFy,
+//                extTorque), every energy term of the budget, every contact's gN, gT, fN, fT
+//   2. overlap   world.diagnostics.largestOverlapRatio = max over contacts of -g_N/min(d_i, d_k)
+//                (walls: -g_N/d_i) <= maxOverlap
+//   3. energy    the budget's conserved total (EnergyBudget.hpp: kinetic + gravitational +
+//                elastic + dissipated - external work) may not grow:
+//                    total(now) - total(reference) <= maxEnergyGrowth * scale
+//                Only growth is checked: every integrator here may lose energy numerically
+//                (explicit: O(dt^2) at contact closing and opening), but energy created from
+//                nothing is the signature of an unstable or inconsistent step.
+//
+// Energy scale. The total has an arbitrary zero (gravitational potential), so growth is measured
+// against a scale of the scene's physically relevant energy:
+//     scale = energyScale                                    when energyScale > 0, else
+//     scale = K_0 + E_el,0 + sum over free discs of |W_eff,i| d_i + |W_ext(t) - W_ext,0|
+// (kinetic and elastic energy at the reference, the work needed to lift every grain by its own
+// diameter against its effective weight - buoyancy included -, and the external work done
+// since the reference), floored at 1/2 kn (1e-6 d_max)^2 so that a scene at rest without
+// gravity still has a positive scale. For a resting bed, maxEnergyGrowth = 1e-3 means "as if
+// the bed had been lifted by 1e-3 d out of nothing"; for a collision without gravity it is
+// 1e-3 of the impact energy.
+//
+// Two ways to use it:
+//     dda::StabilityGuard guard(settings);
+//     guard.reset(world);                          // reference: the start (or a restart)
+//     for (...) {
+//         integrator.step(world, dt);              // throws dda::Error itself on its own checks
+//         dda::GuardVerdict v = guard.observe(world);
+//         if (!v) { /* write guard.lastGood(), stop with v.message */ }
+//     }
+// or, stateless, one step at a time (energy growth over that step only):
+//     dda::GuardVerdict v = guard.check(before, after);
+//
+// Cost: one pass over discs and contacts per call (~ the energy budget's own pass); with
+// keepLastGood a copy of the World per passing call (disable it and keep your own copy, e.g.
+// at write times, for large scenes).
+
+#include "dda/World.hpp"
+
+#include <optional>
+#include <string>
+
+namespace dda {
+
+struct GuardSettings
+{
+    //! Largest growth of the budget's total since the reference, as a fraction of the energy
+    //! scale [-]; <= 0 disables the energy check. The default sits above what velocity Verlet
+    //! does at the steps it accepts (safety factor 0.3): its energy error is bounded but not
+    //! small inside a stiff contact, ~ (dt/dtCrit)^2 of the impact energy (measured on the
+    //! binary impact of docs/accuracy.md: 8.2e-2 during the contact, 1.7e-2 after it, at
+    //! 0.3 dtCrit); an instability passes it within a few steps of taking off. For
+    //! energyConsistent (conserves the total to its Newton tolerance) 1e-6 is a sharp check.
+    double maxEnergyGrowth = 0.1;
+    //! Largest overlap -g_N / min(d_i, d_k) of any contact [-]; <= 0 disables the check.
+    double maxOverlap = 0.1;
+    //! Check for NaN / Inf (always recommended).
+    bool checkFinite = true;
+    //! Energy scale [J] (cylinder: [J/m]); <= 0: automatic (see the file comment).
+    double energyScale = 0.0;
+    //! Keep a copy of the last World that passed observe() (lastGood()).
+    bool keepLastGood = true;
+    //! Name of the integrator that advances the World ("explicit", "energyConsistent"), for
+    //! the advice in the messages; empty: both kinds of advice.
+    std::string integrator;
+};
+
+enum class GuardFailure { none, nonFinite, overlap, energyGrowth };
+
+//! "none" / "nonFinite" / "overlap" / "energyGrowth"
+const char* toString(GuardFailure failure);
+
+struct GuardVerdict
+{
+    GuardFailure failure = GuardFailure::none;
+    double value = 0.0;      //!< the checked quantity (overlap ratio, relative growth; NaN/Inf)
+    double limit = 0.0;      //!< its limit
+    double time = 0.0;       //!< world time of the failing state [s]
+    std::string message;     //!< empty when ok; else what went wrong and what to change
+
+    bool ok() const { return failure == GuardFailure::none; }
+    explicit operator bool() const { return ok(); }
+};
+
+class StabilityGuard
+{
+public:
+    //! Throws dda::Error for non-finite settings.
+    explicit StabilityGuard(GuardSettings settings = {});
+
+    //! Takes world as the reference of the energy check (and as the last good state).
+    void reset(const World& world);
+
+    //! Checks world against the reference (reset() on the first call if never called).
+    //! Passing: becomes the last good state (keepLastGood). Failing: the reference and the last
+    //! good state are left as they were, so the caller can stop and restore.
+    GuardVerdict observe(const World& world);
+
+    //! Stateless: checks after, with the energy growth measured from before (one step, or any
+    //! two states of the same scene), the scale computed from before.
+    GuardVerdict check(const World& before, const World& after) const;
+
+    //! Energy scale [J] of world taken as a reference (see the file comment).
+    double energyScale(const World& world) const;
+
+    //! The last World that passed observe() (or the reference); nullopt before reset() or
+    //! without keepLastGood.
+    const std::optional<World>& lastGood() const { return lastGood_; }
+
+    //! Time of the last good state [s] (reference time before any passing call).
+    double lastGoodTime() const { return lastGoodTime_; }
+
+    const GuardSettings& settings() const { return settings_; }
+
+private:
+    struct Reference
+    {
+        double total = 0.0;         //!< budget total [J]
+        double scale = 0.0;         //!< energy scale without the external work [J]
+        double externalWork = 0.0;  //!< budget external work [J]
+        double time = 0.0;          //!< [s]
+    };
+
+    Reference referenceOf(const World& world) const;
+    GuardVerdict evaluate(const Reference& ref, const World& world, double dt) const;
+
+    GuardSettings settings_;
+    bool started_ = false;
+    Reference ref_;
+    double lastTime_ = 0.0;
+    double lastGoodTime_ = 0.0;
+    std::optional<World> lastGood_;
+};
+
+} // namespace dda

@@ -1,0 +1,220 @@
+#include "dda/StabilityGuard.hpp"
+#include "dda/Error.hpp"
+#include "dda/ExplicitIntegrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace dda {
+
+namespace {
+
+//! First non-finite value of world: "disc 3 vx = nan", or "" when all are finite.
+std::string firstNonFinite(const World& w, double& value)
+{
+    auto bad = [&](double v) { if (std::isfinite(v)) return false; value = v; return true; };
+    std::ostringstream os;
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    {
+        const Disc& d = w.discs[a];
+        const struct { const char* name; double v; } f[] = {
+            {"x", d.x}, {"y", d.y}, {"theta", d.theta}, {"vx", d.vx}, {"vy", d.vy},
+            {"omega", d.omega}, {"extFx", d.extFx}, {"extFy", d.extFy}, {"extTorque", d.extTorque}};
+        for (const auto& e : f)
+            if (bad(e.v)) { os << "disc " << a << " " << e.name << " = " << e.v; return os.str(); }
+    }
+    for (const Contact& c : w.contacts.contacts)
+    {
+        const struct { const char* name; double v; } f[] = {
+            {"gN", c.gN}, {"gT", c.gT}, {"fN", c.fN}, {"fT", c.fT}};
+        for (const auto& e : f)
+            if (bad(e.v))
+            {
+                os << "contact (" << c.i << ", " << (c.wall ? "wall " : "disc ") << c.k << ") "
+                   << e.name << " = " << e.v;
+                return os.str();
+            }
+    }
+    const EnergyBudget& b = w.energy;
+    const struct { const char* name; double v; } f[] = {
+        {"kinetic", b.kinetic}, {"gravitational", b.gravitational},
+        {"elasticNormal", b.elasticNormal}, {"elasticTangential", b.elasticTangential},
+        {"dissipatedFriction", b.dissipatedFriction}, {"dissipatedDamping", b.dissipatedDamping},
+        {"externalWork", b.externalWork}};
+    for (const auto& e : f)
+        if (bad(e.v)) { os << "energy budget " << e.name << " = " << e.v; return os.str(); }
+    if (bad(w.time)) { os << "time = " << w.time; return os.str(); }
+    return "";
+}
+
+//! Advice on the time step: names deltaT, the explicit critical step and the other integrator.
+std::string stepAdvice(const World& w, double dt, const std::string& integrator)
+{
+    std::ostringstream os;
+    os.precision(4);
+    const double crit = explicitCriticalStep(w);
+    os << "lower deltaT";
+    if (dt > 0.0 && std::isfinite(dt)) os << " (now " << dt << " s";
+    if (std::isfinite(crit))
+        os << (dt > 0.0 && std::isfinite(dt) ? ", " : " (") << "explicit critical step " << crit
+           << " s = " << (dt > 0.0 ? dt/crit : 0.0) << " of it)";
+    else if (dt > 0.0 && std::isfinite(dt)) os << ")";
+    if (integrator != "energyConsistent") os << " or use integrator energyConsistent";
+    return os.str();
+}
+
+} // namespace
+
+const char* toString(GuardFailure failure)
+{
+    switch (failure)
+    {
+        case GuardFailure::none:         return "none";
+        case GuardFailure::nonFinite:    return "nonFinite";
+        case GuardFailure::overlap:      return "overlap";
+        case GuardFailure::energyGrowth: return "energyGrowth";
+    }
+    return "?";
+}
+
+StabilityGuard::StabilityGuard(GuardSettings settings)
+:
+    settings_(std::move(settings))
+{
+    if (!std::isfinite(settings_.maxEnergyGrowth) || !std::isfinite(settings_.maxOverlap)
+     || !std::isfinite(settings_.energyScale))
+        throw Error("dda::StabilityGuard: maxEnergyGrowth, maxOverlap and energyScale must be finite");
+}
+
+double StabilityGuard::energyScale(const World& world) const
+{
+    if (settings_.energyScale > 0.0) return settings_.energyScale;
+    double lift = 0.0;
+    for (const Disc& d : world.discs)
+        if (!d.fixed) lift += std::hypot(world.weightX(d), world.weightY(d))*d.d;
+    const double e0 = std::abs(world.energy.kinetic) + std::abs(world.energy.elastic());
+    const double floor = 0.5*world.settings.contact.kn*std::pow(1e-6*world.largestDiameter, 2);
+    const double s = e0 + lift;
+    return std::isfinite(s) ? std::max(s, floor) : floor;
+}
+
+StabilityGuard::Reference StabilityGuard::referenceOf(const World& world) const
+{
+    Reference r;
+    r.total = world.energy.total();
+    r.scale = energyScale(world);
+    r.externalWork = world.energy.externalWork;
+    r.time = world.time;
+    return r;
+}
+
+void StabilityGuard::reset(const World& world)
+{
+    ref_ = referenceOf(world);
+    started_ = true;
+    lastTime_ = world.time;
+    lastGoodTime_ = world.time;
+    if (settings_.keepLastGood) lastGood_ = world;
+    else lastGood_.reset();
+}
+
+GuardVerdict StabilityGuard::observe(const World& world)
+{
+    if (!started_) reset(world);
+    const double dt = world.time - lastTime_;
+    GuardVerdict v = evaluate(ref_, world, dt);
+    if (v.ok())
+    {
+        lastTime_ = world.time;
+        lastGoodTime_ = world.time;
+        if (settings_.keepLastGood) lastGood_ = world;
+    }
+    else if (!v.message.empty())
+    {
+        std::ostringstream os;
+        os.precision(6);
+        os << v.message << "; the last good state is at time " << lastGoodTime_ << " s";
+        v.message = os.str();
+    }
+    return v;
+}
+
+GuardVerdict StabilityGuard::check(const World& before, const World& after) const
+{
+    return evaluate(referenceOf(before), after, after.time - before.time);
+}
+
+GuardVerdict StabilityGuard::evaluate(const Reference& ref, const World& w, double dt) const
+{
+    GuardVerdict v;
+    v.time = w.time;
+    std::ostringstream os;
+    os.precision(4);
+    os << "dda::StabilityGuard: at time " << w.time << " s (step " << w.diagnostics.steps << "): ";
+
+    // 1. finite
+    if (settings_.checkFinite)
+    {
+        double bad = 0.0;
+        const std::string where = firstNonFinite(w, bad);
+        if (!where.empty())
+        {
+            v.failure = GuardFailure::nonFinite;
+            v.value = bad;
+            v.limit = std::numeric_limits<double>::max();
+            os << "non-finite value, " << where << ". The step blew up: " << stepAdvice(w, dt, settings_.integrator)
+               << "; check the loads (extFx, extFy, extTorque) the caller sets";
+            v.message = os.str();
+            return v;
+        }
+    }
+
+    // 2. overlap
+    const double ratio = w.diagnostics.largestOverlapRatio;
+    if (settings_.maxOverlap > 0.0 && ratio > settings_.maxOverlap)
+    {
+        const double kn = w.settings.contact.kn;
+        const double q = ratio/settings_.maxOverlap;
+        v.failure = GuardFailure::overlap;
+        v.value = ratio;
+        v.limit = settings_.maxOverlap;
+        os << "largest overlap " << ratio << " of the smaller diameter exceeds maxOverlap "
+           << settings_.maxOverlap << " (kn = " << kn << " N/m). kn is too soft for the load: raise kn to at least "
+           << kn*q << " N/m (a static overlap falls as 1/kn; an impact's as 1/sqrt(kn): "
+           << kn*q*q << " N/m), or reduce the load; if deltaT is near the explicit critical step, "
+           << stepAdvice(w, dt, settings_.integrator);
+        v.message = os.str();
+        return v;
+    }
+
+    // 3. energy growth
+    if (settings_.maxEnergyGrowth > 0.0)
+    {
+        const double scale = ref.scale + std::abs(w.energy.externalWork - ref.externalWork);
+        const double growth = w.energy.total() - ref.total;
+        const double rel = growth/scale;
+        if (rel > settings_.maxEnergyGrowth)
+        {
+            v.failure = GuardFailure::energyGrowth;
+            v.value = rel;
+            v.limit = settings_.maxEnergyGrowth;
+            os << "the energy budget's total grew by " << growth << " J since time " << ref.time
+               << " s, " << rel << " of the energy scale " << scale << " J (maxEnergyGrowth "
+               << settings_.maxEnergyGrowth << "). The integration creates energy: "
+               << stepAdvice(w, dt, settings_.integrator)
+               << (settings_.integrator == "energyConsistent"
+                   ? "; with energyConsistent, tighten its tolerance" : "")
+               << "; if loads act, set extFx/extFy/extTorque before the step (their work is then "
+                  "in the budget's externalWork)";
+            v.message = os.str();
+            return v;
+        }
+        v.value = rel;
+        v.limit = settings_.maxEnergyGrowth;
+    }
+    return v;
+}
+
+} // namespace dda
