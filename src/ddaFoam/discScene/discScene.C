@@ -679,7 +679,8 @@ void Foam::ddaFoam::discScene::summary() const
         << " of the largest kinetic+elastic energy " << scale << " J)" << nl
         << "    largest overlap " << largestOverlap_ << " d" << nl
         << "    Newton iterations per step " << newtonPerStep << nl
-        << "    CPU " << cpu << " s, " << rate << " disc-steps/s" << nl
+        << "    CPU " << cpu << " s, " << rate
+        << (polygonScene_ ? " body-steps/s (discs and polygons)" : " disc-steps/s") << nl
         << "    libccd calls " << dda::poly::libccdCalls() << endl;
 
     if (!Pstream::master()) return;
