@@ -176,14 +176,17 @@ GuardVerdict StabilityGuard::evaluate(const Reference& ref, const World& w, doub
     if (settings_.maxOverlap > 0.0 && ratio > settings_.maxOverlap)
     {
         const double kn = w.settings.contact.kn;
-        const double q = ratio/settings_.maxOverlap;
         v.failure = GuardFailure::overlap;
         v.value = ratio;
         v.limit = settings_.maxOverlap;
+        // The guard trips as the overlap passes the limit, so ratio/limit is
+        // close to 1 and says nothing of how much stiffer the contact must be;
+        // the scaling laws do.
         os << "largest overlap " << ratio << " of the smaller diameter exceeds maxOverlap "
-           << settings_.maxOverlap << " (kn = " << kn << " N/m). kn is too soft for the load: raise kn to at least "
-           << kn*q << " N/m (a static overlap falls as 1/kn; an impact's as 1/sqrt(kn): "
-           << kn*q*q << " N/m), or reduce the load; if deltaT is near the explicit critical step, "
+           << settings_.maxOverlap << " (kn = " << kn << " N/m). kn is too soft for the load: "
+           << "the overlap falls as 1/kn under a static load and as 1/sqrt(kn) in an impact, "
+           << "so raise kn (10x for a tenfold smaller static overlap), or reduce the load; "
+           << "if deltaT is near the explicit critical step, "
            << stepAdvice(w, dt, settings_.integrator);
         v.message = os.str();
         return v;

@@ -62,8 +62,8 @@ TEST(StabilityGuard, OverlapCheckTripsWhenKnIsTooSoftForTheLoad)
     EXPECT_DOUBLE_EQ(v.value, world.diagnostics.largestOverlapRatio);
     EXPECT_NE(v.message.find("largest overlap " + fmt(v.value)), std::string::npos) << v.message;
     EXPECT_NE(v.message.find("maxOverlap 0.1"), std::string::npos) << v.message;
-    EXPECT_NE(v.message.find("raise kn to at least " + fmt(10.0*v.value/0.1) + " N/m"),
-              std::string::npos) << v.message;
+    EXPECT_NE(v.message.find("kn = 10 N/m"), std::string::npos) << v.message;
+    EXPECT_NE(v.message.find("raise kn"), std::string::npos) << v.message;
     // the last good state is the step before, still below the limit
     ASSERT_TRUE(guard.lastGood().has_value());
     EXPECT_LE(guard.lastGood()->diagnostics.largestOverlapRatio, 0.1);

@@ -520,6 +520,33 @@ Foam::ddaFoam::discScene::discScene
     if (checkedStep < 0) checkStableStep(runTime_.deltaTValue());
     else if (checkedStep > 0) checkStableStep(checkedStep);
 
+    // --- the blow-up guard (disc scenes; StabilityGuard.hpp)
+    if (!polygonScene_)
+    {
+        dda::GuardSettings gs;
+        gs.integrator = integrator_->name();
+        // A copy of the World per step for large scenes would double the
+        // cost: there, the last written time folder is the last good state.
+        gs.keepLastGood = world_->discs.size() <= 2000;
+        if (const dictionary* gd = ddaProperties_.findDict("guard"))
+        {
+            gs.maxEnergyGrowth =
+                gd->getOrDefault<scalar>("maxEnergyGrowth", gs.maxEnergyGrowth);
+            gs.maxOverlap = gd->getOrDefault<scalar>("maxOverlap", gs.maxOverlap);
+            gs.checkFinite = gd->getOrDefault<bool>("checkFinite", gs.checkFinite);
+        }
+        try
+        {
+            guard_.reset(new dda::StabilityGuard(gs));
+        }
+        catch (const dda::Error& e)
+        {
+            FatalIOErrorInFunction(ddaProperties_)
+                << "Entry 'guard': " << e.what() << exit(FatalIOError);
+        }
+        guard_->reset(*world_);
+    }
+
     // --- checks done: outputs from here on
     if (polygonScene_) polygonScene_->updateEnergy();
     else world_->updateEnergy();
@@ -618,6 +645,29 @@ dda::StepReport Foam::ddaFoam::discScene::stepOnce(scalar dt)
             << ") failed:" << nl << "    " << e.what() << nl
             << "    The last good state is written in "
             << casePath()/lastGood << exit(FatalError);
+    }
+    if (guard_)
+    {
+        const dda::GuardVerdict v = guard_->observe(*world_);
+        if (!v.ok())
+        {
+            const label failedStep = world_->diagnostics.steps;
+            word where = "the last written time folder";
+            if (guard_->lastGood())
+            {
+                *world_ = *guard_->lastGood();
+                where = Time::timeName(world_->time);
+                writeState(where);
+                where = casePath()/where;
+            }
+            FatalErrorInFunction
+                << "The DDA run went wrong in the step to time " << v.time
+                << " (step " << failedStep << ", deltaT "
+                << dt << "):" << nl << "    " << v.message.c_str() << nl
+                << "    The last good state is in " << where.c_str() << nl
+                << "    (the limits are in the 'guard' dictionary of "
+                << ddaProperties_.objectPath() << ")" << exit(FatalError);
+        }
     }
     ++stepsThisRun_;
     newtonIterations_ += report.newtonIterations;

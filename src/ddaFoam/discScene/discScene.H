@@ -21,6 +21,12 @@ Description
     discs           { file "constant/discs.csv"; rho 2650; }
     walls           ( floor { start (-1 0); end (1 0); } );  // optional
     maxInitialOverlap 0.01;                // optional, fraction of d
+    guard                                  // optional: the blow-up guard
+    {
+        maxEnergyGrowth 0.1;  // growth of the conserved total / energy scale
+        maxOverlap      0.1;  // largest overlap / d
+        checkFinite     yes;
+    }
     polygons        ( { vertices ((0 0) (0.01 0) (0.01 0.01) (0 0.01));
                         rho 2650; fixed no; } );                // optional
     \endverbatim
@@ -73,6 +79,7 @@ SourceFiles
 #include "dda/Integrator.hpp"
 #include "dda/VtkWriter.hpp"
 #include "dda/EnergyLog.hpp"
+#include "dda/StabilityGuard.hpp"
 #include "dda/polygons/PolygonIntegrator.hpp"
 #include "dda/polygons/PolygonScene.hpp"
 
@@ -95,6 +102,9 @@ class discScene
 
         //- Only when the case has 'polygons': the scene (its World holds the
         //  discs; world_ is then empty) and its integrator
+        //- Blow-up guard after every step (disc scenes): guard { ... }
+        std::unique_ptr<dda::StabilityGuard> guard_;
+
         std::unique_ptr<dda::PolygonScene> polygonScene_;
         std::unique_ptr<dda::PolygonIntegrator> polygonIntegrator_;
         std::vector<dda::SeriesEntry> polygonVtkSeries_;
