@@ -136,7 +136,7 @@ run() {
     case $code in
     lammps|liggghts) planar=" neighbourBuilds=$(sed -n 's/^Neighbor list builds = *\([0-9]*\).*/\1/p' "$log" | tail -1)" ;;
     lean) planar=" listBuilds=$(sed -n 's/^list builds \([0-9]*\).*/\1/p' "$log")" ;;
-    dda) planar=" broadPhase=every-step" ;;
+    dda) planar=" listBuilds=$(sed -n 's/^list builds \([0-9]*\).*/\1/p' "$log")" ;;
     esac
     if [ "$code" = liggghts ]; then
         # one layer of spheres: every z must still be exactly 0 (column 7 of the dump)

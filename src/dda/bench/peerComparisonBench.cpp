@@ -125,6 +125,9 @@ int main(int argc, char** argv)
                 integratorName.c_str(), dt, s.contact.kn, s.contact.kt, s.contact.mu,
                 s.contact.normalDamping, world.contacts.size());
     std::printf("newton iterations %ld (%.3g per step)\n", newton, done ? double(newton)/done : 0.0);
+    if (const auto* expl = dynamic_cast<const dda::ExplicitIntegrator*>(integrator.get()))
+        std::printf("list builds %ld (pair list of the explicit integrator, first step included)\n",
+                    expl->pairListBuilds());
     std::printf("energy kinetic %.6e total %.6e initialTotal %.6e largestOverlapRatio %.6e\n",
                 world.energy.kinetic, world.energy.total(), e0,
                 world.diagnostics.largestOverlapRatio);

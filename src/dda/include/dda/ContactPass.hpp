@@ -11,6 +11,10 @@
 //   4. the law (PenaltyCoulombContact.hpp) with the discs' current velocities taken as the
 //      step's mean velocity: dg_T = v_t dt, damping with v_n
 //   5. the new list, sorted by key, with the forces of this evaluation
+//
+// ExplicitIntegrator runs the same stages (2 - 5, with the same inline narrow phase and law,
+// NarrowPhase.hpp and PenaltyCoulombContact.hpp) in its own loop over a pair list it keeps
+// between steps (ExplicitIntegrator.hpp, "Cache"); evaluateContacts is still its start.
 
 #include "dda/BroadPhase.hpp"
 #include "dda/Contact.hpp"

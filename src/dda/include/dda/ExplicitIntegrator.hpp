@@ -2,15 +2,37 @@
 // Velocity Verlet (kick-drift-kick), symplectic, second order; issue 3 "Integrators".
 //
 // One step, in this order:
-//   1. check dt against the stable step (throws dda::Error when above)
-//   2. F_n from the contact list (forces of its last evaluation) + weight + external loads
+//   1. stable step: dt checked against it (throws dda::Error when above); the set-up below
+//      is redone when the scene changed
+//   2. F_n: contact forces of the last step's pass (or of world.contacts, see "Cache")
+//      + effective weight + external loads
 //   3. half kick  v_{n+1/2} = v_n + dt/2 M^-1 F_n
 //   4. drift      x_{n+1}   = x_n + dt v_{n+1/2}      (external work += F_ext . dx)
-//   5. contact pass at x_{n+1} with v_{n+1/2} (ContactPass.hpp): new contacts, history
-//      g_T += v_t,{n+1/2} dt, damping with v_n,{n+1/2}
-//   6. half kick  v_{n+1}   = v_{n+1/2} + dt/2 M^-1 F_{n+1}
-//   7. non-finite state -> restore the state before the step and throw; else commit:
-//      contacts, time, energy budget, diagnostics
+//   5. pair list: rebuilt (BroadPhase at x_{n+1}, history carried over by key) when some disc
+//      has moved more than half the skin since the last build
+//   6. the pass over the pairs at x_{n+1} with v_{n+1/2}, in key order:
+//      6a. gaps and normals of all pairs (NarrowPhase.hpp)
+//      6b. the law (penaltyCoulomb, PenaltyCoulombContact.hpp) with g_T += v_t,{n+1/2} dt and
+//          the damping with v_n,{n+1/2} as in ContactPass.hpp, energy-budget terms, F_{n+1}
+//          summed, history updated in place, the new world.contacts written
+//   7. half kick  v_{n+1}   = v_{n+1/2} + dt/2 M^-1 F_{n+1}
+//   8. non-finite state -> throw, the world still in its state before the step (stages 3 - 7
+//      work on the integrator's own arrays); else commit: discs, contacts, time, energy
+//      budget, diagnostics
+//
+// Cache (what does not change from step to step, computed once per scene): the stable step,
+// inverse masses, effective weights, damping coefficients of the pairs, and the pair list, a
+// Verlet list of the broad phase's candidates (boxes inflated by h = broadPhaseMargin d_max/2,
+// BroadPhase.hpp), each pair with its history (g_T and its last g_N, f_N, f_T) updated in
+// place. The list is complete while no disc has moved more than h since it was built: checked
+// every step (discs moved between steps by the caller included). Pairs are kept sorted by key,
+// so forces sum in the same order however old the list is: a run continued from a restart
+// (which rebuilds the list from world.contacts) repeats the uninterrupted one to round-off.
+// world.discs and world.contacts stay the complete state; the cache is used only while the
+// world is the one this integrator left at its last step (same World object, step count,
+// time and contact list, same settings, models, walls and number of discs) and rebuilt
+// otherwise. Changing a disc's d, rho, fixed, mass, inertia or volume in place between steps
+// is not seen: call sceneChanged() after doing so.
 //
 // Stable step: for a linear spring k between effective mass m_eff (with damping ratio zeta)
 // central differences are stable for dt < 2/omega (sqrt(1 + zeta^2) - zeta),
@@ -26,6 +48,7 @@
 
 #include "dda/BroadPhase.hpp"
 #include "dda/Integrator.hpp"
+#include "dda/NarrowPhase.hpp"
 #include "dda/PenaltyCoulombContact.hpp"
 
 #include <vector>
@@ -54,15 +77,74 @@ public:
 
     const ExplicitSettings& settings() const { return settings_; }
 
-private:
-    struct Kinematics { double x, y, theta, vx, vy, omega; };
+    //! Drops the cache (see above): the next step sets up again from world.discs and
+    //! world.contacts.
+    void sceneChanged() { sceneValid_ = false; continuing_ = false; }
 
-    ExplicitSettings           settings_;
+    //! Pair-list builds since construction (diagnostics, benchmarks).
+    long pairListBuilds() const { return builds_; }
+
+private:
+    //! A candidate pair of the Verlet list with its history: the values of its last
+    //! evaluation, all 0 while the pair is not in contact.
+    struct Pair
+    {
+        int    i = 0, k = 0;   //!< key (i, wall, k) as in Contact
+        bool   wall = false;
+        double c  = 0.0;       //!< damping coefficient [N s/m]
+        double gT = 0.0;       //!< tangential elongation [m] (the force is kt g_T)
+        double gN = 0.0;       //!< gap [m]
+        double fD = 0.0;       //!< damping part of the normal force, f_N - kn <-g_N> [N]
+    };
+
+    //! What the scene's cache depends on, besides the per-disc properties.
+    struct SceneKey
+    {
+        const World* world = nullptr;
+        std::size_t discs = 0;
+        std::vector<double> walls;   // x0 y0 x1 y1 per wall
+        SceneSettings settings;      // (fluid and contact law included)
+        ActiveModels models;
+        double largestDiameter = 0.0;
+        bool matches(const World& w) const;
+    };
+
+    void setUpScene(const World& world);
+    void sumContactForces(const World& world);
+    double buildPairList(const World& world);
+    bool continuing(const World& world) const;
+
+    ExplicitSettings settings_;
+
+    // scene (stage 1)
+    SceneKey            scene_;
+    bool                sceneValid_ = false;
+    double              stableStep_ = 0.0;
+    std::vector<double> invM_, invI_, weightX_, weightY_, r_;
+    std::vector<char>   fixed_;
+
+    // state inside a step (stages 3 - 7), structure of arrays
+    std::vector<double> x_, y_, theta_, vx_, vy_, w_;
+    std::vector<double> fcx_, fcy_, tc_;   // contact forces and torques [N], [N m]
+    std::vector<double> loadX_, loadY_, loadT_;   // weight + external loads of the step
+
+    // pair list (stage 5) and where the discs were when it was built
+    std::vector<Pair>          pairs_, oldPairs_;
+    std::vector<CandidatePair> candidates_;
+    std::vector<ContactGeometry> geometry_;   // of the pairs, stage 6a
+    std::vector<double>        xBuilt_, yBuilt_;
     BroadPhase                 broadPhase_;
-    std::vector<CandidatePair> pairs_;
-    ContactList                next_;
-    DiscForces                 forces_;
-    std::vector<Kinematics>    backup_;
+    long                       builds_ = 0;
+
+    // the world as this integrator left it: cache and contact forces valid for it
+    bool               continuing_ = false;
+    const World*       lastWorld_ = nullptr;
+    long               lastSteps_ = 0;
+    double             lastTime_ = 0.0;
+    const Contact*     lastContacts_ = nullptr;
+    std::size_t        lastContactCount_ = 0;
+
+    ContactList next_;
 };
 
 } // namespace dda

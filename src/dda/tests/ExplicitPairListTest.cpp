@@ -1,0 +1,75 @@
+// The explicit integrator's pair list is a cache: the trajectory does not depend on when it
+// was last rebuilt, and the integrator notices a changed scene.
+#include "TestScenes.hpp"
+#include "dda/Error.hpp"
+#include "dda/HexPile.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace ddaTest;
+
+namespace {
+
+dda::SceneSettings slidingPile()
+{
+    dda::SceneSettings s;
+    s.shape = dda::ParticleShape::cylinder;
+    s.gx = 3.0;                       // tilted gravity: the pile slides, rolls and collides
+    s.gy = -9.81;
+    s.contact = {1e5, 8e4, 0.3, 0.1};
+    return s;
+}
+
+} // namespace
+
+TEST(ExplicitPairList, TrajectoryDoesNotDependOnWhenTheListWasBuilt)
+{
+    std::vector<dda::Disc> discs = dda::makeHexPile(8, 6, 0.01, 2650, false);
+    for (std::size_t a = 0; a < discs.size(); ++a) discs[a].vy = -0.05*double(a % 3);
+    const std::vector<dda::Wall> w = {wall(-0.1, 0.0, 0.15, 0.0), wall(0.15, 0.0, 0.15, 0.2)};
+
+    dda::World cached(slidingPile(), discs, w), rebuilt(slidingPile(), discs, w);
+    dda::ExplicitIntegrator a, b;
+    const double dt = 0.5*a.stableStep(cached);
+    for (int n = 0; n < 2000; ++n)
+    {
+        a.step(cached, dt);
+        b.sceneChanged();             // list rebuilt and forces summed from world.contacts
+        b.step(rebuilt, dt);
+    }
+    EXPECT_GT(a.pairListBuilds(), 1);            // the discs moved more than half the skin
+    EXPECT_LT(a.pairListBuilds(), 2000 / 4);     // ... but the list was mostly reused
+    EXPECT_EQ(b.pairListBuilds(), 2000);
+    ASSERT_EQ(cached.contacts.size(), rebuilt.contacts.size());
+    for (std::size_t d = 0; d < discs.size(); ++d)
+    {
+        const dda::Disc &p = cached.discs[d], &q = rebuilt.discs[d];
+        EXPECT_EQ(p.x, q.x) << "disc " << d;
+        EXPECT_EQ(p.y, q.y) << "disc " << d;
+        EXPECT_EQ(p.omega, q.omega) << "disc " << d;
+    }
+    for (std::size_t c = 0; c < cached.contacts.size(); ++c)
+        EXPECT_EQ(cached.contacts.contacts[c].gT, rebuilt.contacts.contacts[c].gT);
+    EXPECT_NEAR(cached.energy.total(), rebuilt.energy.total(), 1e-12*std::abs(cached.energy.total()));
+}
+
+TEST(ExplicitPairList, NoticesChangedSettingsAndDiscsMovedByTheCaller)
+{
+    dda::SceneSettings s = frictionless(1e6);
+    dda::World world(s, {disc(0, 0, 0.01, 2650), disc(0.02, 0, 0.01, 2650)});  // 1 d apart
+    dda::ExplicitIntegrator verlet;
+    const double dtElastic = verlet.stableStep(world);
+    verlet.step(world, dtElastic);
+    // damping lowers the stable step: the cached one must not be used
+    world.settings.contact.normalDamping = 0.5;
+    world.models.damping = true;
+    EXPECT_THROW(verlet.step(world, dtElastic), dda::Error);
+    EXPECT_NO_THROW(verlet.step(world, verlet.stableStep(world)));
+    // a disc moved into contact between steps is found, although the pair was no candidate
+    EXPECT_TRUE(world.contacts.empty());
+    const long builds = verlet.pairListBuilds();
+    world.discs[1].x = 0.0099;
+    verlet.step(world, verlet.stableStep(world));
+    EXPECT_EQ(world.contacts.size(), 1u);
+    EXPECT_EQ(verlet.pairListBuilds(), builds + 1);
+}
