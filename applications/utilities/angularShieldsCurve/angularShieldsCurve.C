@@ -63,6 +63,8 @@ Usage
 
 #include "ddaDictionaries.H"
 #include "ddaSceneDictionaries.H"
+#include "ddaFormat.H"
+#include "postProcessingTable.H"
 #include "libccdFpeGuard.H"
 
 #include "dda/Error.hpp"
@@ -85,16 +87,7 @@ using namespace Foam;
 namespace
 {
 
-std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
-std::string format(const char* fmt, ...)
-{
-    char buf[1024];
-    va_list args;
-    va_start(args, fmt);
-    std::vsnprintf(buf, sizeof(buf), fmt, args);
-    va_end(args);
-    return buf;
-}
+using Foam::ddaFoam::format;
 
 struct namedShape
 {
@@ -192,35 +185,17 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "createTime.H"
 
-    IOdictionary ddaProperties
-    (
-        IOobject("ddaProperties", runTime.constant(), runTime,
-                 IOobject::MUST_READ, IOobject::NO_WRITE)
-    );
-    IOdictionary dict
-    (
-        IOobject("angularShieldsDict", runTime.system(), runTime,
-                 IOobject::MUST_READ, IOobject::NO_WRITE)
-    );
+    IOdictionary ddaProperties(ddaFoam::ddaPropertiesIO(runTime));
+    IOdictionary dict(ddaFoam::systemDictIO(runTime, "angularShieldsDict"));
 
     // --- input, all checked before any run or output ---------------------------
-    dda::SingleGrainSettings settings;
-    settings.shape = ddaFoam::readParticleShape(ddaProperties);
-    settings.g = mag(ddaFoam::readGravity(ddaProperties));
-    settings.fluid = ddaFoam::readFluid(ddaProperties);
-    settings.rhoS = ddaFoam::readGrainDensity(ddaProperties);
-    settings.contact = ddaFoam::readContactSettings(ddaProperties);
-    settings.forces = ddaFoam::readFluidForces(ddaProperties);
+    dda::SingleGrainSettings settings =
+        ddaFoam::readSingleGrainSettings(ddaProperties);
     {
-        const ddaFoam::integratorSettings integrator =
-            ddaFoam::readIntegrator(ddaProperties);
-        settings.integrator = integrator.name;
-        settings.explicitSettings = integrator.explicitSettings;
-        settings.implicitSettings = integrator.implicitSettings;
         const dda::ContactSettings& c = settings.contact;
         if
         (
-            integrator.name == "energyConsistent"
+            settings.integrator == "energyConsistent"
          && ((c.kt > 0 && c.mu > 0) || c.normalDamping > 0)
         )
         {
@@ -330,17 +305,12 @@ int main(int argc, char *argv[])
     }
     Info<< nl << "Total: " << cpuTotal << " CPU s" << nl << endl;
 
-    const fileName outDir
+    const fileName outFile
     (
-        runTime.globalPath()/"postProcessing"/"angularShields"/runTime.timeName()
+        ddaFoam::postProcessingTablePath(runTime, "angularShields")
     );
-    mkDir(outDir);
-    const fileName outFile(outDir/"angularShields.dat");
-    OFstream os(outFile);
-    if (!os.good())
-    {
-        FatalErrorInFunction << "Cannot write " << outFile << exit(FatalError);
-    }
+    autoPtr<OFstream> osPtr(ddaFoam::openTableFile(outFile));
+    OFstream& os = *osPtr;
     os  << "# shape d Re_star theta theta_lo theta_hi theta_tipping beta_deg"
         << " mu_tipping theta_disc theta_paphitis ratio_disc"
         << " ratio_paphitis_disc mode runs cpu_s" << nl;

@@ -88,21 +88,10 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "createTime.H"
 
-    IOdictionary ddaProperties
-    (
-        IOobject
-        (
-            "ddaProperties", runTime.constant(), runTime,
-            IOobject::MUST_READ, IOobject::NO_WRITE
-        )
-    );
+    IOdictionary ddaProperties(ddaFoam::ddaPropertiesIO(runTime));
     IOdictionary landformDict
     (
-        IOobject
-        (
-            "createLandformDict", runTime.system(), runTime,
-            IOobject::MUST_READ, IOobject::NO_WRITE
-        )
+        ddaFoam::systemDictIO(runTime, "createLandformDict")
     );
 
     // --- input, all checked before anything is computed ---------------------

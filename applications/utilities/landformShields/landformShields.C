@@ -178,22 +178,8 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "createTime.H"
 
-    IOdictionary ddaProperties
-    (
-        IOobject
-        (
-            "ddaProperties", runTime.constant(), runTime,
-            IOobject::MUST_READ, IOobject::NO_WRITE
-        )
-    );
-    IOdictionary dict
-    (
-        IOobject
-        (
-            "landformShieldsDict", runTime.system(), runTime,
-            IOobject::MUST_READ, IOobject::NO_WRITE
-        )
-    );
+    IOdictionary ddaProperties(ddaFoam::ddaPropertiesIO(runTime));
+    IOdictionary dict(ddaFoam::systemDictIO(runTime, "landformShieldsDict"));
 
     // --- input, all checked before anything is computed ---------------------
     dda::LandformThresholdSettings s;

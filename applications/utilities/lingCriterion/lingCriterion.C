@@ -59,6 +59,8 @@ Usage
 
 #include "ddaDictionaries.H"
 #include "ddaSceneDictionaries.H"
+#include "ddaFormat.H"
+#include "postProcessingTable.H"
 
 #include "dda/LingCriterion.hpp"
 #include "dda/ShieldsCurves.hpp"
@@ -98,18 +100,7 @@ struct Row
 };
 
 
-std::string format(const char* fmt, ...)
-    __attribute__((format(printf, 1, 2)));
-
-std::string format(const char* fmt, ...)
-{
-    char buf[512];
-    va_list args;
-    va_start(args, fmt);
-    std::vsnprintf(buf, sizeof(buf), fmt, args);
-    va_end(args);
-    return buf;
-}
+using Foam::ddaFoam::format;
 
 } // End anonymous namespace
 
@@ -132,28 +123,10 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "createTime.H"
 
-    IOdictionary ddaProperties
-    (
-        IOobject
-        (
-            "ddaProperties",
-            runTime.constant(),
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE
-        )
-    );
-
+    IOdictionary ddaProperties(ddaFoam::ddaPropertiesIO(runTime));
     IOdictionary lingCriterionDict
     (
-        IOobject
-        (
-            "lingCriterionDict",
-            runTime.system(),
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE
-        )
+        ddaFoam::systemDictIO(runTime, "lingCriterionDict")
     );
 
     // Input, all checked before anything is computed or written
@@ -269,20 +242,13 @@ int main(int argc, char *argv[])
         << nl << endl;
 
     // The .dat file
-    const fileName outDir
+    const fileName outFile
     (
-        runTime.globalPath()/"postProcessing"/"lingCriterion"
-       /runTime.timeName()
+        ddaFoam::postProcessingTablePath(runTime, "lingCriterion")
     );
-    mkDir(outDir);
-    const fileName outFile(outDir/"lingCriterion.dat");
     {
-        OFstream os(outFile);
-        if (!os.good())
-        {
-            FatalErrorInFunction
-                << "Cannot write " << outFile << exit(FatalError);
-        }
+        autoPtr<OFstream> osPtr(ddaFoam::openTableFile(outFile));
+        OFstream& os = *osPtr;
 
         const std::vector<std::string> columns
         {

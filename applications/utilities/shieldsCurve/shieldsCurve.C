@@ -84,6 +84,9 @@ Usage
 
 #include "ddaDictionaries.H"
 #include "ddaSceneDictionaries.H"
+#include "ddaFormat.H"
+#include "landformDictionaries.H"
+#include "postProcessingTable.H"
 
 #include "dda/Error.hpp"
 #include "dda/LingCriterion.hpp"
@@ -106,59 +109,7 @@ using namespace Foam;
 namespace
 {
 
-std::string format(const char* fmt, ...)
-    __attribute__((format(printf, 1, 2)));
-
-std::string format(const char* fmt, ...)
-{
-    char buf[512];
-    va_list args;
-    va_start(args, fmt);
-    std::vsnprintf(buf, sizeof(buf), fmt, args);
-    va_end(args);
-    return buf;
-}
-
-//- A scalar entry >= 0 (deflt when absent)
-scalar getNonNegativeOrDefault
-(
-    const dictionary& dict,
-    const word& key,
-    const scalar deflt,
-    const char* what
-)
-{
-    if (!dict.found(key, keyType::LITERAL)) return deflt;
-    const scalar value = dict.get<scalar>(key, keyType::LITERAL);
-    if (!(value >= 0) || !std::isfinite(value))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' (" << what
-            << ") must be a finite number >= 0, found: " << key << ' '
-            << value << ';' << nl << exit(FatalIOError);
-    }
-    return value;
-}
-
-//- A label entry >= 1 (deflt when absent)
-label getCountOrDefault
-(
-    const dictionary& dict,
-    const word& key,
-    const label deflt,
-    const char* what
-)
-{
-    if (!dict.found(key, keyType::LITERAL)) return deflt;
-    const label value = dict.get<label>(key, keyType::LITERAL);
-    if (value < 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' (" << what << ") must be >= 1, found: "
-            << key << ' ' << value << ';' << nl << exit(FatalIOError);
-    }
-    return value;
-}
+using Foam::ddaFoam::format;
 
 struct Row
 {
@@ -194,45 +145,12 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "createTime.H"
 
-    IOdictionary ddaProperties
-    (
-        IOobject
-        (
-            "ddaProperties",
-            runTime.constant(),
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE
-        )
-    );
-
-    IOdictionary dict
-    (
-        IOobject
-        (
-            "shieldsCurveDict",
-            runTime.system(),
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE
-        )
-    );
+    IOdictionary ddaProperties(ddaFoam::ddaPropertiesIO(runTime));
+    IOdictionary dict(ddaFoam::systemDictIO(runTime, "shieldsCurveDict"));
 
     // --- input, all checked before any run or output -----------------------
-    dda::SingleGrainSettings settings;
-    settings.shape = ddaFoam::readParticleShape(ddaProperties);
-    settings.g = mag(ddaFoam::readGravity(ddaProperties));
-    settings.fluid = ddaFoam::readFluid(ddaProperties);
-    settings.rhoS = ddaFoam::readGrainDensity(ddaProperties);
-    settings.contact = ddaFoam::readContactSettings(ddaProperties);
-    settings.forces = ddaFoam::readFluidForces(ddaProperties);
-    {
-        const ddaFoam::integratorSettings integrator =
-            ddaFoam::readIntegrator(ddaProperties);
-        settings.integrator = integrator.name;
-        settings.explicitSettings = integrator.explicitSettings;
-        settings.implicitSettings = integrator.implicitSettings;
-    }
+    dda::SingleGrainSettings settings =
+        ddaFoam::readSingleGrainSettings(ddaProperties);
     if (!(settings.rhoS > settings.fluid.rho))
     {
         FatalIOErrorInFunction(ddaProperties)
@@ -262,9 +180,9 @@ int main(int argc, char *argv[])
         dict, "rampStart", 0.5,
         "ramp: first u* as a fraction of the estimated critical u* [-]"
     );
-    const label maxRuns = getCountOrDefault
+    const label maxRuns = ddaFoam::getLabelOrDefault
     (
-        dict, "maxRuns", 200, "bisection: DDA runs per grain size at most"
+        dict, "maxRuns", 200, 1, "bisection: DDA runs per grain size at most"
     );
     settings.motionTolerance = ddaFoam::getPositiveOrDefault
     (
@@ -276,7 +194,7 @@ int main(int argc, char *argv[])
         dict, "window", settings.window,
         "detection window at full load, in t_g = sqrt(d/g') [-]"
     );
-    settings.rampTime = getNonNegativeOrDefault
+    settings.rampTime = ddaFoam::getNonNegativeOrDefault
     (
         dict, "rampTime", settings.rampTime,
         "ramp-in of the fluid load, in t_g = sqrt(d/g') [-]"
@@ -292,9 +210,9 @@ int main(int argc, char *argv[])
             dict, "knScaled", "dimensionless stiffness kn d/W [-]"
         )
       : 0;
-    settings.maxStepsPerRun = getCountOrDefault
+    settings.maxStepsPerRun = ddaFoam::getLabelOrDefault
     (
-        dict, "maxStepsPerRun", settings.maxStepsPerRun,
+        dict, "maxStepsPerRun", settings.maxStepsPerRun, 1,
         "DDA steps per run at most"
     );
     settings.maxStaticOverlap = ddaFoam::getPositiveOrDefault
@@ -430,19 +348,13 @@ int main(int argc, char *argv[])
         << " CPU s" << nl << endl;
 
     // --- the table --------------------------------------------------------------
-    const fileName outDir
+    const fileName outFile
     (
-        runTime.globalPath()/"postProcessing"/"shieldsCurve"/runTime.timeName()
+        ddaFoam::postProcessingTablePath(runTime, "shieldsCurve")
     );
-    mkDir(outDir);
-    const fileName outFile(outDir/"shieldsCurve.dat");
     {
-        OFstream os(outFile);
-        if (!os.good())
-        {
-            FatalErrorInFunction
-                << "Cannot write " << outFile << exit(FatalError);
-        }
+        autoPtr<OFstream> osPtr(ddaFoam::openTableFile(outFile));
+        OFstream& os = *osPtr;
         os  << "# d Re_star theta theta_lo theta_hi theta_ling_rolling"
             << " theta_ling_lifting theta_shields cpu_s mode runs regime"
             << " Re_star_lo Re_star_hi Re_star_ling_rolling"

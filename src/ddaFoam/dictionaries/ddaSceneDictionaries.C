@@ -5,6 +5,7 @@
 #include "ddaSceneDictionaries.H"
 #include "ddaDictionaries.H"
 #include "ListOps.H"
+#include "Time.H"
 
 #include "dda/IntegratorFactory.hpp"
 
@@ -181,6 +182,58 @@ Foam::scalarList Foam::ddaFoam::readGrainSizes(const dictionary& dict)
     }
     d.last() = dMax;
     return d;
+}
+
+
+Foam::IOobject Foam::ddaFoam::ddaPropertiesIO(const Time& runTime)
+{
+    return IOobject
+    (
+        "ddaProperties",
+        runTime.constant(),
+        runTime,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    );
+}
+
+
+Foam::IOobject Foam::ddaFoam::systemDictIO
+(
+    const Time& runTime,
+    const word& name
+)
+{
+    return IOobject
+    (
+        name,
+        runTime.system(),
+        runTime,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    );
+}
+
+
+dda::SingleGrainSettings Foam::ddaFoam::readSingleGrainSettings
+(
+    const dictionary& ddaProperties
+)
+{
+    dda::SingleGrainSettings settings;
+    settings.shape = readParticleShape(ddaProperties);
+    settings.g = mag(readGravity(ddaProperties));
+    settings.fluid = readFluid(ddaProperties);
+    settings.rhoS = readGrainDensity(ddaProperties);
+    settings.contact = readContactSettings(ddaProperties);
+    settings.forces = readFluidForces(ddaProperties);
+
+    const integratorSettings integrator = readIntegrator(ddaProperties);
+    settings.integrator = integrator.name;
+    settings.explicitSettings = integrator.explicitSettings;
+    settings.implicitSettings = integrator.implicitSettings;
+
+    return settings;
 }
 
 

@@ -29,16 +29,21 @@ SourceFiles
 #define ddaFoam_ddaSceneDictionaries_H
 
 #include "dictionary.H"
+#include "IOobject.H"
 #include "scalarList.H"
 
 #include "dda/ContactLaw.hpp"
 #include "dda/ExplicitIntegrator.hpp"
 #include "dda/Integrator.hpp"
+#include "dda/SingleGrainThreshold.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
+
+class Time;
+
 namespace ddaFoam
 {
 
@@ -69,6 +74,21 @@ integratorSettings readIntegrator(const dictionary& ddaProperties);
 //- or nD log-spaced sizes
 //-     dMin ..; dMax ..; nD ..;        // [m], 0 < dMin < dMax, nD >= 2
 scalarList readGrainSizes(const dictionary& dict);
+
+//- The IOobject of constant/ddaProperties (MUST_READ, NO_WRITE)
+IOobject ddaPropertiesIO(const Time& runTime);
+
+//- The IOobject of system/<name> (MUST_READ, NO_WRITE)
+IOobject systemDictIO(const Time& runTime, const word& name);
+
+//- The ddaProperties block of the single-grain utilities (shieldsCurve,
+//- angularShieldsCurve), read in this order: particleShape, |gravity|,
+//- fluid, discs.rho, contact, fluidForces, integrator (with its optional
+//- sub-dictionary). The search settings keep their defaults.
+dda::SingleGrainSettings readSingleGrainSettings
+(
+    const dictionary& ddaProperties
+);
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -499,17 +499,7 @@ Foam::ddaFoam::discScene::discScene
 )
 :
     runTime_(runTime),
-    ddaProperties_
-    (
-        IOobject
-        (
-            "ddaProperties",
-            runTime.constant(),
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE
-        )
-    ),
+    ddaProperties_(ddaPropertiesIO(runTime)),
     startTotal_(0),
     energyScale_(0),
     largestOverlap_(0),
