@@ -1,31 +1,21 @@
 #include "dda/Landform.hpp"
 #include "dda/Error.hpp"
 
+#include "Checks.hpp"
+
 #include <cmath>
 #include <map>
-#include <sstream>
 #include <string>
 
 namespace dda {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using detail::pi;
+using detail::str;
+
+const detail::Checks checks{"dda::makeLandform"};
 const double rowPitch = 0.5*std::sqrt(3.0);   // row spacing / d
-
-[[noreturn]] void fail(const std::string& what)
-{
-    throw Error("dda::makeLandform: " + what);
-}
-
-template<class T>
-std::string str(const T& x)
-{
-    std::ostringstream os;
-    os.precision(6);
-    os << x;
-    return os.str();
-}
 
 // Half width of the centres' triangle at row r, in units of d
 double rowHalfWidth(int nBase, double alpha, int r)
@@ -52,22 +42,23 @@ int landformRowCount(int nBase, double alpha, int r)
 Landform makeLandform(const LandformGeometry& g)
 {
     if (!(g.alpha > 0.0) || !(g.alpha <= pi/3.0 + 1e-12))
-        fail("alpha must be in (0, 60] degrees, got " + str(g.alpha*180.0/pi) + " degrees");
-    if (!(g.d > 0.0) || !std::isfinite(g.d)) fail("d must be > 0, got " + str(g.d));
-    if (!(g.rho > 0.0) || !std::isfinite(g.rho)) fail("rho must be > 0, got " + str(g.rho));
+        checks.fail("alpha must be in (0, 60] degrees, got " + str(g.alpha*180.0/pi) + " degrees");
+    if (!(g.d > 0.0) || !std::isfinite(g.d)) checks.fail("d must be > 0, got " + str(g.d));
+    if (!(g.rho > 0.0) || !std::isfinite(g.rho)) checks.fail("rho must be > 0, got " + str(g.rho));
 
     int nBase = g.nBase;
     if (nBase == 0)
     {
         if (!(g.height >= 2.0*g.d) || !std::isfinite(g.height))
-            fail("height must be >= 2 d = " + str(2.0*g.d) + " m, got " + str(g.height) + " m");
+            checks.fail("height must be >= 2 d = " + str(2.0*g.d) + " m, got " + str(g.height)
+                        + " m");
         // d + W0 tan(alpha) <= h with W0 = (nBase - 1) d/2
         const double w0 = (g.height - g.d)/std::tan(g.alpha);
         nBase = 1 + int(std::floor(2.0*w0/g.d + 1e-9));
         if (nBase < 2) nBase = 2;
     }
-    if (nBase < 2) fail("nBase must be >= 2, got " + std::to_string(nBase));
-    if (nBase > 200000) fail("nBase " + std::to_string(nBase) + " is unreasonably large");
+    if (nBase < 2) checks.fail("nBase must be >= 2, got " + std::to_string(nBase));
+    if (nBase > 200000) checks.fail("nBase " + std::to_string(nBase) + " is unreasonably large");
 
     Landform heap;
     heap.nBase = nBase;

@@ -5,39 +5,20 @@
 #include "dda/IntegratorFactory.hpp"
 #include "dda/LingCriterion.hpp"
 
+#include "Checks.hpp"
+#include "ThresholdBisection.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace dda {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using detail::pi;
+using detail::str;
 
-[[noreturn]] void fail(const std::string& what)
-{
-    throw Error("dda::LandformThreshold: " + what);
-}
-
-template<class T>
-std::string str(const T& x)
-{
-    std::ostringstream os;
-    os.precision(6);
-    os << x;
-    return os.str();
-}
-
-void requirePositive(double x, const char* name)
-{
-    if (!(x > 0.0) || !std::isfinite(x)) fail(std::string(name) + " must be > 0, got " + str(x));
-}
-
-void requireNonNegative(double x, const char* name)
-{
-    if (!(x >= 0.0) || !std::isfinite(x)) fail(std::string(name) + " must be >= 0, got " + str(x));
-}
+const detail::Checks checks{"dda::LandformThreshold"};
 
 bool touchesAnything(const World& world, int disc)
 {
@@ -73,28 +54,26 @@ LandformThreshold::LandformThreshold(const LandformThresholdSettings& settings,
     forces_(settings.fluid, settings.forces, settings.shape)
 {
     const LandformThresholdSettings& s = settings_;
-    requirePositive(s.g, "gravity |g|");
-    if (!(s.rhoS > s.fluid.rho) || !std::isfinite(s.rhoS))
-        fail("grain density " + str(s.rhoS) + " kg/m^3 must exceed the fluid's "
-             + str(s.fluid.rho) + " kg/m^3");
-    requireNonNegative(s.settleTime, "settleTime");
-    requireNonNegative(s.settleViscousRate, "settleViscousRate");
-    requirePositive(s.restTime, "restTime");
-    requireNonNegative(s.rampTime, "rampTime");
-    requirePositive(s.window, "window");
-    requirePositive(s.leaveFraction, "leaveFraction");
-    requirePositive(s.fluxThreshold, "fluxThreshold");
-    requireNonNegative(s.shear.speedUp, "shear speedUp");
-    requireNonNegative(s.shear.leeFactor, "shear leeFactor");
-    requireNonNegative(s.shear.minExposedWidth, "shear minExposedWidth");
-    if (s.shear.tangentNeighbours < 1) fail("tangentNeighbours must be >= 1");
-    if (s.shear.exposureInterval < 1) fail("exposureInterval must be >= 1");
+    checks.requirePositive(s.g, "gravity |g|");
+    checks.requireDenserThanFluid(s.rhoS, s.fluid.rho);
+    checks.requireNonNegative(s.settleTime, "settleTime");
+    checks.requireNonNegative(s.settleViscousRate, "settleViscousRate");
+    checks.requirePositive(s.restTime, "restTime");
+    checks.requireNonNegative(s.rampTime, "rampTime");
+    checks.requirePositive(s.window, "window");
+    checks.requirePositive(s.leaveFraction, "leaveFraction");
+    checks.requirePositive(s.fluxThreshold, "fluxThreshold");
+    checks.requireNonNegative(s.shear.speedUp, "shear speedUp");
+    checks.requireNonNegative(s.shear.leeFactor, "shear leeFactor");
+    checks.requireNonNegative(s.shear.minExposedWidth, "shear minExposedWidth");
+    if (s.shear.tangentNeighbours < 1) checks.fail("tangentNeighbours must be >= 1");
+    if (s.shear.exposureInterval < 1) checks.fail("exposureInterval must be >= 1");
     if (!(s.settleDamping >= 0.0 && s.settleDamping < 1.0))
-        fail("settleDamping must be in [0, 1), got " + str(s.settleDamping));
+        checks.fail("settleDamping must be in [0, 1), got " + str(s.settleDamping));
     if (!(geometry.alpha < std::atan(s.contact.mu)))
-        fail("alpha = " + str(geometry.alpha*180/pi) + " degrees is not below the friction angle"
-             " atan(mu) = " + str(std::atan(s.contact.mu)*180/pi) + " degrees: the heap would"
-             " collapse (paper 7.2.1)");
+        checks.fail("alpha = " + str(geometry.alpha*180/pi) + " degrees is not below the friction"
+                    " angle atan(mu) = " + str(std::atan(s.contact.mu)*180/pi) + " degrees: the"
+                    " heap would collapse (paper 7.2.1)");
 
     LandformGeometry g = geometry;
     g.rho = s.rhoS;
@@ -104,15 +83,7 @@ LandformThreshold::LandformThreshold(const LandformThresholdSettings& settings,
     // --- stiffness and scene -----------------------------------------------------------
     const double W = submergedWeight(s.shape, d, s.rhoS, s.g, s.fluid);
     const double m = grainMass(s.shape, d, s.rhoS);
-    ContactSettings contact = s.contact;
-    if (std::isfinite(s.knScaled) && s.knScaled > 0.0)
-    {
-        requirePositive(contact.kn, "contact kn (for the ratio kt/kn)");
-        const double ratio = contact.kt/contact.kn;
-        contact.kn = s.knScaled*W/d;
-        contact.kt = ratio*contact.kn;
-    }
-    requirePositive(contact.kn, "contact kn");
+    const ContactSettings contact = checks.scaledContact(s.contact, s.knScaled, W, d);
     kn_ = contact.kn;
     tg_ = std::sqrt(d*m/W);
 
@@ -133,7 +104,7 @@ LandformThreshold::LandformThreshold(const LandformThresholdSettings& settings,
     }
     catch (const Error& e)
     {
-        fail(std::string("building the heap: ") + e.what());
+        checks.fail(std::string("building the heap: ") + e.what());
     }
     World& world = *settled_;
 
@@ -147,8 +118,8 @@ LandformThreshold::LandformThreshold(const LandformThresholdSettings& settings,
     nRamp_ = long(std::ceil(s.rampTime*tg_/dt_));
     nWindow_ = long(std::ceil(s.window*tg_/dt_));
     if (double(nRamp_ + nWindow_) > double(s.maxStepsPerRun))
-        fail("a run needs " + str(nRamp_ + nWindow_) + " steps, more than maxStepsPerRun "
-             + str(s.maxStepsPerRun) + ": lower knScaled, rampTime or window");
+        checks.fail("a run needs " + str(nRamp_ + nWindow_) + " steps, more than maxStepsPerRun "
+                    + str(s.maxStepsPerRun) + ": lower knScaled, rampTime or window");
 
     // --- threshold count: q* = N d^2/(T L sqrt((s-1) g d)) >= q*_c --------------------------
     const double sMinus1 = s.rhoS/s.fluid.rho - 1.0;
@@ -178,7 +149,7 @@ LandformThreshold::LandformThreshold(const LandformThresholdSettings& settings,
     }
     catch (const Error& e)
     {
-        fail(std::string("settling the heap: ") + e.what());
+        checks.fail(std::string("settling the heap: ") + e.what());
     }
     world.time = 0.0;
     world.resetEnergyAccumulators();
@@ -215,7 +186,7 @@ double LandformThreshold::shearFactor(double zeta, bool leeFace) const
 LandformRun LandformThreshold::run(double uStar, const RunObserver& observer,
                                    long observeInterval, bool stopEarly) const
 {
-    if (!(uStar >= 0.0) || !std::isfinite(uStar)) fail("u* must be >= 0, got " + str(uStar));
+    if (!(uStar >= 0.0) || !std::isfinite(uStar)) checks.fail("u* must be >= 0, got " + str(uStar));
     const LandformThresholdSettings& s = settings_;
     const PrescribedShear& sh = s.shear;
     const double d = geometry_.d;
@@ -345,8 +316,8 @@ LandformRun LandformThreshold::run(double uStar, const RunObserver& observer,
         }
         catch (const Error& e)
         {
-            fail("d = " + str(d) + " m, u* = " + str(uStar) + " m/s, step " + str(step + 1)
-                 + ": " + e.what());
+            checks.fail("d = " + str(d) + " m, u* = " + str(uStar) + " m/s, step " + str(step + 1)
+                        + ": " + e.what());
         }
         if (observer && observeInterval > 0 && (step + 1) % observeInterval == 0)
         {
@@ -370,8 +341,8 @@ LandformRun LandformThreshold::run(double uStar, const RunObserver& observer,
 LandformSearch LandformThreshold::bisection(double relativeWidth, double uStarEstimate,
                                             int maxRuns) const
 {
-    requirePositive(relativeWidth, "relativeWidth");
-    requirePositive(uStarEstimate, "the u* estimate");
+    checks.requirePositive(relativeWidth, "relativeWidth");
+    checks.requirePositive(uStarEstimate, "the u* estimate");
     LandformSearch s;
     const auto runOnce = [&](double u) {
         LandformRun r = run(u);
@@ -379,49 +350,16 @@ LandformSearch LandformThreshold::bisection(double relativeWidth, double uStarEs
         s.steps += r.steps;
         return r;
     };
-    const auto budget = [&](const char* what) {
-        if (s.runs >= maxRuns)
-            fail("d = " + str(geometry_.d) + " m: " + what + " within " + str(maxRuns)
-                 + " runs (last bracket u* " + str(s.uStarLo) + " .. " + str(s.uStarHi) + " m/s)");
-    };
-
-    double lo = uStarEstimate*std::sqrt(0.3), hi = uStarEstimate*std::sqrt(3.0);
-    LandformRun atHi;
-    bool haveHi = false;
-    LandformRun r = runOnce(lo);
-    while (r.moving)
-    {
-        hi = lo; atHi = r; haveHi = true;
-        lo *= 0.5;
-        s.uStarLo = lo; s.uStarHi = hi;
-        budget("no u* without motion found");
-        r = runOnce(lo);
-    }
-    if (!haveHi)
-    {
-        atHi = runOnce(hi);
-        while (!atHi.moving)
-        {
-            lo = hi;
-            hi *= 2.0;
-            s.uStarLo = lo; s.uStarHi = hi;
-            budget("no u* with motion found");
-            atHi = runOnce(hi);
-        }
-    }
-    const auto width = [&] {
-        const double tl = theta(lo), th = theta(hi);
-        return (th - tl)/(0.5*(th + tl));
-    };
-    while (width() > relativeWidth)
-    {
-        s.uStarLo = lo; s.uStarHi = hi;
-        budget("the bracket did not narrow to relativeWidth");
-        const double mid = std::sqrt(lo*hi);
-        r = runOnce(mid);
-        if (r.moving) { hi = mid; atHi = r; }
-        else lo = mid;
-    }
+    const auto bracket = detail::bisectThreshold<LandformRun>(
+        relativeWidth, uStarEstimate, runOnce,
+        [&](double u) { return theta(u); },
+        [&](const char* what, double lo, double hi) {
+            if (s.runs >= maxRuns)
+                checks.fail("d = " + str(geometry_.d) + " m: " + what + " within " + str(maxRuns)
+                            + " runs (last bracket u* " + str(lo) + " .. " + str(hi) + " m/s)");
+        });
+    const double lo = bracket.lo, hi = bracket.hi;
+    const LandformRun& atHi = bracket.atHi;
     s.uStarLo = lo;
     s.uStarHi = hi;
     s.thetaLo = theta(lo);

@@ -4,34 +4,20 @@
 #include "dda/IntegratorFactory.hpp"
 #include "dda/LingCriterion.hpp"
 
+#include "Checks.hpp"
+#include "ThresholdBisection.hpp"
+
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace dda {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using detail::pi;
+using detail::str;
 
-[[noreturn]] void fail(const std::string& what)
-{
-    throw Error("dda::SingleGrainThreshold: " + what);
-}
-
-template<class T>
-std::string str(const T& x)
-{
-    std::ostringstream os;
-    os.precision(6);
-    os << x;
-    return os.str();
-}
-
-void requirePositive(double x, const char* name)
-{
-    if (!(x > 0.0) || !std::isfinite(x)) fail(std::string(name) + " must be > 0, got " + str(x));
-}
+const detail::Checks checks{"dda::SingleGrainThreshold"};
 
 bool touches(const World& world, int disc)
 {
@@ -62,33 +48,24 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings, 
     fluidForces_(settings.fluid, settings.forces, settings.shape)
 {
     const SingleGrainSettings& s = settings_;
-    requirePositive(d, "grain diameter d");
-    requirePositive(s.g, "gravity |g|");
-    if (!(s.rhoS > s.fluid.rho) || !std::isfinite(s.rhoS))
-        fail("grain density " + str(s.rhoS) + " kg/m^3 must exceed the fluid's " + str(s.fluid.rho)
-             + " kg/m^3 (a grain that floats has no threshold of motion)");
-    requirePositive(s.stepsPerContactTime, "stepsPerContactTime");
-    requirePositive(s.window, "window");
-    requirePositive(s.motionTolerance, "motionTolerance");
-    requirePositive(s.maxStaticOverlap, "maxStaticOverlap");
-    if (!(s.rampTime >= 0.0) || !std::isfinite(s.rampTime))
-        fail("rampTime must be >= 0, got " + str(s.rampTime));
-    if (s.maxStepsPerRun < 1) fail("maxStepsPerRun must be >= 1, got " + str(s.maxStepsPerRun));
+    checks.requirePositive(d, "grain diameter d");
+    checks.requirePositive(s.g, "gravity |g|");
+    checks.requireDenserThanFluid(s.rhoS, s.fluid.rho,
+                                  " (a grain that floats has no threshold of motion)");
+    checks.requirePositive(s.stepsPerContactTime, "stepsPerContactTime");
+    checks.requirePositive(s.window, "window");
+    checks.requirePositive(s.motionTolerance, "motionTolerance");
+    checks.requirePositive(s.maxStaticOverlap, "maxStaticOverlap");
+    checks.requireNonNegative(s.rampTime, "rampTime");
+    if (s.maxStepsPerRun < 1)
+        checks.fail("maxStepsPerRun must be >= 1, got " + str(s.maxStepsPerRun));
 
     m_ = grainMass(s.shape, d, s.rhoS);
     W_ = submergedWeight(s.shape, d, s.rhoS, s.g, s.fluid);
     const double r = 0.5*d;
 
     // --- stiffness: knScaled = kn d/W, or kn as given -------------------------------------
-    ContactSettings contact = s.contact;
-    if (std::isfinite(s.knScaled) && s.knScaled > 0.0)
-    {
-        requirePositive(contact.kn, "contact kn (for the ratio kt/kn)");
-        const double ratio = contact.kt/contact.kn;
-        contact.kn = s.knScaled*W_/d;
-        contact.kt = ratio*contact.kn;
-    }
-    requirePositive(contact.kn, "contact kn");
+    const ContactSettings contact = checks.scaledContact(s.contact, s.knScaled, W_, d);
     kn_ = contact.kn;
     kt_ = contact.kt;
 
@@ -105,10 +82,11 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings, 
     }
     delta_ = delta;
     if (!(delta_/d <= s.maxStaticOverlap))
-        fail("the static overlap of the grain, " + str(delta_/d) + " d (d = " + str(d)
-             + " m, kn = " + str(kn_) + " N/m), exceeds maxStaticOverlap " + str(s.maxStaticOverlap)
-             + ": raise " + (s.knScaled > 0 ? std::string("knScaled")
-                             : std::string("contact kn (or give knScaled, kn = knScaled W/d)")));
+        checks.fail("the static overlap of the grain, " + str(delta_/d) + " d (d = " + str(d)
+                    + " m, kn = " + str(kn_) + " N/m), exceeds maxStaticOverlap "
+                    + str(s.maxStaticOverlap) + ": raise "
+                    + (s.knScaled > 0 ? std::string("knScaled")
+                       : std::string("contact kn (or give knScaled, kn = knScaled W/d)")));
     const double l = d - delta_;
     const double h = std::sqrt(l*l - r*r);
 
@@ -132,7 +110,7 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings, 
     }
     catch (const Error& e)
     {
-        fail(std::string("building the set-up: ") + e.what());
+        checks.fail(std::string("building the set-up: ") + e.what());
     }
 
     // --- time scales ----------------------------------------------------------------------
@@ -154,27 +132,28 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings, 
     }
     catch (const Error& e)
     {
-        fail(e.what());
+        checks.fail(e.what());
     }
     if (const auto* expl = dynamic_cast<const ExplicitIntegrator*>(probe.get()))
     {
         const double stable = expl->stableStep(*scene_);
         if (dt_ > stable)
-            fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the explicit"
-                 " integrator's stable step " + str(stable) + " s: raise stepsPerContactTime"
-                 " above " + str(tc_/stable));
+            checks.fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the"
+                        " explicit integrator's stable step " + str(stable) + " s: raise"
+                        " stepsPerContactTime above " + str(tc_/stable));
     }
 
     nRamp_ = long(std::ceil(s.rampTime*tg_/dt_));
     nWindow_ = long(std::ceil(s.window*tg_/dt_));
     const double total = double(nRamp_) + double(nWindow_);
     if (total > double(s.maxStepsPerRun))
-        fail("a run needs " + str(total) + " steps (rampTime + window = "
-             + str(s.rampTime + s.window) + " t_g, t_g = " + str(tg_) + " s, deltaT = " + str(dt_)
-             + " s, kn = " + str(kn_) + " N/m, kn d/W = " + str(kn_*d/W_)
-             + "), more than maxStepsPerRun " + str(s.maxStepsPerRun) + ": lower "
-             + (s.knScaled > 0 ? "knScaled" : "contact kn (or give knScaled, kn = knScaled W/d)")
-             + ", stepsPerContactTime or window, or raise maxStepsPerRun");
+        checks.fail("a run needs " + str(total) + " steps (rampTime + window = "
+                    + str(s.rampTime + s.window) + " t_g, t_g = " + str(tg_) + " s, deltaT = "
+                    + str(dt_) + " s, kn = " + str(kn_) + " N/m, kn d/W = " + str(kn_*d/W_)
+                    + "), more than maxStepsPerRun " + str(s.maxStepsPerRun) + ": lower "
+                    + (s.knScaled > 0 ? "knScaled"
+                       : "contact kn (or give knScaled, kn = knScaled W/d)")
+                    + ", stepsPerContactTime or window, or raise maxStepsPerRun");
 
     // --- the penalty's contact angle at the threshold -------------------------------------
     // F/W does not depend on the shape (GrainFluidForces.hpp): solve with the sphere's laws.
@@ -221,7 +200,7 @@ double SingleGrainThreshold::penaltyRollingTheta() const
 
 MotionResult SingleGrainThreshold::isMoving(double uStar) const
 {
-    if (!(uStar >= 0.0) || !std::isfinite(uStar)) fail("u* must be >= 0, got " + str(uStar));
+    if (!(uStar >= 0.0) || !std::isfinite(uStar)) checks.fail("u* must be >= 0, got " + str(uStar));
     World world = *scene_;
     std::unique_ptr<Integrator> integrator =
         makeIntegrator(settings_.integrator, settings_.explicitSettings, settings_.implicitSettings);
@@ -252,8 +231,8 @@ MotionResult SingleGrainThreshold::isMoving(double uStar) const
         }
         catch (const Error& e)
         {
-            fail("d = " + str(d_) + " m, u* = " + str(uStar) + " m/s, step " + str(n + 1)
-                 + " of " + str(total) + ": " + e.what());
+            checks.fail("d = " + str(d_) + " m, u* = " + str(uStar) + " m/s, step " + str(n + 1)
+                        + " of " + str(total) + ": " + e.what());
         }
         const Disc& now = world.discs[grainIndex];
         displacement = std::hypot(now.x - start.x, now.y - start.y);
@@ -303,77 +282,41 @@ void SingleGrainThreshold::finish(ThresholdSearch& s, const MotionResult& atHi) 
 ThresholdSearch SingleGrainThreshold::bisection(double relativeWidth, double uStarEstimate,
                                                 int maxRuns) const
 {
-    requirePositive(relativeWidth, "relativeWidth");
-    requirePositive(uStarEstimate, "the u* estimate");
+    checks.requirePositive(relativeWidth, "relativeWidth");
+    checks.requirePositive(uStarEstimate, "the u* estimate");
     ThresholdSearch s;
-    const auto budget = [&](const char* what) {
-        if (s.runs >= maxRuns)
-            fail("d = " + str(d_) + " m: " + what + " within " + str(maxRuns)
-                 + " runs (last bracket u* " + str(s.uStarLo) + " .. " + str(s.uStarHi)
-                 + " m/s); check motionTolerance and window");
-    };
-
-    // start bracket: theta 0.3x .. 3x of the estimate; expand by 4x in theta (2x in u*)
-    double lo = uStarEstimate*std::sqrt(0.3), hi = uStarEstimate*std::sqrt(3.0);
-    MotionResult atHi;
-    bool haveHi = false;
-    MotionResult r = run(lo, s);
-    while (r.moving)
-    {
-        hi = lo; atHi = r; haveHi = true;
-        lo *= 0.5;
-        s.uStarLo = lo; s.uStarHi = hi;
-        budget("no u* without motion found");
-        r = run(lo, s);
-    }
-    if (!haveHi)
-    {
-        atHi = run(hi, s);
-        while (!atHi.moving)
-        {
-            lo = hi;
-            hi *= 2.0;
-            s.uStarLo = lo; s.uStarHi = hi;
-            budget("no u* with motion found");
-            atHi = run(hi, s);
-        }
-    }
-
-    // halve in log u* until the bracket in theta is narrow enough
-    const auto width = [&] {
-        const double tl = theta(lo), th = theta(hi);
-        return (th - tl)/(0.5*(th + tl));
-    };
-    while (width() > relativeWidth)
-    {
-        s.uStarLo = lo; s.uStarHi = hi;
-        budget("the bracket did not narrow to relativeWidth");
-        const double mid = std::sqrt(lo*hi);
-        r = run(mid, s);
-        if (r.moving) { hi = mid; atHi = r; }
-        else lo = mid;
-    }
-    s.uStarLo = lo;
-    s.uStarHi = hi;
-    finish(s, atHi);
+    const auto bracket = detail::bisectThreshold<MotionResult>(
+        relativeWidth, uStarEstimate,
+        [&](double u) { return run(u, s); },
+        [&](double u) { return theta(u); },
+        [&](const char* what, double lo, double hi) {
+            if (s.runs >= maxRuns)
+                checks.fail("d = " + str(d_) + " m: " + what + " within " + str(maxRuns)
+                            + " runs (last bracket u* " + str(lo) + " .. " + str(hi)
+                            + " m/s); check motionTolerance and window");
+        });
+    s.uStarLo = bracket.lo;
+    s.uStarHi = bracket.hi;
+    finish(s, bracket.atHi);
     return s;
 }
 
 ThresholdSearch SingleGrainThreshold::ramp(double uStarStart, double deltaUStar, int maxRuns) const
 {
-    requirePositive(uStarStart, "the ramp's start u*");
-    requirePositive(deltaUStar, "deltaUStar");
+    checks.requirePositive(uStarStart, "the ramp's start u*");
+    checks.requirePositive(deltaUStar, "deltaUStar");
     ThresholdSearch s;
     MotionResult r = run(uStarStart, s);
     if (r.moving)
-        fail("d = " + str(d_) + " m: the grain moves already at the ramp's start u* = "
-             + str(uStarStart) + " m/s: start lower");
+        checks.fail("d = " + str(d_) + " m: the grain moves already at the ramp's start u* = "
+                    + str(uStarStart) + " m/s: start lower");
     long k = 0;
     while (!r.moving)
     {
         if (s.runs >= maxRuns)
-            fail("d = " + str(d_) + " m: no motion within " + str(maxRuns) + " ramp runs (u* up to "
-                 + str(uStarStart + k*deltaUStar) + " m/s): raise deltaUStar");
+            checks.fail("d = " + str(d_) + " m: no motion within " + str(maxRuns)
+                        + " ramp runs (u* up to " + str(uStarStart + k*deltaUStar)
+                        + " m/s): raise deltaUStar");
         ++k;
         r = run(uStarStart + k*deltaUStar, s);
     }

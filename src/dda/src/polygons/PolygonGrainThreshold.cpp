@@ -3,35 +3,21 @@
 #include "dda/LingCriterion.hpp"
 #include "dda/polygons/PolygonIntegrator.hpp"
 
+#include "../Checks.hpp"
+#include "../ThresholdBisection.hpp"
+
 #include <cmath>
 #include <memory>
-#include <sstream>
 #include <vector>
 
 namespace dda {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using detail::pi;
+using detail::str;
 
-[[noreturn]] void fail(const std::string& what)
-{
-    throw Error("dda::PolygonGrainThreshold: " + what);
-}
-
-template<class T>
-std::string str(const T& x)
-{
-    std::ostringstream os;
-    os.precision(6);
-    os << x;
-    return os.str();
-}
-
-void requirePositive(double x, const char* name)
-{
-    if (!(x > 0.0) || !std::isfinite(x)) fail(std::string(name) + " must be > 0, got " + str(x));
-}
+const detail::Checks checks{"dda::PolygonGrainThreshold"};
 
 //! Vertical contact force on polygon 0 [N] at the current state (dt = 0: no history).
 double contactLift(PolygonScene& scene)
@@ -55,16 +41,16 @@ std::string describe(const PolygonGrainShape& shape)
 PolygonBody makeGrainPolygon(const PolygonGrainShape& shape, double dEq, double x, double y,
                              double rho, bool fixed)
 {
-    requirePositive(dEq, "equivalent diameter d");
+    checks.requirePositive(dEq, "equivalent diameter d");
     const double A = 0.25*pi*dEq*dEq;
     if (shape.kind == PolygonGrainShape::Kind::rectangle)
     {
-        requirePositive(shape.aspectRatio, "aspectRatio");
+        checks.requirePositive(shape.aspectRatio, "aspectRatio");
         const double h = std::sqrt(A/shape.aspectRatio);
         return rectanglePolygon(shape.aspectRatio*h, h, x, y, rho, fixed);
     }
     const int n = shape.sides;
-    if (n < 3) fail("sides must be >= 3, got " + std::to_string(n));
+    if (n < 3) checks.fail("sides must be >= 3, got " + std::to_string(n));
     const double R = std::sqrt(2.0*A/(n*std::sin(2.0*pi/n)));
     // vertices 0 and 1 at -pi/2 -+ pi/n: the face between them is horizontal, at the bottom
     return regularPolygon(n, R, x, y, rho, fixed, -0.5*pi - pi/n);
@@ -79,29 +65,18 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
     fluidForces_(settings.fluid, settings.forces, settings.shape)
 {
     const SingleGrainSettings& s = settings_;
-    requirePositive(d, "equivalent diameter d");
-    requirePositive(s.g, "gravity |g|");
-    if (!(s.rhoS > s.fluid.rho) || !std::isfinite(s.rhoS))
-        fail("grain density " + str(s.rhoS) + " kg/m^3 must exceed the fluid's " + str(s.fluid.rho)
-             + " kg/m^3");
-    requirePositive(s.stepsPerContactTime, "stepsPerContactTime");
-    requirePositive(s.window, "window");
-    requirePositive(s.motionTolerance, "motionTolerance");
-    requirePositive(s.maxStaticOverlap, "maxStaticOverlap");
-    if (!(s.rampTime >= 0.0) || !std::isfinite(s.rampTime))
-        fail("rampTime must be >= 0, got " + str(s.rampTime));
+    checks.requirePositive(d, "equivalent diameter d");
+    checks.requirePositive(s.g, "gravity |g|");
+    checks.requireDenserThanFluid(s.rhoS, s.fluid.rho);
+    checks.requirePositive(s.stepsPerContactTime, "stepsPerContactTime");
+    checks.requirePositive(s.window, "window");
+    checks.requirePositive(s.motionTolerance, "motionTolerance");
+    checks.requirePositive(s.maxStaticOverlap, "maxStaticOverlap");
+    checks.requireNonNegative(s.rampTime, "rampTime");
 
     // W: the polygon's volume is the disc's of diameter d (A = pi d^2/4, PolygonBody.hpp)
     W_ = submergedWeight(s.shape, d, s.rhoS, s.g, s.fluid);
-    ContactSettings contact = s.contact;
-    if (std::isfinite(s.knScaled) && s.knScaled > 0.0)
-    {
-        requirePositive(contact.kn, "contact kn (for the ratio kt/kn)");
-        const double ratio = contact.kt/contact.kn;
-        contact.kn = s.knScaled*W_/d;
-        contact.kt = ratio*contact.kn;
-    }
-    requirePositive(contact.kn, "contact kn");
+    const ContactSettings contact = checks.scaledContact(s.contact, s.knScaled, W_, d);
     kn_ = contact.kn;
 
     SceneSettings scene;
@@ -125,7 +100,7 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
     }
     catch (const Error& e)
     {
-        fail(std::string("building the set-up: ") + e.what());
+        checks.fail(std::string("building the set-up: ") + e.what());
     }
     PolygonScene& sc = *scene_;
     PolygonBody& p = sc.polygons[0];
@@ -143,7 +118,8 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
     // then the overlap that carries W (the force grows monotonically as y drops)
     double yHi = yFree, yLo = yFree - 0.05*d;
     p.y = yLo;
-    if (!(contactLift(sc) > W_)) fail("seating the grain: no equilibrium within 0.05 d overlap");
+    if (!(contactLift(sc) > W_))
+        checks.fail("seating the grain: no equilibrium within 0.05 d overlap");
     for (int it = 0; it < 200 && yHi - yLo > 1e-15*d; ++it)
     {
         const double y = 0.5*(yHi + yLo);
@@ -160,11 +136,11 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
         if (c.kind == PolygonContactKind::polygonDisc && c.k == 1 && (!pivot || c.px > pivot->px))
             pivot = &c;
     }
-    if (!pivot) fail("seating the grain: it does not touch the downstream grain");
+    if (!pivot) checks.fail("seating the grain: it does not touch the downstream grain");
     if (!(overlap_ <= s.maxStaticOverlap))
-        fail("the static overlap of the grain, " + str(overlap_) + " d (d = " + str(d)
-             + " m, kn = " + str(kn_) + " N/m), exceeds maxStaticOverlap " + str(s.maxStaticOverlap)
-             + ": raise knScaled");
+        checks.fail("the static overlap of the grain, " + str(overlap_) + " d (d = " + str(d)
+                    + " m, kn = " + str(kn_) + " N/m), exceeds maxStaticOverlap "
+                    + str(s.maxStaticOverlap) + ": raise knScaled");
     beta_ = std::atan2(p.y - pivot->py, pivot->px - p.x);
     pivotNx_ = pivot->nx;
     pivotNy_ = pivot->ny;
@@ -183,21 +159,21 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
     }
     catch (const Error& e)
     {
-        fail(e.what());
+        checks.fail(e.what());
     }
     if (const auto* expl = dynamic_cast<const PolygonExplicitIntegrator*>(probe.get()))
     {
         const double stable = expl->stableStep(sc);
         if (dt_ > stable)
-            fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the explicit"
-                 " integrator's stable step " + str(stable) + " s: raise stepsPerContactTime"
-                 " above " + str(tc_/stable));
+            checks.fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the"
+                        " explicit integrator's stable step " + str(stable) + " s: raise"
+                        " stepsPerContactTime above " + str(tc_/stable));
     }
     nRamp_ = long(std::ceil(s.rampTime*tg_/dt_));
     nWindow_ = long(std::ceil(s.window*tg_/dt_));
     if (double(nRamp_) + double(nWindow_) > double(s.maxStepsPerRun))
-        fail("a run needs " + str(nRamp_ + nWindow_) + " steps, more than maxStepsPerRun "
-             + str(s.maxStepsPerRun) + ": lower knScaled, stepsPerContactTime or window");
+        checks.fail("a run needs " + str(nRamp_ + nWindow_) + " steps, more than maxStepsPerRun "
+                    + str(s.maxStepsPerRun) + ": lower knScaled, stepsPerContactTime or window");
 }
 
 double PolygonGrainThreshold::theta(double uStar) const
@@ -236,7 +212,7 @@ double PolygonGrainThreshold::tippingFriction() const
 
 MotionResult PolygonGrainThreshold::isMoving(double uStar) const
 {
-    if (!(uStar >= 0.0) || !std::isfinite(uStar)) fail("u* must be >= 0, got " + str(uStar));
+    if (!(uStar >= 0.0) || !std::isfinite(uStar)) checks.fail("u* must be >= 0, got " + str(uStar));
     PolygonScene scene = *scene_;
     std::unique_ptr<PolygonIntegrator> integrator =
         makePolygonIntegrator(settings_.integrator, settings_.explicitSettings,
@@ -264,8 +240,8 @@ MotionResult PolygonGrainThreshold::isMoving(double uStar) const
         }
         catch (const Error& e)
         {
-            fail("d = " + str(d_) + " m, u* = " + str(uStar) + " m/s, step " + str(n + 1)
-                 + " of " + str(total) + ": " + e.what());
+            checks.fail("d = " + str(d_) + " m, u* = " + str(uStar) + " m/s, step " + str(n + 1)
+                        + " of " + str(total) + ": " + e.what());
         }
         const PolygonBody& now = scene.polygons[0];
         displacement = std::hypot(now.x - start.x, now.y - start.y);
@@ -305,47 +281,20 @@ ThresholdSearch PolygonGrainThreshold::bisection(double relativeWidth, double uS
                                                  int maxRuns) const
 {
     // SingleGrainThreshold::bisection, for the polygon's runs
-    requirePositive(relativeWidth, "relativeWidth");
-    requirePositive(uStarEstimate, "the u* estimate");
+    checks.requirePositive(relativeWidth, "relativeWidth");
+    checks.requirePositive(uStarEstimate, "the u* estimate");
     ThresholdSearch s;
-    const auto budget = [&](const char* what) {
-        if (s.runs >= maxRuns)
-            fail("d = " + str(d_) + " m: " + what + " within " + str(maxRuns) + " runs");
-    };
-    double lo = uStarEstimate*std::sqrt(0.3), hi = uStarEstimate*std::sqrt(3.0);
-    MotionResult atHi;
-    bool haveHi = false;
-    MotionResult r = run(lo, s);
-    while (r.moving)
-    {
-        hi = lo; atHi = r; haveHi = true;
-        lo *= 0.5;
-        budget("no u* without motion found");
-        r = run(lo, s);
-    }
-    if (!haveHi)
-    {
-        atHi = run(hi, s);
-        while (!atHi.moving)
-        {
-            lo = hi;
-            hi *= 2.0;
-            budget("no u* with motion found");
-            atHi = run(hi, s);
-        }
-    }
-    const auto width = [&] {
-        const double tl = theta(lo), th = theta(hi);
-        return (th - tl)/(0.5*(th + tl));
-    };
-    while (width() > relativeWidth)
-    {
-        budget("the bracket did not narrow to relativeWidth");
-        const double mid = std::sqrt(lo*hi);
-        r = run(mid, s);
-        if (r.moving) { hi = mid; atHi = r; }
-        else lo = mid;
-    }
+    const auto bracket = detail::bisectThreshold<MotionResult>(
+        relativeWidth, uStarEstimate,
+        [&](double u) { return run(u, s); },
+        [&](double u) { return theta(u); },
+        [&](const char* what, double, double) {
+            if (s.runs >= maxRuns)
+                checks.fail("d = " + str(d_) + " m: " + what + " within " + str(maxRuns)
+                            + " runs");
+        });
+    const double lo = bracket.lo, hi = bracket.hi;
+    const MotionResult& atHi = bracket.atHi;
     s.uStarLo = lo;
     s.uStarHi = hi;
     s.thetaLo = theta(lo);
