@@ -9,7 +9,10 @@ Group
 
 Description
     The Shields diagram of a triangular bedform (paper 7.2, Figs. 6 and 7;
-    physics.md "Bedforms"; issue 6) under a PRESCRIBED bed shear (no CFD):
+    physics.md "Bedforms"; issue 6) under a prescribed bed shear (no CFD:
+    uniform or crestSpeedUp) or under the coupled solver's bed shear over a
+    heap of the same shape (profile wallShear: a ddaPisoFoam bedShear.csv
+    per alpha, dda/WallShearProfile.hpp):
     for every side angle alpha and grain size d, a heap of nBase base grains
     (dda/Landform.hpp) is built, settled, and its threshold friction velocity
     u*_0 is found by bisection on the sediment-flux criterion of
@@ -31,8 +34,8 @@ Description
     nThreads    2;                  // points computed concurrently
     // the threshold search (landformDictionaries.H): knScaled, settleTime,
     // restTime, settleDamping, settleViscousRate, rampTime, window,
-    // shear { profile; speedUp; leeFactor; ... }, flux { leaveFraction;
-    // threshold; }
+    // shear { profile; speedUp; leeFactor; ...; wallShear { d; crest;
+    // reference; tables; } }, flux { leaveFraction; threshold; }
     snapshots                       // optional: Fig. 7 analogue
     {
         alpha       20;             // one of the sweep's points
@@ -212,6 +215,22 @@ int main(int argc, char *argv[])
             << exit(FatalIOError);
     }
     for (const scalar a : alphas) ddaFoam::checkLandformAngle(dict, a, s.contact);
+    // profile wallShear: the coupled solver's shear over a heap of each alpha
+    const std::vector<dda::WallShearProfile> wallShear =
+        ddaFoam::readWallShearProfiles(dict, alphas, runTime.globalPath());
+    // the settings of side angle alpha [deg] (its wall-shear profile)
+    const auto settingsFor = [&](const scalar alphaDeg)
+    {
+        dda::LandformThresholdSettings sa = s;
+        forAll(alphas, k)
+        {
+            if (!wallShear.empty() && mag(alphas[k] - alphaDeg) < 1e-9)
+            {
+                sa.shear.wall = wallShear[k];
+            }
+        }
+        return sa;
+    };
     const scalarList sizes = ddaFoam::readGrainSizes(dict);
     const label nBase = ddaFoam::getLabelOrDefault(dict, "nBase", 61, 2, "base grains");
     const bool fixedBase = dict.getOrDefault<Switch>("fixedBase", true);
@@ -231,10 +250,21 @@ int main(int argc, char *argv[])
         snapFactor = ddaFoam::getPositiveOrDefault
             (*snapDict, "uStarFactor", 1.05, "u* of the run / u*_hi");
         ddaFoam::checkLandformAngle(*snapDict, snapAlpha, s.contact);
+        bool inSweep = false;
+        for (const scalar a : alphas) inSweep = inSweep || mag(a - snapAlpha) < 1e-9;
+        if (!wallShear.empty() && !inSweep)
+        {
+            FatalIOErrorInFunction(ddaFoam::entryStream(*snapDict, "alpha"))
+                << "snapshots { alpha " << snapAlpha << "; }: with shear"
+                << " profile wallShear the snapshot angle must be one of the"
+                << " sweep's 'alpha' " << alphas << " (each has its table)"
+                << nl << exit(FatalIOError);
+        }
     }
 
     const scalar sRatio = s.rhoS/s.fluid.rho;
-    Info<< "Landform Shields diagram, prescribed shear" << nl
+    Info<< "Landform Shields diagram, "
+        << (wallShear.empty() ? "prescribed shear" : "coupled solver's bed shear") << nl
         << "    alpha       " << alphas << " deg" << nl
         << "    d           " << sizes << " m" << nl
         << "    heap        nBase " << nBase << ", base "
@@ -245,7 +275,14 @@ int main(int argc, char *argv[])
         << ", knScaled " << s.knScaled << nl
         << "    shear       " << dda::toString(s.shear.profile)
         << " (speedUp " << s.shear.speedUp << "), leeFactor " << s.shear.leeFactor
-        << nl
+        << nl;
+    forAll(wallShear, k)
+    {
+        Info<< "    wallShear   alpha " << alphas[k] << ": " << wallShear[k].source
+            << ", u*_ref " << wallShear[k].uStarRef << " m/s, largest u*/u*_ref "
+            << wallShear[k].largest(s.shear.leeFactor) << nl;
+    }
+    Info
         << "    flux        leaves its place beyond " << s.leaveFraction
         << " d; threshold q* = " << s.fluxThreshold << nl
         << "    runs        settle " << s.settleTime << " + rest " << s.restTime
@@ -280,7 +317,7 @@ int main(int argc, char *argv[])
                 g.nBase = int(nBase);
                 g.fixedBase = fixedBase;
                 g.rho = s.rhoS;
-                const dda::LandformThreshold lt(s, g);
+                const dda::LandformThreshold lt(settingsFor(p.alphaDeg), g);
                 p.discs = lt.heap().discs.size();
                 p.rows = lt.heap().rows;
                 p.rest = lt.restReport();
@@ -343,6 +380,11 @@ int main(int argc, char *argv[])
             << " leaveFraction " << s.leaveFraction << " fluxThreshold "
             << s.fluxThreshold << " mu " << s.contact.mu << " knScaled " << s.knScaled
             << " window " << s.window << " rampTime " << s.rampTime << nl;
+        forAll(wallShear, k)
+        {
+            os  << "# wallShear alpha " << alphas[k] << " table "
+                << wallShear[k].source << " uStar_ref " << wallShear[k].uStarRef << nl;
+        }
         for (const Point& p : points)
         {
             const dda::LandformSearch& r = p.search;
@@ -399,7 +441,7 @@ int main(int argc, char *argv[])
         g.rho = s.rhoS;
         try
         {
-            const dda::LandformThreshold lt(s, g);
+            const dda::LandformThreshold lt(settingsFor(snapAlpha), g);
             dda::LandformSearch search;
             if (match) search = match->search;
             else

@@ -31,13 +31,19 @@ bool touchesAnything(const World& world, int disc)
 
 const char* toString(ShearProfile profile)
 {
-    return profile == ShearProfile::crestSpeedUp ? "crestSpeedUp" : "uniform";
+    switch (profile)
+    {
+        case ShearProfile::crestSpeedUp: return "crestSpeedUp";
+        case ShearProfile::wallShear: return "wallShear";
+        default: return "uniform";
+    }
 }
 
 bool parseShearProfile(const std::string& word, ShearProfile& profile)
 {
     if (word == "uniform") { profile = ShearProfile::uniform; return true; }
     if (word == "crestSpeedUp") { profile = ShearProfile::crestSpeedUp; return true; }
+    if (word == "wallShear") { profile = ShearProfile::wallShear; return true; }
     return false;
 }
 
@@ -68,6 +74,9 @@ LandformThreshold::LandformThreshold(const LandformThresholdSettings& settings,
     checks.requireNonNegative(s.shear.minExposedWidth, "shear minExposedWidth");
     if (s.shear.tangentNeighbours < 1) checks.fail("tangentNeighbours must be >= 1");
     if (s.shear.exposureInterval < 1) checks.fail("exposureInterval must be >= 1");
+    if (s.shear.profile == ShearProfile::wallShear && s.shear.wall.empty())
+        checks.fail("shear profile wallShear needs a wall shear profile (bedShear.csv of a"
+                    " coupled run), none given");
     if (!(s.settleDamping >= 0.0 && s.settleDamping < 1.0))
         checks.fail("settleDamping must be in [0, 1), got " + str(s.settleDamping));
     if (!(geometry.alpha < std::atan(s.contact.mu)))
@@ -173,6 +182,18 @@ double LandformThreshold::uStarOfTheta(double th) const
     return std::sqrt(th*(s.rhoS - s.fluid.rho)*s.g*geometry_.d/s.fluid.rho);
 }
 
+double LandformThreshold::wallShearFactor(double x) const
+{
+    return settings_.shear.wall.at(x/geometry_.d);
+}
+
+double LandformThreshold::largestShearFactor() const
+{
+    const PrescribedShear& sh = settings_.shear;
+    if (sh.profile == ShearProfile::wallShear) return sh.wall.largest(sh.leeFactor);
+    return std::max(shearFactor(1.0, false), shearFactor(1.0, true));
+}
+
 double LandformThreshold::shearFactor(double zeta, bool leeFace) const
 {
     const PrescribedShear& sh = settings_.shear;
@@ -234,9 +255,18 @@ LandformRun LandformThreshold::run(double uStar, const RunObserver& observer,
             ExposedGrain e;
             e.disc = std::size_t(order[k]);
             const double zeta = (disc.y - yToe_)/(yCrest_ - yToe_);
-            e.uStar = uStar*shearFactor(zeta, disc.x > 0.0);
-            e.flowX = tx; e.flowY = ty;
             e.normalX = -ty; e.normalY = tx;
+            if (sh.profile == ShearProfile::wallShear)
+            {
+                const double f = wallShearFactor(disc.x);
+                e.uStar = uStar*std::abs(f)*(disc.x > 0.0 ? sh.leeFactor : 1.0);
+                if (f < 0.0) { tx = -tx; ty = -ty; }   // the near-bed flow runs upstream
+            }
+            else
+            {
+                e.uStar = uStar*shearFactor(zeta, disc.x > 0.0);
+            }
+            e.flowX = tx; e.flowY = ty;
             grains.push_back(e);
         }
         loads.resize(grains.size());
@@ -255,8 +285,8 @@ LandformRun LandformThreshold::run(double uStar, const RunObserver& observer,
             if (!touching[grains[k].disc])
             {
                 // not on the bed: Ling's lift is that of a grain at the bed; keep the drag
-                // only, along the mean flow (+x)
-                loads[k].fx = loads[k].drag;
+                // only, along the mean flow (+x; -x where the near-bed flow runs upstream)
+                loads[k].fx = grains[k].flowX < 0.0 ? -loads[k].drag : loads[k].drag;
                 loads[k].fy = 0.0;
             }
         }

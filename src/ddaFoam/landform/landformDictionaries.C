@@ -5,6 +5,10 @@
 #include "landformDictionaries.H"
 #include "ddaDictionaries.H"
 #include "Switch.H"
+#include "Tuple2.H"
+#include "Vector2D.H"
+
+#include "dda/Error.hpp"
 
 #include <cmath>
 
@@ -162,7 +166,7 @@ void Foam::ddaFoam::readLandformThreshold
         const word profile = getChoiceOrDefault
         (
             *sh, "profile", dda::toString(s.shear.profile),
-            wordList({"uniform", "crestSpeedUp"})
+            wordList({"uniform", "crestSpeedUp", "wallShear"})
         );
         dda::parseShearProfile(profile, s.shear.profile);
         s.shear.speedUp = getNonNegativeOrDefault
@@ -199,5 +203,89 @@ void Foam::ddaFoam::readLandformThreshold
         );
     }
 }
+
+std::vector<dda::WallShearProfile> Foam::ddaFoam::readWallShearProfiles
+(
+    const dictionary& dict,
+    const scalarList& alphas,
+    const fileName& caseDir
+)
+{
+    std::vector<dda::WallShearProfile> profiles;
+    const dictionary* sh = dict.findDict("shear", keyType::LITERAL);
+    if (!sh || sh->getOrDefault<word>("profile", "uniform") != "wallShear")
+    {
+        return profiles;
+    }
+    if (!sh->isDict("wallShear"))
+    {
+        FatalIOErrorInFunction(*sh)
+            << "shear { profile wallShear; } needs the dictionary"
+            << " shear { wallShear { d; reference (lo hi); tables"
+            << " ((alpha \"<case>/<time>/bedShear.csv\") ...); } } of the"
+            << " coupled solver's bed shear over the heaps" << nl
+            << exit(FatalIOError);
+    }
+    const dictionary& ws = sh->subDict("wallShear");
+    const scalar d = ws.get<scalar>("d", keyType::LITERAL);
+    if (!(d > 0))
+    {
+        FatalIOErrorInFunction(entryStream(ws, "d"))
+            << "Entry 'd' (grain diameter of the coupled heaps [m]) must be"
+            << " > 0, found: " << d << nl << exit(FatalIOError);
+    }
+    const scalar crest = ws.getOrDefault<scalar>("crest", 0);
+    const Vector2D<scalar> ref =
+        ws.get<Vector2D<scalar>>("reference", keyType::LITERAL);
+    if (!(ref.x() < ref.y()))
+    {
+        FatalIOErrorInFunction(entryStream(ws, "reference"))
+            << "Entry 'reference' (approach-flow window [d from the crest])"
+            << " must be (lo hi) with lo < hi, found: " << ref << nl
+            << exit(FatalIOError);
+    }
+    const List<Tuple2<scalar, fileName>> tables
+    (
+        ws.get<List<Tuple2<scalar, fileName>>>("tables", keyType::LITERAL)
+    );
+
+    for (const scalar alpha : alphas)
+    {
+        label found = -1;
+        forAll(tables, k)
+        {
+            if (mag(tables[k].first() - alpha) < 1e-9) found = k;
+        }
+        if (found < 0)
+        {
+            FatalIOErrorInFunction(entryStream(ws, "tables"))
+                << "Entry 'tables' has no bed-shear table for the side angle "
+                << alpha << " deg of the sweep (entry 'alpha')" << nl
+                << exit(FatalIOError);
+        }
+        fileName file = tables[found].second();
+        file.expand();
+        if (!file.isAbsolute()) file = caseDir/file;
+        try
+        {
+            profiles.push_back
+            (
+                dda::makeWallShearProfile
+                (
+                    dda::readBedShearCsv(file), d, crest, ref.x(), ref.y(),
+                    file
+                )
+            );
+        }
+        catch (const dda::Error& e)
+        {
+            FatalIOErrorInFunction(entryStream(ws, "tables"))
+                << "Entry 'tables', side angle " << alpha << " deg: "
+                << e.what() << nl << exit(FatalIOError);
+        }
+    }
+    return profiles;
+}
+
 
 // ************************************************************************* //

@@ -31,12 +31,22 @@ Description
     window          5;      // [t_g]
     shear
     {
-        profile         uniform;    // uniform | crestSpeedUp
+        profile         uniform;    // uniform | crestSpeedUp | wallShear
         speedUp         0.5;        // k in u* = u*_0 (1 + k zeta)
         leeFactor       0;          // u* multiplier on the lee face
         tangentNeighbours 2;
         minExposedWidth 0.25;       // [d]
         exposureInterval 10;        // [steps]
+        wallShear                   // profile wallShear only: the coupled
+        {                           // solver's shear (dda/WallShearProfile.hpp)
+            d           1e-3;       // grain diameter of the coupled heaps [m]
+            crest       0;          // x of their crest [m] (createLandform: 0)
+            reference   (-90 -60);  // approach-flow window [d from the crest]
+            tables                  // one <time>/bedShear.csv of ddaPisoFoam
+            (                       // per side angle [deg] of the sweep;
+                (20 "../dune/0.6/bedShear.csv")   // relative to the case
+            );
+        }
     }
     flux
     {
@@ -58,10 +68,15 @@ SourceFiles
 #define ddaFoam_landformDictionaries_H
 
 #include "dictionary.H"
+#include "fileName.H"
+#include "scalarList.H"
+
+#include <vector>
 
 #include "dda/ContactLaw.hpp"
 #include "dda/Landform.hpp"
 #include "dda/LandformThreshold.hpp"
+#include "dda/WallShearProfile.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -105,6 +120,18 @@ dda::LandformGeometry readLandformGeometry(const dictionary& dict);
 
 //- The optional entries of the threshold search (see above) into s.
 void readLandformThreshold(const dictionary& dict, dda::LandformThresholdSettings& s);
+
+//- With shear { profile wallShear; }: the profile of every side angle of
+//- alphas [deg] from shear { wallShear { d; crest; reference; tables; } }
+//- (paths relative to caseDir), in the order of alphas.  FatalIOError naming
+//- the entry and the value for a missing table of an alpha, an unreadable
+//- or bad table, or a bad window; empty without profile wallShear.
+std::vector<dda::WallShearProfile> readWallShearProfiles
+(
+    const dictionary& dict,
+    const scalarList& alphas,
+    const fileName& caseDir
+);
 
 } // End namespace ddaFoam
 } // End namespace Foam

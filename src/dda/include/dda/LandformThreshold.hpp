@@ -25,6 +25,10 @@
 //                   crestSpeedUp: u* = u*_0 (1 + k zeta), zeta = (y - y_toe)/(y_crest - y_toe)
 //                                 clipped to [0, 1], the grain's height on the heap (y of the
 //                                 centres: toe = base row, crest = apex of the settled heap)
+//                   wallShear:    u* = u*_0 |f(x/d)|, f the signed u*/u*_ref of the coupled
+//                                 solver's bed shear over a heap of the same shape
+//                                 (WallShearProfile.hpp); where f < 0 the drag points
+//                                 upstream (-t)
 //                   on the lee face (x > 0) u* is further multiplied by leeFactor.
 //   The crest speed-up is a simple assumption, not a model from the paper: the paper's FEM
 //   flow is not available, and it only says (7.2.2) that the velocity gradient is high on
@@ -70,6 +74,7 @@
 #include "dda/LingFluidForces.hpp"
 #include "dda/ParticleShape.hpp"
 #include "dda/Settling.hpp"
+#include "dda/WallShearProfile.hpp"
 #include "dda/World.hpp"
 
 #include <algorithm>
@@ -83,10 +88,11 @@ namespace dda {
 enum class ShearProfile
 {
     uniform,       //!< u* = u*_0 on every exposed grain ("uniform")
-    crestSpeedUp   //!< u* = u*_0 (1 + k zeta) ("crestSpeedUp")
+    crestSpeedUp,  //!< u* = u*_0 (1 + k zeta) ("crestSpeedUp")
+    wallShear      //!< u* = u*_0 |f(x/d)| from the coupled solver ("wallShear")
 };
 
-//! "uniform" / "crestSpeedUp"
+//! "uniform" / "crestSpeedUp" / "wallShear"
 const char* toString(ShearProfile profile);
 //! Parses the names of toString; false for anything else.
 bool parseShearProfile(const std::string& word, ShearProfile& profile);
@@ -99,6 +105,7 @@ struct PrescribedShear
     int tangentNeighbours = 2;      //!< exposed neighbours each side for the tangent, >= 1
     double minExposedWidth = 0.25;  //!< exposed if owning >= this d of the envelope [-]
     int exposureInterval = 10;      //!< steps between exposure updates, >= 1
+    WallShearProfile wall;          //!< wallShear only: the profile, not empty
 };
 
 struct LandformThresholdSettings
@@ -209,8 +216,11 @@ public:
     long stepsPerRun() const { return nRamp_ + nWindow_; }
     //! The local u*/u*_0 of a grain at height zeta on the given face (x < 0: upstream)
     double shearFactor(double zeta, bool leeFace) const;
-    //! The largest u*/u*_0 on the heap: 1 + speedUp (crestSpeedUp) or 1 (uniform)
-    double largestShearFactor() const { return std::max(shearFactor(1.0, false), shearFactor(1.0, true)); }
+    //! The u*/u*_0 of a grain at x [m] (wallShear; signed: < 0 for a flow upstream)
+    double wallShearFactor(double x) const;
+    //! The largest u*/u*_0 on the heap: 1 + speedUp (crestSpeedUp), 1 (uniform), the largest
+    //! |f| of the table (wallShear)
+    double largestShearFactor() const;
 
 private:
     LandformThresholdSettings settings_;
