@@ -4,6 +4,12 @@
 
 #include "bedShear.H"
 #include "wallPolyPatch.H"
+#include "OFstream.H"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <vector>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
 
@@ -132,6 +138,66 @@ void Foam::ddaFoam::bedShear::stats(scalar& meanMag, scalar& maxMag) const
     reduce(sumTauA, sumOp<scalar>());
     reduce(maxMag, maxOp<scalar>());
     meanMag = sumA > 0 ? sumTauA/sumA : 0;
+}
+
+
+void Foam::ddaFoam::bedShear::writeTable(const fileName& file) const
+{
+    // 7 numbers a face, gathered on the master
+    List<scalarList> rows(Pstream::nProcs());
+    scalarList& mine = rows[Pstream::myProcNo()];
+    mine.setSize(7*nFaces());
+    label k = 0;
+    for (const label patchi : patchIDs_)
+    {
+        const vectorField& tau = wallShearStress_.boundaryField()[patchi];
+        const vectorField& Cf = mesh_.Cf().boundaryField()[patchi];
+        const scalarField& magSf = mesh_.magSf().boundaryField()[patchi];
+        forAll(tau, i)
+        {
+            mine[k++] = Cf[i].x();
+            mine[k++] = Cf[i].y();
+            mine[k++] = Cf[i].z();
+            mine[k++] = tau[i].x();
+            mine[k++] = tau[i].y();
+            mine[k++] = tau[i].z();
+            mine[k++] = magSf[i];
+        }
+    }
+    Pstream::gatherList(rows);
+    if (!Pstream::master()) return;
+
+    std::vector<std::array<scalar, 7>> faces;
+    for (const scalarList& r : rows)
+    {
+        for (label i = 0; i + 6 < r.size(); i += 7)
+        {
+            faces.push_back
+            ({{r[i], r[i+1], r[i+2], r[i+3], r[i+4], r[i+5], r[i+6]}});
+        }
+    }
+    std::sort
+    (
+        faces.begin(), faces.end(),
+        [](const std::array<scalar, 7>& a, const std::array<scalar, 7>& b)
+        {
+            return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]);
+        }
+    );
+
+    mkDir(file.path());
+    OFstream os(file);
+    os  << "x,y,z,tauX,tauY,tauZ,area\n";
+    char buf[256];
+    for (const std::array<scalar, 7>& f : faces)
+    {
+        std::snprintf
+        (
+            buf, sizeof(buf), "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+            f[0], f[1], f[2], f[3], f[4], f[5], f[6]
+        );
+        os  << buf;
+    }
 }
 
 

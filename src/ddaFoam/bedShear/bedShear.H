@@ -94,6 +94,14 @@ public:
 
         //- Area-weighted mean and max |tau| over all bed faces (all ranks)
         void stats(scalar& meanMag, scalar& maxMag) const;
+
+        //- Writes the bed faces of all ranks to file (master only; every
+        //  rank must call it): the csv "x,y,z,tauX,tauY,tauZ,area" (face
+        //  centre [m], wall shear stress [m^2/s^2], face area [m^2]), one
+        //  row per face, sorted by x then y (the same rows serial and in
+        //  parallel), 17 significant digits.  The table the landform
+        //  threshold search reads as a coupled-CFD shear profile.
+        void writeTable(const fileName& file) const;
 };
 
 } // End namespace ddaFoam

@@ -187,8 +187,8 @@ Foam::ddaFoam::bedCoupling::bedCoupling
     exposureCurrent_(false),
     lastSubsteps_(0),
     lastExit_(clock::now()),
-    tFlow_(0), tShear_(0), tMap_(0), tDda_(0),
-    sumFlow_(0), sumShear_(0), sumMap_(0), sumDda_(0),
+    tFlow_(0), tShear_(0), tMap_(0), tDda_(0), tMesh_(0),
+    sumFlow_(0), sumShear_(0), sumMap_(0), sumDda_(0), sumMesh_(0),
     nSteps_(0)
 {
     readSettings(scene_.dict());
@@ -248,10 +248,11 @@ Foam::ddaFoam::bedCoupling::bedCoupling
         log_()
             << "# time substeps exposedGrains loadedGrains meanBedShear"
             << " maxBedShear maxUStar maxDisplacement flow_s shear_s"
-            << " mapping_s dda_s\n"
+            << " mapping_s dda_s mesh_s\n"
             << "# shear [m^2/s^2] (kinematic), u* [m/s], displacement of a"
             << " free disc since the start of the run [m]; wall-clock"
-            << " seconds of this step's parts\n";
+            << " seconds of this step's parts (mesh_s: moveBed's"
+            << " displacement, check and mesh motion; flow_s without it)\n";
     }
     lastExit_ = clock::now();
 }
@@ -544,14 +545,15 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     scene_.world().time = runTime.value();
     const clock::time_point t3 = clock::now();
 
-    tFlow_ = seconds(lastExit_, t0);
+    // the mesh motion (moveBed) ran between lastExit_ and t0, before PISO
+    tFlow_ = seconds(lastExit_, t0) - tMesh_;
     tShear_ = seconds(t0, t1);
     tMap_ = seconds(t1, t2);
     tDda_ = seconds(t2, t3);
     if (nSteps_ > 0)        // the first flow step includes the set-up
     {
         sumFlow_ += tFlow_; sumShear_ += tShear_;
-        sumMap_ += tMap_; sumDda_ += tDda_;
+        sumMap_ += tMap_; sumDda_ += tDda_; sumMesh_ += tMesh_;
     }
     ++nSteps_;
 
@@ -571,7 +573,8 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
             << runTime.value() << ' ' << lastSubsteps_ << ' '
             << exposure_.nExposed() << ' ' << label(grains_.size()) << ' '
             << meanTau << ' ' << maxTau << ' ' << maxU << ' ' << maxDisp << ' '
-            << tFlow_ << ' ' << tShear_ << ' ' << tMap_ << ' ' << tDda_ << '\n';
+            << tFlow_ << ' ' << tShear_ << ' ' << tMap_ << ' ' << tDda_ << ' '
+            << tMesh_ << '\n';
     }
     else
     {
@@ -591,6 +594,7 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
 
 void Foam::ddaFoam::bedCoupling::setBedDisplacement()
 {
+    meshStart_ = clock::now();
     exposure_.update(scene_.world().discs);
     motion_->setDisplacement(exposure_);
 }
@@ -599,6 +603,7 @@ void Foam::ddaFoam::bedCoupling::setBedDisplacement()
 void Foam::ddaFoam::bedCoupling::moveMesh(dynamicFvMesh& mesh)
 {
     motion_->move(mesh);
+    tMesh_ = std::chrono::duration<scalar>(clock::now() - meshStart_).count();
 }
 
 
@@ -606,6 +611,10 @@ void Foam::ddaFoam::bedCoupling::write()
 {
     scene_.write();
     writeGrainForces();
+    shear_.writeTable
+    (
+        mesh_.time().globalPath()/mesh_.time().timeName()/"bedShear.csv"
+    );
     if (log_.valid()) log_().flush();
 }
 
@@ -614,13 +623,14 @@ void Foam::ddaFoam::bedCoupling::summary() const
 {
     if (anyFree_) scene_.summary();
     const label n = max(nSteps_ - 1, label(1));
-    const scalar coupling = sumShear_ + sumMap_ + sumDda_;
+    const scalar coupling = sumShear_ + sumMap_ + sumDda_ + sumMesh_;
     Info<< nl << "ddaPisoFoam: mean wall-clock per fluid step over "
         << nSteps_ - 1 << " steps (master):" << nl
         << "    flow (PISO, turbulence) " << 1e3*sumFlow_/n << " ms" << nl
         << "    coupling " << 1e3*coupling/n << " ms: shear "
         << 1e3*sumShear_/n << ", exposure+mapping+reduction "
-        << 1e3*sumMap_/n << ", DDA sub-steps " << 1e3*sumDda_/n << nl
+        << 1e3*sumMap_/n << ", DDA sub-steps " << 1e3*sumDda_/n
+        << ", mesh motion " << 1e3*sumMesh_/n << nl
         << "    coupling/flow " << (sumFlow_ > 0 ? coupling/sumFlow_ : 0)
         << endl;
 }

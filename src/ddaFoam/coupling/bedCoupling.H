@@ -56,8 +56,10 @@ Description
     Output, per write time (master): the field wallShearStress, the discs
     (discScene.H) and <time>/grainForces.csv
         id,x,y,exposedWidth,tauX,tauY,tauZ,uStar,drag,lift,Fx,Fy
-    for every exposed disc with bed faces over it; every fluid step a row
-    of postProcessing/ddaCoupling/<startTime>/coupling.dat.
+    for every exposed disc with bed faces over it, and <time>/bedShear.csv
+        x,y,z,tauX,tauY,tauZ,area
+    for every bed face (bedShear.H); every fluid step a row of
+    postProcessing/ddaCoupling/<startTime>/coupling.dat.
 
 SourceFiles
     bedCoupling.C
@@ -133,9 +135,9 @@ private:
 
         //- Wall-clock seconds of the parts of the last step, and totals
         using clock = std::chrono::steady_clock;
-        clock::time_point lastExit_;
-        scalar tFlow_, tShear_, tMap_, tDda_;
-        scalar sumFlow_, sumShear_, sumMap_, sumDda_;
+        clock::time_point lastExit_, meshStart_;
+        scalar tFlow_, tShear_, tMap_, tDda_, tMesh_;
+        scalar sumFlow_, sumShear_, sumMap_, sumDda_, sumMesh_;
         label nSteps_;
 
 
