@@ -165,6 +165,25 @@ def threshold(dat1, dat2):
     return True
 
 
+def same(uniform, wall):
+    """The wall-shear source with the same shear on every face is the uniform u*."""
+    a, b = read_dat(uniform), read_dat(wall)
+    if len(a) != 1 or len(b) != 1:
+        print("FAIL landformWallShear: expected one row each, got %d, %d" % (len(a), len(b)))
+        return False
+    a, b = a[0], b[0]
+    keys = ("theta_lo", "theta_hi", "runs", "left", "first_x", "qStar")
+    diff = ["%s: %s against %s" % (k, a[k], b[k]) for k in keys if a[k] != b[k]]
+    if diff or float(b["theta_max"]) != float(b["theta"]):
+        print("FAIL landformWallShear: uniform table differs from the uniform profile: "
+              + "; ".join(diff) + " (theta_max %s, theta %s)" % (b["theta_max"], b["theta"]))
+        return False
+    print("PASS landformWallShear: a bedShear.csv of uniform shear gives the uniform profile's"
+          " bracket [%s, %s] exactly (%s runs, %s grains left)"
+          % (a["theta_lo"], a["theta_hi"], a["runs"], a["left"]))
+    return True
+
+
 def main():
     mode = sys.argv[1]
     if mode == "generator":
@@ -173,6 +192,8 @@ def main():
         ok = rest(sys.argv[2])
     elif mode == "threshold":
         ok = threshold(sys.argv[2], sys.argv[3])
+    elif mode == "same":
+        ok = same(sys.argv[2], sys.argv[3])
     else:
         raise SystemExit("unknown mode " + mode)
     sys.exit(0 if ok else 1)

@@ -125,6 +125,15 @@ dda::LandformThresholdSettings smallHeap()
     return s;
 }
 
+// The profile of a uniform bed, every factor then set to value
+dda::WallShearProfile constantProfile(double d, double value)
+{
+    dda::WallShearProfile p = dda::makeWallShearProfile(
+        bed(-0.1, 0.05, 5e-4, [](double) { return -4e-4; }), d, 0.0, -90, -60);
+    p.factor.assign(p.factor.size(), value);
+    return p;
+}
+
 } // namespace
 
 TEST(LandformWallShear, ConstantProfileIsTheUniformShearScaled)
@@ -135,9 +144,7 @@ TEST(LandformWallShear, ConstantProfileIsTheUniformShearScaled)
     dda::LandformThresholdSettings s = smallHeap();
     const dda::LandformThreshold uniform(s, g);
     s.shear.profile = dda::ShearProfile::wallShear;
-    s.shear.wall = dda::makeWallShearProfile(
-        bed(-0.1, 0.05, 5e-4, [](double) { return -4e-4; }), d, 0.0, -90, -60);
-    s.shear.wall.factor.assign(s.shear.wall.factor.size(), 2.0);
+    s.shear.wall = constantProfile(d, 2.0);
     const dda::LandformThreshold wall(s, g);
     EXPECT_DOUBLE_EQ(wall.largestShearFactor(), 2.0);
     for (const double u : {0.01, 0.016})
@@ -159,9 +166,7 @@ TEST(LandformWallShear, ReversedFlowPushesGrainsUpstream)
     dda::LandformThresholdSettings s = smallHeap();
     const dda::LandformThreshold uniform(s, g);
     s.shear.profile = dda::ShearProfile::wallShear;
-    s.shear.wall = dda::makeWallShearProfile(
-        bed(-0.1, 0.05, 5e-4, [](double) { return -4e-4; }), d, 0.0, -90, -60);
-    s.shear.wall.factor.assign(s.shear.wall.factor.size(), -1.0);
+    s.shear.wall = constantProfile(d, -1.0);
     const dda::LandformThreshold reversed(s, g);
     const double u = 0.03;   // well above the threshold: grains leave
     const dda::LandformRun a = uniform.run(u, {}, 0, false);
