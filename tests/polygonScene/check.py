@@ -18,6 +18,16 @@ ddaSolver runs of tutorials/polygons/blockOnSlope.
       acceleration g sin a, the undamped bounce kept (3e-3).
   same A B
       Two runs' last polygons.csv (and polygonContacts.csv) agree: restart.
+  budget CASE
+      energyConsistent: the energy budget (kinetic + gravitational + elastic +
+      dissipated - external work) closes to the Newton tolerance, from
+      postProcessing/dda/0/summary.dat. Each step adds at most
+      tol |v_n + v_n+1| (|M dv| + dt |F_w| + |M v_n|) to it
+      (src/dda/tests/polygons/PolygonEnergyConsistentTest.cpp); for the block,
+      |v_n + v_n+1| |M v_n| <= 4 K and dt |F_w| |v_n + v_n+1| <= 2 m g v dt
+      (< 4 K for the step and speeds here), so the relative drift (against the
+      largest kinetic + elastic energy) stays below 10 tol per step:
+      10 tol N, with tol = 1e-10 (the default; the case sets none).
 """
 import glob
 import math
@@ -109,9 +119,22 @@ def same(name, a, b):
     return ok
 
 
+def budget(case):
+    f = os.path.join(case, "postProcessing", "dda", "0", "summary.dat")
+    row = open(f).read().split("\n")[1].split()
+    integrator, steps, drift = row[0], int(row[1]), float(row[4])
+    limit = 10*1e-10*steps
+    ok = integrator == "energyConsistent" and abs(drift) < limit
+    print(("PASS" if ok else "FAIL") + f" budget[{os.path.basename(case)}]: {integrator}, {steps} steps,"
+          f" relative energy drift {drift:.1e} (limit 10 tol N = {limit:.1e})")
+    return ok
+
+
 if __name__ == "__main__":
     cmd = sys.argv[1]
-    if cmd == "slope":
+    if cmd == "budget":
+        ok = budget(sys.argv[2])
+    elif cmd == "slope":
         ok = slope(sys.argv[2], float(sys.argv[3]), float(sys.argv[4]),
                    len(sys.argv) > 5 and sys.argv[5] == "frictionless")
     else:

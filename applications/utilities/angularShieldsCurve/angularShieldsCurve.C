@@ -191,22 +191,6 @@ int main(int argc, char *argv[])
     // --- input, all checked before any run or output ---------------------------
     dda::SingleGrainSettings settings =
         ddaFoam::readSingleGrainSettings(ddaProperties);
-    {
-        const dda::ContactSettings& c = settings.contact;
-        if
-        (
-            settings.integrator == "energyConsistent"
-         && ((c.kt > 0 && c.mu > 0) || c.normalDamping > 0)
-        )
-        {
-            FatalIOErrorInFunction(ddaFoam::entryStream(ddaProperties, "integrator"))
-                << "Entry 'integrator' energyConsistent: polygon grains are"
-                << " integrated energy-consistently only without friction and"
-                << " damping (kt " << c.kt << ", mu " << c.mu
-                << ", normalDamping " << c.normalDamping << "); use"
-                << " 'integrator explicit;'" << exit(FatalIOError);
-        }
-    }
     if (!(settings.rhoS > settings.fluid.rho))
     {
         FatalIOErrorInFunction(ddaProperties)

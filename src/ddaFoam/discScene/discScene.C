@@ -293,21 +293,9 @@ void Foam::ddaFoam::discScene::readPolygonScene
             << e.what() << exit(FatalIOError);
     }
 
-    // --- integrator: energyConsistent only frictionless and undamped here
-    //     (PolygonEnergyConsistentIntegrator.hpp); said now, before output
+    // --- integrator: both take polygon scenes with the whole contact law
+    //     (PolygonIntegrator.hpp, PolygonEnergyConsistentIntegrator.hpp)
     const integratorSettings integrator = readIntegrator(dict);
-    const dda::ActiveModels& models = polygonScene_->world.models;
-    if (integrator.name == "energyConsistent" && (models.friction || models.damping))
-    {
-        const dda::ContactSettings& c = settings.contact;
-        FatalIOErrorInFunction(entryStream(dict, "integrator"))
-            << "Entry 'integrator' energyConsistent: a scene with polygons"
-            << " is integrated energy-consistently only without friction and"
-            << " damping; found contact { kt " << c.kt << "; mu " << c.mu
-            << "; normalDamping " << c.normalDamping << "; }." << nl
-            << "    Use 'integrator explicit;', or set kt 0 (or mu 0) and"
-            << " normalDamping 0" << exit(FatalIOError);
-    }
     integrator_ = dda::makeIntegrator
     (
         integrator.name, integrator.explicitSettings, integrator.implicitSettings

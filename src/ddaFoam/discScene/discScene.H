@@ -34,9 +34,9 @@ Description
     Polygons (optional; issue 8, physics.md "Polygon bodies"): with a
     'polygons' entry (polygonDictionaries.H: the list above or
     polygons { file "constant/polygons.csv"; }) the scene is a
-    dda::PolygonScene advanced by the polygon integrators (energyConsistent
-    only for frictionless, undamped contacts: anything else is a FatalIOError
-    on 'integrator' before any output), 'discs' becomes optional, and every
+    dda::PolygonScene advanced by the polygon integrators (explicit or
+    energyConsistent, both with the discs' contact law), 'discs' becomes
+    optional, and every
     write time also holds polygons.csv, polygonContacts.csv and
     polygonState.csv (restart), with VTK/polygons_<time>.vtk and
     VTK/polygons.vtk.series. Without 'polygons' nothing of this is built:

@@ -1,12 +1,19 @@
+// The energy-consistent step for scenes with polygon bodies (PolygonEnergyConsistentIntegrator.hpp
+// for the scheme; physics.md "Time integration (paper 3.2.2)").
 #include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
 #include "dda/ContactPass.hpp"
+#include "dda/DiscreteGradient.hpp"
 #include "dda/Error.hpp"
+#include "dda/PenaltyCoulombContact.hpp"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <sstream>
+#include <tuple>
 
 namespace dda {
 
@@ -31,19 +38,18 @@ void forBody(PolygonScene& s, const Dof& d, F f)
     if (d.polygon) f(s.polygons[d.index]); else f(s.world.discs[d.index]);
 }
 
-//! One interacting pair: its penalty energy and the generalised contact forces on its bodies.
+//! One interacting pair: its penalty energy and the generalised normal contact forces on its
+//! bodies (the elastic part kn <-g> only: friction and damping are per contact point, below).
 struct PairRecord
 {
     int type = 0, i = 0, kind = 0, k = 0;  // key: type 0 disc contact, 1 polygon contact
     int bi = -1, bk = -1;                  // unknowns (body index into dofs), -1 = does not move
     double V = 0.0;
+    double noise = 0.0;   // round-off of V [J]: kn |g| dg, dg = eps (|p| + size) of the gaps
     double fi[3] = {0, 0, 0}, fk[3] = {0, 0, 0};
     bool operator<(const PairRecord& o) const
     {
-        if (type != o.type) return type < o.type;
-        if (i != o.i) return i < o.i;
-        if (kind != o.kind) return kind < o.kind;
-        return k < o.k;
+        return std::tie(type, i, kind, k) < std::tie(o.type, o.i, o.kind, o.k);
     }
     bool sameKey(const PairRecord& o) const
     {
@@ -51,7 +57,45 @@ struct PairRecord
     }
 };
 
-//! Evaluates contacts at configuration q: the pairs with their penalty energy and forces.
+//! The key of one contact point: its tangential history and its frozen stick/slip branch are
+//! kept under it. Disc contacts: (0, i, wall, k, 0); polygon contacts: (1, i, kind, k, feature).
+struct PointKey
+{
+    int type = 0, i = 0, kind = 0, k = 0;
+    std::uint32_t feature = 0;
+    bool operator<(const PointKey& o) const
+    {
+        return std::tie(type, i, kind, k, feature) < std::tie(o.type, o.i, o.kind, o.k, o.feature);
+    }
+    bool operator==(const PointKey& o) const
+    {
+        return type == o.type && i == o.i && kind == o.kind && k == o.k && feature == o.feature;
+    }
+};
+
+//! One contact point at a configuration: where it is, its normal and gap, the centres of its
+//! bodies there (lever arms), the damping coefficient of the pair.
+struct PointRecord
+{
+    PointKey key;
+    int bi = -1, bk = -1;
+    double px = 0, py = 0, nx = 0, ny = 1, gN = 0;
+    double xi = 0, yi = 0, xk = 0, yk = 0;
+    double c = 0;   // 2 zeta sqrt(kn m_eff) [N s/m]
+};
+
+//! What one contact point does over the step (friction and damping).
+struct PointStep
+{
+    PointKey key;
+    dg::TangentialStep tangential;
+    double fElastic = 0.0;   // kn <-g_mid> [N]
+    double fD = 0.0;         // damping force magnitude [N]; on k: -fD n, on i: +fD n
+    double dgN = 0.0;        // normal relative displacement of the material points [m]
+};
+
+//! Evaluates contacts at configuration q: the pairs with their penalty energy and normal
+//! forces, and the contact points.
 class ContactEnergy
 {
 public:
@@ -65,16 +109,22 @@ public:
             (dofs[b].polygon ? polyDof_ : discDof_)[dofs[b].index] = int(b);
     }
 
-    void evaluate(const Eigen::VectorXd& q, std::vector<PairRecord>& out)
+    void evaluate(const Eigen::VectorXd& q, std::vector<PairRecord>& out,
+                  std::vector<PointRecord>* points = nullptr)
     {
         for (std::size_t b = 0; b < dofs_.size(); ++b)
             forBody(s_, dofs_[b], [&](auto& body) {
                 body.x = q[3*b]; body.y = q[3*b + 1]; body.theta = q[3*b + 2];
             });
-        updateContacts(s_.world, empty_, 0.0, bp_, pairs_, discs_);
-        updatePolygonContacts(s_, emptyPolygon_, 0.0, polys_);
-        const double kn = s_.world.settings.contact.kn;
+        discPass_ = updateContacts(s_.world, empty_, 0.0, bp_, pairs_, discs_);
+        fallbacks_ = 0;
+        polygonPass_ = updatePolygonContacts(s_, emptyPolygon_, 0.0, polys_, &fallbacks_);
+        const ContactSettings& law = s_.world.settings.contact;
+        const double kn = law.kn;
+        const bool damping = s_.world.models.damping;
+        const double eps = std::numeric_limits<double>::epsilon();
         out.clear();
+        if (points) points->clear();
         auto record = [&](int type, int i, int kind, int k, int bi, int bk) -> PairRecord& {
             PairRecord key;
             key.type = type; key.i = i; key.kind = kind; key.k = k;
@@ -85,36 +135,81 @@ public:
             }
             return out.back();
         };
+        // The pair forces are the elastic ones, kn <-g>: the contact pass's fN also holds the
+        // damping of the bodies' velocities at the start of the step, which is no part of the
+        // potential V whose discrete gradient this is.
         for (const Contact& c : discs_.contacts)
         {
-            PairRecord& r = record(0, c.i, c.wall ? 1 : 0, c.k, discDof_[c.i],
-                                   c.wall ? -1 : discDof_[c.k]);
+            const int bi = discDof_[c.i], bk = c.wall ? -1 : discDof_[c.k];
+            PairRecord& r = record(0, c.i, c.wall ? 1 : 0, c.k, bi, bk);
             r.V += 0.5*kn*c.gN*c.gN;
-            const double fx = -c.fN*c.nx - c.fT*c.ny, fy = -c.fN*c.ny + c.fT*c.nx;
-            r.fi[0] += fx; r.fi[1] += fy; r.fi[2] += c.li*c.fT;
-            r.fk[0] -= fx; r.fk[1] -= fy; r.fk[2] += c.lk*c.fT;
+            r.noise += kn*std::abs(c.gN)*eps*(std::abs(s_.world.discs[c.i].x)
+                     + std::abs(s_.world.discs[c.i].y) + s_.world.discs[c.i].d);
+            const double fN = -kn*c.gN;
+            const double fx = -fN*c.nx, fy = -fN*c.ny;
+            r.fi[0] += fx; r.fi[1] += fy;
+            r.fk[0] -= fx; r.fk[1] -= fy;
+            if (!points) continue;
+            const Disc& D = s_.world.discs[c.i];
+            PointRecord p;
+            p.key = {0, c.i, c.wall ? 1 : 0, c.k, 0};
+            p.bi = bi; p.bk = bk;
+            p.nx = c.nx; p.ny = c.ny; p.gN = c.gN;
+            p.xi = D.x; p.yi = D.y;
+            p.px = D.x + c.li*c.nx; p.py = D.y + c.li*c.ny;
+            if (!c.wall) { p.xk = s_.world.discs[c.k].x; p.yk = s_.world.discs[c.k].y; }
+            if (damping)
+                p.c = dampingCoefficient(law, s_.world.models,
+                          contactEffectiveMass(D, c.wall ? nullptr : &s_.world.discs[c.k]));
+            points->push_back(p);
         }
         for (const PolygonContact& c : polys_.contacts)
         {
+            const PolygonBody& P = s_.polygons[c.i];
             int bk = -1;
-            double kx = 0.0, ky = 0.0;
+            double kx = 0.0, ky = 0.0, mk = 0.0;
             if (c.kind == PolygonContactKind::polygonPolygon)
             {
-                bk = polyDof_[c.k]; kx = s_.polygons[c.k].x; ky = s_.polygons[c.k].y;
+                const PolygonBody& Q = s_.polygons[c.k];
+                bk = polyDof_[c.k]; kx = Q.x; ky = Q.y; mk = Q.fixed ? 0.0 : Q.mass;
             }
             else if (c.kind == PolygonContactKind::polygonDisc)
             {
-                bk = discDof_[c.k]; kx = s_.world.discs[c.k].x; ky = s_.world.discs[c.k].y;
+                const Disc& D = s_.world.discs[c.k];
+                bk = discDof_[c.k]; kx = D.x; ky = D.y; mk = D.fixed ? 0.0 : D.mass;
             }
-            PairRecord& r = record(1, c.i, int(c.kind), c.k, polyDof_[c.i], bk);
+            const int bi = polyDof_[c.i];
+            PairRecord& r = record(1, c.i, int(c.kind), c.k, bi, bk);
             r.V += 0.5*kn*c.gN*c.gN;
-            const double fx = -c.fN*c.nx - c.fT*c.ny, fy = -c.fN*c.ny + c.fT*c.nx;
-            const PolygonBody& P = s_.polygons[c.i];
+            r.noise += kn*std::abs(c.gN)*eps*(std::abs(c.px) + std::abs(c.py) + 2.0*P.boundingRadius);
+            const double fN = -kn*c.gN;
+            const double fx = -fN*c.nx, fy = -fN*c.ny;
             r.fi[0] += fx; r.fi[1] += fy; r.fi[2] += (c.px - P.x)*fy - (c.py - P.y)*fx;
             r.fk[0] -= fx; r.fk[1] -= fy; r.fk[2] -= (c.px - kx)*fy - (c.py - ky)*fx;
+            if (!points) continue;
+            PointRecord p;
+            p.key = {1, c.i, int(c.kind), c.k, c.feature};
+            p.bi = bi; p.bk = bk;
+            p.nx = c.nx; p.ny = c.ny; p.gN = c.gN; p.px = c.px; p.py = c.py;
+            p.xi = P.x; p.yi = P.y; p.xk = kx; p.yk = ky;
+            if (damping)
+            {
+                // m_eff as the explicit pass (PolygonScene.cpp): both free, or the free one
+                const double mi = P.fixed ? 0.0 : P.mass;
+                const double mEff = (mi > 0.0 && mk > 0.0) ? mi*mk/(mi + mk) : std::max(mi, mk);
+                p.c = dampingCoefficient(law, s_.world.models, mEff);
+            }
+            points->push_back(p);
         }
         std::sort(out.begin(), out.end());
     }
+
+    //! The contact lists of the last evaluate (geometry; forces of the dt = 0 pass).
+    const ContactList& discContacts() const { return discs_; }
+    const PolygonContactList& polygonContacts() const { return polys_; }
+    double largestDiscOverlapRatio() const { return discPass_.largestOverlapRatio; }
+    double largestPolygonOverlapRatio() const { return polygonPass_.largestOverlapRatio; }
+    long ccdFallbacks() const { return fallbacks_; }
 
 private:
     PolygonScene& s_;
@@ -124,6 +219,9 @@ private:
     std::vector<int> discDof_, polyDof_;
     ContactList empty_, discs_;
     PolygonContactList emptyPolygon_, polys_;
+    ContactPassResult discPass_;
+    PolygonContactPassResult polygonPass_;
+    long fallbacks_ = 0;
 };
 
 //! Total generalised contact force of the pairs.
@@ -137,6 +235,26 @@ void totalForce(const std::vector<PairRecord>& r, Eigen::VectorXd& F)
             if (p.bk >= 0) F[3*p.bk + c] += p.fk[c];
         }
 }
+
+//! Sorted (key, value) list with lookup.
+template<class T>
+struct KeyedList
+{
+    std::vector<std::pair<PointKey, T>> items;
+    const T* find(const PointKey& k) const
+    {
+        auto it = std::lower_bound(items.begin(), items.end(), k,
+                                   [](const std::pair<PointKey, T>& a, const PointKey& b) {
+                                       return a.first < b; });
+        return it != items.end() && it->first == k ? &it->second : nullptr;
+    }
+    void sort()
+    {
+        std::sort(items.begin(), items.end(),
+                  [](const std::pair<PointKey, T>& a, const std::pair<PointKey, T>& b) {
+                      return a.first < b.first; });
+    }
+};
 
 } // namespace
 
@@ -152,6 +270,9 @@ PolygonEnergyConsistentIntegrator::PolygonEnergyConsistentIntegrator(ImplicitSet
 
 bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, StepReport& report)
 {
+    const ContactSettings& law = scene.world.settings.contact;
+    const bool friction = scene.world.models.friction;
+    const bool damping = scene.world.models.damping;
     const std::vector<Dof> dofs = freeBodies(scene);
     const std::size_t n = 3*dofs.size();
     Eigen::VectorXd q0(n), v0(n), M(n), Fw(n);
@@ -178,11 +299,36 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
             sizeRef = std::max(sizeRef, c.radius());
         }
     }
+
+    // tangential history at n, by contact point
+    KeyedList<double> history;
+    for (const Contact& c : scene.world.contacts.contacts)
+        history.items.push_back({PointKey{0, c.i, c.wall ? 1 : 0, c.k, 0}, c.gT});
+    for (const PolygonContact& c : scene.contacts.contacts)
+        history.items.push_back({PointKey{1, c.i, int(c.kind), c.k, c.feature}, c.gT});
+    history.sort();
+
+    // predictor: explicit, with the contact forces of the last step (friction included), so
+    // that a body resting on friction starts near its resting solution
+    DiscForces discF, polyF;
+    accumulateForces(scene, discF, polyF);
+    Eigen::VectorXd Facc(n);
+    for (std::size_t b = 0; b < dofs.size(); ++b)
+    {
+        const DiscForces& f = dofs[b].polygon ? polyF : discF;
+        const int a = dofs[b].index;
+        Facc.segment<3>(3*b) << f.fx[a], f.fy[a], f.torque[a];
+    }
+
     ContactEnergy energy(scene, dofs, broadPhase_, pairs_);
     std::vector<PairRecord> pairs0, pairs1, pairsM;
+    std::vector<PointRecord> pointsM;
+    std::vector<PointStep> steps;
     energy.evaluate(q0, pairs0);
-    Eigen::VectorXd F0(n);
-    totalForce(pairs0, F0);
+
+    // stick/slip branches once frozen (see the Newton loop)
+    std::map<PointKey, dg::TangentialBranch> branches;
+    bool frozen = false;
 
     // residual of the increments u = q1 - q0. The discrete gradient is corrected pair by pair:
     // e = V_p(q1) - V_p(q0) + F_p(q_mid) . u is the mismatch of the mid-point force; for two
@@ -190,10 +336,11 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
     // s = -e/(d . (dx_k - dx_i))), which keeps linear and angular momentum; against a fixed
     // body or wall (or when the centres do not approach: |d . du| < 0.1 |du|), along the
     // mass-weighted increment of the moving bodies (Gonzalez 1996).
+    // Friction and damping act at the mid-step contact points (header comment).
     Eigen::VectorXd Falg(n);
     auto residual = [&](const Eigen::VectorXd& u, double& scale) {
         energy.evaluate(q0 + u, pairs1);
-        energy.evaluate(q0 + 0.5*u, pairsM);
+        energy.evaluate(q0 + 0.5*u, pairsM, (friction || damping) ? &pointsM : nullptr);
         totalForce(pairsM, Falg);
         std::size_t a = 0, b = 0, m = 0;
         auto gen = [&](const double* f, int body) {
@@ -209,15 +356,25 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
                 if (c && (!next || *c < *next)) next = c;
             if (!next) break;
             const PairRecord key = *next;
-            double e = 0.0;
-            if (a < pairs0.size() && pairs0[a].sameKey(key)) e -= pairs0[a++].V;
-            if (b < pairs1.size() && pairs1[b].sameKey(key)) e += pairs1[b++].V;
+            double e = 0.0, noise = 0.0;
+            if (a < pairs0.size() && pairs0[a].sameKey(key)) { e -= pairs0[a].V; noise += pairs0[a++].noise; }
+            if (b < pairs1.size() && pairs1[b].sameKey(key)) { e += pairs1[b].V; noise += pairs1[b++].noise; }
             if (m < pairsM.size() && pairsM[m].sameKey(key))
             {
                 const PairRecord& p = pairsM[m++];
-                e += gen(p.fi, p.bi) + gen(p.fk, p.bk);
+                const double w = gen(p.fi, p.bi) + gen(p.fk, p.bk);
+                e += w;
+                noise += 4.0*std::numeric_limits<double>::epsilon()*std::abs(w) + 2.0*p.noise;
             }
-            if (e == 0.0) continue;
+            // A mismatch within the round-off of its terms is no mismatch: removing it would add
+            // a force ~ noise/|u|, which grows without bound as a body comes to rest (a block
+            // resting on friction, |u| ~ 1e-14 m: force noise 1e-7 of its weight, and Newton
+            // stalled on it). The gaps are differences of coordinates: their round-off is
+            // eps (|p| + size), far above eps |g| (PairRecord::noise). Gonzalez's discrete
+            // gradient of the disc scheme has the same cut (DiscreteGradient.cpp,
+            // gonzalezDirection). What is left, <= 4 noise per pair and step, is round-off of the
+            // budget's elastic energy itself.
+            if (!(std::abs(e) > 4.0*noise)) continue;
             const int bi = key.bi, bk = key.bk;
             if (bi >= 0 && bk >= 0)
             {
@@ -243,21 +400,113 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
                 if (body >= 0)
                     for (int c = 0; c < 3; ++c) Falg[3*body + c] -= e/uMu*M[3*body + c]*u[3*body + c];
         }
+
+        // Friction and damping at the mid-step contact points. With r = p - (centre at mid-step)
+        // the lever arm of a body, the material points at p move over the step by
+        // dx + dtheta (-r_y, r_x); d = that of k minus that of i. The tangential spring takes
+        // dgT = t . d (as DiscreteGradient.hpp's tangentialIncrement for discs), the damping
+        // dgN = n . d. A force F_i at p on i (and -F_i on k) has the generalised forces
+        // (F_i, r_i x F_i) and (-F_i, -(r_k x F_i)), so its work over the step is exactly
+        // -F_i . d: -fT dgT for the spring, -fD dgN for the damping.
+        steps.resize(pointsM.size());
+        for (std::size_t c = 0; c < pointsM.size(); ++c)
+        {
+            const PointRecord& p = pointsM[c];
+            PointStep& s = steps[c];
+            s.key = p.key;
+            const double rix = p.px - p.xi, riy = p.py - p.yi;
+            const double rkx = p.px - p.xk, rky = p.py - p.yk;
+            double ddx = 0.0, ddy = 0.0;
+            if (p.bi >= 0)
+            {
+                const double ux = u[3*p.bi], uy = u[3*p.bi + 1], th = u[3*p.bi + 2];
+                ddx -= ux - th*riy; ddy -= uy + th*rix;
+            }
+            if (p.bk >= 0)
+            {
+                const double ux = u[3*p.bk], uy = u[3*p.bk + 1], th = u[3*p.bk + 2];
+                ddx += ux - th*rky; ddy += uy + th*rkx;
+            }
+            const double tx = -p.ny, ty = p.nx;
+            s.dgN = p.nx*ddx + p.ny*ddy;
+            const double dgT = tx*ddx + ty*ddy;
+            s.fElastic = -law.kn*p.gN;
+            // Damping c dgN/dt (the mid-step normal relative velocity), limited to the elastic
+            // force kn <-g_mid>: a point exists only while it overlaps at mid-step, and the limit
+            // makes its force go to 0 with its overlap (continuous for Newton when a point
+            // appears or leaves: the disc scheme's o = min(g, 0) does that for discs), and no
+            // tension when the bodies separate. Its work -fD dgN is <= 0 whatever the limit:
+            // fD has the sign of dgN.
+            s.fD = damping ? std::clamp(p.c*s.dgN/dt, -s.fElastic, s.fElastic) : 0.0;
+            if (friction)
+            {
+                const double* g0 = history.find(p.key);
+                const double gT0 = g0 ? *g0 : 0.0;
+                // Coulomb cap with the step's compressive normal force incl. damping (as discs)
+                const double fNcap = std::max(0.0, s.fElastic - s.fD);
+                auto br = frozen ? branches.find(p.key) : branches.end();
+                s.tangential = br != branches.end()
+                    ? dg::tangentialStep(law.kt, law.mu, fNcap, gT0, dgT, br->second)
+                    : dg::tangentialStep(law.kt, law.mu, fNcap, gT0, dgT);
+            }
+            else s.tangential = dg::TangentialStep{};
+            const double fT = s.tangential.fT;
+            const double Fx = s.fD*p.nx + fT*tx, Fy = s.fD*p.ny + fT*ty;   // on i
+            if (p.bi >= 0)
+            {
+                Falg[3*p.bi] += Fx; Falg[3*p.bi + 1] += Fy;
+                Falg[3*p.bi + 2] += rix*Fy - riy*Fx;
+            }
+            if (p.bk >= 0)
+            {
+                Falg[3*p.bk] -= Fx; Falg[3*p.bk + 1] -= Fy;
+                Falg[3*p.bk + 2] -= rkx*Fy - rky*Fx;
+            }
+        }
         const Eigen::VectorXd inertia = M.cwiseProduct(u - dt*v0);
         scale = inertia.norm() + 0.5*dt*dt*(Falg.norm() + Fw.norm()) + M.cwiseProduct(dt*v0).norm()
               + 1e-300;
         return Eigen::VectorXd(inertia - 0.5*dt*dt*(Falg + Fw));
     };
 
-    // predictor: explicit
-    Eigen::VectorXd u = dt*v0 + 0.5*dt*dt*(F0 + Fw).cwiseQuotient(M);
+    Eigen::VectorXd u = dt*v0 + 0.5*dt*dt*Facc.cwiseQuotient(M);
     double scale = 0.0;
     Eigen::VectorXd R = residual(u, scale);
     double rel = R.norm()/scale;
     Eigen::MatrixXd J(n, n);
-    int it = 0;
-    for (; it < settings_.maxIterations && rel > settings_.tolerance; ++it)
+    // Newton. The tangential law is piecewise smooth (stick/slip, and the clamp of an old
+    // spring to a smaller cap); iterates that straddle its kinks can cycle. As the disc
+    // integrator (EnergyConsistentIntegrator.cpp, DDA's open-close iteration): the first
+    // freeIterations iterations pick each point's branch afresh; then the branches are
+    // frozen, Newton converges on the smooth piece, the branches are checked, inconsistent
+    // ones switched (dg::nextBranch) and Newton continues.
+    const int freeIterations = 4;
+    int it = 0, quietSwitches = 0;
+    bool done = false;
+    for (;;)
     {
+        if (rel <= settings_.tolerance)
+        {
+            bool consistent = true;
+            if (frozen) for (const PointStep& s : steps) consistent = consistent && s.tangential.consistent;
+            if (consistent && u.allFinite()) { done = true; break; }
+            for (const PointStep& s : steps)
+                if (!s.tangential.consistent) branches[s.key] = dg::nextBranch(s.tangential);
+            R = residual(u, scale);
+            rel = R.norm()/scale;
+            // a switch that changed nothing measurable: check the new branches at once
+            if (rel <= settings_.tolerance && ++quietSwitches < 4) continue;
+        }
+        if (it >= settings_.maxIterations) break;
+        if (friction && !frozen && it >= freeIterations)
+        {
+            for (const PointStep& s : steps) branches[s.key] = s.tangential.branch;
+            frozen = true;
+            R = residual(u, scale);
+            rel = R.norm()/scale;
+        }
+        ++it;
+        quietSwitches = 0;
         // finite-difference Jacobian (central)
         for (std::size_t j = 0; j < n; ++j)
         {
@@ -283,7 +532,7 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
     }
     report.newtonIterations += it;
     report.residual = rel;
-    if (!(rel <= settings_.tolerance) || !u.allFinite())
+    if (!done)
     {
         // restore positions
         for (std::size_t b = 0; b < dofs.size(); ++b)
@@ -292,7 +541,10 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
             });
         return false;
     }
-    // commit
+    // the evaluations of u itself (the last call may have been another iterate's)
+    R = residual(u, scale);
+
+    // commit: positions and velocities
     for (std::size_t b = 0; b < dofs.size(); ++b)
         forBody(scene, dofs[b], [&](auto& body) {
             body.x = q0[3*b] + u[3*b]; body.y = q0[3*b + 1] + u[3*b + 1];
@@ -311,22 +563,87 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
                                          + body.extTorque*u[3*b + 2];
         });
     }
+
+    // The contacts at n+1: the geometry of the end configuration; the forces and the new
+    // tangential elongation those of the step's mid-step point with the same key. Dissipation:
+    // the friction and damping of every mid-step point; a spring of n that no mid-step point
+    // carries on, and a mid-step spring that no contact at n+1 carries on, are released by slip
+    // (as the explicit pass does with a contact that ends). Then kinetic + gravitational +
+    // elastic (normal, tangential) + dissipated - external work is conserved to the Newton
+    // tolerance (header comment).
+    KeyedList<const PointStep*> mid;
+    for (const PointStep& s : steps) mid.items.push_back({s.key, &s});
+    mid.sort();
+    double fricDisc = 0.0, fricPoly = 0.0, dampDisc = 0.0, dampPoly = 0.0;
+    for (const PointStep& s : steps)
+    {
+        double& f = s.key.type == 0 ? fricDisc : fricPoly;
+        (s.key.type == 0 ? dampDisc : dampPoly) += s.fD*s.dgN;
+        f += s.tangential.dissipated;
+    }
+    for (const auto& h : history.items)
+        if (!mid.find(h.first))
+            (h.first.type == 0 ? fricDisc : fricPoly) += 0.5*law.kt*h.second*h.second;
+
+    energy.evaluate(q0 + u, pairs1);
+    KeyedList<bool> kept;   // mid-step points carried on at n+1
+    ContactList discNext = energy.discContacts();
+    for (Contact& c : discNext.contacts)
+    {
+        const PointKey key{0, c.i, c.wall ? 1 : 0, c.k, 0};
+        const PointStep* const* s = mid.find(key);
+        c.fN = -law.kn*c.gN; c.fT = 0.0; c.gT = 0.0; c.slipping = false;
+        if (s)
+        {
+            c.fN = (*s)->fElastic - (*s)->fD;
+            c.fT = (*s)->tangential.fT;
+            c.gT = friction ? (*s)->tangential.gT1 : 0.0;
+            c.slipping = (*s)->tangential.slipping;
+            kept.items.push_back({key, true});
+        }
+    }
+    PolygonContactList polyNext = energy.polygonContacts();
+    for (PolygonContact& c : polyNext.contacts)
+    {
+        const PointKey key{1, c.i, int(c.kind), c.k, c.feature};
+        const PointStep* const* s = mid.find(key);
+        c.fN = -law.kn*c.gN; c.fT = 0.0; c.gT = 0.0; c.slipping = false;
+        if (s)
+        {
+            c.fN = (*s)->fElastic - (*s)->fD;
+            c.fT = (*s)->tangential.fT;
+            c.gT = friction ? (*s)->tangential.gT1 : 0.0;
+            c.slipping = (*s)->tangential.slipping;
+            kept.items.push_back({key, true});
+        }
+    }
+    kept.sort();
+    for (const PointStep& s : steps)
+        if (!kept.find(s.key))
+            (s.key.type == 0 ? fricDisc : fricPoly) += s.tangential.energy1;
+    scene.world.contacts = std::move(discNext);
+    scene.contacts = std::move(polyNext);
+    scene.world.contactsCurrent = true;
+    scene.contactsCurrent = true;
     scene.world.energy.externalWork += wDisc;
     scene.polygonEnergy.externalWork += wPoly;
+    scene.world.energy.dissipatedFriction += fricDisc;
+    scene.polygonEnergy.dissipatedFriction += fricPoly;
+    scene.world.energy.dissipatedDamping += dampDisc;
+    scene.polygonEnergy.dissipatedDamping += dampPoly;
+    scene.world.diagnostics.largestOverlapRatio = energy.largestDiscOverlapRatio();
+    scene.largestPolygonOverlapRatio = energy.largestPolygonOverlapRatio();
+    scene.ccdFallbacks += energy.ccdFallbacks();
     scene.world.time += dt;
     ++scene.world.diagnostics.steps;
-    evaluateContacts(scene);
+    scene.updateEnergy();
     return true;
 }
 
 StepReport PolygonEnergyConsistentIntegrator::step(PolygonScene& scene, double dt)
 {
-    const ActiveModels& m = scene.world.models;
-    if (m.friction || m.damping)
-        throw Error("dda::PolygonEnergyConsistentIntegrator: integrator energyConsistent supports "
-                    "polygon scenes with frictionless, undamped contacts only (kt = 0 or mu = 0, "
-                    "normalDamping 0; issue 8); use integrator explicit");
-    if (!(dt > 0.0)) throw Error("dda::PolygonEnergyConsistentIntegrator: deltaT must be > 0");
+    if (!(dt > 0.0) || !std::isfinite(dt))
+        throw Error("dda::PolygonEnergyConsistentIntegrator: deltaT must be > 0");
     if (!scene.contactsCurrent || !scene.world.contactsCurrent) evaluateContacts(scene);
 
     StepReport report;
@@ -334,6 +651,7 @@ StepReport PolygonEnergyConsistentIntegrator::step(PolygonScene& scene, double d
     struct Piece { double dt; int depth; };
     std::vector<Piece> todo = {{dt, 0}};
     const PolygonScene before = scene;
+    const long steps0 = scene.world.diagnostics.steps;
     while (!todo.empty())
     {
         const Piece p = todo.back();
@@ -353,6 +671,9 @@ StepReport PolygonEnergyConsistentIntegrator::step(PolygonScene& scene, double d
         todo.push_back({0.5*p.dt, p.depth + 1});
         report.message = "step cut";
     }
+    // a cut step counts as one step
+    scene.world.diagnostics.steps = steps0 + 1;
+    scene.world.time = before.world.time + dt;
     return report;
 }
 

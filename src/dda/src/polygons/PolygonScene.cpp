@@ -2,6 +2,7 @@
 #include "dda/ContactPass.hpp"
 #include "dda/Error.hpp"
 #include "dda/PenaltyCoulombContact.hpp"
+#include "dda/polygons/PolygonBroadPhase.hpp"
 #include "dda/polygons/PolygonCollision.hpp"
 
 #include <algorithm>
@@ -27,6 +28,8 @@ PolygonScene::PolygonScene(const SceneSettings& settings, std::vector<Disc> disc
         if (!p.fixed && (smallestFreePolygonMass == 0.0 || p.mass < smallestFreePolygonMass))
             smallestFreePolygonMass = p.mass;
     }
+    polygonBroadPhase = int(world.discs.size() + polygons.size()) <= settings.allPairsMaxDiscs
+                      ? BroadPhaseKind::allPairs : BroadPhaseKind::cellGrid;
     updateEnergy();
 }
 
@@ -182,32 +185,35 @@ PolygonContactPassResult updatePolygonContacts(const PolygonScene& scene,
         if (m.ccdFailed && ccdFallbacks) ++*ccdFallbacks;
     };
 
+    // candidates: bounding circles within reach (PolygonBroadPhase.hpp), sorted by key
+    thread_local PolygonBroadPhase broadPhase;
+    thread_local std::vector<PolygonCandidate> candidates;
+    if (scene.polygonBroadPhase == BroadPhaseKind::allPairs)
+        allPolygonPairs(polys, world.discs, margin, candidates);
+    else
+        broadPhase.findPairs(polys, world.discs, margin, candidates);
+    std::size_t cand = 0;
+
     std::vector<Point2> wallSeg(2);
     for (std::size_t a = 0; a < np; ++a)
     {
         const PolygonBody& P = polys[a];
         const double Ra = P.boundingRadius;
-        // polygon-polygon
-        for (std::size_t b = a + 1; b < np; ++b)
+        for (; cand < candidates.size() && candidates[cand].i == int(a); ++cand)
         {
-            const PolygonBody& Q = polys[b];
-            if (P.fixed && Q.fixed) continue;
-            const double reach = Ra + Q.boundingRadius + margin;
-            const double dx = Q.x - P.x, dy = Q.y - P.y;
-            if (dx*dx + dy*dy > reach*reach) continue;
-            poly::Manifold m = poly::polygonManifold(verts[a], verts[b],
-                                                     std::min(Ra, Q.boundingRadius));
-            addAll(int(a), PolygonContactKind::polygonPolygon, int(b), m,
-                   2.0*std::min(Ra, Q.boundingRadius));
-        }
-        // polygon-disc
-        for (std::size_t d = 0; d < world.discs.size(); ++d)
-        {
+            const PolygonCandidate& pc = candidates[cand];
+            if (pc.kind == PolygonContactKind::polygonPolygon)
+            {
+                const std::size_t b = std::size_t(pc.k);
+                const PolygonBody& Q = polys[b];
+                poly::Manifold m = poly::polygonManifold(verts[a], verts[b],
+                                                         std::min(Ra, Q.boundingRadius));
+                addAll(int(a), PolygonContactKind::polygonPolygon, int(b), m,
+                       2.0*std::min(Ra, Q.boundingRadius));
+                continue;
+            }
+            const std::size_t d = std::size_t(pc.k);
             const Disc& D = world.discs[d];
-            if (P.fixed && D.fixed) continue;
-            const double reach = Ra + D.radius() + margin;
-            const double dx = D.x - P.x, dy = D.y - P.y;
-            if (dx*dx + dy*dy > reach*reach) continue;
             const poly::ConvexShape sp{verts[a].data(), int(verts[a].size()), {}, 0.0};
             const poly::ConvexShape sd{nullptr, 0, {D.x, D.y}, D.radius()};
             // The exact closest feature decides, not libccd's GJK: on the disc's round support

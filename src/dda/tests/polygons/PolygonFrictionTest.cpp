@@ -8,33 +8,14 @@ using namespace ddaPolyTest;
 
 namespace {
 
-constexpr double side = 0.01;   // [m]
 constexpr double mu = 0.5;
 
-struct SlideResult { double acceleration, displacement, speed; };
-
-//! Square block of side 0.01 on the floor y = 0 under gravity tilted by a; measures the
-//! least-squares slope of vx(t) over [0.01, 0.06] s.
+//! The block of blockOnSlope (PolygonTestScenes.hpp), explicit at half the stable step.
 SlideResult slide(double a)
 {
-    dda::SceneSettings s = settings(1e6, 1e6, mu, 0.3, g*std::sin(a), -g*std::cos(a));
-    dda::PolygonBody block = dda::rectanglePolygon(side, side, 0.0, 0.5*side, 2650, false);
-    const double m = 2650*side*side;
-    block.y -= 0.5*m*g*std::cos(a)/s.contact.kn;   // static overlap of the two corner springs
-    dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+    dda::PolygonScene scene = blockOnSlope(a, mu);
     dda::PolygonExplicitIntegrator verlet;
-    const double dt = 0.5*verlet.stableStep(scene);
-    run(scene, verlet, dt, long(0.01/dt));
-    const double x0 = scene.polygons[0].x;
-    const long n = long(0.05/dt);
-    double st = 0, sv = 0, stt = 0, stv = 0;
-    for (long k = 0; k < n; ++k)
-    {
-        verlet.step(scene, dt);
-        const double t = scene.world.time, v = scene.polygons[0].vx;
-        st += t; sv += v; stt += t*t; stv += t*v;
-    }
-    return {(n*stv - st*sv)/(n*stt - st*st), scene.polygons[0].x - x0, scene.polygons[0].vx};
+    return measureSlide(scene, verlet, 0.5*verlet.stableStep(scene));
 }
 
 } // namespace

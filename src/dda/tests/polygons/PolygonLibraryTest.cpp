@@ -1,5 +1,5 @@
 // The polygon module's contract with the disc library (issue 8): discs-only scenes never
-// reach libccd; energyConsistent refuses friction and damping in polygon scenes; mass properties;
+// reach libccd; the integrators by name; mass properties;
 // polygons.csv, polygonContacts.csv, restarts and VTK.
 #include "PolygonTestScenes.hpp"
 #include "dda/ContactPass.hpp"
@@ -68,30 +68,20 @@ TEST(PolygonLibrary, DiscsOnlySceneNeverCallsLibccd)
     EXPECT_GT(dda::poly::libccdCalls(), before);
 }
 
-TEST(PolygonLibrary, EnergyConsistentRefusesFrictionOrDampingInPolygonScenes)
+TEST(PolygonLibrary, IntegratorsByName)
 {
     EXPECT_STREQ(dda::makePolygonIntegrator("explicit")->name(), "explicit");
-    std::unique_ptr<dda::PolygonIntegrator> implicit = dda::makePolygonIntegrator("energyConsistent");
-    EXPECT_STREQ(implicit->name(), "energyConsistent");
-    EXPECT_THROW(dda::makePolygonIntegrator("verlet"), dda::Error);
-    for (const dda::SceneSettings& s : {settings(1e6, 1e6, 0.5, 0.0, 0.0, -g),
-                                        settings(1e6, 0.0, 0.0, 0.3, 0.0, -g)})
+    EXPECT_STREQ(dda::makePolygonIntegrator("energyConsistent")->name(), "energyConsistent");
+    try
     {
-        dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0)},
-                                {dda::rectanglePolygon(0.01, 0.01, 0, 0.005, 2650, false)});
-        const double x = scene.polygons[0].x;
-        try
-        {
-            implicit->step(scene, 1e-4);
-            FAIL() << "energyConsistent accepted friction or damping";
-        }
-        catch (const dda::Error& e)
-        {
-            const std::string m = e.what();
-            EXPECT_NE(m.find("frictionless"), std::string::npos) << m;
-            EXPECT_NE(m.find("explicit"), std::string::npos) << m;
-        }
-        EXPECT_EQ(scene.polygons[0].x, x);
+        dda::makePolygonIntegrator("verlet");
+        FAIL() << "an unknown integrator name was accepted";
+    }
+    catch (const dda::Error& e)
+    {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("verlet"), std::string::npos) << m;
+        EXPECT_NE(m.find("explicit, energyConsistent"), std::string::npos) << m;
     }
 }
 

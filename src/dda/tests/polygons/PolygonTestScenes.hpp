@@ -36,4 +36,39 @@ inline void run(dda::PolygonScene& scene, dda::PolygonIntegrator& integrator, do
     for (long s = 0; s < n; ++s) integrator.step(scene, dt);
 }
 
+// --- a block on a floor under tilted gravity (PolygonFrictionTest, PolygonEnergyConsistentTest)
+
+//! Square block of side 0.01 m (rho 2650, cylinder) on the floor y = 0 under gravity tilted by a
+//! [rad]: g (sin a, -cos a), kn = kt = 1e6, the given mu, damping ratio 0.3; placed at the
+//! static overlap of its two corner springs, m g cos a/(2 kn).
+inline dda::PolygonScene blockOnSlope(double a, double mu, double side = 0.01)
+{
+    dda::SceneSettings s = settings(1e6, 1e6, mu, 0.3, g*std::sin(a), -g*std::cos(a));
+    dda::PolygonBody block = dda::rectanglePolygon(side, side, 0.0, 0.5*side, 2650, false);
+    const double m = 2650*side*side;
+    block.y -= 0.5*m*g*std::cos(a)/s.contact.kn;
+    return dda::PolygonScene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+}
+
+struct SlideResult { double acceleration, displacement, speed; };
+
+//! Runs the scene for settle [s] (the start's transient), then 0.05 s measuring the
+//! least-squares slope of vx(t) of polygon 0 (its acceleration), its displacement and its final
+//! speed.
+inline SlideResult measureSlide(dda::PolygonScene& scene, dda::PolygonIntegrator& integrator, double dt,
+                                double settle = 0.01)
+{
+    run(scene, integrator, dt, long(settle/dt));
+    const double x0 = scene.polygons[0].x;
+    const long n = long(0.05/dt);
+    double st = 0, sv = 0, stt = 0, stv = 0;
+    for (long k = 0; k < n; ++k)
+    {
+        integrator.step(scene, dt);
+        const double t = scene.world.time, v = scene.polygons[0].vx;
+        st += t; sv += v; stt += t*t; stv += t*v;
+    }
+    return {(n*stv - st*sv)/(n*stt - st*st), scene.polygons[0].x - x0, scene.polygons[0].vx};
+}
+
 } // namespace ddaPolyTest

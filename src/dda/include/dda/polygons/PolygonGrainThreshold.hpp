@@ -24,8 +24,8 @@
 // rampTime t_g, window t_g, motion when the centroid moves more than motionTolerance d; the
 // bisection in log u* from theta 0.3x .. 3x of an estimate). The mode at motion: lifting (no
 // contact), rolling (|rotation| d/2 > displacement/2: tipping over the downstream grain),
-// sliding otherwise. Integrator explicit (PolygonExplicitIntegrator) or, frictionless only,
-// energyConsistent.
+// sliding otherwise. Integrator explicit (PolygonExplicitIntegrator) or energyConsistent
+// (PolygonEnergyConsistentIntegrator).
 //
 // Statics estimate (tippingTheta): at the threshold of tipping over the downstream grain, the
 // upstream contact has unloaded and the whole load passes through the downstream contact point

@@ -17,8 +17,8 @@
 // body. Frictionless polygon impacts conserve energy to O((dt/t_c)^2) (no drift): measured in
 // PolygonEnergyTest.
 //
-// energyConsistent: PolygonEnergyConsistentIntegrator.hpp, frictionless and undamped contacts
-// only (it throws dda::Error at the first step of a scene with friction or damping).
+// energyConsistent: PolygonEnergyConsistentIntegrator.hpp (the same contact law: friction,
+// damping; energy budget closed to the Newton tolerance at any step).
 
 #include "dda/BroadPhase.hpp"
 #include "dda/ExplicitIntegrator.hpp"
@@ -74,7 +74,7 @@ private:
 void accumulateForces(const PolygonScene& scene, DiscForces& discForces, DiscForces& polygonForces);
 
 //! "explicit" -> PolygonExplicitIntegrator, "energyConsistent" ->
-//! PolygonEnergyConsistentIntegrator (frictionless, undamped scenes: see above); any other name
+//! PolygonEnergyConsistentIntegrator; any other name
 //! throws dda::Error listing the valid ones.
 std::unique_ptr<PolygonIntegrator> makePolygonIntegrator(const std::string& name,
                                                          const ExplicitSettings& settings = {},

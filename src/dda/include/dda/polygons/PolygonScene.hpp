@@ -102,6 +102,11 @@ public:
     void updateEnergy();
 
     double smallestFreePolygonMass = 0.0;  //!< [kg]; 0 when no polygon is free
+
+    //! Broad phase of the polygon contacts (PolygonBroadPhase.hpp): the rule of the discs'
+    //! (World.cpp), allPairs for at most settings.allPairsMaxDiscs polygons and discs in all,
+    //! else cellGrid.
+    BroadPhaseKind polygonBroadPhase = BroadPhaseKind::cellGrid;
 };
 
 //! Result of a polygon contact pass (as ContactPassResult).
@@ -115,7 +120,8 @@ struct PolygonContactPassResult
 //! The polygon contacts of the current state, with history from previous, the bodies' current
 //! velocities taken as the step's mean (as ContactPass.hpp). dt = 0: no history increment.
 //! Candidates: bounding circles (inflated by broadPhaseMargin of the largest size) that
-//! overlap, all pairs (O(N^2): scenes of a few hundred polygons at most).
+//! overlap, from PolygonBroadPhase's cell grid (O(N)), or allPolygonPairs when
+//! scene.polygonBroadPhase says allPairs; walls: every wall within reach of each polygon.
 PolygonContactPassResult updatePolygonContacts(const PolygonScene& scene,
                                                const PolygonContactList& previous, double dt,
                                                PolygonContactList& next, long* ccdFallbacks = nullptr);
