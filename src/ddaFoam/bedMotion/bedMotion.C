@@ -7,6 +7,8 @@
 #include "unitConversion.H"
 #include "dynamicMotionSolverFvMesh.H"
 #include "motionSolver.H"
+#include "FaceCellWave.H"
+#include "wallPoint.H"
 
 #include <cmath>
 
@@ -60,6 +62,21 @@ Foam::ddaFoam::bedMotion::bedMotion
             << exit(FatalIOError);
     }
     reference_.update(referenceDiscs);
+
+    // The wall distance of the distance-based motion diffusivities
+    // (inverseFaceDistance, and the meshWave of inverseDistance) comes from
+    // a FaceCellWave<wallPoint> that keeps the distance a face or cell got
+    // first unless a later one is more than propagationTol (default 1 %)
+    // shorter: the result depends on the order in which the wave arrives,
+    // which a processor boundary changes, so a decomposed run moved the mesh
+    // differently (docs/coupling.md, "Bed-mesh motion"). With 0 any shorter
+    // distance replaces the one held and the result no longer depends on
+    // the order (wallPoint still ignores changes of the squared distance
+    // below SMALL, 1e-15 m^2). A static of OpenFOAM's wave, for the whole
+    // run (one per process: the template static is a unique symbol, shared
+    // with libmeshTools); set before the motion solver's first solve (its
+    // diffusivity recomputes the distances before each solve).
+    FaceCellWave<wallPoint>::setPropagationTol(0);
 }
 
 

@@ -34,6 +34,14 @@ Description
     maxNonOrthogonality (default 75 degrees): the last mesh used has no
     inverted or folded cell.
 
+    Serial and decomposed runs move the mesh the same (to round-off) with
+    'diffusivity quadratic inverseFaceDistance (bed)' and p solved with
+    relTol 0 (docs/coupling.md, "Bed-mesh motion"): the constructor sets
+    OpenFOAM's FaceCellWave<wallPoint> propagation tolerance to 0, without
+    which the wall distance depends on the decomposition.  Not
+    'inverseDistance': its bed faces get a diffusivity of 1/SMALL and the
+    cellDisplacement solve stops after one iteration, unconverged.
+
     \verbatim
     coupling
     {
