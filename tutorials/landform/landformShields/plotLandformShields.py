@@ -38,6 +38,18 @@ def read_table(path):
     return table
 
 
+def shear_source(out):
+    """The shear of the table's header: '# nBase .. shear <profile> ..'."""
+    names = {"uniform": "prescribed uniform shear", "crestSpeedUp": "prescribed shear, crest speed-up",
+             "wallShear": "bed shear of the coupled solver"}
+    with open(os.path.join(out, "landformShields.dat")) as f:
+        for line in f:
+            words = line.lstrip("#").split()
+            if line.startswith("#") and "shear" in words[:-1]:
+                return names.get(words[words.index("shear") + 1], "shear")
+    return "shear"
+
+
 def shields_plot(out, case):
     t = read_table(os.path.join(out, "landformShields.dat"))
     flat = read_table(os.path.join(out, "flatBed.dat"))
@@ -66,8 +78,8 @@ def shields_plot(out, case):
     ax.set_yscale("log")
     ax.set_xlabel(r"$Re^* = u^*_0 d/\nu$")
     ax.set_ylabel(r"$\theta_{cr} = \rho_f u_0^{*2}/((\rho_s-\rho_f) g d)$")
-    ax.set_title("Incipient transport of triangular bedforms (prescribed shear)\n"
-                 "threshold: sediment flux q* >= q*_c (see landformShieldsDict)",
+    ax.set_title("Incipient transport of triangular bedforms (%s)\n" % shear_source(out)
+                 + "threshold: sediment flux q* >= q*_c (see landformShieldsDict)",
                  fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))

@@ -1,0 +1,1 @@
+../landformShields/plotLandformShields.py
