@@ -5,6 +5,7 @@
 #include "dda/LingCriterion.hpp"
 
 #include "Checks.hpp"
+#include "RampedLoadRun.hpp"
 #include "ThresholdBisection.hpp"
 
 #include <cmath>
@@ -211,54 +212,16 @@ MotionResult SingleGrainThreshold::isMoving(double uStar) const
     const GrainLoad load = fluidForces_.load(d_, exposed);
 
     const Disc& start = scene_->discs[grainIndex];
-    const double tolerance = settings_.motionTolerance*d_;
-    const long total = nRamp_ + nWindow_;
-
-    MotionResult result;
-    result.uStar = uStar;
-    double displacement = 0.0;
-    long n = 0;
-    for (; n < total; ++n)
-    {
-        // smooth ramp (1 - cos)/2 at the step's mid time, then the full load
-        const double f = n < nRamp_ ? 0.5*(1.0 - std::cos(pi*(n + 0.5)/double(nRamp_))) : 1.0;
-        Disc& grain = world.discs[grainIndex];
-        grain.extFx = f*load.fx;
-        grain.extFy = f*load.fy;
-        try
-        {
-            integrator->step(world, dt_);
-        }
-        catch (const Error& e)
-        {
-            checks.fail("d = " + str(d_) + " m, u* = " + str(uStar) + " m/s, step " + str(n + 1)
-                        + " of " + str(total) + ": " + e.what());
-        }
-        const Disc& now = world.discs[grainIndex];
-        displacement = std::hypot(now.x - start.x, now.y - start.y);
-        if (displacement > tolerance)
-        {
-            ++n;
-            result.moving = true;
-            break;
-        }
-    }
-
-    const Disc& end = world.discs[grainIndex];
-    result.steps = n;
-    result.time = n*dt_;
-    result.displacement = displacement/d_;
-    result.rotation = end.theta - start.theta;
-    if (result.moving)
-    {
-        if (!touches(world, grainIndex))
-            result.mode = MotionMode::lifting;
-        else if (std::abs(result.rotation)*0.5*d_ > 0.5*displacement)
-            result.mode = MotionMode::rolling;
-        else
-            result.mode = MotionMode::sliding;
-    }
-    return result;
+    return detail::rampedLoadRun(
+        uStar, load, start,
+        [&]() -> Disc& { return world.discs[grainIndex]; },
+        [&] { integrator->step(world, dt_); },
+        [&] { return touches(world, grainIndex); },
+        [&](long n, const Error& e) {
+            checks.fail("d = " + str(d_) + " m, u* = " + str(uStar) + " m/s, step " + str(n)
+                        + " of " + str(nRamp_ + nWindow_) + ": " + e.what());
+        },
+        nRamp_, nWindow_, dt_, d_, settings_.motionTolerance*d_);
 }
 
 MotionResult SingleGrainThreshold::run(double uStar, ThresholdSearch& s) const

@@ -4,6 +4,7 @@
 #include "dda/polygons/PolygonIntegrator.hpp"
 
 #include "../Checks.hpp"
+#include "../RampedLoadRun.hpp"
 #include "../ThresholdBisection.hpp"
 
 #include <cmath>
@@ -222,51 +223,16 @@ MotionResult PolygonGrainThreshold::isMoving(double uStar) const
     const GrainLoad load = fluidForces_.load(d_, exposed);
 
     const PolygonBody& start = scene_->polygons[0];
-    const double tolerance = settings_.motionTolerance*d_;
-    const long total = nRamp_ + nWindow_;
-    MotionResult result;
-    result.uStar = uStar;
-    double displacement = 0.0;
-    long n = 0;
-    for (; n < total; ++n)
-    {
-        const double f = n < nRamp_ ? 0.5*(1.0 - std::cos(pi*(n + 0.5)/double(nRamp_))) : 1.0;
-        PolygonBody& grain = scene.polygons[0];
-        grain.extFx = f*load.fx;
-        grain.extFy = f*load.fy;
-        try
-        {
-            integrator->step(scene, dt_);
-        }
-        catch (const Error& e)
-        {
-            checks.fail("d = " + str(d_) + " m, u* = " + str(uStar) + " m/s, step " + str(n + 1)
-                        + " of " + str(total) + ": " + e.what());
-        }
-        const PolygonBody& now = scene.polygons[0];
-        displacement = std::hypot(now.x - start.x, now.y - start.y);
-        if (displacement > tolerance)
-        {
-            ++n;
-            result.moving = true;
-            break;
-        }
-    }
-    const PolygonBody& end = scene.polygons[0];
-    result.steps = n;
-    result.time = n*dt_;
-    result.displacement = displacement/d_;
-    result.rotation = end.theta - start.theta;
-    if (result.moving)
-    {
-        if (scene.contacts.empty())
-            result.mode = MotionMode::lifting;
-        else if (std::abs(result.rotation)*0.5*d_ > 0.5*displacement)
-            result.mode = MotionMode::rolling;
-        else
-            result.mode = MotionMode::sliding;
-    }
-    return result;
+    return detail::rampedLoadRun(
+        uStar, load, start,
+        [&]() -> PolygonBody& { return scene.polygons[0]; },
+        [&] { integrator->step(scene, dt_); },
+        [&] { return !scene.contacts.empty(); },
+        [&](long n, const Error& e) {
+            checks.fail("d = " + str(d_) + " m, u* = " + str(uStar) + " m/s, step " + str(n)
+                        + " of " + str(nRamp_ + nWindow_) + ": " + e.what());
+        },
+        nRamp_, nWindow_, dt_, d_, settings_.motionTolerance*d_);
 }
 
 MotionResult PolygonGrainThreshold::run(double uStar, ThresholdSearch& s) const
