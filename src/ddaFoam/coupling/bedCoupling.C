@@ -560,6 +560,7 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     if (log_.valid())
     {
         scalar meanTau = 0, maxTau = 0, maxU = 0;
+        // (flushed every step below: a run stopped by a check keeps all its rows)
         shear_.stats(meanTau, maxTau);
         for (const dda::ExposedGrain& g : grains_) maxU = max(maxU, g.uStar);
         scalar maxDisp = 0;
@@ -575,6 +576,7 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
             << meanTau << ' ' << maxTau << ' ' << maxU << ' ' << maxDisp << ' '
             << tFlow_ << ' ' << tShear_ << ' ' << tMap_ << ' ' << tDda_ << ' '
             << tMesh_ << '\n';
+        log_().flush();
     }
     else
     {
