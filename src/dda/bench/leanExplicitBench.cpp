@@ -18,7 +18,10 @@
 //                     zeta=0.3 out=FILE [rebuildEveryStep=1] [hypot=1]
 // rebuildEveryStep=1 rebuilds the pair list every step (as the library's broad phase does)
 // and hypot=1 takes the gap with std::hypot (as NarrowPhase.cpp): to price proposals 1 and 3
-// one at a time.
+// one at a time. cap=abs caps the tangential force at mu |f_N| as LIGGGHTS and LAMMPS do
+// (f_N with its damping part, so a separating contact keeps friction) instead of the
+// library's mu max(f_N, 0): to measure what that difference does to the heap's motion
+// (docs/performance.md, "Spurious motion").
 // Prints "Loop time of X on 1 procs for N steps with M atoms" (clock around the step loop
 // only) and the number of list builds; out= writes "id x y vx vy omega" like
 // peerComparisonBench.
@@ -56,6 +59,7 @@ struct Lean
     double kn, kt, mu, zeta, skin, dMax;
     long builds = 0;
     bool rebuildEveryStep = false, useHypot = false;
+    bool capAbs = false;   // Coulomb cap mu |f_N| (LIGGGHTS, LAMMPS) instead of mu <f_N>
 
     // cell grid buffers
     std::vector<std::uint32_t> cellStart, sorted, cellOf;
@@ -159,7 +163,7 @@ struct Lean
             const double vt = -dvx*ny + dvy*nx - (li*w[i] + lk*w[k]);
             const double fN = -kn*gN - p.c*vn;
             const double trial = p.gT + vt*dt;
-            const double cap = mu*std::max(fN, 0.0);
+            const double cap = capAbs ? mu*std::abs(fN) : mu*std::max(fN, 0.0);
             p.gT = (kt*std::abs(trial) > cap) ? std::copysign(cap/kt, trial) : trial;
             const double fT = kt*p.gT;
             const double fxi = -fN*nx - fT*ny, fyi = -fN*ny + fT*nx;
@@ -233,6 +237,7 @@ int main(int argc, char** argv)
     L.dMax = world.largestDiameter;
     L.rebuildEveryStep = num(args, "rebuildEveryStep", 0) != 0;
     L.useHypot = num(args, "hypot", 0) != 0;
+    L.capAbs = args.count("cap") && args.at("cap") == "abs";
     L.skin = s.broadPhaseMargin*world.largestDiameter;
     const std::size_t n = world.discs.size();
     for (auto* v : {&L.x, &L.y, &L.vx, &L.vy, &L.w, &L.fx, &L.fy, &L.tq, &L.invM, &L.invI, &L.r, &L.wy})

@@ -8,6 +8,10 @@
 //     dt=4e-6        time step [s]
 //     d=0.01 rho=2650 kn=1e6 kt=1e6 mu=0.5 zeta=0.3   (sphere shape, gravity -9.81 m/s^2)
 //     out=FILE       final state, one line per disc: id x y vx vy omega (written after timing)
+//     perturb=0 seed=1   free grains' start positions moved by uniform random amounts in
+//                    [-perturb, perturb] d in x and y (peer/pile.py's generator, so LAMMPS and
+//                    LIGGGHTS can be given the same start): an ensemble of round-off-sized
+//                    perturbations measures how chaotic the final state is
 //
 // Prints, in LAMMPS's words so that one parser reads all three codes,
 //     Loop time of X on 1 procs for N steps with M atoms
@@ -30,6 +34,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <cstdint>
+#include <vector>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -87,7 +93,25 @@ int main(int argc, char** argv)
     s.contact = {num(args, "kn", 1e6), num(args, "kt", 1e6), num(args, "mu", 0.5),
                  num(args, "zeta", 0.3)};
 
-    dda::World world(s, dda::makeHexPile(nBase, nBase, d, rho));
+    std::vector<dda::Disc> discs = dda::makeHexPile(nBase, nBase, d, rho);
+    if (const double eps = num(args, "perturb", 0.0); eps > 0.0)
+    {
+        // the generator of peer/pile.py: 64-bit LCG (Knuth's MMIX constants), top 53 bits
+        std::uint64_t state = std::uint64_t(num(args, "seed", 1));
+        auto uniform = [&state]()   // in [-1, 1)
+        {
+            state = state*6364136223846793005ull + 1442695040888963407ull;
+            return 2.0*double(state >> 11)*0x1.0p-53 - 1.0;
+        };
+        for (dda::Disc& q : discs)
+        {
+            if (q.fixed) continue;
+            const double ux = uniform(), uy = uniform();
+            q.x += eps*d*ux;
+            q.y += eps*d*uy;
+        }
+    }
+    dda::World world(s, std::move(discs));
     std::unique_ptr<dda::Integrator> integrator;
     if (integratorName == "explicit") integrator = std::make_unique<dda::ExplicitIntegrator>();
 #ifdef DDA_HAVE_ENERGY_CONSISTENT

@@ -5,8 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 namespace dda {
 
@@ -94,19 +98,25 @@ void ExplicitIntegrator::setUpScene(const World& world)
 
     stableStep_ = stableStep(world);
     const std::size_t n = world.discs.size();
-    for (auto* v : {&invM_, &invI_, &weightX_, &weightY_, &r_, &x_, &y_, &theta_, &vx_, &vy_, &w_,
-                    &fcx_, &fcy_, &tc_, &loadX_, &loadY_, &loadT_, &xBuilt_, &yBuilt_})
-        v->assign(n, 0.0);
+    bodies_.assign(n, Body{});
+    for (auto* v : {&x_, &y_}) v->assign(n, 0.0);
+    constants_.assign(n, DiscConstants{});
+    contactForce_.assign(n, Load{});
+    load_.assign(n, Load{});
+    built_.assign(n, Point{});
     fixed_.assign(n, 0);
     for (std::size_t a = 0; a < n; ++a)
     {
         const Disc& d = world.discs[a];
         fixed_[a] = d.fixed;
-        invM_[a] = d.fixed ? 0.0 : 1.0/d.mass;
-        invI_[a] = d.fixed ? 0.0 : 1.0/d.inertia;
-        weightX_[a] = world.weightX(d);
-        weightY_[a] = world.weightY(d);
-        r_[a] = d.radius();
+        DiscConstants& k = constants_[a];
+        k.invM = d.fixed ? 0.0 : 1.0/d.mass;
+        k.invI = d.fixed ? 0.0 : 1.0/d.inertia;
+        k.mass = d.fixed ? 0.0 : d.mass;         // (for the kinetic energy of stage 7)
+        k.inertia = d.fixed ? 0.0 : d.inertia;
+        k.weightX = d.fixed ? 0.0 : world.weightX(d);   // (fixed discs have no load)
+        k.weightY = d.fixed ? 0.0 : world.weightY(d);
+        bodies_[a].r = d.radius();
     }
     sceneValid_ = true;
     continuing_ = false;   // damping coefficients of the pairs may have changed
@@ -124,26 +134,26 @@ void ExplicitIntegrator::sumContactForces(const World& world)
 {
     // The same sums, in the same (key) order, as stage 6 forms them: a continued run
     // (restart) starts from exactly the forces the uninterrupted one carries over.
-    std::fill(fcx_.begin(), fcx_.end(), 0.0);
-    std::fill(fcy_.begin(), fcy_.end(), 0.0);
-    std::fill(tc_.begin(), tc_.end(), 0.0);
+    std::fill(contactForce_.begin(), contactForce_.end(), Load{});
     pairs_.clear();   // the history the next pair-list build carries over
     const ContactSettings& law = world.settings.contact;
     for (const Contact& c : world.contacts.contacts)
     {
         const double fx = -c.fN*c.nx - c.fT*c.ny;
         const double fy = -c.fN*c.ny + c.fT*c.nx;
-        fcx_[c.i] += fx;
-        fcy_[c.i] += fy;
-        tc_[c.i] += c.li*c.fT;
+        Load& fi = contactForce_[c.i];
+        fi.x += fx;
+        fi.y += fy;
+        fi.t += c.li*c.fT;
         if (!c.wall)
         {
-            fcx_[c.k] -= fx;
-            fcy_[c.k] -= fy;
-            tc_[c.k] += c.lk*c.fT;
+            Load& fk = contactForce_[c.k];
+            fk.x -= fx;
+            fk.y -= fy;
+            fk.t += c.lk*c.fT;
         }
         Pair p;
-        p.i = c.i; p.k = c.k; p.wall = c.wall;
+        p.i = c.i; p.k = c.wall ? ~c.k : c.k;
         p.gT = c.gT; p.gN = c.gN; p.fD = c.fN + law.kn*c.gN;   // as stage 6 forms it
         pairs_.push_back(p);
     }
@@ -153,32 +163,36 @@ double ExplicitIntegrator::buildPairList(const World& world)
 {
     ++builds_;
     const ContactSettings& law = world.settings.contact;
+    for (std::size_t a = 0; a < bodies_.size(); ++a)
+    {
+        x_[a] = bodies_[a].x;
+        y_[a] = bodies_[a].y;
+        built_[a] = Point{x_[a], y_[a]};
+    }
     broadPhase_.findPairs(world, x_, y_, candidates_);
     oldPairs_.swap(pairs_);
     pairs_.clear();
     pairs_.reserve(candidates_.size());
-    auto key = [](const Pair& p) { return Contact::makeKey(p.i, p.k, p.wall); };
     double released = 0.0;   // spring energy of contacts no longer among the candidates
     std::size_t o = 0;
     for (const CandidatePair& cp : candidates_)
     {
         const std::uint64_t k = Contact::makeKey(cp.i, cp.k, cp.wall);
-        while (o < oldPairs_.size() && key(oldPairs_[o]) < k)
+        while (o < oldPairs_.size() && oldPairs_[o].key() < k)
         {
             released += 0.5*law.kt*oldPairs_[o].gT*oldPairs_[o].gT;
             ++o;
         }
         Pair p;
-        if (o < oldPairs_.size() && key(oldPairs_[o]) == k) p = oldPairs_[o++];
-        p.i = cp.i; p.k = cp.k; p.wall = cp.wall;
+        if (o < oldPairs_.size() && oldPairs_[o].key() == k) p = oldPairs_[o++];
+        p.i = cp.i;
+        p.k = cp.wall ? ~cp.k : cp.k;
         const Disc& a = world.discs[cp.i];
         p.c = dampingCoefficient(law, world.models,
                                  contactEffectiveMass(a, cp.wall ? nullptr : &world.discs[cp.k]));
         pairs_.push_back(p);
     }
     for (; o < oldPairs_.size(); ++o) released += 0.5*law.kt*oldPairs_[o].gT*oldPairs_[o].gT;
-    xBuilt_ = x_;
-    yBuilt_ = y_;
     return released;
 }
 
@@ -219,36 +233,37 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
     const double skinHalf = broadPhaseInflation(world);
     double externalWork = 0.0, moved2 = 0.0;
     {
-        double *x = x_.data(), *y = y_.data(), *theta = theta_.data(),
-               *vx = vx_.data(), *vy = vy_.data(), *w = w_.data(),
-               *lx = loadX_.data(), *ly = loadY_.data(), *lt = loadT_.data();
-        const double *fcx = fcx_.data(), *fcy = fcy_.data(), *tc = tc_.data(),
-                     *invM = invM_.data(), *invI = invI_.data(),
-                     *x0 = xBuilt_.data(), *y0 = yBuilt_.data();
+        Body* b = bodies_.data();
+        Load* load = load_.data();
+        const Load* fc = contactForce_.data();
+        const DiscConstants* kd = constants_.data();
+        const Point* built = built_.data();
         for (std::size_t a = 0; a < n; ++a)
         {
             const Disc& d = discs[a];
+            Body& q = b[a];
             if (fixed_[a])
             {
                 // fixed discs never move; their velocity is ignored (taken as 0)
-                x[a] = d.x; y[a] = d.y; theta[a] = d.theta;
-                vx[a] = vy[a] = w[a] = 0.0;
-                lx[a] = ly[a] = lt[a] = 0.0;
+                q.x = d.x; q.y = d.y; q.theta = d.theta;
+                q.vx = q.vy = q.w = 0.0;
+                load[a] = Load{};
             }
             else
             {
-                lx[a] = weightX_[a] + d.extFx;
-                ly[a] = weightY_[a] + d.extFy;
-                lt[a] = d.extTorque;
-                vx[a] = d.vx + h*(lx[a] + fcx[a])*invM[a];
-                vy[a] = d.vy + h*(ly[a] + fcy[a])*invM[a];
-                w[a]  = d.omega + h*(lt[a] + tc[a])*invI[a];
-                x[a] = d.x + dt*vx[a];
-                y[a] = d.y + dt*vy[a];
-                theta[a] = d.theta + dt*w[a];
-                externalWork += dt*(d.extFx*vx[a] + d.extFy*vy[a] + d.extTorque*w[a]);
+                Load& l = load[a];
+                l.x = kd[a].weightX + d.extFx;
+                l.y = kd[a].weightY + d.extFy;
+                l.t = d.extTorque;
+                q.vx = d.vx + h*(l.x + fc[a].x)*kd[a].invM;
+                q.vy = d.vy + h*(l.y + fc[a].y)*kd[a].invM;
+                q.w  = d.omega + h*(l.t + fc[a].t)*kd[a].invI;
+                q.x = d.x + dt*q.vx;
+                q.y = d.y + dt*q.vy;
+                q.theta = d.theta + dt*q.w;
+                externalWork += dt*(d.extFx*q.vx + d.extFy*q.vy + d.extTorque*q.w);
             }
-            const double dx = x[a] - x0[a], dy = y[a] - y0[a];
+            const double dx = q.x - built[a].x, dy = q.y - built[a].y;
             moved2 = std::max(moved2, dx*dx + dy*dy);
         }
     }
@@ -263,108 +278,237 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
     const ContactSettings law = world.settings.contact;
     const ActiveModels models = world.models;
     const double kn = law.kn, kt = law.kt;
-    std::fill(fcx_.begin(), fcx_.end(), 0.0);
-    std::fill(fcy_.begin(), fcy_.end(), 0.0);
-    std::fill(tc_.begin(), tc_.end(), 0.0);
-    const double *x = x_.data(), *y = y_.data(), *vx = vx_.data(), *vy = vy_.data(),
-                 *w = w_.data(), *rad = r_.data();
-    double *fcx = fcx_.data(), *fcy = fcy_.data(), *tc = tc_.data();
+    std::fill(contactForce_.begin(), contactForce_.end(), Load{});
+    const Body* b = bodies_.data();
+    Load* fc = contactForce_.data();
     const Wall* walls = world.walls.data();
-    std::vector<Contact>& next = next_.contacts;
-    next.clear();
     double elasticN = 0.0, elasticT = 0.0, overlap = 0.0;
+    // The new world.contacts is written straight into its slots (no per-contact push_back,
+    // no zero-filled temporary). 6a writes a pair's geometry into the next free slot, which
+    // it keeps only when the pair touches; 6b reads it back from there and adds the forces
+    // (the slot is the pairs' only geometry scratch). The buffer is grown on demand, to one
+    // slot more than the contacts so far, so that it is value-initialised (zeroed) only where
+    // it is used: in a heap about half the pairs are open, and sizing it for all pairs would
+    // zero those slots every step.
+    const std::size_t nPairs = pairs_.size();
+    std::vector<Contact>& next = next_.contacts;
+    const std::size_t guess = std::min(nPairs, world.contacts.size() + 16) + 2;
+    if (next.size() < guess) next.resize(guess);
+    Contact* slot = next.data();
+    std::size_t slots = next.size();
+    auto reserveSlots = [&](std::size_t m)   // slots m and m + 1 writable
+    {
+        if (m + 2 <= slots) return;
+        next.resize(std::min(nPairs, m + nPairs/8) + 2);
+        slot = next.data();
+        slots = next.size();
+    };
+    touching_.resize(nPairs);
+    char* touching = touching_.data();   // of the pairs: g_N < 0
     // 6a. the gaps of all pairs first: a short loop whose square roots and divisions overlap
     //     from pair to pair (in one loop with the law, the long chain of dependent
     //     operations per pair would leave the processor waiting)
-    const std::size_t nPairs = pairs_.size();
-    geometry_.resize(nPairs);
-    for (std::size_t q = 0; q < nPairs; ++q)
+    std::size_t m = 0;   // slots filled by 6a
+    auto gapOne = [&](std::size_t q)
     {
         const Pair& p = pairs_[q];
-        const int i = p.i, k = p.k;
-        if (p.wall) geometry_[q] = discWallGeometry(x[i], y[i], rad[i], walls[k]);
+        const int i = p.i, k = p.other();
+        reserveSlots(m);
+        Contact& c = slot[m];
+        ContactGeometry g;
+        if (p.wall()) g = discWallGeometry(b[i].x, b[i].y, b[i].r, walls[k]);
         else
         {
-            const double dx = x[k] - x[i], dy = y[k] - y[i];
-            if (discsApart(dx, dy, rad[i], rad[k])) geometry_[q].gN = 1.0;   // open, no sqrt
-            else geometry_[q] = discDiscGeometry(dx, dy, rad[i], rad[k]);
+            const double dx = b[k].x - b[i].x, dy = b[k].y - b[i].y;
+            if (discsApart(dx, dy, b[i].r, b[k].r)) g.gN = 1.0;   // open, no sqrt
+            else g = discDiscGeometry(dx, dy, b[i].r, b[k].r);
         }
+        c.i = i; c.k = k; c.wall = p.wall();
+        c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
+        const bool touches = g.gN < 0.0;
+        touching[q] = touches;
+        m += touches;   // (no branch: whether a pair touches flickers)
+    };
+    std::size_t q = 0;
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+    // Two disc-disc pairs at a time: their square roots and divisions in one instruction
+    // each (the processor's divider is the narrowest part of this loop). The same operations
+    // as discDiscGeometry in each lane, IEEE-rounded alike: bit-identical to gapOne. A pair
+    // found apart gets g_N >= 0 here as there (no early exit, the lanes are computed anyway).
+    // (-DDDA_EXPLICIT_SCALAR builds the scalar loop only: to check that the two agree.)
+    for (; q + 1 < nPairs; )
+    {
+        const Pair& p0 = pairs_[q];
+        const Pair& p1 = pairs_[q + 1];
+        if (p0.wall() || p1.wall()) { gapOne(q); ++q; continue; }
+        const int i0 = p0.i, k0 = p0.k, i1 = p1.i, k1 = p1.k;
+        // (_mm_set_pd takes lane 1, then lane 0)
+        const __m128d dx = _mm_set_pd(b[k1].x - b[i1].x, b[k0].x - b[i0].x);
+        const __m128d dy = _mm_set_pd(b[k1].y - b[i1].y, b[k0].y - b[i0].y);
+        const __m128d ri = _mm_set_pd(b[i1].r, b[i0].r), rk = _mm_set_pd(b[k1].r, b[k0].r);
+        const __m128d dist = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)));
+        const __m128d inv = _mm_div_pd(_mm_set1_pd(1.0), dist);
+        const __m128d apart = _mm_cmpgt_pd(dist, _mm_setzero_pd());   // else n = (0, 1)
+        const __m128d nx = _mm_and_pd(apart, _mm_mul_pd(dx, inv));
+        const __m128d ny = _mm_or_pd(_mm_and_pd(apart, _mm_mul_pd(dy, inv)),
+                                     _mm_andnot_pd(apart, _mm_set1_pd(1.0)));
+        const __m128d gN = _mm_sub_pd(dist, _mm_add_pd(ri, rk));
+        const __m128d half = _mm_mul_pd(_mm_set1_pd(0.5), gN);
+        const __m128d li = _mm_add_pd(ri, half), lk = _mm_add_pd(rk, half);
+        reserveSlots(m);
+        Contact& c0 = slot[m];
+        c0.i = i0; c0.k = k0; c0.wall = false;
+        _mm_storel_pd(&c0.gN, gN); _mm_storel_pd(&c0.nx, nx); _mm_storel_pd(&c0.ny, ny);
+        _mm_storel_pd(&c0.li, li); _mm_storel_pd(&c0.lk, lk);
+        const bool t0 = c0.gN < 0.0;
+        m += t0;
+        Contact& c1 = slot[m];
+        c1.i = i1; c1.k = k1; c1.wall = false;
+        _mm_storeh_pd(&c1.gN, gN); _mm_storeh_pd(&c1.nx, nx); _mm_storeh_pd(&c1.ny, ny);
+        _mm_storeh_pd(&c1.li, li); _mm_storeh_pd(&c1.lk, lk);
+        const bool t1 = c1.gN < 0.0;
+        m += t1;
+        touching[q] = t0;
+        touching[q + 1] = t1;
+        q += 2;
     }
-    // 6b. the law, budget and forces
+#endif
+    for (; q < nPairs; ++q) gapOne(q);
+    // gap of a pair at x_{n+1} (the integrator's arrays) and at x_n (world.discs, not yet
+    // committed), for the damping work of contacts that open or close (NarrowPhase.hpp)
+    auto gapNext = [&](int i, int k, bool wall)
+    {
+        if (wall) return discWallGeometry(b[i].x, b[i].y, b[i].r, walls[k]).gN;
+        return discDiscGeometry(b[k].x - b[i].x, b[k].y - b[i].y, b[i].r, b[k].r).gN;
+    };
+    auto gapStart = [&](int i, int k, bool wall)
+    {
+        const Disc& a = discs[i];
+        if (wall) return discWallGeometry(a.x, a.y, b[i].r, walls[k]).gN;
+        return discDiscGeometry(discs[k].x - a.x, discs[k].y - a.y, b[i].r, b[k].r).gN;
+    };
+    // 6b. the law, budget and forces. One copy of the loop per combination of the models
+    //     (the flags are then constants: no tests in the loop, fewer registers taken)
+    auto lawPass = [&](auto dampingOn, auto frictionOn)
+    {
+    constexpr bool damping = decltype(dampingOn)::value, friction = decltype(frictionOn)::value;
+    ActiveModels active = models;
+    active.damping = damping;
+    active.friction = friction;
+    std::size_t mLaw = 0;   // slots read by 6b
+    // the sums in locals (kept in registers: the force stores cannot alias them)
+    double frictionSum = frictionDissipation, dampingSum = dampingDissipation;
+    double elasticNSum = 0.0, elasticTSum = 0.0, overlapMax = 0.0;
     for (std::size_t q = 0; q < nPairs; ++q)
     {
         Pair& p = pairs_[q];
-        const int i = p.i, k = p.k;
-        const ContactGeometry& g = geometry_[q];
-        if (g.gN >= 0.0)
+        if (!touching[q])
         {
             // not in contact; a contact that opened gives its spring energy to friction
-            // dissipation (the Coulomb cap takes g_T to 0 with f_N as the pair separates)
-            // (0 when it was open already; no branch: whether a pair touches flickers)
-            frictionDissipation += 0.5*kt*p.gT*p.gT;
-            p.gT = p.gN = p.fD = 0.0;
+            // dissipation (the Coulomb cap takes g_T to 0 with f_N as the pair separates).
+            // A pair open already (g_N = 0 stored: all its history is 0) is left as it is:
+            // about half the pairs of a heap stay open, and rewriting their zeros every step
+            // would only dirty their cache lines.
+            if (p.gN != 0.0)
+            {
+                frictionSum += 0.5*kt*p.gT*p.gT;
+                // the damping force's work over the step in which the contact opened, as for
+                // a contact (f_D,n+1 = 0 since open): -(f_D,n + 0)/2 (g_N,n+1 - g_N,n), with
+                // the gap it has at x_{n+1} (> 0). Leaving it out made the damping budget
+                // first order in dt (a part-step at every opening); rare, so not in 6a.
+                if constexpr (damping)
+                    dampingSum -= 0.5*p.fD*(gapNext(p.i, p.other(), p.wall()) - p.gN);
+                p.gT = p.gN = p.fD = 0.0;
+            }
             continue;
         }
+        Contact& c = slot[mLaw++];
+        const int i = p.i, k = p.other();
+        const bool wall = p.wall();
+        const double gN = c.gN, nx = c.nx, ny = c.ny, li = c.li, lk = c.lk;
+        const double gTold = p.gT, fDold = p.fD;
+        // a contact that closed in this step: its damping work from the gap at x_n (> 0)
+        // on, as above (F_n = 0 then): -(0 + f_D,n+1)/2 (g_N,n+1 - g_N,n) with the real
+        // g_N,n, not 0 (world.discs still holds x_n). Rare, hence the branch.
+        const double gNold = damping && p.gN == 0.0
+                           ? gapStart(i, k, wall) : p.gN;
 
         // relative velocity of the contact points at v_{n+1/2} (fixed discs: 0)
-        const double tx = -g.ny, ty = g.nx;
+        const double tx = -ny, ty = nx;
         double dvx, dvy, spin;
-        if (p.wall) { dvx = -vx[i]; dvy = -vy[i]; spin = g.li*w[i]; }
-        else { dvx = vx[k] - vx[i]; dvy = vy[k] - vy[i]; spin = g.li*w[i] + g.lk*w[k]; }
-        const double vn = dvx*g.nx + dvy*g.ny;
+        if (wall) { dvx = -b[i].vx; dvy = -b[i].vy; spin = li*b[i].w; }
+        else { dvx = b[k].vx - b[i].vx; dvy = b[k].vy - b[i].vy; spin = li*b[i].w + lk*b[k].w; }
+        const double vn = dvx*nx + dvy*ny;
         const double vt = dvx*tx + dvy*ty - spin;
 
         // the law (PenaltyCoulombContact.hpp)
-        const ContactLawResult r = penaltyCoulomb(law, models, g.gN, p.gT, vt*dt, vn, p.c);
+        const ContactLawResult r = penaltyCoulomb(law, active, gN, gTold, vt*dt, vn, p.c);
 
         // work-consistent budget terms, as in ContactPass.cpp
-        if (models.friction)
-            frictionDissipation += 0.5*(kt*p.gT + r.fT)*vt*dt - 0.5*kt*(r.gT*r.gT - p.gT*p.gT);
-        const double fD = r.fN + kn*g.gN;
-        if (models.damping) dampingDissipation -= 0.5*(p.fD + fD)*(g.gN - p.gN);  // f_D,n = 0 if new
+        if constexpr (friction)
+            frictionSum += 0.5*(kt*gTold + r.fT)*vt*dt - 0.5*kt*(r.gT*r.gT - gTold*gTold);
+        const double fD = r.fN + kn*gN;
+        if constexpr (damping) dampingSum -= 0.5*(fDold + fD)*(gN - gNold);  // f_D,n = 0 if new
 
         // F_{n+1}: on i -fN n + fT t, torque l_i fT; on k the opposite, torque l_k fT
-        const double fx = -r.fN*g.nx - r.fT*g.ny;
-        const double fy = -r.fN*g.ny + r.fT*g.nx;
-        fcx[i] += fx;
-        fcy[i] += fy;
-        tc[i] += g.li*r.fT;
-        if (!p.wall)
+        const double fx = -r.fN*nx - r.fT*ny;
+        const double fy = -r.fN*ny + r.fT*nx;
+        Load& fi = fc[i];
+        fi.x += fx;
+        fi.y += fy;
+        fi.t += li*r.fT;
+        if (!wall)
         {
-            fcx[k] -= fx;
-            fcy[k] -= fy;
-            tc[k] += g.lk*r.fT;
+            Load& fk = fc[k];
+            fk.x -= fx;
+            fk.y -= fy;
+            fk.t += lk*r.fT;
         }
 
-        // history in place, and the contact for world.contacts
-        p.gT = r.gT; p.gN = g.gN; p.fD = fD;
-        Contact& c = next.emplace_back();   // (in place: no temporary to copy)
-        c.i = i; c.k = k; c.wall = p.wall;
-        c.gT = r.gT;
-        c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
-        c.fN = r.fN; c.fT = r.fT; c.slipping = r.slipping;
+        // history in place, and the rest of the contact for world.contacts
+        p.gT = r.gT; p.gN = gN; p.fD = fD;
+        c.gT = r.gT; c.fN = r.fN; c.fT = r.fT; c.slipping = r.slipping;
 
-        elasticN += 0.5*kn*g.gN*g.gN;
-        elasticT += 0.5*kt*r.gT*r.gT;
+        elasticNSum += 0.5*kn*gN*gN;
+        elasticTSum += 0.5*kt*r.gT*r.gT;
         // largest -g_N / min(d_i, d_k); divided only when it grows
-        const double dRef = 2.0*(p.wall ? rad[i] : std::min(rad[i], rad[k]));
-        if (-g.gN > overlap*dRef) overlap = std::max(overlap, -g.gN/dRef);
+        const double dRef = 2.0*(wall ? b[i].r : std::min(b[i].r, b[k].r));
+        if (-gN > overlapMax*dRef) overlapMax = std::max(overlapMax, -gN/dRef);
     }
+    frictionDissipation = frictionSum;
+    dampingDissipation = dampingSum;
+    elasticN = elasticNSum;
+    elasticT = elasticTSum;
+    overlap = overlapMax;
+    return mLaw;
+    };
+    if (models.damping)
+        m = models.friction ? lawPass(std::true_type{}, std::true_type{})
+                            : lawPass(std::true_type{}, std::false_type{});
+    else
+        m = models.friction ? lawPass(std::false_type{}, std::true_type{})
+                            : lawPass(std::false_type{}, std::false_type{});
+    next.resize(m);   // (only shrinks: Contact is trivially destructible)
 
-    // 7. second half kick
+    // 7. second half kick, and the kinetic and gravitational energy as World::updateEnergy
+    //    sums them (fixed discs add exactly 0: zero mass, inertia and weight in these arrays)
     bool finite = true;
+    double kinetic = 0.0, gravitational = 0.0;
     {
-        const double *x = x_.data(), *y = y_.data(), *theta = theta_.data(),
-                     *lx = loadX_.data(), *ly = loadY_.data(), *lt = loadT_.data(),
-                     *invM = invM_.data(), *invI = invI_.data();
-        double *vx = vx_.data(), *vy = vy_.data(), *w = w_.data();
+        const Load* load = load_.data();
+        const DiscConstants* kd = constants_.data();
+        Body* b = bodies_.data();
         // (fixed discs: invM = invI = 0 and zero loads, so their velocity stays 0; no branch)
         for (std::size_t a = 0; a < n; ++a)
         {
-            vx[a] += h*(lx[a] + fcx[a])*invM[a];
-            vy[a] += h*(ly[a] + fcy[a])*invM[a];
-            w[a]  += h*(lt[a] + tc[a])*invI[a];
-            finite &= std::isfinite(x[a] + y[a] + theta[a] + vx[a] + vy[a] + w[a]);
+            const DiscConstants& k = kd[a];
+            Body& q = b[a];
+            q.vx += h*(load[a].x + fc[a].x)*k.invM;
+            q.vy += h*(load[a].y + fc[a].y)*k.invM;
+            q.w  += h*(load[a].t + fc[a].t)*k.invI;
+            finite &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w);
+            kinetic += 0.5*k.mass*(q.vx*q.vx + q.vy*q.vy) + 0.5*k.inertia*q.w*q.w;
+            gravitational -= k.weightX*q.x + k.weightY*q.y;
         }
     }
 
@@ -379,16 +523,13 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
            << "); the state before the step is kept";
         throw Error(os.str());
     }
-    // kinetic and gravitational energy as World::updateEnergy sums them
-    double kinetic = 0.0, gravitational = 0.0;
     for (std::size_t a = 0; a < n; ++a)
     {
         if (fixed_[a]) continue;
         Disc& d = world.discs[a];
-        d.x = x_[a]; d.y = y_[a]; d.theta = theta_[a];
-        d.vx = vx_[a]; d.vy = vy_[a]; d.omega = w_[a];
-        kinetic += 0.5*d.mass*(d.vx*d.vx + d.vy*d.vy) + 0.5*d.inertia*d.omega*d.omega;
-        gravitational -= weightX_[a]*d.x + weightY_[a]*d.y;
+        const Body& q = bodies_[a];
+        d.x = q.x; d.y = q.y; d.theta = q.theta;
+        d.vx = q.vx; d.vy = q.vy; d.omega = q.w;
     }
     world.contacts.contacts.swap(next);
     world.time += dt;

@@ -68,6 +68,49 @@ TEST(ExplicitIntegrator, NonFiniteStepThrowsAndKeepsThePreviousState)
     EXPECT_EQ(world.contacts.size(), contacts);
 }
 
+namespace {
+
+//! Damped bounce (zeta = 0.2, no gravity, 1 m/s) of a disc on a wall or on a disc at rest,
+//! at dt = t_c/steps (t_c = pi sqrt(m/kn)), run for 4 t_c (one bounce, the discs part):
+//! |budget total - E_0|/E_0.
+double bounceBudgetError(bool onDisc, double stepsPerContact)
+{
+    dda::SceneSettings s = frictionless(1e5);
+    s.contact.normalDamping = 0.2;
+    // the start gap (1.23e-6 m) is not a multiple of the step's travel: the contact closes
+    // and opens inside a step, as it does in a packing
+    dda::World world = onDisc
+        ? dda::World(s, {disc(0, 0, 0.01, 2650), disc(0, 0.0100123, 0.01, 2650, 0, -1)})
+        : dda::World(s, {disc(0, 0.0050123, 0.01, 2650, 0, -1)}, {wall(-1, 0, 1, 0)});
+    dda::ExplicitIntegrator verlet;
+    const double m = world.discs.back().mass;
+    const double contactTime = pi*std::sqrt(m/s.contact.kn);
+    const double e0 = world.energy.total();
+    run(world, verlet, contactTime/stepsPerContact, long(4.0*stepsPerContact));
+    EXPECT_TRUE(world.contacts.empty());
+    EXPECT_GT(world.energy.dissipatedDamping, 0.3*e0);   // 72 % (wall), 36 % (disc) damped
+    return std::abs(world.energy.total() - e0)/e0;
+}
+
+} // namespace
+
+TEST(ExplicitIntegrator, DampingBudgetIsSecondOrderInDeltaT)
+{
+    // The damping work of the part-steps in which a contact closes or opens is counted
+    // (ExplicitIntegrator.cpp, 6b): the budget closes to O(dt^2). Without them it was O(dt):
+    // 5.9e-3 (wall) and 4.2e-3 (disc) of E_0 at t_c/200, 3.6e-4 and 2.5e-4 at t_c/1600.
+    for (bool onDisc : {false, true})
+    {
+        const double coarse = bounceBudgetError(onDisc, 200.0);
+        const double fine = bounceBudgetError(onDisc, 1600.0);
+        EXPECT_LT(coarse, 1e-4) << (onDisc ? "disc" : "wall");   // measured 3.9e-5, 4.1e-5
+        EXPECT_LT(fine, 2e-6) << (onDisc ? "disc" : "wall");     // measured 4.5e-7, 3.1e-7
+        // 8x smaller dt: >= 20x smaller error (64x for exactly second order; the phase of
+        // opening and closing within a step scatters it), first order would give 8x
+        EXPECT_GT(coarse/fine, 20.0) << (onDisc ? "disc" : "wall");
+    }
+}
+
 TEST(World, RejectsBadSettingsNamingTheEntry)
 {
     auto message = [](dda::SceneSettings s, std::vector<dda::Disc> d, std::vector<dda::Wall> w) {

@@ -2,7 +2,10 @@
 """The resting-heap scene of tests/benchmarks/peerComparison.sh, shared by the three codes.
 
     pile.py params  KN KT MU ZETA D RHO DTFRAC   -> shell assignments (eval'd by the script)
-    pile.py data    NBASE D RHO FILE             -> LAMMPS/LIGGGHTS data file (atom_style sphere)
+    pile.py data    NBASE D RHO FILE [EPS SEED]  -> LAMMPS/LIGGGHTS data file (atom_style sphere);
+                                                    EPS > 0 moves the free grains by uniform
+                                                    random amounts in [-EPS, EPS] d (the
+                                                    generator of peerComparisonBench perturb=)
     pile.py analyse NBASE D RHO FILE             -> "maxDisp/d KE" of a final-state file
     pile.py compare NBASE D RHO REF FILE         -> "maxErr/d relErr": largest distance of a
                                                     grain from its place in REF, over d and
@@ -50,8 +53,29 @@ def positions(nbase, d):
             yield (0.5*r + j)*d, 0.5*d + r*dy, r == 0
 
 
-def data(nbase, d, rho, path):
+class Lcg:
+    """64-bit LCG (Knuth's MMIX constants), top 53 bits -> [-1, 1): the same numbers as
+    peerComparisonBench's perturb= in C++."""
+    def __init__(self, seed):
+        self.state = seed % 2**64
+
+    def uniform(self):
+        self.state = (self.state*6364136223846793005 + 1442695040888963407) % 2**64
+        return 2.0*(self.state >> 11)*2.0**-53 - 1.0
+
+
+def data(nbase, d, rho, path, eps=0.0, seed=1):
     pts = list(positions(nbase, d))
+    if eps > 0.0:
+        rng = Lcg(seed)
+        moved = []
+        for x, y, fixed in pts:
+            if not fixed:
+                ux = rng.uniform()
+                uy = rng.uniform()
+                x, y = x + eps*d*ux, y + eps*d*uy
+            moved.append((x, y, fixed))
+        pts = moved
     xmax = nbase*d
     ymax = nbase*d
     with open(path, "w") as f:
@@ -121,7 +145,8 @@ if __name__ == "__main__":
     if cmd == "params":
         params(*(float(v) for v in a))
     elif cmd == "data":
-        data(int(a[0]), float(a[1]), float(a[2]), a[3])
+        data(int(a[0]), float(a[1]), float(a[2]), a[3],
+             float(a[4]) if len(a) > 4 else 0.0, int(a[5]) if len(a) > 5 else 1)
     elif cmd == "analyse":
         analyse(int(a[0]), float(a[1]), float(a[2]), a[3])
     elif cmd == "compare":

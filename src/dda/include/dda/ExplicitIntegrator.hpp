@@ -11,10 +11,13 @@
 //   5. pair list: rebuilt (BroadPhase at x_{n+1}, history carried over by key) when some disc
 //      has moved more than half the skin since the last build
 //   6. the pass over the pairs at x_{n+1} with v_{n+1/2}, in key order:
-//      6a. gaps and normals of all pairs (NarrowPhase.hpp)
+//      6a. gaps and normals of all pairs (NarrowPhase.hpp; two pairs per SSE2 instruction),
+//          written straight into the slots of the new world.contacts
 //      6b. the law (penaltyCoulomb, PenaltyCoulombContact.hpp) with g_T += v_t,{n+1/2} dt and
 //          the damping with v_n,{n+1/2} as in ContactPass.hpp, energy-budget terms, F_{n+1}
-//          summed, history updated in place, the new world.contacts written
+//          summed, history updated in place, the rest of each contact written. The damping
+//          work counts the part-steps in which a contact closes (from its gap at x_n) or
+//          opens (to its gap at x_{n+1}): the budget is second order in dt
 //   7. half kick  v_{n+1}   = v_{n+1/2} + dt/2 M^-1 F_{n+1}
 //   8. non-finite state -> throw, the world still in its state before the step (stages 3 - 7
 //      work on the integrator's own arrays); else commit: discs, contacts, time, energy
@@ -86,15 +89,19 @@ public:
 
 private:
     //! A candidate pair of the Verlet list with its history: the values of its last
-    //! evaluation, all 0 while the pair is not in contact.
+    //! evaluation, all 0 while the pair is not in contact. (40 bytes: the wall flag is the
+    //! sign of k.)
     struct Pair
     {
-        int    i = 0, k = 0;   //!< key (i, wall, k) as in Contact
-        bool   wall = false;
-        double c  = 0.0;       //!< damping coefficient [N s/m]
-        double gT = 0.0;       //!< tangential elongation [m] (the force is kt g_T)
-        double gN = 0.0;       //!< gap [m]
-        double fD = 0.0;       //!< damping part of the normal force, f_N - kn <-g_N> [N]
+        int    i = 0;      //!< disc index
+        int    k = 0;      //!< disc index (> i), or ~(wall index) < 0 for a wall
+        double c  = 0.0;   //!< damping coefficient [N s/m]
+        double gT = 0.0;   //!< tangential elongation [m] (the force is kt g_T)
+        double gN = 0.0;   //!< gap [m]
+        double fD = 0.0;   //!< damping part of the normal force, f_N - kn <-g_N> [N]
+        bool wall() const { return k < 0; }
+        int other() const { return k < 0 ? ~k : k; }   //!< disc or wall index
+        std::uint64_t key() const { return Contact::makeKey(i, other(), wall()); }
     };
 
     //! What the scene's cache depends on, besides the per-disc properties.
@@ -120,19 +127,38 @@ private:
     SceneKey            scene_;
     bool                sceneValid_ = false;
     double              stableStep_ = 0.0;
-    std::vector<double> invM_, invI_, weightX_, weightY_, r_;
+    //! Per disc, read together by the kick loops (one stream, not six). Fixed discs: all 0
+    //! (they neither move nor add kinetic or gravitational energy).
+    struct DiscConstants
+    {
+        double invM = 0.0, invI = 0.0;        //!< [1/kg], [1/(kg m^2)]
+        double mass = 0.0, inertia = 0.0;     //!< [kg], [kg m^2]
+        double weightX = 0.0, weightY = 0.0;  //!< effective weight [N]
+    };
+    struct Load { double x = 0.0, y = 0.0, t = 0.0; };   //!< force [N] and torque [N m]
+    struct Point { double x = 0.0, y = 0.0; };          //!< [m]
+    //! State of a disc inside a step (stages 3 - 7) with its radius: one cache line, so that
+    //! the pair loops' gathers of i and k and the disc loops each touch one line per disc.
+    struct alignas(64) Body
+    {
+        double x = 0.0, y = 0.0, vx = 0.0, vy = 0.0, w = 0.0;   //!< [m], [m/s], [rad/s]
+        double r = 0.0;                                          //!< radius [m]
+        double theta = 0.0;                                      //!< [rad]
+    };
+    std::vector<DiscConstants> constants_;
     std::vector<char>   fixed_;
 
-    // state inside a step (stages 3 - 7), structure of arrays
-    std::vector<double> x_, y_, theta_, vx_, vy_, w_;
-    std::vector<double> fcx_, fcy_, tc_;   // contact forces and torques [N], [N m]
-    std::vector<double> loadX_, loadY_, loadT_;   // weight + external loads of the step
+    // state inside a step (stages 3 - 7) and the forces and loads per disc
+    std::vector<Body>   bodies_;
+    std::vector<double> x_, y_;          // centres for the broad phase (pair-list builds)
+    std::vector<Load>   contactForce_;   // contact forces and torques of the pass
+    std::vector<Load>   load_;           // weight + external loads of the step
 
     // pair list (stage 5) and where the discs were when it was built
     std::vector<Pair>          pairs_, oldPairs_;
     std::vector<CandidatePair> candidates_;
-    std::vector<ContactGeometry> geometry_;   // of the pairs, stage 6a
-    std::vector<double>        xBuilt_, yBuilt_;
+    std::vector<char>          touching_;   // of the pairs, stage 6a (g_N < 0)
+    std::vector<Point>         built_;   // x, y of the discs at the last build
     BroadPhase                 broadPhase_;
     long                       builds_ = 0;
 
