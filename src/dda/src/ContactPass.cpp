@@ -16,6 +16,36 @@ ContactPassResult updateContacts(const World& world, const ContactList& previous
     const std::vector<Contact>& old = previous.contacts;
     std::size_t o = 0;  // merge cursor into old (both sorted by key)
 
+    // The part-steps in which a contact opens or closes (dt > 0, with damping): the damping
+    // force's work over them, counted as for a contact, with the real gaps (F_D = 0 on the
+    // open side). Left out, the damping budget is first order in dt (ExplicitIntegrator.cpp,
+    // 6b, does the same). The world holds x_{n+1} and v_{n+1/2}, so x_n = x_{n+1} - dt v
+    // (exact for the gap of discs: it does not depend on their rotation).
+    const bool countParts = dt > 0.0 && models.damping;
+    auto gapNow = [&](const Contact& c)
+    {
+        const Disc& a = world.discs[c.i];
+        return c.wall ? discWallGeometry(a, world.walls[c.k]).gN
+                      : discDiscGeometry(a, world.discs[c.k]).gN;
+    };
+    auto gapBefore = [&](const CandidatePair& p)
+    {
+        Disc a = world.discs[p.i];
+        if (!a.fixed) { a.x -= dt*a.vx; a.y -= dt*a.vy; }
+        if (p.wall) return discWallGeometry(a, world.walls[p.k]).gN;
+        Disc b = world.discs[p.k];
+        if (!b.fixed) { b.x -= dt*b.vx; b.y -= dt*b.vy; }
+        return discDiscGeometry(a, b).gN;
+    };
+    // an old contact that is no longer one: its spring energy to friction, its damping work
+    // over the step in which it opened
+    auto opened = [&](const Contact& c)
+    {
+        result.frictionDissipation += 0.5*law.kt*c.gT*c.gT;
+        if (countParts)
+            result.dampingDissipation -= 0.5*(c.fN + law.kn*c.gN)*(gapNow(c) - c.gN);
+    };
+
     // 1. candidates
     broadPhase.findPairs(world, pairs);
     next.contacts.clear();
@@ -35,7 +65,7 @@ ContactPassResult updateContacts(const World& world, const ContactList& previous
         const Contact* before = nullptr;
         while (o < old.size() && old[o].key() < key)
         {
-            if (dt > 0.0) result.frictionDissipation += 0.5*law.kt*old[o].gT*old[o].gT;
+            if (dt > 0.0) opened(old[o]);
             ++o;
         }
         if (o < old.size() && old[o].key() == key) before = &old[o++];
@@ -64,7 +94,8 @@ ContactPassResult updateContacts(const World& world, const ContactList& previous
             }
             if (models.damping)
             {
-                const double gNold = before ? before->gN : 0.0;
+                // a contact that closed in this step: from its gap at x_n (> 0) on
+                const double gNold = before ? before->gN : std::max(0.0, gapBefore(p));
                 const double fDold = before ? before->fN + law.kn*before->gN : 0.0;
                 const double fDnew = r.fN + law.kn*g.gN;
                 result.dampingDissipation -= 0.5*(fDold + fDnew)*(g.gN - gNold);
@@ -83,7 +114,7 @@ ContactPassResult updateContacts(const World& world, const ContactList& previous
         result.largestOverlapRatio = std::max(result.largestOverlapRatio, -g.gN/dRef);
     }
     if (dt > 0.0)
-        for (; o < old.size(); ++o) result.frictionDissipation += 0.5*law.kt*old[o].gT*old[o].gT;
+        for (; o < old.size(); ++o) opened(old[o]);
     return result;
 }
 

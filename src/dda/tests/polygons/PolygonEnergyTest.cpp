@@ -176,3 +176,66 @@ TEST(PolygonEnergy, EnergyConsistentConservesEnergyToNewtonToleranceInFrictionle
         }
     }
 }
+
+namespace {
+
+// A disc bouncing on a wall (onDisc false) or on a fixed disc, damped, in a polygon scene (so
+// its contacts go through ContactPass.cpp, not the disc integrator's own pass), at
+// dt = t_c/steps for 4 t_c: |budget total - E_0|/E_0. The start gap is not a multiple of the
+// step's travel, so the contact closes and opens inside a step.
+double polygonSceneBounceBudgetError(bool onDisc, double stepsPerContact)
+{
+    dda::SceneSettings s;
+    s.contact = {1e5, 0.0, 0.0, 0.2};
+    s.gx = 0.0;
+    s.gy = 0.0;
+    auto disc = [](double x, double y, double vy, bool fixed) {
+        dda::Disc d;
+        d.x = x; d.y = y; d.d = 0.01; d.rho = 2650; d.vy = vy; d.fixed = fixed;
+        return d;
+    };
+    std::vector<dda::Disc> discs;
+    std::vector<dda::Wall> walls;
+    if (onDisc)
+    {
+        discs = {disc(0, 0, 0, true), disc(0, 0.0100123, -1, false)};
+    }
+    else
+    {
+        discs = {disc(0, 0.0050123, -1, false)};
+        dda::Wall w;
+        w.x0 = -1; w.y0 = 0; w.x1 = 1; w.y1 = 0;
+        walls = {w};
+    }
+    dda::PolygonScene scene(s, discs, walls, {});
+    dda::PolygonExplicitIntegrator verlet(dda::ExplicitSettings{1.0});
+    const double m = scene.world.discs.back().mass;
+    const double contactTime = M_PI*std::sqrt(m/s.contact.kn);
+    const double dt = contactTime/stepsPerContact;
+    const double e0 = scene.energy().total();
+    for (long n = 0; n < long(4.0*stepsPerContact); ++n) verlet.step(scene, dt);
+    EXPECT_TRUE(scene.world.contacts.empty());
+    EXPECT_GT(scene.energy().dissipatedDamping, 0.3*e0);
+    return std::abs(scene.energy().total() - e0)/e0;
+}
+
+} // namespace
+
+TEST(PolygonSceneDiscContacts, DampingBudgetIsSecondOrderInDeltaT)
+{
+    // ContactPass.cpp counts the damping work of the part-steps in which a contact closes or
+    // opens, as the disc integrator does: the budget closes to O(dt^2), not O(dt). Measured
+    // 3.9e-5 at t_c/200 and 4.5e-7 at t_c/1600 (both cases); without the part-steps 5.9e-3
+    // and 3.6e-4
+    for (bool onDisc : {false, true})
+    {
+        const double coarse = polygonSceneBounceBudgetError(onDisc, 200.0);
+        const double fine = polygonSceneBounceBudgetError(onDisc, 1600.0);
+        std::printf("    %s: budget error %.2e at t_c/200, %.2e at t_c/1600\n",
+                    onDisc ? "disc" : "wall", coarse, fine);
+        EXPECT_LT(coarse, 1e-4) << (onDisc ? "disc" : "wall");
+        EXPECT_LT(fine, 2e-6) << (onDisc ? "disc" : "wall");
+        // 8x smaller dt: >= 20x smaller error (64x for exactly second order), first order 8x
+        EXPECT_GT(coarse/fine, 20.0) << (onDisc ? "disc" : "wall");
+    }
+}
