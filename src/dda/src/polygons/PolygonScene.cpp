@@ -118,6 +118,41 @@ PolygonContactPassResult updatePolygonContacts(const PolygonScene& scene,
     }
     const double margin = world.settings.broadPhaseMargin*largest;
 
+    // velocity of body k of a contact of polygon i relative to i at the point (px, py)
+    auto relativeVelocity = [&](int i, PolygonContactKind kind, int k, double px, double py)
+    {
+        const PolygonBody& P = polys[i];
+        Point2 vi{0.0, 0.0}, vk{0.0, 0.0};
+        if (!P.fixed) vi = pointVelocity(P.x, P.y, P.vx, P.vy, P.omega, px, py);
+        if (kind == PolygonContactKind::polygonPolygon)
+        {
+            const PolygonBody& Q = polys[k];
+            if (!Q.fixed) vk = pointVelocity(Q.x, Q.y, Q.vx, Q.vy, Q.omega, px, py);
+        }
+        else if (kind == PolygonContactKind::polygonDisc)
+        {
+            const Disc& D = world.discs[k];
+            if (!D.fixed) vk = pointVelocity(D.x, D.y, D.vx, D.vy, D.omega, px, py);
+        }
+        return Point2{vk.x - vi.x, vk.y - vi.y};
+    };
+    // The part-steps in which a contact point opens or closes (dt > 0, with damping): the
+    // damping force's work over them, counted as for a contact (F_D = 0 on the open side),
+    // the gap on the open side from the gap on the other and the normal speed at v_{n+1/2}
+    // (the scene holds x_{n+1}, v_{n+1/2}; the gap's change over the step is vn dt to
+    // O(dt^2)). Left out, the damping budget is first order in dt (as ContactPass.cpp).
+    const bool countParts = dt > 0.0 && models.damping;
+    // an old contact point that is no longer one: its spring energy to friction, its damping
+    // work over the step in which it opened (the gap rises from g_N,n to >= 0)
+    auto opened = [&](const PolygonContact& c)
+    {
+        result.frictionDissipation += 0.5*law.kt*c.gT*c.gT;
+        if (!countParts) return;
+        const Point2 dv = relativeVelocity(c.i, c.kind, c.k, c.px, c.py);
+        const double dg = std::max((dv.x*c.nx + dv.y*c.ny)*dt, -c.gN);
+        result.dampingDissipation -= 0.5*(c.fN + law.kn*c.gN)*dg;
+    };
+
     // one contact point of a manifold: history, law, energy, new record
     auto add = [&](int i, PolygonContactKind kind, int k, const poly::Manifold& m,
                    const poly::ManifoldPoint& mp, double sizeRef)
@@ -127,7 +162,7 @@ PolygonContactPassResult updatePolygonContacts(const PolygonScene& scene,
         c.i = i; c.kind = kind; c.k = k; c.feature = mp.feature;
         while (o < old.size() && old[o] < c)
         {
-            if (dt > 0.0) result.frictionDissipation += 0.5*law.kt*old[o].gT*old[o].gT;
+            if (dt > 0.0) opened(old[o]);
             ++o;
         }
         const PolygonContact* before = nullptr;
@@ -165,7 +200,8 @@ PolygonContactPassResult updatePolygonContacts(const PolygonScene& scene,
             }
             if (models.damping)
             {
-                const double gNold = before ? before->gN : 0.0;
+                // a point that closed in this step: from its gap at x_n (> 0) on
+                const double gNold = before ? before->gN : std::max(0.0, mp.gN - vn*dt);
                 const double fDold = before ? before->fN + law.kn*before->gN : 0.0;
                 const double fDnew = r.fN + law.kn*mp.gN;
                 result.dampingDissipation -= 0.5*(fDold + fDnew)*(mp.gN - gNold);
@@ -246,7 +282,7 @@ PolygonContactPassResult updatePolygonContacts(const PolygonScene& scene,
         }
     }
     if (dt > 0.0)
-        for (; o < old.size(); ++o) result.frictionDissipation += 0.5*law.kt*old[o].gT*old[o].gT;
+        for (; o < old.size(); ++o) opened(old[o]);
     return result;
 }
 

@@ -239,3 +239,40 @@ TEST(PolygonSceneDiscContacts, DampingBudgetIsSecondOrderInDeltaT)
         EXPECT_GT(coarse/fine, 20.0) << (onDisc ? "disc" : "wall");
     }
 }
+
+namespace {
+
+// A square (side 0.01 m) falling flat onto a floor at 1 m/s, damped (zeta 0.2), no gravity:
+// both corner points close and open inside a step; |budget total - E_0|/E_0 after 4 t_c at
+// dt = t_c/steps, t_c = pi sqrt(m/(2 kn)) (two corner springs).
+double squareBounceBudgetError(double stepsPerContact)
+{
+    dda::SceneSettings s = settings(1e5, 0.0, 0.0, 0.2);
+    dda::PolygonBody block = dda::rectanglePolygon(side, side, 0.0, 0.5*side + 1.23e-5, 2650, false);
+    block.vy = -1.0;
+    dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+    dda::PolygonExplicitIntegrator verlet(dda::ExplicitSettings{1.0});
+    const double m = scene.polygons[0].mass;
+    const double contactTime = pi*std::sqrt(m/(2.0*s.contact.kn));
+    const double dt = contactTime/stepsPerContact;
+    const double e0 = scene.energy().total();
+    for (long n = 0; n < long(4.0*stepsPerContact); ++n) verlet.step(scene, dt);
+    EXPECT_TRUE(scene.contacts.contacts.empty());
+    EXPECT_GT(scene.energy().dissipatedDamping, 0.3*e0);
+    return std::abs(scene.energy().total() - e0)/e0;
+}
+
+} // namespace
+
+TEST(PolygonContacts, DampingBudgetIsSecondOrderInDeltaT)
+{
+    // PolygonScene.cpp counts the damping work of the part-steps in which a contact point
+    // closes or opens: the budget closes to O(dt^2). Measured 4.7e-5 at t_c/200 and 8.8e-7
+    // at t_c/1600; without the part-steps 7.5e-3 and 6.7e-4
+    const double coarse = squareBounceBudgetError(200.0);
+    const double fine = squareBounceBudgetError(1600.0);
+    std::printf("    square: budget error %.2e at t_c/200, %.2e at t_c/1600\n", coarse, fine);
+    EXPECT_LT(coarse, 1e-4);
+    EXPECT_LT(fine, 2e-6);
+    EXPECT_GT(coarse/fine, 20.0);
+}
