@@ -3,7 +3,10 @@
 at time t was moved, at the start of that step, by the mean over a window
 of one grain diameter (16 samples) of H_prev(s) - H_ref(s): the envelope of
 the discs of the previous step against that of constant/discs.csv
-(bedMotion.H). Recomputed here by brute force over the discs."""
+(bedMotion.H). Recomputed here by brute force over the discs.
+    check.py CASE T_PREV T [MAX_BED_STEP]
+With MAX_BED_STEP (coupling { maxBedStep; }): the bed point moved from where
+it was at T_PREV toward that target by at most MAX_BED_STEP."""
 import math
 import os
 import re
@@ -13,6 +16,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from foamio import read_csv  # noqa: E402
 
 case, tPrev, t = sys.argv[1], sys.argv[2], sys.argv[3]
+maxStep = float(sys.argv[4]) if len(sys.argv) > 4 else 0.0
 failed = 0
 
 
@@ -42,11 +46,12 @@ def envelope(discs):
 
 p0 = points(os.path.join(case, "constant", "polyMesh", "points"))
 p1 = points(os.path.join(case, t, "polyMesh", "points"))
+pPrev = points(os.path.join(case, tPrev, "polyMesh", "points")) if maxStep > 0 else p0
 ref = envelope(read_csv(os.path.join(case, "constant", "discs.csv")))
 now = envelope(read_csv(os.path.join(case, tPrev, "discs.csv")))
 w, m = 2e-4, 16
 bed = [i for i, p in enumerate(p0) if p[1] == 0.0]
-err = errX = largest = 0.0
+err = errX = largest = lag = stepMax = 0.0
 for i in bed:
     s = p0[i][0]
     acc = 0.0
@@ -56,10 +61,19 @@ for i in bed:
         if math.isfinite(a) and math.isfinite(b):
             acc += a - b
     dy = acc / m
+    if maxStep > 0:
+        before = pPrev[i][1] - p0[i][1]
+        moved = min(max(dy - before, -maxStep), maxStep)
+        lag = max(lag, abs(dy - before - moved))
+        stepMax = max(stepMax, abs(p1[i][1] - pPrev[i][1]))
+        dy = before + moved
     largest = max(largest, abs(dy))
     err = max(err, abs((p1[i][1] - p0[i][1]) - dy))
     errX = max(errX, abs(p1[i][0] - p0[i][0]))
-check("bedMoved", largest > 0.2 * 2e-4, f"largest bed displacement {largest:.3g} m ({largest / 2e-4:.2f} d), {len(bed)} bed points")
+if maxStep > 0:
+    check("bedStepLimited", lag > 0 and stepMax <= maxStep * (1 + 1e-9),
+          f"maxBedStep {maxStep:.3g} m: largest bed step {stepMax:.3g} m, the bed {lag:.3g} m behind the envelope")
+check("bedMoved", largest > (0.05 if maxStep > 0 else 0.2) * 2e-4, f"largest bed displacement {largest:.3g} m ({largest / 2e-4:.2f} d), {len(bed)} bed points")
 check("bedFollowsEnvelope", err < 1e-12 and errX < 1e-15,
       f"max |bed point displacement - smoothed envelope change| {err:.1e} m, along the bed {errX:.1e} m")
 moved = sum(1 for a, b in zip(p0, p1) if abs(a[1] - b[1]) > 1e-9 and a[1] > 0 and a[1] < 5e-4)

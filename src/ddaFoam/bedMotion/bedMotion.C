@@ -30,37 +30,22 @@ Foam::ddaFoam::bedMotion::bedMotion
     minVolumeRatio_(0.1),
     maxNonOrthogonality_(75),
     V0_(cellVolumes(mesh, mesh.points())),
-    largestDisplacement_(0)
+    largestDisplacement_(0),
+    maxStep_(couplingDict.getOrDefault<scalar>("maxBedStep", 0)),
+    largestLag_(0)
 {
+    checkEntries(couplingDict);
     const dictionary* q = couplingDict.findDict("meshQuality");
     if (q)
     {
         minVolumeRatio_ = q->getOrDefault<scalar>("minVolumeRatio", minVolumeRatio_);
         maxNonOrthogonality_ =
             q->getOrDefault<scalar>("maxNonOrthogonality", maxNonOrthogonality_);
-        if (!(minVolumeRatio_ > 0 && minVolumeRatio_ < 1))
-        {
-            FatalIOErrorInFunction(*q)
-                << "Entry 'minVolumeRatio' must be in (0, 1), found "
-                << minVolumeRatio_ << exit(FatalIOError);
-        }
-        if (!(maxNonOrthogonality_ > 0 && maxNonOrthogonality_ < 90))
-        {
-            FatalIOErrorInFunction(*q)
-                << "Entry 'maxNonOrthogonality' must be in (0, 90) degrees,"
-                << " found " << maxNonOrthogonality_ << exit(FatalIOError);
-        }
     }
 
     checkMesh(mesh, patchIDs_, couplingDict);
     for (const dda::Disc& d : referenceDiscs) width_ = max(width_, d.d);
     width_ = couplingDict.getOrDefault<scalar>("smoothingWidth", width_);
-    if (!(width_ >= 0))
-    {
-        FatalIOErrorInFunction(couplingDict)
-            << "Entry 'smoothingWidth' must be >= 0, found " << width_
-            << exit(FatalIOError);
-    }
     reference_.update(referenceDiscs);
 
     // The wall distance of the distance-based motion diffusivities
@@ -115,6 +100,43 @@ void Foam::ddaFoam::bedMotion::checkMesh
 }
 
 
+void Foam::ddaFoam::bedMotion::checkEntries(const dictionary& couplingDict)
+{
+    const scalar width = couplingDict.getOrDefault<scalar>("smoothingWidth", 0);
+    if (!(width >= 0) || !std::isfinite(width))
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "Entry 'smoothingWidth' must be >= 0, found " << width
+            << exit(FatalIOError);
+    }
+    const scalar maxStep = couplingDict.getOrDefault<scalar>("maxBedStep", 0);
+    if (!(maxStep >= 0) || !std::isfinite(maxStep))
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "Entry 'maxBedStep' (the most a bed point moves in one fluid"
+            << " step [m]; 0 = no limit) must be >= 0, found " << maxStep
+            << exit(FatalIOError);
+    }
+    if (const dictionary* q = couplingDict.findDict("meshQuality"))
+    {
+        const scalar ratio = q->getOrDefault<scalar>("minVolumeRatio", 0.1);
+        const scalar angle = q->getOrDefault<scalar>("maxNonOrthogonality", 75);
+        if (!(ratio > 0 && ratio < 1))
+        {
+            FatalIOErrorInFunction(*q)
+                << "Entry 'minVolumeRatio' must be in (0, 1), found "
+                << ratio << exit(FatalIOError);
+        }
+        if (!(angle > 0 && angle < 90))
+        {
+            FatalIOErrorInFunction(*q)
+                << "Entry 'maxNonOrthogonality' must be in (0, 90) degrees,"
+                << " found " << angle << exit(FatalIOError);
+        }
+    }
+}
+
+
 void Foam::ddaFoam::bedMotion::setDisplacement(const dda::Exposure& current)
 {
     pointVectorField& pd =
@@ -126,10 +148,14 @@ void Foam::ddaFoam::bedMotion::setDisplacement(const dda::Exposure& current)
     const vector t(reference_.tx(), reference_.ty(), 0);
 
     largestDisplacement_ = 0;
+    largestLag_ = 0;
     for (const label patchi : patchIDs_)
     {
         const polyPatch& pp = mesh_.boundaryMesh()[patchi];
         const pointField& localPoints = pp.localPoints();
+        pointPatchVectorField& ppf = pd.boundaryFieldRef()[patchi];
+        fixedValuePointPatchVectorField& fixed =
+            refCast<fixedValuePointPatchVectorField>(ppf);
         vectorField disp(localPoints.size(), Zero);
         forAll(localPoints, i)
         {
@@ -142,13 +168,26 @@ void Foam::ddaFoam::bedMotion::setDisplacement(const dda::Exposure& current)
                 const scalar h = current.height(sk), h0 = reference_.height(sk);
                 if (std::isfinite(h) && std::isfinite(h0)) sum += h - h0;
             }
-            disp[i] = (sum/m)*n;
-            largestDisplacement_ = max(largestDisplacement_, mag(sum/m));
+            scalar target = sum/m;
+            if (maxStep_ > 0)
+            {
+                // maxBedStep: from where the point is (its displacement of the
+                // last step, restart-safe: pointDisplacement is written with
+                // the fields) toward the target by at most maxStep_, so that
+                // a grain lifted off or landing on the bed cannot raise a bump
+                // of its size in one step
+                const scalar now = fixed[i] & n;
+                const scalar moved = min(max(target - now, -maxStep_), maxStep_);
+                largestLag_ = max(largestLag_, mag(target - now - moved));
+                target = now + moved;
+            }
+            disp[i] = target*n;
+            largestDisplacement_ = max(largestDisplacement_, mag(target));
         }
-        pointPatchVectorField& ppf = pd.boundaryFieldRef()[patchi];
-        refCast<fixedValuePointPatchVectorField>(ppf) == disp;
+        fixed == disp;
     }
     reduce(largestDisplacement_, maxOp<scalar>());
+    reduce(largestLag_, maxOp<scalar>());
 }
 
 
@@ -262,8 +301,13 @@ void Foam::ddaFoam::bedMotion::move(dynamicFvMesh& mesh)
     volVectorField* Uptr = mesh.getObjectPtr<volVectorField>("U");
     if (Uptr) Uptr->correctBoundaryConditions();
 
-    Info<< "moveBed: largest bed displacement " << largestDisplacement_
-        << " m, smallest volume ratio " << minRatio
+    Info<< "moveBed: largest bed displacement " << largestDisplacement_;
+    if (maxStep_ > 0)
+    {
+        Info<< " m, largest lag behind the envelope (maxBedStep "
+            << maxStep_ << " m) " << largestLag_;
+    }
+    Info<< " m, smallest volume ratio " << minRatio
         << ", largest non-orthogonality " << angle << " deg" << endl;
 
 }

@@ -24,6 +24,11 @@ Description
     envelope itself has cusps between grains, down to their centres: a bed
     point on a cusp would fold the wall cells.
 
+    With maxBedStep L > 0 a bed point moves from its displacement of the
+    previous step toward that target by at most L (a grain lifted off or
+    landing raises the bed by at most L a step; the bed lags behind fast
+    grains, and the log says by how much).
+
     Mesh quality, every step: the motion solver's new points are computed
     first and the cells they would give checked before the mesh is moved:
     the run stops with a FatalError (naming the cell, the numbers, and "The
@@ -48,6 +53,7 @@ Description
         ...
         moveBed         yes;            // default no
         smoothingWidth  2e-4;           // [m], default the largest diameter
+        maxBedStep      0;              // [m] a step, default 0 = no limit
         meshQuality     { minVolumeRatio 0.1; maxNonOrthogonality 75; }
     }
     \endverbatim
@@ -102,6 +108,14 @@ class bedMotion
         //- Largest |displacement| set on the last call [m]
         scalar largestDisplacement_;
 
+        //- maxBedStep: the most a bed point moves in one fluid step [m];
+        //  0 = no limit (the bed is on the smoothed envelope every step)
+        scalar maxStep_;
+
+        //- Largest |target - displacement| left by maxBedStep on the last
+        //  call [m] (0 without the limit)
+        scalar largestLag_;
+
 
 public:
 
@@ -127,6 +141,10 @@ public:
             const dictionary& dict
         );
 
+        //- FatalIOError (on couplingDict) for a bad smoothingWidth,
+        //  maxBedStep or meshQuality entry; called before any output
+        static void checkEntries(const dictionary& couplingDict);
+
         //- Sets pointDisplacement on the bed patches from the envelope now
         void setDisplacement(const dda::Exposure& current);
 
@@ -136,6 +154,7 @@ public:
         void move(dynamicFvMesh& mesh);
 
         scalar largestDisplacement() const { return largestDisplacement_; }
+        scalar largestLag() const { return largestLag_; }
 };
 
 } // End namespace ddaFoam

@@ -116,6 +116,7 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
     if (dict.getOrDefault<Switch>("moveBed", false))
     {
         bedMotion::checkMesh(mesh, bed, dict);
+        bedMotion::checkEntries(dict);
     }
 
     if (!props.found("fluid", keyType::LITERAL))
