@@ -139,7 +139,11 @@ struct EnergyConsistentIntegrator::Workspace
     // dominated by the mass matrix unless dt is many contact times; the LU's fill-in grows
     // quickly with N in a packing)
     Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::DiagonalPreconditioner<double>> bicg;
+    // Buffers kept from step to step: allocated anew each step (large blocks are mmap'ed and
+    // returned), they cost page faults, 15 % of a step of 10,000 discs (docs/performance.md)
     std::vector<Eigen::Triplet<double>> triplets;
+    std::vector<PairData> pairs;
+    std::vector<PairEval> evals;
 };
 
 namespace {
@@ -257,7 +261,8 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
     const double dmax = std::max(world.largestDiameter, 1e-300);
     double reach = 0.0;  // displacement of a disc [m] the candidates cover
     int pairSet = 0;     // bumped by every detection: the Jacobian's pattern follows the pairs
-    std::vector<PairData> pd;
+    std::vector<PairData>& pd = ws_->pairs;
+    pd.clear();
     auto detect = [&](double move) {
         // the broad phase inflates every box by h = margin dmax/2: two discs that each move by
         // at most h cannot meet unless their inflated boxes at q_n overlap
@@ -306,7 +311,7 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
     // The round-off floor: the gaps carry an error ~ eps (r_i + r_k + |coordinates|), which
     // the stiffnesses turn into a force noise; a relative residual below it is unreachable
     // (stiff contacts in a resting pile). Newton stops at max(tolerance, floor).
-    std::vector<PairEval> evals;
+    std::vector<PairEval>& evals = ws_->evals;
     double floorRel = 0.0;
     Eigen::VectorXd noise(n);
     auto residual = [&](const Eigen::VectorXd& q, Eigen::VectorXd& R, double& scale) {
@@ -347,7 +352,7 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
     // damping blocks by central differences of evaluatePair over the pair's free unknowns:
     // their analytic form (stick/slip branches, the turning tangent, the cap's dependence
     // on fN) is long and error-prone, the difference costs 12 pair evaluations per pair.
-    std::vector<Eigen::Triplet<double>> trip;
+    std::vector<Eigen::Triplet<double>>& trip = ws_->triplets;
     Eigen::VectorXd qq;
     auto jacobian = [&](const Eigen::VectorXd& q, Eigen::SparseMatrix<double>& J) {
         trip.clear();
