@@ -381,24 +381,27 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
             if (ns.g0 >= 0.0 && ns.g1 > 1e-6*(p.ri + p.rk)) continue;
             const int parts = (friction ? tangentialPart : 0) | (damping ? dampingPart : 0);
             const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
+            // forward differences from the pair's force at q: 1 + 6 evaluations instead of the
+            // 12 of central ones; the Jacobian only steers Newton (the converged step is that
+            // of the residual), and its O(h) error, h = 1e-7 r, costs no iterations
+            PairEval e0;
+            evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
+                         law, friction, damping, dt, parts, e0);
             for (int body = 0; body < 2; ++body) {
                 if (dofs[body] < 0) continue;
                 for (int s = 0; s < 3; ++s) {
                     const int col = dofs[body] + s;
                     const double r = body == 0 ? p.ri : p.rk;
                     const double hstep = s < 2 ? 1e-7*r : 1e-7;
-                    PairEval ep, em;
+                    PairEval ep;
                     qq[col] = q[col] + hstep;
                     evaluatePair(p, pose(p.i, p.dofI, qq), p.wall ? wallPose : pose(p.k, p.dofK, qq),
                                  law, friction, damping, dt, parts, ep);
-                    qq[col] = q[col] - hstep;
-                    evaluatePair(p, pose(p.i, p.dofI, qq), p.wall ? wallPose : pose(p.k, p.dofK, qq),
-                                 law, friction, damping, dt, parts, em);
                     qq[col] = q[col];
                     for (int rb = 0; rb < 2; ++rb) {
                         if (dofs[rb] < 0) continue;
                         for (int t = 0; t < 3; ++t) {
-                            const double dQ = (ep.Q[3*rb + t] - em.Q[3*rb + t])/(2.0*hstep);
+                            const double dQ = (ep.Q[3*rb + t] - e0.Q[3*rb + t])/hstep;
                             // zeros kept: the pattern depends on the pairs only
                             trip.emplace_back(dofs[rb] + t, col, -h2*dQ);
                         }
