@@ -6,6 +6,31 @@
 
 namespace dda {
 
+StepDissipation contactStepDissipation(const ContactSettings& law, const ActiveModels& models,
+                                       double dt, double vt, double gTstart, double fTstart,
+                                       double gNstart, double fDstart, double gNend,
+                                       const ContactLawResult& end)
+{
+    StepDissipation e;
+    if (models.friction)
+        e.friction = 0.5*(fTstart + end.fT)*vt*dt - 0.5*law.kt*(end.gT*end.gT - gTstart*gTstart);
+    if (models.damping)
+    {
+        const double fDend = end.fN + law.kn*gNend;
+        e.damping = -(0.5*(fDstart + fDend)*(gNend - gNstart));
+    }
+    return e;
+}
+
+StepDissipation openedStepDissipation(const ContactSettings& law, const ActiveModels& models,
+                                      double gT, double fN, double gNstart, double dgN)
+{
+    StepDissipation e;
+    e.friction = 0.5*law.kt*gT*gT;
+    if (models.damping) e.damping = -(0.5*(fN + law.kn*gNstart)*dgN);
+    return e;
+}
+
 ContactPassResult updateContacts(const World& world, const ContactList& previous, double dt,
                                  BroadPhase& broadPhase, std::vector<CandidatePair>& pairs,
                                  ContactList& next)
@@ -16,34 +41,32 @@ ContactPassResult updateContacts(const World& world, const ContactList& previous
     const std::vector<Contact>& old = previous.contacts;
     std::size_t o = 0;  // merge cursor into old (both sorted by key)
 
-    // The part-steps in which a contact opens or closes (dt > 0, with damping): the damping
-    // force's work over them, counted as for a contact, with the real gaps (F_D = 0 on the
-    // open side). Left out, the damping budget is first order in dt (ExplicitIntegrator.cpp,
-    // 6b, does the same). The world holds x_{n+1} and v_{n+1/2}, so x_n = x_{n+1} - dt v
-    // (exact for the gap of discs: it does not depend on their rotation).
-    const bool countParts = dt > 0.0 && models.damping;
-    auto gapNow = [&](const Contact& c)
+    // The part-steps in which a contact opens or closes need the gap on the open side
+    // (openedStepDissipation, contactStepDissipation). The world holds x_{n+1} and v_{n+1/2},
+    // so x_n = x_{n+1} - dt v: exact for the gap of discs, which does not depend on their
+    // rotation. Only with damping (without it the gap's change does no work).
+    auto gapChange = [&](const Contact& c)
     {
+        if (!models.damping) return 0.0;
         const Disc& a = world.discs[c.i];
-        return c.wall ? discWallGeometry(a, world.walls[c.k]).gN
-                      : discDiscGeometry(a, world.discs[c.k]).gN;
+        const double gNow = c.wall ? discWallGeometry(a, world.walls[c.k]).gN
+                                   : discDiscGeometry(a, world.discs[c.k]).gN;
+        return gNow - c.gN;
     };
     auto gapBefore = [&](const CandidatePair& p)
     {
-        Disc a = world.discs[p.i];
-        if (!a.fixed) { a.x -= dt*a.vx; a.y -= dt*a.vy; }
-        if (p.wall) return discWallGeometry(a, world.walls[p.k]).gN;
-        Disc b = world.discs[p.k];
-        if (!b.fixed) { b.x -= dt*b.vx; b.y -= dt*b.vy; }
-        return discDiscGeometry(a, b).gN;
+        const Disc& a = world.discs[p.i];
+        const double xa = a.fixed ? a.x : a.x - dt*a.vx, ya = a.fixed ? a.y : a.y - dt*a.vy;
+        if (p.wall) return discWallGeometry(xa, ya, a.radius(), world.walls[p.k]).gN;
+        const Disc& b = world.discs[p.k];
+        const double xb = b.fixed ? b.x : b.x - dt*b.vx, yb = b.fixed ? b.y : b.y - dt*b.vy;
+        return discDiscGeometry(xb - xa, yb - ya, a.radius(), b.radius()).gN;
     };
-    // an old contact that is no longer one: its spring energy to friction, its damping work
-    // over the step in which it opened
     auto opened = [&](const Contact& c)
     {
-        result.frictionDissipation += 0.5*law.kt*c.gT*c.gT;
-        if (countParts)
-            result.dampingDissipation -= 0.5*(c.fN + law.kn*c.gN)*(gapNow(c) - c.gN);
+        const StepDissipation e = openedStepDissipation(law, models, c.gT, c.fN, c.gN, gapChange(c));
+        result.frictionDissipation += e.friction;
+        result.dampingDissipation += e.damping;
     };
 
     // 1. candidates
@@ -83,23 +106,14 @@ ContactPassResult updateContacts(const World& world, const ContactList& previous
         const ContactLawResult r = evaluatePenaltyCoulomb(law, models, g.gN, gTold, vt*dt, vn, mEff);
         if (dt > 0.0)
         {
-            // Work-consistent budget: the contact forces do the work of the average of their
-            // start- and end-of-step values over the step's relative displacement (which is
-            // the work velocity Verlet does); what the springs do not store is dissipated.
-            if (models.friction)
-            {
-                const double fTold = before ? before->fT : 0.0;
-                result.frictionDissipation += 0.5*(fTold + r.fT)*vt*dt
-                                            - 0.5*law.kt*(r.gT*r.gT - gTold*gTold);
-            }
-            if (models.damping)
-            {
-                // a contact that closed in this step: from its gap at x_n (> 0) on
-                const double gNold = before ? before->gN : std::max(0.0, gapBefore(p));
-                const double fDold = before ? before->fN + law.kn*before->gN : 0.0;
-                const double fDnew = r.fN + law.kn*g.gN;
-                result.dampingDissipation -= 0.5*(fDold + fDnew)*(g.gN - gNold);
-            }
+            // a contact that closed in this step: from its gap at x_n (> 0) on
+            const double gNstart = before ? before->gN
+                                 : models.damping ? std::max(0.0, gapBefore(p)) : 0.0;
+            const StepDissipation e = contactStepDissipation(
+                law, models, dt, vt, gTold, before ? before->fT : 0.0, gNstart,
+                before ? before->fN + law.kn*before->gN : 0.0, g.gN, r);
+            result.frictionDissipation += e.friction;
+            result.dampingDissipation += e.damping;
         }
 
         // 5. the new contact

@@ -172,14 +172,12 @@ LandformThreshold::LandformThreshold(const LandformThresholdSettings& settings,
 
 double LandformThreshold::theta(double uStar) const
 {
-    const LandformThresholdSettings& s = settings_;
-    return s.fluid.rho*uStar*uStar/((s.rhoS - s.fluid.rho)*s.g*geometry_.d);
+    return shieldsNumber(uStar, geometry_.d, settings_.rhoS, settings_.g, settings_.fluid);
 }
 
 double LandformThreshold::uStarOfTheta(double th) const
 {
-    const LandformThresholdSettings& s = settings_;
-    return std::sqrt(th*(s.rhoS - s.fluid.rho)*s.g*geometry_.d/s.fluid.rho);
+    return uStarOfShieldsNumber(th, geometry_.d, settings_.rhoS, settings_.g, settings_.fluid);
 }
 
 double LandformThreshold::wallShearFactor(double x) const

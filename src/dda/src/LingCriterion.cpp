@@ -53,6 +53,16 @@ bool parseThresholdLimit(const std::string& word, ThresholdLimit& limit)
     return false;
 }
 
+double shieldsNumber(double uStar, double d, double rhoS, double g, const Fluid& fluid)
+{
+    return fluid.rho*uStar*uStar/((rhoS - fluid.rho)*g*d);
+}
+
+double uStarOfShieldsNumber(double theta, double d, double rhoS, double g, const Fluid& fluid)
+{
+    return std::sqrt(theta*(rhoS - fluid.rho)*g*d/fluid.rho);
+}
+
 double submergedWeight(ParticleShape shape, double d, double rhoS, double g, const Fluid& fluid)
 {
     // physics.md, Notation: W = (rho_s - rho_f) g V

@@ -18,6 +18,8 @@
 
 #include "dda/BroadPhase.hpp"
 #include "dda/Contact.hpp"
+#include "dda/ContactLaw.hpp"
+#include "dda/PenaltyCoulombContact.hpp"
 #include "dda/World.hpp"
 
 #include <vector>
@@ -34,6 +36,33 @@ struct ContactPassResult
     double dampingDissipation  = 0.0;
     double largestOverlapRatio = 0.0;  //!< max -g_N/min(d_i, d_k) [-]
 };
+
+//! The energy the contact law dissipates over one step of dt > 0 [J], split by mechanism.
+struct StepDissipation
+{
+    double friction = 0.0;
+    double damping = 0.0;
+};
+
+//! Work-consistent budget terms of one contact over a step dt > 0, shared by the disc pass
+//! (ContactPass.cpp) and the polygon pass (PolygonScene.cpp): the forces do the work of the
+//! average of their start- and end-of-step values over the step's relative displacement
+//! (the work velocity Verlet does), and what the springs do not store is dissipated:
+//!     friction  0.5 (f_T,start + f_T,end) v_t dt - kt/2 (g_T,end^2 - g_T,start^2)
+//!     damping  -0.5 (f_D,start + f_D,end) (g_N,end - g_N,start),  f_D = f_N + kn g_N
+//! A contact that closed in the step has zero start forces and springs, and gNstart its gap
+//! at the step's start (>= 0): the part-step before it closed is counted too.
+StepDissipation contactStepDissipation(const ContactSettings& law, const ActiveModels& models,
+                                       double dt, double vt, double gTstart, double fTstart,
+                                       double gNstart, double fDstart, double gNend,
+                                       const ContactLawResult& end);
+
+//! A contact that opened in the step (g_N,start < 0 <= g_N,start + dgN): its tangential
+//! spring's energy kt/2 g_T^2 goes to friction (the Coulomb cap takes g_T to 0 with f_N as
+//! the pair separates), and with damping its damping force's work over the gap's change dgN,
+//! with f_D = 0 at the open end. Left out, the damping budget is first order in dt.
+StepDissipation openedStepDissipation(const ContactSettings& law, const ActiveModels& models,
+                                      double gT, double fN, double gNstart, double dgN);
 
 //! See the file comment. dt = 0 evaluates without history increment or dissipation.
 //! next may not alias previous.

@@ -55,6 +55,11 @@ struct CriticalShear
     bool atRegimeSwitch;
 };
 
+//! Shields number theta = rho_f u*^2/((rho_s - rho_f) g d) of the friction velocity u* [m/s].
+double shieldsNumber(double uStar, double d, double rhoS, double g, const Fluid& fluid);
+//! The friction velocity [m/s] of the Shields number theta (the inverse of shieldsNumber).
+double uStarOfShieldsNumber(double theta, double d, double rhoS, double g, const Fluid& fluid);
+
 //! Submerged weight W = (rho_s - rho_f) g V(shape, d) [N] (sphere) or [N/m] (cylinder).
 double submergedWeight(ParticleShape shape, double d, double rhoS, double g, const Fluid& fluid);
 

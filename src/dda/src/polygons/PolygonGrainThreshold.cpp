@@ -179,14 +179,12 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
 
 double PolygonGrainThreshold::theta(double uStar) const
 {
-    const SingleGrainSettings& s = settings_;
-    return s.fluid.rho*uStar*uStar/((s.rhoS - s.fluid.rho)*s.g*d_);
+    return shieldsNumber(uStar, d_, settings_.rhoS, settings_.g, settings_.fluid);
 }
 
 double PolygonGrainThreshold::uStarOfTheta(double th) const
 {
-    const SingleGrainSettings& s = settings_;
-    return std::sqrt(th*(s.rhoS - s.fluid.rho)*s.g*d_/s.fluid.rho);
+    return uStarOfShieldsNumber(th, d_, settings_.rhoS, settings_.g, settings_.fluid);
 }
 
 double PolygonGrainThreshold::tippingTheta() const

@@ -136,21 +136,23 @@ PolygonContactPassResult updatePolygonContacts(const PolygonScene& scene,
         }
         return Point2{vk.x - vi.x, vk.y - vi.y};
     };
-    // The part-steps in which a contact point opens or closes (dt > 0, with damping): the
-    // damping force's work over them, counted as for a contact (F_D = 0 on the open side),
-    // the gap on the open side from the gap on the other and the normal speed at v_{n+1/2}
-    // (the scene holds x_{n+1}, v_{n+1/2}; the gap's change over the step is vn dt to
-    // O(dt^2)). Left out, the damping budget is first order in dt (as ContactPass.cpp).
+    // The part-steps in which a contact point opens or closes (openedStepDissipation,
+    // contactStepDissipation in ContactPass.hpp) need the gap on the open side: from the gap
+    // on the other and the normal speed at v_{n+1/2} (the scene holds x_{n+1}, v_{n+1/2}; the
+    // gap's change over the step is vn dt to O(dt^2)). Only with damping.
     const bool countParts = dt > 0.0 && models.damping;
-    // an old contact point that is no longer one: its spring energy to friction, its damping
-    // work over the step in which it opened (the gap rises from g_N,n to >= 0)
+    // an old contact point that is no longer one (the gap rises from g_N,n to >= 0)
     auto opened = [&](const PolygonContact& c)
     {
-        result.frictionDissipation += 0.5*law.kt*c.gT*c.gT;
-        if (!countParts) return;
-        const Point2 dv = relativeVelocity(c.i, c.kind, c.k, c.px, c.py);
-        const double dg = std::max((dv.x*c.nx + dv.y*c.ny)*dt, -c.gN);
-        result.dampingDissipation -= 0.5*(c.fN + law.kn*c.gN)*dg;
+        double dg = 0.0;
+        if (countParts)
+        {
+            const Point2 dv = relativeVelocity(c.i, c.kind, c.k, c.px, c.py);
+            dg = std::max((dv.x*c.nx + dv.y*c.ny)*dt, -c.gN);
+        }
+        const StepDissipation e = openedStepDissipation(law, models, c.gT, c.fN, c.gN, dg);
+        result.frictionDissipation += e.friction;
+        result.dampingDissipation += e.damping;
     };
 
     // one contact point of a manifold: history, law, energy, new record
@@ -192,20 +194,13 @@ PolygonContactPassResult updatePolygonContacts(const PolygonScene& scene,
         const ContactLawResult r = evaluatePenaltyCoulomb(law, models, mp.gN, gTold, vt*dt, vn, mEff);
         if (dt > 0.0)
         {
-            if (models.friction)
-            {
-                const double fTold = before ? before->fT : 0.0;
-                result.frictionDissipation += 0.5*(fTold + r.fT)*vt*dt
-                                            - 0.5*law.kt*(r.gT*r.gT - gTold*gTold);
-            }
-            if (models.damping)
-            {
-                // a point that closed in this step: from its gap at x_n (> 0) on
-                const double gNold = before ? before->gN : std::max(0.0, mp.gN - vn*dt);
-                const double fDold = before ? before->fN + law.kn*before->gN : 0.0;
-                const double fDnew = r.fN + law.kn*mp.gN;
-                result.dampingDissipation -= 0.5*(fDold + fDnew)*(mp.gN - gNold);
-            }
+            // a point that closed in this step: from its gap at x_n (> 0) on
+            const double gNstart = before ? before->gN : std::max(0.0, mp.gN - vn*dt);
+            const StepDissipation e = contactStepDissipation(
+                law, models, dt, vt, gTold, before ? before->fT : 0.0, gNstart,
+                before ? before->fN + law.kn*before->gN : 0.0, mp.gN, r);
+            result.frictionDissipation += e.friction;
+            result.dampingDissipation += e.damping;
         }
         c.gT = r.gT;
         c.gN = mp.gN; c.nx = nx; c.ny = ny; c.px = px; c.py = py;

@@ -179,44 +179,58 @@ TEST(PolygonEnergy, EnergyConsistentConservesEnergyToNewtonToleranceInFrictionle
 
 namespace {
 
-// A disc bouncing on a wall (onDisc false) or on a fixed disc, damped, in a polygon scene (so
-// its contacts go through ContactPass.cpp, not the disc integrator's own pass), at
-// dt = t_c/steps for 4 t_c: |budget total - E_0|/E_0. The start gap is not a multiple of the
-// step's travel, so the contact closes and opens inside a step.
-double polygonSceneBounceBudgetError(bool onDisc, double stepsPerContact)
+// A damped bounce (zeta 0.2, no gravity), at dt = t_c/stepsPerContact for 4 t_c; the start
+// gap (1.23e-5 m) is not a multiple of the step's travel, so the contacts close and open
+// inside a step. Returns |budget total - E_0|/E_0 at the end.
+double bounceBudgetError(dda::PolygonScene scene, double contactTime, double stepsPerContact)
 {
-    dda::SceneSettings s;
-    s.contact = {1e5, 0.0, 0.0, 0.2};
-    s.gx = 0.0;
-    s.gy = 0.0;
-    auto disc = [](double x, double y, double vy, bool fixed) {
-        dda::Disc d;
-        d.x = x; d.y = y; d.d = 0.01; d.rho = 2650; d.vy = vy; d.fixed = fixed;
-        return d;
-    };
-    std::vector<dda::Disc> discs;
-    std::vector<dda::Wall> walls;
-    if (onDisc)
-    {
-        discs = {disc(0, 0, 0, true), disc(0, 0.0100123, -1, false)};
-    }
-    else
-    {
-        discs = {disc(0, 0.0050123, -1, false)};
-        dda::Wall w;
-        w.x0 = -1; w.y0 = 0; w.x1 = 1; w.y1 = 0;
-        walls = {w};
-    }
-    dda::PolygonScene scene(s, discs, walls, {});
     dda::PolygonExplicitIntegrator verlet(dda::ExplicitSettings{1.0});
-    const double m = scene.world.discs.back().mass;
-    const double contactTime = M_PI*std::sqrt(m/s.contact.kn);
     const double dt = contactTime/stepsPerContact;
     const double e0 = scene.energy().total();
-    for (long n = 0; n < long(4.0*stepsPerContact); ++n) verlet.step(scene, dt);
-    EXPECT_TRUE(scene.world.contacts.empty());
+    run(scene, verlet, dt, long(4.0*stepsPerContact));
+    EXPECT_TRUE(scene.world.contacts.empty() && scene.contacts.contacts.empty());
     EXPECT_GT(scene.energy().dissipatedDamping, 0.3*e0);
     return std::abs(scene.energy().total() - e0)/e0;
+}
+
+// 8x smaller dt: >= 20x smaller error (64x for exactly second order; the phase of opening and
+// closing within a step scatters it), first order would give 8x
+void expectSecondOrder(const char* what, double coarse, double fine)
+{
+    std::printf("    %s: budget error %.2e at t_c/200, %.2e at t_c/1600\n", what, coarse, fine);
+    EXPECT_LT(coarse, 1e-4) << what;
+    EXPECT_LT(fine, 2e-6) << what;
+    EXPECT_GT(coarse/fine, 20.0) << what;
+}
+
+// A disc (d 0.01 m) falling at 1 m/s onto a wall (onDisc false) or a fixed disc, in a polygon
+// scene: its contacts go through ContactPass.cpp, not the disc integrator's own pass.
+double discBounceBudgetError(bool onDisc, double stepsPerContact)
+{
+    auto disc = [](double y, double vy, bool fixed) {
+        dda::Disc d;
+        d.y = y; d.d = 0.01; d.rho = 2650; d.vy = vy; d.fixed = fixed;
+        return d;
+    };
+    dda::SceneSettings s = settings(1e5, 0.0, 0.0, 0.2);
+    s.shape = dda::ParticleShape::sphere;
+    dda::PolygonScene scene = onDisc
+        ? dda::PolygonScene(s, {disc(0, 0, true), disc(0.0100123, -1, false)}, {}, {})
+        : dda::PolygonScene(s, {disc(0.0050123, -1, false)}, {wall(-1, 0, 1, 0)}, {});
+    const double m = scene.world.discs.back().mass;
+    return bounceBudgetError(scene, pi*std::sqrt(m/s.contact.kn), stepsPerContact);
+}
+
+// A square (side 0.01 m) falling flat onto a floor at 1 m/s: both corner points close and
+// open inside a step; t_c = pi sqrt(m/(2 kn)) (two corner springs).
+double squareBounceBudgetError(double stepsPerContact)
+{
+    dda::SceneSettings s = settings(1e5, 0.0, 0.0, 0.2);
+    dda::PolygonBody block = dda::rectanglePolygon(side, side, 0.0, 0.5*side + 1.23e-5, 2650, false);
+    block.vy = -1.0;
+    dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+    const double m = scene.polygons[0].mass;
+    return bounceBudgetError(scene, pi*std::sqrt(m/(2.0*s.contact.kn)), stepsPerContact);
 }
 
 } // namespace
@@ -228,51 +242,14 @@ TEST(PolygonSceneDiscContacts, DampingBudgetIsSecondOrderInDeltaT)
     // 3.9e-5 at t_c/200 and 4.5e-7 at t_c/1600 (both cases); without the part-steps 5.9e-3
     // and 3.6e-4
     for (bool onDisc : {false, true})
-    {
-        const double coarse = polygonSceneBounceBudgetError(onDisc, 200.0);
-        const double fine = polygonSceneBounceBudgetError(onDisc, 1600.0);
-        std::printf("    %s: budget error %.2e at t_c/200, %.2e at t_c/1600\n",
-                    onDisc ? "disc" : "wall", coarse, fine);
-        EXPECT_LT(coarse, 1e-4) << (onDisc ? "disc" : "wall");
-        EXPECT_LT(fine, 2e-6) << (onDisc ? "disc" : "wall");
-        // 8x smaller dt: >= 20x smaller error (64x for exactly second order), first order 8x
-        EXPECT_GT(coarse/fine, 20.0) << (onDisc ? "disc" : "wall");
-    }
+        expectSecondOrder(onDisc ? "disc" : "wall", discBounceBudgetError(onDisc, 200.0),
+                          discBounceBudgetError(onDisc, 1600.0));
 }
-
-namespace {
-
-// A square (side 0.01 m) falling flat onto a floor at 1 m/s, damped (zeta 0.2), no gravity:
-// both corner points close and open inside a step; |budget total - E_0|/E_0 after 4 t_c at
-// dt = t_c/steps, t_c = pi sqrt(m/(2 kn)) (two corner springs).
-double squareBounceBudgetError(double stepsPerContact)
-{
-    dda::SceneSettings s = settings(1e5, 0.0, 0.0, 0.2);
-    dda::PolygonBody block = dda::rectanglePolygon(side, side, 0.0, 0.5*side + 1.23e-5, 2650, false);
-    block.vy = -1.0;
-    dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
-    dda::PolygonExplicitIntegrator verlet(dda::ExplicitSettings{1.0});
-    const double m = scene.polygons[0].mass;
-    const double contactTime = pi*std::sqrt(m/(2.0*s.contact.kn));
-    const double dt = contactTime/stepsPerContact;
-    const double e0 = scene.energy().total();
-    for (long n = 0; n < long(4.0*stepsPerContact); ++n) verlet.step(scene, dt);
-    EXPECT_TRUE(scene.contacts.contacts.empty());
-    EXPECT_GT(scene.energy().dissipatedDamping, 0.3*e0);
-    return std::abs(scene.energy().total() - e0)/e0;
-}
-
-} // namespace
 
 TEST(PolygonContacts, DampingBudgetIsSecondOrderInDeltaT)
 {
     // PolygonScene.cpp counts the damping work of the part-steps in which a contact point
     // closes or opens: the budget closes to O(dt^2). Measured 4.7e-5 at t_c/200 and 8.8e-7
     // at t_c/1600; without the part-steps 7.5e-3 and 6.7e-4
-    const double coarse = squareBounceBudgetError(200.0);
-    const double fine = squareBounceBudgetError(1600.0);
-    std::printf("    square: budget error %.2e at t_c/200, %.2e at t_c/1600\n", coarse, fine);
-    EXPECT_LT(coarse, 1e-4);
-    EXPECT_LT(fine, 2e-6);
-    EXPECT_GT(coarse/fine, 20.0);
+    expectSecondOrder("square", squareBounceBudgetError(200.0), squareBounceBudgetError(1600.0));
 }
