@@ -87,6 +87,8 @@ Usage
 
 int main(int argc, char *argv[])
 {
+    #include "checkDecomposed.H"
+
     argList::addNote
     (
         "Transient incompressible flow over a sediment bed (PISO), coupled to"
