@@ -145,6 +145,8 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
                 << " found " << n << exit(FatalIOError);
         }
     }
+    checkBedPatches(mesh, bed, props);
+
     getPositiveOrDefault
     (
         dict, "stepsPerContact", 20,
@@ -320,6 +322,106 @@ void Foam::ddaFoam::bedCoupling::readSettings(const dictionary& props)
         FatalIOErrorInFunction(dict)
             << "Entry 'maxSubsteps' must be >= 1, found " << maxSubsteps_
             << exit(FatalIOError);
+    }
+}
+
+
+void Foam::ddaFoam::bedCoupling::checkBedPatches
+(
+    const fvMesh& mesh,
+    const labelList& bed,
+    const dictionary& props
+)
+{
+    const dictionary& dict = props.subDict("coupling");
+
+    // The bed normal as readSettings takes it: bedNormal, else -gravity
+    vector2D n2 = -readGravity(props);
+    if (dict.found("bedNormal", keyType::LITERAL))
+    {
+        n2 = dict.get<vector2D>("bedNormal", keyType::LITERAL);
+    }
+    if (!(mag(n2) > 0)) return;         // validate's own message
+    n2 /= mag(n2);
+    const vector n(n2.x(), n2.y(), 0);
+    const vector t(n2.y(), -n2.x(), 0);
+
+    // The discs the run starts from (discScene reports a missing or bad
+    // file itself, right after)
+    std::vector<dda::Disc> discs;
+    {
+        fileName file = mesh.time().globalPath()/mesh.time().timeName()/"discs.csv";
+        if (!isFile(file))
+        {
+            file = props.subDict("discs").getOrDefault<fileName>("file", "");
+            file.expand();
+            if (!file.isAbsolute()) file = mesh.time().globalPath()/file;
+        }
+        try
+        {
+            if (isFile(file)) discs = dda::readDiscsCsv(file, dda::DiscDefaults());
+        }
+        catch (const dda::Error&)
+        {}
+    }
+
+    const pointField& points = mesh.points();
+    for (const label patchi : bed)
+    {
+        const polyPatch& pp = mesh.boundaryMesh()[patchi];
+
+        // Boundary face normals point out of the fluid: on a bed, into the
+        // grains, i.e. against bedNormal; on a lid along it
+        const scalar area = gSum(pp.magFaceAreas());
+        if (!(area > 0))
+        {
+            FatalIOErrorInFunction(entryStream(dict, "bedPatches"))
+                << "Entry 'bedPatches': patch '" << pp.name() << "' has no"
+                << " faces" << exit(FatalIOError);
+        }
+        const vector meanNormal = gSum(pp.faceAreas())/area;
+        if (!((meanNormal & n) < 0))
+        {
+            FatalIOErrorInFunction(entryStream(dict, "bedPatches"))
+                << "Entry 'bedPatches': patch '" << pp.name() << "' looks"
+                << " away from the grains: the mean outward normal of its"
+                << " faces " << meanNormal << " does not point against the"
+                << " bed normal " << n << " (a bed's faces point out of the"
+                << " fluid, into the bed; a lid's along the bed normal). Is '"
+                << pp.name() << "' the lid?" << exit(FatalIOError);
+        }
+        if (discs.empty()) continue;
+
+        // Its extent along the bed and its top along the normal
+        scalar sLo = GREAT, sHi = -GREAT, top = -GREAT;
+        for (const label pointi : pp.meshPoints())
+        {
+            sLo = min(sLo, points[pointi] & t);
+            sHi = max(sHi, points[pointi] & t);
+            top = max(top, points[pointi] & n);
+        }
+        reduce(sLo, minOp<scalar>());
+        reduce(sHi, maxOp<scalar>());
+        reduce(top, maxOp<scalar>());
+        bool grainUnder = false;
+        for (const dda::Disc& d : discs)
+        {
+            const scalar s = d.x*t.x() + d.y*t.y();
+            const scalar h = d.x*n.x() + d.y*n.y();
+            const scalar r = 0.5*d.d;
+            grainUnder = grainUnder
+             || (s + r > sLo && s - r < sHi && h - r < top);
+        }
+        if (!grainUnder)
+        {
+            FatalIOErrorInFunction(entryStream(dict, "bedPatches"))
+                << "Entry 'bedPatches': patch '" << pp.name() << "' has no"
+                << " grain under it: it spans " << sLo << " to " << sHi
+                << " m along the bed (tangent " << t << "), up to " << top
+                << " m along the bed normal " << n << ", and none of the "
+                << label(discs.size()) << " discs reaches into that"
+                << exit(FatalIOError);
+        }
     }
 }
 

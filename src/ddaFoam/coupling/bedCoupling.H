@@ -153,6 +153,17 @@ private:
         //  written; returns the DDA step the explicit integrator must
         //  accept (deltaT/N for 'substeps N', 0 for auto)
         static scalar validate(const fvMesh& mesh, const scalar nuFlow);
+        //- Every bed patch faces the grains (its faces' mean outward
+        //  normal against bedNormal: a lid's is along it) and has a disc
+        //  of the start state under it; FatalIOError on entry bedPatches
+        //  otherwise (called by validate, before the scene writes)
+        static void checkBedPatches
+        (
+            const fvMesh& mesh,
+            const labelList& bed,
+            const dictionary& props
+        );
+
         void collectFaces();
         label substeps(scalar deltaT) const;
         void map();
