@@ -726,7 +726,7 @@ void Foam::ddaFoam::bedCoupling::write()
 
 void Foam::ddaFoam::bedCoupling::summary() const
 {
-    if (anyFree_) scene_.summary();
+    if (anyFree_) scene_.summary("ddaPisoFoam", "flow, coupling and output");
     const label n = max(nSteps_ - 1, label(1));
     const scalar coupling = sumShear_ + sumMap_ + sumDda_ + sumMesh_;
     Info<< nl << "ddaPisoFoam: mean wall-clock per fluid step over "

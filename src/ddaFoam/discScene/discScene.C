@@ -5,6 +5,7 @@
 #include "discScene.H"
 #include "ddaDictionaries.H"
 #include "ddaSceneDictionaries.H"
+#include "ddaFormat.H"
 #include "OSspecific.H"
 #include "vector2D.H"
 
@@ -23,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
@@ -492,7 +494,8 @@ Foam::ddaFoam::discScene::discScene
     energyScale_(0),
     largestOverlap_(0),
     stepsThisRun_(0),
-    newtonIterations_(0)
+    newtonIterations_(0),
+    stepCpu_(0)
 {
     read();
     if (checkedStep < 0) checkStableStep(runTime_.deltaTValue());
@@ -579,12 +582,15 @@ Foam::ddaFoam::discScene::discScene
 
 void Foam::ddaFoam::discScene::step(scalar dt)
 {
+    const std::clock_t c0 = std::clock();
     writeEnergyRow(stepOnce(dt));
+    stepCpu_ += scalar(std::clock() - c0)/CLOCKS_PER_SEC;
 }
 
 
 void Foam::ddaFoam::discScene::advance(scalar dt, label nSub)
 {
+    const std::clock_t c0 = std::clock();
     const scalar h = dt/max(nSub, label(1));
     dda::StepReport total;
     for (label k = 0; k < max(nSub, label(1)); ++k)
@@ -594,6 +600,7 @@ void Foam::ddaFoam::discScene::advance(scalar dt, label nSub)
         total.residual = max(total.residual, r.residual);
     }
     writeEnergyRow(total);
+    stepCpu_ += scalar(std::clock() - c0)/CLOCKS_PER_SEC;
 }
 
 
@@ -675,7 +682,11 @@ void Foam::ddaFoam::discScene::write()
 }
 
 
-void Foam::ddaFoam::discScene::summary() const
+void Foam::ddaFoam::discScene::summary
+(
+    const word& solver,
+    const std::string& rest
+) const
 {
     const scalar cpu = const_cast<cpuTime&>(cpu_).elapsedCpuTime();
     label nFree = 0;
@@ -690,13 +701,13 @@ void Foam::ddaFoam::discScene::summary() const
     }
     const scalar drift = energy().total() - startTotal_;
     const scalar scale = max(energyScale_, VSMALL);
-    // body-steps: free discs and free polygons
+    // body-steps: free discs and free polygons, over the steps' CPU only
     const scalar rate =
-        cpu > 0 ? (nFree + nFreePolygons)*stepsThisRun_/cpu : 0;
+        stepCpu_ > 0 ? (nFree + nFreePolygons)*stepsThisRun_/stepCpu_ : 0;
     const scalar newtonPerStep =
         stepsThisRun_ > 0 ? scalar(newtonIterations_)/stepsThisRun_ : 0;
 
-    Info<< nl << "ddaSolver: " << integrator_->name() << ", " << stepsThisRun_
+    Info<< nl << solver << ": " << integrator_->name() << ", " << stepsThisRun_
         << " steps of " << nFree << " free discs";
     if (polygonScene_)
     {
@@ -707,18 +718,26 @@ void Foam::ddaFoam::discScene::summary() const
         << " of the largest kinetic+elastic energy " << scale << " J)" << nl
         << "    largest overlap " << largestOverlap_ << " d" << nl
         << "    Newton iterations per step " << newtonPerStep << nl
-        << "    CPU " << cpu << " s, " << rate
-        << (polygonScene_ ? " body-steps/s (discs and polygons)" : " disc-steps/s") << nl
+        << "    CPU "
+        << format
+           (
+               "%.4g s: %s %.4g s (%.4g %s over them), %s %.4g s",
+               cpu, polygonScene_ ? "bodies" : "discs", stepCpu_, rate,
+               polygonScene_ ? "body-steps/s" : "disc-steps/s", rest.c_str(),
+               max(cpu - stepCpu_, scalar(0))
+           ).c_str() << nl
         << "    libccd calls " << dda::poly::libccdCalls() << endl;
 
     if (!Pstream::master()) return;
     OFstream os(outDir_/"summary.dat");
     os.precision(10);
     os  << "# integrator steps freeDiscs energyDrift relativeEnergyDrift"
-        << " largestOverlap newtonPerStep cpu_s discStepsPerSecond\n"
+        << " largestOverlap newtonPerStep cpu_s discStepsPerSecond"
+        << " discCpu_s\n"
         << integrator_->name() << ' ' << stepsThisRun_ << ' ' << nFree << ' '
         << drift << ' ' << drift/scale << ' ' << largestOverlap_ << ' '
-        << newtonPerStep << ' ' << cpu << ' ' << rate << '\n';
+        << newtonPerStep << ' ' << cpu << ' ' << rate << ' ' << stepCpu_
+        << '\n';
 }
 
 

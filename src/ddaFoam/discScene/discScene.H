@@ -49,7 +49,14 @@ Description
         <time>/contacts.csv     contact list with tangential history
         <time>/ddaState.csv     time, step count and the energy accumulators
         VTK/discs_<time>.vtk and VTK/discs.vtk.series
-    and every step a row of postProcessing/dda/<startTime>/energy.dat.
+    and every step a row of postProcessing/dda/<startTime>/energy.dat; at
+    the end postProcessing/dda/<startTime>/summary.dat, a '#' line naming
+    the columns and one row:
+        integrator steps freeDiscs energyDrift relativeEnergyDrift
+        largestOverlap newtonPerStep cpu_s discStepsPerSecond discCpu_s
+    cpu_s the run's CPU seconds since the scene was built, discCpu_s those
+    of the DDA steps alone (step, advance), discStepsPerSecond over
+    discCpu_s (in ddaPisoFoam the flow is the rest of cpu_s).
 
     Everything is read and checked in the constructor, before any output.
     A step that fails (Newton does not converge, explicit step above the
@@ -117,6 +124,10 @@ class discScene
         label stepsThisRun_;
         label newtonIterations_;
         cpuTime cpu_;
+
+        //- CPU seconds inside step() and advance(): the discs' own time,
+        //  apart from a flow solver's
+        scalar stepCpu_;
 
         fileName outDir_;
         std::unique_ptr<dda::EnergyLog> energyLog_;
@@ -197,10 +208,16 @@ public:
     //- Writes the state at the current time (call at write times)
     void write();
 
-    //- The error-against-run-time line: energy drift, largest overlap, CPU
-    //  seconds and disc-steps per second; also written to
+    //- The error-against-run-time lines, headed "<solver>:": energy
+    //  drift, largest overlap, the CPU seconds split into the discs' steps
+    //  and the rest (named 'rest': set-up and output, or the flow), and
+    //  disc-steps per second of the discs' CPU; also written to
     //  postProcessing/dda/<startTime>/summary.dat
-    void summary() const;
+    void summary
+    (
+        const word& solver = "ddaSolver",
+        const std::string& rest = "set-up and output"
+    ) const;
 };
 
 } // End namespace ddaFoam
