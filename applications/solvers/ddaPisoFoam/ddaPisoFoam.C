@@ -82,6 +82,8 @@ Usage
 #include "pisoControl.H"
 #include "fvOptions.H"
 #include "bedCoupling.H"
+#include "progressLine.H"
+#include "ddaFormat.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -106,6 +108,14 @@ int main(int argc, char *argv[])
 
     turbulence->validate();
 
+    // A line every few seconds of wall clock (progressLine.H), and the
+    // last; made before the coupling, so that a bad
+    // DDAFOAM_PROGRESS_INTERVAL stops the run before anything is written
+    ddaFoam::progressLine progress
+    (
+        "time", runTime.startTime().value(), runTime.endTime().value(), "s"
+    );
+
     // The coupling, or nothing (pisoFoam)
     autoPtr<ddaFoam::bedCoupling> coupling
     (
@@ -116,10 +126,39 @@ int main(int argc, char *argv[])
         )
     );
 
+    // The progress line's details: the fluid steps, the DDA sub-steps of
+    // the last one and the disc-steps per second of wall clock (flow
+    // included) since the last line
+    label fluidSteps = 0, ddaStepsAtLine = 0;
+    const auto progressUpdate = [&](const bool force)
+    {
+        if (!force && !progress.due()) return;
+        std::string details = ddaFoam::format("fluid step %d", int(fluidSteps));
+        if (coupling.valid())
+        {
+            label nFree = 0;
+            for (const dda::Disc& d : coupling->scene().world().discs)
+            {
+                nFree += d.fixed ? 0 : 1;
+            }
+            const label steps = coupling->scene().stepsThisRun();
+            const scalar dt = progress.sinceLastLine();
+            details += ddaFoam::format
+            (
+                ", %d sub-steps, %.4g disc-steps/s",
+                int(coupling->lastSubsteps()),
+                dt > 0 ? nFree*(steps - ddaStepsAtLine)/dt : 0.0
+            );
+            ddaStepsAtLine = steps;
+        }
+        progress.update(runTime.value(), details, true);
+    };
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.loop())
     {
+        ++fluidSteps;
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         #include "CourantNo.H"
@@ -163,7 +202,11 @@ int main(int argc, char *argv[])
         }
 
         runTime.printExecutionTime(Info);
+        const bool lastStep =
+            runTime.value() > runTime.endTime().value() - 0.5*runTime.deltaTValue();
+        if (!lastStep) progressUpdate(false);
     }
+    progressUpdate(true);
 
     if (coupling.valid())
     {

@@ -20,6 +20,8 @@ Usage
 #include "argList.H"
 #include "Time.H"
 #include "discScene.H"
+#include "progressLine.H"
+#include "ddaFormat.H"
 
 using namespace Foam;
 
@@ -36,7 +38,47 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "createTime.H"
 
+    // a line every few seconds of wall clock (progressLine.H), and the
+    // last; made first, so that a bad DDAFOAM_PROGRESS_INTERVAL stops the
+    // run before the scene writes anything
+    ddaFoam::progressLine progress
+    (
+        "time", runTime.startTime().value(), runTime.endTime().value(), "s"
+    );
+
     ddaFoam::discScene scene(runTime);
+
+    // free bodies: the rate's unit (polygons count as bodies)
+    label nFree = 0;
+    for (const dda::Disc& d : scene.world().discs) nFree += d.fixed ? 0 : 1;
+    if (scene.polygonScene())
+    {
+        for (const dda::PolygonBody& p : scene.polygonScene()->polygons)
+        {
+            nFree += p.fixed ? 0 : 1;
+        }
+    }
+    const char* rateUnit =
+        scene.polygonScene() ? "body-steps/s" : "disc-steps/s";
+
+    label stepsAtLine = 0;
+    const auto progressUpdate = [&](const bool force)
+    {
+        if (!force && !progress.due()) return;
+        const label steps = scene.stepsThisRun();
+        const scalar dt = progress.sinceLastLine();
+        progress.update
+        (
+            runTime.value(),
+            ddaFoam::format
+            (
+                "%.4g %s", dt > 0 ? nFree*(steps - stepsAtLine)/dt : 0.0,
+                rateUnit
+            ),
+            true
+        );
+        stepsAtLine = steps;
+    };
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -50,7 +92,11 @@ int main(int argc, char *argv[])
             Info<< "Time = " << runTime.timeName() << "  ("
                 << scene.world().diagnostics.steps << " steps)" << endl;
         }
+        const bool lastStep =
+            runTime.value() > runTime.endTime().value() - 0.5*runTime.deltaTValue();
+        if (!lastStep) progressUpdate(false);
     }
+    progressUpdate(true);
 
     scene.summary();
 

@@ -65,6 +65,7 @@ Usage
 #include "ddaSceneDictionaries.H"
 #include "ddaFormat.H"
 #include "postProcessingTable.H"
+#include "progressLine.H"
 #include "libccdFpeGuard.H"
 
 #include "dda/Error.hpp"
@@ -241,6 +242,8 @@ int main(int argc, char *argv[])
 
     std::vector<Row> rows;
     scalar cpuTotal = 0;
+    // one progress line per (shape, size), after its row (progressLine.H)
+    ddaFoam::progressLine progress("point", 0, shapes.size()*sizes.size());
     for (const namedShape& ns : shapes)
     {
         forAll(sizes, i)
@@ -285,6 +288,10 @@ int main(int argc, char *argv[])
                     dda::toString(r.search.mode), r.cpu
                 ).c_str();
             rows.push_back(r);
+            progress.update
+            (
+                rows.size(), format("shape %s, d %g m", ns.name.c_str(), r.d), true
+            );
         }
     }
     Info<< nl << "Total: " << cpuTotal << " CPU s" << nl << endl;

@@ -57,6 +57,8 @@ Usage
 #include "ddaDictionaries.H"
 #include "ddaSceneDictionaries.H"
 #include "landformDictionaries.H"
+#include "ddaFormat.H"
+#include "progressLine.H"
 
 #include "dda/ContactPass.hpp"
 #include "dda/DiscIo.hpp"
@@ -233,11 +235,41 @@ int main(int argc, char *argv[])
 
     clockTime clock;
     dda::SettleReport settled, atRest;
+    // a progress line every few seconds (progressLine.H) and at the end;
+    // the clock is read every 1000 steps only
+    ddaFoam::progressLine progress("step", 0, total);
+    const label nDiscs = label(heap.discs.size());
+    long stepsAtLine = 0;
+    const auto progressAt = [&](const long step, const char* phase)
+    {
+        if (step % 1000 != 0 && step != total) return;
+        if (step != total && !progress.due()) return;
+        const scalar dt = progress.sinceLastLine();
+        progress.update
+        (
+            step,
+            ddaFoam::format
+            (
+                "%s, %.4g disc-steps/s", phase,
+                dt > 0 ? nDiscs*(step - stepsAtLine)/dt : 0.0
+            ),
+            true
+        );
+        stepsAtLine = step;
+    };
     try
     {
-        settled = dda::settle(*world, *integrator, settle);
+        settled = dda::settle
+        (
+            *world, *integrator, settle,
+            [&](long n) { progressAt(n, "settling"); }
+        );
         dda::setContactDamping(*world, runDamping);
-        atRest = dda::settle(*world, *integrator, rest);
+        atRest = dda::settle
+        (
+            *world, *integrator, rest,
+            [&](long n) { progressAt(settle.steps + n, "rest window"); }
+        );
     }
     catch (const dda::Error& e)
     {

@@ -87,6 +87,8 @@ Usage
 #include "ddaDictionaries.H"
 #include "ddaSceneDictionaries.H"
 #include "landformDictionaries.H"
+#include "ddaFormat.H"
+#include "progressLine.H"
 
 #include "dda/Error.hpp"
 #include "dda/LandformThreshold.hpp"
@@ -301,7 +303,35 @@ int main(int argc, char *argv[])
             points.push_back(p);
         }
 
+    // Rows and progress lines in the sweep's order, whichever thread
+    // finishes first: a finished point waits for those before it
+    // (printed, under printMutex, by the thread that completes the run of
+    // finished points)
     std::mutex printMutex;
+    std::vector<char> finished(points.size(), 0);
+    std::size_t nPrinted = 0;
+    ddaFoam::progressLine progress("point", 0, points.size());
+    const auto printRow = [&](const Point& p)
+    {
+        if (p.error.empty())
+            std::printf("    alpha %5.1f d %-9.3g %6zu discs: theta %.4f [%.4f %.4f],"
+                        " flat %.4f, %d runs, %.1f s\n", p.alphaDeg, p.d, p.discs,
+                        p.search.theta, p.search.thetaLo, p.search.thetaHi,
+                        p.flat.theta, p.search.runs, p.cpu);
+        else
+            std::printf("    alpha %5.1f d %-9.3g failed: %s\n", p.alphaDeg, p.d,
+                        p.error.c_str());
+        std::printf
+        (
+            "%s\n",
+            progress.line
+            (
+                double(nPrinted + 1),
+                ddaFoam::format("alpha %g deg, d %g m", p.alphaDeg, p.d)
+            ).c_str()
+        );
+        std::fflush(stdout);
+    };
     std::atomic<std::size_t> next(0);
     const auto work = [&]()
     {
@@ -336,15 +366,12 @@ int main(int argc, char *argv[])
             }
             p.cpu = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             std::lock_guard<std::mutex> lock(printMutex);
-            if (p.error.empty())
-                std::printf("    alpha %5.1f d %-9.3g %6zu discs: theta %.4f [%.4f %.4f],"
-                            " flat %.4f, %d runs, %.1f s\n", p.alphaDeg, p.d, p.discs,
-                            p.search.theta, p.search.thetaLo, p.search.thetaHi,
-                            p.flat.theta, p.search.runs, p.cpu);
-            else
-                std::printf("    alpha %5.1f d %-9.3g failed: %s\n", p.alphaDeg, p.d,
-                            p.error.c_str());
-            std::fflush(stdout);
+            finished[k] = 1;
+            while (nPrinted < points.size() && finished[nPrinted])
+            {
+                printRow(points[nPrinted]);
+                ++nPrinted;
+            }
         }
     };
     {

@@ -87,6 +87,7 @@ Usage
 #include "ddaFormat.H"
 #include "landformDictionaries.H"
 #include "postProcessingTable.H"
+#include "progressLine.H"
 
 #include "dda/Error.hpp"
 #include "dda/LingCriterion.hpp"
@@ -284,6 +285,8 @@ int main(int argc, char *argv[])
     std::vector<Row> rows;
     scalar cpuTotal = 0;
     label runsTotal = 0;
+    // one progress line per size, after its row (progressLine.H)
+    ddaFoam::progressLine progress("point", 0, sizes.size());
     forAll(sizes, i)
     {
         const scalar d = sizes[i];
@@ -343,6 +346,7 @@ int main(int argc, char *argv[])
                 dda::toString(r.search.mode), r.cpu, r.regime.c_str()
             ).c_str();
         rows.push_back(r);
+        progress.update(i + 1, format("d %g m", d), true);
     }
     Info<< nl << "Total: " << runsTotal << " DDA runs, " << cpuTotal
         << " CPU s" << nl << endl;

@@ -9,7 +9,8 @@
 
 namespace dda {
 
-SettleReport settle(World& world, Integrator& integrator, const SettleSettings& s)
+SettleReport settle(World& world, Integrator& integrator, const SettleSettings& s,
+                    const SettleProgress& progress)
 {
     if (!(s.dt > 0.0) || !std::isfinite(s.dt))
         throw Error("dda::settle: dt must be > 0, got " + std::to_string(s.dt));
@@ -38,6 +39,7 @@ SettleReport settle(World& world, Integrator& integrator, const SettleSettings& 
                 disc.extTorque = -c*disc.inertia*disc.omega;
             }
         integrator.step(world, s.dt);
+        if (progress) progress(n + 1);
     }
     if (s.dampedSteps == s.steps)
         for (Disc& disc : world.discs) disc.extFx = disc.extFy = disc.extTorque = 0.0;

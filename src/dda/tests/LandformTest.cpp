@@ -1,11 +1,13 @@
 // The triangular bedform of Landform.hpp: packing, count, slope, symmetry; settling
 // (Settling.hpp); the prescribed-shear threshold of LandformThreshold.hpp on a small heap.
 #include "dda/Error.hpp"
+#include "dda/ExplicitIntegrator.hpp"
 #include "dda/HexPile.hpp"
 #include "dda/Landform.hpp"
 #include "dda/LandformThreshold.hpp"
 #include "dda/LingCriterion.hpp"
 #include "dda/Settling.hpp"
+#include "dda/World.hpp"
 
 #include <gtest/gtest.h>
 
@@ -218,4 +220,32 @@ TEST(LandformThreshold, FluxCountAndShearProfileAsDocumented)
     // theta and u* are inverse
     EXPECT_NEAR(lt.theta(lt.uStarOfTheta(0.05)), 0.05, 1e-15);
     EXPECT_NEAR(lt.theta(0.02), 1000*0.02*0.02/(1650*9.81*d), 1e-15);
+}
+
+TEST(Settling, ProgressSeesEveryStepInOrderAndChangesNothing)
+{
+    dda::SceneSettings s;
+    s.shape = dda::ParticleShape::cylinder;
+    s.contact = {1e5, 1e5, 0.5, 0.3};
+    const std::vector<dda::Disc> discs = dda::makeHexPile(6, 4, 0.01, 2650);
+    dda::World quiet(s, discs), watched(s, discs);
+    dda::ExplicitIntegrator a, b;
+    dda::SettleSettings st;
+    st.dt = 0.5*a.stableStep(quiet);
+    st.steps = 300;
+    st.dampedSteps = 200;
+    st.viscousRate = 5.0;
+    st.windowSteps = 100;
+    const dda::SettleReport r0 = dda::settle(quiet, a, st);
+    std::vector<long> seen;
+    const dda::SettleReport r1 = dda::settle(watched, b, st, [&](long n) { seen.push_back(n); });
+    ASSERT_EQ(seen.size(), 300u);
+    for (std::size_t k = 0; k < seen.size(); ++k) EXPECT_EQ(seen[k], long(k + 1));
+    // the callback only watches: the same state to the bit
+    for (std::size_t i = 0; i < discs.size(); ++i)
+    {
+        EXPECT_EQ(quiet.discs[i].x, watched.discs[i].x);
+        EXPECT_EQ(quiet.discs[i].vy, watched.discs[i].vy);
+    }
+    EXPECT_EQ(r0.largestDisplacement, r1.largestDisplacement);
 }

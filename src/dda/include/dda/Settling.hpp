@@ -16,6 +16,7 @@
 // |v| (and |omega| r) of a free disc at the end, and the largest displacement of a free disc
 // over the window, in diameters of that disc.
 
+#include <functional>
 #include <vector>
 
 namespace dda {
@@ -43,8 +44,13 @@ struct SettleReport
     double kineticEnergy = 0.0;        //!< at the end [J] (or J/m)
 };
 
+//! Called after every step with the number of steps done (1 .. steps), e.g. for progress
+//! lines; it must not change the world.
+using SettleProgress = std::function<void(long stepsDone)>;
+
 //! See the file comment. Throws dda::Error (from the integrator, or on bad settings).
-SettleReport settle(World& world, Integrator& integrator, const SettleSettings& settings);
+SettleReport settle(World& world, Integrator& integrator, const SettleSettings& settings,
+                    const SettleProgress& progress = {});
 
 //! Sets the contact damping ratio zeta in [0, 1) of a live world (settings.contact and
 //! models.damping), keeping its contacts and their history: settling may use more damping
