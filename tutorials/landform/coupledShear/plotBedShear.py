@@ -1,4 +1,6 @@
-#!/usr/bin/env python3
+#!/usr/bin/env -S sh -c 'exec "${DDAFOAM_PYTHON:-/usr/bin/python3}" "$0" "$@"'
+# Runs under $DDAFOAM_PYTHON (etc/bashrc: a python3 with numpy and matplotlib), not
+# whichever python3 comes first on PATH.
 """The coupled solver's bed shear over the heaps of cfd/alpha<A> (Allrun).
 
 For every cfd/alpha<A>/<time>/bedShear.csv (ddaPisoFoam: x,y,z,tauX,tauY,tauZ,

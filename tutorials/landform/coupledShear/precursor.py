@@ -1,4 +1,6 @@
-#!/usr/bin/env python3
+#!/usr/bin/env -S sh -c 'exec "${DDAFOAM_PYTHON:-/usr/bin/python3}" "$0" "$@"'
+# Runs under $DDAFOAM_PYTHON (etc/bashrc: a python3 with numpy and matplotlib), not
+# whichever python3 comes first on PATH.
 """A developed approach flow for the heap cases (Allrun), from a precursor.
 
 A periodic open channel over a flat bed takes about depth/u* (~3 s here) of

@@ -1,4 +1,6 @@
-#!/usr/bin/env python3
+#!/usr/bin/env -S sh -c 'exec "${DDAFOAM_PYTHON:-/usr/bin/python3}" "$0" "$@"'
+# Runs under $DDAFOAM_PYTHON (etc/bashrc: a python3 with numpy and matplotlib), not
+# whichever python3 comes first on PATH.
 """Plots of landformShields (paper 7.2, Figs. 6 and 7 analogues).
 
     landformShields.png   theta_cr against Re* of the bedforms, one curve per

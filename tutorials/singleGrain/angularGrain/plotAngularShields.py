@@ -1,4 +1,6 @@
-#!/usr/bin/env python3
+#!/usr/bin/env -S sh -c 'exec "${DDAFOAM_PYTHON:-/usr/bin/python3}" "$0" "$@"'
+# Runs under $DDAFOAM_PYTHON (etc/bashrc: a python3 with numpy and matplotlib), not
+# whichever python3 comes first on PATH.
 """Shields diagram of angular grains from angularShieldsCurve's tables.
 
     plotAngularShields.py [out.png] [angularShields.dat ...]
@@ -57,14 +59,25 @@ def paphitis(Re):
     return 0.188/(1 + Re) + 0.0475*(1 - 0.699*math.exp(-0.015*Re))
 
 
-fig, ax = plt.subplots(figsize=(8, 5.5))
+# Top: the diagram. Bottom: each threshold over the disc's at the same Re*
+# (ratio_disc), the shapes set side by side (Re* times 0.87, 1, 1.15) so that
+# thresholds that coincide (the square and the rectangle at mu 1, the hexagon at
+# either mu) stay apart.
+fig, (ax, rat) = plt.subplots(2, 1, figsize=(8, 8.5), sharex=True,
+                              gridspec_kw={"height_ratios": [2.2, 1.0], "hspace": 0.06})
 Re = [10**(-2 + 6*i/400) for i in range(401)]
-ax.plot([r for r in Re if r < 30], [discRolling(r) for r in Re if r < 30], "k-", lw=1.5,
+ax.plot([r for r in Re if r < 30], [discRolling(r) for r in Re if r < 30], "k-", lw=1.2, zorder=3,
         label="disc: Ling's rolling limit, 60° (= DDA disc curve, shieldsCurve)")
-ax.plot([r for r in Re if r >= 30], [discRolling(r) for r in Re if r >= 30], "k-", lw=1.5)
+ax.plot([r for r in Re if r >= 30], [discRolling(r) for r in Re if r >= 30], "k-", lw=1.2, zorder=3)
 ax.plot(Re, [paphitis(r) for r in Re], "k--", lw=1.2, label="Paphitis (2001), experimental mean")
-markers = {"square": "s", "hexagon": "h", "rectangle2": "D"}
+rat.axhline(1.0, color="k", lw=1.2, zorder=3, label="disc")
+rat.plot(Re, [paphitis(r)/discRolling(r) for r in Re], "k--", lw=1.2, label="Paphitis (2001)")
 colours = {"square": "C0", "hexagon": "C2", "rectangle2": "C3"}
+markers = {"square": "s", "hexagon": "h", "rectangle2": "D"}
+dodge = {"square": 0.87, "hexagon": 1.0, "rectangle2": 1.15}
+# The case's mu: filled markers, solid lines; the second table (mu 1): open
+# markers twice the size under dashed lines, so a mu 1 curve on top of another
+# shape's still shows both.
 for k, dat in enumerate(dats):
     rows, settings = readTable(dat)
     mu = settings.get("mu", "?")
@@ -75,19 +88,27 @@ for k, dat in enumerate(dats):
         lo = [float(r["theta"]) - float(r["theta_lo"]) for r in sel]
         hi = [float(r["theta_hi"]) - float(r["theta"]) for r in sel]
         modes = sorted(set(r["mode"] for r in sel))
-        ax.errorbar(x, y, yerr=[lo, hi], marker=markers.get(shape, "o"),
-                    color=colours.get(shape, "C%d" % (4 + k)), ls="-" if k == 0 else ":",
-                    mfc="none" if k else None, ms=5, lw=1,
-                    label=f"DDA {shape}, mu {mu} ({'/'.join(modes)})")
+        colour = colours.get(shape, "C%d" % (4 + k))
+        style = dict(marker=markers.get(shape, "o"), color=colour, capsize=2,
+                     ls="-" if k == 0 else "--", lw=1, mew=1.2,
+                     mfc=colour if k == 0 else "none", ms=4.5 if k == 0 else 9,
+                     zorder=2 if k == 0 else 1)
+        ax.errorbar(x, y, yerr=[lo, hi], label=f"DDA {shape}, mu {mu} ({'/'.join(modes)})", **style)
+        rat.plot([v*dodge.get(shape, 1.0) for v in x], [float(r["ratio_disc"]) for r in sel],
+                 **{key: v for key, v in style.items() if key != "capsize"})
 ax.set_xscale("log")
 ax.set_yscale("log")
 ax.set_xlim(1e-2, 1e4)
 ax.set_ylim(0.015, 0.4)
-ax.set_xlabel("Re* = u* d_eq / nu")
 ax.set_ylabel("theta_cr = tau / ((rho_s - rho_f) g d_eq)")
 ax.set_title("Single angular grain on two fixed discs (DDA, Ling's forces on d_eq)")
 ax.grid(True, which="both", alpha=0.3)
-ax.legend(fontsize=7.5, loc="upper right")
-fig.tight_layout()
+ax.legend(fontsize=7.5, loc="upper right", framealpha=0.9)
+rat.set_xlabel("Re* = u* d_eq / nu   (bottom panel: shapes set apart by Re* x 0.87 / 1 / 1.15)")
+rat.set_ylabel("theta_cr / theta_disc")
+rat.set_ylim(0.75, 3.3)
+rat.grid(True, which="both", alpha=0.3)
+rat.legend(fontsize=7.5, loc="upper right", ncol=2, framealpha=0.9)
+fig.subplots_adjust(left=0.1, right=0.97, top=0.95, bottom=0.08)
 fig.savefig(png, dpi=120)
 print("wrote", png)

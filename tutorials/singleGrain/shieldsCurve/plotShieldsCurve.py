@@ -1,4 +1,6 @@
-#!/usr/bin/env python3
+#!/usr/bin/env -S sh -c 'exec "${DDAFOAM_PYTHON:-/usr/bin/python3}" "$0" "$@"'
+# Runs under $DDAFOAM_PYTHON (etc/bashrc: a python3 with numpy and matplotlib), not
+# whichever python3 comes first on PATH.
 """Shields diagram from shieldsCurve's table.
 
     plotShieldsCurve.py [shieldsCurve.dat [out.png]]
@@ -71,7 +73,11 @@ def onReStar(d, theta):
     return math.sqrt(theta*(s - 1)*g*d)*d/nu
 
 
-fig, ax = plt.subplots(figsize=(8.0, 7.0))
+# Top: the diagram. Bottom: the DDA relative to Ling's rolling limit at the same d,
+# where the brackets (0.1 - 0.2 % wide, a fraction of a marker on the top panel)
+# show as bars.
+fig, (ax, dev) = plt.subplots(2, 1, figsize=(8.0, 9.0), sharex=True,
+                              gridspec_kw={"height_ratios": [3.2, 1.0], "hspace": 0.06})
 
 ds = [10**(-6 + 5*i/400.0) for i in range(401)]
 Re = [10**(-2 + 6*i/400.0) for i in range(401)]
@@ -91,7 +97,7 @@ def plotLimit(ReStar, theta, style, label):
     lo = [(r, th) for r, th in zip(ReStar, theta) if r < lam]
     hi = [(r, th) for r, th in zip(ReStar, theta) if r >= lam]
     for n, piece in enumerate(p for p in (lo, hi) if p):
-        ax.loglog([p[0] for p in piece], [p[1] for p in piece], style, lw=1.5,
+        ax.loglog([p[0] for p in piece], [p[1] for p in piece], style, lw=1.2, zorder=3,
                   label=label if n == 0 else None)
 
 
@@ -100,19 +106,37 @@ plotLimit(t["Re_star_ling_rolling"], t["theta_ling_rolling"], "k-",
 plotLimit(t["Re_star_ling_lifting"], t["theta_ling_lifting"], "k--",
           "Ling lifting limit $F_l = W$ (analytic)")
 
-# The DDA: theta = (lo + hi)/2 with its bracket as the error bar
+# The DDA: theta = (lo + hi)/2 with its bracket as the error bar; open markers
+# under Ling's line (zorder), which they follow to 0.04 %
 yerr = [[th - lo for th, lo in zip(t["theta"], t["theta_lo"])],
         [hi - th for th, hi in zip(t["theta"], t["theta_hi"])]]
 width = max((hi - lo)/th for th, lo, hi in zip(t["theta"], t["theta_lo"], t["theta_hi"]))
-ax.errorbar(t["Re_star"], t["theta"], yerr=yerr, fmt="o", ms=5, mfc="none",
-            color="tab:red", ecolor="tab:red", capsize=2,
-            label="DDA, this work (%s; brackets <= %.2g %% wide)"
-                  % (setting.get("search", "bisection"), 100*width))
+label = "DDA, this work (%s; brackets <= %.2g %% wide)" % (setting.get("search", "bisection"),
+                                                           100*width)
+ax.errorbar(t["Re_star"], t["theta"], yerr=yerr, fmt="o", ms=7, mfc="none", mew=1.2,
+            color="tab:red", ecolor="tab:red", capsize=3, zorder=2, label=label)
+
+ling = t["theta_ling_rolling"]
+pct = [[100*(v/l - 1) for v, l in zip(t[k], ling)] for k in ("theta", "theta_lo", "theta_hi")]
+dev.axhline(0, color="k", lw=1.2, zorder=3, label="Ling rolling limit (analytic)")
+dev.errorbar(t["Re_star"], pct[0], yerr=[[m - lo for m, lo in zip(pct[0], pct[1])],
+                                         [hi - m for m, hi in zip(pct[0], pct[2])]],
+             fmt="o", ms=4, mfc="none", color="tab:red", ecolor="tab:red", elinewidth=1.2,
+             capsize=3, zorder=2, label="DDA bracket [theta_lo, theta_hi]")
+reach = max(abs(v) for row in pct for v in row)
+dev.set_ylim(-1.25*reach, 1.25*reach)
+dev.set_xscale("log")
+dev.set_xlabel("$Re_* = u_* d/\\nu$")
+dev.set_ylabel("$\\theta_{cr}/\\theta_{Ling\\ rolling} - 1$ [%]")
+dev.grid(True, which="major", color="0.85", lw=0.6)
+dev.legend(loc="upper center", fontsize=8, ncol=2, framealpha=0.9)
+
 switch = [r for r, w in zip(t["Re_star"], t["regime"]) if w == "switch"]
 for r in switch[:1]:
     ax.axvline(r, color="0.6", lw=0.8, zorder=0)
-    ax.text(r*1.08, 1.5, "laminar | turbulent\nswitch of the Ling\nlaws, Re* = %g" % lam,
-            fontsize=8, color="0.35", va="top")
+    dev.axvline(r, color="0.6", lw=0.8, zorder=0)
+    ax.text(r*1.08, 0.0112, "laminar | turbulent\nswitch of the Ling\nlaws, Re* = %g" % lam,
+            fontsize=8, color="0.35", va="bottom")
 
 ax.axvspan(1e-3, 1.0, color="0.93", zorder=-1)
 ax.text(0.026, 0.0115,
@@ -120,12 +144,11 @@ ax.text(0.026, 0.0115,
         fontsize=9, va="bottom")
 ax.set_xlim(0.02, 1e4)
 ax.set_ylim(0.01, 2.0)
-ax.set_xlabel("$Re_* = u_* d/\\nu$")
 ax.set_ylabel("$\\theta_{cr} = \\rho_f u_*^2/((\\rho_s - \\rho_f)\\, g\\, d)$")
 ax.set_title("Shields diagram: a grain on two fixed grains, DDA, s = %.3g" % s)
 ax.grid(True, which="major", color="0.85", lw=0.6)
 ax.grid(True, which="minor", color="0.93", lw=0.4)
-ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.11), ncol=2, fontsize=8, frameon=False)
-fig.tight_layout()
+ax.legend(loc="center right", bbox_to_anchor=(1.0, 0.5), fontsize=7.5, framealpha=0.9)
+fig.subplots_adjust(left=0.11, right=0.97, top=0.95, bottom=0.07)
 fig.savefig(pngFile, dpi=150)
 print("Wrote", os.path.relpath(pngFile))
