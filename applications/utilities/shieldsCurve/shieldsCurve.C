@@ -125,6 +125,42 @@ struct Row
     std::string regime;
 };
 
+//- The entries of system/shieldsCurveDict, read in main
+const ddaFoam::validEntries& shieldsCurveDictEntries()
+{
+    using namespace ddaFoam;
+    const dda::SingleGrainSettings d;
+    static const validEntries list
+    (
+        "system/shieldsCurveDict",
+        grainSizeEntries() + entryList
+        {
+            {"search", "bisection", "", "bisection | ramp (the paper's)"},
+            {"relativeWidth", "0.002", "-",
+                "bisection: (theta_hi - theta_lo)/theta requested, > 0"},
+            {"deltaUStar", "0.001", "-",
+                "ramp: u* step, fraction of the estimated critical u*, > 0"},
+            {"rampStart", "0.5", "-",
+                "ramp: first u*, fraction of the estimated critical u*, > 0"},
+            {"maxRuns", "200", "", "bisection: DDA runs per size at most"},
+            {"motionTolerance", shown(d.motionTolerance), "-",
+                "motion: displacement above this fraction of d, > 0"},
+            {"window", shown(d.window), "t_g",
+                "detection window at full load, > 0 (t_g = sqrt(d/g'))"},
+            {"rampTime", shown(d.rampTime), "t_g", "load ramp-in, >= 0"},
+            {"stepsPerContactTime", shown(d.stepsPerContactTime), "-",
+                "deltaT = t_c/this, > 0"},
+            {"knScaled", "contact.kn as given", "-",
+                "kn = knScaled W/d per size, > 0"},
+            {"maxStepsPerRun", shown(d.maxStepsPerRun), "",
+                "DDA steps per run at most"},
+            {"maxStaticOverlap", shown(d.maxStaticOverlap), "-",
+                "largest static overlap of the seated grain, fraction of d"},
+        }
+    );
+    return list;
+}
+
 } // End anonymous namespace
 
 
@@ -137,16 +173,25 @@ int main(int argc, char *argv[])
         "Critical Shields number of a grain resting on two fixed grains,"
         " found with the DDA under Ling's drag and lift (bisection or the"
         " paper's ramp of u*), for the sizes in system/shieldsCurveDict;"
-        " writes postProcessing/shieldsCurve/<time>/shieldsCurve.dat"
+        " writes postProcessing/shieldsCurve/<time>/shieldsCurve.dat.\n"
+        "Reads constant/ddaProperties and system/shieldsCurveDict: -entries"
+        " lists their entries, docs/dictionaries.md describes them"
     );
     argList::noParallel();
     argList::noFunctionObjects();
+    ddaFoam::entriesOption
+    (
+        argc, argv,
+        {&ddaFoam::ddaPropertiesEntries(), &shieldsCurveDictEntries()}
+    );
 
     #include "setRootCase.H"
     #include "createTime.H"
 
     IOdictionary ddaProperties(ddaFoam::ddaPropertiesIO(runTime));
     IOdictionary dict(ddaFoam::systemDictIO(runTime, "shieldsCurveDict"));
+    ddaFoam::ddaPropertiesEntries().check(ddaProperties);
+    shieldsCurveDictEntries().check(dict);
 
     // --- input, all checked before any run or output -----------------------
     dda::SingleGrainSettings settings =

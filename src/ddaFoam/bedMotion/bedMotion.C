@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "bedMotion.H"
+#include "ddaDictionaries.H"
 #include "fixedValuePointPatchFields.H"
 #include "unitConversion.H"
 #include "dynamicMotionSolverFvMesh.H"
@@ -11,6 +12,24 @@
 #include "wallPoint.H"
 
 #include <cmath>
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * //
+
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::meshQualityEntries()
+{
+    static const validEntries list
+    (
+        "meshQuality",
+        {
+            {"minVolumeRatio", "0.1", "-",
+                "smallest cell volume / its volume at the start, in (0, 1)"},
+            {"maxNonOrthogonality", "75", "deg",
+                "largest non-orthogonality of the internal faces, in (0, 90)"},
+        }
+    );
+    return list;
+}
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
 

@@ -32,6 +32,41 @@ const dictionary* couplingDict(const dictionary& ddaProperties)
 } // End anonymous namespace
 
 
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * //
+
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::couplingEntries()
+{
+    static const validEntries list
+    (
+        "coupling",
+        {
+            {"couple", mandatory, "", "on | off (off: the solver is pisoFoam)"},
+            {"bedPatches", mandatory, "",
+                "(names or regular expressions): the wall patches over the"
+                " discs"},
+            {"bedNormal", "-gravity/|gravity|", "-",
+                "(nx ny): the bed normal, into the fluid"},
+            {"substeps", mandatory, "",
+                "auto | N: DDA steps per fluid step (N >= 1)"},
+            {"stepsPerContact", "20", "-",
+                "auto with energyConsistent: sub-steps per contact time"},
+            {"maxSubsteps", "1000000", "", "auto: stop above this, >= 1"},
+            // moveBed's entries, read by bedMotion.C
+            {"moveBed", "no", "", "yes: the bed patches follow the discs"},
+            {"smoothingWidth", "the largest diameter", "m",
+                "moveBed: width of the envelope's running mean, >= 0"},
+            {"maxBedStep", "0", "m",
+                "moveBed: most a bed point moves in one fluid step; 0: no"
+                " limit"},
+            {"meshQuality", "the defaults below", "",
+                "moveBed: the cells' check before each motion",
+                &meshQualityEntries()},
+        }
+    );
+    return list;
+}
+
+
 // * * * * * * * * * * * * * * * * Selector  * * * * * * * * * * * * * * * //
 
 Foam::autoPtr<Foam::ddaFoam::bedCoupling>
@@ -53,6 +88,7 @@ Foam::ddaFoam::bedCoupling::New(const fvMesh& mesh, const scalar nuFlow)
         return nullptr;
     }
     const IOdictionary props(io);
+    ddaPropertiesEntries().check(props);
     const dictionary* dict = couplingDict(props);
     if (!dict)
     {

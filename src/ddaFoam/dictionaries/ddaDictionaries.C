@@ -151,6 +151,63 @@ Foam::wordList Foam::ddaFoam::velocityModelNames()
 }
 
 
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::ddaPropertiesEntries()
+{
+    static const validEntries list
+    (
+        "constant/ddaProperties",
+        {
+            {"particleShape", "sphere", "",
+                "sphere | cylinder (physics.md \"Grain shape in a 2D model\")"},
+            {"gravity", mandatory, "m/s^2", "(gx gy) or (gx gy 0), |g| > 0"},
+            {"fluid", "none (no buoyancy)", "",
+                "the fluid; mandatory for the coupling and the threshold"
+                " utilities", &fluidEntries()},
+            {"fluidForces", "the defaults below", "",
+                "Ling's drag and lift laws", &fluidForcesEntries()},
+            {"contact", mandatory, "", "the contact law", &contactEntries()},
+            {"integrator", mandatory, "", "explicit | energyConsistent"},
+            {"explicit", "the defaults below", "",
+                "settings of integrator explicit", &explicitEntries()},
+            {"energyConsistent", "the defaults below", "",
+                "settings of integrator energyConsistent",
+                &energyConsistentEntries()},
+            {"discs", mandatory, "",
+                "the discs (optional in a scene with polygons)",
+                &discsEntries()},
+            {"walls", "none", "",
+                "( name { start; end; } ... ): straight walls",
+                nullptr, &wallEntries()},
+            {"maxInitialOverlap", "0.01", "-",
+                "largest overlap at the start, fraction of d"},
+            {"guard", "the defaults below", "",
+                "the blow-up guard (disc scenes)", &guardEntries()},
+            {"polygons", "none", "",
+                "convex polygon bodies: ( { vertices; rho; fixed; } ... ) or"
+                " { file; }", &polygonsFileEntries(), &polygonEntries()},
+            {"coupling", "none (ddaPisoFoam is pisoFoam)", "",
+                "ddaPisoFoam's flow-grain coupling", &couplingEntries()},
+        }
+    );
+    return list;
+}
+
+
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::fluidEntries()
+{
+    static const validEntries list
+    (
+        "fluid",
+        {
+            {"rho", mandatory, "kg/m^3", "fluid density, > 0"},
+            {"nu", mandatory, "m^2/s",
+                "kinematic viscosity, > 0 (ddaPisoFoam: the flow's)"},
+        }
+    );
+    return list;
+}
+
+
 dda::Fluid Foam::ddaFoam::readFluid(const dictionary& ddaProperties)
 {
     const dictionary& dict = ddaProperties.subDict("fluid", keyType::LITERAL);
@@ -159,6 +216,29 @@ dda::Fluid Foam::ddaFoam::readFluid(const dictionary& ddaProperties)
     fluid.rho = getPositive(dict, "rho", "fluid density [kg/m^3]");
     fluid.nu = getPositive(dict, "nu", "kinematic viscosity [m^2/s]");
     return fluid;
+}
+
+
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::fluidForcesEntries()
+{
+    const dda::FluidForceSettings d;
+    static const validEntries list
+    (
+        "fluidForces",
+        {
+            {"laminarLimit", shown(d.laminarLimit), "-",
+                "Re* of the laminar-turbulent switch, > 0"},
+            {"liftCoefficient", shown(d.liftCoefficient), "-",
+                "lift coefficient C_L, > 0"},
+            {"velocityModel", dda::toString(d.velocityModel), "",
+                "ling | spalding: the velocity at the grain's top"},
+            {"newtonDragCd", shown(d.newtonDragCd), "-",
+                "drag coefficient above newtonReynolds, > 0"},
+            {"newtonReynolds", shown(d.newtonReynolds), "-",
+                "grain Reynolds number where C_d becomes newtonDragCd, > 0"},
+        }
+    );
+    return list;
 }
 
 

@@ -44,6 +44,8 @@ SourceFiles
 #include "vector2D.H"
 #include "wordList.H"
 
+#include "validEntries.H"
+
 #include "dda/Fluid.hpp"
 #include "dda/LingFluidForces.hpp"
 #include "dda/ParticleShape.hpp"
@@ -114,6 +116,40 @@ vector2D readGravity(const dictionary& ddaProperties);
 
 //- Grain density discs { rho [kg/m^3]; }, mandatory and > 0.
 scalar readGrainDensity(const dictionary& ddaProperties);
+
+
+// The valid entries of constant/ddaProperties (validEntries.H), each list
+// defined next to its reader: check a case's file with
+// ddaPropertiesEntries().check(ddaProperties) before reading it
+
+//- The whole file (ddaDictionaries.C): the top-level keys of every reader
+const validEntries& ddaPropertiesEntries();
+
+//- fluid { } (ddaDictionaries.C)
+const validEntries& fluidEntries();
+
+//- fluidForces { } (ddaDictionaries.C)
+const validEntries& fluidForcesEntries();
+
+//- contact { } (ddaSceneDictionaries.C)
+const validEntries& contactEntries();
+
+//- explicit { } and energyConsistent { } (ddaSceneDictionaries.C)
+const validEntries& explicitEntries();
+const validEntries& energyConsistentEntries();
+
+//- discs { }, walls ( name { } ), guard { } (discScene.C)
+const validEntries& discsEntries();
+const validEntries& wallEntries();
+const validEntries& guardEntries();
+
+//- polygons ( { } ) and polygons { file; } (polygonDictionaries.C)
+const validEntries& polygonEntries();
+const validEntries& polygonsFileEntries();
+
+//- coupling { } (bedCoupling.C) and its meshQuality { } (bedMotion.C)
+const validEntries& couplingEntries();
+const validEntries& meshQualityEntries();
 
 
 // Names, for messages and for the lists of valid words

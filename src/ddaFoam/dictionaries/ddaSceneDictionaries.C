@@ -34,6 +34,66 @@ Foam::scalar getNonNegative(const Foam::dictionary& dict, const Foam::word& key)
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::contactEntries()
+{
+    static const validEntries list
+    (
+        "contact",
+        {
+            {"kn", mandatory, "N/m",
+                "normal penalty stiffness, > 0 (cylinder: per m of depth)"},
+            {"kt", mandatory, "N/m", "tangential penalty stiffness, >= 0"},
+            {"mu", mandatory, "-", "Coulomb friction coefficient, >= 0"},
+            {"normalDamping", "0", "-", "normal damping ratio, in [0, 1)"},
+        }
+    );
+    return list;
+}
+
+
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::explicitEntries()
+{
+    static const validEntries list
+    (
+        "explicit",
+        {
+            {"safetyFactor", shown(dda::ExplicitSettings().safetyFactor), "-",
+                "step / critical step, in (0, 1]"},
+        }
+    );
+    return list;
+}
+
+
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::energyConsistentEntries()
+{
+    const dda::ImplicitSettings d;
+    static const validEntries list
+    (
+        "energyConsistent",
+        {
+            {"tolerance", shown(d.tolerance), "-",
+                "relative Newton residual at which a step stops, > 0"},
+            {"maxIterations", shown(d.maxIterations), "",
+                "Newton iterations per step at most, >= 1"},
+        }
+    );
+    return list;
+}
+
+
+Foam::ddaFoam::entryList Foam::ddaFoam::grainSizeEntries()
+{
+    return
+    {
+        {"d", "or dMin, dMax, nD", "m", "grain diameters (d1 d2 ...), each > 0"},
+        {"dMin", "or d", "m", "smallest of nD log-spaced diameters, > 0"},
+        {"dMax", "or d", "m", "largest of nD log-spaced diameters, > dMin"},
+        {"nD", "or d", "", "number of log-spaced diameters, >= 2"},
+    };
+}
+
+
 dda::ContactSettings Foam::ddaFoam::readContactSettings
 (
     const dictionary& ddaProperties

@@ -31,6 +31,7 @@ SourceFiles
 #include "dictionary.H"
 #include "IOobject.H"
 #include "scalarList.H"
+#include "validEntries.H"
 
 #include "dda/ContactLaw.hpp"
 #include "dda/ExplicitIntegrator.hpp"
@@ -46,6 +47,10 @@ class Time;
 
 namespace ddaFoam
 {
+
+//- The grain-size entries of readGrainSizes (d, dMin, dMax, nD), part of
+//- the lists of the utilities' dictionaries
+entryList grainSizeEntries();
 
 //- contact { kn [N/m] > 0; kt [N/m] >= 0; mu >= 0; normalDamping; } of
 //- ddaProperties; normalDamping (damping ratio) in [0, 1), 0 when absent.

@@ -71,6 +71,59 @@ std::vector<dda::SeriesEntry> earlierVtkFiles
 } // End anonymous namespace
 
 
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::discsEntries()
+{
+    static const validEntries list
+    (
+        "discs",
+        {
+            {"file", mandatory, "",
+                "the discs' csv file (x,y,d required; rho,fixed,vx,vy,omega"
+                " optional), relative to the case; createLandform writes it"
+                " (default there constant/discs.csv)"},
+            {"rho", mandatory, "kg/m^3", "grain density, > 0"},
+            {"fixed", "no", "", "the default of the csv's fixed column"},
+        }
+    );
+    return list;
+}
+
+
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::wallEntries()
+{
+    static const validEntries list
+    (
+        "wall",
+        {
+            {"start", mandatory, "m", "first end (x y)"},
+            {"end", mandatory, "m", "second end (x y), not start"},
+        }
+    );
+    return list;
+}
+
+
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::guardEntries()
+{
+    const dda::GuardSettings d;
+    static const validEntries list
+    (
+        "guard",
+        {
+            {"maxEnergyGrowth", shown(d.maxEnergyGrowth), "-",
+                "growth of the conserved total / energy scale; <= 0: off"},
+            {"maxOverlap", shown(d.maxOverlap), "-",
+                "largest overlap / d; <= 0: off"},
+            {"checkFinite", d.checkFinite ? "yes" : "no", "",
+                "stop on a non-finite state"},
+        }
+    );
+    return list;
+}
+
+
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::ddaFoam::discScene::read()

@@ -96,6 +96,38 @@ dda::PolygonBody readOnePolygon(const dictionary& pd, const label index)
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::polygonEntries()
+{
+    static const validEntries list
+    (
+        "polygon",
+        {
+            {"vertices", mandatory, "m",
+                "((x y) ...): at least 3, strictly convex; clockwise lists are"
+                " reversed"},
+            {"rho", mandatory, "kg/m^3", "density, > 0"},
+            {"fixed", "no", "", "a fixed body"},
+        }
+    );
+    return list;
+}
+
+
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::polygonsFileEntries()
+{
+    static const validEntries list
+    (
+        "polygons",
+        {
+            {"file", mandatory, "",
+                "a polygons.csv (the <time>/polygons.csv format), relative to"
+                " the case"},
+        }
+    );
+    return list;
+}
+
+
 std::vector<dda::PolygonBody> Foam::ddaFoam::readPolygons
 (
     const dictionary& dict,

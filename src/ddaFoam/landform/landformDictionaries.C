@@ -100,6 +100,118 @@ void Foam::ddaFoam::checkLandformAngle
 }
 
 
+Foam::ddaFoam::entryList Foam::ddaFoam::landformGeometryEntries()
+{
+    return
+    {
+        {"alpha", mandatory, "deg",
+            "side angle, in (0, 60] and below atan(mu) of contact"},
+        {"d", mandatory, "m", "grain diameter, > 0"},
+        {"height", "or nBase", "m", "bed to heap top, >= 2 d"},
+        {"nBase", "or height", "", "number of base grains, >= 2"},
+        {"fixedBase", "yes", "",
+            "base row fixed (no: free, on a floor wall at y = 0)"},
+    };
+}
+
+
+namespace
+{
+
+const Foam::ddaFoam::validEntries& wallShearEntries()
+{
+    using namespace Foam::ddaFoam;
+    static const validEntries list
+    (
+        "wallShear",
+        {
+            {"d", mandatory, "m", "grain diameter of the coupled heaps, > 0"},
+            {"crest", "0", "m", "x of their crest"},
+            {"reference", mandatory, "-",
+                "(lo hi): approach-flow window, in d from the crest"},
+            {"tables", mandatory, "",
+                "((alpha \"<case>/<time>/bedShear.csv\") ...): one"
+                " ddaPisoFoam bedShear.csv per side angle [deg], relative to"
+                " the case"},
+        }
+    );
+    return list;
+}
+
+
+const Foam::ddaFoam::validEntries& shearEntries()
+{
+    using namespace Foam::ddaFoam;
+    const dda::PrescribedShear d;
+    static const validEntries list
+    (
+        "shear",
+        {
+            {"profile", dda::toString(d.profile), "",
+                "uniform | crestSpeedUp | wallShear"},
+            {"speedUp", shown(d.speedUp), "-",
+                "crestSpeedUp: k in u* = u*_0 (1 + k zeta), >= 0"},
+            {"leeFactor", shown(d.leeFactor), "-",
+                "u* multiplier on the lee face, >= 0"},
+            {"tangentNeighbours", shown(d.tangentNeighbours), "",
+                "exposed neighbours each side for the tangent, >= 1"},
+            {"minExposedWidth", shown(d.minExposedWidth), "-",
+                "exposed if owning this fraction of d of the envelope, >= 0"},
+            {"exposureInterval", shown(d.exposureInterval), "",
+                "steps between exposure updates, >= 1"},
+            {"wallShear", "mandatory with profile wallShear", "",
+                "the coupled solver's bed shear", &wallShearEntries()},
+        }
+    );
+    return list;
+}
+
+
+const Foam::ddaFoam::validEntries& fluxEntries()
+{
+    using namespace Foam::ddaFoam;
+    const dda::LandformThresholdSettings d;
+    static const validEntries list
+    (
+        "flux",
+        {
+            {"leaveFraction", shown(d.leaveFraction), "-",
+                "a grain left its place: moved more than this fraction of d,"
+                " > 0"},
+            {"threshold", shown(d.fluxThreshold), "-",
+                "dimensionless flux q*_c of the threshold, > 0"},
+        }
+    );
+    return list;
+}
+
+} // End anonymous namespace
+
+
+Foam::ddaFoam::entryList Foam::ddaFoam::landformThresholdEntries()
+{
+    const dda::LandformThresholdSettings d;
+    return
+    {
+        {"knScaled", shown(d.knScaled), "-", "kn d/W, > 0"},
+        {"settleTime", shown(d.settleTime), "t_g",
+            "settling time, >= 0 (t_g = sqrt(d/g'))"},
+        {"restTime", shown(d.restTime), "t_g",
+            "no-flow window after settling, > 0"},
+        {"settleDamping", shown(d.settleDamping), "-",
+            "contact damping ratio while settling, in [0, 1)"},
+        {"settleViscousRate", shown(d.settleViscousRate), "1/t_g",
+            "background damping while settling, >= 0"},
+        {"rampTime", shown(d.rampTime), "t_g", "load ramp, >= 0"},
+        {"window", shown(d.window), "t_g", "detection window, > 0"},
+        {"shear", "the defaults below", "", "the bed shear model",
+            &shearEntries()},
+        {"flux", "the defaults below", "", "the sediment-flux criterion",
+            &fluxEntries()},
+    };
+}
+
+
 dda::LandformGeometry Foam::ddaFoam::readLandformGeometry(const dictionary& dict)
 {
     dda::LandformGeometry g;

@@ -70,6 +70,7 @@ SourceFiles
 #include "dictionary.H"
 #include "fileName.H"
 #include "scalarList.H"
+#include "validEntries.H"
 
 #include <vector>
 
@@ -114,6 +115,13 @@ void checkLandformAngle
     const scalar alphaDeg,
     const dda::ContactSettings& contact
 );
+
+//- The entries of readLandformGeometry (system/createLandformDict)
+entryList landformGeometryEntries();
+
+//- The entries of readLandformThreshold and readWallShearProfiles
+//- (system/landformShieldsDict), with shear { } and flux { }
+entryList landformThresholdEntries();
 
 //- alpha [deg], d, height or nBase (exactly one), fixedBase of dict.
 dda::LandformGeometry readLandformGeometry(const dictionary& dict);
