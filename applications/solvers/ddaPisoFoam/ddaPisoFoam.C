@@ -82,6 +82,7 @@ Usage
 #include "pisoControl.H"
 #include "fvOptions.H"
 #include "bedCoupling.H"
+#include "ddaDictionaries.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -91,7 +92,14 @@ int main(int argc, char *argv[])
     (
         "Transient incompressible flow over a sediment bed (PISO), coupled to"
         " the DDA discs through the bed wall shear stress."
+        "\nReads pisoFoam's dictionaries (constant/transportProperties,"
+        " constant/turbulenceProperties, system/fvSchemes, system/fvSolution,"
+        " optional constant/dynamicMeshDict) and constant/ddaProperties (the"
+        " disc scene and its coupling { }; optional): -entries lists the"
+        " entries of constant/ddaProperties, docs/dictionaries.md describes"
+        " them"
     );
+    ddaFoam::entriesOption(argc, argv, {&ddaFoam::ddaPropertiesEntries()});
 
     #include "postProcess.H"
     #include "addCheckCaseOptions.H"

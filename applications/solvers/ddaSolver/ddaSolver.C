@@ -20,6 +20,8 @@ Usage
 #include "argList.H"
 #include "Time.H"
 #include "discScene.H"
+#include "ddaDictionaries.H"
+#include "ddaSceneDictionaries.H"
 
 using namespace Foam;
 
@@ -29,13 +31,22 @@ int main(int argc, char *argv[])
     (
         "Runs a DDA disc scene (no fluid solver): gravity, buoyancy, penalty"
         " contact with Coulomb friction, explicit or energy-consistent steps."
+        "\nReads system/controlDict (time control) and"
+        " constant/ddaProperties (the scene): -entries lists the entries of"
+        " constant/ddaProperties, docs/dictionaries.md describes them"
     );
     argList::noParallel();
     argList::noFunctionObjects();
+    ddaFoam::entriesOption(argc, argv, {&ddaFoam::ddaPropertiesEntries()});
 
     #include "setRootCase.H"
     #include "createTime.H"
 
+    // Unknown entries stop the run before the scene is read
+    ddaFoam::ddaPropertiesEntries().check
+    (
+        IOdictionary(ddaFoam::ddaPropertiesIO(runTime))
+    );
     ddaFoam::discScene scene(runTime);
 
     Info<< "\nStarting time loop\n" << endl;

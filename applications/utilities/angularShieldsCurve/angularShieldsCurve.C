@@ -156,6 +156,60 @@ std::vector<namedShape> readShapes(const dictionary& dict)
     return shapes;
 }
 
+//- The entries of a grain shape (readShape)
+const ddaFoam::validEntries& grainShapeEntries()
+{
+    using namespace ddaFoam;
+    static const validEntries list
+    (
+        "grainShape",
+        {
+            {"type", mandatory, "", "polygon | rectangle"},
+            {"sides", "mandatory with type polygon", "",
+                "regular polygon: number of sides, >= 3"},
+            {"aspectRatio", "mandatory with type rectangle", "-",
+                "rectangle: width/height, > 0"},
+        }
+    );
+    return list;
+}
+
+
+//- The entries of system/angularShieldsDict, read in main and readShapes
+const ddaFoam::validEntries& angularShieldsDictEntries()
+{
+    using namespace ddaFoam;
+    const dda::SingleGrainSettings d;
+    static const validEntries list
+    (
+        "system/angularShieldsDict",
+        grainSizeEntries() + entryList
+        {
+            {"grainShape", "or grainShapes", "", "one grain shape",
+                &grainShapeEntries()},
+            {"grainShapes", "or grainShape", "",
+                "( name { type; ... } ... ): the grain shapes",
+                nullptr, &grainShapeEntries()},
+            {"relativeWidth", "0.002", "-",
+                "bisection: (theta_hi - theta_lo)/theta requested, > 0"},
+            {"maxRuns", "200", "", "bisection: DDA runs per size at most"},
+            {"motionTolerance", shown(d.motionTolerance), "-",
+                "motion: displacement above this fraction of d, > 0"},
+            {"window", shown(d.window), "t_g",
+                "detection window at full load, > 0 (t_g = sqrt(d/g'))"},
+            {"rampTime", shown(d.rampTime), "t_g", "load ramp-in, > 0"},
+            {"stepsPerContactTime", shown(d.stepsPerContactTime), "-",
+                "deltaT = t_c/this, > 0"},
+            {"knScaled", "contact.kn as given", "-",
+                "kn = knScaled W/d per size, > 0"},
+            {"maxStaticOverlap", shown(d.maxStaticOverlap), "-",
+                "largest static overlap of the seated grain, fraction of d"},
+        }
+    );
+    return list;
+}
+
+
 struct Row
 {
     word shape;
@@ -177,16 +231,25 @@ int main(int argc, char *argv[])
         "Critical Shields number of an angular grain (convex polygon) resting"
         " on two fixed discs, found with the DDA under Ling's drag and lift,"
         " for the sizes and shapes of system/angularShieldsDict; writes"
-        " postProcessing/angularShields/<time>/angularShields.dat"
+        " postProcessing/angularShields/<time>/angularShields.dat.\n"
+        "Reads constant/ddaProperties and system/angularShieldsDict:"
+        " -entries lists their entries, docs/dictionaries.md describes them"
     );
     argList::noParallel();
     argList::noFunctionObjects();
+    ddaFoam::entriesOption
+    (
+        argc, argv,
+        {&ddaFoam::ddaPropertiesEntries(), &angularShieldsDictEntries()}
+    );
 
     #include "setRootCase.H"
     #include "createTime.H"
 
     IOdictionary ddaProperties(ddaFoam::ddaPropertiesIO(runTime));
     IOdictionary dict(ddaFoam::systemDictIO(runTime, "angularShieldsDict"));
+    ddaFoam::ddaPropertiesEntries().check(ddaProperties);
+    angularShieldsDictEntries().check(dict);
 
     // --- input, all checked before any run or output ---------------------------
     dda::SingleGrainSettings settings =

@@ -72,6 +72,38 @@ Usage
 
 using namespace Foam;
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The entries of system/createLandformDict: the geometry's
+//- (readLandformGeometry) and the settling's, read in main
+const Foam::ddaFoam::validEntries& createLandformDictEntries()
+{
+    using namespace Foam::ddaFoam;
+    static const validEntries list
+    (
+        "system/createLandformDict",
+        landformGeometryEntries() + entryList
+        {
+            {"settleTime", "10", "t_g",
+                "settling time, >= 0 (t_g = sqrt(d/g'), g' = (s-1)/s g)"},
+            {"restTime", "2", "t_g", "residual-motion window, > 0"},
+            {"settleDamping", "0.3", "-",
+                "contact damping ratio while settling when contact has less,"
+                " in [0, 1)"},
+            {"settleViscousRate", "2", "1/t_g",
+                "background damping over the first 70 % of settleTime, >= 0"},
+            {"maxSteps", "2000000", "", "refuse a longer settling, >= 1"},
+        }
+    );
+    return list;
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
@@ -80,10 +112,17 @@ int main(int argc, char *argv[])
     (
         "Builds a triangular bedform of equal discs in hexagonal packing"
         " (system/createLandformDict), settles it under gravity with the DDA"
-        " and writes constant/discs.csv"
+        " and writes constant/discs.csv.\n"
+        "Reads constant/ddaProperties and system/createLandformDict:"
+        " -entries lists their entries, docs/dictionaries.md describes them"
     );
     argList::noParallel();
     argList::noFunctionObjects();
+    ddaFoam::entriesOption
+    (
+        argc, argv,
+        {&ddaFoam::ddaPropertiesEntries(), &createLandformDictEntries()}
+    );
 
     #include "setRootCase.H"
     #include "createTime.H"
@@ -93,6 +132,8 @@ int main(int argc, char *argv[])
     (
         ddaFoam::systemDictIO(runTime, "createLandformDict")
     );
+    ddaFoam::ddaPropertiesEntries().check(ddaProperties);
+    createLandformDictEntries().check(landformDict);
 
     // --- input, all checked before anything is computed ---------------------
     dda::SceneSettings scene;

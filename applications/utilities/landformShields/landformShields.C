@@ -161,6 +161,57 @@ void writeSnapshotVtk
     for (const dda::Disc& d : world.discs) os << d.vx << ' ' << d.vy << " 0\n";
 }
 
+
+
+//- The entries of snapshots { }, read in main
+const Foam::ddaFoam::validEntries& snapshotEntries()
+{
+    using namespace Foam::ddaFoam;
+    static const validEntries list
+    (
+        "snapshots",
+        {
+            {"alpha", mandatory, "deg", "side angle, one of the sweep's"},
+            {"d", mandatory, "m", "grain diameter, > 0"},
+            {"instants", "8", "", "snapshots over the run, >= 2"},
+            {"uStarFactor", "1.05", "-", "u* of the run / u*_hi of the bracket"},
+        }
+    );
+    return list;
+}
+
+
+//- The entries of system/landformShieldsDict: the sweep's, read in main,
+//- and the threshold search's (readLandformThreshold)
+const Foam::ddaFoam::validEntries& landformShieldsDictEntries()
+{
+    using namespace Foam::ddaFoam;
+    static const validEntries list
+    (
+        "system/landformShieldsDict",
+        entryList
+        {
+            {"alpha", mandatory, "deg",
+                "(a1 a2 ...): side angles, each in (0, 60] and below"
+                " atan(mu)"},
+        }
+      + grainSizeEntries()
+      + entryList
+        {
+            {"nBase", "61", "", "base grains of every heap, >= 2"},
+            {"fixedBase", "yes", "", "base row fixed (no: free on a floor)"},
+            {"relativeWidth", "0.05", "-",
+                "bisection: (theta_hi - theta_lo)/theta requested, > 0"},
+            {"maxRuns", "60", "", "runs per point at most, >= 2"},
+            {"nThreads", "1", "", "points computed concurrently, >= 1"},
+            {"snapshots", "none", "", "snapshots around the onset",
+                &snapshotEntries()},
+        }
+      + landformThresholdEntries()
+    );
+    return list;
+}
+
 } // End anonymous namespace
 
 
@@ -173,16 +224,25 @@ int main(int argc, char *argv[])
         "Threshold Shields number of triangular bedforms under a prescribed"
         " bed shear, by bisection on a sediment-flux criterion, for the side"
         " angles and grain sizes of system/landformShieldsDict; writes"
-        " postProcessing/landformShields/<time>/landformShields.dat"
+        " postProcessing/landformShields/<time>/landformShields.dat.\n"
+        "Reads constant/ddaProperties and system/landformShieldsDict:"
+        " -entries lists their entries, docs/dictionaries.md describes them"
     );
     argList::noParallel();
     argList::noFunctionObjects();
+    ddaFoam::entriesOption
+    (
+        argc, argv,
+        {&ddaFoam::ddaPropertiesEntries(), &landformShieldsDictEntries()}
+    );
 
     #include "setRootCase.H"
     #include "createTime.H"
 
     IOdictionary ddaProperties(ddaFoam::ddaPropertiesIO(runTime));
     IOdictionary dict(ddaFoam::systemDictIO(runTime, "landformShieldsDict"));
+    ddaFoam::ddaPropertiesEntries().check(ddaProperties);
+    landformShieldsDictEntries().check(dict);
 
     // --- input, all checked before anything is computed ---------------------
     dda::LandformThresholdSettings s;

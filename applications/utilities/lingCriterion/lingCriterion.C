@@ -102,6 +102,16 @@ struct Row
 
 using Foam::ddaFoam::format;
 
+//- The entries of system/lingCriterionDict (readGrainSizes)
+const ddaFoam::validEntries& lingCriterionDictEntries()
+{
+    static const ddaFoam::validEntries list
+    (
+        "system/lingCriterionDict", ddaFoam::grainSizeEntries()
+    );
+    return list;
+}
+
 } // End anonymous namespace
 
 
@@ -115,10 +125,17 @@ int main(int argc, char *argv[])
         " forces) of a grain on two fixed grains, for the sizes in"
         " system/lingCriterionDict, with the Paphitis, Soulsby & Whitehouse"
         " and Brownlie Shields fits; writes"
-        " postProcessing/lingCriterion/<time>/lingCriterion.dat"
+        " postProcessing/lingCriterion/<time>/lingCriterion.dat.\n"
+        "Reads constant/ddaProperties and system/lingCriterionDict:"
+        " -entries lists their entries, docs/dictionaries.md describes them"
     );
     argList::noParallel();
     argList::noFunctionObjects();
+    ddaFoam::entriesOption
+    (
+        argc, argv,
+        {&ddaFoam::ddaPropertiesEntries(), &lingCriterionDictEntries()}
+    );
 
     #include "setRootCase.H"
     #include "createTime.H"
@@ -128,6 +145,8 @@ int main(int argc, char *argv[])
     (
         ddaFoam::systemDictIO(runTime, "lingCriterionDict")
     );
+    ddaFoam::ddaPropertiesEntries().check(ddaProperties);
+    lingCriterionDictEntries().check(lingCriterionDict);
 
     // Input, all checked before anything is computed or written
     const vector2D gravity = ddaFoam::readGravity(ddaProperties);
