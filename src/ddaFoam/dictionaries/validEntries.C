@@ -248,6 +248,17 @@ Foam::wordList Foam::ddaFoam::validEntries::keys() const
 
 Foam::word Foam::ddaFoam::validEntries::closest(const word& key) const
 {
+    // The same word in another case first (nd: nD, not d)
+    const auto lower = [](std::string s)
+    {
+        for (char& c : s) c = std::tolower(static_cast<unsigned char>(c));
+        return s;
+    };
+    for (const validEntry& e : entries_)
+    {
+        if (lower(e.key) == lower(key)) return e.key;
+    }
+
     word best;
     label bestDistance = max(label(2), label(key.size())/3) + 1;
     for (const validEntry& e : entries_)

@@ -169,7 +169,8 @@ public:
         //- The valid keys, in the list's order
         wordList keys() const;
 
-        //- The valid key closest to key (optimal string alignment), ""
+        //- The valid key closest to key: the same word in another case, else
+        //- the fewest edits (optimal string alignment), ""
         //- when none is within max(2, size/3) edits
         word closest(const word& key) const;
 
