@@ -51,7 +51,10 @@ Description
         VTK/discs_<time>.vtk and VTK/discs.vtk.series
     and every step a row of postProcessing/dda/<startTime>/energy.dat.
 
-    Everything is read and checked in the constructor, before any output.
+    Everything is read and checked in the constructor, before any output;
+    unknown entries are checked by the caller before it builds the scene
+    (ddaPropertiesEntries().check: ddaSolver, bedCoupling::New), so that
+    ddaPisoFoam checks the file once, with or without the coupling.
     A step that fails (Newton does not converge, explicit step above the
     stable step, non-finite state) leaves the World at its last good state,
     which is written to its time folder before the FatalError.

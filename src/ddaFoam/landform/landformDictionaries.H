@@ -33,7 +33,7 @@ Description
     {
         profile         uniform;    // uniform | crestSpeedUp | wallShear
         speedUp         0.5;        // k in u* = u*_0 (1 + k zeta)
-        leeFactor       0;          // u* multiplier on the lee face
+        leeFactor       0;          // u* multiplier on the lee face (default 1)
         tangentNeighbours 2;
         minExposedWidth 0.25;       // [d]
         exposureInterval 10;        // [steps]
