@@ -54,7 +54,21 @@ std::size_t Exposure::firstSegmentEndingAfter(double s) const
 
 void Exposure::update(const std::vector<Disc>& discs)
 {
+    update(discs, std::vector<char>());
+}
+
+
+void Exposure::update(const std::vector<Disc>& discs, const std::vector<char>& inBed)
+{
     const int n = static_cast<int>(discs.size());
+    if (!inBed.empty() && inBed.size() != discs.size())
+    {
+        std::ostringstream os;
+        os << "dda::Exposure: the bed mask has " << inBed.size() << " entries for "
+           << discs.size() << " discs";
+        throw Error(os.str());
+    }
+    auto counted = [&](int i) { return inBed.empty() || inBed[i] != 0; };
     segments_.clear();
     width_.assign(n, 0.0);
     if (n == 0) return;
@@ -91,6 +105,7 @@ void Exposure::update(const std::vector<Disc>& discs)
     };
     for (int i = 0; i < n; ++i)
     {
+        if (!counted(i)) continue;
         const int k0 = static_cast<int>(std::ceil((cs[i] - r[i] - sMin)/c));
         const int k1 = static_cast<int>(std::floor((cs[i] + r[i] - sMin)/c)) - 1;
         for (int k = std::max(k0, 0); k <= std::min(k1, nc - 1); ++k)
@@ -102,6 +117,7 @@ void Exposure::update(const std::vector<Disc>& discs)
     std::vector<char> live(n, 1);
     for (int i = 0; i < n; ++i)
     {
+        if (!counted(i)) { live[i] = 0; continue; }
         const double a0 = cs[i] - r[i], b0 = cs[i] + r[i];
         const int k0 = std::clamp(static_cast<int>(std::floor((a0 - sMin)/c)), 0, nc - 1);
         const int k1 = std::clamp(static_cast<int>(std::floor((b0 - sMin)/c)), 0, nc - 1);

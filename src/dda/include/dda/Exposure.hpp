@@ -53,6 +53,11 @@ public:
     //! Recomputes the envelope of discs (all of them, fixed included).
     void update(const std::vector<Disc>& discs);
 
+    //! The same over the discs with inBed[i] != 0 only (BedMembership::inBed(): grains in
+    //! flight neither make the envelope nor are exposed); an empty mask takes every disc.
+    //! Throws dda::Error when a non-empty mask is not of the discs' size.
+    void update(const std::vector<Disc>& discs, const std::vector<char>& inBed);
+
     double nx() const { return nx_; }
     double ny() const { return ny_; }
     double tx() const { return ny_; }   //!< tangent t = (ny, -nx)

@@ -1,0 +1,183 @@
+// The flight rule: clearance above the bed, contacts, the time above (BedMembership.hpp).
+
+#include "dda/BedMembership.hpp"
+#include "dda/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace dda {
+
+void checkFlightSettings(const FlightSettings& s)
+{
+    if (!(s.liftOffHeight > 0.0) || !std::isfinite(s.liftOffHeight))
+    {
+        std::ostringstream os;
+        os << "liftOffHeight must be > 0 (a fraction of the grain diameter), got "
+           << s.liftOffHeight;
+        throw Error(os.str());
+    }
+    if (!(s.liftOffTime >= 0.0) || !std::isfinite(s.liftOffTime))
+    {
+        std::ostringstream os;
+        os << "liftOffTime must be >= 0 [s], got " << s.liftOffTime;
+        throw Error(os.str());
+    }
+}
+
+
+BedMembership::BedMembership(double nx, double ny, const FlightSettings& settings)
+:
+    settings_(settings)
+{
+    const double m = std::hypot(nx, ny);
+    if (!(m > 0.0) || !std::isfinite(m))
+    {
+        std::ostringstream os;
+        os << "bed normal (" << nx << ' ' << ny << ") must be a non-zero finite vector";
+        throw Error(os.str());
+    }
+    nx_ = nx/m;
+    ny_ = ny/m;
+    checkFlightSettings(settings_);
+}
+
+
+int BedMembership::nInFlight() const
+{
+    int n = 0;
+    for (char b : inBed_) n += b ? 0 : 1;
+    return n;
+}
+
+
+void BedMembership::setState(std::size_t i, bool inFlight, double timeAbove)
+{
+    inBed_[i] = inFlight ? 0 : 1;
+    timeAbove_[i] = timeAbove;
+}
+
+
+void BedMembership::measure(const World& world)
+{
+    const std::vector<Disc>& discs = world.discs;
+    const std::size_t n = discs.size();
+    const double tx = ny_, ty = -nx_;
+    cs_.resize(n); ch_.resize(n); top_.resize(n);
+    double rMax = 0.0, sMin = INFINITY, sMax = -INFINITY;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        cs_[i] = discs[i].x*tx + discs[i].y*ty;
+        ch_[i] = discs[i].x*nx_ + discs[i].y*ny_;
+        top_[i] = ch_[i] + discs[i].radius();
+        rMax = std::max(rMax, discs[i].radius());
+        sMin = std::min(sMin, cs_[i]);
+        sMax = std::max(sMax, cs_[i]);
+    }
+    clearance_.assign(n, INFINITY);
+    touches_.assign(n, 0);
+    if (n == 0) return;
+
+    // bed discs in buckets of their centre's s, width 2 r_max, highest top first: a disc's
+    // candidates lie within r_i + r_max, and a bucket is left as soon as the lower bound
+    // h_i - r_i - top_j of the drop onto j cannot beat the best so far
+    const double w = 2.0*rMax;
+    const int nb = static_cast<int>(std::floor((sMax - sMin)/w)) + 1;
+    buckets_.assign(nb, {});
+    for (std::size_t j = 0; j < n; ++j)
+    {
+        if (!inBed_[j]) continue;
+        buckets_[static_cast<int>(std::floor((cs_[j] - sMin)/w))].push_back(int(j));
+    }
+    for (std::vector<int>& b : buckets_)
+    {
+        std::sort(b.begin(), b.end(), [&](int a, int c)
+        {
+            return top_[a] > top_[c] || (top_[a] == top_[c] && a < c);
+        });
+    }
+
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (discs[i].fixed) continue;
+        const double ri = discs[i].radius();
+        double best = INFINITY;
+        const int b0 = std::max(0, static_cast<int>(std::floor((cs_[i] - ri - rMax - sMin)/w)));
+        const int b1 = std::min(nb - 1,
+                                static_cast<int>(std::floor((cs_[i] + ri + rMax - sMin)/w)));
+        for (int b = b0; b <= b1; ++b)
+        {
+            for (int j : buckets_[b])
+            {
+                if (ch_[i] - ri - top_[j] >= best) break;
+                if (std::size_t(j) == i) continue;
+                const double reach = ri + discs[j].radius();
+                const double ds = cs_[i] - cs_[j];
+                if (std::abs(ds) >= reach) continue;
+                best = std::min(best, ch_[i] - ch_[j] - std::sqrt(reach*reach - ds*ds));
+            }
+        }
+        for (const Wall& wall : world.walls)
+        {
+            best = std::min(best, closestPoint(wall, discs[i].x, discs[i].y).distance - ri);
+        }
+        clearance_[i] = best;
+    }
+
+    for (const Contact& c : world.contacts.contacts)
+    {
+        if (!(c.gN < 0.0)) continue;
+        if (c.wall) { touches_[c.i] = 1; continue; }
+        if (inBed_[c.k]) touches_[c.i] = 1;
+        if (inBed_[c.i]) touches_[c.k] = 1;
+    }
+}
+
+
+bool BedMembership::clearOfBed(const World& world, std::size_t i) const
+{
+    return !touches_[i] && clearance_[i] > settings_.liftOffHeight*world.discs[i].d;
+}
+
+
+void BedMembership::initialise(const World& world)
+{
+    const std::size_t n = world.discs.size();
+    inBed_.assign(n, 1);
+    timeAbove_.assign(n, 0.0);
+    measure(world);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!world.discs[i].fixed && clearOfBed(world, i)) inBed_[i] = 0;
+    }
+}
+
+
+void BedMembership::update(const World& world, double dt)
+{
+    if (world.discs.size() != inBed_.size())
+    {
+        std::ostringstream os;
+        os << "dda::BedMembership: " << world.discs.size() << " discs, initialised with "
+           << inBed_.size();
+        throw Error(os.str());
+    }
+    measure(world);
+    std::vector<char> next(inBed_);
+    for (std::size_t i = 0; i < inBed_.size(); ++i)
+    {
+        if (world.discs[i].fixed) continue;
+        const bool clear = clearOfBed(world, i);
+        if (!inBed_[i])
+        {
+            if (!clear) { next[i] = 1; timeAbove_[i] = 0.0; }
+            continue;
+        }
+        timeAbove_[i] = clear ? timeAbove_[i] + dt : 0.0;
+        if (clear && timeAbove_[i] >= settings_.liftOffTime) next[i] = 0;
+    }
+    inBed_.swap(next);
+}
+
+} // namespace dda
