@@ -7,6 +7,8 @@
 #include "Switch.H"
 #include "OSspecific.H"
 #include "vector2D.H"
+#include "IFstream.H"
+#include "interpolationCellPoint.H"
 
 #include "dda/DiscIo.hpp"
 #include "dda/Error.hpp"
@@ -15,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <sstream>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
@@ -157,8 +160,61 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
             << dict.get<label>("maxSubsteps") << exit(FatalIOError);
     }
 
+    readFlightSettings(dict);
+
     const label n = readSubsteps(dict);
     return n > 0 ? mesh.time().deltaTValue()/n : 0;
+}
+
+
+dda::FlightSettings Foam::ddaFoam::bedCoupling::readFlightSettings
+(
+    const dictionary& couplingDict
+)
+{
+    dda::FlightSettings s;
+    const dictionary* dict = couplingDict.findDict("flight", keyType::LITERAL);
+    if (!dict)
+    {
+        if (couplingDict.found("flight", keyType::LITERAL))
+        {
+            FatalIOErrorInFunction(couplingDict)
+                << "Entry 'flight' must be a dictionary"
+                << " { liftOffHeight ..; liftOffTime ..; }, found "
+                << couplingDict.lookupEntry("flight", keyType::LITERAL)
+                << exit(FatalIOError);
+        }
+        return s;
+    }
+    for (const entry& e : *dict)
+    {
+        const word& key = e.keyword();
+        if (key != "liftOffHeight" && key != "liftOffTime")
+        {
+            FatalIOErrorInFunction(*dict)
+                << "Unknown entry '" << key << "' in coupling { flight { } };"
+                << " valid entries: liftOffHeight, liftOffTime"
+                << exit(FatalIOError);
+        }
+    }
+    s.liftOffHeight =
+        dict->getOrDefault<scalar>("liftOffHeight", s.liftOffHeight);
+    if (!(s.liftOffHeight > 0) || !std::isfinite(s.liftOffHeight))
+    {
+        FatalIOErrorInFunction(*dict)
+            << "Entry 'liftOffHeight' (clearance above the bed that puts a"
+            << " grain in flight, as a fraction of its diameter) must be"
+            << " > 0, found " << s.liftOffHeight << exit(FatalIOError);
+    }
+    s.liftOffTime = dict->getOrDefault<scalar>("liftOffTime", s.liftOffTime);
+    if (!(s.liftOffTime >= 0) || !std::isfinite(s.liftOffTime))
+    {
+        FatalIOErrorInFunction(*dict)
+            << "Entry 'liftOffTime' (time above liftOffHeight before a grain"
+            << " is in flight [s]) must be >= 0, found " << s.liftOffTime
+            << exit(FatalIOError);
+    }
+    return s;
 }
 
 
@@ -180,6 +236,8 @@ Foam::ddaFoam::bedCoupling::bedCoupling
     ),
     exposure_(0, 1),
     forces_(),
+    membership_(0, 1, dda::FlightSettings()),
+    zMid_(0.5*(mesh.bounds().min().z() + mesh.bounds().max().z())),
     rule_(substepRule::automatic),
     fixedSubsteps_(1),
     stepsPerContact_(20),
@@ -226,6 +284,7 @@ Foam::ddaFoam::bedCoupling::bedCoupling
         x0_.push_back(d.x);
         y0_.push_back(d.y);
     }
+    startFlightState();
 
     Info<< "ddaPisoFoam: coupling on: " << scene_.world().discs.size()
         << " discs (" << (anyFree_ ? "some free" : "all fixed: no DDA steps")
@@ -236,6 +295,10 @@ Foam::ddaFoam::bedCoupling::bedCoupling
     }
     Info<< " (" << returnReduce(shear_.nFaces(), sumOp<label>()) << " faces)"
         << ", bed normal (" << exposure_.nx() << ' ' << exposure_.ny() << ")"
+        << nl << "    flight: liftOffHeight "
+        << membership_.settings().liftOffHeight << " d, liftOffTime "
+        << membership_.settings().liftOffTime << " s; "
+        << membership_.nInFlight() << " discs in flight at the start"
         << nl << endl;
 
     if (Pstream::master())
@@ -249,11 +312,12 @@ Foam::ddaFoam::bedCoupling::bedCoupling
         log_()
             << "# time substeps exposedGrains loadedGrains meanBedShear"
             << " maxBedShear maxUStar maxDisplacement flow_s shear_s"
-            << " mapping_s dda_s mesh_s\n"
+            << " mapping_s dda_s mesh_s inFlight\n"
             << "# shear [m^2/s^2] (kinematic), u* [m/s], displacement of a"
             << " free disc since the start of the run [m]; wall-clock"
             << " seconds of this step's parts (mesh_s: moveBed's"
-            << " displacement, check and mesh motion; flow_s without it)\n";
+            << " displacement, check and mesh motion; flow_s without it);"
+            << " inFlight: grains in flight at the end of the step\n";
     }
     lastExit_ = clock::now();
 }
@@ -304,6 +368,14 @@ void Foam::ddaFoam::bedCoupling::readSettings(const dictionary& props)
         FatalIOErrorInFunction(dict)
             << "Entry 'bedNormal': " << e.what() << exit(FatalIOError);
     }
+    membership_ = dda::BedMembership(n.x(), n.y(), readFlightSettings(dict));
+    flightDrag_.reset
+    (
+        new dda::FlightDrag
+        (
+            fluid, readFluidForces(props), scene_.world().settings.shape
+        )
+    );
 
     // --- sub-steps
     fixedSubsteps_ = readSubsteps(dict);
@@ -416,7 +488,7 @@ void Foam::ddaFoam::bedCoupling::map()
 
     if (!exposureCurrent_ || anyFree_)
     {
-        exposure_.update(discs);
+        exposure_.update(discs, membership_.inBed());
         exposureCurrent_ = true;
     }
     if (motion_) collectFaces();    // the bed faces have moved
@@ -516,6 +588,219 @@ void Foam::ddaFoam::bedCoupling::writeGrainForces() const
 }
 
 
+void Foam::ddaFoam::bedCoupling::startFlightState()
+{
+    const dda::World& world = scene_.world();
+    const std::size_t n = world.discs.size();
+    membership_.initialise(world);
+    flightU_.assign(3*n, 0.0);
+    flightFound_.assign(n, 0);
+    flightLoads_.assign(n, dda::FlightLoad());
+    reportedOutside_.assign(n, 0);
+
+    const fileName file =
+        mesh_.time().globalPath()/mesh_.time().timeName()/"flightState.csv";
+    if (!isFile(file)) return;
+
+    // a restart: the state as it was written, not the rule applied again
+    // (a disc part-way through its liftOffTime keeps its time above)
+    IFstream is(file);
+    std::string line;
+    is.getLine(line);
+    if (line != "id,inFlight,timeAbove")
+    {
+        FatalIOErrorInFunction(is)
+            << "The header of " << file << " must be id,inFlight,timeAbove,"
+            << " found '" << line.c_str() << "'" << exit(FatalIOError);
+    }
+    std::size_t rows = 0;
+    for (label lineNo = 2; is.good(); ++lineNo)
+    {
+        is.getLine(line);
+        if (line.empty()) continue;
+        std::istringstream row(line);
+        long id = -1;
+        int inFlight = -1;
+        double timeAbove = -1;
+        char c1 = 0, c2 = 0;
+        row >> id >> c1 >> inFlight >> c2 >> timeAbove;
+        if
+        (
+            !row || c1 != ',' || c2 != ',' || id < 0 || std::size_t(id) >= n
+         || (inFlight != 0 && inFlight != 1) || !(timeAbove >= 0)
+         || (inFlight == 1 && world.discs[id].fixed)
+        )
+        {
+            FatalIOErrorInFunction(is)
+                << file << " line " << lineNo << ": expected id (0 to "
+                << label(n) - 1 << ", a free disc if in flight),inFlight (0 or"
+                << " 1),timeAbove (>= 0 s), found '" << line.c_str() << "'"
+                << exit(FatalIOError);
+        }
+        membership_.setState(std::size_t(id), inFlight == 1, timeAbove);
+        ++rows;
+    }
+    if (rows != n)
+    {
+        FatalIOErrorInFunction(is)
+            << file << " has " << label(rows) << " rows for " << label(n)
+            << " discs" << exit(FatalIOError);
+    }
+}
+
+
+void Foam::ddaFoam::bedCoupling::writeFlightState() const
+{
+    if (!Pstream::master()) return;
+    const fileName file =
+        mesh_.time().globalPath()/mesh_.time().timeName()/"flightState.csv";
+    mkDir(file.path());
+    OFstream os(file);
+    os  << "id,inFlight,timeAbove\n";
+    char buf[128];
+    for (std::size_t i = 0; i < membership_.inBed().size(); ++i)
+    {
+        std::snprintf
+        (
+            buf, sizeof(buf), "%zu,%d,%.17g\n",
+            i, membership_.inFlight(i) ? 1 : 0, membership_.timeAbove(i)
+        );
+        os  << buf;
+    }
+}
+
+
+void Foam::ddaFoam::bedCoupling::sampleFlow()
+{
+    const std::vector<dda::Disc>& discs = scene_.world().discs;
+    std::fill(flightFound_.begin(), flightFound_.end(), 0);
+    if (membership_.nInFlight() == 0) return;
+
+    std::vector<label> flying;
+    for (std::size_t i = 0; i < discs.size(); ++i)
+    {
+        if (membership_.inFlight(i)) flying.push_back(label(i));
+    }
+
+    // every rank: the cells it holds; then (sum of U, found-count) reduced,
+    // so that a centre on a face between two ranks gives the same bits
+    // everywhere
+    const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
+    const interpolationCellPoint<vector> interp(U);
+    List<scalar> sums(4*flying.size(), Zero);
+    forAll(flying, k)
+    {
+        const dda::Disc& d = discs[flying[k]];
+        const point p(d.x, d.y, zMid_);
+        const label celli = mesh_.findCell(p);
+        if (celli < 0) continue;
+        const vector u = interp.interpolate(p, celli);
+        sums[4*k] += u.x();
+        sums[4*k + 1] += u.y();
+        sums[4*k + 2] += u.z();
+        sums[4*k + 3] += 1;
+    }
+    Pstream::listCombineGather(sums, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sums);
+
+    forAll(flying, k)
+    {
+        const label i = flying[k];
+        const scalar found = sums[4*k + 3];
+        if (found > 0)
+        {
+            for (label c = 0; c < 3; ++c) flightU_[3*i + c] = sums[4*k + c]/found;
+            flightFound_[i] = 1;
+        }
+        else if (!reportedOutside_[i])
+        {
+            reportedOutside_[i] = 1;
+            WarningInFunction
+                << "Disc " << i << " is in flight at (" << discs[i].x << ' '
+                << discs[i].y << ") at time " << mesh_.time().timeName()
+                << ", outside every fluid cell: no fluid force on it while"
+                << " it stays outside (gravity and buoyancy only). Reported"
+                << " once." << endl;
+        }
+    }
+}
+
+
+void Foam::ddaFoam::bedCoupling::applyFlightDrag(const scalar h)
+{
+    std::vector<dda::Disc>& discs = scene_.world().discs;
+    for (std::size_t i = 0; i < discs.size(); ++i)
+    {
+        if (!flightFound_[i]) continue;
+        dda::Disc& d = discs[i];
+        try
+        {
+            const dda::FlightLoad l = flightDrag_->load
+            (
+                d.d, flightU_[3*i], flightU_[3*i + 1], d.vx, d.vy
+            );
+            // explicit in the disc's velocity over a sub-step: stable and
+            // accurate while h is well below the relaxation time m/k
+            const scalar rate = flightDrag_->dragRate(d.d, l.slip);
+            if (h*rate > d.mass)
+            {
+                FatalErrorInFunction
+                    << "The DDA sub-step " << h << " s is above the drag"
+                    << " relaxation time m/k = " << d.mass/rate << " s of"
+                    << " disc " << label(i) << " in flight (d " << d.d
+                    << ", slip " << l.slip << " m/s): its drag would be"
+                    << " unstable. Lower deltaT or raise the sub-steps."
+                    << exit(FatalError);
+            }
+            d.extFx = l.fx;
+            d.extFy = l.fy;
+            d.extTorque = 0;
+            flightLoads_[i] = l;
+        }
+        catch (const dda::Error& e)
+        {
+            FatalErrorInFunction
+                << "Drag of disc " << label(i) << " in flight at time "
+                << mesh_.time().timeName() << ": " << e.what()
+                << exit(FatalError);
+        }
+    }
+}
+
+
+void Foam::ddaFoam::bedCoupling::writeFlightForces() const
+{
+    if (!Pstream::master()) return;
+    const fileName file =
+        mesh_.time().globalPath()/mesh_.time().timeName()/"flightForces.csv";
+    mkDir(file.path());
+    OFstream os(file);
+    os  << "id,x,y,vx,vy,Ux,Uy,Uz,found,clearance,Rep,Cd,Fx,Fy\n";
+    const std::vector<dda::Disc>& discs = scene_.world().discs;
+    char buf[512];
+    for (std::size_t i = 0; i < discs.size(); ++i)
+    {
+        if (!membership_.inFlight(i)) continue;
+        const dda::Disc& d = discs[i];
+        const dda::FlightLoad& l = flightLoads_[i];
+        const bool found = flightFound_[i];
+        const double clearance = membership_.clearance(i);
+        std::snprintf
+        (
+            buf, sizeof(buf),
+            "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,"
+            "%.17g,%.17g,%.17g\n",
+            i, d.x, d.y, d.vx, d.vy, flightU_[3*i], flightU_[3*i + 1],
+            flightU_[3*i + 2], found ? 1 : 0,
+            std::isfinite(clearance) ? clearance : -1.0,
+            found ? l.Rep : 0.0, found ? l.Cd : 0.0,
+            found ? l.fx : 0.0, found ? l.fy : 0.0
+        );
+        os  << buf;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
 
 void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
@@ -531,19 +816,34 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     shear_.update(devReff);
     const clock::time_point t1 = clock::now();
 
-    // 2.-4. exposure, mapping (with the reduction), forces
+    // 2.-4. exposure, mapping (with the reduction), forces on the bed;
+    // the flow at the grains in flight
     map();
+    sampleFlow();
     const clock::time_point t2 = clock::now();
 
-    // 5. DDA sub-steps to the fluid's new time
+    // 5. DDA sub-steps to the fluid's new time, the drag of the grains in
+    // flight from their velocity at each sub-step; 6. the flight rule
     const scalar deltaT = runTime.deltaTValue();
     lastSubsteps_ = 0;
     if (anyFree_)
     {
         lastSubsteps_ = substeps(deltaT);
-        scene_.advance(deltaT, lastSubsteps_);
+        if (membership_.nInFlight() > 0)
+        {
+            scene_.advance
+            (
+                deltaT, lastSubsteps_,
+                [this](scalar h) { applyFlightDrag(h); }
+            );
+        }
+        else
+        {
+            scene_.advance(deltaT, lastSubsteps_);
+        }
     }
     scene_.world().time = runTime.value();
+    if (anyFree_) membership_.update(scene_.world(), deltaT);
     const clock::time_point t3 = clock::now();
 
     // the mesh motion (moveBed) ran between lastExit_ and t0, before PISO
@@ -576,7 +876,7 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
             << exposure_.nExposed() << ' ' << label(grains_.size()) << ' '
             << meanTau << ' ' << maxTau << ' ' << maxU << ' ' << maxDisp << ' '
             << tFlow_ << ' ' << tShear_ << ' ' << tMap_ << ' ' << tDda_ << ' '
-            << tMesh_ << '\n';
+            << tMesh_ << ' ' << membership_.nInFlight() << '\n';
         log_().flush();
     }
     else
@@ -589,7 +889,8 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     {
         Info<< "DDA: " << lastSubsteps_ << " sub-steps of "
             << deltaT/lastSubsteps_ << " s, " << grains_.size()
-            << " grains loaded" << endl;
+            << " grains loaded, " << membership_.nInFlight()
+            << " in flight" << endl;
     }
     lastExit_ = clock::now();
 }
@@ -598,7 +899,7 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
 void Foam::ddaFoam::bedCoupling::setBedDisplacement()
 {
     meshStart_ = clock::now();
-    exposure_.update(scene_.world().discs);
+    exposure_.update(scene_.world().discs, membership_.inBed());
     motion_->setDisplacement(exposure_);
 }
 
@@ -614,6 +915,8 @@ void Foam::ddaFoam::bedCoupling::write()
 {
     scene_.write();
     writeGrainForces();
+    writeFlightForces();
+    writeFlightState();
     shear_.writeTable
     (
         mesh_.time().globalPath()/mesh_.time().timeName()/"bedShear.csv"

@@ -6,7 +6,9 @@ Class
 
 Description
     The one-way coupling of ddaPisoFoam: bed wall shear stress -> exposed
-    grains -> drag and lift -> DDA sub-steps, once per fluid time step.
+    grains of the bed -> drag and lift; fluid velocity at the centres of the
+    grains in flight -> Schiller-Naumann drag; DDA sub-steps, once per fluid
+    time step.
 
     constant/ddaProperties (besides the disc scene of discScene.H):
     \verbatim
@@ -22,6 +24,11 @@ Description
                                     // (bedMotion.H)
         stepsPerContact 20;         // auto + energyConsistent [-]
         maxSubsteps     1000000;    // auto: stop above this [-]
+        flight                      // optional: grains in flight
+        {
+            liftOffHeight   0.5;    // clearance above the bed / d [-], > 0
+            liftOffTime     1e-3;   // time above it before lift-off [s]
+        }
     }
     fluidForces { velocityModel ling; ... }  // optional (ddaDictionaries.H)
     \endverbatim
@@ -29,7 +36,8 @@ Description
     Each fluid step, after the PISO correctors and turbulence->correct():
      1. shear: wallShearStress on the bed faces from turbulence->devReff()
         (bedShear.H, exactly the wallShearStress function object);
-     2. exposure: the upper envelope of the discs along the bed normal
+     2. exposure: the upper envelope of the grains of the bed (the discs
+        not in flight, dda/BedMembership.hpp) along the bed normal
         (dda/Exposure.hpp), recomputed only when some disc is free;
      3. mapping: every rank adds its own bed faces to per-disc sums (face
         area shared out by the part of its span over each exposed width,
@@ -41,6 +49,13 @@ Description
         direction along the bed tangent t with the sign of -tau_i.t; Ling
         drag along it and lift along the bed normal at the centre
         (dda::GrainFluidForces); every other disc's external load is zeroed;
+        the grains in flight: the fluid velocity at the centre
+        (interpolationCellPoint of U on the mid-plane z of the 2D mesh; the
+        rank that holds the cell interpolates, a sum over the ranks of value
+        and found-count gives every rank the same bits), Schiller-Naumann
+        drag on the slip (dda::FlightDrag), re-evaluated before every
+        sub-step from the disc's velocity then; a grain in flight outside
+        every cell is reported once and gets gravity and buoyancy only;
      5. DDA: n sub-steps of deltaT/n, the loads held constant:
           explicit:         n = ceil(deltaT/stableStep) (its own stability
                             limit, safety factor included);
@@ -52,13 +67,18 @@ Description
                             step).
         No free disc: no DDA step at all.  The DDA advances identically on
         every rank; only the master writes.
+     6. the flight rule (dda::BedMembership) on the discs at the new time.
 
     Output, per write time (master): the field wallShearStress, the discs
     (discScene.H) and <time>/grainForces.csv
         id,x,y,exposedWidth,tauX,tauY,tauZ,uStar,drag,lift,Fx,Fy
-    for every exposed disc with bed faces over it, and <time>/bedShear.csv
+    for every exposed disc with bed faces over it, <time>/bedShear.csv
         x,y,z,tauX,tauY,tauZ,area
-    for every bed face (bedShear.H); every fluid step a row of
+    for every bed face (bedShear.H), <time>/flightForces.csv
+        id,x,y,vx,vy,Ux,Uy,Uz,found,clearance,Rep,Cd,Fx,Fy
+    for every grain in flight (its last sub-step's drag), and
+    <time>/flightState.csv (id,inFlight,timeAbove of every disc: read back
+    on a restart); every fluid step a row of
     postProcessing/ddaCoupling/<startTime>/coupling.dat.
 
 SourceFiles
@@ -78,7 +98,9 @@ SourceFiles
 #include "bedMotion.H"
 #include "discScene.H"
 
+#include "dda/BedMembership.hpp"
 #include "dda/Exposure.hpp"
+#include "dda/FlightDrag.hpp"
 #include "dda/GrainFluidForces.hpp"
 
 #include <chrono>
@@ -110,6 +132,21 @@ private:
         dda::Exposure exposure_;
         std::unique_ptr<dda::GrainFluidForces> forces_;
         std::unique_ptr<bedMotion> motion_;
+
+        //- Which discs are in flight, and their drag
+        dda::BedMembership membership_;
+        std::unique_ptr<dda::FlightDrag> flightDrag_;
+
+        //- Per disc: fluid velocity at the centre (3 each) and whether a
+        //  cell holds it, for the grains in flight of this step; the last
+        //  sub-step's drag; whether it was reported outside the mesh
+        std::vector<double> flightU_;
+        std::vector<char> flightFound_;
+        std::vector<dda::FlightLoad> flightLoads_;
+        std::vector<char> reportedOutside_;
+
+        //- Mid-plane of the 2D mesh [m]
+        scalar zMid_;
 
         substepRule rule_;
         label fixedSubsteps_;
@@ -153,10 +190,30 @@ private:
         //  written; returns the DDA step the explicit integrator must
         //  accept (deltaT/N for 'substeps N', 0 for auto)
         static scalar validate(const fvMesh& mesh, const scalar nuFlow);
+
+        //- coupling { flight { ... } }, checked (FatalIOError)
+        static dda::FlightSettings readFlightSettings
+        (
+            const dictionary& couplingDict
+        );
+
+        //- The flight state of a restart (<startTime>/flightState.csv) or,
+        //  without one, the rule applied to the discs at the start
+        void startFlightState();
+        void writeFlightState() const;
+
+        //- Fluid velocity at the centres of the grains in flight
+        void sampleFlow();
+
+        //- Drag on the grains in flight from their velocity now (one
+        //  sub-step of length h)
+        void applyFlightDrag(scalar h);
+
         void collectFaces();
         label substeps(scalar deltaT) const;
         void map();
         void writeGrainForces() const;
+        void writeFlightForces() const;
 
 
 public:
@@ -197,6 +254,7 @@ public:
         const bedShear& shear() const { return shear_; }
         const discScene& scene() const { return scene_; }
         const dda::Exposure& exposure() const { return exposure_; }
+        const dda::BedMembership& membership() const { return membership_; }
         label lastSubsteps() const { return lastSubsteps_; }
 };
 

@@ -585,10 +585,22 @@ void Foam::ddaFoam::discScene::step(scalar dt)
 
 void Foam::ddaFoam::discScene::advance(scalar dt, label nSub)
 {
+    advance(dt, nSub, std::function<void(scalar)>());
+}
+
+
+void Foam::ddaFoam::discScene::advance
+(
+    scalar dt,
+    label nSub,
+    const std::function<void(scalar)>& beforeStep
+)
+{
     const scalar h = dt/max(nSub, label(1));
     dda::StepReport total;
     for (label k = 0; k < max(nSub, label(1)); ++k)
     {
+        if (beforeStep) beforeStep(h);
         const dda::StepReport r = stepOnce(h);
         total.newtonIterations += r.newtonIterations;
         total.residual = max(total.residual, r.residual);

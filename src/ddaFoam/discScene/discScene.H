@@ -83,6 +83,7 @@ SourceFiles
 #include "dda/polygons/PolygonIntegrator.hpp"
 #include "dda/polygons/PolygonScene.hpp"
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -190,6 +191,15 @@ public:
     //- Advances the discs by dt in nSub equal steps; one energy row at
     //  the end (its Newton count the sum over the sub-steps)
     void advance(scalar dt, label nSub);
+
+    //- The same, calling beforeStep(h) before each sub-step of length h
+    //  (loads that follow the discs' state within a fluid step)
+    void advance
+    (
+        scalar dt,
+        label nSub,
+        const std::function<void(scalar)>& beforeStep
+    );
 
     //- Total DDA steps taken in this run
     label stepsThisRun() const { return stepsThisRun_; }
