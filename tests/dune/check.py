@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Checks of tests/dune: the short dune case in serial and on 2 ranks.
-    check.py SERIAL PARALLEL SPINUP_END EARLY END
+    check.py SERIAL PARALLEL SPINUP_END EARLY END KICK
 
 Serial against 2 ranks (coupled run SPINUP_END -> END from the same fields):
 every solver is converged to 1e-13, so the runs differ by the order of the
@@ -29,6 +29,17 @@ heap, the one that moved most from the top row (the crest's); the mesh
 points within 6 d of the crest moved by
 > 0.05 d near the crest and by < 1e-3 d on the flat bed, and the smallest
 cell volume ratio of the motion stayed above 0.5.
+The bed follows the grains at rest only (every write time from EARLY to
+END): the highest bed face centre is never above the top of the highest
+grain of the bed by more than half a grain (serial), where a grain is of
+the bed when its clearance (how far it would fall along y before touching
+another grain, computed here from discs.csv) is at most 0.5 d; the grains
+in flight of the solver's flightState.csv (serial and 2 ranks) are all
+clear of the bed by more than 0.5 d. The same in KICK, the serial run
+continued from END for 20 steps with the highest free grain kicked upward
+at 0.4 m/s (a grain lifted off the crest, kick.py): it is in flight (clear
+of the bed by > 0.5 d at the write times, in a fluid cell, its drag along
+the flow), and the bed does not follow it.
 """
 import math
 import os
@@ -38,7 +49,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from foamio import patch_values, read_csv  # noqa: E402
 
-serial, parallel, spin, early, end = sys.argv[1:6]
+serial, parallel, spin, early, end, kick = sys.argv[1:7]
 failed = 0
 
 
@@ -167,4 +178,62 @@ ratios = [float(v) for v in re.findall(r"smallest volume ratio ([0-9.eE+-]+)", o
 check("duneBedFollows", crestMoved > 0.05 and len(flat) > 0 and max(flat) < 1e-3 and min(ratios) > 0.5,
       f"mesh points within 6 d of the crest moved up to {crestMoved:.3g} d, the {len(flat)} flat-bed points "
       f"{max(flat or [0]):.1e} d; smallest cell volume ratio of the motion {min(ratios):.3g}")
+
+
+# --- the bed follows the grains at rest --------------------------------------
+def clearances(grains):
+    """Fall distance along y of every free grain onto the others (inf: none below)."""
+    out = []
+    for i, a in enumerate(grains):
+        best = math.inf
+        for j, b in enumerate(grains):
+            reach = 0.5 * (a["d"] + b["d"])
+            dx = a["x"] - b["x"]
+            if j != i and abs(dx) < reach:
+                best = min(best, a["y"] - b["y"] - math.sqrt(reach * reach - dx * dx))
+        out.append(best)
+    return out
+
+
+def bedBelowGrainsAtRest(cases, after):
+    """Largest (highest bed face - top of the highest grain of the bed)/d over the write times of
+    cases[0] after the time 'after'; the grain-times in flight of all cases and whether all were
+    clear of the bed by > 0.5 d; the rows of flightForces.csv of cases[0]."""
+    worst, ok, nFlight, forces = -math.inf, True, 0, []
+    writes = sorted((t for t in os.listdir(cases[0]) if re.fullmatch(r"[0-9.]+", t)
+                     and float(t) > float(after) + 1e-9
+                     and os.path.isfile(os.path.join(cases[0], t, "discs.csv"))), key=float)
+    for case in cases:
+        for t in writes:
+            grains = read_csv(os.path.join(case, t, "discs.csv"))
+            c = clearances(grains)
+            if case == cases[0]:
+                topRest = max(g["y"] + 0.5 * g["d"] for g, ci in zip(grains, c) if ci <= 0.5 * g["d"])
+                yFace = max(y for _, y, _ in patch_values(os.path.join(case, t, "C"), "bed"))
+                worst = max(worst, (yFace - topRest) / d)
+                path = os.path.join(case, t, "flightForces.csv")
+                forces += read_csv(path) if os.path.isfile(path) else []
+            path = os.path.join(case, t, "flightState.csv")
+            if not os.path.isfile(path):
+                ok = False
+                continue
+            for g, ci, st in zip(grains, c, read_csv(path)):
+                if int(st["inFlight"]) == 1:
+                    nFlight += 1
+                    ok = ok and ci > 0.5 * g["d"]
+    return worst, ok, nFlight, forces, len(writes)
+
+
+worst, flightOk, nFlight, _, nWrites = bedBelowGrainsAtRest((serial, parallel), spin)
+check("duneBedBelowGrainsAtRest", worst <= 0.5 and flightOk,
+      f"at {nWrites} write times, serial and 2 ranks: the highest bed face is at most {worst:.3g} d above the "
+      f"top of the highest grain of the bed (bound 0.5 d); {nFlight} grain-times in flight, all clear of the bed "
+      f"by > 0.5 d: {flightOk}")
+worst, flightOk, nFlight, forces, nWrites = bedBelowGrainsAtRest((kick,), end)
+dragOk = len(forces) > 0 and all(int(f["found"]) == 1 and float(f["Fx"]) > 0 for f in forces)
+check("duneKickedGrainInFlight", worst <= 0.5 and flightOk and nFlight >= nWrites > 0 and dragOk,
+      f"kicked grain: in flight at {nFlight} of {nWrites} write times, clear of the bed by > 0.5 d: {flightOk}, "
+      f"in a fluid cell with its drag along the flow: {dragOk} "
+      f"(height {max((float(f['clearance']) for f in forces), default=0) / d:.3g} d above the bed); the highest "
+      f"bed face at most {worst:.3g} d above the highest grain of the bed (bound 0.5 d)")
 sys.exit(1 if failed else 0)
