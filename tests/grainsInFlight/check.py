@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Checks of tests/grainsInFlight (setup.py describes the case).
-    check.py SERIAL PARALLEL
+    check.py SERIAL PARALLEL RESTART
 
 The fluid velocity is the analytic Couette profile u = U y/H (the flow
 starts on it and stays on it). Every reference number is computed here from
@@ -25,13 +25,15 @@ force per unit volume, so these numbers hold for both shapes); buoyancy
   - serial against 2 ranks (cut at y = H/2, B crosses it at ~0.1 s): every
     disc at every write time to 1e-10 of the smallest d, velocities to
     1e-9 of U.
+  - RESTART, stopped at 0.1 s and continued: discs.csv and flightState.csv
+    of every later write time identical to the serial run's, byte for byte.
 """
 import csv
 import math
 import os
 import sys
 
-serial, parallel = sys.argv[1:3]
+serial, parallel, restart = sys.argv[1:4]
 U, H, g, rhoF, nu = 0.01, 5e-3, 9.81, 1000.0, 1e-6
 A, B, C, D = 10, 11, 12, 13
 failed = 0
@@ -157,4 +159,14 @@ for t in ts:
 check("serialEqualsTwoRanks", tp == ts and ePos < 1e-10 and eVel < 1e-9
       and os.path.isdir(os.path.join(parallel, "processor1")),
       f"{len(ts)} write times, 2 ranks: positions to {ePos:.1e} d, velocities to {eVel:.1e} U")
+
+# --- restart ---------------------------------------------------------------------------
+later = [t for t in ts if float(t) > 0.1 + 1e-9]
+same = [t for t in later if all(
+    os.path.isfile(os.path.join(restart, t, f))
+    and open(os.path.join(serial, t, f)).read() == open(os.path.join(restart, t, f)).read()
+    for f in ("discs.csv", "flightState.csv"))]
+check("restartIdentical", len(later) > 0 and same == later,
+      f"stopped at 0.1 s and continued: discs.csv and flightState.csv identical at {len(same)} of "
+      f"{len(later)} later write times")
 sys.exit(1 if failed else 0)
