@@ -149,6 +149,7 @@ const validEntries& polygonsFileEntries();
 
 //- coupling { } (bedCoupling.C) and its meshQuality { } (bedMotion.C)
 const validEntries& couplingEntries();
+const validEntries& flightEntries();
 const validEntries& meshQualityEntries();
 
 
