@@ -157,6 +157,8 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
             << dict.get<label>("maxSubsteps") << exit(FatalIOError);
     }
 
+    sedimentFlux::checkEntries(mesh, bed, props);
+
     const label n = readSubsteps(dict);
     return n > 0 ? mesh.time().deltaTValue()/n : 0;
 }
@@ -226,6 +228,12 @@ Foam::ddaFoam::bedCoupling::bedCoupling
         x0_.push_back(d.x);
         y0_.push_back(d.y);
     }
+
+    // period 0: the scene's discs do not wrap around the channel
+    flux_.reset
+    (
+        new sedimentFlux(mesh_, shear_.patchIDs(), cdict, exposure_, scene_.world(), 0)
+    );
 
     Info<< "ddaPisoFoam: coupling on: " << scene_.world().discs.size()
         << " discs (" << (anyFree_ ? "some free" : "all fixed: no DDA steps")
@@ -544,6 +552,7 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
         scene_.advance(deltaT, lastSubsteps_);
     }
     scene_.world().time = runTime.value();
+    flux_->update(scene_.world(), runTime.value(), deltaT);
     const clock::time_point t3 = clock::now();
 
     // the mesh motion (moveBed) ran between lastExit_ and t0, before PISO

@@ -59,7 +59,8 @@ Description
     for every exposed disc with bed faces over it, and <time>/bedShear.csv
         x,y,z,tauX,tauY,tauZ,area
     for every bed face (bedShear.H); every fluid step a row of
-    postProcessing/ddaCoupling/<startTime>/coupling.dat.
+    postProcessing/ddaCoupling/<startTime>/coupling.dat and one of
+    sedimentFlux.dat (sedimentFlux.H: fluxGates, grains that left the domain).
 
 SourceFiles
     bedCoupling.C
@@ -77,6 +78,7 @@ SourceFiles
 #include "bedShear.H"
 #include "bedMotion.H"
 #include "discScene.H"
+#include "sedimentFlux.H"
 
 #include "dda/Exposure.hpp"
 #include "dda/GrainFluidForces.hpp"
@@ -110,6 +112,7 @@ private:
         dda::Exposure exposure_;
         std::unique_ptr<dda::GrainFluidForces> forces_;
         std::unique_ptr<bedMotion> motion_;
+        std::unique_ptr<sedimentFlux> flux_;
 
         substepRule rule_;
         label fixedSubsteps_;
