@@ -141,7 +141,8 @@ check("heavyGrainLands", header[-1] == "inFlight" and inFlight[0] == 4 and inFli
       and state[B]["inFlight"] == "0" and state[A]["inFlight"] == "1",
       f"inFlight 4 from the start until {land} s, then 3 (B back in the bed at y = "
       f"{states[ts[-1]][B]['y'] * 1e3:.4g} mm)")
-warnings = log.count("FOAM Warning")
+# the coupling's warnings (sedimentFlux.dat's own, a disc out of the domain, are not the flight rule's)
+warnings = log.count("FOAM Warning") - log.count("Foam::ddaFoam::sedimentFlux::")
 named = log.count("Disc 13 is in flight at (0.012 0.00")
 dMoved = max(abs(states[t][D][k]) for t in ts for k in ("vx", "vy"))
 check("outsideGrainReportedOnce", warnings == 1 and named == 1 and dMoved == 0.0

@@ -81,6 +81,9 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::couplingEntries()
             {"meshQuality", "the defaults below", "",
                 "moveBed: the cells' check before each motion",
                 &meshQualityEntries()},
+            {"fluxGates", "the two ends of the bed", "m",
+                "(s1 s2 ...): bed coordinates of the sediment-flux gates,"
+                " strictly increasing, within the bed"},
             {"flight", "the defaults below", "",
                 "the rule that puts a grain in flight and lands it",
                 &flightEntries()},
@@ -219,6 +222,7 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
     }
 
     readFlightSettings(dict);
+    sedimentFlux::checkEntries(mesh, bed, props);
 
     const label n = readSubsteps(dict);
     return n > 0 ? mesh.time().deltaTValue()/n : 0;
@@ -332,6 +336,12 @@ Foam::ddaFoam::bedCoupling::bedCoupling
         y0_.push_back(d.y);
     }
     startFlightState();
+
+    // period 0: the scene's discs do not wrap around the channel
+    flux_.reset
+    (
+        new sedimentFlux(mesh_, shear_.patchIDs(), cdict, exposure_, scene_.world(), 0)
+    );
 
     Info<< "ddaPisoFoam: coupling on: " << scene_.world().discs.size()
         << " discs (" << (anyFree_ ? "some free" : "all fixed: no DDA steps")
@@ -991,6 +1001,7 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     }
     scene_.world().time = runTime.value();
     if (anyFree_) membership_.update(scene_.world(), deltaT);
+    flux_->update(scene_.world(), runTime.value(), deltaT);
     const clock::time_point t3 = clock::now();
 
     // the mesh motion (moveBed) ran between lastExit_ and t0, before PISO

@@ -79,7 +79,8 @@ Description
     for every grain in flight (its last sub-step's drag), and
     <time>/flightState.csv (id,inFlight,timeAbove of every disc: read back
     on a restart); every fluid step a row of
-    postProcessing/ddaCoupling/<startTime>/coupling.dat.
+    postProcessing/ddaCoupling/<startTime>/coupling.dat and one of
+    sedimentFlux.dat (sedimentFlux.H: fluxGates, grains that left the domain).
 
 SourceFiles
     bedCoupling.C
@@ -97,6 +98,7 @@ SourceFiles
 #include "bedShear.H"
 #include "bedMotion.H"
 #include "discScene.H"
+#include "sedimentFlux.H"
 
 #include "dda/BedMembership.hpp"
 #include "dda/Exposure.hpp"
@@ -132,6 +134,7 @@ private:
         dda::Exposure exposure_;
         std::unique_ptr<dda::GrainFluidForces> forces_;
         std::unique_ptr<bedMotion> motion_;
+        std::unique_ptr<sedimentFlux> flux_;
 
         //- Which discs are in flight, and their drag
         dda::BedMembership membership_;
