@@ -9,6 +9,7 @@
 #include "PtrList.H"
 #include "Switch.H"
 #include "token.H"
+#include "OSspecific.H"
 
 #include <algorithm>
 #include <cctype>
@@ -110,15 +111,17 @@ struct Foam::ddaFoam::validEntries::fileText
 namespace
 {
 
-//- The file's name relative to the case (constant/ddaProperties)
-Foam::fileName caseRelative(const Foam::dictionary& dict)
+//- The file a top-level list checks: the dictionary's own name when it is
+//- a file (a serial run, the master), else the list's name in the global
+//- case (a parallel run's other ranks receive the dictionary as a stream,
+//- named "IOstream")
+Foam::fileName checkedFile(const Foam::dictionary& dict, const Foam::word& name)
 {
-    const Foam::fileName caseDir(Foam::argList::envGlobalPath());
-    if (!caseDir.empty() && dict.name().isAbsolute())
+    if (dict.name().isAbsolute() && Foam::isFile(dict.name()))
     {
-        return dict.name().relative(caseDir);
+        return dict.name();
     }
-    return dict.name();
+    return Foam::argList::envGlobalPath()/name;
 }
 
 } // End anonymous namespace
@@ -386,9 +389,11 @@ void Foam::ddaFoam::validEntries::collectList
 
 void Foam::ddaFoam::validEntries::check(const dictionary& dict) const
 {
-    const fileText text(dict.name());
+    // The list of a file is named after it (constant/ddaProperties)
+    const fileName file = checkedFile(dict, name_);
+    const fileText text(file);
     std::vector<unknownEntry> unknown;
-    collect(dict, caseRelative(dict), text, 1, true, unknown);
+    collect(dict, name_, text, 1, true, unknown);
     if (unknown.empty()) return;
 
     const bool relaxed =
@@ -414,7 +419,7 @@ void Foam::ddaFoam::validEntries::check(const dictionary& dict) const
     {
         WarningInFunction
             << msg.str().c_str()
-            << "    (ignoreUnknown yes in " << caseRelative(dict).c_str()
+            << "    (ignoreUnknown yes in " << name_
             << ": the run goes on; nothing reads these entries)" << nl
             << endl;
         return;
@@ -422,10 +427,10 @@ void Foam::ddaFoam::validEntries::check(const dictionary& dict) const
 
     FatalIOError
     (
-        FUNCTION_NAME, __FILE__, __LINE__, dict.name(), unknown.front().line
+        FUNCTION_NAME, __FILE__, __LINE__, file, unknown.front().line
     )   << msg.str().c_str()
         << "    (docs/dictionaries.md lists every entry; 'ignoreUnknown yes;'"
-        << " at the top of " << caseRelative(dict).c_str()
+        << " at the top of " << name_
         << " makes this a warning)" << nl
         << exit(FatalIOError);
 }

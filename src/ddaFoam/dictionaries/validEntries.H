@@ -175,7 +175,8 @@ public:
         word closest(const word& key) const;
 
         //- Checks the entries of dict, a whole file read with its header
-        //- (an IOdictionary), against this list (see the class comment)
+        //- (an IOdictionary), against this list (see the class comment);
+        //- this list's name is the file's, relative to the case
         void check(const dictionary& dict) const;
 
         //- Writes the markdown tables of this file's entries (headings
