@@ -186,7 +186,7 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
         dict, "stepsPerContact", 20,
         "energyConsistent sub-steps per contact time [-]"
     );
-    if (dict.getOrDefault<label>("maxSubsteps", 1) < 1)
+    if (dict.getOrDefault<label>("maxSubsteps", 1000000) < 1)
     {
         FatalIOErrorInFunction(dict)
             << "Entry 'maxSubsteps' must be >= 1, found "
