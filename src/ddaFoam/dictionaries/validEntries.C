@@ -389,15 +389,17 @@ void Foam::ddaFoam::validEntries::collectList
 
 void Foam::ddaFoam::validEntries::check(const dictionary& dict) const
 {
+    // Read first: a bad value stops the run whether or not anything is
+    // unknown
+    const bool relaxed =
+        dict.getOrDefault<Switch>("ignoreUnknown", false, keyType::LITERAL);
+
     // The list of a file is named after it (constant/ddaProperties)
     const fileName file = checkedFile(dict, name_);
     const fileText text(file);
     std::vector<unknownEntry> unknown;
     collect(dict, name_, text, 1, true, unknown);
     if (unknown.empty()) return;
-
-    const bool relaxed =
-        dict.getOrDefault<Switch>("ignoreUnknown", false, keyType::LITERAL);
 
     OStringStream msg;
     for (const unknownEntry& u : unknown)
