@@ -15,7 +15,7 @@ theta_L over the sizes, the widest bracket (theta_hi - theta_lo)/theta, whether
 every bracket holds theta_L (within the penalty margin 3.08/knScaled, derived in
 tests/shieldsCurve/check.py), the DDA runs and the CPU seconds.
 Writes OUTDIR/study.dat and OUTDIR/study.png (default
-postProcessing/shieldsCurve/study next to this script). About a minute.
+postProcessing/shieldsCurve/study next to this script). 6 CPU s.
 
 The defaults (system/shieldsCurveDict), and why:
   window 20 t_g        the detection bias 2 tol/(c N^2) is converged (window 10
