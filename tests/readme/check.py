@@ -9,6 +9,8 @@
 - its `lib/` list names every file in LIBBIN, and nothing else;
 - the columns README gives for energy.dat are the header of dda::EnergyLog
   (src/dda/src/EnergyLog.cpp), in order;
+- every CSV column list README gives (`discs.csv` (`id,x,...`)) is a header
+  string the code (src/, tests aside) writes;
 - every tutorial (a folder under tutorials/ with an Allrun, the family runners
   aside) is a row of the tutorial table, and every row names one.
 Prints one PASS/FAIL line per check; exit 1 on any failure.
@@ -27,9 +29,9 @@ def report(name, missing, extra, what):
     global failures
     if missing or extra:
         failures += 1
-        print("FAIL %s: %s%s" % (name,
-              "not in README: %s; " % ", ".join(sorted(missing)) if missing else "",
-              "in README only: %s" % ", ".join(sorted(extra)) if extra else ""))
+        parts = (["not in README: " + ", ".join(sorted(missing))] if missing else []) + \
+                (["in README only: " + ", ".join(sorted(extra))] if extra else [])
+        print("FAIL %s: %s" % (name, "; ".join(parts)))
     else:
         print("PASS %s: %s" % (name, what))
 
@@ -68,6 +70,22 @@ if documented == header:
 else:
     failures += 1
     print("FAIL readmeEnergyColumns: README has %s, EnergyLog::header() %s" % (documented, header))
+
+# Every column list README gives for a CSV file is a header the code writes
+csvLists = re.findall(r"`([<>\w/]+\.csv)`\s*\(`([A-Za-z_]+(?:,[A-Za-z_]+)+)`", readme)
+sources = ""
+for ext in ("C", "H", "cpp", "hpp"):
+    for f in glob.glob(os.path.join(project, "src", "**", "*." + ext), recursive=True):
+        if os.sep + "tests" + os.sep not in f:
+            sources += open(f, errors="replace").read()
+unwritten = ["%s (%s)" % (name, cols) for name, cols in csvLists if '"%s\\n' % cols not in sources]
+if csvLists and not unwritten:
+    print("PASS readmeCsvColumns: the %d CSV column lists of README (%s) are headers the code writes"
+          % (len(csvLists), ", ".join(os.path.basename(n) for n, _ in csvLists)))
+else:
+    failures += 1
+    print("FAIL readmeCsvColumns: %s" % ("no header written as %s" % "; ".join(unwritten)
+                                          if unwritten else "README gives no CSV column list"))
 
 rows = set(re.findall(r"^\| `(tutorials/[^`]+)` \|", readme, re.M))
 cases = {os.path.relpath(os.path.dirname(a), project)
