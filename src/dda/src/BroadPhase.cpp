@@ -1,5 +1,7 @@
 #include "dda/BroadPhase.hpp"
 
+#include "dda/Error.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -25,11 +27,56 @@ struct GivenCentres
     double y(std::size_t a) const { return ys[a]; }
 };
 
-template<class Centres>
-bool boxesOverlap(const World& world, const Centres& c, int a, int b, double h)
+// Cell coordinate, clamped so that far-away discs cannot overflow.
+std::int64_t cellCoord(double x, double invCell)
+{
+    const double c = std::floor(x*invCell);
+    return std::int64_t(std::max(-1.0e15, std::min(1.0e15, c)));
+}
+
+//! How the broad phase sees x in a scene without a period: as it is.
+struct OpenX
+{
+    double dx(double d) const { return d; }
+    std::int64_t cellX(double x, double invCell) const { return cellCoord(x, invCell); }
+    std::int64_t neighbourX(std::int64_t cx) const { return cx; }
+    static constexpr bool periodic = false;
+};
+
+//! ... and with a period L from x0 (World.hpp, Period): n columns of width L/n >= the cell
+//! size, so that the columns tile the period; a column's neighbours wrap around the seam and
+//! pair distances are to the nearest image.
+struct PeriodicX
+{
+    double x0 = 0.0, L = 0.0, invWidth = 0.0;
+    std::int64_t n = 1;
+    PeriodicX(const Period& p, double cell)
+    :
+        x0(p.origin), L(p.length), n(std::int64_t(std::floor(p.length/cell)))
+    {
+        // nearest images are unique while L > 2 x the reach of a pair (<= cell)
+        if (!(p.length > 2.0*cell))
+            throw Error("dda::BroadPhase: the period length " + std::to_string(p.length)
+                        + " m is not above twice the broad phase's reach " + std::to_string(cell)
+                        + " m (d_max + its margin): a pair would meet two images of each other");
+        invWidth = double(n)/L;
+    }
+    double dx(double d) const { return nearestImage(d, L); }
+    std::int64_t cellX(double x, double) const
+    {
+        const double c = std::floor((x - x0)*invWidth);
+        const std::int64_t m = std::int64_t(std::max(-1.0e15, std::min(1.0e15, c))) % n;
+        return m < 0 ? m + n : m;
+    }
+    std::int64_t neighbourX(std::int64_t cx) const { return cx < 0 ? cx + n : cx >= n ? cx - n : cx; }
+    static constexpr bool periodic = true;
+};
+
+template<class Centres, class X>
+bool boxesOverlap(const World& world, const Centres& c, const X& xs, int a, int b, double h)
 {
     const double reach = world.discs[a].radius() + world.discs[b].radius() + 2.0*h;
-    return std::abs(c.x(b) - c.x(a)) < reach && std::abs(c.y(b) - c.y(a)) < reach;
+    return std::abs(xs.dx(c.x(b) - c.x(a))) < reach && std::abs(c.y(b) - c.y(a)) < reach;
 }
 
 bool boxMeetsWall(double x, double y, double radius, const Wall& w, double h)
@@ -48,8 +95,8 @@ void wallPairs(const World& world, const Centres& c, int i, double h, std::vecto
         if (boxMeetsWall(c.x(i), c.y(i), a.radius(), world.walls[w], h)) out.push_back({i, w, true});
 }
 
-template<class Centres>
-void allPairsAt(const World& world, const Centres& c, std::vector<CandidatePair>& out)
+template<class Centres, class X>
+void allPairsAt(const World& world, const Centres& c, const X& xs, std::vector<CandidatePair>& out)
 {
     out.clear();
     const double h = inflation(world);
@@ -60,17 +107,10 @@ void allPairsAt(const World& world, const Centres& c, std::vector<CandidatePair>
         for (int k = i + 1; k < n; ++k)
         {
             if (a.fixed && world.discs[k].fixed) continue;
-            if (boxesOverlap(world, c, i, k, h)) out.push_back({i, k, false});
+            if (boxesOverlap(world, c, xs, i, k, h)) out.push_back({i, k, false});
         }
         if (world.models.walls) wallPairs(world, c, i, h, out);
     }
-}
-
-// Cell coordinate, clamped so that far-away discs cannot overflow.
-std::int64_t cellCoord(double x, double invCell)
-{
-    const double c = std::floor(x*invCell);
-    return std::int64_t(std::max(-1.0e15, std::min(1.0e15, c)));
 }
 
 std::uint32_t cellHash(std::int64_t cx, std::int64_t cy, std::uint32_t mask)
@@ -89,25 +129,39 @@ double broadPhaseInflation(const World& world)
 
 void allPairs(const World& world, std::vector<CandidatePair>& out)
 {
-    allPairsAt(world, WorldCentres{world}, out);
+    if (world.settings.period)
+        allPairsAt(world, WorldCentres{world},
+                   PeriodicX(*world.settings.period, world.largestDiameter + 2.0*inflation(world)), out);
+    else allPairsAt(world, WorldCentres{world}, OpenX{}, out);
+}
+
+template<class Centres>
+void BroadPhase::findPairsAt(const World& world, const Centres& c, std::vector<CandidatePair>& out)
+{
+    const bool all = world.models.broadPhase == BroadPhaseKind::allPairs;
+    if (world.settings.period)
+    {
+        const PeriodicX xs(*world.settings.period, world.largestDiameter + 2.0*inflation(world));
+        if (all) allPairsAt(world, c, xs, out);
+        else gridDiscPairs(world, c, xs, out);
+    }
+    else if (all) allPairsAt(world, c, OpenX{}, out);
+    else gridDiscPairs(world, c, OpenX{}, out);
 }
 
 void BroadPhase::findPairs(const World& world, std::vector<CandidatePair>& out)
 {
-    if (world.models.broadPhase == BroadPhaseKind::allPairs) allPairsAt(world, WorldCentres{world}, out);
-    else gridDiscPairs(world, WorldCentres{world}, out);
+    findPairsAt(world, WorldCentres{world}, out);
 }
 
 void BroadPhase::findPairs(const World& world, const std::vector<double>& x,
                            const std::vector<double>& y, std::vector<CandidatePair>& out)
 {
-    const GivenCentres c{x, y};
-    if (world.models.broadPhase == BroadPhaseKind::allPairs) allPairsAt(world, c, out);
-    else gridDiscPairs(world, c, out);
+    findPairsAt(world, GivenCentres{x, y}, out);
 }
 
-template<class Centres>
-void BroadPhase::gridDiscPairs(const World& world, const Centres& centres,
+template<class Centres, class X>
+void BroadPhase::gridDiscPairs(const World& world, const Centres& centres, const X& xs,
                                std::vector<CandidatePair>& out)
 {
     out.clear();
@@ -124,7 +178,7 @@ void BroadPhase::gridDiscPairs(const World& world, const Centres& centres,
     std::int64_t cx0 = 0, cy0 = 0, cx1 = 0, cy1 = 0;
     for (std::size_t a = 0; a < n; ++a)
     {
-        const std::int64_t cx = cellCoord(centres.x(a), invCell);
+        const std::int64_t cx = xs.cellX(centres.x(a), invCell);
         const std::int64_t cy = cellCoord(centres.y(a), invCell);
         if (a == 0) { cx0 = cx1 = cx; cy0 = cy1 = cy; }
         cx0 = std::min(cx0, cx); cx1 = std::max(cx1, cx);
@@ -154,7 +208,7 @@ void BroadPhase::gridDiscPairs(const World& world, const Centres& centres,
     sortedDiscs_.resize(n);
     for (std::size_t a = 0; a < n; ++a)
     {
-        cellOfDisc_[a] = cellIndex(cellCoord(centres.x(a), invCell), cellCoord(centres.y(a), invCell));
+        cellOfDisc_[a] = cellIndex(xs.cellX(centres.x(a), invCell), cellCoord(centres.y(a), invCell));
         ++cellStart_[cellOfDisc_[a] + 1];
     }
     for (std::uint32_t c = 0; c <= tableSize; ++c) cellStart_[c + 1] += cellStart_[c];
@@ -170,23 +224,24 @@ void BroadPhase::gridDiscPairs(const World& world, const Centres& centres,
     for (int i = 0; i < int(n); ++i)
     {
         const Disc& a = world.discs[i];
-        const std::int64_t cx = cellCoord(centres.x(i), invCell), cy = cellCoord(centres.y(i), invCell);
+        const std::int64_t cx = xs.cellX(centres.x(i), invCell), cy = cellCoord(centres.y(i), invCell);
         neighbours_.clear();
         for (std::int64_t dy = -1; dy <= 1; ++dy)
         for (std::int64_t dx = -1; dx <= 1; ++dx)
         {
-            const std::uint32_t c = cellIndex(cx + dx, cy + dy);
+            const std::uint32_t c = cellIndex(xs.neighbourX(cx + dx), cy + dy);
             for (std::uint32_t s = cellStart_[c]; s < cellStart_[c + 1]; ++s)
             {
                 const int k = int(sortedDiscs_[s]);
                 if (k <= i) continue;
                 if (a.fixed && world.discs[k].fixed) continue;
-                if (boxesOverlap(world, centres, i, k, h)) neighbours_.push_back(k);
+                if (boxesOverlap(world, centres, xs, i, k, h)) neighbours_.push_back(k);
             }
         }
-        // sorted, and unique: two neighbouring cells may share a hash bucket
+        // sorted, and unique: two neighbouring cells may share a hash bucket, and with a
+        // period of two columns the left and right neighbours are the same column
         std::sort(neighbours_.begin(), neighbours_.end());
-        if (!dense)
+        if (!dense || X::periodic)
             neighbours_.erase(std::unique(neighbours_.begin(), neighbours_.end()), neighbours_.end());
         for (int k : neighbours_) out.push_back({i, k, false});
         if (world.models.walls) wallPairs(world, centres, i, h, out);

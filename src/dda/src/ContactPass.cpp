@@ -40,6 +40,11 @@ ContactPassResult updateContacts(const World& world, const ContactList& previous
     const ActiveModels& models = world.models;
     const std::vector<Contact>& old = previous.contacts;
     std::size_t o = 0;  // merge cursor into old (both sorted by key)
+    // a disc pair through its nearest image when the scene is periodic
+    auto pairGeometry = [&](const Disc& a, const Disc& b)
+    {
+        return discDiscGeometry(world.imageDx(b.x - a.x), b.y - a.y, a.radius(), b.radius());
+    };
 
     // The part-steps in which a contact opens or closes need the gap on the open side
     // (openedStepDissipation, contactStepDissipation). The world holds x_{n+1} and v_{n+1/2},
@@ -50,7 +55,7 @@ ContactPassResult updateContacts(const World& world, const ContactList& previous
         if (!models.damping) return 0.0;
         const Disc& a = world.discs[c.i];
         const double gNow = c.wall ? discWallGeometry(a, world.walls[c.k]).gN
-                                   : discDiscGeometry(a, world.discs[c.k]).gN;
+                                   : pairGeometry(a, world.discs[c.k]).gN;
         return gNow - c.gN;
     };
     auto gapBefore = [&](const CandidatePair& p)
@@ -60,7 +65,7 @@ ContactPassResult updateContacts(const World& world, const ContactList& previous
         if (p.wall) return discWallGeometry(xa, ya, a.radius(), world.walls[p.k]).gN;
         const Disc& b = world.discs[p.k];
         const double xb = b.fixed ? b.x : b.x - dt*b.vx, yb = b.fixed ? b.y : b.y - dt*b.vy;
-        return discDiscGeometry(xb - xa, yb - ya, a.radius(), b.radius()).gN;
+        return discDiscGeometry(world.imageDx(xb - xa), yb - ya, a.radius(), b.radius()).gN;
     };
     auto opened = [&](const Contact& c)
     {
@@ -80,7 +85,7 @@ ContactPassResult updateContacts(const World& world, const ContactList& previous
 
         // 2. narrow phase
         const ContactGeometry g = p.wall ? discWallGeometry(a, world.walls[p.k])
-                                         : discDiscGeometry(a, *b);
+                                         : pairGeometry(a, *b);
         if (g.gN >= 0.0) continue;
 
         // 3. history; contacts of the old list passed over are gone

@@ -30,6 +30,7 @@ struct PairData
     bool wall = false;
     int dofI = -1, dofK = -1;  // first unknown of i / k, -1 when fixed (or a wall)
     double ri = 0.0, rk = 0.0;
+    double shiftK = 0.0;       // added to k's x: its nearest image to i (periodic scenes) [m]
     double gT0 = 0.0;          // tangential history at n
     double c = 0.0;            // damping coefficient c = 2 zeta sqrt(kn m_eff) [N s/m]
     P2 a, b;                   // the wall's end points
@@ -66,7 +67,7 @@ void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const Contact
     const double dxi = I.dx, dyi = I.dy;
     double dxk = 0.0, dyk = 0.0, dthk = 0.0;
     if (!p.wall) {
-        const P2 x0{K.x0 - I.x0, K.y0 - I.y0};
+        const P2 x0{K.x0 + p.shiftK - I.x0, K.y0 - I.y0};
         const P2 x1{x0.x + (K.dx - I.dx), x0.y + (K.dy - I.dy)};
         e.normal = dg::discDiscNormal(law.kn, p.ri + p.rk, x0, x1);
         w = e.normal.w;
@@ -288,6 +289,9 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
             } else {
                 p.rk = world.discs[cp.k].radius();
                 p.dofK = dof[cp.k];
+                // the positions are wrapped only at the commit: the image is fixed over the step
+                const double dx = world.discs[cp.k].x - di.x;
+                p.shiftK = world.imageDx(dx) - dx;
             }
             if (p.dofI < 0 && p.dofK < 0) continue;
             if (const Contact* c = world.contacts.find(cp.i, cp.k, cp.wall)) p.gT0 = c->gT;
@@ -533,6 +537,7 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
         d.x = q0[a] + q1[a]; d.y = q0[a + 1] + q1[a + 1]; d.theta = q0[a + 2] + q1[a + 2];
         d.vx = v1[0]; d.vy = v1[1]; d.omega = v1[2];
     }
+    world.wrapIntoPeriod();
     ContactList next;
     next.contacts.reserve(pd.size());
     double largestOverlap = 0.0;

@@ -308,7 +308,14 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
     // 6a. the gaps of all pairs first: a short loop whose square roots and divisions overlap
     //     from pair to pair (in one loop with the law, the long chain of dependent
     //     operations per pair would leave the processor waiting)
+    //     In a periodic scene a disc pair's x distance is to its nearest image (World.hpp,
+    //     Period): a copy of the loop with it, so that the scene without a period runs the
+    //     loop it always ran.
     std::size_t m = 0;   // slots filled by 6a
+    const double periodL = world.settings.period ? world.settings.period->length : 0.0;
+    auto gapPass = [&](auto periodicOn)
+    {
+    constexpr bool periodic = decltype(periodicOn)::value;
     auto gapOne = [&](std::size_t q)
     {
         const Pair& p = pairs_[q];
@@ -319,7 +326,9 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
         if (p.wall()) g = discWallGeometry(b[i].x, b[i].y, b[i].r, walls[k]);
         else
         {
-            const double dx = b[k].x - b[i].x, dy = b[k].y - b[i].y;
+            double dx = b[k].x - b[i].x;
+            if constexpr (periodic) dx = nearestImage(dx, periodL);
+            const double dy = b[k].y - b[i].y;
             if (discsApart(dx, dy, b[i].r, b[k].r)) g.gN = 1.0;   // open, no sqrt
             else g = discDiscGeometry(dx, dy, b[i].r, b[k].r);
         }
@@ -331,6 +340,7 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
     };
     std::size_t q = 0;
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+    if constexpr (!periodic) {
     // Two disc-disc pairs at a time: their square roots and divisions in one instruction
     // each (the processor's divider is the narrowest part of this loop). The same operations
     // as discDiscGeometry in each lane, IEEE-rounded alike: bit-identical to gapOne. A pair
@@ -372,20 +382,24 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
         touching[q + 1] = t1;
         q += 2;
     }
+    }
 #endif
     for (; q < nPairs; ++q) gapOne(q);
+    };
+    if (world.settings.period) gapPass(std::true_type{});
+    else gapPass(std::false_type{});
     // gap of a pair at x_{n+1} (the integrator's arrays) and at x_n (world.discs, not yet
     // committed), for the damping work of contacts that open or close (NarrowPhase.hpp)
     auto gapNext = [&](int i, int k, bool wall)
     {
         if (wall) return discWallGeometry(b[i].x, b[i].y, b[i].r, walls[k]).gN;
-        return discDiscGeometry(b[k].x - b[i].x, b[k].y - b[i].y, b[i].r, b[k].r).gN;
+        return discDiscGeometry(world.imageDx(b[k].x - b[i].x), b[k].y - b[i].y, b[i].r, b[k].r).gN;
     };
     auto gapStart = [&](int i, int k, bool wall)
     {
         const Disc& a = discs[i];
         if (wall) return discWallGeometry(a.x, a.y, b[i].r, walls[k]).gN;
-        return discDiscGeometry(discs[k].x - a.x, discs[k].y - a.y, b[i].r, b[k].r).gN;
+        return discDiscGeometry(world.imageDx(discs[k].x - a.x), discs[k].y - a.y, b[i].r, b[k].r).gN;
     };
     // 6b. the law, budget and forces. One copy of the loop per combination of the models
     //     (the flags are then constants: no tests in the loop, fewer registers taken)
@@ -542,6 +556,9 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
     world.energy.externalWork += externalWork;
     world.diagnostics.largestOverlapRatio = overlap;
     ++world.diagnostics.steps;
+    // discs that crossed an end of the period re-enter at the other (their pairs are then
+    // rebuilt at the next step: they moved by a period since the list was built)
+    world.wrapIntoPeriod();
 
     continuing_ = true;
     lastWorld_ = &world;

@@ -58,7 +58,7 @@ SettleReport settle(World& world, Integrator& integrator, const SettleSettings& 
         r.largestSpeed = std::max(r.largestSpeed, std::hypot(disc.vx, disc.vy));
         r.largestSpin = std::max(r.largestSpin, std::abs(disc.omega)*disc.radius());
         r.largestDisplacement = std::max(r.largestDisplacement,
-                                         std::hypot(disc.x - x0[i], disc.y - y0[i])/disc.d);
+                                         std::hypot(world.imageDx(disc.x - x0[i]), disc.y - y0[i])/disc.d);
     }
     for (const Contact& c : world.contacts.contacts)
     {

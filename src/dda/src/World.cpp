@@ -41,6 +41,19 @@ void validate(const SceneSettings& s, const std::vector<Disc>& discs, const std:
         require(s.fluid->nu > 0.0 && std::isfinite(s.fluid->nu),
                 "dda::World: fluid nu must be > 0, got " + str(s.fluid->nu));
     }
+    if (s.period)
+    {
+        const Period& p = *s.period;
+        require(std::isfinite(p.origin), "dda::World: period origin must be finite, got " + str(p.origin));
+        require(std::isfinite(p.length) && p.length > 0.0,
+                "dda::World: period length must be > 0, got " + str(p.length));
+        double dMax = 0.0;
+        for (const Disc& d : discs) dMax = std::max(dMax, d.d);
+        const double range = (1.0 + s.broadPhaseMargin)*dMax;
+        require(p.length > 2.0*range,
+                "dda::World: period length " + str(p.length) + " m must exceed twice the contact"
+                " range (1 + broadPhaseMargin) d_max = " + str(range) + " m");
+    }
     for (std::size_t a = 0; a < discs.size(); ++a)
     {
         const Disc& d = discs[a];
@@ -50,6 +63,10 @@ void validate(const SceneSettings& s, const std::vector<Disc>& discs, const std:
         require(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.theta)
              && std::isfinite(d.vx) && std::isfinite(d.vy) && std::isfinite(d.omega),
                 id + "position and velocity must be finite");
+        if (s.period)
+            require(d.x >= s.period->origin && d.x < s.period->origin + s.period->length,
+                    id + "x = " + str(d.x) + " m outside the period [" + str(s.period->origin)
+                    + ", " + str(s.period->origin + s.period->length) + ")");
     }
     for (std::size_t w = 0; w < walls.size(); ++w)
     {
@@ -103,6 +120,28 @@ double World::weightY(const Disc& disc) const
     if (disc.fixed) return 0.0;
     const double m = models.buoyancy ? disc.mass - settings.fluid->rho*disc.volume : disc.mass;
     return m*settings.gy;
+}
+
+int World::wrapIntoPeriod()
+{
+    if (!settings.period) return 0;
+    const double x0 = settings.period->origin, L = settings.period->length;
+    int moved = 0;
+    for (Disc& d : discs)
+    {
+        if (d.x >= x0 && d.x < x0 + L) continue;
+        const double before = d.x;
+        d.x -= L*std::floor((d.x - x0)/L);
+        // round-off may leave x on x0 + L: that end belongs to the next period
+        if (d.x >= x0 + L) d.x -= L;
+        if (d.x < x0) d.x = x0;
+        const double shift = d.x - before;
+        const double w = weightX(d);
+        energy.gravitational -= w*shift;
+        energy.externalWork -= w*shift;
+        ++moved;
+    }
+    return moved;
 }
 
 void World::updateEnergy()

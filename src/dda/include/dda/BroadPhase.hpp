@@ -11,6 +11,11 @@
 // allPairs checks every pair (for a handful of discs). Both give the same pairs, sorted by
 // Contact key (i, wall, k), k > i for disc pairs.
 //
+// In a periodic scene (World.hpp, Period) the columns of cells tile the period and wrap
+// around its ends, and boxes overlap through the nearest image of the pair: a pair across the
+// seam is a candidate like any other. The period must exceed twice the reach d_max + 2h
+// (throws dda::Error otherwise).
+//
 // The explicit integrator keeps the pairs as a Verlet list: since the boxes are inflated by h,
 // the pairs found at some state still contain every touching pair as long as no disc has moved
 // more than h from where it was then (two discs close in by at most 2h = the margin).
@@ -42,7 +47,10 @@ public:
 
 private:
     template<class Centres>
-    void gridDiscPairs(const World& world, const Centres& centres, std::vector<CandidatePair>& out);
+    void findPairsAt(const World& world, const Centres& centres, std::vector<CandidatePair>& out);
+    template<class Centres, class X>
+    void gridDiscPairs(const World& world, const Centres& centres, const X& xs,
+                       std::vector<CandidatePair>& out);
 
     // cell grid buffers, reused from step to step
     std::vector<std::uint32_t> cellOfDisc_;

@@ -4,6 +4,8 @@
 //   <dir>/discs.csv      DiscIo.hpp (positions, velocities, properties; %.17g)
 //   <dir>/contacts.csv   ContactIo.hpp (tangential history and last contact forces)
 //   <dir>/ddaState.csv   time,steps,dissipatedFriction,dissipatedDamping,externalWork
+//                        (+ periodOrigin,periodLength in a periodic scene: readRestart
+//                        throws when the settings' period is another one, or none)
 // Everything else of a World (settings, walls) comes from the case's dictionaries.
 
 #include "dda/DiscIo.hpp"

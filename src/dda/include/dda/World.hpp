@@ -28,6 +28,7 @@
 #include "dda/ParticleShape.hpp"
 #include "dda/Wall.hpp"
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -39,6 +40,22 @@ enum class BroadPhaseKind
     allPairs,  //!< every pair: for a handful of discs
     cellGrid   //!< hashed uniform grid, O(N) per step
 };
+
+//! A periodic direction along x: a disc whose centre leaves [origin, origin + length)
+//! re-enters at the other end (x wrapped by -+length; velocity, spin and contacts kept), and a
+//! pair of discs is seen through its nearest image: the x distance of the pair is
+//! dx - length round(dx/length) (the minimum-image convention). That is the nearest image
+//! whenever length > 2 (1 + broadPhaseMargin) d_max, which World checks. Walls are not
+//! periodic (a wall meant to serve both ends spans the period).
+struct Period
+{
+    double origin = 0.0;   //!< x0 [m]: the upstream end
+    double length = 0.0;   //!< L [m] > 0
+};
+
+//! The x distance dx [m] of a pair to its nearest image in a period L [m]: in [-L/2, L/2].
+//! One formula for every pass, so that they agree to the bit.
+inline double nearestImage(double dx, double L) { return dx - L*std::nearbyint(dx/L); }
 
 struct SceneSettings
 {
@@ -52,6 +69,8 @@ struct SceneSettings
     int allPairsMaxDiscs = 8;
     //! Broad-phase margin as a fraction of the largest diameter [-] (cell size = (1+m) d_max).
     double broadPhaseMargin = 0.1;
+    //! Periodic along x when set (Period above).
+    std::optional<Period> period;
 };
 
 //! Which models are built: decided once, at set-up, from the scene.
@@ -99,6 +118,21 @@ public:
     //! Effective gravity force on disc i: (m - rho_f V) g [N]; zero for fixed discs.
     double weightX(const Disc& disc) const;
     double weightY(const Disc& disc) const;
+
+    //! The x distance dx = x_k - x_i of a pair [m] as the pair sees it: its nearest image
+    //! when the scene is periodic, dx otherwise.
+    double imageDx(double dx) const
+    {
+        return settings.period ? nearestImage(dx, settings.period->length) : dx;
+    }
+
+    //! Moves every disc whose centre has left [x0, x0 + L) back into it (by a whole number
+    //! of periods; fixed discs too), keeping its velocity, spin and contacts. The weight's
+    //! potential changes by -w_x s for a shift s: the same amount is counted as external
+    //! work (the periodic ends feed the scene what gravity along x takes out of it), so the
+    //! energy budget's total is unchanged. Returns the number of discs moved; nothing to do
+    //! when the scene is not periodic.
+    int wrapIntoPeriod();
 
     //! Recomputes the state terms of the energy budget (kinetic, gravitational, elastic)
     //! from the discs and the contact list. The cumulative terms are left alone.
