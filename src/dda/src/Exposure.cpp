@@ -23,6 +23,20 @@ Exposure::Exposure(double nx, double ny)
 }
 
 
+void Exposure::setPeriod(double origin, double length)
+{
+    if (!(length > 0.0) || !std::isfinite(length) || !std::isfinite(origin))
+    {
+        std::ostringstream os;
+        os << "bed period: length " << length << " must be > 0 and the origin " << origin
+           << " finite";
+        throw Error(os.str());
+    }
+    periodOrigin_ = origin;
+    periodLength_ = length;
+}
+
+
 int Exposure::nExposed() const
 {
     int n = 0;
@@ -33,10 +47,13 @@ int Exposure::nExposed() const
 
 double Exposure::height(double s) const
 {
+    if (periodic()) s -= periodLength_*std::floor((s - periodOrigin_)/periodLength_);
     const std::size_t k = firstSegmentEndingAfter(s);
     if (k >= segments_.size() || segments_[k].s0 > s || segments_[k].disc < 0) return -INFINITY;
     const int i = segments_[k].disc;
-    const double q = r_[i]*r_[i] - (s - cs_[i])*(s - cs_[i]);
+    double ds = s - cs_[i];
+    if (periodic()) ds -= periodLength_*std::nearbyint(ds/periodLength_);   // the owner's image
+    const double q = r_[i]*r_[i] - ds*ds;
     return ch_[i] + std::sqrt(std::max(0.0, q));
 }
 
@@ -52,6 +69,46 @@ std::size_t Exposure::firstSegmentEndingAfter(double s) const
 }
 
 
+void Exposure::addPeriodicImages()
+{
+    // the discs' centres into [s_p, s_p + L) first (a scene wraps its discs after each step;
+    // this keeps the envelope right for positions taken inside one)
+    const int n = static_cast<int>(cs_.size());
+    const double s0 = periodOrigin_, L = periodLength_;
+    for (int i = 0; i < n; ++i)
+    {
+        cs_[i] -= L*std::floor((cs_[i] - s0)/L);
+        // an image wherever the span crosses an end (r < L/2: at most one of the two)
+        const double shift = cs_[i] - r_[i] < s0 ? L : cs_[i] + r_[i] > s0 + L ? -L : 0.0;
+        if (shift == 0.0) continue;
+        cs_.push_back(cs_[i] + shift);
+        ch_.push_back(ch_[i]);
+        r_.push_back(r_[i]);
+        discOf_.push_back(i);
+    }
+}
+
+
+void Exposure::addSegment(double s0, double s1, int owner)
+{
+    if (periodic())
+    {
+        // only the period is kept: the images stand for the discs beyond its ends
+        s0 = std::max(s0, periodOrigin_);
+        s1 = std::min(s1, periodOrigin_ + periodLength_);
+        if (!(s1 > s0)) return;
+    }
+    if (!segments_.empty() && segments_.back().disc == owner && segments_.back().s1 == s0)
+    {
+        segments_.back().s1 = s1;
+    }
+    else
+    {
+        segments_.push_back({s0, s1, owner});
+    }
+}
+
+
 void Exposure::update(const std::vector<Disc>& discs)
 {
     const int n = static_cast<int>(discs.size());
@@ -60,15 +117,22 @@ void Exposure::update(const std::vector<Disc>& discs)
     if (n == 0) return;
 
     cs_.assign(n, 0.0); ch_.assign(n, 0.0); r_.assign(n, 0.0);
+    discOf_.resize(n);
     std::vector<double>& cs = cs_;
     std::vector<double>& ch = ch_;
     std::vector<double>& r = r_;
-    double rMax = 0.0, sMin = INFINITY, sMax = -INFINITY;
     for (int i = 0; i < n; ++i)
     {
         cs[i] = s(discs[i].x, discs[i].y);
         ch[i] = h(discs[i].x, discs[i].y);
         r[i] = discs[i].radius();
+        discOf_[i] = i;
+    }
+    if (periodic()) addPeriodicImages();
+    const int nAll = static_cast<int>(cs.size());   // discs, then images
+    double rMax = 0.0, sMin = INFINITY, sMax = -INFINITY;
+    for (int i = 0; i < nAll; ++i)
+    {
         rMax = std::max(rMax, r[i]);
         sMin = std::min(sMin, cs[i] - r[i]);
         sMax = std::max(sMax, cs[i] + r[i]);
@@ -80,7 +144,7 @@ void Exposure::update(const std::vector<Disc>& discs)
     // endpoint: the arc is concave). Disc i is buried if its highest point over every
     // column it touches is below that column's LB (strictly: ties stay).
     double rMin = rMax;
-    for (int i = 0; i < n; ++i) rMin = std::min(rMin, r[i]);
+    for (int i = 0; i < nAll; ++i) rMin = std::min(rMin, r[i]);
     const double c = 0.25*rMin;
     const int nc = std::max(1, static_cast<int>(std::ceil((sMax - sMin)/c)));
     std::vector<double> lb(nc, -INFINITY);
@@ -89,7 +153,7 @@ void Exposure::update(const std::vector<Disc>& discs)
         const double q = r[i]*r[i] - (v - cs[i])*(v - cs[i]);
         return ch[i] + std::sqrt(std::max(0.0, q));
     };
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < nAll; ++i)
     {
         const int k0 = static_cast<int>(std::ceil((cs[i] - r[i] - sMin)/c));
         const int k1 = static_cast<int>(std::floor((cs[i] + r[i] - sMin)/c)) - 1;
@@ -99,8 +163,8 @@ void Exposure::update(const std::vector<Disc>& discs)
             lb[k] = std::max(lb[k], std::min(arc(i, a), arc(i, b)));
         }
     }
-    std::vector<char> live(n, 1);
-    for (int i = 0; i < n; ++i)
+    std::vector<char> live(nAll, 1);
+    for (int i = 0; i < nAll; ++i)
     {
         const double a0 = cs[i] - r[i], b0 = cs[i] + r[i];
         const int k0 = std::clamp(static_cast<int>(std::floor((a0 - sMin)/c)), 0, nc - 1);
@@ -124,7 +188,7 @@ void Exposure::update(const std::vector<Disc>& discs)
     {
         return std::clamp(static_cast<int>(std::floor((v - sMin)/w)), 0, nb - 1);
     };
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < nAll; ++i)
     {
         if (!live[i]) continue;
         const int b0 = bucketOf(cs[i] - r[i]), b1 = bucketOf(cs[i] + r[i]);
@@ -134,7 +198,7 @@ void Exposure::update(const std::vector<Disc>& discs)
     // --- breakpoints: span ends, and every crossing of two circles (in s)
     breaks_.clear();
     order_.clear();
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < nAll; ++i)
     {
         if (!live[i]) continue;
         breaks_.push_back(cs[i] - r[i]);
@@ -183,14 +247,8 @@ void Exposure::update(const std::vector<Disc>& discs)
             const double top = ch[i] + std::sqrt(q);
             if (top > best || (top == best && i < owner)) { best = top; owner = i; }
         }
-        if (!segments_.empty() && segments_.back().disc == owner && segments_.back().s1 == s0)
-        {
-            segments_.back().s1 = s1;
-        }
-        else
-        {
-            segments_.push_back({s0, s1, owner});
-        }
+        if (owner >= 0) owner = discOf_[owner];
+        addSegment(s0, s1, owner);
     }
     for (const EnvelopeSegment& seg : segments_)
     {

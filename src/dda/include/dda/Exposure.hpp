@@ -28,6 +28,12 @@
 // and a disc narrower than a face still gets the shear of the face over it. Face parts over a
 // gap of the envelope count for no disc. The sums are additive over faces, hence over
 // processors: each rank adds its own faces, then the sums are reduced.
+//
+// Periodic bed (setPeriod): the bed coordinate is periodic with period L from s_p. The
+// envelope is that of the discs and of their images s_i -+ L wherever a disc's span crosses
+// an end, kept over [s_p, s_p + L) only (segments clipped there; an image's piece is owned by
+// its disc). A bed face near one end then sees the discs near the other, and a disc on the
+// seam has the exposed width and the faces it would have in the middle.
 
 #include "dda/Disc.hpp"
 
@@ -50,6 +56,11 @@ public:
     //! when it is zero or not finite.
     Exposure(double nx, double ny);
 
+    //! Makes the bed coordinate periodic: period length [m] > 0 from origin [m] (in s).
+    //! Throws dda::Error when the length is not > 0 and finite.
+    void setPeriod(double origin, double length);
+    bool periodic() const { return periodLength_ > 0.0; }
+
     //! Recomputes the envelope of discs (all of them, fixed included).
     void update(const std::vector<Disc>& discs);
 
@@ -70,7 +81,7 @@ public:
     int nExposed() const;
 
     //! H(s) [m], the height of the envelope along n at bed coordinate s; -infinity where no
-    //! disc is below (a gap, or beyond the assembly).
+    //! disc is below (a gap, or beyond the assembly). Periodic: s taken into the period.
     double height(double s) const;
 
     //! Calls f(disc, length) for each disc with length = |[s0, s1] ∩ E_disc| > 0, in order
@@ -80,9 +91,12 @@ public:
 
 private:
     double nx_, ny_;
+    double periodOrigin_ = 0.0, periodLength_ = 0.0;   // along s; length 0: not periodic
     std::vector<EnvelopeSegment> segments_;
     std::vector<double> width_;
     std::vector<double> cs_, ch_, r_;   // discs in the (s, h) frame, from the last update
+                                        // (then their periodic images)
+    std::vector<int> discOf_;           // disc of each entry of cs_ (an image: its disc)
 
     // work space
     std::vector<double> breaks_;
@@ -90,6 +104,10 @@ private:
     std::vector<std::vector<int>> buckets_;
 
     std::size_t firstSegmentEndingAfter(double s) const;
+    void addPeriodicImages();
+    //! Appends [s0, s1] of owner to the segments (clipped to the period, merged with the
+    //! last one when it is the same owner's and they meet).
+    void addSegment(double s0, double s1, int owner);
 };
 
 
