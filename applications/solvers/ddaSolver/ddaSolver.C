@@ -22,6 +22,8 @@ Usage
 #include "discScene.H"
 #include "progressLine.H"
 #include "ddaFormat.H"
+#include "ddaDictionaries.H"
+#include "ddaSceneDictionaries.H"
 
 using namespace Foam;
 
@@ -31,16 +33,26 @@ int main(int argc, char *argv[])
     (
         "Runs a DDA disc scene (no fluid solver): gravity, buoyancy, penalty"
         " contact with Coulomb friction, explicit or energy-consistent steps."
+        "\nReads system/controlDict (time control) and"
+        " constant/ddaProperties (the scene): -entries lists the entries of"
+        " constant/ddaProperties, docs/dictionaries.md describes them"
     );
     argList::noParallel();
     argList::noFunctionObjects();
+    ddaFoam::entriesOption(argc, argv, {&ddaFoam::ddaPropertiesEntries()});
 
     #include "setRootCase.H"
     #include "createTime.H"
 
+    // Unknown entries stop the run before the scene is read
+    ddaFoam::ddaPropertiesEntries().check
+    (
+        IOdictionary(ddaFoam::ddaPropertiesIO(runTime))
+    );
+
     // a line every few seconds of wall clock (progressLine.H), and the
-    // last; made first, so that a bad DDAFOAM_PROGRESS_INTERVAL stops the
-    // run before the scene writes anything
+    // last; made before the scene, so that a bad DDAFOAM_PROGRESS_INTERVAL
+    // stops the run before the scene writes anything
     ddaFoam::progressLine progress
     (
         "time", runTime.startTime().value(), runTime.endTime().value(), "s"

@@ -73,6 +73,59 @@ std::vector<dda::SeriesEntry> earlierVtkFiles
 } // End anonymous namespace
 
 
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::discsEntries()
+{
+    static const validEntries list
+    (
+        "discs",
+        {
+            {"file", mandatory, "",
+                "the discs' csv file (x,y,d required; rho,fixed,vx,vy,omega"
+                " optional), relative to the case; createLandform writes it"
+                " (default there constant/discs.csv)"},
+            {"rho", mandatory, "kg/m^3", "grain density, > 0"},
+            {"fixed", "no", "", "the default of the csv's fixed column"},
+        }
+    );
+    return list;
+}
+
+
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::wallEntries()
+{
+    static const validEntries list
+    (
+        "wall",
+        {
+            {"start", mandatory, "m", "first end (x y)"},
+            {"end", mandatory, "m", "second end (x y), not start"},
+        }
+    );
+    return list;
+}
+
+
+const Foam::ddaFoam::validEntries& Foam::ddaFoam::guardEntries()
+{
+    const dda::GuardSettings d;
+    static const validEntries list
+    (
+        "guard",
+        {
+            {"maxEnergyGrowth", shown(d.maxEnergyGrowth), "-",
+                "growth of the conserved total / energy scale; <= 0: off"},
+            {"maxOverlap", shown(d.maxOverlap), "-",
+                "largest overlap / d; <= 0: off"},
+            {"checkFinite", d.checkFinite ? "yes" : "no", "",
+                "stop on a non-finite state"},
+        }
+    );
+    return list;
+}
+
+
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::ddaFoam::discScene::read()
@@ -590,11 +643,23 @@ void Foam::ddaFoam::discScene::step(scalar dt)
 
 void Foam::ddaFoam::discScene::advance(scalar dt, label nSub)
 {
+    advance(dt, nSub, std::function<void(scalar)>());
+}
+
+
+void Foam::ddaFoam::discScene::advance
+(
+    scalar dt,
+    label nSub,
+    const std::function<void(scalar)>& beforeStep
+)
+{
     const std::clock_t c0 = std::clock();
     const scalar h = dt/max(nSub, label(1));
     dda::StepReport total;
     for (label k = 0; k < max(nSub, label(1)); ++k)
     {
+        if (beforeStep) beforeStep(h);
         const dda::StepReport r = stepOnce(h);
         total.newtonIterations += r.newtonIterations;
         total.residual = max(total.residual, r.residual);

@@ -58,7 +58,10 @@ Description
     of the DDA steps alone (step, advance), discStepsPerSecond over
     discCpu_s (in ddaPisoFoam the flow is the rest of cpu_s).
 
-    Everything is read and checked in the constructor, before any output.
+    Everything is read and checked in the constructor, before any output;
+    unknown entries are checked by the caller before it builds the scene
+    (ddaPropertiesEntries().check: ddaSolver, bedCoupling::New), so that
+    ddaPisoFoam checks the file once, with or without the coupling.
     A step that fails (Newton does not converge, explicit step above the
     stable step, non-finite state) leaves the World at its last good state,
     which is written to its time folder before the FatalError.
@@ -90,6 +93,7 @@ SourceFiles
 #include "dda/polygons/PolygonIntegrator.hpp"
 #include "dda/polygons/PolygonScene.hpp"
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -201,6 +205,15 @@ public:
     //- Advances the discs by dt in nSub equal steps; one energy row at
     //  the end (its Newton count the sum over the sub-steps)
     void advance(scalar dt, label nSub);
+
+    //- The same, calling beforeStep(h) before each sub-step of length h
+    //  (loads that follow the discs' state within a fluid step)
+    void advance
+    (
+        scalar dt,
+        label nSub,
+        const std::function<void(scalar)>& beforeStep
+    );
 
     //- Total DDA steps taken in this run
     label stepsThisRun() const { return stepsThisRun_; }

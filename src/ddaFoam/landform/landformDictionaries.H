@@ -33,7 +33,7 @@ Description
     {
         profile         uniform;    // uniform | crestSpeedUp | wallShear
         speedUp         0.5;        // k in u* = u*_0 (1 + k zeta)
-        leeFactor       0;          // u* multiplier on the lee face
+        leeFactor       0;          // u* multiplier on the lee face (default 1)
         tangentNeighbours 2;
         minExposedWidth 0.25;       // [d]
         exposureInterval 10;        // [steps]
@@ -70,6 +70,7 @@ SourceFiles
 #include "dictionary.H"
 #include "fileName.H"
 #include "scalarList.H"
+#include "validEntries.H"
 
 #include <vector>
 
@@ -114,6 +115,13 @@ void checkLandformAngle
     const scalar alphaDeg,
     const dda::ContactSettings& contact
 );
+
+//- The entries of readLandformGeometry (system/createLandformDict)
+entryList landformGeometryEntries();
+
+//- The entries of readLandformThreshold and readWallShearProfiles
+//- (system/landformShieldsDict), with shear { } and flux { }
+entryList landformThresholdEntries();
 
 //- alpha [deg], d, height or nBase (exactly one), fixedBase of dict.
 dda::LandformGeometry readLandformGeometry(const dictionary& dict);
