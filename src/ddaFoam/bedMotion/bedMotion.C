@@ -20,6 +20,7 @@ Foam::ddaFoam::bedMotion::bedMotion
     const labelList& bedPatches,
     const dda::Exposure& frame,
     const std::vector<dda::Disc>& referenceDiscs,
+    const std::vector<char>& referenceInBed,
     const dictionary& couplingDict
 )
 :
@@ -46,7 +47,7 @@ Foam::ddaFoam::bedMotion::bedMotion
     checkMesh(mesh, patchIDs_, couplingDict);
     for (const dda::Disc& d : referenceDiscs) width_ = max(width_, d.d);
     width_ = couplingDict.getOrDefault<scalar>("smoothingWidth", width_);
-    reference_.update(referenceDiscs);
+    reference_.update(referenceDiscs, referenceInBed);
 
     // The wall distance of the distance-based motion diffusivities
     // (inverseFaceDistance, and the meshWave of inverseDistance) comes from

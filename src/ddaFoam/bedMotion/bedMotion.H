@@ -121,12 +121,15 @@ public:
 
     //- mesh must own a pointVectorField pointDisplacement, fixedValue on
     //  every bed patch (FatalError otherwise, naming what is missing).
+    //  referenceInBed: the mask of the reference discs' grains of the bed
+    //  (dda::Exposure::update; empty: all)
     bedMotion
     (
         const fvMesh& mesh,
         const labelList& bedPatches,
         const dda::Exposure& frame,
         const std::vector<dda::Disc>& referenceDiscs,
+        const std::vector<char>& referenceInBed,
         const dictionary& couplingDict
     );
 

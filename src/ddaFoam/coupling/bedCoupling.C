@@ -10,6 +10,7 @@
 #include "IFstream.H"
 #include "interpolationCellPoint.H"
 
+#include "dda/ContactPass.hpp"
 #include "dda/DiscIo.hpp"
 #include "dda/Error.hpp"
 #include "dda/ExplicitIntegrator.hpp"
@@ -272,9 +273,37 @@ Foam::ddaFoam::bedCoupling::bedCoupling
                 << "moveBed: reading the reference discs: " << e.what()
                 << exit(FatalError);
         }
+        // the grains of the bed among them, by the rule at the start of a
+        // run: a grain released in flight is not part of the bed the mesh
+        // was made for
+        std::vector<char> referenceInBed;
+        try
+        {
+            dda::World world
+            (
+                scene_.world().settings, reference, scene_.world().walls
+            );
+            dda::evaluateContacts(world);
+            dda::BedMembership m
+            (
+                exposure_.nx(), exposure_.ny(), membership_.settings()
+            );
+            m.initialise(world);
+            referenceInBed = m.inBed();
+        }
+        catch (const dda::Error& e)
+        {
+            FatalErrorInFunction
+                << "moveBed: the reference discs: " << e.what()
+                << exit(FatalError);
+        }
         motion_.reset
         (
-            new bedMotion(mesh_, shear_.patchIDs(), exposure_, reference, cdict)
+            new bedMotion
+            (
+                mesh_, shear_.patchIDs(), exposure_, reference, referenceInBed,
+                cdict
+            )
         );
     }
 
@@ -597,6 +626,7 @@ void Foam::ddaFoam::bedCoupling::startFlightState()
     flightFound_.assign(n, 0);
     flightLoads_.assign(n, dda::FlightLoad());
     reportedOutside_.assign(n, 0);
+    seedCell_.assign(n, -1);
 
     const fileName file =
         mesh_.time().globalPath()/mesh_.time().timeName()/"flightState.csv";
@@ -670,6 +700,83 @@ void Foam::ddaFoam::bedCoupling::writeFlightState() const
 }
 
 
+Foam::label Foam::ddaFoam::bedCoupling::findCell
+(
+    const point& p,
+    const boundBox& rankBox,
+    label& seed
+) const
+{
+    if (!rankBox.contains(p))
+    {
+        seed = -1;
+        return -1;
+    }
+    const vectorField& C = mesh_.cellCentres();
+    label c = seed;
+    if (c < 0 || c >= mesh_.nCells())
+    {
+        scalar best = GREAT;
+        forAll(C, celli)
+        {
+            const scalar d2 = magSqr(C[celli] - p);
+            if (d2 < best) { best = d2; c = celli; }
+        }
+    }
+    // A grain moves a cell or so in a fluid step: from the last cell the
+    // walk takes a few steps. The octree (polyMesh::findCell) is rebuilt
+    // after every mesh motion (moveBed), tens of ms on the dune's mesh,
+    // so it only decides when the walk stalls (a non-convex domain, or a
+    // point of this rank's box in another rank's cells).
+    // A centre on a face, edge or point shared by several cells is in each
+    // of them: the lowest index among them (all share a point with the one
+    // found) makes the answer independent of where the search started, so
+    // that a restarted run, which starts without seeds, is bit-identical.
+    auto lowestHolding = [&](const label found)
+    {
+        label lowest = found;
+        for (const label pointi : mesh_.cellPoints()[found])
+        {
+            for (const label other : mesh_.pointCells()[pointi])
+            {
+                if
+                (
+                    other < lowest
+                 && mesh_.pointInCell(p, other, polyMesh::CELL_TETS)
+                )
+                {
+                    lowest = other;
+                }
+            }
+        }
+        return lowest;
+    };
+    for (label steps = 0; steps <= mesh_.nCells(); ++steps)
+    {
+        if (mesh_.pointInCell(p, c, polyMesh::CELL_TETS))
+        {
+            seed = lowestHolding(c);
+            return seed;
+        }
+        label next = -1;
+        scalar best = magSqr(C[c] - p);
+        for (const label facei : mesh_.cells()[c])
+        {
+            if (!mesh_.isInternalFace(facei)) continue;
+            const label own = mesh_.faceOwner()[facei];
+            const label nbr = own == c ? mesh_.faceNeighbour()[facei] : own;
+            const scalar d2 = magSqr(C[nbr] - p);
+            if (d2 < best) { best = d2; next = nbr; }
+        }
+        if (next < 0) break;
+        c = next;
+    }
+    seed = mesh_.findCell(p);
+    if (seed >= 0) seed = lowestHolding(seed);
+    return seed;
+}
+
+
 void Foam::ddaFoam::bedCoupling::sampleFlow()
 {
     const std::vector<dda::Disc>& discs = scene_.world().discs;
@@ -687,12 +794,13 @@ void Foam::ddaFoam::bedCoupling::sampleFlow()
     // everywhere
     const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
     const interpolationCellPoint<vector> interp(U);
+    const boundBox rankBox(mesh_.points(), false);
     List<scalar> sums(4*flying.size(), Zero);
     forAll(flying, k)
     {
         const dda::Disc& d = discs[flying[k]];
         const point p(d.x, d.y, zMid_);
-        const label celli = mesh_.findCell(p);
+        const label celli = findCell(p, rankBox, seedCell_[flying[k]]);
         if (celli < 0) continue;
         const vector u = interp.interpolate(p, celli);
         sums[4*k] += u.x();

@@ -145,6 +145,10 @@ private:
         std::vector<dda::FlightLoad> flightLoads_;
         std::vector<char> reportedOutside_;
 
+        //- Per disc: the cell of this rank that held its centre last (-1:
+        //  none), where the search starts
+        std::vector<label> seedCell_;
+
         //- Mid-plane of the 2D mesh [m]
         scalar zMid_;
 
@@ -204,6 +208,13 @@ private:
 
         //- Fluid velocity at the centres of the grains in flight
         void sampleFlow();
+
+        //- The cell of this rank that holds p, or -1: a walk over face
+        //  neighbours from seed (the nearest centre first), the mesh's
+        //  octree only when the walk stalls inside this rank's bounding
+        //  box; seed is set to the cell found
+        label findCell(const point& p, const boundBox& rankBox, label& seed)
+            const;
 
         //- Drag on the grains in flight from their velocity now (one
         //  sub-step of length h)
