@@ -10,7 +10,8 @@ above Re_p = 1000, on the slip w = u - v of a sphere of mass rho_s pi d^3/6
 (particleShape sphere; the solver's cylinder convention carries the same
 force per unit volume, so these numbers hold for both shapes); buoyancy
 (m - rho_f V) g.
-  - A (d 1 mm) and C (d 0.5 mm), neutrally buoyant, at rest at the start:
+  - A (d 1 mm), C and E (d 0.5 mm; E on the face between the ranks),
+    neutrally buoyant, at rest at the start:
     their speed along the flow against the ODE m dv/dt = F(u_f - v)
     integrated here (RK4), at every write time, to 1e-4 of u_f; they stay
     at their height (no vertical force: weight = buoyancy) to 1e-12 m; at
@@ -19,7 +20,7 @@ force per unit volume, so these numbers hold for both shapes); buoyancy
     (0.05 s) and while its centre is above 1 mm, its vertical speed is the
     terminal speed w_t of the same law (bisection) within 2 %; it then
     lands on the fixed row (back in the bed: coupling.dat's inFlight goes
-    from 4 to 3, its flightState row says 0).
+    from 5 to 4, its flightState row says 0).
   - D, in flight beyond the end of the channel, in no fluid cell: reported
     once (one warning naming disc 13), no fluid force (it stays at rest).
   - serial against 2 ranks (cut at y = H/2, B crosses it at ~0.1 s): every
@@ -35,7 +36,7 @@ import sys
 
 serial, parallel, restart = sys.argv[1:4]
 U, H, g, rhoF, nu = 0.01, 5e-3, 9.81, 1000.0, 1e-6
-A, B, C, D = 10, 11, 12, 13
+A, B, C, D, E = 10, 11, 12, 13, 14
 failed = 0
 
 
@@ -103,9 +104,9 @@ tf = [float(t) for t in ts]
 states = {t: discs(serial, t) for t in ts}
 
 # --- the neutrally buoyant grains ------------------------------------------------
-for name, i in (("A", A), ("C", C)):
+for name, i in (("A", A), ("C", C), ("E", E)):
     d0 = states[ts[0]][i]
-    y0 = {A: 3e-3, C: 1.1e-3}[i]
+    y0 = {A: 3e-3, C: 1.1e-3, E: 2.5e-3}[i]
     uf = U * y0 / H
     ref = relax(d0["d"], d0["rho"], uf, tf)
     err = max(abs(states[t][i]["vx"] - v) for t, v in zip(ts, ref)) / uf
@@ -133,13 +134,13 @@ header = [line for line in open(os.path.join(serial, "postProcessing", "ddaCoupl
           if line.startswith("# time")][0].split()[1:]
 col = header.index("inFlight") if "inFlight" in header else None
 inFlight = [int(r[col]) if col is not None else 0 for r in rows]
-land = next((r[0] for r, n in zip(rows, inFlight) if n == 3), None)
+land = next((r[0] for r, n in zip(rows, inFlight) if n == 4), None)
 state = list(csv.DictReader(open(os.path.join(serial, ts[-1], "flightState.csv"))))
 log = open(os.path.join(serial, "log.ddaPisoFoam")).read()
-check("heavyGrainLands", header[-1] == "inFlight" and inFlight[0] == 4 and inFlight[-1] == 3
-      and land is not None and all(n == 4 for r, n in zip(rows, inFlight) if r[0] < land)
+check("heavyGrainLands", header[-1] == "inFlight" and inFlight[0] == 5 and inFlight[-1] == 4
+      and land is not None and all(n == 5 for r, n in zip(rows, inFlight) if r[0] < land)
       and state[B]["inFlight"] == "0" and state[A]["inFlight"] == "1",
-      f"inFlight 4 from the start until {land} s, then 3 (B back in the bed at y = "
+      f"inFlight 5 from the start until {land} s, then 4 (B back in the bed at y = "
       f"{states[ts[-1]][B]['y'] * 1e3:.4g} mm)")
 warnings = log.count("FOAM Warning")
 named = log.count("Disc 13 is in flight at (0.012 0.00")
