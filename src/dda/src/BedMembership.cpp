@@ -72,23 +72,36 @@ void BedMembership::measure(const World& world)
         ch_[i] = discs[i].x*nx_ + discs[i].y*ny_;
         top_[i] = ch_[i] + discs[i].radius();
         rMax = std::max(rMax, discs[i].radius());
+        if (!inBed_[i]) continue;
+        // the buckets span the bed only: a grain in flight far away (one that left the
+        // domain) costs no buckets
         sMin = std::min(sMin, cs_[i]);
         sMax = std::max(sMax, cs_[i]);
     }
     clearance_.assign(n, INFINITY);
     touches_.assign(n, 0);
     if (n == 0) return;
+    if (!(sMax >= sMin)) sMin = sMax = 0.0;   // no grain in the bed
 
-    // bed discs in buckets of their centre's s, width 2 r_max, highest top first: a disc's
+    // bed discs in buckets of their centre's s, width >= 2 r_max, highest top first: a disc's
     // candidates lie within r_i + r_max, and a bucket is left as soon as the lower bound
     // h_i - r_i - top_j of the drop onto j cannot beat the best so far
-    const double w = 2.0*rMax;
-    const int nb = static_cast<int>(std::floor((sMax - sMin)/w)) + 1;
+    // (at most 4 n + 1 buckets: wider ones when the discs are spread far apart)
+    const double span = sMax - sMin;
+    const double w = std::max(2.0*rMax, span/(4.0*double(n)));
+    const int nb = std::isfinite(span) ? static_cast<int>(std::floor(span/w)) + 1 : 1;
+    // clamped as doubles first: a grain far from the bed gives an empty range
+    auto bucket = [&](double v)
+    {
+        if (nb == 1) return 0;
+        const double k = std::floor((v - sMin)/w);
+        return k < 0.0 ? -1 : (k > nb ? nb : static_cast<int>(k));
+    };
     buckets_.assign(nb, {});
     for (std::size_t j = 0; j < n; ++j)
     {
         if (!inBed_[j]) continue;
-        buckets_[static_cast<int>(std::floor((cs_[j] - sMin)/w))].push_back(int(j));
+        buckets_[std::clamp(bucket(cs_[j]), 0, nb - 1)].push_back(int(j));
     }
     for (std::vector<int>& b : buckets_)
     {
@@ -103,9 +116,8 @@ void BedMembership::measure(const World& world)
         if (discs[i].fixed) continue;
         const double ri = discs[i].radius();
         double best = INFINITY;
-        const int b0 = std::max(0, static_cast<int>(std::floor((cs_[i] - ri - rMax - sMin)/w)));
-        const int b1 = std::min(nb - 1,
-                                static_cast<int>(std::floor((cs_[i] + ri + rMax - sMin)/w)));
+        const int b0 = std::max(0, bucket(cs_[i] - ri - rMax));
+        const int b1 = std::min(nb - 1, bucket(cs_[i] + ri + rMax));
         for (int b = b0; b <= b1; ++b)
         {
             for (int j : buckets_[b])

@@ -190,6 +190,23 @@ TEST(BedMembership, ExposureWithoutTheGrainsInFlight)
     EXPECT_THROW(bed.update(w.discs, std::vector<char>(2, 1)), dda::Error);
 }
 
+TEST(BedMembership, GrainFarFromTheBedIsInFlightAndCostsNoBuckets)
+{
+    // a grain that left the domain 1e6 m away along the bed, another 1e300 m away
+    std::vector<dda::Disc> discs{disc(-r, 0, d, 2650), disc(r, 0, d, 2650), disc(1e6, 0, d, 2650),
+                                 disc(1e300, 1.0, d, 2650)};
+    discs[0].fixed = discs[1].fixed = true;
+    const dda::World w(frictionless(1e5), discs);
+    dda::BedMembership m(0, 1, dda::FlightSettings{});
+    m.initialise(w);
+    EXPECT_TRUE(m.inFlight(2));
+    EXPECT_TRUE(m.inFlight(3));
+    EXPECT_TRUE(std::isinf(m.clearance(2)));
+    m.update(w, 1e-3);
+    EXPECT_TRUE(m.inFlight(2));
+    EXPECT_EQ(m.nInFlight(), 2);
+}
+
 TEST(BedMembership, RejectsBadSettings)
 {
     dda::FlightSettings s;
