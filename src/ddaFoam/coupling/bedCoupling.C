@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "bedCoupling.H"
+#include "meshPeriod.H"
 #include "ddaDictionaries.H"
 #include "Switch.H"
 #include "OSspecific.H"
@@ -162,6 +163,26 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
 }
 
 
+std::pair<std::optional<dda::Period>, Foam::string>
+Foam::ddaFoam::bedCoupling::periodOfMesh(const fvMesh& mesh)
+{
+    wordList patches;
+    const std::optional<dda::Period> period = meshPeriod(mesh, patches);
+    string names;
+    for (const word& name : patches) names += (names.empty() ? "" : " ") + name;
+    const string source("the mesh (its streamwise ends are the cyclic patches " + names + ")");
+    if (period)
+    {
+        Info<< "ddaPisoFoam: cyclic channel: the streamwise ends x = "
+            << period->origin << " and x = " << period->origin + period->length
+            << " are the cyclic patches " << names.c_str()
+            << ": the disc scene is periodic along x with length "
+            << period->length << " from origin " << period->origin << endl;
+    }
+    return {period, source};
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
 
 Foam::ddaFoam::bedCoupling::bedCoupling
@@ -171,7 +192,8 @@ Foam::ddaFoam::bedCoupling::bedCoupling
 )
 :
     mesh_(mesh),
-    scene_(mesh.time(), validate(mesh, nuFlow)),
+    meshPeriod_(periodOfMesh(mesh)),
+    scene_(mesh.time(), validate(mesh, nuFlow), meshPeriod_.first, meshPeriod_.second),
     shear_
     (
         mesh,
@@ -305,6 +327,8 @@ void Foam::ddaFoam::bedCoupling::readSettings(const dictionary& props)
             << "Entry 'bedNormal': " << e.what() << exit(FatalIOError);
     }
 
+    setBedPeriod(dict);
+
     // --- sub-steps
     fixedSubsteps_ = readSubsteps(dict);
     rule_ = fixedSubsteps_ > 0 ? substepRule::fixed : substepRule::automatic;
@@ -321,6 +345,27 @@ void Foam::ddaFoam::bedCoupling::readSettings(const dictionary& props)
             << "Entry 'maxSubsteps' must be >= 1, found " << maxSubsteps_
             << exit(FatalIOError);
     }
+}
+
+
+void Foam::ddaFoam::bedCoupling::setBedPeriod(const dictionary& dict)
+{
+    const std::optional<dda::Period>& period = scene_.world().settings.period;
+    if (!period) return;
+    // the disc scene is periodic along x: so must the bed coordinate s = p.t be
+    const scalar tx = exposure_.tx();
+    if (mag(mag(tx) - 1) > 1e-12)
+    {
+        FatalIOErrorInFunction(dict)
+            << "The disc scene is periodic along x, but the bed tangent ("
+            << exposure_.tx() << ' ' << exposure_.ty() << ") of bedNormal ("
+            << exposure_.nx() << ' ' << exposure_.ny() << ") is not along x:"
+            << " a periodic channel needs bedNormal (0 1) or (0 -1)"
+            << exit(FatalIOError);
+    }
+    // [x0, x0 + L) in s = tx x (tx = -1 reverses it)
+    const scalar s0 = tx > 0 ? period->origin : -(period->origin + period->length);
+    exposure_.setPeriod(s0, period->length);
 }
 
 
@@ -569,7 +614,9 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
         for (std::size_t i = 0; i < discs.size(); ++i)
         {
             if (discs[i].fixed) continue;
-            maxDisp = max(maxDisp, std::hypot(discs[i].x - x0_[i], discs[i].y - y0_[i]));
+            // (a cyclic channel: the displacement through the seam)
+            const scalar dx = scene_.world().imageDx(discs[i].x - x0_[i]);
+            maxDisp = max(maxDisp, std::hypot(dx, discs[i].y - y0_[i]));
         }
         log_()
             << runTime.value() << ' ' << lastSubsteps_ << ' '

@@ -26,6 +26,14 @@ Description
     fluidForces { velocityModel ling; ... }  // optional (ddaDictionaries.H)
     \endverbatim
 
+    Cyclic channels: when the streamwise ends of the mesh are a cyclic (or
+    cyclicAMI) pair (meshPeriod.H), the disc scene is periodic along x with
+    the mesh's length from its upstream end (discScene.H 'periodic'; an
+    entry that differs is an error): discs leaving one end re-enter at the
+    other, their contacts across the seam are found, and the bed coordinate
+    is periodic (dda::Exposure::setPeriod), so bed faces near one end load
+    the discs near the other. The bed tangent must then be +-x.
+
     Each fluid step, after the PISO correctors and turbulence->correct():
      1. shear: wallShearStress on the bed faces from turbulence->devReff()
         (bedShear.H, exactly the wallShearStress function object);
@@ -83,6 +91,8 @@ SourceFiles
 
 #include <chrono>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -105,6 +115,9 @@ private:
     // Private data
 
         const fvMesh& mesh_;
+        //- The mesh's period (meshPeriod.H) and the words naming its source;
+        //  imposed on the disc scene
+        const std::pair<std::optional<dda::Period>, string> meshPeriod_;
         discScene scene_;
         bedShear shear_;
         dda::Exposure exposure_;
@@ -144,6 +157,15 @@ private:
     // Private Member Functions
 
         void readSettings(const dictionary& dict);
+
+        //- The mesh's period along x when its streamwise ends are a cyclic
+        //  pair (logged), with the words naming it
+        static std::pair<std::optional<dda::Period>, string>
+        periodOfMesh(const fvMesh& mesh);
+
+        //- A periodic scene: the bed coordinate is periodic too (the bed
+        //  tangent must be along x)
+        void setBedPeriod(const dictionary& couplingDict);
 
         //- substeps: 0 for auto, N >= 1; FatalIOError otherwise
         static label readSubsteps(const dictionary& couplingDict);

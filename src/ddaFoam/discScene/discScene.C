@@ -68,6 +68,60 @@ std::vector<dda::SeriesEntry> earlierVtkFiles
     return series;
 }
 
+//- periodic { origin ..; length ..; } (optional), reconciled with a period
+//  the caller imposes: the imposed one wins, an entry that differs from it
+//  is an error
+std::optional<dda::Period> readPeriod
+(
+    const dictionary& dict,
+    const std::optional<dda::Period>& imposed,
+    const string& imposedBy
+)
+{
+    std::optional<dda::Period> period;
+    const entry* e = dict.findEntry("periodic", keyType::LITERAL);
+    if (e && !e->isDict())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'periodic' must be a dictionary"
+            << " { origin <x0 [m]>; length <L [m]>; }" << exit(FatalIOError);
+    }
+    if (e)
+    {
+        const dictionary& pd = e->dict();
+        dda::Period p;
+        p.origin = pd.get<scalar>("origin", keyType::LITERAL);
+        if (!std::isfinite(p.origin))
+        {
+            FatalIOErrorInFunction(pd)
+                << "Entry 'origin' of 'periodic' must be finite, found "
+                << p.origin << exit(FatalIOError);
+        }
+        p.length = ddaFoam::getPositive(pd, "length", "period length [m]");
+        period = p;
+    }
+    if (!imposed) return period;
+
+    const scalar tol = 1e-9*imposed->length;
+    if
+    (
+        period
+     && (
+            mag(period->origin - imposed->origin) > tol
+         || mag(period->length - imposed->length) > tol
+        )
+    )
+    {
+        FatalIOErrorInFunction(e->dict())
+            << "Entry 'periodic' { origin " << period->origin << "; length "
+            << period->length << "; } conflicts with the period (origin "
+            << imposed->origin << ", length " << imposed->length << ") of "
+            << imposedBy.c_str() << ": remove the entry or make it match"
+            << exit(FatalIOError);
+    }
+    return imposed;
+}
+
 } // End anonymous namespace
 
 
@@ -89,6 +143,7 @@ void Foam::ddaFoam::discScene::read()
     }
 
     settings.contact = readContactSettings(dict);
+    settings.period = readPeriod(dict, imposedPeriod_, imposedBy_);
 
     // --- walls -----------------------------------------------------------
     std::vector<dda::Wall> walls;
@@ -124,6 +179,13 @@ void Foam::ddaFoam::discScene::read()
     //     scene without them takes the path below, unchanged
     if (dict.found("polygons"))
     {
+        if (settings.period)
+        {
+            FatalIOErrorInFunction(dict)
+                << "A periodic scene (periodic entry, or a mesh with cyclic"
+                << " ends) takes discs only: 'polygons' are not periodic"
+                << exit(FatalIOError);
+        }
         readPolygonScene(settings, std::move(walls));
         return;
     }
@@ -227,6 +289,14 @@ void Foam::ddaFoam::discScene::read()
         }
         Info<< "ddaSolver: " << world.discs.size() << " discs from "
             << discsFile << ", " << world.walls.size() << " walls" << endl;
+    }
+    if (world.settings.period)
+    {
+        Info<< "ddaSolver: periodic along x: [" << world.settings.period->origin
+            << ", " << world.settings.period->origin + world.settings.period->length
+            << "), length " << world.settings.period->length
+            << (imposedPeriod_ ? " (from " + imposedBy_ + ")" : string(" (periodic entry)")).c_str()
+            << endl;
     }
 
     // --- integrator ------------------------------------------------------
@@ -483,7 +553,9 @@ void Foam::ddaFoam::discScene::writeEnergyRow(const dda::StepReport& report)
 Foam::ddaFoam::discScene::discScene
 (
     const Time& runTime,
-    const scalar checkedStep
+    const scalar checkedStep,
+    const std::optional<dda::Period>& imposedPeriod,
+    const string& imposedBy
 )
 :
     runTime_(runTime),
@@ -492,7 +564,9 @@ Foam::ddaFoam::discScene::discScene
     energyScale_(0),
     largestOverlap_(0),
     stepsThisRun_(0),
-    newtonIterations_(0)
+    newtonIterations_(0),
+    imposedPeriod_(imposedPeriod),
+    imposedBy_(imposedBy)
 {
     read();
     if (checkedStep < 0) checkStableStep(runTime_.deltaTValue());

@@ -29,7 +29,18 @@ Description
     }
     polygons        ( { vertices ((0 0) (0.01 0) (0.01 0.01) (0 0.01));
                         rho 2650; fixed no; } );                // optional
+    periodic        { origin 0; length 0.1; }  // optional: periodic along x
     \endverbatim
+
+    Periodic scenes (optional; dda::Period, World.hpp): a disc whose centre
+    leaves [origin, origin + length) re-enters at the other end with its
+    velocity, spin and contacts, and pairs across the ends are found through
+    their nearest image (fixed discs included, walls not). length must exceed
+    twice (1 + broadPhaseMargin) d_max and every disc must start inside the
+    period. A caller may impose the period (ddaPisoFoam: the mesh's, when its
+    streamwise ends are a cyclic pair): an entry that differs from it by more
+    than 1e-9 of its length is an error; without the entry the imposed one is
+    taken. Restart files record the period and must match it.
 
     Polygons (optional; issue 8, physics.md "Polygon bodies"): with a
     'polygons' entry (polygonDictionaries.H: the list above or
@@ -84,6 +95,7 @@ SourceFiles
 #include "dda/polygons/PolygonScene.hpp"
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace Foam
@@ -117,6 +129,10 @@ class discScene
         label stepsThisRun_;
         label newtonIterations_;
         cpuTime cpu_;
+
+        //- The period the caller imposes (constructor), and its source
+        std::optional<dda::Period> imposedPeriod_;
+        string imposedBy_;
 
         fileName outDir_;
         std::unique_ptr<dda::EnergyLog> energyLog_;
@@ -167,7 +183,15 @@ public:
     //  the 'explicit' integrator's stable step is checked against: < 0
     //  controlDict's deltaT (ddaSolver), 0 none (the caller chooses its
     //  sub-steps from the stable step), > 0 that step.
-    explicit discScene(const Time& runTime, const scalar checkedStep = -1);
+    //  imposedPeriod: a period the scene must have (with the words saying
+    //  where it comes from, for the messages), or none.
+    explicit discScene
+    (
+        const Time& runTime,
+        const scalar checkedStep = -1,
+        const std::optional<dda::Period>& imposedPeriod = std::nullopt,
+        const string& imposedBy = string()
+    );
 
     //- Access
     dda::World& world()
