@@ -74,6 +74,9 @@ bool ExplicitIntegrator::SceneKey::matches(const World& w) const
      || (s.fluid && s.fluid->rho != settings.fluid->rho)
      || s.broadPhaseMargin != settings.broadPhaseMargin
      || s.allPairsMaxDiscs != settings.allPairsMaxDiscs
+     || s.period.has_value() != settings.period.has_value()
+     || (s.period && (s.period->origin != settings.period->origin
+                   || s.period->length != settings.period->length))
      || m.walls != models.walls || m.friction != models.friction || m.damping != models.damping
      || m.buoyancy != models.buoyancy || m.broadPhase != models.broadPhase)
         return false;

@@ -293,3 +293,17 @@ TEST(PeriodicScene, RestartKeepsThePeriod)
     for (const char* f : {"/discs.csv", "/contacts.csv", "/ddaState.csv"}) std::remove((dir + f).c_str());
     ::rmdir(dir.c_str());
 }
+
+TEST(PeriodicScene, PeriodSetBetweenStepsIsSeenByTheExplicitIntegrator)
+{
+    // two discs 0.0095 apart through the seam of a 0.1 m period, 0.0905 apart without it
+    dda::World w(frictional(), {disc(0.0045, 0.02, 0.01, 2650), disc(0.095, 0.02, 0.01, 2650)});
+    dda::ExplicitIntegrator verlet;
+    const double dt = 0.5*verlet.stableStep(w);
+    verlet.step(w, dt);
+    EXPECT_EQ(w.contacts.size(), 0u);
+    w.settings.period = dda::Period{0.0, 0.1};
+    verlet.step(w, dt);
+    ASSERT_EQ(w.contacts.size(), 1u);
+    EXPECT_NEAR(w.contacts.contacts[0].gN, -0.0005, 1e-9);
+}

@@ -17,6 +17,9 @@ PolygonScene::PolygonScene(const SceneSettings& settings, std::vector<Disc> disc
     world(settings, std::move(discs), std::move(walls)),
     polygons(std::move(polys))
 {
+    // the polygon passes take no periodic images: a period would wrap the discs only
+    if (settings.period)
+        throw Error("dda::PolygonScene: a periodic scene (SceneSettings::period) takes discs only");
     for (std::size_t a = 0; a < polygons.size(); ++a)
     {
         PolygonBody& p = polygons[a];
