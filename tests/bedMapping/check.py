@@ -4,7 +4,9 @@ exposure by dense sampling of the upper envelope H(s) = max_i y_i +
 sqrt(r_i^2 - (s - x_i)^2) (bed normal +y, t = +x), the weight of bed face f
 for grain i the sampled length of [x0_f, x1_f] over grain i's exposed set
 times A_f/(x1_f - x0_f), tau_i the weighted mean of the faces' wallShearStress
-as written. The sampling step (L/2e6 = 5 nm) bounds the error: widths to
+as written. The channel is cyclic and so is the bed coordinate: the
+envelope is sampled over the period [0, L), each disc with its images at
+x -+ L. The sampling step (L/2e6 = 5 nm) bounds the error: widths to
 ~1e-8 m, shears to ~1e-4 of max |tau|."""
 import math
 import os
@@ -30,18 +32,19 @@ discs = read_csv(os.path.join(case, "constant", "discs.csv"))
 tau = np.array(patch_values(os.path.join(case, latest, "wallShearStress"), "bed", nF))
 grains = {int(g["id"]): g for g in read_csv(os.path.join(case, latest, "grainForces.csv"))}
 
-# --- sampled envelope over the span of the discs
+# --- sampled envelope over the period, with the discs' periodic images
 x = np.array([g["x"] for g in discs]); y = np.array([g["y"] for g in discs]); r = 0.5 * np.array([g["d"] for g in discs])
-lo, hi = (x - r).min(), (x + r).max()
+lo, hi = 0.0, L
 N = 2_000_000
 ds = (hi - lo) / N
 s = lo + (np.arange(N) + 0.5) * ds
 top = np.full(N, -np.inf); owner = np.full(N, -1)
 for i in range(len(x)):
-    q = r[i]**2 - (s - x[i])**2
-    h = np.where(q > 0, y[i] + np.sqrt(np.maximum(q, 0)), -np.inf)
-    better = h > top
-    top[better] = h[better]; owner[better] = i
+    for image in (x[i] - L, x[i], x[i] + L):
+        q = r[i]**2 - (s - image)**2
+        h = np.where(q > 0, y[i] + np.sqrt(np.maximum(q, 0)), -np.inf)
+        better = h > top
+        top[better] = h[better]; owner[better] = i
 width = np.bincount(owner[owner >= 0], minlength=len(x)) * ds
 
 # --- face weights: bed faces tile [0, L] in 40 equal spans

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Turns a copy of tutorials/channel/flatBed into the bedMapping case: a lid
 speed varying along x (40 lid faces of 0.25 mm, L = 10 mm), a mixed bed of
-fixed grains below y = 0, and a short run (5 s, written at its end)."""
+fixed grains below y = 0, and a short run (5 s, written at its end). The
+channel is cyclic, so is the disc scene: the grains' centres are kept in
+[0, L), and grains near one end reach over the other."""
 import math
 import os
 import random
@@ -28,7 +30,7 @@ x = 0.0
 while x < L:
     d = rng.uniform(0.5e-3, 1.5e-3)
     top = -rng.uniform(0.0, 0.4e-3)
-    rows.append((x + 0.4 * d, top - 0.5 * d, d))
+    rows.append(((x + 0.4 * d) % L, top - 0.5 * d, d))   # centres in the period [0, L)
     x += rng.uniform(0.3, 0.9) * d
 for i in range(8):                                   # a lower layer, mostly buried
     d = 1.2e-3
