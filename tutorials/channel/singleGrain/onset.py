@@ -44,6 +44,9 @@ def onset(rows, d=D):
 def main():
     case = sys.argv[1] if len(sys.argv) > 1 else "."
     uCr = critical_ustar()
+    if not os.path.isfile(os.path.join(case, "postProcessing", "ddaCoupling", "0", "coupling.dat")):
+        print("no postProcessing/ddaCoupling/0/coupling.dat (coupling off?): no onset to find")
+        return
     rows = coupling_rows(case)
     start = onset(rows)
     print(f"u*_cr = {uCr:.6g} m/s (Re* = {uCr * D / NU:.3g}, theta_cr = {uCr**2 / ((S - 1) * G * D):.4f})")
