@@ -157,7 +157,7 @@ TEST(PeriodicScene, CellGridFindsTheNearestImagePairs)
 TEST(PeriodicScene, PairCrossingTheSeamKeepsItsSpeedAndContact)
 {
     // a pressed, sheared pair at 0.1 m/s crosses the seam of a 0.1 m period (and, for the
-    // reference, the same pair without a period): speed, gap and tangential history unchanged
+    // reference, the same pair without a period): speed, gap and tangential history kept
     const double L = 0.1, U = 0.1;
     for (int which = 0; which < 2; ++which)
     {

@@ -130,7 +130,7 @@ public:
     //! of periods; fixed discs too), keeping its velocity, spin and contacts. The weight's
     //! potential changes by -w_x s for a shift s: the same amount is counted as external
     //! work (the periodic ends feed the scene what gravity along x takes out of it), so the
-    //! energy budget's total is unchanged. Returns the number of discs moved; nothing to do
+    //! energy budget's total stays the same. Returns the number of discs moved; nothing to do
     //! when the scene is not periodic.
     int wrapIntoPeriod();
 
