@@ -199,6 +199,114 @@ double ExplicitIntegrator::buildPairList(const World& world)
     return released;
 }
 
+// --- stage 6a: the gaps ----------------------------------------------------------------
+
+template<bool periodic>
+std::size_t ExplicitIntegrator::gapPass(const World& world)
+{
+    const Body* b = bodies_.data();
+    const Wall* walls = world.walls.data();
+    // The new world.contacts is written straight into its slots (no per-contact push_back,
+    // no zero-filled temporary). 6a writes a pair's geometry into the next free slot, which
+    // it keeps only when the pair touches; 6b reads it back from there and adds the forces
+    // (the slot is the pairs' only geometry scratch). The buffer is grown on demand, to one
+    // slot more than the contacts so far, so that it is value-initialised (zeroed) only where
+    // it is used: in a heap about half the pairs are open, and sizing it for all pairs would
+    // zero those slots every step.
+    const std::size_t nPairs = pairs_.size();
+    std::vector<Contact>& next = next_.contacts;
+    const std::size_t guess = std::min(nPairs, world.contacts.size() + 16) + 2;
+    if (next.size() < guess) next.resize(guess);
+    Contact* slot = next.data();
+    std::size_t slots = next.size();
+    auto reserveSlots = [&](std::size_t m)   // slots m and m + 1 writable
+    {
+        if (m + 2 <= slots) return;
+        next.resize(std::min(nPairs, m + nPairs/8) + 2);
+        slot = next.data();
+        slots = next.size();
+    };
+    touching_.resize(nPairs);
+    char* touching = touching_.data();   // of the pairs: g_N < 0
+    // The gaps of all pairs first: a short loop whose square roots and divisions overlap
+    // from pair to pair (in one loop with the law, the long chain of dependent operations
+    // per pair would leave the processor waiting). In a periodic scene a disc pair's x
+    // distance is to its nearest image (World.hpp, Period): a copy of the loop with it, so
+    // that a scene without a period runs the loop it always ran.
+    std::size_t m = 0;   // slots filled
+    const double periodL = periodic ? world.settings.period->length : 0.0;
+    auto gapOne = [&](std::size_t q)
+    {
+        const Pair& p = pairs_[q];
+        const int i = p.i, k = p.other();
+        reserveSlots(m);
+        Contact& c = slot[m];
+        ContactGeometry g;
+        if (p.wall()) g = discWallGeometry(b[i].x, b[i].y, b[i].r, walls[k]);
+        else
+        {
+            double dx = b[k].x - b[i].x;
+            if constexpr (periodic) dx = nearestImage(dx, periodL);
+            const double dy = b[k].y - b[i].y;
+            if (discsApart(dx, dy, b[i].r, b[k].r)) g.gN = 1.0;   // open, no sqrt
+            else g = discDiscGeometry(dx, dy, b[i].r, b[k].r);
+        }
+        c.i = i; c.k = k; c.wall = p.wall();
+        c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
+        const bool touches = g.gN < 0.0;
+        touching[q] = touches;
+        m += touches;   // (no branch: whether a pair touches flickers)
+    };
+    std::size_t q = 0;
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+    if constexpr (!periodic) {
+    // Two disc-disc pairs at a time: their square roots and divisions in one instruction
+    // each (the processor's divider is the narrowest part of this loop). The same operations
+    // as discDiscGeometry in each lane, IEEE-rounded alike: bit-identical to gapOne. A pair
+    // found apart gets g_N >= 0 here as there (no early exit, the lanes are computed anyway).
+    // (-DDDA_EXPLICIT_SCALAR builds the scalar loop only: to check that the two agree.)
+    for (; q + 1 < nPairs; )
+    {
+        const Pair& p0 = pairs_[q];
+        const Pair& p1 = pairs_[q + 1];
+        if (p0.wall() || p1.wall()) { gapOne(q); ++q; continue; }
+        const int i0 = p0.i, k0 = p0.k, i1 = p1.i, k1 = p1.k;
+        // (_mm_set_pd takes lane 1, then lane 0)
+        const __m128d dx = _mm_set_pd(b[k1].x - b[i1].x, b[k0].x - b[i0].x);
+        const __m128d dy = _mm_set_pd(b[k1].y - b[i1].y, b[k0].y - b[i0].y);
+        const __m128d ri = _mm_set_pd(b[i1].r, b[i0].r), rk = _mm_set_pd(b[k1].r, b[k0].r);
+        const __m128d dist = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)));
+        const __m128d inv = _mm_div_pd(_mm_set1_pd(1.0), dist);
+        const __m128d apart = _mm_cmpgt_pd(dist, _mm_setzero_pd());   // else n = (0, 1)
+        const __m128d nx = _mm_and_pd(apart, _mm_mul_pd(dx, inv));
+        const __m128d ny = _mm_or_pd(_mm_and_pd(apart, _mm_mul_pd(dy, inv)),
+                                     _mm_andnot_pd(apart, _mm_set1_pd(1.0)));
+        const __m128d gN = _mm_sub_pd(dist, _mm_add_pd(ri, rk));
+        const __m128d half = _mm_mul_pd(_mm_set1_pd(0.5), gN);
+        const __m128d li = _mm_add_pd(ri, half), lk = _mm_add_pd(rk, half);
+        reserveSlots(m);
+        Contact& c0 = slot[m];
+        c0.i = i0; c0.k = k0; c0.wall = false;
+        _mm_storel_pd(&c0.gN, gN); _mm_storel_pd(&c0.nx, nx); _mm_storel_pd(&c0.ny, ny);
+        _mm_storel_pd(&c0.li, li); _mm_storel_pd(&c0.lk, lk);
+        const bool t0 = c0.gN < 0.0;
+        m += t0;
+        Contact& c1 = slot[m];
+        c1.i = i1; c1.k = k1; c1.wall = false;
+        _mm_storeh_pd(&c1.gN, gN); _mm_storeh_pd(&c1.nx, nx); _mm_storeh_pd(&c1.ny, ny);
+        _mm_storeh_pd(&c1.li, li); _mm_storeh_pd(&c1.lk, lk);
+        const bool t1 = c1.gN < 0.0;
+        m += t1;
+        touching[q] = t0;
+        touching[q + 1] = t1;
+        q += 2;
+    }
+    }
+#endif
+    for (; q < nPairs; ++q) gapOne(q);
+    return m;
+}
+
 // --- the step ---------------------------------------------------------------------------
 
 StepReport ExplicitIntegrator::step(World& world, double dt)
@@ -286,111 +394,12 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
     Load* fc = contactForce_.data();
     const Wall* walls = world.walls.data();
     double elasticN = 0.0, elasticT = 0.0, overlap = 0.0;
-    // The new world.contacts is written straight into its slots (no per-contact push_back,
-    // no zero-filled temporary). 6a writes a pair's geometry into the next free slot, which
-    // it keeps only when the pair touches; 6b reads it back from there and adds the forces
-    // (the slot is the pairs' only geometry scratch). The buffer is grown on demand, to one
-    // slot more than the contacts so far, so that it is value-initialised (zeroed) only where
-    // it is used: in a heap about half the pairs are open, and sizing it for all pairs would
-    // zero those slots every step.
+    // 6a. gaps and normals of all pairs into the slots of the new contact list (gapPass)
     const std::size_t nPairs = pairs_.size();
+    std::size_t m = world.settings.period ? gapPass<true>(world) : gapPass<false>(world);
     std::vector<Contact>& next = next_.contacts;
-    const std::size_t guess = std::min(nPairs, world.contacts.size() + 16) + 2;
-    if (next.size() < guess) next.resize(guess);
     Contact* slot = next.data();
-    std::size_t slots = next.size();
-    auto reserveSlots = [&](std::size_t m)   // slots m and m + 1 writable
-    {
-        if (m + 2 <= slots) return;
-        next.resize(std::min(nPairs, m + nPairs/8) + 2);
-        slot = next.data();
-        slots = next.size();
-    };
-    touching_.resize(nPairs);
-    char* touching = touching_.data();   // of the pairs: g_N < 0
-    // 6a. the gaps of all pairs first: a short loop whose square roots and divisions overlap
-    //     from pair to pair (in one loop with the law, the long chain of dependent
-    //     operations per pair would leave the processor waiting)
-    //     In a periodic scene a disc pair's x distance is to its nearest image (World.hpp,
-    //     Period): a copy of the loop with it, so that the scene without a period runs the
-    //     loop it always ran.
-    std::size_t m = 0;   // slots filled by 6a
-    const double periodL = world.settings.period ? world.settings.period->length : 0.0;
-    auto gapPass = [&](auto periodicOn)
-    {
-    constexpr bool periodic = decltype(periodicOn)::value;
-    auto gapOne = [&](std::size_t q)
-    {
-        const Pair& p = pairs_[q];
-        const int i = p.i, k = p.other();
-        reserveSlots(m);
-        Contact& c = slot[m];
-        ContactGeometry g;
-        if (p.wall()) g = discWallGeometry(b[i].x, b[i].y, b[i].r, walls[k]);
-        else
-        {
-            double dx = b[k].x - b[i].x;
-            if constexpr (periodic) dx = nearestImage(dx, periodL);
-            const double dy = b[k].y - b[i].y;
-            if (discsApart(dx, dy, b[i].r, b[k].r)) g.gN = 1.0;   // open, no sqrt
-            else g = discDiscGeometry(dx, dy, b[i].r, b[k].r);
-        }
-        c.i = i; c.k = k; c.wall = p.wall();
-        c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
-        const bool touches = g.gN < 0.0;
-        touching[q] = touches;
-        m += touches;   // (no branch: whether a pair touches flickers)
-    };
-    std::size_t q = 0;
-#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
-    if constexpr (!periodic) {
-    // Two disc-disc pairs at a time: their square roots and divisions in one instruction
-    // each (the processor's divider is the narrowest part of this loop). The same operations
-    // as discDiscGeometry in each lane, IEEE-rounded alike: bit-identical to gapOne. A pair
-    // found apart gets g_N >= 0 here as there (no early exit, the lanes are computed anyway).
-    // (-DDDA_EXPLICIT_SCALAR builds the scalar loop only: to check that the two agree.)
-    for (; q + 1 < nPairs; )
-    {
-        const Pair& p0 = pairs_[q];
-        const Pair& p1 = pairs_[q + 1];
-        if (p0.wall() || p1.wall()) { gapOne(q); ++q; continue; }
-        const int i0 = p0.i, k0 = p0.k, i1 = p1.i, k1 = p1.k;
-        // (_mm_set_pd takes lane 1, then lane 0)
-        const __m128d dx = _mm_set_pd(b[k1].x - b[i1].x, b[k0].x - b[i0].x);
-        const __m128d dy = _mm_set_pd(b[k1].y - b[i1].y, b[k0].y - b[i0].y);
-        const __m128d ri = _mm_set_pd(b[i1].r, b[i0].r), rk = _mm_set_pd(b[k1].r, b[k0].r);
-        const __m128d dist = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)));
-        const __m128d inv = _mm_div_pd(_mm_set1_pd(1.0), dist);
-        const __m128d apart = _mm_cmpgt_pd(dist, _mm_setzero_pd());   // else n = (0, 1)
-        const __m128d nx = _mm_and_pd(apart, _mm_mul_pd(dx, inv));
-        const __m128d ny = _mm_or_pd(_mm_and_pd(apart, _mm_mul_pd(dy, inv)),
-                                     _mm_andnot_pd(apart, _mm_set1_pd(1.0)));
-        const __m128d gN = _mm_sub_pd(dist, _mm_add_pd(ri, rk));
-        const __m128d half = _mm_mul_pd(_mm_set1_pd(0.5), gN);
-        const __m128d li = _mm_add_pd(ri, half), lk = _mm_add_pd(rk, half);
-        reserveSlots(m);
-        Contact& c0 = slot[m];
-        c0.i = i0; c0.k = k0; c0.wall = false;
-        _mm_storel_pd(&c0.gN, gN); _mm_storel_pd(&c0.nx, nx); _mm_storel_pd(&c0.ny, ny);
-        _mm_storel_pd(&c0.li, li); _mm_storel_pd(&c0.lk, lk);
-        const bool t0 = c0.gN < 0.0;
-        m += t0;
-        Contact& c1 = slot[m];
-        c1.i = i1; c1.k = k1; c1.wall = false;
-        _mm_storeh_pd(&c1.gN, gN); _mm_storeh_pd(&c1.nx, nx); _mm_storeh_pd(&c1.ny, ny);
-        _mm_storeh_pd(&c1.li, li); _mm_storeh_pd(&c1.lk, lk);
-        const bool t1 = c1.gN < 0.0;
-        m += t1;
-        touching[q] = t0;
-        touching[q + 1] = t1;
-        q += 2;
-    }
-    }
-#endif
-    for (; q < nPairs; ++q) gapOne(q);
-    };
-    if (world.settings.period) gapPass(std::true_type{});
-    else gapPass(std::false_type{});
+    const char* touching = touching_.data();   // of the pairs: g_N < 0
     // gap of a pair at x_{n+1} (the integrator's arrays) and at x_n (world.discs, not yet
     // committed), for the damping work of contacts that open or close (NarrowPhase.hpp)
     auto gapNext = [&](int i, int k, bool wall)

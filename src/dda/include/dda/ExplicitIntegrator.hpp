@@ -119,6 +119,11 @@ private:
     void setUpScene(const World& world);
     void sumContactForces(const World& world);
     double buildPairList(const World& world);
+    //! Stage 6a: gap and normal of every pair at the bodies' positions, written into the
+    //! slots of next_ (kept, the count returned, for the touching pairs; touching_ per
+    //! pair); periodic: disc pairs through their nearest image.
+    template<bool periodic>
+    std::size_t gapPass(const World& world);
     bool continuing(const World& world) const;
 
     ExplicitSettings settings_;
