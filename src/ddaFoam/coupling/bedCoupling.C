@@ -87,7 +87,8 @@ Foam::label Foam::ddaFoam::bedCoupling::readSubsteps(const dictionary& dict)
 Foam::scalar Foam::ddaFoam::bedCoupling::validate
 (
     const fvMesh& mesh,
-    const scalar nuFlow
+    const scalar nuFlow,
+    const bool meshIsPeriodic
 )
 {
     const IOdictionary props
@@ -146,6 +147,22 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
                 << " found " << n << exit(FatalIOError);
         }
     }
+    // a periodic scene (the mesh's, or an entry) is periodic along x: the bed
+    // coordinate s = p.t must be too, t = (ny, -nx) along +-x
+    if (meshIsPeriodic || props.found("periodic", keyType::LITERAL))
+    {
+        const vector2D n = dict.found("bedNormal", keyType::LITERAL)
+          ? dict.get<vector2D>("bedNormal", keyType::LITERAL)
+          : vector2D(-readGravity(props));
+        if (mag(n.x()) > 1e-12*mag(n))
+        {
+            FatalIOErrorInFunction(dict)
+                << "The disc scene is periodic along x, but the bed normal ("
+                << n.x() << ' ' << n.y() << ") (bedNormal, or against gravity)"
+                << " is not normal to x: a periodic channel needs bedNormal"
+                << " (0 1) or (0 -1)" << exit(FatalIOError);
+        }
+    }
     getPositiveOrDefault
     (
         dict, "stepsPerContact", 20,
@@ -193,7 +210,13 @@ Foam::ddaFoam::bedCoupling::bedCoupling
 :
     mesh_(mesh),
     meshPeriod_(periodOfMesh(mesh)),
-    scene_(mesh.time(), validate(mesh, nuFlow), meshPeriod_.first, meshPeriod_.second),
+    scene_
+    (
+        mesh.time(),
+        validate(mesh, nuFlow, meshPeriod_.first.has_value()),
+        meshPeriod_.first,
+        meshPeriod_.second
+    ),
     shear_
     (
         mesh,
@@ -327,7 +350,7 @@ void Foam::ddaFoam::bedCoupling::readSettings(const dictionary& props)
             << "Entry 'bedNormal': " << e.what() << exit(FatalIOError);
     }
 
-    setBedPeriod(dict);
+    setBedPeriod();
 
     // --- sub-steps
     fixedSubsteps_ = readSubsteps(dict);
@@ -348,22 +371,13 @@ void Foam::ddaFoam::bedCoupling::readSettings(const dictionary& props)
 }
 
 
-void Foam::ddaFoam::bedCoupling::setBedPeriod(const dictionary& dict)
+void Foam::ddaFoam::bedCoupling::setBedPeriod()
 {
     const std::optional<dda::Period>& period = scene_.world().settings.period;
     if (!period) return;
-    // the disc scene is periodic along x: so must the bed coordinate s = p.t be
-    const scalar tx = exposure_.tx();
-    if (mag(mag(tx) - 1) > 1e-12)
-    {
-        FatalIOErrorInFunction(dict)
-            << "The disc scene is periodic along x, but the bed tangent ("
-            << exposure_.tx() << ' ' << exposure_.ty() << ") of bedNormal ("
-            << exposure_.nx() << ' ' << exposure_.ny() << ") is not along x:"
-            << " a periodic channel needs bedNormal (0 1) or (0 -1)"
-            << exit(FatalIOError);
-    }
-    // [x0, x0 + L) in s = tx x (tx = -1 reverses it)
+    // the bed tangent is +-x (validate): [x0, x0 + L) in s = tx x (tx = -1
+    // reverses it)
+    const scalar tx = exposure_.tx() > 0 ? 1 : -1;
     const scalar s0 = tx > 0 ? period->origin : -(period->origin + period->length);
     exposure_.setPeriod(s0, period->length);
 }

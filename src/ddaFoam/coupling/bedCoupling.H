@@ -164,17 +164,23 @@ private:
         periodOfMesh(const fvMesh& mesh);
 
         //- A periodic scene: the bed coordinate is periodic too (the bed
-        //  tangent must be along x)
-        void setBedPeriod(const dictionary& couplingDict);
+        //  tangent is along x, validate)
+        void setBedPeriod();
 
         //- substeps: 0 for auto, N >= 1; FatalIOError otherwise
         static label readSubsteps(const dictionary& couplingDict);
 
         //- Checks the coupling's entries of ddaProperties (and the flow's
-        //  viscosity nuFlow against fluid.nu) before anything is built or
-        //  written; returns the DDA step the explicit integrator must
-        //  accept (deltaT/N for 'substeps N', 0 for auto)
-        static scalar validate(const fvMesh& mesh, const scalar nuFlow);
+        //  viscosity nuFlow against fluid.nu, and a bed normal to x in a
+        //  periodic scene) before anything is built or written; returns the
+        //  DDA step the explicit integrator must accept (deltaT/N for
+        //  'substeps N', 0 for auto)
+        static scalar validate
+        (
+            const fvMesh& mesh,
+            const scalar nuFlow,
+            const bool meshIsPeriodic
+        );
         void collectFaces();
         label substeps(scalar deltaT) const;
         void map();
