@@ -125,7 +125,8 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<char>& i
            << discs.size() << " discs";
         throw Error(os.str());
     }
-    auto counted = [&](int i) { return inBed.empty() || inBed[i] != 0; };
+    // i runs over the discs and then their periodic images (discOf_: the disc of each)
+    auto counted = [&](int i) { return inBed.empty() || inBed[discOf_[i]] != 0; };
     segments_.clear();
     width_.assign(n, 0.0);
     if (n == 0) return;

@@ -88,3 +88,25 @@ TEST(PeriodicExposure, WithoutPeriodTheSeamGrainLosesHalfItsFaces)
     EXPECT_NEAR(wo[4*n], 0.5*wr[4*n], 1e-12);
     EXPECT_THROW(ring.setPeriod(0.0, 0.0), dda::Error);
 }
+
+TEST(PeriodicExposure, GrainOutOfTheBedLeavesItsImageOutToo)
+{
+    // a grain on the seam masked out of the bed (in flight): neither it nor its image across
+    // the end takes part; the row beneath is the envelope, as if the grain were not there
+    const int n = 16;
+    const double d = 0.01, L = n*d;
+    const std::vector<dda::Disc> withGrain = rowWithGrain(n, d, 0);
+    const std::vector<dda::Disc> rowOnly(withGrain.begin(), withGrain.end() - 1);
+    dda::Exposure masked(0.0, 1.0), bare(0.0, 1.0);
+    masked.setPeriod(0.0, L);
+    bare.setPeriod(0.0, L);
+    std::vector<char> inBed(withGrain.size(), 1);
+    inBed.back() = 0;
+    masked.update(withGrain, inBed);
+    bare.update(rowOnly);
+    EXPECT_EQ(masked.exposedWidth()[n], 0.0);
+    for (int j = 0; j < n; ++j)
+        EXPECT_NEAR(masked.exposedWidth()[j], bare.exposedWidth()[j], 1e-15) << "disc " << j;
+    EXPECT_NEAR(masked.height(0.25*d), bare.height(0.25*d), 1e-15);
+    EXPECT_NEAR(masked.height(L - 0.25*d), bare.height(L - 0.25*d), 1e-15);
+}

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "bedCoupling.H"
+#include "meshPeriod.H"
 #include "ddaDictionaries.H"
 #include "Switch.H"
 #include "OSspecific.H"
@@ -149,7 +150,8 @@ Foam::label Foam::ddaFoam::bedCoupling::readSubsteps(const dictionary& dict)
 Foam::scalar Foam::ddaFoam::bedCoupling::validate
 (
     const fvMesh& mesh,
-    const scalar nuFlow
+    const scalar nuFlow,
+    const bool meshIsPeriodic
 )
 {
     const IOdictionary props
@@ -206,6 +208,22 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
             FatalIOErrorInFunction(dict)
                 << "Entry 'bedNormal' must be a non-zero vector (nx ny),"
                 << " found " << n << exit(FatalIOError);
+        }
+    }
+    // a periodic scene (the mesh's, or an entry) is periodic along x: the bed
+    // coordinate s = p.t must be too, t = (ny, -nx) along +-x
+    if (meshIsPeriodic || props.found("periodic", keyType::LITERAL))
+    {
+        const vector2D n = dict.found("bedNormal", keyType::LITERAL)
+          ? dict.get<vector2D>("bedNormal", keyType::LITERAL)
+          : vector2D(-readGravity(props));
+        if (mag(n.x()) > 1e-12*mag(n))
+        {
+            FatalIOErrorInFunction(dict)
+                << "The disc scene is periodic along x, but the bed normal ("
+                << n.x() << ' ' << n.y() << ") (bedNormal, or against gravity)"
+                << " is not normal to x: a periodic channel needs bedNormal"
+                << " (0 1) or (0 -1)" << exit(FatalIOError);
         }
     }
     checkBedPatches(mesh, bed, props);
@@ -270,6 +288,26 @@ dda::FlightSettings Foam::ddaFoam::bedCoupling::readFlightSettings
 }
 
 
+std::pair<std::optional<dda::Period>, Foam::string>
+Foam::ddaFoam::bedCoupling::periodOfMesh(const fvMesh& mesh)
+{
+    wordList patches;
+    const std::optional<dda::Period> period = meshPeriod(mesh, patches);
+    string names;
+    for (const word& name : patches) names += (names.empty() ? "" : " ") + name;
+    const string source("the mesh (its streamwise ends are the cyclic patches " + names + ")");
+    if (period)
+    {
+        Info<< "ddaPisoFoam: cyclic channel: the streamwise ends x = "
+            << period->origin << " and x = " << period->origin + period->length
+            << " are the cyclic patches " << names.c_str()
+            << ": the disc scene is periodic along x with length "
+            << period->length << " from origin " << period->origin << endl;
+    }
+    return {period, source};
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
 
 Foam::ddaFoam::bedCoupling::bedCoupling
@@ -279,7 +317,14 @@ Foam::ddaFoam::bedCoupling::bedCoupling
 )
 :
     mesh_(mesh),
-    scene_(mesh.time(), validate(mesh, nuFlow)),
+    meshPeriod_(periodOfMesh(mesh)),
+    scene_
+    (
+        mesh.time(),
+        validate(mesh, nuFlow, meshPeriod_.first.has_value()),
+        meshPeriod_.first,
+        meshPeriod_.second
+    ),
     shear_
     (
         mesh,
@@ -463,6 +508,8 @@ void Foam::ddaFoam::bedCoupling::readSettings(const dictionary& props)
         )
     );
 
+    setBedPeriod();
+
     // --- sub-steps
     fixedSubsteps_ = readSubsteps(dict);
     rule_ = fixedSubsteps_ > 0 ? substepRule::fixed : substepRule::automatic;
@@ -579,6 +626,18 @@ void Foam::ddaFoam::bedCoupling::checkBedPatches
                 << exit(FatalIOError);
         }
     }
+}
+
+
+void Foam::ddaFoam::bedCoupling::setBedPeriod()
+{
+    const std::optional<dda::Period>& period = scene_.world().settings.period;
+    if (!period) return;
+    // the bed tangent is +-x (validate): [x0, x0 + L) in s = tx x (tx = -1
+    // reverses it)
+    const scalar tx = exposure_.tx() > 0 ? 1 : -1;
+    const scalar s0 = tx > 0 ? period->origin : -(period->origin + period->length);
+    exposure_.setPeriod(s0, period->length);
 }
 
 
@@ -1135,7 +1194,9 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
         for (std::size_t i = 0; i < discs.size(); ++i)
         {
             if (discs[i].fixed) continue;
-            maxDisp = max(maxDisp, std::hypot(discs[i].x - x0_[i], discs[i].y - y0_[i]));
+            // (a cyclic channel: the displacement through the seam)
+            const scalar dx = scene_.world().imageDx(discs[i].x - x0_[i]);
+            maxDisp = max(maxDisp, std::hypot(dx, discs[i].y - y0_[i]));
         }
         log_()
             << runTime.value() << ' ' << lastSubsteps_ << ' '

@@ -33,6 +33,14 @@ Description
     fluidForces { velocityModel ling; ... }  // optional (ddaDictionaries.H)
     \endverbatim
 
+    Cyclic channels: when the streamwise ends of the mesh are a cyclic (or
+    cyclicAMI) pair (meshPeriod.H), the disc scene is periodic along x with
+    the mesh's length from its upstream end (discScene.H 'periodic'; an
+    entry that differs is an error): discs leaving one end re-enter at the
+    other, their contacts across the seam are found, and the bed coordinate
+    is periodic (dda::Exposure::setPeriod), so bed faces near one end load
+    the discs near the other. The bed tangent must then be +-x.
+
     Each fluid step, after the PISO correctors and turbulence->correct():
      1. shear: wallShearStress on the bed faces from turbulence->devReff()
         (bedShear.H, exactly the wallShearStress function object);
@@ -107,6 +115,8 @@ SourceFiles
 
 #include <chrono>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -129,6 +139,9 @@ private:
     // Private data
 
         const fvMesh& mesh_;
+        //- The mesh's period (meshPeriod.H) and the words naming its source;
+        //  imposed on the disc scene
+        const std::pair<std::optional<dda::Period>, string> meshPeriod_;
         discScene scene_;
         bedShear shear_;
         dda::Exposure exposure_;
@@ -189,14 +202,29 @@ private:
 
         void readSettings(const dictionary& dict);
 
+        //- The mesh's period along x when its streamwise ends are a cyclic
+        //  pair (logged), with the words naming it
+        static std::pair<std::optional<dda::Period>, string>
+        periodOfMesh(const fvMesh& mesh);
+
+        //- A periodic scene: the bed coordinate is periodic too (the bed
+        //  tangent is along x, validate)
+        void setBedPeriod();
+
         //- substeps: 0 for auto, N >= 1; FatalIOError otherwise
         static label readSubsteps(const dictionary& couplingDict);
 
         //- Checks the coupling's entries of ddaProperties (and the flow's
-        //  viscosity nuFlow against fluid.nu) before anything is built or
-        //  written; returns the DDA step the explicit integrator must
-        //  accept (deltaT/N for 'substeps N', 0 for auto)
-        static scalar validate(const fvMesh& mesh, const scalar nuFlow);
+        //  viscosity nuFlow against fluid.nu, and a bed normal to x in a
+        //  periodic scene) before anything is built or written; returns the
+        //  DDA step the explicit integrator must accept (deltaT/N for
+        //  'substeps N', 0 for auto)
+        static scalar validate
+        (
+            const fvMesh& mesh,
+            const scalar nuFlow,
+            const bool meshIsPeriodic
+        );
         //- Every bed patch faces the grains (its faces' mean outward
         //  normal against bedNormal: a lid's is along it) and has a disc
         //  of the start state under it; FatalIOError on entry bedPatches

@@ -185,6 +185,9 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::ddaPropertiesEntries()
             {"polygons", "none", "",
                 "convex polygon bodies: ( { vertices; rho; fixed; } ... ) or"
                 " { file; }", &polygonsFileEntries(), &polygonEntries()},
+            {"periodic", "none (ddaPisoFoam: the mesh's cyclic ends)", "",
+                "{ origin; length; }: the scene is periodic along x",
+                &periodicEntries()},
             {"coupling", "none (ddaPisoFoam is pisoFoam)", "",
                 "ddaPisoFoam's flow-grain coupling", &couplingEntries()},
         }

@@ -150,6 +150,9 @@ const validEntries& polygonsFileEntries();
 //- coupling { } (bedCoupling.C) and its meshQuality { } (bedMotion.C)
 const validEntries& couplingEntries();
 const validEntries& flightEntries();
+
+//- periodic { } (discScene.C)
+const validEntries& periodicEntries();
 const validEntries& meshQualityEntries();
 
 
