@@ -21,7 +21,7 @@ force per unit volume, so these numbers hold for both shapes); buoyancy
     terminal speed w_t of the same law (bisection) within 2 %; it then
     lands on the fixed row (back in the bed: coupling.dat's inFlight goes
     from 5 to 4, its flightState row says 0).
-  - D, in flight beyond the end of the channel, in no fluid cell: reported
+  - D, in flight above the lid, in no fluid cell: reported
     once (one warning naming disc 13), no fluid force (it stays at rest).
   - serial against 2 ranks (cut at y = H/2, B crosses it at ~0.1 s): every
     disc at every write time to 1e-10 of the smallest d, velocities to
@@ -144,11 +144,11 @@ check("heavyGrainLands", header[-1] == "inFlight" and inFlight[0] == 5 and inFli
       f"{states[ts[-1]][B]['y'] * 1e3:.4g} mm)")
 # the coupling's warnings (sedimentFlux.dat's own, a disc out of the domain, are not the flight rule's)
 warnings = log.count("FOAM Warning") - log.count("Foam::ddaFoam::sedimentFlux::")
-named = log.count("Disc 13 is in flight at (0.012 0.00")
+named = log.count("Disc 13 is in flight at (0.003")
 dMoved = max(abs(states[t][D][k]) for t in ts for k in ("vx", "vy"))
 check("outsideGrainReportedOnce", warnings == 1 and named == 1 and dMoved == 0.0
       and state[D]["inFlight"] == "1",
-      f"{warnings} warning(s), {named} naming disc 13 at (0.012 0.003); its largest speed {dMoved:g} m/s")
+      f"{warnings} warning(s), {named} naming disc 13 at (0.003 0.007); its largest speed {dMoved:g} m/s")
 
 # --- serial against 2 ranks ----------------------------------------------------------
 tp = times(parallel)

@@ -9,8 +9,9 @@ case: the flow starts at the analytic profile u = U y/H, with
   B: a heavy grain (rho_s = 2650), d = 0.2 mm, released at rest at
      (6 mm, 4.6 mm): it settles through the flow (crossing y = H/2, the cut
      of the 2-rank run) and lands on the fixed row at about 0.19 s;
-  D: a neutrally buoyant grain, d = 1 mm, at rest at (12 mm, 3 mm): beyond
-     the end of the channel, in flight and in no fluid cell;
+  D: a neutrally buoyant grain, d = 1 mm, at rest at (3 mm, 7 mm): above
+     the lid (the channel is cyclic: nothing is beyond its ends), in flight
+     and in no fluid cell;
   E: a neutrally buoyant grain, d = 0.5 mm, at rest at (8 mm, 2.5 mm): its
      centre on a face between two cells, and between the two ranks.
 deltaT 1e-3 s to 0.4 s, written every 0.01 s; every solver converged (p
@@ -47,7 +48,7 @@ rows += [f"{(k + 0.5) * 1e-3:.6f},-0.000500,0.001000,2650,1" for k in range(10)]
 rows += ["0.002000,0.003000,0.001000,1000,0",     # A
          "0.006000,0.004600,0.000200,2650,0",     # B
          "0.001000,0.001100,0.000500,1000,0",     # C
-         "0.012000,0.003000,0.001000,1000,0",     # D
+         "0.003000,0.007000,0.001000,1000,0",     # D
          "0.008000,0.002500,0.000500,1000,0"]     # E
 open(os.path.join(case, "constant", "discs.csv"), "w").write("\n".join(rows) + "\n")
 props = os.path.join(case, "constant", "ddaProperties")
