@@ -166,6 +166,7 @@ TEST(FluxGates, BadGatesThrowNamingTheGate)
     EXPECT_NE(message({0.0, 1.5}, 1.0).find("more than one period"), std::string::npos);
     EXPECT_NE(message({0.0}, -1.0).find("period must be finite and >= 0"), std::string::npos);
     EXPECT_EQ(message({0.0, 1.0}, 1.0), "");   // both ends of one period: allowed
+    EXPECT_EQ(message({0.0, 1.0 + 1e-15}, 1.0), "");   // ... to round-off
     EXPECT_EQ(message({}, 0), "");
 }
 

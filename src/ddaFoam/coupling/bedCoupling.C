@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "bedCoupling.H"
+#include "meshPeriod.H"
 #include "ddaDictionaries.H"
 #include "Switch.H"
 #include "OSspecific.H"
@@ -219,6 +220,26 @@ dda::FlightSettings Foam::ddaFoam::bedCoupling::readFlightSettings
 }
 
 
+std::pair<std::optional<dda::Period>, Foam::string>
+Foam::ddaFoam::bedCoupling::periodOfMesh(const fvMesh& mesh)
+{
+    wordList patches;
+    const std::optional<dda::Period> period = meshPeriod(mesh, patches);
+    string names;
+    for (const word& name : patches) names += (names.empty() ? "" : " ") + name;
+    const string source("the mesh (its streamwise ends are the cyclic patches " + names + ")");
+    if (period)
+    {
+        Info<< "ddaPisoFoam: cyclic channel: the streamwise ends x = "
+            << period->origin << " and x = " << period->origin + period->length
+            << " are the cyclic patches " << names.c_str()
+            << ": the disc scene is periodic along x with length "
+            << period->length << " from origin " << period->origin << endl;
+    }
+    return {period, source};
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
 
 Foam::ddaFoam::bedCoupling::bedCoupling
@@ -228,7 +249,8 @@ Foam::ddaFoam::bedCoupling::bedCoupling
 )
 :
     mesh_(mesh),
-    scene_(mesh.time(), validate(mesh, nuFlow)),
+    meshPeriod_(periodOfMesh(mesh)),
+    scene_(mesh.time(), validate(mesh, nuFlow), meshPeriod_.first, meshPeriod_.second),
     shear_
     (
         mesh,
@@ -287,10 +309,16 @@ Foam::ddaFoam::bedCoupling::bedCoupling
     }
     startFlightState();
 
-    // period 0: the scene's discs do not wrap around the channel
+    // a periodic scene (the bed tangent is then +-x): the discs wrap, the
+    // gates repeat every period
+    const std::optional<dda::Period>& period = scene_.world().settings.period;
     flux_.reset
     (
-        new sedimentFlux(mesh_, shear_.patchIDs(), cdict, exposure_, scene_.world(), 0)
+        new sedimentFlux
+        (
+            mesh_, shear_.patchIDs(), cdict, exposure_, scene_.world(),
+            period ? period->length : 0
+        )
     );
 
     Info<< "ddaPisoFoam: coupling on: " << scene_.world().discs.size()
@@ -384,6 +412,8 @@ void Foam::ddaFoam::bedCoupling::readSettings(const dictionary& props)
         )
     );
 
+    setBedPeriod(dict);
+
     // --- sub-steps
     fixedSubsteps_ = readSubsteps(dict);
     rule_ = fixedSubsteps_ > 0 ? substepRule::fixed : substepRule::automatic;
@@ -400,6 +430,27 @@ void Foam::ddaFoam::bedCoupling::readSettings(const dictionary& props)
             << "Entry 'maxSubsteps' must be >= 1, found " << maxSubsteps_
             << exit(FatalIOError);
     }
+}
+
+
+void Foam::ddaFoam::bedCoupling::setBedPeriod(const dictionary& dict)
+{
+    const std::optional<dda::Period>& period = scene_.world().settings.period;
+    if (!period) return;
+    // the disc scene is periodic along x: so must the bed coordinate s = p.t be
+    const scalar tx = exposure_.tx();
+    if (mag(mag(tx) - 1) > 1e-12)
+    {
+        FatalIOErrorInFunction(dict)
+            << "The disc scene is periodic along x, but the bed tangent ("
+            << exposure_.tx() << ' ' << exposure_.ty() << ") of bedNormal ("
+            << exposure_.nx() << ' ' << exposure_.ny() << ") is not along x:"
+            << " a periodic channel needs bedNormal (0 1) or (0 -1)"
+            << exit(FatalIOError);
+    }
+    // [x0, x0 + L) in s = tx x (tx = -1 reverses it)
+    const scalar s0 = tx > 0 ? period->origin : -(period->origin + period->length);
+    exposure_.setPeriod(s0, period->length);
 }
 
 
@@ -877,7 +928,9 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
         for (std::size_t i = 0; i < discs.size(); ++i)
         {
             if (discs[i].fixed) continue;
-            maxDisp = max(maxDisp, std::hypot(discs[i].x - x0_[i], discs[i].y - y0_[i]));
+            // (a cyclic channel: the displacement through the seam)
+            const scalar dx = scene_.world().imageDx(discs[i].x - x0_[i]);
+            maxDisp = max(maxDisp, std::hypot(dx, discs[i].y - y0_[i]));
         }
         log_()
             << runTime.value() << ' ' << lastSubsteps_ << ' '

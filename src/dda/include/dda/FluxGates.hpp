@@ -52,7 +52,7 @@ class FluxGates
 {
 public:
     //! Gates g [m] along t, finite and strictly increasing; period L >= 0 [m] (0: none), and
-    //! with a period all gates within one period (g_last - g_first <= L). Throws dda::Error
+    //! with a period all gates within one period (g_last - g_first <= L, to 1e-12 L). Throws dda::Error
     //! naming the gate's index and value otherwise.
     explicit FluxGates(std::vector<double> gates, double period = 0.0);
 
