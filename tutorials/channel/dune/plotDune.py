@@ -170,6 +170,7 @@ def main():
                            gf=grain_forces(os.path.join(folder, "grainForces.csv"))))
     umax = max(0.05, max(np.percentile(f["U"][:, 0], 99.5) for f in frames))
     levels = np.linspace(-0.25 * umax, umax, 26)
+    uTicks = [v for v in MaxNLocator(6).tick_values(levels[0], levels[-1]) if levels[0] <= v <= levels[-1]]
     dispMax = max(1.0, max(f["disp"].max() for f in frames))
     xs = ref[:, 0]
     xlim = (xs.min() - 5 * d, xs.max() + 15 * d)
@@ -193,7 +194,7 @@ def main():
             ax.set_aspect("equal")
             ax.set_xlabel("x [m]")
             ax.set_ylabel("y [m]")
-        fig.colorbar(cf, ax=a0, label="Ux [m/s]", shrink=0.8, ticks=MaxNLocator(7))
+        fig.colorbar(cf, ax=a0, label="Ux [m/s]", shrink=0.8, ticks=uTicks)
         a0.set_xlim(C[:, 0].min(), C[:, 0].max())
         a0.set_title(f"t = {f['t']} s: streamwise velocity")
         circles = [Circle((x, y), 0.5 * dd) for x, y, dd, _ in cur]
@@ -204,7 +205,7 @@ def main():
         fly = f["flying"]
         if fly.any():
             a1.add_collection(PatchCollection([Circle((x, y), 0.5 * dd) for x, y, dd, _ in cur[fly]],
-                                              facecolor="none", edgecolor="tab:cyan", linewidth=1.2))
+                                              facecolor="none", edgecolor="tab:cyan", linewidth=2.0))
         fig.colorbar(pc, ax=a1, label="grain displacement [d]", shrink=0.8)
         a1.set_xlim(*xlim)
         a1.set_ylim(0, top)
