@@ -54,7 +54,9 @@ FluxGates::FluxGates(std::vector<double> gates, double period)
             msg << "FluxGates: the gates must increase strictly, gate " << k << " ("
                 << gates_[k] << " m) follows " << gates_[k - 1] << " m";
         }
-        else if (period_ > 0.0 && gates_[k] - gates_[0] > period_)
+        // (the two ends of a periodic bed, taken from mesh points, may be a
+        // period apart only to round-off)
+        else if (period_ > 0.0 && gates_[k] - gates_[0] > period_*(1.0 + 1e-12))
         {
             msg << "FluxGates: gate " << k << " (" << gates_[k] << " m) is more than one"
                 << " period (" << period_ << " m) from the first (" << gates_[0] << " m)";

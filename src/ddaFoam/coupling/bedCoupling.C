@@ -411,10 +411,16 @@ Foam::ddaFoam::bedCoupling::bedCoupling
     }
     startFlightState();
 
-    // period 0: the scene's discs do not wrap around the channel
+    // a periodic scene (the bed tangent is then +-x): the discs wrap, the
+    // gates repeat every period
+    const std::optional<dda::Period>& period = scene_.world().settings.period;
     flux_.reset
     (
-        new sedimentFlux(mesh_, shear_.patchIDs(), cdict, exposure_, scene_.world(), 0)
+        new sedimentFlux
+        (
+            mesh_, shear_.patchIDs(), cdict, exposure_, scene_.world(),
+            period ? period->length : 0
+        )
     );
 
     Info<< "ddaPisoFoam: coupling on: " << scene_.world().discs.size()
