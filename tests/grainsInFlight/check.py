@@ -143,11 +143,11 @@ check("heavyGrainLands", header[-1] == "inFlight" and inFlight[0] == 4 and inFli
       f"{states[ts[-1]][B]['y'] * 1e3:.4g} mm)")
 # the coupling's warnings (sedimentFlux.dat's own, a disc out of the domain, are not the flight rule's)
 warnings = log.count("FOAM Warning") - log.count("Foam::ddaFoam::sedimentFlux::")
-named = log.count("Disc 13 is in flight at (0.012 0.00")
+named = log.count("Disc 13 is in flight at (0.008")
 dMoved = max(abs(states[t][D][k]) for t in ts for k in ("vx", "vy"))
 check("outsideGrainReportedOnce", warnings == 1 and named == 1 and dMoved == 0.0
       and state[D]["inFlight"] == "1",
-      f"{warnings} warning(s), {named} naming disc 13 at (0.012 0.003); its largest speed {dMoved:g} m/s")
+      f"{warnings} warning(s), {named} naming disc 13 at (0.008 0.0065); its largest speed {dMoved:g} m/s")
 
 # --- serial against 2 ranks ----------------------------------------------------------
 tp = times(parallel)

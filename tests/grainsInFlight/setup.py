@@ -45,7 +45,7 @@ rows += [f"{(k + 0.5) * 1e-3:.6f},-0.000500,0.001000,2650,1" for k in range(10)]
 rows += ["0.002000,0.003000,0.001000,1000,0",     # A
          "0.006000,0.004600,0.000200,2650,0",     # B
          "0.001000,0.001100,0.000500,1000,0",     # C
-         "0.012000,0.003000,0.001000,1000,0"]     # D
+         "0.008000,0.006500,0.001000,1000,0"]     # D: above the lid, outside the mesh (x within the period of the cyclic channel)
 open(os.path.join(case, "constant", "discs.csv"), "w").write("\n".join(rows) + "\n")
 props = os.path.join(case, "constant", "ddaProperties")
 sub(props, r"discs\s*\{[^}]*\}", 'discs           { file "constant/discs.csv"; rho 2650; }')
