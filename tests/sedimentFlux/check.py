@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""check.py SLIDE BALANCE PARALLEL: the checks of tests/sedimentFlux/Allrun.
+"""check.py SLIDE BALANCE PARALLEL WRAP: the checks of tests/sedimentFlux/Allrun.
 
 SLIDE: the discs slide at constant speed (frictionless walls, fluid at rest),
 so x_i(t) = x0_i + vx_i t (checked against discs.csv), and disc i crosses gate
@@ -11,6 +11,8 @@ alone: the integrated flux through each gate (sum of q_g deltaT) equals the
 area of the grains downstream of it at T less those at the start, N_g their
 number; the grains out of the domain at T number leftDomain - returned, and
 that equals the grains counted across the gates, N_(last) - N_(first).
+WRAP: the box with cyclic ends, a periodic scene: the discs wrap at constant speed and each
+pass of the seam is counted at both default gates, in the row of its known time.
 """
 import csv
 import math
@@ -173,6 +175,48 @@ def checkBalance(case):
            f"the case has exits through both ends and returns ({nLeft} exits, {nBack} returns), none below the floor")
 
 
+def checkWrap(case):
+    """Cyclic ends: the scene is periodic with L = 20 mm; the default gates are both the seam.
+    The discs touch the walls' ends at the seam (the walls span the period), which changes
+    their speed by ~2e-6: the crossing times move by < 1e-6 s, far from the rows' ends."""
+    names, rows, _ = table(case)
+    col = {n: k for k, n in enumerate(names)}
+    gates = gatesOf(names)
+    L = 0.02
+    start = discs(os.path.join(case, "constant", "discs.csv"))
+    times = [r[col["time"]] for r in rows]
+    end = times[-1]
+    worst = 0.0
+    for t in writeTimes(case):
+        for d0, d1 in zip(start, discs(os.path.join(case, t, "discs.csv"))):
+            x = (d0["x"] + d0["vx"] * float(t)) % L
+            worst = max(worst, abs(d1["x"] - x))
+    report(gates == [0.0, L] and worst < 1e-6, "sedimentFluxWrapPeriodic",
+           f"default gates {gates} m, both the seam; every write time x = x0 + vx t wrapped into [0, L) to {worst:.2g} m")
+    exp = [0.0] * len(rows)
+    expN = [0] * len(rows)
+    events = []
+    for d0 in start:
+        for k in range(1, 10):
+            ts = (L - d0["x"]) / d0["vx"] + (k - 1) * L / d0["vx"] if d0["vx"] > 0 else (d0["x"] - (k - 1) * L) / -d0["vx"]
+            if not (0 < ts <= end):
+                break
+            j = next(j for j, t in enumerate(times) if t >= ts)
+            sign = 1 if d0["vx"] > 0 else -1
+            exp[j] += sign * area(d0["d"]) / rows[j][col["deltaT"]]
+            for jj in range(j, len(rows)):
+                expN[jj] += sign
+            events.append(f"t* = {ts:.4g} s, row {times[j]:.3g} s, {'+' if sign > 0 else '-'}")
+    qScale = max(area(d["d"]) for d in start) / min(r[col["deltaT"]] for r in rows)
+    worstQ = max(abs(r[col[n]] - e) for r, e in zip(rows, exp) for n in names if n.startswith("q_"))
+    okN = all(r[col[n]] == e for r, e in zip(rows, expN) for n in names if n.startswith("N_"))
+    okOut = all(r[col["leftDomain"]] == 0 and r[col["returned"]] == 0 for r in rows)
+    report(worstQ <= 1e-12 * qScale and okN and okOut and len(events) == 2, "sedimentFluxWrapCrossings",
+           f"{len(events)} seam crossings ({'; '.join(events)}), each +-pi d^2/4/deltaT in its row at both gates "
+           f"(largest difference {worstQ / qScale:.2g} of A/deltaT), N exact, nothing left the domain")
+
+
 checkSlide(sys.argv[1], sys.argv[3])
 checkBalance(sys.argv[2])
+checkWrap(sys.argv[4])
 sys.exit(1 if failures else 0)
