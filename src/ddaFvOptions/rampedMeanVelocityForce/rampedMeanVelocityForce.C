@@ -19,24 +19,6 @@ namespace fv
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::vector Foam::fv::rampedMeanVelocityForce::Ubar() const
-{
-    const scalar t = mesh_.time().value();
-    const scalar f = scale_->value(t);
-    // A factor <= 0 would turn or stop the flow while flowDir_ stays: the
-    // correction would then drive the mean velocity against its direction
-    if (!(f > 0))
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "Entry 'scale' of source '" << name_ << "' is " << f
-            << " at time " << t << ": it must stay positive (Ubar(t) = Ubar"
-            << " scale(t), along the direction of Ubar)"
-            << exit(FatalIOError);
-    }
-    return f*Ubar0_;
-}
-
-
 void Foam::fv::rampedMeanVelocityForce::setUbar()
 {
     Ubar_ = Ubar();
@@ -64,6 +46,24 @@ Foam::fv::rampedMeanVelocityForce::rampedMeanVelocityForce
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * * //
+
+Foam::vector Foam::fv::rampedMeanVelocityForce::Ubar() const
+{
+    const scalar t = mesh_.time().value();
+    const scalar f = scale_->value(t);
+    // A factor <= 0 would turn or stop the flow while flowDir_ stays: the
+    // correction would then drive the mean velocity against its direction
+    if (!(f > 0))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry 'scale' of source '" << name_ << "' is " << f
+            << " at time " << t << ": it must stay positive (Ubar(t) = Ubar"
+            << " scale(t), along the direction of Ubar)"
+            << exit(FatalIOError);
+    }
+    return f*Ubar0_;
+}
+
 
 void Foam::fv::rampedMeanVelocityForce::correct(volVectorField& U)
 {
