@@ -13,12 +13,15 @@ files, recomputed here without the driver's code, and the two runs equal.
 - the gates against the grains: at every write time before the first crossing
   no free grain has moved 0.25 d along x (the gates are 0.25 d from every
   lattice column), at the snapshot after the onset one has;
+- the flow written at the snapshot has the mean velocity of
+  rampedMeanVelocityForce's table at that time;
 - run 2's row equals run 1's but for the CPU columns.
 """
 import csv
 import math
 import os
 import re
+import subprocess
 import sys
 
 S, G, NU = 2.65, 9.81, 1e-6
@@ -45,6 +48,16 @@ def rows_of(path):
 def table(path):
     names, rows = rows_of(path)
     return names, [[float(v) for v in r] for r in rows]
+
+
+def internal(path, vector=False):
+    """internalField of an ascii field: floats, or tuples for a vector field."""
+    text = open(path).read()
+    m = re.compile(r"nonuniform\s+List<\w+>\s*(\d+)\s*\(").search(text, text.index("internalField"))
+    n, body = int(m.group(1)), text[m.end():]
+    if not vector:
+        return [float(v) for v in body[:body.index(")")].split()[:n]]
+    return [tuple(float(v) for v in t.split()) for t in re.findall(r"\(([^()]*)\)", body[:body.index("\n)")])[:n]]
 
 
 def main(case1, case2):
@@ -124,6 +137,23 @@ def main(case1, case2):
           " (< 0.25 d) along x" % (len(before), worst))
     at = max_dx(t_snap)
     check(at >= 0.25, "at the snapshot after the onset a grain has moved %.3f d >= 0.25 d along x" % at)
+
+    # rampedMeanVelocityForce: the written flow's mean velocity is Ubar scale(t)
+    fvo = open(os.path.join(run, "system", "fvOptions")).read()
+    ubar0 = float(re.search(r"Ubar \(([^ ]+) 0 0\)", fvo).group(1))
+    tab = [tuple(map(float, p.split())) for p in re.findall(r"\(([-0-9.e+]+ [-0-9.e+]+)\)",
+                                                          fvo[fvo.index("scale"):])]
+    t_w = float(t_snap)
+    k = next(i for i in range(1, len(tab)) if tab[i][0] >= t_w)
+    (ta, fa), (tb, fb) = tab[k - 1], tab[k]
+    target = ubar0 * (fa + (fb - fa) * (t_w - ta) / (tb - ta))
+    subprocess.run(["postProcess", "-func", "writeCellVolumes", "-time", t_snap, "-case", run],
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+    vol = internal(os.path.join(run, t_snap, "V"))
+    ux = [u[0] for u in internal(os.path.join(run, t_snap, "U"), vector=True)]
+    mean = sum(v * u for v, u in zip(vol, ux)) / sum(vol)
+    check(abs(mean - target) <= 1e-8 * target, "mean Ux %.10g m/s at %s s = Ubar scale(t) %.10g m/s"
+          " (the table of rampedMeanVelocityForce, %.2f x the start)" % (mean, t_snap, target, target / ubar0))
 
     # determinism
     names2, rows2 = rows_of(os.path.join(case2, "postProcessing", "coupledThreshold", "0", "coupledThreshold.dat"))
