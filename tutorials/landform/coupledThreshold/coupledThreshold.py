@@ -47,7 +47,8 @@ CHANNEL = os.path.join(DUNE, "landformChannel.py")
 PY = os.environ.get("DDAFOAM_PYTHON", sys.executable)
 
 COLUMNS = ("alpha d Re_star theta theta_lo theta_hi theta_oneWay theta_flat theta_paphitis "
-           "theta_oneWay_lo theta_oneWay_hi Re_star_oneWay theta_oneWay_spinUp theta_spinUp theta_disp theta_crest uStar0 Ubar "
+           "theta_oneWay_lo theta_oneWay_hi Re_star_oneWay theta_oneWay_spinUp theta_spinUp "
+           "theta_disp theta_crest uStar0 Ubar "
            "t_onset width N_c crossings moved first_x first_zeta first_upstream first_upwards "
            "first_rolling first_lifted top_moved top_lifted low_moved low_rolling frac_upwards "
            "runs fluid_steps cells discs cpu_search_s cpu_s").split()
@@ -567,7 +568,7 @@ def table_value(table, t):
     return table[-1][1]
 
 
-def snapshot(pt, run, t_w, times, geo, ph):
+def snapshot(pt, run, t_w, geo, ph):
     """The grains at the onset write time t_w against their start: the table
     of snapshots/alpha<A>_d<D>.csv and the claims' numbers."""
     start = {r["id"]: r for r in read_csv(os.path.join(pt, "discs.free.csv"))}
@@ -778,7 +779,8 @@ def run_point(case, cfg, alpha, d, flat, paph, ling_at_d):
     n_c = max(1, math.ceil(crit["threshold"] * ph.T * length * math.sqrt((ph.s - 1) * ph.gmag * d)
                            / d ** 2 - 1e-9))
     t_s = float(t_name)
-    row = dict(alpha=alpha, d=d, theta_oneWay=theta_ow, theta_oneWay_spinUp=theta_ow, theta_spinUp=theta_s, theta_oneWay_lo=ow["theta_lo"],
+    row = dict(alpha=alpha, d=d, theta_oneWay=theta_ow, theta_oneWay_spinUp=theta_ow,
+               theta_spinUp=theta_s, theta_oneWay_lo=ow["theta_lo"],
                theta_oneWay_hi=ow["theta_hi"], Re_star_oneWay=ow["Re_star"], N_c=n_c,
                cells=geo["cells"], discs=geo["discs"])
     if cfg["search"] == "bisection":
@@ -794,7 +796,7 @@ def run_point(case, cfg, alpha, d, flat, paph, ling_at_d):
         run = res["run"]
         runner.run(["postProcess", "-func", "writeCellCentres", "-time", res["t_w"]], run,
                    "cellCentres")
-        table, snap = snapshot(pt, run, res["t_w"], None, geo, ph)
+        table, snap = snapshot(pt, run, res["t_w"], geo, ph)
         out = os.path.join(case, "postProcessing", "coupledThreshold", "0", "snapshots")
         os.makedirs(out, exist_ok=True)
         with open(os.path.join(out, name + ".csv"), "w") as f:
