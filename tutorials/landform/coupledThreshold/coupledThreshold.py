@@ -629,6 +629,7 @@ def ramp_search(pt, cfg, ph, runner, heap, t_name, t_s, theta_s, theta_ow, ubar,
     rp = cfg["ramp"]
     start = rp["start"]
     cpu = 0.0
+    steps = 0
     for attempt in (1, 2):
         theta_1 = max(theta_s, start * theta_ow)
         scale, t_end = ramp_scale(t_s, theta_s, theta_1, rp["end"] * theta_ow, rp["fastRate"],
@@ -660,6 +661,8 @@ def ramp_search(pt, cfg, ph, runner, heap, t_name, t_s, theta_s, theta_ow, ubar,
             raise PointError("no onset by theta = %g (ramp end %g x theta_oneWay): raise ramp.end"
                              % (rp["end"] * theta_ow, rp["end"]))
         t_on = counts[i][0]
+        # the steps up to the onset: those after it depend on when the run was stopped
+        steps += i + 1
         th = series.thetas()
         ts = sorted(th)
         if t_on - ph.T < t_s + 0.5 * dt:
@@ -688,7 +691,7 @@ def ramp_search(pt, cfg, ph, runner, heap, t_name, t_s, theta_s, theta_ow, ubar,
             shutil.rmtree(os.path.join(run, name))
     return dict(run=run, t_on=t_on, t_w=t_w[1], theta_lo=theta_lo, theta_hi=theta_hi,
                 theta_disp=theta_disp, crossings=sum(abs(v) for v in counts[i][1]),
-                steps=len(counts), runs=attempt, cpu_search=cpu, ubar=ubar * table_value(scale, t_on),
+                steps=steps, runs=attempt, cpu_search=cpu, ubar=ubar * table_value(scale, t_on),
                 dt=dt)
 
 
@@ -720,11 +723,14 @@ def bisection_search(pt, cfg, ph, runner, heap, t_name, t_s, theta_s, theta_ow, 
 
         cpu += runner.run(["ddaPisoFoam"], run, "coupled", monitor)
         counts = series.counts()
-        steps += len(counts)
         th = series.thetas()
-        moved = bool(counts) and sum(abs(v) for v in counts[-1][1]) >= n_c
+        # the rows up to the first with n_c crossings: those after it depend on
+        # when the run was stopped
+        reach = next((i for i, (_, n) in enumerate(counts) if sum(abs(v) for v in n) >= n_c), None)
+        moved = reach is not None
+        steps += reach + 1 if moved else len(counts)
         if moved:
-            measured = max(th.values())
+            measured = max(v for t, v in th.items() if t <= counts[reach][0] + 1e-12)
         else:
             measured = min(v for t, v in th.items() if t >= t_end - ph.T - 1e-12)
         runner.say("bisection run %d: target theta %g, measured %g, moved %s"
