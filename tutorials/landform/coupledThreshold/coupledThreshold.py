@@ -680,12 +680,13 @@ def ramp_search(pt, cfg, ph, runner, heap, t_name, t_s, theta_s, theta_ow, ubar,
             start = 0.7 * theta_lo / theta_ow
             continue
         break
-    # the displacement criterion of docs/landform.md, from coupling.dat
-    _, crow = read_rows(series.coupling)
-    t_disp = next((r[0] for r in crow if r[7] > 0.5 * ph.d), None)
-    theta_disp = th[min(ts, key=lambda t: abs(t - t_disp))] if t_disp is not None else 0.0
     t_w = min((t, name) for t, name in times_of(run)
               if t >= t_on - 1e-9 * ph.T and os.path.exists(os.path.join(run, name, "discs.csv")))
+    # the displacement criterion of docs/landform.md, from coupling.dat, up to
+    # the snapshot (the run reaches it whenever it is stopped; 0: not by then)
+    _, crow = read_rows(series.coupling)
+    t_disp = next((r[0] for r in crow if r[7] > 0.5 * ph.d and r[0] <= t_w[0] + 1e-12), None)
+    theta_disp = th[min(ts, key=lambda t: abs(t - t_disp))] if t_disp is not None else 0.0
     for t, name in times_of(run):   # a folder being written when the run was stopped
         if t > t_w[0]:
             shutil.rmtree(os.path.join(run, name))
