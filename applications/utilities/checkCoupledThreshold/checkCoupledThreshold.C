@@ -25,7 +25,7 @@ Description
     search      ramp;           // ramp | bisection
     jobs        2;              // points run at the same time
     flow { depth; upstream; downstream; dx; dxFlat; ny; courant;
-           precursorTime; spinUpTime; spinUpTheta; reference; smoothingWidth; }
+           precursorTime; spinUpTime; spinUpTheta; reference; bedSmoothing; }
     ramp { start; fastRate; rate; end; }
     bisection { lo; hi; relativeWidth; maxRuns; approach; hold; }
     criterion { window; threshold; gateSpacing; writeInterval; }
@@ -96,7 +96,7 @@ const ddaFoam::validEntries& flowEntries()
             {"reference", "(-55 -30)", "d",
                 "(lo hi): approach-flow window of the flat bed, from the crest,"
                 " lo < hi, upstream of the heap"},
-            {"smoothingWidth", "3", "d",
+            {"bedSmoothing", "3", "d",
                 "bed line averaging width (coupling smoothingWidth), > 0"},
         }
     );
@@ -336,7 +336,7 @@ std::string readSettings(const dictionary& dict, const scalar mu)
     f.positive("precursorTime", 800, "precursor duration [t_g]");
     f.positive("spinUpTime", 30, "spin-up duration [t_g]");
     f.positive("spinUpTheta", 0.1, "spin-up theta / Ling's");
-    f.positive("smoothingWidth", 3, "bed line averaging width [d]");
+    f.positive("bedSmoothing", 3, "bed line averaging width [d]");
     checkReference(flow, json);
     json << '}';
 

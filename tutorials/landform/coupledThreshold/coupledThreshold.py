@@ -260,7 +260,7 @@ def fresh_case(path, cfg, ph, tutorial):
     dp = os.path.join(path, "constant", "ddaProperties")
     sub(dp, r"^(\s*kn\s+)[^;]*;", r"\g<1>%s;" % g(ph.kn))
     sub(dp, r"^(\s*kt\s+)[^;]*;", r"\g<1>%s;" % g(ph.kn))
-    sub(dp, r"^(\s*smoothingWidth\s+)[^;]*;", r"\g<1>%s;" % g(cfg["flow"]["smoothingWidth"] * ph.d))
+    sub(dp, r"^(\s*smoothingWidth\s+)[^;]*;", r"\g<1>%s;" % g(cfg["flow"]["bedSmoothing"] * ph.d))
     for f in ("decomposeParDict",):
         p = os.path.join(path, "system", f)
         if os.path.exists(p):
