@@ -2,6 +2,7 @@
 
 #include "dda/BedMembership.hpp"
 #include "dda/Error.hpp"
+#include "Checks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -31,15 +32,7 @@ BedMembership::BedMembership(double nx, double ny, const FlightSettings& setting
 :
     settings_(settings)
 {
-    const double m = std::hypot(nx, ny);
-    if (!(m > 0.0) || !std::isfinite(m))
-    {
-        std::ostringstream os;
-        os << "bed normal (" << nx << ' ' << ny << ") must be a non-zero finite vector";
-        throw Error(os.str());
-    }
-    nx_ = nx/m;
-    ny_ = ny/m;
+    detail::Checks{"dda::BedMembership"}.unitBedNormal(nx, ny, nx_, ny_);
     checkFlightSettings(settings_);
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 // Internal (not installed): the small helpers the threshold experiments and the landform
-// builder share -- pi, number formatting for messages, and argument checks that throw
+// builder share, and the fluid-force and bed classes -- pi, number formatting for messages, and argument checks that throw
 // dda::Error prefixed with the name of the caller ("dda::SingleGrainThreshold: ...").
 
 #include "dda/ContactLaw.hpp"
 #include "dda/Error.hpp"
+#include "dda/Fluid.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -45,6 +46,26 @@ struct Checks
     {
         if (!(x >= 0.0) || !std::isfinite(x))
             fail(std::string(name) + " must be >= 0, got " + str(x));
+    }
+
+    //! rho > 0 and nu > 0, both finite
+    void requireFluid(const Fluid& fluid) const
+    {
+        if (!(fluid.rho > 0.0) || !std::isfinite(fluid.rho) || !(fluid.nu > 0.0)
+            || !std::isfinite(fluid.nu))
+            fail("the fluid needs rho > 0 and nu > 0, got rho " + str(fluid.rho)
+                 + " kg/m^3, nu " + str(fluid.nu) + " m^2/s");
+    }
+
+    //! (nx, ny) scaled to unit length; a zero or non-finite vector fails
+    void unitBedNormal(double nx, double ny, double& ux, double& uy) const
+    {
+        const double m = std::hypot(nx, ny);
+        if (!(m > 0.0) || !std::isfinite(m))
+            fail("bed normal (" + str(nx) + " " + str(ny)
+                 + ") must be a non-zero finite vector");
+        ux = nx/m;
+        uy = ny/m;
     }
 
     //! rho_s > rho_f; why is appended to the message

@@ -2,6 +2,7 @@
 
 #include "dda/Exposure.hpp"
 #include "dda/Error.hpp"
+#include "Checks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,15 +12,7 @@ namespace dda {
 
 Exposure::Exposure(double nx, double ny)
 {
-    const double m = std::hypot(nx, ny);
-    if (!(m > 0.0) || !std::isfinite(m))
-    {
-        std::ostringstream os;
-        os << "bed normal (" << nx << ' ' << ny << ") must be a non-zero finite vector";
-        throw Error(os.str());
-    }
-    nx_ = nx/m;
-    ny_ = ny/m;
+    detail::Checks{"dda::Exposure"}.unitBedNormal(nx, ny, nx_, ny_);
 }
 
 

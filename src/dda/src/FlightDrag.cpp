@@ -2,6 +2,7 @@
 
 #include "dda/FlightDrag.hpp"
 #include "dda/Error.hpp"
+#include "Checks.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -30,14 +31,7 @@ FlightDrag::FlightDrag(const Fluid& fluid, const FluidForceSettings& settings,
     settings_(settings),
     shape_(shape)
 {
-    if (!(fluid.rho > 0.0) || !std::isfinite(fluid.rho) || !(fluid.nu > 0.0)
-        || !std::isfinite(fluid.nu))
-    {
-        std::ostringstream os;
-        os << "dda::FlightDrag: the fluid needs rho > 0 and nu > 0, got rho " << fluid.rho
-           << " kg/m^3, nu " << fluid.nu << " m^2/s";
-        throw Error(os.str());
-    }
+    detail::Checks{"dda::FlightDrag"}.requireFluid(fluid);
 }
 
 double FlightDrag::shapeFactor(double d) const

@@ -1,5 +1,6 @@
 #include "dda/GrainFluidForces.hpp"
 #include "dda/Error.hpp"
+#include "Checks.hpp"
 #include "dda/World.hpp"
 
 #include <cmath>
@@ -34,14 +35,7 @@ GrainFluidForces::GrainFluidForces(const Fluid& fluid, const FluidForceSettings&
     settings_(settings),
     shape_(shape)
 {
-    if (!(fluid.rho > 0.0) || !std::isfinite(fluid.rho) || !(fluid.nu > 0.0)
-        || !std::isfinite(fluid.nu))
-    {
-        std::ostringstream os;
-        os << "dda::GrainFluidForces: the fluid needs rho > 0 and nu > 0, got rho "
-           << fluid.rho << " kg/m^3, nu " << fluid.nu << " m^2/s";
-        throw Error(os.str());
-    }
+    detail::Checks{"dda::GrainFluidForces"}.requireFluid(fluid);
 }
 
 double GrainFluidForces::shapeFactor(double d) const
