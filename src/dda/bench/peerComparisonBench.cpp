@@ -113,7 +113,13 @@ int main(int argc, char** argv)
     }
     dda::World world(s, std::move(discs));
     std::unique_ptr<dda::Integrator> integrator;
-    if (integratorName == "explicit") integrator = std::make_unique<dda::ExplicitIntegrator>();
+    const dda::ExplicitIntegrator* explicitOne = nullptr;   // for its pair-list count
+    if (integratorName == "explicit")
+    {
+        auto e = std::make_unique<dda::ExplicitIntegrator>();
+        explicitOne = e.get();
+        integrator = std::move(e);
+    }
 #ifdef DDA_HAVE_ENERGY_CONSISTENT
     else if (integratorName == "energyConsistent")
         integrator = std::make_unique<dda::EnergyConsistentIntegrator>(dda::ImplicitSettings{});
@@ -149,9 +155,9 @@ int main(int argc, char** argv)
                 integratorName.c_str(), dt, s.contact.kn, s.contact.kt, s.contact.mu,
                 s.contact.normalDamping, world.contacts.size());
     std::printf("newton iterations %ld (%.3g per step)\n", newton, done ? double(newton)/done : 0.0);
-    if (const auto* expl = dynamic_cast<const dda::ExplicitIntegrator*>(integrator.get()))
+    if (explicitOne)
         std::printf("list builds %ld (pair list of the explicit integrator, first step included)\n",
-                    expl->pairListBuilds());
+                    explicitOne->pairListBuilds());
     std::printf("energy kinetic %.6e total %.6e initialTotal %.6e largestOverlapRatio %.6e\n",
                 world.energy.kinetic, world.energy.total(), e0,
                 world.diagnostics.largestOverlapRatio);

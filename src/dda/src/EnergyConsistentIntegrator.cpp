@@ -166,6 +166,11 @@ EnergyConsistentIntegrator::EnergyConsistentIntegrator(ImplicitSettings settings
                     + str(settings_.tolerance) + " and " + std::to_string(settings_.maxIterations));
 }
 
+double EnergyConsistentIntegrator::stableStep(const World&) const
+{
+    return std::numeric_limits<double>::infinity();
+}
+
 StepReport EnergyConsistentIntegrator::step(World& world, double dt)
 {
     if (!(dt > 0.0) || !std::isfinite(dt))

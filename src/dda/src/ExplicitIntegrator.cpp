@@ -59,6 +59,15 @@ double ExplicitIntegrator::stableStep(const World& world) const
     return settings_.safetyFactor*explicitCriticalStep(world);
 }
 
+std::string ExplicitIntegrator::stableStepBasis(const World& world) const
+{
+    std::ostringstream os;
+    os << "safety factor " << settings_.safetyFactor << " times the critical step "
+       << explicitCriticalStep(world) << " of the stiffest contact, kn "
+       << world.settings.contact.kn;
+    return os.str();
+}
+
 // --- cache ------------------------------------------------------------------------------
 
 bool ExplicitIntegrator::SceneKey::matches(const World& w) const

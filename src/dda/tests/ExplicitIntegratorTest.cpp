@@ -51,6 +51,25 @@ TEST(ExplicitIntegrator, CriticalStepFollowsDampingAndFrictionlessNormalSpring)
     EXPECT_TRUE(std::isinf(dda::explicitCriticalStep(alone)));
 }
 
+TEST(IntegratorContract, StableStepThroughTheBaseIsTheSchemesOwn)
+{
+    dda::SceneSettings s;
+    s.contact = {1e7, 1e7, 0.5, 0.2};
+    dda::World world(s, {disc(0, 0, 0.01, 2650), disc(0.02, 0, 0.01, 2650)});
+    const std::unique_ptr<dda::Integrator> verlet = dda::makeIntegrator("explicit", {0.25});
+    const std::unique_ptr<dda::Integrator> implicit = dda::makeIntegrator("energyConsistent");
+    // explicit: safetyFactor times the pair's critical step (tangential, m_eff = m/7)
+    const double m = world.discs[0].mass;
+    EXPECT_NEAR(verlet->stableStep(world), 0.25*2.0*std::sqrt(m/7.0/1e7), 1e-15);
+    const std::string basis = verlet->stableStepBasis(world);
+    EXPECT_NE(basis.find("safety factor 0.25"), std::string::npos) << basis;
+    EXPECT_NE(basis.find("kn 1e+07"), std::string::npos) << basis;
+    // the implicit scheme has no stability limit
+    EXPECT_TRUE(std::isinf(implicit->stableStep(world)));
+    EXPECT_GT(implicit->stableStep(world), 0.0);
+    EXPECT_EQ(implicit->stableStepBasis(world), "");
+}
+
 TEST(ExplicitIntegrator, NonFiniteStepThrowsAndKeepsThePreviousState)
 {
     dda::World world(frictionless(1e6, -9.81), {disc(0, 0.0049, 0.01, 2650, 1, 0)}, {wall(-1, 0, 1, 0)});

@@ -269,8 +269,7 @@ Foam::scalar Foam::ddaFoam::bedMotion::nonOrthogonality
 
 void Foam::ddaFoam::bedMotion::move(dynamicFvMesh& mesh)
 {
-    auto* dm = dynamic_cast<dynamicMotionSolverFvMesh*>(&mesh);
-    if (!dm)
+    if (!isA<dynamicMotionSolverFvMesh>(mesh))
     {
         FatalErrorInFunction
             << "moveBed yes needs 'dynamicFvMesh dynamicMotionSolverFvMesh;'"
@@ -280,7 +279,10 @@ void Foam::ddaFoam::bedMotion::move(dynamicFvMesh& mesh)
 
     // --- the new points, checked before the mesh moves
     const tmp<pointField> tnewPoints =
-        const_cast<motionSolver&>(dm->motion()).newPoints();
+        const_cast<motionSolver&>
+        (
+            refCast<dynamicMotionSolverFvMesh>(mesh).motion()
+        ).newPoints();
     const pointField& newPoints = tnewPoints();
     const scalarField V(cellVolumes(mesh, newPoints));
     scalar minRatio = GREAT;

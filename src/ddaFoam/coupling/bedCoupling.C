@@ -12,7 +12,6 @@
 
 #include "dda/DiscIo.hpp"
 #include "dda/Error.hpp"
-#include "dda/ExplicitIntegrator.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -585,33 +584,28 @@ void Foam::ddaFoam::bedCoupling::collectFaces()
 
 Foam::label Foam::ddaFoam::bedCoupling::substeps(scalar deltaT) const
 {
+    const dda::World& world = scene_.world();
+    const scalar stable = scene_.integrator().stableStep(world);
     if (rule_ == substepRule::fixed)
     {
-        const auto* expl =
-            dynamic_cast<const dda::ExplicitIntegrator*>(&scene_.integrator());
-        if (expl && deltaT/fixedSubsteps_ > expl->stableStep(scene_.world()))
+        if (deltaT/fixedSubsteps_ > stable)
         {
             FatalErrorInFunction
                 << "coupling { substeps " << fixedSubsteps_ << "; }: the DDA"
                 << " step deltaT/substeps = " << deltaT/fixedSubsteps_
-                << " is above the explicit integrator's stable step "
-                << expl->stableStep(scene_.world())
+                << " is above the " << scene_.integrator().name()
+                << " integrator's stable step " << stable
                 << "; use 'substeps auto;'" << exit(FatalError);
         }
         return fixedSubsteps_;
     }
 
-    // automatic: explicit from its own stable step, energyConsistent from
-    // the contact time
-    const dda::World& world = scene_.world();
+    // automatic: a scheme with a stability limit from its own stable step,
+    // one without (energyConsistent) from the contact time
     scalar h = GREAT;
-    if
-    (
-        const auto* expl =
-            dynamic_cast<const dda::ExplicitIntegrator*>(&scene_.integrator())
-    )
+    if (std::isfinite(stable))
     {
-        h = expl->stableStep(world);
+        h = stable;
     }
     else if (world.smallestFreeMass > 0)
     {

@@ -15,7 +15,6 @@
 #include "dda/ContactPass.hpp"
 #include "dda/DiscIo.hpp"
 #include "dda/Error.hpp"
-#include "dda/ExplicitIntegrator.hpp"
 #include "dda/polygons/PolygonCollision.hpp"
 #include "dda/polygons/PolygonIo.hpp"
 #include "dda/polygons/PolygonSceneRestart.hpp"
@@ -457,38 +456,20 @@ void Foam::ddaFoam::discScene::writePolygonVtk(const word& timeName)
 
 void Foam::ddaFoam::discScene::checkStableStep(scalar deltaT) const
 {
-    if (polygonScene_)
-    {
-        const auto* expl = dynamic_cast<const dda::PolygonExplicitIntegrator*>
-        (
-            polygonIntegrator_.get()
-        );
-        if (!expl) return;
-        const scalar stable = expl->stableStep(*polygonScene_);
-        if (deltaT > stable)
-        {
-            FatalIOErrorInFunction(runTime_.controlDict())
-                << "Entry 'deltaT' " << deltaT << " is above the stable step "
-                << stable << " of the explicit integrator (critical step "
-                << dda::polygonSceneCriticalStep(*polygonScene_)
-                << " of the stiffest contact of the polygon scene, kn "
-                << world().settings.contact.kn << ")." << nl
-                << "    Lower deltaT in " << runTime_.controlDict().name()
-                << exit(FatalIOError);
-        }
-        return;
-    }
-    const auto* expl = dynamic_cast<const dda::ExplicitIntegrator*>(integrator_.get());
-    if (!expl) return;
-    const scalar stable = expl->stableStep(*world_);
+    const scalar stable =
+        polygonScene_
+      ? polygonIntegrator_->stableStep(*polygonScene_)
+      : integrator_->stableStep(*world_);
     if (deltaT > stable)
     {
+        const std::string basis =
+            polygonScene_
+          ? polygonIntegrator_->stableStepBasis(*polygonScene_)
+          : integrator_->stableStepBasis(*world_);
         FatalIOErrorInFunction(runTime_.controlDict())
             << "Entry 'deltaT' " << deltaT << " is above the stable step "
-            << stable << " of the explicit integrator (safety factor "
-            << expl->settings().safetyFactor << " times the critical step "
-            << dda::explicitCriticalStep(*world_) << " of the stiffest contact,"
-            << " kn " << world_->settings.contact.kn << ")." << nl
+            << stable << " of the " << integrator_->name() << " integrator ("
+            << basis.c_str() << ")." << nl
             << "    Lower deltaT, or use 'integrator energyConsistent;' in "
             << ddaProperties_.objectPath() << exit(FatalIOError);
     }

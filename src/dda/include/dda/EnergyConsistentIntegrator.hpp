@@ -62,6 +62,10 @@ public:
     StepReport step(World& world, double dt) override;
     const char* name() const override { return "energyConsistent"; }
 
+    //! +infinity: any dt is stable (the step is cut only when Newton does not converge).
+    double stableStep(const World& world) const override;
+    std::string stableStepBasis(const World&) const override { return ""; }
+
     const ImplicitSettings& settings() const { return settings_; }
 
     //! Relative residual after each Newton iteration of the last step (index 0: predictor).

@@ -76,7 +76,8 @@ public:
     const char* name() const override { return "explicit"; }
 
     //! Largest dt [s] step() accepts for world: safetyFactor * explicitCriticalStep(world).
-    double stableStep(const World& world) const;
+    double stableStep(const World& world) const override;
+    std::string stableStepBasis(const World& world) const override;
 
     const ExplicitSettings& settings() const { return settings_; }
 

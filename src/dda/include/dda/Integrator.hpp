@@ -41,6 +41,14 @@ public:
 
     //! "explicit" / "energyConsistent"
     virtual const char* name() const = 0;
+
+    //! Largest dt [s] step() accepts for world: +infinity for a scheme without a stability
+    //! limit (the implicit one), and for an explicit one when nothing can touch.
+    virtual double stableStep(const World& world) const = 0;
+
+    //! What sets stableStep(world), for the messages that refuse a step ("" when nothing
+    //! does); numbers in the stream's default format.
+    virtual std::string stableStepBasis(const World& world) const = 0;
 };
 
 } // namespace dda

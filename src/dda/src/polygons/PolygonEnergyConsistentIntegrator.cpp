@@ -640,6 +640,11 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
     return true;
 }
 
+double PolygonEnergyConsistentIntegrator::stableStep(const PolygonScene&) const
+{
+    return std::numeric_limits<double>::infinity();
+}
+
 StepReport PolygonEnergyConsistentIntegrator::step(PolygonScene& scene, double dt)
 {
     if (!(dt > 0.0) || !std::isfinite(dt))

@@ -162,13 +162,14 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
     {
         checks.fail(e.what());
     }
-    if (const auto* expl = dynamic_cast<const PolygonExplicitIntegrator*>(probe.get()))
+    if (probe)
     {
-        const double stable = expl->stableStep(sc);
+        const double stable = probe->stableStep(sc);
         if (dt_ > stable)
-            checks.fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the"
-                        " explicit integrator's stable step " + str(stable) + " s: raise"
-                        " stepsPerContactTime above " + str(tc_/stable));
+            checks.fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the "
+                        + std::string(probe->name()) + " integrator's stable step "
+                        + str(stable) + " s: raise stepsPerContactTime above "
+                        + str(tc_/stable));
     }
     nRamp_ = long(std::ceil(s.rampTime*tg_/dt_));
     nWindow_ = long(std::ceil(s.window*tg_/dt_));

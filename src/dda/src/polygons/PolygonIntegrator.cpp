@@ -60,6 +60,15 @@ double PolygonExplicitIntegrator::stableStep(const PolygonScene& scene) const
     return settings_.safetyFactor*polygonSceneCriticalStep(scene);
 }
 
+std::string PolygonExplicitIntegrator::stableStepBasis(const PolygonScene& scene) const
+{
+    std::ostringstream os;
+    os << "safety factor " << settings_.safetyFactor << " times the critical step "
+       << polygonSceneCriticalStep(scene) << " of the stiffest contact of the polygon scene, kn "
+       << scene.world.settings.contact.kn;
+    return os.str();
+}
+
 void accumulateForces(const PolygonScene& scene, DiscForces& discForces, DiscForces& polygonForces)
 {
     accumulateForces(scene.world, discForces);

@@ -51,6 +51,7 @@
 #include "dda/Integrator.hpp"
 #include "dda/polygons/PolygonIntegrator.hpp"
 
+#include <string>
 #include <vector>
 
 namespace dda {
@@ -62,6 +63,10 @@ public:
 
     StepReport step(PolygonScene& scene, double dt) override;
     const char* name() const override { return "energyConsistent"; }
+
+    //! +infinity: any dt is stable (the step is cut only when Newton does not converge).
+    double stableStep(const PolygonScene& scene) const override;
+    std::string stableStepBasis(const PolygonScene&) const override { return ""; }
 
     const ImplicitSettings& settings() const { return settings_; }
 

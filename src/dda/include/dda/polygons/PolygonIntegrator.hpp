@@ -43,6 +43,10 @@ public:
     //! Advances scene by dt [s]; throws dda::Error (scene unchanged) when it cannot.
     virtual StepReport step(PolygonScene& scene, double dt) = 0;
     virtual const char* name() const = 0;
+    //! Largest dt [s] step() accepts for scene (+infinity: any), as Integrator::stableStep.
+    virtual double stableStep(const PolygonScene& scene) const = 0;
+    //! What sets stableStep(scene), for messages ("" when nothing does).
+    virtual std::string stableStepBasis(const PolygonScene& scene) const = 0;
 };
 
 class PolygonExplicitIntegrator : public PolygonIntegrator
@@ -54,7 +58,8 @@ public:
     const char* name() const override { return "explicit"; }
 
     //! safetyFactor * polygonSceneCriticalStep(scene) [s]
-    double stableStep(const PolygonScene& scene) const;
+    double stableStep(const PolygonScene& scene) const override;
+    std::string stableStepBasis(const PolygonScene& scene) const override;
 
 private:
     struct Kinematics { double x, y, theta, vx, vy, omega; };
