@@ -57,12 +57,12 @@ Usage
 #include "ddaDictionaries.H"
 #include "ddaSceneDictionaries.H"
 #include "landformDictionaries.H"
+#include "integratorModel.H"
 
 #include "dda/ContactPass.hpp"
 #include "dda/DiscIo.hpp"
 #include "dda/Error.hpp"
 #include "dda/ExplicitIntegrator.hpp"
-#include "dda/IntegratorFactory.hpp"
 #include "dda/Landform.hpp"
 #include "dda/Settling.hpp"
 #include "dda/VtkWriter.hpp"
@@ -153,7 +153,10 @@ int main(int argc, char *argv[])
         scene.fluid = ddaFoam::readFluid(ddaProperties);
     }
     scene.contact = ddaFoam::readContactSettings(ddaProperties);
-    const ddaFoam::integratorSettings integ = ddaFoam::readIntegrator(ddaProperties);
+    const autoPtr<ddaFoam::integratorModel> integratorChoice =
+        ddaFoam::integratorModel::New(ddaProperties);
+    // the settling's step is the explicit one's (its safety factor when given)
+    const ddaFoam::integratorSettings integ = integratorChoice->settings();
     const dictionary& discsDict = ddaProperties.subDict("discs", keyType::LITERAL);
     const scalar rhoS = ddaFoam::readGrainDensity(ddaProperties);
     const fileName discsFile =
@@ -225,8 +228,7 @@ int main(int argc, char *argv[])
     {
         world.reset(new dda::World(scene, heap.discs, walls));
         dda::evaluateContacts(*world);
-        integrator = dda::makeIntegrator
-            (integ.name, integ.explicitSettings, integ.implicitSettings);
+        integrator = integratorChoice->newIntegrator();
     }
     catch (const dda::Error& e)
     {

@@ -87,6 +87,7 @@ Usage
 #include "ddaDictionaries.H"
 #include "ddaSceneDictionaries.H"
 #include "landformDictionaries.H"
+#include "integratorModel.H"
 
 #include "dda/Error.hpp"
 #include "dda/LandformThreshold.hpp"
@@ -254,7 +255,8 @@ int main(int argc, char *argv[])
     s.forces = ddaFoam::readFluidForces(ddaProperties);
     s.contact = ddaFoam::readContactSettings(ddaProperties);
     {
-        const ddaFoam::integratorSettings integ = ddaFoam::readIntegrator(ddaProperties);
+        const ddaFoam::integratorSettings integ =
+            ddaFoam::integratorModel::New(ddaProperties)->settings();
         s.integrator = integ.name;
         s.explicitSettings = integ.explicitSettings;
         s.implicitSettings = integ.implicitSettings;

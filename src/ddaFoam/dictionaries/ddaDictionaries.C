@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "ddaDictionaries.H"
+#include "integratorModel.H"
 #include "scalarList.H"
 #include "StringStream.H"
 
@@ -151,11 +152,45 @@ Foam::wordList Foam::ddaFoam::velocityModelNames()
 }
 
 
+namespace
+{
+
+// The types of the integrator's selection table: "energyConsistent | explicit"
+std::string integratorChoices()
+{
+    std::string choices;
+    for (const Foam::word& type : Foam::ddaFoam::integratorModel::types())
+    {
+        choices += (choices.empty() ? "" : " | ") + type;
+    }
+    return choices;
+}
+
+// One optional sub-dictionary per type of the table, named after it
+Foam::ddaFoam::entryList integratorSubDictEntries()
+{
+    Foam::ddaFoam::entryList list;
+    for (const Foam::word& type : Foam::ddaFoam::integratorModel::types())
+    {
+        list.push_back
+        ({
+            type, "the defaults below", "",
+            "settings of integrator " + type,
+            &Foam::ddaFoam::integratorModel::entries(type)
+        });
+    }
+    return list;
+}
+
+} // End anonymous namespace
+
+
 const Foam::ddaFoam::validEntries& Foam::ddaFoam::ddaPropertiesEntries()
 {
     static const validEntries list
     (
         "constant/ddaProperties",
+        entryList
         {
             {"particleShape", "sphere", "",
                 "sphere | cylinder (physics.md \"Grain shape in a 2D model\")"},
@@ -166,12 +201,11 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::ddaPropertiesEntries()
             {"fluidForces", "the defaults below", "",
                 "Ling's drag and lift laws", &fluidForcesEntries()},
             {"contact", mandatory, "", "the contact law", &contactEntries()},
-            {"integrator", mandatory, "", "explicit | energyConsistent"},
-            {"explicit", "the defaults below", "",
-                "settings of integrator explicit", &explicitEntries()},
-            {"energyConsistent", "the defaults below", "",
-                "settings of integrator energyConsistent",
-                &energyConsistentEntries()},
+            {"integrator", mandatory, "", integratorChoices()},
+        }
+      + integratorSubDictEntries()
+      + entryList
+        {
             {"discs", mandatory, "",
                 "the discs (optional in a scene with polygons)",
                 &discsEntries()},

@@ -134,10 +134,6 @@ const validEntries& fluidForcesEntries();
 //- contact { } (ddaSceneDictionaries.C)
 const validEntries& contactEntries();
 
-//- explicit { } and energyConsistent { } (ddaSceneDictionaries.C)
-const validEntries& explicitEntries();
-const validEntries& energyConsistentEntries();
-
 //- discs { }, walls ( name { } ), guard { } (discScene.C)
 const validEntries& discsEntries();
 const validEntries& wallEntries();

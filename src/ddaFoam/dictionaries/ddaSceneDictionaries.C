@@ -4,10 +4,10 @@
 
 #include "ddaSceneDictionaries.H"
 #include "ddaDictionaries.H"
+#include "integratorModel.H"
 #include "ListOps.H"
 #include "Time.H"
 
-#include "dda/IntegratorFactory.hpp"
 
 #include <cmath>
 
@@ -51,37 +51,6 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::contactEntries()
 }
 
 
-const Foam::ddaFoam::validEntries& Foam::ddaFoam::explicitEntries()
-{
-    static const validEntries list
-    (
-        "explicit",
-        {
-            {"safetyFactor", shown(dda::ExplicitSettings().safetyFactor), "-",
-                "step / critical step, in (0, 1]"},
-        }
-    );
-    return list;
-}
-
-
-const Foam::ddaFoam::validEntries& Foam::ddaFoam::energyConsistentEntries()
-{
-    const dda::ImplicitSettings d;
-    static const validEntries list
-    (
-        "energyConsistent",
-        {
-            {"tolerance", shown(d.tolerance), "-",
-                "relative Newton residual at which a step stops, > 0"},
-            {"maxIterations", shown(d.maxIterations), "",
-                "Newton iterations per step at most, >= 1"},
-        }
-    );
-    return list;
-}
-
-
 Foam::ddaFoam::entryList Foam::ddaFoam::grainSizeEntries()
 {
     return
@@ -118,59 +87,6 @@ dda::ContactSettings Foam::ddaFoam::readContactSettings
             << contact.normalDamping << exit(FatalIOError);
     }
     return contact;
-}
-
-
-Foam::ddaFoam::integratorSettings Foam::ddaFoam::readIntegrator
-(
-    const dictionary& dict
-)
-{
-    integratorSettings settings;
-
-    wordList integratorNames;
-    for (const std::string& name : dda::integratorNames())
-    {
-        integratorNames.append(name);
-    }
-    settings.name = getChoice(dict, "integrator", integratorNames);
-    if (settings.name == "explicit")
-    {
-        dda::ExplicitSettings& es = settings.explicitSettings;
-        const dictionary* sub = dict.findDict("explicit");
-        if (sub)
-        {
-            es.safetyFactor =
-                sub->getOrDefault<scalar>("safetyFactor", es.safetyFactor);
-            if (!(es.safetyFactor > 0 && es.safetyFactor <= 1))
-            {
-                FatalIOErrorInFunction(*sub)
-                    << "Entry 'safetyFactor' must be in (0, 1], found "
-                    << es.safetyFactor << exit(FatalIOError);
-            }
-        }
-    }
-    else
-    {
-        dda::ImplicitSettings& is = settings.implicitSettings;
-        const dictionary* sub = dict.findDict("energyConsistent");
-        if (sub)
-        {
-            is.tolerance = getPositiveOrDefault
-            (
-                *sub, "tolerance", is.tolerance, "Newton tolerance"
-            );
-            is.maxIterations =
-                sub->getOrDefault<label>("maxIterations", is.maxIterations);
-            if (is.maxIterations < 1)
-            {
-                FatalIOErrorInFunction(*sub)
-                    << "Entry 'maxIterations' must be >= 1, found "
-                    << is.maxIterations << exit(FatalIOError);
-            }
-        }
-    }
-    return settings;
 }
 
 
@@ -288,7 +204,8 @@ dda::SingleGrainSettings Foam::ddaFoam::readSingleGrainSettings
     settings.contact = readContactSettings(ddaProperties);
     settings.forces = readFluidForces(ddaProperties);
 
-    const integratorSettings integrator = readIntegrator(ddaProperties);
+    const integratorSettings integrator =
+        integratorModel::New(ddaProperties)->settings();
     settings.integrator = integrator.name;
     settings.explicitSettings = integrator.explicitSettings;
     settings.implicitSettings = integrator.implicitSettings;

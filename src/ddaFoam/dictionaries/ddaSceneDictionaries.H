@@ -5,15 +5,13 @@ Namespace
     Foam::ddaFoam
 
 Description
-    Readers of the DDA scene's contact law and integrator (constant/
-    ddaProperties), shared by ddaSolver (discScene) and shieldsCurve, and of
-    the grain sizes of the single-grain utilities (lingCriterion,
-    shieldsCurve). The generic checked readers are in ddaDictionaries.H.
+    Readers of the DDA scene's contact law (constant/ddaProperties), shared
+    by ddaSolver (discScene) and shieldsCurve, and of the grain sizes of the
+    single-grain utilities (lingCriterion, shieldsCurve). The integrator is
+    chosen by run-time selection (integrators/integratorModel.H). The
+    generic checked readers are in ddaDictionaries.H.
 
     \verbatim
-    integrator      energyConsistent;      // energyConsistent | explicit
-    energyConsistent { tolerance 1e-10; maxIterations 25; }   // optional
-    explicit        { safetyFactor 0.3; }                     // optional
     contact         { kn 1e7; kt 1e7; mu 0.5; normalDamping 0; }
     \endverbatim
 
@@ -34,8 +32,6 @@ SourceFiles
 #include "validEntries.H"
 
 #include "dda/ContactLaw.hpp"
-#include "dda/ExplicitIntegrator.hpp"
-#include "dda/Integrator.hpp"
 #include "dda/SingleGrainThreshold.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -55,24 +51,6 @@ entryList grainSizeEntries();
 //- contact { kn [N/m] > 0; kt [N/m] >= 0; mu >= 0; normalDamping; } of
 //- ddaProperties; normalDamping (damping ratio) in [0, 1), 0 when absent.
 dda::ContactSettings readContactSettings(const dictionary& ddaProperties);
-
-//- The integrator a case asks for: its name and its settings.
-struct integratorSettings
-{
-    //- explicit | energyConsistent
-    word name;
-    //- from explicit { safetyFactor; }
-    dda::ExplicitSettings explicitSettings;
-    //- from energyConsistent { tolerance; maxIterations; }
-    dda::ImplicitSettings implicitSettings;
-};
-
-//- integrator explicit | energyConsistent (mandatory) of ddaProperties, with
-//- the optional sub-dictionary of that name: explicit { safetyFactor in
-//- (0, 1]; }, energyConsistent { tolerance > 0; maxIterations >= 1; }.
-//- Build it with dda::makeIntegrator(s.name, s.explicitSettings,
-//- s.implicitSettings).
-integratorSettings readIntegrator(const dictionary& ddaProperties);
 
 //- Grain sizes, checked, in increasing order: either
 //-     d (d1 d2 ...);                  // [m], non-empty, each > 0

@@ -6,11 +6,11 @@
 #include "ddaDictionaries.H"
 #include "ddaSceneDictionaries.H"
 #include "ddaFormat.H"
+#include "integratorModel.H"
 #include "OSspecific.H"
 #include "vector2D.H"
 
 #include "dda/EnergyLog.hpp"
-#include "dda/IntegratorFactory.hpp"
 #include "dda/Restart.hpp"
 #include "dda/ContactPass.hpp"
 #include "dda/DiscIo.hpp"
@@ -284,11 +284,7 @@ void Foam::ddaFoam::discScene::read()
     }
 
     // --- integrator ------------------------------------------------------
-    const integratorSettings integrator = readIntegrator(dict);
-    integrator_ = dda::makeIntegrator
-    (
-        integrator.name, integrator.explicitSettings, integrator.implicitSettings
-    );
+    integrator_ = integratorModel::New(dict)->newIntegrator();
 }
 
 
@@ -349,15 +345,9 @@ void Foam::ddaFoam::discScene::readPolygonScene
 
     // --- integrator: both take polygon scenes with the whole contact law
     //     (PolygonIntegrator.hpp, PolygonEnergyConsistentIntegrator.hpp)
-    const integratorSettings integrator = readIntegrator(dict);
-    integrator_ = dda::makeIntegrator
-    (
-        integrator.name, integrator.explicitSettings, integrator.implicitSettings
-    );
-    polygonIntegrator_ = dda::makePolygonIntegrator
-    (
-        integrator.name, integrator.explicitSettings, integrator.implicitSettings
-    );
+    const autoPtr<integratorModel> integrator = integratorModel::New(dict);
+    integrator_ = integrator->newIntegrator();
+    polygonIntegrator_ = integrator->newPolygonIntegrator();
 
     dda::PolygonScene& scene = *polygonScene_;
     if (restart)
