@@ -7,6 +7,7 @@
 #include "dda/Error.hpp"
 #include "dda/PenaltyCoulombContact.hpp"
 #include "dda/World.hpp"
+#include "StepHalving.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
@@ -175,42 +176,48 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
 {
     if (!(dt > 0.0) || !std::isfinite(dt))
         throw Error("energyConsistent: deltaT must be > 0, got " + str(dt));
-    std::string failure;
-    StepReport report = attempt(world, dt, failure);
-    if (failure.empty()) return report;
-    if (maxStepCuts_ <= 0) throw Error(failure);
-
-    // DDA's practice (physics.md, "Friction and DDA's own practice"): cut the step when the
-    // contact states do not settle. Each part is itself energy consistent, so the step is.
-    const World backup = world;
+    // the whole step, else pieces (StepHalving.hpp); the copy of the world is made only
+    // when the whole step failed (attempt leaves the world as it was)
     const double t0 = world.time;
     const long steps0 = world.diagnostics.steps;
-    report = StepReport{};
-    int deepest = 0;
+    StepReport report;
+    std::string failure, pieceFailure;
+    std::unique_ptr<World> backup;
     double overlap = 0.0;
-    // pieces still to do, by depth: a piece of depth d has the size dt/2^d
-    std::vector<int> todo{1, 1};
-    while (!todo.empty()) {
-        const int depth = todo.back();
-        todo.pop_back();
-        const double h = std::ldexp(dt, -depth);
+    auto piece = [&](double h, int depth)
+    {
         std::string f;
         const StepReport r = attempt(world, h, f);
-        if (!f.empty()) {
-            if (depth >= maxStepCuts_) {
-                world = backup;
-                throw Error(failure + "; also with the step cut to deltaT/"
-                            + std::to_string(1L << depth) + ": " + f);
+        if (!f.empty())
+        {
+            if (depth > 0) pieceFailure = f;
+            else
+            {
+                failure = f;
+                if (maxStepCuts_ > 0) backup = std::make_unique<World>(world);
             }
-            todo.push_back(depth + 1);
-            todo.push_back(depth + 1);
-            continue;
+            return false;
         }
-        deepest = std::max(deepest, depth);
+        if (depth == 0)
+        {
+            report = r;
+            return true;
+        }
         overlap = std::max(overlap, world.diagnostics.largestOverlapRatio);
         report.newtonIterations += r.newtonIterations;
         report.residual = std::max(report.residual, r.residual);
-    }
+        return true;
+    };
+    auto giveUp = [&](int depth)
+    {
+        if (depth == 0) throw Error(failure);
+        world = *backup;
+        throw Error(failure + "; also with the step cut to deltaT/"
+                    + std::to_string(1L << depth) + ": " + pieceFailure);
+    };
+    const int deepest = detail::halvingSteps(dt, maxStepCuts_, piece, giveUp);
+    if (deepest == 0) return report;
+
     world.time = t0 + dt;
     world.diagnostics.steps = steps0 + 1;
     world.diagnostics.largestOverlapRatio = overlap;
@@ -220,24 +227,67 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     return report;
 }
 
-StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::string& failure)
+// One Newton solve over dt: the unknowns, the candidate pairs and the iterate of the attempt,
+// with the stages of EnergyConsistentIntegrator.hpp as its member functions.
+struct EnergyConsistentIntegrator::Step
 {
-    failure.clear();
+    EnergyConsistentIntegrator& self;
+    World& world;
+    const double dt;
+    const ContactSettings& law;
+    const bool friction, damping;
+    const int nd;
+    const double h2;                      // dt^2/2
+    std::vector<int> dof;                 // first unknown of each disc, -1 when fixed
+    int n = 0;                            // unknowns: 3 per free disc
+    Eigen::VectorXd q0, v0, mass, fConst, rowWeight;
+    Eigen::VectorXd q1;                   // the increments q_{n+1} - q_n (see Pose)
+    double baseMargin = 0.0, dmax = 0.0;
+    double reach = 0.0;   // displacement of a disc [m] the candidates cover
+    int pairSet = 0;      // bumped by every detection: the Jacobian's pattern follows the pairs
+    std::vector<PairData>& pd;
+    std::vector<PairEval>& evals;
+    const Pose wallPose{0, 0, 0, 0, 0, 0};
+    double floorRel = 0.0;
+    Eigen::VectorXd noise;
+    std::vector<Eigen::Triplet<double>>& trip;
+    Eigen::VectorXd qq;
+    // the Newton iteration
+    Eigen::VectorXd R, Rtrial, qTrial, delta;
+    double scale = 0.0, res = 0.0;
+    int iterations = 0;
+    bool frozen = false;
+    int analysedSet = -1;
 
-    // 1. contacts at the start
-    if (!world.contactsCurrent) evaluateContacts(world);
+    Step(EnergyConsistentIntegrator& integrator, World& w, double h);
+    double largestMove(const Eigen::VectorXd& q) const;
+    void detect(double move);
+    Pose pose(int j, int dofj, const Eigen::VectorXd& q) const;
+    double residual(const Eigen::VectorXd& q, Eigen::VectorXd& R, double& scale);
+    void jacobian(const Eigen::VectorXd& q, Eigen::SparseMatrix<double>& J);
+    void differencedBlocks(const PairData& p, const Eigen::VectorXd& q);
+    void freezeBranches();
+    bool newton();
+    bool newtonDirection();
+    void lineSearch();
+    std::string failure() const;
+    StepReport commit();
+};
 
-    const ContactSettings& law = world.settings.contact;
-    const bool friction = world.models.friction;
-    const bool damping = world.models.damping;
-    const int nd = int(world.discs.size());
-
-    // Unknowns: 3 per free disc.
-    std::vector<int> dof(nd, -1);
-    int n = 0;
+// The unknowns; 2. the predictor (exact for constant forces); 3. the candidate pairs, their
+// margin covering the predicted motion
+EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, World& w,
+                                       double h)
+:
+    self(integrator), world(w), dt(h),
+    law(w.settings.contact), friction(w.models.friction), damping(w.models.damping),
+    nd(int(w.discs.size())), h2(0.5*h*h), dof(nd, -1), pd(integrator.ws_->pairs),
+    evals(integrator.ws_->evals), trip(integrator.ws_->triplets)
+{
     for (int j = 0; j < nd; ++j) if (!world.discs[j].fixed) { dof[j] = n; n += 3; }
-
-    Eigen::VectorXd q0(n), v0(n), mass(n), fConst(n), rowWeight(n);
+    for (Eigen::VectorXd* v : {&q0, &v0, &mass, &fConst, &rowWeight, &noise, &R, &Rtrial,
+                               &qTrial, &delta})
+        v->resize(n);
     for (int j = 0; j < nd; ++j) {
         if (dof[j] < 0) continue;
         const Disc& d = world.discs[j];
@@ -250,261 +300,224 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
         // rotation rows in force units (divided by r) for the norms
         rowWeight.segment<3>(a) << 1.0, 1.0, 1.0/d.radius();
     }
-
-    // 2. predictor: exact for constant forces
-    const double h2 = 0.5*dt*dt;
-    // q1 holds the increments q_{n+1} - q_n (see Pose)
-    Eigen::VectorXd q1 = dt*v0 + h2*fConst.cwiseQuotient(mass);
-
-    // 3. candidate pairs, margin covering the motion
-    auto largestMove = [&](const Eigen::VectorXd& q) {
-        double m = 0.0;
-        for (int j = 0; j < nd; ++j)
-            if (dof[j] >= 0) m = std::max(m, std::sqrt(q[dof[j]]*q[dof[j]] + q[dof[j] + 1]*q[dof[j] + 1]));
-        return m;
-    };
-    const double baseMargin = world.settings.broadPhaseMargin;
-    const double dmax = std::max(world.largestDiameter, 1e-300);
-    double reach = 0.0;  // displacement of a disc [m] the candidates cover
-    int pairSet = 0;     // bumped by every detection: the Jacobian's pattern follows the pairs
-    std::vector<PairData>& pd = ws_->pairs;
+    q1 = dt*v0 + h2*fConst.cwiseQuotient(mass);
+    baseMargin = world.settings.broadPhaseMargin;
+    dmax = std::max(world.largestDiameter, 1e-300);
     pd.clear();
-    auto detect = [&](double move) {
-        // the broad phase inflates every box by h = margin dmax/2: two discs that each move by
-        // at most h cannot meet unless their inflated boxes at q_n overlap
-        const double h = std::max(0.5*baseMargin*dmax, move);
-        world.settings.broadPhaseMargin = 2.0*h/dmax;
-        try { broadPhase_.findPairs(world, pairs_); }
-        catch (...) { world.settings.broadPhaseMargin = baseMargin; throw; }
-        world.settings.broadPhaseMargin = baseMargin;
-        reach = h;
-        ++pairSet;
-        pd.clear();
-        pd.reserve(pairs_.size());
-        for (const CandidatePair& cp : pairs_) {
-            PairData p;
-            p.i = cp.i; p.k = cp.k; p.wall = cp.wall;
-            const Disc& di = world.discs[cp.i];
-            p.ri = di.radius();
-            p.dofI = dof[cp.i];
-            if (cp.wall) {
-                const Wall& wl = world.walls[cp.k];
-                p.a = {wl.x0, wl.y0};
-                p.b = {wl.x1, wl.y1};
-            } else {
-                p.rk = world.discs[cp.k].radius();
-                p.dofK = dof[cp.k];
-                // the positions are wrapped only at the commit: the image is fixed over the step
-                const double dx = world.discs[cp.k].x - di.x;
-                p.shiftK = world.imageDx(dx) - dx;
-            }
-            if (p.dofI < 0 && p.dofK < 0) continue;
-            if (const Contact* c = world.contacts.find(cp.i, cp.k, cp.wall)) p.gT0 = c->gT;
-            if (damping)
-                p.c = 2.0*law.normalDamping*std::sqrt(law.kn*contactEffectiveMass(
-                          di, cp.wall ? nullptr : &world.discs[cp.k]));
-            pd.push_back(p);
-        }
-    };
     detect(1.5*largestMove(q1) + 1e-12*dmax);
+}
 
-    auto pose = [&](int j, int dofj, const Eigen::VectorXd& q) {
-        const Disc& d = world.discs[j];
-        if (dofj < 0) return Pose{d.x, d.y, d.theta, 0.0, 0.0, 0.0};
-        return Pose{d.x, d.y, d.theta, q[dofj], q[dofj + 1], q[dofj + 2]};
-    };
-    const Pose wallPose{0, 0, 0, 0, 0, 0};
+double EnergyConsistentIntegrator::Step::largestMove(const Eigen::VectorXd& q) const
+{
+    double m = 0.0;
+    for (int j = 0; j < nd; ++j)
+        if (dof[j] >= 0) m = std::max(m, std::sqrt(q[dof[j]]*q[dof[j]] + q[dof[j] + 1]*q[dof[j] + 1]));
+    return m;
+}
 
-    // R(u) = M (u - dt v0) - dt^2/2 F(q); scale = the size of its terms (for the
-    // relative residual).
-    // The round-off floor: the gaps carry an error ~ eps (r_i + r_k + |coordinates|), which
-    // the stiffnesses turn into a force noise; a relative residual below it is unreachable
-    // (stiff contacts in a resting pile). Newton stops at max(tolerance, floor).
-    std::vector<PairEval>& evals = ws_->evals;
-    double floorRel = 0.0;
-    Eigen::VectorXd noise(n);
-    auto residual = [&](const Eigen::VectorXd& q, Eigen::VectorXd& R, double& scale) {
-        Eigen::VectorXd F = fConst, Fabs = fConst.cwiseAbs();
-        noise.setZero();
-        const double eps = std::numeric_limits<double>::epsilon();
-        evals.resize(pd.size());
-        for (std::size_t c = 0; c < pd.size(); ++c) {
-            const PairData& p = pd[c];
-            const Pose I = pose(p.i, p.dofI, q);
-            const Pose K = p.wall ? wallPose : pose(p.k, p.dofK, q);
-            evaluatePair(p, I, K, law, friction, damping, dt, allParts, evals[c]);
-            const PairEval& e = evals[c];
-            const double L = p.ri + p.rk + (p.wall ? std::abs(I.x0) + std::abs(I.y0)
-                                          + std::abs(p.a.x) + std::abs(p.a.y) : 0.0);
-            const double nz = 4.0*eps*L*(law.kn + (friction ? law.kt : 0.0));
+void EnergyConsistentIntegrator::Step::detect(double move)
+{
+    // the broad phase inflates every box by h = margin dmax/2: two discs that each move by
+    // at most h cannot meet unless their inflated boxes at q_n overlap
+    const double h = std::max(0.5*baseMargin*dmax, move);
+    world.settings.broadPhaseMargin = 2.0*h/dmax;
+    try { self.broadPhase_.findPairs(world, self.pairs_); }
+    catch (...) { world.settings.broadPhaseMargin = baseMargin; throw; }
+    world.settings.broadPhaseMargin = baseMargin;
+    reach = h;
+    ++pairSet;
+    pd.clear();
+    pd.reserve(self.pairs_.size());
+    for (const CandidatePair& cp : self.pairs_) {
+        PairData p;
+        p.i = cp.i; p.k = cp.k; p.wall = cp.wall;
+        const Disc& di = world.discs[cp.i];
+        p.ri = di.radius();
+        p.dofI = dof[cp.i];
+        if (cp.wall) {
+            const Wall& wl = world.walls[cp.k];
+            p.a = {wl.x0, wl.y0};
+            p.b = {wl.x1, wl.y1};
+        } else {
+            p.rk = world.discs[cp.k].radius();
+            p.dofK = dof[cp.k];
+            // the positions are wrapped only at the commit: the image is fixed over the step
+            const double dx = world.discs[cp.k].x - di.x;
+            p.shiftK = world.imageDx(dx) - dx;
+        }
+        if (p.dofI < 0 && p.dofK < 0) continue;
+        if (const Contact* c = world.contacts.find(cp.i, cp.k, cp.wall)) p.gT0 = c->gT;
+        if (damping)
+            p.c = 2.0*law.normalDamping*std::sqrt(law.kn*contactEffectiveMass(
+                      di, cp.wall ? nullptr : &world.discs[cp.k]));
+        pd.push_back(p);
+    }
+}
+
+Pose EnergyConsistentIntegrator::Step::pose(int j, int dofj, const Eigen::VectorXd& q) const
+{
+    const Disc& d = world.discs[j];
+    if (dofj < 0) return Pose{d.x, d.y, d.theta, 0.0, 0.0, 0.0};
+    return Pose{d.x, d.y, d.theta, q[dofj], q[dofj + 1], q[dofj + 2]};
+}
+
+// R(u) = M (u - dt v0) - dt^2/2 F(q); scale = the size of its terms (for the relative
+// residual). The round-off floor: the gaps carry an error ~ eps (r_i + r_k + |coordinates|),
+// which the stiffnesses turn into a force noise; a relative residual below it is unreachable
+// (stiff contacts in a resting pile). Newton stops at max(tolerance, floor).
+double EnergyConsistentIntegrator::Step::residual(const Eigen::VectorXd& q, Eigen::VectorXd& R,
+                                                  double& scale)
+{
+    Eigen::VectorXd F = fConst, Fabs = fConst.cwiseAbs();
+    noise.setZero();
+    const double eps = std::numeric_limits<double>::epsilon();
+    evals.resize(pd.size());
+    for (std::size_t c = 0; c < pd.size(); ++c) {
+        const PairData& p = pd[c];
+        const Pose I = pose(p.i, p.dofI, q);
+        const Pose K = p.wall ? wallPose : pose(p.k, p.dofK, q);
+        evaluatePair(p, I, K, law, friction, damping, dt, allParts, evals[c]);
+        const PairEval& e = evals[c];
+        const double L = p.ri + p.rk + (p.wall ? std::abs(I.x0) + std::abs(I.y0)
+                                      + std::abs(p.a.x) + std::abs(p.a.y) : 0.0);
+        const double nz = 4.0*eps*L*(law.kn + (friction ? law.kt : 0.0));
+        for (int s = 0; s < 2; ++s) {
+            if (p.dofI >= 0) noise[p.dofI + s] += nz;
+            if (p.dofK >= 0) noise[p.dofK + s] += nz;
+        }
+        for (int s = 0; s < 3; ++s) {
+            if (p.dofI >= 0) { F[p.dofI + s] += e.Q[s]; Fabs[p.dofI + s] += std::abs(e.Q[s]); }
+            if (p.dofK >= 0) { F[p.dofK + s] += e.Q[3 + s]; Fabs[p.dofK + s] += std::abs(e.Q[3 + s]); }
+        }
+    }
+    const Eigen::VectorXd inertial = mass.cwiseProduct(q - dt*v0);
+    R = inertial - h2*F;
+    scale = std::max({rowWeight.cwiseProduct(inertial).lpNorm<Eigen::Infinity>(),
+                      rowWeight.cwiseProduct(mass.cwiseProduct(dt*v0)).lpNorm<Eigen::Infinity>(),
+                      h2*rowWeight.cwiseProduct(Fabs).lpNorm<Eigen::Infinity>()});
+    const double r = n > 0 ? rowWeight.cwiseProduct(R).lpNorm<Eigen::Infinity>() : 0.0;
+    const double nzMax = n > 0 ? h2*noise.lpNorm<Eigen::Infinity>() : 0.0;
+    floorRel = scale > 0.0 ? nzMax/scale : 0.0;
+    return scale > 0.0 ? r/scale : r;
+}
+
+// J = M - dt^2/2 dF/dq. Normal blocks analytic (DiscreteGradient.hpp); tangential and
+// damping blocks by differences of evaluatePair over the pair's free unknowns
+// (differencedBlocks).
+void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
+                                                Eigen::SparseMatrix<double>& J)
+{
+    trip.clear();
+    qq = q;
+    for (int a = 0; a < n; ++a) trip.emplace_back(a, a, mass[a]);
+    for (std::size_t c = 0; c < pd.size(); ++c) {
+        const PairData& p = pd[c];
+        const dg::M22& D = evals[c].normal.dForceB;  // d(force on "B")/d(x_B - x_A)
+        const double Dm[2][2] = {{D.xx, D.xy}, {D.yx, D.yy}};
+        // disc-disc: F_k = f(x_k - x_i), F_i = -F_k; wall: F_i = f(x_i)
+        const int ia = p.wall ? -1 : p.dofI, kb = p.wall ? p.dofI : p.dofK;
+        for (int r = 0; r < 2; ++r)
             for (int s = 0; s < 2; ++s) {
-                if (p.dofI >= 0) noise[p.dofI + s] += nz;
-                if (p.dofK >= 0) noise[p.dofK + s] += nz;
-            }
-            for (int s = 0; s < 3; ++s) {
-                if (p.dofI >= 0) { F[p.dofI + s] += e.Q[s]; Fabs[p.dofI + s] += std::abs(e.Q[s]); }
-                if (p.dofK >= 0) { F[p.dofK + s] += e.Q[3 + s]; Fabs[p.dofK + s] += std::abs(e.Q[3 + s]); }
-            }
-        }
-        const Eigen::VectorXd inertial = mass.cwiseProduct(q - dt*v0);
-        R = inertial - h2*F;
-        scale = std::max({rowWeight.cwiseProduct(inertial).lpNorm<Eigen::Infinity>(),
-                          rowWeight.cwiseProduct(mass.cwiseProduct(dt*v0)).lpNorm<Eigen::Infinity>(),
-                          h2*rowWeight.cwiseProduct(Fabs).lpNorm<Eigen::Infinity>()});
-        const double r = n > 0 ? rowWeight.cwiseProduct(R).lpNorm<Eigen::Infinity>() : 0.0;
-        const double nzMax = n > 0 ? h2*noise.lpNorm<Eigen::Infinity>() : 0.0;
-        floorRel = scale > 0.0 ? nzMax/scale : 0.0;
-        return scale > 0.0 ? r/scale : r;
-    };
-
-    // J = M - dt^2/2 dF/dq. Normal blocks analytic (DiscreteGradient.hpp); tangential and
-    // damping blocks by central differences of evaluatePair over the pair's free unknowns:
-    // their analytic form (stick/slip branches, the turning tangent, the cap's dependence
-    // on fN) is long and error-prone, the difference costs 12 pair evaluations per pair.
-    std::vector<Eigen::Triplet<double>>& trip = ws_->triplets;
-    Eigen::VectorXd qq;
-    auto jacobian = [&](const Eigen::VectorXd& q, Eigen::SparseMatrix<double>& J) {
-        trip.clear();
-        qq = q;
-        for (int a = 0; a < n; ++a) trip.emplace_back(a, a, mass[a]);
-        for (std::size_t c = 0; c < pd.size(); ++c) {
-            const PairData& p = pd[c];
-            const dg::M22& D = evals[c].normal.dForceB;  // d(force on "B")/d(x_B - x_A)
-            const double Dm[2][2] = {{D.xx, D.xy}, {D.yx, D.yy}};
-            // disc-disc: F_k = f(x_k - x_i), F_i = -F_k; wall: F_i = f(x_i)
-            const int ia = p.wall ? -1 : p.dofI, kb = p.wall ? p.dofI : p.dofK;
-            for (int r = 0; r < 2; ++r)
-                for (int s = 0; s < 2; ++s) {
-                    const double v = -h2*Dm[r][s];
-                    if (kb >= 0) trip.emplace_back(kb + r, kb + s, v);
-                    if (ia >= 0) trip.emplace_back(ia + r, ia + s, v);
-                    if (ia >= 0 && kb >= 0) {
-                        trip.emplace_back(ia + r, kb + s, -v);
-                        trip.emplace_back(kb + r, ia + s, -v);
-                    }
+                const double v = -h2*Dm[r][s];
+                if (kb >= 0) trip.emplace_back(kb + r, kb + s, v);
+                if (ia >= 0) trip.emplace_back(ia + r, ia + s, v);
+                if (ia >= 0 && kb >= 0) {
+                    trip.emplace_back(ia + r, kb + s, -v);
+                    trip.emplace_back(kb + r, ia + s, -v);
                 }
-            if (!friction && !damping) continue;
-            // a candidate that is open at both ends (beyond the difference step) carries no
-            // force on any nearby iterate: nothing to differentiate
-            const dg::NormalStep& ns = evals[c].normal;
-            if (ns.g0 >= 0.0 && ns.g1 > 1e-6*(p.ri + p.rk)) continue;
-            const int parts = (friction ? tangentialPart : 0) | (damping ? dampingPart : 0);
-            const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
-            // forward differences from the pair's force at q: 1 + 6 evaluations instead of the
-            // 12 of central ones; the Jacobian only steers Newton (the converged step is that
-            // of the residual), and its O(h) error, h = 1e-7 r, costs no iterations
-            PairEval e0;
-            evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
-                         law, friction, damping, dt, parts, e0);
-            for (int body = 0; body < 2; ++body) {
-                if (dofs[body] < 0) continue;
-                for (int s = 0; s < 3; ++s) {
-                    const int col = dofs[body] + s;
-                    const double r = body == 0 ? p.ri : p.rk;
-                    const double hstep = s < 2 ? 1e-7*r : 1e-7;
-                    PairEval ep;
-                    qq[col] = q[col] + hstep;
-                    evaluatePair(p, pose(p.i, p.dofI, qq), p.wall ? wallPose : pose(p.k, p.dofK, qq),
-                                 law, friction, damping, dt, parts, ep);
-                    qq[col] = q[col];
-                    for (int rb = 0; rb < 2; ++rb) {
-                        if (dofs[rb] < 0) continue;
-                        for (int t = 0; t < 3; ++t) {
-                            const double dQ = (ep.Q[3*rb + t] - e0.Q[3*rb + t])/hstep;
-                            // zeros kept: the pattern depends on the pairs only
-                            trip.emplace_back(dofs[rb] + t, col, -h2*dQ);
-                        }
-                    }
+            }
+        if (!friction && !damping) continue;
+        // a candidate that is open at both ends (beyond the difference step) carries no
+        // force on any nearby iterate: nothing to differentiate
+        const dg::NormalStep& ns = evals[c].normal;
+        if (ns.g0 >= 0.0 && ns.g1 > 1e-6*(p.ri + p.rk)) continue;
+        differencedBlocks(p, q);
+    }
+    J.resize(n, n);
+    J.setFromTriplets(trip.begin(), trip.end());
+}
+
+// The tangential and damping blocks of pair p: their analytic form (stick/slip branches, the
+// turning tangent, the cap's dependence on fN) is long and error-prone. Forward differences
+// from the pair's force at q: 1 + 6 evaluations instead of the 12 of central ones; the
+// Jacobian only steers Newton (the converged step is that of the residual), and its O(h)
+// error, h = 1e-7 r, costs no iterations.
+void EnergyConsistentIntegrator::Step::differencedBlocks(const PairData& p,
+                                                         const Eigen::VectorXd& q)
+{
+    const int parts = (friction ? tangentialPart : 0) | (damping ? dampingPart : 0);
+    const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
+    PairEval e0;
+    evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
+                 law, friction, damping, dt, parts, e0);
+    for (int body = 0; body < 2; ++body) {
+        if (dofs[body] < 0) continue;
+        for (int s = 0; s < 3; ++s) {
+            const int col = dofs[body] + s;
+            const double r = body == 0 ? p.ri : p.rk;
+            const double hstep = s < 2 ? 1e-7*r : 1e-7;
+            PairEval ep;
+            qq[col] = q[col] + hstep;
+            evaluatePair(p, pose(p.i, p.dofI, qq), p.wall ? wallPose : pose(p.k, p.dofK, qq),
+                         law, friction, damping, dt, parts, ep);
+            qq[col] = q[col];
+            for (int rb = 0; rb < 2; ++rb) {
+                if (dofs[rb] < 0) continue;
+                for (int t = 0; t < 3; ++t) {
+                    const double dQ = (ep.Q[3*rb + t] - e0.Q[3*rb + t])/hstep;
+                    // zeros kept: the pattern depends on the pairs only
+                    trip.emplace_back(dofs[rb] + t, col, -h2*dQ);
                 }
             }
         }
-        J.resize(n, n);
-        J.setFromTriplets(trip.begin(), trip.end());
-    };
+    }
+}
 
-    // 4. Newton. The tangential law is piecewise smooth (stick/slip, and the clamp of an
-    // old spring to a smaller cap); iterates that straddle its kinks can cycle, which a
-    // resting pile with contacts at the Coulomb limit does readily. So, as in DDA's
-    // open-close iteration: the first freeIterations iterations pick each pair's branch
-    // afresh; then the branches are frozen, Newton converges on the smooth piece, and the
-    // branches are checked; inconsistent ones are switched and Newton continues.
+void EnergyConsistentIntegrator::Step::freezeBranches()
+{
+    // the branches the free law picks at the current iterate (evals are current)
+    for (std::size_t c = 0; c < pd.size(); ++c) {
+        pd[c].branch = evals[c].tangential.branch;
+        pd[c].frozen = true;
+    }
+}
+
+// 4. Newton. The tangential law is piecewise smooth (stick/slip, and the clamp of an old
+// spring to a smaller cap); iterates that straddle its kinks can cycle, which a resting pile
+// with contacts at the Coulomb limit does readily. So, as in DDA's open-close iteration: the
+// first freeIterations iterations pick each pair's branch afresh; then the branches are
+// frozen, Newton converges on the smooth piece, and the branches are checked; inconsistent
+// ones are switched and Newton continues. True when converged on consistent branches.
+bool EnergyConsistentIntegrator::Step::newton()
+{
     const int freeIterations = 4;
-    history_.clear();
-    Eigen::VectorXd R(n), Rtrial(n), qTrial(n), delta(n);
-    double scale = 0.0;
-    double res = residual(q1, R, scale);
-    history_.push_back(res);
-    int iterations = 0;
-    bool frozen = false;
-    auto freezeBranches = [&]() {
-        // the branches the free law picks at the current iterate (evals are current)
-        for (std::size_t c = 0; c < pd.size(); ++c) {
-            pd[c].branch = evals[c].tangential.branch;
-            pd[c].frozen = true;
-        }
-    };
-    Eigen::SparseMatrix<double>& J = ws_->J;
-    auto& lu = ws_->lu;
-    int analysedSet = -1;
-    bool done = false;       // converged, on consistent branches
+    const ImplicitSettings& settings = self.settings_;
+    self.history_.clear();
+    res = residual(q1, R, scale);
+    self.history_.push_back(res);
     int quietSwitches = 0;   // branch switches since the last Newton iteration
     for (;;) {
-        if (res <= std::max(settings_.tolerance, floorRel)) {
+        if (res <= std::max(settings.tolerance, floorRel)) {
             bool consistent = true;
             if (frozen)
                 for (const PairEval& e : evals) consistent = consistent && e.tangential.consistent;
-            if (consistent) { done = true; break; }
+            if (consistent) return true;
             // Switch the inconsistent branches (dg::nextBranch: one kink at a time)
             for (std::size_t c = 0; c < pd.size(); ++c)
                 if (!evals[c].tangential.consistent) pd[c].branch = dg::nextBranch(evals[c].tangential);
             res = residual(q1, R, scale);
             // a switch that changed nothing measurable: check the new branches at once
-            if (res <= std::max(settings_.tolerance, floorRel) && ++quietSwitches < 4) continue;
+            if (res <= std::max(settings.tolerance, floorRel) && ++quietSwitches < 4) continue;
         }
-        if (iterations >= settings_.maxIterations) break;
+        if (iterations >= settings.maxIterations) return false;
         if (friction && !frozen && iterations >= freeIterations) {
             freezeBranches();
             frozen = true;
         }
         ++iterations;
         quietSwitches = 0;
-        jacobian(q1, J);
-        bool solved = false;
-        if (n >= iterativeFrom) {
-            auto& it = ws_->bicg;
-            it.setTolerance(1e-12);
-            it.setMaxIterations(200);
-            it.compute(J);
-            if (it.info() == Eigen::Success) {
-                delta = it.solve(-R);
-                solved = it.info() == Eigen::Success && delta.allFinite();
-            }
-        }
-        if (!solved) {
-            if (analysedSet != pairSet) {   // the symbolic analysis is redone only for new pairs
-                lu.analyzePattern(J);
-                analysedSet = pairSet;
-            }
-            lu.factorize(J);
-            if (lu.info() != Eigen::Success) break;
-            delta = lu.solve(-R);
-            if (lu.info() != Eigen::Success || !delta.allFinite()) break;
-        }
-        // Backtracking on the weighted 2-norm of R (the Newton direction descends it): full
-        // steps unless they make things worse (a contact opening or closing can send the
-        // first iterate far at large dt).
-        const double merit = rowWeight.cwiseProduct(R).squaredNorm();
-        double lambda = 1.0, resTrial = 0.0, scaleTrial = 0.0;
-        for (int ls = 0; ls < 10; ++ls, lambda *= 0.5) {
-            qTrial = q1 + lambda*delta;
-            resTrial = residual(qTrial, Rtrial, scaleTrial);
-            const double m = rowWeight.cwiseProduct(Rtrial).squaredNorm();
-            if (std::isfinite(m) && m < (1.0 - 1e-4*lambda)*merit) break;
-        }
-        q1 = qTrial;
-        R = Rtrial;
-        res = resTrial;
-        scale = scaleTrial;
+        if (!newtonDirection()) return false;
+        lineSearch();
         const double move = largestMove(q1);
         if (move > reach) {
             // a disc left the region the candidates cover: widen and re-evaluate (the new
@@ -513,25 +526,90 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
             res = residual(q1, R, scale);
             if (frozen) { freezeBranches(); res = residual(q1, R, scale); }
         }
-        history_.push_back(res);
+        self.history_.push_back(res);
     }
+}
 
-    // 5. failure: the World is as it was
-    if (!done) {
-        std::ostringstream os;
-        os.precision(6);
-        os << "energyConsistent: Newton did not converge in step " << world.diagnostics.steps + 1
-           << " (time " << world.time << " -> " << world.time + dt << ", deltaT " << dt
-           << "): relative residual " << res << " after " << iterations
-           << " iterations (tolerance " << settings_.tolerance << ", cap "
-           << settings_.maxIterations << ")";
-        if (res <= std::max(settings_.tolerance, floorRel))
-            os << ": the contacts' stick/slip states did not settle";
-        failure = os.str();
+// J delta = -R: SparseLU (J is not symmetric with friction; the symbolic analysis is reused
+// while the pairs do not change), or from iterativeFrom unknowns BiCGSTAB + Jacobi first.
+// False when the solver fails.
+bool EnergyConsistentIntegrator::Step::newtonDirection()
+{
+    Eigen::SparseMatrix<double>& J = self.ws_->J;
+    auto& lu = self.ws_->lu;
+    jacobian(q1, J);
+    if (n >= iterativeFrom) {
+        auto& it = self.ws_->bicg;
+        it.setTolerance(1e-12);
+        it.setMaxIterations(200);
+        it.compute(J);
+        if (it.info() == Eigen::Success) {
+            delta = it.solve(-R);
+            if (it.info() == Eigen::Success && delta.allFinite()) return true;
+        }
+    }
+    if (analysedSet != pairSet) {   // the symbolic analysis is redone only for new pairs
+        lu.analyzePattern(J);
+        analysedSet = pairSet;
+    }
+    lu.factorize(J);
+    if (lu.info() != Eigen::Success) return false;
+    delta = lu.solve(-R);
+    return lu.info() == Eigen::Success && delta.allFinite();
+}
+
+// Backtracking on the weighted 2-norm of R (the Newton direction descends it): full steps
+// unless they make things worse (a contact opening or closing can send the first iterate far
+// at large dt).
+void EnergyConsistentIntegrator::Step::lineSearch()
+{
+    const double merit = rowWeight.cwiseProduct(R).squaredNorm();
+    double lambda = 1.0, resTrial = 0.0, scaleTrial = 0.0;
+    for (int ls = 0; ls < 10; ++ls, lambda *= 0.5) {
+        qTrial = q1 + lambda*delta;
+        resTrial = residual(qTrial, Rtrial, scaleTrial);
+        const double m = rowWeight.cwiseProduct(Rtrial).squaredNorm();
+        if (std::isfinite(m) && m < (1.0 - 1e-4*lambda)*merit) break;
+    }
+    q1 = qTrial;
+    R = Rtrial;
+    res = resTrial;
+    scale = scaleTrial;
+}
+
+// 5. failure (the World is as it was): why
+std::string EnergyConsistentIntegrator::Step::failure() const
+{
+    const ImplicitSettings& settings = self.settings_;
+    std::ostringstream os;
+    os.precision(6);
+    os << "energyConsistent: Newton did not converge in step " << world.diagnostics.steps + 1
+       << " (time " << world.time << " -> " << world.time + dt << ", deltaT " << dt
+       << "): relative residual " << res << " after " << iterations
+       << " iterations (tolerance " << settings.tolerance << ", cap "
+       << settings.maxIterations << ")";
+    if (res <= std::max(settings.tolerance, floorRel))
+        os << ": the contacts' stick/slip states did not settle";
+    return os.str();
+}
+
+StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::string& failure)
+{
+    failure.clear();
+    if (!world.contactsCurrent) evaluateContacts(world);   // 1.
+    Step step(*this, world, dt);                            // 2., 3.
+    if (!step.newton())                                     // 4.
+    {
+        failure = step.failure();                           // 5.
         return StepReport{};
     }
+    return step.commit();                                   // 6.
+}
 
-    // 6. commit
+// 6. commit: positions, velocities, the new contact list, energy accumulators, time,
+//    diagnostics
+StepReport EnergyConsistentIntegrator::Step::commit()
+{
     double frictionDissipation = 0.0, dampingDissipation = 0.0, externalWork = 0.0;
     for (int j = 0; j < nd; ++j) {
         if (dof[j] < 0) continue;

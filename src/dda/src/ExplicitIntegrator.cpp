@@ -209,7 +209,23 @@ double ExplicitIntegrator::buildPairList(const World& world)
 
 StepReport ExplicitIntegrator::step(World& world, double dt)
 {
-    // 1. stable step
+    checkStep(world, dt);                                   // 1
+    const bool continued = startForces(world);              // 2
+    StepSums sums;
+    const double moved2 = kickDrift(world, dt, sums);       // 3, 4
+    const double skinHalf = broadPhaseInflation(world);     // 5
+    if (!continued || !(moved2 <= skinHalf*skinHalf)) sums.frictionDissipation += buildPairList(world);
+    if (world.settings.period) gapPass<true>(world);        // 6a
+    else gapPass<false>(world);
+    lawPass(world, dt, sums);                               // 6b
+    const bool finite = kickAndEnergy(dt, sums);            // 7
+    commit(world, dt, finite, sums);                        // 8
+    return StepReport{};
+}
+
+// 1. stable step: the scene's set-up when it changed, dt checked against its stable step
+void ExplicitIntegrator::checkStep(const World& world, double dt)
+{
     if (!sceneValid_ || !scene_.matches(world)) setUpScene(world);
     const double dtMax = stableStep_;
     if (!(dt > 0.0) || dt > dtMax)
@@ -226,79 +242,79 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
                << settings_.safetyFactor << "); lower deltaT or use integrator energyConsistent";
         throw Error(os.str());
     }
+}
 
-    // 2. F_n: the contact forces carried over from the last step, unless the world is not
-    //    the one this integrator left (first step, restart, another integrator, ...)
+// 2. F_n: the contact forces carried over from the last step, unless the world is not the
+//    one this integrator left (first step, restart, another integrator, ...). True when it is.
+bool ExplicitIntegrator::startForces(World& world)
+{
     if (!world.contactsCurrent) evaluateContacts(world);
     const bool continued = continuing(world);
     if (!continued) sumContactForces(world);
+    return continued;
+}
 
+// 3.-4. half kick and drift, into the integrator's arrays (world.discs stays x_n, v_n until
+//       the commit); returns the square of the largest displacement since the pair list was
+//       built
+double ExplicitIntegrator::kickDrift(const World& world, double dt, StepSums& sums)
+{
     const std::vector<Disc>& discs = world.discs;
     const std::size_t n = discs.size();
     const double h = 0.5*dt;
-
-    // 3.-4. half kick and drift, into the integrator's arrays (world.discs stays x_n, v_n
-    //       until the commit); largest displacement since the pair list was built
-    const double skinHalf = broadPhaseInflation(world);
     double externalWork = 0.0, moved2 = 0.0;
+    Body* b = bodies_.data();
+    Load* load = load_.data();
+    const Load* fc = contactForce_.data();
+    const DiscConstants* kd = constants_.data();
+    const Point* built = built_.data();
+    for (std::size_t a = 0; a < n; ++a)
     {
-        Body* b = bodies_.data();
-        Load* load = load_.data();
-        const Load* fc = contactForce_.data();
-        const DiscConstants* kd = constants_.data();
-        const Point* built = built_.data();
-        for (std::size_t a = 0; a < n; ++a)
+        const Disc& d = discs[a];
+        Body& q = b[a];
+        if (fixed_[a])
         {
-            const Disc& d = discs[a];
-            Body& q = b[a];
-            if (fixed_[a])
-            {
-                // fixed discs never move; their velocity is ignored (taken as 0)
-                q.x = d.x; q.y = d.y; q.theta = d.theta;
-                q.vx = q.vy = q.w = 0.0;
-                load[a] = Load{};
-            }
-            else
-            {
-                Load& l = load[a];
-                l.x = kd[a].weightX + d.extFx;
-                l.y = kd[a].weightY + d.extFy;
-                l.t = d.extTorque;
-                q.vx = d.vx + h*(l.x + fc[a].x)*kd[a].invM;
-                q.vy = d.vy + h*(l.y + fc[a].y)*kd[a].invM;
-                q.w  = d.omega + h*(l.t + fc[a].t)*kd[a].invI;
-                q.x = d.x + dt*q.vx;
-                q.y = d.y + dt*q.vy;
-                q.theta = d.theta + dt*q.w;
-                externalWork += dt*(d.extFx*q.vx + d.extFy*q.vy + d.extTorque*q.w);
-            }
-            const double dx = q.x - built[a].x, dy = q.y - built[a].y;
-            moved2 = std::max(moved2, dx*dx + dy*dy);
+            // fixed discs never move; their velocity is ignored (taken as 0)
+            q.x = d.x; q.y = d.y; q.theta = d.theta;
+            q.vx = q.vy = q.w = 0.0;
+            load[a] = Load{};
         }
+        else
+        {
+            Load& l = load[a];
+            l.x = kd[a].weightX + d.extFx;
+            l.y = kd[a].weightY + d.extFy;
+            l.t = d.extTorque;
+            q.vx = d.vx + h*(l.x + fc[a].x)*kd[a].invM;
+            q.vy = d.vy + h*(l.y + fc[a].y)*kd[a].invM;
+            q.w  = d.omega + h*(l.t + fc[a].t)*kd[a].invI;
+            q.x = d.x + dt*q.vx;
+            q.y = d.y + dt*q.vy;
+            q.theta = d.theta + dt*q.w;
+            externalWork += dt*(d.extFx*q.vx + d.extFy*q.vy + d.extTorque*q.w);
+        }
+        const double dx = q.x - built[a].x, dy = q.y - built[a].y;
+        moved2 = std::max(moved2, dx*dx + dy*dy);
     }
+    sums.externalWork = externalWork;
+    return moved2;
+}
 
-    // 5. pair list at x_{n+1}
-    double frictionDissipation = 0.0, dampingDissipation = 0.0;
-    if (!continued || !(moved2 <= skinHalf*skinHalf)) frictionDissipation += buildPairList(world);
-
-    // 6. pass over the pairs: gap, law, budget, F_{n+1}, new contact list; in key order
-    //    (local copies of the settings and raw pointers: the stores into the force arrays
-    //    then cannot alias them, and the compiler keeps them in registers)
-    const ContactSettings law = world.settings.contact;
-    const ActiveModels models = world.models;
-    const double kn = law.kn, kt = law.kt;
-    std::fill(contactForce_.begin(), contactForce_.end(), Load{});
-    const Body* b = bodies_.data();
-    Load* fc = contactForce_.data();
-    const Wall* walls = world.walls.data();
-    double elasticN = 0.0, elasticT = 0.0, overlap = 0.0;
-    // The new world.contacts is written straight into its slots (no per-contact push_back,
-    // no zero-filled temporary). 6a writes a pair's geometry into the next free slot, which
-    // it keeps only when the pair touches; 6b reads it back from there and adds the forces
-    // (the slot is the pairs' only geometry scratch). The buffer is grown on demand, to one
-    // slot more than the contacts so far, so that it is value-initialised (zeroed) only where
-    // it is used: in a heap about half the pairs are open, and sizing it for all pairs would
-    // zero those slots every step.
+// 6a. the gaps and normals of all pairs at x_{n+1}, first: a short loop whose square roots
+//     and divisions overlap from pair to pair (in one loop with the law, the long chain of
+//     dependent operations per pair would leave the processor waiting). The new
+//     world.contacts is written straight into its slots (no per-contact push_back, no
+//     zero-filled temporary): a pair's geometry goes into the next free slot, which it keeps
+//     only when the pair touches; 6b reads it back from there and adds the forces (the slot
+//     is the pairs' only geometry scratch). The buffer is grown on demand, to one slot more
+//     than the contacts so far, so that it is value-initialised (zeroed) only where it is
+//     used: in a heap about half the pairs are open, and sizing it for all pairs would zero
+//     those slots every step. In a periodic scene a disc pair's x distance is to its nearest
+//     image (World.hpp, Period): its own instance, so that the scene without a period runs
+//     the loop it always ran.
+template<bool periodic>
+void ExplicitIntegrator::gapPass(const World& world)
+{
     const std::size_t nPairs = pairs_.size();
     std::vector<Contact>& next = next_.contacts;
     const std::size_t guess = std::min(nPairs, world.contacts.size() + 16) + 2;
@@ -314,17 +330,10 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
     };
     touching_.resize(nPairs);
     char* touching = touching_.data();   // of the pairs: g_N < 0
-    // 6a. the gaps of all pairs first: a short loop whose square roots and divisions overlap
-    //     from pair to pair (in one loop with the law, the long chain of dependent
-    //     operations per pair would leave the processor waiting)
-    //     In a periodic scene a disc pair's x distance is to its nearest image (World.hpp,
-    //     Period): a copy of the loop with it, so that the scene without a period runs the
-    //     loop it always ran.
-    std::size_t m = 0;   // slots filled by 6a
+    const Body* b = bodies_.data();
+    const Wall* walls = world.walls.data();
     const double periodL = world.settings.period ? world.settings.period->length : 0.0;
-    auto gapPass = [&](auto periodicOn)
-    {
-    constexpr bool periodic = decltype(periodicOn)::value;
+    std::size_t m = 0;   // slots filled
     auto gapOne = [&](std::size_t q)
     {
         const Pair& p = pairs_[q];
@@ -349,194 +358,243 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
     };
     std::size_t q = 0;
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
-    if constexpr (!periodic) {
-    // Two disc-disc pairs at a time: their square roots and divisions in one instruction
-    // each (the processor's divider is the narrowest part of this loop). The same operations
-    // as discDiscGeometry in each lane, IEEE-rounded alike: bit-identical to gapOne. A pair
-    // found apart gets g_N >= 0 here as there (no early exit, the lanes are computed anyway).
-    // (-DDDA_EXPLICIT_SCALAR builds the scalar loop only: to check that the two agree.)
-    for (; q + 1 < nPairs; )
+    if constexpr (!periodic)
     {
-        const Pair& p0 = pairs_[q];
-        const Pair& p1 = pairs_[q + 1];
-        if (p0.wall() || p1.wall()) { gapOne(q); ++q; continue; }
-        const int i0 = p0.i, k0 = p0.k, i1 = p1.i, k1 = p1.k;
-        // (_mm_set_pd takes lane 1, then lane 0)
-        const __m128d dx = _mm_set_pd(b[k1].x - b[i1].x, b[k0].x - b[i0].x);
-        const __m128d dy = _mm_set_pd(b[k1].y - b[i1].y, b[k0].y - b[i0].y);
-        const __m128d ri = _mm_set_pd(b[i1].r, b[i0].r), rk = _mm_set_pd(b[k1].r, b[k0].r);
-        const __m128d dist = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)));
-        const __m128d inv = _mm_div_pd(_mm_set1_pd(1.0), dist);
-        const __m128d apart = _mm_cmpgt_pd(dist, _mm_setzero_pd());   // else n = (0, 1)
-        const __m128d nx = _mm_and_pd(apart, _mm_mul_pd(dx, inv));
-        const __m128d ny = _mm_or_pd(_mm_and_pd(apart, _mm_mul_pd(dy, inv)),
-                                     _mm_andnot_pd(apart, _mm_set1_pd(1.0)));
-        const __m128d gN = _mm_sub_pd(dist, _mm_add_pd(ri, rk));
-        const __m128d half = _mm_mul_pd(_mm_set1_pd(0.5), gN);
-        const __m128d li = _mm_add_pd(ri, half), lk = _mm_add_pd(rk, half);
-        reserveSlots(m);
-        Contact& c0 = slot[m];
-        c0.i = i0; c0.k = k0; c0.wall = false;
-        _mm_storel_pd(&c0.gN, gN); _mm_storel_pd(&c0.nx, nx); _mm_storel_pd(&c0.ny, ny);
-        _mm_storel_pd(&c0.li, li); _mm_storel_pd(&c0.lk, lk);
-        const bool t0 = c0.gN < 0.0;
-        m += t0;
-        Contact& c1 = slot[m];
-        c1.i = i1; c1.k = k1; c1.wall = false;
-        _mm_storeh_pd(&c1.gN, gN); _mm_storeh_pd(&c1.nx, nx); _mm_storeh_pd(&c1.ny, ny);
-        _mm_storeh_pd(&c1.li, li); _mm_storeh_pd(&c1.lk, lk);
-        const bool t1 = c1.gN < 0.0;
-        m += t1;
-        touching[q] = t0;
-        touching[q + 1] = t1;
-        q += 2;
-    }
+        for (; q + 1 < nPairs; )
+        {
+            if (pairs_[q].wall() || pairs_[q + 1].wall()) { gapOne(q); ++q; continue; }
+            reserveSlots(m);
+            m = gapTwo(q, b, slot, m, touching);
+            q += 2;
+        }
     }
 #endif
     for (; q < nPairs; ++q) gapOne(q);
-    };
-    if (world.settings.period) gapPass(std::true_type{});
-    else gapPass(std::false_type{});
-    // gap of a pair at x_{n+1} (the integrator's arrays) and at x_n (world.discs, not yet
-    // committed), for the damping work of contacts that open or close (NarrowPhase.hpp)
-    auto gapNext = [&](int i, int k, bool wall)
-    {
-        if (wall) return discWallGeometry(b[i].x, b[i].y, b[i].r, walls[k]).gN;
-        return discDiscGeometry(world.imageDx(b[k].x - b[i].x), b[k].y - b[i].y, b[i].r, b[k].r).gN;
-    };
-    auto gapStart = [&](int i, int k, bool wall)
-    {
-        const Disc& a = discs[i];
-        if (wall) return discWallGeometry(a.x, a.y, b[i].r, walls[k]).gN;
-        return discDiscGeometry(world.imageDx(discs[k].x - a.x), discs[k].y - a.y, b[i].r, b[k].r).gN;
-    };
-    // 6b. the law, budget and forces. One copy of the loop per combination of the models
-    //     (the flags are then constants: no tests in the loop, fewer registers taken)
-    auto lawPass = [&](auto dampingOn, auto frictionOn)
-    {
-    constexpr bool damping = decltype(dampingOn)::value, friction = decltype(frictionOn)::value;
-    ActiveModels active = models;
-    active.damping = damping;
-    active.friction = friction;
-    std::size_t mLaw = 0;   // slots read by 6b
+}
+
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+// Two disc-disc pairs q, q + 1 at a time: their square roots and divisions in one
+// instruction each (the processor's divider is the narrowest part of 6a). The same
+// operations as discDiscGeometry in each lane, IEEE-rounded alike: bit-identical to the
+// scalar loop. A pair found apart gets g_N >= 0 here as there (no early exit, the lanes are
+// computed anyway). (-DDDA_EXPLICIT_SCALAR builds the scalar loop only: to check that the
+// two agree.) Slots m and m + 1 must be writable; returns the slots filled after the two.
+inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Body* b, Contact* slot,
+                                              std::size_t m, char* touching) const
+{
+    const Pair& p0 = pairs_[q];
+    const Pair& p1 = pairs_[q + 1];
+    const int i0 = p0.i, k0 = p0.k, i1 = p1.i, k1 = p1.k;
+    // (_mm_set_pd takes lane 1, then lane 0)
+    const __m128d dx = _mm_set_pd(b[k1].x - b[i1].x, b[k0].x - b[i0].x);
+    const __m128d dy = _mm_set_pd(b[k1].y - b[i1].y, b[k0].y - b[i0].y);
+    const __m128d ri = _mm_set_pd(b[i1].r, b[i0].r), rk = _mm_set_pd(b[k1].r, b[k0].r);
+    const __m128d dist = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)));
+    const __m128d inv = _mm_div_pd(_mm_set1_pd(1.0), dist);
+    const __m128d apart = _mm_cmpgt_pd(dist, _mm_setzero_pd());   // else n = (0, 1)
+    const __m128d nx = _mm_and_pd(apart, _mm_mul_pd(dx, inv));
+    const __m128d ny = _mm_or_pd(_mm_and_pd(apart, _mm_mul_pd(dy, inv)),
+                                 _mm_andnot_pd(apart, _mm_set1_pd(1.0)));
+    const __m128d gN = _mm_sub_pd(dist, _mm_add_pd(ri, rk));
+    const __m128d half = _mm_mul_pd(_mm_set1_pd(0.5), gN);
+    const __m128d li = _mm_add_pd(ri, half), lk = _mm_add_pd(rk, half);
+    Contact& c0 = slot[m];
+    c0.i = i0; c0.k = k0; c0.wall = false;
+    _mm_storel_pd(&c0.gN, gN); _mm_storel_pd(&c0.nx, nx); _mm_storel_pd(&c0.ny, ny);
+    _mm_storel_pd(&c0.li, li); _mm_storel_pd(&c0.lk, lk);
+    const bool t0 = c0.gN < 0.0;
+    m += t0;
+    Contact& c1 = slot[m];
+    c1.i = i1; c1.k = k1; c1.wall = false;
+    _mm_storeh_pd(&c1.gN, gN); _mm_storeh_pd(&c1.nx, nx); _mm_storeh_pd(&c1.ny, ny);
+    _mm_storeh_pd(&c1.li, li); _mm_storeh_pd(&c1.lk, lk);
+    const bool t1 = c1.gN < 0.0;
+    m += t1;
+    touching[q] = t0;
+    touching[q + 1] = t1;
+    return m;
+}
+#endif
+
+// 6b. the law, budget and forces F_{n+1} of the pairs, in key order: one instance per
+//     combination of the models (the flags are then constants: no tests in the loop, fewer
+//     registers taken). Shrinks the new contact list to the touching pairs.
+void ExplicitIntegrator::lawPass(const World& world, double dt, StepSums& sums)
+{
+    std::fill(contactForce_.begin(), contactForce_.end(), Load{});
+    const ActiveModels& models = world.models;
+    std::size_t m;
+    if (models.damping)
+        m = models.friction ? lawPairs<true, true>(world, dt, sums)
+                            : lawPairs<true, false>(world, dt, sums);
+    else
+        m = models.friction ? lawPairs<false, true>(world, dt, sums)
+                            : lawPairs<false, false>(world, dt, sums);
+    next_.contacts.resize(m);   // (only shrinks: Contact is trivially destructible)
+}
+
+template<bool damping, bool friction>
+std::size_t ExplicitIntegrator::lawPairs(const World& world, double dt, StepSums& sums)
+{
+    // local copies of the settings and raw pointers: the stores into the force arrays then
+    // cannot alias them, and the compiler keeps them in registers
+    LawPass k{world.settings.contact, world.models, world.settings.contact.kn,
+              world.settings.contact.kt, dt, bodies_.data(), contactForce_.data()};
+    k.active.damping = damping;
+    k.active.friction = friction;
+    Contact* slot = next_.contacts.data();
+    const char* touching = touching_.data();
+    std::size_t mLaw = 0;   // slots read
     // the sums in locals (kept in registers: the force stores cannot alias them)
-    double frictionSum = frictionDissipation, dampingSum = dampingDissipation;
-    double elasticNSum = 0.0, elasticTSum = 0.0, overlapMax = 0.0;
+    LawSums s{sums.frictionDissipation, sums.dampingDissipation, 0.0, 0.0, 0.0};
+    const std::size_t nPairs = pairs_.size();
     for (std::size_t q = 0; q < nPairs; ++q)
     {
         Pair& p = pairs_[q];
         if (!touching[q])
         {
-            // not in contact; a contact that opened gives its spring energy to friction
-            // dissipation (the Coulomb cap takes g_T to 0 with f_N as the pair separates).
             // A pair open already (g_N = 0 stored: all its history is 0) is left as it is:
             // about half the pairs of a heap stay open, and rewriting their zeros every step
             // would only dirty their cache lines.
-            if (p.gN != 0.0)
-            {
-                frictionSum += 0.5*kt*p.gT*p.gT;
-                // the damping force's work over the step in which the contact opened, as for
-                // a contact (f_D,n+1 = 0 since open): -(f_D,n + 0)/2 (g_N,n+1 - g_N,n), with
-                // the gap it has at x_{n+1} (> 0). Leaving it out made the damping budget
-                // first order in dt (a part-step at every opening); rare, so not in 6a.
-                if constexpr (damping)
-                    dampingSum -= 0.5*p.fD*(gapNext(p.i, p.other(), p.wall()) - p.gN);
-                p.gT = p.gN = p.fD = 0.0;
-            }
+            if (p.gN != 0.0) pairOpened<damping>(world, p, k, s);
             continue;
         }
-        Contact& c = slot[mLaw++];
-        const int i = p.i, k = p.other();
-        const bool wall = p.wall();
-        const double gN = c.gN, nx = c.nx, ny = c.ny, li = c.li, lk = c.lk;
-        const double gTold = p.gT, fDold = p.fD;
-        // a contact that closed in this step: its damping work from the gap at x_n (> 0)
-        // on, as above (F_n = 0 then): -(0 + f_D,n+1)/2 (g_N,n+1 - g_N,n) with the real
-        // g_N,n, not 0 (world.discs still holds x_n). Rare, hence the branch.
-        const double gNold = damping && p.gN == 0.0
-                           ? gapStart(i, k, wall) : p.gN;
-
-        // relative velocity of the contact points at v_{n+1/2} (fixed discs: 0)
-        const double tx = -ny, ty = nx;
-        double dvx, dvy, spin;
-        if (wall) { dvx = -b[i].vx; dvy = -b[i].vy; spin = li*b[i].w; }
-        else { dvx = b[k].vx - b[i].vx; dvy = b[k].vy - b[i].vy; spin = li*b[i].w + lk*b[k].w; }
-        const double vn = dvx*nx + dvy*ny;
-        const double vt = dvx*tx + dvy*ty - spin;
-
-        // the law (PenaltyCoulombContact.hpp)
-        const ContactLawResult r = penaltyCoulomb(law, active, gN, gTold, vt*dt, vn, p.c);
-
-        // work-consistent budget terms, as in ContactPass.cpp
-        if constexpr (friction)
-            frictionSum += 0.5*(kt*gTold + r.fT)*vt*dt - 0.5*kt*(r.gT*r.gT - gTold*gTold);
-        const double fD = r.fN + kn*gN;
-        if constexpr (damping) dampingSum -= 0.5*(fDold + fD)*(gN - gNold);  // f_D,n = 0 if new
-
-        // F_{n+1}: on i -fN n + fT t, torque l_i fT; on k the opposite, torque l_k fT
-        const double fx = -r.fN*nx - r.fT*ny;
-        const double fy = -r.fN*ny + r.fT*nx;
-        Load& fi = fc[i];
-        fi.x += fx;
-        fi.y += fy;
-        fi.t += li*r.fT;
-        if (!wall)
-        {
-            Load& fk = fc[k];
-            fk.x -= fx;
-            fk.y -= fy;
-            fk.t += lk*r.fT;
-        }
-
-        // history in place, and the rest of the contact for world.contacts
-        p.gT = r.gT; p.gN = gN; p.fD = fD;
-        c.gT = r.gT; c.fN = r.fN; c.fT = r.fT; c.slipping = r.slipping;
-
-        elasticNSum += 0.5*kn*gN*gN;
-        elasticTSum += 0.5*kt*r.gT*r.gT;
-        // largest -g_N / min(d_i, d_k); divided only when it grows
-        const double dRef = 2.0*(wall ? b[i].r : std::min(b[i].r, b[k].r));
-        if (-gN > overlapMax*dRef) overlapMax = std::max(overlapMax, -gN/dRef);
+        contactLaw<damping, friction>(world, p, slot[mLaw++], k, s);
     }
-    frictionDissipation = frictionSum;
-    dampingDissipation = dampingSum;
-    elasticN = elasticNSum;
-    elasticT = elasticTSum;
-    overlap = overlapMax;
+    sums.frictionDissipation = s.friction;
+    sums.dampingDissipation = s.damping;
+    sums.elasticN = s.elasticN;
+    sums.elasticT = s.elasticT;
+    sums.overlap = s.overlap;
     return mLaw;
-    };
-    if (models.damping)
-        m = models.friction ? lawPass(std::true_type{}, std::true_type{})
-                            : lawPass(std::true_type{}, std::false_type{});
-    else
-        m = models.friction ? lawPass(std::false_type{}, std::true_type{})
-                            : lawPass(std::false_type{}, std::false_type{});
-    next.resize(m);   // (only shrinks: Contact is trivially destructible)
+}
 
-    // 7. second half kick, and the kinetic and gravitational energy as World::updateEnergy
-    //    sums them (fixed discs add exactly 0: zero mass, inertia and weight in these arrays)
+// gap of a pair at x_{n+1} (the integrator's arrays) and at x_n (world.discs, not yet
+// committed), for the damping work of contacts that open or close (NarrowPhase.hpp)
+double ExplicitIntegrator::gapAtEnd(const World& world, int i, int k, bool wall) const
+{
+    const Body* b = bodies_.data();
+    if (wall) return discWallGeometry(b[i].x, b[i].y, b[i].r, world.walls[k]).gN;
+    return discDiscGeometry(world.imageDx(b[k].x - b[i].x), b[k].y - b[i].y, b[i].r, b[k].r).gN;
+}
+
+double ExplicitIntegrator::gapAtStart(const World& world, int i, int k, bool wall) const
+{
+    const Body* b = bodies_.data();
+    const Disc& a = world.discs[i];
+    if (wall) return discWallGeometry(a.x, a.y, b[i].r, world.walls[k]).gN;
+    const Disc& c = world.discs[k];
+    return discDiscGeometry(world.imageDx(c.x - a.x), c.y - a.y, b[i].r, b[k].r).gN;
+}
+
+// A contact that opened in this step gives its spring energy to friction dissipation (the
+// Coulomb cap takes g_T to 0 with f_N as the pair separates); its history is cleared.
+template<bool damping>
+inline void ExplicitIntegrator::pairOpened(const World& world, Pair& p, const LawPass& k,
+                                           LawSums& s) const
+{
+    s.friction += 0.5*k.kt*p.gT*p.gT;
+    // the damping force's work over the step in which the contact opened, as for a contact
+    // (f_D,n+1 = 0 since open): -(f_D,n + 0)/2 (g_N,n+1 - g_N,n), with the gap it has at
+    // x_{n+1} (> 0). Leaving it out made the damping budget first order in dt (a part-step
+    // at every opening); rare, so not in 6a.
+    if constexpr (damping) s.damping -= 0.5*p.fD*(gapAtEnd(world, p.i, p.other(), p.wall()) - p.gN);
+    p.gT = p.gN = p.fD = 0.0;
+}
+
+// The law of a touching pair p whose geometry 6a wrote into its slot c: the forces F_{n+1}
+// on both discs, the budget terms, the history in place and the rest of the contact.
+template<bool damping, bool friction>
+inline void ExplicitIntegrator::contactLaw(const World& world, Pair& p, Contact& c,
+                                           const LawPass& k, LawSums& s) const
+{
+    const Body* b = k.b;
+    const int i = p.i, o = p.other();
+    const bool wall = p.wall();
+    const double gN = c.gN, nx = c.nx, ny = c.ny, li = c.li, lk = c.lk;
+    const double gTold = p.gT, fDold = p.fD;
+    // a contact that closed in this step: its damping work from the gap at x_n (> 0) on, as
+    // for one that opens (F_n = 0 then): -(0 + f_D,n+1)/2 (g_N,n+1 - g_N,n) with the real
+    // g_N,n, not 0 (world.discs still holds x_n). Rare, hence the branch.
+    const double gNold = damping && p.gN == 0.0 ? gapAtStart(world, i, o, wall) : p.gN;
+
+    // relative velocity of the contact points at v_{n+1/2} (fixed discs: 0)
+    const double tx = -ny, ty = nx;
+    double dvx, dvy, spin;
+    if (wall) { dvx = -b[i].vx; dvy = -b[i].vy; spin = li*b[i].w; }
+    else { dvx = b[o].vx - b[i].vx; dvy = b[o].vy - b[i].vy; spin = li*b[i].w + lk*b[o].w; }
+    const double vn = dvx*nx + dvy*ny;
+    const double vt = dvx*tx + dvy*ty - spin;
+
+    // the law (PenaltyCoulombContact.hpp)
+    const ContactLawResult r = penaltyCoulomb(k.law, k.active, gN, gTold, vt*k.dt, vn, p.c);
+
+    // work-consistent budget terms, as in ContactPass.cpp
+    if constexpr (friction)
+        s.friction += 0.5*(k.kt*gTold + r.fT)*vt*k.dt - 0.5*k.kt*(r.gT*r.gT - gTold*gTold);
+    const double fD = r.fN + k.kn*gN;
+    if constexpr (damping) s.damping -= 0.5*(fDold + fD)*(gN - gNold);  // f_D,n = 0 if new
+
+    // F_{n+1}: on i -fN n + fT t, torque l_i fT; on k the opposite, torque l_k fT
+    const double fx = -r.fN*nx - r.fT*ny;
+    const double fy = -r.fN*ny + r.fT*nx;
+    Load& fi = k.fc[i];
+    fi.x += fx;
+    fi.y += fy;
+    fi.t += li*r.fT;
+    if (!wall)
+    {
+        Load& fk = k.fc[o];
+        fk.x -= fx;
+        fk.y -= fy;
+        fk.t += lk*r.fT;
+    }
+
+    // history in place, and the rest of the contact for world.contacts
+    p.gT = r.gT; p.gN = gN; p.fD = fD;
+    c.gT = r.gT; c.fN = r.fN; c.fT = r.fT; c.slipping = r.slipping;
+
+    s.elasticN += 0.5*k.kn*gN*gN;
+    s.elasticT += 0.5*k.kt*r.gT*r.gT;
+    // largest -g_N / min(d_i, d_k); divided only when it grows
+    const double dRef = 2.0*(wall ? b[i].r : std::min(b[i].r, b[o].r));
+    if (-gN > s.overlap*dRef) s.overlap = std::max(s.overlap, -gN/dRef);
+}
+
+// 7. second half kick, and the kinetic and gravitational energy as World::updateEnergy sums
+//    them (fixed discs add exactly 0: zero mass, inertia and weight in these arrays); false
+//    when the state is not finite
+bool ExplicitIntegrator::kickAndEnergy(double dt, StepSums& sums)
+{
+    const double h = 0.5*dt;
     bool finite = true;
     double kinetic = 0.0, gravitational = 0.0;
+    const Load* load = load_.data();
+    const Load* fc = contactForce_.data();
+    const DiscConstants* kd = constants_.data();
+    Body* b = bodies_.data();
+    const std::size_t n = bodies_.size();
+    // (fixed discs: invM = invI = 0 and zero loads, so their velocity stays 0; no branch)
+    for (std::size_t a = 0; a < n; ++a)
     {
-        const Load* load = load_.data();
-        const DiscConstants* kd = constants_.data();
-        Body* b = bodies_.data();
-        // (fixed discs: invM = invI = 0 and zero loads, so their velocity stays 0; no branch)
-        for (std::size_t a = 0; a < n; ++a)
-        {
-            const DiscConstants& k = kd[a];
-            Body& q = b[a];
-            q.vx += h*(load[a].x + fc[a].x)*k.invM;
-            q.vy += h*(load[a].y + fc[a].y)*k.invM;
-            q.w  += h*(load[a].t + fc[a].t)*k.invI;
-            finite &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w);
-            kinetic += 0.5*k.mass*(q.vx*q.vx + q.vy*q.vy) + 0.5*k.inertia*q.w*q.w;
-            gravitational -= k.weightX*q.x + k.weightY*q.y;
-        }
+        const DiscConstants& k = kd[a];
+        Body& q = b[a];
+        q.vx += h*(load[a].x + fc[a].x)*k.invM;
+        q.vy += h*(load[a].y + fc[a].y)*k.invM;
+        q.w  += h*(load[a].t + fc[a].t)*k.invI;
+        finite &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w);
+        kinetic += 0.5*k.mass*(q.vx*q.vx + q.vy*q.vy) + 0.5*k.inertia*q.w*q.w;
+        gravitational -= k.weightX*q.x + k.weightY*q.y;
     }
+    sums.kinetic = kinetic;
+    sums.gravitational = gravitational;
+    return finite;
+}
 
-    // 8. commit, or throw with the world untouched (the pairs' history is then rebuilt from
-    //    world.contacts at the next step)
+// 8. commit, or throw with the world untouched (the pairs' history is then rebuilt from
+//    world.contacts at the next step)
+void ExplicitIntegrator::commit(World& world, double dt, bool finite, const StepSums& sums)
+{
     if (!finite)
     {
         continuing_ = false;
@@ -546,6 +604,7 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
            << "); the state before the step is kept";
         throw Error(os.str());
     }
+    const std::size_t n = world.discs.size();
     for (std::size_t a = 0; a < n; ++a)
     {
         if (fixed_[a]) continue;
@@ -554,16 +613,16 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
         d.x = q.x; d.y = q.y; d.theta = q.theta;
         d.vx = q.vx; d.vy = q.vy; d.omega = q.w;
     }
-    world.contacts.contacts.swap(next);
+    world.contacts.contacts.swap(next_.contacts);
     world.time += dt;
-    world.energy.kinetic = kinetic;
-    world.energy.gravitational = gravitational;
-    world.energy.elasticNormal = elasticN;
-    world.energy.elasticTangential = elasticT;
-    world.energy.dissipatedFriction += frictionDissipation;
-    world.energy.dissipatedDamping += dampingDissipation;
-    world.energy.externalWork += externalWork;
-    world.diagnostics.largestOverlapRatio = overlap;
+    world.energy.kinetic = sums.kinetic;
+    world.energy.gravitational = sums.gravitational;
+    world.energy.elasticNormal = sums.elasticN;
+    world.energy.elasticTangential = sums.elasticT;
+    world.energy.dissipatedFriction += sums.frictionDissipation;
+    world.energy.dissipatedDamping += sums.dampingDissipation;
+    world.energy.externalWork += sums.externalWork;
+    world.diagnostics.largestOverlapRatio = sums.overlap;
     ++world.diagnostics.steps;
     // discs that crossed an end of the period re-enter at the other (their pairs are then
     // rebuilt at the next step: they moved by a period since the list was built)
@@ -575,7 +634,6 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
     lastTime_ = world.time;
     lastContacts_ = world.contacts.contacts.data();
     lastContactCount_ = world.contacts.size();
-    return StepReport{};
 }
 
 } // namespace dda

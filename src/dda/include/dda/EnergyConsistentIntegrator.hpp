@@ -85,6 +85,9 @@ private:
     //! it back every step, which cost more than the factorisation itself on small scenes).
     struct Workspace;
 
+    //! One attempt's unknowns, pairs and Newton iterate, with the stages as its functions.
+    struct Step;
+
     ImplicitSettings           settings_;
     int                        maxStepCuts_ = 6;
     std::unique_ptr<Workspace> ws_;

@@ -122,6 +122,46 @@ private:
     double buildPairList(const World& world);
     bool continuing(const World& world) const;
 
+    //! What a step sums, committed at stage 8 [J]
+    struct StepSums
+    {
+        double externalWork = 0.0, frictionDissipation = 0.0, dampingDissipation = 0.0;
+        double elasticN = 0.0, elasticT = 0.0, kinetic = 0.0, gravitational = 0.0;
+        double overlap = 0.0;   //!< largest -g_N/min(d_i, d_k) [-]
+    };
+    struct Body;
+    // the stages of a step, in the order above (ExplicitIntegrator.cpp)
+    void checkStep(const World& world, double dt);
+    bool startForces(World& world);
+    double kickDrift(const World& world, double dt, StepSums& sums);
+    template<bool periodic> void gapPass(const World& world);
+    std::size_t gapTwo(std::size_t q, const Body* b, Contact* slot, std::size_t m,
+                       char* touching) const;
+    void lawPass(const World& world, double dt, StepSums& sums);
+    template<bool damping, bool friction>
+    std::size_t lawPairs(const World& world, double dt, StepSums& sums);
+    struct Load;
+    //! What the law pass reads: copies of the settings, the step, the arrays
+    struct LawPass
+    {
+        ContactSettings law;
+        ActiveModels active;
+        double kn, kt, dt;   //!< [N/m], [N/m], [s]
+        const Body* b;
+        Load* fc;
+    };
+    //! What it sums [J], and the largest overlap ratio [-]
+    struct LawSums { double friction, damping, elasticN, elasticT, overlap; };
+    template<bool damping>
+    void pairOpened(const World& world, Pair& p, const LawPass& k, LawSums& s) const;
+    template<bool damping, bool friction>
+    void contactLaw(const World& world, Pair& p, Contact& c, const LawPass& k,
+                    LawSums& s) const;
+    double gapAtEnd(const World& world, int i, int k, bool wall) const;
+    double gapAtStart(const World& world, int i, int k, bool wall) const;
+    bool kickAndEnergy(double dt, StepSums& sums);
+    void commit(World& world, double dt, bool finite, const StepSums& sums);
+
     ExplicitSettings settings_;
 
     // scene (stage 1)

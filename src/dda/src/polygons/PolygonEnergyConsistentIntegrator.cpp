@@ -5,6 +5,7 @@
 #include "dda/DiscreteGradient.hpp"
 #include "dda/Error.hpp"
 #include "dda/PenaltyCoulombContact.hpp"
+#include "../StepHalving.hpp"
 
 #include <Eigen/Dense>
 
@@ -268,15 +269,51 @@ PolygonEnergyConsistentIntegrator::PolygonEnergyConsistentIntegrator(ImplicitSet
                     "maxIterations >= 1 and maxStepCuts >= 0");
 }
 
-bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, StepReport& report)
+// One Newton solve over dt: the unknowns, the contact evaluations and the iterate of the
+// attempt, with its stages as member functions.
+struct PolygonEnergyConsistentIntegrator::Step
 {
-    const ContactSettings& law = scene.world.settings.contact;
-    const bool friction = scene.world.models.friction;
-    const bool damping = scene.world.models.damping;
-    const std::vector<Dof> dofs = freeBodies(scene);
-    const std::size_t n = 3*dofs.size();
-    Eigen::VectorXd q0(n), v0(n), M(n), Fw(n);
+    PolygonEnergyConsistentIntegrator& self;
+    PolygonScene& scene;
+    const double dt;
+    const ContactSettings& law;
+    const bool friction, damping;
+    const std::vector<Dof> dofs;
+    const std::size_t n;
+    Eigen::VectorXd q0, v0, M, Fw, Facc;
     double sizeRef = 0.0;
+    KeyedList<double> history;   // tangential history at n, by contact point
+    ContactEnergy energy;
+    std::vector<PairRecord> pairs0, pairs1, pairsM;
+    std::vector<PointRecord> pointsM;
+    std::vector<PointStep> steps;
+    std::map<PointKey, dg::TangentialBranch> branches;   // once frozen (see newton)
+    bool frozen = false;
+    Eigen::VectorXd Falg, u, R;
+    double scale = 0.0, rel = 0.0;
+    int it = 0;
+
+    Step(PolygonEnergyConsistentIntegrator& integrator, PolygonScene& s, double h);
+    Eigen::VectorXd residual(const Eigen::VectorXd& u, double& scale);
+    void mismatchForces(const Eigen::VectorXd& u);
+    void pointForces(const Eigen::VectorXd& u);
+    bool newton();
+    void newtonStep();
+    void restore();
+    void commitBodies();
+    void commitContacts();
+};
+
+// The unknowns (x, y, theta of every free body), the loads, the tangential history at n, the
+// predictor's forces and the contacts at q_n
+PolygonEnergyConsistentIntegrator::Step::Step(PolygonEnergyConsistentIntegrator& integrator,
+                                              PolygonScene& s, double h)
+:
+    self(integrator), scene(s), dt(h), law(s.world.settings.contact),
+    friction(s.world.models.friction), damping(s.world.models.damping), dofs(freeBodies(s)),
+    n(3*dofs.size()), q0(n), v0(n), M(n), Fw(n), Facc(n),
+    energy(s, dofs, integrator.broadPhase_, integrator.pairs_), Falg(n)
+{
     for (std::size_t b = 0; b < dofs.size(); ++b)
     {
         const Dof& d = dofs[b];
@@ -300,8 +337,6 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
         }
     }
 
-    // tangential history at n, by contact point
-    KeyedList<double> history;
     for (const Contact& c : scene.world.contacts.contacts)
         history.items.push_back({PointKey{0, c.i, c.wall ? 1 : 0, c.k, 0}, c.gT});
     for (const PolygonContact& c : scene.contacts.contacts)
@@ -312,192 +347,193 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
     // that a body resting on friction starts near its resting solution
     DiscForces discF, polyF;
     accumulateForces(scene, discF, polyF);
-    Eigen::VectorXd Facc(n);
     for (std::size_t b = 0; b < dofs.size(); ++b)
     {
         const DiscForces& f = dofs[b].polygon ? polyF : discF;
         const int a = dofs[b].index;
         Facc.segment<3>(3*b) << f.fx[a], f.fy[a], f.torque[a];
     }
-
-    ContactEnergy energy(scene, dofs, broadPhase_, pairs_);
-    std::vector<PairRecord> pairs0, pairs1, pairsM;
-    std::vector<PointRecord> pointsM;
-    std::vector<PointStep> steps;
     energy.evaluate(q0, pairs0);
+}
 
-    // stick/slip branches once frozen (see the Newton loop)
-    std::map<PointKey, dg::TangentialBranch> branches;
-    bool frozen = false;
+// The residual of the increments u = q1 - q0 (and its scale): the discrete-gradient normal
+// forces (mismatchForces), friction and damping at the mid-step points (pointForces)
+Eigen::VectorXd PolygonEnergyConsistentIntegrator::Step::residual(const Eigen::VectorXd& u,
+                                                                  double& scale)
+{
+    energy.evaluate(q0 + u, pairs1);
+    energy.evaluate(q0 + 0.5*u, pairsM, (friction || damping) ? &pointsM : nullptr);
+    totalForce(pairsM, Falg);
+    mismatchForces(u);
+    pointForces(u);
+    const Eigen::VectorXd inertia = M.cwiseProduct(u - dt*v0);
+    scale = inertia.norm() + 0.5*dt*dt*(Falg.norm() + Fw.norm()) + M.cwiseProduct(dt*v0).norm()
+          + 1e-300;
+    return Eigen::VectorXd(inertia - 0.5*dt*dt*(Falg + Fw));
+}
 
-    // residual of the increments u = q1 - q0. The discrete gradient is corrected pair by pair:
-    // e = V_p(q1) - V_p(q0) + F_p(q_mid) . u is the mismatch of the mid-point force; for two
-    // moving bodies it is removed by a central force pair s d (d the mid-step line of centres,
-    // s = -e/(d . (dx_k - dx_i))), which keeps linear and angular momentum; against a fixed
-    // body or wall (or when the centres do not approach: |d . du| < 0.1 |du|), along the
-    // mass-weighted increment of the moving bodies (Gonzalez 1996).
-    // Friction and damping act at the mid-step contact points (header comment).
-    Eigen::VectorXd Falg(n);
-    auto residual = [&](const Eigen::VectorXd& u, double& scale) {
-        energy.evaluate(q0 + u, pairs1);
-        energy.evaluate(q0 + 0.5*u, pairsM, (friction || damping) ? &pointsM : nullptr);
-        totalForce(pairsM, Falg);
-        std::size_t a = 0, b = 0, m = 0;
-        auto gen = [&](const double* f, int body) {
-            return body < 0 ? 0.0 : f[0]*u[3*body] + f[1]*u[3*body + 1] + f[2]*u[3*body + 2];
-        };
-        // walk the union of the three sorted lists
-        for (;;)
-        {
-            const PairRecord* next = nullptr;
-            for (const PairRecord* c : {a < pairs0.size() ? &pairs0[a] : nullptr,
-                                        b < pairs1.size() ? &pairs1[b] : nullptr,
-                                        m < pairsM.size() ? &pairsM[m] : nullptr})
-                if (c && (!next || *c < *next)) next = c;
-            if (!next) break;
-            const PairRecord key = *next;
-            double e = 0.0, noise = 0.0;
-            if (a < pairs0.size() && pairs0[a].sameKey(key)) { e -= pairs0[a].V; noise += pairs0[a++].noise; }
-            if (b < pairs1.size() && pairs1[b].sameKey(key)) { e += pairs1[b].V; noise += pairs1[b++].noise; }
-            if (m < pairsM.size() && pairsM[m].sameKey(key))
-            {
-                const PairRecord& p = pairsM[m++];
-                const double w = gen(p.fi, p.bi) + gen(p.fk, p.bk);
-                e += w;
-                noise += 4.0*std::numeric_limits<double>::epsilon()*std::abs(w) + 2.0*p.noise;
-            }
-            // A mismatch within the round-off of its terms is no mismatch: removing it would add
-            // a force ~ noise/|u|, which grows without bound as a body comes to rest (a block
-            // resting on friction, |u| ~ 1e-14 m: force noise 1e-7 of its weight, and Newton
-            // stalled on it). The gaps are differences of coordinates: their round-off is
-            // eps (|p| + size), far above eps |g| (PairRecord::noise). Gonzalez's discrete
-            // gradient of the disc scheme has the same cut (DiscreteGradient.cpp,
-            // gonzalezDirection). What is left, <= 4 noise per pair and step, is round-off of the
-            // budget's elastic energy itself.
-            if (!(std::abs(e) > 4.0*noise)) continue;
-            const int bi = key.bi, bk = key.bk;
-            if (bi >= 0 && bk >= 0)
-            {
-                const double dx = q0[3*bk] + 0.5*u[3*bk] - q0[3*bi] - 0.5*u[3*bi];
-                const double dy = q0[3*bk + 1] + 0.5*u[3*bk + 1] - q0[3*bi + 1] - 0.5*u[3*bi + 1];
-                const double len = std::hypot(dx, dy);
-                const double rx = u[3*bk] - u[3*bi], ry = u[3*bk + 1] - u[3*bi + 1];
-                const double D = len > 0.0 ? (dx*rx + dy*ry)/len : 0.0;
-                if (std::abs(D) > 0.1*std::hypot(rx, ry) && D != 0.0)
-                {
-                    const double sc = -e/D;
-                    Falg[3*bk] += sc*dx/len;  Falg[3*bk + 1] += sc*dy/len;
-                    Falg[3*bi] -= sc*dx/len;  Falg[3*bi + 1] -= sc*dy/len;
-                    continue;
-                }
-            }
-            double uMu = 0.0;
-            for (int body : {bi, bk})
-                if (body >= 0)
-                    for (int c = 0; c < 3; ++c) uMu += M[3*body + c]*u[3*body + c]*u[3*body + c];
-            if (!(uMu > 0.0)) continue;
-            for (int body : {bi, bk})
-                if (body >= 0)
-                    for (int c = 0; c < 3; ++c) Falg[3*body + c] -= e/uMu*M[3*body + c]*u[3*body + c];
-        }
-
-        // Friction and damping at the mid-step contact points. With r = p - (centre at mid-step)
-        // the lever arm of a body, the material points at p move over the step by
-        // dx + dtheta (-r_y, r_x); d = that of k minus that of i. The tangential spring takes
-        // dgT = t . d (as DiscreteGradient.hpp's tangentialIncrement for discs), the damping
-        // dgN = n . d. A force F_i at p on i (and -F_i on k) has the generalised forces
-        // (F_i, r_i x F_i) and (-F_i, -(r_k x F_i)), so its work over the step is exactly
-        // -F_i . d: -fT dgT for the spring, -fD dgN for the damping.
-        steps.resize(pointsM.size());
-        for (std::size_t c = 0; c < pointsM.size(); ++c)
-        {
-            const PointRecord& p = pointsM[c];
-            PointStep& s = steps[c];
-            s.key = p.key;
-            const double rix = p.px - p.xi, riy = p.py - p.yi;
-            const double rkx = p.px - p.xk, rky = p.py - p.yk;
-            double ddx = 0.0, ddy = 0.0;
-            if (p.bi >= 0)
-            {
-                const double ux = u[3*p.bi], uy = u[3*p.bi + 1], th = u[3*p.bi + 2];
-                ddx -= ux - th*riy; ddy -= uy + th*rix;
-            }
-            if (p.bk >= 0)
-            {
-                const double ux = u[3*p.bk], uy = u[3*p.bk + 1], th = u[3*p.bk + 2];
-                ddx += ux - th*rky; ddy += uy + th*rkx;
-            }
-            const double tx = -p.ny, ty = p.nx;
-            s.dgN = p.nx*ddx + p.ny*ddy;
-            const double dgT = tx*ddx + ty*ddy;
-            s.fElastic = -law.kn*p.gN;
-            // Damping c dgN/dt (the mid-step normal relative velocity), limited to the elastic
-            // force kn <-g_mid>: a point exists only while it overlaps at mid-step, and the limit
-            // makes its force go to 0 with its overlap (continuous for Newton when a point
-            // appears or leaves: the disc scheme's o = min(g, 0) does that for discs), and no
-            // tension when the bodies separate. Its work -fD dgN is <= 0 whatever the limit:
-            // fD has the sign of dgN.
-            s.fD = damping ? std::clamp(p.c*s.dgN/dt, -s.fElastic, s.fElastic) : 0.0;
-            if (friction)
-            {
-                const double* g0 = history.find(p.key);
-                const double gT0 = g0 ? *g0 : 0.0;
-                // Coulomb cap with the step's compressive normal force incl. damping (as discs)
-                const double fNcap = std::max(0.0, s.fElastic - s.fD);
-                auto br = frozen ? branches.find(p.key) : branches.end();
-                s.tangential = br != branches.end()
-                    ? dg::tangentialStep(law.kt, law.mu, fNcap, gT0, dgT, br->second)
-                    : dg::tangentialStep(law.kt, law.mu, fNcap, gT0, dgT);
-            }
-            else s.tangential = dg::TangentialStep{};
-            const double fT = s.tangential.fT;
-            const double Fx = s.fD*p.nx + fT*tx, Fy = s.fD*p.ny + fT*ty;   // on i
-            if (p.bi >= 0)
-            {
-                Falg[3*p.bi] += Fx; Falg[3*p.bi + 1] += Fy;
-                Falg[3*p.bi + 2] += rix*Fy - riy*Fx;
-            }
-            if (p.bk >= 0)
-            {
-                Falg[3*p.bk] -= Fx; Falg[3*p.bk + 1] -= Fy;
-                Falg[3*p.bk + 2] -= rkx*Fy - rky*Fx;
-            }
-        }
-        const Eigen::VectorXd inertia = M.cwiseProduct(u - dt*v0);
-        scale = inertia.norm() + 0.5*dt*dt*(Falg.norm() + Fw.norm()) + M.cwiseProduct(dt*v0).norm()
-              + 1e-300;
-        return Eigen::VectorXd(inertia - 0.5*dt*dt*(Falg + Fw));
+// The discrete gradient corrected pair by pair: e = V_p(q1) - V_p(q0) + F_p(q_mid) . u is the
+// mismatch of the mid-point force; for two moving bodies it is removed by a central force pair
+// s d (d the mid-step line of centres, s = -e/(d . (dx_k - dx_i))), which keeps linear and
+// angular momentum; against a fixed body or wall (or when the centres do not approach:
+// |d . du| < 0.1 |du|), along the mass-weighted increment of the moving bodies (Gonzalez 1996).
+void PolygonEnergyConsistentIntegrator::Step::mismatchForces(const Eigen::VectorXd& u)
+{
+    std::size_t a = 0, b = 0, m = 0;
+    auto gen = [&](const double* f, int body) {
+        return body < 0 ? 0.0 : f[0]*u[3*body] + f[1]*u[3*body + 1] + f[2]*u[3*body + 2];
     };
-
-    Eigen::VectorXd u = dt*v0 + 0.5*dt*dt*Facc.cwiseQuotient(M);
-    double scale = 0.0;
-    Eigen::VectorXd R = residual(u, scale);
-    double rel = R.norm()/scale;
-    Eigen::MatrixXd J(n, n);
-    // Newton. The tangential law is piecewise smooth (stick/slip, and the clamp of an old
-    // spring to a smaller cap); iterates that straddle its kinks can cycle. As the disc
-    // integrator (EnergyConsistentIntegrator.cpp, DDA's open-close iteration): the first
-    // freeIterations iterations pick each point's branch afresh; then the branches are
-    // frozen, Newton converges on the smooth piece, the branches are checked, inconsistent
-    // ones switched (dg::nextBranch) and Newton continues.
-    const int freeIterations = 4;
-    int it = 0, quietSwitches = 0;
-    bool done = false;
+    // walk the union of the three sorted lists
     for (;;)
     {
-        if (rel <= settings_.tolerance)
+        const PairRecord* next = nullptr;
+        for (const PairRecord* c : {a < pairs0.size() ? &pairs0[a] : nullptr,
+                                    b < pairs1.size() ? &pairs1[b] : nullptr,
+                                    m < pairsM.size() ? &pairsM[m] : nullptr})
+            if (c && (!next || *c < *next)) next = c;
+        if (!next) break;
+        const PairRecord key = *next;
+        double e = 0.0, noise = 0.0;
+        if (a < pairs0.size() && pairs0[a].sameKey(key)) { e -= pairs0[a].V; noise += pairs0[a++].noise; }
+        if (b < pairs1.size() && pairs1[b].sameKey(key)) { e += pairs1[b].V; noise += pairs1[b++].noise; }
+        if (m < pairsM.size() && pairsM[m].sameKey(key))
+        {
+            const PairRecord& p = pairsM[m++];
+            const double w = gen(p.fi, p.bi) + gen(p.fk, p.bk);
+            e += w;
+            noise += 4.0*std::numeric_limits<double>::epsilon()*std::abs(w) + 2.0*p.noise;
+        }
+        // A mismatch within the round-off of its terms is no mismatch: removing it would add
+        // a force ~ noise/|u|, which grows without bound as a body comes to rest (a block
+        // resting on friction, |u| ~ 1e-14 m: force noise 1e-7 of its weight, and Newton
+        // stalled on it). The gaps are differences of coordinates: their round-off is
+        // eps (|p| + size), far above eps |g| (PairRecord::noise). Gonzalez's discrete
+        // gradient of the disc scheme has the same cut (DiscreteGradient.cpp,
+        // gonzalezDirection). What is left, <= 4 noise per pair and step, is round-off of the
+        // budget's elastic energy itself.
+        if (!(std::abs(e) > 4.0*noise)) continue;
+        const int bi = key.bi, bk = key.bk;
+        if (bi >= 0 && bk >= 0)
+        {
+            const double dx = q0[3*bk] + 0.5*u[3*bk] - q0[3*bi] - 0.5*u[3*bi];
+            const double dy = q0[3*bk + 1] + 0.5*u[3*bk + 1] - q0[3*bi + 1] - 0.5*u[3*bi + 1];
+            const double len = std::hypot(dx, dy);
+            const double rx = u[3*bk] - u[3*bi], ry = u[3*bk + 1] - u[3*bi + 1];
+            const double D = len > 0.0 ? (dx*rx + dy*ry)/len : 0.0;
+            if (std::abs(D) > 0.1*std::hypot(rx, ry) && D != 0.0)
+            {
+                const double sc = -e/D;
+                Falg[3*bk] += sc*dx/len;  Falg[3*bk + 1] += sc*dy/len;
+                Falg[3*bi] -= sc*dx/len;  Falg[3*bi + 1] -= sc*dy/len;
+                continue;
+            }
+        }
+        double uMu = 0.0;
+        for (int body : {bi, bk})
+            if (body >= 0)
+                for (int c = 0; c < 3; ++c) uMu += M[3*body + c]*u[3*body + c]*u[3*body + c];
+        if (!(uMu > 0.0)) continue;
+        for (int body : {bi, bk})
+            if (body >= 0)
+                for (int c = 0; c < 3; ++c) Falg[3*body + c] -= e/uMu*M[3*body + c]*u[3*body + c];
+    }
+}
+
+// Friction and damping at the mid-step contact points. With r = p - (centre at mid-step) the
+// lever arm of a body, the material points at p move over the step by dx + dtheta (-r_y, r_x);
+// d = that of k minus that of i. The tangential spring takes dgT = t . d (as
+// DiscreteGradient.hpp's tangentialIncrement for discs), the damping dgN = n . d. A force F_i
+// at p on i (and -F_i on k) has the generalised forces (F_i, r_i x F_i) and
+// (-F_i, -(r_k x F_i)), so its work over the step is exactly -F_i . d: -fT dgT for the spring,
+// -fD dgN for the damping.
+void PolygonEnergyConsistentIntegrator::Step::pointForces(const Eigen::VectorXd& u)
+{
+    steps.resize(pointsM.size());
+    for (std::size_t c = 0; c < pointsM.size(); ++c)
+    {
+        const PointRecord& p = pointsM[c];
+        PointStep& s = steps[c];
+        s.key = p.key;
+        const double rix = p.px - p.xi, riy = p.py - p.yi;
+        const double rkx = p.px - p.xk, rky = p.py - p.yk;
+        double ddx = 0.0, ddy = 0.0;
+        if (p.bi >= 0)
+        {
+            const double ux = u[3*p.bi], uy = u[3*p.bi + 1], th = u[3*p.bi + 2];
+            ddx -= ux - th*riy; ddy -= uy + th*rix;
+        }
+        if (p.bk >= 0)
+        {
+            const double ux = u[3*p.bk], uy = u[3*p.bk + 1], th = u[3*p.bk + 2];
+            ddx += ux - th*rky; ddy += uy + th*rkx;
+        }
+        const double tx = -p.ny, ty = p.nx;
+        s.dgN = p.nx*ddx + p.ny*ddy;
+        const double dgT = tx*ddx + ty*ddy;
+        s.fElastic = -law.kn*p.gN;
+        // Damping c dgN/dt (the mid-step normal relative velocity), limited to the elastic
+        // force kn <-g_mid>: a point exists only while it overlaps at mid-step, and the limit
+        // makes its force go to 0 with its overlap (continuous for Newton when a point
+        // appears or leaves: the disc scheme's o = min(g, 0) does that for discs), and no
+        // tension when the bodies separate. Its work -fD dgN is <= 0 whatever the limit:
+        // fD has the sign of dgN.
+        s.fD = damping ? std::clamp(p.c*s.dgN/dt, -s.fElastic, s.fElastic) : 0.0;
+        if (friction)
+        {
+            const double* g0 = history.find(p.key);
+            const double gT0 = g0 ? *g0 : 0.0;
+            // Coulomb cap with the step's compressive normal force incl. damping (as discs)
+            const double fNcap = std::max(0.0, s.fElastic - s.fD);
+            auto br = frozen ? branches.find(p.key) : branches.end();
+            s.tangential = br != branches.end()
+                ? dg::tangentialStep(law.kt, law.mu, fNcap, gT0, dgT, br->second)
+                : dg::tangentialStep(law.kt, law.mu, fNcap, gT0, dgT);
+        }
+        else s.tangential = dg::TangentialStep{};
+        const double fT = s.tangential.fT;
+        const double Fx = s.fD*p.nx + fT*tx, Fy = s.fD*p.ny + fT*ty;   // on i
+        if (p.bi >= 0)
+        {
+            Falg[3*p.bi] += Fx; Falg[3*p.bi + 1] += Fy;
+            Falg[3*p.bi + 2] += rix*Fy - riy*Fx;
+        }
+        if (p.bk >= 0)
+        {
+            Falg[3*p.bk] -= Fx; Falg[3*p.bk + 1] -= Fy;
+            Falg[3*p.bk + 2] -= rkx*Fy - rky*Fx;
+        }
+    }
+}
+
+// Newton from the predictor. The tangential law is piecewise smooth (stick/slip, and the
+// clamp of an old spring to a smaller cap); iterates that straddle its kinks can cycle. As
+// the disc integrator (EnergyConsistentIntegrator.cpp, DDA's open-close iteration): the first
+// freeIterations iterations pick each point's branch afresh; then the branches are frozen,
+// Newton converges on the smooth piece, the branches are checked, inconsistent ones switched
+// (dg::nextBranch) and Newton continues. True when converged on consistent branches.
+bool PolygonEnergyConsistentIntegrator::Step::newton()
+{
+    const ImplicitSettings& settings = self.settings_;
+    u = dt*v0 + 0.5*dt*dt*Facc.cwiseQuotient(M);
+    R = residual(u, scale);
+    rel = R.norm()/scale;
+    const int freeIterations = 4;
+    int quietSwitches = 0;
+    for (;;)
+    {
+        if (rel <= settings.tolerance)
         {
             bool consistent = true;
             if (frozen) for (const PointStep& s : steps) consistent = consistent && s.tangential.consistent;
-            if (consistent && u.allFinite()) { done = true; break; }
+            if (consistent && u.allFinite()) return true;
             for (const PointStep& s : steps)
                 if (!s.tangential.consistent) branches[s.key] = dg::nextBranch(s.tangential);
             R = residual(u, scale);
             rel = R.norm()/scale;
             // a switch that changed nothing measurable: check the new branches at once
-            if (rel <= settings_.tolerance && ++quietSwitches < 4) continue;
+            if (rel <= settings.tolerance && ++quietSwitches < 4) continue;
         }
-        if (it >= settings_.maxIterations) break;
+        if (it >= settings.maxIterations) return false;
         if (friction && !frozen && it >= freeIterations)
         {
             for (const PointStep& s : steps) branches[s.key] = s.tangential.branch;
@@ -507,44 +543,50 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
         }
         ++it;
         quietSwitches = 0;
-        // finite-difference Jacobian (central)
-        for (std::size_t j = 0; j < n; ++j)
-        {
-            const double h = (j % 3 == 2 ? 1e-7 : 1e-7*sizeRef) + 1e-7*std::abs(u[j]);
-            Eigen::VectorXd up = u, um = u;
-            up[j] += h; um[j] -= h;
-            double s1, s2;
-            J.col(j) = (residual(up, s1) - residual(um, s2))/(2.0*h);
-        }
-        const Eigen::VectorXd du = J.partialPivLu().solve(-R);
-        // backtracking on |R|
-        double lambda = 1.0;
-        Eigen::VectorXd uNew, RNew;
-        double sNew = 0.0;
-        for (int bt = 0; bt < 8; ++bt, lambda *= 0.5)
-        {
-            uNew = u + lambda*du;
-            RNew = residual(uNew, sNew);
-            if (RNew.norm() < R.norm()) break;
-        }
-        u = uNew; R = RNew; scale = sNew;
-        rel = R.norm()/scale;
+        newtonStep();
     }
-    report.newtonIterations += it;
-    report.residual = rel;
-    if (!done)
-    {
-        // restore positions
-        for (std::size_t b = 0; b < dofs.size(); ++b)
-            forBody(scene, dofs[b], [&](auto& body) {
-                body.x = q0[3*b]; body.y = q0[3*b + 1]; body.theta = q0[3*b + 2];
-            });
-        return false;
-    }
-    // the evaluations of u itself (the last call may have been another iterate's)
-    R = residual(u, scale);
+}
 
-    // commit: positions and velocities
+// One iteration: the finite-difference Jacobian (central, dense: 3 unknowns per free body),
+// its solve, and backtracking on |R|
+void PolygonEnergyConsistentIntegrator::Step::newtonStep()
+{
+    Eigen::MatrixXd J(n, n);
+    for (std::size_t j = 0; j < n; ++j)
+    {
+        const double h = (j % 3 == 2 ? 1e-7 : 1e-7*sizeRef) + 1e-7*std::abs(u[j]);
+        Eigen::VectorXd up = u, um = u;
+        up[j] += h; um[j] -= h;
+        double s1, s2;
+        J.col(j) = (residual(up, s1) - residual(um, s2))/(2.0*h);
+    }
+    const Eigen::VectorXd du = J.partialPivLu().solve(-R);
+    double lambda = 1.0;
+    Eigen::VectorXd uNew, RNew;
+    double sNew = 0.0;
+    for (int bt = 0; bt < 8; ++bt, lambda *= 0.5)
+    {
+        uNew = u + lambda*du;
+        RNew = residual(uNew, sNew);
+        if (RNew.norm() < R.norm()) break;
+    }
+    u = uNew; R = RNew; scale = sNew;
+    rel = R.norm()/scale;
+}
+
+// the positions at n (the contact evaluations moved the bodies)
+void PolygonEnergyConsistentIntegrator::Step::restore()
+{
+    for (std::size_t b = 0; b < dofs.size(); ++b)
+        forBody(scene, dofs[b], [&](auto& body) {
+            body.x = q0[3*b]; body.y = q0[3*b + 1]; body.theta = q0[3*b + 2];
+        });
+}
+
+// positions, velocities and the external work of the loads (weights are in the
+// gravitational energy)
+void PolygonEnergyConsistentIntegrator::Step::commitBodies()
+{
     for (std::size_t b = 0; b < dofs.size(); ++b)
         forBody(scene, dofs[b], [&](auto& body) {
             body.x = q0[3*b] + u[3*b]; body.y = q0[3*b + 1] + u[3*b + 1];
@@ -553,7 +595,6 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
             body.vy = 2.0*u[3*b + 1]/dt - v0[3*b + 1];
             body.omega = 2.0*u[3*b + 2]/dt - v0[3*b + 2];
         });
-    // external work of the loads (weights are in the gravitational energy)
     double wDisc = 0.0, wPoly = 0.0;
     for (std::size_t b = 0; b < dofs.size(); ++b)
     {
@@ -563,14 +604,19 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
                                          + body.extTorque*u[3*b + 2];
         });
     }
+    scene.world.energy.externalWork += wDisc;
+    scene.polygonEnergy.externalWork += wPoly;
+}
 
-    // The contacts at n+1: the geometry of the end configuration; the forces and the new
-    // tangential elongation those of the step's mid-step point with the same key. Dissipation:
-    // the friction and damping of every mid-step point; a spring of n that no mid-step point
-    // carries on, and a mid-step spring that no contact at n+1 carries on, are released by slip
-    // (as the explicit pass does with a contact that ends). Then kinetic + gravitational +
-    // elastic (normal, tangential) + dissipated - external work is conserved to the Newton
-    // tolerance (header comment).
+// The contacts at n+1: the geometry of the end configuration; the forces and the new
+// tangential elongation those of the step's mid-step point with the same key. Dissipation:
+// the friction and damping of every mid-step point; a spring of n that no mid-step point
+// carries on, and a mid-step spring that no contact at n+1 carries on, are released by slip
+// (as the explicit pass does with a contact that ends). Then kinetic + gravitational +
+// elastic (normal, tangential) + dissipated - external work is conserved to the Newton
+// tolerance (header comment).
+void PolygonEnergyConsistentIntegrator::Step::commitContacts()
+{
     KeyedList<const PointStep*> mid;
     for (const PointStep& s : steps) mid.items.push_back({s.key, &s});
     mid.sort();
@@ -587,36 +633,23 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
 
     energy.evaluate(q0 + u, pairs1);
     KeyedList<bool> kept;   // mid-step points carried on at n+1
-    ContactList discNext = energy.discContacts();
-    for (Contact& c : discNext.contacts)
+    // a contact's forces and spring from the mid-step point of its key
+    auto carryOn = [&](const PointKey& key, auto& c)
     {
-        const PointKey key{0, c.i, c.wall ? 1 : 0, c.k, 0};
         const PointStep* const* s = mid.find(key);
         c.fN = -law.kn*c.gN; c.fT = 0.0; c.gT = 0.0; c.slipping = false;
-        if (s)
-        {
-            c.fN = (*s)->fElastic - (*s)->fD;
-            c.fT = (*s)->tangential.fT;
-            c.gT = friction ? (*s)->tangential.gT1 : 0.0;
-            c.slipping = (*s)->tangential.slipping;
-            kept.items.push_back({key, true});
-        }
-    }
+        if (!s) return;
+        c.fN = (*s)->fElastic - (*s)->fD;
+        c.fT = (*s)->tangential.fT;
+        c.gT = friction ? (*s)->tangential.gT1 : 0.0;
+        c.slipping = (*s)->tangential.slipping;
+        kept.items.push_back({key, true});
+    };
+    ContactList discNext = energy.discContacts();
+    for (Contact& c : discNext.contacts) carryOn(PointKey{0, c.i, c.wall ? 1 : 0, c.k, 0}, c);
     PolygonContactList polyNext = energy.polygonContacts();
     for (PolygonContact& c : polyNext.contacts)
-    {
-        const PointKey key{1, c.i, int(c.kind), c.k, c.feature};
-        const PointStep* const* s = mid.find(key);
-        c.fN = -law.kn*c.gN; c.fT = 0.0; c.gT = 0.0; c.slipping = false;
-        if (s)
-        {
-            c.fN = (*s)->fElastic - (*s)->fD;
-            c.fT = (*s)->tangential.fT;
-            c.gT = friction ? (*s)->tangential.gT1 : 0.0;
-            c.slipping = (*s)->tangential.slipping;
-            kept.items.push_back({key, true});
-        }
-    }
+        carryOn(PointKey{1, c.i, int(c.kind), c.k, c.feature}, c);
     kept.sort();
     for (const PointStep& s : steps)
         if (!kept.find(s.key))
@@ -625,15 +658,30 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
     scene.contacts = std::move(polyNext);
     scene.world.contactsCurrent = true;
     scene.contactsCurrent = true;
-    scene.world.energy.externalWork += wDisc;
-    scene.polygonEnergy.externalWork += wPoly;
     scene.world.energy.dissipatedFriction += fricDisc;
     scene.polygonEnergy.dissipatedFriction += fricPoly;
     scene.world.energy.dissipatedDamping += dampDisc;
     scene.polygonEnergy.dissipatedDamping += dampPoly;
-    scene.world.diagnostics.largestOverlapRatio = energy.largestDiscOverlapRatio();
-    scene.largestPolygonOverlapRatio = energy.largestPolygonOverlapRatio();
-    scene.ccdFallbacks += energy.ccdFallbacks();
+}
+
+bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, StepReport& report)
+{
+    Step step(*this, scene, dt);
+    const bool done = step.newton();
+    report.newtonIterations += step.it;
+    report.residual = step.rel;
+    if (!done)
+    {
+        step.restore();
+        return false;
+    }
+    // the evaluations of u itself (the last call may have been another iterate's)
+    step.R = step.residual(step.u, step.scale);
+    step.commitBodies();
+    step.commitContacts();
+    scene.world.diagnostics.largestOverlapRatio = step.energy.largestDiscOverlapRatio();
+    scene.largestPolygonOverlapRatio = step.energy.largestPolygonOverlapRatio();
+    scene.ccdFallbacks += step.energy.ccdFallbacks();
     scene.world.time += dt;
     ++scene.world.diagnostics.steps;
     scene.updateEnergy();
@@ -652,30 +700,25 @@ StepReport PolygonEnergyConsistentIntegrator::step(PolygonScene& scene, double d
     if (!scene.contactsCurrent || !scene.world.contactsCurrent) evaluateContacts(scene);
 
     StepReport report;
-    // recursive halving: a stack of (dt, depth) pieces
-    struct Piece { double dt; int depth; };
-    std::vector<Piece> todo = {{dt, 0}};
     const PolygonScene before = scene;
     const long steps0 = scene.world.diagnostics.steps;
-    while (!todo.empty())
+    auto piece = [&](double h, int)
     {
-        const Piece p = todo.back();
-        todo.pop_back();
-        if (attempt(scene, p.dt, report)) continue;
-        if (p.depth >= maxStepCuts_)
-        {
-            scene = before;
-            std::ostringstream os;
-            os << "dda::PolygonEnergyConsistentIntegrator: Newton did not converge in the step "
-               << "from time " << before.world.time << " s with deltaT = " << dt << " s (cut to "
-               << p.dt << " s; relative residual " << report.residual << ", tolerance "
-               << settings_.tolerance << "); the state before the step is kept";
-            throw Error(os.str());
-        }
-        todo.push_back({0.5*p.dt, p.depth + 1});
-        todo.push_back({0.5*p.dt, p.depth + 1});
+        if (attempt(scene, h, report)) return true;
         report.message = "step cut";
-    }
+        return false;
+    };
+    auto giveUp = [&](int depth)
+    {
+        scene = before;
+        std::ostringstream os;
+        os << "dda::PolygonEnergyConsistentIntegrator: Newton did not converge in the step "
+           << "from time " << before.world.time << " s with deltaT = " << dt << " s (cut to "
+           << std::ldexp(dt, -depth) << " s; relative residual " << report.residual
+           << ", tolerance " << settings_.tolerance << "); the state before the step is kept";
+        throw Error(os.str());
+    };
+    detail::halvingSteps(dt, maxStepCuts_, piece, giveUp);
     // a cut step counts as one step
     scene.world.diagnostics.steps = steps0 + 1;
     scene.world.time = before.world.time + dt;

@@ -73,6 +73,10 @@ public:
 private:
     bool attempt(PolygonScene& scene, double dt, StepReport& report);
 
+    //! One attempt's unknowns, contact evaluations and Newton iterate, with the stages as its
+    //! functions (PolygonEnergyConsistentIntegrator.cpp).
+    struct Step;
+
     ImplicitSettings settings_;
     int maxStepCuts_ = 6;
     BroadPhase broadPhase_;
