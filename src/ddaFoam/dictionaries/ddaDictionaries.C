@@ -8,6 +8,7 @@
 #include "StringStream.H"
 
 #include <cmath>
+#include <deque>
 #include <string>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -187,7 +188,18 @@ Foam::ddaFoam::entryList integratorSubDictEntries()
 
 const Foam::ddaFoam::validEntries& Foam::ddaFoam::ddaPropertiesEntries()
 {
-    static const validEntries list
+    // Made again when the integrator table has grown (a case's libs (...) are
+    // loaded after the applications first ask for the list, for -entries);
+    // the lists made before stay valid for whoever holds them.
+    static std::deque<validEntries> lists;
+    static wordList known;
+    const wordList types = integratorModel::types();
+    if (!lists.empty() && types == known)
+    {
+        return lists.back();
+    }
+    known = types;
+    lists.emplace_back
     (
         "constant/ddaProperties",
         entryList
@@ -223,7 +235,7 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::ddaPropertiesEntries()
                 "ddaPisoFoam's flow-grain coupling", &couplingEntries()},
         }
     );
-    return list;
+    return lists.back();
 }
 
 
