@@ -100,8 +100,13 @@ struct namedShape
 dda::PolygonGrainShape readShape(const dictionary& sd)
 {
     dda::PolygonGrainShape shape;
-    const word type = ddaFoam::getChoice(sd, "type", wordList{"polygon", "rectangle"});
-    if (type == "polygon")
+    enum class shapeType { polygon, rectangle };
+    static const Enum<shapeType> shapeTypes
+    ({
+        {shapeType::polygon, "polygon"},
+        {shapeType::rectangle, "rectangle"}
+    });
+    if (ddaFoam::getEnum(sd, "type", shapeTypes) == shapeType::polygon)
     {
         shape.kind = dda::PolygonGrainShape::Kind::regular;
         shape.sides = sd.get<label>("sides");

@@ -206,10 +206,17 @@ int main(int argc, char *argv[])
     }
 
     const scalarList sizes = ddaFoam::readGrainSizes(dict);
-    const word search = ddaFoam::getChoiceOrDefault
+    enum class searchKind { bisection, ramp };
+    static const Enum<searchKind> searchNames
+    ({
+        {searchKind::bisection, "bisection"},
+        {searchKind::ramp, "ramp"}
+    });
+    const searchKind searchChoice = ddaFoam::getEnumOrDefault
     (
-        dict, "search", "bisection", wordList({"bisection", "ramp"})
+        dict, "search", searchNames, searchKind::bisection
     );
+    const word& search = searchNames[searchChoice];
     const scalar relativeWidth = ddaFoam::getPositiveOrDefault
     (
         dict, "relativeWidth", 0.002,
@@ -305,7 +312,7 @@ int main(int argc, char *argv[])
         << ", mu " << settings.contact.mu << ", static overlap "
         << first.staticOverlap() << " d (first size)" << nl
         << "    search          " << search
-        << (search == "bisection"
+        << (searchChoice == searchKind::bisection
             ? " to relativeWidth " + format("%g", relativeWidth)
             : " in steps of " + format("%g", deltaUStar) + " u*_estimate").c_str()
         << nl
@@ -348,7 +355,7 @@ int main(int argc, char *argv[])
                 fluid, settings.forces
             );
             const std::clock_t c0 = std::clock();
-            r.search = search == "bisection"
+            r.search = searchChoice == searchKind::bisection
               ? setup.bisection(relativeWidth, r.rolling.uStar, maxRuns)
               : setup.ramp
                 (

@@ -4,6 +4,7 @@
 
 #include "ddaDictionaries.H"
 #include "integratorModel.H"
+#include "velocityModel.H"
 #include "scalarList.H"
 #include "StringStream.H"
 
@@ -131,25 +132,15 @@ Foam::word Foam::ddaFoam::getChoiceOrDefault
 }
 
 
-Foam::wordList Foam::ddaFoam::particleShapeNames()
+const Foam::Enum<dda::ParticleShape>& Foam::ddaFoam::particleShapeNames()
 {
     // Every value of dda::ParticleShape, in the library's spelling
-    return wordList
+    static const Enum<dda::ParticleShape> names
     ({
-        dda::toString(dda::ParticleShape::sphere),
-        dda::toString(dda::ParticleShape::cylinder)
+        {dda::ParticleShape::sphere, dda::toString(dda::ParticleShape::sphere)},
+        {dda::ParticleShape::cylinder, dda::toString(dda::ParticleShape::cylinder)}
     });
-}
-
-
-Foam::wordList Foam::ddaFoam::velocityModelNames()
-{
-    // Every value of dda::VelocityModel, in the library's spelling
-    return wordList
-    ({
-        dda::toString(dda::VelocityModel::lingSwitch),
-        dda::toString(dda::VelocityModel::spalding)
-    });
+    return names;
 }
 
 
@@ -277,7 +268,7 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::fluidForcesEntries()
             {"liftCoefficient", shown(d.liftCoefficient), "-",
                 "lift coefficient C_L, > 0"},
             {"velocityModel", dda::toString(d.velocityModel), "",
-                "ling | spalding: the velocity at the grain's top"},
+                velocityModel::choices() + ": the velocity at the grain's top"},
             {"newtonDragCd", shown(d.newtonDragCd), "-",
                 "drag coefficient above newtonReynolds, > 0"},
             {"newtonReynolds", shown(d.newtonReynolds), "-",
@@ -331,14 +322,7 @@ dda::FluidForceSettings Foam::ddaFoam::readFluidForces
         "grain Reynolds number where C_d becomes newtonDragCd [-]"
     );
 
-    const word model = getChoiceOrDefault
-    (
-        dict,
-        "velocityModel",
-        dda::toString(settings.velocityModel),
-        velocityModelNames()
-    );
-    dda::parseVelocityModel(model, settings.velocityModel);
+    velocityModel::New(dict)->apply(settings);
 
     return settings;
 }
@@ -350,17 +334,10 @@ dda::ParticleShape Foam::ddaFoam::readParticleShape
     const dda::ParticleShape deflt
 )
 {
-    const word name = getChoiceOrDefault
+    return getEnumOrDefault
     (
-        ddaProperties,
-        "particleShape",
-        dda::toString(deflt),
-        particleShapeNames()
+        ddaProperties, "particleShape", particleShapeNames(), deflt
     );
-
-    dda::ParticleShape shape = deflt;
-    dda::parseParticleShape(name, shape);
-    return shape;
 }
 
 

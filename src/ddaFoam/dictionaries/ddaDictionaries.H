@@ -40,6 +40,7 @@ SourceFiles
 #define ddaFoam_ddaDictionaries_H
 
 #include "dictionary.H"
+#include "Enum.H"
 #include "ITstream.H"
 #include "vector2D.H"
 #include "wordList.H"
@@ -89,6 +90,32 @@ word getChoiceOrDefault
     const word& deflt,
     const wordList& valid
 );
+
+//- The word entry key of dict as the value names (a closed list of words)
+//- gives it; an unknown word stops the run as getChoice does.
+template<class EnumType>
+EnumType getEnum
+(
+    const dictionary& dict,
+    const word& key,
+    const Enum<EnumType>& names
+)
+{
+    return names[getChoice(dict, key, names.names())];
+}
+
+//- As getEnum, deflt when the entry is absent.
+template<class EnumType>
+EnumType getEnumOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const Enum<EnumType>& names,
+    const EnumType deflt
+)
+{
+    return dict.found(key, keyType::LITERAL) ? getEnum(dict, key, names) : deflt;
+}
 
 
 // constant/ddaProperties
@@ -151,11 +178,8 @@ const validEntries& meshQualityEntries();
 
 // Names, for messages and for the lists of valid words
 
-//- The names of dda::ParticleShape: (sphere cylinder)
-wordList particleShapeNames();
-
-//- The names of dda::VelocityModel: (ling spalding)
-wordList velocityModelNames();
+//- The names of dda::ParticleShape, in the library's spelling
+const Enum<dda::ParticleShape>& particleShapeNames();
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

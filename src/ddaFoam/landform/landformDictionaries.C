@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "landformDictionaries.H"
+#include "shearProfileModel.H"
 #include "ddaDictionaries.H"
 #include "Switch.H"
 #include "Tuple2.H"
@@ -148,7 +149,7 @@ const Foam::ddaFoam::validEntries& shearEntries()
         "shear",
         {
             {"profile", dda::toString(d.profile), "",
-                "uniform | crestSpeedUp | wallShear"},
+                shearProfileModel::choices()},
             {"speedUp", shown(d.speedUp), "-",
                 "crestSpeedUp: k in u* = u*_0 (1 + k zeta), >= 0"},
             {"leeFactor", shown(d.leeFactor), "-",
@@ -275,12 +276,7 @@ void Foam::ddaFoam::readLandformThreshold
 
     if (const dictionary* sh = dict.findDict("shear", keyType::LITERAL))
     {
-        const word profile = getChoiceOrDefault
-        (
-            *sh, "profile", dda::toString(s.shear.profile),
-            wordList({"uniform", "crestSpeedUp", "wallShear"})
-        );
-        dda::parseShearProfile(profile, s.shear.profile);
+        shearProfileModel::New(*sh)->apply(s.shear);
         s.shear.speedUp = getNonNegativeOrDefault
         (
             *sh, "speedUp", s.shear.speedUp, "crest speed-up k [-]"
@@ -325,7 +321,7 @@ std::vector<dda::WallShearProfile> Foam::ddaFoam::readWallShearProfiles
 {
     std::vector<dda::WallShearProfile> profiles;
     const dictionary* sh = dict.findDict("shear", keyType::LITERAL);
-    if (!sh || sh->getOrDefault<word>("profile", "uniform") != "wallShear")
+    if (!sh || !shearProfileModel::New(*sh)->fromWallShear())
     {
         return profiles;
     }
