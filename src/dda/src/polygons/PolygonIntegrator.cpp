@@ -134,10 +134,10 @@ bool kick(Body& b, double fx, double fy, double tz, double h)
 
 } // namespace
 
-StepReport PolygonExplicitIntegrator::step(PolygonScene& scene, double dt)
+// 1. stable step: dt checked against it
+void PolygonExplicitIntegrator::checkStep(const PolygonScene& scene, double dt) const
 {
-    World& world = scene.world;
-    // 1. stable step
+    const World& world = scene.world;
     const double dtMax = stableStep(scene);
     if (!(dt > 0.0) || dt > dtMax)
     {
@@ -152,10 +152,13 @@ StepReport PolygonExplicitIntegrator::step(PolygonScene& scene, double dt)
                << settings_.safetyFactor << "); lower deltaT";
         throw Error(os.str());
     }
-    if (!scene.contactsCurrent || !world.contactsCurrent) evaluateContacts(scene);
+}
 
-    std::vector<Disc>& discs = world.discs;
-    std::vector<PolygonBody>& polys = scene.polygons;
+// the state at n of every body, for a step that goes wrong
+void PolygonExplicitIntegrator::backUp(const PolygonScene& scene)
+{
+    const std::vector<Disc>& discs = scene.world.discs;
+    const std::vector<PolygonBody>& polys = scene.polygons;
     discBackup_.resize(discs.size());
     polygonBackup_.resize(polys.size());
     for (std::size_t a = 0; a < discs.size(); ++a)
@@ -168,6 +171,41 @@ StepReport PolygonExplicitIntegrator::step(PolygonScene& scene, double dt)
         const PolygonBody& p = polys[a];
         polygonBackup_[a] = {p.x, p.y, p.theta, p.vx, p.vy, p.omega};
     }
+}
+
+// 7. non-finite state: the scene as it was (bodies and contact lists), and the reason
+void PolygonExplicitIntegrator::restoreAndThrow(PolygonScene& scene, double dt)
+{
+    World& world = scene.world;
+    world.contacts.contacts.swap(next_.contacts);
+    scene.contacts.contacts.swap(polygonNext_.contacts);
+    for (std::size_t a = 0; a < world.discs.size(); ++a)
+    {
+        Disc& d = world.discs[a];
+        const Kinematics& k = discBackup_[a];
+        d.x = k.x; d.y = k.y; d.theta = k.theta; d.vx = k.vx; d.vy = k.vy; d.omega = k.omega;
+    }
+    for (std::size_t a = 0; a < scene.polygons.size(); ++a)
+    {
+        PolygonBody& p = scene.polygons[a];
+        const Kinematics& k = polygonBackup_[a];
+        p.x = k.x; p.y = k.y; p.theta = k.theta; p.vx = k.vx; p.vy = k.vy; p.omega = k.omega;
+    }
+    std::ostringstream os;
+    os << "dda::PolygonExplicitIntegrator: non-finite state in the step from time "
+       << world.time << " s with deltaT = " << dt << " s (step "
+       << world.diagnostics.steps + 1 << "); the state before the step is kept";
+    throw Error(os.str());
+}
+
+StepReport PolygonExplicitIntegrator::step(PolygonScene& scene, double dt)
+{
+    World& world = scene.world;
+    checkStep(scene, dt);
+    if (!scene.contactsCurrent || !world.contactsCurrent) evaluateContacts(scene);
+    std::vector<Disc>& discs = world.discs;
+    std::vector<PolygonBody>& polys = scene.polygons;
+    backUp(scene);
 
     // 2.-4. F_n, half kick, drift
     accumulateForces(scene, discForces_, polygonForces_);
@@ -202,29 +240,7 @@ StepReport PolygonExplicitIntegrator::step(PolygonScene& scene, double dt)
                           polygonForces_.torque[a], h) && finite;
 
     // 7. commit or restore
-    if (!finite)
-    {
-        world.contacts.contacts.swap(next_.contacts);
-        scene.contacts.contacts.swap(polygonNext_.contacts);
-        for (std::size_t a = 0; a < discs.size(); ++a)
-        {
-            Disc& d = discs[a];
-            const Kinematics& k = discBackup_[a];
-            d.x = k.x; d.y = k.y; d.theta = k.theta; d.vx = k.vx; d.vy = k.vy; d.omega = k.omega;
-        }
-        for (std::size_t a = 0; a < polys.size(); ++a)
-        {
-            PolygonBody& p = polys[a];
-            const Kinematics& k = polygonBackup_[a];
-            p.x = k.x; p.y = k.y; p.theta = k.theta; p.vx = k.vx; p.vy = k.vy; p.omega = k.omega;
-        }
-        std::ostringstream os;
-        os << "dda::PolygonExplicitIntegrator: non-finite state in the step from time "
-           << world.time << " s with deltaT = " << dt << " s (step "
-           << world.diagnostics.steps + 1 << "); the state before the step is kept";
-        throw Error(os.str());
-    }
-
+    if (!finite) restoreAndThrow(scene, dt);
     world.time += dt;
     world.energy.dissipatedFriction += pass.frictionDissipation;
     world.energy.dissipatedDamping += pass.dampingDissipation;

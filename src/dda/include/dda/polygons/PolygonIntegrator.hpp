@@ -64,6 +64,10 @@ public:
 private:
     struct Kinematics { double x, y, theta, vx, vy, omega; };
 
+    void checkStep(const PolygonScene& scene, double dt) const;
+    void backUp(const PolygonScene& scene);
+    [[noreturn]] void restoreAndThrow(PolygonScene& scene, double dt);
+
     ExplicitSettings           settings_;
     BroadPhase                 broadPhase_;
     std::vector<CandidatePair> pairs_;
