@@ -255,11 +255,15 @@ int main(int argc, char *argv[])
     s.forces = ddaFoam::readFluidForces(ddaProperties);
     s.contact = ddaFoam::readContactSettings(ddaProperties);
     {
-        const ddaFoam::integratorSettings integ =
-            ddaFoam::integratorModel::New(ddaProperties)->settings();
+        const std::shared_ptr<const ddaFoam::integratorModel> model
+        (
+            ddaFoam::integratorModel::New(ddaProperties).ptr()
+        );
+        const ddaFoam::integratorSettings integ = model->settings();
         s.integrator = integ.name;
         s.explicitSettings = integ.explicitSettings;
         s.implicitSettings = integ.implicitSettings;
+        s.newIntegrator = [model]() { return model->newIntegrator(); };
     }
     if (!(s.rhoS > s.fluid.rho))
     {

@@ -140,7 +140,8 @@ LandformThreshold::LandformThreshold(const LandformThresholdSettings& settings,
     std::unique_ptr<Integrator> integrator;
     try
     {
-        integrator = makeIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
+        integrator = (s.newIntegrator ? s.newIntegrator()
+                   : makeIntegrator(s.integrator, s.explicitSettings, s.implicitSettings));
         setContactDamping(world, settleDamping);
         SettleSettings st;
         st.dt = dt_;
@@ -211,7 +212,8 @@ LandformRun LandformThreshold::run(double uStar, const RunObserver& observer,
     const double d = geometry_.d;
     World world = *settled_;
     std::unique_ptr<Integrator> integrator =
-        makeIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
+        (s.newIntegrator ? s.newIntegrator()
+                   : makeIntegrator(s.integrator, s.explicitSettings, s.implicitSettings));
     const std::size_t n = world.discs.size();
     const std::vector<Disc> start = world.discs;
 

@@ -129,7 +129,8 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings, 
     std::unique_ptr<Integrator> probe;
     try
     {
-        probe = makeIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
+        probe = s.newIntegrator ? s.newIntegrator()
+              : makeIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
     }
     catch (const Error& e)
     {
@@ -202,8 +203,9 @@ MotionResult SingleGrainThreshold::isMoving(double uStar) const
 {
     if (!(uStar >= 0.0) || !std::isfinite(uStar)) checks.fail("u* must be >= 0, got " + str(uStar));
     World world = *scene_;
-    std::unique_ptr<Integrator> integrator =
-        makeIntegrator(settings_.integrator, settings_.explicitSettings, settings_.implicitSettings);
+    const SingleGrainSettings& s = settings_;
+    std::unique_ptr<Integrator> integrator = s.newIntegrator ? s.newIntegrator()
+        : makeIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
 
     ExposedGrain exposed;       // flow along +x, bed normal +y (see the header)
     exposed.disc = grainIndex;

@@ -204,11 +204,21 @@ dda::SingleGrainSettings Foam::ddaFoam::readSingleGrainSettings
     settings.contact = readContactSettings(ddaProperties);
     settings.forces = readFluidForces(ddaProperties);
 
-    const integratorSettings integrator =
-        integratorModel::New(ddaProperties)->settings();
+    // the runs' integrators from the selected model (a type a case's libs (...)
+    // adds included); the name and settings for the messages
+    const std::shared_ptr<const integratorModel> model
+    (
+        integratorModel::New(ddaProperties).ptr()
+    );
+    const integratorSettings integrator = model->settings();
     settings.integrator = integrator.name;
     settings.explicitSettings = integrator.explicitSettings;
     settings.implicitSettings = integrator.implicitSettings;
+    settings.newIntegrator = [model]() { return model->newIntegrator(); };
+    settings.newPolygonIntegrator = [model]()
+    {
+        return model->newPolygonIntegrator();
+    };
 
     return settings;
 }

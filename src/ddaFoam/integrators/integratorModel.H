@@ -58,11 +58,12 @@ namespace ddaFoam
 
 class validEntries;
 
-//- The integrator a case asks for in the library's terms: its name and its
-//- settings, for the threshold searches, which build one per run
+//- The integrator a case asks for in the library's terms: its name (for the
+//- threshold searches' messages and their stability advice) and its settings.
+//- The searches build their runs' integrators with newIntegrator().
 struct integratorSettings
 {
-    //- A name dda::makeIntegrator knows
+    //- The name of the library's scheme
     word name;
     dda::ExplicitSettings explicitSettings;
     dda::ImplicitSettings implicitSettings;
@@ -117,7 +118,8 @@ public:
         virtual std::unique_ptr<dda::PolygonIntegrator>
             newPolygonIntegrator() const = 0;
 
-        //- The choice in the library's terms (threshold searches)
+        //- The choice in the library's terms (the threshold searches'
+        //- messages, the explicit step of their settling)
         virtual integratorSettings settings() const = 0;
 };
 

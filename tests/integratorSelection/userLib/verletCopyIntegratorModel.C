@@ -60,7 +60,9 @@ public:
     integratorSettings settings() const override
     {
         integratorSettings s;
-        s.name = "explicit";   // the threshold searches' spelling of the same scheme
+        // a name the library's makeIntegrator does not know: a threshold search
+        // that did not build its integrators with newIntegrator() would fail
+        s.name = typeName;
         s.explicitSettings = settings_;
         return s;
     }

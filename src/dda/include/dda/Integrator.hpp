@@ -10,6 +10,8 @@
 //   - external loads Disc::extFx/extFy/extTorque are held constant over the step;
 //   - on failure throws dda::Error and leaves the world in its state before the step.
 
+#include <functional>
+#include <memory>
 #include <string>
 
 namespace dda {
@@ -50,5 +52,9 @@ public:
     //! does); numbers in the stream's default format.
     virtual std::string stableStepBasis(const World& world) const = 0;
 };
+
+//! Builds a new integrator: how a caller that chooses it (the OpenFOAM adapter's run-time
+//! selection) hands the threshold searches, which need one per run, its choice.
+using IntegratorMaker = std::function<std::unique_ptr<Integrator>()>;
 
 } // namespace dda

@@ -122,6 +122,9 @@ struct LandformThresholdSettings
     std::string integrator = "explicit";  //!< IntegratorFactory name; dt is the explicit step
     ExplicitSettings explicitSettings;
     ImplicitSettings implicitSettings;
+    //! When set, builds the integrator of the settling and of every run in place of
+    //! makeIntegrator(integrator, explicitSettings, implicitSettings)
+    IntegratorMaker newIntegrator;
     double knScaled = 1.0e4;        //!< kn d/W [-]; <= 0: contact.kn as given
 
     // --- settling ---------------------------------------------------------------------------

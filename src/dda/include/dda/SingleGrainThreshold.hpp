@@ -73,10 +73,14 @@
 #include "dda/ParticleShape.hpp"
 #include "dda/World.hpp"
 
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
 namespace dda {
+
+class PolygonIntegrator;   // dda/polygons/PolygonIntegrator.hpp
 
 struct SingleGrainSettings
 {
@@ -92,6 +96,11 @@ struct SingleGrainSettings
     std::string integrator = "explicit";  //!< explicit | energyConsistent (IntegratorFactory)
     ExplicitSettings explicitSettings;
     ImplicitSettings implicitSettings;
+    //! When set, builds the integrator of every run in place of makeIntegrator(integrator,
+    //! explicitSettings, implicitSettings) (integrator then names the scheme in messages)
+    IntegratorMaker newIntegrator;
+    //! As newIntegrator, for polygon grains (PolygonGrainThreshold.hpp)
+    std::function<std::unique_ptr<PolygonIntegrator>()> newPolygonIntegrator;
     //! kn d/W [-]; > 0: kn = knScaled W/d per size (and kt scaled with it); <= 0: contact.kn.
     double knScaled = 1.0e4;
     double stepsPerContactTime = 20.0;  //!< deltaT = t_c/stepsPerContactTime [-], > 0

@@ -156,7 +156,8 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
     std::unique_ptr<PolygonIntegrator> probe;
     try
     {
-        probe = makePolygonIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
+        probe = s.newPolygonIntegrator ? s.newPolygonIntegrator()
+              : makePolygonIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
     }
     catch (const Error& e)
     {
@@ -214,9 +215,10 @@ MotionResult PolygonGrainThreshold::isMoving(double uStar) const
 {
     if (!(uStar >= 0.0) || !std::isfinite(uStar)) checks.fail("u* must be >= 0, got " + str(uStar));
     PolygonScene scene = *scene_;
-    std::unique_ptr<PolygonIntegrator> integrator =
-        makePolygonIntegrator(settings_.integrator, settings_.explicitSettings,
-                              settings_.implicitSettings);
+    const SingleGrainSettings& s = settings_;
+    std::unique_ptr<PolygonIntegrator> integrator = s.newPolygonIntegrator
+        ? s.newPolygonIntegrator()
+        : makePolygonIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
     ExposedGrain exposed;       // flow along +x, bed normal +y
     exposed.uStar = uStar;
     const GrainLoad load = fluidForces_.load(d_, exposed);
