@@ -311,9 +311,9 @@ double ExplicitIntegrator::kickDrift(const World& world, double dt, StepSums& su
 //     used: in a heap about half the pairs are open, and sizing it for all pairs would zero
 //     those slots every step. In a periodic scene a disc pair's x distance is to its nearest
 //     image (World.hpp, Period): its own instance, so that the scene without a period runs
-//     the loop it always ran.
+//     the loop it always ran. Returns the slots filled (the touching pairs).
 template<bool periodic>
-void ExplicitIntegrator::gapPass(const World& world)
+std::size_t ExplicitIntegrator::gapPass(const World& world)
 {
     const std::size_t nPairs = pairs_.size();
     std::vector<Contact>& next = next_.contacts;
@@ -370,6 +370,7 @@ void ExplicitIntegrator::gapPass(const World& world)
     }
 #endif
     for (; q < nPairs; ++q) gapOne(q);
+    return m;
 }
 
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)

@@ -120,6 +120,11 @@ private:
     void setUpScene(const World& world);
     void sumContactForces(const World& world);
     double buildPairList(const World& world);
+    //! Stage 6a: gap and normal of every pair at the bodies' positions, written into the
+    //! slots of next_ (kept, the count returned, for the touching pairs; touching_ per
+    //! pair); periodic: disc pairs through their nearest image.
+    template<bool periodic>
+    std::size_t gapPass(const World& world);
     bool continuing(const World& world) const;
 
     //! What a step sums, committed at stage 8 [J]
@@ -134,7 +139,6 @@ private:
     void checkStep(const World& world, double dt);
     bool startForces(World& world);
     double kickDrift(const World& world, double dt, StepSums& sums);
-    template<bool periodic> void gapPass(const World& world);
     std::size_t gapTwo(std::size_t q, const Body* b, Contact* slot, std::size_t m,
                        char* touching) const;
     void lawPass(const World& world, double dt, StepSums& sums);
