@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 namespace {
 
@@ -456,4 +457,48 @@ TEST(EnergyConsistentDamping, RestitutionOfTheDampingRatioAndBalancedBudget)
     const double e = (world.discs[1].vx - world.discs[0].vx)/2.0;
     EXPECT_NEAR(e, dda::restitutionFromDamping(zeta), 5e-3);
     EXPECT_GT(world.energy.dissipatedDamping, 0.0);
+}
+
+// A step Newton cannot converge within maxIterations is done as halves (StepHalving.hpp): a
+// cut step ends where its pieces taken as steps of their own end (bit for bit), counts as one
+// step at t0 + dt; without cuts the step throws with the world as it was.
+TEST(EnergyConsistentStepCut, CutStepEqualsItsPiecesAndNoCutsKeepsTheWorld)
+{
+    // the scene of StepCutWhenNewtonStallsKeepsTheEnergy: a stiff closing contact, cap 2
+    dda::World world(scene(1e8, 0.0, 0.0),
+                     {disc(-0.5015, 0.0, 1.0, unitRho, 1.0), disc(0.5015, 0.0, 1.0, unitRho, -1.0)});
+    dda::ImplicitSettings is;
+    is.maxIterations = 2;
+    dda::EnergyConsistentIntegrator ec(is);
+    const double dt = 1e-3;
+    int compared = 0, refused = 0;
+    for (int n = 0; n < 20; ++n) {
+        const dda::World before = world;
+        const dda::StepReport r = ec.step(world, dt);
+        if (r.message.empty()) continue;
+        EXPECT_EQ(world.diagnostics.steps, n + 1);
+        EXPECT_NEAR(world.time, before.time + dt, 1e-18);
+        // the same step without cuts: refused, the world as it was
+        dda::World once = before;
+        dda::EnergyConsistentIntegrator noCuts(is, 0);
+        EXPECT_THROW(noCuts.step(once, dt), dda::Error);
+        EXPECT_EQ(once.discs[0].x, before.discs[0].x);
+        EXPECT_EQ(once.discs[1].vx, before.discs[1].vx);
+        EXPECT_EQ(once.time, before.time);
+        ++refused;
+        // the same halving done by hand: a piece that fails is done as two halves
+        dda::World steps = before;
+        std::function<void(double)> piece = [&](double h) {
+            try { noCuts.step(steps, h); }
+            catch (const dda::Error&) { piece(0.5*h); piece(0.5*h); }
+        };
+        piece(dt);
+        for (std::size_t a = 0; a < 2; ++a) {
+            EXPECT_EQ(world.discs[a].x, steps.discs[a].x) << "step " << n << ", disc " << a;
+            EXPECT_EQ(world.discs[a].vx, steps.discs[a].vx) << "step " << n << ", disc " << a;
+        }
+        ++compared;
+    }
+    EXPECT_GT(refused, 0);
+    EXPECT_GT(compared, 0);
 }
