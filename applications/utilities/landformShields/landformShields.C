@@ -89,6 +89,7 @@ Usage
 #include "landformDictionaries.H"
 #include "ddaFormat.H"
 #include "progressLine.H"
+#include "integratorModel.H"
 
 #include "dda/Error.hpp"
 #include "dda/LandformThreshold.hpp"
@@ -256,10 +257,15 @@ int main(int argc, char *argv[])
     s.forces = ddaFoam::readFluidForces(ddaProperties);
     s.contact = ddaFoam::readContactSettings(ddaProperties);
     {
-        const ddaFoam::integratorSettings integ = ddaFoam::readIntegrator(ddaProperties);
+        const std::shared_ptr<const ddaFoam::integratorModel> model
+        (
+            ddaFoam::integratorModel::New(ddaProperties).ptr()
+        );
+        const ddaFoam::integratorSettings integ = model->settings();
         s.integrator = integ.name;
         s.explicitSettings = integ.explicitSettings;
         s.implicitSettings = integ.implicitSettings;
+        s.newIntegrator = [model]() { return model->newIntegrator(); };
     }
     if (!(s.rhoS > s.fluid.rho))
     {

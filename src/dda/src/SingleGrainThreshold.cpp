@@ -129,19 +129,21 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings, 
     std::unique_ptr<Integrator> probe;
     try
     {
-        probe = makeIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
+        probe = s.newIntegrator ? s.newIntegrator()
+              : makeIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
     }
     catch (const Error& e)
     {
         checks.fail(e.what());
     }
-    if (const auto* expl = dynamic_cast<const ExplicitIntegrator*>(probe.get()))
+    if (probe)
     {
-        const double stable = expl->stableStep(*scene_);
+        const double stable = probe->stableStep(*scene_);
         if (dt_ > stable)
-            checks.fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the"
-                        " explicit integrator's stable step " + str(stable) + " s: raise"
-                        " stepsPerContactTime above " + str(tc_/stable));
+            checks.fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the "
+                        + std::string(probe->name()) + " integrator's stable step "
+                        + str(stable) + " s: raise stepsPerContactTime above "
+                        + str(tc_/stable));
     }
 
     nRamp_ = long(std::ceil(s.rampTime*tg_/dt_));
@@ -201,8 +203,9 @@ MotionResult SingleGrainThreshold::isMoving(double uStar) const
 {
     if (!(uStar >= 0.0) || !std::isfinite(uStar)) checks.fail("u* must be >= 0, got " + str(uStar));
     World world = *scene_;
-    std::unique_ptr<Integrator> integrator =
-        makeIntegrator(settings_.integrator, settings_.explicitSettings, settings_.implicitSettings);
+    const SingleGrainSettings& s = settings_;
+    std::unique_ptr<Integrator> integrator = s.newIntegrator ? s.newIntegrator()
+        : makeIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
 
     ExposedGrain exposed;       // flow along +x, bed normal +y (see the header)
     exposed.disc = grainIndex;

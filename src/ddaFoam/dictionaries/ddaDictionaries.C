@@ -3,10 +3,13 @@
 \*---------------------------------------------------------------------------*/
 
 #include "ddaDictionaries.H"
+#include "integratorModel.H"
+#include "velocityModel.H"
 #include "scalarList.H"
 #include "StringStream.H"
 
 #include <cmath>
+#include <deque>
 #include <string>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -129,33 +132,68 @@ Foam::word Foam::ddaFoam::getChoiceOrDefault
 }
 
 
-Foam::wordList Foam::ddaFoam::particleShapeNames()
+const Foam::Enum<dda::ParticleShape>& Foam::ddaFoam::particleShapeNames()
 {
     // Every value of dda::ParticleShape, in the library's spelling
-    return wordList
+    static const Enum<dda::ParticleShape> names
     ({
-        dda::toString(dda::ParticleShape::sphere),
-        dda::toString(dda::ParticleShape::cylinder)
+        {dda::ParticleShape::sphere, dda::toString(dda::ParticleShape::sphere)},
+        {dda::ParticleShape::cylinder, dda::toString(dda::ParticleShape::cylinder)}
     });
+    return names;
 }
 
 
-Foam::wordList Foam::ddaFoam::velocityModelNames()
+namespace
 {
-    // Every value of dda::VelocityModel, in the library's spelling
-    return wordList
-    ({
-        dda::toString(dda::VelocityModel::lingSwitch),
-        dda::toString(dda::VelocityModel::spalding)
-    });
+
+// The types of the integrator's selection table: "energyConsistent | explicit"
+std::string integratorChoices()
+{
+    std::string choices;
+    for (const Foam::word& type : Foam::ddaFoam::integratorModel::types())
+    {
+        choices += (choices.empty() ? "" : " | ") + type;
+    }
+    return choices;
 }
+
+// One optional sub-dictionary per type of the table, named after it
+Foam::ddaFoam::entryList integratorSubDictEntries()
+{
+    Foam::ddaFoam::entryList list;
+    for (const Foam::word& type : Foam::ddaFoam::integratorModel::types())
+    {
+        list.push_back
+        ({
+            type, "the defaults below", "",
+            "settings of integrator " + type,
+            &Foam::ddaFoam::integratorModel::entries(type)
+        });
+    }
+    return list;
+}
+
+} // End anonymous namespace
 
 
 const Foam::ddaFoam::validEntries& Foam::ddaFoam::ddaPropertiesEntries()
 {
-    static const validEntries list
+    // Made again when the integrator table has grown (a case's libs (...) are
+    // loaded after the applications first ask for the list, for -entries);
+    // the lists made before stay valid for whoever holds them.
+    static std::deque<validEntries> lists;
+    static wordList known;
+    const wordList types = integratorModel::types();
+    if (!lists.empty() && types == known)
+    {
+        return lists.back();
+    }
+    known = types;
+    lists.emplace_back
     (
         "constant/ddaProperties",
+        entryList
         {
             {"particleShape", "sphere", "",
                 "sphere | cylinder (physics.md \"Grain shape in a 2D model\")"},
@@ -166,12 +204,11 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::ddaPropertiesEntries()
             {"fluidForces", "the defaults below", "",
                 "Ling's drag and lift laws", &fluidForcesEntries()},
             {"contact", mandatory, "", "the contact law", &contactEntries()},
-            {"integrator", mandatory, "", "explicit | energyConsistent"},
-            {"explicit", "the defaults below", "",
-                "settings of integrator explicit", &explicitEntries()},
-            {"energyConsistent", "the defaults below", "",
-                "settings of integrator energyConsistent",
-                &energyConsistentEntries()},
+            {"integrator", mandatory, "", integratorChoices()},
+        }
+      + integratorSubDictEntries()
+      + entryList
+        {
             {"discs", mandatory, "",
                 "the discs (optional in a scene with polygons)",
                 &discsEntries()},
@@ -192,7 +229,7 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::ddaPropertiesEntries()
                 "ddaPisoFoam's flow-grain coupling", &couplingEntries()},
         }
     );
-    return list;
+    return lists.back();
 }
 
 
@@ -234,7 +271,7 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::fluidForcesEntries()
             {"liftCoefficient", shown(d.liftCoefficient), "-",
                 "lift coefficient C_L, > 0"},
             {"velocityModel", dda::toString(d.velocityModel), "",
-                "ling | spalding: the velocity at the grain's top"},
+                velocityModel::choices() + ": the velocity at the grain's top"},
             {"newtonDragCd", shown(d.newtonDragCd), "-",
                 "drag coefficient above newtonReynolds, > 0"},
             {"newtonReynolds", shown(d.newtonReynolds), "-",
@@ -288,14 +325,7 @@ dda::FluidForceSettings Foam::ddaFoam::readFluidForces
         "grain Reynolds number where C_d becomes newtonDragCd [-]"
     );
 
-    const word model = getChoiceOrDefault
-    (
-        dict,
-        "velocityModel",
-        dda::toString(settings.velocityModel),
-        velocityModelNames()
-    );
-    dda::parseVelocityModel(model, settings.velocityModel);
+    velocityModel::New(dict)->apply(settings);
 
     return settings;
 }
@@ -307,17 +337,10 @@ dda::ParticleShape Foam::ddaFoam::readParticleShape
     const dda::ParticleShape deflt
 )
 {
-    const word name = getChoiceOrDefault
+    return getEnumOrDefault
     (
-        ddaProperties,
-        "particleShape",
-        dda::toString(deflt),
-        particleShapeNames()
+        ddaProperties, "particleShape", particleShapeNames(), deflt
     );
-
-    dda::ParticleShape shape = deflt;
-    dda::parseParticleShape(name, shape);
-    return shape;
 }
 
 

@@ -6,16 +6,15 @@
 #include "ddaDictionaries.H"
 #include "ddaSceneDictionaries.H"
 #include "ddaFormat.H"
+#include "integratorModel.H"
 #include "OSspecific.H"
 #include "vector2D.H"
 
 #include "dda/EnergyLog.hpp"
-#include "dda/IntegratorFactory.hpp"
 #include "dda/Restart.hpp"
 #include "dda/ContactPass.hpp"
 #include "dda/DiscIo.hpp"
 #include "dda/Error.hpp"
-#include "dda/ExplicitIntegrator.hpp"
 #include "dda/polygons/PolygonCollision.hpp"
 #include "dda/polygons/PolygonIo.hpp"
 #include "dda/polygons/PolygonSceneRestart.hpp"
@@ -378,11 +377,7 @@ void Foam::ddaFoam::discScene::read()
     }
 
     // --- integrator ------------------------------------------------------
-    const integratorSettings integrator = readIntegrator(dict);
-    integrator_ = dda::makeIntegrator
-    (
-        integrator.name, integrator.explicitSettings, integrator.implicitSettings
-    );
+    integrator_ = integratorModel::New(dict)->newIntegrator();
 }
 
 
@@ -443,15 +438,9 @@ void Foam::ddaFoam::discScene::readPolygonScene
 
     // --- integrator: both take polygon scenes with the whole contact law
     //     (PolygonIntegrator.hpp, PolygonEnergyConsistentIntegrator.hpp)
-    const integratorSettings integrator = readIntegrator(dict);
-    integrator_ = dda::makeIntegrator
-    (
-        integrator.name, integrator.explicitSettings, integrator.implicitSettings
-    );
-    polygonIntegrator_ = dda::makePolygonIntegrator
-    (
-        integrator.name, integrator.explicitSettings, integrator.implicitSettings
-    );
+    const autoPtr<integratorModel> integrator = integratorModel::New(dict);
+    integrator_ = integrator->newIntegrator();
+    polygonIntegrator_ = integrator->newPolygonIntegrator();
 
     dda::PolygonScene& scene = *polygonScene_;
     if (restart)
@@ -550,38 +539,20 @@ void Foam::ddaFoam::discScene::writePolygonVtk(const word& timeName)
 
 void Foam::ddaFoam::discScene::checkStableStep(scalar deltaT) const
 {
-    if (polygonScene_)
-    {
-        const auto* expl = dynamic_cast<const dda::PolygonExplicitIntegrator*>
-        (
-            polygonIntegrator_.get()
-        );
-        if (!expl) return;
-        const scalar stable = expl->stableStep(*polygonScene_);
-        if (deltaT > stable)
-        {
-            FatalIOErrorInFunction(runTime_.controlDict())
-                << "Entry 'deltaT' " << deltaT << " is above the stable step "
-                << stable << " of the explicit integrator (critical step "
-                << dda::polygonSceneCriticalStep(*polygonScene_)
-                << " of the stiffest contact of the polygon scene, kn "
-                << world().settings.contact.kn << ")." << nl
-                << "    Lower deltaT in " << runTime_.controlDict().name()
-                << exit(FatalIOError);
-        }
-        return;
-    }
-    const auto* expl = dynamic_cast<const dda::ExplicitIntegrator*>(integrator_.get());
-    if (!expl) return;
-    const scalar stable = expl->stableStep(*world_);
+    const scalar stable =
+        polygonScene_
+      ? polygonIntegrator_->stableStep(*polygonScene_)
+      : integrator_->stableStep(*world_);
     if (deltaT > stable)
     {
+        const std::string basis =
+            polygonScene_
+          ? polygonIntegrator_->stableStepBasis(*polygonScene_)
+          : integrator_->stableStepBasis(*world_);
         FatalIOErrorInFunction(runTime_.controlDict())
             << "Entry 'deltaT' " << deltaT << " is above the stable step "
-            << stable << " of the explicit integrator (safety factor "
-            << expl->settings().safetyFactor << " times the critical step "
-            << dda::explicitCriticalStep(*world_) << " of the stiffest contact,"
-            << " kn " << world_->settings.contact.kn << ")." << nl
+            << stable << " of the " << integrator_->name() << " integrator ("
+            << basis.c_str() << ")." << nl
             << "    Lower deltaT, or use 'integrator energyConsistent;' in "
             << ddaProperties_.objectPath() << exit(FatalIOError);
     }

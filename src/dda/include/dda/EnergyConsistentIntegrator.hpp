@@ -62,6 +62,10 @@ public:
     StepReport step(World& world, double dt) override;
     const char* name() const override { return "energyConsistent"; }
 
+    //! +infinity: any dt is stable (the step is cut only when Newton does not converge).
+    double stableStep(const World& world) const override;
+    std::string stableStepBasis(const World&) const override { return ""; }
+
     const ImplicitSettings& settings() const { return settings_; }
 
     //! Relative residual after each Newton iteration of the last step (index 0: predictor).
@@ -80,6 +84,9 @@ private:
     //! header; a fresh SparseLU per step returned its workspace to the OS and page-faulted
     //! it back every step, which cost more than the factorisation itself on small scenes).
     struct Workspace;
+
+    //! One attempt's unknowns, pairs and Newton iterate, with the stages as its functions.
+    struct Step;
 
     ImplicitSettings           settings_;
     int                        maxStepCuts_ = 6;

@@ -10,6 +10,8 @@
 //   - external loads Disc::extFx/extFy/extTorque are held constant over the step;
 //   - on failure throws dda::Error and leaves the world in its state before the step.
 
+#include <functional>
+#include <memory>
 #include <string>
 
 namespace dda {
@@ -41,6 +43,18 @@ public:
 
     //! "explicit" / "energyConsistent"
     virtual const char* name() const = 0;
+
+    //! Largest dt [s] step() accepts for world: +infinity for a scheme without a stability
+    //! limit (the implicit one), and for an explicit one when nothing can touch.
+    virtual double stableStep(const World& world) const = 0;
+
+    //! What sets stableStep(world), for the messages that refuse a step ("" when nothing
+    //! does); numbers in the stream's default format.
+    virtual std::string stableStepBasis(const World& world) const = 0;
 };
+
+//! Builds a new integrator: how a caller that chooses it (the OpenFOAM adapter's run-time
+//! selection) hands the threshold searches, which need one per run, its choice.
+using IntegratorMaker = std::function<std::unique_ptr<Integrator>()>;
 
 } // namespace dda

@@ -156,19 +156,21 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
     std::unique_ptr<PolygonIntegrator> probe;
     try
     {
-        probe = makePolygonIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
+        probe = s.newPolygonIntegrator ? s.newPolygonIntegrator()
+              : makePolygonIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
     }
     catch (const Error& e)
     {
         checks.fail(e.what());
     }
-    if (const auto* expl = dynamic_cast<const PolygonExplicitIntegrator*>(probe.get()))
+    if (probe)
     {
-        const double stable = expl->stableStep(sc);
+        const double stable = probe->stableStep(sc);
         if (dt_ > stable)
-            checks.fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the"
-                        " explicit integrator's stable step " + str(stable) + " s: raise"
-                        " stepsPerContactTime above " + str(tc_/stable));
+            checks.fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the "
+                        + std::string(probe->name()) + " integrator's stable step "
+                        + str(stable) + " s: raise stepsPerContactTime above "
+                        + str(tc_/stable));
     }
     nRamp_ = long(std::ceil(s.rampTime*tg_/dt_));
     nWindow_ = long(std::ceil(s.window*tg_/dt_));
@@ -213,9 +215,10 @@ MotionResult PolygonGrainThreshold::isMoving(double uStar) const
 {
     if (!(uStar >= 0.0) || !std::isfinite(uStar)) checks.fail("u* must be >= 0, got " + str(uStar));
     PolygonScene scene = *scene_;
-    std::unique_ptr<PolygonIntegrator> integrator =
-        makePolygonIntegrator(settings_.integrator, settings_.explicitSettings,
-                              settings_.implicitSettings);
+    const SingleGrainSettings& s = settings_;
+    std::unique_ptr<PolygonIntegrator> integrator = s.newPolygonIntegrator
+        ? s.newPolygonIntegrator()
+        : makePolygonIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
     ExposedGrain exposed;       // flow along +x, bed normal +y
     exposed.uStar = uStar;
     const GrainLoad load = fluidForces_.load(d_, exposed);

@@ -51,6 +51,7 @@
 #include "dda/Integrator.hpp"
 #include "dda/polygons/PolygonIntegrator.hpp"
 
+#include <string>
 #include <vector>
 
 namespace dda {
@@ -63,10 +64,18 @@ public:
     StepReport step(PolygonScene& scene, double dt) override;
     const char* name() const override { return "energyConsistent"; }
 
+    //! +infinity: any dt is stable (the step is cut only when Newton does not converge).
+    double stableStep(const PolygonScene& scene) const override;
+    std::string stableStepBasis(const PolygonScene&) const override { return ""; }
+
     const ImplicitSettings& settings() const { return settings_; }
 
 private:
     bool attempt(PolygonScene& scene, double dt, StepReport& report);
+
+    //! One attempt's unknowns, contact evaluations and Newton iterate, with the stages as its
+    //! functions (PolygonEnergyConsistentIntegrator.cpp).
+    struct Step;
 
     ImplicitSettings settings_;
     int maxStepCuts_ = 6;
