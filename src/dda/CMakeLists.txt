@@ -21,10 +21,18 @@ option(DDA_BUILD_BENCH "Build the benchmarks" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-# One concept per file under src/; every .cpp there is part of the library.
-file(GLOB DDA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# One folder per concept under src/, one concept per file; every .cpp in these folders is part
+# of the library (src/polygons/ is dda_polygons, below). The internal headers are included
+# by their folder ("io/CsvTable.hpp") from the src/ root.
+set(DDA_CONCEPTS common scene contact integrators fluid bed thresholds landform io)
+set(DDA_SOURCES)
+foreach(concept ${DDA_CONCEPTS})
+  file(GLOB concept_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${concept}/*.cpp)
+  list(APPEND DDA_SOURCES ${concept_sources})
+endforeach()
 add_library(dda STATIC ${DDA_SOURCES})
 target_include_directories(dda PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(dda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dda PUBLIC Eigen3::Eigen)
 target_compile_options(dda PRIVATE -Wall -Wextra)
 
@@ -51,6 +59,7 @@ if(DDA_BUILD_POLYGONS)
   file(GLOB DDA_POLYGON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/polygons/*.cpp)
   add_library(dda_polygons STATIC ${DDA_POLYGON_SOURCES})
   target_link_libraries(dda_polygons PUBLIC dda PRIVATE PkgConfig::CCD)
+  target_include_directories(dda_polygons PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_options(dda_polygons PRIVATE -Wall -Wextra)
   install(TARGETS dda_polygons ARCHIVE DESTINATION lib)
   if(DDA_BUILD_TESTS)

@@ -8,7 +8,7 @@
   and nothing else;
 - its `lib/` list names every file in LIBBIN, and nothing else;
 - the columns README gives for energy.dat are the header of dda::EnergyLog
-  (src/dda/src/EnergyLog.cpp), in order;
+  (src/dda/src/io/EnergyLog.cpp), in order;
 - every CSV column list README gives (`discs.csv` (`id,x,...`)) is a header
   string the code (src/, tests aside) writes;
 - every tutorial (a folder under tutorials/ with an Allrun, the family runners
@@ -60,7 +60,7 @@ libs = {f for f in os.listdir(libBin)} if os.path.isdir(libBin) else set()
 report("readmeLibList", libs - libList, libList - libs,
        "the %d libraries built are README's lib/ list" % len(libList))
 
-src = open(os.path.join(project, "src", "dda", "src", "EnergyLog.cpp")).read()
+src = open(os.path.join(project, "src", "dda", "src", "io", "EnergyLog.cpp")).read()
 body = re.search(r"EnergyLog::header\(\)\s*\{(.*?)\}", src, re.S).group(1)
 header = "".join(re.findall(r'"([^"]*)"', body)).lstrip("# ").split()
 m = re.search(r"energy\.dat`\s*\(`([^`]*)`", readme)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """landformChannel.py: a 2D channel whose bottom follows a heap of discs.
 
-Reads <case>/constant/discs.csv (the columns of src/dda/src/DiscIo.cpp: id, x,
+Reads <case>/constant/discs.csv (the columns of src/dda/src/io/DiscIo.cpp: id, x,
 y, ..., d, fixed, ...; only x, y and d are used) and writes
 <case>/system/blockMeshDict: a channel one cell thick (front and back
 `empty`) whose bottom patch `bed` (a wall) lies on the heap.

@@ -5,7 +5,7 @@
 #include "dda/DiscreteGradient.hpp"
 #include "dda/Error.hpp"
 #include "dda/PenaltyCoulombContact.hpp"
-#include "../StepHalving.hpp"
+#include "integrators/StepHalving.hpp"
 
 #include <Eigen/Dense>
 

@@ -3,9 +3,9 @@
 #include "dda/LingCriterion.hpp"
 #include "dda/polygons/PolygonIntegrator.hpp"
 
-#include "../Checks.hpp"
-#include "../RampedLoadRun.hpp"
-#include "../ThresholdBisection.hpp"
+#include "common/Checks.hpp"
+#include "thresholds/RampedLoadRun.hpp"
+#include "thresholds/ThresholdBisection.hpp"
 
 #include <cmath>
 #include <memory>

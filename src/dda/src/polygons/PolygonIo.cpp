@@ -2,7 +2,7 @@
 #include "dda/polygons/PolygonScene.hpp"
 #include "dda/ContactIo.hpp"
 #include "dda/Restart.hpp"
-#include "../CsvTable.hpp"
+#include "io/CsvTable.hpp"
 
 #include <cerrno>
 #include <cmath>

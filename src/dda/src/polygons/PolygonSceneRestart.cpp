@@ -1,6 +1,6 @@
 #include "dda/polygons/PolygonSceneRestart.hpp"
 #include "dda/polygons/PolygonIo.hpp"
-#include "../CsvTable.hpp"
+#include "io/CsvTable.hpp"
 
 namespace dda {
 

@@ -5,8 +5,8 @@
 #include "dda/IntegratorFactory.hpp"
 #include "dda/LingCriterion.hpp"
 
-#include "Checks.hpp"
-#include "ThresholdBisection.hpp"
+#include "common/Checks.hpp"
+#include "thresholds/ThresholdBisection.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "dda/Landform.hpp"
 #include "dda/Error.hpp"
 
-#include "Checks.hpp"
+#include "common/Checks.hpp"
 
 #include <cmath>
 #include <map>

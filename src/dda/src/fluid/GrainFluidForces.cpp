@@ -1,6 +1,6 @@
 #include "dda/GrainFluidForces.hpp"
 #include "dda/Error.hpp"
-#include "Checks.hpp"
+#include "common/Checks.hpp"
 #include "dda/World.hpp"
 
 #include <cmath>

@@ -2,7 +2,7 @@
 
 #include "dda/FlightDrag.hpp"
 #include "dda/Error.hpp"
-#include "Checks.hpp"
+#include "common/Checks.hpp"
 
 #include <cmath>
 #include <sstream>

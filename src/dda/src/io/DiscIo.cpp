@@ -1,6 +1,6 @@
 #include "dda/DiscIo.hpp"
 #include "dda/World.hpp"
-#include "CsvTable.hpp"
+#include "io/CsvTable.hpp"
 
 #include <cstdio>
 #include <memory>

@@ -1,6 +1,6 @@
 #include "dda/Restart.hpp"
 #include "dda/ContactIo.hpp"
-#include "CsvTable.hpp"
+#include "io/CsvTable.hpp"
 
 #include <cstdio>
 #include <memory>

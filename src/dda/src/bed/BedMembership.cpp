@@ -2,7 +2,7 @@
 
 #include "dda/BedMembership.hpp"
 #include "dda/Error.hpp"
-#include "Checks.hpp"
+#include "common/Checks.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include "dda/Error.hpp"
 #include "dda/PenaltyCoulombContact.hpp"
 #include "dda/World.hpp"
-#include "StepHalving.hpp"
+#include "integrators/StepHalving.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>

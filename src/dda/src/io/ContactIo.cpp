@@ -1,6 +1,6 @@
 #include "dda/ContactIo.hpp"
 #include "dda/World.hpp"
-#include "CsvTable.hpp"
+#include "io/CsvTable.hpp"
 
 #include <cstdio>
 #include <memory>

@@ -4,9 +4,9 @@
 #include "dda/IntegratorFactory.hpp"
 #include "dda/LingCriterion.hpp"
 
-#include "Checks.hpp"
-#include "RampedLoadRun.hpp"
-#include "ThresholdBisection.hpp"
+#include "common/Checks.hpp"
+#include "thresholds/RampedLoadRun.hpp"
+#include "thresholds/ThresholdBisection.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,7 +1,7 @@
 #include "dda/WallShearProfile.hpp"
 #include "dda/Error.hpp"
 
-#include "CsvTable.hpp"
+#include "io/CsvTable.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "CsvTable.hpp"
+#include "io/CsvTable.hpp"
 
 #include <cerrno>
 #include <cmath>
