@@ -21,15 +21,11 @@ option(DDA_BUILD_BENCH "Build the benchmarks" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-# One folder per concept under src/, one concept per file; every .cpp in these folders is part
-# of the library (src/polygons/ is dda_polygons, below). The internal headers are included
-# by their folder ("io/CsvTable.hpp") from the src/ root.
-set(DDA_CONCEPTS common scene contact integrators fluid bed thresholds landform io)
-set(DDA_SOURCES)
-foreach(concept ${DDA_CONCEPTS})
-  file(GLOB concept_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${concept}/*.cpp)
-  list(APPEND DDA_SOURCES ${concept_sources})
-endforeach()
+# One folder per concept under src/ (scene, contact, integrators, ...), one concept per file;
+# every .cpp in them is part of the library, except src/polygons/ (dda_polygons, below). The
+# internal headers are included by their folder ("io/CsvTable.hpp") from the src/ root.
+file(GLOB_RECURSE DDA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(FILTER DDA_SOURCES EXCLUDE REGEX "/src/polygons/")
 add_library(dda STATIC ${DDA_SOURCES})
 target_include_directories(dda PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(dda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
