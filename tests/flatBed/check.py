@@ -15,19 +15,11 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from foamio import patch_values, read_csv  # noqa: E402
+from ddatest import check, finish  # noqa: E402
 
 case, fo, latest = sys.argv[1], sys.argv[2], sys.argv[3]
 U, H, nu, rho, d, nFaces = 0.01, 0.005, 1e-6, 1000.0, 1e-3, 40
 tau = nu * U / H
-failed = 0
-
-
-def check(name, ok, detail):
-    global failed
-    print(("PASS " if ok else "FAIL ") + name + ": " + detail)
-    failed += 0 if ok else 1
-
-
 solver = patch_values(os.path.join(case, latest, "wallShearStress"), "bed", nFaces)
 ref = patch_values(os.path.join(fo, latest, "wallShearStress"), "bed", nFaces)
 check("bedFaces", len(solver) == nFaces, f"{len(solver)} bed faces")
@@ -60,4 +52,4 @@ check("grainLiftLaminarLaw", eL < 1e-10, f"Fy = {grains[0]['Fy']:.10g} N vs Re*/
 discs = read_csv(os.path.join(case, latest, "discs.csv"))
 moved = max(abs(g["x"] - (g["id"] + 0.5) * d) + abs(g["y"] + 0.5 * d) for g in discs)
 check("fixedGrainsStay", moved < 1e-15, f"largest displacement {moved:.1e} m")
-sys.exit(1 if failed else 0)
+finish()
