@@ -7,18 +7,17 @@ and OpenFOAM's wallShearStress on the bed points against the flow (-x).
 Discrete: the same finite-volume equations solved exactly here (uniform
 cells, wall flux nu u_1 / (dy/2), mean velocity held at Ubar), which the
 solver's converged result must match to solver tolerance."""
-import sys, os
+import os
+import sys
+
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from ddatest import check, finish  # noqa: E402
 
 case = sys.argv[1]
 H, Ubar, nu, n = 1.0, 1.0, 0.01, 40
 dy = H / n
-failed = 0
-
-def check(name, ok, detail):
-    global failed
-    print(("PASS " if ok else "FAIL ") + name + ": " + detail)
-    failed += 0 if ok else 1
 
 # --- exact discrete solution of nu u'' + G = 0 on the FV mesh
 A = np.zeros((n, n))
@@ -57,4 +56,4 @@ check("wallCellVelocityDiscreteExact", abs(uw - u[iw]) < 1e-6, f"{uw:.10g} vs {u
 yc = (ic + 0.5) * dy
 check("centreVelocityAnalytic", abs(uc - 6 * Ubar * yc * (H - yc)) < 0.01 * Ubar,
       f"{uc:.6g} vs {6*Ubar*yc*(H-yc):.6g}")
-sys.exit(1 if failed else 0)
+finish()
