@@ -16,18 +16,10 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from foamio import patch_values, read_csv  # noqa: E402
+from ddatest import check, finish  # noqa: E402
 
 case, latest = sys.argv[1], sys.argv[2]
 L, nF, rho, nu = 0.01, 40, 1000.0, 1e-6
-failed = 0
-
-
-def check(name, ok, detail):
-    global failed
-    print(("PASS " if ok else "FAIL ") + name + ": " + detail)
-    failed += 0 if ok else 1
-
-
 discs = read_csv(os.path.join(case, "constant", "discs.csv"))
 tau = np.array(patch_values(os.path.join(case, latest, "wallShearStress"), "bed", nF))
 grains = {int(g["id"]): g for g in read_csv(os.path.join(case, latest, "grainForces.csv"))}
@@ -74,4 +66,4 @@ sign = all((g["Fx"] > 0) == (g["tauX"] < 0) for g in grains.values() if abs(g["t
 nNeg = sum(1 for g in grains.values() if g["tauX"] > 0)
 check("dragAlongTheFlow", sign and 0 < nNeg < len(grains),
       f"drag along -tau on all grains ({nNeg} with reversed flow)")
-sys.exit(1 if failed else 0)
+finish()
