@@ -14,16 +14,10 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from foamio import read_csv  # noqa: E402
+from ddatest import check, finish  # noqa: E402
 
 case, tPrev, t = sys.argv[1], sys.argv[2], sys.argv[3]
 maxStep = float(sys.argv[4]) if len(sys.argv) > 4 else 0.0
-failed = 0
-
-
-def check(name, ok, detail):
-    global failed
-    print(("PASS " if ok else "FAIL ") + name + ": " + detail)
-    failed += 0 if ok else 1
 
 
 def points(path):
@@ -84,4 +78,4 @@ cont = [abs(float(v)) for v in re.findall(r"global = ([0-9.e+-]+), cumulative", 
 check("meshQuality", q and min(a for a, _ in q) > 0.1 and max(b for _, b in q) < 75,
       f"{len(q)} motions, smallest volume ratio {min(a for a, _ in q):.3f}, largest non-orthogonality {max(b for _, b in q):.1f} deg")
 check("continuity", max(cont) < 1e-14, f"largest global continuity error per corrector {max(cont):.1e}")
-sys.exit(1 if failed else 0)
+finish()
