@@ -9,16 +9,14 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import ddatest  # noqa: E402
 from foamio import patch_values, read_csv  # noqa: E402
 
 full, restart, t, tag = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
-failed = 0
 
 
 def check(name, ok, detail):
-    global failed
-    print(("PASS " if ok else "FAIL ") + name + "_" + tag + ": " + detail)
-    failed += 0 if ok else 1
+    ddatest.check(name + "_" + tag, ok, detail)
 
 
 def compare(name, file, keys):
@@ -45,10 +43,9 @@ a = patch_values(os.path.join(full, t, "wallShearStress"), "bed", 40)
 b = patch_values(os.path.join(restart, t, "wallShearStress"), "bed", 40)
 e = max(abs(x[0] - y[0]) for x, y in zip(a, b)) / max(abs(x[0]) for x in a)
 check("sameBedShear", e < 1e-12, f"largest relative difference {e:.1e}")
-sub = [int(l.split()[1]) for l in open(os.path.join(full, "postProcessing", "ddaCoupling", "0", "coupling.dat"))
-       if not l.startswith("#")]
+sub = [int(r["substeps"]) for r in ddatest.coupling_table(full)]
 check("substeps", min(sub) == max(sub) > 1, f"{sub[0]} DDA sub-steps per fluid step")
 check("restartedFromHalfway", os.path.isfile(os.path.join(restart, "log.ddaPisoFoam.restart"))
       and "restart from" in open(os.path.join(restart, "log.ddaPisoFoam.restart")).read(),
       "second run read the discs of t = 0.02")
-sys.exit(1 if failed else 0)
+ddatest.finish()
