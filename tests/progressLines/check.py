@@ -12,16 +12,12 @@ import os
 import re
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from ddatest import check, coupling_table, finish  # noqa: E402
+
 work = sys.argv[1]
-failed = 0
 LINE = re.compile(r"^progress: (\w+) (\S+) of (\S+)(?: (\S+))? \((\S+) %\)(?:, (.*?))?, "
                   r"elapsed (\S+) s, ETA (\S+) s$")
-
-
-def check(name, ok, detail):
-    global failed
-    print(("PASS " if ok else "FAIL ") + name + ": " + detail)
-    failed += 0 if ok else 1
 
 
 def lines(path):
@@ -76,13 +72,12 @@ common("ddaSolverContinued", os.path.join(c, "log.2"), 0.002,
 # --- ddaPisoFoam: a line per fluid step (deltaT 5e-4), sub-steps as in coupling.dat
 c = os.path.join(work, "ddaPisoFoam")
 p = common("ddaPisoFoam", os.path.join(c, "log"), 0.0, [k * 5e-4 for k in range(1, 21)], "time", "s")
-rows = [l.split() for l in open(os.path.join(c, "postProcessing", "ddaCoupling", "0", "coupling.dat"))
-        if not l.startswith("#")]
+rows = coupling_table(c)
 det = [re.fullmatch(r"fluid step (\d+), (\d+) sub-steps, (\S+) disc-steps/s", x["details"]) for x in p]
 ok = len(p) == len(rows) == 20 and all(det) and all(
-    int(m.group(1)) == k + 1 and int(m.group(2)) == int(r[1]) for k, (m, r) in enumerate(zip(det, rows)))
+    int(m.group(1)) == k + 1 and int(m.group(2)) == int(r["substeps"]) for k, (m, r) in enumerate(zip(det, rows)))
 check("ddaPisoFoamDetails", ok, f"fluid step 1..{len(p)}, sub-steps per step as coupling.dat's "
-      f"({rows[0][1] if rows else '?'} each)")
+      f"({int(rows[0]['substeps']) if rows else '?'} each)")
 
 # --- createLandform: every 1000 steps and the last, settling then the rest window
 c = os.path.join(work, "createLandform")
@@ -137,4 +132,4 @@ rowOk = all(re.match(r"\s+alpha\s+(\S+) d (\S+)", r)
             for (r, _), (a, d) in zip(pairs, order)) and len(pairs) == 6
 check("landformShieldsRowsInOrder", rowOk, "each printed row, in the sweep's order, right before its line")
 
-sys.exit(1 if failed else 0)
+finish()
