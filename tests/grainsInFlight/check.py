@@ -34,16 +34,12 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from ddatest import check, coupling_table, finish  # noqa: E402
+
 serial, parallel, restart = sys.argv[1:4]
 U, H, g, rhoF, nu = 0.01, 5e-3, 9.81, 1000.0, 1e-6
 A, B, C, D, E = 10, 11, 12, 13, 14
-failed = 0
-
-
-def check(name, ok, detail):
-    global failed
-    print(("PASS " if ok else "FAIL ") + name + ": " + detail)
-    failed += 0 if ok else 1
 
 
 def dragRate(d, w):
@@ -128,17 +124,14 @@ check("heavyGrainTerminalSpeed", len(window) >= 5 and max(errs) < 0.02,
       f"d = {b0['d'] * 1e3:g} mm, rho_s {b0['rho']:g}: w_t = {wt:.7g} m/s (Re_p {wt * b0['d'] / nu:.3g}); "
       f"-vy at {len(window)} write times from {window[0] if window else '-'} to "
       f"{window[-1] if window else '-'} s within {max(errs or [1]):.2e} of it")
-rows = [[float(v) for v in line.split()] for line in
-        open(os.path.join(serial, "postProcessing", "ddaCoupling", "0", "coupling.dat")) if not line.startswith("#")]
-header = [line for line in open(os.path.join(serial, "postProcessing", "ddaCoupling", "0", "coupling.dat"))
-          if line.startswith("# time")][0].split()[1:]
-col = header.index("inFlight") if "inFlight" in header else None
-inFlight = [int(r[col]) if col is not None else 0 for r in rows]
-land = next((r[0] for r, n in zip(rows, inFlight) if n == 4), None)
+rows = coupling_table(serial)
+header = list(rows[0]) if rows else []
+inFlight = [int(r.get("inFlight", 0)) for r in rows]
+land = next((r["time"] for r, n in zip(rows, inFlight) if n == 4), None)
 state = list(csv.DictReader(open(os.path.join(serial, ts[-1], "flightState.csv"))))
 log = open(os.path.join(serial, "log.ddaPisoFoam")).read()
 check("heavyGrainLands", header[-1] == "inFlight" and inFlight[0] == 5 and inFlight[-1] == 4
-      and land is not None and all(n == 5 for r, n in zip(rows, inFlight) if r[0] < land)
+      and land is not None and all(n == 5 for r, n in zip(rows, inFlight) if r["time"] < land)
       and state[B]["inFlight"] == "0" and state[A]["inFlight"] == "1",
       f"inFlight 5 from the start until {land} s, then 4 (B back in the bed at y = "
       f"{states[ts[-1]][B]['y'] * 1e3:.4g} mm)")
@@ -171,4 +164,4 @@ same = [t for t in later if all(
 check("restartIdentical", len(later) > 0 and same == later,
       f"stopped at 0.1 s and continued: discs.csv and flightState.csv identical at {len(same)} of "
       f"{len(later)} later write times")
-sys.exit(1 if failed else 0)
+finish()
