@@ -48,20 +48,9 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from foamio import patch_values, read_csv  # noqa: E402
+from ddatest import check, coupling_table, finish  # noqa: E402
 
 serial, parallel, spin, early, end, kick = sys.argv[1:7]
-failed = 0
-
-
-def check(name, ok, detail):
-    global failed
-    print(("PASS " if ok else "FAIL ") + name + ": " + detail)
-    failed += 0 if ok else 1
-
-
-def rows(case):
-    path = os.path.join(case, "postProcessing", "ddaCoupling", spin, "coupling.dat")
-    return [[float(v) for v in line.split()] for line in open(path) if not line.startswith("#")]
 
 
 def points(path):
@@ -75,17 +64,17 @@ ref = read_csv(os.path.join(serial, "constant", "discs.csv"))
 d = max(r["d"] for r in ref)
 
 # --- serial against 2 ranks ---------------------------------------------------
-s, p = rows(serial), rows(parallel)
-check("duneSameSteps", len(s) == len(p) > 0 and all(a[1] == b[1] and a[2] == b[2] for a, b in zip(s, p)),
+s, p = coupling_table(serial, spin), coupling_table(parallel, spin)
+check("duneSameSteps", len(s) == len(p) > 0 and all(a["substeps"] == b["substeps"] and a["exposedGrains"] == b["exposedGrains"] for a, b in zip(s, p)),
       f"{len(s)} and {len(p)} coupled fluid steps, same sub-step and exposed-grain counts")
-first = max(abs(s[0][k] - p[0][k]) / abs(s[0][k]) for k in (4, 5, 6))
+first = max(abs(s[0][k] - p[0][k]) / abs(s[0][k]) for k in ("meanBedShear", "maxBedShear", "maxUStar"))
 check("duneSameFirstStep", first < 1e-13, f"first coupled step: mean and max bed shear, max u* to {first:.1e}")
 
 
 def differences(upTo):
-    pairs = [(a, b) for a, b in zip(s, p) if a[0] <= float(upTo) + 1e-9]
-    return (max(abs(a[7] - b[7]) for a, b in pairs) / d,
-            max(abs(a[6] - b[6]) for a, b in pairs) / max(a[6] for a in s), len(pairs))
+    pairs = [(a, b) for a, b in zip(s, p) if a["time"] <= float(upTo) + 1e-9]
+    return (max(abs(a["maxDisplacement"] - b["maxDisplacement"]) for a, b in pairs) / d,
+            max(abs(a["maxUStar"] - b["maxUStar"]) for a, b in pairs) / max(a["maxUStar"] for a in s), len(pairs))
 
 
 eDisp, eU, n = differences(early)
@@ -94,7 +83,7 @@ check("duneSameTrajectoryEarly", eDisp < 1e-9 and eU < 1e-9,
       f"of the largest u* {eU:.1e}")
 eDisp, eU, n = differences(end)
 check("duneTrajectoryBounded", eDisp < 1e-5 and eU < 1e-5,
-      f"largest grain displacement {s[-1][7] / d:.3g} d at {end} s; max difference over all {n} steps "
+      f"largest grain displacement {s[-1]['maxDisplacement'] / d:.3g} d at {end} s; max difference over all {n} steps "
       f"{eDisp:.1e} d, of the largest u* {eU:.1e}")
 
 
@@ -236,4 +225,4 @@ check("duneKickedGrainInFlight", worst <= 0.5 and flightOk and nFlight >= nWrite
       f"in a fluid cell with its drag along the flow: {dragOk} "
       f"(height {max((float(f['clearance']) for f in forces), default=0) / d:.3g} d above the bed); the highest "
       f"bed face at most {worst:.3g} d above the highest grain of the bed (bound 0.5 d)")
-sys.exit(1 if failed else 0)
+finish()
