@@ -21,17 +21,11 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from foamio import read_csv  # noqa: E402
+from ddatest import check, finish  # noqa: E402
 
 seam, middle, parallel, conflict, match = sys.argv[1:6]
 d, L, shift, nFixed = 2e-4, 2e-3, 1e-3, 10
 grain = nFixed   # the loose grain's index (the last row of discs.csv)
-failed = 0
-
-
-def check(name, ok, detail):
-    global failed
-    print(("PASS " if ok else "FAIL ") + name + ": " + detail)
-    failed += 0 if ok else 1
 
 
 def times(case):
@@ -174,4 +168,4 @@ check("conflictingEntryStops", code != 0 and "Entry 'periodic'" in log and "conf
 code = int(open(os.path.join(match, "exitCode")).read())
 log = open(os.path.join(match, "log.ddaPisoFoam")).read()
 check("matchingEntryRuns", code == 0 and "periodic along x" in log, f"exit code {code}")
-sys.exit(1 if failed else 0)
+finish()
