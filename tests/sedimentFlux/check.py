@@ -20,21 +20,19 @@ import os
 import re
 import sys
 
-failures = 0
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from ddatest import check, finish  # noqa: E402
 
 
 def report(ok, name, text):
-    global failures
-    print(("PASS " if ok else "FAIL ") + name + ": " + text)
-    if not ok:
-        failures += 1
+    check(name, ok, text)
 
 
 def table(case):
     path = os.path.join(case, "postProcessing", "ddaCoupling", "0", "sedimentFlux.dat")
     if not os.path.isfile(path):
         report(False, "sedimentFluxFile", f"no {path}")
-        sys.exit(1)
+        finish()
     with open(path) as f:
         lines = f.readlines()
     names = lines[0][1:].split()
@@ -219,4 +217,4 @@ def checkWrap(case):
 checkSlide(sys.argv[1], sys.argv[3])
 checkBalance(sys.argv[2])
 checkWrap(sys.argv[4])
-sys.exit(1 if failures else 0)
+finish()
