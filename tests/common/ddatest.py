@@ -8,6 +8,9 @@ column never shifts what a check reads.
     finish()                      # exit 1 when any check failed
 """
 import os
+import re
+import shutil
+import subprocess
 import sys
 
 failed = 0
@@ -38,13 +41,19 @@ def read_table(path):
     sedimentFlux.dat, energy.dat, summary.dat): a list of dicts by column
     name, floats where the word is a number, the word otherwise. Later '#'
     lines and blank lines are skipped."""
-    names, rows = None, []
+    return read_table_header(path)[1]
+
+
+def read_table_header(path):
+    """read_table's (column names, rows, number of '#' lines)."""
+    names, rows, comments = None, [], 0
     with open(path) as f:
         for line in f:
             words = line.split()
             if not words:
                 continue
             if words[0].startswith("#"):
+                comments += 1
                 if names is None:
                     names = line.lstrip()[1:].split()
                 continue
@@ -55,7 +64,32 @@ def read_table(path):
             rows.append({n: _value(w) for n, w in zip(names, words)})
     if names is None:
         raise ValueError(f"{path}: no '#' header line")
-    return rows
+    return names, rows, comments
+
+
+def run_app(app, case, timeout):
+    """app -case case: (exit code, stdout and stderr together)."""
+    p = subprocess.run([app, "-case", case], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True, timeout=timeout)
+    return p.returncode, p.stdout
+
+
+def copy_case(case, dst):
+    """A copy of the case folder case at dst without its outputs (postProcessing, log.*)."""
+    shutil.copytree(case, dst, ignore=shutil.ignore_patterns("postProcessing", "log.*"))
+    return dst
+
+
+def edit(path, pattern, repl):
+    """Replace the first line match of the regular expression pattern in the
+    file path (a dictionary entry, say) by repl; an error when none matches."""
+    with open(path) as f:
+        text = f.read()
+    new, n = re.subn(pattern, repl, text, count=1, flags=re.M)
+    if n != 1:
+        raise RuntimeError("%s: no match for %r" % (path, pattern))
+    with open(path, "w") as f:
+        f.write(new)
 
 
 def coupling_table(case, time="0"):

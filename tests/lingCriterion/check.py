@@ -15,9 +15,10 @@ Prints one PASS/FAIL line per check; exits 1 if any failed."""
 import math
 import os
 import re
-import shutil
-import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from ddatest import check, copy_case, edit, finish, read_table_header, run_app  # noqa: E402
 
 case, work = sys.argv[1], sys.argv[2]
 s, nu, g, rhoF = 2.65, 1e-6, 9.81, 1000.0
@@ -28,53 +29,6 @@ COLUMNS = ("d s Re_star_rolling theta_rolling uStar_rolling Re_star_lifting thet
 REFERENCE = [(0.032, 0.064), (0.99, 0.060), (4.7, 0.050), (21.0, 0.028), (119.0, 0.032),
              (771.0, 0.037)]
 TOLERANCE = 0.001   # on theta: the reference is rounded to 0.0005, plus interpolation
-failed = 0
-
-
-def check(name, ok, detail):
-    global failed
-    print(("PASS " if ok else "FAIL ") + name + ": " + detail)
-    failed += 0 if ok else 1
-
-
-def readTable(path):
-    """(header names, rows as dicts: floats, or the word for regime columns)"""
-    with open(path) as f:
-        lines = [l.split() for l in f if l.strip()]
-    headers = [l for l in lines if l[0] == "#"]
-    header = headers[0][1:]
-    rows = []
-    for l in lines:
-        if l[0] == "#":
-            continue
-        row = {}
-        for name, x in zip(header, l):
-            row[name] = x if name.startswith("regime") else float(x)
-        rows.append(row)
-    return header, rows, len(headers)
-
-
-def run(caseDir):
-    """lingCriterion on caseDir: (exit code, stdout + stderr)"""
-    p = subprocess.run(["lingCriterion", "-case", caseDir], stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT, universal_newlines=True, timeout=60)
-    return p.returncode, p.stdout
-
-
-def copyCase(name):
-    dst = os.path.join(work, name)
-    shutil.copytree(case, dst, ignore=shutil.ignore_patterns("postProcessing", "log.*"))
-    return dst
-
-
-def edit(path, pattern, repl):
-    with open(path) as f:
-        text = f.read()
-    new, n = re.subn(pattern, repl, text, count=1, flags=re.M)
-    if n != 1:
-        raise RuntimeError("%s: no match for %r" % (path, pattern))
-    with open(path, "w") as f:
-        f.write(new)
 
 
 def rel(a, b):
@@ -151,7 +105,7 @@ datFile = os.path.join(case, DAT)
 if not os.path.isfile(datFile):
     check("tutorialTable", False, "no " + DAT)
     sys.exit(1)
-header, rows, nHeaders = readTable(datFile)
+header, rows, nHeaders = read_table_header(datFile)
 check("tutorialTable", header[:len(COLUMNS)] == COLUMNS and nHeaders == 1 and len(rows) == 40
       and all(len(r) == len(header) for r in rows),
       "%d rows, %d columns, header %s" % (len(rows), len(header), " ".join(header[:3]) + " ..."))
@@ -193,17 +147,17 @@ for R, ref in REFERENCE:
 # --- 2. the same case at the regression values' own sizes: d from
 # Re*^2 = theta (s-1) g d^3/nu^2 with the reference theta, so each row's Re*
 # is the reference Re* to within the rounding of theta (< 1%).
-regression = copyCase("regression")
+regression = copy_case(case, os.path.join(work, "regression"))
 sizes = [(R * R * nu * nu / (ref * (s - 1) * g)) ** (1 / 3) for R, ref in REFERENCE]
 edit(os.path.join(regression, "system", "lingCriterionDict"),
      r"^dMin[^\n]*\ndMax[^\n]*\nnD[^\n]*$",
      "d               (%s);" % " ".join("%.9g" % d for d in sizes))
-rc, out = run(regression)
+rc, out = run_app("lingCriterion", regression, 60)
 regDat = os.path.join(regression, DAT)
 if rc != 0 or not os.path.isfile(regDat):
     check("regressionRun", False, "exit %d: %s" % (rc, out.strip().splitlines()[-3:]))
 else:
-    _, regRows, _ = readTable(regDat)
+    _, regRows, _ = read_table_header(regDat)
     check("regressionRun", len(regRows) == len(REFERENCE), "%d rows (d list)" % len(regRows))
     for (R, ref), r in zip(REFERENCE, regRows):
         ok = rel(r["Re_star_rolling"], R) < 0.02 and abs(r["theta_rolling"] - ref) <= TOLERANCE
@@ -228,9 +182,9 @@ badCases = [
      ["dMin", "dMax", "1e-06"]),
 ]
 for name, rel_path, pattern, repl, expect in badCases:
-    bad = copyCase(name)
+    bad = copy_case(case, os.path.join(work, name))
     edit(os.path.join(bad, rel_path), pattern, repl)
-    rc, out = run(bad)
+    rc, out = run_app("lingCriterion", bad, 60)
     missing = [e for e in expect if not re.search(e, out)]
     written = os.path.exists(os.path.join(bad, "postProcessing", "lingCriterion"))
     fatal = "FOAM FATAL IO ERROR" in out and os.path.basename(rel_path) in out
@@ -249,4 +203,4 @@ try:
 except ImportError:
     print("SKIP shieldsPlot: no matplotlib for " + sys.executable)
 
-sys.exit(1 if failed else 0)
+finish()

@@ -26,10 +26,10 @@ rolling (mu = 0.5); the regression values of physics.md; fewer runs than the
 paper's ramp to the same resolution; bad input stops before any output.
 Prints one PASS/FAIL line per check; exits 1 if any failed."""
 import os
-import re
-import shutil
-import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from ddatest import check, copy_case, edit, finish, read_table_header, run_app  # noqa: E402
 
 case, work = sys.argv[1], sys.argv[2]
 DAT = os.path.join("postProcessing", "shieldsCurve", "0", "shieldsCurve.dat")
@@ -40,53 +40,6 @@ REFERENCE = {0.032: 0.064, 4.7: 0.050, 21.0: 0.028, 119.0: 0.032, 771.0: 0.037}
 KN_SCALED = 1e4
 MARGIN = (8.0/3.0)*1.1547/KN_SCALED
 RELATIVE_WIDTH = 0.002
-failed = 0
-
-
-def check(name, ok, detail):
-    global failed
-    print(("PASS " if ok else "FAIL ") + name + ": " + detail)
-    failed += 0 if ok else 1
-
-
-def readTable(path):
-    with open(path) as f:
-        lines = [l.split() for l in f if l.strip()]
-    header = [l for l in lines if l[0] == "#"][0][1:]
-    rows = []
-    for l in lines:
-        if l[0] == "#":
-            continue
-        row = {}
-        for name, x in zip(header, l):
-            try:
-                row[name] = float(x)
-            except ValueError:
-                row[name] = x
-        rows.append(row)
-    return header, rows
-
-
-def run(caseDir):
-    p = subprocess.run(["shieldsCurve", "-case", caseDir], stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT, universal_newlines=True, timeout=120)
-    return p.returncode, p.stdout
-
-
-def copyCase(name):
-    dst = os.path.join(work, name)
-    shutil.copytree(case, dst, ignore=shutil.ignore_patterns("postProcessing", "log.*"))
-    return dst
-
-
-def edit(path, pattern, repl):
-    with open(path) as f:
-        text = f.read()
-    new, n = re.subn(pattern, repl, text, count=1, flags=re.M)
-    if n != 1:
-        raise RuntimeError("%s: no match for %r" % (path, pattern))
-    with open(path, "w") as f:
-        f.write(new)
 
 
 def bracketChecks(tag, rows, width):
@@ -107,7 +60,7 @@ def bracketChecks(tag, rows, width):
 
 
 # --- the bisection table ------------------------------------------------------------
-header, rows = readTable(os.path.join(case, DAT))
+header, rows, _ = read_table_header(os.path.join(case, DAT))
 check("header", header[:len(COLUMNS)] == COLUMNS, " ".join(header[:len(COLUMNS)]))
 check("rows", len(rows) == 6, "%d rows" % len(rows))
 bracketChecks("bisection", rows, RELATIVE_WIDTH)
@@ -124,15 +77,15 @@ check("regimeSwitchFlagged", len(sw) == 1 and sw[0]["Re_star_lo"] < 30 <= sw[0][
           r["d"], r["Re_star_lo"], r["Re_star_hi"]) for r in sw)))
 
 # --- the paper's ramp at one size, to the same resolution ---------------------------
-ramp = copyCase("ramp")
+ramp = copy_case(case, os.path.join(work, "ramp"))
 dictFile = os.path.join(ramp, "system", "shieldsCurveDict")
 edit(dictFile, r"^d \(.*\);", "d (9.903e-4);")
 edit(dictFile, r"^search .*;", "search ramp;")
 edit(dictFile, r"^deltaUStar .*;", "deltaUStar %g;" % (RELATIVE_WIDTH/2))
 edit(dictFile, r"^rampStart .*;", "rampStart 0.9;")
-rc, out = run(ramp)
+rc, out = run_app("shieldsCurve", ramp, 120)
 if rc == 0:
-    _, rr = readTable(os.path.join(ramp, DAT))
+    _, rr, _ = read_table_header(os.path.join(ramp, DAT))
     # theta ~ u*^2: a u* step of w/2 of u* gives a bracket of ~w in theta
     bracketChecks("ramp", rr, RELATIVE_WIDTH*1.05)
     b = [r for r in rows if abs(r["d"]/9.903e-4 - 1) < 1e-6][0]
@@ -144,15 +97,15 @@ else:
     check("rampRuns", False, "exit %d\n%s" % (rc, out[-2000:]))
 
 # --- a frictionless grain slides, over the same threshold ----------------------------
-slide = copyCase("frictionless")
+slide = copy_case(case, os.path.join(work, "frictionless"))
 dictFile = os.path.join(slide, "system", "shieldsCurveDict")
 edit(dictFile, r"^d \(.*\);", "d (2.999e-3);")
 props = os.path.join(slide, "constant", "ddaProperties")
 edit(props, r"^(\s*)kt\s+\S+;", r"\1kt 0;")
 edit(props, r"^(\s*)mu\s+\S+;", r"\1mu 0;")
-rc, out = run(slide)
+rc, out = run_app("shieldsCurve", slide, 120)
 if rc == 0:
-    _, rs = readTable(os.path.join(slide, DAT))
+    _, rs, _ = read_table_header(os.path.join(slide, DAT))
     check("frictionlessSlides", rs[0]["mode"] == "sliding", "mode %s (mu 0)" % rs[0]["mode"])
     bracketChecks("frictionless", rs, RELATIVE_WIDTH)
 else:
@@ -166,13 +119,13 @@ for name, target, pattern, repl, words in [
     ("knTooSoft", "system/shieldsCurveDict", r"^knScaled .*;", "knScaled 10;",
      ["maxStaticOverlap", "knScaled"]),
 ]:
-    bad = copyCase(name)
+    bad = copy_case(case, os.path.join(work, name))
     edit(os.path.join(bad, target), pattern, repl)
-    rc, out = run(bad)
+    rc, out = run_app("shieldsCurve", bad, 120)
     found = [w for w in words if w not in out]
     check("badInput_" + name, rc != 0 and not found and not os.path.exists(os.path.join(bad, "postProcessing")),
           "exit %d, message names %s%s, postProcessing %s" % (
               rc, words, "" if not found else " (missing %s)" % found,
               "absent" if not os.path.exists(os.path.join(bad, "postProcessing")) else "WRITTEN"))
 
-sys.exit(1 if failed else 0)
+finish()
