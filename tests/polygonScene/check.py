@@ -36,6 +36,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from ddatest import check, finish, read_table  # noqa: E402
+
 G = 9.81
 
 
@@ -57,8 +60,7 @@ def slope(case, angle, mu, frictionless):
     s = series(case)
     s = s[s[:, 0] >= 0.01 - 1e-12]
     if len(s) < 5:
-        print(f"FAIL slope[{angle:g} deg]: only {len(s)} write times in {case}")
-        return False
+        return check(f"slope[{angle:g} deg]", False, f"only {len(s)} write times in {case}")
     t, x = s[:, 0], s[:, 1]
     if frictionless:
         expected = G*math.sin(a)
@@ -66,10 +68,9 @@ def slope(case, angle, mu, frictionless):
     elif math.tan(a) < mu:
         disp = abs(x[-1] - x[0])
         ok = disp < 1e-7
-        print(("PASS" if ok else "FAIL") + f" stays[a {angle:g} deg, tan a {math.tan(a):.4f} < mu {mu}]:"
-              f" displacement {disp:.2e} m over {t[-1] - t[0]:.3f} s (limit 1e-7 m),"
-              f" rotation {abs(s[-1, 3] - s[0, 3]):.1e} rad")
-        return ok
+        return check(f"stays[a {angle:g} deg, tan a {math.tan(a):.4f} < mu {mu}]", ok,
+                     f"displacement {disp:.2e} m over {t[-1] - t[0]:.3f} s (limit 1e-7 m),"
+                     f" rotation {abs(s[-1, 3] - s[0, 3]):.1e} rad")
     else:
         expected = G*(math.sin(a) - mu*math.cos(a))
         tol = 1e-3
@@ -79,10 +80,10 @@ def slope(case, angle, mu, frictionless):
     ok = abs(err) < tol and abs(s[-1, 3] - s[0, 3]) < 1e-3
     what = "slidesFrictionless" if frictionless else f"slides[tan a {math.tan(a):.4f} > mu {mu}]"
     law = "g sin a" if frictionless else "g (sin a - mu cos a)"
-    print(("PASS" if ok else "FAIL") + f" {what}[a {angle:g} deg]: acceleration {acc:.6f} m/s^2,"
-          f" {law} = {expected:.6f}, relative error {err:.1e} (limit {tol:g}),"
-          f" rotation {abs(s[-1, 3] - s[0, 3]):.1e} rad")
-    return ok
+    return check(f"{what}[a {angle:g} deg]", ok,
+                 f"acceleration {acc:.6f} m/s^2,"
+                 f" {law} = {expected:.6f}, relative error {err:.1e} (limit {tol:g}),"
+                 f" rotation {abs(s[-1, 3] - s[0, 3]):.1e} rad")
 
 
 def same(name, a, b):
@@ -92,8 +93,7 @@ def same(name, a, b):
         return ts[-1]
     (ta, da), (tb, db) = last(a), last(b)
     if ta != tb:
-        print(f"FAIL restart[{name}]: last times {ta} and {tb}")
-        return False
+        return check(f"restart[{name}]", False, f"last times {ta} and {tb}")
     worst, identical = 0.0, True
     for f in ("polygons.csv", "polygonContacts.csv"):
         A, B = open(os.path.join(da, f)).read(), open(os.path.join(db, f)).read()
@@ -101,8 +101,7 @@ def same(name, a, b):
         la = [l.split(",") for l in A.splitlines()[1:]]
         lb = [l.split(",") for l in B.splitlines()[1:]]
         if len(la) != len(lb):
-            print(f"FAIL restart[{name}]: {f}: {len(la)} against {len(lb)} rows")
-            return False
+            return check(f"restart[{name}]", False, f"{f}: {len(la)} against {len(lb)} rows")
         for ra, rb in zip(la, lb):
             for u, v in zip(ra, rb):
                 try:
@@ -113,30 +112,30 @@ def same(name, a, b):
     sa = series(a)
     moved = abs(sa[-1, 1] - sa[0, 1])
     ok = worst <= 1e-12 and moved > 1e-6
-    print(("PASS" if ok else "FAIL") + f" restart[{name}]: at t = {ta:g}, polygons.csv and"
-          f" polygonContacts.csv {'bit-identical' if identical else 'differ'}; largest relative"
-          f" difference {worst:.1e} (limit 1e-12); the block moved {moved:.2e} m")
-    return ok
+    return check(f"restart[{name}]", ok,
+                 f"at t = {ta:g}, polygons.csv and"
+                 f" polygonContacts.csv {'bit-identical' if identical else 'differ'}; largest relative"
+                 f" difference {worst:.1e} (limit 1e-12); the block moved {moved:.2e} m")
 
 
 def budget(case):
     f = os.path.join(case, "postProcessing", "dda", "0", "summary.dat")
-    row = open(f).read().split("\n")[1].split()
-    integrator, steps, drift = row[0], int(row[1]), float(row[4])
+    row = read_table(f)[0]
+    integrator, steps, drift = row["integrator"], int(row["steps"]), row["relativeEnergyDrift"]
     limit = 10*1e-10*steps
     ok = integrator == "energyConsistent" and abs(drift) < limit
-    print(("PASS" if ok else "FAIL") + f" budget[{os.path.basename(case)}]: {integrator}, {steps} steps,"
-          f" relative energy drift {drift:.1e} (limit 10 tol N = {limit:.1e})")
-    return ok
+    return check(f"budget[{os.path.basename(case)}]", ok,
+                 f"{integrator}, {steps} steps,"
+                 f" relative energy drift {drift:.1e} (limit 10 tol N = {limit:.1e})")
 
 
 if __name__ == "__main__":
     cmd = sys.argv[1]
     if cmd == "budget":
-        ok = budget(sys.argv[2])
+        budget(sys.argv[2])
     elif cmd == "slope":
-        ok = slope(sys.argv[2], float(sys.argv[3]), float(sys.argv[4]),
+        slope(sys.argv[2], float(sys.argv[3]), float(sys.argv[4]),
                    len(sys.argv) > 5 and sys.argv[5] == "frictionless")
     else:
-        ok = same(sys.argv[2], sys.argv[3], sys.argv[4])
-    sys.exit(0 if ok else 1)
+        same(sys.argv[2], sys.argv[3], sys.argv[4])
+    finish()
