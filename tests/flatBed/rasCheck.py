@@ -9,6 +9,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from foamio import patch_values  # noqa: E402
+from ddatest import check, finish  # noqa: E402
 
 case, fo, t = sys.argv[1], sys.argv[2], sys.argv[3]
 solver = patch_values(os.path.join(case, t, "wallShearStress"), "bed", 40)
@@ -18,6 +19,6 @@ scale = max(abs(s[0]) for s in solver)
 err = max(max(abs(a - b) for a, b in zip(s, r)) for s, r in zip(solver, ref)) / scale
 lam = 1e-6 * 0.01 / 0.005
 ok = err < 1e-12 and scale > 10 * lam
-print(("PASS " if ok else "FAIL ") + f"bedShearFunctionObjectRAS: k-epsilon, max |solver - FO| = {err:.1e} of "
+check("bedShearFunctionObjectRAS", ok, f"k-epsilon, max |solver - FO| = {err:.1e} of "
       f"{scale:.4g} m^2/s^2 (nut on the bed up to {max(nut):.3g} m^2/s, nu 1e-6; laminar nu U/H {lam:.3g})")
-sys.exit(0 if ok else 1)
+finish()
