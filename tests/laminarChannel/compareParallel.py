@@ -4,6 +4,9 @@ wall shear stress of the wallShearStress function object and the probed
 velocities at the last time, to solver tolerance (1e-8 relative)."""
 import os, sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from ddatest import check, finish  # noqa: E402
+
 serial, par = sys.argv[1:3]
 
 def last_rows(case, rel):
@@ -23,6 +26,6 @@ worst = max(abs(a[k] - b[k]) / abs(a[k]) for k in a)
 pa, pb = probes(serial), probes(par)
 worstU = max(abs(x - y) / abs(x) for x, y in zip(pa, pb))
 ok = set(a) == set(b) == {"bed", "top"} and worst < 1e-8 and worstU < 1e-8
-print(("PASS" if ok else "FAIL") + f" parallelEqualsSerial: 2 ranks, wall shear rel. diff {worst:.1e},"
+check("parallelEqualsSerial", ok, f"2 ranks, wall shear rel. diff {worst:.1e},"
       f" velocity rel. diff {worstU:.1e} (limit 1e-8)")
-sys.exit(0 if ok else 1)
+finish()
