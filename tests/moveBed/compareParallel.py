@@ -20,6 +20,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from foamio import read_csv  # noqa: E402
+from ddatest import check, finish  # noqa: E402
 
 serial, parallel, t = sys.argv[1], sys.argv[2], sys.argv[3]
 
@@ -40,6 +41,6 @@ ep = max(max(abs(u - v) for u, v in zip(x, y)) for x, y in zip(pa, pb))
 moved = max(abs(x[1] - y[1]) for x, y in zip(pa, p0))
 ok = (len(a) == len(b) == 11 and e < 1e-10 and ev < 1e-9
       and len(pa) == len(pb) and moved > 0.25 * 2e-4 and ep < 1e-9 * moved)
-print(("PASS " if ok else "FAIL ") + f"parallelMoveBed: at {t} s discs differ by {e:.1e} d, velocities by {ev:.1e} "
+check("parallelMoveBed", ok, f"at {t} s discs differ by {e:.1e} d, velocities by {ev:.1e} "
       f"of the largest, mesh points by {ep:.1e} m (mesh moved up to {moved:.2e} m)")
-sys.exit(0 if ok else 1)
+finish()

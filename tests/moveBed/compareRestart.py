@@ -8,6 +8,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from foamio import read_csv  # noqa: E402
+from ddatest import check, finish  # noqa: E402
 
 full, restart, t = sys.argv[1], sys.argv[2], sys.argv[3]
 
@@ -24,6 +25,6 @@ pa, pb = points(os.path.join(full, t, "polyMesh", "points")), points(os.path.joi
 ep = max(max(abs(u - v) for u, v in zip(x, y)) for x, y in zip(pa, pb))
 restarted = "restart from" in open(os.path.join(restart, "log.restart")).read()
 ok = restarted and len(a) == len(b) and e < 1e-15 and len(pa) == len(pb) and ep < 1e-18
-print(("PASS " if ok else "FAIL ") + f"restartMoveBed: stopped at 0.02 s and continued: discs differ by {e:.1e}, "
+check("restartMoveBed", ok, f"stopped at 0.02 s and continued: discs differ by {e:.1e}, "
       f"mesh points by {ep:.1e} m")
-sys.exit(0 if ok else 1)
+finish()
