@@ -13,16 +13,10 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from foamio import patch_values, read_csv  # noqa: E402
+from ddatest import check, check_same_coupled_run, finish  # noqa: E402
 
 serial, parallel, latest, lib = sys.argv[1:5]
 d = 2e-4
-failed = 0
-
-
-def check(name, ok, detail):
-    global failed
-    print(("PASS " if ok else "FAIL ") + name + ": " + detail)
-    failed += 0 if ok else 1
 
 
 def label_list(path):
@@ -60,21 +54,7 @@ check("balanced", min(len(c) for c in cells) > 0 and imbalance < 0.05,
       f"largest rank {100 * imbalance:.2f} % above the mean {mean:g} cells")
 
 
-def rows(case):
-    return [[float(v) for v in l.split()] for l in
-            open(os.path.join(case, "postProcessing", "ddaCoupling", "0", "coupling.dat"))
-            if not l.startswith("#")]
-
-
-s, p = rows(serial), rows(parallel)
-moved = s[-1][7]
-check("grainMoves", 0.5 * d < moved < 5 * d, f"loose grain displaced {moved / d:.3g} d by t = {s[-1][0]:g} s")
-check("sameSteps", len(s) == len(p) and all(a[1] == b[1] for a, b in zip(s, p)),
-      f"{len(s)} and {len(p)} fluid steps, same sub-step counts")
-eDisp = max(abs(a[7] - b[7]) for a, b in zip(s, p)) / d
-eU = max(abs(a[6] - b[6]) for a, b in zip(s, p)) / max(a[6] for a in s)
-check("sameTrajectoryEveryStep", eDisp < 1e-9 and eU < 1e-9,
-      f"max |displacement difference| {eDisp:.1e} d, max u* difference {eU:.1e} of the largest u*")
+check_same_coupled_run(serial, parallel, d)
 ds_ = read_csv(os.path.join(serial, latest, "discs.csv"))
 dp = read_csv(os.path.join(parallel, latest, "discs.csv"))
 e = max(max(abs(a[k] - b[k]) for k in ("x", "y")) for a, b in zip(ds_, dp)) / d
@@ -89,4 +69,4 @@ tp = patch_values(os.path.join(parallel, latest, "wallShearStress"), "bed", 40)
 eT = max(abs(a[0] - b[0]) for a, b in zip(ts, tp)) / max(abs(a[0]) for a in ts)
 check("sameBedShear", len(ts) == len(tp) and eT < 1e-10,
       f"max rel difference of the reconstructed bed shear {eT:.1e}")
-sys.exit(1 if failed else 0)
+finish()
