@@ -24,15 +24,15 @@ import re
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import ddatest  # noqa: E402
+
 S, G, NU = 2.65, 9.81, 1e-6
 WINDOW, THRESHOLD, REFERENCE, NBASE, RATE = 5.0, 1e-3, (-45.0, -20.0), 21, 0.1
-fails = []
 
 
 def check(ok, what):
-    print(("PASS " if ok else "FAIL ") + "coupledThreshold: " + what)
-    if not ok:
-        fails.append(what)
+    ddatest.check("coupledThreshold", ok, what)
 
 
 def rows_of(path):
@@ -161,7 +161,7 @@ def main(case1, case2):
     diff = [names[i] for i in keep if rows[0][i] != rows2[0][i]]
     check(names == names2 and not diff, "the rerun's row is identical but for cpu_s (%d columns; differ: %s)"
           % (len(keep), diff or "none"))
-    return 1 if fails else 0
+    return 1 if ddatest.failed else 0
 
 
 if __name__ == "__main__":
