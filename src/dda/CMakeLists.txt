@@ -44,7 +44,7 @@ if(DDA_BUILD_TESTS)
   gtest_discover_tests(ddaTests DISCOVERY_TIMEOUT 60)
 endif()
 
-# Optional convex polygon bodies (issue 8): libccd is linked into dda_polygons only, never into
+# Optional convex polygon bodies: libccd is linked into dda_polygons only, never into
 # dda, so a scene of discs only never reaches it (PolygonLibrary tests check both).
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)

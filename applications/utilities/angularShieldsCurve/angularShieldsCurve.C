@@ -8,7 +8,7 @@ Group
     grpDdaFoamUtilities
 
 Description
-    The single-grain Shields diagram of angular grains (issue 8, "Results"):
+    The single-grain Shields diagram of angular grains:
     shieldsCurve's experiment (paper 7.1, Fig. 1) with grain 3 a convex
     polygon resting on two fixed discs, run with the DDA under Ling's drag
     and lift, bisection on u*, for a list of sizes and shapes.

@@ -9,7 +9,7 @@ Group
 
 Description
     The Shields diagram of a triangular bedform (paper 7.2, Figs. 6 and 7;
-    physics.md "Bedforms"; issue 6) under a prescribed bed shear (no CFD:
+    physics.md "Bedforms") under a prescribed bed shear (no CFD:
     uniform or crestSpeedUp) or under the coupled solver's bed shear over a
     heap of the same shape (profile wallShear: a ddaPisoFoam bedShear.csv
     per alpha, dda/WallShearProfile.hpp):

@@ -9,7 +9,7 @@ Group
 
 Description
     The Shields diagram of a single grain from first principles (paper 7.1,
-    Fig. 5; issue 4): for each grain size, the set-up of the paper's Fig. 1
+    Fig. 5): for each grain size, the set-up of the paper's Fig. 1
     (grain 3 resting on grains 1 and 2 of the same diameter, touching,
     fixed) is run with the DDA under Ling's drag and lift for a friction
     velocity u*, and the critical u* is searched for: bisection (default) or

@@ -1,4 +1,4 @@
-// Benchmark (issue 5): cost of the coupling's geometry per fluid step, for the plan of
+// Benchmark: cost of the coupling's geometry per fluid step, for the plan of
 // README "Parallel runs" (when the disc side needs decomposing): Exposure::update on a bed
 // of N discs (a hexagonal heap, L layers) and addBedFace for F bed faces over it.
 //

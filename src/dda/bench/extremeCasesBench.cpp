@@ -1,4 +1,4 @@
-// Benchmark (issue 7, "Stiff and extreme cases"): sweeps that push one parameter at a time to
+// Benchmark: sweeps that push one parameter at a time to
 // its extreme and report, for each point, the outcome:
 //   accurate     stable, error within the stated tolerance
 //   inaccurate   stable (finite, guard quiet) but the error is above the tolerance (given)

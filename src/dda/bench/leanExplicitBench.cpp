@@ -1,4 +1,4 @@
-// Benchmark (issue 7): a prototype of a leaner explicit step, to measure what the proposals
+// Benchmark: a prototype of a leaner explicit step, to measure what the proposals
 // of docs/performance.md ("Where the time goes") would buy. NOT the library's integrator:
 // the same scheme and law as dda::ExplicitIntegrator + dda::updateContacts on disc-disc
 // contacts (velocity Verlet; contact pass at x_{n+1} with v_{n+1/2}; Hookean normal spring +

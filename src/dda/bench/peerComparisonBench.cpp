@@ -1,4 +1,4 @@
-// Benchmark (issue 7, "Side by side with LIGGGHTS and LAMMPS"): the library's half of the
+// Benchmark: the library's half of the
 // scene that tests/benchmarks/peerComparison.sh also builds for LAMMPS and LIGGGHTS.
 //
 //   peerComparisonBench key=value ...

@@ -1,4 +1,4 @@
-// Cost of a polygon step against the number of polygons (issue 8): the cell-grid broad phase
+// Cost of a polygon step against the number of polygons: the cell-grid broad phase
 // (PolygonBroadPhase.hpp) against the all-pairs check it replaced.
 //
 // Scene: N regular polygons (4 to 6 vertices, circumradius R = 1 mm, random orientation, rho

@@ -1,4 +1,4 @@
-// Benchmark (issue 3, "Speed"): a resting hexagonal pile of about 1,000 / 5,000 / 20,000
+// Benchmark: a resting hexagonal pile of about 1,000 / 5,000 / 20,000
 // discs on a fixed base row. Prints disc-steps per second, cost per step against N and the
 // peak resident memory.
 //

@@ -1,4 +1,4 @@
-// Benchmark (issue 7, "Work-precision study"): error against CPU time of the two integrators
+// Benchmark: error against CPU time of the two integrators
 // for step sizes from well below to well above the explicit critical step
 // (explicitCriticalStep), on five scenes with known answers:
 //

@@ -1,5 +1,5 @@
 // The energy-consistent implicit integrator (physics.md, "Time integration (paper 3.2.2)" and
-// its regression numbers; issue 3 "Tests that must hold").
+// its regression numbers).
 #include "dda/EnergyConsistentIntegrator.hpp"
 #include "dda/ContactPass.hpp"
 #include "dda/Error.hpp"

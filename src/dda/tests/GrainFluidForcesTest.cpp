@@ -1,5 +1,4 @@
-// Fluid forces on exposed discs (GrainFluidForces.hpp; issue 4, "Fluid forces in the
-// library"): Ling's drag along the flow and lift along the bed normal, at the disc centre.
+// Fluid forces on exposed discs (GrainFluidForces.hpp): Ling's drag along the flow and lift along the bed normal, at the disc centre.
 #include "dda/Error.hpp"
 #include "dda/GrainFluidForces.hpp"
 #include "dda/World.hpp"

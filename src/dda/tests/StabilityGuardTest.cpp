@@ -1,4 +1,4 @@
-// The blow-up guard (StabilityGuard.hpp; issue 7): each check trips on the failure it is for,
+// The blow-up guard (StabilityGuard.hpp): each check trips on the failure it is for,
 // with the value in the message, and stays quiet on sound runs.
 #include "TestScenes.hpp"
 

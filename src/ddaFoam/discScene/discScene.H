@@ -42,7 +42,7 @@ Description
     than 1e-9 of its length is an error; without the entry the imposed one is
     taken. Restart files record the period and must match it.
 
-    Polygons (optional; issue 8, physics.md "Polygon bodies"): with a
+    Polygons (optional, physics.md "Polygon bodies"): with a
     'polygons' entry (polygonDictionaries.H: the list above or
     polygons { file "constant/polygons.csv"; }) the scene is a
     dda::PolygonScene advanced by the polygon integrators (explicit or
@@ -51,7 +51,7 @@ Description
     write time also holds polygons.csv, polygonContacts.csv and
     polygonState.csv (restart), with VTK/polygons_<time>.vtk and
     VTK/polygons.vtk.series. Without 'polygons' nothing of this is built:
-    the scene is a dda::World as before and libccd (linked into
+    the scene is a plain dda::World and libccd (linked into
     libddaFoam.so through libdda_polygons.a) is never called; the summary
     prints the number of libccd calls of the run.
 

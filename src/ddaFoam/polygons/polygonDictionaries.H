@@ -6,7 +6,7 @@ Namespace
 
 Description
     Reader of the optional convex polygon bodies of constant/ddaProperties
-    (issue 8; physics.md "Polygon bodies"), in one of two forms:
+    (physics.md "Polygon bodies"), in one of two forms:
 
     \verbatim
     polygons

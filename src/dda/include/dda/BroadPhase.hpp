@@ -1,5 +1,5 @@
 #pragma once
-// Broad phase: candidate pairs for the narrow phase (issue 3, "Contact").
+// Broad phase: candidate pairs for the narrow phase.
 //
 // A pair is a candidate when the bounding boxes of its two bodies, each inflated by
 // h = margin d_max / 2, overlap. Pairs of two fixed discs are never candidates (they carry no

@@ -1,5 +1,5 @@
 #pragma once
-// discs.csv (issue 3, "The scene format"): a header line naming the columns, then one disc a
+// discs.csv: a header line naming the columns, then one disc a
 // line, comma separated. Blank lines and lines starting with '#' are skipped.
 //   read : required x, y, d; optional rho, fixed (0/1), vx, vy, omega, theta, id (ignored);
 //          any order. Unknown or repeated columns, malformed numbers, missing or extra fields,

@@ -1,5 +1,5 @@
 #pragma once
-// The energy budget of a World (issue 3, "Diagnostics").
+// The energy budget of a World.
 //
 //   total = kinetic + gravitational + elastic + dissipatedFriction + dissipatedDamping
 //           - externalWork

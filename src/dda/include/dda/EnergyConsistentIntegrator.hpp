@@ -1,7 +1,7 @@
 #pragma once
 // The implicit energy-consistent integrator of the paper's section 3.2.2 (reference [1]:
 // Bravo, Perez-Aparicio & Laursen 2010) as physics.md fixes it ("Time integration",
-// "The discrete-gradient contact force", "Friction and DDA's own practice"). Issue 3.
+// "The discrete-gradient contact force", "Friction and DDA's own practice").
 //
 // Unknowns: q_{n+1} = (x, y, theta) of every free disc (fixed discs and walls do not move). Implicit midpoint structure
 //     q_{n+1} - q_n = dt v_{n+1/2},   v_{n+1/2} = (v_n + v_{n+1})/2,
@@ -34,7 +34,7 @@
 //      round-off floor eps (r_i + r_k + |x|)(kn + kt) of the contacts when that is larger.
 //   5. not converged within the cap -> the step is cut in two halves, recursively (DDA's
 //      practice), down to maxStepCuts halvings; beyond, throw dda::Error (step, time, residual,
-//      iterations) with the World as it was before the step
+//      iterations) with the World left at the start of the step
 //   6. commit: positions, v_{n+1} = 2 (q_{n+1} - q_n)/dt - v_n, new contact list (pairs that
 //      overlap at n+1, with their new g_T), energy accumulators, time, diagnostics
 
@@ -57,7 +57,7 @@ public:
     EnergyConsistentIntegrator(EnergyConsistentIntegrator&&) noexcept;
     EnergyConsistentIntegrator& operator=(EnergyConsistentIntegrator&&) noexcept;
 
-    //! Advances world by dt [s]. Throws dda::Error (world unchanged) when Newton fails, also
+    //! Advances world by dt [s]. Throws dda::Error, leaving the world as it was, when Newton fails, also
     //! on the cut steps. report.message says when the step was cut.
     StepReport step(World& world, double dt) override;
     const char* name() const override { return "energyConsistent"; }

@@ -1,6 +1,6 @@
 #pragma once
-// The energy budget as a whitespace-separated table, one line a step (issue 3,
-// "Diagnostics": postProcessing/dda/0/energy.dat). Columns, named in a '#' header:
+// The energy budget as a whitespace-separated table, one line a step
+// (postProcessing/dda/0/energy.dat). Columns, named in a '#' header:
 //   time kinetic gravitational elasticNormal elasticTangential dissipatedFriction
 //   dissipatedDamping externalWork total largestOverlapRatio newtonIterations residual
 // Energies [J] (cylinder [J/m]), time [s], largestOverlapRatio = max -g_N/d [-].

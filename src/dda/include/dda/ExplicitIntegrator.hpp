@@ -1,5 +1,5 @@
 #pragma once
-// Velocity Verlet (kick-drift-kick), symplectic, second order; issue 3 "Integrators".
+// Velocity Verlet (kick-drift-kick), symplectic, second order.
 //
 // One step, in this order:
 //   1. stable step: dt checked against it (throws dda::Error when above); the set-up below

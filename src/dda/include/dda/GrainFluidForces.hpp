@@ -1,5 +1,5 @@
 #pragma once
-// Fluid forces on the exposed discs of a bed (issue 4, "Fluid forces in the library"):
+// Fluid forces on the exposed discs of a bed:
 // each exposed disc sees a local friction velocity u* and a flow direction along the bed;
 // it gets Ling's drag along the flow and lift along the bed normal, both at its centre
 // (paper section 5: no torque), with the laws of LingFluidForces.hpp (physics.md,

@@ -1,5 +1,5 @@
 #pragma once
-// Time integrators advance a World by one step (issue 3, "Integrators").
+// Time integrators advance a World by one step.
 //   ExplicitIntegrator (ExplicitIntegrator.hpp): velocity Verlet, critical-step check
 //   EnergyConsistentIntegrator (EnergyConsistentIntegrator.hpp): implicit, discrete gradient
 //
@@ -38,7 +38,7 @@ class Integrator
 public:
     virtual ~Integrator() = default;
 
-    //! Advances world by dt [s]. Throws dda::Error (world unchanged) when it cannot.
+    //! Advances world by dt [s]. Throws dda::Error, leaving the world as it was, when it cannot.
     virtual StepReport step(World& world, double dt) = 0;
 
     //! "explicit" / "energyConsistent"

@@ -1,6 +1,6 @@
 #pragma once
-// A complete restart state in one folder (issue 3: "startFrom latestTime continues a run so
-// that it ends where an uninterrupted run ends, to round-off"):
+// A complete restart state in one folder: startFrom latestTime continues a run so
+// that it ends where an uninterrupted run ends, to round-off.
 //   <dir>/discs.csv      DiscIo.hpp (positions, velocities, properties; %.17g)
 //   <dir>/contacts.csv   ContactIo.hpp (tangential history and last contact forces)
 //   <dir>/ddaState.csv   time,steps,dissipatedFriction,dissipatedDamping,externalWork

@@ -1,7 +1,6 @@
 #pragma once
 // Settling a disc scene under its weight (and buoyancy) before any flow, and measuring how
-// still it is (issue 6, "Generator": "the heap is settled ... and the residual motion is
-// reported").
+// still it is (the residual motion is reported).
 //
 // settle() takes `steps` steps of dt with the world's integrator. During the first
 // dampedSteps of them every free disc also gets a viscous "background" load

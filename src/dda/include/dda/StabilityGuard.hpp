@@ -1,5 +1,5 @@
 #pragma once
-// Blow-up guard (issue 7, "Stiff and extreme cases"): checked by the caller after each step,
+// Blow-up guard: checked by the caller after each step,
 // it says whether the World is still a trustworthy solution and, when not, what went wrong and
 // what to change. It never modifies the World; it can keep a copy of the last state that
 // passed (keepLastGood) for the caller to write out or restart from.

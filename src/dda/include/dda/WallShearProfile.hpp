@@ -1,7 +1,6 @@
 #pragma once
 // The coupled-CFD bed shear over a landform, as a profile for the landform threshold search
-// (LandformThreshold.hpp, ShearProfile::wallShear; issue 6 "Shear on the surface grains from
-// two sources ... or the coupled solver's wall shear stress over the landform").
+// (LandformThreshold.hpp, ShearProfile::wallShear): the coupled solver's wall shear stress over the landform.
 //
 // Source: the table <time>/bedShear.csv that ddaPisoFoam writes at write times (one row per
 // bed face of all ranks: "x,y,z,tauX,tauY,tauZ,area", face centre [m], wall shear stress

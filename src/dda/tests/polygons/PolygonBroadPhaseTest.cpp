@@ -1,4 +1,4 @@
-// The polygon broad phase (issue 8): the cell grid gives exactly the candidates of the all-pairs
+// The polygon broad phase: the cell grid gives exactly the candidates of the all-pairs
 // check, on random scenes of several hundred polygons and discs.
 #include "PolygonTestScenes.hpp"
 #include "dda/polygons/PolygonBroadPhase.hpp"

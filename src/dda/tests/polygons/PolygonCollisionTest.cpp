@@ -1,5 +1,5 @@
 // libccd's answers (GJK + EPA through PolygonCollision) against hand-computed depths and
-// normals, and the contact manifold built on them (issue 8, "Tests").
+// normals, and the contact manifold built on them.
 #include "dda/polygons/PolygonCollision.hpp"
 
 #include <gtest/gtest.h>

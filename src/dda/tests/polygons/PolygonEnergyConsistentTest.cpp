@@ -1,4 +1,4 @@
-// energyConsistent with friction and damping in polygon scenes (issue 8): the Coulomb block on
+// energyConsistent with friction and damping in polygon scenes: the Coulomb block on
 // a slope, a damped block coming to rest, the energy budget closed to the Newton tolerance,
 // steps far above the explicit critical step.
 //

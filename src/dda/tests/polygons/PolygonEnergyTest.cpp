@@ -1,5 +1,5 @@
 // Frictionless polygon impacts with the explicit scheme conserve energy to second order in the
-// step, with no drift (issue 8, "Tests"). The bound, measured on the cases below:
+// step, with no drift. The bound, measured on the cases below:
 //     max over the run of |E(t) - E_0| / E_0  <=  (dt / dt_crit)^2   (measured: 0.1 to 0.55)
 // with dt_crit = polygonSceneCriticalStep (the pair's stable step). energyConsistent
 // (frictionless) conserves it to the Newton tolerance at any step.

@@ -1,4 +1,4 @@
-// A block on a floor under tilted gravity (issue 8, "Tests"): it stays for tan a < mu and slides
+// A block on a floor under tilted gravity: it stays for tan a < mu and slides
 // with g (sin a - mu cos a) above.
 #include "PolygonTestScenes.hpp"
 

@@ -1,4 +1,4 @@
-// The single-grain threshold of an angular grain (issue 8, "Results"): a square, a face down,
+// The single-grain threshold of an angular grain: a square, a face down,
 // on two fixed discs tips over the downstream disc at the shear statics predict
 // (PolygonGrainThreshold.hpp): its corners rest on the discs, so the line from the pivot to
 // the centroid is at beta = 45 degrees (the disc's 60 degrees replaced) and F_l + F_d = W.

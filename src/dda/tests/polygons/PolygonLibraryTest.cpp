@@ -1,4 +1,4 @@
-// The polygon module's contract with the disc library (issue 8): discs-only scenes never
+// The polygon module's contract with the disc library: discs-only scenes never
 // reach libccd; the integrators by name; mass properties;
 // polygons.csv, polygonContacts.csv, restarts and VTK.
 #include "PolygonTestScenes.hpp"

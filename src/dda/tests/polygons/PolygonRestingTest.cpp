@@ -1,4 +1,4 @@
-// Polygons at rest on polygons and on discs: contact forces carry the weight (issue 8).
+// Polygons at rest on polygons and on discs: contact forces carry the weight.
 #include "PolygonTestScenes.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // A square tips over a step at the angle statics predicts; a falling block comes to rest
-// (issue 8, "Tests").
+//.
 #include "PolygonTestScenes.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #pragma once
-// A rigid convex polygon (issue 8): Shi's DDA blocks next to the library's discs. Plain data;
+// A rigid convex polygon: Shi's DDA blocks next to the library's discs. Plain data;
 // a PolygonScene (PolygonScene.hpp) owns them, and a polygon's index there is its id.
 //
 // Geometry: vertices counter-clockwise, at least 3, strictly convex, stored in the body frame

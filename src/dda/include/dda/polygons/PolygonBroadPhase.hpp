@@ -1,5 +1,5 @@
 #pragma once
-// Broad phase of the polygon contacts (issue 8): the polygon-polygon and polygon-disc pairs the
+// Broad phase of the polygon contacts: the polygon-polygon and polygon-disc pairs the
 // narrow phase (PolygonCollision.hpp) is asked about.
 //
 // A pair is a candidate when the bounding circles of its two bodies (a polygon's

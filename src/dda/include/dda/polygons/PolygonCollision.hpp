@@ -1,5 +1,5 @@
 #pragma once
-// Narrow phase of the polygon bodies (issue 8): libccd for the collision query, the library for
+// Narrow phase of the polygon bodies: libccd for the collision query, the library for
 // what libccd does not give.
 //
 // libccd is a 3D library. A convex 2D shape is handed to it as a prism, its cross-section

@@ -1,6 +1,6 @@
 #pragma once
 // The energy-consistent (implicit, discrete-gradient) step for scenes with polygon bodies
-// (issue 8; physics.md "Time integration (paper 3.2.2)"), with the contact law of the discs:
+// (physics.md "Time integration (paper 3.2.2)"), with the contact law of the discs:
 // penalty normal spring, tangential spring with history and Coulomb cap, normal damping.
 //
 // Unknowns q_{n+1} = (x, y, theta) of every free disc and polygon; implicit midpoint structure

@@ -1,5 +1,5 @@
 #pragma once
-// The single-grain threshold of an angular grain (issue 8, "Results"): the experiment of
+// The single-grain threshold of an angular grain: the experiment of
 // SingleGrainThreshold.hpp (paper 7.1, Fig. 1) with grain 3 a convex polygon.
 //
 // Set-up, for an equivalent diameter d (flow along +x, bed normal +y, gravity along -y):

@@ -1,5 +1,5 @@
 #pragma once
-// Time integration of a PolygonScene (issue 8).
+// Time integration of a PolygonScene.
 //
 // explicit: velocity Verlet over discs and polygons together, the stages of
 // ExplicitIntegrator.hpp in the same order:
@@ -7,8 +7,8 @@
 //   2. F_n: disc contacts + polygon contacts (forces of their last evaluation) + weight +
 //      external loads
 //   3. half kick, 4. drift (external work += F_ext . dx)
-//   5. contact passes at x_{n+1} with v_{n+1/2}: disc-disc / disc-wall (ContactPass.hpp,
-//      unchanged) and polygon-polygon / -disc / -wall (PolygonScene.hpp)
+//   5. contact passes at x_{n+1} with v_{n+1/2}: disc-disc / disc-wall (ContactPass.hpp, the
+//      disc code) and polygon-polygon / -disc / -wall (PolygonScene.hpp)
 //   6. half kick with F_{n+1}
 //   7. non-finite state -> restore and throw; else commit contacts, time, energy, diagnostics
 // Stable step: as ExplicitIntegrator, body by body; a polygon's contact point can be at its
@@ -40,7 +40,7 @@ class PolygonIntegrator
 {
 public:
     virtual ~PolygonIntegrator() = default;
-    //! Advances scene by dt [s]; throws dda::Error (scene unchanged) when it cannot.
+    //! Advances scene by dt [s]; throws dda::Error, leaving the scene as it was, when it cannot.
     virtual StepReport step(PolygonScene& scene, double dt) = 0;
     virtual const char* name() const = 0;
     //! Largest dt [s] step() accepts for scene (+infinity: any), as Integrator::stableStep.

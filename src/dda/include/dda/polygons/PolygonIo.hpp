@@ -1,5 +1,5 @@
 #pragma once
-// State of the polygon bodies per write time (issue 8): <time>/polygons.csv and VTK polygons.
+// State of the polygon bodies per write time: <time>/polygons.csv and VTK polygons.
 //
 // polygons.csv: a header line, then one polygon a line, comma separated:
 //   id,x,y,theta,vx,vy,omega,fixed,rho,nVertices,vertices

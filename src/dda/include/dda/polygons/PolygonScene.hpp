@@ -1,5 +1,5 @@
 #pragma once
-// A scene with convex polygon bodies (issue 8): a World (discs, walls, settings, disc-disc and
+// A scene with convex polygon bodies: a World (discs, walls, settings, disc-disc and
 // disc-wall contacts, time, the discs' energy) and, next to it, the polygons and their
 // contacts. Nothing of it is in the World or its integrators: a scene of discs only is a plain
 // World with ExplicitIntegrator / EnergyConsistentIntegrator and never reaches this code or
