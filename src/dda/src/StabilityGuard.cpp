@@ -5,11 +5,32 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 namespace dda {
 
 namespace {
+
+//! Whether every value firstNonFinite looks at is finite: the guard runs after every sub-step,
+//! so the pass that finds nothing builds no string.
+bool allFinite(const World& w)
+{
+    // a sum of finite values can overflow to Inf: the test is per value, and branch-free
+    bool ok = true;
+    for (const Disc& d : w.discs)
+        ok &= std::isfinite(d.x) & std::isfinite(d.y) & std::isfinite(d.theta)
+            & std::isfinite(d.vx) & std::isfinite(d.vy) & std::isfinite(d.omega)
+            & std::isfinite(d.extFx) & std::isfinite(d.extFy) & std::isfinite(d.extTorque);
+    for (const Contact& c : w.contacts.contacts)
+        ok &= std::isfinite(c.gN) & std::isfinite(c.gT) & std::isfinite(c.fN) & std::isfinite(c.fT);
+    const EnergyBudget& b = w.energy;
+    ok &= std::isfinite(b.kinetic) & std::isfinite(b.gravitational)
+        & std::isfinite(b.elasticNormal) & std::isfinite(b.elasticTangential)
+        & std::isfinite(b.dissipatedFriction) & std::isfinite(b.dissipatedDamping)
+        & std::isfinite(b.externalWork) & std::isfinite(w.time);
+    return ok;
+}
 
 //! First non-finite value of world: "disc 3 vx = nan", or "" when all are finite.
 std::string firstNonFinite(const World& w, double& value)
@@ -150,17 +171,25 @@ GuardVerdict StabilityGuard::evaluate(const Reference& ref, const World& w, doub
 {
     GuardVerdict v;
     v.time = w.time;
-    std::ostringstream os;
-    os.precision(4);
-    os << "dda::StabilityGuard: at time " << w.time << " s (step " << w.diagnostics.steps << "): ";
+    // the message is only built for a failing state
+    auto header = [&w]()
+    {
+        auto os = std::make_unique<std::ostringstream>();
+        os->precision(4);
+        *os << "dda::StabilityGuard: at time " << w.time << " s (step " << w.diagnostics.steps
+            << "): ";
+        return os;
+    };
 
     // 1. finite
-    if (settings_.checkFinite)
+    if (settings_.checkFinite && !allFinite(w))
     {
         double bad = 0.0;
         const std::string where = firstNonFinite(w, bad);
         if (!where.empty())
         {
+            const auto out = header();
+            std::ostringstream& os = *out;
             v.failure = GuardFailure::nonFinite;
             v.value = bad;
             v.limit = std::numeric_limits<double>::max();
@@ -176,6 +205,8 @@ GuardVerdict StabilityGuard::evaluate(const Reference& ref, const World& w, doub
     if (settings_.maxOverlap > 0.0 && ratio > settings_.maxOverlap)
     {
         const double kn = w.settings.contact.kn;
+        const auto out = header();
+        std::ostringstream& os = *out;
         v.failure = GuardFailure::overlap;
         v.value = ratio;
         v.limit = settings_.maxOverlap;
@@ -200,6 +231,8 @@ GuardVerdict StabilityGuard::evaluate(const Reference& ref, const World& w, doub
         const double rel = growth/scale;
         if (rel > settings_.maxEnergyGrowth)
         {
+            const auto out = header();
+            std::ostringstream& os = *out;
             v.failure = GuardFailure::energyGrowth;
             v.value = rel;
             v.limit = settings_.maxEnergyGrowth;
