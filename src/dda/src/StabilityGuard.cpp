@@ -141,7 +141,7 @@ void StabilityGuard::reset(const World& world)
     else lastGood_.reset();
 }
 
-GuardVerdict StabilityGuard::observe(const World& world)
+GuardVerdict StabilityGuard::observe(const World& world, bool keep)
 {
     if (!started_) reset(world);
     const double dt = world.time - lastTime_;
@@ -149,8 +149,11 @@ GuardVerdict StabilityGuard::observe(const World& world)
     if (v.ok())
     {
         lastTime_ = world.time;
-        lastGoodTime_ = world.time;
-        if (settings_.keepLastGood) lastGood_ = world;
+        if (keep)
+        {
+            lastGoodTime_ = world.time;
+            if (settings_.keepLastGood) lastGood_ = world;
+        }
     }
     else if (!v.message.empty())
     {

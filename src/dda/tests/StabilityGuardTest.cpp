@@ -70,6 +70,44 @@ TEST(StabilityGuard, OverlapCheckTripsWhenKnIsTooSoftForTheLoad)
     EXPECT_NEAR(guard.lastGoodTime(), world.time - dt, 1e-12);
 }
 
+TEST(StabilityGuard, KeepingOncePerOuterStepRestoresItsStart)
+{
+    // the overlap case above in outer steps of 10 sub-steps, the state kept at the end of
+    // each outer step only: the same verdict at the same sub-step, and the last good state
+    // the end of the last whole outer step, bit for bit
+    const double dt = 1e-4;
+    const int nSub = 10;
+    dda::World every = sphereOnFloor(10.0);
+    dda::World outer = sphereOnFloor(10.0);
+    dda::ExplicitIntegrator verlet;
+    dda::StabilityGuard guardEvery, guardOuter;
+    guardEvery.reset(every);
+    guardOuter.reset(outer);
+    dda::World outerStart = outer;
+    dda::GuardVerdict vEvery, vOuter;
+    long n = 0;
+    for (; n < 200000 && vOuter.ok(); ++n)
+    {
+        const int k = int(n % nSub);
+        if (k == 0) outerStart = outer;
+        verlet.step(every, dt);
+        verlet.step(outer, dt);
+        vEvery = guardEvery.observe(every);
+        vOuter = guardOuter.observe(outer, k == nSub - 1);
+        ASSERT_EQ(vEvery.ok(), vOuter.ok()) << "sub-step " << n;
+    }
+    ASSERT_FALSE(vOuter.ok());
+    EXPECT_EQ(vOuter.failure, dda::GuardFailure::overlap);
+    EXPECT_EQ(vOuter.value, vEvery.value);
+    EXPECT_NE(n % nSub, 0) << "the failure should fall inside an outer step for this check";
+    ASSERT_TRUE(guardOuter.lastGood().has_value());
+    EXPECT_EQ(guardOuter.lastGood()->time, outerStart.time);
+    EXPECT_EQ(guardOuter.lastGood()->discs[0].y, outerStart.discs[0].y);
+    EXPECT_EQ(guardOuter.lastGood()->discs[0].vy, outerStart.discs[0].vy);
+    EXPECT_EQ(guardOuter.lastGoodTime(), outerStart.time);
+    EXPECT_LT(guardOuter.lastGoodTime(), guardEvery.lastGoodTime());
+}
+
 TEST(StabilityGuard, StiffEnoughContactPassesAllChecks)
 {
     // kn = 1e6 N/m: static overlap 1.4e-8 m = 1.4e-6 d; damped landing, energy accounted

@@ -757,7 +757,9 @@ void Foam::ddaFoam::discScene::advance
     for (label k = 0; k < max(nSub, label(1)); ++k)
     {
         if (beforeStep) beforeStep(h);
-        const dda::StepReport r = stepOnce(h);
+        // the copy of the last good state once per fluid step, not per
+        // sub-step: a restart from it starts at a time of the flow fields
+        const dda::StepReport r = stepOnce(h, k == max(nSub, label(1)) - 1);
         total.newtonIterations += r.newtonIterations;
         total.residual = max(total.residual, r.residual);
     }
@@ -766,7 +768,7 @@ void Foam::ddaFoam::discScene::advance
 }
 
 
-dda::StepReport Foam::ddaFoam::discScene::stepOnce(scalar dt)
+dda::StepReport Foam::ddaFoam::discScene::stepOnce(scalar dt, bool keep)
 {
     dda::StepReport report;
     try
@@ -795,7 +797,7 @@ dda::StepReport Foam::ddaFoam::discScene::stepOnce(scalar dt)
     }
     if (guard_)
     {
-        const dda::GuardVerdict v = guard_->observe(*world_);
+        const dda::GuardVerdict v = guard_->observe(*world_, keep);
         if (!v.ok())
         {
             const label failedStep = world_->diagnostics.steps;

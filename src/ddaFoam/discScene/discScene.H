@@ -184,8 +184,9 @@ class discScene
         //- The 'explicit' integrator's step check, before any output
         void checkStableStep(scalar deltaT) const;
 
-        //- One DDA step, without the energy row
-        dda::StepReport stepOnce(scalar dt);
+        //- One DDA step, without the energy row; keep: a passing state
+        //  becomes the guard's last good state
+        dda::StepReport stepOnce(scalar dt, bool keep = true);
 
         //- The case folder: the global one in a parallel run
         fileName casePath() const { return runTime_.globalPath(); }
@@ -227,7 +228,9 @@ public:
     void step(scalar dt);
 
     //- Advances the discs by dt in nSub equal steps; one energy row at
-    //  the end (its Newton count the sum over the sub-steps)
+    //  the end (its Newton count the sum over the sub-steps). The guard
+    //  checks every sub-step; its last good state, restored and written
+    //  when one fails, is the state at the start of the (fluid) step dt
     void advance(scalar dt, label nSub);
 
     //- The same, calling beforeStep(h) before each sub-step of length h

@@ -39,8 +39,8 @@
 //     dda::GuardVerdict v = guard.check(before, after);
 //
 // Cost: one pass over discs and contacts per call (~ the energy budget's own pass); with
-// keepLastGood a copy of the World per passing call (disable it and keep your own copy, e.g.
-// at write times, for large scenes).
+// keepLastGood a copy of the World per passing call that keeps it (disable it and keep your own
+// copy, e.g. at write times, for large scenes; or keep once per outer step: observe(w, false)).
 
 #include "dda/World.hpp"
 
@@ -99,9 +99,12 @@ public:
     void reset(const World& world);
 
     //! Checks world against the reference (reset() on the first call if never called).
-    //! Passing: becomes the last good state (keepLastGood). Failing: the reference and the last
-    //! good state are left as they were, so the caller can stop and restore.
-    GuardVerdict observe(const World& world);
+    //! Passing: becomes the last good state (keepLastGood and keep). Failing: the reference and
+    //! the last good state are left as they were, so the caller can stop and restore.
+    //! keep = false checks without the copy: a caller that advances in sub-steps can keep the
+    //! state at the end of its outer step only (the copy is a pass over all discs and contacts,
+    //! about as dear as the check itself).
+    GuardVerdict observe(const World& world, bool keep = true);
 
     //! Stateless: checks after, with the energy growth measured from before (one step, or any
     //! two states of the same scene), the scale computed from before.
