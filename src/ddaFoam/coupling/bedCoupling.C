@@ -10,6 +10,8 @@
 #include "vector2D.H"
 #include "IFstream.H"
 #include "interpolationCellPoint.H"
+#include "HashSet.H"
+#include "DynamicList.H"
 
 #include "dda/ContactPass.hpp"
 #include "dda/DiscIo.hpp"
@@ -992,6 +994,36 @@ Foam::label Foam::ddaFoam::bedCoupling::findCell
         }
         if (next < 0) break;
         c = next;
+    }
+    // The walk stalls where the nearest centre is not the holding cell
+    // (stretched cells at the bed; a seed from the nearest centre, for a
+    // grain that has just left the bed): the two rings of cells around it
+    // hold the point nearly always, and cost far less than the octree.
+    {
+        labelHashSet ring(mesh_.cellPoints()[c].size()*8);
+        DynamicList<label> front(1, c), next;
+        ring.insert(c);
+        for (label r = 0; r < 2; ++r)
+        {
+            next.clear();
+            for (const label celli : front)
+            {
+                for (const label pointi : mesh_.cellPoints()[celli])
+                {
+                    for (const label other : mesh_.pointCells()[pointi])
+                    {
+                        if (!ring.insert(other)) continue;
+                        if (mesh_.pointInCell(p, other, polyMesh::CELL_TETS))
+                        {
+                            seed = lowestHolding(other);
+                            return seed;
+                        }
+                        next.append(other);
+                    }
+                }
+            }
+            front.transfer(next);
+        }
     }
     seed = mesh_.findCell(p);
     if (seed >= 0) seed = lowestHolding(seed);
