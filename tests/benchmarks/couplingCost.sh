@@ -3,7 +3,7 @@
 # The cost of the flow-grain coupling of ddaPisoFoam against the plain PISO
 # step, on the dune tutorial (tutorials/channel/dune: kOmegaSST, 4500 cells,
 # 411 discs of which 350 free, explicit DDA, moveBed).
-#   tests/benchmarks/couplingCost.sh [-spinUp T] [-window T] [-np N]
+#   tests/benchmarks/couplingCost.sh [-spinUp T] [-window T] [-np N] [-before DIR]
 # One serial fluid-only spin-up to T (default 1.5 s, the tutorial's), then
 # from it the same coupled window (default 0.1 s = 125 fluid steps) with
 #   moveBed yes | moveBed no (static mesh) | couple off (pisoFoam),
@@ -15,18 +15,23 @@
 # quality check, mesh motion); for every run the solver's ExecutionTime
 # and ClockTime per step (their increase over the window) and its
 # end-of-run summary. Output: results/couplingCost-<host>.txt.
+# -before DIR: also the build of the checkout DIR (its platforms/, e.g. the
+# main branch's), each variant run with it and then with this build, back
+# to back, so that both see the same load; rows "<variant>@before" and
+# "<variant>@after" (the spin-up, fluid only, runs with this build).
 # Not a test: nothing is asserted; run it on a quiet machine.
 #------------------------------------------------------------------------------
 here="$(cd "${0%/*}" && pwd)"
 : "${DDAFOAM_PROJECT_DIR:?source etc/bashrc first}"
 py="${DDAFOAM_PYTHON:-python3}"
-spin=1.5 window=0.1 np=2
+spin=1.5 window=0.1 np=2 before=
 while [ $# -gt 0 ]; do
     case "$1" in
     -spinUp) spin=$2; shift 2 ;;
     -window) window=$2; shift 2 ;;
     -np) np=$2; shift 2 ;;
-    -h|-help) sed -n '2,20p' "$0"; exit 0 ;;
+    -before) before=$(cd "$2" && pwd) || exit 2; shift 2 ;;
+    -h|-help) sed -n '2,24p' "$0"; exit 0 ;;
     *) echo "couplingCost.sh: unknown option $1" 1>&2; exit 2 ;;
     esac
 done
@@ -38,6 +43,14 @@ end=$("$py" -c "print(round($spin + $window, 9))")
 mkdir -p "$work/bin"
 cp "$FOAM_USER_APPBIN/ddaPisoFoam" "$FOAM_USER_APPBIN/createLandform" "$FOAM_USER_LIBBIN/libddaFoam.so" "$work/bin/" \
     || { echo "couplingCost.sh: build first (./Allwmake)"; exit 1; }
+builds=(after)
+if [ -n "$before" ]; then
+    platform="$before/platforms/$(basename "$(dirname "$FOAM_USER_APPBIN")")"
+    mkdir -p "$work/bin-before"
+    cp "$platform/bin/ddaPisoFoam" "$platform/lib/libddaFoam.so" "$work/bin-before/" \
+        || { echo "couplingCost.sh: no build in $platform"; exit 1; }
+    builds=(before after)
+fi
 export PATH="$work/bin:$PATH" LD_LIBRARY_PATH="$work/bin:$LD_LIBRARY_PATH"
 
 # --- the spun-up case ----------------------------------------------------------
@@ -58,9 +71,11 @@ cp -r "$DDAFOAM_PROJECT_DIR/tutorials/channel/dune" "$base" || exit 1
 ) || { echo "couplingCost.sh: the spin-up failed"; tail -n 20 "$base"/log.*; exit 1; }
 
 # --- the variants ----------------------------------------------------------------
-variant()   # name ranks: a copy of the spun-up case set up as the name says
+variant()   # name ranks build: a copy of the spun-up case set up as the name says
 {
-    local c="$work/$1-$2"
+    local c="$work/$1@$3-$2"
+    local bin="$work/bin"
+    [ "$3" = before ] && bin="$work/bin-before"
     cp -r "$base" "$c"
     rm -f "$c"/log.*
     case "$1" in
@@ -71,9 +86,10 @@ variant()   # name ranks: a copy of the spun-up case set up as the name says
     esac
     (
         cd "$c" || exit 1
+        export PATH="$bin:$PATH" LD_LIBRARY_PATH="$bin:$LD_LIBRARY_PATH"
         if [ "$2" -gt 1 ]; then
             decomposePar -latestTime >log.decomposePar 2>&1 || exit 1
-            mpirun --oversubscribe -np "$2" ddaPisoFoam -parallel >log.ddaPisoFoam 2>&1
+            mpirun --oversubscribe -x PATH -x LD_LIBRARY_PATH -np "$2" ddaPisoFoam -parallel >log.ddaPisoFoam 2>&1
         else
             ddaPisoFoam >log.ddaPisoFoam 2>&1
         fi
@@ -81,16 +97,20 @@ variant()   # name ranks: a copy of the spun-up case set up as the name says
 }
 
 {
-    echo "# couplingCost.sh -spinUp $spin -window $window -np $np"
+    echo "# couplingCost.sh -spinUp $spin -window $window -np $np${before:+ -before $before}"
+    [ -n "$before" ] && echo "# before: $(git -C "$before" log -1 --format='%h %s' 2>/dev/null | cut -c1-90)"
+    echo "# after: $(git -C "$DDAFOAM_PROJECT_DIR" log -1 --format='%h %s' 2>/dev/null | cut -c1-90)"
     echo "# $(date -u '+%Y-%m-%d %H:%M UTC'), $(hostname), $(nproc) CPUs: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
     echo "# load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 } > "$out"
 runs=()
 for v in moveBed static off; do
     for r in 1 "$np"; do
-        echo "couplingCost.sh: $v on $r rank(s)"
-        variant "$v" "$r" || exit 1
-        runs+=("$v-$r")
+        for b in "${builds[@]}"; do
+            echo "couplingCost.sh: $v on $r rank(s), build $b"
+            variant "$v" "$r" "$b" || exit 1
+            runs+=("$v@$b-$r")
+        done
     done
 done
 echo "# load average after: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$out"
@@ -102,7 +122,7 @@ import sys
 work, spin, runs = sys.argv[1], sys.argv[2], sys.argv[3:]
 print("# per fluid step [ms], means over the window less its first step; coupling = shear + mapping + dda + mesh;")
 print("# exec/clock: the solver's ExecutionTime (CPU of the master) / ClockTime increase per step")
-print("%-8s %5s %5s %8s %8s %8s %8s %8s %8s %8s %8s %8s %8s %9s" % (
+print("%-14s %5s %5s %8s %8s %8s %8s %8s %8s %8s %8s %8s %8s %9s" % (
     "run", "ranks", "steps", "substep", "flow", "shear", "mapping", "dda", "mesh", "coupling", "cpl/flow",
     "exec", "clock", "maxDisp/d"))
 for run in runs:
@@ -120,15 +140,15 @@ for run in runs:
         mean = lambda k: sum(r[k] for r in rows) / m if len(rows[0]) > k else float("nan")
         flow, shear, mapping, dda, mesh = (1e3 * mean(k) for k in (8, 9, 10, 11, 12))
         coupling = shear + mapping + dda + (0 if mesh != mesh else mesh)
-        print("%-8s %5s %5d %8.1f %8.2f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.1f %8.1f %9.3g" % (
+        print("%-14s %5s %5d %8.1f %8.2f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.1f %8.1f %9.3g" % (
             name, ranks, n, mean(1), flow, shear, mapping, dda, mesh, coupling, coupling / flow, execMs, clockMs,
             rows[-1][7] / 1e-3))
     else:
-        print("%-8s %5s %5d %8s %8s %8s %8s %8s %8s %8s %8s %8.1f %8.1f %9s" % (
+        print("%-14s %5s %5d %8s %8s %8s %8s %8s %8s %8s %8s %8.1f %8.1f %9s" % (
             name, ranks, n, "-", "-", "-", "-", "-", "-", "-", "-", execMs, clockMs, "-"))
 EOF
 for r in "${runs[@]}"; do
-    case "$r" in off-*) continue ;; esac
+    case "$r" in off@*) continue ;; esac
     echo "# end-of-run summary, $r:" >> "$out"
     sed -n '/mean wall-clock per fluid step/,/coupling\/flow/p' "$work/$r/log.ddaPisoFoam" | sed 's/^/#   /' >> "$out"
 done
