@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/env -S sh -c 'exec "${DDAFOAM_PYTHON:-/usr/bin/python3}" "$0" "$@"'
 """landformChannel.py: a 2D channel whose bottom follows a heap of discs.
 
 Reads <case>/constant/discs.csv (the columns of src/dda/src/io/DiscIo.cpp: id, x,

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/env -S sh -c 'exec "${DDAFOAM_PYTHON:-/usr/bin/python3}" "$0" "$@"'
 """plotDune.py: PNG snapshots of the dune case (reconstructed, serial layout).
 
     plotDune.py CASE TIME [TIME ...]

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/env -S sh -c 'exec "${DDAFOAM_PYTHON:-/usr/bin/python3}" "$0" "$@"'
 """The onset of motion of the singleGrain tutorial's loose grain, against the
 critical friction velocity of physics.md's rolling limit (paper eq. 1 with
 Ling's laminar laws, eq. 2/3 corrected): for a sphere of d = 0.2 mm,
