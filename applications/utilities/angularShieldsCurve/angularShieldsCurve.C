@@ -185,31 +185,16 @@ const ddaFoam::validEntries& grainShapeEntries()
 const ddaFoam::validEntries& angularShieldsDictEntries()
 {
     using namespace ddaFoam;
-    const dda::SingleGrainSettings d;
     static const validEntries list
     (
         "system/angularShieldsDict",
-        grainSizeEntries() + entryList
+        grainSizeEntries() + thresholdRunEntries() + entryList
         {
             {"grainShape", "or grainShapes", "", "one grain shape",
                 &grainShapeEntries()},
             {"grainShapes", "or grainShape", "",
                 "( name { type; ... } ... ): the grain shapes",
                 nullptr, &grainShapeEntries()},
-            {"relativeWidth", "0.002", "-",
-                "bisection: (theta_hi - theta_lo)/theta requested, > 0"},
-            {"maxRuns", "200", "", "bisection: DDA runs per size at most"},
-            {"motionTolerance", shown(d.motionTolerance), "-",
-                "motion: displacement above this fraction of d, > 0"},
-            {"window", shown(d.window), "t_g",
-                "detection window at full load, > 0 (t_g = sqrt(d/g'))"},
-            {"rampTime", shown(d.rampTime), "t_g", "load ramp-in, > 0"},
-            {"stepsPerContactTime", shown(d.stepsPerContactTime), "-",
-                "deltaT = t_c/this, > 0"},
-            {"knScaled", "contact.kn as given", "-",
-                "kn = knScaled W/d per size, > 0"},
-            {"maxStaticOverlap", shown(d.maxStaticOverlap), "-",
-                "largest static overlap of the seated grain, fraction of d"},
         }
     );
     return list;
@@ -269,30 +254,10 @@ int main(int argc, char *argv[])
     }
     const scalarList sizes = ddaFoam::readGrainSizes(dict);
     const std::vector<namedShape> shapes = readShapes(dict);
-    const scalar relativeWidth = ddaFoam::getPositiveOrDefault
-    (
-        dict, "relativeWidth", 0.002, "bracket width (theta_hi - theta_lo)/theta"
-    );
-    const label maxRuns = dict.getOrDefault<label>("maxRuns", 200);
-    settings.motionTolerance = ddaFoam::getPositiveOrDefault
-    (
-        dict, "motionTolerance", settings.motionTolerance, "[d]"
-    );
-    settings.window =
-        ddaFoam::getPositiveOrDefault(dict, "window", settings.window, "[t_g]");
-    settings.rampTime =
-        ddaFoam::getPositiveOrDefault(dict, "rampTime", settings.rampTime, "[t_g]");
-    settings.stepsPerContactTime = ddaFoam::getPositiveOrDefault
-    (
-        dict, "stepsPerContactTime", settings.stepsPerContactTime, "[-]"
-    );
-    settings.knScaled = dict.found("knScaled", keyType::LITERAL)
-      ? ddaFoam::getPositive(dict, "knScaled", "kn d/W [-]")
-      : 0;
-    settings.maxStaticOverlap = ddaFoam::getPositiveOrDefault
-    (
-        dict, "maxStaticOverlap", settings.maxStaticOverlap, "[d]"
-    );
+    const ddaFoam::thresholdBisection bisection =
+        ddaFoam::readThresholdRun(dict, settings);
+    const scalar relativeWidth = bisection.relativeWidth;
+    const label maxRuns = bisection.maxRuns;
 
     // --- the set-ups (checked before any output), then the searches ------------
     const dda::Fluid& fluid = settings.fluid;

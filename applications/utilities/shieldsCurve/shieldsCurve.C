@@ -130,33 +130,16 @@ struct Row
 const ddaFoam::validEntries& shieldsCurveDictEntries()
 {
     using namespace ddaFoam;
-    const dda::SingleGrainSettings d;
     static const validEntries list
     (
         "system/shieldsCurveDict",
-        grainSizeEntries() + entryList
+        grainSizeEntries() + thresholdRunEntries() + entryList
         {
             {"search", "bisection", "", "bisection | ramp (the paper's)"},
-            {"relativeWidth", "0.002", "-",
-                "bisection: (theta_hi - theta_lo)/theta requested, > 0"},
             {"deltaUStar", "0.001", "-",
                 "ramp: u* step, fraction of the estimated critical u*, > 0"},
             {"rampStart", "0.5", "-",
                 "ramp: first u*, fraction of the estimated critical u*, > 0"},
-            {"maxRuns", "200", "", "bisection: DDA runs per size at most"},
-            {"motionTolerance", shown(d.motionTolerance), "-",
-                "motion: displacement above this fraction of d, > 0"},
-            {"window", shown(d.window), "t_g",
-                "detection window at full load, > 0 (t_g = sqrt(d/g'))"},
-            {"rampTime", shown(d.rampTime), "t_g", "load ramp-in, >= 0"},
-            {"stepsPerContactTime", shown(d.stepsPerContactTime), "-",
-                "deltaT = t_c/this, > 0"},
-            {"knScaled", "contact.kn as given", "-",
-                "kn = knScaled W/d per size, > 0"},
-            {"maxStepsPerRun", shown(d.maxStepsPerRun), "",
-                "DDA steps per run at most"},
-            {"maxStaticOverlap", shown(d.maxStaticOverlap), "-",
-                "largest static overlap of the seated grain, fraction of d"},
         }
     );
     return list;
@@ -218,11 +201,10 @@ int main(int argc, char *argv[])
         dict, "search", searchNames, searchKind::bisection
     );
     const word& search = searchNames[searchChoice];
-    const scalar relativeWidth = ddaFoam::getPositiveOrDefault
-    (
-        dict, "relativeWidth", 0.002,
-        "bisection: requested (theta_hi - theta_lo)/theta [-]"
-    );
+    const ddaFoam::thresholdBisection bisection =
+        ddaFoam::readThresholdRun(dict, settings);
+    const scalar relativeWidth = bisection.relativeWidth;
+    const label maxRuns = bisection.maxRuns;
     const scalar deltaUStar = ddaFoam::getPositiveOrDefault
     (
         dict, "deltaUStar", 0.001,
@@ -232,46 +214,6 @@ int main(int argc, char *argv[])
     (
         dict, "rampStart", 0.5,
         "ramp: first u* as a fraction of the estimated critical u* [-]"
-    );
-    const label maxRuns = ddaFoam::getLabelOrDefault
-    (
-        dict, "maxRuns", 200, 1, "bisection: DDA runs per grain size at most"
-    );
-    settings.motionTolerance = ddaFoam::getPositiveOrDefault
-    (
-        dict, "motionTolerance", settings.motionTolerance,
-        "displacement that counts as motion, fraction of d [-]"
-    );
-    settings.window = ddaFoam::getPositiveOrDefault
-    (
-        dict, "window", settings.window,
-        "detection window at full load, in t_g = sqrt(d/g') [-]"
-    );
-    settings.rampTime = ddaFoam::getNonNegativeOrDefault
-    (
-        dict, "rampTime", settings.rampTime,
-        "ramp-in of the fluid load, in t_g = sqrt(d/g') [-]"
-    );
-    settings.stepsPerContactTime = ddaFoam::getPositiveOrDefault
-    (
-        dict, "stepsPerContactTime", settings.stepsPerContactTime,
-        "DDA steps per contact time pi sqrt(m/kn) [-]"
-    );
-    settings.knScaled = dict.found("knScaled", keyType::LITERAL)
-      ? ddaFoam::getPositive
-        (
-            dict, "knScaled", "dimensionless stiffness kn d/W [-]"
-        )
-      : 0;
-    settings.maxStepsPerRun = ddaFoam::getLabelOrDefault
-    (
-        dict, "maxStepsPerRun", settings.maxStepsPerRun, 1,
-        "DDA steps per run at most"
-    );
-    settings.maxStaticOverlap = ddaFoam::getPositiveOrDefault
-    (
-        dict, "maxStaticOverlap", settings.maxStaticOverlap,
-        "largest static overlap of the seated grain, fraction of d [-]"
     );
 
     // Every size's set-up (static seat, time scales, step counts)

@@ -5,6 +5,7 @@
 #include "ddaSceneDictionaries.H"
 #include "ddaDictionaries.H"
 #include "integratorModel.H"
+#include "landformDictionaries.H"
 #include "ListOps.H"
 #include "Time.H"
 
@@ -60,6 +61,84 @@ Foam::ddaFoam::entryList Foam::ddaFoam::grainSizeEntries()
         {"dMax", "or d", "m", "largest of nD log-spaced diameters, > dMin"},
         {"nD", "or d", "", "number of log-spaced diameters, >= 2"},
     };
+}
+
+
+Foam::ddaFoam::entryList Foam::ddaFoam::thresholdRunEntries()
+{
+    const dda::SingleGrainSettings d;
+    return
+    {
+        {"relativeWidth", "0.002", "-",
+            "bisection: (theta_hi - theta_lo)/theta requested, > 0"},
+        {"maxRuns", "200", "", "bisection: DDA runs per size at most, >= 1"},
+        {"motionTolerance", shown(d.motionTolerance), "-",
+            "motion: displacement above this fraction of d, > 0"},
+        {"window", shown(d.window), "t_g",
+            "detection window at full load, > 0 (t_g = sqrt(d/g'))"},
+        {"rampTime", shown(d.rampTime), "t_g", "load ramp-in, >= 0"},
+        {"stepsPerContactTime", shown(d.stepsPerContactTime), "-",
+            "deltaT = t_c/this, > 0"},
+        {"knScaled", "contact.kn as given", "-",
+            "kn = knScaled W/d per size, > 0"},
+        {"maxStepsPerRun", shown(d.maxStepsPerRun), "",
+            "DDA steps per run at most"},
+        {"maxStaticOverlap", shown(d.maxStaticOverlap), "-",
+            "largest static overlap of the seated grain, fraction of d"},
+    };
+}
+
+
+Foam::ddaFoam::thresholdBisection Foam::ddaFoam::readThresholdRun
+(
+    const dictionary& dict,
+    dda::SingleGrainSettings& settings
+)
+{
+    thresholdBisection b;
+    b.relativeWidth = getPositiveOrDefault
+    (
+        dict, "relativeWidth", 0.002,
+        "bisection: requested (theta_hi - theta_lo)/theta [-]"
+    );
+    b.maxRuns = getLabelOrDefault
+    (
+        dict, "maxRuns", 200, 1, "bisection: DDA runs per grain size at most"
+    );
+    settings.motionTolerance = getPositiveOrDefault
+    (
+        dict, "motionTolerance", settings.motionTolerance,
+        "displacement that counts as motion, fraction of d [-]"
+    );
+    settings.window = getPositiveOrDefault
+    (
+        dict, "window", settings.window,
+        "detection window at full load, in t_g = sqrt(d/g') [-]"
+    );
+    settings.rampTime = getNonNegativeOrDefault
+    (
+        dict, "rampTime", settings.rampTime,
+        "ramp-in of the fluid load, in t_g = sqrt(d/g') [-]"
+    );
+    settings.stepsPerContactTime = getPositiveOrDefault
+    (
+        dict, "stepsPerContactTime", settings.stepsPerContactTime,
+        "DDA steps per contact time pi sqrt(m/kn) [-]"
+    );
+    settings.knScaled = dict.found("knScaled", keyType::LITERAL)
+      ? getPositive(dict, "knScaled", "dimensionless stiffness kn d/W [-]")
+      : 0;
+    settings.maxStepsPerRun = getLabelOrDefault
+    (
+        dict, "maxStepsPerRun", settings.maxStepsPerRun, 1,
+        "DDA steps per run at most"
+    );
+    settings.maxStaticOverlap = getPositiveOrDefault
+    (
+        dict, "maxStaticOverlap", settings.maxStaticOverlap,
+        "largest static overlap of the seated grain, fraction of d [-]"
+    );
+    return b;
 }
 
 

@@ -58,6 +58,27 @@ dda::ContactSettings readContactSettings(const dictionary& ddaProperties);
 //-     dMin ..; dMax ..; nD ..;        // [m], 0 < dMin < dMax, nD >= 2
 scalarList readGrainSizes(const dictionary& dict);
 
+//- The entries of one single-grain threshold run and of its bisection,
+//- read by readThresholdRun (shieldsCurve, angularShieldsCurve)
+entryList thresholdRunEntries();
+
+//- The bisection of a single-grain search
+struct thresholdBisection
+{
+    scalar relativeWidth;   //!< (theta_hi - theta_lo)/theta requested [-]
+    label maxRuns;          //!< DDA runs per grain size at most
+};
+
+//- Reads the run entries of a single-grain sweep's dictionary into
+//- settings (motionTolerance, window, rampTime, stepsPerContactTime,
+//- knScaled, maxStepsPerRun, maxStaticOverlap), checked as the library
+//- checks them, and returns the bisection's (relativeWidth, maxRuns)
+thresholdBisection readThresholdRun
+(
+    const dictionary& dict,
+    dda::SingleGrainSettings& settings
+);
+
 //- The IOobject of constant/ddaProperties (MUST_READ, NO_WRITE)
 IOobject ddaPropertiesIO(const Time& runTime);
 
