@@ -28,20 +28,10 @@ import matplotlib.pyplot as plt                      # noqa: E402
 from matplotlib.collections import PatchCollection  # noqa: E402
 from matplotlib.patches import Circle               # noqa: E402
 
+from coupledThreshold import read_table             # noqa: E402
+
 COLOURS = {10: "#1b9e77", 15: "#d95f02", 20: "#7570b3", 25: "#e7298a"}
 MARKERS = {10: "o", 15: "s", 20: "^", 25: "D"}
-
-
-def table(path):
-    names, rows = None, []
-    for line in open(path):
-        if line.startswith("#"):
-            if names is None:
-                names = line[1:].split()
-            continue
-        if line.strip():
-            rows.append(dict(zip(names, (float(v) for v in line.split()))))
-    return rows
 
 
 def internal(path):
@@ -154,10 +144,10 @@ def main():
     src = os.path.join(case, "postProcessing", "coupledThreshold", "0")
     out = args[1] if len(args) > 1 else src
     os.makedirs(out, exist_ok=True)
-    rows = table(os.path.join(src, "coupledThreshold.dat"))
+    rows = read_table(os.path.join(src, "coupledThreshold.dat"))
     if not rows:
         sys.exit("plotCoupledThreshold.py: no rows in " + src)
-    flat = table(os.path.join(src, "flatBed.dat"))
+    flat = read_table(os.path.join(src, "flatBed.dat"))
     fig6(rows, flat, os.path.join(out, "fig6.png"))
     have = [r for r in rows if r["moved"] >= 0 and os.path.exists(os.path.join(
         src, "snapshots", "alpha%.10g_d%.10g.csv" % (r["alpha"], r["d"])))]
