@@ -4,9 +4,6 @@
 Application
     angularShieldsCurve
 
-Group
-    grpDdaFoamUtilities
-
 Description
     The single-grain Shields diagram of angular grains:
     shieldsCurve's experiment (paper 7.1, Fig. 1) with grain 3 a convex
@@ -66,6 +63,7 @@ Usage
 #include "ddaFormat.H"
 #include "postProcessingTable.H"
 #include "progressLine.H"
+#include "utilityCase.H"
 #include "libccdFpeGuard.H"
 
 #include "dda/Error.hpp"
@@ -217,41 +215,22 @@ struct Row
 
 int main(int argc, char *argv[])
 {
-    argList::addNote
+    ddaFoam::utilityCase utility
     (
+        argc, argv,
         "Critical Shields number of an angular grain (convex polygon) resting"
         " on two fixed discs, found with the DDA under Ling's drag and lift,"
         " for the sizes and shapes of system/angularShieldsDict; writes"
-        " postProcessing/angularShields/<time>/angularShields.dat.\n"
-        "Reads constant/ddaProperties and system/angularShieldsDict:"
-        " -entries lists their entries, docs/dictionaries.md describes them"
+        " postProcessing/angularShields/<time>/angularShields.dat.",
+        "angularShieldsDict", angularShieldsDictEntries()
     );
-    argList::noParallel();
-    argList::noFunctionObjects();
-    ddaFoam::entriesOption
-    (
-        argc, argv,
-        {&ddaFoam::ddaPropertiesEntries(), &angularShieldsDictEntries()}
-    );
-
-    #include "setRootCase.H"
-    #include "createTime.H"
-
-    IOdictionary ddaProperties(ddaFoam::ddaPropertiesIO(runTime));
-    IOdictionary dict(ddaFoam::systemDictIO(runTime, "angularShieldsDict"));
-    ddaFoam::ddaPropertiesEntries().check(ddaProperties);
-    angularShieldsDictEntries().check(dict);
+    const Time& runTime = utility.runTime();
+    const dictionary& dict = utility.dict();
 
     // --- input, all checked before any run or output ---------------------------
     dda::SingleGrainSettings settings =
-        ddaFoam::readSingleGrainSettings(ddaProperties);
-    if (!(settings.rhoS > settings.fluid.rho))
-    {
-        FatalIOErrorInFunction(ddaProperties)
-            << "Entry 'rho' of 'discs' (grain density, " << settings.rhoS
-            << " kg/m^3) must exceed 'rho' of 'fluid' (" << settings.fluid.rho
-            << " kg/m^3)" << exit(FatalIOError);
-    }
+        ddaFoam::readSingleGrainSettings(utility.ddaProperties());
+    utility.requireGrainSinks(settings.rhoS, settings.fluid.rho);
     const scalarList sizes = ddaFoam::readGrainSizes(dict);
     const std::vector<namedShape> shapes = readShapes(dict);
     const ddaFoam::thresholdBisection bisection =

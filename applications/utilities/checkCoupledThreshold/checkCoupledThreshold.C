@@ -4,9 +4,6 @@
 Application
     checkCoupledThreshold
 
-Group
-    grpDdaFoamUtilities
-
 Description
     Checks system/coupledThresholdDict, the settings of the two-way coupled
     threshold study of triangular bedforms (paper 7.2, Fig. 6;
@@ -41,15 +38,10 @@ Usage
 
 \*---------------------------------------------------------------------------*/
 
-#include "argList.H"
-#include "Time.H"
-#include "IOdictionary.H"
 #include "scalarList.H"
 #include "Enum.H"
 
-#include "ddaDictionaries.H"
-#include "ddaSceneDictionaries.H"
-#include "validEntries.H"
+#include "utilityCase.H"
 
 #include <cmath>
 #include <sstream>
@@ -404,48 +396,23 @@ std::string readSettings(const dictionary& dict, const scalar mu)
 
 int main(int argc, char *argv[])
 {
-    argList::addNote
+    ddaFoam::utilityCase utility
     (
+        argc, argv,
         "Checks system/coupledThresholdDict (the two-way coupled threshold"
         " study of bedforms, tutorials/landform/coupledThreshold) against"
         " constant/ddaProperties and prints the settings as one JSON line"
-        " for coupledThreshold.py; writes nothing.\n"
-        "-entries lists the entries, docs/dictionaries.md describes them"
+        " for coupledThreshold.py; writes nothing.",
+        "coupledThresholdDict", coupledThresholdDictEntries()
     );
-    argList::noParallel();
-    argList::noFunctionObjects();
-    ddaFoam::entriesOption
-    (
-        argc, argv,
-        {&ddaFoam::ddaPropertiesEntries(), &coupledThresholdDictEntries()}
-    );
-
-    #include "setRootCase.H"
-    #include "createTime.H"
-
-    IOdictionary ddaProperties(ddaFoam::ddaPropertiesIO(runTime));
-    IOdictionary dict(ddaFoam::systemDictIO(runTime, "coupledThresholdDict"));
-    ddaFoam::ddaPropertiesEntries().check(ddaProperties);
-    coupledThresholdDictEntries().check(dict);
+    const dictionary& ddaProperties = utility.ddaProperties();
 
     const scalar mu = ddaFoam::readContactSettings(ddaProperties).mu;
     const dda::Fluid fluid = ddaFoam::readFluid(ddaProperties);
     const scalar rhoS = ddaFoam::readGrainDensity(ddaProperties);
     const scalar g = mag(ddaFoam::readGravity(ddaProperties));
-    if (!(rhoS > fluid.rho))
-    {
-        FatalIOErrorInFunction
-        (
-            ddaFoam::entryStream
-            (
-                ddaProperties.subDict("discs", keyType::LITERAL), "rho"
-            )
-        )
-            << "Entry 'rho' of 'discs' (" << rhoS << " kg/m^3) must exceed"
-            << " the fluid's (" << fluid.rho << " kg/m^3)" << nl
-            << exit(FatalIOError);
-    }
-    std::string json = readSettings(dict, mu);
+    utility.requireGrainSinks(rhoS, fluid.rho);
+    std::string json = readSettings(utility.dict(), mu);
     std::ostringstream material;
     material.precision(17);
     material << ", \"rhoS\": " << rhoS << ", \"rhoF\": " << fluid.rho

@@ -4,9 +4,6 @@
 Application
     createLandform
 
-Group
-    grpDdaFoamUtilities
-
 Description
     Builds a triangular bedform (paper 7.2.1; physics.md "Bedforms";
     dda/Landform.hpp): equal discs in the densest (hexagonal) packing with
@@ -48,18 +45,11 @@ Usage
 
 \*---------------------------------------------------------------------------*/
 
-#include "argList.H"
-#include "Time.H"
-#include "IOdictionary.H"
-#include "OSspecific.H"
 #include "clockTime.H"
 
-#include "ddaDictionaries.H"
-#include "ddaSceneDictionaries.H"
 #include "landformDictionaries.H"
-#include "ddaFormat.H"
-#include "progressLine.H"
 #include "integratorModel.H"
+#include "utilityCase.H"
 
 #include "dda/ContactPass.hpp"
 #include "dda/DiscIo.hpp"
@@ -80,7 +70,7 @@ namespace
 {
 
 //- The entries of system/createLandformDict: the geometry's
-//- (readLandformGeometry) and the settling's, read in main
+//- (readLandformGeometry) and the settling's, read by readInput
 const Foam::ddaFoam::validEntries& createLandformDictEntries()
 {
     using namespace Foam::ddaFoam;
@@ -103,42 +93,28 @@ const Foam::ddaFoam::validEntries& createLandformDictEntries()
     return list;
 }
 
-} // End anonymous namespace
 
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-int main(int argc, char *argv[])
+//- The heap's scene, geometry and settling, as read
+struct landformInput
 {
-    argList::addNote
-    (
-        "Builds a triangular bedform of equal discs in hexagonal packing"
-        " (system/createLandformDict), settles it under gravity with the DDA"
-        " and writes constant/discs.csv.\n"
-        "Reads constant/ddaProperties and system/createLandformDict:"
-        " -entries lists their entries, docs/dictionaries.md describes them"
-    );
-    argList::noParallel();
-    argList::noFunctionObjects();
-    ddaFoam::entriesOption
-    (
-        argc, argv,
-        {&ddaFoam::ddaPropertiesEntries(), &createLandformDictEntries()}
-    );
-
-    #include "setRootCase.H"
-    #include "createTime.H"
-
-    IOdictionary ddaProperties(ddaFoam::ddaPropertiesIO(runTime));
-    IOdictionary landformDict
-    (
-        ddaFoam::systemDictIO(runTime, "createLandformDict")
-    );
-    ddaFoam::ddaPropertiesEntries().check(ddaProperties);
-    createLandformDictEntries().check(landformDict);
-
-    // --- input, all checked before anything is computed ---------------------
     dda::SceneSettings scene;
+    scalar g;
+    autoPtr<ddaFoam::integratorModel> integrator;
+    fileName discsFile;
+    dda::LandformGeometry geometry;
+    scalar alphaDeg;
+    scalar settleTime, restTime, settleDamping, viscousRate;
+    label maxSteps;
+};
+
+
+//- Stage 1: the input, all checked before anything is computed
+landformInput readInput(const ddaFoam::utilityCase& utility)
+{
+    const dictionary& ddaProperties = utility.ddaProperties();
+    const dictionary& landformDict = utility.dict();
+    landformInput in;
+    dda::SceneSettings& scene = in.scene;
     scene.shape = ddaFoam::readParticleShape(ddaProperties);
     const vector2D gravity = ddaFoam::readGravity(ddaProperties);
     if (!(gravity.x() == 0 && gravity.y() < 0))
@@ -148,6 +124,7 @@ int main(int argc, char *argv[])
             << " must point along -y, found " << gravity << nl
             << exit(FatalIOError);
     }
+    in.g = mag(gravity);
     scene.gx = 0;
     scene.gy = gravity.y();
     if (ddaProperties.found("fluid", keyType::LITERAL))
@@ -155,133 +132,183 @@ int main(int argc, char *argv[])
         scene.fluid = ddaFoam::readFluid(ddaProperties);
     }
     scene.contact = ddaFoam::readContactSettings(ddaProperties);
-    const autoPtr<ddaFoam::integratorModel> integratorChoice =
-        ddaFoam::integratorModel::New(ddaProperties);
-    // the settling's step is the explicit one's (its safety factor when given)
-    const ddaFoam::integratorSettings integ = integratorChoice->settings();
-    const dictionary& discsDict = ddaProperties.subDict("discs", keyType::LITERAL);
+    in.integrator = ddaFoam::integratorModel::New(ddaProperties);
+    const dictionary& discsDict =
+        ddaProperties.subDict("discs", keyType::LITERAL);
     const scalar rhoS = ddaFoam::readGrainDensity(ddaProperties);
-    const fileName discsFile =
+    in.discsFile =
         discsDict.getOrDefault<fileName>("file", "constant/discs.csv");
 
-    dda::LandformGeometry geometry = ddaFoam::readLandformGeometry(landformDict);
-    geometry.rho = rhoS;
-    const scalar alphaDeg = landformDict.get<scalar>("alpha", keyType::LITERAL);
-    ddaFoam::checkLandformAngle(landformDict, alphaDeg, scene.contact);
+    in.geometry = ddaFoam::readLandformGeometry(landformDict);
+    in.geometry.rho = rhoS;
+    in.alphaDeg = landformDict.get<scalar>("alpha", keyType::LITERAL);
+    ddaFoam::checkLandformAngle(landformDict, in.alphaDeg, scene.contact);
 
-    const scalar settleTime = ddaFoam::getNonNegativeOrDefault
+    in.settleTime = ddaFoam::getNonNegativeOrDefault
         (landformDict, "settleTime", 10, "[t_g]");
-    const scalar restTime = ddaFoam::getPositiveOrDefault
+    in.restTime = ddaFoam::getPositiveOrDefault
         (landformDict, "restTime", 2, "[t_g]");
-    const scalar settleDamping = ddaFoam::getNonNegativeOrDefault
+    in.settleDamping = ddaFoam::getNonNegativeOrDefault
         (landformDict, "settleDamping", 0.3, "damping ratio while settling");
-    const scalar viscousRate = ddaFoam::getNonNegativeOrDefault
+    in.viscousRate = ddaFoam::getNonNegativeOrDefault
         (landformDict, "settleViscousRate", 2, "[1/t_g]");
-    const label maxSteps = ddaFoam::getLabelOrDefault
+    in.maxSteps = ddaFoam::getLabelOrDefault
         (landformDict, "maxSteps", 2000000, 1, "settling steps");
-    if (!(settleDamping < 1))
+    if (!(in.settleDamping < 1))
     {
-        FatalIOErrorInFunction(ddaFoam::entryStream(landformDict, "settleDamping"))
-            << "Entry 'settleDamping' must be below 1, found " << settleDamping
-            << nl << exit(FatalIOError);
+        FatalIOErrorInFunction
+        (
+            ddaFoam::entryStream(landformDict, "settleDamping")
+        )
+            << "Entry 'settleDamping' must be below 1, found "
+            << in.settleDamping << nl << exit(FatalIOError);
     }
+    return in;
+}
 
-    // --- the heap -------------------------------------------------------------
-    dda::Landform heap;
+
+//- Stage 2: the heap, its walls (a free base stands on a floor) and the
+//- World at the settling's damping
+std::unique_ptr<dda::World> buildHeap
+(
+    const landformInput& in,
+    const dictionary& landformDict,
+    dda::Landform& heap
+)
+{
+    const dda::LandformGeometry& geometry = in.geometry;
     try
     {
         heap = dda::makeLandform(geometry);
     }
     catch (const dda::Error& e)
     {
-        FatalIOErrorInFunction(landformDict) << e.what() << nl << exit(FatalIOError);
+        FatalIOErrorInFunction(landformDict)
+            << e.what() << nl << exit(FatalIOError);
     }
-    Info<< "Landform: alpha " << alphaDeg << " deg, d " << geometry.d << " m, "
-        << heap.discs.size() << " discs in " << heap.rows << " rows, "
-        << heap.nBase << " base grains ("
-        << (geometry.fixedBase ? "fixed" : "free, on a floor wall at y = 0") << ")"
-        << nl
+    Info<< "Landform: alpha " << in.alphaDeg << " deg, d " << geometry.d
+        << " m, " << heap.discs.size() << " discs in " << heap.rows
+        << " rows, " << heap.nBase << " base grains ("
+        << (geometry.fixedBase ? "fixed" : "free, on a floor wall at y = 0")
+        << ")" << nl
         << "    base length " << heap.baseLength() << " m, height "
         << heap.topY << " m, friction angle atan(mu) "
-        << std::atan(scene.contact.mu)*180/M_PI << " deg" << nl;
+        << std::atan(in.scene.contact.mu)*180/M_PI << " deg" << nl;
 
     std::vector<dda::Wall> walls;
     if (!geometry.fixedBase)
     {
         walls.push_back(dda::landformFloor(heap));
         const dda::Wall& w = walls.back();
-        Info<< "    free base: a case that runs these discs needs the wall" << nl
+        Info<< "    free base: a case that runs these discs needs the wall"
+            << nl
             << "        walls ( floor { start (" << w.x0 << " 0); end ("
             << w.x1 << " 0); } );" << nl;
     }
 
-    const scalar runDamping = scene.contact.normalDamping;
-    const scalar damping = std::max(runDamping, settleDamping);
-    if (runDamping < settleDamping)
+    const scalar runDamping = in.scene.contact.normalDamping;
+    const scalar damping = std::max(runDamping, in.settleDamping);
+    if (runDamping < in.settleDamping)
     {
-        Info<< "    contact normalDamping " << runDamping << " in ddaProperties:"
-            << " settling with the settling-only damping ratio " << damping
-            << " (settleDamping)" << nl;
+        Info<< "    contact normalDamping " << runDamping
+            << " in ddaProperties: settling with the settling-only damping"
+            << " ratio " << damping << " (settleDamping)" << nl;
     }
 
     std::unique_ptr<dda::World> world;
-    std::unique_ptr<dda::Integrator> integrator;
     try
     {
-        world.reset(new dda::World(scene, heap.discs, walls));
+        world.reset(new dda::World(in.scene, heap.discs, walls));
         dda::evaluateContacts(*world);
-        integrator = integratorChoice->newIntegrator();
     }
     catch (const dda::Error& e)
     {
         FatalErrorInFunction << e.what() << nl << exit(FatalError);
     }
     dda::setContactDamping(*world, damping);
+    return world;
+}
 
-    const scalar g = mag(gravity);
-    const dda::Disc& probeDisc = world->discs.back();
-    const scalar W = probeDisc.mass*g
-        - (scene.fluid ? scene.fluid->rho*probeDisc.volume*g : 0.0);
-    const scalar tg = std::sqrt(geometry.d*probeDisc.mass/W);
-    const dda::ExplicitIntegrator probe(integ.explicitSettings);
-    const scalar dt = probe.stableStep(*world);
 
+//- The settling and the rest window of the heap
+struct settlingPlan
+{
+    scalar tg;
+    scalar W;
     dda::SettleSettings settle;
-    settle.dt = dt;
-    settle.steps = long(std::ceil(settleTime*tg/dt));
-    settle.dampedSteps = long(0.7*settle.steps);
-    settle.viscousRate = viscousRate/tg;
-    settle.windowSteps = settle.steps - settle.dampedSteps;
     dda::SettleSettings rest;
-    rest.dt = dt;
-    rest.steps = long(std::ceil(restTime*tg/dt));
-    rest.windowSteps = rest.steps;
-    const long total = settle.steps + rest.steps;
+    long total;
+};
 
-    Info<< "Settling (" << integ.name << " integrator): t_g = " << tg
+
+//- Stage 3: the time scale, the step (the explicit stable step) and the
+//- step counts, refused beyond maxSteps
+settlingPlan planSettling
+(
+    const landformInput& in,
+    const dictionary& landformDict,
+    const dda::World& world
+)
+{
+    const dda::Disc& probeDisc = world.discs.back();
+    settlingPlan p;
+    p.W = probeDisc.mass*in.g
+        - (in.scene.fluid ? in.scene.fluid->rho*probeDisc.volume*in.g : 0.0);
+    p.tg = std::sqrt(in.geometry.d*probeDisc.mass/p.W);
+    // the settling's step is the explicit one's (its safety factor when given)
+    const ddaFoam::integratorSettings integ = in.integrator->settings();
+    const dda::ExplicitIntegrator probe(integ.explicitSettings);
+    const scalar dt = probe.stableStep(world);
+
+    p.settle.dt = dt;
+    p.settle.steps = long(std::ceil(in.settleTime*p.tg/dt));
+    p.settle.dampedSteps = long(0.7*p.settle.steps);
+    p.settle.viscousRate = in.viscousRate/p.tg;
+    p.settle.windowSteps = p.settle.steps - p.settle.dampedSteps;
+    p.rest.dt = dt;
+    p.rest.steps = long(std::ceil(in.restTime*p.tg/dt));
+    p.rest.windowSteps = p.rest.steps;
+    p.total = p.settle.steps + p.rest.steps;
+
+    Info<< "Settling (" << integ.name << " integrator): t_g = " << p.tg
         << " s, deltaT " << dt << " s (explicit stable step), "
-        << settleTime << " t_g settling + " << restTime << " t_g rest = "
-        << total << " steps" << nl;
-    if (total > maxSteps)
+        << in.settleTime << " t_g settling + " << in.restTime
+        << " t_g rest = " << p.total << " steps" << nl;
+    if (p.total > in.maxSteps)
     {
+        const scalar kn = in.scene.contact.kn;
+        const scalar d = in.geometry.d;
         FatalIOErrorInFunction(landformDict)
-            << "Settling needs " << total << " steps, more than maxSteps "
-            << maxSteps << ": the contact stiffness kn = " << scene.contact.kn
-            << " N/m gives kn d/W = " << scene.contact.kn*geometry.d/W
-            << "; a kn of about 1e4 W/d = " << 1e4*W/geometry.d
+            << "Settling needs " << p.total << " steps, more than maxSteps "
+            << in.maxSteps << ": the contact stiffness kn = " << kn
+            << " N/m gives kn d/W = " << kn*d/p.W
+            << "; a kn of about 1e4 W/d = " << 1e4*p.W/d
             << " N/m keeps overlaps ~1e-4 d per row with ~"
-            << label(std::ceil((settleTime + restTime)*tg
-                   /(dt*std::sqrt(scene.contact.kn*geometry.d/W/1e4))))
+            << label(std::ceil((in.settleTime + in.restTime)*p.tg
+                   /(dt*std::sqrt(kn*d/p.W/1e4))))
             << " steps. Lower kn, settleTime or raise maxSteps" << nl
             << exit(FatalIOError);
     }
+    return p;
+}
 
+
+//- Stage 4: settles, then the rest window at the run's own damping, with a
+//- progress line every few seconds (progressLine.H; the clock is read
+//- every 1000 steps only); returns the CPU seconds
+scalar settleHeap
+(
+    const landformInput& in,
+    const settlingPlan& plan,
+    dda::World& world,
+    dda::SettleReport& settled,
+    dda::SettleReport& atRest
+)
+{
     clockTime clock;
-    dda::SettleReport settled, atRest;
-    // a progress line every few seconds (progressLine.H) and at the end;
-    // the clock is read every 1000 steps only
+    const long total = plan.total;
     ddaFoam::progressLine progress("step", 0, total);
-    const label nDiscs = label(heap.discs.size());
+    const label nDiscs = label(world.discs.size());
     long stepsAtLine = 0;
     const auto progressAt = [&](const long step, const char* phase)
     {
@@ -302,16 +329,18 @@ int main(int argc, char *argv[])
     };
     try
     {
+        const std::unique_ptr<dda::Integrator> integrator =
+            in.integrator->newIntegrator();
         settled = dda::settle
         (
-            *world, *integrator, settle,
+            world, *integrator, plan.settle,
             [&](long n) { progressAt(n, "settling"); }
         );
-        dda::setContactDamping(*world, runDamping);
+        dda::setContactDamping(world, in.scene.contact.normalDamping);
         atRest = dda::settle
         (
-            *world, *integrator, rest,
-            [&](long n) { progressAt(settle.steps + n, "rest window"); }
+            world, *integrator, plan.rest,
+            [&](long n) { progressAt(plan.settle.steps + n, "rest window"); }
         );
     }
     catch (const dda::Error& e)
@@ -319,46 +348,101 @@ int main(int argc, char *argv[])
         FatalErrorInFunction << "Settling failed: " << e.what() << nl
             << exit(FatalError);
     }
-    const scalar seconds = clock.elapsedTime();
+    return clock.elapsedTime();
+}
 
+
+//- Stage 5: the residual motion and the fitted faces on screen
+void reportRest
+(
+    const landformInput& in,
+    const dda::Landform& heap,
+    const dda::World& world,
+    const settlingPlan& plan,
+    const dda::SettleReport& settled,
+    const dda::SettleReport& atRest,
+    const scalar seconds
+)
+{
+    const dda::LandformGeometry& geometry = in.geometry;
     const dda::FaceFit left = dda::fitFace
-        (world->discs, geometry.d, geometry.alpha, heap.halfWidth, -1);
+        (world.discs, geometry.d, geometry.alpha, heap.halfWidth, -1);
     const dda::FaceFit right = dda::fitFace
-        (world->discs, geometry.d, geometry.alpha, heap.halfWidth, 1);
+        (world.discs, geometry.d, geometry.alpha, heap.halfWidth, 1);
 
-    Info<< "Settled after " << settled.time << " s (" << settled.steps << " steps):"
-        << " largest speed " << settled.largestSpeed << " m/s, largest"
-        << " displacement over the last 30 % " << settled.largestDisplacement
-        << " d" << nl
+    Info<< "Settled after " << settled.time << " s (" << settled.steps
+        << " steps): largest speed " << settled.largestSpeed
+        << " m/s, largest displacement over the last 30 % "
+        << settled.largestDisplacement << " d" << nl
         << "Residual motion over the rest window (" << atRest.time << " s, "
-        << "contact damping " << runDamping << ", no background damping):" << nl
+        << "contact damping " << in.scene.contact.normalDamping
+        << ", no background damping):" << nl
         << "    largest speed        " << atRest.largestSpeed << " m/s ("
-        << atRest.largestSpeed/std::sqrt(g*geometry.d) << " sqrt(g d))" << nl
+        << atRest.largestSpeed/std::sqrt(in.g*geometry.d) << " sqrt(g d))"
+        << nl
         << "    largest spin |w| r   " << atRest.largestSpin << " m/s" << nl
-        << "    largest displacement " << atRest.largestDisplacement << " d" << nl
+        << "    largest displacement " << atRest.largestDisplacement << " d"
+        << nl
         << "    largest overlap      " << atRest.largestOverlap << " d" << nl
         << "    faces (fit of the outermost grain of each row): left "
         << left.angle*180/M_PI << " deg, right " << right.angle*180/M_PI
-        << " deg (alpha " << alphaDeg << ")" << nl
-        << "    " << total*heap.discs.size()/max(seconds, 1e-9)
+        << " deg (alpha " << in.alphaDeg << ")" << nl
+        << "    " << plan.total*heap.discs.size()/max(seconds, 1e-9)
         << " disc-steps/s, " << seconds << " s" << nl;
+}
 
-    // the discs at rest: velocities as settled (tiny), time 0
+
+//- Stage 6: the discs at rest (velocities as settled, tiny; time 0) and
+//- VTK/landform.vtk
+void writeHeap
+(
+    const Time& runTime,
+    const fileName& discsFile,
+    const dda::World& world
+)
+{
     const fileName out = runTime.path()/discsFile;
     const fileName vtk = runTime.path()/"VTK"/"landform.vtk";
     try
     {
         mkDir(out.path());
-        dda::writeDiscsCsv(out, *world);
+        dda::writeDiscsCsv(out, world);
         mkDir(vtk.path());
-        dda::writeVtk(vtk, *world);
+        dda::writeVtk(vtk, world);
     }
     catch (const dda::Error& e)
     {
         FatalErrorInFunction << e.what() << nl << exit(FatalError);
     }
-    Info<< "Wrote " << heap.discs.size() << " discs to " << discsFile
+    Info<< "Wrote " << world.discs.size() << " discs to " << discsFile
         << " and VTK/landform.vtk" << nl << nl << "End" << nl << endl;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    ddaFoam::utilityCase utility
+    (
+        argc, argv,
+        "Builds a triangular bedform of equal discs in hexagonal packing"
+        " (system/createLandformDict), settles it under gravity with the DDA"
+        " and writes constant/discs.csv.",
+        "createLandformDict", createLandformDictEntries()
+    );
+
+    const landformInput in = readInput(utility);
+    dda::Landform heap;
+    const std::unique_ptr<dda::World> world =
+        buildHeap(in, utility.dict(), heap);
+    const settlingPlan plan = planSettling(in, utility.dict(), *world);
+    dda::SettleReport settled, atRest;
+    const scalar seconds = settleHeap(in, plan, *world, settled, atRest);
+    reportRest(in, heap, *world, plan, settled, atRest, seconds);
+    writeHeap(utility.runTime(), in.discsFile, *world);
     return 0;
 }
 

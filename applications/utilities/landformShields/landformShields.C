@@ -4,9 +4,6 @@
 Application
     landformShields
 
-Group
-    grpDdaFoamUtilities
-
 Description
     The Shields diagram of a triangular bedform (paper 7.2, Figs. 6 and 7;
     physics.md "Bedforms") under a prescribed bed shear (no CFD:
@@ -76,20 +73,14 @@ Usage
 
 \*---------------------------------------------------------------------------*/
 
-#include "argList.H"
-#include "Time.H"
-#include "IOdictionary.H"
 #include "OFstream.H"
 #include "OSspecific.H"
 #include "scalarList.H"
 #include "Switch.H"
 
-#include "ddaDictionaries.H"
-#include "ddaSceneDictionaries.H"
 #include "landformDictionaries.H"
-#include "ddaFormat.H"
-#include "progressLine.H"
 #include "integratorModel.H"
+#include "utilityCase.H"
 
 #include "dda/Error.hpp"
 #include "dda/LandformThreshold.hpp"
@@ -215,79 +206,33 @@ const Foam::ddaFoam::validEntries& landformShieldsDictEntries()
     return list;
 }
 
-} // End anonymous namespace
 
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-int main(int argc, char *argv[])
+//- The snapshots { } of the sweep (instants 0: none)
+struct snapshotRequest
 {
-    argList::addNote
-    (
-        "Threshold Shields number of triangular bedforms under a prescribed"
-        " bed shear, by bisection on a sediment-flux criterion, for the side"
-        " angles and grain sizes of system/landformShieldsDict; writes"
-        " postProcessing/landformShields/<time>/landformShields.dat.\n"
-        "Reads constant/ddaProperties and system/landformShieldsDict:"
-        " -entries lists their entries, docs/dictionaries.md describes them"
-    );
-    argList::noParallel();
-    argList::noFunctionObjects();
-    ddaFoam::entriesOption
-    (
-        argc, argv,
-        {&ddaFoam::ddaPropertiesEntries(), &landformShieldsDictEntries()}
-    );
+    scalar alpha = 0, d = 0, factor = 1;
+    label instants = 0;
+};
 
-    #include "setRootCase.H"
-    #include "createTime.H"
 
-    IOdictionary ddaProperties(ddaFoam::ddaPropertiesIO(runTime));
-    IOdictionary dict(ddaFoam::systemDictIO(runTime, "landformShieldsDict"));
-    ddaFoam::ddaPropertiesEntries().check(ddaProperties);
-    landformShieldsDictEntries().check(dict);
-
-    // --- input, all checked before anything is computed ---------------------
+//- The sweep: every run's settings, the points and the bisection
+struct sweep
+{
     dda::LandformThresholdSettings s;
-    s.shape = ddaFoam::readParticleShape(ddaProperties);
-    const vector2D gravity = ddaFoam::readGravity(ddaProperties);
-    s.g = mag(gravity);
-    s.fluid = ddaFoam::readFluid(ddaProperties);
-    s.rhoS = ddaFoam::readGrainDensity(ddaProperties);
-    s.forces = ddaFoam::readFluidForces(ddaProperties);
-    s.contact = ddaFoam::readContactSettings(ddaProperties);
-    {
-        const std::shared_ptr<const ddaFoam::integratorModel> model
-        (
-            ddaFoam::integratorModel::New(ddaProperties).ptr()
-        );
-        const ddaFoam::integratorSettings integ = model->settings();
-        s.integrator = integ.name;
-        s.explicitSettings = integ.explicitSettings;
-        s.implicitSettings = integ.implicitSettings;
-        s.newIntegrator = [model]() { return model->newIntegrator(); };
-    }
-    if (!(s.rhoS > s.fluid.rho))
-    {
-        FatalIOErrorInFunction(ddaProperties)
-            << "The grain density " << s.rhoS << " kg/m^3 must exceed the"
-            << " fluid's " << s.fluid.rho << " kg/m^3" << nl << exit(FatalIOError);
-    }
-    ddaFoam::readLandformThreshold(dict, s);
+    scalarList alphas;
+    //- profile wallShear: the coupled solver's shear over a heap of each
+    //- alpha (empty otherwise)
+    std::vector<dda::WallShearProfile> wallShear;
+    scalarList sizes;
+    label nBase;
+    bool fixedBase;
+    scalar relativeWidth;
+    label maxRuns;
+    label nThreads;
+    snapshotRequest snapshots;
 
-    const scalarList alphas(dict.get<scalarList>("alpha", keyType::LITERAL));
-    if (alphas.empty())
-    {
-        FatalIOErrorInFunction(ddaFoam::entryStream(dict, "alpha"))
-            << "Entry 'alpha' (side angles [deg]) is empty" << nl
-            << exit(FatalIOError);
-    }
-    for (const scalar a : alphas) ddaFoam::checkLandformAngle(dict, a, s.contact);
-    // profile wallShear: the coupled solver's shear over a heap of each alpha
-    const std::vector<dda::WallShearProfile> wallShear =
-        ddaFoam::readWallShearProfiles(dict, alphas, runTime.globalPath());
-    // the settings of side angle alpha [deg] (its wall-shear profile)
-    const auto settingsFor = [&](const scalar alphaDeg)
+    //- The settings of side angle alpha [deg] (its wall-shear profile)
+    dda::LandformThresholdSettings settingsFor(const scalar alphaDeg) const
     {
         dda::LandformThresholdSettings sa = s;
         forAll(alphas, k)
@@ -298,81 +243,207 @@ int main(int argc, char *argv[])
             }
         }
         return sa;
-    };
-    const scalarList sizes = ddaFoam::readGrainSizes(dict);
-    const label nBase = ddaFoam::getLabelOrDefault(dict, "nBase", 61, 2, "base grains");
-    const bool fixedBase = dict.getOrDefault<Switch>("fixedBase", true);
-    const scalar relativeWidth = ddaFoam::getPositiveOrDefault
-        (dict, "relativeWidth", 0.05, "bisection width [-]");
-    const label maxRuns = ddaFoam::getLabelOrDefault(dict, "maxRuns", 60, 2, "runs");
-    const label nThreads = ddaFoam::getLabelOrDefault(dict, "nThreads", 1, 1, "threads");
-
-    const dictionary* snapDict = dict.findDict("snapshots", keyType::LITERAL);
-    scalar snapAlpha = 0, snapD = 0, snapFactor = 1;
-    label snapInstants = 0;
-    if (snapDict)
-    {
-        snapAlpha = snapDict->get<scalar>("alpha", keyType::LITERAL);
-        snapD = ddaFoam::getPositive(*snapDict, "d", "grain size [m]");
-        snapInstants = ddaFoam::getLabelOrDefault(*snapDict, "instants", 8, 2, "snapshots");
-        snapFactor = ddaFoam::getPositiveOrDefault
-            (*snapDict, "uStarFactor", 1.05, "u* of the run / u*_hi");
-        ddaFoam::checkLandformAngle(*snapDict, snapAlpha, s.contact);
-        bool inSweep = false;
-        for (const scalar a : alphas) inSweep = inSweep || mag(a - snapAlpha) < 1e-9;
-        if (!wallShear.empty() && !inSweep)
-        {
-            FatalIOErrorInFunction(ddaFoam::entryStream(*snapDict, "alpha"))
-                << "snapshots { alpha " << snapAlpha << "; }: with shear"
-                << " profile wallShear the snapshot angle must be one of the"
-                << " sweep's 'alpha' " << alphas << " (each has its table)"
-                << nl << exit(FatalIOError);
-        }
     }
 
-    const scalar sRatio = s.rhoS/s.fluid.rho;
-    Info<< "Landform Shields diagram, "
-        << (wallShear.empty() ? "prescribed shear" : "coupled solver's bed shear") << nl
-        << "    alpha       " << alphas << " deg" << nl
-        << "    d           " << sizes << " m" << nl
-        << "    heap        nBase " << nBase << ", base "
-        << (fixedBase ? "fixed" : "free on a floor") << nl
-        << "    material    s = " << sRatio << ", mu " << s.contact.mu
-        << " (friction angle " << std::atan(s.contact.mu)*180/pi << " deg), kt/kn "
-        << s.contact.kt/s.contact.kn << ", normalDamping " << s.contact.normalDamping
-        << ", knScaled " << s.knScaled << nl
-        << "    shear       " << dda::toString(s.shear.profile)
-        << " (speedUp " << s.shear.speedUp << "), leeFactor " << s.shear.leeFactor
-        << nl;
-    forAll(wallShear, k)
+    //- The heap of the sweep at (alpha [deg], d [m])
+    dda::LandformGeometry geometry(const scalar alphaDeg, const scalar d) const
     {
-        Info<< "    wallShear   alpha " << alphas[k] << ": " << wallShear[k].source
-            << ", u*_ref " << wallShear[k].uStarRef << " m/s, largest u*/u*_ref "
-            << wallShear[k].largest(s.shear.leeFactor) << nl;
+        dda::LandformGeometry g;
+        g.alpha = alphaDeg*pi/180;
+        g.d = d;
+        g.nBase = int(nBase);
+        g.fixedBase = fixedBase;
+        g.rho = s.rhoS;
+        return g;
+    }
+};
+
+
+//- The material, flow and integrator of every run, from ddaProperties
+dda::LandformThresholdSettings readRunSettings
+(
+    const ddaFoam::utilityCase& utility
+)
+{
+    const dictionary& ddaProperties = utility.ddaProperties();
+    dda::LandformThresholdSettings s;
+    s.shape = ddaFoam::readParticleShape(ddaProperties);
+    s.g = mag(ddaFoam::readGravity(ddaProperties));
+    s.fluid = ddaFoam::readFluid(ddaProperties);
+    s.rhoS = ddaFoam::readGrainDensity(ddaProperties);
+    s.forces = ddaFoam::readFluidForces(ddaProperties);
+    s.contact = ddaFoam::readContactSettings(ddaProperties);
+    const std::shared_ptr<const ddaFoam::integratorModel> model
+    (
+        ddaFoam::integratorModel::New(ddaProperties).ptr()
+    );
+    const ddaFoam::integratorSettings integ = model->settings();
+    s.integrator = integ.name;
+    s.explicitSettings = integ.explicitSettings;
+    s.implicitSettings = integ.implicitSettings;
+    s.newIntegrator = [model]() { return model->newIntegrator(); };
+    utility.requireGrainSinks(s.rhoS, s.fluid.rho);
+    return s;
+}
+
+
+//- snapshots { }: one of the sweep's angles when the shear is wallShear
+snapshotRequest readSnapshots(const sweep& w, const dictionary& dict)
+{
+    snapshotRequest r;
+    const dictionary* snapDict = dict.findDict("snapshots", keyType::LITERAL);
+    if (!snapDict) return r;
+    r.alpha = snapDict->get<scalar>("alpha", keyType::LITERAL);
+    r.d = ddaFoam::getPositive(*snapDict, "d", "grain size [m]");
+    r.instants = ddaFoam::getLabelOrDefault
+        (*snapDict, "instants", 8, 2, "snapshots");
+    r.factor = ddaFoam::getPositiveOrDefault
+        (*snapDict, "uStarFactor", 1.05, "u* of the run / u*_hi");
+    ddaFoam::checkLandformAngle(*snapDict, r.alpha, w.s.contact);
+    bool inSweep = false;
+    for (const scalar a : w.alphas) inSweep = inSweep || mag(a - r.alpha) < 1e-9;
+    if (!w.wallShear.empty() && !inSweep)
+    {
+        FatalIOErrorInFunction(ddaFoam::entryStream(*snapDict, "alpha"))
+            << "snapshots { alpha " << r.alpha << "; }: with shear"
+            << " profile wallShear the snapshot angle must be one of the"
+            << " sweep's 'alpha' " << w.alphas << " (each has its table)"
+            << nl << exit(FatalIOError);
+    }
+    return r;
+}
+
+
+//- Stage 1: the input, all checked before anything is computed
+sweep readSweep(const ddaFoam::utilityCase& utility)
+{
+    const dictionary& dict = utility.dict();
+    sweep w;
+    w.s = readRunSettings(utility);
+    ddaFoam::readLandformThreshold(dict, w.s);
+
+    w.alphas = dict.get<scalarList>("alpha", keyType::LITERAL);
+    if (w.alphas.empty())
+    {
+        FatalIOErrorInFunction(ddaFoam::entryStream(dict, "alpha"))
+            << "Entry 'alpha' (side angles [deg]) is empty" << nl
+            << exit(FatalIOError);
+    }
+    for (const scalar a : w.alphas)
+    {
+        ddaFoam::checkLandformAngle(dict, a, w.s.contact);
+    }
+    w.wallShear = ddaFoam::readWallShearProfiles
+    (
+        dict, w.alphas, utility.runTime().globalPath()
+    );
+    w.sizes = ddaFoam::readGrainSizes(dict);
+    w.nBase = ddaFoam::getLabelOrDefault(dict, "nBase", 61, 2, "base grains");
+    w.fixedBase = dict.getOrDefault<Switch>("fixedBase", true);
+    w.relativeWidth = ddaFoam::getPositiveOrDefault
+        (dict, "relativeWidth", 0.05, "bisection width [-]");
+    w.maxRuns = ddaFoam::getLabelOrDefault(dict, "maxRuns", 60, 2, "runs");
+    w.nThreads =
+        ddaFoam::getLabelOrDefault(dict, "nThreads", 1, 1, "threads");
+    w.snapshots = readSnapshots(w, dict);
+    return w;
+}
+
+
+//- Stage 2: the settings on screen
+void printSweep(const sweep& w)
+{
+    const dda::LandformThresholdSettings& s = w.s;
+    Info<< "Landform Shields diagram, "
+        << (w.wallShear.empty()
+            ? "prescribed shear" : "coupled solver's bed shear") << nl
+        << "    alpha       " << w.alphas << " deg" << nl
+        << "    d           " << w.sizes << " m" << nl
+        << "    heap        nBase " << w.nBase << ", base "
+        << (w.fixedBase ? "fixed" : "free on a floor") << nl
+        << "    material    s = " << s.rhoS/s.fluid.rho << ", mu "
+        << s.contact.mu << " (friction angle "
+        << std::atan(s.contact.mu)*180/pi << " deg), kt/kn "
+        << s.contact.kt/s.contact.kn << ", normalDamping "
+        << s.contact.normalDamping << ", knScaled " << s.knScaled << nl
+        << "    shear       " << dda::toString(s.shear.profile)
+        << " (speedUp " << s.shear.speedUp << "), leeFactor "
+        << s.shear.leeFactor << nl;
+    forAll(w.wallShear, k)
+    {
+        Info<< "    wallShear   alpha " << w.alphas[k] << ": "
+            << w.wallShear[k].source << ", u*_ref "
+            << w.wallShear[k].uStarRef << " m/s, largest u*/u*_ref "
+            << w.wallShear[k].largest(s.shear.leeFactor) << nl;
     }
     Info
         << "    flux        leaves its place beyond " << s.leaveFraction
         << " d; threshold q* = " << s.fluxThreshold << nl
-        << "    runs        settle " << s.settleTime << " + rest " << s.restTime
-        << " t_g; ramp " << s.rampTime << " + window " << s.window << " t_g" << nl
-        << "    bisection   relativeWidth " << relativeWidth << ", " << nThreads
-        << " thread(s)" << nl << endl;
+        << "    runs        settle " << s.settleTime << " + rest "
+        << s.restTime << " t_g; ramp " << s.rampTime << " + window "
+        << s.window << " t_g" << nl
+        << "    bisection   relativeWidth " << w.relativeWidth << ", "
+        << w.nThreads << " thread(s)" << nl << endl;
+}
 
-    // --- the sweep ---------------------------------------------------------------
+
+//- The search of one point (alpha, d); an error is kept in p.error
+void searchPoint(const sweep& w, Point& p)
+{
+    const dda::LandformThresholdSettings& s = w.s;
+    const auto t0 = std::chrono::steady_clock::now();
+    try
+    {
+        const dda::LandformThreshold lt
+        (
+            w.settingsFor(p.alphaDeg), w.geometry(p.alphaDeg, p.d)
+        );
+        p.discs = lt.heap().discs.size();
+        p.rows = lt.heap().rows;
+        p.rest = lt.restReport();
+        p.shearMax = lt.largestShearFactor();
+        dda::LingCriterionSettings ling;
+        p.flat = dda::lingCriticalShear
+        (
+            dda::ThresholdLimit::rolling, p.d, s.rhoS, s.g, s.fluid,
+            s.forces, ling
+        );
+        p.search =
+            lt.bisection(w.relativeWidth, p.flat.uStar, int(w.maxRuns));
+        const double Re = lt.ReStar(p.search.uStar);
+        p.thetaFlatAtRe =
+            dda::lingThetaAtReStar(dda::ThresholdLimit::rolling, Re, s.forces);
+        p.paphitisAtRe = dda::paphitisTheta(Re);
+    }
+    catch (const std::exception& e)
+    {
+        p.error = e.what();
+    }
+    p.cpu = std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - t0
+    ).count();
+}
+
+
+//- Stage 3: every point, on nThreads threads. Rows and progress lines come
+//- in the sweep's order, whichever thread finishes first: a finished point
+//- waits for those before it (printed, under printMutex, by the thread that
+//- completes the run of finished points)
+std::vector<Point> runSweep(const sweep& w)
+{
     std::vector<Point> points;
-    for (const scalar a : alphas)
-        for (const scalar d : sizes)
+    for (const scalar a : w.alphas)
+    {
+        for (const scalar d : w.sizes)
         {
             Point p;
             p.alphaDeg = a;
             p.d = d;
             points.push_back(p);
         }
+    }
 
-    // Rows and progress lines in the sweep's order, whichever thread
-    // finishes first: a finished point waits for those before it
-    // (printed, under printMutex, by the thread that completes the run of
-    // finished points)
     std::mutex printMutex;
     std::vector<char> finished(points.size(), 0);
     std::size_t nPrinted = 0;
@@ -403,34 +474,7 @@ int main(int argc, char *argv[])
     {
         for (std::size_t k = next++; k < points.size(); k = next++)
         {
-            Point& p = points[k];
-            const auto t0 = std::chrono::steady_clock::now();
-            try
-            {
-                dda::LandformGeometry g;
-                g.alpha = p.alphaDeg*pi/180;
-                g.d = p.d;
-                g.nBase = int(nBase);
-                g.fixedBase = fixedBase;
-                g.rho = s.rhoS;
-                const dda::LandformThreshold lt(settingsFor(p.alphaDeg), g);
-                p.discs = lt.heap().discs.size();
-                p.rows = lt.heap().rows;
-                p.rest = lt.restReport();
-                p.shearMax = lt.largestShearFactor();
-                dda::LingCriterionSettings ling;
-                p.flat = dda::lingCriticalShear
-                    (dda::ThresholdLimit::rolling, p.d, s.rhoS, s.g, s.fluid, s.forces, ling);
-                p.search = lt.bisection(relativeWidth, p.flat.uStar, int(maxRuns));
-                const double Re = lt.ReStar(p.search.uStar);
-                p.thetaFlatAtRe = dda::lingThetaAtReStar(dda::ThresholdLimit::rolling, Re, s.forces);
-                p.paphitisAtRe = dda::paphitisTheta(Re);
-            }
-            catch (const std::exception& e)
-            {
-                p.error = e.what();
-            }
-            p.cpu = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            searchPoint(w, points[k]);
             std::lock_guard<std::mutex> lock(printMutex);
             finished[k] = 1;
             while (nPrinted < points.size() && finished[nPrinted])
@@ -442,7 +486,7 @@ int main(int argc, char *argv[])
     };
     {
         std::vector<std::thread> pool;
-        for (label t = 0; t < nThreads; ++t) pool.emplace_back(work);
+        for (label t = 0; t < w.nThreads; ++t) pool.emplace_back(work);
         for (std::thread& t : pool) t.join();
     }
     for (const Point& p : points)
@@ -450,14 +494,53 @@ int main(int argc, char *argv[])
         if (!p.error.empty())
         {
             FatalErrorInFunction
-                << "alpha " << p.alphaDeg << " deg, d " << p.d << " m: " << p.error
-                << nl << exit(FatalError);
+                << "alpha " << p.alphaDeg << " deg, d " << p.d << " m: "
+                << p.error << nl << exit(FatalError);
         }
     }
+    return points;
+}
 
-    // --- output ------------------------------------------------------------------
-    const fileName outDir =
-        runTime.globalPath()/"postProcessing"/"landformShields"/runTime.timeName();
+
+//- One row of landformShields.dat
+void writePoint(OFstream& os, const sweep& w, const Point& p)
+{
+    const dda::LandformSearch& r = p.search;
+    const dda::LandformRun& hi = r.atHi;
+    const double nu = w.s.fluid.nu;
+    int up = 0, upw = 0, roll = 0, lift = 0;
+    for (const dda::Departure& dep : hi.departures)
+    {
+        up += dep.upstreamFace(); upw += dep.upwards();
+        roll += dep.rolling(p.d); lift += dep.lifted;
+    }
+    const double nDep = std::max<std::size_t>(1, hi.departures.size());
+    dda::Departure first;
+    if (!hi.departures.empty()) first = hi.departures.front();
+    os  << p.alphaDeg << ' ' << p.d << ' ' << r.uStar*p.d/nu << ' '
+        << r.theta << ' ' << r.thetaLo << ' ' << r.thetaHi << ' '
+        << r.uStar << ' ' << r.uStarLo << ' ' << r.uStarHi << ' '
+        << p.flat.theta << ' ' << p.flat.ReStar << ' ' << p.thetaFlatAtRe << ' '
+        << p.paphitisAtRe << ' ' << r.theta*p.shearMax*p.shearMax << ' '
+        << label(p.discs) << ' ' << p.rows << ' '
+        << hi.exposed << ' ' << r.runs << ' ' << hi.left << ' ' << hi.qStar << ' '
+        << first.x0/p.d << ' ' << first.zeta << ' ' << int(first.upstreamFace())
+        << ' ' << int(first.upwards()) << ' ' << int(first.rolling(p.d)) << ' '
+        << int(first.lifted) << ' ' << up/nDep << ' ' << upw/nDep << ' '
+        << roll/nDep << ' ' << lift/nDep << ' ' << p.rest.largestDisplacement
+        << ' ' << p.rest.largestSpeed << ' ' << p.cpu << nl;
+}
+
+
+//- Stage 4: landformShields.dat and flatBed.dat in outDir
+void writeTables
+(
+    const fileName& outDir,
+    const sweep& w,
+    const std::vector<Point>& points
+)
+{
+    const dda::LandformThresholdSettings& s = w.s;
     mkDir(outDir);
     {
         OFstream os(outDir/"landformShields.dat");
@@ -467,44 +550,19 @@ int main(int argc, char *argv[])
             << " first_x first_zeta first_upstream first_upwards first_rolling"
             << " first_lifted frac_upstream frac_upwards frac_rolling frac_lifted"
             << " rest_displacement rest_speed cpu_s" << nl;
-        os  << "# nBase " << nBase << " fixedBase " << (fixedBase ? 1 : 0)
+        os  << "# nBase " << w.nBase << " fixedBase " << (w.fixedBase ? 1 : 0)
             << " shear " << dda::toString(s.shear.profile) << " speedUp "
             << s.shear.speedUp << " leeFactor " << s.shear.leeFactor
             << " leaveFraction " << s.leaveFraction << " fluxThreshold "
             << s.fluxThreshold << " mu " << s.contact.mu << " knScaled " << s.knScaled
             << " window " << s.window << " rampTime " << s.rampTime << nl;
-        forAll(wallShear, k)
+        forAll(w.wallShear, k)
         {
-            os  << "# wallShear alpha " << alphas[k] << " table "
-                << wallShear[k].source << " uStar_ref " << wallShear[k].uStarRef << nl;
+            os  << "# wallShear alpha " << w.alphas[k] << " table "
+                << w.wallShear[k].source << " uStar_ref "
+                << w.wallShear[k].uStarRef << nl;
         }
-        for (const Point& p : points)
-        {
-            const dda::LandformSearch& r = p.search;
-            const dda::LandformRun& hi = r.atHi;
-            const double nu = s.fluid.nu;
-            int up = 0, upw = 0, roll = 0, lift = 0;
-            for (const dda::Departure& dep : hi.departures)
-            {
-                up += dep.upstreamFace(); upw += dep.upwards();
-                roll += dep.rolling(p.d); lift += dep.lifted;
-            }
-            const double nDep = std::max<std::size_t>(1, hi.departures.size());
-            dda::Departure first;
-            if (!hi.departures.empty()) first = hi.departures.front();
-            os  << p.alphaDeg << ' ' << p.d << ' ' << r.uStar*p.d/nu << ' '
-                << r.theta << ' ' << r.thetaLo << ' ' << r.thetaHi << ' '
-                << r.uStar << ' ' << r.uStarLo << ' ' << r.uStarHi << ' '
-                << p.flat.theta << ' ' << p.flat.ReStar << ' ' << p.thetaFlatAtRe << ' '
-                << p.paphitisAtRe << ' ' << r.theta*p.shearMax*p.shearMax << ' '
-                << label(p.discs) << ' ' << p.rows << ' '
-                << hi.exposed << ' ' << r.runs << ' ' << hi.left << ' ' << hi.qStar << ' '
-                << first.x0/p.d << ' ' << first.zeta << ' ' << int(first.upstreamFace())
-                << ' ' << int(first.upwards()) << ' ' << int(first.rolling(p.d)) << ' '
-                << int(first.lifted) << ' ' << up/nDep << ' ' << upw/nDep << ' '
-                << roll/nDep << ' ' << lift/nDep << ' ' << p.rest.largestDisplacement
-                << ' ' << p.rest.largestSpeed << ' ' << p.cpu << nl;
-        }
+        for (const Point& p : points) writePoint(os, w, p);
     }
     {
         OFstream os(outDir/"flatBed.dat");
@@ -518,73 +576,145 @@ int main(int argc, char *argv[])
         }
     }
     Info<< nl << "Wrote " << (outDir/"landformShields.dat") << nl;
+}
 
-    // --- snapshots (Fig. 7 analogue) ------------------------------------------------
-    if (snapDict)
+
+//- The snapshot files of one run: discs_<k>.vtk, snapshot_<k>.csv, the
+//- series, departures.csv
+struct snapshotWriter
+{
+    const dda::LandformThreshold& lt;
+    const fileName dir;
+    const double uStar;
+    std::vector<dda::SeriesEntry> series;
+    int k = 0;
+
+    void operator()
+    (
+        const dda::World& w,
+        const double t,
+        const std::vector<double>& disp
+    )
     {
-        const Point* match = nullptr;
-        for (const Point& p : points)
-            if (std::abs(p.alphaDeg - snapAlpha) < 1e-9
-             && std::abs(p.d - snapD) < 1e-9*snapD) match = &p;
-        dda::LandformGeometry g;
-        g.alpha = snapAlpha*pi/180;
-        g.d = snapD;
-        g.nBase = int(nBase);
-        g.fixedBase = fixedBase;
-        g.rho = s.rhoS;
-        try
+        const std::string name = "discs_" + std::to_string(k) + ".vtk";
+        writeSnapshotVtk(dir/name, w, disp);
+        series.push_back({name, t});
+        std::ofstream csv(dir/("snapshot_" + std::to_string(k) + ".csv"));
+        csv << "# t = " << t << " s = " << t/lt.grainTime() << " t_g; u*_0 = "
+            << uStar << " m/s, theta = " << lt.theta(uStar)
+            << "\nx,y,d,displacement_over_d,fixed\n";
+        csv.precision(10);
+        for (std::size_t i = 0; i < w.discs.size(); ++i)
+            csv << w.discs[i].x << ',' << w.discs[i].y << ',' << w.discs[i].d << ','
+                << disp[i]/w.discs[i].d << ',' << (w.discs[i].fixed ? 1 : 0) << '\n';
+        ++k;
+    }
+
+    void departures(const dda::LandformRun& run, const scalar d) const
+    {
+        std::ofstream dep(dir/"departures.csv");
+        dep << "disc,time,time_over_tg,x0_over_d,y0_over_d,zeta,dx_over_d,dy_over_d,"
+               "rotation,upstream,upwards,rolling,lifted\n";
+        for (const dda::Departure& e : run.departures)
+            dep << e.disc << ',' << e.time << ',' << e.time/lt.grainTime() << ','
+                << e.x0/d << ',' << e.y0/d << ',' << e.zeta << ','
+                << e.dx/d << ',' << e.dy/d << ',' << e.rotation << ','
+                << e.upstreamFace() << ',' << e.upwards() << ',' << e.rolling(d)
+                << ',' << e.lifted << '\n';
+    }
+};
+
+
+//- Stage 5: the snapshots around the onset (Fig. 7 analogue), a run at
+//- uStarFactor x u*_hi of the point's bracket (searched when the point is
+//- not in the sweep)
+void writeSnapshots
+(
+    const fileName& outDir,
+    const sweep& w,
+    const std::vector<Point>& points
+)
+{
+    const snapshotRequest& q = w.snapshots;
+    const dda::LandformThresholdSettings& s = w.s;
+    const Point* match = nullptr;
+    for (const Point& p : points)
+    {
+        if (std::abs(p.alphaDeg - q.alpha) < 1e-9
+         && std::abs(p.d - q.d) < 1e-9*q.d) match = &p;
+    }
+    try
+    {
+        const dda::LandformThreshold lt
+        (
+            w.settingsFor(q.alpha), w.geometry(q.alpha, q.d)
+        );
+        dda::LandformSearch search;
+        if (match) search = match->search;
+        else
         {
-            const dda::LandformThreshold lt(settingsFor(snapAlpha), g);
-            dda::LandformSearch search;
-            if (match) search = match->search;
-            else
-            {
-                const dda::CriticalShear flat = dda::lingCriticalShear
-                    (dda::ThresholdLimit::rolling, snapD, s.rhoS, s.g, s.fluid, s.forces);
-                search = lt.bisection(relativeWidth, flat.uStar, int(maxRuns));
-            }
-            const double uStar = snapFactor*search.uStarHi;
-            const std::string tag = "alpha" + fmt("%g", snapAlpha) + "_d" + fmt("%g", snapD);
-            const fileName dir = outDir/"snapshots"/tag;
-            mkDir(dir);
-            std::vector<dda::SeriesEntry> series;
-            int k = 0;
-            const long interval = std::max(1L, lt.stepsPerRun()/snapInstants);
-            const auto observer = [&](const dda::World& w, double t, const std::vector<double>& disp)
-            {
-                const std::string name = "discs_" + std::to_string(k) + ".vtk";
-                writeSnapshotVtk(dir/name, w, disp);
-                series.push_back({name, t});
-                std::ofstream csv(dir/("snapshot_" + std::to_string(k) + ".csv"));
-                csv << "# t = " << t << " s = " << t/lt.grainTime() << " t_g; u*_0 = "
-                    << uStar << " m/s, theta = " << lt.theta(uStar) << "\nx,y,d,displacement_over_d,fixed\n";
-                csv.precision(10);
-                for (std::size_t i = 0; i < w.discs.size(); ++i)
-                    csv << w.discs[i].x << ',' << w.discs[i].y << ',' << w.discs[i].d << ','
-                        << disp[i]/w.discs[i].d << ',' << (w.discs[i].fixed ? 1 : 0) << '\n';
-                ++k;
-            };
-            const dda::LandformRun run = lt.run(uStar, observer, interval, false);
-            dda::writeVtkSeries(dir/"discs.vtk.series", series);
-            std::ofstream dep(dir/"departures.csv");
-            dep << "disc,time,time_over_tg,x0_over_d,y0_over_d,zeta,dx_over_d,dy_over_d,"
-                   "rotation,upstream,upwards,rolling,lifted\n";
-            for (const dda::Departure& d : run.departures)
-                dep << d.disc << ',' << d.time << ',' << d.time/lt.grainTime() << ','
-                    << d.x0/snapD << ',' << d.y0/snapD << ',' << d.zeta << ','
-                    << d.dx/snapD << ',' << d.dy/snapD << ',' << d.rotation << ','
-                    << d.upstreamFace() << ',' << d.upwards() << ',' << d.rolling(snapD)
-                    << ',' << d.lifted << '\n';
-            Info<< "Snapshots: alpha " << snapAlpha << " deg, d " << snapD << " m, u*_0 "
-                << uStar << " m/s (theta " << lt.theta(uStar) << ", " << snapFactor
-                << " x u*_hi): " << run.left << " grains left their place in "
-                << run.time/lt.grainTime() << " t_g; " << series.size()
-                << " snapshots in " << dir << nl;
+            const dda::CriticalShear flat = dda::lingCriticalShear
+                (dda::ThresholdLimit::rolling, q.d, s.rhoS, s.g, s.fluid, s.forces);
+            search = lt.bisection(w.relativeWidth, flat.uStar, int(w.maxRuns));
         }
-        catch (const std::exception& e)
-        {
-            FatalErrorInFunction << "snapshots: " << e.what() << nl << exit(FatalError);
-        }
+        const double uStar = q.factor*search.uStarHi;
+        const std::string tag =
+            "alpha" + fmt("%g", q.alpha) + "_d" + fmt("%g", q.d);
+        const fileName dir = outDir/"snapshots"/tag;
+        mkDir(dir);
+        snapshotWriter writer{lt, dir, uStar, {}, 0};
+        const long interval = std::max(1L, lt.stepsPerRun()/q.instants);
+        const dda::LandformRun run = lt.run
+        (
+            uStar,
+            [&](const dda::World& wd, double t, const std::vector<double>& disp)
+            {
+                writer(wd, t, disp);
+            },
+            interval, false
+        );
+        dda::writeVtkSeries(dir/"discs.vtk.series", writer.series);
+        writer.departures(run, q.d);
+        Info<< "Snapshots: alpha " << q.alpha << " deg, d " << q.d << " m, u*_0 "
+            << uStar << " m/s (theta " << lt.theta(uStar) << ", " << q.factor
+            << " x u*_hi): " << run.left << " grains left their place in "
+            << run.time/lt.grainTime() << " t_g; " << writer.series.size()
+            << " snapshots in " << dir << nl;
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << "snapshots: " << e.what() << nl << exit(FatalError);
+    }
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    ddaFoam::utilityCase utility
+    (
+        argc, argv,
+        "Threshold Shields number of triangular bedforms under a prescribed"
+        " bed shear, by bisection on a sediment-flux criterion, for the side"
+        " angles and grain sizes of system/landformShieldsDict; writes"
+        " postProcessing/landformShields/<time>/landformShields.dat.",
+        "landformShieldsDict", landformShieldsDictEntries()
+    );
+
+    const sweep w = readSweep(utility);
+    printSweep(w);
+    const std::vector<Point> points = runSweep(w);
+
+    const Time& runTime = utility.runTime();
+    const fileName outDir =
+        runTime.globalPath()/"postProcessing"/"landformShields"/runTime.timeName();
+    writeTables(outDir, w, points);
+    if (w.snapshots.instants > 0)
+    {
+        writeSnapshots(outDir, w, points);
     }
 
     Info<< nl << "End" << nl << endl;

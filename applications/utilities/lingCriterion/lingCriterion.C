@@ -4,9 +4,6 @@
 Application
     lingCriterion
 
-Group
-    grpDdaFoamUtilities
-
 Description
     The analytic threshold of motion of a single grain resting on two fixed
     grains (physics.md "Single grain on a bed"; paper 2, 7.1) with the drag
@@ -49,26 +46,14 @@ Usage
 
 \*---------------------------------------------------------------------------*/
 
-#include "argList.H"
-#include "Time.H"
-#include "IOdictionary.H"
-#include "OFstream.H"
-#include "OSspecific.H"
 #include "scalarList.H"
-#include "ListOps.H"
 
-#include "ddaDictionaries.H"
-#include "ddaSceneDictionaries.H"
-#include "ddaFormat.H"
-#include "postProcessingTable.H"
+#include "utilityCase.H"
 
 #include "dda/LingCriterion.hpp"
 #include "dda/ShieldsCurves.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdarg>
-#include <cstdio>
 #include <exception>
 #include <string>
 #include <vector>
@@ -79,6 +64,8 @@ using namespace Foam;
 
 namespace
 {
+
+using Foam::ddaFoam::format;
 
 const char* regimeName(const dda::CriticalShear& c)
 {
@@ -100,7 +87,17 @@ struct Row
 };
 
 
-using Foam::ddaFoam::format;
+//- The material, the fluid forces and the sizes of the table
+struct tableInput
+{
+    scalar g;
+    dda::Fluid fluid;
+    scalar rhoS;
+    dda::FluidForceSettings forces;
+    dda::LingCriterionSettings criterion;
+    scalarList sizes;
+};
+
 
 //- The entries of system/lingCriterionDict (readGrainSizes)
 const ddaFoam::validEntries& lingCriterionDictEntries()
@@ -112,67 +109,20 @@ const ddaFoam::validEntries& lingCriterionDictEntries()
     return list;
 }
 
-} // End anonymous namespace
 
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-int main(int argc, char *argv[])
+//- Stage 1: the input, all checked before anything is computed or written
+tableInput readInput(const ddaFoam::utilityCase& utility)
 {
-    argList::addNote
-    (
-        "Analytic threshold of motion (rolling and lifting limits, Ling 1995"
-        " forces) of a grain on two fixed grains, for the sizes in"
-        " system/lingCriterionDict, with the Paphitis, Soulsby & Whitehouse"
-        " and Brownlie Shields fits; writes"
-        " postProcessing/lingCriterion/<time>/lingCriterion.dat.\n"
-        "Reads constant/ddaProperties and system/lingCriterionDict:"
-        " -entries lists their entries, docs/dictionaries.md describes them"
-    );
-    argList::noParallel();
-    argList::noFunctionObjects();
-    ddaFoam::entriesOption
-    (
-        argc, argv,
-        {&ddaFoam::ddaPropertiesEntries(), &lingCriterionDictEntries()}
-    );
-
-    #include "setRootCase.H"
-    #include "createTime.H"
-
-    IOdictionary ddaProperties(ddaFoam::ddaPropertiesIO(runTime));
-    IOdictionary lingCriterionDict
-    (
-        ddaFoam::systemDictIO(runTime, "lingCriterionDict")
-    );
-    ddaFoam::ddaPropertiesEntries().check(ddaProperties);
-    lingCriterionDictEntries().check(lingCriterionDict);
-
-    // Input, all checked before anything is computed or written
-    const vector2D gravity = ddaFoam::readGravity(ddaProperties);
-    const dda::Fluid fluid = ddaFoam::readFluid(ddaProperties);
-    const scalar rhoS = ddaFoam::readGrainDensity(ddaProperties);
-    const dda::FluidForceSettings forces =
-        ddaFoam::readFluidForces(ddaProperties);
-    dda::LingCriterionSettings criterion;
-    criterion.shape = ddaFoam::readParticleShape(ddaProperties);
-    const scalarList sizes = ddaFoam::readGrainSizes(lingCriterionDict);
-
-    if (!(rhoS > fluid.rho))
-    {
-        FatalIOErrorInFunction
-        (
-            ddaFoam::entryStream
-            (
-                ddaProperties.subDict("discs", keyType::LITERAL), "rho"
-            )
-        )
-            << "Entry 'rho' of 'discs' (grain density, " << rhoS
-            << " kg/m^3) must exceed 'rho' of 'fluid' (" << fluid.rho
-            << " kg/m^3): a grain no denser than the fluid has no threshold of motion"
-            << nl << exit(FatalIOError);
-    }
-    if (criterion.shape == dda::ParticleShape::cylinder)
+    const dictionary& ddaProperties = utility.ddaProperties();
+    tableInput in;
+    in.g = mag(ddaFoam::readGravity(ddaProperties));
+    in.fluid = ddaFoam::readFluid(ddaProperties);
+    in.rhoS = ddaFoam::readGrainDensity(ddaProperties);
+    in.forces = ddaFoam::readFluidForces(ddaProperties);
+    in.criterion.shape = ddaFoam::readParticleShape(ddaProperties);
+    in.sizes = ddaFoam::readGrainSizes(utility.dict());
+    utility.requireGrainSinks(in.rhoS, in.fluid.rho);
+    if (in.criterion.shape == dda::ParticleShape::cylinder)
     {
         WarningInFunction
             << "particleShape cylinder: the weight is per metre of depth"
@@ -180,27 +130,26 @@ int main(int argc, char *argv[])
             << " not the analytic curve of physics.md (use sphere)" << endl;
     }
 
-    const scalar g = mag(gravity);
-    const scalar s = rhoS/fluid.rho;
+    Info<< "Grain on two fixed grains (compacity angle 60 deg)" << nl;
+    ddaFoam::printMaterial
+    (
+        in.criterion.shape, in.g, in.fluid, in.rhoS, in.forces
+    );
+    Info<< "    grain sizes     " << in.sizes.size() << " from "
+        << in.sizes.first() << " to " << in.sizes.last() << " m" << nl
+        << endl;
+    return in;
+}
 
-    Info<< "Grain on two fixed grains (compacity angle 60 deg)" << nl
-        << "    particleShape   " << dda::toString(criterion.shape) << nl
-        << "    gravity         " << g << " m/s^2" << nl
-        << "    fluid           rho " << fluid.rho << " kg/m^3, nu "
-        << fluid.nu << " m^2/s" << nl
-        << "    discs           rho " << rhoS << " kg/m^3 (s = " << s << ")"
-        << nl
-        << "    fluidForces     velocityModel "
-        << dda::toString(forces.velocityModel)
-        << ", laminarLimit " << forces.laminarLimit
-        << ", liftCoefficient " << forces.liftCoefficient << nl
-        << "    grain sizes     " << sizes.size() << " from " << sizes.first()
-        << " to " << sizes.last() << " m" << nl << endl;
 
-    // Compute every row before writing anything
+//- Stage 2: every row, before anything is written
+std::vector<Row> computeRows(const tableInput& in)
+{
+    const scalar s = in.rhoS/in.fluid.rho;
+    const scalar nu = in.fluid.nu;
     std::vector<Row> rows;
-    rows.reserve(sizes.size());
-    for (const scalar d : sizes)
+    rows.reserve(in.sizes.size());
+    for (const scalar d : in.sizes)
     {
         try
         {
@@ -208,28 +157,28 @@ int main(int argc, char *argv[])
             r.d = d;
             r.rolling = dda::lingCriticalShear
             (
-                dda::ThresholdLimit::rolling, d, rhoS, g, fluid, forces,
-                criterion
+                dda::ThresholdLimit::rolling, d, in.rhoS, in.g, in.fluid,
+                in.forces, in.criterion
             );
             r.lifting = dda::lingCriticalShear
             (
-                dda::ThresholdLimit::lifting, d, rhoS, g, fluid, forces,
-                criterion
+                dda::ThresholdLimit::lifting, d, in.rhoS, in.g, in.fluid,
+                in.forces, in.criterion
             );
             r.paphitis = dda::shieldsFitPoint
             (
-                dda::ShieldsFit::paphitis2001, d, s, g, fluid.nu
+                dda::ShieldsFit::paphitis2001, d, s, in.g, nu
             );
             r.soulsbyWhitehouse = dda::shieldsFitPoint
             (
-                dda::ShieldsFit::soulsbyWhitehouse1997, d, s, g, fluid.nu
+                dda::ShieldsFit::soulsbyWhitehouse1997, d, s, in.g, nu
             );
             r.brownlie = dda::shieldsFitPoint
             (
-                dda::ShieldsFit::brownlie1981, d, s, g, fluid.nu
+                dda::ShieldsFit::brownlie1981, d, s, in.g, nu
             );
-            r.Dstar = dda::dimensionlessGrainSize(d, s, g, fluid.nu);
-            r.Rep = dda::grainReynolds(d, s, g, fluid.nu);
+            r.Dstar = dda::dimensionlessGrainSize(d, s, in.g, nu);
+            r.Rep = dda::grainReynolds(d, s, in.g, nu);
             rows.push_back(r);
         }
         catch (const std::exception& e)
@@ -239,8 +188,13 @@ int main(int argc, char *argv[])
                 << exit(FatalError);
         }
     }
+    return rows;
+}
 
-    // Table on screen
+
+//- Stage 3: the table on screen
+void printRows(const std::vector<Row>& rows)
+{
     Info<< format
         (
             "%12s %11s %9s %11s %9s %9s %9s %9s  %s\n",
@@ -259,70 +213,99 @@ int main(int argc, char *argv[])
     }
     Info<< "(each Shields fit's theta at its own Re*, see the .dat file)"
         << nl << endl;
+}
 
-    // The .dat file
+
+//- Stage 4: postProcessing/lingCriterion/<time>/lingCriterion.dat, aligned
+//- columns: header "# name ...", rows indented to match
+fileName writeTable
+(
+    const Time& runTime,
+    const scalar s,
+    const std::vector<Row>& rows
+)
+{
     const fileName outFile
     (
         ddaFoam::postProcessingTablePath(runTime, "lingCriterion")
     );
+    autoPtr<OFstream> osPtr(ddaFoam::openTableFile(outFile));
+    OFstream& os = *osPtr;
+
+    const std::vector<std::string> columns
     {
-        autoPtr<OFstream> osPtr(ddaFoam::openTableFile(outFile));
-        OFstream& os = *osPtr;
-
-        const std::vector<std::string> columns
+        "d", "s", "Re_star_rolling", "theta_rolling", "uStar_rolling",
+        "Re_star_lifting", "theta_lifting", "uStar_lifting",
+        "theta_paphitis", "theta_soulsby_whitehouse", "theta_brownlie",
+        "regime_rolling",
+        "Re_star_paphitis", "Re_star_soulsby_whitehouse",
+        "Re_star_brownlie", "D_star", "Re_p", "regime_lifting"
+    };
+    const auto writeLine =
+        [&](const char* lead, const std::vector<std::string>& f)
+    {
+        std::string line(lead);
+        for (std::size_t i = 0; i < f.size(); ++i)
         {
-            "d", "s", "Re_star_rolling", "theta_rolling", "uStar_rolling",
-            "Re_star_lifting", "theta_lifting", "uStar_lifting",
-            "theta_paphitis", "theta_soulsby_whitehouse", "theta_brownlie",
-            "regime_rolling",
-            "Re_star_paphitis", "Re_star_soulsby_whitehouse",
-            "Re_star_brownlie", "D_star", "Re_p", "regime_lifting"
-        };
-
-        // Aligned columns: header "# name ...", rows indented to match
-        auto writeLine = [&](const char* lead, const std::vector<std::string>& f)
-        {
-            std::string line(lead);
-            for (std::size_t i = 0; i < f.size(); ++i)
+            std::string field(f[i]);
+            if (i + 1 < f.size())
             {
-                std::string field(f[i]);
-                if (i + 1 < f.size())
-                {
-                    field.resize
-                    (
-                        std::max<std::size_t>(columns[i].size(), 18) + 1, ' '
-                    );
-                }
-                line += field;
+                field.resize
+                (
+                    std::max<std::size_t>(columns[i].size(), 18) + 1, ' '
+                );
             }
-            os  << line.c_str() << nl;
-        };
-
-        writeLine("# ", columns);
-        for (const Row& r : rows)
-        {
-            const auto num = [](const scalar x) { return format("%.12g", x); };
-            writeLine
-            (
-                "  ",
-                {
-                    num(r.d), num(s),
-                    num(r.rolling.ReStar), num(r.rolling.theta),
-                    num(r.rolling.uStar),
-                    num(r.lifting.ReStar), num(r.lifting.theta),
-                    num(r.lifting.uStar),
-                    num(r.paphitis.theta), num(r.soulsbyWhitehouse.theta),
-                    num(r.brownlie.theta), regimeName(r.rolling),
-                    num(r.paphitis.ReStar), num(r.soulsbyWhitehouse.ReStar),
-                    num(r.brownlie.ReStar), num(r.Dstar), num(r.Rep),
-                    regimeName(r.lifting)
-                }
-            );
+            line += field;
         }
-    }
+        os  << line.c_str() << nl;
+    };
 
-    Info<< "Wrote " << runTime.relativePath(outFile) << nl << nl
-        << "End" << nl << endl;
+    writeLine("# ", columns);
+    const auto num = [](const scalar x) { return format("%.12g", x); };
+    for (const Row& r : rows)
+    {
+        writeLine
+        (
+            "  ",
+            {
+                num(r.d), num(s),
+                num(r.rolling.ReStar), num(r.rolling.theta),
+                num(r.rolling.uStar),
+                num(r.lifting.ReStar), num(r.lifting.theta),
+                num(r.lifting.uStar),
+                num(r.paphitis.theta), num(r.soulsbyWhitehouse.theta),
+                num(r.brownlie.theta), regimeName(r.rolling),
+                num(r.paphitis.ReStar), num(r.soulsbyWhitehouse.ReStar),
+                num(r.brownlie.ReStar), num(r.Dstar), num(r.Rep),
+                regimeName(r.lifting)
+            }
+        );
+    }
+    return outFile;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    ddaFoam::utilityCase utility
+    (
+        argc, argv,
+        "Analytic threshold of motion (rolling and lifting limits, Ling 1995"
+        " forces) of a grain on two fixed grains, for the sizes in"
+        " system/lingCriterionDict, with the Paphitis, Soulsby & Whitehouse"
+        " and Brownlie Shields fits; writes"
+        " postProcessing/lingCriterion/<time>/lingCriterion.dat.",
+        "lingCriterionDict", lingCriterionDictEntries()
+    );
+
+    const tableInput in = readInput(utility);
+    const std::vector<Row> rows = computeRows(in);
+    printRows(rows);
+    utility.end(writeTable(utility.runTime(), in.rhoS/in.fluid.rho, rows));
 
     return 0;
 }

@@ -4,9 +4,6 @@
 Application
     shieldsCurve
 
-Group
-    grpDdaFoamUtilities
-
 Description
     The Shields diagram of a single grain from first principles (paper 7.1,
     Fig. 5): for each grain size, the set-up of the paper's Fig. 1
@@ -75,28 +72,16 @@ Usage
 
 \*---------------------------------------------------------------------------*/
 
-#include "argList.H"
-#include "Time.H"
-#include "IOdictionary.H"
-#include "OFstream.H"
-#include "OSspecific.H"
 #include "scalarList.H"
 
-#include "ddaDictionaries.H"
-#include "ddaSceneDictionaries.H"
-#include "ddaFormat.H"
 #include "landformDictionaries.H"
-#include "postProcessingTable.H"
-#include "progressLine.H"
+#include "utilityCase.H"
 
 #include "dda/Error.hpp"
 #include "dda/LingCriterion.hpp"
 #include "dda/ShieldsCurves.hpp"
 #include "dda/SingleGrainThreshold.hpp"
 
-#include <cmath>
-#include <cstdarg>
-#include <cstdio>
 #include <ctime>
 #include <exception>
 #include <memory>
@@ -126,7 +111,15 @@ struct Row
     std::string regime;
 };
 
-//- The entries of system/shieldsCurveDict, read in main
+enum class searchKind { bisection, ramp };
+
+const Enum<searchKind> searchNames
+({
+    {searchKind::bisection, "bisection"},
+    {searchKind::ramp, "ramp"}
+});
+
+//- The entries of system/shieldsCurveDict, read by readSweep
 const ddaFoam::validEntries& shieldsCurveDictEntries()
 {
     using namespace ddaFoam;
@@ -145,84 +138,54 @@ const ddaFoam::validEntries& shieldsCurveDictEntries()
     return list;
 }
 
-} // End anonymous namespace
 
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-int main(int argc, char *argv[])
+//- The sweep: the settings of every run, the sizes and the search
+struct sweep
 {
-    argList::addNote
-    (
-        "Critical Shields number of a grain resting on two fixed grains,"
-        " found with the DDA under Ling's drag and lift (bisection or the"
-        " paper's ramp of u*), for the sizes in system/shieldsCurveDict;"
-        " writes postProcessing/shieldsCurve/<time>/shieldsCurve.dat.\n"
-        "Reads constant/ddaProperties and system/shieldsCurveDict: -entries"
-        " lists their entries, docs/dictionaries.md describes them"
-    );
-    argList::noParallel();
-    argList::noFunctionObjects();
-    ddaFoam::entriesOption
-    (
-        argc, argv,
-        {&ddaFoam::ddaPropertiesEntries(), &shieldsCurveDictEntries()}
-    );
+    dda::SingleGrainSettings settings;
+    scalarList sizes;
+    searchKind search;
+    scalar relativeWidth;
+    label maxRuns;
+    scalar deltaUStar;
+    scalar rampStart;
+    //- Every size's set-up (static seat, time scales, step counts)
+    std::vector<std::unique_ptr<dda::SingleGrainThreshold>> setups;
+};
 
-    #include "setRootCase.H"
-    #include "createTime.H"
 
-    IOdictionary ddaProperties(ddaFoam::ddaPropertiesIO(runTime));
-    IOdictionary dict(ddaFoam::systemDictIO(runTime, "shieldsCurveDict"));
-    ddaFoam::ddaPropertiesEntries().check(ddaProperties);
-    shieldsCurveDictEntries().check(dict);
-
-    // --- input, all checked before any run or output -----------------------
-    dda::SingleGrainSettings settings =
-        ddaFoam::readSingleGrainSettings(ddaProperties);
-    if (!(settings.rhoS > settings.fluid.rho))
-    {
-        FatalIOErrorInFunction(ddaProperties)
-            << "Entry 'rho' of 'discs' (grain density, " << settings.rhoS
-            << " kg/m^3) must exceed 'rho' of 'fluid' (" << settings.fluid.rho
-            << " kg/m^3): a grain that floats has no threshold of motion"
-            << nl << exit(FatalIOError);
-    }
-
-    const scalarList sizes = ddaFoam::readGrainSizes(dict);
-    enum class searchKind { bisection, ramp };
-    static const Enum<searchKind> searchNames
-    ({
-        {searchKind::bisection, "bisection"},
-        {searchKind::ramp, "ramp"}
-    });
-    const searchKind searchChoice = ddaFoam::getEnumOrDefault
+//- Stage 1: the input, all checked and every size set up before any run
+sweep readSweep(const ddaFoam::utilityCase& utility)
+{
+    const IOdictionary& ddaProperties = utility.ddaProperties();
+    const IOdictionary& dict = utility.dict();
+    sweep w;
+    w.settings = ddaFoam::readSingleGrainSettings(ddaProperties);
+    utility.requireGrainSinks(w.settings.rhoS, w.settings.fluid.rho);
+    w.sizes = ddaFoam::readGrainSizes(dict);
+    w.search = ddaFoam::getEnumOrDefault
     (
         dict, "search", searchNames, searchKind::bisection
     );
-    const word& search = searchNames[searchChoice];
     const ddaFoam::thresholdBisection bisection =
-        ddaFoam::readThresholdRun(dict, settings);
-    const scalar relativeWidth = bisection.relativeWidth;
-    const label maxRuns = bisection.maxRuns;
-    const scalar deltaUStar = ddaFoam::getPositiveOrDefault
+        ddaFoam::readThresholdRun(dict, w.settings);
+    w.relativeWidth = bisection.relativeWidth;
+    w.maxRuns = bisection.maxRuns;
+    w.deltaUStar = ddaFoam::getPositiveOrDefault
     (
         dict, "deltaUStar", 0.001,
         "ramp: u* step as a fraction of the estimated critical u* [-]"
     );
-    const scalar rampStart = ddaFoam::getPositiveOrDefault
+    w.rampStart = ddaFoam::getPositiveOrDefault
     (
         dict, "rampStart", 0.5,
         "ramp: first u* as a fraction of the estimated critical u* [-]"
     );
-
-    // Every size's set-up (static seat, time scales, step counts)
-    std::vector<std::unique_ptr<dda::SingleGrainThreshold>> setups;
-    for (const scalar d : sizes)
+    for (const scalar d : w.sizes)
     {
         try
         {
-            setups.emplace_back(new dda::SingleGrainThreshold(settings, d));
+            w.setups.emplace_back(new dda::SingleGrainThreshold(w.settings, d));
         }
         catch (const std::exception& e)
         {
@@ -233,39 +196,41 @@ int main(int argc, char *argv[])
                 << exit(FatalIOError);
         }
     }
+    return w;
+}
 
-    const scalar s = settings.rhoS/settings.fluid.rho;
-    const dda::SingleGrainThreshold& first = *setups.front();
-    Info<< "Grain on two fixed grains, found with the DDA" << nl
-        << "    particleShape   " << dda::toString(settings.shape) << nl
-        << "    gravity         " << settings.g << " m/s^2" << nl
-        << "    fluid           rho " << settings.fluid.rho << " kg/m^3, nu "
-        << settings.fluid.nu << " m^2/s" << nl
-        << "    discs           rho " << settings.rhoS << " kg/m^3 (s = " << s
-        << ")" << nl
-        << "    fluidForces     velocityModel "
-        << dda::toString(settings.forces.velocityModel)
-        << ", laminarLimit " << settings.forces.laminarLimit
-        << ", liftCoefficient " << settings.forces.liftCoefficient << nl
-        << "    integrator      " << settings.integrator.c_str() << nl
+
+//- Stage 2: the settings on screen, and the table's column heads
+void printSweep(const sweep& w)
+{
+    const dda::SingleGrainSettings& settings = w.settings;
+    const dda::SingleGrainThreshold& first = *w.setups.front();
+    Info<< "Grain on two fixed grains, found with the DDA" << nl;
+    ddaFoam::printMaterial
+    (
+        settings.shape, settings.g, settings.fluid, settings.rhoS,
+        settings.forces
+    );
+    Info<< "    integrator      " << settings.integrator.c_str() << nl
         << "    contact         "
         << (settings.knScaled > 0
             ? "kn = " + format("%g", settings.knScaled) + " W/d per size"
             : "kn = " + format("%g", settings.contact.kn) + " N/m").c_str()
         << ", mu " << settings.contact.mu << ", static overlap "
         << first.staticOverlap() << " d (first size)" << nl
-        << "    search          " << search
-        << (searchChoice == searchKind::bisection
-            ? " to relativeWidth " + format("%g", relativeWidth)
-            : " in steps of " + format("%g", deltaUStar) + " u*_estimate").c_str()
+        << "    search          " << searchNames[w.search]
+        << (w.search == searchKind::bisection
+            ? " to relativeWidth " + format("%g", w.relativeWidth)
+            : " in steps of " + format("%g", w.deltaUStar) + " u*_estimate")
+           .c_str()
         << nl
         << "    detection       motion > " << settings.motionTolerance
         << " d within a window of " << settings.window << " t_g after a "
         << settings.rampTime << " t_g ramp; " << settings.stepsPerContactTime
         << " steps per contact time ("
         << first.rampSteps() + first.windowSteps() << " steps per run)" << nl
-        << "    grain sizes     " << sizes.size() << " from " << sizes.first()
-        << " to " << sizes.last() << " m" << nl << endl;
+        << "    grain sizes     " << w.sizes.size() << " from "
+        << w.sizes.first() << " to " << w.sizes.last() << " m" << nl << endl;
 
     Info<< format
         (
@@ -273,120 +238,157 @@ int main(int argc, char *argv[])
             "d [m]", "Re*", "theta", "th_lo", "th_hi", "th_Ling", "runs",
             "mode", "cpu [s]", "regime"
         ).c_str();
+}
 
-    // --- the searches ---------------------------------------------------------
+
+//- The search of one size: the DDA's bracket, Ling's limits, the regime
+Row searchSize(const sweep& w, const label i)
+{
+    const dda::SingleGrainSettings& settings = w.settings;
     const dda::Fluid& fluid = settings.fluid;
+    const scalar d = w.sizes[i];
+    const dda::SingleGrainThreshold& setup = *w.setups[i];
+    Row r;
+    r.d = d;
+    try
+    {
+        r.rolling = dda::lingCriticalShear
+        (
+            dda::ThresholdLimit::rolling, d, settings.rhoS, settings.g,
+            fluid, settings.forces
+        );
+        r.lifting = dda::lingCriticalShear
+        (
+            dda::ThresholdLimit::lifting, d, settings.rhoS, settings.g,
+            fluid, settings.forces
+        );
+        const std::clock_t c0 = std::clock();
+        r.search = w.search == searchKind::bisection
+          ? setup.bisection(w.relativeWidth, r.rolling.uStar, w.maxRuns)
+          : setup.ramp
+            (
+                w.rampStart*r.rolling.uStar, w.deltaUStar*r.rolling.uStar
+            );
+        r.cpu = scalar(std::clock() - c0)/CLOCKS_PER_SEC;
+        r.thetaPenalty = setup.penaltyRollingTheta();
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "Grain diameter d = " << d << " m: " << e.what() << nl
+            << exit(FatalError);
+    }
+    r.ReStar = r.search.uStar*d/fluid.nu;
+    r.ReStarLo = r.search.uStarLo*d/fluid.nu;
+    r.ReStarHi = r.search.uStarHi*d/fluid.nu;
+    r.thetaShields = dda::paphitisTheta(r.ReStar);
+    r.kn = setup.kn();
+    r.deltaT = setup.deltaT();
+    // The Ling laws jump at Re* = laminarLimit; Spalding's law is smooth,
+    // its regime is for information only (Re* < laminarLimit)
+    const scalar lam = settings.forces.laminarLimit;
+    const bool smooth =
+        settings.forces.velocityModel == dda::VelocityModel::spalding;
+    r.regime =
+        (!smooth && r.ReStarLo < lam && r.ReStarHi >= lam) ? "switch"
+      : ((smooth ? r.ReStar : r.ReStarHi) < lam ? "laminar" : "turbulent");
+    return r;
+}
+
+
+//- Stage 3: the searches, one row and one progress line per size
+std::vector<Row> runSweep(const sweep& w)
+{
     std::vector<Row> rows;
     scalar cpuTotal = 0;
     label runsTotal = 0;
-    // one progress line per size, after its row (progressLine.H)
-    ddaFoam::progressLine progress("point", 0, sizes.size());
-    forAll(sizes, i)
+    ddaFoam::progressLine progress("point", 0, w.sizes.size());
+    forAll(w.sizes, i)
     {
-        const scalar d = sizes[i];
-        const dda::SingleGrainThreshold& setup = *setups[i];
-        Row r;
-        r.d = d;
-        try
-        {
-            r.rolling = dda::lingCriticalShear
-            (
-                dda::ThresholdLimit::rolling, d, settings.rhoS, settings.g,
-                fluid, settings.forces
-            );
-            r.lifting = dda::lingCriticalShear
-            (
-                dda::ThresholdLimit::lifting, d, settings.rhoS, settings.g,
-                fluid, settings.forces
-            );
-            const std::clock_t c0 = std::clock();
-            r.search = searchChoice == searchKind::bisection
-              ? setup.bisection(relativeWidth, r.rolling.uStar, maxRuns)
-              : setup.ramp
-                (
-                    rampStart*r.rolling.uStar, deltaUStar*r.rolling.uStar
-                );
-            r.cpu = scalar(std::clock() - c0)/CLOCKS_PER_SEC;
-            r.thetaPenalty = setup.penaltyRollingTheta();
-        }
-        catch (const std::exception& e)
-        {
-            FatalErrorInFunction
-                << "Grain diameter d = " << d << " m: " << e.what() << nl
-                << exit(FatalError);
-        }
-        r.ReStar = r.search.uStar*d/fluid.nu;
-        r.ReStarLo = r.search.uStarLo*d/fluid.nu;
-        r.ReStarHi = r.search.uStarHi*d/fluid.nu;
-        r.thetaShields = dda::paphitisTheta(r.ReStar);
-        r.kn = setup.kn();
-        r.deltaT = setup.deltaT();
-        // The Ling laws jump at Re* = laminarLimit; Spalding's law is smooth,
-        // its regime is for information only (Re* < laminarLimit)
-        const scalar lam = settings.forces.laminarLimit;
-        const bool smooth =
-            settings.forces.velocityModel == dda::VelocityModel::spalding;
-        r.regime =
-            (!smooth && r.ReStarLo < lam && r.ReStarHi >= lam) ? "switch"
-          : ((smooth ? r.ReStar : r.ReStarHi) < lam ? "laminar" : "turbulent");
+        const Row r = searchSize(w, i);
         cpuTotal += r.cpu;
         runsTotal += r.search.runs;
-
         Info<< format
             (
                 "%11.4e %10.4g %9.5f %9.5f %9.5f %9.5f %5d %8s %8.3f %10s\n",
-                d, r.ReStar, r.search.theta, r.search.thetaLo,
+                r.d, r.ReStar, r.search.theta, r.search.thetaLo,
                 r.search.thetaHi, r.rolling.theta, r.search.runs,
                 dda::toString(r.search.mode), r.cpu, r.regime.c_str()
             ).c_str();
         rows.push_back(r);
-        progress.update(i + 1, format("d %g m", d), true);
+        progress.update(i + 1, format("d %g m", r.d), true);
     }
     Info<< nl << "Total: " << runsTotal << " DDA runs, " << cpuTotal
         << " CPU s" << nl << endl;
+    return rows;
+}
 
-    // --- the table --------------------------------------------------------------
+
+//- Stage 4: postProcessing/shieldsCurve/<time>/shieldsCurve.dat
+fileName writeTable(const Time& runTime, const sweep& w, const std::vector<Row>& rows)
+{
+    const dda::SingleGrainSettings& settings = w.settings;
+    const dda::Fluid& fluid = settings.fluid;
     const fileName outFile
     (
         ddaFoam::postProcessingTablePath(runTime, "shieldsCurve")
     );
+    autoPtr<OFstream> osPtr(ddaFoam::openTableFile(outFile));
+    OFstream& os = *osPtr;
+    os  << "# d Re_star theta theta_lo theta_hi theta_ling_rolling"
+        << " theta_ling_lifting theta_shields cpu_s mode runs regime"
+        << " Re_star_lo Re_star_hi Re_star_ling_rolling"
+        << " Re_star_ling_lifting theta_ling_penalty kn deltaT steps" << nl;
+    os  << "# settings: s " << settings.rhoS/fluid.rho << " g " << settings.g
+        << " nu " << fluid.nu << " rho_f " << fluid.rho << " shape "
+        << dda::toString(settings.shape) << " integrator "
+        << settings.integrator.c_str() << " search " << searchNames[w.search]
+        << " relativeWidth " << w.relativeWidth << " deltaUStar "
+        << w.deltaUStar << " knScaled " << settings.knScaled << " mu "
+        << settings.contact.mu << " motionTolerance "
+        << settings.motionTolerance << " window " << settings.window
+        << " rampTime " << settings.rampTime << " stepsPerContactTime "
+        << settings.stepsPerContactTime << " laminarLimit "
+        << settings.forces.laminarLimit << " velocityModel "
+        << dda::toString(settings.forces.velocityModel) << nl;
+    for (const Row& r : rows)
     {
-        autoPtr<OFstream> osPtr(ddaFoam::openTableFile(outFile));
-        OFstream& os = *osPtr;
-        os  << "# d Re_star theta theta_lo theta_hi theta_ling_rolling"
-            << " theta_ling_lifting theta_shields cpu_s mode runs regime"
-            << " Re_star_lo Re_star_hi Re_star_ling_rolling"
-            << " Re_star_ling_lifting theta_ling_penalty kn deltaT steps" << nl;
-        os  << "# settings: s " << s << " g " << settings.g << " nu "
-            << fluid.nu << " rho_f " << fluid.rho << " shape "
-            << dda::toString(settings.shape) << " integrator "
-            << settings.integrator.c_str() << " search " << search
-            << " relativeWidth " << relativeWidth << " deltaUStar "
-            << deltaUStar << " knScaled " << settings.knScaled << " mu "
-            << settings.contact.mu << " motionTolerance "
-            << settings.motionTolerance << " window " << settings.window
-            << " rampTime " << settings.rampTime << " stepsPerContactTime "
-            << settings.stepsPerContactTime << " laminarLimit "
-            << settings.forces.laminarLimit << " velocityModel "
-            << dda::toString(settings.forces.velocityModel) << nl;
-        for (const Row& r : rows)
-        {
-            os  << format
-                (
-                    "%.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.4g"
-                    " %s %d %s %.10g %.10g %.10g %.10g %.10g %.6g %.6g %ld",
-                    r.d, r.ReStar, r.search.theta, r.search.thetaLo,
-                    r.search.thetaHi, r.rolling.theta, r.lifting.theta,
-                    r.thetaShields, r.cpu, dda::toString(r.search.mode),
-                    r.search.runs, r.regime.c_str(), r.ReStarLo, r.ReStarHi,
-                    r.rolling.ReStar, r.lifting.ReStar, r.thetaPenalty, r.kn,
-                    r.deltaT, r.search.steps
-                ).c_str() << nl;
-        }
+        os  << format
+            (
+                "%.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.4g"
+                " %s %d %s %.10g %.10g %.10g %.10g %.10g %.6g %.6g %ld",
+                r.d, r.ReStar, r.search.theta, r.search.thetaLo,
+                r.search.thetaHi, r.rolling.theta, r.lifting.theta,
+                r.thetaShields, r.cpu, dda::toString(r.search.mode),
+                r.search.runs, r.regime.c_str(), r.ReStarLo, r.ReStarHi,
+                r.rolling.ReStar, r.lifting.ReStar, r.thetaPenalty, r.kn,
+                r.deltaT, r.search.steps
+            ).c_str() << nl;
     }
+    return outFile;
+}
 
-    Info<< "Wrote " << runTime.relativePath(outFile) << nl << nl
-        << "End" << nl << endl;
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    ddaFoam::utilityCase utility
+    (
+        argc, argv,
+        "Critical Shields number of a grain resting on two fixed grains,"
+        " found with the DDA under Ling's drag and lift (bisection or the"
+        " paper's ramp of u*), for the sizes in system/shieldsCurveDict;"
+        " writes postProcessing/shieldsCurve/<time>/shieldsCurve.dat.",
+        "shieldsCurveDict", shieldsCurveDictEntries()
+    );
+
+    const sweep w = readSweep(utility);
+    printSweep(w);
+    const std::vector<Row> rows = runSweep(w);
+    utility.end(writeTable(utility.runTime(), w, rows));
 
     return 0;
 }
