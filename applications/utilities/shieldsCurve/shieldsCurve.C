@@ -284,11 +284,10 @@ Row searchSize(const sweep& w, const label i)
     r.thetaShields = dda::paphitisTheta(r.ReStar);
     r.kn = setup.kn();
     r.deltaT = setup.deltaT();
-    // The Ling laws jump at Re* = laminarLimit; Spalding's law is smooth,
-    // its regime is for information only (Re* < laminarLimit)
+    // The Ling laws jump at Re* = laminarLimit; Spalding's law (and a
+    // user's) is smooth, its regime is for information only (Re* < laminarLimit)
     const scalar lam = settings.forces.laminarLimit;
-    const bool smooth =
-        settings.forces.velocityModel == dda::VelocityModel::spalding;
+    const bool smooth = !dda::jumpsAtLaminarLimit(settings.forces);
     r.regime =
         (!smooth && r.ReStarLo < lam && r.ReStarHi >= lam) ? "switch"
       : ((smooth ? r.ReStar : r.ReStarHi) < lam ? "laminar" : "turbulent");
@@ -350,7 +349,7 @@ fileName writeTable(const Time& runTime, const sweep& w, const std::vector<Row>&
         << " rampTime " << settings.rampTime << " stepsPerContactTime "
         << settings.stepsPerContactTime << " laminarLimit "
         << settings.forces.laminarLimit << " velocityModel "
-        << dda::toString(settings.forces.velocityModel) << nl;
+        << dda::velocityLawOf(settings.forces).name() << nl;
     for (const Row& r : rows)
     {
         os  << format

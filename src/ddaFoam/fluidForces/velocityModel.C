@@ -4,7 +4,26 @@
 
 #include "velocityModel.H"
 #include "addToRunTimeSelectionTable.H"
-#include "ddaDictionaries.H"
+#include "modelSelection.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The type named by fluidForces (the library's default when absent)
+Foam::word velocityType(const Foam::dictionary& fluidForces)
+{
+    return fluidForces.getOrDefault<Foam::word>
+    (
+        "velocityModel",
+        dda::toString(dda::FluidForceSettings().velocityModel),
+        Foam::keyType::LITERAL
+    );
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -14,10 +33,15 @@ namespace ddaFoam
 {
     defineTypeNameAndDebug(velocityModel, 0);
     defineRunTimeSelectionTable(velocityModel, dictionary);
-    defineTypeNameAndDebug(lingVelocityModel, 0);
-    addToRunTimeSelectionTable(velocityModel, lingVelocityModel, dictionary);
-    defineTypeNameAndDebug(spaldingVelocityModel, 0);
-    addToRunTimeSelectionTable(velocityModel, spaldingVelocityModel, dictionary);
+    defineTypeNameAndDebug(libraryVelocityModel, 0);
+    addNamedToRunTimeSelectionTable
+    (
+        velocityModel, libraryVelocityModel, dictionary, ling
+    );
+    addNamedToRunTimeSelectionTable
+    (
+        velocityModel, libraryVelocityModel, dictionary, spalding
+    );
 }
 }
 
@@ -27,40 +51,42 @@ namespace ddaFoam
 Foam::autoPtr<Foam::ddaFoam::velocityModel>
 Foam::ddaFoam::velocityModel::New(const dictionary& fluidForces)
 {
-    const word type
+    return selectModel<velocityModel>
     (
-        fluidForces.getOrDefault<word>
-        (
-            "velocityModel",
-            dda::toString(dda::FluidForceSettings().velocityModel),
-            keyType::LITERAL
-        )
+        fluidForces, "velocityModel", velocityType(fluidForces), fluidForces
     );
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(type);
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            entryStream(fluidForces, "velocityModel"),
-            "velocityModel",
-            type,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-    return autoPtr<velocityModel>(cstrIter()(fluidForces));
+}
+
+
+std::string Foam::ddaFoam::velocityModel::choices()
+{
+    return modelChoices<velocityModel>();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::ddaFoam::libraryVelocityModel::libraryVelocityModel
+(
+    const dictionary& fluidForces
+)
+:
+    model_(dda::VelocityModel::lingSwitch)
+{
+    // The table holds this class under the library's names only
+    dda::parseVelocityModel(velocityType(fluidForces), model_);
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-std::string Foam::ddaFoam::velocityModel::choices()
+void Foam::ddaFoam::libraryVelocityModel::apply
+(
+    dda::FluidForceSettings& settings
+) const
 {
-    std::string text;
-    for (const word& type : dictionaryConstructorTablePtr_->sortedToc())
-    {
-        text += (text.empty() ? "" : " | ") + type;
-    }
-    return text;
+    settings.velocityModel = model_;
+    settings.velocityLaw.reset();
 }
 
 

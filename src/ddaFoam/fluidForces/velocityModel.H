@@ -5,16 +5,33 @@ Class
     Foam::ddaFoam::velocityModel
 
 Description
-    The mean-velocity profile that gives the fluid velocity and shear rate at
-    a grain's centre (dda/LingFluidForces.hpp), by run-time selection:
+    The mean-velocity law that gives the fluid velocity and shear rate at
+    a grain's centre, and the drag and lift they give (dda/VelocityLaw.hpp),
+    by run-time selection:
     \verbatim
     fluidForces     { velocityModel ling; }   // ling | spalding; default ling
     \endverbatim
-    The types are those of the constructor table (ling, spalding and any a
-    case's libs (...) adds); each sets the library's choice in
-    dda::FluidForceSettings. An unknown type stops the run with OpenFOAM's
-    list of the valid ones. A law the library does not have needs its class
-    in src/dda first: the types choose among the library's laws.
+    The types are those of the constructor table: the library's laws (ling,
+    spalding: libraryVelocityModel) and any a case's libs (...) adds. An
+    unknown type stops the run with OpenFOAM's list of the valid ones.
+
+    A law of one's own, in a library a case loads with libs (...) in
+    system/controlDict (tests/userModels builds one):
+    \verbatim
+        class myLaw : public dda::VelocityLaw { ... };   // name(), forces()
+
+        class myVelocityModel : public ddaFoam::velocityModel
+        {
+        public:
+            TypeName("myLaw");
+            explicit myVelocityModel(const dictionary&) {}
+            void apply(dda::FluidForceSettings& s) const override
+            {
+                s.velocityLaw = std::make_shared<myLaw>();
+            }
+        };
+        addToRunTimeSelectionTable(velocityModel, myVelocityModel, dictionary);
+    \endverbatim
 
 SourceFiles
     velocityModel.C
@@ -28,7 +45,6 @@ SourceFiles
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "typeInfo.H"
-#include "wordList.H"
 
 #include "dda/LingFluidForces.hpp"
 
@@ -68,35 +84,23 @@ public:
     //- The types of the table, sorted, as "a | b"
     static std::string choices();
 
-    //- Sets the choice in the library's settings
+    //- Sets the law in the library's settings
     virtual void apply(dda::FluidForceSettings& settings) const = 0;
 };
 
 
-//- velocityModel ling: the paper's switch between the laminar and the
-//- rough-bed log law at Re* = laminarLimit
-class lingVelocityModel : public velocityModel
+//- The library's laws, one class under each of their names (ling: the
+//- paper's switch between the laminar and the rough-bed log law at
+//- Re* = laminarLimit; spalding: Spalding's law of the wall, continuous
+//- in u*): sets dda::FluidForceSettings::velocityModel
+class libraryVelocityModel : public velocityModel
 {
-public:
-    TypeName("ling");
-    explicit lingVelocityModel(const dictionary&) {}
-    void apply(dda::FluidForceSettings& settings) const override
-    {
-        settings.velocityModel = dda::VelocityModel::lingSwitch;
-    }
-};
+    dda::VelocityModel model_;
 
-
-//- velocityModel spalding: Spalding's law of the wall, continuous in u*
-class spaldingVelocityModel : public velocityModel
-{
 public:
-    TypeName("spalding");
-    explicit spaldingVelocityModel(const dictionary&) {}
-    void apply(dda::FluidForceSettings& settings) const override
-    {
-        settings.velocityModel = dda::VelocityModel::spalding;
-    }
+    TypeName("libraryVelocityModel");
+    explicit libraryVelocityModel(const dictionary& fluidForces);
+    void apply(dda::FluidForceSettings& settings) const override;
 };
 
 } // End namespace ddaFoam

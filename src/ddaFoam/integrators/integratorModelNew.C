@@ -3,27 +3,20 @@
 \*---------------------------------------------------------------------------*/
 
 #include "integratorModel.H"
-#include "ddaDictionaries.H"
+#include "modelSelection.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
 Foam::autoPtr<Foam::ddaFoam::integratorModel>
 Foam::ddaFoam::integratorModel::New(const dictionary& ddaProperties)
 {
-    const word type(ddaProperties.get<word>("integrator", keyType::LITERAL));
-
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(type);
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            entryStream(ddaProperties, "integrator"),
-            "integrator",
-            type,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-    return autoPtr<integratorModel>(cstrIter()(ddaProperties));
+    return selectModel<integratorModel>
+    (
+        ddaProperties,
+        "integrator",
+        ddaProperties.get<word>("integrator", keyType::LITERAL),
+        ddaProperties
+    );
 }
 
 

@@ -4,7 +4,26 @@
 
 #include "shearProfileModel.H"
 #include "addToRunTimeSelectionTable.H"
-#include "ddaDictionaries.H"
+#include "modelSelection.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The type named by shear (the library's default when absent)
+Foam::word profileType(const Foam::dictionary& shear)
+{
+    return shear.getOrDefault<Foam::word>
+    (
+        "profile",
+        dda::toString(dda::PrescribedShear().profile),
+        Foam::keyType::LITERAL
+    );
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -14,17 +33,19 @@ namespace ddaFoam
 {
     defineTypeNameAndDebug(shearProfileModel, 0);
     defineRunTimeSelectionTable(shearProfileModel, dictionary);
-    defineTypeNameAndDebug(uniformShearProfile, 0);
-    addToRunTimeSelectionTable(shearProfileModel, uniformShearProfile, dictionary);
-    defineTypeNameAndDebug(crestSpeedUpShearProfile, 0);
-    addToRunTimeSelectionTable
+    defineTypeNameAndDebug(libraryShearProfile, 0);
+    addNamedToRunTimeSelectionTable
     (
-        shearProfileModel,
-        crestSpeedUpShearProfile,
-        dictionary
+        shearProfileModel, libraryShearProfile, dictionary, uniform
     );
-    defineTypeNameAndDebug(wallShearProfile, 0);
-    addToRunTimeSelectionTable(shearProfileModel, wallShearProfile, dictionary);
+    addNamedToRunTimeSelectionTable
+    (
+        shearProfileModel, libraryShearProfile, dictionary, crestSpeedUp
+    );
+    addNamedToRunTimeSelectionTable
+    (
+        shearProfileModel, libraryShearProfile, dictionary, wallShear
+    );
 }
 }
 
@@ -34,40 +55,42 @@ namespace ddaFoam
 Foam::autoPtr<Foam::ddaFoam::shearProfileModel>
 Foam::ddaFoam::shearProfileModel::New(const dictionary& shear)
 {
-    const word type
+    return selectModel<shearProfileModel>
     (
-        shear.getOrDefault<word>
-        (
-            "profile",
-            dda::toString(dda::PrescribedShear().profile),
-            keyType::LITERAL
-        )
+        shear, "profile", profileType(shear), shear
     );
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(type);
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            entryStream(shear, "profile"),
-            "profile",
-            type,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-    return autoPtr<shearProfileModel>(cstrIter()(shear));
+}
+
+
+std::string Foam::ddaFoam::shearProfileModel::choices()
+{
+    return modelChoices<shearProfileModel>();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::ddaFoam::libraryShearProfile::libraryShearProfile
+(
+    const dictionary& shear
+)
+:
+    profile_(dda::ShearProfile::uniform)
+{
+    // The table holds this class under the library's names only
+    dda::parseShearProfile(profileType(shear), profile_);
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-std::string Foam::ddaFoam::shearProfileModel::choices()
+void Foam::ddaFoam::libraryShearProfile::apply
+(
+    dda::PrescribedShear& shear
+) const
 {
-    std::string text;
-    for (const word& type : dictionaryConstructorTablePtr_->sortedToc())
-    {
-        text += (text.empty() ? "" : " | ") + type;
-    }
-    return text;
+    shear.profile = profile_;
+    shear.law.reset();
 }
 
 

@@ -6,15 +6,36 @@ Class
 
 Description
     How the friction velocity varies over a landform (landformShields'
-    shear { profile; }, dda/LandformThreshold.hpp), by run-time selection:
+    shear { profile; }, dda/LandformThreshold.hpp, dda/ShearProfileLaw.hpp),
+    by run-time selection:
     \verbatim
     shear           { profile uniform; }   // uniform | crestSpeedUp | wallShear
     \endverbatim
-    The types are those of the constructor table (uniform, crestSpeedUp,
-    wallShear and any a case's libs (...) adds); each sets the library's
-    choice in dda::PrescribedShear. An unknown type stops the run with
-    OpenFOAM's list of the valid ones. A profile the library does not have
-    needs its code in src/dda first: the types choose among the library's.
+    The types are those of the constructor table: the library's profiles
+    (uniform, crestSpeedUp, wallShear: libraryShearProfile) and any a case's
+    libs (...) adds. An unknown type stops the run with OpenFOAM's list of
+    the valid ones.
+
+    A profile of one's own, in a library a case loads with libs (...) in
+    system/controlDict (tests/userModels builds one):
+    \verbatim
+        class myProfile : public dda::ShearProfileLaw { ... };
+
+        class myShearProfile : public ddaFoam::shearProfileModel
+        {
+        public:
+            TypeName("myProfile");
+            explicit myShearProfile(const dictionary&) {}
+            void apply(dda::PrescribedShear& shear) const override
+            {
+                shear.law = std::make_shared<myProfile>();
+            }
+        };
+        addToRunTimeSelectionTable
+        (
+            shearProfileModel, myShearProfile, dictionary
+        );
+    \endverbatim
 
 SourceFiles
     shearProfileModel.C
@@ -67,7 +88,7 @@ public:
     //- The types of the table, sorted, as "a | b | c"
     static std::string choices();
 
-    //- Sets the choice in the library's settings
+    //- Sets the profile in the library's settings
     virtual void apply(dda::PrescribedShear& shear) const = 0;
 
     //- The profile is the coupled solver's bed shear (it needs the
@@ -76,44 +97,23 @@ public:
 };
 
 
-//- profile uniform: the same u* over the whole heap
-class uniformShearProfile : public shearProfileModel
+//- The library's profiles, one class under each of their names (uniform:
+//- the same u* over the whole heap; crestSpeedUp: u* = u*_0 (1 + k zeta) up
+//- the stoss face; wallShear: the coupled solver's bed shear over a heap of
+//- the same shape, dda/WallShearProfile.hpp): sets
+//- dda::PrescribedShear::profile
+class libraryShearProfile : public shearProfileModel
 {
+    dda::ShearProfile profile_;
+
 public:
-    TypeName("uniform");
-    explicit uniformShearProfile(const dictionary&) {}
-    void apply(dda::PrescribedShear& shear) const override
+    TypeName("libraryShearProfile");
+    explicit libraryShearProfile(const dictionary& shear);
+    void apply(dda::PrescribedShear& shear) const override;
+    bool fromWallShear() const override
     {
-        shear.profile = dda::ShearProfile::uniform;
+        return profile_ == dda::ShearProfile::wallShear;
     }
-};
-
-
-//- profile crestSpeedUp: u* = u*_0 (1 + k zeta) up the stoss face
-class crestSpeedUpShearProfile : public shearProfileModel
-{
-public:
-    TypeName("crestSpeedUp");
-    explicit crestSpeedUpShearProfile(const dictionary&) {}
-    void apply(dda::PrescribedShear& shear) const override
-    {
-        shear.profile = dda::ShearProfile::crestSpeedUp;
-    }
-};
-
-
-//- profile wallShear: the coupled solver's bed shear over a heap of the
-//- same shape (dda/WallShearProfile.hpp)
-class wallShearProfile : public shearProfileModel
-{
-public:
-    TypeName("wallShear");
-    explicit wallShearProfile(const dictionary&) {}
-    void apply(dda::PrescribedShear& shear) const override
-    {
-        shear.profile = dda::ShearProfile::wallShear;
-    }
-    bool fromWallShear() const override { return true; }
 };
 
 } // End namespace ddaFoam

@@ -123,7 +123,7 @@ void Foam::ddaFoam::printMaterial
         << "    discs           rho " << rhoS << " kg/m^3 (s = "
         << rhoS/fluid.rho << ")" << nl
         << "    fluidForces     velocityModel "
-        << dda::toString(forces.velocityModel)
+        << dda::velocityLawOf(forces).name()
         << ", laminarLimit " << forces.laminarLimit
         << ", liftCoefficient " << forces.liftCoefficient << nl;
 }

@@ -74,11 +74,13 @@
 #include "dda/LingFluidForces.hpp"
 #include "dda/ParticleShape.hpp"
 #include "dda/Settling.hpp"
+#include "dda/ShearProfileLaw.hpp"
 #include "dda/WallShearProfile.hpp"
 #include "dda/World.hpp"
 
 #include <algorithm>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -106,6 +108,8 @@ struct PrescribedShear
     double minExposedWidth = 0.25;  //!< exposed if owning >= this d of the envelope [-]
     int exposureInterval = 10;      //!< steps between exposure updates, >= 1
     WallShearProfile wall;          //!< wallShear only: the profile, not empty
+    //! A profile of the user's (ShearProfileLaw.hpp); when set it replaces profile.
+    std::shared_ptr<const ShearProfileLaw> law;
 };
 
 struct LandformThresholdSettings
@@ -222,8 +226,10 @@ public:
     //! The u*/u*_0 of a grain at x [m] (wallShear; signed: < 0 for a flow upstream)
     double wallShearFactor(double x) const;
     //! The largest u*/u*_0 on the heap: 1 + speedUp (crestSpeedUp), 1 (uniform), the largest
-    //! |f| of the table (wallShear)
+    //! |f| of the table (wallShear), the law's (a user's)
     double largestShearFactor() const;
+    //! The profile of the runs: shear.law, or the library's of shear.profile
+    const ShearProfileLaw& shearLaw() const { return *shearLaw_; }
 
 private:
     LandformThresholdSettings settings_;
@@ -235,6 +241,7 @@ private:
     long nRamp_ = 0, nWindow_ = 0;
     int nThreshold_ = 1;
     GrainFluidForces forces_;
+    std::shared_ptr<const ShearProfileLaw> shearLaw_;
 };
 
 } // namespace dda

@@ -10,7 +10,9 @@
 // All forces are those on a sphere of diameter d, in newtons.
 
 #include "dda/Fluid.hpp"
+#include "dda/VelocityLaw.hpp"
 
+#include <memory>
 #include <string>
 
 namespace dda {
@@ -42,6 +44,8 @@ struct FluidForceSettings
     double liftCoefficient = 1.0;
     //! Velocity profile at the grain centre.
     VelocityModel velocityModel = VelocityModel::lingSwitch;
+    //! A law of the user's (VelocityLaw.hpp); when set it replaces velocityModel.
+    std::shared_ptr<const VelocityLaw> velocityLaw;
     //! C_d [-] used above Re_p = newtonReynolds (Newton regime of a sphere).
     double newtonDragCd = 0.44;
     //! Re_p [-] above which C_d = newtonDragCd instead of Schiller-Naumann.
@@ -62,7 +66,7 @@ struct GrainFlowForces
 };
 
 //! Forces on a sphere of diameter d [m] on a bed at friction velocity uStar [m/s, >= 0],
-//! with the law chosen by settings.velocityModel. uStar = 0 gives all-zero forces.
+//! with the law of velocityLawOf(settings). uStar = 0 gives all-zero forces for the library's laws.
 //! Throws std::invalid_argument for uStar < 0, d <= 0 or nu <= 0.
 GrainFlowForces lingForces(double uStar, double d, const Fluid& fluid,
                            const FluidForceSettings& settings);

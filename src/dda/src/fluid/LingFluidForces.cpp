@@ -94,12 +94,18 @@ GrainFlowForces lingTurbulentForces(double uStar, double d, const Fluid& fluid,
     checkArguments(uStar, d, fluid);
     // Rough-bed log law u/u* = 2.5 ln(z/z0), z0 = k_s/30, k_s = d, at z = d/2
     // (physics.md, Drag and lift laws; paper eq. 4): V_f = 2.5 u* ln 15, G = 2.5 u*/z = 5 u*/d.
+    // Drag: paper eq. 5 with (V_f/u*)^2 and the V_f in C_d's Reynolds number restored.
+    return sampledFlowForces(2.5*uStar*std::log(15.0), 5.0*uStar/d, d, fluid, settings, false);
+}
+
+GrainFlowForces sampledFlowForces(double Vf, double G, double d, const Fluid& fluid,
+                                  const FluidForceSettings& settings, bool laminar)
+{
     GrainFlowForces f{};
-    f.laminar = false;
-    f.Vf = 2.5*uStar*std::log(15.0);
-    f.shearRate = 5.0*uStar/d;
+    f.laminar = laminar;
+    f.Vf = Vf;
+    f.shearRate = G;
     f.Rep = f.Vf*d/fluid.nu;
-    // paper eq. 5 with (V_f/u*)^2 and the V_f in C_d's Reynolds number restored.
     f.drag = schillerNaumannDrag(f.Vf, f.Rep, d, fluid, settings);
     f.Cd = reportedCd(f.Rep, settings);
     f.lift = saffmanLift(f.Vf, f.shearRate, d, fluid, settings);
@@ -113,29 +119,62 @@ GrainFlowForces spaldingForces(double uStar, double d, const Fluid& fluid,
     // Option beyond the paper (physics.md, Drag and lift laws: "a smooth law of the wall valid
     // across all Re*"): Spalding's law at z+ = u* (d/2)/nu gives V_f = u* u+ and
     // G = du/dz = (u*^2/nu) du+/dy+.
-    GrainFlowForces f{};
-    f.laminar = uStar*d/fluid.nu < settings.laminarLimit;
     const double zPlus = uStar*0.5*d/fluid.nu;
-    f.Vf = uStar*spaldingUPlus(zPlus);
-    f.shearRate = uStar*uStar/fluid.nu*spaldingSlope(zPlus);
-    f.Rep = f.Vf*d/fluid.nu;
-    f.drag = schillerNaumannDrag(f.Vf, f.Rep, d, fluid, settings);
-    f.Cd = reportedCd(f.Rep, settings);
-    f.lift = saffmanLift(f.Vf, f.shearRate, d, fluid, settings);
-    return f;
+    return sampledFlowForces(uStar*spaldingUPlus(zPlus),
+                             uStar*uStar/fluid.nu*spaldingSlope(zPlus), d, fluid, settings,
+                             uStar*d/fluid.nu < settings.laminarLimit);
+}
+
+namespace {
+
+//! velocityModel ling: the paper's switch at Re* = Re_lam (physics.md, Drag and lift laws)
+class LingSwitchLaw final : public VelocityLaw
+{
+public:
+    const char* name() const override { return "ling"; }
+    GrainFlowForces forces(double uStar, double d, const Fluid& fluid,
+                           const FluidForceSettings& settings) const override
+    {
+        const double ReStar = uStar*d/fluid.nu;
+        return ReStar < settings.laminarLimit
+            ? lingLaminarForces(uStar, d, fluid, settings)
+            : lingTurbulentForces(uStar, d, fluid, settings);
+    }
+};
+
+//! velocityModel spalding: Spalding's law of the wall, one law at every Re*
+class SpaldingLaw final : public VelocityLaw
+{
+public:
+    const char* name() const override { return "spalding"; }
+    GrainFlowForces forces(double uStar, double d, const Fluid& fluid,
+                           const FluidForceSettings& settings) const override
+    {
+        return spaldingForces(uStar, d, fluid, settings);
+    }
+};
+
+} // namespace
+
+const VelocityLaw& velocityLawOf(const FluidForceSettings& settings)
+{
+    static const LingSwitchLaw ling;
+    static const SpaldingLaw spalding;
+    if (settings.velocityLaw) return *settings.velocityLaw;
+    return settings.velocityModel == VelocityModel::spalding
+        ? static_cast<const VelocityLaw&>(spalding) : ling;
+}
+
+bool jumpsAtLaminarLimit(const FluidForceSettings& settings)
+{
+    return !settings.velocityLaw && settings.velocityModel == VelocityModel::lingSwitch;
 }
 
 GrainFlowForces lingForces(double uStar, double d, const Fluid& fluid,
                            const FluidForceSettings& settings)
 {
     checkArguments(uStar, d, fluid);
-    if (settings.velocityModel == VelocityModel::spalding)
-        return spaldingForces(uStar, d, fluid, settings);
-    // The paper's switch at Re* = Re_lam (physics.md, Drag and lift laws).
-    const double ReStar = uStar*d/fluid.nu;
-    return ReStar < settings.laminarLimit
-        ? lingLaminarForces(uStar, d, fluid, settings)
-        : lingTurbulentForces(uStar, d, fluid, settings);
+    return velocityLawOf(settings).forces(uStar, d, fluid, settings);
 }
 
 double spaldingYPlus(double uPlus)

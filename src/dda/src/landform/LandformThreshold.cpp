@@ -27,6 +27,74 @@ bool touchesAnything(const World& world, int disc)
     return false;
 }
 
+//! shear profile uniform: u* = u*_0
+class UniformShear final : public ShearProfileLaw
+{
+public:
+    const char* name() const override { return "uniform"; }
+    double uStar(double uStar0, const ShearPoint& p, double leeFactor) const override
+    {
+        double f = 1.0;
+        if (p.x > 0.0) f *= leeFactor;
+        return uStar0*f;
+    }
+    double largestFactor(double leeFactor) const override
+    {
+        return std::max(1.0, leeFactor);
+    }
+};
+
+//! shear profile crestSpeedUp: u* = u*_0 (1 + k zeta), zeta clipped to [0, 1]
+class CrestSpeedUpShear final : public ShearProfileLaw
+{
+public:
+    explicit CrestSpeedUpShear(double speedUp) : k_(speedUp) {}
+    const char* name() const override { return "crestSpeedUp"; }
+    double uStar(double uStar0, const ShearPoint& p, double leeFactor) const override
+    {
+        double f = 1.0 + k_*std::min(1.0, std::max(0.0, p.zeta));
+        if (p.x > 0.0) f *= leeFactor;
+        return uStar0*f;
+    }
+    double largestFactor(double leeFactor) const override
+    {
+        return std::max(1.0 + k_, (1.0 + k_)*leeFactor);
+    }
+private:
+    double k_;
+};
+
+//! shear profile wallShear: u* = u*_0 |f(x/d)|, f of the coupled solver's table
+class WallShearTable final : public ShearProfileLaw
+{
+public:
+    explicit WallShearTable(const WallShearProfile& wall) : wall_(wall) {}
+    const char* name() const override { return "wallShear"; }
+    double uStar(double uStar0, const ShearPoint& p, double leeFactor) const override
+    {
+        const double f = wall_.at(p.x/p.d);
+        const double u = uStar0*std::abs(f)*(p.x > 0.0 ? leeFactor : 1.0);
+        return f < 0.0 ? -u : u;
+    }
+    double largestFactor(double leeFactor) const override { return wall_.largest(leeFactor); }
+private:
+    WallShearProfile wall_;
+};
+
+std::shared_ptr<const ShearProfileLaw> shearLawOf(const PrescribedShear& shear)
+{
+    if (shear.law) return shear.law;
+    switch (shear.profile)
+    {
+        case ShearProfile::crestSpeedUp:
+            return std::make_shared<CrestSpeedUpShear>(shear.speedUp);
+        case ShearProfile::wallShear:
+            return std::make_shared<WallShearTable>(shear.wall);
+        default:
+            return std::make_shared<UniformShear>();
+    }
+}
+
 } // namespace
 
 const char* toString(ShearProfile profile)
@@ -57,7 +125,8 @@ LandformThreshold::LandformThreshold(const LandformThresholdSettings& settings,
 :
     settings_(settings),
     geometry_(geometry),
-    forces_(settings.fluid, settings.forces, settings.shape)
+    forces_(settings.fluid, settings.forces, settings.shape),
+    shearLaw_(shearLawOf(settings.shear))
 {
     const LandformThresholdSettings& s = settings_;
     checks.requirePositive(s.g, "gravity |g|");
@@ -74,7 +143,7 @@ LandformThreshold::LandformThreshold(const LandformThresholdSettings& settings,
     checks.requireNonNegative(s.shear.minExposedWidth, "shear minExposedWidth");
     if (s.shear.tangentNeighbours < 1) checks.fail("tangentNeighbours must be >= 1");
     if (s.shear.exposureInterval < 1) checks.fail("exposureInterval must be >= 1");
-    if (s.shear.profile == ShearProfile::wallShear && s.shear.wall.empty())
+    if (!s.shear.law && s.shear.profile == ShearProfile::wallShear && s.shear.wall.empty())
         checks.fail("shear profile wallShear needs a wall shear profile (bedShear.csv of a"
                     " coupled run), none given");
     if (!(s.settleDamping >= 0.0 && s.settleDamping < 1.0))
@@ -188,19 +257,13 @@ double LandformThreshold::wallShearFactor(double x) const
 
 double LandformThreshold::largestShearFactor() const
 {
-    const PrescribedShear& sh = settings_.shear;
-    if (sh.profile == ShearProfile::wallShear) return sh.wall.largest(sh.leeFactor);
-    return std::max(shearFactor(1.0, false), shearFactor(1.0, true));
+    return shearLaw_->largestFactor(settings_.shear.leeFactor);
 }
 
 double LandformThreshold::shearFactor(double zeta, bool leeFace) const
 {
-    const PrescribedShear& sh = settings_.shear;
-    double f = 1.0;
-    if (sh.profile == ShearProfile::crestSpeedUp)
-        f += sh.speedUp*std::min(1.0, std::max(0.0, zeta));
-    if (leeFace) f *= sh.leeFactor;
-    return f;
+    const double d = geometry_.d;
+    return shearLaw_->uStar(1.0, ShearPoint{leeFace ? d : -d, zeta, d}, settings_.shear.leeFactor);
 }
 
 LandformRun LandformThreshold::run(double uStar, const RunObserver& observer,
@@ -256,16 +319,10 @@ LandformRun LandformThreshold::run(double uStar, const RunObserver& observer,
             e.disc = std::size_t(order[k]);
             const double zeta = (disc.y - yToe_)/(yCrest_ - yToe_);
             e.normalX = -ty; e.normalY = tx;
-            if (sh.profile == ShearProfile::wallShear)
-            {
-                const double f = wallShearFactor(disc.x);
-                e.uStar = uStar*std::abs(f)*(disc.x > 0.0 ? sh.leeFactor : 1.0);
-                if (f < 0.0) { tx = -tx; ty = -ty; }   // the near-bed flow runs upstream
-            }
-            else
-            {
-                e.uStar = uStar*shearFactor(zeta, disc.x > 0.0);
-            }
+            const double u = shearLaw_->uStar(uStar, ShearPoint{disc.x, zeta, d},
+                                              sh.leeFactor);
+            e.uStar = std::abs(u);
+            if (u < 0.0) { tx = -tx; ty = -ty; }   // the near-bed flow runs upstream
             e.flowX = tx; e.flowY = ty;
             grains.push_back(e);
         }

@@ -93,10 +93,10 @@ CriticalShear lingCriticalShear(ThresholdLimit limit, double d, double rhoS, dou
     c.limit = limit;
     c.atRegimeSwitch = false;
 
-    if (forces.velocityModel == VelocityModel::spalding)
+    if (!jumpsAtLaminarLimit(forces))
     {
-        // One smooth law: a single bracket from u* = 0.
-        const Residual r = [&](double u) { return balance(spaldingForces(u, d, fluid, forces)); };
+        // One smooth law (spalding, a user's VelocityLaw): a single bracket from u* = 0.
+        const Residual r = [&](double u) { return balance(lingForces(u, d, fluid, forces)); };
         c.uStar = bisect(r, 0.0, expandBracket(r, 0.0, uScale), tol);
         c.laminar = c.uStar*d/fluid.nu < forces.laminarLimit;
     }
