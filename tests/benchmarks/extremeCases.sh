@@ -15,32 +15,21 @@
 # The library is built from $DDA_SRC (default src/dda) into $DDA_BENCH_BUILD
 # (default build/bench). A benchmark, not a test.
 #------------------------------------------------------------------------------
-self=$(readlink -f "$0")
-cd "${0%/*}/../.." || exit 1
-root=$PWD
-here=$root/tests/benchmarks
-py=${DDAFOAM_PYTHON:-/usr/bin/python3}
+. "$(dirname "$0")/common.sh" || exit 1
 
 core=1 sweeps="kn knHeap density diameter count nearThreshold"
 while getopts "c:s:h" opt; do
     case "$opt" in
     c) core=$OPTARG ;; s) sweeps=$OPTARG ;;
-    h) sed -n '3,/^#-----/p' "$self"; exit 0 ;;
+    h) bench_help; exit 0 ;;
     *) exit 2 ;;
     esac
 done
-host=$(hostname -s 2>/dev/null || echo machine)
-out=$here/results/extremeCases-$host.txt
-mkdir -p "$here/results"
+bench_results extremeCases
 src=${DDA_SRC:-$root/src/dda}
-build=${DDA_BENCH_BUILD:-$root/build/bench}
-mkdir -p "$build"
-{ cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DDDA_BUILD_TESTS=OFF \
-    && cmake --build "$build" --target extremeCasesBench -j 2; } >"$build/log.build" 2>&1 \
-    || { echo "extremeCases: library build failed, see $build/log.build" 1>&2; exit 1; }
+bench_build extremeCasesBench
 bench=$build/extremeCasesBench
-work=$(mktemp -d /tmp/ddaExtreme.XXXXXX)
-trap 'rm -rf "$work"' EXIT
+bench_work ddaExtreme
 
 {
     echo "# extremeCases.sh $(date -u '+%Y-%m-%d %H:%M UTC'), host $host, $(nproc --all) CPUs, core $core"

@@ -10,28 +10,19 @@
 #   tests/benchmarks/proposalCosts.sh [-n 5000] [-s 2000] [-r 3] [-c 1]
 # Appends to results/proposalCosts-<host>.txt. A benchmark, not a test.
 #------------------------------------------------------------------------------
-self=$(readlink -f "$0")
-cd "${0%/*}/../.." || exit 1
-root=$PWD
-here=$root/tests/benchmarks
-py=${DDAFOAM_PYTHON:-/usr/bin/python3}
+. "$(dirname "$0")/common.sh" || exit 1
 target=5000 steps=2000 reps=3 core=1
 while getopts "n:s:r:c:h" opt; do
     case "$opt" in
     n) target=$OPTARG ;; s) steps=$OPTARG ;; r) reps=$OPTARG ;; c) core=$OPTARG ;;
-    h) sed -n '3,/^#-----/p' "$self"; exit 0 ;;
+    h) bench_help; exit 0 ;;
     *) exit 2 ;;
     esac
 done
-host=$(hostname -s 2>/dev/null || echo machine)
-out=$here/results/proposalCosts-$host.txt
+bench_results proposalCosts
 d=0.01 rho=2650 kn=1e6 kt=1e6 mu=0.5 zeta=0.3
-eval "$("$py" "$here/peer/pile.py" params $kn $kt $mu $zeta $d $rho 0.05)" || exit 1
-build=${DDA_BENCH_BUILD:-$root/build/bench}
-mkdir -p "$build"
-{ cmake -S "$root/src/dda" -B "$build" -DCMAKE_BUILD_TYPE=Release -DDDA_BUILD_TESTS=OFF \
-    && cmake --build "$build" --target peerComparisonBench leanExplicitBench -j "$(nproc --all)"; } >"$build/log.build" 2>&1 \
-    || { echo "proposalCosts: library build failed, see $build/log.build" 1>&2; exit 1; }
+bench_pile $kn $kt $mu $zeta $d $rho 0.05
+bench_build peerComparisonBench leanExplicitBench
 nb=1; while [ $((nb*(nb + 1)/2)) -lt "$target" ]; do nb=$((nb + 1)); done
 export OMP_NUM_THREADS=1
 

@@ -20,11 +20,7 @@
 # Writes results/scaling-<host>.txt and results/scaling.png.
 # A benchmark, not a test.
 #------------------------------------------------------------------------------
-self=$(readlink -f "$0")
-cd "${0%/*}/../.." || exit 1
-root=$PWD
-here=$root/tests/benchmarks
-py=${DDAFOAM_PYTHON:-/usr/bin/python3}
+. "$(dirname "$0")/common.sh" || exit 1
 
 sizes="100 300 1000 3000 10000 30000 100000" work=3e7 reps=3 core=1 profile=false lean=false implicit=false implicitSteps=5
 while getopts "n:w:r:c:pliI:h" opt; do
@@ -37,22 +33,16 @@ while getopts "n:w:r:c:pliI:h" opt; do
     l) lean=true ;;
     i) implicit=true ;;
     I) implicitSteps=$OPTARG ;;
-    h) sed -n '3,/^#-----/p' "$self"; exit 0 ;;
+    h) bench_help; exit 0 ;;
     *) exit 2 ;;
     esac
 done
-host=$(hostname -s 2>/dev/null || echo machine)
-out=$here/results/scaling-$host.txt
-mkdir -p "$here/results"
+bench_results scaling
 
 d=0.01 rho=2650 kn=1e6 kt=1e6 mu=0.5 zeta=0.3 dtFraction=0.05
-eval "$("$py" "$here/peer/pile.py" params $kn $kt $mu $zeta $d $rho $dtFraction)" || exit 1
+bench_pile $kn $kt $mu $zeta $d $rho $dtFraction
 
-build=${DDA_BENCH_BUILD:-$root/build/bench}
-mkdir -p "$build"
-{ cmake -S "$root/src/dda" -B "$build" -DCMAKE_BUILD_TYPE=Release -DDDA_BUILD_TESTS=OFF \
-    && cmake --build "$build" --target peerComparisonBench leanExplicitBench -j "$(nproc --all)"; } >"$build/log.build" 2>&1 \
-    || { echo "scaling: library build failed, see $build/log.build" 1>&2; exit 1; }
+bench_build peerComparisonBench leanExplicitBench
 bench=$build/peerComparisonBench
 export OMP_NUM_THREADS=1
 work_dir=$(mktemp -d /tmp/ddaScaling.XXXXXX)
@@ -60,7 +50,7 @@ trap 'rm -rf "$work_dir"' EXIT
 
 {
     echo "# scaling.sh, $(date -u '+%Y-%m-%d %H:%M UTC'), host $host"
-    echo "# cpu: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc --all) cores; pinned to core $core"
+    bench_machine; echo "# pinned to core $core"
     echo "# library: $(git -C "$root" rev-parse --short HEAD 2>/dev/null) + working tree; explicit integrator"
     echo "# scene: resting hexagonal pile, base fixed, d=$d kn=$kn kt=$kt mu=$mu zeta=$zeta dt=$DT s"
     echo "# columns: code discs rep steps loop[s] s/step us/(disc-step) peakRSS[MiB] load1 cpu% loopCPU[s] CPU-s/step CPU-us/(disc-step)"

@@ -22,10 +22,7 @@
 # Needs what peerComparison.sh needs. Not a timing: no load condition applies.
 # A benchmark, not a test: nothing here runs in tests/Alltest or CI.
 #------------------------------------------------------------------------------
-cd "${0%/*}/../.." || exit 1
-root=$PWD
-here=$root/tests/benchmarks
-py=${DDAFOAM_PYTHON:-/usr/bin/python3}
+. "$(dirname "$0")/common.sh" || exit 1
 
 target=20000 steps=5000 eps=1e-12 seeds="1 2 3 4 5" core=1 out="" codes="dda lammps liggghts"
 while getopts "n:s:e:k:c:o:h-:" opt; do
@@ -37,26 +34,18 @@ while getopts "n:s:e:k:c:o:h-:" opt; do
     c) core=$OPTARG ;;
     o) out=$OPTARG ;;
     -) case "$OPTARG" in codes=*) codes=${OPTARG#codes=} ;; *) echo "unknown --$OPTARG" 1>&2; exit 2 ;; esac ;;
-    h) sed -n '3,/^#-----/p' "$0"; exit 0 ;;
+    h) bench_help; exit 0 ;;
     *) exit 2 ;;
     esac
 done
-host=$(hostname -s 2>/dev/null || echo machine)
-out=${out:-$here/results/spuriousMotion-$host.txt}
-mkdir -p "$(dirname "$out")"
+if [ -n "$out" ]; then mkdir -p "$(dirname "$out")"; else bench_results spuriousMotion; fi
 
 d=0.01 rho=2650 kn=1e6 kt=1e6 mu=0.5 zeta=0.3 dtFraction=0.05
-eval "$("$py" "$here/peer/pile.py" params $kn $kt $mu $zeta $d $rho $dtFraction)" || exit 1
+bench_pile $kn $kt $mu $zeta $d $rho $dtFraction
 
 build=${DDA_BENCH_BUILD:-$root/build/bench}
-if [[ " $codes " == *" dda "* ]]; then
-    mkdir -p "$build"
-    { cmake -S "$root/src/dda" -B "$build" -DCMAKE_BUILD_TYPE=Release -DDDA_BUILD_TESTS=OFF \
-        && cmake --build "$build" --target peerComparisonBench -j "$(nproc)"; } >"$build/log.build" 2>&1 \
-        || { echo "spuriousMotion: library build failed, see $build/log.build" 1>&2; exit 1; }
-fi
-work=$(mktemp -d /tmp/spuriousMotion.XXXXXX)
-trap 'rm -rf "$work"' EXIT
+[[ " $codes " == *" dda "* ]] && bench_build peerComparisonBench
+bench_work spuriousMotion
 export OMP_NUM_THREADS=1
 
 nb=1; while [ $((nb*(nb + 1)/2)) -lt "$target" ]; do nb=$((nb + 1)); done

@@ -15,36 +15,25 @@
 #     -f  dt of the explicit reference [s]
 # Writes results/stiffHeap-<host>.txt. A benchmark, not a test.
 #------------------------------------------------------------------------------
-self=$(readlink -f "$0")
-cd "${0%/*}/../.." || exit 1
-root=$PWD
-here=$root/tests/benchmarks
-py=${DDAFOAM_PYTHON:-/usr/bin/python3}
+. "$(dirname "$0")/common.sh" || exit 1
 
 nb=14 T=1e-4 core=1 dtsE="8e-8 4e-8 2e-8" dtsI="2e-8 4e-8 8e-8 4e-7 2e-6 1e-5" dtRef=1e-8
 while getopts "b:T:c:e:i:f:h" opt; do
     case "$opt" in
     b) nb=$OPTARG ;; T) T=$OPTARG ;; c) core=$OPTARG ;;
     e) dtsE=$OPTARG ;; i) dtsI=$OPTARG ;; f) dtRef=$OPTARG ;;
-    h) sed -n '3,/^#-----/p' "$self"; exit 0 ;;
+    h) bench_help; exit 0 ;;
     *) exit 2 ;;
     esac
 done
-host=$(hostname -s 2>/dev/null || echo machine)
-out=$here/results/stiffHeap-$host.txt
-mkdir -p "$here/results"
+bench_results stiffHeap
 d=0.01 rho=2650 kn=1e10 kt=1e10 mu=0.5 zeta=0.3
-eval "$("$py" "$here/peer/pile.py" params $kn $kt $mu $zeta $d $rho 1)" || exit 1   # TC
+bench_pile $kn $kt $mu $zeta $d $rho 1   # TC
 
-build=${DDA_BENCH_BUILD:-$root/build/bench}
-mkdir -p "$build"
-{ cmake -S "$root/src/dda" -B "$build" -DCMAKE_BUILD_TYPE=Release -DDDA_BUILD_TESTS=OFF \
-    && cmake --build "$build" --target peerComparisonBench -j "$(nproc --all)"; } >"$build/log.build" 2>&1 \
-    || { echo "stiffHeap: library build failed, see $build/log.build" 1>&2; exit 1; }
+bench_build peerComparisonBench
 bench=$build/peerComparisonBench
 export OMP_NUM_THREADS=1
-work=$(mktemp -d /tmp/ddaStiff.XXXXXX)
-trap 'rm -rf "$work"' EXIT
+bench_work ddaStiff
 
 steps_for() { awk -v T="$T" -v dt="$1" 'BEGIN { printf "%d", T/dt + 0.5 }'; }
 
@@ -75,7 +64,7 @@ run() {
 
 {
     echo "# stiffHeap.sh, $(date -u '+%Y-%m-%d %H:%M UTC'), host $host, core $core"
-    echo "# cpu: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc --all) cores"
+    bench_machine
     echo "# library: $(git -C "$root" rev-parse --short HEAD 2>/dev/null) + working tree"
     echo "# heap nBase=$nb ($((nb*(nb + 1)/2)) discs), kn=$kn kt=$kt mu=$mu zeta=$zeta, t_c=$TC s, T=$T s"
     echo "# reference: explicit, dt=$dtRef s; error = max_i |x_i - x_i,ref| (over d, and over the reference's largest settlement)"

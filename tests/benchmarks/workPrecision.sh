@@ -17,33 +17,23 @@
 # The library is built from $DDA_SRC (default src/dda of this checkout) into
 # $DDA_BENCH_BUILD (default build/bench).
 #------------------------------------------------------------------------------
-self=$(readlink -f "$0")
-cd "${0%/*}/../.." || exit 1
-root=$PWD
-here=$root/tests/benchmarks
-py=${DDAFOAM_PYTHON:-/usr/bin/python3}
+. "$(dirname "$0")/common.sh" || exit 1
 
 core=1 reps=3 quick=0 scenes="impact slideRoll slope threshold heapRest heapSettle"
 while getopts "c:r:qs:h" opt; do
     case "$opt" in
     c) core=$OPTARG ;; r) reps=$OPTARG ;; q) quick=1; reps=1 ;; s) scenes=$OPTARG ;;
-    h) sed -n '3,/^#-----/p' "$self"; exit 0 ;;
+    h) bench_help; exit 0 ;;
     *) exit 2 ;;
     esac
 done
-host=$(hostname -s 2>/dev/null || echo machine)
 resdir=$here/results
 # a quick look never overwrites the committed results
 [ "$quick" = 1 ] && resdir=${TMPDIR:-/tmp}/workPrecision-quick
-out=$resdir/workPrecision-$host.txt
-mkdir -p "$resdir"
+bench_results workPrecision "$resdir"
 
 src=${DDA_SRC:-$root/src/dda}
-build=${DDA_BENCH_BUILD:-$root/build/bench}
-mkdir -p "$build"
-{ cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DDDA_BUILD_TESTS=OFF \
-    && cmake --build "$build" --target workPrecisionBench -j 2; } >"$build/log.build" 2>&1 \
-    || { echo "workPrecision: library build failed, see $build/log.build" 1>&2; exit 1; }
+bench_build workPrecisionBench
 bench=$build/workPrecisionBench
 export OMP_NUM_THREADS=1
 

@@ -92,6 +92,18 @@ def edit(path, pattern, repl):
         f.write(new)
 
 
+def written_times(case, file="discs.csv"):
+    """The time folders of a case after 0 that hold file, as their names, in
+    increasing time."""
+    def time(name):
+        try:
+            return float(name)
+        except ValueError:
+            return -1.0
+    found = sorted((time(n), n) for n in os.listdir(case) if time(n) > 0)
+    return [n for _, n in found if os.path.isfile(os.path.join(case, n, file))]
+
+
 def coupling_table(case, time="0"):
     """postProcessing/ddaCoupling/<time>/coupling.dat of a case, by column name."""
     return read_table(os.path.join(case, "postProcessing", "ddaCoupling", time, "coupling.dat"))

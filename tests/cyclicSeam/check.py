@@ -21,23 +21,11 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from foamio import read_csv  # noqa: E402
-from ddatest import check, finish  # noqa: E402
+from ddatest import check, finish, written_times  # noqa: E402
 
 seam, middle, parallel, conflict, match = sys.argv[1:6]
 d, L, shift, nFixed = 2e-4, 2e-3, 1e-3, 10
 grain = nFixed   # the loose grain's index (the last row of discs.csv)
-
-
-def times(case):
-    out = []
-    for name in os.listdir(case):
-        try:
-            t = float(name)
-        except ValueError:
-            continue
-        if t > 0 and os.path.isfile(os.path.join(case, name, "discs.csv")):
-            out.append((t, name))
-    return [name for _, name in sorted(out)]
 
 
 def wrap(x):
@@ -57,7 +45,7 @@ def grainContacts(case, name, partnerShift):
     return out
 
 
-ts, tm = times(seam), times(middle)
+ts, tm = written_times(seam), written_times(middle)
 check("sameWriteTimes", ts == tm and len(ts) >= 19, f"{len(ts)} and {len(tm)} write times")
 gs = {t: read_csv(os.path.join(seam, t, "discs.csv"))[grain] for t in ts}
 gm = {t: read_csv(os.path.join(middle, t, "discs.csv"))[grain] for t in tm}
@@ -147,7 +135,7 @@ check("sameExposureAndLoadsAsInTheMiddle", not bad and seamWidths,
       f"{min(seamWidths) / d:.4f}-{max(seamWidths) / d:.4f} d there")
 
 # serial = 2 ranks
-tp = times(parallel)
+tp = written_times(parallel)
 gp = {t: read_csv(os.path.join(parallel, t, "discs.csv"))[grain] for t in tp}
 if tp == ts:
     e = max(max(abs(gs[t]["x"] - gp[t]["x"]), abs(gs[t]["y"] - gp[t]["y"])) for t in ts) / d

@@ -19,6 +19,8 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from ddatest import check, copy_case, edit, finish, read_table_header, run_app  # noqa: E402
+sys.path.insert(0, os.path.join(os.environ["DDAFOAM_PROJECT_DIR"], "tutorials", "common"))
+import shields  # noqa: E402
 
 case, work = sys.argv[1], sys.argv[2]
 s, nu, g, rhoF = 2.65, 1e-6, 9.81, 1000.0
@@ -35,17 +37,9 @@ def rel(a, b):
     return abs(a - b) / abs(b)
 
 
-# Formulas recomputed here (physics.md, Experimental Shields curve; Drag and lift laws)
-def paphitis(R):
-    return 0.188 / (1 + R) + 0.0475 * (1 - 0.699 * math.exp(-0.015 * R))
-
-
-def soulsbyWhitehouse(Dstar):
-    return 0.30 / (1 + 1.2 * Dstar) + 0.055 * (1 - math.exp(-0.020 * Dstar))
-
-
-def brownlie(Rep):
-    return 0.22 * Rep ** -0.6 + 0.06 * 10 ** (-7.7 * Rep ** -0.6)
+# Formulas recomputed here (physics.md, Experimental Shields curve: the plots' own,
+# tutorials/common/shields.py; Drag and lift laws)
+paphitis, soulsbyWhitehouse, brownlie = shields.paphitis, shields.soulsby_whitehouse, shields.brownlie
 
 
 def laminarRolling(R):

@@ -71,11 +71,5 @@ def shear(uniform, doubled):
 
 
 if __name__ == "__main__":
-    mode = sys.argv[1]
-    if mode == "ling":
-        ling(sys.argv[2])
-    elif mode == "misspelt":
-        misspelt(sys.argv[2], sys.argv[3])
-    else:
-        shear(sys.argv[2], sys.argv[3])
+    {"ling": ling, "misspelt": misspelt, "shear": shear}[sys.argv[1]](*sys.argv[2:])
     finish()

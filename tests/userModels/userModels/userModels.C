@@ -88,14 +88,22 @@ namespace Foam
 namespace ddaFoam
 {
 
+//- One law for every run that selects it
 class constantCoefficientsVelocityModel : public velocityModel
 {
+    const std::shared_ptr<const constantCoefficientsLaw> law_;
+
 public:
     TypeName("constantCoefficients");
-    explicit constantCoefficientsVelocityModel(const dictionary&) {}
+
+    explicit constantCoefficientsVelocityModel(const dictionary&)
+    :
+        law_(std::make_shared<constantCoefficientsLaw>())
+    {}
+
     void apply(dda::FluidForceSettings& settings) const override
     {
-        settings.velocityLaw = std::make_shared<constantCoefficientsLaw>();
+        settings.velocityLaw = law_;
     }
 };
 

@@ -118,6 +118,22 @@ class Envelope:
         return total / m if found else None
 
 
+def block_mesh_header(note):
+    """The banner and FoamFile header of a system/blockMeshDict this script
+    (or precursor.py) writes; note says what it is."""
+    return f"""/*--------------------------------*- C++ -*----------------------------------*\\
+  ddaFoam: {note}
+\\*---------------------------------------------------------------------------*/
+FoamFile
+{{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    object      blockMeshDict;
+}}
+"""
+
+
 def grading(length, n, first):
     """Expansion ratio (last/first) of n geometric cells over length whose
     first cell is `first`; 1 when uniform cells are already that small."""
@@ -263,17 +279,7 @@ def main():
         outlet = "    outlet  { type patch; faces (%s); }" % faces["outlet"]
 
     cmd = " ".join(os.path.basename(s) if i == 0 else s for i, s in enumerate(sys.argv))
-    text = f"""/*--------------------------------*- C++ -*----------------------------------*\\
-  ddaFoam: a channel over a heap of discs, written by landformChannel.py
-\\*---------------------------------------------------------------------------*/
-FoamFile
-{{
-    version     2.0;
-    format      ascii;
-    class       dictionary;
-    object      blockMeshDict;
-}}
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+    text = block_mesh_header("a channel over a heap of discs, written by landformChannel.py") + f"""// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 // {cmd}
 // {len(discs)} discs of d = {d:.6g} m; bed = their upper envelope averaged over

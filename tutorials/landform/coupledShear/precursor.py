@@ -30,19 +30,9 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                 "..", "..", "channel", "dune"))
-from landformChannel import grading  # noqa: E402  (the heap cases' cell heights)
+from landformChannel import block_mesh_header, grading  # noqa: E402  (the heap cases' cell heights)
 
-HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
-  ddaFoam: precursor channel (written by precursor.py)
-\\*---------------------------------------------------------------------------*/
-FoamFile
-{
-    version     2.0;
-    format      ascii;
-    class       dictionary;
-    object      blockMeshDict;
-}
-"""
+HEADER = block_mesh_header("precursor channel (written by precursor.py)")
 
 
 def write_mesh(pre, depth, ny, dy_bed, y_flat):

@@ -22,6 +22,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+# tutorials/common (the checkout's, also for a copy of the case elsewhere)
+sys.path.insert(0, os.path.join(os.environ.get("DDAFOAM_PROJECT_DIR", os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..")), "tutorials", "common"))
+from shields import paphitis, read_columns  # noqa: E402
+
 here = os.path.dirname(os.path.abspath(__file__))
 dats = sys.argv[2:] or [p for p in (
     os.path.join(here, "postProcessing", "angularShields", "0", "angularShields.dat"),
@@ -31,14 +36,10 @@ png = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(dats[0]
 
 
 def readTable(path):
-    with open(path) as f:
-        lines = [l.split() for l in f if l.strip()]
-    comments = [l for l in lines if l[0] == "#"]
-    header = comments[0][1:]
-    words = comments[1][2:]
-    settings = dict(zip(words[0::2], words[1::2]))
-    rows = [dict(zip(header, l)) for l in lines if l[0] != "#"]
-    return rows, settings
+    """(rows as dicts by column name, settings)"""
+    columns, settings = read_columns(path)
+    n = len(next(iter(columns.values())))
+    return [{k: v[i] for k, v in columns.items()} for i in range(n)], settings
 
 
 def discRolling(Re, laminarLimit=30.0, CL=1.0):
@@ -53,10 +54,6 @@ def discRolling(Re, laminarLimit=30.0, CL=1.0):
         fd = math.pi/8*Cd*a*a
         fl = CL*a*math.sqrt(5.0/Re)
     return (math.pi/6)/(fl + fd*t)
-
-
-def paphitis(Re):
-    return 0.188/(1 + Re) + 0.0475*(1 - 0.699*math.exp(-0.015*Re))
 
 
 # Top: the diagram. Bottom: each threshold over the disc's at the same Re*

@@ -19,30 +19,16 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-here = os.path.dirname(os.path.abspath(__file__))
-datFile = sys.argv[1] if len(sys.argv) > 1 else \
-    os.path.join(here, "postProcessing", "lingCriterion", "0", "lingCriterion.dat")
-pngFile = sys.argv[2] if len(sys.argv) > 2 else \
-    os.path.join(os.path.dirname(datFile), "lingCriterion.png")
+# tutorials/common (the checkout's, also for a copy of the case elsewhere)
+sys.path.insert(0, os.path.join(os.environ.get("DDAFOAM_PROJECT_DIR", os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..")), "tutorials", "common"))
+from shields import read_columns, shade_disagreement, table_paths  # noqa: E402
+
+datFile, pngFile = table_paths(__file__, "lingCriterion", "lingCriterion.dat",
+                               "lingCriterion.png")
 
 
-def readTable(path):
-    """Columns by the names of the '#' header line; numbers as floats."""
-    with open(path) as f:
-        lines = [l.split() for l in f if l.strip()]
-    header = [l for l in lines if l[0] == "#"][0][1:]
-    rows = [l for l in lines if l[0] != "#"]
-    table = {}
-    for i, name in enumerate(header):
-        col = [r[i] for r in rows]
-        try:
-            table[name] = [float(x) for x in col]
-        except ValueError:
-            table[name] = col
-    return table
-
-
-t = readTable(datFile)
+t = read_columns(datFile)[0]
 s = t["s"][0]
 
 fig, ax = plt.subplots(figsize=(8.0, 7.0))
@@ -93,14 +79,7 @@ if switch:
     ax.text(switch[0]*1.08, 1.8, "laminar | turbulent\nswitch of the Ling\nlaws, Re* = %g"
             % switch[0], fontsize=8, color="0.35", va="top")
 
-# Where the fits disagree
-ax.axvspan(1e-3, 1.0, color="0.93", zorder=-1)
-ax.text(0.026, 0.0115,
-        "Below Re* ~ 1 the experimental\nfits disagree with one another\nby a factor of several",
-        fontsize=9, va="bottom")
-
-ax.set_xlim(0.02, 1e4)
-ax.set_ylim(0.01, 2.0)
+shade_disagreement(ax)
 ax.set_xlabel("$Re_* = u_* d/\\nu$")
 ax.set_ylabel("$\\theta = \\tau/((\\rho_s - \\rho_f)\\, g\\, d)$")
 ax.set_title("Shields diagram: a grain on two fixed grains, s = %.3g" % s)

@@ -22,50 +22,19 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-here = os.path.dirname(os.path.abspath(__file__))
-datFile = sys.argv[1] if len(sys.argv) > 1 else \
-    os.path.join(here, "postProcessing", "shieldsCurve", "0", "shieldsCurve.dat")
-pngFile = sys.argv[2] if len(sys.argv) > 2 else \
-    os.path.join(os.path.dirname(datFile), "shieldsCurve.png")
+# tutorials/common (the checkout's, also for a copy of the case elsewhere)
+sys.path.insert(0, os.path.join(os.environ.get("DDAFOAM_PROJECT_DIR", os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..")), "tutorials", "common"))
+from shields import (brownlie, paphitis, read_columns, shade_disagreement,  # noqa: E402
+                     soulsby_whitehouse, table_paths)
 
-
-def readTable(path):
-    """(columns by the names of the first '#' line, settings of the second)"""
-    with open(path) as f:
-        lines = [l.split() for l in f if l.strip()]
-    comments = [l for l in lines if l[0] == "#"]
-    header = comments[0][1:]
-    words = comments[1][2:] if len(comments) > 1 and comments[1][1] == "settings:" else []
-    settings = dict(zip(words[0::2], words[1::2]))
-    rows = [l for l in lines if l[0] != "#"]
-    table = {}
-    for i, name in enumerate(header):
-        col = [r[i] for r in rows]
-        try:
-            table[name] = [float(x) for x in col]
-        except ValueError:
-            table[name] = col
-    return table, settings
-
-
-t, setting = readTable(datFile)
+datFile, pngFile = table_paths(__file__, "shieldsCurve", "shieldsCurve.dat",
+                               "shieldsCurve.png")
+t, setting = read_columns(datFile)
 s = float(setting.get("s", 2.65))
 g = float(setting.get("g", 9.81))
 nu = float(setting.get("nu", 1e-6))
 lam = float(setting.get("laminarLimit", 30))
-
-
-# Experimental fits (physics.md, "Experimental Shields curve"), each in its variable
-def paphitis(Re):
-    return 0.188/(1 + Re) + 0.0475*(1 - 0.699*math.exp(-0.015*Re))
-
-
-def soulsbyWhitehouse(Dstar):
-    return 0.30/(1 + 1.2*Dstar) + 0.055*(1 - math.exp(-0.020*Dstar))
-
-
-def brownlie(Rep):
-    return 0.22*Rep**-0.6 + 0.06*10**(-7.7*Rep**-0.6)
 
 
 def onReStar(d, theta):
@@ -83,7 +52,7 @@ ds = [10**(-6 + 5*i/400.0) for i in range(401)]
 Re = [10**(-2 + 6*i/400.0) for i in range(401)]
 ax.loglog(Re, [paphitis(r) for r in Re], color="tab:blue", lw=1.8,
           label="Paphitis (2001), mean curve")
-sw = [soulsbyWhitehouse(d*((s - 1)*g/nu**2)**(1/3.0)) for d in ds]
+sw = [soulsby_whitehouse(d*((s - 1)*g/nu**2)**(1/3.0)) for d in ds]
 ax.loglog([onReStar(d, th) for d, th in zip(ds, sw)], sw, color="tab:orange", ls="-.",
           lw=1.8, label="Soulsby & Whitehouse (1997)")
 br = [brownlie(math.sqrt((s - 1)*g*d)*d/nu) for d in ds]
@@ -138,12 +107,7 @@ for r in switch[:1]:
     ax.text(r*1.08, 0.0112, "laminar | turbulent\nswitch of the Ling\nlaws, Re* = %g" % lam,
             fontsize=8, color="0.35", va="bottom")
 
-ax.axvspan(1e-3, 1.0, color="0.93", zorder=-1)
-ax.text(0.026, 0.0115,
-        "Below Re* ~ 1 the experimental\nfits disagree with one another\nby a factor of several",
-        fontsize=9, va="bottom")
-ax.set_xlim(0.02, 1e4)
-ax.set_ylim(0.01, 2.0)
+shade_disagreement(ax)
 ax.set_ylabel("$\\theta_{cr} = \\rho_f u_*^2/((\\rho_s - \\rho_f)\\, g\\, d)$")
 ax.set_title("Shields diagram: a grain on two fixed grains, DDA, s = %.3g" % s)
 ax.grid(True, which="major", color="0.85", lw=0.6)
