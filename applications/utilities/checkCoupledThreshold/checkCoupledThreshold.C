@@ -293,6 +293,97 @@ const dictionary& subOrEmpty(const dictionary& dict, const word& key)
 }
 
 
+//- flow { }: the channel, the mesh and the spin-up
+void readFlow(const dictionary& dict, std::ostringstream& json)
+{
+    const dictionary& flow = subOrEmpty(dict, "flow");
+    json << ", \"flow\": {";
+    reader f{flow, json};
+    f.positive("depth", 40, "channel depth [d]");
+    f.positive("upstream", 40, "flat bed upstream [d]");
+    f.positive("downstream", 120, "flat bed downstream [d]");
+    f.positive("dx", 1, "cell length on the heap [d]");
+    f.positive("dxFlat", 4, "cell length at the ends [d]");
+    f.count("ny", 20, 4);
+    f.positive("courant", 0.25, "fluid step factor");
+    f.positive("precursorTime", 800, "precursor duration [t_g]");
+    f.positive("spinUpTime", 30, "spin-up duration [t_g]");
+    f.positive("spinUpTheta", 0.1, "spin-up theta / Ling's");
+    f.positive("bedSmoothing", 3, "bed line averaging width [d]");
+    checkReference(flow, json);
+    json << '}';
+}
+
+
+//- ramp { }: rate <= fastRate, end > start
+void readRamp(const dictionary& dict, std::ostringstream& json)
+{
+    const dictionary& ramp = subOrEmpty(dict, "ramp");
+    json << ", \"ramp\": {";
+    reader r{ramp, json};
+    const scalar start = r.positive("start", 0.5, "theta_start/theta_oneWay");
+    const scalar fast = r.positive("fastRate", 0.3, "growth per window");
+    const scalar rate = r.positive("rate", 0.1, "growth per window");
+    const scalar end = r.positive("end", 2.5, "theta_end/theta_oneWay");
+    json << '}';
+    if (rate > fast)
+    {
+        FatalIOErrorInFunction(ddaFoam::entryStream(ramp, "rate"))
+            << "Entry 'rate' of 'ramp' (" << rate << ") must not exceed"
+            << " 'fastRate' (" << fast << ")" << nl << exit(FatalIOError);
+    }
+    if (!(end > start))
+    {
+        FatalIOErrorInFunction(ddaFoam::entryStream(ramp, "end"))
+            << "Entry 'end' of 'ramp' (" << end << ") must exceed 'start' ("
+            << start << ")" << nl << exit(FatalIOError);
+    }
+}
+
+
+//- bisection { }: hi > lo
+void readBisection(const dictionary& dict, std::ostringstream& json)
+{
+    const dictionary& bis = subOrEmpty(dict, "bisection");
+    json << ", \"bisection\": {";
+    reader b{bis, json};
+    const scalar lo = b.positive("lo", 0.5, "theta_lo/theta_oneWay");
+    const scalar hi = b.positive("hi", 2, "theta_hi/theta_oneWay");
+    b.positive("relativeWidth", 0.1, "bracket width");
+    b.count("maxRuns", 10, 2);
+    b.positive("approach", 2, "approach [windows]");
+    b.positive("hold", 1, "hold [windows]");
+    json << '}';
+    if (!(hi > lo))
+    {
+        FatalIOErrorInFunction(ddaFoam::entryStream(bis, "hi"))
+            << "Entry 'hi' of 'bisection' (" << hi << ") must exceed 'lo' ("
+            << lo << ")" << nl << exit(FatalIOError);
+    }
+}
+
+
+//- criterion { }: gateSpacing <= 1 d
+void readCriterion(const dictionary& dict, std::ostringstream& json)
+{
+    const dictionary& crit = subOrEmpty(dict, "criterion");
+    json << ", \"criterion\": {";
+    reader c{crit, json};
+    c.positive("window", 5, "flux window [t_g]");
+    c.positive("threshold", 1e-3, "q*_c");
+    const scalar gate = c.positive("gateSpacing", 0.5, "gate spacing [d]");
+    c.positive("writeInterval", 0.5, "write interval [windows]");
+    json << '}';
+    if (gate > 1)
+    {
+        FatalIOErrorInFunction(ddaFoam::entryStream(crit, "gateSpacing"))
+            << "Entry 'gateSpacing' of 'criterion' (" << gate << " d) must"
+            << " be at most 1 d: a grain that leaves its place must cross a"
+            << " gate" << nl << exit(FatalIOError);
+    }
+}
+
+
 //- Reads and checks every setting of coupledThresholdDict, as JSON
 std::string readSettings(const dictionary& dict, const scalar mu)
 {
@@ -315,76 +406,10 @@ std::string readSettings(const dictionary& dict, const scalar mu)
     top.put("search", '"' + std::string(searchMethodNames[method]) + '"');
     top.count("jobs", 2, 1);
 
-    const dictionary& flow = subOrEmpty(dict, "flow");
-    json << ", \"flow\": {";
-    reader f{flow, json};
-    f.positive("depth", 40, "channel depth [d]");
-    f.positive("upstream", 40, "flat bed upstream [d]");
-    f.positive("downstream", 120, "flat bed downstream [d]");
-    f.positive("dx", 1, "cell length on the heap [d]");
-    f.positive("dxFlat", 4, "cell length at the ends [d]");
-    f.count("ny", 20, 4);
-    f.positive("courant", 0.25, "fluid step factor");
-    f.positive("precursorTime", 800, "precursor duration [t_g]");
-    f.positive("spinUpTime", 30, "spin-up duration [t_g]");
-    f.positive("spinUpTheta", 0.1, "spin-up theta / Ling's");
-    f.positive("bedSmoothing", 3, "bed line averaging width [d]");
-    checkReference(flow, json);
-    json << '}';
-
-    const dictionary& ramp = subOrEmpty(dict, "ramp");
-    json << ", \"ramp\": {";
-    reader r{ramp, json};
-    const scalar start = r.positive("start", 0.5, "theta_start/theta_oneWay");
-    const scalar fast = r.positive("fastRate", 0.3, "growth per window");
-    const scalar rate = r.positive("rate", 0.1, "growth per window");
-    const scalar end = r.positive("end", 2.5, "theta_end/theta_oneWay");
-    json << '}';
-    if (rate > fast)
-    {
-        FatalIOErrorInFunction(ddaFoam::entryStream(ramp, "rate"))
-            << "Entry 'rate' of 'ramp' (" << rate << ") must not exceed"
-            << " 'fastRate' (" << fast << ")" << nl << exit(FatalIOError);
-    }
-    if (!(end > start))
-    {
-        FatalIOErrorInFunction(ddaFoam::entryStream(ramp, "end"))
-            << "Entry 'end' of 'ramp' (" << end << ") must exceed 'start' ("
-            << start << ")" << nl << exit(FatalIOError);
-    }
-
-    const dictionary& bis = subOrEmpty(dict, "bisection");
-    json << ", \"bisection\": {";
-    reader b{bis, json};
-    const scalar lo = b.positive("lo", 0.5, "theta_lo/theta_oneWay");
-    const scalar hi = b.positive("hi", 2, "theta_hi/theta_oneWay");
-    b.positive("relativeWidth", 0.1, "bracket width");
-    b.count("maxRuns", 10, 2);
-    b.positive("approach", 2, "approach [windows]");
-    b.positive("hold", 1, "hold [windows]");
-    json << '}';
-    if (!(hi > lo))
-    {
-        FatalIOErrorInFunction(ddaFoam::entryStream(bis, "hi"))
-            << "Entry 'hi' of 'bisection' (" << hi << ") must exceed 'lo' ("
-            << lo << ")" << nl << exit(FatalIOError);
-    }
-
-    const dictionary& crit = subOrEmpty(dict, "criterion");
-    json << ", \"criterion\": {";
-    reader c{crit, json};
-    c.positive("window", 5, "flux window [t_g]");
-    c.positive("threshold", 1e-3, "q*_c");
-    const scalar gate = c.positive("gateSpacing", 0.5, "gate spacing [d]");
-    c.positive("writeInterval", 0.5, "write interval [windows]");
-    json << '}';
-    if (gate > 1)
-    {
-        FatalIOErrorInFunction(ddaFoam::entryStream(crit, "gateSpacing"))
-            << "Entry 'gateSpacing' of 'criterion' (" << gate << " d) must"
-            << " be at most 1 d: a grain that leaves its place must cross a"
-            << " gate" << nl << exit(FatalIOError);
-    }
+    readFlow(dict, json);
+    readRamp(dict, json);
+    readBisection(dict, json);
+    readCriterion(dict, json);
     json << ", \"mu\": " << mu << '}';
     return json.str();
 }

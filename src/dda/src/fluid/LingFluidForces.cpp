@@ -1,5 +1,7 @@
 #include "dda/LingFluidForces.hpp"
 
+#include "common/Names.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -50,17 +52,10 @@ double reportedCd(double Rep, const FluidForceSettings& settings)
 
 } // namespace
 
-const char* toString(VelocityModel model)
-{
-    return model == VelocityModel::lingSwitch ? "ling" : "spalding";
-}
-
-bool parseVelocityModel(const std::string& word, VelocityModel& model)
-{
-    if (word == "ling")     { model = VelocityModel::lingSwitch; return true; }
-    if (word == "spalding") { model = VelocityModel::spalding;   return true; }
-    return false;
-}
+const detail::Names<VelocityModel> models{{VelocityModel::lingSwitch, "ling"},
+                                          {VelocityModel::spalding, "spalding"}};
+const char* toString(VelocityModel model) { return models.word(model); }
+bool parseVelocityModel(const std::string& w, VelocityModel& m) { return models.parse(w, m); }
 
 double schillerNaumannCd(double Rep, const FluidForceSettings& settings)
 {

@@ -6,6 +6,7 @@
 #include "dda/LingCriterion.hpp"
 
 #include "common/Checks.hpp"
+#include "common/Names.hpp"
 #include "thresholds/ThresholdBisection.hpp"
 
 #include <algorithm>
@@ -97,23 +98,11 @@ std::shared_ptr<const ShearProfileLaw> shearLawOf(const PrescribedShear& shear)
 
 } // namespace
 
-const char* toString(ShearProfile profile)
-{
-    switch (profile)
-    {
-        case ShearProfile::crestSpeedUp: return "crestSpeedUp";
-        case ShearProfile::wallShear: return "wallShear";
-        default: return "uniform";
-    }
-}
-
-bool parseShearProfile(const std::string& word, ShearProfile& profile)
-{
-    if (word == "uniform") { profile = ShearProfile::uniform; return true; }
-    if (word == "crestSpeedUp") { profile = ShearProfile::crestSpeedUp; return true; }
-    if (word == "wallShear") { profile = ShearProfile::wallShear; return true; }
-    return false;
-}
+const detail::Names<ShearProfile> profiles{{ShearProfile::uniform, "uniform"},
+                                           {ShearProfile::crestSpeedUp, "crestSpeedUp"},
+                                           {ShearProfile::wallShear, "wallShear"}};
+const char* toString(ShearProfile profile) { return profiles.word(profile); }
+bool parseShearProfile(const std::string& w, ShearProfile& p) { return profiles.parse(w, p); }
 
 bool Departure::rolling(double d) const
 {

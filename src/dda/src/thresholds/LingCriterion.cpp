@@ -1,5 +1,7 @@
 #include "dda/LingCriterion.hpp"
 
+#include "common/Names.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -41,17 +43,10 @@ double bisect(const Residual& residual, double lo, double hi, double relTol)
 
 } // namespace
 
-const char* toString(ThresholdLimit limit)
-{
-    return limit == ThresholdLimit::rolling ? "rolling" : "lifting";
-}
-
-bool parseThresholdLimit(const std::string& word, ThresholdLimit& limit)
-{
-    if (word == "rolling") { limit = ThresholdLimit::rolling; return true; }
-    if (word == "lifting") { limit = ThresholdLimit::lifting; return true; }
-    return false;
-}
+const detail::Names<ThresholdLimit> limits{{ThresholdLimit::rolling, "rolling"},
+                                           {ThresholdLimit::lifting, "lifting"}};
+const char* toString(ThresholdLimit limit) { return limits.word(limit); }
+bool parseThresholdLimit(const std::string& w, ThresholdLimit& l) { return limits.parse(w, l); }
 
 double shieldsNumber(double uStar, double d, double rhoS, double g, const Fluid& fluid)
 {
