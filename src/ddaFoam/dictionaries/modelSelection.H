@@ -2,13 +2,25 @@
   ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
 -------------------------------------------------------------------------------
 Description
-    The two halves of run-time selection every model family of the adapter
-    shares (integratorModel, velocityModel, shearProfileModel): the New()
-    look-up of a type in the family's dictionary constructor table, which
-    stops with OpenFOAM's list of the valid types (FatalIOErrorInLookup on
-    the entry, so the message names the file, the entry and its line), and
-    the sorted list of the types as "a | b | c" for the entry tables. The
-    table holds the library's types and any a case's libs (...) adds.
+    What run-time selection costs every model family of the adapter
+    (integratorModel, velocityModel, shearProfileModel), written once:
+    declareModelSelection(Model, arg) in the family's base class declares
+    its constructor table from (const dictionary& arg), New(arg) and
+    choices(); selectModel is the New() look-up of a type in the table,
+    which stops with OpenFOAM's list of the valid types (FatalIOErrorInLookup
+    on the entry, so the message names the file, the entry and its line);
+    modelChoices the sorted list of the types as "a | b | c" for the entry
+    tables. The table holds the library's types and any a case's libs (...)
+    adds.
+    \verbatim
+        class velocityModel
+        {
+        public:
+            TypeName("velocityModel");
+            declareModelSelection(velocityModel, fluidForces);
+            ...
+        };
+    \endverbatim
 
 \*---------------------------------------------------------------------------*/
 
@@ -18,6 +30,7 @@ Description
 #include "autoPtr.H"
 #include "dictionary.H"
 #include "error.H"
+#include "runTimeSelectionTables.H"
 
 #include "ddaDictionaries.H"
 
@@ -70,6 +83,24 @@ std::string modelChoices()
 
 } // End namespace ddaFoam
 } // End namespace Foam
+
+
+//- In the base class Model of a family: the table of its types built from
+//- (const dictionary& arg), New(arg) (defined by the family: which entry
+//- names the type, and its default) and choices()
+#define declareModelSelection(Model, arg)                                     \
+                                                                              \
+    declareRunTimeSelectionTable                                              \
+    (                                                                         \
+        autoPtr, Model, dictionary, (const dictionary& arg), (arg)            \
+    );                                                                        \
+                                                                              \
+    static ::Foam::autoPtr<Model> New(const ::Foam::dictionary& arg);         \
+                                                                              \
+    static std::string choices()                                              \
+    {                                                                         \
+        return ::Foam::ddaFoam::modelChoices<Model>();                        \
+    }
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -4,7 +4,6 @@
 
 #include "velocityModel.H"
 #include "addToRunTimeSelectionTable.H"
-#include "modelSelection.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -55,12 +54,6 @@ Foam::ddaFoam::velocityModel::New(const dictionary& fluidForces)
     (
         fluidForces, "velocityModel", velocityType(fluidForces), fluidForces
     );
-}
-
-
-std::string Foam::ddaFoam::velocityModel::choices()
-{
-    return modelChoices<velocityModel>();
 }
 
 

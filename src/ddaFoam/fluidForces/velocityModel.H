@@ -43,8 +43,9 @@ SourceFiles
 
 #include "autoPtr.H"
 #include "dictionary.H"
-#include "runTimeSelectionTables.H"
 #include "typeInfo.H"
+
+#include "modelSelection.H"
 
 #include "dda/LingFluidForces.hpp"
 
@@ -64,25 +65,13 @@ public:
     //- Runtime type information
     TypeName("velocityModel");
 
-    declareRunTimeSelectionTable
-    (
-        autoPtr,
-        velocityModel,
-        dictionary,
-        (const dictionary& fluidForces),
-        (fluidForces)
-    );
+    //- The table, New() (the type named by the dictionary, the library's
+    //- default when absent) and choices() ("a | b | c")
+    declareModelSelection(velocityModel, fluidForces);
 
     velocityModel() = default;
 
-    //- The model of 'velocityModel <type>;' of fluidForces (the library's
-    //- default when absent)
-    static autoPtr<velocityModel> New(const dictionary& fluidForces);
-
     virtual ~velocityModel() = default;
-
-    //- The types of the table, sorted, as "a | b"
-    static std::string choices();
 
     //- Sets the law in the library's settings
     virtual void apply(dda::FluidForceSettings& settings) const = 0;

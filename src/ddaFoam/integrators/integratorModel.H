@@ -39,9 +39,10 @@ SourceFiles
 
 #include "autoPtr.H"
 #include "dictionary.H"
-#include "runTimeSelectionTables.H"
 #include "typeInfo.H"
 #include "wordList.H"
+
+#include "modelSelection.H"
 
 #include "dda/ExplicitIntegrator.hpp"
 #include "dda/Integrator.hpp"
@@ -77,22 +78,14 @@ public:
     //- Runtime type information
     TypeName("integratorModel");
 
-    declareRunTimeSelectionTable
-    (
-        autoPtr,
-        integratorModel,
-        dictionary,
-        (const dictionary& ddaProperties),
-        (ddaProperties)
-    );
+    //- The table, New() (the model of 'integrator <type>;' of
+    //- ddaProperties, mandatory) and choices() ("a | b")
+    declareModelSelection(integratorModel, ddaProperties);
 
 
     // Constructors
 
         integratorModel() = default;
-
-        //- The model of 'integrator <type>;' (mandatory) of ddaProperties
-        static autoPtr<integratorModel> New(const dictionary& ddaProperties);
 
 
     //- Destructor

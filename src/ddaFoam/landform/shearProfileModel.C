@@ -4,7 +4,6 @@
 
 #include "shearProfileModel.H"
 #include "addToRunTimeSelectionTable.H"
-#include "modelSelection.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -59,12 +58,6 @@ Foam::ddaFoam::shearProfileModel::New(const dictionary& shear)
     (
         shear, "profile", profileType(shear), shear
     );
-}
-
-
-std::string Foam::ddaFoam::shearProfileModel::choices()
-{
-    return modelChoices<shearProfileModel>();
 }
 
 

@@ -47,8 +47,9 @@ SourceFiles
 
 #include "autoPtr.H"
 #include "dictionary.H"
-#include "runTimeSelectionTables.H"
 #include "typeInfo.H"
+
+#include "modelSelection.H"
 
 #include "dda/LandformThreshold.hpp"
 
@@ -68,25 +69,13 @@ public:
     //- Runtime type information
     TypeName("shearProfile");
 
-    declareRunTimeSelectionTable
-    (
-        autoPtr,
-        shearProfileModel,
-        dictionary,
-        (const dictionary& shear),
-        (shear)
-    );
+    //- The table, New() (the type named by the dictionary, the library's
+    //- default when absent) and choices() ("a | b | c")
+    declareModelSelection(shearProfileModel, shear);
 
     shearProfileModel() = default;
 
-    //- The model of 'profile <type>;' of shear (the library's default when
-    //- absent)
-    static autoPtr<shearProfileModel> New(const dictionary& shear);
-
     virtual ~shearProfileModel() = default;
-
-    //- The types of the table, sorted, as "a | b | c"
-    static std::string choices();
 
     //- Sets the profile in the library's settings
     virtual void apply(dda::PrescribedShear& shear) const = 0;
