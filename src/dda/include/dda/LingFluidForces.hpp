@@ -10,6 +10,7 @@
 // All forces are those on a sphere of diameter d, in newtons.
 
 #include "dda/Fluid.hpp"
+#include "dda/ParticleShape.hpp"
 #include "dda/VelocityLaw.hpp"
 
 #include <memory>
@@ -85,6 +86,11 @@ GrainFlowForces lingTurbulentForces(double uStar, double d, const Fluid& fluid,
 //! (it tends to Stokes drag as Re_p -> 0).
 GrainFlowForces spaldingForces(double uStar, double d, const Fluid& fluid,
                                const FluidForceSettings& settings);
+
+//! Factor from the force on a sphere [N] to the load of a grain of the scene: 1 for a sphere; for
+//! a cylinder (loads per metre of depth) the volume ratio V_cyl/V_sph = (pi d^2/4)/(pi d^3/6)
+//! = 3/(2 d) [1/m] (GrainFluidForces.hpp says why).
+double sphereForceFactor(ParticleShape shape, double d);
 
 //! Schiller-Naumann drag coefficient 24/Re_p (1 + 0.15 Re_p^0.687), and
 //! settings.newtonDragCd above Re_p = settings.newtonReynolds. Re_p > 0.

@@ -34,10 +34,7 @@ FlightDrag::FlightDrag(const Fluid& fluid, const FluidForceSettings& settings,
     detail::Checks{"dda::FlightDrag"}.requireFluid(fluid);
 }
 
-double FlightDrag::shapeFactor(double d) const
-{
-    return shape_ == ParticleShape::sphere ? 1.0 : 1.5/d;
-}
+double FlightDrag::shapeFactor(double d) const { return sphereForceFactor(shape_, d); }
 
 double FlightDrag::dragRate(double d, double w) const
 {

@@ -38,12 +38,7 @@ GrainFluidForces::GrainFluidForces(const Fluid& fluid, const FluidForceSettings&
     detail::Checks{"dda::GrainFluidForces"}.requireFluid(fluid);
 }
 
-double GrainFluidForces::shapeFactor(double d) const
-{
-    // sphere: the Ling force itself; cylinder: per metre of depth, scaled by the volume
-    // ratio V_cyl/V_sph = (pi d^2/4)/(pi d^3/6) = 3/(2d) (see the header for why).
-    return shape_ == ParticleShape::sphere ? 1.0 : 1.5/d;
-}
+double GrainFluidForces::shapeFactor(double d) const { return sphereForceFactor(shape_, d); }
 
 GrainLoad GrainFluidForces::load(double d, const ExposedGrain& grain) const
 {

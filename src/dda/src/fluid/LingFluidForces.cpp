@@ -57,6 +57,11 @@ const detail::Names<VelocityModel> models{{VelocityModel::lingSwitch, "ling"},
 const char* toString(VelocityModel model) { return models.word(model); }
 bool parseVelocityModel(const std::string& w, VelocityModel& m) { return models.parse(w, m); }
 
+double sphereForceFactor(ParticleShape shape, double d)
+{
+    return shape == ParticleShape::sphere ? 1.0 : 1.5/d;
+}
+
 double schillerNaumannCd(double Rep, const FluidForceSettings& settings)
 {
     // Schiller & Naumann (1933), capped at the Newton value (physics.md, Drag and lift laws)
