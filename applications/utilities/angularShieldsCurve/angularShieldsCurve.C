@@ -208,6 +208,80 @@ struct Row
     scalar cpu;
 };
 
+
+//- The settings line and the column heads of the table on screen
+void printHeader
+(
+    const dda::SingleGrainSettings& settings,
+    const scalarList& sizes,
+    const std::vector<namedShape>& shapes
+)
+{
+    Info<< "angularShieldsCurve: " << shapes.size() << " shapes, "
+        << sizes.size() << " sizes from " << sizes.first() << " to "
+        << sizes.last() << " m; s " << settings.rhoS/settings.fluid.rho
+        << ", mu " << settings.contact.mu
+        << ", integrator " << settings.integrator.c_str() << nl << endl;
+    Info<< format
+        (
+            "%-10s %11s %10s %9s %9s %9s %7s %9s %6s %5s %8s %7s\n",
+            "shape", "d [m]", "Re*", "theta", "th_tip", "th_disc", "beta",
+            "ratio", "mu_tip", "runs", "mode", "cpu [s]"
+        ).c_str();
+}
+
+
+//- postProcessing/angularShields/<time>/angularShields.dat
+fileName writeTable
+(
+    const Time& runTime,
+    const dda::SingleGrainSettings& settings,
+    const scalar relativeWidth,
+    const std::vector<namedShape>& shapes,
+    const std::vector<Row>& rows
+)
+{
+    const dda::Fluid& fluid = settings.fluid;
+    const scalar s = settings.rhoS/fluid.rho;
+    const fileName outFile
+    (
+        ddaFoam::postProcessingTablePath(runTime, "angularShields")
+    );
+    autoPtr<OFstream> osPtr(ddaFoam::openTableFile(outFile));
+    OFstream& os = *osPtr;
+    os  << "# shape d Re_star theta theta_lo theta_hi theta_tipping beta_deg"
+        << " mu_tipping theta_disc theta_paphitis ratio_disc"
+        << " ratio_paphitis_disc mode runs cpu_s" << nl;
+    os  << "# settings: s " << s << " g " << settings.g << " nu " << fluid.nu
+        << " rho_f " << fluid.rho << " particleShape "
+        << dda::toString(settings.shape) << " integrator "
+        << settings.integrator.c_str() << " mu " << settings.contact.mu
+        << " relativeWidth " << relativeWidth << " knScaled "
+        << settings.knScaled << " window " << settings.window
+        << " motionTolerance " << settings.motionTolerance << " shapes";
+    for (const namedShape& ns : shapes)
+    {
+        std::string what = dda::describe(ns.shape);
+        for (char& c : what) if (c == ' ') c = '_';
+        os  << ' ' << ns.name << '=' << what.c_str();
+    }
+    os  << nl;
+    for (const Row& r : rows)
+    {
+        os  << format
+            (
+                "%s %.10g %.10g %.10g %.10g %.10g %.10g %.6g %.6g %.10g %.10g"
+                " %.8g %.8g %s %d %.4g",
+                r.shape.c_str(), r.d, r.ReStar, r.search.theta,
+                r.search.thetaLo, r.search.thetaHi, r.thetaTipping, r.beta,
+                r.muTipping, r.thetaDisc, r.thetaPaphitis,
+                r.search.theta/r.thetaDisc, r.thetaPaphitis/r.thetaDisc,
+                dda::toString(r.search.mode), r.search.runs, r.cpu
+            ).c_str() << nl;
+    }
+    return outFile;
+}
+
 } // End anonymous namespace
 
 
@@ -240,17 +314,7 @@ int main(int argc, char *argv[])
 
     // --- the set-ups (checked before any output), then the searches ------------
     const dda::Fluid& fluid = settings.fluid;
-    const scalar s = settings.rhoS/fluid.rho;
-    Info<< "angularShieldsCurve: " << shapes.size() << " shapes, "
-        << sizes.size() << " sizes from " << sizes.first() << " to "
-        << sizes.last() << " m; s " << s << ", mu " << settings.contact.mu
-        << ", integrator " << settings.integrator.c_str() << nl << endl;
-    Info<< format
-        (
-            "%-10s %11s %10s %9s %9s %9s %7s %9s %6s %5s %8s %7s\n",
-            "shape", "d [m]", "Re*", "theta", "th_tip", "th_disc", "beta",
-            "ratio", "mu_tip", "runs", "mode", "cpu [s]"
-        ).c_str();
+    printHeader(settings, sizes, shapes);
 
     std::vector<Row> rows;
     scalar cpuTotal = 0;
@@ -308,44 +372,7 @@ int main(int argc, char *argv[])
     }
     Info<< nl << "Total: " << cpuTotal << " CPU s" << nl << endl;
 
-    const fileName outFile
-    (
-        ddaFoam::postProcessingTablePath(runTime, "angularShields")
-    );
-    autoPtr<OFstream> osPtr(ddaFoam::openTableFile(outFile));
-    OFstream& os = *osPtr;
-    os  << "# shape d Re_star theta theta_lo theta_hi theta_tipping beta_deg"
-        << " mu_tipping theta_disc theta_paphitis ratio_disc"
-        << " ratio_paphitis_disc mode runs cpu_s" << nl;
-    os  << "# settings: s " << s << " g " << settings.g << " nu " << fluid.nu
-        << " rho_f " << fluid.rho << " particleShape "
-        << dda::toString(settings.shape) << " integrator "
-        << settings.integrator.c_str() << " mu " << settings.contact.mu
-        << " relativeWidth " << relativeWidth << " knScaled "
-        << settings.knScaled << " window " << settings.window
-        << " motionTolerance " << settings.motionTolerance << " shapes";
-    for (const namedShape& ns : shapes)
-    {
-        std::string what = dda::describe(ns.shape);
-        for (char& c : what) if (c == ' ') c = '_';
-        os  << ' ' << ns.name << '=' << what.c_str();
-    }
-    os  << nl;
-    for (const Row& r : rows)
-    {
-        os  << format
-            (
-                "%s %.10g %.10g %.10g %.10g %.10g %.10g %.6g %.6g %.10g %.10g"
-                " %.8g %.8g %s %d %.4g",
-                r.shape.c_str(), r.d, r.ReStar, r.search.theta,
-                r.search.thetaLo, r.search.thetaHi, r.thetaTipping, r.beta,
-                r.muTipping, r.thetaDisc, r.thetaPaphitis,
-                r.search.theta/r.thetaDisc, r.thetaPaphitis/r.thetaDisc,
-                dda::toString(r.search.mode), r.search.runs, r.cpu
-            ).c_str() << nl;
-    }
-    Info<< "Wrote " << runTime.relativePath(outFile) << nl << nl
-        << "End" << nl << endl;
+    utility.end(writeTable(runTime, settings, relativeWidth, shapes, rows));
     return 0;
 }
 
