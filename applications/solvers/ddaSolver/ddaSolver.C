@@ -63,15 +63,12 @@ int main(int argc, char *argv[])
     // free bodies: the rate's unit (polygons count as bodies)
     label nFree = 0;
     for (const dda::Disc& d : scene.world().discs) nFree += d.fixed ? 0 : 1;
-    if (scene.polygonScene())
+    for (const dda::PolygonBody& p : scene.world().polygons)
     {
-        for (const dda::PolygonBody& p : scene.polygonScene()->polygons)
-        {
-            nFree += p.fixed ? 0 : 1;
-        }
+        nFree += p.fixed ? 0 : 1;
     }
     const char* rateUnit =
-        scene.polygonScene() ? "body-steps/s" : "disc-steps/s";
+        scene.hasPolygons() ? "body-steps/s" : "disc-steps/s";
 
     label stepsAtLine = 0;
     const auto progressUpdate = [&](const bool force)

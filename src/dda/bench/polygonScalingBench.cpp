@@ -1,5 +1,5 @@
-// Cost of a polygon step against the number of polygons: the cell-grid broad phase
-// (PolygonBroadPhase.hpp) against the all-pairs check it replaced.
+// Cost of a polygon step against the number of polygons: the bounding-circle cell grid of the
+// broad phase (BroadPhase.hpp) against the all-pairs check it replaced.
 //
 // Scene: N regular polygons (4 to 6 vertices, circumradius R = 1 mm, random orientation, rho
 // 2650, cylinder) on a square lattice of spacing 2 R over a floor, gravity -g, kn = kt = 1e6,
@@ -15,10 +15,13 @@
 //
 // Built against dda_polygons (the CMakeLists links it to this bench only).
 
-#include "dda/polygons/PolygonBody.hpp"
-#include "dda/polygons/PolygonBroadPhase.hpp"
-#include "dda/polygons/PolygonIntegrator.hpp"
-#include "dda/polygons/PolygonScene.hpp"
+#include "dda/PolygonBody.hpp"
+#include "dda/BroadPhase.hpp"
+#include "dda/ExplicitIntegrator.hpp"
+#include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
+#include "dda/ContactPass.hpp"
+#include "dda/World.hpp"
+#include "dda/polygons/PolygonCollision.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -33,7 +36,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-dda::PolygonScene lattice(int n, unsigned seed)
+dda::World lattice(int n, unsigned seed)
 {
     const double R = 0.001;
     const int side = int(std::ceil(std::sqrt(double(n))));
@@ -55,26 +58,24 @@ dda::PolygonScene lattice(int n, unsigned seed)
     s.contact.kn = 1e6; s.contact.kt = 1e6; s.contact.mu = 0.5; s.contact.normalDamping = 0.3;
     dda::Wall floor;
     floor.x0 = -R; floor.y0 = 0.0; floor.x1 = spacing*side + R; floor.y1 = 0.0; floor.name = "floor";
-    return dda::PolygonScene(s, {}, {floor}, std::move(polys));
+    return dda::World(s, {}, {floor}, std::move(polys));
 }
 
 struct Sample { int n; double perStep, candidatesPerPolygon; std::size_t contacts; };
 
 Sample measure(int n, int steps, bool allPairs)
 {
-    dda::PolygonScene scene = lattice(n, 1);
-    scene.polygonBroadPhase = allPairs ? dda::BroadPhaseKind::allPairs : dda::BroadPhaseKind::cellGrid;
-    dda::PolygonExplicitIntegrator verlet;
+    dda::World scene = lattice(n, 1);
+    scene.models.broadPhase = allPairs ? dda::BroadPhaseKind::allPairs : dda::BroadPhaseKind::cellGrid;
+    dda::ExplicitIntegrator verlet;
     const double dt = 0.5*verlet.stableStep(scene);
     for (int k = 0; k < 5; ++k) verlet.step(scene, dt);
     const std::clock_t c0 = std::clock();
     for (int k = 0; k < steps; ++k) verlet.step(scene, dt);
     const double cpu = double(std::clock() - c0)/CLOCKS_PER_SEC;
-    std::vector<dda::PolygonCandidate> pairs;
-    dda::PolygonBroadPhase bp;
-    double largest = 0.0;
-    for (const dda::PolygonBody& p : scene.polygons) largest = std::max(largest, 2.0*p.boundingRadius);
-    bp.findPairs(scene.polygons, scene.world.discs, scene.world.settings.broadPhaseMargin*largest, pairs);
+    std::vector<dda::CandidatePair> pairs;
+    dda::BroadPhase bp;
+    bp.polygonGridPairs(scene.polygons, scene.discs, dda::polygonBroadPhaseMargin(scene), pairs);
     return {n, cpu/steps, double(pairs.size())/n, scene.contacts.size()};
 }
 
@@ -94,6 +95,7 @@ double exponent(const std::vector<Sample>& s)
 
 int main(int argc, char** argv)
 {
+    dda::registerPolygonContacts();
     const int maxN = argc > 1 ? std::atoi(argv[1]) : 10000;
     const int steps = argc > 2 ? std::atoi(argv[2]) : 10;
     const std::string which = argc > 3 ? argv[3] : "both";

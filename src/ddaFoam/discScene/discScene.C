@@ -252,8 +252,8 @@ void Foam::ddaFoam::discScene::read()
         }
     }
 
-    // --- polygons (optional): a PolygonScene, built by its own reader; a
-    //     scene without them takes the path below, unchanged
+    // --- polygons (optional): bodies of the World next to the discs, read
+    //     by their own reader; a scene without them takes the path below
     if (dict.found("polygons"))
     {
         if (settings.period)
@@ -423,11 +423,13 @@ void Foam::ddaFoam::discScene::readPolygonScene
         }
     }
 
+    polygons_ = true;
     try
     {
-        polygonScene_.reset
+        dda::registerPolygonContacts();
+        world_.reset
         (
-            new dda::PolygonScene(settings, std::move(discs), walls, std::move(polygons))
+            new dda::World(settings, std::move(discs), walls, std::move(polygons))
         );
     }
     catch (const dda::Error& e)
@@ -437,12 +439,10 @@ void Foam::ddaFoam::discScene::readPolygonScene
     }
 
     // --- integrator: both take polygon scenes with the whole contact law
-    //     (PolygonIntegrator.hpp, PolygonEnergyConsistentIntegrator.hpp)
-    const autoPtr<integratorModel> integrator = integratorModel::New(dict);
-    integrator_ = integrator->newIntegrator();
-    polygonIntegrator_ = integrator->newPolygonIntegrator();
+    //     (ExplicitIntegrator.hpp, PolygonEnergyConsistentIntegrator.hpp)
+    integrator_ = integratorModel::New(dict)->newPolygonIntegrator();
 
-    dda::PolygonScene& scene = *polygonScene_;
+    dda::World& scene = *world_;
     if (restart)
     {
         // discs, contacts, ddaState, polygons, polygonContacts, polygonState
@@ -459,74 +459,70 @@ void Foam::ddaFoam::discScene::readPolygonScene
         }
         Info<< "ddaSolver: restart from " << startDir << ", "
             << scene.polygons.size() << " polygons, "
-            << scene.world.discs.size() << " discs, "
-            << scene.contacts.size() + scene.world.contacts.size()
+            << scene.discs.size() << " discs, "
+            << scene.contacts.size()
             << " contacts" << endl;
         return;
     }
 
-    scene.world.time = runTime_.value();
+    scene.time = runTime_.value();
     {
         libccdFpeGuard guard;
         dda::evaluateContacts(scene);
     }
     const scalar maxOverlap =
         dict.getOrDefault<scalar>("maxInitialOverlap", 0.01);
-    if (scene.world.diagnostics.largestOverlapRatio > maxOverlap)
+    if (scene.diagnostics.largestOverlapRatio > maxOverlap)
     {
         FatalIOErrorInFunction(dict)
             << "Discs overlap at the start by "
-            << scene.world.diagnostics.largestOverlapRatio
+            << scene.diagnostics.largestOverlapRatio
             << " of their diameter, more than maxInitialOverlap "
             << maxOverlap << " (discs of " << discsFile << ")"
             << exit(FatalIOError);
     }
-    if (scene.largestPolygonOverlapRatio > maxOverlap)
+    if (scene.diagnostics.largestPolygonOverlapRatio > maxOverlap)
     {
-        // name the worst polygon contact
-        const dda::PolygonContact* worst = nullptr;
-        for (const dda::PolygonContact& c : scene.contacts.contacts)
+        // name the worst contact with a polygon
+        const dda::Contact* worst = nullptr;
+        for (const dda::Contact& c : scene.contacts.contacts)
         {
-            if (!worst || c.gN < worst->gN) worst = &c;
+            if (dda::polygonKind(c.kind) && (!worst || c.gN < worst->gN)) worst = &c;
         }
         const char* kinds[] = {"polygon", "disc", "wall"};
         FatalIOErrorInFunction(entryStream(dict, "polygons"))
             << "Entry 'polygons': polygons overlap at the start by "
-            << scene.largestPolygonOverlapRatio << " of the smaller size,"
+            << scene.diagnostics.largestPolygonOverlapRatio
+            << " of the smaller size,"
             << " more than maxInitialOverlap " << maxOverlap << ": polygon "
-            << worst->i << " and " << kinds[int(worst->kind)] << ' '
-            << worst->k << " (gap " << worst->gN << " m)"
+            << worst->i << " and "
+            << kinds[int(worst->kind) - int(dda::ContactKind::polygonPolygon)]
+            << ' ' << worst->k << " (gap " << worst->gN << " m)"
             << exit(FatalIOError);
     }
     Info<< "ddaSolver: " << scene.polygons.size() << " polygons, "
-        << scene.world.discs.size() << " discs, " << scene.world.walls.size()
-        << " walls; integrator " << polygonIntegrator_->name() << endl;
-}
-
-
-dda::EnergyBudget Foam::ddaFoam::discScene::energy() const
-{
-    return polygonScene_ ? polygonScene_->energy() : world_->energy;
+        << scene.discs.size() << " discs, " << scene.walls.size()
+        << " walls; integrator " << integrator_->name() << endl;
 }
 
 
 Foam::scalar Foam::ddaFoam::discScene::largestOverlapRatio() const
 {
     const scalar discs = world().diagnostics.largestOverlapRatio;
-    return polygonScene_
-        ? max(discs, polygonScene_->largestPolygonOverlapRatio) : discs;
+    return polygons_
+        ? max(discs, world().diagnostics.largestPolygonOverlapRatio) : discs;
 }
 
 
 void Foam::ddaFoam::discScene::writePolygonVtk(const word& timeName)
 {
-    if (!Pstream::master() || !polygonScene_) return;
+    if (!Pstream::master() || !polygons_) return;
     const fileName vtkDir = casePath()/"VTK";
     mkDir(vtkDir);
     const word name = "polygons_" + timeName + ".vtk";
     try
     {
-        dda::writePolygonsVtk(vtkDir/name, *polygonScene_);
+        dda::writePolygonsVtk(vtkDir/name, *world_);
         polygonVtkSeries_.push_back({name, world().time});
         dda::writeVtkSeries(vtkDir/"polygons.vtk.series", polygonVtkSeries_);
     }
@@ -539,16 +535,10 @@ void Foam::ddaFoam::discScene::writePolygonVtk(const word& timeName)
 
 void Foam::ddaFoam::discScene::checkStableStep(scalar deltaT) const
 {
-    const scalar stable =
-        polygonScene_
-      ? polygonIntegrator_->stableStep(*polygonScene_)
-      : integrator_->stableStep(*world_);
+    const scalar stable = integrator_->stableStep(*world_);
     if (deltaT > stable)
     {
-        const std::string basis =
-            polygonScene_
-          ? polygonIntegrator_->stableStepBasis(*polygonScene_)
-          : integrator_->stableStepBasis(*world_);
+        const std::string basis = integrator_->stableStepBasis(*world_);
         FatalIOErrorInFunction(runTime_.controlDict())
             << "Entry 'deltaT' " << deltaT << " is above the stable step "
             << stable << " of the " << integrator_->name() << " integrator ("
@@ -566,7 +556,7 @@ void Foam::ddaFoam::discScene::writeState(const word& timeName) const
     mkDir(dir);
     try
     {
-        if (polygonScene_) dda::writePolygonRestart(dir, *polygonScene_);
+        if (polygons_) dda::writePolygonRestart(dir, *world_);
         else dda::writeRestart(dir, *world_);
     }
     catch (const dda::Error& e)
@@ -579,20 +569,17 @@ void Foam::ddaFoam::discScene::writeState(const word& timeName) const
 void Foam::ddaFoam::discScene::writeEnergyRow(const dda::StepReport& report)
 {
     if (!energyLog_) return;   // not the master
-    if (!polygonScene_)
+    if (!polygons_)
     {
         energyLog_->write(*world_, report);
         return;
     }
-    // The same row for the whole scene: the World's energy and overlap are
-    // replaced by those of discs and polygons for the write, then restored.
-    dda::World& w = polygonScene_->world;
-    const dda::EnergyBudget discEnergy = w.energy;
+    // The same row for the whole scene: the World's overlap is replaced by
+    // the largest of discs and polygons for the write, then restored.
+    dda::World& w = *world_;
     const double discOverlap = w.diagnostics.largestOverlapRatio;
-    w.energy = polygonScene_->energy();
     w.diagnostics.largestOverlapRatio = largestOverlapRatio();
     energyLog_->write(w, report);
-    w.energy = discEnergy;
     w.diagnostics.largestOverlapRatio = discOverlap;
 }
 
@@ -623,7 +610,7 @@ Foam::ddaFoam::discScene::discScene
     else if (checkedStep > 0) checkStableStep(checkedStep);
 
     // --- the blow-up guard (disc scenes; StabilityGuard.hpp)
-    if (!polygonScene_)
+    if (!polygons_)
     {
         dda::GuardSettings gs;
         gs.integrator = integrator_->name();
@@ -650,8 +637,7 @@ Foam::ddaFoam::discScene::discScene
     }
 
     // --- checks done: outputs from here on
-    if (polygonScene_) polygonScene_->updateEnergy();
-    else world_->updateEnergy();
+    world_->updateEnergy();
     startTotal_ = energy().total();
     energyScale_ = energy().kinetic + energy().elastic();
     largestOverlap_ = largestOverlapRatio();
@@ -677,7 +663,7 @@ Foam::ddaFoam::discScene::discScene
     const fileName vtkDir = casePath()/"VTK";
     const scalar tStart = runTime_.value() - 0.5*runTime_.deltaTValue();
     vtkSeries_ = earlierVtkFiles(vtkDir, "discs_", tStart);
-    if (polygonScene_)
+    if (polygons_)
     {
         polygonVtkSeries_ = earlierVtkFiles(vtkDir, "polygons_", tStart);
         if (runTime_.timeIndex() == 0 || polygonVtkSeries_.empty())
@@ -685,7 +671,7 @@ Foam::ddaFoam::discScene::discScene
             writePolygonVtk(runTime_.timeName());
         }
     }
-    const bool discsVtk = !polygonScene_ || !world().discs.empty();
+    const bool discsVtk = !polygons_ || !world().discs.empty();
     if (discsVtk && (runTime_.timeIndex() == 0 || vtkSeries_.empty()))
     {
         // the start state in the series (its time folder already exists)
@@ -744,10 +730,10 @@ dda::StepReport Foam::ddaFoam::discScene::stepOnce(scalar dt, bool keep)
     dda::StepReport report;
     try
     {
-        if (polygonScene_)
+        if (polygons_)
         {
             libccdFpeGuard guard;
-            report = polygonIntegrator_->step(*polygonScene_, dt);
+            report = integrator_->step(*world_, dt);
         }
         else
         {
@@ -807,7 +793,7 @@ void Foam::ddaFoam::discScene::write()
     writeState(timeName);
     if (!Pstream::master()) return;
     writePolygonVtk(timeName);
-    if (polygonScene_ && world().discs.empty()) return;
+    if (polygons_ && world().discs.empty()) return;
     const word name = "discs_" + timeName + ".vtk";
     const fileName vtkDir = casePath()/"VTK";
     mkDir(vtkDir);
@@ -827,12 +813,9 @@ void Foam::ddaFoam::discScene::summary
     label nFree = 0;
     for (const dda::Disc& d : world().discs) nFree += d.fixed ? 0 : 1;
     label nFreePolygons = 0;
-    if (polygonScene_)
+    for (const dda::PolygonBody& p : world().polygons)
     {
-        for (const dda::PolygonBody& p : polygonScene_->polygons)
-        {
-            nFreePolygons += p.fixed ? 0 : 1;
-        }
+        nFreePolygons += p.fixed ? 0 : 1;
     }
     const scalar drift = energy().total() - startTotal_;
     const scalar scale = max(energyScale_, VSMALL);
@@ -844,7 +827,7 @@ void Foam::ddaFoam::discScene::summary
 
     Info<< nl << solver << ": " << integrator_->name() << ", " << stepsThisRun_
         << " steps of " << nFree << " free discs";
-    if (polygonScene_)
+    if (polygons_)
     {
         Info<< " and " << nFreePolygons << " free polygons";
     }
@@ -857,8 +840,8 @@ void Foam::ddaFoam::discScene::summary
         << format
            (
                "%.4g s: %s %.4g s (%.4g %s over them), %s %.4g s",
-               cpu, polygonScene_ ? "bodies" : "discs", stepCpu_, rate,
-               polygonScene_ ? "body-steps/s" : "disc-steps/s", rest.c_str(),
+               cpu, polygons_ ? "bodies" : "discs", stepCpu_, rate,
+               polygons_ ? "body-steps/s" : "disc-steps/s", rest.c_str(),
                max(cpu - stepCpu_, scalar(0))
            ).c_str() << nl
         << "    libccd calls " << dda::poly::libccdCalls() << endl;

@@ -44,10 +44,10 @@ Description
 
     Polygons (optional, physics.md "Polygon bodies"): with a
     'polygons' entry (polygonDictionaries.H: the list above or
-    polygons { file "constant/polygons.csv"; }) the scene is a
-    dda::PolygonScene advanced by the polygon integrators (explicit or
-    energyConsistent, both with the discs' contact law), 'discs' becomes
-    optional, and every
+    polygons { file "constant/polygons.csv"; }) the World holds polygon
+    bodies next to the discs, advanced by the integrators of polygon scenes
+    (explicit or energyConsistent, both with the discs' contact law),
+    'discs' becomes optional, and every
     write time also holds polygons.csv, polygonContacts.csv and
     polygonState.csv (restart), with VTK/polygons_<time>.vtk and
     VTK/polygons.vtk.series. Without 'polygons' nothing of this is built:
@@ -101,8 +101,6 @@ SourceFiles
 #include "dda/VtkWriter.hpp"
 #include "dda/EnergyLog.hpp"
 #include "dda/StabilityGuard.hpp"
-#include "dda/polygons/PolygonIntegrator.hpp"
-#include "dda/polygons/PolygonScene.hpp"
 
 #include <functional>
 #include <memory>
@@ -123,13 +121,11 @@ class discScene
         std::unique_ptr<dda::World> world_;
         std::unique_ptr<dda::Integrator> integrator_;
 
-        //- Only when the case has 'polygons': the scene (its World holds the
-        //  discs; world_ is then empty) and its integrator
         //- Blow-up guard after every step (disc scenes): guard { ... }
         std::unique_ptr<dda::StabilityGuard> guard_;
 
-        std::unique_ptr<dda::PolygonScene> polygonScene_;
-        std::unique_ptr<dda::PolygonIntegrator> polygonIntegrator_;
+        //- The case has 'polygons' (the World holds them next to the discs)
+        bool polygons_ = false;
         std::vector<dda::SeriesEntry> polygonVtkSeries_;
 
         //- Energy total at the start of this run, and the largest
@@ -159,8 +155,8 @@ class discScene
         //- Reads settings, discs and walls; restarts from the start time
         void read();
 
-        //- The polygon scene of read(): polygons, discs (optional), walls,
-        //  integrator; restarts from the start time
+        //- The World of read() with polygons: polygons, discs (optional),
+        //  walls, integrator; restarts from the start time
         void readPolygonScene
         (
             const dda::SceneSettings& settings,
@@ -168,7 +164,7 @@ class discScene
         );
 
         //- Energy of the whole scene (discs and polygons)
-        dda::EnergyBudget energy() const;
+        const dda::EnergyBudget& energy() const { return world_->energy; }
 
         //- Largest overlap ratio of the last step (discs and polygons)
         scalar largestOverlapRatio() const;
@@ -210,16 +206,10 @@ public:
     );
 
     //- Access
-    dda::World& world()
-    {
-        return polygonScene_ ? polygonScene_->world : *world_;
-    }
-    const dda::World& world() const
-    {
-        return polygonScene_ ? polygonScene_->world : *world_;
-    }
-    //- The polygon scene, nullptr for a scene of discs only
-    const dda::PolygonScene* polygonScene() const { return polygonScene_.get(); }
+    dda::World& world() { return *world_; }
+    const dda::World& world() const { return *world_; }
+    //- The case has polygon bodies
+    bool hasPolygons() const { return polygons_; }
     const dda::Integrator& integrator() const { return *integrator_; }
     const IOdictionary& dict() const { return ddaProperties_; }
 

@@ -78,7 +78,7 @@ Foam::ddaFoam::energyConsistentIntegratorModel::newIntegrator() const
 }
 
 
-std::unique_ptr<dda::PolygonIntegrator>
+std::unique_ptr<dda::Integrator>
 Foam::ddaFoam::energyConsistentIntegratorModel::newPolygonIntegrator() const
 {
     return std::make_unique<dda::PolygonEnergyConsistentIntegrator>(settings_);

@@ -67,10 +67,10 @@ Foam::ddaFoam::explicitIntegratorModel::newIntegrator() const
 }
 
 
-std::unique_ptr<dda::PolygonIntegrator>
+std::unique_ptr<dda::Integrator>
 Foam::ddaFoam::explicitIntegratorModel::newPolygonIntegrator() const
 {
-    return std::make_unique<dda::PolygonExplicitIntegrator>(settings_);
+    return std::make_unique<dda::ExplicitIntegrator>(settings_);
 }
 
 

@@ -5,8 +5,8 @@ Class
     Foam::ddaFoam::explicitIntegratorModel
 
 Description
-    integrator explicit: velocity Verlet (dda/ExplicitIntegrator.hpp,
-    dda/polygons/PolygonIntegrator.hpp), refused above its stable step.
+    integrator explicit: velocity Verlet over discs and polygons
+    (dda/ExplicitIntegrator.hpp), refused above its stable step.
     \verbatim
     explicit        { safetyFactor 0.3; }   // optional; in (0, 1]
     \endverbatim
@@ -47,7 +47,7 @@ public:
 
     const validEntries& subDictEntries() const override { return entryList(); }
     std::unique_ptr<dda::Integrator> newIntegrator() const override;
-    std::unique_ptr<dda::PolygonIntegrator>
+    std::unique_ptr<dda::Integrator>
         newPolygonIntegrator() const override;
     integratorSettings settings() const override;
 };

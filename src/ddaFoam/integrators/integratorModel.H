@@ -45,7 +45,6 @@ SourceFiles
 
 #include "dda/ExplicitIntegrator.hpp"
 #include "dda/Integrator.hpp"
-#include "dda/polygons/PolygonIntegrator.hpp"
 
 #include <memory>
 
@@ -115,7 +114,7 @@ public:
         virtual std::unique_ptr<dda::Integrator> newIntegrator() const = 0;
 
         //- A new integrator of scenes with polygons
-        virtual std::unique_ptr<dda::PolygonIntegrator>
+        virtual std::unique_ptr<dda::Integrator>
             newPolygonIntegrator() const = 0;
 
         //- The choice in the library's terms (the threshold searches'

@@ -33,7 +33,7 @@ SourceFiles
 #include "dictionary.H"
 #include "fileName.H"
 
-#include "dda/polygons/PolygonBody.hpp"
+#include "dda/PolygonBody.hpp"
 
 #include <vector>
 

@@ -51,10 +51,10 @@ public:
         return std::make_unique<dda::ExplicitIntegrator>(settings_);
     }
 
-    std::unique_ptr<dda::PolygonIntegrator>
+    std::unique_ptr<dda::Integrator>
     newPolygonIntegrator() const override
     {
-        return std::make_unique<dda::PolygonExplicitIntegrator>(settings_);
+        return std::make_unique<dda::ExplicitIntegrator>(settings_);
     }
 
     integratorSettings settings() const override

@@ -1,6 +1,7 @@
 #pragma once
-// Broad phase: candidate pairs for the narrow phase.
+// Broad phase: candidate pairs for the narrow phase, of every kind (Contact.hpp).
 //
+// Discs:
 // A pair is a candidate when the bounding boxes of its two bodies, each inflated by
 // h = margin d_max / 2, overlap. Pairs of two fixed discs are never candidates (they carry no
 // force). Walls are candidates of a disc when its inflated box meets the wall's box.
@@ -19,7 +20,17 @@
 // The explicit integrator keeps the pairs as a Verlet list: since the boxes are inflated by h,
 // the pairs found at some state still contain every touching pair as long as no disc has moved
 // more than h from where it was then (two discs close in by at most 2h = the margin).
+//
+// Pairs with a polygon, on bounding radii (a polygon's boundingRadius about its centroid, a
+// disc's radius): a candidate when the two circles, each grown by m/2, overlap,
+//     |x_k - x_i| <= R_i + R_k + m,   m = broadPhaseMargin max(d_max, 2 R_max),
+// and not both bodies are fixed; a wall is a candidate of a free polygon whose grown circle
+// reaches it. cellGrid puts every body (polygons and discs) into the square cell of side
+// 2 R_max + m that holds its centre, hashed into 2N..4N buckets (the same counting sort and hash
+// as the discs' grid), and checks each polygon's 3x3 cells: O(N). They follow the disc pairs,
+// sorted by (polygon i, kind, k): polygon-polygon (k > i), polygon-disc, polygon-wall.
 
+#include "dda/Contact.hpp"
 #include "dda/World.hpp"
 
 #include <cstdint>
@@ -29,21 +40,38 @@ namespace dda {
 
 struct CandidatePair
 {
-    int  i = 0;         //!< disc index
-    int  k = 0;         //!< disc index (> i), or wall index
+    int  i = 0;         //!< disc index, or polygon index for the polygon kinds
+    int  k = 0;         //!< disc or polygon index (> i for one shape), or wall index
     bool wall = false;  //!< k is a wall
+    ContactKind kind = ContactKind::discDisc;
+    bool operator==(const CandidatePair& o) const
+    {
+        return i == o.i && k == o.k && wall == o.wall && kind == o.kind;
+    }
 };
 
 class BroadPhase
 {
 public:
-    //! Candidate pairs of the world's current state, sorted by key; out is overwritten.
+    //! Candidate pairs of the world's current state, every kind, sorted by key; out is
+    //! overwritten.
     void findPairs(const World& world, std::vector<CandidatePair>& out);
 
-    //! The same with the disc centres taken from x, y [m] (one entry per disc) instead of
-    //! world.discs: the explicit integrator's state inside a step.
+    //! The disc kinds only (disc-disc, disc-wall); out is overwritten.
+    void findDiscPairs(const World& world, std::vector<CandidatePair>& out);
+
+    //! The disc kinds with the disc centres taken from x, y [m] (one entry per disc) instead
+    //! of world.discs: the explicit integrator's state inside a step.
     void findPairs(const World& world, const std::vector<double>& x, const std::vector<double>& y,
                    std::vector<CandidatePair>& out);
+
+    //! The polygon kinds, appended to out.
+    void appendPolygonPairs(const World& world, std::vector<CandidatePair>& out);
+
+    //! The polygon-polygon and polygon-disc candidates of the cell grid, margin m [m] as
+    //! above; out is overwritten.
+    void polygonGridPairs(const std::vector<PolygonBody>& polygons, const std::vector<Disc>& discs,
+                          double margin, std::vector<CandidatePair>& out);
 
 private:
     template<class Centres>
@@ -57,10 +85,25 @@ private:
     std::vector<std::uint32_t> cellStart_;
     std::vector<std::uint32_t> sortedDiscs_;
     std::vector<int>           neighbours_;
+
+    // bounding-circle grid buffers
+    struct Cell { std::int64_t x, y; };
+    std::vector<Cell>          cellOfBody_;
+    std::vector<std::uint32_t> bucketOfBody_;
+    std::vector<std::uint32_t> bucketStart_;
+    std::vector<std::uint32_t> sortedBodies_;
+    std::vector<CandidatePair> local_, polygonPairs_;
 };
 
-//! Reference: the same candidates by checking all pairs (tests, small scenes).
+//! Reference: the same disc candidates by checking all pairs (tests, small scenes).
 void allPairs(const World& world, std::vector<CandidatePair>& out);
+
+//! Reference: polygonGridPairs's candidates by checking every pair (tests, small scenes).
+void allPolygonPairs(const std::vector<PolygonBody>& polygons, const std::vector<Disc>& discs,
+                     double margin, std::vector<CandidatePair>& out);
+
+//! The margin m [m] of the bounding circles (above).
+double polygonBroadPhaseMargin(const World& world);
 
 //! Half the margin of the boxes, h = broadPhaseMargin d_max / 2 [m]: the pairs found stay
 //! complete while no disc has moved farther than this.

@@ -1,10 +1,12 @@
 #pragma once
 // The contact pass: broad phase -> narrow phase -> contact law, producing the new contact list
-// from the old one (history) and the current state of the discs. Shared by the integrators.
+// from the old one (history) and the current state of the bodies. Shared by the integrators.
 //
 // Stages, in this order:
-//   1. candidate pairs (BroadPhase.hpp), sorted by key
-//   2. gap and normal of each (NarrowPhase.hpp); pairs with g_N >= 0 are not contacts
+//   1. candidate pairs (BroadPhase.hpp), sorted by key: the disc kinds, then the polygon kinds
+//   2. the contact points of each, from the narrow-phase table by the pair's kind
+//      (NarrowPhase.hpp: the disc kinds inline, the polygon kinds through libdda_polygons);
+//      points with g_N >= 0 are not contacts
 //   3. history: g_T of the same key in the old list (0 for a new contact); old contacts that
 //      are gone release their tangential spring energy into friction dissipation (the Coulomb
 //      cap takes g_T to 0 with f_N as the pair separates)
@@ -34,7 +36,9 @@ struct ContactPassResult
     double frictionDissipation = 0.0;
     //! Over the step [J]: -(f_D,start + f_D,end)/2 (g_N,end - g_N,start); about c v_n^2 dt.
     double dampingDissipation  = 0.0;
-    double largestOverlapRatio = 0.0;  //!< max -g_N/min(d_i, d_k) [-]
+    double largestOverlapRatio = 0.0;  //!< disc contacts: max -g_N/min(d_i, d_k) [-]
+    double largestPolygonOverlapRatio = 0.0;  //!< contacts with a polygon [-] (World.hpp)
+    long   ccdFallbacks = 0;   //!< manifolds of this pass where libccd gave no answer
 };
 
 //! The energy the contact law dissipates over one step of dt > 0 [J], split by mechanism.
@@ -44,8 +48,8 @@ struct StepDissipation
     double damping = 0.0;
 };
 
-//! Work-consistent budget terms of one contact over a step dt > 0, shared by the disc pass
-//! (ContactPass.cpp) and the polygon pass (PolygonScene.cpp): the forces do the work of the
+//! Work-consistent budget terms of one contact over a step dt > 0, shared by the disc and the
+//! polygon pass (ContactPass.cpp) and the energy-consistent integrators: the forces do the work of the
 //! average of their start- and end-of-step values over the step's relative displacement
 //! (the work velocity Verlet does), and what the springs do not store is dissipated:
 //!     friction  0.5 (f_T,start + f_T,end) v_t dt - kt/2 (g_T,end^2 - g_T,start^2)
@@ -70,8 +74,19 @@ ContactPassResult updateContacts(const World& world, const ContactList& previous
                                  BroadPhase& broadPhase, std::vector<CandidatePair>& scratch,
                                  ContactList& next);
 
+//! The disc kinds only (previous's disc contacts for history): next gets the disc contacts.
+ContactPassResult updateDiscContacts(const World& world, const ContactList& previous, double dt,
+                                     BroadPhase& broadPhase, std::vector<CandidatePair>& scratch,
+                                     ContactList& next);
+
+//! The polygon kinds only (previous's polygon contacts for history): next gets the contacts
+//! with a polygon; *ccdFallbacks (when given) counts the pass's fallbacks.
+ContactPassResult updatePolygonContacts(const World& world, const ContactList& previous, double dt,
+                                        ContactList& next, long* ccdFallbacks = nullptr);
+
 //! Evaluates world.contacts at the current state (dt = 0, history kept), sets
-//! world.contactsCurrent, world.diagnostics.largestOverlapRatio and the energy state terms.
+//! world.contactsCurrent, world.diagnostics (largest overlaps, ccdFallbacks) and the energy
+//! state terms.
 //! Integrators call it before their first step; an adapter may call it at set-up to report
 //! the initial overlap and energy.
 void evaluateContacts(World& world);

@@ -1,7 +1,23 @@
 #pragma once
-// Velocity Verlet (kick-drift-kick), symplectic, second order.
+// Velocity Verlet (kick-drift-kick), symplectic, second order, over the bodies of a World and
+// their contact points.
 //
-// One step, in this order:
+// A scene of discs only takes the specialised path below (its pair list, the SSE2 disc-disc
+// narrow phase); a scene with polygons the general one over every body and the contact pass
+// (ContactPass.hpp, the narrow phase by shape pair), in the same stage order:
+//   1. dt checked against the stable step (below)
+//   2. F_n: the contact forces of world.contacts + weights + external loads
+//   3. half kick, 4. drift (external work += F_ext . dx)
+//   5.-6. contact pass at x_{n+1} with v_{n+1/2} (updateContacts)
+//   7. half kick with F_{n+1}
+//   8. non-finite state -> restore and throw; else commit contacts, time, energy, diagnostics
+// Its stable step takes each free body's stiffest spring: a polygon's contact point can be at
+// its bounding radius R from the centroid, so its effective mass for the normal and the
+// tangential spring is 1/(1/m + R^2/I) (m/4 for a square), halved when there is any other
+// body; a disc's as below. Frictionless polygon impacts conserve energy to O((dt/t_c)^2) (no
+// drift): measured in PolygonEnergyTest.
+//
+// The disc path, one step, in this order:
 //   1. stable step: dt checked against it (throws dda::Error when above); the set-up below
 //      is redone when the scene changed
 //   2. F_n: contact forces of the last step's pass (or of world.contacts, see "Cache")
@@ -64,7 +80,7 @@ struct ExplicitSettings
 };
 
 //! Critical step [s] of the stiffest contact of world (see above), without safety factor;
-//! +infinity when no disc is free.
+//! +infinity when no body is free.
 double explicitCriticalStep(const World& world);
 
 class ExplicitIntegrator : public Integrator
@@ -165,6 +181,14 @@ private:
     double gapAtStart(const World& world, int i, int k, bool wall) const;
     bool kickAndEnergy(double dt, StepSums& sums);
     void commit(World& world, double dt, bool finite, const StepSums& sums);
+
+    //! The general path (scenes with polygons, ExplicitBodiesStep.cpp)
+    StepReport stepBodies(World& world, double dt);
+    struct Kinematics { double x, y, theta, vx, vy, omega; };
+    void backUpBodies(const World& world);
+    [[noreturn]] void restoreBodiesAndThrow(World& world, double dt);
+    DiscForces discForces_, polygonForces_;
+    std::vector<Kinematics> discBackup_, polygonBackup_;
 
     ExplicitSettings settings_;
 

@@ -1,12 +1,28 @@
 #pragma once
-// Narrow phase: the contact geometry of a disc-disc or disc-wall pair (physics.md, "Contact").
+// Narrow phase: the contact points of a pair of bodies (physics.md, "Contact"), one function
+// per pair of shapes, picked from a table by the pair's ContactKind (Contact.hpp), as Box2D v3
+// registers its collision functions by shape pair:
+//     discDisc, discWall                      this file (inline, below), always registered
+//     polygonPolygon, polygonDisc, polygonWall   PolygonCollision.cpp (libdda_polygons, libccd),
+//                                              registered by registerPolygonContacts()
+// The table's disc entries are the general form of discDiscGeometry and discWallGeometry; the
+// contact passes of discs (ContactPass.cpp, and the explicit integrator's SSE2 loop over its
+// pair list, ExplicitIntegrator.cpp) call those inline functions directly: the specialised
+// entries of the table, so that a scene of discs only pays no indirect call and never reaches
+// the polygon code or libccd.
 
+#include "dda/Contact.hpp"
 #include "dda/Disc.hpp"
+#include "dda/PolygonBody.hpp"
 #include "dda/Wall.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace dda {
+
+class World;
 
 struct ContactGeometry
 {
@@ -54,5 +70,47 @@ inline ContactGeometry discWallGeometry(const Disc& i, const Wall& w)
 {
     return discWallGeometry(i.x, i.y, i.radius(), w);
 }
+
+// --- the table by shape pair ------------------------------------------------------------
+
+//! One contact point of a manifold.
+struct ManifoldPoint
+{
+    Point2 p;                  //!< contact point: middle of the overlap [m]
+    double gN = 0.0;           //!< gap [m], < 0
+    std::uint32_t feature = 0; //!< feature id (PolygonCollision.hpp; 0 for disc pairs)
+};
+
+//! The contact points of a pair: one normal, at most two points.
+struct Manifold
+{
+    Point2 n;              //!< unit normal from i to k
+    int    count = 0;      //!< 0, 1 or 2 points
+    ManifoldPoint points[2];
+    bool   referenceIsB = false;  //!< polygon pairs: the reference face is k's
+    bool   ccdFailed = false;     //!< libccd gave no usable answer: counted as a fallback
+                                  //!< (World's StepDiagnostics::ccdFallbacks)
+};
+
+//! What a narrow-phase function reads: the scene, and the polygons' vertices in world
+//! coordinates, computed once per contact pass (one entry per polygon of the world).
+struct NarrowPhaseInput
+{
+    const World& world;
+    const std::vector<std::vector<Point2>>& polygonVertices;
+};
+
+//! The contact points of the pair (i, k) of the kind it is registered for (indices as
+//! Contact.hpp's kinds); count 0 when the bodies do not touch. Points sorted by feature.
+using NarrowPhaseFunction = Manifold (*)(const NarrowPhaseInput& in, int i, int k);
+
+//! Registers f for the pairs of kind (replacing what was there).
+void registerNarrowPhase(ContactKind kind, NarrowPhaseFunction f);
+
+//! The function registered for kind, or nullptr.
+NarrowPhaseFunction narrowPhase(ContactKind kind);
+
+//! True when all three polygon kinds have a function (registerPolygonContacts() was called).
+bool polygonContactsRegistered();
 
 } // namespace dda

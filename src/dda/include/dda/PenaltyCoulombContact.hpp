@@ -88,4 +88,8 @@ struct DiscForces
 //! + effective weight + external loads, summed in contact-key order (deterministic).
 void accumulateForces(const World& world, DiscForces& forces);
 
+//! The same for every body: discForces as above plus the reactions of the contacts with a
+//! polygon; polygonForces the polygons' (contacts at their points, weights, external loads).
+void accumulateForces(const World& world, DiscForces& discForces, DiscForces& polygonForces);
+
 } // namespace dda

@@ -80,7 +80,6 @@
 
 namespace dda {
 
-class PolygonIntegrator;   // dda/polygons/PolygonIntegrator.hpp
 
 struct SingleGrainSettings
 {
@@ -100,7 +99,7 @@ struct SingleGrainSettings
     //! explicitSettings, implicitSettings) (integrator then names the scheme in messages)
     IntegratorMaker newIntegrator;
     //! As newIntegrator, for polygon grains (PolygonGrainThreshold.hpp)
-    std::function<std::unique_ptr<PolygonIntegrator>()> newPolygonIntegrator;
+    std::function<std::unique_ptr<Integrator>()> newPolygonIntegrator;
     //! kn d/W [-]; > 0: kn = knScaled W/d per size (and kt scaled with it); <= 0: contact.kn.
     double knScaled = 1.0e4;
     double stepsPerContactTime = 20.0;  //!< deltaT = t_c/stepsPerContactTime [-], > 0

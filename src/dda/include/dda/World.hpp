@@ -1,5 +1,6 @@
 #pragma once
-// A disc scene: bodies, walls, loads, contact law, contact history, time and diagnostics.
+// A scene of bodies: discs and convex polygons, walls, loads, contact law, contact history,
+// time and diagnostics.
 // Integrators (Integrator.hpp) advance it; I/O (DiscIo.hpp, ContactIo.hpp, VtkWriter.hpp)
 // reads and writes it. Building a World:
 //
@@ -11,6 +12,11 @@
 //
 // The constructor validates everything (throws dda::Error naming the entry and value),
 // derives mass, inertia and volume of every disc and selects the models the scene uses.
+// Polygon bodies (PolygonBody.hpp) are the fourth argument; a scene with polygons needs their
+// narrow phase (libdda_polygons, libccd) registered first in the table of NarrowPhase.hpp:
+//     dda::registerPolygonContacts();              // dda/polygons/PolygonCollision.hpp
+//     dda::World world(s, discs, walls, {dda::rectanglePolygon(...)});
+// A scene of discs only never reaches that code or libccd (target dda links no libccd).
 // Then
 //     dda::evaluateContacts(world);             // ContactPass.hpp: contacts at t = 0
 //     world.diagnostics.largestOverlapRatio     // reject a start that overlaps too much
@@ -26,6 +32,7 @@
 #include "dda/EnergyBudget.hpp"
 #include "dda/Fluid.hpp"
 #include "dda/ParticleShape.hpp"
+#include "dda/PolygonBody.hpp"
 #include "dda/Wall.hpp"
 
 #include <cmath>
@@ -80,30 +87,40 @@ struct ActiveModels
     bool friction  = false;  //!< kt > 0 and mu > 0: tangential springs
     bool damping   = false;  //!< normalDamping > 0
     bool buoyancy  = false;  //!< a fluid is given
-    BroadPhaseKind broadPhase = BroadPhaseKind::cellGrid;
+    BroadPhaseKind broadPhase = BroadPhaseKind::cellGrid;  //!< by discs + polygons
 };
 
 //! Diagnostics of the last step.
 struct StepDiagnostics
 {
-    double largestOverlapRatio = 0.0;  //!< max over contacts of -g_N / min(d_i, d_k) [-]
+    double largestOverlapRatio = 0.0;  //!< max over disc contacts of -g_N / min(d_i, d_k) [-]
+    //! max over contacts with a polygon of -g_N / the smaller size (2 R or d) [-]
+    double largestPolygonOverlapRatio = 0.0;
     long   steps = 0;                  //!< steps taken since set-up / restart
+    //! polygon manifolds where libccd gave no direction (the full separating-axis search
+    //! was used, PolygonCollision.hpp), since set-up
+    long   ccdFallbacks = 0;
 };
 
 class World
 {
 public:
-    //! Validates and sets up. Throws dda::Error on bad settings, discs or walls.
-    World(const SceneSettings& settings, std::vector<Disc> discs, std::vector<Wall> walls = {});
+    //! Validates and sets up (every polygon's mass properties from settings.shape). Throws
+    //! dda::Error on bad settings, discs, walls or polygons, on a period with polygons (the
+    //! polygon contacts take no periodic images) and on polygons without their narrow phase
+    //! registered (see above).
+    World(const SceneSettings& settings, std::vector<Disc> discs, std::vector<Wall> walls = {},
+          std::vector<PolygonBody> polygons = {});
 
     // --- scene -------------------------------------------------------------------------
     SceneSettings      settings;
     ActiveModels       models;
     std::vector<Disc>  discs;
     std::vector<Wall>  walls;
+    std::vector<PolygonBody> polygons;
 
     // --- state besides the discs ---------------------------------------------------------
-    ContactList contacts;       //!< active contacts with history, sorted by key
+    ContactList contacts;       //!< active contacts with history, sorted (disc pairs first)
     bool   contactsCurrent = false;  //!< contacts (incl. forces) evaluated at the current state
     double time = 0.0;          //!< [s]
 
@@ -112,12 +129,16 @@ public:
     StepDiagnostics diagnostics;
 
     // --- derived ---------------------------------------------------------------------------
-    double largestDiameter = 0.0;  //!< [m]
-    double smallestFreeMass = 0.0; //!< [kg]; 0 when no disc is free
+    double largestDiameter = 0.0;  //!< of the discs [m]
+    double smallestFreeMass = 0.0; //!< of the discs [kg]; 0 when no disc is free
+    double smallestFreePolygonMass = 0.0;  //!< [kg]; 0 when no polygon is free
 
     //! Effective gravity force on disc i: (m - rho_f V) g [N]; zero for fixed discs.
     double weightX(const Disc& disc) const;
     double weightY(const Disc& disc) const;
+    //! The same for a polygon: (m - rho_f V) g [N]; zero for fixed polygons.
+    double weightX(const PolygonBody& p) const;
+    double weightY(const PolygonBody& p) const;
 
     //! The x distance dx = x_k - x_i of a pair [m] as the pair sees it: its nearest image
     //! when the scene is periodic, dx otherwise.
@@ -135,7 +156,7 @@ public:
     int wrapIntoPeriod();
 
     //! Recomputes the state terms of the energy budget (kinetic, gravitational, elastic)
-    //! from the discs and the contact list. The cumulative terms are left alone.
+    //! from the bodies and the contact list. The cumulative terms are left alone.
     void updateEnergy();
 
     //! Clears the cumulative terms of the energy budget (dissipation, external work).

@@ -92,7 +92,7 @@ void wallPairs(const World& world, const Centres& c, int i, double h, std::vecto
     const Disc& a = world.discs[i];
     if (a.fixed) return;
     for (int w = 0; w < int(world.walls.size()); ++w)
-        if (boxMeetsWall(c.x(i), c.y(i), a.radius(), world.walls[w], h)) out.push_back({i, w, true});
+        if (boxMeetsWall(c.x(i), c.y(i), a.radius(), world.walls[w], h)) out.push_back({i, w, true, ContactKind::discWall});
 }
 
 template<class Centres, class X>
@@ -149,9 +149,15 @@ void BroadPhase::findPairsAt(const World& world, const Centres& c, std::vector<C
     else gridDiscPairs(world, c, OpenX{}, out);
 }
 
+void BroadPhase::findDiscPairs(const World& world, std::vector<CandidatePair>& out)
+{
+    findPairsAt(world, WorldCentres{world}, out);
+}
+
 void BroadPhase::findPairs(const World& world, std::vector<CandidatePair>& out)
 {
     findPairsAt(world, WorldCentres{world}, out);
+    if (!world.polygons.empty()) appendPolygonPairs(world, out);
 }
 
 void BroadPhase::findPairs(const World& world, const std::vector<double>& x,
@@ -245,6 +251,157 @@ void BroadPhase::gridDiscPairs(const World& world, const Centres& centres, const
             neighbours_.erase(std::unique(neighbours_.begin(), neighbours_.end()), neighbours_.end());
         for (int k : neighbours_) out.push_back({i, k, false});
         if (world.models.walls) wallPairs(world, centres, i, h, out);
+    }
+}
+
+// --- pairs with a polygon: bounding circles --------------------------------------------
+
+namespace {
+
+//! Centre and bounding radius of body b: polygons 0 .. np-1, then discs.
+struct Bodies
+{
+    const std::vector<PolygonBody>& polygons;
+    const std::vector<Disc>& discs;
+    std::size_t size() const { return polygons.size() + discs.size(); }
+    bool isPolygon(std::size_t b) const { return b < polygons.size(); }
+    double x(std::size_t b) const { return isPolygon(b) ? polygons[b].x : discs[b - polygons.size()].x; }
+    double y(std::size_t b) const { return isPolygon(b) ? polygons[b].y : discs[b - polygons.size()].y; }
+    double r(std::size_t b) const
+    {
+        return isPolygon(b) ? polygons[b].boundingRadius : discs[b - polygons.size()].radius();
+    }
+    bool fixed(std::size_t b) const
+    {
+        return isPolygon(b) ? polygons[b].fixed : discs[b - polygons.size()].fixed;
+    }
+};
+
+//! One test for the grid and the all-pairs reference, so that both agree to the last bit.
+bool reaches(const Bodies& s, std::size_t a, std::size_t b, double margin)
+{
+    if (s.fixed(a) && s.fixed(b)) return false;
+    const double reach = s.r(a) + s.r(b) + margin;
+    const double dx = s.x(b) - s.x(a), dy = s.y(b) - s.y(a);
+    return !(dx*dx + dy*dy > reach*reach);
+}
+
+CandidatePair polygonCandidate(const Bodies& s, std::size_t a, std::size_t b)
+{
+    CandidatePair c;
+    c.i = int(a);
+    if (s.isPolygon(b)) { c.kind = ContactKind::polygonPolygon; c.k = int(b); }
+    else { c.kind = ContactKind::polygonDisc; c.k = int(b - s.polygons.size()); }
+    return c;
+}
+
+bool byKey(const CandidatePair& p, const CandidatePair& q)
+{
+    if (p.i != q.i) return p.i < q.i;
+    if (p.kind != q.kind) return p.kind < q.kind;
+    return p.k < q.k;
+}
+
+} // namespace
+
+double polygonBroadPhaseMargin(const World& world)
+{
+    double largest = world.largestDiameter;
+    for (const PolygonBody& p : world.polygons) largest = std::max(largest, 2.0*p.boundingRadius);
+    return world.settings.broadPhaseMargin*largest;
+}
+
+void allPolygonPairs(const std::vector<PolygonBody>& polygons, const std::vector<Disc>& discs,
+                     double margin, std::vector<CandidatePair>& out)
+{
+    out.clear();
+    const Bodies s{polygons, discs};
+    for (std::size_t a = 0; a < polygons.size(); ++a)
+        for (std::size_t b = a + 1; b < s.size(); ++b)
+            if (reaches(s, a, b, margin)) out.push_back(polygonCandidate(s, a, b));
+}
+
+void BroadPhase::polygonGridPairs(const std::vector<PolygonBody>& polygons,
+                                  const std::vector<Disc>& discs, double margin,
+                                  std::vector<CandidatePair>& out)
+{
+    out.clear();
+    const Bodies s{polygons, discs};
+    const std::size_t n = s.size();
+    if (polygons.empty()) return;
+    double rMax = 0.0;
+    for (std::size_t b = 0; b < n; ++b) rMax = std::max(rMax, s.r(b));
+    // Two bodies that reach each other have centres at most 2 rMax + margin apart: in the same
+    // or in neighbouring cells.
+    const double cell = 2.0*rMax + margin;
+    const double invCell = cell > 0.0 ? 1.0/cell : 1.0;
+
+    std::uint32_t tableSize = 1;
+    while (tableSize < 2*n) tableSize <<= 1;
+    const std::uint32_t mask = tableSize - 1;
+
+    // counting sort of the bodies by bucket
+    cellOfBody_.resize(n);
+    bucketOfBody_.resize(n);
+    bucketStart_.assign(std::size_t(tableSize) + 1, 0);
+    sortedBodies_.resize(n);
+    for (std::size_t b = 0; b < n; ++b)
+    {
+        cellOfBody_[b] = {cellCoord(s.x(b), invCell), cellCoord(s.y(b), invCell)};
+        bucketOfBody_[b] = cellHash(cellOfBody_[b].x, cellOfBody_[b].y, mask);
+        ++bucketStart_[bucketOfBody_[b] + 1];
+    }
+    for (std::uint32_t c = 0; c < tableSize; ++c) bucketStart_[c + 1] += bucketStart_[c];
+    {
+        // fill with the start of the next bucket as running cursor, then shift back
+        std::vector<std::uint32_t>& cursor = bucketStart_;
+        for (std::size_t b = 0; b < n; ++b) sortedBodies_[cursor[bucketOfBody_[b]]++] = std::uint32_t(b);
+        for (std::uint32_t c = tableSize; c > 0; --c) cursor[c] = cursor[c - 1];
+        cursor[0] = 0;
+    }
+
+    for (std::size_t a = 0; a < polygons.size(); ++a)
+    {
+        const Cell ca = cellOfBody_[a];
+        local_.clear();
+        for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dx = -1; dx <= 1; ++dx)
+        {
+            const Cell c{ca.x + dx, ca.y + dy};
+            const std::uint32_t bucket = cellHash(c.x, c.y, mask);
+            for (std::uint32_t j = bucketStart_[bucket]; j < bucketStart_[bucket + 1]; ++j)
+            {
+                const std::size_t b = sortedBodies_[j];
+                if (b <= a) continue;   // polygon pairs once; discs come after all polygons
+                // the bucket may hold other cells too: only this cell's bodies
+                if (cellOfBody_[b].x != c.x || cellOfBody_[b].y != c.y) continue;
+                if (reaches(s, a, b, margin)) local_.push_back(polygonCandidate(s, a, b));
+            }
+        }
+        std::sort(local_.begin(), local_.end(), byKey);
+        out.insert(out.end(), local_.begin(), local_.end());
+    }
+}
+
+void BroadPhase::appendPolygonPairs(const World& world, std::vector<CandidatePair>& out)
+{
+    const std::vector<PolygonBody>& polys = world.polygons;
+    const double margin = polygonBroadPhaseMargin(world);
+    if (world.models.broadPhase == BroadPhaseKind::allPairs)
+        allPolygonPairs(polys, world.discs, margin, polygonPairs_);
+    else
+        polygonGridPairs(polys, world.discs, margin, polygonPairs_);
+    // each polygon's pairs, then its walls: the part of a wall within reach of a free polygon
+    std::size_t c = 0;
+    for (std::size_t a = 0; a < polys.size(); ++a)
+    {
+        for (; c < polygonPairs_.size() && polygonPairs_[c].i == int(a); ++c)
+            out.push_back(polygonPairs_[c]);
+        const PolygonBody& P = polys[a];
+        if (P.fixed) continue;
+        for (std::size_t w = 0; w < world.walls.size(); ++w)
+            if (!(closestPoint(world.walls[w], P.x, P.y).distance > P.boundingRadius + margin))
+                out.push_back({int(a), int(w), true, ContactKind::polygonWall});
     }
 }
 

@@ -26,4 +26,11 @@ Contact* ContactList::find(int i, int k, bool wall)
     return findIn(contacts, Contact::makeKey(i, k, wall));
 }
 
+std::size_t ContactList::polygonBegin() const
+{
+    const auto it = std::partition_point(contacts.begin(), contacts.end(),
+        [](const Contact& c) { return !polygonKind(c.kind); });
+    return std::size_t(it - contacts.begin());
+}
+
 } // namespace dda

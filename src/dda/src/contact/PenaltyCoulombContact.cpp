@@ -27,6 +27,7 @@ void accumulateForces(const World& world, DiscForces& forces)
     }
     for (const Contact& c : world.contacts.contacts)
     {
+        if (polygonKind(c.kind)) break;   // the disc contacts come first (Contact.hpp)
         // on i: -fN n + fT t, t = (-ny, nx); torque l_i fT. On k: the opposite, torque l_k fT.
         const double fx = -c.fN*c.nx - c.fT*c.ny;
         const double fy = -c.fN*c.ny + c.fT*c.nx;
@@ -38,6 +39,48 @@ void accumulateForces(const World& world, DiscForces& forces)
             forces.fx[c.k] -= fx;
             forces.fy[c.k] -= fy;
             forces.torque[c.k] += c.lk*c.fT;
+        }
+    }
+}
+
+void accumulateForces(const World& world, DiscForces& discForces, DiscForces& polygonForces)
+{
+    accumulateForces(world, discForces);
+    const std::size_t n = world.polygons.size();
+    polygonForces.fx.resize(n);
+    polygonForces.fy.resize(n);
+    polygonForces.torque.resize(n);
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        const PolygonBody& p = world.polygons[a];
+        polygonForces.fx[a] = world.weightX(p) + p.extFx;
+        polygonForces.fy[a] = world.weightY(p) + p.extFy;
+        polygonForces.torque[a] = p.extTorque;
+    }
+    const std::vector<Contact>& contacts = world.contacts.contacts;
+    for (std::size_t q = n ? world.contacts.polygonBegin() : contacts.size(); q < contacts.size(); ++q)
+    {
+        const Contact& c = contacts[q];
+        // on i: F = -fN n + fT t at the contact point; on k: -F
+        const double fx = -c.fN*c.nx - c.fT*c.ny;
+        const double fy = -c.fN*c.ny + c.fT*c.nx;
+        const PolygonBody& P = world.polygons[c.i];
+        polygonForces.fx[c.i] += fx;
+        polygonForces.fy[c.i] += fy;
+        polygonForces.torque[c.i] += (c.px - P.x)*fy - (c.py - P.y)*fx;
+        if (c.kind == ContactKind::polygonPolygon)
+        {
+            const PolygonBody& Q = world.polygons[c.k];
+            polygonForces.fx[c.k] -= fx;
+            polygonForces.fy[c.k] -= fy;
+            polygonForces.torque[c.k] -= (c.px - Q.x)*fy - (c.py - Q.y)*fx;
+        }
+        else if (c.kind == ContactKind::polygonDisc)
+        {
+            const Disc& D = world.discs[c.k];
+            discForces.fx[c.k] -= fx;
+            discForces.fy[c.k] -= fy;
+            discForces.torque[c.k] -= (c.px - D.x)*fy - (c.py - D.y)*fx;
         }
     }
 }

@@ -176,6 +176,9 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
 {
     if (!(dt > 0.0) || !std::isfinite(dt))
         throw Error("energyConsistent: deltaT must be > 0, got " + str(dt));
+    if (!world.polygons.empty())
+        throw Error("energyConsistent: this integrator steps discs only; a scene with polygons"
+                    " takes PolygonEnergyConsistentIntegrator (makePolygonIntegrator)");
     // the whole step, else pieces (StepHalving.hpp); the copy of the world is made only
     // when the whole step failed (attempt leaves the world as it was)
     const double t0 = world.time;
@@ -636,6 +639,7 @@ StepReport EnergyConsistentIntegrator::Step::commit()
         }
         Contact ct;
         ct.i = p.i; ct.k = p.k; ct.wall = p.wall;
+        ct.kind = p.wall ? ContactKind::discWall : ContactKind::discDisc;
         ct.gT = friction ? e.tangential.gT1 : 0.0;
         ct.gN = e.normal.g1;
         // geometry of the end of the step, as NarrowPhase.hpp defines it (normal from i to k,

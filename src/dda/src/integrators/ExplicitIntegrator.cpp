@@ -14,8 +14,46 @@
 
 namespace dda {
 
+namespace {
+
+//! The general path's critical step (ExplicitIntegrator.hpp): body by body.
+double bodiesCriticalStep(const World& world)
+{
+    const std::size_t bodies = world.discs.size() + world.polygons.size();
+    if (bodies == 0 || (bodies == 1 && !world.models.walls))
+        return std::numeric_limits<double>::infinity();
+    const double share = bodies > 1 ? 2.0 : 1.0;
+    const ContactSettings& law = world.settings.contact;
+    const double zeta = world.models.damping ? law.normalDamping : 0.0;
+    const double dampingFactor = std::sqrt(1.0 + zeta*zeta) - zeta;
+
+    double dtCrit = std::numeric_limits<double>::infinity();
+    auto body = [&](double mNormal, double mTangential) {
+        dtCrit = std::min(dtCrit, 2.0*std::sqrt(mNormal/share/law.kn)*dampingFactor);
+        if (world.models.friction)
+            dtCrit = std::min(dtCrit, 2.0*std::sqrt(mTangential/share/law.kt));
+    };
+    for (const Disc& d : world.discs)
+    {
+        if (d.fixed) continue;
+        const double r = d.radius();
+        body(d.mass, 1.0/(1.0/d.mass + r*r/d.inertia));
+    }
+    for (const PolygonBody& p : world.polygons)
+    {
+        if (p.fixed) continue;
+        const double R = p.boundingRadius;
+        const double m = 1.0/(1.0/p.mass + R*R/p.inertia);
+        body(m, m);
+    }
+    return dtCrit;
+}
+
+} // namespace
+
 double explicitCriticalStep(const World& world)
 {
+    if (!world.polygons.empty()) return bodiesCriticalStep(world);
     // stiffest contact: smallest free disc (its r^2/I sets the tangential effective mass)
     const Disc* lightest = nullptr;
     for (const Disc& d : world.discs)
@@ -212,6 +250,7 @@ double ExplicitIntegrator::buildPairList(const World& world)
 
 StepReport ExplicitIntegrator::step(World& world, double dt)
 {
+    if (!world.polygons.empty()) return stepBodies(world, dt);
     checkStep(world, dt);                                   // 1
     const bool continued = startForces(world);              // 2
     StepSums sums;
@@ -354,6 +393,7 @@ std::size_t ExplicitIntegrator::gapPass(const World& world)
             else g = discDiscGeometry(dx, dy, b[i].r, b[k].r);
         }
         c.i = i; c.k = k; c.wall = p.wall();
+        c.kind = p.wall() ? ContactKind::discWall : ContactKind::discDisc;
         c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
         const bool touches = g.gN < 0.0;
         touching[q] = touches;
@@ -403,13 +443,13 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Body* b, Cont
     const __m128d half = _mm_mul_pd(_mm_set1_pd(0.5), gN);
     const __m128d li = _mm_add_pd(ri, half), lk = _mm_add_pd(rk, half);
     Contact& c0 = slot[m];
-    c0.i = i0; c0.k = k0; c0.wall = false;
+    c0.i = i0; c0.k = k0; c0.wall = false; c0.kind = ContactKind::discDisc;
     _mm_storel_pd(&c0.gN, gN); _mm_storel_pd(&c0.nx, nx); _mm_storel_pd(&c0.ny, ny);
     _mm_storel_pd(&c0.li, li); _mm_storel_pd(&c0.lk, lk);
     const bool t0 = c0.gN < 0.0;
     m += t0;
     Contact& c1 = slot[m];
-    c1.i = i1; c1.k = k1; c1.wall = false;
+    c1.i = i1; c1.k = k1; c1.wall = false; c1.kind = ContactKind::discDisc;
     _mm_storeh_pd(&c1.gN, gN); _mm_storeh_pd(&c1.nx, nx); _mm_storeh_pd(&c1.ny, ny);
     _mm_storeh_pd(&c1.li, li); _mm_storeh_pd(&c1.lk, lk);
     const bool t1 = c1.gN < 0.0;

@@ -13,9 +13,12 @@ void writeContactsCsv(const std::string& path, const ContactList& list)
     if (!f) throw Error("dda::writeContactsCsv: cannot write " + path);
     std::fputs("i,k,wall,gT,gN,nx,ny,li,lk,fN,fT,slipping\n", f.get());
     for (const Contact& c : list.contacts)
+    {
+        if (polygonKind(c.kind)) break;   // (the disc contacts come first; PolygonIo.hpp)
         std::fprintf(f.get(), "%d,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n",
                      c.i, c.k, c.wall ? 1 : 0, c.gT, c.gN, c.nx, c.ny, c.li, c.lk, c.fN, c.fT,
                      c.slipping ? 1 : 0);
+    }
     if (std::ferror(f.get())) throw Error("dda::writeContactsCsv: error writing " + path);
 }
 
@@ -42,6 +45,7 @@ ContactList readContactsCsv(const std::string& path, const World& world)
         const long i = csv::integer(t, r, col[I]);
         const long k = csv::integer(t, r, col[K]);
         c.wall = flag(r, WALL);
+        c.kind = c.wall ? ContactKind::discWall : ContactKind::discDisc;
         if (i < 0 || i >= nDiscs)
             throw CsvError(path, r.line, "i", r.fields[col[I]], "no such disc");
         if (c.wall ? (k < 0 || k >= nWalls) : (k <= i || k >= nDiscs))

@@ -23,20 +23,20 @@ namespace {
 struct Dof { bool polygon; int index; };
 
 //! The free bodies of the scene as unknowns, 3 each.
-std::vector<Dof> freeBodies(const PolygonScene& s)
+std::vector<Dof> freeBodies(const World& s)
 {
     std::vector<Dof> d;
-    for (std::size_t a = 0; a < s.world.discs.size(); ++a)
-        if (!s.world.discs[a].fixed) d.push_back({false, int(a)});
+    for (std::size_t a = 0; a < s.discs.size(); ++a)
+        if (!s.discs[a].fixed) d.push_back({false, int(a)});
     for (std::size_t a = 0; a < s.polygons.size(); ++a)
         if (!s.polygons[a].fixed) d.push_back({true, int(a)});
     return d;
 }
 
 template<class F>
-void forBody(PolygonScene& s, const Dof& d, F f)
+void forBody(World& s, const Dof& d, F f)
 {
-    if (d.polygon) f(s.polygons[d.index]); else f(s.world.discs[d.index]);
+    if (d.polygon) f(s.polygons[d.index]); else f(s.discs[d.index]);
 }
 
 //! One interacting pair: its penalty energy and the generalised normal contact forces on its
@@ -100,11 +100,11 @@ struct PointStep
 class ContactEnergy
 {
 public:
-    ContactEnergy(PolygonScene& s, const std::vector<Dof>& dofs, BroadPhase& bp,
+    ContactEnergy(World& s, const std::vector<Dof>& dofs, BroadPhase& bp,
                   std::vector<CandidatePair>& pairs)
     : s_(s), dofs_(dofs), bp_(bp), pairs_(pairs)
     {
-        discDof_.assign(s.world.discs.size(), -1);
+        discDof_.assign(s.discs.size(), -1);
         polyDof_.assign(s.polygons.size(), -1);
         for (std::size_t b = 0; b < dofs.size(); ++b)
             (dofs[b].polygon ? polyDof_ : discDof_)[dofs[b].index] = int(b);
@@ -117,12 +117,12 @@ public:
             forBody(s_, dofs_[b], [&](auto& body) {
                 body.x = q[3*b]; body.y = q[3*b + 1]; body.theta = q[3*b + 2];
             });
-        discPass_ = updateContacts(s_.world, empty_, 0.0, bp_, pairs_, discs_);
+        discPass_ = updateDiscContacts(s_, empty_, 0.0, bp_, pairs_, discs_);
         fallbacks_ = 0;
         polygonPass_ = updatePolygonContacts(s_, emptyPolygon_, 0.0, polys_, &fallbacks_);
-        const ContactSettings& law = s_.world.settings.contact;
+        const ContactSettings& law = s_.settings.contact;
         const double kn = law.kn;
-        const bool damping = s_.world.models.damping;
+        const bool damping = s_.models.damping;
         const double eps = std::numeric_limits<double>::epsilon();
         out.clear();
         if (points) points->clear();
@@ -144,39 +144,39 @@ public:
             const int bi = discDof_[c.i], bk = c.wall ? -1 : discDof_[c.k];
             PairRecord& r = record(0, c.i, c.wall ? 1 : 0, c.k, bi, bk);
             r.V += 0.5*kn*c.gN*c.gN;
-            r.noise += kn*std::abs(c.gN)*eps*(std::abs(s_.world.discs[c.i].x)
-                     + std::abs(s_.world.discs[c.i].y) + s_.world.discs[c.i].d);
+            r.noise += kn*std::abs(c.gN)*eps*(std::abs(s_.discs[c.i].x)
+                     + std::abs(s_.discs[c.i].y) + s_.discs[c.i].d);
             const double fN = -kn*c.gN;
             const double fx = -fN*c.nx, fy = -fN*c.ny;
             r.fi[0] += fx; r.fi[1] += fy;
             r.fk[0] -= fx; r.fk[1] -= fy;
             if (!points) continue;
-            const Disc& D = s_.world.discs[c.i];
+            const Disc& D = s_.discs[c.i];
             PointRecord p;
             p.key = {0, c.i, c.wall ? 1 : 0, c.k, 0};
             p.bi = bi; p.bk = bk;
             p.nx = c.nx; p.ny = c.ny; p.gN = c.gN;
             p.xi = D.x; p.yi = D.y;
             p.px = D.x + c.li*c.nx; p.py = D.y + c.li*c.ny;
-            if (!c.wall) { p.xk = s_.world.discs[c.k].x; p.yk = s_.world.discs[c.k].y; }
+            if (!c.wall) { p.xk = s_.discs[c.k].x; p.yk = s_.discs[c.k].y; }
             if (damping)
-                p.c = dampingCoefficient(law, s_.world.models,
-                          contactEffectiveMass(D, c.wall ? nullptr : &s_.world.discs[c.k]));
+                p.c = dampingCoefficient(law, s_.models,
+                          contactEffectiveMass(D, c.wall ? nullptr : &s_.discs[c.k]));
             points->push_back(p);
         }
-        for (const PolygonContact& c : polys_.contacts)
+        for (const Contact& c : polys_.contacts)
         {
             const PolygonBody& P = s_.polygons[c.i];
             int bk = -1;
             double kx = 0.0, ky = 0.0, mk = 0.0;
-            if (c.kind == PolygonContactKind::polygonPolygon)
+            if (c.kind == ContactKind::polygonPolygon)
             {
                 const PolygonBody& Q = s_.polygons[c.k];
                 bk = polyDof_[c.k]; kx = Q.x; ky = Q.y; mk = Q.fixed ? 0.0 : Q.mass;
             }
-            else if (c.kind == PolygonContactKind::polygonDisc)
+            else if (c.kind == ContactKind::polygonDisc)
             {
-                const Disc& D = s_.world.discs[c.k];
+                const Disc& D = s_.discs[c.k];
                 bk = discDof_[c.k]; kx = D.x; ky = D.y; mk = D.fixed ? 0.0 : D.mass;
             }
             const int bi = polyDof_[c.i];
@@ -195,10 +195,10 @@ public:
             p.xi = P.x; p.yi = P.y; p.xk = kx; p.yk = ky;
             if (damping)
             {
-                // m_eff as the explicit pass (PolygonScene.cpp): both free, or the free one
+                // m_eff as the explicit pass (ContactPass.cpp): both free, or the free one
                 const double mi = P.fixed ? 0.0 : P.mass;
                 const double mEff = (mi > 0.0 && mk > 0.0) ? mi*mk/(mi + mk) : std::max(mi, mk);
-                p.c = dampingCoefficient(law, s_.world.models, mEff);
+                p.c = dampingCoefficient(law, s_.models, mEff);
             }
             points->push_back(p);
         }
@@ -207,21 +207,21 @@ public:
 
     //! The contact lists of the last evaluate (geometry; forces of the dt = 0 pass).
     const ContactList& discContacts() const { return discs_; }
-    const PolygonContactList& polygonContacts() const { return polys_; }
+    const ContactList& polygonContacts() const { return polys_; }
     double largestDiscOverlapRatio() const { return discPass_.largestOverlapRatio; }
-    double largestPolygonOverlapRatio() const { return polygonPass_.largestOverlapRatio; }
+    double largestPolygonOverlapRatio() const { return polygonPass_.largestPolygonOverlapRatio; }
     long ccdFallbacks() const { return fallbacks_; }
 
 private:
-    PolygonScene& s_;
+    World& s_;
     const std::vector<Dof>& dofs_;
     BroadPhase& bp_;
     std::vector<CandidatePair>& pairs_;
     std::vector<int> discDof_, polyDof_;
     ContactList empty_, discs_;
-    PolygonContactList emptyPolygon_, polys_;
+    ContactList emptyPolygon_, polys_;
     ContactPassResult discPass_;
-    PolygonContactPassResult polygonPass_;
+    ContactPassResult polygonPass_;
     long fallbacks_ = 0;
 };
 
@@ -274,7 +274,7 @@ PolygonEnergyConsistentIntegrator::PolygonEnergyConsistentIntegrator(ImplicitSet
 struct PolygonEnergyConsistentIntegrator::Step
 {
     PolygonEnergyConsistentIntegrator& self;
-    PolygonScene& scene;
+    World& scene;
     const double dt;
     const ContactSettings& law;
     const bool friction, damping;
@@ -293,7 +293,7 @@ struct PolygonEnergyConsistentIntegrator::Step
     double scale = 0.0, rel = 0.0;
     int it = 0;
 
-    Step(PolygonEnergyConsistentIntegrator& integrator, PolygonScene& s, double h);
+    Step(PolygonEnergyConsistentIntegrator& integrator, World& s, double h);
     Eigen::VectorXd residual(const Eigen::VectorXd& u, double& scale);
     void mismatchForces(const Eigen::VectorXd& u);
     void pointForces(const Eigen::VectorXd& u);
@@ -307,10 +307,10 @@ struct PolygonEnergyConsistentIntegrator::Step
 // The unknowns (x, y, theta of every free body), the loads, the tangential history at n, the
 // predictor's forces and the contacts at q_n
 PolygonEnergyConsistentIntegrator::Step::Step(PolygonEnergyConsistentIntegrator& integrator,
-                                              PolygonScene& s, double h)
+                                              World& s, double h)
 :
-    self(integrator), scene(s), dt(h), law(s.world.settings.contact),
-    friction(s.world.models.friction), damping(s.world.models.damping), dofs(freeBodies(s)),
+    self(integrator), scene(s), dt(h), law(s.settings.contact),
+    friction(s.models.friction), damping(s.models.damping), dofs(freeBodies(s)),
     n(3*dofs.size()), q0(n), v0(n), M(n), Fw(n), Facc(n),
     energy(s, dofs, integrator.broadPhase_, integrator.pairs_), Falg(n)
 {
@@ -331,16 +331,15 @@ PolygonEnergyConsistentIntegrator::Step::Step(PolygonEnergyConsistentIntegrator&
         }
         else
         {
-            const Disc& c = scene.world.discs[d.index];
-            Fw[3*b] += scene.world.weightX(c); Fw[3*b + 1] += scene.world.weightY(c);
+            const Disc& c = scene.discs[d.index];
+            Fw[3*b] += scene.weightX(c); Fw[3*b + 1] += scene.weightY(c);
             sizeRef = std::max(sizeRef, c.radius());
         }
     }
 
-    for (const Contact& c : scene.world.contacts.contacts)
-        history.items.push_back({PointKey{0, c.i, c.wall ? 1 : 0, c.k, 0}, c.gT});
-    for (const PolygonContact& c : scene.contacts.contacts)
-        history.items.push_back({PointKey{1, c.i, int(c.kind), c.k, c.feature}, c.gT});
+    for (const Contact& c : scene.contacts.contacts)
+        history.items.push_back({polygonKind(c.kind) ? PointKey{1, c.i, int(c.kind), c.k, c.feature}
+                                                     : PointKey{0, c.i, c.wall ? 1 : 0, c.k, 0}, c.gT});
     history.sort();
 
     // predictor: explicit, with the contact forces of the last step (friction included), so
@@ -604,8 +603,8 @@ void PolygonEnergyConsistentIntegrator::Step::commitBodies()
                                          + body.extTorque*u[3*b + 2];
         });
     }
-    scene.world.energy.externalWork += wDisc;
-    scene.polygonEnergy.externalWork += wPoly;
+    scene.energy.externalWork += wDisc;
+    scene.energy.externalWork += wPoly;
 }
 
 // The contacts at n+1: the geometry of the end configuration; the forces and the new
@@ -647,24 +646,25 @@ void PolygonEnergyConsistentIntegrator::Step::commitContacts()
     };
     ContactList discNext = energy.discContacts();
     for (Contact& c : discNext.contacts) carryOn(PointKey{0, c.i, c.wall ? 1 : 0, c.k, 0}, c);
-    PolygonContactList polyNext = energy.polygonContacts();
-    for (PolygonContact& c : polyNext.contacts)
+    ContactList polyNext = energy.polygonContacts();
+    for (Contact& c : polyNext.contacts)
         carryOn(PointKey{1, c.i, int(c.kind), c.k, c.feature}, c);
     kept.sort();
     for (const PointStep& s : steps)
         if (!kept.find(s.key))
             (s.key.type == 0 ? fricDisc : fricPoly) += s.tangential.energy1;
-    scene.world.contacts = std::move(discNext);
-    scene.contacts = std::move(polyNext);
-    scene.world.contactsCurrent = true;
+    scene.contacts = std::move(discNext);
+    scene.contacts.contacts.insert(scene.contacts.contacts.end(), polyNext.contacts.begin(),
+                                   polyNext.contacts.end());
     scene.contactsCurrent = true;
-    scene.world.energy.dissipatedFriction += fricDisc;
-    scene.polygonEnergy.dissipatedFriction += fricPoly;
-    scene.world.energy.dissipatedDamping += dampDisc;
-    scene.polygonEnergy.dissipatedDamping += dampPoly;
+    scene.contactsCurrent = true;
+    scene.energy.dissipatedFriction += fricDisc;
+    scene.energy.dissipatedFriction += fricPoly;
+    scene.energy.dissipatedDamping += dampDisc;
+    scene.energy.dissipatedDamping += dampPoly;
 }
 
-bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, StepReport& report)
+bool PolygonEnergyConsistentIntegrator::attempt(World& scene, double dt, StepReport& report)
 {
     Step step(*this, scene, dt);
     const bool done = step.newton();
@@ -679,29 +679,29 @@ bool PolygonEnergyConsistentIntegrator::attempt(PolygonScene& scene, double dt, 
     step.R = step.residual(step.u, step.scale);
     step.commitBodies();
     step.commitContacts();
-    scene.world.diagnostics.largestOverlapRatio = step.energy.largestDiscOverlapRatio();
-    scene.largestPolygonOverlapRatio = step.energy.largestPolygonOverlapRatio();
-    scene.ccdFallbacks += step.energy.ccdFallbacks();
-    scene.world.time += dt;
-    ++scene.world.diagnostics.steps;
+    scene.diagnostics.largestOverlapRatio = step.energy.largestDiscOverlapRatio();
+    scene.diagnostics.largestPolygonOverlapRatio = step.energy.largestPolygonOverlapRatio();
+    scene.diagnostics.ccdFallbacks += step.energy.ccdFallbacks();
+    scene.time += dt;
+    ++scene.diagnostics.steps;
     scene.updateEnergy();
     return true;
 }
 
-double PolygonEnergyConsistentIntegrator::stableStep(const PolygonScene&) const
+double PolygonEnergyConsistentIntegrator::stableStep(const World&) const
 {
     return std::numeric_limits<double>::infinity();
 }
 
-StepReport PolygonEnergyConsistentIntegrator::step(PolygonScene& scene, double dt)
+StepReport PolygonEnergyConsistentIntegrator::step(World& scene, double dt)
 {
     if (!(dt > 0.0) || !std::isfinite(dt))
         throw Error("dda::PolygonEnergyConsistentIntegrator: deltaT must be > 0");
-    if (!scene.contactsCurrent || !scene.world.contactsCurrent) evaluateContacts(scene);
+    if (!scene.contactsCurrent || !scene.contactsCurrent) evaluateContacts(scene);
 
     StepReport report;
-    const PolygonScene before = scene;
-    const long steps0 = scene.world.diagnostics.steps;
+    const World before = scene;
+    const long steps0 = scene.diagnostics.steps;
     auto piece = [&](double h, int)
     {
         if (attempt(scene, h, report)) return true;
@@ -713,16 +713,27 @@ StepReport PolygonEnergyConsistentIntegrator::step(PolygonScene& scene, double d
         scene = before;
         std::ostringstream os;
         os << "dda::PolygonEnergyConsistentIntegrator: Newton did not converge in the step "
-           << "from time " << before.world.time << " s with deltaT = " << dt << " s (cut to "
+           << "from time " << before.time << " s with deltaT = " << dt << " s (cut to "
            << std::ldexp(dt, -depth) << " s; relative residual " << report.residual
            << ", tolerance " << settings_.tolerance << "); the state before the step is kept";
         throw Error(os.str());
     };
     detail::halvingSteps(dt, maxStepCuts_, piece, giveUp);
     // a cut step counts as one step
-    scene.world.diagnostics.steps = steps0 + 1;
-    scene.world.time = before.world.time + dt;
+    scene.diagnostics.steps = steps0 + 1;
+    scene.time = before.time + dt;
     return report;
+}
+
+std::unique_ptr<Integrator> makePolygonIntegrator(const std::string& name,
+                                                  const ExplicitSettings& settings,
+                                                  const ImplicitSettings& implicitSettings)
+{
+    if (name == "explicit") return std::make_unique<ExplicitIntegrator>(settings);
+    if (name == "energyConsistent")
+        return std::make_unique<PolygonEnergyConsistentIntegrator>(implicitSettings);
+    throw Error("dda::makePolygonIntegrator: unknown integrator '" + name
+                + "'; valid integrators for polygon scenes are explicit, energyConsistent");
 }
 
 } // namespace dda

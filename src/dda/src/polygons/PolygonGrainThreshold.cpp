@@ -1,7 +1,9 @@
 #include "dda/polygons/PolygonGrainThreshold.hpp"
 #include "dda/Error.hpp"
 #include "dda/LingCriterion.hpp"
-#include "dda/polygons/PolygonIntegrator.hpp"
+#include "dda/ContactPass.hpp"
+#include "dda/polygons/PolygonCollision.hpp"
+#include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
 
 #include "common/Checks.hpp"
 #include "thresholds/RampedLoadRun.hpp"
@@ -21,12 +23,12 @@ using detail::str;
 const detail::Checks checks{"dda::PolygonGrainThreshold"};
 
 //! Vertical contact force on polygon 0 [N] at the current state (dt = 0: no history).
-double contactLift(PolygonScene& scene)
+double contactLift(World& scene)
 {
     evaluateContacts(scene);
     double fy = 0.0;
-    for (const PolygonContact& c : scene.contacts.contacts)
-        fy += -c.fN*c.ny + c.fT*c.nx;     // force on i (PolygonIntegrator.cpp)
+    for (const Contact& c : scene.contacts.contacts)
+        if (polygonKind(c.kind)) fy += -c.fN*c.ny + c.fT*c.nx;     // force on i (accumulateForces)
     return fy;
 }
 
@@ -96,6 +98,7 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
     const double R = grain.boundingRadius;
     try
     {
+        registerPolygonContacts();
         scene_.emplace(scene, std::vector<Disc>{a, b}, std::vector<Wall>{},
                        std::vector<PolygonBody>{grain});
     }
@@ -103,7 +106,7 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
     {
         checks.fail(std::string("building the set-up: ") + e.what());
     }
-    PolygonScene& sc = *scene_;
+    World& sc = *scene_;
     PolygonBody& p = sc.polygons[0];
 
     // --- seat: the height at which the contacts carry W ---------------------------------
@@ -130,11 +133,11 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
     p.y = 0.5*(yHi + yLo);
     evaluateContacts(sc);
     overlap_ = 0.0;
-    const PolygonContact* pivot = nullptr;
-    for (const PolygonContact& c : sc.contacts.contacts)
+    const Contact* pivot = nullptr;
+    for (const Contact& c : sc.contacts.contacts)
     {
         overlap_ = std::max(overlap_, -c.gN/d);
-        if (c.kind == PolygonContactKind::polygonDisc && c.k == 1 && (!pivot || c.px > pivot->px))
+        if (c.kind == ContactKind::polygonDisc && c.k == 1 && (!pivot || c.px > pivot->px))
             pivot = &c;
     }
     if (!pivot) checks.fail("seating the grain: it does not touch the downstream grain");
@@ -149,11 +152,11 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
     // --- time scales (SingleGrainThreshold.hpp), the polygon's effective contact mass ----------
     const double mEff = 1.0/(1.0/p.mass + R*R/p.inertia);
     double mk = mEff/kn_;
-    if (sc.world.models.friction) mk = std::min(mk, mEff/contact.kt);
+    if (sc.models.friction) mk = std::min(mk, mEff/contact.kt);
     tc_ = pi*std::sqrt(mk);
     tg_ = std::sqrt(d*p.mass/W_);
     dt_ = tc_/s.stepsPerContactTime;
-    std::unique_ptr<PolygonIntegrator> probe;
+    std::unique_ptr<Integrator> probe;
     try
     {
         probe = s.newPolygonIntegrator ? s.newPolygonIntegrator()
@@ -214,9 +217,9 @@ double PolygonGrainThreshold::tippingFriction() const
 MotionResult PolygonGrainThreshold::isMoving(double uStar) const
 {
     if (!(uStar >= 0.0) || !std::isfinite(uStar)) checks.fail("u* must be >= 0, got " + str(uStar));
-    PolygonScene scene = *scene_;
+    World scene = *scene_;
     const SingleGrainSettings& s = settings_;
-    std::unique_ptr<PolygonIntegrator> integrator = s.newPolygonIntegrator
+    std::unique_ptr<Integrator> integrator = s.newPolygonIntegrator
         ? s.newPolygonIntegrator()
         : makePolygonIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
     ExposedGrain exposed;       // flow along +x, bed normal +y

@@ -1,5 +1,5 @@
 #include "dda/polygons/PolygonIo.hpp"
-#include "dda/polygons/PolygonScene.hpp"
+#include "dda/World.hpp"
 #include "dda/ContactIo.hpp"
 #include "dda/Restart.hpp"
 #include "io/CsvTable.hpp"
@@ -16,6 +16,9 @@ namespace dda {
 namespace {
 
 using File = std::unique_ptr<std::FILE, int(*)(std::FILE*)>;
+
+//! polygonContacts.csv's kind column: 0 polygon, 1 disc, 2 wall
+int fileKind(ContactKind kind) { return int(kind) - int(ContactKind::polygonPolygon); }
 
 File open(const std::string& path, const char* who)
 {
@@ -143,30 +146,33 @@ void writePolygonsVtk(const std::string& path, const std::vector<PolygonBody>& p
     if (std::ferror(o)) throw Error("dda::writePolygonsVtk: error writing " + path);
 }
 
-void writePolygonContactsCsv(const std::string& path, const PolygonContactList& list)
+void writePolygonContactsCsv(const std::string& path, const ContactList& list)
 {
     File f = open(path, "dda::writePolygonContactsCsv");
     std::fputs("i,kind,k,feature,gT,gN,nx,ny,px,py,fN,fT,slipping\n", f.get());
-    for (const PolygonContact& c : list.contacts)
+    for (std::size_t q = list.polygonBegin(); q < list.size(); ++q)
+    {
+        const Contact& c = list.contacts[q];
         std::fprintf(f.get(), "%d,%d,%d,%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n",
-                     c.i, int(c.kind), c.k, unsigned(c.feature), c.gT, c.gN, c.nx, c.ny, c.px,
+                     c.i, fileKind(c.kind), c.k, unsigned(c.feature), c.gT, c.gN, c.nx, c.ny, c.px,
                      c.py, c.fN, c.fT, c.slipping ? 1 : 0);
+    }
     if (std::ferror(f.get())) throw Error("dda::writePolygonContactsCsv: error writing " + path);
 }
 
-PolygonContactList readPolygonContactsCsv(const std::string& path, const PolygonScene& scene)
+ContactList readPolygonContactsCsv(const std::string& path, const World& world)
 {
     enum { I, KIND, K, FEAT, GT, GN, NX, NY, PX, PY, FN, FT, SLIP };
     const std::vector<std::string> names =
         {"i", "kind", "k", "feature", "gT", "gN", "nx", "ny", "px", "py", "fN", "fT", "slipping"};
     const csv::Table t = csv::read(path);
     const std::vector<int> col = csv::columns(t, names, names);
-    PolygonContactList list;
-    const long nP = long(scene.polygons.size()), nD = long(scene.world.discs.size()),
-               nW = long(scene.world.walls.size());
+    ContactList list;
+    const long nP = long(world.polygons.size()), nD = long(world.discs.size()),
+               nW = long(world.walls.size());
     for (const csv::Row& r : t.rows)
     {
-        PolygonContact c;
+        Contact c;
         const long i = csv::integer(t, r, col[I]), kind = csv::integer(t, r, col[KIND]),
                    k = csv::integer(t, r, col[K]), feat = csv::integer(t, r, col[FEAT]);
         if (i < 0 || i >= nP) throw CsvError(path, r.line, "i", r.fields[col[I]], "no such polygon");
@@ -176,7 +182,8 @@ PolygonContactList readPolygonContactsCsv(const std::string& path, const Polygon
         if (!ok) throw CsvError(path, r.line, "k", r.fields[col[K]], "no such body");
         if (feat < 0 || feat > 0xffffffffL)
             throw CsvError(path, r.line, "feature", r.fields[col[FEAT]], "not a feature id");
-        c.i = int(i); c.kind = PolygonContactKind(kind); c.k = int(k);
+        c.i = int(i); c.kind = ContactKind(kind + 2); c.k = int(k);
+        c.wall = c.kind == ContactKind::polygonWall;
         c.feature = std::uint32_t(feat);
         c.gT = csv::number(t, r, col[GT]);
         c.gN = csv::number(t, r, col[GN]);
@@ -197,46 +204,52 @@ PolygonContactList readPolygonContactsCsv(const std::string& path, const Polygon
     return list;
 }
 
-void writePolygonRestart(const std::string& dir, const PolygonScene& scene)
+void writePolygonRestart(const std::string& dir, const World& world)
 {
-    writeRestart(dir, scene.world);
-    writePolygonsCsv(dir + "/polygons.csv", scene.polygons);
-    writePolygonContactsCsv(dir + "/polygonContacts.csv", scene.contacts);
+    writeRestart(dir, world);
+    writePolygonsCsv(dir + "/polygons.csv", world.polygons);
+    writePolygonContactsCsv(dir + "/polygonContacts.csv", world.contacts);
+    // one energy budget for all bodies: ddaState.csv holds its cumulative terms
     const std::string path = dir + "/polygonState.csv";
     File f = open(path, "dda::writePolygonRestart");
-    const EnergyBudget& e = scene.polygonEnergy;
     std::fprintf(f.get(), "dissipatedFriction,dissipatedDamping,externalWork\n%.17g,%.17g,%.17g\n",
-                 e.dissipatedFriction, e.dissipatedDamping, e.externalWork);
+                 0.0, 0.0, 0.0);
     if (std::ferror(f.get())) throw Error("dda::writePolygonRestart: error writing " + path);
 }
 
-PolygonScene readPolygonRestart(const std::string& dir, const SceneSettings& settings,
-                                const std::vector<Wall>& walls)
+void restorePolygonState(const std::string& dir, World& world)
 {
-    const World w = readRestart(dir, settings, walls);
-    PolygonScene scene(settings, w.discs, walls, readPolygonsCsv(dir + "/polygons.csv"));
-    scene.world.contacts = w.contacts;
-    scene.world.contactsCurrent = true;
-    scene.world.time = w.time;
-    scene.world.diagnostics.steps = w.diagnostics.steps;
-    scene.world.energy = w.energy;
-    scene.contacts = readPolygonContactsCsv(dir + "/polygonContacts.csv", scene);
-    scene.contactsCurrent = true;
+    const ContactList polygonContacts = readPolygonContactsCsv(dir + "/polygonContacts.csv", world);
+    world.contacts.contacts.insert(world.contacts.contacts.end(), polygonContacts.contacts.begin(),
+                                   polygonContacts.contacts.end());
+    world.contactsCurrent = true;
     const csv::Table t = csv::read(dir + "/polygonState.csv");
     const std::vector<std::string> names = {"dissipatedFriction", "dissipatedDamping", "externalWork"};
     const std::vector<int> col = csv::columns(t, names, names);
     if (t.rows.size() != 1)
         throw CsvError(t.path, 0, "", "", "expected exactly one row, found " + std::to_string(t.rows.size()));
-    scene.polygonEnergy.dissipatedFriction = csv::number(t, t.rows[0], col[0]);
-    scene.polygonEnergy.dissipatedDamping = csv::number(t, t.rows[0], col[1]);
-    scene.polygonEnergy.externalWork = csv::number(t, t.rows[0], col[2]);
-    scene.updateEnergy();
-    return scene;
+    world.energy.dissipatedFriction += csv::number(t, t.rows[0], col[0]);
+    world.energy.dissipatedDamping += csv::number(t, t.rows[0], col[1]);
+    world.energy.externalWork += csv::number(t, t.rows[0], col[2]);
+    world.updateEnergy();
 }
 
-void writePolygonsVtk(const std::string& path, const PolygonScene& scene)
+World readPolygonRestart(const std::string& dir, const SceneSettings& settings,
+                         const std::vector<Wall>& walls)
 {
-    writePolygonsVtk(path, scene.polygons, scene.world.time);
+    const World w = readRestart(dir, settings, walls);
+    World world(settings, w.discs, walls, readPolygonsCsv(dir + "/polygons.csv"));
+    world.contacts = w.contacts;
+    world.time = w.time;
+    world.diagnostics.steps = w.diagnostics.steps;
+    world.energy = w.energy;
+    restorePolygonState(dir, world);
+    return world;
+}
+
+void writePolygonsVtk(const std::string& path, const World& world)
+{
+    writePolygonsVtk(path, world.polygons, world.time);
 }
 
 } // namespace dda

@@ -1,4 +1,5 @@
 #include "dda/polygons/PolygonSceneRestart.hpp"
+#include "dda/World.hpp"
 #include "dda/polygons/PolygonIo.hpp"
 #include "io/CsvTable.hpp"
 
@@ -27,8 +28,8 @@ OneRow readOneRow(const std::string& path, const std::vector<std::string>& names
 
 } // namespace
 
-PolygonScene readPolygonSceneRestart(const std::string& dir, const SceneSettings& settings,
-                                     const std::vector<Wall>& walls)
+World readPolygonSceneRestart(const std::string& dir, const SceneSettings& settings,
+                              const std::vector<Wall>& walls)
 {
     if (!csv::read(dir + "/discs.csv").rows.empty())
         return readPolygonRestart(dir, settings, walls);
@@ -36,26 +37,17 @@ PolygonScene readPolygonSceneRestart(const std::string& dir, const SceneSettings
     // no discs: no disc contacts either (contacts.csv is the header only)
     if (!csv::read(dir + "/contacts.csv").rows.empty())
         throw CsvError(dir + "/contacts.csv", 0, "", "", "disc contacts in a scene without discs");
-    PolygonScene scene(settings, {}, walls, readPolygonsCsv(dir + "/polygons.csv"));
+    World world(settings, {}, walls, readPolygonsCsv(dir + "/polygons.csv"));
 
     const OneRow state = readOneRow(dir + "/ddaState.csv",
         {"time", "steps", "dissipatedFriction", "dissipatedDamping", "externalWork"});
-    scene.world.time = state.number(0);
-    scene.world.diagnostics.steps = state.integer(1);
-    scene.world.energy.dissipatedFriction = state.number(2);
-    scene.world.energy.dissipatedDamping = state.number(3);
-    scene.world.energy.externalWork = state.number(4);
-    scene.world.contactsCurrent = true;
-
-    scene.contacts = readPolygonContactsCsv(dir + "/polygonContacts.csv", scene);
-    scene.contactsCurrent = true;
-    const OneRow pstate = readOneRow(dir + "/polygonState.csv",
-        {"dissipatedFriction", "dissipatedDamping", "externalWork"});
-    scene.polygonEnergy.dissipatedFriction = pstate.number(0);
-    scene.polygonEnergy.dissipatedDamping = pstate.number(1);
-    scene.polygonEnergy.externalWork = pstate.number(2);
-    scene.updateEnergy();
-    return scene;
+    world.time = state.number(0);
+    world.diagnostics.steps = state.integer(1);
+    world.energy.dissipatedFriction = state.number(2);
+    world.energy.dissipatedDamping = state.number(3);
+    world.energy.externalWork = state.number(4);
+    restorePolygonState(dir, world);
+    return world;
 }
 
 } // namespace dda

@@ -1,5 +1,6 @@
 #include "dda/World.hpp"
 #include "dda/Error.hpp"
+#include "dda/NarrowPhase.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -82,11 +83,33 @@ void validate(const SceneSettings& s, const std::vector<Disc>& discs, const std:
 
 } // namespace
 
-World::World(const SceneSettings& s, std::vector<Disc> d, std::vector<Wall> w)
+World::World(const SceneSettings& s, std::vector<Disc> d, std::vector<Wall> w,
+             std::vector<PolygonBody> p)
 :
-    settings(s), discs(std::move(d)), walls(std::move(w))
+    settings(s), discs(std::move(d)), walls(std::move(w)), polygons(std::move(p))
 {
     validate(settings, discs, walls);
+    if (!polygons.empty())
+    {
+        // the polygon passes take no periodic images: a period would wrap the discs only
+        require(!settings.period,
+                "dda::World: a periodic scene (SceneSettings::period) takes discs only, got "
+                + std::to_string(polygons.size()) + " polygons");
+        require(polygonContactsRegistered(),
+                "dda::World: polygon bodies need the polygon narrow phase (library"
+                " dda_polygons): call dda::registerPolygonContacts() before building the scene");
+    }
+    for (std::size_t a = 0; a < polygons.size(); ++a)
+    {
+        PolygonBody& q = polygons[a];
+        const std::string who = "dda::World: polygon " + std::to_string(a);
+        require(std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.theta)
+             && std::isfinite(q.vx) && std::isfinite(q.vy) && std::isfinite(q.omega),
+                who + ": position and velocity must be finite");
+        computeMassProperties(q, settings.shape, who.c_str());
+        if (!q.fixed && (smallestFreePolygonMass == 0.0 || q.mass < smallestFreePolygonMass))
+            smallestFreePolygonMass = q.mass;
+    }
 
     for (Disc& disc : discs)
     {
@@ -102,7 +125,7 @@ World::World(const SceneSettings& s, std::vector<Disc> d, std::vector<Wall> w)
     models.friction = settings.contact.hasFriction();
     models.damping  = settings.contact.hasDamping();
     models.buoyancy = settings.fluid.has_value();
-    models.broadPhase = int(discs.size()) <= settings.allPairsMaxDiscs
+    models.broadPhase = int(discs.size() + polygons.size()) <= settings.allPairsMaxDiscs
                       ? BroadPhaseKind::allPairs : BroadPhaseKind::cellGrid;
 
     updateEnergy();
@@ -119,6 +142,20 @@ double World::weightY(const Disc& disc) const
 {
     if (disc.fixed) return 0.0;
     const double m = models.buoyancy ? disc.mass - settings.fluid->rho*disc.volume : disc.mass;
+    return m*settings.gy;
+}
+
+double World::weightX(const PolygonBody& p) const
+{
+    if (p.fixed) return 0.0;
+    const double m = models.buoyancy ? p.mass - settings.fluid->rho*p.volume : p.mass;
+    return m*settings.gx;
+}
+
+double World::weightY(const PolygonBody& p) const
+{
+    if (p.fixed) return 0.0;
+    const double m = models.buoyancy ? p.mass - settings.fluid->rho*p.volume : p.mass;
     return m*settings.gy;
 }
 
@@ -155,15 +192,31 @@ void World::updateEnergy()
     }
     double en = 0.0, et = 0.0;
     const double kn = settings.contact.kn, kt = settings.contact.kt;
-    for (const Contact& c : contacts.contacts)
+    const std::size_t p0 = polygons.empty() ? contacts.size() : contacts.polygonBegin();
+    for (std::size_t a = 0; a < p0; ++a)
     {
+        const Contact& c = contacts.contacts[a];
         en += 0.5*kn*c.gN*c.gN;
         et += 0.5*kt*c.gT*c.gT;
     }
-    energy.kinetic = kin;
-    energy.gravitational = grav;
-    energy.elasticNormal = en;
-    energy.elasticTangential = et;
+    // the polygons' terms are summed apart and added: each shape's sum is in body order
+    double pkin = 0.0, pgrav = 0.0, pen = 0.0, pet = 0.0;
+    for (const PolygonBody& p : polygons)
+    {
+        if (p.fixed) continue;
+        pkin += 0.5*p.mass*(p.vx*p.vx + p.vy*p.vy) + 0.5*p.inertia*p.omega*p.omega;
+        pgrav -= weightX(p)*p.x + weightY(p)*p.y;
+    }
+    for (std::size_t a = p0; a < contacts.size(); ++a)
+    {
+        const Contact& c = contacts.contacts[a];
+        pen += 0.5*kn*c.gN*c.gN;
+        pet += 0.5*kt*c.gT*c.gT;
+    }
+    energy.kinetic = kin + pkin;
+    energy.gravitational = grav + pgrav;
+    energy.elasticNormal = en + pen;
+    energy.elasticTangential = et + pet;
 }
 
 void World::resetEnergyAccumulators()

@@ -1,7 +1,7 @@
-// The polygon broad phase: the cell grid gives exactly the candidates of the all-pairs
+// The broad phase of the pairs with a polygon: the bounding-circle cell grid gives exactly the candidates of the all-pairs
 // check, on random scenes of several hundred polygons and discs.
 #include "PolygonTestScenes.hpp"
-#include "dda/polygons/PolygonBroadPhase.hpp"
+#include "dda/BroadPhase.hpp"
 
 #include <gtest/gtest.h>
 
@@ -48,10 +48,10 @@ RandomScene randomScene(int nPolygons, int nDiscs, double L, unsigned seed, bool
 
 } // namespace
 
-TEST(PolygonBroadPhase, CellGridGivesTheCandidatesOfAllPairs)
+TEST(BroadPhasePolygonPairs, CellGridGivesTheCandidatesOfAllPairs)
 {
-    dda::PolygonBroadPhase grid;
-    std::vector<dda::PolygonCandidate> a, b;
+    dda::BroadPhase grid;
+    std::vector<dda::CandidatePair> a, b;
     long total = 0;
     // dense (about 40 % of the area covered) and sparse scenes, and one body far away
     for (const auto& [nPolygons, nDiscs, L, far] :
@@ -64,7 +64,7 @@ TEST(PolygonBroadPhase, CellGridGivesTheCandidatesOfAllPairs)
             {
                 const RandomScene s = randomScene(nPolygons, nDiscs, L, seed, far);
                 dda::allPolygonPairs(s.polygons, s.discs, margin, a);
-                grid.findPairs(s.polygons, s.discs, margin, b);
+                grid.polygonGridPairs(s.polygons, s.discs, margin, b);
                 ASSERT_EQ(a.size(), b.size()) << nPolygons << " polygons, " << nDiscs << " discs, L " << L
                                               << ", seed " << seed << ", margin " << margin;
                 EXPECT_TRUE(a == b);
@@ -75,24 +75,24 @@ TEST(PolygonBroadPhase, CellGridGivesTheCandidatesOfAllPairs)
     EXPECT_GT(total, 10000);
 }
 
-TEST(PolygonBroadPhase, SceneContactsAreTheSameWithEitherBroadPhase)
+TEST(BroadPhasePolygonPairs, SceneContactsAreTheSameWithEitherBroadPhase)
 {
     // a settled pile would do; random overlapping bodies exercise more features: every contact
     // of the all-pairs pass, with the same gaps and points, comes out of the cell-grid pass
     const RandomScene r = randomScene(200, 100, 0.04, 7, false);
     dda::SceneSettings s = settings(1e6, 1e6, 0.5, 0.0, 0.0, -g);
-    dda::PolygonScene grid(s, r.discs, {wall(0, 0, 0.04, 0)}, r.polygons);
-    dda::PolygonScene brute(s, r.discs, {wall(0, 0, 0.04, 0)}, r.polygons);
-    brute.polygonBroadPhase = dda::BroadPhaseKind::allPairs;
-    ASSERT_EQ(grid.polygonBroadPhase, dda::BroadPhaseKind::cellGrid);
+    dda::World grid(s, r.discs, {wall(0, 0, 0.04, 0)}, r.polygons);
+    dda::World brute(s, r.discs, {wall(0, 0, 0.04, 0)}, r.polygons);
+    brute.models.broadPhase = dda::BroadPhaseKind::allPairs;
+    ASSERT_EQ(grid.models.broadPhase, dda::BroadPhaseKind::cellGrid);
     dda::evaluateContacts(grid);
     dda::evaluateContacts(brute);
     ASSERT_EQ(grid.contacts.size(), brute.contacts.size());
     EXPECT_GT(grid.contacts.size(), 100u);
     for (std::size_t c = 0; c < grid.contacts.size(); ++c)
     {
-        const dda::PolygonContact& p = grid.contacts.contacts[c];
-        const dda::PolygonContact& q = brute.contacts.contacts[c];
+        const dda::Contact& p = grid.contacts.contacts[c];
+        const dda::Contact& q = brute.contacts.contacts[c];
         EXPECT_TRUE(p.sameKey(q));
         EXPECT_EQ(p.gN, q.gN);
         EXPECT_EQ(p.px, q.px);

@@ -35,15 +35,15 @@ constexpr double mu = 0.5;
 //! Velocities, masses and effective weights + loads of the free bodies, 3 per body.
 struct FreeState { std::vector<double> v, M, Fw; };
 
-FreeState freeState(const dda::PolygonScene& s)
+FreeState freeState(const dda::World& s)
 {
     FreeState f;
-    for (const dda::Disc& d : s.world.discs)
+    for (const dda::Disc& d : s.discs)
     {
         if (d.fixed) continue;
         f.v.insert(f.v.end(), {d.vx, d.vy, d.omega});
         f.M.insert(f.M.end(), {d.mass, d.mass, d.inertia});
-        f.Fw.insert(f.Fw.end(), {s.world.weightX(d) + d.extFx, s.world.weightY(d) + d.extFy, d.extTorque});
+        f.Fw.insert(f.Fw.end(), {s.weightX(d) + d.extFx, s.weightY(d) + d.extFy, d.extTorque});
     }
     for (const dda::PolygonBody& p : s.polygons)
     {
@@ -85,35 +85,36 @@ struct BudgetRun
     double largestOverlap = 0.0;
 };
 
-BudgetRun runBudget(dda::PolygonScene& scene, dda::PolygonEnergyConsistentIntegrator& ec, double dt,
+BudgetRun runBudget(dda::World& scene, dda::PolygonEnergyConsistentIntegrator& ec, double dt,
                     long n)
 {
     const double tol = ec.settings().tolerance, eps = std::numeric_limits<double>::epsilon();
-    const double e0 = scene.energy().total();
+    const double e0 = scene.energy.total();
     BudgetRun r;
     for (long k = 0; k < n; ++k)
     {
         const FreeState a = freeState(scene);
         ec.step(scene, dt);
         const FreeState b = freeState(scene);
-        const dda::EnergyBudget e = scene.energy();
+        const dda::EnergyBudget e = scene.energy;
         // round-off: of the energies' sums, and of the elastic energy through the gaps (a gap is
         // a difference of coordinates, its round-off eps (|p| + size); the integrator leaves a
         // pair's discrete-gradient mismatch below 4 times that uncorrected)
         double gapNoise = 0.0;
-        const double kn = scene.world.settings.contact.kn;
-        for (const dda::PolygonContact& c : scene.contacts.contacts)
-            gapNoise += kn*std::abs(c.gN)*(std::abs(c.px) + std::abs(c.py)
-                                           + 2.0*scene.polygons[c.i].boundingRadius);
-        for (const dda::Contact& c : scene.world.contacts.contacts)
-            gapNoise += kn*std::abs(c.gN)*(std::abs(scene.world.discs[c.i].x)
-                                           + std::abs(scene.world.discs[c.i].y) + scene.world.discs[c.i].d);
+        const double kn = scene.settings.contact.kn;
+        for (const dda::Contact& c : scene.contacts.contacts)
+            if (dda::polygonKind(c.kind))
+                gapNoise += kn*std::abs(c.gN)*(std::abs(c.px) + std::abs(c.py)
+                                               + 2.0*scene.polygons[c.i].boundingRadius);
+            else
+                gapNoise += kn*std::abs(c.gN)*(std::abs(scene.discs[c.i].x)
+                                               + std::abs(scene.discs[c.i].y) + scene.discs[c.i].d);
         r.bound += stepBound(a, b, dt, tol) + 8.0*eps*magnitudes(e) + 16.0*eps*gapNoise;
         const double err = std::abs(e.total() - e0);
         r.worstError = std::max(r.worstError, err);
         r.worstRatio = std::max(r.worstRatio, err/r.bound);
         r.largestKinetic = std::max(r.largestKinetic, e.kinetic);
-        r.largestOverlap = std::max(r.largestOverlap, scene.largestPolygonOverlapRatio);
+        r.largestOverlap = std::max(r.largestOverlap, scene.diagnostics.largestPolygonOverlapRatio);
     }
     return r;
 }
@@ -127,19 +128,19 @@ BudgetRun runBudget(dda::PolygonScene& scene, dda::PolygonEnergyConsistentIntegr
 //! (65 steps) 2e-7 is.
 SlideResult slideImplicit(double a, double ratio)
 {
-    dda::PolygonScene scene = blockOnSlope(a, mu);
+    dda::World scene = blockOnSlope(a, mu);
     dda::PolygonEnergyConsistentIntegrator ec;
-    return measureSlide(scene, ec, ratio*dda::polygonSceneCriticalStep(scene), 0.1);
+    return measureSlide(scene, ec, ratio*dda::explicitCriticalStep(scene), 0.1);
 }
 
 //! A 1 cm x 0.6 cm block dropped turned by 20 deg from 1 cm above a floor (gravity -g), with
 //! friction (kn = kt = 1e6, mu 0.5) and the damping ratio zeta.
-dda::PolygonScene droppedBlock(double zeta)
+dda::World droppedBlock(double zeta)
 {
     dda::SceneSettings s = settings(1e6, 1e6, mu, zeta, 0.0, -g);
     dda::PolygonBody block = dda::rectanglePolygon(0.01, 0.006, 0.0, 0.015, 2650, false);
     block.theta = 20.0*pi/180.0;
-    return dda::PolygonScene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+    return dda::World(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
 }
 
 } // namespace
@@ -185,20 +186,20 @@ TEST(PolygonEnergyConsistent, DiscRollsAndBlockSlidesInTheSameScene)
     for (double deg : {20.0, 35.0})
     {
         const double a = deg*pi/180.0;
-        dda::PolygonScene block = blockOnSlope(a, mu);
+        dda::World block = blockOnSlope(a, mu);
         dda::Disc disc;
         disc.d = 0.01; disc.rho = 2650; disc.x = -0.5;
         disc.y = 0.005 - 2650*pi*0.25e-4*g*std::cos(a)/1e6;   // at its static overlap
-        dda::PolygonScene scene(block.world.settings, {disc}, block.world.walls, block.polygons);
+        dda::World scene(block.settings, {disc}, block.walls, block.polygons);
         dda::PolygonEnergyConsistentIntegrator ec;
-        const double dt = 2.0*dda::polygonSceneCriticalStep(scene);
+        const double dt = 2.0*dda::explicitCriticalStep(scene);
         run(scene, ec, dt, long(0.1/dt));
         const long n = long(0.05/dt);
         double st = 0, sd = 0, sp = 0, stt = 0, std_ = 0, stp = 0;
         for (long k = 0; k < n; ++k)
         {
             ec.step(scene, dt);
-            const double t = scene.world.time, vd = scene.world.discs[0].vx, vp = scene.polygons[0].vx;
+            const double t = scene.time, vd = scene.discs[0].vx, vp = scene.polygons[0].vx;
             st += t; sd += vd; sp += vp; stt += t*t; std_ += t*vd; stp += t*vp;
         }
         const double aDisc = (n*std_ - st*sd)/(n*stt - st*st), aBlock = (n*stp - st*sp)/(n*stt - st*st);
@@ -206,7 +207,7 @@ TEST(PolygonEnergyConsistent, DiscRollsAndBlockSlidesInTheSameScene)
         const double slipping = g*(std::sin(a) - mu*std::cos(a));
         const double expectedDisc = std::tan(a) < 3.0*mu ? rolling : slipping;
         const double expectedBlock = std::tan(a) < mu ? 0.0 : slipping;
-        const dda::Disc& d = scene.world.discs[0];
+        const dda::Disc& d = scene.discs[0];
         std::printf("a = %.0f deg: disc %.6f m/s^2 (expected %.6f, %.2e), rolls: v + omega r = %.2e m/s; "
                     "block %.6f m/s^2 (expected %.6f)\n", deg, aDisc, expectedDisc, aDisc/expectedDisc - 1.0,
                     d.vx + d.omega*0.005, aBlock, expectedBlock);
@@ -219,17 +220,17 @@ TEST(PolygonEnergyConsistent, DiscRollsAndBlockSlidesInTheSameScene)
         // no slip: the contact sticks, and the contact point's speed is the spring's vibration
         // only (measured 2.2e-3 of v at 20 deg and at 35 deg); a slipping disc would move at
         // g (sin a - mu cos a) (-1.26 and 1.61 m/s^2), far from the rolling value
-        ASSERT_EQ(scene.world.contacts.size(), 1u);
-        EXPECT_FALSE(scene.world.contacts.contacts[0].slipping);
+        ASSERT_EQ(scene.contacts.polygonBegin(), 1u);   // one disc contact
+        EXPECT_FALSE(scene.contacts.contacts[0].slipping);
         EXPECT_LT(std::abs(d.vx + d.omega*0.005), 5e-3*std::abs(d.vx));
     }
 }
 
 TEST(PolygonEnergyConsistent, DampedFallingBlockComesToRest)
 {
-    dda::PolygonScene scene = droppedBlock(0.3);
+    dda::World scene = droppedBlock(0.3);
     dda::PolygonEnergyConsistentIntegrator ec;
-    const double dt = 2.0*dda::polygonSceneCriticalStep(scene);
+    const double dt = 2.0*dda::explicitCriticalStep(scene);
     run(scene, ec, dt, long(0.3/dt));
     const dda::PolygonBody& b = scene.polygons[0];
     const double m = b.mass;
@@ -239,15 +240,15 @@ TEST(PolygonEnergyConsistent, DampedFallingBlockComesToRest)
     const double turns = b.theta/pi;
     std::printf("damped block after 0.3 s: y %.9f m (rest %.9f), theta/pi %.6f, speed %.2e m/s, "
                 "omega %.2e 1/s, dissipated friction %.3e J, damping %.3e J\n", b.y, yRest, turns,
-                std::hypot(b.vx, b.vy), b.omega, scene.energy().dissipatedFriction,
-                scene.energy().dissipatedDamping);
+                std::hypot(b.vx, b.vy), b.omega, scene.energy.dissipatedFriction,
+                scene.energy.dissipatedDamping);
     EXPECT_NEAR(b.y, yRest, 1e-3*0.5*m*g/1e6);   // 1e-3 of the static overlap
     EXPECT_NEAR(turns, std::round(turns), 1e-4);
     // the drop's potential energy m g 0.012 = 1.9e-2 J/m would give 0.49 m/s: all of it is gone
     EXPECT_LT(std::hypot(b.vx, b.vy), 1e-4);
     EXPECT_LT(std::abs(b.omega), 1e-2);
-    EXPECT_GT(scene.energy().dissipatedDamping, 0.0);
-    EXPECT_GT(scene.energy().dissipatedFriction, 0.0);
+    EXPECT_GT(scene.energy.dissipatedDamping, 0.0);
+    EXPECT_GT(scene.energy.dissipatedFriction, 0.0);
     EXPECT_EQ(scene.contacts.size(), 2u);
 }
 
@@ -257,11 +258,11 @@ TEST(PolygonEnergyConsistent, EnergyBudgetClosesToTheNewtonTolerance)
     // thrown at each other with friction (three bodies, polygon-polygon and polygon-disc)
     for (double zeta : {0.0, 0.3})
     {
-        dda::PolygonScene scene = droppedBlock(zeta);
+        dda::World scene = droppedBlock(zeta);
         dda::PolygonEnergyConsistentIntegrator ec;
-        const double dt = 1.0*dda::polygonSceneCriticalStep(scene);
+        const double dt = 1.0*dda::explicitCriticalStep(scene);
         const BudgetRun r = runBudget(scene, ec, dt, long(0.15/dt));
-        const dda::EnergyBudget e = scene.energy();
+        const dda::EnergyBudget e = scene.energy;
         std::printf("budget, dropped block zeta %.1f: worst |total - E0| %.2e J, bound %.2e J "
                     "(worst ratio %.2f); dissipated friction %.3e J, damping %.3e J\n", zeta,
                     r.worstError, r.bound, r.worstRatio, e.dissipatedFriction, e.dissipatedDamping);
@@ -276,9 +277,9 @@ TEST(PolygonEnergyConsistent, EnergyBudgetClosesToTheNewtonTolerance)
         dda::PolygonBody sq = dda::rectanglePolygon(0.01, 0.01, 0.0, 0.0, 2650, false);
         dda::Disc disc;
         disc.x = 0.012; disc.y = -0.002; disc.d = 0.008; disc.rho = 2650; disc.vx = -0.4;
-        dda::PolygonScene scene(s, {disc}, {}, {hex, sq});
+        dda::World scene(s, {disc}, {}, {hex, sq});
         dda::PolygonEnergyConsistentIntegrator ec;
-        const double dt = 2.0*dda::polygonSceneCriticalStep(scene);
+        const double dt = 2.0*dda::explicitCriticalStep(scene);
         auto momentum = [&]() {
             double px = 0, py = 0, L = 0;
             for (const dda::PolygonBody& p : scene.polygons)
@@ -286,7 +287,7 @@ TEST(PolygonEnergyConsistent, EnergyBudgetClosesToTheNewtonTolerance)
                 px += p.mass*p.vx; py += p.mass*p.vy;
                 L += p.mass*(p.x*p.vy - p.y*p.vx) + p.inertia*p.omega;
             }
-            for (const dda::Disc& d : scene.world.discs)
+            for (const dda::Disc& d : scene.discs)
             {
                 px += d.mass*d.vx; py += d.mass*d.vy;
                 L += d.mass*(d.x*d.vy - d.y*d.vx) + d.inertia*d.omega;
@@ -305,7 +306,7 @@ TEST(PolygonEnergyConsistent, EnergyBudgetClosesToTheNewtonTolerance)
         EXPECT_NEAR(m1[0], m0[0], 1e-12*p0);
         EXPECT_NEAR(m1[1], m0[1], 1e-12*p0);
         EXPECT_NEAR(m1[2], m0[2], 1e-8*std::abs(m0[2]));
-        const dda::EnergyBudget e = scene.energy();
+        const dda::EnergyBudget e = scene.energy;
         std::printf("budget, hexagon/square/disc with friction: worst |total - E0| %.2e J, bound %.2e J "
                     "(worst ratio %.2f); dissipated friction %.3e J\n", r.worstError, r.bound,
                     r.worstRatio, e.dissipatedFriction);
@@ -324,13 +325,13 @@ TEST(PolygonEnergyConsistent, StepsFarAboveTheExplicitCriticalStepStayBounded)
     // step (omega = sqrt(2 kn/m), omega dt = 21 and 52, zeta 0.3): hence 2 s.
     for (double ratio : {20.0, 50.0})
     {
-        dda::PolygonScene scene = droppedBlock(0.3);
+        dda::World scene = droppedBlock(0.3);
         dda::PolygonEnergyConsistentIntegrator ec;
-        const double dt = ratio*dda::polygonSceneCriticalStep(scene);
-        const double e0 = scene.energy().total();
+        const double dt = ratio*dda::explicitCriticalStep(scene);
+        const double e0 = scene.energy.total();
         const BudgetRun r = runBudget(scene, ec, dt, long(2.0/dt));
         const dda::PolygonBody& b = scene.polygons[0];
-        const dda::EnergyBudget e = scene.energy();
+        const dda::EnergyBudget e = scene.energy;
         const double state = e.kinetic + e.gravitational + e.elastic();
         std::printf("dt/dt_crit %.0f (%.2e s): largest kinetic %.2e J (E0 %.2e J), largest overlap %.2e of "
                     "the size, budget error %.2e J (bound %.2e J); end y %.6f m, speed %.2e m/s\n", ratio, dt,

@@ -1,7 +1,7 @@
 // Frictionless polygon impacts with the explicit scheme conserve energy to second order in the
 // step, with no drift. The bound, measured on the cases below:
 //     max over the run of |E(t) - E_0| / E_0  <=  (dt / dt_crit)^2   (measured: 0.1 to 0.55)
-// with dt_crit = polygonSceneCriticalStep (the pair's stable step). energyConsistent
+// with dt_crit = explicitCriticalStep (the pair's stable step). energyConsistent
 // (frictionless) conserves it to the Newton tolerance at any step.
 #include "PolygonTestScenes.hpp"
 #include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
@@ -18,24 +18,24 @@ constexpr double side = 0.01;
 
 struct RunResult { double worstEnergyError = 0.0, finalEnergyError = 0.0; };
 
-RunResult runScene(dda::PolygonScene& scene, double ratio, double duration)
+RunResult runScene(dda::World& scene, double ratio, double duration)
 {
-    dda::PolygonExplicitIntegrator verlet(dda::ExplicitSettings{1.0});
+    dda::ExplicitIntegrator verlet(dda::ExplicitSettings{1.0});
     const double dt = ratio*verlet.stableStep(scene);
-    const double e0 = scene.energy().total();
+    const double e0 = scene.energy.total();
     RunResult r;
     for (long n = 0; n < long(duration/dt); ++n)
     {
         verlet.step(scene, dt);
-        r.worstEnergyError = std::max(r.worstEnergyError, std::abs(scene.energy().total() - e0)/e0);
+        r.worstEnergyError = std::max(r.worstEnergyError, std::abs(scene.energy.total() - e0)/e0);
     }
-    r.finalEnergyError = std::abs(scene.energy().total() - e0)/e0;
+    r.finalEnergyError = std::abs(scene.energy.total() - e0)/e0;
     return r;
 }
 
 struct Momentum { double px = 0, py = 0, L = 0; };
 
-Momentum momentum(const dda::PolygonScene& s)
+Momentum momentum(const dda::World& s)
 {
     Momentum m;
     for (const dda::PolygonBody& p : s.polygons)
@@ -44,7 +44,7 @@ Momentum momentum(const dda::PolygonScene& s)
         m.px += p.mass*p.vx; m.py += p.mass*p.vy;
         m.L += p.mass*(p.x*p.vy - p.y*p.vx) + p.inertia*p.omega;
     }
-    for (const dda::Disc& d : s.world.discs)
+    for (const dda::Disc& d : s.discs)
     {
         if (d.fixed) continue;
         m.px += d.mass*d.vx; m.py += d.mass*d.vy;
@@ -63,7 +63,7 @@ TEST(PolygonEnergy, FrictionlessBlockBouncingOnAFloorConservesEnergyToSecondOrde
             dda::SceneSettings s = settings(1e6, 0.0, 0.0, 0.0, 0.0, -g);
             dda::PolygonBody block = dda::rectanglePolygon(side, 0.6*side, 0.0, side, 2650, false);
             block.theta = tilt*pi/180.0;
-            dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+            dda::World scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
             const RunResult r = runScene(scene, ratio, 0.1);   // several bounces
             std::printf("block tilt %4.1f deg, dt/dt_crit %.2f: worst |dE|/E0 %.2e (bound %.2e)\n",
                         tilt, ratio, r.worstEnergyError, ratio*ratio);
@@ -82,7 +82,7 @@ TEST(PolygonEnergy, FrictionlessPolygonImpactsConserveEnergyAndMomentum)
         dda::PolygonBody sq = dda::rectanglePolygon(side, side, 0.0, 0.0, 2650, false);
         dda::Disc disc;
         disc.x = 1.2*side; disc.y = -0.2*side; disc.d = 0.8*side; disc.rho = 2650; disc.vx = -0.4;
-        dda::PolygonScene scene(s, {disc}, {}, {hex, sq});
+        dda::World scene(s, {disc}, {}, {hex, sq});
         const Momentum m0 = momentum(scene);
         const RunResult r = runScene(scene, ratio, 0.03);
         const Momentum m1 = momentum(scene);
@@ -109,11 +109,11 @@ TEST(PolygonEnergy, FrictionBudgetClosesToSecondOrder)
         dda::SceneSettings s = settings(1e6, 1e6, 0.5, 0.0, 0.0, -g);
         dda::PolygonBody block = dda::rectanglePolygon(side, 0.6*side, 0.0, 2.0*side, 2650, false);
         block.theta = 20.0*pi/180.0;
-        dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+        dda::World scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
         const RunResult r = runScene(scene, ratio, 0.3);
         std::printf("friction budget, dt/dt_crit %.2f: |total - E0|/E0 %.2e, friction %.3e J\n",
-                    ratio, r.finalEnergyError, scene.energy().dissipatedFriction);
-        EXPECT_GT(scene.energy().dissipatedFriction, 0.5*scene.energy().total());
+                    ratio, r.finalEnergyError, scene.energy.dissipatedFriction);
+        EXPECT_GT(scene.energy.dissipatedFriction, 0.5*scene.energy.total());
         EXPECT_LT(r.finalEnergyError, ratio*ratio);
     }
 }
@@ -127,16 +127,16 @@ TEST(PolygonEnergy, EnergyConsistentConservesEnergyToNewtonToleranceInFrictionle
             dda::SceneSettings s = settings(1e6, 0.0, 0.0, 0.0, 0.0, -g);
             dda::PolygonBody block = dda::rectanglePolygon(side, 0.6*side, 0.0, side, 2650, false);
             block.theta = 30.0*pi/180.0;
-            dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+            dda::World scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
             dda::PolygonEnergyConsistentIntegrator implicit;
-            const double dt = ratio*polygonSceneCriticalStep(scene);
-            const double e0 = scene.energy().total();
+            const double dt = ratio*explicitCriticalStep(scene);
+            const double e0 = scene.energy.total();
             double worst = 0.0;
             long contactSteps = 0;
             for (long n = 0; n < long(0.06/dt); ++n)
             {
                 implicit.step(scene, dt);
-                worst = std::max(worst, std::abs(scene.energy().total() - e0)/e0);
+                worst = std::max(worst, std::abs(scene.energy.total() - e0)/e0);
                 contactSteps += scene.contacts.empty() ? 0 : 1;
             }
             std::printf("energyConsistent block, dt/dt_crit %.1f: worst |dE|/E0 %.2e (%ld steps in contact)\n",
@@ -151,16 +151,16 @@ TEST(PolygonEnergy, EnergyConsistentConservesEnergyToNewtonToleranceInFrictionle
             dda::PolygonBody sq = dda::rectanglePolygon(side, side, 0.0, 0.0, 2650, false);
             dda::Disc disc;
             disc.x = 1.2*side; disc.y = -0.2*side; disc.d = 0.8*side; disc.rho = 2650; disc.vx = -0.4;
-            dda::PolygonScene scene(s, {disc}, {}, {hex, sq});
+            dda::World scene(s, {disc}, {}, {hex, sq});
             dda::PolygonEnergyConsistentIntegrator implicit;
-            const double dt = ratio*polygonSceneCriticalStep(scene);
+            const double dt = ratio*explicitCriticalStep(scene);
             const Momentum m0 = momentum(scene);
-            const double e0 = scene.energy().total();
+            const double e0 = scene.energy.total();
             double worst = 0.0;
             for (long n = 0; n < long(0.03/dt); ++n)
             {
                 implicit.step(scene, dt);
-                worst = std::max(worst, std::abs(scene.energy().total() - e0)/e0);
+                worst = std::max(worst, std::abs(scene.energy.total() - e0)/e0);
             }
             const Momentum m1 = momentum(scene);
             const double p0 = std::hypot(m0.px, m0.py);
@@ -182,15 +182,15 @@ namespace {
 // A damped bounce (zeta 0.2, no gravity), at dt = t_c/stepsPerContact for 4 t_c; the start
 // gap (1.23e-5 m) is not a multiple of the step's travel, so the contacts close and open
 // inside a step. Returns |budget total - E_0|/E_0 at the end.
-double bounceBudgetError(dda::PolygonScene scene, double contactTime, double stepsPerContact)
+double bounceBudgetError(dda::World scene, double contactTime, double stepsPerContact)
 {
-    dda::PolygonExplicitIntegrator verlet(dda::ExplicitSettings{1.0});
+    dda::ExplicitIntegrator verlet(dda::ExplicitSettings{1.0});
     const double dt = contactTime/stepsPerContact;
-    const double e0 = scene.energy().total();
+    const double e0 = scene.energy.total();
     run(scene, verlet, dt, long(4.0*stepsPerContact));
-    EXPECT_TRUE(scene.world.contacts.empty() && scene.contacts.contacts.empty());
-    EXPECT_GT(scene.energy().dissipatedDamping, 0.3*e0);
-    return std::abs(scene.energy().total() - e0)/e0;
+    EXPECT_TRUE(scene.contacts.empty());
+    EXPECT_GT(scene.energy.dissipatedDamping, 0.3*e0);
+    return std::abs(scene.energy.total() - e0)/e0;
 }
 
 // 8x smaller dt: >= 20x smaller error (64x for exactly second order; the phase of opening and
@@ -214,10 +214,10 @@ double discBounceBudgetError(bool onDisc, double stepsPerContact)
     };
     dda::SceneSettings s = settings(1e5, 0.0, 0.0, 0.2);
     s.shape = dda::ParticleShape::sphere;
-    dda::PolygonScene scene = onDisc
-        ? dda::PolygonScene(s, {disc(0, 0, true), disc(0.0100123, -1, false)}, {}, {})
-        : dda::PolygonScene(s, {disc(0.0050123, -1, false)}, {wall(-1, 0, 1, 0)}, {});
-    const double m = scene.world.discs.back().mass;
+    dda::World scene = onDisc
+        ? dda::World(s, {disc(0, 0, true), disc(0.0100123, -1, false)}, {}, {})
+        : dda::World(s, {disc(0.0050123, -1, false)}, {wall(-1, 0, 1, 0)}, {});
+    const double m = scene.discs.back().mass;
     return bounceBudgetError(scene, pi*std::sqrt(m/s.contact.kn), stepsPerContact);
 }
 
@@ -228,7 +228,7 @@ double squareBounceBudgetError(double stepsPerContact)
     dda::SceneSettings s = settings(1e5, 0.0, 0.0, 0.2);
     dda::PolygonBody block = dda::rectanglePolygon(side, side, 0.0, 0.5*side + 1.23e-5, 2650, false);
     block.vy = -1.0;
-    dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+    dda::World scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
     const double m = scene.polygons[0].mass;
     return bounceBudgetError(scene, pi*std::sqrt(m/(2.0*s.contact.kn)), stepsPerContact);
 }
@@ -248,7 +248,7 @@ TEST(PolygonSceneDiscContacts, DampingBudgetIsSecondOrderInDeltaT)
 
 TEST(PolygonContacts, DampingBudgetIsSecondOrderInDeltaT)
 {
-    // PolygonScene.cpp counts the damping work of the part-steps in which a contact point
+    // World.cpp counts the damping work of the part-steps in which a contact point
     // closes or opens: the budget closes to O(dt^2). Measured 4.7e-5 at t_c/200 and 8.8e-7
     // at t_c/1600; without the part-steps 7.5e-3 and 6.7e-4
     expectSecondOrder("square", squareBounceBudgetError(200.0), squareBounceBudgetError(1600.0));

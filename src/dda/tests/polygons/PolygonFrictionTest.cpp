@@ -13,8 +13,8 @@ constexpr double mu = 0.5;
 //! The block of blockOnSlope (PolygonTestScenes.hpp), explicit at half the stable step.
 SlideResult slide(double a)
 {
-    dda::PolygonScene scene = blockOnSlope(a, mu);
-    dda::PolygonExplicitIntegrator verlet;
+    dda::World scene = blockOnSlope(a, mu);
+    dda::ExplicitIntegrator verlet;
     return measureSlide(scene, verlet, 0.5*verlet.stableStep(scene));
 }
 

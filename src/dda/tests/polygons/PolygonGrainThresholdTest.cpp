@@ -87,10 +87,10 @@ TEST(PolygonGrainThreshold, SeatedSquareTouchesBothDiscsSymmetrically)
     dda::PolygonGrainShape square;
     square.sides = 4;
     const dda::PolygonGrainThreshold t(settings(1.0), square, 1e-3);
-    const dda::PolygonScene& s = t.scene();
+    const dda::World& s = t.scene();
     ASSERT_EQ(s.contacts.size(), 2u);
-    const dda::PolygonContact& a = s.contacts.contacts[0];
-    const dda::PolygonContact& b = s.contacts.contacts[1];
+    const dda::Contact& a = s.contacts.contacts[0];
+    const dda::Contact& b = s.contacts.contacts[1];
     EXPECT_NEAR(a.fN, b.fN, 1e-9*a.fN);
     EXPECT_NEAR(a.px, -b.px, 1e-12);
     // the two carry W: 2 fN n_y = W

@@ -52,18 +52,18 @@ TEST(PolygonLibrary, DiscsOnlySceneNeverCallsLibccd)
         EXPECT_FALSE(world.contacts.empty());
     }
     {
-        // and a PolygonScene without polygons: disc contacts only
-        dda::PolygonScene scene(s, discs, {wall(-1, 0, 1, 0)}, {});
-        dda::PolygonExplicitIntegrator verlet;
+        // and a World without polygons: disc contacts only
+        dda::World scene(s, discs, {wall(-1, 0, 1, 0)}, {});
+        dda::ExplicitIntegrator verlet;
         for (int n = 0; n < 200; ++n) verlet.step(scene, 0.5*verlet.stableStep(scene));
-        EXPECT_FALSE(scene.world.contacts.empty());
+        EXPECT_FALSE(scene.contacts.empty());
     }
     EXPECT_EQ(dda::poly::libccdCalls(), before);
 
     // a polygon in the scene does reach it
-    dda::PolygonScene scene(s, discs, {wall(-1, 0, 1, 0)},
+    dda::World scene(s, discs, {wall(-1, 0, 1, 0)},
                             {dda::rectanglePolygon(0.01, 0.01, 0.03, 0.005, 2650, false)});
-    dda::PolygonExplicitIntegrator verlet;
+    dda::ExplicitIntegrator verlet;
     for (int n = 0; n < 10; ++n) verlet.step(scene, 0.5*verlet.stableStep(scene));
     EXPECT_GT(dda::poly::libccdCalls(), before);
 }
@@ -180,7 +180,7 @@ TEST(PolygonIo, MalformedCsvNamesLineAndColumn)
 TEST(PolygonIo, VtkWritesOnePolygonCellPerBody)
 {
     dda::SceneSettings s = settings(1e6, 0, 0, 0);
-    dda::PolygonScene scene(s, {}, {}, {dda::rectanglePolygon(0.01, 0.01, 0, 0, 2650, false),
+    dda::World scene(s, {}, {}, {dda::rectanglePolygon(0.01, 0.01, 0, 0, 2650, false),
                                         dda::regularPolygon(6, 0.005, 0.02, 0, 2650, false)});
     const std::string path = tempPath("polygons.vtk");
     dda::writePolygonsVtk(path, scene);
@@ -203,27 +203,27 @@ TEST(PolygonIo, RestartContinuesExactlyAsTheUninterruptedRun)
     dda::Disc d = disc(0.0101, 0.005, 0.01);   // 1e-4 from the block's right face
     d.fixed = true;
     const std::vector<dda::Wall> walls = {wall(-1, 0, 1, 0)};
-    dda::PolygonScene a(s, {d}, walls, {dda::rectanglePolygon(0.01, 0.01, 0.0, 0.005, 2650, false)});
-    dda::PolygonExplicitIntegrator verlet;
+    dda::World a(s, {d}, walls, {dda::rectanglePolygon(0.01, 0.01, 0.0, 0.005, 2650, false)});
+    dda::ExplicitIntegrator verlet;
     const double dt = 0.5*verlet.stableStep(a);
     run(a, verlet, dt, 300);
     const std::string dir = tempPath("restart");
     std::filesystem::create_directories(dir);
     dda::writePolygonRestart(dir, a);
-    dda::PolygonScene b = dda::readPolygonRestart(dir, s, walls);
+    dda::World b = dda::readPolygonRestart(dir, s, walls);
     int withDisc = 0;
-    for (const dda::PolygonContact& c : a.contacts.contacts)
-        withDisc += c.kind == dda::PolygonContactKind::polygonDisc ? 1 : 0;
+    for (const dda::Contact& c : a.contacts.contacts)
+        withDisc += c.kind == dda::ContactKind::polygonDisc ? 1 : 0;
     EXPECT_EQ(withDisc, 1);
     ASSERT_EQ(b.contacts.size(), a.contacts.size());
-    dda::PolygonExplicitIntegrator verlet2;
+    dda::ExplicitIntegrator verlet2;
     run(a, verlet, dt, 300);
     run(b, verlet2, dt, 300);
     EXPECT_EQ(b.polygons[0].x, a.polygons[0].x);
     EXPECT_EQ(b.polygons[0].y, a.polygons[0].y);
     EXPECT_EQ(b.polygons[0].theta, a.polygons[0].theta);
     EXPECT_EQ(b.polygons[0].vx, a.polygons[0].vx);
-    EXPECT_EQ(b.energy().total(), a.energy().total());
-    EXPECT_EQ(b.world.time, a.world.time);
+    EXPECT_EQ(b.energy.total(), a.energy.total());
+    EXPECT_EQ(b.time, a.time);
     std::filesystem::remove_all(dir);
 }

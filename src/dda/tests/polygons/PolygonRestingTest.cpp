@@ -10,14 +10,14 @@ namespace {
 constexpr double side = 0.01;
 
 //! Sum over contacts of the force component along +y on body i of kind kind.
-double upwardForceOn(const dda::PolygonScene& s, int i)
+double upwardForceOn(const dda::World& s, int i)
 {
     double fy = 0.0;
-    for (const dda::PolygonContact& c : s.contacts.contacts)
+    for (const dda::Contact& c : s.contacts.contacts)
     {
         const double f = -c.fN*c.ny + c.fT*c.nx;   // on i
         if (c.i == i) fy += f;
-        else if (c.kind == dda::PolygonContactKind::polygonPolygon && c.k == i) fy -= f;
+        else if (c.kind == dda::ContactKind::polygonPolygon && c.k == i) fy -= f;
     }
     return fy;
 }
@@ -29,8 +29,8 @@ TEST(PolygonStack, TwoBlocksOnAFloorSettleAndCarryTheirWeight)
     dda::SceneSettings s = settings(1e6, 1e6, 0.5, 0.3, 0.0, -g);
     dda::PolygonBody lower = dda::rectanglePolygon(2*side, side, 0.0, 0.5*side, 2650, false);
     dda::PolygonBody upper = dda::rectanglePolygon(side, side, 0.2*side, 1.5*side + 1e-4, 2650, false);
-    dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {lower, upper});
-    dda::PolygonExplicitIntegrator verlet;
+    dda::World scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {lower, upper});
+    dda::ExplicitIntegrator verlet;
     const double dt = 0.5*verlet.stableStep(scene);
     run(scene, verlet, dt, long(0.2/dt));
     const dda::PolygonBody& L = scene.polygons[0];
@@ -41,8 +41,8 @@ TEST(PolygonStack, TwoBlocksOnAFloorSettleAndCarryTheirWeight)
                                            // lower block: 1.9 um of slip)
     // two points block-block, two block-floor
     int pp = 0, pw = 0;
-    for (const dda::PolygonContact& c : scene.contacts.contacts)
-        (c.kind == dda::PolygonContactKind::polygonPolygon ? pp : pw) += 1;
+    for (const dda::Contact& c : scene.contacts.contacts)
+        (c.kind == dda::ContactKind::polygonPolygon ? pp : pw) += 1;
     EXPECT_EQ(pp, 2);
     EXPECT_EQ(pw, 2);
     // forces balance the weights
@@ -61,8 +61,8 @@ TEST(PolygonOnDiscs, SquareRestsSymmetricallyOnTwoFixedDiscs)
     d1.d = d2.d = side;
     d1.fixed = d2.fixed = true;
     dda::PolygonBody sq = dda::rectanglePolygon(side, side, 0.0, 1.5*side + 1e-4, 2650, false);
-    dda::PolygonScene scene(s, {d1, d2}, {}, {sq});
-    dda::PolygonExplicitIntegrator verlet;
+    dda::World scene(s, {d1, d2}, {}, {sq});
+    dda::ExplicitIntegrator verlet;
     const double dt = 0.5*verlet.stableStep(scene);
     run(scene, verlet, dt, long(0.2/dt));
     const dda::PolygonBody& p = scene.polygons[0];
@@ -70,9 +70,9 @@ TEST(PolygonOnDiscs, SquareRestsSymmetricallyOnTwoFixedDiscs)
     EXPECT_LT(std::hypot(p.vx, p.vy), 1e-6);
     EXPECT_NEAR(p.x, 0.0, 1e-9);
     EXPECT_NEAR(p.theta, 0.0, 1e-6);
-    for (const dda::PolygonContact& c : scene.contacts.contacts)
+    for (const dda::Contact& c : scene.contacts.contacts)
     {
-        EXPECT_EQ(c.kind, dda::PolygonContactKind::polygonDisc);
+        EXPECT_EQ(c.kind, dda::ContactKind::polygonDisc);
         EXPECT_NEAR(c.ny, -1.0, 1e-9);
         EXPECT_NEAR(c.fN, 0.5*p.mass*g, 1e-6*p.mass*g);
     }
@@ -94,15 +94,15 @@ TEST(PolygonPile, MixedPolygonsDroppedIntoABoxSettle)
         polys.push_back(dda::regularPolygon(nv, R, x, y, 2650, false, 0.7*i));
     }
     const double W = cols*1.3*side/2 + 0.2*side;
-    dda::PolygonScene scene(s, {}, {wall(-W, 0, W, 0, "floor"), wall(-W, 0, -W, 1, "left"),
+    dda::World scene(s, {}, {wall(-W, 0, W, 0, "floor"), wall(-W, 0, -W, 1, "left"),
                                     wall(W, 1, W, 0, "right")}, polys);
-    dda::PolygonExplicitIntegrator verlet;
+    dda::ExplicitIntegrator verlet;
     const double dt = 0.5*verlet.stableStep(scene);
     double worstOverlap = 0.0;
     for (long n = 0; n < long(0.4/dt); ++n)
     {
         verlet.step(scene, dt);
-        worstOverlap = std::max(worstOverlap, scene.largestPolygonOverlapRatio);
+        worstOverlap = std::max(worstOverlap, scene.diagnostics.largestPolygonOverlapRatio);
     }
     double vmax = 0.0;
     for (const dda::PolygonBody& p : scene.polygons)
@@ -113,7 +113,7 @@ TEST(PolygonPile, MixedPolygonsDroppedIntoABoxSettle)
     }
     std::printf("pile of 12: largest overlap %.2e of the size, largest speed at rest %.2e m/s, "
                 "%ld of the libccd answers replaced by the separating-axis search\n",
-                worstOverlap, vmax, scene.ccdFallbacks);
+                worstOverlap, vmax, scene.diagnostics.ccdFallbacks);
     EXPECT_LT(vmax, 1e-3);
     EXPECT_LT(worstOverlap, 0.03);
     EXPECT_GT(scene.contacts.size(), 12u);

@@ -1,8 +1,11 @@
 #pragma once
 // Helpers shared by the polygon tests.
 
-#include "dda/polygons/PolygonIntegrator.hpp"
-#include "dda/polygons/PolygonScene.hpp"
+#include "dda/ExplicitIntegrator.hpp"
+#include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
+#include "dda/ContactPass.hpp"
+#include "dda/World.hpp"
+#include "dda/polygons/PolygonCollision.hpp"
 
 #include <cmath>
 
@@ -31,7 +34,7 @@ inline dda::Wall wall(double x0, double y0, double x1, double y1, const char* na
     return w;
 }
 
-inline void run(dda::PolygonScene& scene, dda::PolygonIntegrator& integrator, double dt, long n)
+inline void run(dda::World& scene, dda::Integrator& integrator, double dt, long n)
 {
     for (long s = 0; s < n; ++s) integrator.step(scene, dt);
 }
@@ -41,13 +44,13 @@ inline void run(dda::PolygonScene& scene, dda::PolygonIntegrator& integrator, do
 //! Square block of side 0.01 m (rho 2650, cylinder) on the floor y = 0 under gravity tilted by a
 //! [rad]: g (sin a, -cos a), kn = kt = 1e6, the given mu, damping ratio 0.3; placed at the
 //! static overlap of its two corner springs, m g cos a/(2 kn).
-inline dda::PolygonScene blockOnSlope(double a, double mu, double side = 0.01)
+inline dda::World blockOnSlope(double a, double mu, double side = 0.01)
 {
     dda::SceneSettings s = settings(1e6, 1e6, mu, 0.3, g*std::sin(a), -g*std::cos(a));
     dda::PolygonBody block = dda::rectanglePolygon(side, side, 0.0, 0.5*side, 2650, false);
     const double m = 2650*side*side;
     block.y -= 0.5*m*g*std::cos(a)/s.contact.kn;
-    return dda::PolygonScene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+    return dda::World(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
 }
 
 struct SlideResult { double acceleration, displacement, speed; };
@@ -55,7 +58,7 @@ struct SlideResult { double acceleration, displacement, speed; };
 //! Runs the scene for settle [s] (the start's transient), then 0.05 s measuring the
 //! least-squares slope of vx(t) of polygon 0 (its acceleration), its displacement and its final
 //! speed.
-inline SlideResult measureSlide(dda::PolygonScene& scene, dda::PolygonIntegrator& integrator, double dt,
+inline SlideResult measureSlide(dda::World& scene, dda::Integrator& integrator, double dt,
                                 double settle = 0.01)
 {
     run(scene, integrator, dt, long(settle/dt));
@@ -65,7 +68,7 @@ inline SlideResult measureSlide(dda::PolygonScene& scene, dda::PolygonIntegrator
     for (long k = 0; k < n; ++k)
     {
         integrator.step(scene, dt);
-        const double t = scene.world.time, v = scene.polygons[0].vx;
+        const double t = scene.time, v = scene.polygons[0].vx;
         st += t; sv += v; stt += t*t; stv += t*v;
     }
     return {(n*stv - st*sv)/(n*stt - st*st), scene.polygons[0].x - x0, scene.polygons[0].vx};

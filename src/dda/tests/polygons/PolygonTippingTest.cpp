@@ -28,15 +28,15 @@ double rotationAfterHolding(double a)
     const double x0 = 0.5*side, h = stepHeight;
     dda::PolygonBody step = dda::makePolygon({{x0 + h, 0.0}, {x0 + h + side, 0.0},
                                               {x0 + h + side, h}, {x0, h}}, 2650, true);
-    dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {square, step});
-    dda::PolygonExplicitIntegrator verlet;
+    dda::World scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {square, step});
+    dda::ExplicitIntegrator verlet;
     const double dt = 0.5*verlet.stableStep(scene);
     const long ramp = long(0.05/dt), total = long(0.4/dt);
     for (long n = 0; n < total; ++n)
     {
         const double alpha = n < ramp ? aStart + (a - aStart)*double(n)/ramp : a;
-        scene.world.settings.gx = g*std::sin(alpha);
-        scene.world.settings.gy = -g*std::cos(alpha);
+        scene.settings.gx = g*std::sin(alpha);
+        scene.settings.gy = -g*std::cos(alpha);
         verlet.step(scene, dt);
         if (scene.polygons[0].theta < -0.2) break;   // well over
     }
@@ -70,10 +70,10 @@ TEST(PolygonFallingBlock, ComesToRestLyingOnAFace)
     dda::SceneSettings s = settings(1e6, 1e6, 0.5, 0.3, 0.0, -g);
     dda::PolygonBody block = dda::rectanglePolygon(side, 0.6*side, 0.0, 2.0*side, 2650, false);
     block.theta = 20.0*pi/180.0;
-    dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
-    dda::PolygonExplicitIntegrator verlet;
+    dda::World scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+    dda::ExplicitIntegrator verlet;
     const double dt = 0.5*verlet.stableStep(scene);
-    const double e0 = scene.energy().total();
+    const double e0 = scene.energy.total();
     run(scene, verlet, dt, long(0.6/dt));
     const dda::PolygonBody& p = scene.polygons[0];
     EXPECT_LT(std::hypot(p.vx, p.vy), 1e-5);
@@ -89,7 +89,7 @@ TEST(PolygonFallingBlock, ComesToRestLyingOnAFace)
     // explicit estimate of the damping work is first order in dt: it under-records the loss by
     // about 10% at this step, as for discs; the friction part closes to second order, see
     // PolygonEnergy.FrictionBudgetClosesToSecondOrder)
-    const dda::EnergyBudget e = scene.energy();
+    const dda::EnergyBudget e = scene.energy;
     EXPECT_GT(e.dissipatedDamping, 0.0);
     EXPECT_GT(e.dissipatedFriction, 0.0);
     EXPECT_LT(e.total(), e0*(1.0 + 1e-6));

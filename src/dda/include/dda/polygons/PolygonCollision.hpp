@@ -19,7 +19,7 @@
 //      exact separation of each, s = min over the other's vertices of n_face . (v - a_face);
 //      if the larger of the two is not libccd's depth (EPA fails on some near-touching and
 //      degenerate configurations), the faces of the full separating-axis search (counted:
-//      PolygonScene::ccdFallbacks);
+//      StepDiagnostics::ccdFallbacks);
 //      the reference face is A's unless B's separation is larger by 1e-3 of the smaller size
 //      (hysteresis: a face-on-face contact keeps its reference); for a wall (B) the other way
 //      round, so that a block on a floor has its vertices as contact points;
@@ -32,12 +32,13 @@
 // For a polygon and a disc the exact closest feature gives depth, normal and point (EPA on a
 // round shape converges only to its tolerance), one contact point per pair, and decides the
 // intersection too: libccd's GJK (with the disc's support function) misses shallow overlaps
-// (~1e-4 of the size); PolygonScene.cpp still asks it and counts a disagreement.
+// (~1e-4 of the size); the table's polygon-disc entry still asks it and counts a disagreement.
 //
 // Every call into libccd goes through this file and is counted (libccdCalls), so that a test
 // can show a scene of discs only never reaches it.
 
-#include "dda/polygons/PolygonBody.hpp"
+#include "dda/NarrowPhase.hpp"
+#include "dda/PolygonBody.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -73,25 +74,8 @@ bool ccdIntersect(const ConvexShape& a, const ConvexShape& b);
 //! Calls into libccd since the program started (both functions above).
 long libccdCalls();
 
-//! One contact point of a manifold.
-struct ManifoldPoint
-{
-    Point2 p;                  //!< contact point: middle of the overlap [m]
-    double gN = 0.0;           //!< gap [m], < 0
-    std::uint32_t feature = 0; //!< feature id (see the file comment)
-};
-
-struct Manifold
-{
-    Point2 n;              //!< unit normal from A to B
-    int    count = 0;      //!< 0, 1 or 2 points
-    ManifoldPoint points[2];
-    bool   referenceIsB = false;
-    bool   ccdFailed = false;  //!< libccd's depth disagreed with the exact depth of the faces
-                               //!< its direction picks (by more than 1e-6 scale + 1e-3 depth)
-                               //!< or it gave no direction: the faces were found by the full
-                               //!< separating-axis search instead
-};
+using dda::Manifold;
+using dda::ManifoldPoint;
 
 //! Contact manifold of two convex polygons (a: n >= 3 ccw, b: n >= 2 ccw; b may be a
 //! segment). scale: the smaller size of the two [m] (hysteresis of the reference face);
@@ -109,4 +93,10 @@ struct SatResult { double separation = 0.0; Point2 normal; };
 SatResult separatingAxis(const std::vector<Point2>& a, const std::vector<Point2>& b);
 
 } // namespace poly
+
+//! Registers the polygon kinds' narrow phase (polygon-polygon, polygon-disc, polygon-wall,
+//! PolygonContacts.cpp) in the table of NarrowPhase.hpp; a World with polygons needs it. Safe
+//! to call more than once.
+void registerPolygonContacts();
+
 } // namespace dda

@@ -23,7 +23,7 @@
 //
 // Friction and damping act at the contact points of the mid-step configuration q_mid (a polygon
 // contact's points move with its manifold; Shi's vertex-to-edge springs), each under its key
-// (PolygonScene.hpp; a disc contact's key is its pair). d = the displacement over the step of
+// (Contact.hpp; a disc contact's key is its pair). d = the displacement over the step of
 // the material point of k at p minus that of i (lever arms from the mid-step centres),
 // dgT = t . d, dgN = n . d (t, n of the mid-step point):
 //   - tangential: the disc scheme's law (DiscreteGradient.hpp dg::tangentialStep, the same
@@ -48,30 +48,32 @@
 // cut step counts as one step.
 
 #include "dda/BroadPhase.hpp"
+#include "dda/ExplicitIntegrator.hpp"
 #include "dda/Integrator.hpp"
-#include "dda/polygons/PolygonIntegrator.hpp"
+#include "dda/World.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace dda {
 
-class PolygonEnergyConsistentIntegrator : public PolygonIntegrator
+class PolygonEnergyConsistentIntegrator : public Integrator
 {
 public:
     explicit PolygonEnergyConsistentIntegrator(ImplicitSettings settings = {}, int maxStepCuts = 6);
 
-    StepReport step(PolygonScene& scene, double dt) override;
+    StepReport step(World& scene, double dt) override;
     const char* name() const override { return "energyConsistent"; }
 
     //! +infinity: any dt is stable (the step is cut only when Newton does not converge).
-    double stableStep(const PolygonScene& scene) const override;
-    std::string stableStepBasis(const PolygonScene&) const override { return ""; }
+    double stableStep(const World& scene) const override;
+    std::string stableStepBasis(const World&) const override { return ""; }
 
     const ImplicitSettings& settings() const { return settings_; }
 
 private:
-    bool attempt(PolygonScene& scene, double dt, StepReport& report);
+    bool attempt(World& scene, double dt, StepReport& report);
 
     //! One attempt's unknowns, contact evaluations and Newton iterate, with the stages as its
     //! functions (PolygonEnergyConsistentIntegrator.cpp).
@@ -82,5 +84,12 @@ private:
     BroadPhase broadPhase_;
     std::vector<CandidatePair> pairs_;
 };
+
+//! The integrators of scenes with polygons by name: "explicit" -> ExplicitIntegrator,
+//! "energyConsistent" -> PolygonEnergyConsistentIntegrator; any other name throws dda::Error
+//! listing the valid ones.
+std::unique_ptr<Integrator> makePolygonIntegrator(const std::string& name,
+                                                  const ExplicitSettings& settings = {},
+                                                  const ImplicitSettings& implicitSettings = {});
 
 } // namespace dda

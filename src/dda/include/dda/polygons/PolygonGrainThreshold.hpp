@@ -24,7 +24,7 @@
 // rampTime t_g, window t_g, motion when the centroid moves more than motionTolerance d; the
 // bisection in log u* from theta 0.3x .. 3x of an estimate). The mode at motion: lifting (no
 // contact), rolling (|rotation| d/2 > displacement/2: tipping over the downstream grain),
-// sliding otherwise. Integrator explicit (PolygonExplicitIntegrator) or energyConsistent
+// sliding otherwise. Integrator explicit (ExplicitIntegrator) or energyConsistent
 // (PolygonEnergyConsistentIntegrator).
 //
 // Statics estimate (tippingTheta): at the threshold of tipping over the downstream grain, the
@@ -40,7 +40,7 @@
 // downstream grain at a lower shear.
 
 #include "dda/SingleGrainThreshold.hpp"
-#include "dda/polygons/PolygonScene.hpp"
+#include "dda/World.hpp"
 
 #include <optional>
 
@@ -89,7 +89,7 @@ public:
     double grainTime() const { return tg_; }
     long rampSteps() const { return nRamp_; }
     long windowSteps() const { return nWindow_; }
-    const PolygonScene& scene() const { return *scene_; }   //!< the set-up at rest
+    const World& scene() const { return *scene_; }   //!< the set-up at rest
 
 private:
     SingleGrainSettings settings_;
@@ -97,7 +97,7 @@ private:
     double d_, kn_, W_, overlap_, tc_, tg_, dt_, beta_;
     double pivotNx_, pivotNy_;    //!< contact normal at the downstream contact, polygon -> disc
     long nRamp_, nWindow_;
-    std::optional<PolygonScene> scene_;
+    std::optional<World> scene_;
     GrainFluidForces fluidForces_;
 
     MotionResult run(double uStar, ThresholdSearch& s) const;

@@ -1,4 +1,4 @@
-#include "dda/polygons/PolygonBody.hpp"
+#include "dda/PolygonBody.hpp"
 #include "dda/Error.hpp"
 
 #include <algorithm>

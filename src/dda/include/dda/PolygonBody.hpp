@@ -1,6 +1,6 @@
 #pragma once
 // A rigid convex polygon: Shi's DDA blocks next to the library's discs. Plain data;
-// a PolygonScene (PolygonScene.hpp) owns them, and a polygon's index there is its id.
+// the World (World.hpp) owns them in World::polygons, and a polygon's index there is its id.
 //
 // Geometry: vertices counter-clockwise, at least 3, strictly convex, stored in the body frame
 // about the centroid; the world position of vertex j is  x + R(theta) local[j].
