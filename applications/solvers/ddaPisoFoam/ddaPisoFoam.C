@@ -16,7 +16,7 @@ Description
     OpenFOAM source tree (see Make/options).
 
     The coupling is read from constant/ddaProperties (the disc scene of
-    src/ddaFoam/discScene/discScene.H plus):
+    src/ddaFoam/bodyScene/bodyScene.H plus):
     \verbatim
     fluid       { rho 1000; nu 1e-6; }  // nu as in transportProperties
     coupling

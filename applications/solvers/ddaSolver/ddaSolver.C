@@ -11,7 +11,7 @@ Description
     contact with Coulomb friction, the explicit or the energy-consistent
     integrator.  Time control (startFrom, endTime, deltaT, writeControl,
     writeInterval) from system/controlDict; the scene from
-    constant/ddaProperties (see src/ddaFoam/discScene/discScene.H).
+    constant/ddaProperties (see src/ddaFoam/bodyScene/bodyScene.H).
 
 Usage
     ddaSolver [-case DIR]
@@ -19,7 +19,7 @@ Usage
 
 #include "argList.H"
 #include "Time.H"
-#include "discScene.H"
+#include "bodyScene.H"
 #include "progressLine.H"
 #include "ddaFormat.H"
 #include "ddaDictionaries.H"
@@ -58,7 +58,7 @@ int main(int argc, char *argv[])
         "time", runTime.startTime().value(), runTime.endTime().value(), "s"
     );
 
-    ddaFoam::discScene scene(runTime);
+    ddaFoam::bodyScene scene(runTime);
 
     // free bodies: the rate's unit (polygons count as bodies)
     label nFree = 0;

@@ -12,8 +12,8 @@ Description
     shieldsCurve's experiment (paper 7.1, Fig. 1) with grain 3 a convex
     polygon resting on two fixed discs, run with the DDA under Ling's drag
     and lift, bisection on u*, for a list of sizes and shapes.
-    dda::PolygonGrainThreshold (src/dda/include/dda/polygons/
-    PolygonGrainThreshold.hpp) documents the set-up (the polygon has the
+    dda::SingleGrainThreshold with a polygon grain (src/dda/include/dda/
+    polygons/PolygonGrain.hpp) documents the set-up (the polygon has the
     area of the disc of diameter d: d is its equivalent diameter, with
     which Ling's laws and theta are evaluated), the detection, and the
     statics (tipping) estimate.
@@ -71,7 +71,7 @@ Usage
 #include "dda/Error.hpp"
 #include "dda/LingCriterion.hpp"
 #include "dda/ShieldsCurves.hpp"
-#include "dda/polygons/PolygonGrainThreshold.hpp"
+#include "dda/polygons/PolygonGrain.hpp"
 
 #include <cmath>
 #include <cstdarg>
@@ -288,7 +288,7 @@ int main(int argc, char *argv[])
             {
                 // libccd runs with IEEE arithmetic (libccdFpeGuard.H)
                 ddaFoam::libccdFpeGuard guard;
-                const dda::PolygonGrainThreshold setup(settings, ns.shape, r.d);
+                const dda::SingleGrainThreshold setup(settings, ns.shape, r.d);
                 r.thetaTipping = setup.tippingTheta();
                 r.beta = setup.tippingAngle()*180/M_PI;
                 r.muTipping = setup.tippingFriction();

@@ -556,7 +556,7 @@ void Foam::ddaFoam::bedCoupling::checkBedPatches
     const vector n(n2.x(), n2.y(), 0);
     const vector t(n2.y(), -n2.x(), 0);
 
-    // The discs the run starts from (discScene reports a missing or bad
+    // The discs the run starts from (bodyScene reports a missing or bad
     // file itself, right after)
     std::vector<dda::Disc> discs;
     {

@@ -10,7 +10,7 @@ Description
     grains in flight -> Schiller-Naumann drag; DDA sub-steps, once per fluid
     time step.
 
-    constant/ddaProperties (besides the disc scene of discScene.H):
+    constant/ddaProperties (besides the disc scene of bodyScene.H):
     \verbatim
     fluid       { rho 1000; nu 1e-6; }  // mandatory here; nu must be the flow's
     coupling
@@ -35,7 +35,7 @@ Description
 
     Cyclic channels: when the streamwise ends of the mesh are a cyclic (or
     cyclicAMI) pair (meshPeriod.H), the disc scene is periodic along x with
-    the mesh's length from its upstream end (discScene.H 'periodic'; an
+    the mesh's length from its upstream end (bodyScene.H 'periodic'; an
     entry that differs is an error): discs leaving one end re-enter at the
     other, their contacts across the seam are found, and the bed coordinate
     is periodic (dda::Exposure::setPeriod), so bed faces near one end load
@@ -78,7 +78,7 @@ Description
      6. the flight rule (dda::BedMembership) on the discs at the new time.
 
     Output, per write time (master): the field wallShearStress, the discs
-    (discScene.H) and <time>/grainForces.csv
+    (bodyScene.H) and <time>/grainForces.csv
         id,x,y,exposedWidth,tauX,tauY,tauZ,uStar,drag,lift,Fx,Fy
     for every exposed disc with bed faces over it, <time>/bedShear.csv
         x,y,z,tauX,tauY,tauZ,area
@@ -105,7 +105,7 @@ SourceFiles
 
 #include "bedShear.H"
 #include "bedMotion.H"
-#include "discScene.H"
+#include "bodyScene.H"
 #include "sedimentFlux.H"
 
 #include "dda/BedMembership.hpp"
@@ -142,7 +142,7 @@ private:
         //- The mesh's period (meshPeriod.H) and the words naming its source;
         //  imposed on the disc scene
         const std::pair<std::optional<dda::Period>, string> meshPeriod_;
-        discScene scene_;
+        bodyScene scene_;
         bedShear shear_;
         dda::Exposure exposure_;
         std::unique_ptr<dda::GrainFluidForces> forces_;
@@ -305,7 +305,7 @@ public:
         void moveMesh(dynamicFvMesh& mesh);
 
         const bedShear& shear() const { return shear_; }
-        const discScene& scene() const { return scene_; }
+        const bodyScene& scene() const { return scene_; }
         const dda::Exposure& exposure() const { return exposure_; }
         const dda::BedMembership& membership() const { return membership_; }
         label lastSubsteps() const { return lastSubsteps_; }

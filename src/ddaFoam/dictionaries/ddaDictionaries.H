@@ -161,7 +161,7 @@ const validEntries& fluidForcesEntries();
 //- contact { } (ddaSceneDictionaries.C)
 const validEntries& contactEntries();
 
-//- discs { }, walls ( name { } ), guard { } (discScene.C)
+//- discs { }, walls ( name { } ), guard { } (bodyScene.C)
 const validEntries& discsEntries();
 const validEntries& wallEntries();
 const validEntries& guardEntries();
@@ -174,7 +174,7 @@ const validEntries& polygonsFileEntries();
 const validEntries& couplingEntries();
 const validEntries& flightEntries();
 
-//- periodic { } (discScene.C)
+//- periodic { } (bodyScene.C)
 const validEntries& periodicEntries();
 const validEntries& meshQualityEntries();
 

@@ -6,7 +6,7 @@ Namespace
 
 Description
     Readers of the DDA scene's contact law (constant/ddaProperties), shared
-    by ddaSolver (discScene) and shieldsCurve, and of the grain sizes of the
+    by ddaSolver (bodyScene) and shieldsCurve, and of the grain sizes of the
     single-grain utilities (lingCriterion, shieldsCurve). The integrator is
     chosen by run-time selection (integrators/integratorModel.H). The
     generic checked readers are in ddaDictionaries.H.

@@ -153,6 +153,8 @@ private:
     struct Body;
     // the stages of a step, in the order above (ExplicitIntegrator.cpp)
     void checkStep(const World& world, double dt);
+    //! Throws the message that refuses dt (not > 0, or above dtMax)
+    [[noreturn]] void refuseStep(const World& world, double dt, double dtMax) const;
     bool startForces(World& world);
     double kickDrift(const World& world, double dt, StepSums& sums);
     std::size_t gapTwo(std::size_t q, const Body* b, Contact* slot, std::size_t m,

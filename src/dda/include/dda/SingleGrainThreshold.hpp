@@ -1,6 +1,7 @@
 #pragma once
 // The single-grain experiment of the paper (7.1, Fig. 1; physics.md "Single grain on a bed"),
 // run with the DDA: the threshold friction velocity u* of a grain resting on two fixed grains,
+// a disc or (dda/polygons/PolygonGrain.hpp, the set-up in libdda_polygons) a convex polygon,
 // found by running the discs under Ling's fluid forces (GrainFluidForces.hpp), not from the
 // analytic balance (LingCriterion.hpp gives that, for comparison and for the start bracket).
 //
@@ -80,6 +81,7 @@
 
 namespace dda {
 
+struct PolygonGrainShape;   // dda/polygons/PolygonGrain.hpp
 
 struct SingleGrainSettings
 {
@@ -98,7 +100,7 @@ struct SingleGrainSettings
     //! When set, builds the integrator of every run in place of makeIntegrator(integrator,
     //! explicitSettings, implicitSettings) (integrator then names the scheme in messages)
     IntegratorMaker newIntegrator;
-    //! As newIntegrator, for polygon grains (PolygonGrainThreshold.hpp)
+    //! As newIntegrator, for polygon grains (PolygonGrain.hpp; else makePolygonIntegrator)
     std::function<std::unique_ptr<Integrator>()> newPolygonIntegrator;
     //! kn d/W [-]; > 0: kn = knScaled W/d per size (and kt scaled with it); <= 0: contact.kn.
     double knScaled = 1.0e4;
@@ -147,6 +149,12 @@ public:
     //! setting), a static overlap above maxStaticOverlap or a run above maxStepsPerRun.
     SingleGrainThreshold(const SingleGrainSettings& settings, double d);
 
+    //! The same with grain 3 the polygon of shape and equivalent diameter d [m], seated at
+    //! the height where its contacts carry its weight (PolygonGrain.hpp). Defined in
+    //! libdda_polygons (PolygonGrainSetUp.cpp).
+    SingleGrainThreshold(const SingleGrainSettings& settings, const PolygonGrainShape& shape,
+                         double d);
+
     //! One DDA run under the fluid forces of uStar [m/s] (see the file comment).
     MotionResult isMoving(double uStar) const;
 
@@ -169,12 +177,19 @@ public:
     //! That contact angle [rad].
     double penaltyContactAngle() const { return penaltyAngle_; }
 
+    //! Polygon grains (PolygonGrain.hpp; NaN for a disc): the angle beta [rad] of the line from
+    //! the downstream contact point to the centroid, the statics estimate F_l + F_d tan(beta)
+    //! = W [-], and the mu that estimate needs [-].
+    double tippingAngle() const { return beta_; }
+    double tippingTheta() const;
+    double tippingFriction() const;
+
     double d() const { return d_; }
     double kn() const { return kn_; }                      //!< [N/m] (cylinder: per m)
     double kt() const { return kt_; }                      //!< [N/m]
     double weight() const { return W_; }                   //!< submerged weight W [N] (or N/m)
     double mass() const { return m_; }                     //!< [kg] (or kg/m)
-    double staticOverlap() const { return delta_/d_; }     //!< delta/d at rest [-]
+    double staticOverlap() const { return overlap_; }      //!< largest -g_N/d at rest [-]
     double contactTime() const { return tc_; }             //!< t_c [s]
     double grainTime() const { return tg_; }               //!< t_g = sqrt(d/g') [s]
     double deltaT() const { return dt_; }                  //!< [s]
@@ -185,12 +200,18 @@ public:
 
 private:
     SingleGrainSettings settings_;
-    double d_, kn_, kt_, W_, m_, delta_, tc_, tg_, dt_;
+    double d_, kn_, kt_, W_, m_, overlap_, tc_, tg_, dt_;
     double penaltyAngle_;
+    //! polygon grains: beta and the contact normal at the downstream contact, polygon -> disc
+    double beta_, pivotNx_, pivotNy_;
     long nRamp_, nWindow_;
     std::optional<World> scene_;  //!< set in the constructor
     GrainFluidForces fluidForces_;
+    IntegratorMaker newIntegrator_;   //!< of every run (and of the stable-step probe)
 
+    //! deltaT = t_c/stepsPerContactTime checked against the integrator's stable step, the
+    //! steps per run against maxStepsPerRun (tc_, tg_, kn_, W_ set)
+    void setUpRuns();
     //! One run of the search, counted into s
     MotionResult run(double uStar, ThresholdSearch& s) const;
     void finish(ThresholdSearch& s, const MotionResult& atHi) const;

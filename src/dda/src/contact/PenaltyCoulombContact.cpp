@@ -12,19 +12,30 @@ double contactEffectiveMass(const Disc& i, const Disc* k)
     return i.mass*k->mass/(i.mass + k->mass);
 }
 
-void accumulateForces(const World& world, DiscForces& forces)
+namespace {
+
+//! forces = effective weight + external loads of every body (Disc or PolygonBody)
+template<class Body>
+void loads(const World& world, const std::vector<Body>& bodies, DiscForces& forces)
 {
-    const std::size_t n = world.discs.size();
+    const std::size_t n = bodies.size();
     forces.fx.resize(n);
     forces.fy.resize(n);
     forces.torque.resize(n);
     for (std::size_t a = 0; a < n; ++a)
     {
-        const Disc& d = world.discs[a];
-        forces.fx[a] = world.weightX(d) + d.extFx;
-        forces.fy[a] = world.weightY(d) + d.extFy;
-        forces.torque[a] = d.extTorque;
+        const Body& b = bodies[a];
+        forces.fx[a] = world.weightX(b) + b.extFx;
+        forces.fy[a] = world.weightY(b) + b.extFy;
+        forces.torque[a] = b.extTorque;
     }
+}
+
+} // namespace
+
+void accumulateForces(const World& world, DiscForces& forces)
+{
+    loads(world, world.discs, forces);
     for (const Contact& c : world.contacts.contacts)
     {
         if (polygonKind(c.kind)) break;   // the disc contacts come first (Contact.hpp)
@@ -46,17 +57,8 @@ void accumulateForces(const World& world, DiscForces& forces)
 void accumulateForces(const World& world, DiscForces& discForces, DiscForces& polygonForces)
 {
     accumulateForces(world, discForces);
+    loads(world, world.polygons, polygonForces);
     const std::size_t n = world.polygons.size();
-    polygonForces.fx.resize(n);
-    polygonForces.fy.resize(n);
-    polygonForces.torque.resize(n);
-    for (std::size_t a = 0; a < n; ++a)
-    {
-        const PolygonBody& p = world.polygons[a];
-        polygonForces.fx[a] = world.weightX(p) + p.extFx;
-        polygonForces.fy[a] = world.weightY(p) + p.extFy;
-        polygonForces.torque[a] = p.extTorque;
-    }
     const std::vector<Contact>& contacts = world.contacts.contacts;
     for (std::size_t q = n ? world.contacts.polygonBegin() : contacts.size(); q < contacts.size(); ++q)
     {

@@ -82,19 +82,7 @@ StepReport ExplicitIntegrator::stepBodies(World& world, double dt)
     sceneValid_ = false;
     continuing_ = false;
     const double dtMax = stableStep(world);
-    if (!(dt > 0.0) || dt > dtMax)
-    {
-        std::ostringstream os;
-        os.precision(6);
-        os << "dda::ExplicitIntegrator: deltaT = " << dt << " s ";
-        if (!(dt > 0.0)) os << "must be > 0";
-        else
-            os << "exceeds the stable step " << dtMax << " s (critical step "
-               << explicitCriticalStep(world) << " s, kn = " << world.settings.contact.kn
-               << " N/m, kt = " << world.settings.contact.kt << " N/m, safety factor "
-               << settings_.safetyFactor << "); lower deltaT";
-        throw Error(os.str());
-    }
+    if (!(dt > 0.0) || dt > dtMax) refuseStep(world, dt, dtMax);
     if (!world.contactsCurrent) evaluateContacts(world);
     std::vector<Disc>& discs = world.discs;
     std::vector<PolygonBody>& polys = world.polygons;

@@ -269,21 +269,27 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
 void ExplicitIntegrator::checkStep(const World& world, double dt)
 {
     if (!sceneValid_ || !scene_.matches(world)) setUpScene(world);
-    const double dtMax = stableStep_;
-    if (!(dt > 0.0) || dt > dtMax)
+    if (!(dt > 0.0) || dt > stableStep_) refuseStep(world, dt, stableStep_);
+}
+
+void ExplicitIntegrator::refuseStep(const World& world, double dt, double dtMax) const
+{
+    std::ostringstream os;
+    os.precision(6);
+    os << "dda::ExplicitIntegrator: deltaT = " << dt << " s ";
+    if (!(dt > 0.0)) os << "must be > 0";
+    else
     {
-        std::ostringstream os;
-        os.precision(6);
-        os << "dda::ExplicitIntegrator: deltaT = " << dt << " s ";
-        if (!(dt > 0.0)) os << "must be > 0";
-        else
-            os << "exceeds the stable step " << dtMax << " s (critical step "
-               << explicitCriticalStep(world) << " s of the stiffest contact, kn = "
-               << world.settings.contact.kn << " N/m, kt = " << world.settings.contact.kt
-               << " N/m, smallest free mass " << world.smallestFreeMass << " kg, safety factor "
-               << settings_.safetyFactor << "); lower deltaT or use integrator energyConsistent";
-        throw Error(os.str());
+        os << "exceeds the stable step " << dtMax << " s (critical step "
+           << explicitCriticalStep(world) << " s of the stiffest contact, kn = "
+           << world.settings.contact.kn << " N/m, kt = " << world.settings.contact.kt
+           << " N/m, smallest free mass " << world.smallestFreeMass << " kg";
+        if (!world.polygons.empty())
+            os << ", smallest free polygon mass " << world.smallestFreePolygonMass << " kg";
+        os << ", safety factor " << settings_.safetyFactor
+           << "); lower deltaT or use integrator energyConsistent";
     }
+    throw Error(os.str());
 }
 
 // 2. F_n: the contact forces carried over from the last step, unless the world is not the

@@ -131,33 +131,23 @@ World::World(const SceneSettings& s, std::vector<Disc> d, std::vector<Wall> w,
     updateEnergy();
 }
 
-double World::weightX(const Disc& disc) const
+namespace {
+
+//! (m - rho_f V) g_c [N] of a free body (Disc or PolygonBody); 0 when fixed
+template<class Body>
+double weight(const World& w, const Body& b, double gc)
 {
-    if (disc.fixed) return 0.0;
-    const double m = models.buoyancy ? disc.mass - settings.fluid->rho*disc.volume : disc.mass;
-    return m*settings.gx;
+    if (b.fixed) return 0.0;
+    const double m = w.models.buoyancy ? b.mass - w.settings.fluid->rho*b.volume : b.mass;
+    return m*gc;
 }
 
-double World::weightY(const Disc& disc) const
-{
-    if (disc.fixed) return 0.0;
-    const double m = models.buoyancy ? disc.mass - settings.fluid->rho*disc.volume : disc.mass;
-    return m*settings.gy;
-}
+} // namespace
 
-double World::weightX(const PolygonBody& p) const
-{
-    if (p.fixed) return 0.0;
-    const double m = models.buoyancy ? p.mass - settings.fluid->rho*p.volume : p.mass;
-    return m*settings.gx;
-}
-
-double World::weightY(const PolygonBody& p) const
-{
-    if (p.fixed) return 0.0;
-    const double m = models.buoyancy ? p.mass - settings.fluid->rho*p.volume : p.mass;
-    return m*settings.gy;
-}
+double World::weightX(const Disc& disc) const { return weight(*this, disc, settings.gx); }
+double World::weightY(const Disc& disc) const { return weight(*this, disc, settings.gy); }
+double World::weightX(const PolygonBody& p) const { return weight(*this, p, settings.gx); }
+double World::weightY(const PolygonBody& p) const { return weight(*this, p, settings.gy); }
 
 int World::wrapIntoPeriod()
 {

@@ -9,6 +9,7 @@
 #include "thresholds/ThresholdBisection.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace dda {
@@ -81,15 +82,16 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings, 
         if (std::abs(next - delta) <= 1e-15*d) { delta = next; break; }
         delta = next;
     }
-    delta_ = delta;
-    if (!(delta_/d <= s.maxStaticOverlap))
-        checks.fail("the static overlap of the grain, " + str(delta_/d) + " d (d = " + str(d)
+    overlap_ = delta/d;
+    if (!(overlap_ <= s.maxStaticOverlap))
+        checks.fail("the static overlap of the grain, " + str(overlap_) + " d (d = " + str(d)
                     + " m, kn = " + str(kn_) + " N/m), exceeds maxStaticOverlap "
                     + str(s.maxStaticOverlap) + ": raise "
                     + (s.knScaled > 0 ? std::string("knScaled")
                        : std::string("contact kn (or give knScaled, kn = knScaled W/d)")));
-    const double l = d - delta_;
+    const double l = d - delta;
     const double h = std::sqrt(l*l - r*r);
+    beta_ = pivotNx_ = pivotNy_ = std::numeric_limits<double>::quiet_NaN();
 
     // --- the scene --------------------------------------------------------------------------
     SceneSettings scene;
@@ -126,37 +128,11 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings, 
     tg_ = std::sqrt(d*m_/W_);                                // sqrt(d/g'), g' = W/m
     dt_ = tc_/s.stepsPerContactTime;
 
-    std::unique_ptr<Integrator> probe;
-    try
-    {
-        probe = s.newIntegrator ? s.newIntegrator()
-              : makeIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
-    }
-    catch (const Error& e)
-    {
-        checks.fail(e.what());
-    }
-    if (probe)
-    {
-        const double stable = probe->stableStep(*scene_);
-        if (dt_ > stable)
-            checks.fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the "
-                        + std::string(probe->name()) + " integrator's stable step "
-                        + str(stable) + " s: raise stepsPerContactTime above "
-                        + str(tc_/stable));
-    }
-
-    nRamp_ = long(std::ceil(s.rampTime*tg_/dt_));
-    nWindow_ = long(std::ceil(s.window*tg_/dt_));
-    const double total = double(nRamp_) + double(nWindow_);
-    if (total > double(s.maxStepsPerRun))
-        checks.fail("a run needs " + str(total) + " steps (rampTime + window = "
-                    + str(s.rampTime + s.window) + " t_g, t_g = " + str(tg_) + " s, deltaT = "
-                    + str(dt_) + " s, kn = " + str(kn_) + " N/m, kn d/W = " + str(kn_*d/W_)
-                    + "), more than maxStepsPerRun " + str(s.maxStepsPerRun) + ": lower "
-                    + (s.knScaled > 0 ? "knScaled"
-                       : "contact kn (or give knScaled, kn = knScaled W/d)")
-                    + ", stepsPerContactTime or window, or raise maxStepsPerRun");
+    newIntegrator_ = s.newIntegrator;
+    if (!newIntegrator_)
+        newIntegrator_ = [name = s.integrator, e = s.explicitSettings, i = s.implicitSettings]
+                         { return makeIntegrator(name, e, i); };
+    setUpRuns();
 
     // --- the penalty's contact angle at the threshold -------------------------------------
     // F/W does not depend on the shape (GrainFluidForces.hpp): solve with the sphere's laws.
@@ -177,6 +153,42 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings, 
         angle = next;
     }
     penaltyAngle_ = angle;
+}
+
+void SingleGrainThreshold::setUpRuns()
+{
+    const SingleGrainSettings& s = settings_;
+    std::unique_ptr<Integrator> probe;
+    try
+    {
+        probe = newIntegrator_();
+    }
+    catch (const Error& e)
+    {
+        checks.fail(e.what());
+    }
+    if (probe)
+    {
+        const double stable = probe->stableStep(*scene_);
+        if (dt_ > stable)
+            checks.fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the "
+                        + std::string(probe->name()) + " integrator's stable step "
+                        + str(stable) + " s: raise stepsPerContactTime above "
+                        + str(tc_/stable));
+    }
+
+    const double d = d_;
+    nRamp_ = long(std::ceil(s.rampTime*tg_/dt_));
+    nWindow_ = long(std::ceil(s.window*tg_/dt_));
+    const double total = double(nRamp_) + double(nWindow_);
+    if (total > double(s.maxStepsPerRun))
+        checks.fail("a run needs " + str(total) + " steps (rampTime + window = "
+                    + str(s.rampTime + s.window) + " t_g, t_g = " + str(tg_) + " s, deltaT = "
+                    + str(dt_) + " s, kn = " + str(kn_) + " N/m, kn d/W = " + str(kn_*d/W_)
+                    + "), more than maxStepsPerRun " + str(s.maxStepsPerRun) + ": lower "
+                    + (s.knScaled > 0 ? "knScaled"
+                       : "contact kn (or give knScaled, kn = knScaled W/d)")
+                    + ", stepsPerContactTime or window, or raise maxStepsPerRun");
 }
 
 double SingleGrainThreshold::theta(double uStar) const
@@ -203,26 +215,53 @@ MotionResult SingleGrainThreshold::isMoving(double uStar) const
 {
     if (!(uStar >= 0.0) || !std::isfinite(uStar)) checks.fail("u* must be >= 0, got " + str(uStar));
     World world = *scene_;
-    const SingleGrainSettings& s = settings_;
-    std::unique_ptr<Integrator> integrator = s.newIntegrator ? s.newIntegrator()
-        : makeIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
+    std::unique_ptr<Integrator> integrator = newIntegrator_();
+    const bool polygon = !world.polygons.empty();   // grain 3 a polygon: polygons[0]
 
     ExposedGrain exposed;       // flow along +x, bed normal +y (see the header)
-    exposed.disc = grainIndex;
+    if (!polygon) exposed.disc = grainIndex;
     exposed.uStar = uStar;
     const GrainLoad load = fluidForces_.load(d_, exposed);
 
-    const Disc& start = scene_->discs[grainIndex];
-    return detail::rampedLoadRun(
-        uStar, load, start,
-        [&]() -> Disc& { return world.discs[grainIndex]; },
-        [&] { integrator->step(world, dt_); },
-        [&] { return touches(world, grainIndex); },
-        [&](long n, const Error& e) {
-            checks.fail("d = " + str(d_) + " m, u* = " + str(uStar) + " m/s, step " + str(n)
-                        + " of " + str(nRamp_ + nWindow_) + ": " + e.what());
-        },
-        nRamp_, nWindow_, dt_, d_, settings_.motionTolerance*d_);
+    auto runOf = [&](const auto& start, auto&& grain, auto&& touching)
+    {
+        return detail::rampedLoadRun(
+            uStar, load, start, grain,
+            [&] { integrator->step(world, dt_); },
+            touching,
+            [&](long n, const Error& e) {
+                checks.fail("d = " + str(d_) + " m, u* = " + str(uStar) + " m/s, step "
+                            + str(n) + " of " + str(nRamp_ + nWindow_) + ": " + e.what());
+            },
+            nRamp_, nWindow_, dt_, d_, settings_.motionTolerance*d_);
+    };
+    if (polygon)
+        return runOf(scene_->polygons[0], [&]() -> PolygonBody& { return world.polygons[0]; },
+                     [&] { return !world.contacts.empty(); });
+    return runOf(scene_->discs[grainIndex], [&]() -> Disc& { return world.discs[grainIndex]; },
+                 [&] { return touches(world, grainIndex); });
+}
+
+double SingleGrainThreshold::tippingTheta() const
+{
+    const SingleGrainSettings& s = settings_;
+    LingCriterionSettings ling;
+    ling.shape = ParticleShape::sphere;   // F/W does not depend on the shape
+    ling.compacityAngle = beta_;
+    return lingCriticalShear(ThresholdLimit::rolling, d_, s.rhoS, s.g, s.fluid, s.forces, ling)
+        .theta;
+}
+
+double SingleGrainThreshold::tippingFriction() const
+{
+    const SingleGrainSettings& s = settings_;
+    const double u = uStarOfTheta(tippingTheta());
+    const GrainFlowForces f = lingForces(u, d_, s.fluid, s.forces);
+    const double W = submergedWeight(ParticleShape::sphere, d_, s.rhoS, s.g, s.fluid);
+    // force of the downstream grain on the polygon: (-F_d, W - F_l); n from polygon to disc
+    const double Fx = -f.drag, Fy = W - f.lift;
+    const double Fn = Fx*pivotNx_ + Fy*pivotNy_, Ft = -Fx*pivotNy_ + Fy*pivotNx_;
+    return std::abs(Ft)/std::abs(Fn);
 }
 
 MotionResult SingleGrainThreshold::run(double uStar, ThresholdSearch& s) const

@@ -1,4 +1,6 @@
-#include "dda/polygons/PolygonGrainThreshold.hpp"
+// The polygon grain of the single-grain threshold (dda/polygons/PolygonGrain.hpp): its shape
+// and SingleGrainThreshold's constructor that seats it on the two discs.
+#include "dda/polygons/PolygonGrain.hpp"
 #include "dda/Error.hpp"
 #include "dda/LingCriterion.hpp"
 #include "dda/ContactPass.hpp"
@@ -6,10 +8,9 @@
 #include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
 
 #include "common/Checks.hpp"
-#include "thresholds/RampedLoadRun.hpp"
-#include "thresholds/ThresholdBisection.hpp"
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -20,7 +21,7 @@ namespace {
 using detail::pi;
 using detail::str;
 
-const detail::Checks checks{"dda::PolygonGrainThreshold"};
+const detail::Checks checks{"dda::SingleGrainThreshold"};
 
 //! Vertical contact force on polygon 0 [N] at the current state (dt = 0: no history).
 double contactLift(World& scene)
@@ -59,11 +60,10 @@ PolygonBody makeGrainPolygon(const PolygonGrainShape& shape, double dEq, double 
     return regularPolygon(n, R, x, y, rho, fixed, -0.5*pi - pi/n);
 }
 
-PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings,
-                                             const PolygonGrainShape& shape, double d)
+SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings,
+                                           const PolygonGrainShape& shape, double d)
 :
     settings_(settings),
-    shape_(shape),
     d_(d),
     fluidForces_(settings.fluid, settings.forces, settings.shape)
 {
@@ -81,6 +81,8 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
     W_ = submergedWeight(s.shape, d, s.rhoS, s.g, s.fluid);
     const ContactSettings contact = checks.scaledContact(s.contact, s.knScaled, W_, d);
     kn_ = contact.kn;
+    kt_ = contact.kt;
+    penaltyAngle_ = std::numeric_limits<double>::quiet_NaN();
 
     SceneSettings scene;
     scene.shape = s.shape;
@@ -156,124 +158,12 @@ PolygonGrainThreshold::PolygonGrainThreshold(const SingleGrainSettings& settings
     tc_ = pi*std::sqrt(mk);
     tg_ = std::sqrt(d*p.mass/W_);
     dt_ = tc_/s.stepsPerContactTime;
-    std::unique_ptr<Integrator> probe;
-    try
-    {
-        probe = s.newPolygonIntegrator ? s.newPolygonIntegrator()
-              : makePolygonIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
-    }
-    catch (const Error& e)
-    {
-        checks.fail(e.what());
-    }
-    if (probe)
-    {
-        const double stable = probe->stableStep(sc);
-        if (dt_ > stable)
-            checks.fail("deltaT = t_c/stepsPerContactTime = " + str(dt_) + " s is above the "
-                        + std::string(probe->name()) + " integrator's stable step "
-                        + str(stable) + " s: raise stepsPerContactTime above "
-                        + str(tc_/stable));
-    }
-    nRamp_ = long(std::ceil(s.rampTime*tg_/dt_));
-    nWindow_ = long(std::ceil(s.window*tg_/dt_));
-    if (double(nRamp_) + double(nWindow_) > double(s.maxStepsPerRun))
-        checks.fail("a run needs " + str(nRamp_ + nWindow_) + " steps, more than maxStepsPerRun "
-                    + str(s.maxStepsPerRun) + ": lower knScaled, stepsPerContactTime or window");
-}
-
-double PolygonGrainThreshold::theta(double uStar) const
-{
-    return shieldsNumber(uStar, d_, settings_.rhoS, settings_.g, settings_.fluid);
-}
-
-double PolygonGrainThreshold::uStarOfTheta(double th) const
-{
-    return uStarOfShieldsNumber(th, d_, settings_.rhoS, settings_.g, settings_.fluid);
-}
-
-double PolygonGrainThreshold::tippingTheta() const
-{
-    const SingleGrainSettings& s = settings_;
-    LingCriterionSettings ling;
-    ling.shape = ParticleShape::sphere;   // F/W does not depend on the shape
-    ling.compacityAngle = beta_;
-    return lingCriticalShear(ThresholdLimit::rolling, d_, s.rhoS, s.g, s.fluid, s.forces, ling)
-        .theta;
-}
-
-double PolygonGrainThreshold::tippingFriction() const
-{
-    const SingleGrainSettings& s = settings_;
-    const double u = uStarOfTheta(tippingTheta());
-    const GrainFlowForces f = lingForces(u, d_, s.fluid, s.forces);
-    const double W = submergedWeight(ParticleShape::sphere, d_, s.rhoS, s.g, s.fluid);
-    // force of the downstream grain on the polygon: (-F_d, W - F_l); n from polygon to disc
-    const double Fx = -f.drag, Fy = W - f.lift;
-    const double Fn = Fx*pivotNx_ + Fy*pivotNy_, Ft = -Fx*pivotNy_ + Fy*pivotNx_;
-    return std::abs(Ft)/std::abs(Fn);
-}
-
-MotionResult PolygonGrainThreshold::isMoving(double uStar) const
-{
-    if (!(uStar >= 0.0) || !std::isfinite(uStar)) checks.fail("u* must be >= 0, got " + str(uStar));
-    World scene = *scene_;
-    const SingleGrainSettings& s = settings_;
-    std::unique_ptr<Integrator> integrator = s.newPolygonIntegrator
-        ? s.newPolygonIntegrator()
-        : makePolygonIntegrator(s.integrator, s.explicitSettings, s.implicitSettings);
-    ExposedGrain exposed;       // flow along +x, bed normal +y
-    exposed.uStar = uStar;
-    const GrainLoad load = fluidForces_.load(d_, exposed);
-
-    const PolygonBody& start = scene_->polygons[0];
-    return detail::rampedLoadRun(
-        uStar, load, start,
-        [&]() -> PolygonBody& { return scene.polygons[0]; },
-        [&] { integrator->step(scene, dt_); },
-        [&] { return !scene.contacts.empty(); },
-        [&](long n, const Error& e) {
-            checks.fail("d = " + str(d_) + " m, u* = " + str(uStar) + " m/s, step " + str(n)
-                        + " of " + str(nRamp_ + nWindow_) + ": " + e.what());
-        },
-        nRamp_, nWindow_, dt_, d_, settings_.motionTolerance*d_);
-}
-
-MotionResult PolygonGrainThreshold::run(double uStar, ThresholdSearch& s) const
-{
-    const MotionResult r = isMoving(uStar);
-    ++s.runs;
-    s.steps += r.steps;
-    return r;
-}
-
-ThresholdSearch PolygonGrainThreshold::bisection(double relativeWidth, double uStarEstimate,
-                                                 int maxRuns) const
-{
-    // SingleGrainThreshold::bisection, for the polygon's runs
-    checks.requirePositive(relativeWidth, "relativeWidth");
-    checks.requirePositive(uStarEstimate, "the u* estimate");
-    ThresholdSearch s;
-    const auto bracket = detail::bisectThreshold<MotionResult>(
-        relativeWidth, uStarEstimate,
-        [&](double u) { return run(u, s); },
-        [&](double u) { return theta(u); },
-        [&](const char* what, double, double) {
-            if (s.runs >= maxRuns)
-                checks.fail("d = " + str(d_) + " m: " + what + " within " + str(maxRuns)
-                            + " runs");
-        });
-    const double lo = bracket.lo, hi = bracket.hi;
-    const MotionResult& atHi = bracket.atHi;
-    s.uStarLo = lo;
-    s.uStarHi = hi;
-    s.thetaLo = theta(lo);
-    s.thetaHi = theta(hi);
-    s.theta = 0.5*(s.thetaLo + s.thetaHi);
-    s.uStar = uStarOfTheta(s.theta);
-    s.relativeWidth = (s.thetaHi - s.thetaLo)/s.theta;
-    s.mode = atHi.mode;
-    return s;
+    m_ = p.mass;
+    newIntegrator_ = s.newPolygonIntegrator;
+    if (!newIntegrator_)
+        newIntegrator_ = [name = s.integrator, e = s.explicitSettings, i = s.implicitSettings]
+                         { return makePolygonIntegrator(name, e, i); };
+    setUpRuns();
 }
 
 } // namespace dda

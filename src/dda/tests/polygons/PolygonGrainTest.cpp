@@ -1,8 +1,8 @@
 // The single-grain threshold of an angular grain: a square, a face down,
 // on two fixed discs tips over the downstream disc at the shear statics predict
-// (PolygonGrainThreshold.hpp): its corners rest on the discs, so the line from the pivot to
+// (PolygonGrain.hpp): its corners rest on the discs, so the line from the pivot to
 // the centroid is at beta = 45 degrees (the disc's 60 degrees replaced) and F_l + F_d = W.
-#include "dda/polygons/PolygonGrainThreshold.hpp"
+#include "dda/polygons/PolygonGrain.hpp"
 #include "dda/LingCriterion.hpp"
 
 #include <gtest/gtest.h>
@@ -27,12 +27,12 @@ dda::SingleGrainSettings settings(double mu)
 
 } // namespace
 
-TEST(PolygonGrainThreshold, SquareRestsOnItsCornersAtFortyFiveDegrees)
+TEST(PolygonGrain, SquareRestsOnItsCornersAtFortyFiveDegrees)
 {
     const double d = 1e-3;
     dda::PolygonGrainShape square;
     square.sides = 4;
-    const dda::PolygonGrainThreshold t(settings(1.0), square, d);
+    const dda::SingleGrainThreshold t(settings(1.0), square, d);
     // corner (s/2, y_c) on the disc (d/2, 0): the pivot-centroid line is at 45 degrees, less
     // the penalty's shift (overlap ~ 1/knScaled of d)
     EXPECT_NEAR(t.tippingAngle(), pi/4, 1e-3);
@@ -46,14 +46,14 @@ TEST(PolygonGrainThreshold, SquareRestsOnItsCornersAtFortyFiveDegrees)
     EXPECT_NEAR(t.tippingFriction(), std::tan(pi/4 - lean), 0.02);
 }
 
-TEST(PolygonGrainThreshold, SquareTipsAtTheStaticsEstimate)
+TEST(PolygonGrain, SquareTipsAtTheStaticsEstimate)
 {
     // mu 1 > 0.8 needed at the pivot: tipping, not sliding
     for (double d : {1e-4, 1e-3})
     {
         dda::PolygonGrainShape square;
         square.sides = 4;
-        const dda::PolygonGrainThreshold t(settings(1.0), square, d);
+        const dda::SingleGrainThreshold t(settings(1.0), square, d);
         const double estimate = t.tippingTheta();
         const dda::ThresholdSearch r = t.bisection(0.002, t.uStarOfTheta(estimate));
         std::printf("square d = %g m: theta %.5f [%.5f, %.5f], statics (beta %.3f deg) %.5f, "
@@ -71,22 +71,22 @@ TEST(PolygonGrainThreshold, SquareTipsAtTheStaticsEstimate)
     }
 }
 
-TEST(PolygonGrainThreshold, LowFrictionSquareSlidesBelowTheTippingEstimate)
+TEST(PolygonGrain, LowFrictionSquareSlidesBelowTheTippingEstimate)
 {
     dda::PolygonGrainShape square;
     square.sides = 4;
-    const dda::PolygonGrainThreshold t(settings(0.5), square, 1e-3);
+    const dda::SingleGrainThreshold t(settings(0.5), square, 1e-3);
     ASSERT_GT(t.tippingFriction(), 0.5);
     const dda::ThresholdSearch r = t.bisection(0.01, t.uStarOfTheta(t.tippingTheta()));
     EXPECT_LT(r.thetaHi, t.tippingTheta());
 }
 
-TEST(PolygonGrainThreshold, SeatedSquareTouchesBothDiscsSymmetrically)
+TEST(PolygonGrain, SeatedSquareTouchesBothDiscsSymmetrically)
 {
     // regression: libccd's GJK missed one of the two mirror-image shallow contacts
     dda::PolygonGrainShape square;
     square.sides = 4;
-    const dda::PolygonGrainThreshold t(settings(1.0), square, 1e-3);
+    const dda::SingleGrainThreshold t(settings(1.0), square, 1e-3);
     const dda::World& s = t.scene();
     ASSERT_EQ(s.contacts.size(), 2u);
     const dda::Contact& a = s.contacts.contacts[0];

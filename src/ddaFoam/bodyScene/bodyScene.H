@@ -2,13 +2,14 @@
   ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
 -------------------------------------------------------------------------------
 Class
-    Foam::ddaFoam::discScene
+    Foam::ddaFoam::bodyScene
 
 Description
-    A disc scene of an OpenFOAM case: reads constant/ddaProperties and the
-    discs' csv file (or, on a restart, the state in the start time folder),
-    builds the dda::World and its integrator, advances it, and writes its
-    state into the case's time folders.
+    The scene of bodies of an OpenFOAM case (discs, and polygons when the
+    case has them): reads constant/ddaProperties and the bodies' files (or,
+    on a restart, the state in the start time folder), builds the dda::World
+    and its integrator, advances it, and writes its state into the case's
+    time folders.
 
     \verbatim
     particleShape   cylinder;              // cylinder | sphere
@@ -82,12 +83,12 @@ Description
     the global case folder (not processorN), by the master only.
 
 SourceFiles
-    discScene.C
+    bodyScene.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef ddaFoam_discScene_H
-#define ddaFoam_discScene_H
+#ifndef ddaFoam_bodyScene_H
+#define ddaFoam_bodyScene_H
 
 #include "Time.H"
 #include "IOdictionary.H"
@@ -112,7 +113,7 @@ namespace Foam
 namespace ddaFoam
 {
 
-class discScene
+class bodyScene
 {
     // Private data
 
@@ -197,7 +198,7 @@ public:
     //  sub-steps from the stable step), > 0 that step.
     //  imposedPeriod: a period the scene must have (with the words saying
     //  where it comes from, for the messages), or none.
-    explicit discScene
+    explicit bodyScene
     (
         const Time& runTime,
         const scalar checkedStep = -1,

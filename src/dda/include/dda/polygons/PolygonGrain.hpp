@@ -1,6 +1,8 @@
 #pragma once
 // The single-grain threshold of an angular grain: the experiment of
-// SingleGrainThreshold.hpp (paper 7.1, Fig. 1) with grain 3 a convex polygon.
+// SingleGrainThreshold.hpp (paper 7.1, Fig. 1) with grain 3 a convex polygon, run by
+// SingleGrainThreshold's polygon constructor (defined in libdda_polygons: its set-up asks the
+// polygon narrow phase, libccd).
 //
 // Set-up, for an equivalent diameter d (flow along +x, bed normal +y, gravity along -y):
 //   grains 1 and 2: fixed discs of diameter d at (-d/2, 0) and (+d/2, 0) (they touch);
@@ -20,7 +22,7 @@
 // changes against the disc is the geometry of the pocket and the contact (pivot, friction).
 // theta = rho_f u*^2/((rho_s - rho_f) g d_eq).
 //
-// Runs and searches: those of SingleGrainThreshold (the same settings struct; ramp over
+// Runs and searches: SingleGrainThreshold's (the same settings, runs and bisection: ramp over
 // rampTime t_g, window t_g, motion when the centroid moves more than motionTolerance d; the
 // bisection in log u* from theta 0.3x .. 3x of an estimate). The mode at motion: lifting (no
 // contact), rolling (|rotation| d/2 > displacement/2: tipping over the downstream grain),
@@ -37,12 +39,13 @@
 // F_l + F_d = W. The estimate holds when friction keeps P from slipping: the contact force at
 // P, (-F_d, W - F_l), must lie in the friction cone about the contact normal n_P;
 // tippingFriction() is the mu it needs, |F.t|/|F.n|. Below it the grain slides over the
-// downstream grain at a lower shear.
+// downstream grain at a lower shear. (SingleGrainThreshold::tippingTheta, tippingFriction,
+// tippingAngle.)
 
+#include "dda/PolygonBody.hpp"
 #include "dda/SingleGrainThreshold.hpp"
-#include "dda/World.hpp"
 
-#include <optional>
+#include <string>
 
 namespace dda {
 
@@ -61,46 +64,5 @@ std::string describe(const PolygonGrainShape& shape);
 //! oriented as described above. Throws dda::Error for sides < 3, aspectRatio <= 0, dEq <= 0.
 PolygonBody makeGrainPolygon(const PolygonGrainShape& shape, double dEq, double x, double y,
                              double rho, bool fixed);
-
-class PolygonGrainThreshold
-{
-public:
-    //! Builds and seats the set-up for equivalent diameter d [m]. Throws dda::Error as
-    //! SingleGrainThreshold (bad settings, static overlap above maxStaticOverlap, a run
-    //! above maxStepsPerRun).
-    PolygonGrainThreshold(const SingleGrainSettings& settings, const PolygonGrainShape& shape,
-                          double d);
-
-    MotionResult isMoving(double uStar) const;
-    ThresholdSearch bisection(double relativeWidth, double uStarEstimate, int maxRuns = 200) const;
-
-    double theta(double uStar) const;
-    double uStarOfTheta(double theta) const;
-
-    double tippingAngle() const { return beta_; }   //!< beta [rad] of the seated grain
-    double tippingTheta() const;                   //!< the statics estimate [-]
-    double tippingFriction() const;                //!< mu the tipping estimate needs [-]
-
-    double d() const { return d_; }
-    double kn() const { return kn_; }
-    double weight() const { return W_; }
-    double staticOverlap() const { return overlap_; }   //!< largest -g_N/d at rest [-]
-    double deltaT() const { return dt_; }
-    double grainTime() const { return tg_; }
-    long rampSteps() const { return nRamp_; }
-    long windowSteps() const { return nWindow_; }
-    const World& scene() const { return *scene_; }   //!< the set-up at rest
-
-private:
-    SingleGrainSettings settings_;
-    PolygonGrainShape shape_;
-    double d_, kn_, W_, overlap_, tc_, tg_, dt_, beta_;
-    double pivotNx_, pivotNy_;    //!< contact normal at the downstream contact, polygon -> disc
-    long nRamp_, nWindow_;
-    std::optional<World> scene_;
-    GrainFluidForces fluidForces_;
-
-    MotionResult run(double uStar, ThresholdSearch& s) const;
-};
 
 } // namespace dda

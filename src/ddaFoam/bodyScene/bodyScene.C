@@ -2,7 +2,7 @@
   ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
 \*---------------------------------------------------------------------------*/
 
-#include "discScene.H"
+#include "bodyScene.H"
 #include "ddaDictionaries.H"
 #include "ddaSceneDictionaries.H"
 #include "ddaFormat.H"
@@ -204,7 +204,7 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::guardEntries()
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::ddaFoam::discScene::read()
+void Foam::ddaFoam::bodyScene::read()
 {
     const dictionary& dict = ddaProperties_;
 
@@ -381,7 +381,7 @@ void Foam::ddaFoam::discScene::read()
 }
 
 
-void Foam::ddaFoam::discScene::readPolygonScene
+void Foam::ddaFoam::bodyScene::readPolygonScene
 (
     const dda::SceneSettings& settings,
     std::vector<dda::Wall> walls
@@ -506,7 +506,7 @@ void Foam::ddaFoam::discScene::readPolygonScene
 }
 
 
-Foam::scalar Foam::ddaFoam::discScene::largestOverlapRatio() const
+Foam::scalar Foam::ddaFoam::bodyScene::largestOverlapRatio() const
 {
     const scalar discs = world().diagnostics.largestOverlapRatio;
     return polygons_
@@ -514,7 +514,7 @@ Foam::scalar Foam::ddaFoam::discScene::largestOverlapRatio() const
 }
 
 
-void Foam::ddaFoam::discScene::writePolygonVtk(const word& timeName)
+void Foam::ddaFoam::bodyScene::writePolygonVtk(const word& timeName)
 {
     if (!Pstream::master() || !polygons_) return;
     const fileName vtkDir = casePath()/"VTK";
@@ -533,7 +533,7 @@ void Foam::ddaFoam::discScene::writePolygonVtk(const word& timeName)
 }
 
 
-void Foam::ddaFoam::discScene::checkStableStep(scalar deltaT) const
+void Foam::ddaFoam::bodyScene::checkStableStep(scalar deltaT) const
 {
     const scalar stable = integrator_->stableStep(*world_);
     if (deltaT > stable)
@@ -549,7 +549,7 @@ void Foam::ddaFoam::discScene::checkStableStep(scalar deltaT) const
 }
 
 
-void Foam::ddaFoam::discScene::writeState(const word& timeName) const
+void Foam::ddaFoam::bodyScene::writeState(const word& timeName) const
 {
     if (!Pstream::master()) return;
     const fileName dir = casePath()/timeName;
@@ -566,7 +566,7 @@ void Foam::ddaFoam::discScene::writeState(const word& timeName) const
 }
 
 
-void Foam::ddaFoam::discScene::writeEnergyRow(const dda::StepReport& report)
+void Foam::ddaFoam::bodyScene::writeEnergyRow(const dda::StepReport& report)
 {
     if (!energyLog_) return;   // not the master
     if (!polygons_)
@@ -586,7 +586,7 @@ void Foam::ddaFoam::discScene::writeEnergyRow(const dda::StepReport& report)
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
 
-Foam::ddaFoam::discScene::discScene
+Foam::ddaFoam::bodyScene::bodyScene
 (
     const Time& runTime,
     const scalar checkedStep,
@@ -687,7 +687,7 @@ Foam::ddaFoam::discScene::discScene
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
 
-void Foam::ddaFoam::discScene::step(scalar dt)
+void Foam::ddaFoam::bodyScene::step(scalar dt)
 {
     const std::clock_t c0 = std::clock();
     writeEnergyRow(stepOnce(dt));
@@ -695,13 +695,13 @@ void Foam::ddaFoam::discScene::step(scalar dt)
 }
 
 
-void Foam::ddaFoam::discScene::advance(scalar dt, label nSub)
+void Foam::ddaFoam::bodyScene::advance(scalar dt, label nSub)
 {
     advance(dt, nSub, std::function<void(scalar)>());
 }
 
 
-void Foam::ddaFoam::discScene::advance
+void Foam::ddaFoam::bodyScene::advance
 (
     scalar dt,
     label nSub,
@@ -725,7 +725,7 @@ void Foam::ddaFoam::discScene::advance
 }
 
 
-dda::StepReport Foam::ddaFoam::discScene::stepOnce(scalar dt, bool keep)
+dda::StepReport Foam::ddaFoam::bodyScene::stepOnce(scalar dt, bool keep)
 {
     dda::StepReport report;
     try
@@ -787,7 +787,7 @@ dda::StepReport Foam::ddaFoam::discScene::stepOnce(scalar dt, bool keep)
 }
 
 
-void Foam::ddaFoam::discScene::write()
+void Foam::ddaFoam::bodyScene::write()
 {
     const word timeName = runTime_.timeName();
     writeState(timeName);
@@ -803,7 +803,7 @@ void Foam::ddaFoam::discScene::write()
 }
 
 
-void Foam::ddaFoam::discScene::summary
+void Foam::ddaFoam::bodyScene::summary
 (
     const word& solver,
     const std::string& rest
