@@ -100,6 +100,12 @@ TEST(ContactRecord, DiscContactsSortBeforeContactsWithAPolygonAndPointsByFeature
     list.contacts = v;
     EXPECT_EQ(list.polygonBegin(), 2u);
     EXPECT_EQ(list.find(7, 0, true), &list.contacts[0]);
+    // disc 3 is touched by polygon 0, disc 12 by disc 9; disc 0 is not (polygon 0 is)
+    EXPECT_TRUE(list.touchesDisc(3));
+    EXPECT_TRUE(list.touchesDisc(12));
+    EXPECT_TRUE(list.touchesDisc(7));
+    EXPECT_FALSE(list.touchesDisc(0));
+    EXPECT_FALSE(list.touchesDisc(1));
     // a disc contact's key is the disc library's (i, wall, k) key
     EXPECT_EQ(discOf9.key(), dda::Contact::makeKey(9, 12, false));
 }

@@ -69,6 +69,37 @@ std::vector<dda::SeriesEntry> earlierVtkFiles
     return series;
 }
 
+//- The discs' file of 'discs { file ...; }' (relative: to the case);
+//- FatalIOError when it does not exist
+fileName discsFileOf(const dictionary& discsDict, const fileName& casePath)
+{
+    fileName file = discsDict.get<fileName>("file");
+    file.expand();
+    if (!file.isAbsolute()) file = casePath/file;
+    if (!isFile(file))
+    {
+        FatalIOErrorInFunction(discsDict)
+            << "Entry 'file': cannot find " << file << exit(FatalIOError);
+    }
+    return file;
+}
+
+//- The discs of file; FatalError naming what is wrong
+std::vector<dda::Disc> readDiscs(const fileName& file, const dda::DiscDefaults& defaults)
+{
+    std::vector<dda::Disc> discs;
+    try
+    {
+        discs = dda::readDiscsCsv(file, defaults);
+    }
+    catch (const dda::Error& e)
+    {
+        FatalErrorInFunction
+            << "Reading the discs: " << e.what() << exit(FatalError);
+    }
+    return discs;
+}
+
 } // End anonymous namespace
 
 
@@ -282,27 +313,9 @@ void Foam::ddaFoam::bodyScene::read()
     }
     else
     {
-        discsFile = discsDict.get<fileName>("file");
-        discsFile.expand();
-        if (!discsFile.isAbsolute()) discsFile = casePath()/discsFile;
-        if (!isFile(discsFile))
-        {
-            FatalIOErrorInFunction(discsDict)
-                << "Entry 'file': cannot find " << discsFile
-                << exit(FatalIOError);
-        }
+        discsFile = discsFileOf(discsDict, casePath());
     }
-
-    std::vector<dda::Disc> discs;
-    try
-    {
-        discs = dda::readDiscsCsv(discsFile, defaults);
-    }
-    catch (const dda::Error& e)
-    {
-        FatalErrorInFunction
-            << "Reading the discs: " << e.what() << exit(FatalError);
-    }
+    std::vector<dda::Disc> discs = readDiscs(discsFile, defaults);
 
     try
     {
@@ -403,24 +416,8 @@ void Foam::ddaFoam::bodyScene::readPolygonScene
         dda::DiscDefaults defaults;
         defaults.rho = readGrainDensity(dict);
         defaults.fixed = discsDict.getOrDefault<bool>("fixed", false);
-        discsFile = discsDict.get<fileName>("file");
-        discsFile.expand();
-        if (!discsFile.isAbsolute()) discsFile = casePath()/discsFile;
-        if (!isFile(discsFile))
-        {
-            FatalIOErrorInFunction(discsDict)
-                << "Entry 'file': cannot find " << discsFile
-                << exit(FatalIOError);
-        }
-        try
-        {
-            discs = dda::readDiscsCsv(discsFile, defaults);
-        }
-        catch (const dda::Error& e)
-        {
-            FatalErrorInFunction
-                << "Reading the discs: " << e.what() << exit(FatalError);
-        }
+        discsFile = discsFileOf(discsDict, casePath());
+        discs = readDiscs(discsFile, defaults);
     }
 
     polygons_ = true;
@@ -609,14 +606,13 @@ Foam::ddaFoam::bodyScene::bodyScene
     if (checkedStep < 0) checkStableStep(runTime_.deltaTValue());
     else if (checkedStep > 0) checkStableStep(checkedStep);
 
-    // --- the blow-up guard (disc scenes; StabilityGuard.hpp)
-    if (!polygons_)
+    // --- the blow-up guard (StabilityGuard.hpp)
     {
         dda::GuardSettings gs;
         gs.integrator = integrator_->name();
         // A copy of the World per step for large scenes would double the
         // cost: there, the last written time folder is the last good state.
-        gs.keepLastGood = world_->discs.size() <= 2000;
+        gs.keepLastGood = world_->discs.size() + world_->polygons.size() <= 2000;
         if (const dictionary* gd = ddaProperties_.findDict("guard"))
         {
             gs.maxEnergyGrowth =

@@ -122,7 +122,7 @@ class bodyScene
         std::unique_ptr<dda::World> world_;
         std::unique_ptr<dda::Integrator> integrator_;
 
-        //- Blow-up guard after every step (disc scenes): guard { ... }
+        //- Blow-up guard after every step: guard { ... }
         std::unique_ptr<dda::StabilityGuard> guard_;
 
         //- The case has 'polygons' (the World holds them next to the discs)

@@ -218,7 +218,7 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::ddaPropertiesEntries()
             {"maxInitialOverlap", "0.01", "-",
                 "largest overlap at the start, fraction of d"},
             {"guard", "the defaults below", "",
-                "the blow-up guard (disc scenes)", &guardEntries()},
+                "the blow-up guard (disc and polygon scenes)", &guardEntries()},
             {"polygons", "none", "",
                 "convex polygon bodies: ( { vertices; rho; fixed; } ... ) or"
                 " { file; }", &polygonsFileEntries(), &polygonEntries()},

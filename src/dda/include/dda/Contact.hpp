@@ -99,6 +99,9 @@ struct ContactList
     //! Index of the first contact with a polygon (size() when there is none).
     std::size_t polygonBegin() const;
 
+    //! True when disc has a contact (with a disc, a wall or a polygon).
+    bool touchesDisc(int disc) const;
+
     std::size_t size() const { return contacts.size(); }
     bool empty() const { return contacts.empty(); }
     void clear() { contacts.clear(); }

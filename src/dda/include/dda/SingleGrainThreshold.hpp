@@ -209,6 +209,8 @@ private:
     GrainFluidForces fluidForces_;
     IntegratorMaker newIntegrator_;   //!< of every run (and of the stable-step probe)
 
+    //! The settings and d_ checked (dName: what d is called in the message)
+    void checkSettings(const char* dName) const;
     //! deltaT = t_c/stepsPerContactTime checked against the integrator's stable step, the
     //! steps per run against maxStepsPerRun (tc_, tg_, kn_, W_ set)
     void setUpRuns();

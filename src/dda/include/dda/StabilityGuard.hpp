@@ -5,10 +5,12 @@
 // passed (keepLastGood) for the caller to write out or restart from.
 //
 // Checks, in this order (the first that fails is reported):
-//   1. finite    every state and load of every disc (x, y, theta, vx, vy, omega, extFx, extFy,
-//                extTorque), every energy term of the budget, every contact's gN, gT, fN, fT
+//   1. finite    every state and load of every disc and polygon (x, y, theta, vx, vy, omega,
+//                extFx, extFy, extTorque), every energy term of the budget, every contact's gN,
+//                gT, fN, fT
 //   2. overlap   world.diagnostics.largestOverlapRatio = max over contacts of -g_N/min(d_i, d_k)
-//                (walls: -g_N/d_i) <= maxOverlap
+//                (walls: -g_N/d_i), and largestPolygonOverlapRatio (the smaller size 2 R or d)
+//                <= maxOverlap
 //   3. energy    the budget's conserved total (EnergyBudget.hpp: kinetic + gravitational +
 //                elastic + dissipated - external work) may not grow:
 //                    total(now) - total(reference) <= maxEnergyGrowth * scale
@@ -19,7 +21,8 @@
 // Energy scale. The total has an arbitrary zero (gravitational potential), so growth is measured
 // against a scale of the scene's physically relevant energy:
 //     scale = energyScale                                    when energyScale > 0, else
-//     scale = K_0 + E_el,0 + sum over free discs of |W_eff,i| d_i + |W_ext(t) - W_ext,0|
+//     scale = K_0 + E_el,0 + sum over free bodies of |W_eff,i| d_i + |W_ext(t) - W_ext,0|
+// (d_i of a polygon: 2 R_i, its bounding circle's diameter)
 // (kinetic and elastic energy at the reference, the work needed to lift every grain by its own
 // diameter against its effective weight - buoyancy included -, and the external work done
 // since the reference), floored at 1/2 kn (1e-6 d_max)^2 so that a scene at rest without

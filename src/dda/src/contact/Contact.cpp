@@ -33,4 +33,15 @@ std::size_t ContactList::polygonBegin() const
     return std::size_t(it - contacts.begin());
 }
 
+bool ContactList::touchesDisc(int disc) const
+{
+    for (const Contact& c : contacts)
+    {
+        if (polygonKind(c.kind) ? c.kind == ContactKind::polygonDisc && c.k == disc
+                                : c.i == disc || (!c.wall && c.k == disc))
+            return true;
+    }
+    return false;
+}
+
 } // namespace dda

@@ -12,16 +12,23 @@ namespace dda {
 
 namespace {
 
+//! The state and loads of a body (Disc or PolygonBody) are finite
+template<class Body>
+bool bodyFinite(const Body& d)
+{
+    return std::isfinite(d.x) & std::isfinite(d.y) & std::isfinite(d.theta)
+         & std::isfinite(d.vx) & std::isfinite(d.vy) & std::isfinite(d.omega)
+         & std::isfinite(d.extFx) & std::isfinite(d.extFy) & std::isfinite(d.extTorque);
+}
+
 //! Whether every value firstNonFinite looks at is finite: the guard runs after every sub-step,
 //! so the pass that finds nothing builds no string.
 bool allFinite(const World& w)
 {
     // a sum of finite values can overflow to Inf: the test is per value, and branch-free
     bool ok = true;
-    for (const Disc& d : w.discs)
-        ok &= std::isfinite(d.x) & std::isfinite(d.y) & std::isfinite(d.theta)
-            & std::isfinite(d.vx) & std::isfinite(d.vy) & std::isfinite(d.omega)
-            & std::isfinite(d.extFx) & std::isfinite(d.extFy) & std::isfinite(d.extTorque);
+    for (const Disc& d : w.discs) ok &= bodyFinite(d);
+    for (const PolygonBody& p : w.polygons) ok &= bodyFinite(p);
     for (const Contact& c : w.contacts.contacts)
         ok &= std::isfinite(c.gN) & std::isfinite(c.gT) & std::isfinite(c.fN) & std::isfinite(c.fT);
     const EnergyBudget& b = w.energy;
@@ -37,15 +44,19 @@ std::string firstNonFinite(const World& w, double& value)
 {
     auto bad = [&](double v) { if (std::isfinite(v)) return false; value = v; return true; };
     std::ostringstream os;
-    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    auto badBody = [&](const char* shape, std::size_t a, const auto& d)
     {
-        const Disc& d = w.discs[a];
         const struct { const char* name; double v; } f[] = {
             {"x", d.x}, {"y", d.y}, {"theta", d.theta}, {"vx", d.vx}, {"vy", d.vy},
             {"omega", d.omega}, {"extFx", d.extFx}, {"extFy", d.extFy}, {"extTorque", d.extTorque}};
         for (const auto& e : f)
-            if (bad(e.v)) { os << "disc " << a << " " << e.name << " = " << e.v; return os.str(); }
-    }
+            if (bad(e.v)) { os << shape << " " << a << " " << e.name << " = " << e.v; return true; }
+        return false;
+    };
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+        if (badBody("disc", a, w.discs[a])) return os.str();
+    for (std::size_t a = 0; a < w.polygons.size(); ++a)
+        if (badBody("polygon", a, w.polygons[a])) return os.str();
     for (const Contact& c : w.contacts.contacts)
     {
         const struct { const char* name; double v; } f[] = {
@@ -115,6 +126,8 @@ double StabilityGuard::energyScale(const World& world) const
     double lift = 0.0;
     for (const Disc& d : world.discs)
         if (!d.fixed) lift += std::hypot(world.weightX(d), world.weightY(d))*d.d;
+    for (const PolygonBody& p : world.polygons)   // lifted by its size 2 R
+        if (!p.fixed) lift += std::hypot(world.weightX(p), world.weightY(p))*2.0*p.boundingRadius;
     const double e0 = std::abs(world.energy.kinetic) + std::abs(world.energy.elastic());
     const double floor = 0.5*world.settings.contact.kn*std::pow(1e-6*world.largestDiameter, 2);
     const double s = e0 + lift;
@@ -203,8 +216,9 @@ GuardVerdict StabilityGuard::evaluate(const Reference& ref, const World& w, doub
         }
     }
 
-    // 2. overlap
-    const double ratio = w.diagnostics.largestOverlapRatio;
+    // 2. overlap (of disc contacts and of contacts with a polygon)
+    const double ratio = std::max(w.diagnostics.largestOverlapRatio,
+                                  w.diagnostics.largestPolygonOverlapRatio);
     if (settings_.maxOverlap > 0.0 && ratio > settings_.maxOverlap)
     {
         const double kn = w.settings.contact.kn;

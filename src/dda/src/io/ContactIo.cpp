@@ -52,14 +52,8 @@ ContactList readContactsCsv(const std::string& path, const World& world)
             throw CsvError(path, r.line, "k", r.fields[col[K]],
                            c.wall ? "no such wall" : "no such disc (k must be > i)");
         c.i = int(i); c.k = int(k);
-        c.gT = csv::number(t, r, col[GT]);
-        c.gN = csv::number(t, r, col[GN]);
-        c.nx = csv::number(t, r, col[NX]);
-        c.ny = csv::number(t, r, col[NY]);
-        c.li = csv::number(t, r, col[LI]);
-        c.lk = csv::number(t, r, col[LK]);
-        c.fN = csv::number(t, r, col[FN]);
-        c.fT = csv::number(t, r, col[FT]);
+        csv::numbers(t, r, col, {{GT, &c.gT}, {GN, &c.gN}, {NX, &c.nx}, {NY, &c.ny},
+                                 {LI, &c.li}, {LK, &c.lk}, {FN, &c.fN}, {FT, &c.fT}});
         c.slipping = flag(r, SLIP);
         if (!list.contacts.empty() && !(list.contacts.back().key() < c.key()))
             throw CsvError(path, r.line, "", "",

@@ -125,6 +125,12 @@ long integer(const Table& t, const Row& r, int col)
     return v;
 }
 
+void numbers(const Table& t, const Row& r, const std::vector<int>& col,
+             std::initializer_list<std::pair<int, double*>> into)
+{
+    for (const auto& [c, to] : into) *to = number(t, r, col[c]);
+}
+
 std::string format(double v)
 {
     char buf[32];

@@ -3,7 +3,9 @@
 
 #include "dda/Error.hpp"
 
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dda {
@@ -36,6 +38,10 @@ double number(const Table& t, const Row& r, int col);
 
 //! Parses an integer; throws CsvError.
 long integer(const Table& t, const Row& r, int col);
+
+//! Parses the finite doubles of columns col[c] into *to for each (c, to) pair; throws CsvError.
+void numbers(const Table& t, const Row& r, const std::vector<int>& col,
+             std::initializer_list<std::pair<int, double*>> into);
 
 //! "%.17g"
 std::string format(double v);

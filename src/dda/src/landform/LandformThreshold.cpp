@@ -7,6 +7,7 @@
 
 #include "common/Checks.hpp"
 #include "thresholds/ThresholdBisection.hpp"
+#include "thresholds/ThresholdScene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,13 +20,6 @@ using detail::pi;
 using detail::str;
 
 const detail::Checks checks{"dda::LandformThreshold"};
-
-bool touchesAnything(const World& world, int disc)
-{
-    for (const Contact& c : world.contacts.contacts)
-        if (c.i == disc || (!c.wall && c.k == disc)) return true;
-    return false;
-}
 
 } // namespace
 
@@ -96,12 +90,7 @@ LandformThreshold::LandformThreshold(const LandformThresholdSettings& settings,
     kn_ = contact.kn;
     tg_ = std::sqrt(d*m/W);
 
-    SceneSettings scene;
-    scene.shape = s.shape;
-    scene.gx = 0.0;
-    scene.gy = -s.g;
-    scene.fluid = s.fluid;
-    scene.contact = contact;
+    const SceneSettings scene = detail::thresholdScene(s.shape, s.g, s.fluid, contact);
     std::vector<Wall> walls;
     if (!g.fixedBase) walls.push_back(landformFloor(heap_));
     const double runDamping = contact.normalDamping;
@@ -311,7 +300,7 @@ LandformRun LandformThreshold::run(double uStar, const RunObserver& observer,
                 dep.dx = dx; dep.dy = dy;
                 dep.rotation = now.theta - start[i].theta;
                 dep.zeta = (start[i].y - yToe_)/(yCrest_ - yToe_);
-                dep.lifted = !touchesAnything(world, int(i));
+                dep.lifted = !world.contacts.touchesDisc(int(i));
                 result.departures.push_back(dep);
             }
         }

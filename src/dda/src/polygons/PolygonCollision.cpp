@@ -168,24 +168,36 @@ constexpr std::uint32_t featureId(bool refIsB, std::size_t face, bool cut, std::
          | (std::uint32_t(cut) << 15) | std::uint32_t(index & 0x7fff);
 }
 
+//! A pair handed to libccd: both shapes in the pair's scaled frame, the settings; counts the
+//! call it is made for.
+struct CcdQuery
+{
+    Point2 origin;
+    double size = 1.0;
+    ScaledShape sa, sb;
+    ccd_t ccd;
+    CcdQuery(const ConvexShape& a, const ConvexShape& b)
+    {
+        frame(a, b, origin, size);
+        scale(a, origin, 1.0/size, sa);
+        scale(b, origin, 1.0/size, sb);
+        setUp(ccd);
+        ccdCallCount.fetch_add(1, std::memory_order_relaxed);
+    }
+};
+
 } // namespace
 
 long libccdCalls() { return ccdCallCount.load(std::memory_order_relaxed); }
 
 Penetration ccdPenetration(const ConvexShape& a, const ConvexShape& b)
 {
-    Point2 origin;
-    double size = 1.0;
-    frame(a, b, origin, size);
-    ScaledShape sa, sb;
-    scale(a, origin, 1.0/size, sa);
-    scale(b, origin, 1.0/size, sb);
-    ccd_t ccd;
-    setUp(ccd);
+    CcdQuery q(a, b);
+    const Point2 origin = q.origin;
+    const double size = q.size;
     ccd_real_t depth = 0.0;
     ccd_vec3_t dir, pos;
-    ccdCallCount.fetch_add(1, std::memory_order_relaxed);
-    const int r = ccdGJKPenetration(&sa, &sb, &ccd, &depth, &dir, &pos);
+    const int r = ccdGJKPenetration(&q.sa, &q.sb, &q.ccd, &depth, &dir, &pos);
     Penetration p;
     if (r != 0) return p;
     p.intersect = true;
@@ -199,16 +211,8 @@ Penetration ccdPenetration(const ConvexShape& a, const ConvexShape& b)
 
 bool ccdIntersect(const ConvexShape& a, const ConvexShape& b)
 {
-    Point2 origin;
-    double size = 1.0;
-    frame(a, b, origin, size);
-    ScaledShape sa, sb;
-    scale(a, origin, 1.0/size, sa);
-    scale(b, origin, 1.0/size, sb);
-    ccd_t ccd;
-    setUp(ccd);
-    ccdCallCount.fetch_add(1, std::memory_order_relaxed);
-    return ccdGJKIntersect(&sa, &sb, &ccd) != 0;
+    CcdQuery q(a, b);
+    return ccdGJKIntersect(&q.sa, &q.sb, &q.ccd) != 0;
 }
 
 SatResult separatingAxis(const std::vector<Point2>& a, const std::vector<Point2>& b)

@@ -8,6 +8,7 @@
 #include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
 
 #include "common/Checks.hpp"
+#include "thresholds/ThresholdScene.hpp"
 
 #include <cmath>
 #include <limits>
@@ -68,14 +69,7 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings,
     fluidForces_(settings.fluid, settings.forces, settings.shape)
 {
     const SingleGrainSettings& s = settings_;
-    checks.requirePositive(d, "equivalent diameter d");
-    checks.requirePositive(s.g, "gravity |g|");
-    checks.requireDenserThanFluid(s.rhoS, s.fluid.rho);
-    checks.requirePositive(s.stepsPerContactTime, "stepsPerContactTime");
-    checks.requirePositive(s.window, "window");
-    checks.requirePositive(s.motionTolerance, "motionTolerance");
-    checks.requirePositive(s.maxStaticOverlap, "maxStaticOverlap");
-    checks.requireNonNegative(s.rampTime, "rampTime");
+    checkSettings("equivalent diameter d");
 
     // W: the polygon's volume is the disc's of diameter d (A = pi d^2/4, PolygonBody.hpp)
     W_ = submergedWeight(s.shape, d, s.rhoS, s.g, s.fluid);
@@ -84,12 +78,7 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings,
     kt_ = contact.kt;
     penaltyAngle_ = std::numeric_limits<double>::quiet_NaN();
 
-    SceneSettings scene;
-    scene.shape = s.shape;
-    scene.gx = 0.0;
-    scene.gy = -s.g;
-    scene.fluid = s.fluid;
-    scene.contact = contact;
+    const SceneSettings scene = detail::thresholdScene(s.shape, s.g, s.fluid, contact);
     const double r = 0.5*d;
     Disc a, b;
     a.x = -r; b.x = r;

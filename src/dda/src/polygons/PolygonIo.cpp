@@ -185,14 +185,8 @@ ContactList readPolygonContactsCsv(const std::string& path, const World& world)
         c.i = int(i); c.kind = ContactKind(kind + 2); c.k = int(k);
         c.wall = c.kind == ContactKind::polygonWall;
         c.feature = std::uint32_t(feat);
-        c.gT = csv::number(t, r, col[GT]);
-        c.gN = csv::number(t, r, col[GN]);
-        c.nx = csv::number(t, r, col[NX]);
-        c.ny = csv::number(t, r, col[NY]);
-        c.px = csv::number(t, r, col[PX]);
-        c.py = csv::number(t, r, col[PY]);
-        c.fN = csv::number(t, r, col[FN]);
-        c.fT = csv::number(t, r, col[FT]);
+        csv::numbers(t, r, col, {{GT, &c.gT}, {GN, &c.gN}, {NX, &c.nx}, {NY, &c.ny},
+                                 {PX, &c.px}, {PY, &c.py}, {FN, &c.fN}, {FT, &c.fT}});
         const long sl = csv::integer(t, r, col[SLIP]);
         if (sl != 0 && sl != 1) throw CsvError(path, r.line, "slipping", r.fields[col[SLIP]], "must be 0 or 1");
         c.slipping = sl == 1;

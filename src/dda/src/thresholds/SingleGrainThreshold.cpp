@@ -7,6 +7,7 @@
 #include "common/Checks.hpp"
 #include "thresholds/RampedLoadRun.hpp"
 #include "thresholds/ThresholdBisection.hpp"
+#include "thresholds/ThresholdScene.hpp"
 
 #include <cmath>
 #include <limits>
@@ -20,13 +21,6 @@ using detail::pi;
 using detail::str;
 
 const detail::Checks checks{"dda::SingleGrainThreshold"};
-
-bool touches(const World& world, int disc)
-{
-    for (const Contact& c : world.contacts.contacts)
-        if (c.i == disc || (!c.wall && c.k == disc)) return true;
-    return false;
-}
 
 constexpr int grainIndex = 2;  // grain 3 of the paper's Fig. 1
 
@@ -50,17 +44,7 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings, 
     fluidForces_(settings.fluid, settings.forces, settings.shape)
 {
     const SingleGrainSettings& s = settings_;
-    checks.requirePositive(d, "grain diameter d");
-    checks.requirePositive(s.g, "gravity |g|");
-    checks.requireDenserThanFluid(s.rhoS, s.fluid.rho,
-                                  " (a grain that floats has no threshold of motion)");
-    checks.requirePositive(s.stepsPerContactTime, "stepsPerContactTime");
-    checks.requirePositive(s.window, "window");
-    checks.requirePositive(s.motionTolerance, "motionTolerance");
-    checks.requirePositive(s.maxStaticOverlap, "maxStaticOverlap");
-    checks.requireNonNegative(s.rampTime, "rampTime");
-    if (s.maxStepsPerRun < 1)
-        checks.fail("maxStepsPerRun must be >= 1, got " + str(s.maxStepsPerRun));
+    checkSettings("grain diameter d");
 
     m_ = grainMass(s.shape, d, s.rhoS);
     W_ = submergedWeight(s.shape, d, s.rhoS, s.g, s.fluid);
@@ -94,12 +78,7 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings, 
     beta_ = pivotNx_ = pivotNy_ = std::numeric_limits<double>::quiet_NaN();
 
     // --- the scene --------------------------------------------------------------------------
-    SceneSettings scene;
-    scene.shape = s.shape;
-    scene.gx = 0.0;
-    scene.gy = -s.g;
-    scene.fluid = s.fluid;
-    scene.contact = contact;
+    const SceneSettings scene = detail::thresholdScene(s.shape, s.g, s.fluid, contact);
     Disc a, b, c;
     a.x = -r; b.x = r; c.x = 0.0;
     a.y = b.y = 0.0; c.y = h;
@@ -191,6 +170,22 @@ void SingleGrainThreshold::setUpRuns()
                     + ", stepsPerContactTime or window, or raise maxStepsPerRun");
 }
 
+void SingleGrainThreshold::checkSettings(const char* dName) const
+{
+    const SingleGrainSettings& s = settings_;
+    checks.requirePositive(d_, dName);
+    checks.requirePositive(s.g, "gravity |g|");
+    checks.requireDenserThanFluid(s.rhoS, s.fluid.rho,
+                                  " (a grain that floats has no threshold of motion)");
+    checks.requirePositive(s.stepsPerContactTime, "stepsPerContactTime");
+    checks.requirePositive(s.window, "window");
+    checks.requirePositive(s.motionTolerance, "motionTolerance");
+    checks.requirePositive(s.maxStaticOverlap, "maxStaticOverlap");
+    checks.requireNonNegative(s.rampTime, "rampTime");
+    if (s.maxStepsPerRun < 1)
+        checks.fail("maxStepsPerRun must be >= 1, got " + str(s.maxStepsPerRun));
+}
+
 double SingleGrainThreshold::theta(double uStar) const
 {
     return shieldsNumber(uStar, d_, settings_.rhoS, settings_.g, settings_.fluid);
@@ -239,7 +234,7 @@ MotionResult SingleGrainThreshold::isMoving(double uStar) const
         return runOf(scene_->polygons[0], [&]() -> PolygonBody& { return world.polygons[0]; },
                      [&] { return !world.contacts.empty(); });
     return runOf(scene_->discs[grainIndex], [&]() -> Disc& { return world.discs[grainIndex]; },
-                 [&] { return touches(world, grainIndex); });
+                 [&] { return world.contacts.touchesDisc(grainIndex); });
 }
 
 double SingleGrainThreshold::tippingTheta() const
