@@ -68,15 +68,8 @@ TEST(DiscCsv, RoundTripIsExact)
     ASSERT_EQ(back.size(), discs.size());
     for (std::size_t a = 0; a < discs.size(); ++a)
     {
-        EXPECT_EQ(back[a].x, discs[a].x);
-        EXPECT_EQ(back[a].y, discs[a].y);
-        EXPECT_EQ(back[a].theta, discs[a].theta);
-        EXPECT_EQ(back[a].vx, discs[a].vx);
-        EXPECT_EQ(back[a].vy, discs[a].vy);
-        EXPECT_EQ(back[a].omega, discs[a].omega);
+        expectSameBody(back[a], discs[a]);
         EXPECT_EQ(back[a].d, discs[a].d);
-        EXPECT_EQ(back[a].rho, discs[a].rho);
-        EXPECT_EQ(back[a].fixed, discs[a].fixed);
     }
 }
 

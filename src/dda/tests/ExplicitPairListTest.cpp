@@ -8,19 +8,6 @@
 
 using namespace ddaTest;
 
-namespace {
-
-dda::SceneSettings slidingPile()
-{
-    dda::SceneSettings s;
-    s.shape = dda::ParticleShape::cylinder;
-    s.gx = 3.0;                       // tilted gravity: the pile slides, rolls and collides
-    s.gy = -9.81;
-    s.contact = {1e5, 8e4, 0.3, 0.1};
-    return s;
-}
-
-} // namespace
 
 TEST(ExplicitPairList, TrajectoryDoesNotDependOnWhenTheListWasBuilt)
 {

@@ -13,20 +13,6 @@
 
 using namespace ddaTest;
 
-namespace {
-
-dda::SceneSettings scene()
-{
-    dda::SceneSettings s;
-    s.shape = dda::ParticleShape::cylinder;
-    s.gx = 3.0;                       // tilted gravity: the pile slides, rolls and collides
-    s.gy = -9.81;
-    s.contact = {1e5, 8e4, 0.3, 0.1};
-    return s;
-}
-
-
-} // namespace
 
 TEST(Restart, ContinuedRunEqualsUninterruptedRun)
 {
@@ -35,13 +21,13 @@ TEST(Restart, ContinuedRunEqualsUninterruptedRun)
     for (std::size_t a = 0; a < discs.size(); ++a) discs[a].vy = -0.05*double(a % 3);
     const std::vector<dda::Wall> w = {wall(-0.1, 0.0, 0.15, 0.0), wall(0.15, 0.0, 0.15, 0.2)};
 
-    dda::World full(scene(), discs, w);
+    dda::World full(slidingPile(), discs, w);
     dda::ExplicitIntegrator verlet;
     const double dt = 0.5*verlet.stableStep(full);
     const long half = 1500;
     run(full, verlet, dt, 2*half);
 
-    dda::World first(scene(), discs, w);
+    dda::World first(slidingPile(), discs, w);
     dda::ExplicitIntegrator verlet1;
     run(first, verlet1, dt, half);
     ASSERT_GT(first.contacts.size(), 10u);
@@ -49,7 +35,7 @@ TEST(Restart, ContinuedRunEqualsUninterruptedRun)
     ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
     dda::writeRestart(dir, first);    // discs.csv, contacts.csv, ddaState.csv
 
-    dda::World second = dda::readRestart(dir, scene(), w);
+    dda::World second = dda::readRestart(dir, slidingPile(), w);
     for (const char* f : {"/discs.csv", "/contacts.csv", "/ddaState.csv"}) std::remove((dir + f).c_str());
     ::rmdir(dir.c_str());
     EXPECT_EQ(second.time, first.time);

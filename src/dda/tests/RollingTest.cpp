@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 using namespace ddaTest;
 
 namespace {
@@ -67,15 +69,10 @@ double slopeAcceleration(dda::ParticleShape shape, double mu, double a)
     dda::ExplicitIntegrator verlet;
     const double dt = 0.5*verlet.stableStep(world);
     run(world, verlet, dt, long(0.005/dt));
-    const long n = long(0.05/dt);
-    double st = 0, sv = 0, stt = 0, stv = 0;
-    for (long s = 0; s < n; ++s)
-    {
+    return leastSquaresSlope(long(0.05/dt), [&] {
         verlet.step(world, dt);
-        const double t = world.time, v = world.discs[0].vx;
-        st += t; sv += v; stt += t*t; stv += t*v;
-    }
-    return (n*stv - st*sv)/(n*stt - st*st);
+        return std::pair<double, double>{world.time, world.discs[0].vx};
+    });
 }
 
 } // namespace

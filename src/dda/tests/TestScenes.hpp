@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 namespace ddaTest {
 
 inline dda::SceneSettings frictionless(double kn, double gy = 0.0)
@@ -41,5 +43,44 @@ inline void run(dda::World& world, dda::Integrator& integrator, double dt, long 
 }
 
 constexpr double pi = 3.14159265358979323846;
+
+//! Cylinders under gravity tilted along +x, friction and damping: a pile on it slides, rolls
+//! and collides (the pair-list and restart tests)
+inline dda::SceneSettings slidingPile()
+{
+    dda::SceneSettings s;
+    s.shape = dda::ParticleShape::cylinder;
+    s.gx = 3.0;
+    s.gy = -9.81;
+    s.contact = {1e5, 8e4, 0.3, 0.1};
+    return s;
+}
+
+//! Least-squares slope of v(t) over n samples; next() advances and returns {t, v}
+template<class Next>
+double leastSquaresSlope(long n, Next&& next)
+{
+    double st = 0, sv = 0, stt = 0, stv = 0;
+    for (long k = 0; k < n; ++k)
+    {
+        const auto [t, v] = next();
+        st += t; sv += v; stt += t*t; stv += t*v;
+    }
+    return (n*stv - st*sv)/(n*stt - st*st);
+}
+
+//! The state and the properties a body file (discs.csv, polygons.csv) keeps are the same
+template<class Body>
+void expectSameBody(const Body& back, const Body& body)
+{
+    EXPECT_EQ(back.x, body.x);
+    EXPECT_EQ(back.y, body.y);
+    EXPECT_EQ(back.theta, body.theta);
+    EXPECT_EQ(back.vx, body.vx);
+    EXPECT_EQ(back.vy, body.vy);
+    EXPECT_EQ(back.omega, body.omega);
+    EXPECT_EQ(back.rho, body.rho);
+    EXPECT_EQ(back.fixed, body.fixed);
+}
 
 } // namespace ddaTest

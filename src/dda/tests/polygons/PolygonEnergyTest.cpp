@@ -53,6 +53,19 @@ Momentum momentum(const dda::World& s)
     return m;
 }
 
+//! Frictionless, no gravity: a spinning hexagon hits a square off-centre, and a disc hits the
+//! square's other side
+dda::World hexagonSquareDisc()
+{
+    const dda::SceneSettings s = settings(1e6, 0.0, 0.0, 0.0, 0.0, 0.0);
+    dda::PolygonBody hex = dda::regularPolygon(6, 0.6*side, -1.2*side, 0.3*side, 2650, false);
+    hex.vx = 0.5; hex.omega = 20.0;
+    const dda::PolygonBody sq = dda::rectanglePolygon(side, side, 0.0, 0.0, 2650, false);
+    dda::Disc disc;
+    disc.x = 1.2*side; disc.y = -0.2*side; disc.d = 0.8*side; disc.rho = 2650; disc.vx = -0.4;
+    return dda::World(s, {disc}, {}, {hex, sq});
+}
+
 } // namespace
 
 TEST(PolygonEnergy, FrictionlessBlockBouncingOnAFloorConservesEnergyToSecondOrder)
@@ -76,13 +89,7 @@ TEST(PolygonEnergy, FrictionlessPolygonImpactsConserveEnergyAndMomentum)
     for (double ratio : {0.2, 0.05})
     {
         // a spinning hexagon hits a square off-centre, and a disc hits the square's other side
-        dda::SceneSettings s = settings(1e6, 0.0, 0.0, 0.0, 0.0, 0.0);
-        dda::PolygonBody hex = dda::regularPolygon(6, 0.6*side, -1.2*side, 0.3*side, 2650, false);
-        hex.vx = 0.5; hex.omega = 20.0;
-        dda::PolygonBody sq = dda::rectanglePolygon(side, side, 0.0, 0.0, 2650, false);
-        dda::Disc disc;
-        disc.x = 1.2*side; disc.y = -0.2*side; disc.d = 0.8*side; disc.rho = 2650; disc.vx = -0.4;
-        dda::World scene(s, {disc}, {}, {hex, sq});
+        dda::World scene = hexagonSquareDisc();
         const Momentum m0 = momentum(scene);
         const RunResult r = runScene(scene, ratio, 0.03);
         const Momentum m1 = momentum(scene);
@@ -145,13 +152,7 @@ TEST(PolygonEnergy, EnergyConsistentConservesEnergyToNewtonToleranceInFrictionle
             EXPECT_LT(worst, 1e-8);
         }
         {
-            dda::SceneSettings s = settings(1e6, 0.0, 0.0, 0.0, 0.0, 0.0);
-            dda::PolygonBody hex = dda::regularPolygon(6, 0.6*side, -1.2*side, 0.3*side, 2650, false);
-            hex.vx = 0.5; hex.omega = 20.0;
-            dda::PolygonBody sq = dda::rectanglePolygon(side, side, 0.0, 0.0, 2650, false);
-            dda::Disc disc;
-            disc.x = 1.2*side; disc.y = -0.2*side; disc.d = 0.8*side; disc.rho = 2650; disc.vx = -0.4;
-            dda::World scene(s, {disc}, {}, {hex, sq});
+            dda::World scene = hexagonSquareDisc();
             dda::PolygonEnergyConsistentIntegrator implicit;
             const double dt = ratio*explicitCriticalStep(scene);
             const Momentum m0 = momentum(scene);

@@ -2,6 +2,7 @@
 // reach libccd; the integrators by name; mass properties;
 // polygons.csv, polygonContacts.csv, restarts and VTK.
 #include "PolygonTestScenes.hpp"
+#include "TestScenes.hpp"
 #include "dda/ContactPass.hpp"
 #include "dda/EnergyConsistentIntegrator.hpp"
 #include "dda/Error.hpp"
@@ -140,13 +141,7 @@ TEST(PolygonIo, CsvRoundTripIsExact)
     ASSERT_EQ(back.size(), polys.size());
     for (std::size_t a = 0; a < polys.size(); ++a)
     {
-        EXPECT_EQ(back[a].x, polys[a].x);
-        EXPECT_EQ(back[a].y, polys[a].y);
-        EXPECT_EQ(back[a].theta, polys[a].theta);
-        EXPECT_EQ(back[a].vx, polys[a].vx);
-        EXPECT_EQ(back[a].omega, polys[a].omega);
-        EXPECT_EQ(back[a].fixed, polys[a].fixed);
-        EXPECT_EQ(back[a].rho, polys[a].rho);
+        ddaTest::expectSameBody(back[a], polys[a]);
         ASSERT_EQ(back[a].local.size(), polys[a].local.size());
         for (std::size_t j = 0; j < polys[a].local.size(); ++j)
         {

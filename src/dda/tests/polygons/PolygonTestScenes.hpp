@@ -7,7 +7,10 @@
 #include "dda/World.hpp"
 #include "dda/polygons/PolygonCollision.hpp"
 
+#include "TestScenes.hpp"
+
 #include <cmath>
+#include <utility>
 
 namespace ddaPolyTest {
 
@@ -63,15 +66,11 @@ inline SlideResult measureSlide(dda::World& scene, dda::Integrator& integrator, 
 {
     run(scene, integrator, dt, long(settle/dt));
     const double x0 = scene.polygons[0].x;
-    const long n = long(0.05/dt);
-    double st = 0, sv = 0, stt = 0, stv = 0;
-    for (long k = 0; k < n; ++k)
-    {
+    const double a = ddaTest::leastSquaresSlope(long(0.05/dt), [&] {
         integrator.step(scene, dt);
-        const double t = scene.time, v = scene.polygons[0].vx;
-        st += t; sv += v; stt += t*t; stv += t*v;
-    }
-    return {(n*stv - st*sv)/(n*stt - st*st), scene.polygons[0].x - x0, scene.polygons[0].vx};
+        return std::pair<double, double>{scene.time, scene.polygons[0].vx};
+    });
+    return {a, scene.polygons[0].x - x0, scene.polygons[0].vx};
 }
 
 } // namespace ddaPolyTest
