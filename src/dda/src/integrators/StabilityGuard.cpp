@@ -64,7 +64,9 @@ std::string firstNonFinite(const World& w, double& value)
         for (const auto& e : f)
             if (bad(e.v))
             {
-                os << "contact (" << c.i << ", " << (c.wall ? "wall " : "disc ") << c.k << ") "
+                os << "contact (" << (polygonKind(c.kind) ? "polygon " : "") << c.i << ", "
+                   << (c.wall ? "wall " : c.kind == ContactKind::polygonPolygon ? "polygon " : "disc ")
+                   << c.k << ") "
                    << e.name << " = " << e.v;
                 return os.str();
             }
