@@ -25,7 +25,7 @@ Manifold polygonDiscEntry(const NarrowPhaseInput& in, int i, int k)
     // The exact closest feature decides, not libccd's GJK: on the disc's round support GJK
     // misses shallow overlaps (a square seated on two discs at -g_N = 1e-4 d: GJK said
     // "apart" for one of the two mirror-image contacts, which then carried no force;
-    // PolygonGrainThresholdTest). A GJK answer that disagrees is counted as a fallback.
+    // PolygonGrainTest). A GJK answer that disagrees is counted as a fallback.
     const bool ccdHit = poly::ccdIntersect(sp, sd);
     Manifold m = poly::polygonDiscManifold(v, {D.x, D.y}, D.radius());
     if (m.count > 0 && !ccdHit) m.ccdFailed = true;

@@ -1,6 +1,6 @@
 #pragma once
 // Internal (not installed): the run of the single-grain threshold searches that
-// SingleGrainThreshold (a disc) and PolygonGrainThreshold (a polygon) share
+// SingleGrainThreshold with a disc or a polygon grain (PolygonGrain.hpp) shares
 // (SingleGrainThreshold.hpp, "One run"): the flow load of the grain ramped in smoothly over
 // nRamp steps, (1 - cos)/2 at each step's mid time so that the contact springs stay
 // quasi-static, then held for nWindow steps; the grain moves when its centre has left its

@@ -1,6 +1,6 @@
 #pragma once
-// Internal (not installed): the bracketing search on u* that SingleGrainThreshold,
-// PolygonGrainThreshold and LandformThreshold share (SingleGrainThreshold.hpp, "Searches"):
+// Internal (not installed): the bracketing search on u* that SingleGrainThreshold (disc and
+// polygon grains) and LandformThreshold share (SingleGrainThreshold.hpp, "Searches"):
 // bracket from theta 0.3x .. 3x of the estimate, expanded by 2x in u* (4x in theta) until it
 // brackets, then halved in log u* until (theta_hi - theta_lo)/mean <= relativeWidth.
 
