@@ -21,6 +21,13 @@ using detail::str;
 
 const detail::Checks checks{"dda::LandformThreshold"};
 
+bool touchesAnything(const World& world, int disc)
+{
+    for (const Contact& c : world.contacts.contacts)
+        if (c.i == disc || (!c.wall && c.k == disc)) return true;
+    return false;
+}
+
 } // namespace
 
 const char* toString(ShearProfile profile)
@@ -300,7 +307,7 @@ LandformRun LandformThreshold::run(double uStar, const RunObserver& observer,
                 dep.dx = dx; dep.dy = dy;
                 dep.rotation = now.theta - start[i].theta;
                 dep.zeta = (start[i].y - yToe_)/(yCrest_ - yToe_);
-                dep.lifted = !world.contacts.touchesDisc(int(i));
+                dep.lifted = !touchesAnything(world, int(i));
                 result.departures.push_back(dep);
             }
         }
