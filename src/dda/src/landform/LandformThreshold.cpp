@@ -8,6 +8,7 @@
 #include "common/Checks.hpp"
 #include "common/Names.hpp"
 #include "thresholds/ThresholdBisection.hpp"
+#include "thresholds/ThresholdScene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -154,12 +155,7 @@ LandformThreshold::LandformThreshold(const LandformThresholdSettings& settings,
     kn_ = contact.kn;
     tg_ = std::sqrt(d*m/W);
 
-    SceneSettings scene;
-    scene.shape = s.shape;
-    scene.gx = 0.0;
-    scene.gy = -s.g;
-    scene.fluid = s.fluid;
-    scene.contact = contact;
+    const SceneSettings scene = detail::thresholdScene(s.shape, s.g, s.fluid, contact);
     std::vector<Wall> walls;
     if (!g.fixedBase) walls.push_back(landformFloor(heap_));
     const double runDamping = contact.normalDamping;
