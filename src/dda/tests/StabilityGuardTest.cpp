@@ -289,4 +289,82 @@ TEST(StabilityGuard, RejectsNonFiniteSettings)
     dda::GuardSettings gs;
     gs.maxOverlap = std::numeric_limits<double>::quiet_NaN();
     EXPECT_THROW(dda::StabilityGuard{gs}, dda::Error);
+    dda::GuardSettings gi;
+    gi.checkInterval = 0;
+    EXPECT_THROW(dda::StabilityGuard{gi}, dda::Error);
+}
+
+TEST(StabilityGuard, CheckIntervalScansAndKeepsEveryKthCall)
+{
+    // checkInterval 10: after 25 steps the last good state is the one of step 20, bit for bit,
+    // and 5 calls have passed since its scan
+    dda::World world(frictionless(1e6, -9.81), dda::makeHexPile(5, 5, d, 2650), {});
+    dda::ExplicitIntegrator verlet;
+    const double dt = 0.5*verlet.stableStep(world);
+    dda::GuardSettings gs;
+    gs.checkInterval = 10;
+    dda::StabilityGuard guard(gs);
+    guard.reset(world);
+    dda::World atStep20 = world;
+    for (int n = 1; n <= 25; ++n)
+    {
+        verlet.step(world, dt);
+        ASSERT_TRUE(guard.observe(world).ok());
+        if (n == 20) atStep20 = world;
+    }
+    EXPECT_EQ(guard.callsSinceScan(), 5);
+    ASSERT_TRUE(guard.lastGood().has_value());
+    EXPECT_EQ(guard.lastGoodTime(), atStep20.time);
+    EXPECT_EQ(guard.lastGood()->time, atStep20.time);
+    for (std::size_t a = 0; a < world.discs.size(); ++a)
+    {
+        EXPECT_EQ(guard.lastGood()->discs[a].y, atStep20.discs[a].y) << a;
+        EXPECT_EQ(guard.lastGood()->discs[a].vx, atStep20.discs[a].vx) << a;
+    }
+    EXPECT_NE(guard.lastGood()->discs[7].y, world.discs[7].y);
+
+    // a NaN that is in no energy term (an angle) waits for the scan: a call that asks for it
+    // (full, as before a write) finds it
+    world.discs[7].theta = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_TRUE(guard.observe(world).ok());
+    const dda::GuardVerdict v = guard.observe(world, true, true);
+    EXPECT_EQ(v.failure, dda::GuardFailure::nonFinite);
+    EXPECT_NE(v.message.find("disc 7 theta = nan"), std::string::npos) << v.message;
+    EXPECT_EQ(guard.lastGoodTime(), atStep20.time);
+}
+
+TEST(StabilityGuard, NonFiniteStateInTheBudgetIsCaughtBetweenScans)
+{
+    // A step that makes a velocity NaN makes the kinetic energy NaN in the same step: the call
+    // without a scan stops at once, names the disc, and the last good state stays finite.
+    dda::World world(frictionless(1e6, -9.81), dda::makeHexPile(5, 5, d, 2650), {});
+    dda::ExplicitIntegrator verlet;
+    const double dt = 0.5*verlet.stableStep(world);
+    dda::GuardSettings gs;
+    gs.checkInterval = 100;
+    dda::StabilityGuard guard(gs);
+    guard.reset(world);
+    for (int n = 0; n < 3; ++n)
+    {
+        verlet.step(world, dt);
+        ASSERT_TRUE(guard.observe(world).ok());
+    }
+    ASSERT_EQ(guard.callsSinceScan(), 3);
+    world.discs[7].vy = std::numeric_limits<double>::quiet_NaN();
+    world.energy.kinetic = std::numeric_limits<double>::quiet_NaN();
+    const dda::GuardVerdict v = guard.observe(world);
+    EXPECT_EQ(v.failure, dda::GuardFailure::nonFinite);
+    EXPECT_NE(v.message.find("disc 7 vy = nan"), std::string::npos) << v.message;
+    EXPECT_EQ(guard.lastGoodTime(), 0.0);
+    ASSERT_TRUE(guard.lastGood().has_value());
+    EXPECT_TRUE(std::isfinite(guard.lastGood()->discs[7].vy));
+
+    // an overlap past the limit, and energy growth, are caught between scans too
+    world.discs[7].vy = 0.0;
+    world.energy.kinetic = 0.0;
+    world.diagnostics.largestOverlapRatio = 0.2;
+    EXPECT_EQ(guard.observe(world).failure, dda::GuardFailure::overlap);
+    world.diagnostics.largestOverlapRatio = 0.0;
+    world.energy.kinetic = 1.0;   // ~700 times the energy scale (10 free grains lifted by d)
+    EXPECT_EQ(guard.observe(world).failure, dda::GuardFailure::energyGrowth);
 }

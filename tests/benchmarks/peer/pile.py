@@ -6,6 +6,11 @@
                                                     EPS > 0 moves the free grains by uniform
                                                     random amounts in [-EPS, EPS] d (the
                                                     generator of peerComparisonBench perturb=)
+    pile.py case    NBASE D RHO KN KT MU ZETA DT STEPS DIR
+                                                 -> a ddaSolver case folder of the same scene
+                                                    (constant/discs.csv, ddaProperties,
+                                                    system/controlDict: STEPS steps of DT, the
+                                                    state written once, after the last step)
     pile.py analyse NBASE D RHO FILE             -> "maxDisp/d KE" of a final-state file
     pile.py compare NBASE D RHO REF FILE         -> "maxErr/d relErr": largest distance of a
                                                     grain from its place in REF, over d and
@@ -89,6 +94,30 @@ def data(nbase, d, rho, path, eps=0.0, seed=1):
             f.write(f"{i + 1} {2 if fixed else 1} {d:.17g} {rho:.17g} {x:.17g} {y:.17g} 0\n")
 
 
+def case(nbase, d, rho, kn, kt, mu, zeta, dt, steps, folder):
+    """ddaSolver's half of the scene: spheres, base row fixed, the library's damping ratio
+    zeta (the same absolute c as the peers are given), no walls, no fluid."""
+    import os
+    for sub in ("constant", "system"):
+        os.makedirs(os.path.join(folder, sub), exist_ok=True)
+    with open(os.path.join(folder, "constant", "discs.csv"), "w") as f:
+        f.write("x,y,d,fixed\n")
+        for x, y, fixed in positions(nbase, d):
+            f.write(f"{x:.17g},{y:.17g},{d:.17g},{1 if fixed else 0}\n")
+    head = "FoamFile { version 2.0; format ascii; class dictionary; object %s; }\n"
+    with open(os.path.join(folder, "constant", "ddaProperties"), "w") as f:
+        f.write(head % "ddaProperties")
+        f.write("particleShape sphere;\ngravity (0 -9.81);\nintegrator explicit;\n")
+        f.write(f"contact {{ kn {kn!r}; kt {kt!r}; mu {mu!r}; normalDamping {zeta!r}; }}\n")
+        f.write(f'discs {{ file "constant/discs.csv"; rho {rho!r}; }}\n')
+    with open(os.path.join(folder, "system", "controlDict"), "w") as f:
+        f.write(head % "controlDict")
+        f.write("application ddaSolver;\nstartFrom startTime;\nstartTime 0;\nstopAt endTime;\n")
+        f.write(f"endTime {dt*steps!r};\ndeltaT {dt!r};\n")
+        f.write(f"writeControl timeStep;\nwriteInterval {max(steps, 1)};\n")
+        f.write("writeFormat ascii;\nwritePrecision 17;\ntimeFormat general;\ntimePrecision 17;\n")
+
+
 def read_state(path):
     state = {}
     with open(path) as f:
@@ -147,6 +176,8 @@ if __name__ == "__main__":
     elif cmd == "data":
         data(int(a[0]), float(a[1]), float(a[2]), a[3],
              float(a[4]) if len(a) > 4 else 0.0, int(a[5]) if len(a) > 5 else 1)
+    elif cmd == "case":
+        case(int(a[0]), *(float(v) for v in a[1:8]), int(a[8]), a[9])
     elif cmd == "analyse":
         analyse(int(a[0]), float(a[1]), float(a[2]), a[3])
     elif cmd == "compare":

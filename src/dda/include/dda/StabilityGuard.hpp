@@ -38,9 +38,19 @@
 // or, stateless, one step at a time (energy growth over that step only):
 //     dda::GuardVerdict v = guard.check(before, after);
 //
-// Cost: one pass over discs and contacts per call (~ the energy budget's own pass); with
-// keepLastGood a copy of the World per passing call that keeps it (disable it and keep your own
-// copy, e.g. at write times, for large scenes; or keep once per outer step: observe(w, false)).
+// Cost and cadence (checkInterval = k). Every call checks what costs nothing: the budget's terms
+// and the time finite, the overlap ratio finite and below maxOverlap, the energy growth. Those
+// carry every failure of the state within the step that makes it: a non-finite position,
+// velocity, load or contact force enters the kinetic energy, the gravitational energy or the
+// external work (F . v) of that step. The complete scan of check 1 (every disc and contact, one
+// pass as dear as ~10 % of an explicit step) and the copy of the last good state (another pass)
+// are made every k-th call that keeps, and whenever the caller asks (full = true, e.g. before
+// it writes the state): with k = 100 both cost ~1 % of a step. The last good state is then the
+// last state that passed a complete scan, at most k kept calls old. k = 1 (the default) scans
+// and keeps at every call.
+// For large scenes keepLastGood may be off (the caller's last written state is then its last
+// good state): the copy doubles the World's memory. A caller that advances in sub-steps keeps
+// once per outer step: observe(w, false) inside it.
 
 #include "dda/World.hpp"
 
@@ -67,6 +77,10 @@ struct GuardSettings
     double energyScale = 0.0;
     //! Keep a copy of the last World that passed observe() (lastGood()).
     bool keepLastGood = true;
+    //! Complete scans (check 1 over every disc and contact) and copies of the last good state
+    //! happen at every checkInterval-th call of observe() that keeps (see the file comment);
+    //! the other calls check the budget, the time and the overlap only. >= 1.
+    int checkInterval = 1;
     //! Name of the integrator that advances the World ("explicit", "energyConsistent"), for
     //! the advice in the messages; empty: both kinds of advice.
     std::string integrator;
@@ -92,7 +106,7 @@ struct GuardVerdict
 class StabilityGuard
 {
 public:
-    //! Throws dda::Error for non-finite settings.
+    //! Throws dda::Error for non-finite settings or checkInterval < 1.
     explicit StabilityGuard(GuardSettings settings = {});
 
     //! Takes world as the reference of the energy check (and as the last good state).
@@ -104,7 +118,12 @@ public:
     //! keep = false checks without the copy: a caller that advances in sub-steps can keep the
     //! state at the end of its outer step only (the copy is a pass over all discs and contacts,
     //! about as dear as the check itself).
-    GuardVerdict observe(const World& world, bool keep = true);
+    //! full = true: the complete scan now, whatever checkInterval says (before the caller
+    //! writes the state); a passing full call that keeps also becomes the last good state.
+    GuardVerdict observe(const World& world, bool keep = true, bool full = false);
+
+    //! Calls since the last complete scan (0 right after one).
+    int callsSinceScan() const { return sinceScan_; }
 
     //! Stateless: checks after, with the energy growth measured from before (one step, or any
     //! two states of the same scene), the scale computed from before.
@@ -132,13 +151,16 @@ private:
     };
 
     Reference referenceOf(const World& world) const;
-    GuardVerdict evaluate(const Reference& ref, const World& world, double dt) const;
+    //! scan: the complete finite check over every disc and contact; else the budget only
+    GuardVerdict evaluate(const Reference& ref, const World& world, double dt,
+                          bool scan = true) const;
 
     GuardSettings settings_;
     bool started_ = false;
     Reference ref_;
     double lastTime_ = 0.0;
     double lastGoodTime_ = 0.0;
+    int sinceScan_ = 0;
     std::optional<World> lastGood_;
 };
 

@@ -32,6 +32,18 @@ bool allFinite(const World& w)
     return ok;
 }
 
+//! The values every call checks: the budget's terms, the time and the overlap ratio (a
+//! non-finite state, load or contact force reaches the budget within its step).
+bool budgetFinite(const World& w)
+{
+    const EnergyBudget& b = w.energy;
+    return std::isfinite(b.kinetic) & std::isfinite(b.gravitational)
+         & std::isfinite(b.elasticNormal) & std::isfinite(b.elasticTangential)
+         & std::isfinite(b.dissipatedFriction) & std::isfinite(b.dissipatedDamping)
+         & std::isfinite(b.externalWork) & std::isfinite(w.time)
+         & std::isfinite(w.diagnostics.largestOverlapRatio);
+}
+
 //! First non-finite value of world: "disc 3 vx = nan", or "" when all are finite.
 std::string firstNonFinite(const World& w, double& value)
 {
@@ -67,6 +79,11 @@ std::string firstNonFinite(const World& w, double& value)
     for (const auto& e : f)
         if (bad(e.v)) { os << "energy budget " << e.name << " = " << e.v; return os.str(); }
     if (bad(w.time)) { os << "time = " << w.time; return os.str(); }
+    if (bad(w.diagnostics.largestOverlapRatio))
+    {
+        os << "largest overlap ratio = " << w.diagnostics.largestOverlapRatio;
+        return os.str();
+    }
     return "";
 }
 
@@ -107,6 +124,9 @@ StabilityGuard::StabilityGuard(GuardSettings settings)
     if (!std::isfinite(settings_.maxEnergyGrowth) || !std::isfinite(settings_.maxOverlap)
      || !std::isfinite(settings_.energyScale))
         throw Error("dda::StabilityGuard: maxEnergyGrowth, maxOverlap and energyScale must be finite");
+    if (settings_.checkInterval < 1)
+        throw Error("dda::StabilityGuard: checkInterval must be >= 1, got "
+                    + std::to_string(settings_.checkInterval));
 }
 
 double StabilityGuard::energyScale(const World& world) const
@@ -137,19 +157,25 @@ void StabilityGuard::reset(const World& world)
     started_ = true;
     lastTime_ = world.time;
     lastGoodTime_ = world.time;
+    sinceScan_ = 0;
     if (settings_.keepLastGood) lastGood_ = world;
     else lastGood_.reset();
 }
 
-GuardVerdict StabilityGuard::observe(const World& world, bool keep)
+GuardVerdict StabilityGuard::observe(const World& world, bool keep, bool full)
 {
     if (!started_) reset(world);
     const double dt = world.time - lastTime_;
-    GuardVerdict v = evaluate(ref_, world, dt);
+    ++sinceScan_;
+    // the scan and the copy at kept calls only: the last good state is then one the caller
+    // can restart from (the end of an outer step)
+    const bool scan = full || (keep && sinceScan_ >= settings_.checkInterval);
+    GuardVerdict v = evaluate(ref_, world, dt, scan);
     if (v.ok())
     {
         lastTime_ = world.time;
-        if (keep)
+        if (scan) sinceScan_ = 0;
+        if (scan && keep)
         {
             lastGoodTime_ = world.time;
             if (settings_.keepLastGood) lastGood_ = world;
@@ -170,7 +196,8 @@ GuardVerdict StabilityGuard::check(const World& before, const World& after) cons
     return evaluate(referenceOf(before), after, after.time - before.time);
 }
 
-GuardVerdict StabilityGuard::evaluate(const Reference& ref, const World& w, double dt) const
+GuardVerdict StabilityGuard::evaluate(const Reference& ref, const World& w, double dt,
+                                      bool scan) const
 {
     GuardVerdict v;
     v.time = w.time;
@@ -185,7 +212,7 @@ GuardVerdict StabilityGuard::evaluate(const Reference& ref, const World& w, doub
     };
 
     // 1. finite
-    if (settings_.checkFinite && !allFinite(w))
+    if (settings_.checkFinite && !(budgetFinite(w) && (!scan || allFinite(w))))
     {
         double bad = 0.0;
         const std::string where = firstNonFinite(w, bad);
