@@ -5,6 +5,7 @@
 #include "ddaDictionaries.H"
 #include "integratorModel.H"
 #include "velocityModel.H"
+#include "discScene.H"
 #include "scalarList.H"
 #include "StringStream.H"
 
@@ -217,6 +218,9 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::ddaPropertiesEntries()
                 nullptr, &wallEntries()},
             {"maxInitialOverlap", "0.01", "-",
                 "largest overlap at the start, fraction of d"},
+            {"energyInterval", Foam::name(discScene::defaultEnergyInterval),
+                "steps", "DDA steps between rows of energy.dat (also a row at"
+                " every write time and at the end); >= 1"},
             {"guard", "the defaults below", "",
                 "the blow-up guard (disc scenes)", &guardEntries()},
             {"polygons", "none", "",

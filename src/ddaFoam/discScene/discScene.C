@@ -146,6 +146,21 @@ std::optional<dda::Period> readPeriod
     return imposed;
 }
 
+
+//- A label entry >= 1 of dict, deflt when absent; FatalIOError otherwise
+label readStepCount(const dictionary& dict, const word& key, const label deflt)
+{
+    if (!dict.found(key, keyType::LITERAL)) return deflt;
+    const scalar v = dict.get<scalar>(key, keyType::LITERAL);
+    if (!(v >= 1) || v != std::floor(v) || v > labelMax)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' must be a whole number of steps >= 1,"
+            << " found " << v << exit(FatalIOError);
+    }
+    return label(v);
+}
+
 } // End anonymous namespace
 
 
@@ -196,6 +211,11 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::guardEntries()
                 "largest overlap / d; <= 0: off"},
             {"checkFinite", d.checkFinite ? "yes" : "no", "",
                 "stop on a non-finite state"},
+            {"checkInterval", Foam::name(discScene::defaultGuardInterval), "steps",
+                "steps between the complete scans of every disc and contact"
+                " (and the copies of the last good state); the budget, the"
+                " overlap and the energy growth are checked every step, and"
+                " the scan is made before every write; >= 1"},
         }
     );
     return list;
@@ -616,9 +636,13 @@ Foam::ddaFoam::discScene::discScene
     newtonIterations_(0),
     stepCpu_(0),
     imposedPeriod_(imposedPeriod),
-    imposedBy_(imposedBy)
+    imposedBy_(imposedBy),
+    energyInterval_(defaultEnergyInterval),
+    stepsAtRow_(0)
 {
     read();
+    energyInterval_ =
+        readStepCount(ddaProperties_, "energyInterval", defaultEnergyInterval);
     if (checkedStep < 0) checkStableStep(runTime_.deltaTValue());
     else if (checkedStep > 0) checkStableStep(checkedStep);
 
@@ -627,15 +651,18 @@ Foam::ddaFoam::discScene::discScene
     {
         dda::GuardSettings gs;
         gs.integrator = integrator_->name();
-        // A copy of the World per step for large scenes would double the
-        // cost: there, the last written time folder is the last good state.
-        gs.keepLastGood = world_->discs.size() <= 2000;
+        // the copy doubles the World's memory: above the limit the last
+        // written time folder is the last good state
+        gs.keepLastGood = label(world_->discs.size()) <= keepLastGoodLimit;
+        gs.checkInterval = defaultGuardInterval;
         if (const dictionary* gd = ddaProperties_.findDict("guard"))
         {
             gs.maxEnergyGrowth =
                 gd->getOrDefault<scalar>("maxEnergyGrowth", gs.maxEnergyGrowth);
             gs.maxOverlap = gd->getOrDefault<scalar>("maxOverlap", gs.maxOverlap);
             gs.checkFinite = gd->getOrDefault<bool>("checkFinite", gs.checkFinite);
+            gs.checkInterval =
+                readStepCount(*gd, "checkInterval", gs.checkInterval);
         }
         try
         {
@@ -704,8 +731,23 @@ Foam::ddaFoam::discScene::discScene
 void Foam::ddaFoam::discScene::step(scalar dt)
 {
     const std::clock_t c0 = std::clock();
-    writeEnergyRow(stepOnce(dt));
+    energyRowAfter(stepOnce(dt));
     stepCpu_ += scalar(std::clock() - c0)/CLOCKS_PER_SEC;
+}
+
+
+void Foam::ddaFoam::discScene::energyRowAfter(const dda::StepReport& report)
+{
+    sinceRow_.newtonIterations += report.newtonIterations;
+    sinceRow_.residual = max(sinceRow_.residual, report.residual);
+    const bool due =
+        stepsThisRun_ - stepsAtRow_ >= energyInterval_
+     || runTime_.writeTime()
+     || runTime_.value() > runTime_.endTime().value() - 0.5*runTime_.deltaTValue();
+    if (!due) return;
+    writeEnergyRow(sinceRow_);
+    sinceRow_ = dda::StepReport();
+    stepsAtRow_ = stepsThisRun_;
 }
 
 
@@ -734,7 +776,7 @@ void Foam::ddaFoam::discScene::advance
         total.newtonIterations += r.newtonIterations;
         total.residual = max(total.residual, r.residual);
     }
-    writeEnergyRow(total);
+    energyRowAfter(total);
     stepCpu_ += scalar(std::clock() - c0)/CLOCKS_PER_SEC;
 }
 
@@ -769,25 +811,7 @@ dda::StepReport Foam::ddaFoam::discScene::stepOnce(scalar dt, bool keep)
     if (guard_)
     {
         const dda::GuardVerdict v = guard_->observe(*world_, keep);
-        if (!v.ok())
-        {
-            const label failedStep = world_->diagnostics.steps;
-            word where = "the last written time folder";
-            if (guard_->lastGood())
-            {
-                *world_ = *guard_->lastGood();
-                where = Time::timeName(world_->time);
-                writeState(where);
-                where = casePath()/where;
-            }
-            FatalErrorInFunction
-                << "The DDA run went wrong in the step to time " << v.time
-                << " (step " << failedStep << ", deltaT "
-                << dt << "):" << nl << "    " << v.message.c_str() << nl
-                << "    The last good state is in " << where.c_str() << nl
-                << "    (the limits are in the 'guard' dictionary of "
-                << ddaProperties_.objectPath() << ")" << exit(FatalError);
-        }
+        if (!v.ok()) guardFailed(v, dt);
     }
     ++stepsThisRun_;
     newtonIterations_ += report.newtonIterations;
@@ -801,8 +825,39 @@ dda::StepReport Foam::ddaFoam::discScene::stepOnce(scalar dt, bool keep)
 }
 
 
+void Foam::ddaFoam::discScene::guardFailed
+(
+    const dda::GuardVerdict& v,
+    const scalar dt
+)
+{
+    const label failedStep = world_->diagnostics.steps;
+    word where = "the last written time folder";
+    if (guard_->lastGood())
+    {
+        *world_ = *guard_->lastGood();
+        where = Time::timeName(world_->time);
+        writeState(where);
+        where = casePath()/where;
+    }
+    FatalErrorInFunction
+        << "The DDA run went wrong in the step to time " << v.time
+        << " (step " << failedStep << ", deltaT "
+        << dt << "):" << nl << "    " << v.message.c_str() << nl
+        << "    The last good state is in " << where.c_str() << nl
+        << "    (the limits are in the 'guard' dictionary of "
+        << ddaProperties_.objectPath() << ")" << exit(FatalError);
+}
+
+
 void Foam::ddaFoam::discScene::write()
 {
+    // the complete scan before anything of this state is written
+    if (guard_)
+    {
+        const dda::GuardVerdict v = guard_->observe(*world_, true, true);
+        if (!v.ok()) guardFailed(v, runTime_.deltaTValue());
+    }
     const word timeName = runTime_.timeName();
     writeState(timeName);
     if (!Pstream::master()) return;

@@ -21,11 +21,13 @@ Description
     discs           { file "constant/discs.csv"; rho 2650; }
     walls           ( floor { start (-1 0); end (1 0); } );  // optional
     maxInitialOverlap 0.01;                // optional, fraction of d
+    energyInterval  10;                    // optional: steps between energy rows
     guard                                  // optional: the blow-up guard
     {
         maxEnergyGrowth 0.1;  // growth of the conserved total / energy scale
         maxOverlap      0.1;  // largest overlap / d
         checkFinite     yes;
+        checkInterval   100;  // steps between complete scans
     }
     polygons        ( { vertices ((0 0) (0.01 0) (0.01 0.01) (0 0.01));
                         rho 2650; fixed no; } );                // optional
@@ -60,7 +62,11 @@ Description
         <time>/contacts.csv     contact list with tangential history
         <time>/ddaState.csv     time, step count and the energy accumulators
         VTK/discs_<time>.vtk and VTK/discs.vtk.series
-    and every step a row of postProcessing/dda/<startTime>/energy.dat; at
+    and a row of postProcessing/dda/<startTime>/energy.dat every
+    energyInterval DDA steps (default 10: a row, twelve numbers printed,
+    costs about a step of 100 discs), at every write time and at the end
+    time (its newtonIterations the sum over the steps since the previous
+    row, its residual their largest); at
     the end postProcessing/dda/<startTime>/summary.dat, a '#' line naming
     the columns and one row:
         integrator steps freeDiscs energyDrift relativeEnergyDrift
@@ -75,7 +81,13 @@ Description
     ddaPisoFoam checks the file once, with or without the coupling.
     A step that fails (Newton does not converge, explicit step above the
     stable step, non-finite state) leaves the World at its last good state,
-    which is written to its time folder before the FatalError.
+    which is written to its time folder before the FatalError.  The guard
+    (StabilityGuard.hpp) checks the budget, the overlap and the energy
+    growth every step, and scans every disc and contact (and copies the
+    state as the last good one) every checkInterval steps and before every
+    write: a failure restores the state of its last scan, at most
+    checkInterval steps old (scenes above keepLastGoodLimit discs keep no
+    copy: the last written time folder is then the last good state).
 
     In a parallel run (ddaPisoFoam -parallel) every rank holds the whole
     scene and advances it identically; files are read from and written to
@@ -151,6 +163,12 @@ class discScene
 
         fileName outDir_;
         std::unique_ptr<dda::EnergyLog> energyLog_;
+
+        //- DDA steps between energy rows; steps at the last row, and the
+        //  steps' report since it (Newton iterations summed)
+        label energyInterval_;
+        label stepsAtRow_;
+        dda::StepReport sinceRow_;
         std::vector<dda::SeriesEntry> vtkSeries_;
 
 
@@ -181,6 +199,15 @@ class discScene
 
         void writeEnergyRow(const dda::StepReport& report);
 
+        //- Adds report to the row's and writes the row when energyInterval
+        //  steps have passed since the last one, at write times and at the
+        //  end time
+        void energyRowAfter(const dda::StepReport& report);
+
+        //- Restores the guard's last good state (when it keeps one), writes
+        //  it and stops with the verdict's message
+        void guardFailed(const dda::GuardVerdict& v, scalar dt);
+
         //- The 'explicit' integrator's step check, before any output
         void checkStableStep(scalar deltaT) const;
 
@@ -193,6 +220,13 @@ class discScene
 
 
 public:
+
+    //- Defaults: DDA steps between energy rows (entry energyInterval),
+    //  between the guard's complete scans (guard/checkInterval), and the
+    //  largest scene whose last good state the guard keeps a copy of
+    static constexpr label defaultEnergyInterval = 10;
+    static constexpr label defaultGuardInterval = 100;
+    static constexpr label keepLastGoodLimit = 200000;
 
     //- Reads constant/ddaProperties of runTime's case; FatalError on any
     //  bad entry, before any output is written.  checkedStep: the step
