@@ -635,6 +635,8 @@ Foam::ddaFoam::discScene::discScene
     stepsThisRun_(0),
     newtonIterations_(0),
     stepCpu_(0),
+    stepClock_(0),
+    stepClockRunning_(false),
     imposedPeriod_(imposedPeriod),
     imposedBy_(imposedBy),
     energyInterval_(defaultEnergyInterval),
@@ -730,9 +732,20 @@ Foam::ddaFoam::discScene::discScene
 
 void Foam::ddaFoam::discScene::step(scalar dt)
 {
-    const std::clock_t c0 = std::clock();
+    if (!stepClockRunning_)
+    {
+        stepClock_ = std::clock();
+        stepClockRunning_ = true;
+    }
     energyRowAfter(stepOnce(dt));
-    stepCpu_ += scalar(std::clock() - c0)/CLOCKS_PER_SEC;
+}
+
+
+void Foam::ddaFoam::discScene::stopStepClock() const
+{
+    if (!stepClockRunning_) return;
+    stepCpu_ += scalar(std::clock() - stepClock_)/CLOCKS_PER_SEC;
+    stepClockRunning_ = false;
 }
 
 
@@ -764,6 +777,7 @@ void Foam::ddaFoam::discScene::advance
     const std::function<void(scalar)>& beforeStep
 )
 {
+    stopStepClock();
     const std::clock_t c0 = std::clock();
     const scalar h = dt/max(nSub, label(1));
     dda::StepReport total;
@@ -852,6 +866,7 @@ void Foam::ddaFoam::discScene::guardFailed
 
 void Foam::ddaFoam::discScene::write()
 {
+    stopStepClock();
     // the complete scan before anything of this state is written
     if (guard_)
     {
@@ -878,6 +893,7 @@ void Foam::ddaFoam::discScene::summary
     const std::string& rest
 ) const
 {
+    stopStepClock();
     const scalar cpu = const_cast<cpuTime&>(cpu_).elapsedCpuTime();
     label nFree = 0;
     for (const dda::Disc& d : world().discs) nFree += d.fixed ? 0 : 1;

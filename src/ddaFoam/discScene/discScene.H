@@ -116,6 +116,7 @@ SourceFiles
 #include "dda/polygons/PolygonIntegrator.hpp"
 #include "dda/polygons/PolygonScene.hpp"
 
+#include <ctime>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -154,8 +155,16 @@ class discScene
         cpuTime cpu_;
 
         //- CPU seconds inside step() and advance(): the discs' own time,
-        //  apart from a flow solver's
-        scalar stepCpu_;
+        //  apart from a flow solver's.  The clock of step() runs across
+        //  consecutive calls (a CPU clock is a system call, ~1 us: per step
+        //  it would cost 2 % of a step of 1,000 discs) and is read when
+        //  something else starts: write(), advance(), summary()
+        mutable scalar stepCpu_;
+        mutable std::clock_t stepClock_;
+        mutable bool stepClockRunning_;
+
+        //- Adds the running step() clock to stepCpu_ and stops it
+        void stopStepClock() const;
 
         //- The period the caller imposes (constructor), and its source
         std::optional<dda::Period> imposedPeriod_;
