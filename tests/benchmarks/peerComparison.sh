@@ -1,47 +1,65 @@
 #!/bin/bash
 #------------------------------------------------------------------------------
-# Issue 7, "Side by side with LIGGGHTS and LAMMPS": the same resting hexagonal
-# heap run by the DDA library (explicit integrator), LAMMPS (2D, pair granular)
-# and LIGGGHTS (one layer of spheres, pair gran hooke/stiffness), one after the
-# other on one core.
+# The same resting hexagonal heap run by the DDA library (its benchmark loop and the
+# ddaSolver application on a case folder), LAMMPS and LIGGGHTS in their fastest serial
+# granular styles, one after the other, interleaved within every repetition.
 #
-#   tests/benchmarks/peerComparison.sh [-n "1000 5000 20000"] [-s 5000] [-r 3]
-#                                      [-c 1] [-o FILE] [--codes="dda lammps liggghts lean"]
+#   tests/benchmarks/peerComparison.sh [-n "1000 5000 20000 200000"] [-s 5000] [-r 3]
+#                                      [-1 100000] [-c 1] [-o FILE] [--codes="..."]
 #     -n  grain counts (each rounded up to a full triangular pile)
 #     -s  steps per run (the same for every code)
-#     -r  repetitions of every run; the table keeps the fastest (least disturbed
-#         by other processes), the raw file keeps them all
-#     -c  the core to pin to (taskset -c)
+#     -r  repetitions of every run; the summary keeps the fastest (least disturbed by
+#         other processes), the raw file keeps them all
+#     -1  sizes at or above this run once (default 100000: the 200k row, ~15 min, once)
+#     -c  the core to pin the serial runs to (taskset -c); the threaded row takes two cores
 #     -o  raw results file (default tests/benchmarks/results/peerComparison-<host>.txt)
-#     --codes  which to run; "lean" is src/dda/bench/leanExplicitBench.cpp, a prototype of
-#         the optimisations proposed in docs/performance.md (same scheme and law as the
-#         library's explicit integrator, restructured), NOT the library
+#     --codes  which to run, in this order within a repetition (default all but lean):
+#         dda         the library's explicit integrator in src/dda/bench/peerComparisonBench
+#         ddaSolver   the application on a case folder of the same scene (peer/pile.py case)
+#         lammps      LAMMPS pair gran/hooke/history (its fastest granular style)
+#         lammpsGran  LAMMPS pair granular (hooke, linear_history): the style of earlier tables
+#         liggghts    LIGGGHTS pair gran model hooke/stiffness
+#         lammpsOmp   LAMMPS gran/hooke/history with -sf omp -pk omp 2 on two cores (needs
+#                     a LAMMPS with the OPENMP package: Debian's 20220106 has none)
+#         lammpsMpi2  LAMMPS gran/hooke/history on 2 MPI ranks (mpirun -np 2), two cores: the
+#                     two-core row where -sf omp is missing
+#         lean        src/dda/bench/leanExplicitBench.cpp, a prototype, NOT the library
 #
-# Needs: cmake + a C++17 compiler + Eigen (the library), lmp and liggghts on PATH
-# (Debian: apt-get install lammps liggghts), /usr/bin/time, taskset, and a
-# python3 with nothing beyond the standard library (${DDAFOAM_PYTHON:-/usr/bin/python3}).
+# Needs: cmake + a C++17 compiler + Eigen (the library), ddaSolver on PATH (source
+# etc/bashrc) for the ddaSolver row, lmp and liggghts (Debian packages lammps and liggghts,
+# installed here with apt-get when missing and the script runs as root), /usr/bin/time,
+# taskset, and a python3 with nothing beyond the standard library (${DDAFOAM_PYTHON:-python3}).
 # A benchmark, not a test: nothing here runs in tests/Alltest or CI.
 #
 # Fairness (see tests/benchmarks/README.md and docs/performance.md):
 #   same grains (spheres, m = rho pi d^3/6, I = m d^2/10), same positions and ids,
-#   same kn, kt, mu, same absolute damping coefficient on every contact, no
+#   same kn, kt, mu, the same absolute damping coefficient on every contact, no
 #   tangential damping, same dt (a fixed fraction of the contact time), same
-#   number of steps, velocity Verlet in all three, neighbour skin = the library's
+#   number of steps, velocity Verlet in all, neighbour skin = the library's
 #   broad-phase margin (0.1 d) checked every step, no output inside the loop
-#   (thermo only at the first and last step, final state written after the loop),
-#   one MPI rank / one thread, pinned to one core. Rate = grains x steps / loop time.
+#   (thermo only at the first and last step, final state written after the loop;
+#   ddaSolver: one write time, the end, and its energy rows every energyInterval steps),
+#   one MPI rank, one thread (two for lammpsOmp), pinned. Rate = grains x steps / time.
+#
+# Times per run: the loop (the codes' "Loop time", wall clock; ddaSolver: the CPU time of its
+# steps, summary.dat discCpu_s), the loop's CPU time (user + system of the process less that
+# of a 0-step run of the same code and size), and the whole process (wall clock and user +
+# system from /usr/bin/time: start-up, reading the scene, the loop, writing the final state),
+# and the peak memory (maximum resident set size).
 #------------------------------------------------------------------------------
 cd "${0%/*}/../.." || exit 1
 root=$PWD
 here=$root/tests/benchmarks
-py=${DDAFOAM_PYTHON:-/usr/bin/python3}
+py=${DDAFOAM_PYTHON:-$(command -v python3 || echo /usr/bin/python3)}
 
-sizes="1000 5000 20000" steps=5000 reps=3 core=1 out="" codes="dda lammps liggghts lean"
-while getopts "n:s:r:c:o:h-:" opt; do
+sizes="1000 5000 20000 200000" steps=5000 reps=3 onceFrom=100000 core=1 out=""
+codes="dda ddaSolver lammps lammpsGran liggghts lammpsMpi2"
+while getopts "n:s:r:1:c:o:h-:" opt; do
     case "$opt" in
     n) sizes=$OPTARG ;;
     s) steps=$OPTARG ;;
     r) reps=$OPTARG ;;
+    1) onceFrom=$OPTARG ;;
     c) core=$OPTARG ;;
     o) out=$OPTARG ;;
     -) case "$OPTARG" in codes=*) codes=${OPTARG#codes=} ;; *) echo "unknown --$OPTARG" 1>&2; exit 2 ;; esac ;;
@@ -62,15 +80,22 @@ eval "$("$py" "$here/peer/pile.py" params $kn $kt $mu $zeta $d $rho $dtFraction)
 for t in cmake taskset /usr/bin/time; do
     command -v "$t" >/dev/null || { echo "peerComparison: $t is missing" 1>&2; exit 1; }
 done
-for c in $codes; do
-    case $c in
-    lammps)   command -v lmp >/dev/null || { echo "peerComparison: lmp missing (apt-get install lammps)" 1>&2; exit 1; } ;;
-    liggghts) command -v liggghts >/dev/null || { echo "peerComparison: liggghts missing (apt-get install liggghts)" 1>&2; exit 1; } ;;
-    esac
-done
+has() { [[ " $codes " == *" $1 "* ]]; }
+need() {   # need PROGRAM PACKAGE
+    command -v "$1" >/dev/null && return 0
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+        echo "peerComparison: $1 missing, apt-get install -y $2" 1>&2
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -q "$2" >/dev/null 2>&1
+    fi
+    command -v "$1" >/dev/null || { echo "peerComparison: $1 missing (apt-get install $2)" 1>&2; exit 1; }
+}
+{ has lammps || has lammpsGran || has lammpsOmp || has lammpsMpi2; } && need lmp lammps
+has lammpsMpi2 && need mpirun openmpi-bin
+has liggghts && need liggghts liggghts
+has ddaSolver && { command -v ddaSolver >/dev/null || { echo "peerComparison: ddaSolver not on PATH (source etc/bashrc)" 1>&2; exit 1; }; }
 
 build=${DDA_BENCH_BUILD:-$root/build/bench}
-if [[ " $codes " == *" dda "* || " $codes " == *" lean "* ]]; then
+if has dda || has lean; then
     mkdir -p "$build"
     { cmake -S "$root/src/dda" -B "$build" -DCMAKE_BUILD_TYPE=Release -DDDA_BUILD_TESTS=OFF \
         && cmake --build "$build" --target peerComparisonBench leanExplicitBench -j "$(nproc)"; } >"$build/log.build" 2>&1 \
@@ -82,10 +107,12 @@ trap 'rm -rf "$work"' EXIT
 export OMP_NUM_THREADS=1
 
 load1() { cut -d' ' -f1 /proc/loadavg; }
+endTime() { awk -v n="$1" -v dt="$DT" 'BEGIN { printf "%.17g", n*dt }'; }
 
 # launch CODE NBASE STEPS LOG DUMP: one run under /usr/bin/time, pinned
 launch() {
     local code=$1 nb=$2 nsteps=$3 log=$4 dump=$5 exe deck
+    local -a extra=()
     case $code in
     dda|lean)
         exe=$build/peerComparisonBench
@@ -93,19 +120,49 @@ launch() {
         /usr/bin/time -v -o "$log.time" taskset -c "$core" "$exe" \
             integrator=explicit nBase="$nb" steps="$nsteps" dt="$DT" d=$d rho=$rho \
             kn=$kn kt=$kt mu=$mu zeta=$zeta out="$dump" >"$log" 2>&1 ;;
-    lammps|liggghts)
+    ddaSolver)
+        # a fresh copy of the case: ddaSolver writes its time folder, VTK and postProcessing
+        local c=$log.case
+        rm -rf "$c"; cp -r "$work/case$nb" "$c"
+        sed -i "s/^endTime .*/endTime $(endTime "$nsteps");/" "$c/system/controlDict"
+        /usr/bin/time -v -o "$log.time" taskset -c "$core" ddaSolver -case "$c" >"$log" 2>&1
+        # the final state as "id x y vx vy omega" (ids from 1, as the peers')
+        local last; last=$(cd "$c" && ls -d [0-9]* 2>/dev/null | sort -g | tail -1)
+        awk -F, 'NR > 1 { printf "%d %s %s %s %s %s\n", $1 + 1, $2, $3, $5, $6, $7 }' \
+            "$c/$last/discs.csv" >"$dump" 2>/dev/null
+        # the steps' CPU time and count, in the peers' words
+        awk -v n="$(( nb*(nb + 1)/2 ))" '!/^#/ && NF >= 10 {
+            printf "Loop time of %s on 1 procs for %d steps with %d atoms\n", $10, $2, n }' \
+            "$c/postProcessing/dda/0/summary.dat" >>"$log" 2>/dev/null
+        rm -rf "$c" ;;
+    lammps|lammpsGran|lammpsOmp|lammpsMpi2|liggghts)
         exe=lmp deck=$here/peer/in.lammps
-        [ "$code" = liggghts ] && exe=liggghts deck=$here/peer/in.liggghts
-        /usr/bin/time -v -o "$log.time" taskset -c "$core" "$exe" -nocite -log none -in "$deck" \
+        local -a pre=(taskset -c "$core")
+        case $code in
+        lammps) extra=(-var style hookeHistory) ;;
+        lammpsGran) extra=(-var style granular) ;;
+        lammpsOmp) extra=(-var style hookeHistory -sf omp -pk omp 2); pre=(taskset -c 0,1) ;;
+        lammpsMpi2) extra=(-var style hookeHistory)
+            pre=(mpirun --allow-run-as-root -np 2 --bind-to core --cpu-set 0,1 -x OMP_NUM_THREADS=1) ;;
+        liggghts) exe=liggghts deck=$here/peer/in.liggghts ;;
+        esac
+        OMP_NUM_THREADS=$([ "$code" = lammpsOmp ] && echo 2 || echo 1) \
+        /usr/bin/time -v -o "$log.time" "${pre[@]}" "$exe" -nocite -log none -in "$deck" \
             -var data "$work/pile$nb.data" -var dump "$dump" -var nsteps "$nsteps" -var dt "$DT" \
             -var skin "$SKIN" -var kn $kn -var kt $kt -var mu $mu \
-            -var cfree "$CFREE" -var cbase "$CBASE" >"$log" 2>&1 ;;
+            -var cfree "$CFREE" -var cbase "$CBASE" -var gamman "$GAMMAN" -var mbase "$MBASE" \
+            "${extra[@]}" >"$log" 2>&1 ;;
     esac
 }
 
 # CPU seconds (user + system) of the process timed into FILE.time
 cpuSeconds() {
     awk -F': ' '/User time \(seconds\)|System time \(seconds\)/ { s += $2 } END { printf "%.4f", s }' "$1"
+}
+# wall-clock seconds of the process timed into FILE.time (h:mm:ss or m:ss)
+wallSeconds() {
+    sed -n 's/.*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$1" \
+        | awk -F: '{ s = 0; for (i = 1; i <= NF; i++) s = 60*s + $i; printf "%.3f", s }'
 }
 
 # setupCpu CODE NBASE: CPU seconds of a run of 0 steps (start-up, set-up, output, exit)
@@ -123,20 +180,20 @@ run() {
     launch "$code" "$nb" "$steps" "$log" "$dump"
     rc=$?
     l1=$(load1)
-    local loop rss cpu cpus motion planar=""
-    loop=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on 1 procs for \([0-9]*\) steps with \([0-9]*\) atoms.*/\1 \2 \3/p' "$log" | tail -1)
+    local loop rss cpu cpus wall motion planar=""
+    loop=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on [0-9]* procs.* for \([0-9]*\) steps with \([0-9]*\) atoms.*/\1 \2 \3/p' "$log" | tail -1)
     rss=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$log.time")
     cpu=$(sed -n 's/.*Percent of CPU this job got: *\([0-9]*\)%.*/\1/p' "$log.time")
     cpus=$(cpuSeconds "$log.time")
+    wall=$(wallSeconds "$log.time")
     if [ $rc -ne 0 ] || [ -z "$loop" ] || [ ! -s "$dump" ]; then
         echo "$code $nb $rep FAILED rc=$rc load=$l0/$l1 (log follows)"; sed 's/^/#   /' "$log" | tail -20
         return
     fi
     motion=$("$py" "$here/peer/pile.py" analyse "$nb" $d $rho "$dump")
     case $code in
-    lammps|liggghts) planar=" neighbourBuilds=$(sed -n 's/^Neighbor list builds = *\([0-9]*\).*/\1/p' "$log" | tail -1)" ;;
-    lean) planar=" listBuilds=$(sed -n 's/^list builds \([0-9]*\).*/\1/p' "$log")" ;;
-    dda) planar=" listBuilds=$(sed -n 's/^list builds \([0-9]*\).*/\1/p' "$log")" ;;
+    lammps*|liggghts) planar=" neighbourBuilds=$(sed -n 's/^Neighbor list builds = *\([0-9]*\).*/\1/p' "$log" | tail -1)" ;;
+    lean|dda) planar=" listBuilds=$(sed -n 's/^list builds \([0-9]*\).*/\1/p' "$log")" ;;
     esac
     if [ "$code" = liggghts ]; then
         # one layer of spheres: every z must still be exactly 0 (column 7 of the dump)
@@ -144,33 +201,40 @@ run() {
     fi
     set -- $loop
     awk -v c="$code" -v nb="$nb" -v r="$rep" -v t="$1" -v s="$2" -v n="$3" -v rss="$rss" \
-        -v m="$motion" -v l0="$l0" -v l1="$l1" -v cpu="$cpu" -v cs="$cpus" -v c0="$setup" -v p="$planar" 'BEGIN {
+        -v m="$motion" -v l0="$l0" -v l1="$l1" -v cpu="$cpu" -v cs="$cpus" -v c0="$setup" \
+        -v w="$wall" -v p="$planar" 'BEGIN {
         split(m, mm, " ");
         lc = cs - c0; rc = lc > 0 ? n*s/lc : 0;
-        printf "%-8s %6d %3d %6d %6d %10.4f %12.4e %9.1f %12s %12s %5s %5s %4s %10.4f %12.4e%s\n",
-               c, n, r, nb, s, t, n*s/t, rss/1024, mm[1], mm[2], l0, l1, cpu, lc, rc, p }'
+        printf "%-10s %6d %3d %6d %6d %10.4f %12.4e %9.1f %12s %12s %5s %5s %4s %10.4f %12.4e %9.3f %9.3f %12.4e %12.4e%s\n",
+               c, n, r, nb, s, t, n*s/t, rss/1024, mm[1], mm[2], l0, l1, cpu, lc, rc,
+               w, cs, n*s/w, n*s/cs, p }'
 }
 
 {
     echo "# peerComparison.sh, $(date -u '+%Y-%m-%d %H:%M UTC'), host $host"
-    echo "# cpu: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc --all) cores; pinned to core $core; OMP_NUM_THREADS=1, 1 MPI rank"
-    echo "# library: $(git -C "$root" rev-parse --short HEAD 2>/dev/null) ($(git -C "$root" status --porcelain -- src/dda | wc -l) changed/new files under src/dda), $(c++ --version | head -1), CMAKE_BUILD_TYPE=Release"
+    echo "# cpu: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc --all) cores; serial runs pinned to core $core (1 MPI rank, OMP_NUM_THREADS=1); lammpsOmp: cores 0,1, 2 OpenMP threads; lammpsMpi2: 2 MPI ranks bound to cores 0,1"
+    echo "# library: $(git -C "$root" rev-parse --short HEAD 2>/dev/null) ($(git -C "$root" status --porcelain -- src applications | wc -l) changed/new files under src, applications), $(c++ --version | head -1), CMAKE_BUILD_TYPE=Release"
     echo "# lammps: $(lmp -h 2>/dev/null | sed -n 's/^Large-scale[^-]*- //p' | head -1) ($(dpkg-query -W -f '${Version}' lammps 2>/dev/null))"
     echo "# liggghts: $(dpkg-query -W -f '${Version}' liggghts 2>/dev/null)"
+    echo "# memory: $(free -g | awk '/^Mem:/ { print $2 }') GiB; load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)"
     echo "# scene: resting hexagonal pile (dda::makeHexPile), base row fixed, d=$d m rho=$rho kg/m^3 spheres, m=$MASS kg, g=9.81"
-    echo "# law: kn=$kn kt=$kt N/m, mu=$mu, zeta=$zeta -> c=$CFREE (free-free) $CBASE (free-base) N s/m, no tangential damping"
+    echo "# law: kn=$kn kt=$kt N/m, mu=$mu, zeta=$zeta -> c=$CFREE (free-free) $CBASE (free-base) N s/m, no tangential damping (gran/hooke/history: gamma_n=$GAMMAN 1/s, base mass $MBASE kg)"
     echo "# dt=$DT s = $dtFraction t_c (t_c=$TC s); steps=$steps; skin=$SKIN m checked every step"
-    echo "# columns: code grains rep nBase steps loop[s] particle-steps/s peakRSS[MiB] maxDisp/d KE[J] load1(before) load1(after) cpu%(whole process, /usr/bin/time) loopCPU[s] particle-steps/CPU-s"
-    echo "# loopCPU = user+system CPU time of the run - that of a 0-step run of the same code and size (start-up, set-up, output): less sensitive to other processes than the wall-clock loop time"
+    echo "# columns: code grains rep nBase steps loop[s] particle-steps/s peakRSS[MiB] maxDisp/d KE[J] load1(before) load1(after) cpu%(whole process) loopCPU[s] particle-steps/loop-CPU-s process-wall[s] process-CPU[s] particle-steps/process-wall-s particle-steps/process-CPU-s"
+    echo "# loopCPU = user+system CPU time of the run - that of a 0-step run of the same code and size (start-up, set-up, output); ddaSolver's loop[s] is the CPU time of its steps (summary.dat discCpu_s)"
 } >"$out"
 
 for target in $sizes; do
     nb=1; while [ $((nb*(nb + 1)/2)) -lt "$target" ]; do nb=$((nb + 1)); done
     "$py" "$here/peer/pile.py" data "$nb" $d $rho "$work/pile$nb.data" || exit 1
+    if has ddaSolver; then
+        "$py" "$here/peer/pile.py" case "$nb" $d $rho $kn $kt $mu $zeta "$DT" "$steps" "$work/case$nb" || exit 1
+    fi
     declare -A setup=()
     for code in $codes; do setup[$code]=$(setupCpu "$code" "$nb"); done
     echo "# set-up CPU [s] at $target grains (0-step runs): $(for c in $codes; do printf '%s %s  ' "$c" "${setup[$c]}"; done)" | tee -a "$out"
-    for rep in $(seq 1 "$reps"); do
+    n=$reps; [ "$target" -ge "$onceFrom" ] && n=1
+    for rep in $(seq 1 "$n"); do
         for code in $codes; do
             line=$(run "$code" "$nb" "$rep" "${setup[$code]}")
             echo "$line" | tee -a "$out"
@@ -181,32 +245,33 @@ done
 # --- summary: the fastest repetition of each (code, size) ---------------------
 "$py" - "$out" <<'EOF' | tee -a "$out"
 import sys
-best = {}
+rows = {}
 for line in open(sys.argv[1]):
     w = line.split()
-    if not w or w[0].startswith("#") or "FAILED" in line:
+    if not w or w[0].startswith("#") or "FAILED" in line or len(w) < 19:
         continue
-    key = (w[0], int(w[1]))
-    if key not in best or float(w[6]) > float(best[key][6]):
-        best[key] = w
-print("# summary (fastest repetition by wall-clock loop time): code grains particle-steps/s peakRSS[MiB] maxDisp/d KE[J] load1 cpu% | best particle-steps/CPU-s")
-bestc = {}
-for line in open(sys.argv[1]):
-    w = line.split()
-    if not w or w[0].startswith("#") or "FAILED" in line or len(w) < 15:
-        continue
-    key = (w[0], int(w[1]))
-    bestc[key] = max(bestc.get(key, 0.0), float(w[14]))
-for n in sorted({k[1] for k in best}):
-    row = {c: best[(c, n)] for c in ("dda", "lammps", "liggghts", "lean") if (c, n) in best}
-    for c, w in row.items():
-        print(f"# {c:8s} {n:6d} {float(w[6]):10.3e} {float(w[7]):7.1f} {w[8]:>12s} {w[9]:>12s} {w[10]}/{w[11]} {w[12]:>3s} | {bestc.get((c, n), 0.0):10.3e}")
-    peers = [float(row[c][6]) for c in ("lammps", "liggghts") if c in row]
-    if "dda" in row and peers:
-        pc = [bestc.get((c, n), 0.0) for c in ("lammps", "liggghts") if c in row]
-        print(f"#   dda / faster peer = {float(row['dda'][6])/max(peers):.2f} wall-clock, {bestc.get(('dda', n), 0.0)/max(pc):.2f} CPU time (goal >= 2)")
-    if "lean" in row and peers:
-        pc = [bestc.get((c, n), 0.0) for c in ("lammps", "liggghts") if c in row]
-        print(f"#   lean prototype / faster peer = {float(row['lean'][6])/max(peers):.2f} wall-clock, {bestc.get(('lean', n), 0.0)/max(pc):.2f} CPU time")
+    rows.setdefault((w[0], int(w[1])), []).append(w)
+order = ("dda", "ddaSolver", "lammps", "lammpsGran", "liggghts", "lammpsOmp", "lammpsMpi2", "lean")
+best = lambda k, col: max(float(w[col]) for w in rows[k])
+print("# summary, best repetition of each column: code grains | loop: particle-steps/s wall, /CPU-s"
+      " | whole process: /wall-s, /CPU-s | peak RSS [MiB] | maxDisp/d KE[J] (first repetition)")
+for n in sorted({k[1] for k in rows}):
+    for c in order:
+        if (c, n) not in rows:
+            continue
+        w0 = rows[(c, n)][0]
+        print(f"# {c:10s} {n:7d} | {best((c, n), 6):10.3e} {best((c, n), 14):10.3e} | "
+              f"{best((c, n), 17):10.3e} {best((c, n), 18):10.3e} | "
+              f"{min(float(w[7]) for w in rows[(c, n)]):8.1f} | {w0[8]} {w0[9]}")
+    for mine in ("ddaSolver", "dda"):
+        if (mine, n) not in rows:
+            continue
+        for peer in ("lammps", "liggghts", "lammpsOmp", "lammpsMpi2"):
+            if (peer, n) in rows:
+                print(f"#   {mine} / {peer} = {best((mine, n), 18)/best((peer, n), 18):.2f} whole process"
+                      f" (CPU), {best((mine, n), 17)/best((peer, n), 17):.2f} whole process (wall),"
+                      f" {best((mine, n), 14)/best((peer, n), 14):.2f} loop (CPU)")
+    if ("ddaSolver", n) in rows and ("dda", n) in rows:
+        print(f"#   ddaSolver's steps / the bench's loop = {best(('ddaSolver', n), 14)/best(('dda', n), 14):.3f} (loop CPU)")
 EOF
 echo "peerComparison: results in $out"

@@ -46,6 +46,9 @@ def params(kn, kt, mu, zeta, d, rho, dtfrac):
         "CFREE": 2.0*zeta*math.sqrt(kn*meff_free),   # free-free pairs [N s/m]
         "CBASE": 2.0*zeta*math.sqrt(kn*meff_base),   # free-base pairs [N s/m]
         "SKIN": 0.1*d,   # = the library's broadPhaseMargin (0.1) x d_max
+        # LAMMPS gran/hooke/history: damping m_eff gamma_n v_n (in.lammps)
+        "GAMMAN": 2.0*zeta*math.sqrt(kn*meff_free)/meff_free,
+        "MBASE": m/(math.sqrt(2.0) - 1.0),
     }
     for k, v in out.items():
         print(f"{k}={v:.17g}")
