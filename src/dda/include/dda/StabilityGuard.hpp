@@ -42,10 +42,11 @@
 // and the time finite, the overlap ratio finite and below maxOverlap, the energy growth. Those
 // carry every failure of the state within the step that makes it: a non-finite position,
 // velocity, load or contact force enters the kinetic energy, the gravitational energy or the
-// external work (F . v) of that step. The complete scan of check 1 (every disc and contact, one
-// pass as dear as ~10 % of an explicit step) and the copy of the last good state (another pass)
-// are made every k-th call that keeps, and whenever the caller asks (full = true, e.g. before
-// it writes the state): with k = 100 both cost ~1 % of a step. The last good state is then the
+// external work (F . v) of that step. The complete scan of check 1 (every disc and contact) and
+// the copy of the last good state cost together 29 % (1,035 discs) to 43 % (5,050) of an
+// explicit step (guardEnergyCostBench); they are made every k-th call that keeps, and whenever
+// the caller asks (full = true, e.g. before it writes the state): with k = 100 they cost
+// 0.3 - 0.4 % of a step, the per-call checks 0.02 %. The last good state is then the
 // last state that passed a complete scan, at most k kept calls old. k = 1 (the default) scans
 // and keeps at every call.
 // For large scenes keepLastGood may be off (the caller's last written state is then its last
