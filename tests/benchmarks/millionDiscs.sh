@@ -88,7 +88,7 @@ if $massif && [ -n "$largest" ]; then
         echo "# heaptrack of the largest run: peak heap and the allocation sites that hold it"
         echo "# (size at the peak, then the allocating function: the first frame below the allocator)"
         heaptrack_print -f "$work"/heap.* --print-peaks 1 --print-allocators 0 --print-temporary 0 \
-            --print-leaks 0 --peak-limit 14 --print-flamegraph 0 2>/dev/null | "$py" -c '
+            --print-leaks 0 --peak-limit 14 2>/dev/null | "$py" -c '
 import re, sys
 lines = sys.stdin.read().split("\n")
 lines = lines[next((i for i, l in enumerate(lines) if l.startswith("PEAK MEMORY")), len(lines)):]
