@@ -177,6 +177,21 @@ std::optional<dda::Period> readPeriod
     return imposed;
 }
 
+
+//- A label entry >= 1 of dict, deflt when absent; FatalIOError otherwise
+label readStepCount(const dictionary& dict, const word& key, const label deflt)
+{
+    if (!dict.found(key, keyType::LITERAL)) return deflt;
+    const scalar v = dict.get<scalar>(key, keyType::LITERAL);
+    if (!(v >= 1) || v != std::floor(v) || v > labelMax)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' must be a whole number of steps >= 1,"
+            << " found " << v << exit(FatalIOError);
+    }
+    return label(v);
+}
+
 } // End anonymous namespace
 
 
@@ -227,6 +242,11 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::guardEntries()
                 "largest overlap / d; <= 0: off"},
             {"checkFinite", d.checkFinite ? "yes" : "no", "",
                 "stop on a non-finite state"},
+            {"checkInterval", Foam::name(bodyScene::defaultGuardInterval), "steps",
+                "steps between the complete scans of every disc and contact"
+                " (and the copies of the last good state); the budget, the"
+                " overlap and the energy growth are checked every step, and"
+                " the scan is made before every write; >= 1"},
         }
     );
     return list;
@@ -599,10 +619,16 @@ Foam::ddaFoam::bodyScene::bodyScene
     stepsThisRun_(0),
     newtonIterations_(0),
     stepCpu_(0),
+    stepClock_(0),
+    stepClockRunning_(false),
     imposedPeriod_(imposedPeriod),
-    imposedBy_(imposedBy)
+    imposedBy_(imposedBy),
+    energyInterval_(defaultEnergyInterval),
+    stepsAtRow_(0)
 {
     read();
+    energyInterval_ =
+        readStepCount(ddaProperties_, "energyInterval", defaultEnergyInterval);
     if (checkedStep < 0) checkStableStep(runTime_.deltaTValue());
     else if (checkedStep > 0) checkStableStep(checkedStep);
 
@@ -610,15 +636,20 @@ Foam::ddaFoam::bodyScene::bodyScene
     {
         dda::GuardSettings gs;
         gs.integrator = integrator_->name();
-        // A copy of the World per step for large scenes would double the
-        // cost: there, the last written time folder is the last good state.
-        gs.keepLastGood = world_->discs.size() + world_->polygons.size() <= 2000;
+        // the copy doubles the World's memory: above the limit the last
+        // written time folder is the last good state
+        gs.keepLastGood =
+            label(world_->discs.size() + world_->polygons.size())
+         <= keepLastGoodLimit;
+        gs.checkInterval = defaultGuardInterval;
         if (const dictionary* gd = ddaProperties_.findDict("guard"))
         {
             gs.maxEnergyGrowth =
                 gd->getOrDefault<scalar>("maxEnergyGrowth", gs.maxEnergyGrowth);
             gs.maxOverlap = gd->getOrDefault<scalar>("maxOverlap", gs.maxOverlap);
             gs.checkFinite = gd->getOrDefault<bool>("checkFinite", gs.checkFinite);
+            gs.checkInterval =
+                readStepCount(*gd, "checkInterval", gs.checkInterval);
         }
         try
         {
@@ -685,9 +716,35 @@ Foam::ddaFoam::bodyScene::bodyScene
 
 void Foam::ddaFoam::bodyScene::step(scalar dt)
 {
-    const std::clock_t c0 = std::clock();
-    writeEnergyRow(stepOnce(dt));
-    stepCpu_ += scalar(std::clock() - c0)/CLOCKS_PER_SEC;
+    if (!stepClockRunning_)
+    {
+        stepClock_ = std::clock();
+        stepClockRunning_ = true;
+    }
+    energyRowAfter(stepOnce(dt));
+}
+
+
+void Foam::ddaFoam::bodyScene::stopStepClock() const
+{
+    if (!stepClockRunning_) return;
+    stepCpu_ += scalar(std::clock() - stepClock_)/CLOCKS_PER_SEC;
+    stepClockRunning_ = false;
+}
+
+
+void Foam::ddaFoam::bodyScene::energyRowAfter(const dda::StepReport& report)
+{
+    sinceRow_.newtonIterations += report.newtonIterations;
+    sinceRow_.residual = max(sinceRow_.residual, report.residual);
+    const bool due =
+        stepsThisRun_ - stepsAtRow_ >= energyInterval_
+     || runTime_.writeTime()
+     || runTime_.value() > runTime_.endTime().value() - 0.5*runTime_.deltaTValue();
+    if (!due) return;
+    writeEnergyRow(sinceRow_);
+    sinceRow_ = dda::StepReport();
+    stepsAtRow_ = stepsThisRun_;
 }
 
 
@@ -704,6 +761,7 @@ void Foam::ddaFoam::bodyScene::advance
     const std::function<void(scalar)>& beforeStep
 )
 {
+    stopStepClock();
     const std::clock_t c0 = std::clock();
     const scalar h = dt/max(nSub, label(1));
     dda::StepReport total;
@@ -716,7 +774,7 @@ void Foam::ddaFoam::bodyScene::advance
         total.newtonIterations += r.newtonIterations;
         total.residual = max(total.residual, r.residual);
     }
-    writeEnergyRow(total);
+    energyRowAfter(total);
     stepCpu_ += scalar(std::clock() - c0)/CLOCKS_PER_SEC;
 }
 
@@ -751,25 +809,7 @@ dda::StepReport Foam::ddaFoam::bodyScene::stepOnce(scalar dt, bool keep)
     if (guard_)
     {
         const dda::GuardVerdict v = guard_->observe(*world_, keep);
-        if (!v.ok())
-        {
-            const label failedStep = world_->diagnostics.steps;
-            word where = "the last written time folder";
-            if (guard_->lastGood())
-            {
-                *world_ = *guard_->lastGood();
-                where = Time::timeName(world_->time);
-                writeState(where);
-                where = casePath()/where;
-            }
-            FatalErrorInFunction
-                << "The DDA run went wrong in the step to time " << v.time
-                << " (step " << failedStep << ", deltaT "
-                << dt << "):" << nl << "    " << v.message.c_str() << nl
-                << "    The last good state is in " << where.c_str() << nl
-                << "    (the limits are in the 'guard' dictionary of "
-                << ddaProperties_.objectPath() << ")" << exit(FatalError);
-        }
+        if (!v.ok()) guardFailed(v, dt);
     }
     ++stepsThisRun_;
     newtonIterations_ += report.newtonIterations;
@@ -783,8 +823,40 @@ dda::StepReport Foam::ddaFoam::bodyScene::stepOnce(scalar dt, bool keep)
 }
 
 
+void Foam::ddaFoam::bodyScene::guardFailed
+(
+    const dda::GuardVerdict& v,
+    const scalar dt
+)
+{
+    const label failedStep = world_->diagnostics.steps;
+    word where = "the last written time folder";
+    if (guard_->lastGood())
+    {
+        *world_ = *guard_->lastGood();
+        where = Time::timeName(world_->time);
+        writeState(where);
+        where = casePath()/where;
+    }
+    FatalErrorInFunction
+        << "The DDA run went wrong in the step to time " << v.time
+        << " (step " << failedStep << ", deltaT "
+        << dt << "):" << nl << "    " << v.message.c_str() << nl
+        << "    The last good state is in " << where.c_str() << nl
+        << "    (the limits are in the 'guard' dictionary of "
+        << ddaProperties_.objectPath() << ")" << exit(FatalError);
+}
+
+
 void Foam::ddaFoam::bodyScene::write()
 {
+    stopStepClock();
+    // the complete scan before anything of this state is written
+    if (guard_)
+    {
+        const dda::GuardVerdict v = guard_->observe(*world_, true, true);
+        if (!v.ok()) guardFailed(v, runTime_.deltaTValue());
+    }
     const word timeName = runTime_.timeName();
     writeState(timeName);
     if (!Pstream::master()) return;
@@ -805,6 +877,7 @@ void Foam::ddaFoam::bodyScene::summary
     const std::string& rest
 ) const
 {
+    stopStepClock();
     const scalar cpu = const_cast<cpuTime&>(cpu_).elapsedCpuTime();
     label nFree = 0;
     for (const dda::Disc& d : world().discs) nFree += d.fixed ? 0 : 1;
