@@ -9,6 +9,7 @@
 #     bench_work ddaScaling            # work=a scratch folder, removed at exit
 #     bench_help                       # -h: the script's comment block
 #     bench_machine                    # '# cpu: ...' line of a results file
+#     bench_rows 20000                 # nb, n: the smallest full heap of 20000 grains
 # A benchmark is not a test: nothing here runs in tests/Alltest or CI.
 #------------------------------------------------------------------------------
 self=$(readlink -f "$0")
@@ -56,4 +57,12 @@ bench_work() {
 # bench_machine: the processor, the core count and the load, for a results header
 bench_machine() {
     echo "# cpu: $(lscpu 2>/dev/null | sed -n 's/^Model name: *//p' | head -1), $(nproc --all) cores; load $(cut -d' ' -f1-3 /proc/loadavg)"
+}
+
+# bench_rows TARGET: nb = the rows of the smallest triangular heap with at least TARGET
+# grains, n = its grains (nb (nb + 1)/2)
+bench_rows() {
+    nb=1
+    while [ $((nb*(nb + 1)/2)) -lt "$1" ]; do nb=$((nb + 1)); done
+    n=$((nb*(nb + 1)/2))
 }

@@ -15,10 +15,7 @@
 # and heaptrack_print for -m. A benchmark, not a test: nothing here runs in tests/Alltest.
 # Each size runs once (the million takes minutes and ~1 GiB on a shared machine).
 #------------------------------------------------------------------------------
-cd "${0%/*}/../.." || exit 1
-root=$PWD
-here=$root/tests/benchmarks
-py=${DDAFOAM_PYTHON:-$(command -v python3 || echo /usr/bin/python3)}
+. "$(dirname "$0")/common.sh" || exit 1
 
 sizes="20000 1000000" steps=300 core=1 massif=false out=""
 while getopts "n:s:c:mo:h" opt; do
@@ -28,32 +25,28 @@ while getopts "n:s:c:mo:h" opt; do
     c) core=$OPTARG ;;
     m) massif=true ;;
     o) out=$OPTARG ;;
-    h) sed -n '3,/^#-----/p' "$0"; exit 0 ;;
+    h) bench_help; exit 0 ;;
     *) exit 2 ;;
     esac
 done
 command -v ddaSolver >/dev/null || { echo "millionDiscs: ddaSolver not on PATH (source etc/bashrc)" 1>&2; exit 1; }
-host=$(hostname -s 2>/dev/null || echo machine)
-out=${out:-$here/results/millionDiscs-$host.txt}
+[ -n "$out" ] || bench_results millionDiscs
 mkdir -p "$(dirname "$out")"
 
 d=0.01 rho=2650 kn=1e6 kt=1e6 mu=0.5 zeta=0.3
-eval "$("$py" "$here/peer/pile.py" params $kn $kt $mu $zeta $d $rho 0.05)" || exit 1
-
-work=$(mktemp -d /tmp/millionDiscs.XXXXXX)
-trap 'rm -rf "$work"' EXIT
+bench_pile $kn $kt $mu $zeta $d $rho 0.05
+bench_work millionDiscs
 export OMP_NUM_THREADS=1
 
 {
     echo "# millionDiscs.sh, $(date -u '+%Y-%m-%d %H:%M UTC'), host $host, $(git -C "$root" rev-parse --short HEAD) ($(git -C "$root" status --porcelain -- src applications | wc -l) changed files under src, applications)"
-    echo "# cpu: $(lscpu | sed -n 's/^Model name: *//p' | head -1), pinned to core $core; memory $(free -g | awk '/^Mem:/ { print $2 }') GiB"
+    bench_machine; echo "# pinned to core $core; memory $(free -g | awk '/^Mem:/ { print $2 }') GiB"
     echo "# scene: peerComparison.sh's heap, dt=$DT s, $steps steps; ddaSolver defaults (energyInterval, guard checkInterval)"
     echo "# columns: grains steps stepsCPU[s] disc-steps/CPU-s(free discs, summary.dat) process-wall[s] process-CPU[s] peakRSS[MiB] RSS/grain[B] load1(before) load1(after)"
 } >"$out"
 
 for target in $sizes; do
-    nb=1; while [ $((nb*(nb + 1)/2)) -lt "$target" ]; do nb=$((nb + 1)); done
-    n=$((nb*(nb + 1)/2))
+    bench_rows "$target"
     c=$work/case$nb
     "$py" "$here/peer/pile.py" case "$nb" $d $rho $kn $kt $mu $zeta "$DT" "$steps" "$c" || exit 1
     l0=$(cut -d' ' -f1 /proc/loadavg)

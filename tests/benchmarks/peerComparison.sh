@@ -47,10 +47,7 @@
 # system from /usr/bin/time: start-up, reading the scene, the loop, writing the final state),
 # and the peak memory (maximum resident set size).
 #------------------------------------------------------------------------------
-cd "${0%/*}/../.." || exit 1
-root=$PWD
-here=$root/tests/benchmarks
-py=${DDAFOAM_PYTHON:-$(command -v python3 || echo /usr/bin/python3)}
+. "$(dirname "$0")/common.sh" || exit 1
 
 sizes="1000 5000 20000 200000" steps=5000 reps=3 onceFrom=100000 core=1 out=""
 codes="dda ddaSolver lammps lammpsGran liggghts lammpsMpi2"
@@ -63,18 +60,17 @@ while getopts "n:s:r:1:c:o:h-:" opt; do
     c) core=$OPTARG ;;
     o) out=$OPTARG ;;
     -) case "$OPTARG" in codes=*) codes=${OPTARG#codes=} ;; *) echo "unknown --$OPTARG" 1>&2; exit 2 ;; esac ;;
-    h) sed -n '3,/^#-----/p' "$0"; exit 0 ;;
+    h) bench_help; exit 0 ;;
     *) exit 2 ;;
     esac
 done
-host=$(hostname -s 2>/dev/null || echo machine)
-out=${out:-$here/results/peerComparison-$host.txt}
+[ -n "$out" ] || bench_results peerComparison
 mkdir -p "$(dirname "$out")"
 
 # --- scene -------------------------------------------------------------------
 d=0.01 rho=2650 kn=1e6 kt=1e6 mu=0.5 zeta=0.3
 dtFraction=0.05   # dt = t_c/20, t_c = pi sqrt(m_eff/kn) of two free grains
-eval "$("$py" "$here/peer/pile.py" params $kn $kt $mu $zeta $d $rho $dtFraction)" || exit 1
+bench_pile $kn $kt $mu $zeta $d $rho $dtFraction
 
 # --- tools -------------------------------------------------------------------
 for t in cmake taskset /usr/bin/time; do
@@ -102,8 +98,7 @@ if has dda || has lean; then
         || { echo "peerComparison: library build failed, see $build/log.build" 1>&2; exit 1; }
 fi
 
-work=$(mktemp -d /tmp/peerComparison.XXXXXX)
-trap 'rm -rf "$work"' EXIT
+bench_work peerComparison
 export OMP_NUM_THREADS=1
 
 load1() { cut -d' ' -f1 /proc/loadavg; }
@@ -225,7 +220,7 @@ run() {
 } >"$out"
 
 for target in $sizes; do
-    nb=1; while [ $((nb*(nb + 1)/2)) -lt "$target" ]; do nb=$((nb + 1)); done
+    bench_rows "$target"
     "$py" "$here/peer/pile.py" data "$nb" $d $rho "$work/pile$nb.data" || exit 1
     if has ddaSolver; then
         "$py" "$here/peer/pile.py" case "$nb" $d $rho $kn $kt $mu $zeta "$DT" "$steps" "$work/case$nb" || exit 1

@@ -23,7 +23,7 @@ bench_results proposalCosts
 d=0.01 rho=2650 kn=1e6 kt=1e6 mu=0.5 zeta=0.3
 bench_pile $kn $kt $mu $zeta $d $rho 0.05
 bench_build peerComparisonBench leanExplicitBench
-nb=1; while [ $((nb*(nb + 1)/2)) -lt "$target" ]; do nb=$((nb + 1)); done
+bench_rows "$target"
 export OMP_NUM_THREADS=1
 
 variants=("library|peerComparisonBench|"

@@ -58,8 +58,7 @@ trap 'rm -rf "$work_dir"' EXIT
 } >"$out"
 
 for target in $sizes; do
-    nb=1; while [ $((nb*(nb + 1)/2)) -lt "$target" ]; do nb=$((nb + 1)); done
-    n=$((nb*(nb + 1)/2))
+    bench_rows "$target"
     steps=$(awk -v w="$work" -v n="$n" 'BEGIN { s = int(w/n); if (s < 100) s = 100; if (s > 20000) s = 20000; print s }')
     codes=dda; $lean && codes="dda lean"
     for rep in $(seq 1 "$reps"); do
@@ -85,7 +84,7 @@ done
 if $implicit; then
     echo "# energyConsistent, $implicitSteps steps from rest, dt=$DT s: discs CPU-s/step newton-iterations/step CPU-s/(newton iteration) load1" | tee -a "$out"
     for target in 100 300 1000 3000 10000; do
-        nb=1; while [ $((nb*(nb + 1)/2)) -lt "$target" ]; do nb=$((nb + 1)); done
+        bench_rows "$target"
         l0=$(cut -d' ' -f1 /proc/loadavg)
         taskset -c "$core" "$bench" integrator=energyConsistent nBase=$nb steps="$implicitSteps" dt="$DT" \
             d=$d rho=$rho kn=$kn kt=$kt mu=$mu zeta=$zeta >"$work_dir/log" 2>&1 \
@@ -99,7 +98,7 @@ fi
 if $profile; then
     command -v perf >/dev/null || { echo "scaling: perf missing, no profile"; exit 0; }
     for target in 1000 10000 100000; do
-        nb=1; while [ $((nb*(nb + 1)/2)) -lt "$target" ]; do nb=$((nb + 1)); done
+        bench_rows "$target"
         steps=$(awk -v w=1e7 -v n="$target" 'BEGIN { s = int(w/n); if (s < 100) s = 100; print s }')
         perf record -q -o "$work_dir/perf.data" taskset -c "$core" "$bench" nBase=$nb steps=$steps \
             dt="$DT" d=$d rho=$rho kn=$kn kt=$kt mu=$mu zeta=$zeta >/dev/null 2>&1

@@ -48,7 +48,7 @@ build=${DDA_BENCH_BUILD:-$root/build/bench}
 bench_work spuriousMotion
 export OMP_NUM_THREADS=1
 
-nb=1; while [ $((nb*(nb + 1)/2)) -lt "$target" ]; do nb=$((nb + 1)); done
+bench_rows "$target"
 {
     echo "# spuriousMotion.sh, $(date -u '+%Y-%m-%d %H:%M UTC'), host $host"
     echo "# library: $(git -C "$root" rev-parse --short HEAD 2>/dev/null) ($(git -C "$root" status --porcelain -- src/dda | wc -l) changed/new files under src/dda)"

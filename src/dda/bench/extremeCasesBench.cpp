@@ -32,6 +32,7 @@
 //   nearThreshold  single grain (d = 10 um, 1 mm, 10 cm) at 0.99, 0.999, 1.001, 1.01 of the
 //              penalty-angle threshold: does it move, as it should (above) or not (below)?
 
+#include "BenchCommon.hpp"
 #include "dda/DiscIo.hpp"
 #include "dda/EnergyConsistentIntegrator.hpp"
 #include "dda/Error.hpp"
@@ -55,14 +56,9 @@
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using ddabench::processCpuSeconds;
 
-double cpuSeconds()
-{
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9*double(t.tv_nsec);
-}
+constexpr double pi = 3.14159265358979323846;
 
 std::string outDir;
 int fileCount = 0;
@@ -95,11 +91,11 @@ void print(const std::string& sweep, const std::string& param, const std::string
 void timed(const std::string& sweep, const std::string& param, const std::string& integ, double dt,
            const std::function<Outcome()>& f)
 {
-    const double t0 = cpuSeconds();
+    const double t0 = processCpuSeconds();
     Outcome o;
     try { o = f(); }
     catch (const std::exception& e) { o.outcome = "stopped"; o.message = e.what(); o.errors.clear(); }
-    print(sweep, param, integ, o.dt >= 0.0 ? o.dt : dt, o, cpuSeconds() - t0);
+    print(sweep, param, integ, o.dt >= 0.0 ? o.dt : dt, o, processCpuSeconds() - t0);
 }
 
 //! n steps under the default guard; false (and o stopped with the message) when it trips.

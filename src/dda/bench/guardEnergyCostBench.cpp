@@ -14,6 +14,7 @@
 //   guard(k) = (cheap + (scan - cheap)/k)/step,   row(m) = row/(m step)
 // A benchmark, not a test.
 
+#include "BenchCommon.hpp"
 #include "dda/ContactPass.hpp"
 #include "dda/EnergyLog.hpp"
 #include "dda/ExplicitIntegrator.hpp"
@@ -32,19 +33,14 @@
 
 namespace {
 
-double cpuSeconds()
-{
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9*double(t.tv_nsec);
-}
+using ddabench::processCpuSeconds;
 
 template<class F>
 double perCall(long n, F&& f)
 {
-    const double c0 = cpuSeconds();
+    const double c0 = processCpuSeconds();
     for (long i = 0; i < n; ++i) f();
-    return (cpuSeconds() - c0)/double(n);
+    return (processCpuSeconds() - c0)/double(n);
 }
 
 } // namespace

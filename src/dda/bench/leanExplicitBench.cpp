@@ -26,6 +26,7 @@
 // only) and the number of list builds; out= writes "id x y vx vy omega" like
 // peerComparisonBench.
 
+#include "BenchCommon.hpp"
 #include "dda/HexPile.hpp"
 #include "dda/World.hpp"
 
@@ -41,6 +42,9 @@
 #include <vector>
 
 namespace {
+
+using ddabench::processCpuSeconds;
+using ddabench::num;
 
 struct Pair
 {
@@ -195,19 +199,6 @@ struct Lean
         }
     }
 };
-
-double processCpuSeconds()
-{
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9*double(t.tv_nsec);
-}
-
-double num(const std::map<std::string, std::string>& a, const char* key, double def)
-{
-    const auto it = a.find(key);
-    return it == a.end() ? def : std::stod(it->second);
-}
 
 } // namespace
 

@@ -19,6 +19,7 @@
 // contact evaluation (LAMMPS: "Setting up Verlet run") are outside the clock, like the output.
 // Peak memory is left to /usr/bin/time -v (the script wraps every code the same way).
 
+#include "BenchCommon.hpp"
 #include "dda/ContactPass.hpp"
 #include "dda/ExplicitIntegrator.hpp"
 #include "dda/HexPile.hpp"
@@ -43,6 +44,9 @@
 
 namespace {
 
+using ddabench::processCpuSeconds;
+using ddabench::num;
+
 std::map<std::string, std::string> parseArgs(int argc, char** argv)
 {
     std::map<std::string, std::string> a;
@@ -57,20 +61,6 @@ std::map<std::string, std::string> parseArgs(int argc, char** argv)
         a[std::string(argv[i], std::size_t(eq - argv[i]))] = eq + 1;
     }
     return a;
-}
-
-//! CPU time of this process [s]: less disturbed than the wall clock by other processes.
-double processCpuSeconds()
-{
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9*double(t.tv_nsec);
-}
-
-double num(const std::map<std::string, std::string>& a, const char* key, double def)
-{
-    const auto it = a.find(key);
-    return it == a.end() ? def : std::stod(it->second);
 }
 
 } // namespace

@@ -36,6 +36,7 @@
 // run). cpu: CPU seconds of the run (CLOCK_PROCESS_CPUTIME_ID, set-up excluded), best of reps
 // (repetition stops early once a run took more than maxRepSeconds, default 20).
 
+#include "BenchCommon.hpp"
 #include "dda/ContactPass.hpp"
 #include "dda/Error.hpp"
 #include "dda/ExplicitIntegrator.hpp"
@@ -59,14 +60,9 @@
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using ddabench::processCpuSeconds;
 
-double cpuSeconds()
-{
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9*double(t.tv_nsec);
-}
+constexpr double pi = 3.14159265358979323846;
 
 std::unique_ptr<dda::Integrator> integratorFor(const std::string& name)
 {
@@ -377,7 +373,7 @@ int main(int argc, char** argv)
     int done = 0;
     for (int r = 0; r < reps; ++r)
     {
-        const double t0 = cpuSeconds();
+        const double t0 = processCpuSeconds();
         try { errors = c.run(name, dt); }
         catch (const GuardStop& g)
         {
@@ -391,7 +387,7 @@ int main(int argc, char** argv)
                   || message.find("above the explicit integrator's stable step") != std::string::npos
                      ? "refused" : "failed";
         }
-        const double t = cpuSeconds() - t0;
+        const double t = processCpuSeconds() - t0;
         best = std::min(best, t);
         ++done;
         if (status != "ok" || t > maxRep) break;

@@ -101,6 +101,10 @@ TEST(DiscCsv, BadFilesNameLineColumnAndValue)
     EXPECT_TRUE(has(m, "line 2") && has(m, "column 'rho'") && has(m, "'0'")) << m;
     m = csvError("x,y,d\n0,0,0.01\n0,1.2.3,0.01\n");
     EXPECT_TRUE(has(m, "line 3") && has(m, "column 'y'") && has(m, "'1.2.3'") && has(m, "number")) << m;
+    m = csvError("x,y,d\n0,nan,0.01\n");
+    EXPECT_TRUE(has(m, "line 2") && has(m, "column 'y'") && has(m, "'nan'") && has(m, "finite number")) << m;
+    m = csvError("x,y,d\n1e999,0,0.01\n");
+    EXPECT_TRUE(has(m, "line 2") && has(m, "column 'x'") && has(m, "'1e999'") && has(m, "finite number")) << m;
     m = csvError("x,y,d\n0,,0.01\n");
     EXPECT_TRUE(has(m, "line 2") && has(m, "column 'y'") && has(m, "missing")) << m;
     m = csvError("x,y,d\n0,0\n");

@@ -19,6 +19,14 @@ CriticalShear solve(ThresholdLimit limit, double d, const FluidForceSettings& f 
     return lingCriticalShear(limit, d, rhoS, g, water, f);
 }
 
+//! The default (Ling's switch) and the Spalding velocity model.
+std::vector<FluidForceSettings> bothVelocityModels()
+{
+    FluidForceSettings spalding;
+    spalding.velocityModel = VelocityModel::spalding;
+    return {FluidForceSettings{}, spalding};
+}
+
 // Grain diameter whose rolling threshold has the given Re* (Re* increases with d), by
 // bisection on log d: independent of lingThetaAtReStar.
 double diameterForReStar(double ReStar, const FluidForceSettings& f = {})
@@ -86,10 +94,7 @@ TEST(LingCriterion, LaminarClosedFormEqualsRootSolve)
 
 TEST(LingCriterion, ThetaAtReStarEqualsRootSolveAwayFromTheSwitch)
 {
-    FluidForceSettings ling;
-    FluidForceSettings spalding;
-    spalding.velocityModel = VelocityModel::spalding;
-    for (const FluidForceSettings& f : {ling, spalding})
+    for (const FluidForceSettings& f : bothVelocityModels())
         for (ThresholdLimit limit : {ThresholdLimit::rolling, ThresholdLimit::lifting})
             for (double d : logSpaced(1e-6, 5e-2, 20))
             {
@@ -133,10 +138,7 @@ TEST(LingCriterion, RollingThresholdSitsAtRegimeSwitchForIntermediateGrains)
 
 TEST(LingCriterion, LiftingLimitLiesAboveRollingLimit)
 {
-    FluidForceSettings ling;
-    FluidForceSettings spalding;
-    spalding.velocityModel = VelocityModel::spalding;
-    for (const FluidForceSettings& f : {ling, spalding})
+    for (const FluidForceSettings& f : bothVelocityModels())
         for (double d : logSpaced(1e-6, 1e-1, 40))
         {
             const CriticalShear r = lingCriticalShear(ThresholdLimit::rolling, d, rhoS, g, water, f);

@@ -45,9 +45,10 @@ TEST(LingFluidForces, NegativeFrictionVelocityOrDiameterThrows)
     EXPECT_THROW(lingForces(1e-3, 0.0, water, s), std::invalid_argument);
 }
 
-TEST(LingFluidForces, LaminarDragIsThreeHalvesPiTauDSquaredForEveryDiameter)
+TEST(LingFluidForces, LaminarDragAndLiftFollowEquation2ForEveryDiameter)
 {
-    // paper eq. 2: F_d = (3/2) pi tau d^2, so F_d/(tau d^2) = 1.5 pi whatever d.
+    // paper eq. 2: F_d = (3/2) pi tau d^2, so F_d/(tau d^2) = 1.5 pi whatever d, and
+    // F_l = (1/2) (u* d/nu) tau d^2 (Saffman form with C_L = 1).
     const FluidForceSettings s;
     for (double d : {1e-5, 1e-4, 1e-3})
         for (double ReStar : {0.01, 1.0, 29.0})
@@ -57,20 +58,7 @@ TEST(LingFluidForces, LaminarDragIsThreeHalvesPiTauDSquaredForEveryDiameter)
             ASSERT_TRUE(f.laminar);
             const double tauD2 = water.rho*u*u*d*d;
             EXPECT_NEAR(f.drag/tauD2, 1.5*pi, 1e-12) << "d = " << d << ", Re* = " << ReStar;
-        }
-}
-
-TEST(LingFluidForces, LaminarLiftIsHalfReStarTauDSquared)
-{
-    // paper eq. 2: F_l = (1/2) (u* d/nu) tau d^2 (Saffman form with C_L = 1).
-    const FluidForceSettings s;
-    for (double d : {1e-5, 1e-4, 1e-3})
-        for (double ReStar : {0.01, 1.0, 29.0})
-        {
-            const double u = uStarFor(ReStar, d);
-            const GrainFlowForces f = lingForces(u, d, water, s);
-            const double tauD2 = water.rho*u*u*d*d;
-            EXPECT_NEAR(f.lift/tauD2, 0.5*ReStar, 1e-12*ReStar);
+            EXPECT_NEAR(f.lift/tauD2, 0.5*ReStar, 1e-12*ReStar) << "d = " << d;
         }
 }
 

@@ -37,6 +37,31 @@ dda::World sphereOnFloor(double kn)
     return dda::World(s, {disc(0.0, 0.5*d, d, 2650)}, {wall(-1, 0, 1, 0)});
 }
 
+
+// A 5-row resting hex pile stepped by velocity Verlet at half its stable step, watched by a
+// guard that scans every checkInterval calls (reset at the start)
+struct GuardedPile
+{
+    explicit GuardedPile(int checkInterval)
+    :
+        world(frictionless(1e6, -9.81), dda::makeHexPile(5, 5, d, 2650), {}),
+        dt(0.5*verlet.stableStep(world)),
+        guard(withInterval(checkInterval))
+    {
+        guard.reset(world);
+    }
+    static dda::GuardSettings withInterval(int checkInterval)
+    {
+        dda::GuardSettings gs;
+        gs.checkInterval = checkInterval;
+        return gs;
+    }
+    dda::World world;
+    dda::ExplicitIntegrator verlet;
+    double dt;
+    dda::StabilityGuard guard;
+};
+
 } // namespace
 
 TEST(StabilityGuard, OverlapCheckTripsWhenKnIsTooSoftForTheLoad)
@@ -298,13 +323,11 @@ TEST(StabilityGuard, CheckIntervalScansAndKeepsEveryKthCall)
 {
     // checkInterval 10: after 25 steps the last good state is the one of step 20, bit for bit,
     // and 5 calls have passed since its scan
-    dda::World world(frictionless(1e6, -9.81), dda::makeHexPile(5, 5, d, 2650), {});
-    dda::ExplicitIntegrator verlet;
-    const double dt = 0.5*verlet.stableStep(world);
-    dda::GuardSettings gs;
-    gs.checkInterval = 10;
-    dda::StabilityGuard guard(gs);
-    guard.reset(world);
+    GuardedPile pile(10);
+    dda::World& world = pile.world;
+    dda::ExplicitIntegrator& verlet = pile.verlet;
+    const double dt = pile.dt;
+    dda::StabilityGuard& guard = pile.guard;
     dda::World atStep20 = world;
     for (int n = 1; n <= 25; ++n)
     {
@@ -337,13 +360,11 @@ TEST(StabilityGuard, NonFiniteStateInTheBudgetIsCaughtBetweenScans)
 {
     // A step that makes a velocity NaN makes the kinetic energy NaN in the same step: the call
     // without a scan stops at once, names the disc, and the last good state stays finite.
-    dda::World world(frictionless(1e6, -9.81), dda::makeHexPile(5, 5, d, 2650), {});
-    dda::ExplicitIntegrator verlet;
-    const double dt = 0.5*verlet.stableStep(world);
-    dda::GuardSettings gs;
-    gs.checkInterval = 100;
-    dda::StabilityGuard guard(gs);
-    guard.reset(world);
+    GuardedPile pile(100);
+    dda::World& world = pile.world;
+    dda::ExplicitIntegrator& verlet = pile.verlet;
+    const double dt = pile.dt;
+    dda::StabilityGuard& guard = pile.guard;
     for (int n = 0; n < 3; ++n)
     {
         verlet.step(world, dt);

@@ -134,18 +134,34 @@ dda::WallShearProfile constantProfile(double d, double value)
     return p;
 }
 
+// The small 20-degree heap of 1 mm grains twice: under the uniform shear, and under a
+// wall-shear profile whose every factor is value
+struct UniformAndProfiled
+{
+    static dda::LandformThresholdSettings profiled(double value)
+    {
+        dda::LandformThresholdSettings s = smallHeap();
+        s.shear.profile = dda::ShearProfile::wallShear;
+        s.shear.wall = constantProfile(1e-3, value);
+        return s;
+    }
+    explicit UniformAndProfiled(double value)
+    :
+        uniform(smallHeap(), {20*deg, 1e-3, 21, 0.0, true, 2650}),
+        wall(profiled(value), {20*deg, 1e-3, 21, 0.0, true, 2650})
+    {}
+    const dda::LandformThreshold uniform;
+    const dda::LandformThreshold wall;
+};
+
 } // namespace
 
 TEST(LandformWallShear, ConstantProfileIsTheUniformShearScaled)
 {
     // A profile f = 2 everywhere: every run at u*_0 is the uniform run at 2 u*_0, step for step
-    const double d = 1e-3;
-    const dda::LandformGeometry g{20*deg, d, 21, 0.0, true, 2650};
-    dda::LandformThresholdSettings s = smallHeap();
-    const dda::LandformThreshold uniform(s, g);
-    s.shear.profile = dda::ShearProfile::wallShear;
-    s.shear.wall = constantProfile(d, 2.0);
-    const dda::LandformThreshold wall(s, g);
+    const UniformAndProfiled heaps(2.0);
+    const dda::LandformThreshold& uniform = heaps.uniform;
+    const dda::LandformThreshold& wall = heaps.wall;
     EXPECT_DOUBLE_EQ(wall.largestShearFactor(), 2.0);
     for (const double u : {0.01, 0.016})
     {
@@ -161,13 +177,9 @@ TEST(LandformWallShear, ReversedFlowPushesGrainsUpstream)
 {
     // f = -1 everywhere: the mirror image of the uniform run (the heap is symmetric about
     // the crest): the same number of grains leave, the departures mirrored in x
-    const double d = 1e-3;
-    const dda::LandformGeometry g{20*deg, d, 21, 0.0, true, 2650};
-    dda::LandformThresholdSettings s = smallHeap();
-    const dda::LandformThreshold uniform(s, g);
-    s.shear.profile = dda::ShearProfile::wallShear;
-    s.shear.wall = constantProfile(d, -1.0);
-    const dda::LandformThreshold reversed(s, g);
+    const UniformAndProfiled heaps(-1.0);
+    const dda::LandformThreshold& uniform = heaps.uniform;
+    const dda::LandformThreshold& reversed = heaps.wall;
     const double u = 0.03;   // well above the threshold: grains leave
     const dda::LandformRun a = uniform.run(u, {}, 0, false);
     const dda::LandformRun b = reversed.run(u, {}, 0, false);

@@ -101,28 +101,39 @@ std::vector<int> columns(const Table& t, const std::vector<std::string>& allowed
     return idx;
 }
 
-double number(const Table& t, const Row& r, int col)
+namespace {
+
+// The field of row r in column col, read whole by parse (strtod or strtol): a field that is
+// empty, has trailing characters or is out of range throws, with what as the complaint
+template <class T, class Parse>
+T parsedField(const Table& t, const Row& r, int col, Parse parse, const char* what)
 {
     const std::string& s = r.fields[col];
     if (s.empty()) throw CsvError(t.path, r.line, t.header[col], "", "missing value");
     errno = 0;
     char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
-        throw CsvError(t.path, r.line, t.header[col], s, "not a finite number");
+    const T v = parse(s.c_str(), &end);
+    if (end != s.c_str() + s.size() || errno == ERANGE)
+        throw CsvError(t.path, r.line, t.header[col], s, what);
+    return v;
+}
+
+} // namespace
+
+double number(const Table& t, const Row& r, int col)
+{
+    const char* what = "not a finite number";
+    const double v = parsedField<double>(
+        t, r, col, [](const char* c, char** e) { return std::strtod(c, e); }, what);
+    if (!std::isfinite(v)) throw CsvError(t.path, r.line, t.header[col], r.fields[col], what);
     return v;
 }
 
 long integer(const Table& t, const Row& r, int col)
 {
-    const std::string& s = r.fields[col];
-    if (s.empty()) throw CsvError(t.path, r.line, t.header[col], "", "missing value");
-    errno = 0;
-    char* end = nullptr;
-    const long v = std::strtol(s.c_str(), &end, 10);
-    if (end != s.c_str() + s.size() || errno == ERANGE)
-        throw CsvError(t.path, r.line, t.header[col], s, "not an integer");
-    return v;
+    return parsedField<long>(
+        t, r, col, [](const char* c, char** e) { return std::strtol(c, e, 10); },
+        "not an integer");
 }
 
 void numbers(const Table& t, const Row& r, const std::vector<int>& col,
