@@ -1,5 +1,6 @@
 // The triangular bedform of Landform.hpp: packing, count, slope, symmetry; settling
 // (Settling.hpp); the prescribed-shear threshold of LandformThreshold.hpp on a small heap.
+#include "TestScenes.hpp"
 #include "dda/Error.hpp"
 #include "dda/ExplicitIntegrator.hpp"
 #include "dda/HexPile.hpp"
@@ -149,13 +150,7 @@ TEST(Landform, RejectsBadGeometry)
 
 namespace {
 
-dda::LandformThresholdSettings smallHeapSettings()
-{
-    dda::LandformThresholdSettings s;
-    s.contact = {1e7, 1e7, 0.7, 0.3};
-    s.shear.leeFactor = 0.0;
-    return s;
-}
+dda::LandformThresholdSettings smallHeapSettings() { return ddaTest::smallHeapSettings(0.0); }
 
 } // namespace
 

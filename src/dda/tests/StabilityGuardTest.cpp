@@ -324,10 +324,7 @@ TEST(StabilityGuard, CheckIntervalScansAndKeepsEveryKthCall)
     // checkInterval 10: after 25 steps the last good state is the one of step 20, bit for bit,
     // and 5 calls have passed since its scan
     GuardedPile pile(10);
-    dda::World& world = pile.world;
-    dda::ExplicitIntegrator& verlet = pile.verlet;
-    const double dt = pile.dt;
-    dda::StabilityGuard& guard = pile.guard;
+    auto& [world, verlet, dt, guard] = pile;
     dda::World atStep20 = world;
     for (int n = 1; n <= 25; ++n)
     {
@@ -361,10 +358,7 @@ TEST(StabilityGuard, NonFiniteStateInTheBudgetIsCaughtBetweenScans)
     // A step that makes a velocity NaN makes the kinetic energy NaN in the same step: the call
     // without a scan stops at once, names the disc, and the last good state stays finite.
     GuardedPile pile(100);
-    dda::World& world = pile.world;
-    dda::ExplicitIntegrator& verlet = pile.verlet;
-    const double dt = pile.dt;
-    dda::StabilityGuard& guard = pile.guard;
+    auto& [world, verlet, dt, guard] = pile;
     for (int n = 0; n < 3; ++n)
     {
         verlet.step(world, dt);

@@ -2,6 +2,7 @@
 // Small helpers shared by the tests.
 
 #include "dda/ExplicitIntegrator.hpp"
+#include "dda/LandformThreshold.hpp"
 #include "dda/World.hpp"
 
 #include <cmath>
@@ -19,6 +20,16 @@ inline dda::SceneSettings frictionless(double kn, double gy = 0.0)
     s.contact.kt = 0.0;
     s.contact.mu = 0.0;
     s.contact.normalDamping = 0.0;
+    return s;
+}
+
+//! The landform tests' small stiff heap: kn = kt = 1e7, mu 0.7, damping 0.3, the given lee
+//! factor of the crest speed-up profile.
+inline dda::LandformThresholdSettings smallHeapSettings(double leeFactor)
+{
+    dda::LandformThresholdSettings s;
+    s.contact = {1e7, 1e7, 0.7, 0.3};
+    s.shear.leeFactor = leeFactor;
     return s;
 }
 

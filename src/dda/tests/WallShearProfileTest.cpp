@@ -1,5 +1,6 @@
 // The coupled-CFD bed shear profile (WallShearProfile.hpp) and its use by the landform
 // threshold search (LandformThreshold.hpp, ShearProfile::wallShear).
+#include "TestScenes.hpp"
 #include "dda/Error.hpp"
 #include "dda/LandformThreshold.hpp"
 #include "dda/WallShearProfile.hpp"
@@ -117,13 +118,7 @@ TEST(WallShearProfile, ReadsTheSolversTableAndNamesBadLines)
 
 namespace {
 
-dda::LandformThresholdSettings smallHeap()
-{
-    dda::LandformThresholdSettings s;
-    s.contact = {1e7, 1e7, 0.7, 0.3};
-    s.shear.leeFactor = 1.0;
-    return s;
-}
+dda::LandformThresholdSettings smallHeap() { return ddaTest::smallHeapSettings(1.0); }
 
 // The profile of a uniform bed, every factor then set to value
 dda::WallShearProfile constantProfile(double d, double value)
