@@ -358,10 +358,10 @@ TEST(EnergyConsistentPile, LargePileOnTheIterativeSolverConservesEnergy)
     EXPECT_LT(world.diagnostics.largestOverlapRatio, 1e-3);
 }
 
-TEST(EnergyConsistentNewton, ConvergesQuadraticallyWithFrictionJacobianByDifferences)
+TEST(EnergyConsistentNewton, ConvergesQuadraticallyWithTheClosedFormFrictionJacobian)
 {
-    // A frictional oblique impact at a large step: the Jacobian has the analytic normal blocks
-    // and the tangential blocks by central differences; the residual must fall
+    // A frictional oblique impact at a large step: the Jacobian's normal, tangential and
+    // damping blocks in closed form (DiscreteGradient.hpp contactStep); the residual must fall
     // quadratically (each iterate's exponent about doubles) until it meets the tolerance.
     dda::World world(scene(1e6, 1e6, 0.3),
                      {disc(-0.45, -0.3, 1.0, unitRho, 1.0, 0.0, 2.0),

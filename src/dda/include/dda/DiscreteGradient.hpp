@@ -165,5 +165,61 @@ struct DampingStep
 };
 DampingStep normalDampingStep(double c, double g0, double g1, double dt);
 
+// ---------------------------------------------------------------------------------------------
+// One contact over a step, all parts together, with the derivative of its generalised forces
+// by the step's increments: the pair's block of the Newton Jacobian, in closed form.
+//
+// Unknowns z = (dx_i, dy_i, dtheta_i, dx_k, dy_k, dtheta_k) [m, m, rad], the increments of
+// the two bodies over the step (for a wall only the disc i moves: z[3..5] are ignored).
+// The normal n, tangent t, lever arms and the gap all follow the increments, so the chain
+// rule runs through every one of them:
+//   X = x_{n+1} (x_k - x_i, or the disc's centre for a wall), A = fN - fD (along w on "B"),
+//   dA/dX = -(dPi'(g1) + dfD/dg1) n1,          d(A w)/dX = w (x) dA/dX + A dW,
+//   n = +-w/|w|:  dn/dX = +-(I - w w^T/|w|^2) dW/|w|,   t = perp(n),
+//   lever arms: disc-disc l_i = r_i + gm/2, gm = |x_{n+1/2}| - (r_i + r_k), dl/dX = xm/(4|xm|);
+//               wall l_i = r_i + (g0 + g1)/2, dl/dX = n1/2,
+//   dgT = t . (dx_k - dx_i) - l_i dth_i - l_k dth_k,
+//   on the step's tangential branch (clamp c, slip s): cap = mu max(A, 0)/kt,
+//   g0' = c cap or gT0, gT1 = s cap or g0' + dgT, fT = kt (g0' + gT1)/2,
+//   Q_i = (-A w + fT t, fT l_i), Q_k = (A w - fT t, fT l_k)   (wall: Q_i = (A w + fT t, fT l_i)).
+// At a kink of the law (the branch boundaries, a contact opening) it is the derivative of the
+// branch the step is evaluated on: an element of the generalised (Clarke) Jacobian, which is
+// what the semi-smooth Newton of the integrator needs.
+
+struct ContactGeometry
+{
+    bool wall = false;
+    P2 x0;                  //!< disc-disc: x_k - x_i at n [m] (k's periodic image); wall: c_i at n
+    P2 a, b;                //!< the wall's end points [m]
+    double ri = 0.0;        //!< radius of i [m]
+    double rk = 0.0;        //!< radius of k [m] (0 for a wall)
+};
+
+struct ContactModel
+{
+    double kn = 0.0;          //!< [N/m]
+    double kt = 0.0;          //!< [N/m]
+    double mu = 0.0;          //!< [-]
+    double c = 0.0;           //!< damping coefficient [N s/m] (0: none)
+    bool friction = false;    //!< tangential spring and Coulomb limit
+};
+
+struct ContactStep
+{
+    double Q[6] = {0, 0, 0, 0, 0, 0};  //!< generalised forces (fx, fy, torque) on i, then on k
+    double dQ[6][6] = {};              //!< dQ[r][c] = dQ_r/dz_c (filled when asked for)
+    NormalStep normal;
+    TangentialStep tangential;
+    DampingStep damping;
+    P2 n;                              //!< unit mid-step normal from i to k (ContactLaw.hpp)
+    double li = 0.0, lk = 0.0;         //!< mid-step lever arms [m]
+};
+
+//! The contact over a step of dt [s] with increments z (see above), tangential history gT0
+//! [m]; on the branch forced when forced != nullptr, else on the free law's.
+ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double gT0,
+                        const double z[6], double dt, const TangentialBranch* forced,
+                        bool withJacobian);
+
 } // namespace dg
 } // namespace dda

@@ -21,8 +21,8 @@
 //   3. candidate pairs from the broad phase at q_n with its margin widened to cover the step's
 //      motion (a pair that can close during the step is a candidate)
 //   4. Newton on the increments u = q_{n+1} - q_n (free of the round-off of |q|): assemble R
-//      and the sparse Jacobian J = M - dt^2/2 dF/du (normal blocks analytic; tangential and
-//      damping blocks by central differences of the per-pair force), solve with SparseLU
+//      and the sparse Jacobian J = M - dt^2/2 dF/du (every pair's block in closed form,
+//      DiscreteGradient.hpp contactStep), solve with SparseLU
 //      (J is not symmetric with friction; the symbolic analysis is reused while the pairs do
 //      not change), or from 600 unknowns with BiCGSTAB + Jacobi (SparseLU if it fails),
 //      backtrack on |R| if a full step makes it worse; re-detect the pairs if a

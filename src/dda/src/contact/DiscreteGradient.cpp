@@ -269,5 +269,141 @@ DampingStep normalDampingStep(double c, double g0, double g1, double dt)
     return s;
 }
 
+namespace {
+
+// A row of derivatives by z = (dx_i, dy_i, dth_i, dx_k, dy_k, dth_k).
+struct Row
+{
+    double v[6] = {0, 0, 0, 0, 0, 0};
+    Row& add(double s, const Row& o) { for (int c = 0; c < 6; ++c) v[c] += s*o.v[c]; return *this; }
+};
+
+// d/dz of a function of X given its gradient gX by X: X = x_k - x_i + const for two discs,
+// X = c_i for a wall.
+Row byX(bool wall, P2 gX)
+{
+    Row r;
+    r.v[0] = wall ? gX.x : -gX.x;
+    r.v[1] = wall ? gX.y : -gX.y;
+    if (!wall) { r.v[3] = gX.x; r.v[4] = gX.y; }
+    return r;
+}
+
+void addRow(double (&dQ)[6][6], int row, double s, const Row& r)
+{
+    for (int c = 0; c < 6; ++c) dQ[row][c] += s*r.v[c];
+}
+
+} // namespace
+
+ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double gT0,
+                        const double z[6], double dt, const TangentialBranch* forced,
+                        bool withJacobian)
+{
+    ContactStep e;
+    const bool wall = g.wall;
+    const P2 dxi{z[0], z[1]};
+    const P2 dxk = wall ? P2{} : P2{z[3], z[4]};
+    const double dthi = z[2], dthk = wall ? 0.0 : z[5];
+    P2 xm;   // disc-disc: x_k - x_i at mid-step
+    if (!wall) {
+        const P2 x1 = g.x0 + (dxk - dxi);
+        e.normal = discDiscNormal(m.kn, g.ri + g.rk, g.x0, x1);
+        // lever arms: ContactLaw's middle of the overlap at the mid-step distance, so that
+        // l_i + l_k = |x_{n+1/2}| and the tangential forces conserve angular momentum
+        xm = g.x0 + 0.5*(dxk - dxi);
+        const double gm = norm(xm) - (g.ri + g.rk);
+        e.li = g.ri + 0.5*gm;
+        e.lk = g.rk + 0.5*gm;
+    } else {
+        e.normal = discSegmentNormal(m.kn, g.ri, g.a, g.b, g.x0, g.x0 + dxi);
+        e.li = g.ri + 0.5*(e.normal.g0 + e.normal.g1);   // centre to the wall, mid-step
+        e.lk = 0.0;
+    }
+    // For two discs "B" is k and w points from i to k; for a wall the disc is "B" and w points
+    // from the wall to the disc, so the normal from i to k is -w.
+    const double sgn = wall ? -1.0 : 1.0;
+    const P2 w = e.normal.w;
+    const double wl = norm(w);
+    e.n = wl > 0.0 ? (sgn/wl)*w : P2{0.0, sgn};
+    e.damping = normalDampingStep(m.c, e.normal.g0, e.normal.g1, dt);
+    const double A = e.normal.fN - e.damping.fD;    // along w on "B"
+    const double sB = wall ? 1.0 : -1.0;            // sign of A w in Q_i
+    e.Q[0] = sB*A*w.x; e.Q[1] = sB*A*w.y;
+    if (!wall) { e.Q[3] = A*w.x; e.Q[4] = A*w.y; }
+
+    Row dA, dTx, dTy, dLi, dLk, dDgT;
+    if (withJacobian) {
+        const double ddPi = penaltyDiscreteDerivativeDg1(m.kn, e.normal.g0, e.normal.g1);
+        const P2 dAdX = (-ddPi - e.damping.dfD_dg1)*e.normal.n1;
+        dA = byX(wall, dAdX);
+        const M22 MAw = outer(w, dAdX) + A*e.normal.dW;
+        const Row rx = byX(wall, {MAw.xx, MAw.xy}), ry = byX(wall, {MAw.yx, MAw.yy});
+        addRow(e.dQ, 0, sB, rx);
+        addRow(e.dQ, 1, sB, ry);
+        if (!wall) { addRow(e.dQ, 3, 1.0, rx); addRow(e.dQ, 4, 1.0, ry); }
+    }
+
+    if (!m.friction) {
+        e.tangential.gT0 = gT0;
+        return e;
+    }
+    const P2 t{-e.n.y, e.n.x};
+    const double dgT = tangentialIncrement(t, dxi, dthi, e.li, dxk, dthk, e.lk);
+    // Coulomb cap with the step's compressive normal force incl. damping (ContactLaw.hpp)
+    const double fNcap = std::max(0.0, A);
+    e.tangential = forced ? tangentialStep(m.kt, m.mu, fNcap, gT0, dgT, *forced)
+                          : tangentialStep(m.kt, m.mu, fNcap, gT0, dgT);
+    const double fT = e.tangential.fT;   // on i along +t, on k along -t
+    e.Q[0] += fT*t.x;  e.Q[1] += fT*t.y;  e.Q[2] += fT*e.li;
+    if (!wall) { e.Q[3] -= fT*t.x;  e.Q[4] -= fT*t.y;  e.Q[5] += fT*e.lk; }
+    if (!withJacobian || m.kt <= 0.0) return e;
+
+    // the turning tangent: n = sgn w/|w|, dn/dX = sgn (I - w w^T/|w|^2) dW/|w|, t = perp(n)
+    if (wl > 0.0) {
+        const P2 u = (1.0/wl)*w;
+        const M22 P{1.0 - u.x*u.x, -u.x*u.y, -u.y*u.x, 1.0 - u.y*u.y};
+        const M22& W = e.normal.dW;
+        const M22 dn = (sgn/wl)*M22{P.xx*W.xx + P.xy*W.yx, P.xx*W.xy + P.xy*W.yy,
+                                    P.yx*W.xx + P.yy*W.yx, P.yx*W.xy + P.yy*W.yy};
+        dTx = byX(wall, {-dn.yx, -dn.yy});
+        dTy = byX(wall, {dn.xx, dn.xy});
+    }
+    if (!wall) {
+        const double lm = norm(xm);
+        if (lm > 0.0) dLi = byX(false, (0.25/lm)*xm);
+        dLk = dLi;
+    } else {
+        dLi = byX(true, 0.5*e.normal.n1);
+    }
+    // dgT = t.(dx_k - dx_i) - l_i dth_i - l_k dth_k
+    const P2 D = dxk - dxi;
+    dDgT.add(D.x, dTx).add(D.y, dTy).add(-dthi, dLi).add(-dthk, dLk);
+    dDgT.v[0] -= t.x; dDgT.v[1] -= t.y; dDgT.v[2] -= e.li;
+    if (!wall) { dDgT.v[3] += t.x; dDgT.v[4] += t.y; dDgT.v[5] -= e.lk; }
+
+    // the branch's law (tangentialOnBranch), differentiated
+    const TangentialBranch& b = e.tangential.branch;
+    const bool limited = m.mu >= 0.0;
+    Row dCap;
+    if (limited && A > 0.0 && e.tangential.cap > 0.0) dCap.add(m.mu/m.kt, dA);
+    Row dG0c;
+    if (limited && b.clamp != 0) dG0c.add(b.clamp, dCap);
+    Row dGT1;
+    if (limited && b.slip != 0) dGT1.add(b.slip, dCap);
+    else dGT1.add(1.0, dG0c).add(1.0, dDgT);
+    Row dFT;
+    dFT.add(0.5*m.kt, dG0c).add(0.5*m.kt, dGT1);
+    addRow(e.dQ, 0, t.x, dFT); addRow(e.dQ, 0, fT, dTx);
+    addRow(e.dQ, 1, t.y, dFT); addRow(e.dQ, 1, fT, dTy);
+    addRow(e.dQ, 2, e.li, dFT); addRow(e.dQ, 2, fT, dLi);
+    if (!wall) {
+        addRow(e.dQ, 3, -t.x, dFT); addRow(e.dQ, 3, -fT, dTx);
+        addRow(e.dQ, 4, -t.y, dFT); addRow(e.dQ, 4, -fT, dTy);
+        addRow(e.dQ, 5, e.lk, dFT); addRow(e.dQ, 5, fT, dLk);
+    }
+    return e;
+}
+
 } // namespace dg
 } // namespace dda

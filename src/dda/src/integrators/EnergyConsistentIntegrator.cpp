@@ -39,87 +39,31 @@ struct PairData
     dg::TangentialBranch branch;
 };
 
-// What one pair does over the step, for trial end positions.
-struct PairEval
-{
-    double Q[6] = {0, 0, 0, 0, 0, 0};  // generalised forces (fx, fy, torque) on i, then on k
-    dg::NormalStep normal;
-    dg::TangentialStep tangential;
-    dg::DampingStep damping;
-    P2 n;                              // unit mid-step normal from i to k (ContactLaw.hpp)
-    double li = 0.0, lk = 0.0;         // mid-step lever arms [m]
-};
-
 // Position (x, y, theta) of a body at n and its trial increment over the step. The Newton
 // unknowns are the increments, not the end positions: q_{n+1} - q_n is then free of the
 // round-off of |q| (a resting pile moves by 1e-9 of its coordinates in a step).
 struct Pose { double x0, y0, th0, dx, dy, dth; };
 
-enum Parts { normalPart = 1, tangentialPart = 2, dampingPart = 4, allParts = 7 };
-
-// The pair's algorithmic forces (DiscreteGradient.hpp for the conventions). For disc-disc the
-// discrete-gradient "B" is k and w points from i to k; for a wall the disc (i) is "B" and w
-// points from the wall to the disc, so the ContactLaw normal (from i to k) is -w.
+// The pair's algorithmic forces over the step (DiscreteGradient.hpp, contactStep), with the
+// pair's block of the Jacobian when asked for.
 void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const ContactSettings& law,
-                  bool friction, bool damping, double dt, int parts, PairEval& e)
+                  bool friction, double dt, bool withJacobian, dg::ContactStep& e)
 {
-    for (double& q : e.Q) q = 0.0;
-    P2 w;
-    const double dxi = I.dx, dyi = I.dy;
-    double dxk = 0.0, dyk = 0.0, dthk = 0.0;
+    dg::ContactGeometry g;
+    g.wall = p.wall;
+    g.ri = p.ri;
     if (!p.wall) {
-        const P2 x0{K.x0 + p.shiftK - I.x0, K.y0 - I.y0};
-        const P2 x1{x0.x + (K.dx - I.dx), x0.y + (K.dy - I.dy)};
-        e.normal = dg::discDiscNormal(law.kn, p.ri + p.rk, x0, x1);
-        w = e.normal.w;
-        const double wl = std::sqrt(w.x*w.x + w.y*w.y);
-        e.n = wl > 0.0 ? P2{w.x/wl, w.y/wl} : P2{0.0, 1.0};
-        // Lever arms: ContactLaw's middle of the overlap at the mid-step distance, so that
-        // l_i + l_k = |x_{n+1/2}| and the tangential forces conserve angular momentum.
-        const double xm = x0.x + 0.5*(K.dx - I.dx), ym = x0.y + 0.5*(K.dy - I.dy);
-        const double gm = std::sqrt(xm*xm + ym*ym) - (p.ri + p.rk);
-        e.li = p.ri + 0.5*gm;
-        e.lk = p.rk + 0.5*gm;
-        dxk = K.dx; dyk = K.dy; dthk = K.dth;
+        g.x0 = {K.x0 + p.shiftK - I.x0, K.y0 - I.y0};
+        g.rk = p.rk;
     } else {
-        e.normal = dg::discSegmentNormal(law.kn, p.ri, p.a, p.b, {I.x0, I.y0},
-                                         {I.x0 + I.dx, I.y0 + I.dy});
-        w = e.normal.w;
-        const double wl = std::sqrt(w.x*w.x + w.y*w.y);
-        e.n = wl > 0.0 ? P2{-w.x/wl, -w.y/wl} : P2{0.0, -1.0};
-        e.li = p.ri + 0.5*(e.normal.g0 + e.normal.g1);  // centre to the wall, mid-step
-        e.lk = 0.0;
+        g.x0 = {I.x0, I.y0};
+        g.a = p.a;
+        g.b = p.b;
     }
-    // (fN - fD) w on "B"
-    double fAlongW = 0.0;
-    if (parts & normalPart) fAlongW += e.normal.fN;
-    e.damping = damping ? dg::normalDampingStep(p.c, e.normal.g0, e.normal.g1, dt)
-                        : dg::DampingStep{};
-    if (parts & dampingPart) fAlongW -= e.damping.fD;
-    if (!p.wall) {
-        e.Q[0] = -fAlongW*w.x; e.Q[1] = -fAlongW*w.y;
-        e.Q[3] =  fAlongW*w.x; e.Q[4] =  fAlongW*w.y;
-    } else {
-        e.Q[0] = fAlongW*w.x; e.Q[1] = fAlongW*w.y;
-    }
-
-    if (friction) {
-        const P2 t{-e.n.y, e.n.x};
-        const double dgT = dg::tangentialIncrement(t, {dxi, dyi}, I.dth, e.li,
-                                                   {dxk, dyk}, dthk, e.lk);
-        // Coulomb cap with the step's compressive normal force incl. damping (ContactLaw.hpp).
-        const double fNcap = std::max(0.0, e.normal.fN - e.damping.fD);
-        e.tangential = p.frozen ? dg::tangentialStep(law.kt, law.mu, fNcap, p.gT0, dgT, p.branch)
-                                : dg::tangentialStep(law.kt, law.mu, fNcap, p.gT0, dgT);
-        if (parts & tangentialPart) {
-            const double fT = e.tangential.fT;   // on i along +t, on k along -t
-            e.Q[0] += fT*t.x;  e.Q[1] += fT*t.y;  e.Q[2] += fT*e.li;
-            if (!p.wall) { e.Q[3] -= fT*t.x;  e.Q[4] -= fT*t.y;  e.Q[5] += fT*e.lk; }
-        }
-    } else {
-        e.tangential = dg::TangentialStep{};
-        e.tangential.gT0 = p.gT0;
-    }
+    dg::ContactModel m;
+    m.kn = law.kn; m.kt = law.kt; m.mu = law.mu; m.c = p.c; m.friction = friction;
+    const double z[6] = {I.dx, I.dy, I.dth, K.dx, K.dy, K.dth};
+    e = dg::contactStep(g, m, p.gT0, z, dt, p.frozen ? &p.branch : nullptr, withJacobian);
 }
 
 std::string str(double v)
@@ -145,7 +89,7 @@ struct EnergyConsistentIntegrator::Workspace
     // returned), they cost page faults, 15 % of a step of 10,000 discs (docs/performance.md)
     std::vector<Eigen::Triplet<double>> triplets;
     std::vector<PairData> pairs;
-    std::vector<PairEval> evals;
+    std::vector<dg::ContactStep> evals;
 };
 
 namespace {
@@ -246,12 +190,11 @@ struct EnergyConsistentIntegrator::Step
     double reach = 0.0;   // displacement of a disc [m] the candidates cover
     int pairSet = 0;      // bumped by every detection: the Jacobian's pattern follows the pairs
     std::vector<PairData>& pd;
-    std::vector<PairEval>& evals;
+    std::vector<dg::ContactStep>& evals;
     const Pose wallPose{0, 0, 0, 0, 0, 0};
     double floorRel = 0.0;
     Eigen::VectorXd noise;
     std::vector<Eigen::Triplet<double>>& trip;
-    Eigen::VectorXd qq;
     // the Newton iteration
     Eigen::VectorXd R, Rtrial, qTrial, delta;
     double scale = 0.0, res = 0.0;
@@ -265,7 +208,6 @@ struct EnergyConsistentIntegrator::Step
     Pose pose(int j, int dofj, const Eigen::VectorXd& q) const;
     double residual(const Eigen::VectorXd& q, Eigen::VectorXd& R, double& scale);
     void jacobian(const Eigen::VectorXd& q, Eigen::SparseMatrix<double>& J);
-    void differencedBlocks(const PairData& p, const Eigen::VectorXd& q);
     void freezeBranches();
     bool newton();
     bool newtonDirection();
@@ -376,8 +318,8 @@ double EnergyConsistentIntegrator::Step::residual(const Eigen::VectorXd& q, Eige
         const PairData& p = pd[c];
         const Pose I = pose(p.i, p.dofI, q);
         const Pose K = p.wall ? wallPose : pose(p.k, p.dofK, q);
-        evaluatePair(p, I, K, law, friction, damping, dt, allParts, evals[c]);
-        const PairEval& e = evals[c];
+        evaluatePair(p, I, K, law, friction, dt, false, evals[c]);
+        const dg::ContactStep& e = evals[c];
         const double L = p.ri + p.rk + (p.wall ? std::abs(I.x0) + std::abs(I.y0)
                                       + std::abs(p.a.x) + std::abs(p.a.y) : 0.0);
         const double nz = 4.0*eps*L*(law.kn + (friction ? law.kt : 0.0));
@@ -401,76 +343,32 @@ double EnergyConsistentIntegrator::Step::residual(const Eigen::VectorXd& q, Eige
     return scale > 0.0 ? r/scale : r;
 }
 
-// J = M - dt^2/2 dF/dq. Normal blocks analytic (DiscreteGradient.hpp); tangential and
-// damping blocks by differences of evaluatePair over the pair's free unknowns
-// (differencedBlocks).
+// J = M - dt^2/2 dF/du, the pairs' blocks in closed form (DiscreteGradient.hpp, contactStep)
+// on the branches of the residual's evaluation. Every pair writes its whole block, zeros
+// included, so that the pattern depends on the pairs only (the symbolic analysis is reused).
 void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
                                                 Eigen::SparseMatrix<double>& J)
 {
     trip.clear();
-    qq = q;
     for (int a = 0; a < n; ++a) trip.emplace_back(a, a, mass[a]);
-    for (std::size_t c = 0; c < pd.size(); ++c) {
-        const PairData& p = pd[c];
-        const dg::M22& D = evals[c].normal.dForceB;  // d(force on "B")/d(x_B - x_A)
-        const double Dm[2][2] = {{D.xx, D.xy}, {D.yx, D.yy}};
-        // disc-disc: F_k = f(x_k - x_i), F_i = -F_k; wall: F_i = f(x_i)
-        const int ia = p.wall ? -1 : p.dofI, kb = p.wall ? p.dofI : p.dofK;
-        for (int r = 0; r < 2; ++r)
-            for (int s = 0; s < 2; ++s) {
-                const double v = -h2*Dm[r][s];
-                if (kb >= 0) trip.emplace_back(kb + r, kb + s, v);
-                if (ia >= 0) trip.emplace_back(ia + r, ia + s, v);
-                if (ia >= 0 && kb >= 0) {
-                    trip.emplace_back(ia + r, kb + s, -v);
-                    trip.emplace_back(kb + r, ia + s, -v);
-                }
-            }
-        if (!friction && !damping) continue;
-        // a candidate that is open at both ends (beyond the difference step) carries no
-        // force on any nearby iterate: nothing to differentiate
-        const dg::NormalStep& ns = evals[c].normal;
-        if (ns.g0 >= 0.0 && ns.g1 > 1e-6*(p.ri + p.rk)) continue;
-        differencedBlocks(p, q);
-    }
-    J.resize(n, n);
-    J.setFromTriplets(trip.begin(), trip.end());
-}
-
-// The tangential and damping blocks of pair p: their analytic form (stick/slip branches, the
-// turning tangent, the cap's dependence on fN) is long and error-prone. Forward differences
-// from the pair's force at q: 1 + 6 evaluations instead of the 12 of central ones; the
-// Jacobian only steers Newton (the converged step is that of the residual), and its O(h)
-// error, h = 1e-7 r, costs no iterations.
-void EnergyConsistentIntegrator::Step::differencedBlocks(const PairData& p,
-                                                         const Eigen::VectorXd& q)
-{
-    const int parts = (friction ? tangentialPart : 0) | (damping ? dampingPart : 0);
-    const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
-    PairEval e0;
-    evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
-                 law, friction, damping, dt, parts, e0);
-    for (int body = 0; body < 2; ++body) {
-        if (dofs[body] < 0) continue;
-        for (int s = 0; s < 3; ++s) {
-            const int col = dofs[body] + s;
-            const double r = body == 0 ? p.ri : p.rk;
-            const double hstep = s < 2 ? 1e-7*r : 1e-7;
-            PairEval ep;
-            qq[col] = q[col] + hstep;
-            evaluatePair(p, pose(p.i, p.dofI, qq), p.wall ? wallPose : pose(p.k, p.dofK, qq),
-                         law, friction, damping, dt, parts, ep);
-            qq[col] = q[col];
-            for (int rb = 0; rb < 2; ++rb) {
-                if (dofs[rb] < 0) continue;
-                for (int t = 0; t < 3; ++t) {
-                    const double dQ = (ep.Q[3*rb + t] - e0.Q[3*rb + t])/hstep;
-                    // zeros kept: the pattern depends on the pairs only
-                    trip.emplace_back(dofs[rb] + t, col, -h2*dQ);
-                }
+    const int nb = friction ? 3 : 2;   // without friction nothing depends on the rotations
+    dg::ContactStep e;
+    for (const PairData& p : pd) {
+        evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
+                     law, friction, dt, true, e);
+        const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
+        for (int rb = 0; rb < 2; ++rb) {
+            if (dofs[rb] < 0) continue;
+            for (int cb = 0; cb < 2; ++cb) {
+                if (dofs[cb] < 0) continue;
+                for (int r = 0; r < nb; ++r)
+                    for (int s = 0; s < nb; ++s)
+                        trip.emplace_back(dofs[rb] + r, dofs[cb] + s, -h2*e.dQ[3*rb + r][3*cb + s]);
             }
         }
     }
+    J.resize(n, n);
+    J.setFromTriplets(trip.begin(), trip.end());
 }
 
 void EnergyConsistentIntegrator::Step::freezeBranches()
@@ -500,7 +398,7 @@ bool EnergyConsistentIntegrator::Step::newton()
         if (res <= std::max(settings.tolerance, floorRel)) {
             bool consistent = true;
             if (frozen)
-                for (const PairEval& e : evals) consistent = consistent && e.tangential.consistent;
+                for (const dg::ContactStep& e : evals) consistent = consistent && e.tangential.consistent;
             if (consistent) return true;
             // Switch the inconsistent branches (dg::nextBranch: one kink at a time)
             for (std::size_t c = 0; c < pd.size(); ++c)
@@ -626,7 +524,7 @@ StepReport EnergyConsistentIntegrator::Step::commit()
     double largestOverlap = 0.0;
     for (std::size_t c = 0; c < pd.size(); ++c) {
         const PairData& p = pd[c];
-        const PairEval& e = evals[c];
+        const dg::ContactStep& e = evals[c];
         frictionDissipation += e.tangential.dissipated;
         dampingDissipation += e.damping.dissipated;
         if (!(e.normal.g1 < 0.0)) {
