@@ -17,21 +17,26 @@
 //
 // One step, in this order:
 //   1. contacts evaluated at the start (evaluateContacts) if the World has not done it
-//   2. predictor q = q_n + dt v_n + dt^2/2 M^-1 (weight + external loads)
+//   2. predictor q = q_n + dt v_n + dt^2/2 M^-1 (weight + external loads); Newton starts
+//      from it, from dt v_n or from the increments of the last two steps (kept while the
+//      World is the one the last step left, at the same dt), whichever has the smallest |R|
 //   3. candidate pairs from the broad phase at q_n with its margin widened to cover the step's
 //      motion (a pair that can close during the step is a candidate)
 //   4. Newton on the increments u = q_{n+1} - q_n (free of the round-off of |q|): assemble R
 //      and the sparse Jacobian J = M - dt^2/2 dF/du (every pair's block in closed form,
-//      DiscreteGradient.hpp contactStep), solve with SparseLU
-//      (J is not symmetric with friction; the symbolic analysis is reused while the pairs do
-//      not change), or from 600 unknowns with BiCGSTAB + Jacobi (SparseLU if it fails),
-//      backtrack on |R| if a full step makes it worse; re-detect the pairs if a
-//      disc moved further than the margin. Friction is piecewise smooth (stick/slip, clamp):
-//      after 4 iterations each pair's branch is frozen, Newton converges on the smooth piece,
-//      the branches are checked and the inconsistent ones switched (DDA's open-close
-//      iteration, DiscreteGradient.hpp nextBranch), until all agree. Converged when the
-//      relative residual |R|/(size of its terms) is below the tolerance, or below the
-//      round-off floor eps (r_i + r_k + |x|)(kn + kt) of the contacts when that is larger.
+//      DiscreteGradient.hpp contactStep), solve with SparseLU (J is not symmetric with
+//      friction; the symbolic analysis is reused while the pairs do not change), or from 600
+//      unknowns with BiCGSTAB + Jacobi (SparseLU if it fails); re-detect the pairs if a disc
+//      moved further than the margin. Friction is piecewise smooth (stick/slip, clamp): a
+//      semi-smooth Newton, each pair on the branch its law picks at the iterate, with two
+//      safeguards against cycling between branches (a slipping pair has no tangential
+//      stiffness, and on a stiff bed at a long step the rotations then only their small
+//      inertia): the Jacobian of a pair whose branch changed at the last iterate is taken on
+//      stick, and the line search goes to the minimum of the step's incremental potential
+//      along the Newton direction (regula falsi on delta . R; |R| backtracking when delta is
+//      no descent direction for it). At least one iteration; converged when the relative
+//      residual |R|/(size of its terms) is below the tolerance, or below the round-off floor
+//      eps (r_i + r_k + |x|)(kn + kt) of the contacts when that is larger.
 //   5. not converged within the cap -> the step is cut in two halves, recursively (DDA's
 //      practice), down to maxStepCuts halvings; beyond, throw dda::Error (step, time, residual,
 //      iterations) with the World left at the start of the step

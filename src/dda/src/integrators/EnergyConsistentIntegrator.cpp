@@ -35,8 +35,10 @@ struct PairData
     double gT0 = 0.0;          // tangential history at n
     double c = 0.0;            // damping coefficient c = 2 zeta sqrt(kn m_eff) [N s/m]
     P2 a, b;                   // the wall's end points
-    bool frozen = false;       // tangential branch held fixed (see the Newton loop)
-    dg::TangentialBranch branch;
+    // the tangential branch at the last Newton iterate, and whether the one before had it
+    // too (the Jacobian of a pair whose branch has just changed is taken on stick: Newton)
+    dg::TangentialBranch branchBefore;
+    bool settled = false;
 };
 
 // Position (x, y, theta) of a body at n and its trial increment over the step. The Newton
@@ -47,7 +49,8 @@ struct Pose { double x0, y0, th0, dx, dy, dth; };
 // The pair's algorithmic forces over the step (DiscreteGradient.hpp, contactStep), with the
 // pair's block of the Jacobian when asked for.
 void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const ContactSettings& law,
-                  bool friction, double dt, bool withJacobian, dg::ContactStep& e)
+                  bool friction, double dt, bool withJacobian, dg::ContactStep& e,
+                  const dg::TangentialBranch* forced = nullptr)
 {
     dg::ContactGeometry g;
     g.wall = p.wall;
@@ -63,7 +66,7 @@ void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const Contact
     dg::ContactModel m;
     m.kn = law.kn; m.kt = law.kt; m.mu = law.mu; m.c = p.c; m.friction = friction;
     const double z[6] = {I.dx, I.dy, I.dth, K.dx, K.dy, K.dth};
-    e = dg::contactStep(g, m, p.gT0, z, dt, p.frozen ? &p.branch : nullptr, withJacobian);
+    e = dg::contactStep(g, m, p.gT0, z, dt, forced, withJacobian);
 }
 
 std::string str(double v)
@@ -90,6 +93,14 @@ struct EnergyConsistentIntegrator::Workspace
     std::vector<Eigen::Triplet<double>> triplets;
     std::vector<PairData> pairs;
     std::vector<dg::ContactStep> evals;
+    // the increments of the last two steps committed, for the predictor (valid while the
+    // World is the one the last step left, with the same step and unknowns)
+    Eigen::VectorXd lastU, lastU2;
+    double lastTime = 0.0, lastDt = 0.0;
+    long lastSteps = -1;
+    // a cut step's pieces summed, to stand for the whole step in lastU
+    Eigen::VectorXd pieceSum;
+    bool summing = false;
 };
 
 namespace {
@@ -159,7 +170,14 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
         throw Error(failure + "; also with the step cut to deltaT/"
                     + std::to_string(1L << depth) + ": " + pieceFailure);
     };
-    const int deepest = detail::halvingSteps(dt, maxStepCuts_, piece, giveUp);
+    Workspace& ws = *ws_;
+    const Eigen::VectorXd lastBefore = ws.lastU;
+    ws.summing = true;
+    ws.pieceSum.resize(0);
+    int deepest = 0;
+    try { deepest = detail::halvingSteps(dt, maxStepCuts_, piece, giveUp); }
+    catch (...) { ws.summing = false; throw; }
+    ws.summing = false;
     if (deepest == 0) return report;
 
     world.time = t0 + dt;
@@ -168,6 +186,12 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     report.converged = true;
     report.message = "step cut to deltaT/" + std::to_string(1L << deepest)
                    + " (Newton did not converge on the whole step)";
+    // the whole step's increments start the next step's Newton (predictor)
+    ws.lastU2 = lastBefore;
+    ws.lastU = ws.pieceSum;
+    ws.lastDt = dt;
+    ws.lastTime = world.time;
+    ws.lastSteps = world.diagnostics.steps;
     return report;
 }
 
@@ -199,7 +223,6 @@ struct EnergyConsistentIntegrator::Step
     Eigen::VectorXd R, Rtrial, qTrial, delta;
     double scale = 0.0, res = 0.0;
     int iterations = 0;
-    bool frozen = false;
     int analysedSet = -1;
 
     Step(EnergyConsistentIntegrator& integrator, World& w, double h);
@@ -208,10 +231,11 @@ struct EnergyConsistentIntegrator::Step
     Pose pose(int j, int dofj, const Eigen::VectorXd& q) const;
     double residual(const Eigen::VectorXd& q, Eigen::VectorXd& R, double& scale);
     void jacobian(const Eigen::VectorXd& q, Eigen::SparseMatrix<double>& J);
-    void freezeBranches();
+    void predictor();
     bool newton();
     bool newtonDirection();
     void lineSearch();
+    bool potentialLineSearch();
     std::string failure() const;
     StepReport commit();
 };
@@ -246,7 +270,13 @@ EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, W
     baseMargin = world.settings.broadPhaseMargin;
     dmax = std::max(world.largestDiameter, 1e-300);
     pd.clear();
-    detect(1.5*largestMove(q1) + 1e-12*dmax);
+    const Workspace& ws = *self.ws_;
+    const bool history = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time
+                      && ws.lastDt == dt;
+    double move = largestMove(q1);
+    for (const Eigen::VectorXd* u : {&ws.lastU, &ws.lastU2})
+        if (history && u->size() == n) move = std::max(move, largestMove(*u));
+    detect(1.5*move + 1e-12*dmax);
 }
 
 double EnergyConsistentIntegrator::Step::largestMove(const Eigen::VectorXd& q) const
@@ -353,9 +383,12 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
     for (int a = 0; a < n; ++a) trip.emplace_back(a, a, mass[a]);
     const int nb = friction ? 3 : 2;   // without friction nothing depends on the rotations
     dg::ContactStep e;
-    for (const PairData& p : pd) {
+    for (std::size_t c = 0; c < pd.size(); ++c) {
+        const PairData& p = pd[c];
+        dg::TangentialBranch b = evals[c].tangential.branch;
+        if (!p.settled) b.slip = 0;
         evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
-                     law, friction, dt, true, e);
+                     law, friction, dt, true, e, &b);
         const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
         for (int rb = 0; rb < 2; ++rb) {
             if (dofs[rb] < 0) continue;
@@ -371,58 +404,64 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
     J.setFromTriplets(trip.begin(), trip.end());
 }
 
-void EnergyConsistentIntegrator::Step::freezeBranches()
+// 2. (continued) The start of Newton: of the free-fall predictor, the motion at constant
+// velocity (dt v_n) and the increments of the last two steps (a stiff bed stepped far beyond
+// its contact time rattles with a period of about two steps), the one of smallest residual.
+// Only a start: the step is the root of R whichever it is.
+void EnergyConsistentIntegrator::Step::predictor()
 {
-    // the branches the free law picks at the current iterate (evals are current)
-    for (std::size_t c = 0; c < pd.size(); ++c) {
-        pd[c].branch = evals[c].tangential.branch;
-        pd[c].frozen = true;
+    res = residual(q1, R, scale);
+    const Workspace& ws = *self.ws_;
+    const bool history = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time
+                      && ws.lastDt == dt;
+    const Eigen::VectorXd constantVelocity = dt*v0;
+    const Eigen::VectorXd* candidates[3] = {&constantVelocity, &ws.lastU, &ws.lastU2};
+    // compared by the size of R itself: a relative residual can be small because the start
+    // is far off (its terms, the scale, are large)
+    double best = res*scale;
+    for (int k = 0; k < 3; ++k) {
+        if (candidates[k]->size() != n || (k > 0 && !history)) continue;
+        double s = 0.0;
+        const double r = residual(*candidates[k], Rtrial, s)*s;
+        if (r < best) { q1 = *candidates[k]; best = r; }
     }
+    res = residual(q1, R, scale);   // evals of the chosen start
 }
 
 // 4. Newton. The tangential law is piecewise smooth (stick/slip, and the clamp of an old
-// spring to a smaller cap); iterates that straddle its kinks can cycle, which a resting pile
-// with contacts at the Coulomb limit does readily. So, as in DDA's open-close iteration: the
-// first freeIterations iterations pick each pair's branch afresh; then the branches are
-// frozen, Newton converges on the smooth piece, and the branches are checked; inconsistent
-// ones are switched and Newton continues. True when converged on consistent branches.
+// spring to a smaller cap): a semi-smooth Newton, the law's branch chosen afresh at every
+// iterate. Two safeguards keep it from cycling between branches on a stiff bed, where a
+// slipping pair has no tangential stiffness and the rotations only their small inertia:
+//  - the Jacobian of a pair whose branch changed at the last iterate is taken on stick (its
+//    spring's stiffness), so the step after a switch stays short; pairs that kept their branch
+//    get their exact derivative (quadratic convergence once the branches have settled);
+//  - the line search goes to the minimum of the step's incremental potential along the
+//    direction (potentialLineSearch), not to a decrease of |R| (non-smooth at the kinks).
+// True when converged.
 bool EnergyConsistentIntegrator::Step::newton()
 {
-    const int freeIterations = 4;
     const ImplicitSettings& settings = self.settings_;
     self.history_.clear();
-    res = residual(q1, R, scale);
+    predictor();
     self.history_.push_back(res);
-    int quietSwitches = 0;   // branch switches since the last Newton iteration
     for (;;) {
-        if (res <= std::max(settings.tolerance, floorRel)) {
-            bool consistent = true;
-            if (frozen)
-                for (const dg::ContactStep& e : evals) consistent = consistent && e.tangential.consistent;
-            if (consistent) return true;
-            // Switch the inconsistent branches (dg::nextBranch: one kink at a time)
-            for (std::size_t c = 0; c < pd.size(); ++c)
-                if (!evals[c].tangential.consistent) pd[c].branch = dg::nextBranch(evals[c].tangential);
-            res = residual(q1, R, scale);
-            // a switch that changed nothing measurable: check the new branches at once
-            if (res <= std::max(settings.tolerance, floorRel) && ++quietSwitches < 4) continue;
-        }
+        // at least one iteration: a start that already meets the tolerance (dt v_n on a
+        // scene in equilibrium) would otherwise let the error grow to the tolerance, step
+        // after step, never corrected
+        if (iterations > 0 && res <= std::max(settings.tolerance, floorRel)) return true;
         if (iterations >= settings.maxIterations) return false;
-        if (friction && !frozen && iterations >= freeIterations) {
-            freezeBranches();
-            frozen = true;
-        }
         ++iterations;
-        quietSwitches = 0;
         if (!newtonDirection()) return false;
         lineSearch();
         const double move = largestMove(q1);
         if (move > reach) {
-            // a disc left the region the candidates cover: widen and re-evaluate (the new
-            // pairs start free; the branches are then frozen again)
+            // a disc left the region the candidates cover: widen and re-evaluate
             detect(1.5*move);
             res = residual(q1, R, scale);
-            if (frozen) { freezeBranches(); res = residual(q1, R, scale); }
+        }
+        for (std::size_t c = 0; c < pd.size(); ++c) {
+            pd[c].settled = pd[c].branchBefore == evals[c].tangential.branch;
+            pd[c].branchBefore = evals[c].tangential.branch;
         }
         self.history_.push_back(res);
     }
@@ -456,11 +495,12 @@ bool EnergyConsistentIntegrator::Step::newtonDirection()
     return lu.info() == Eigen::Success && delta.allFinite();
 }
 
-// Backtracking on the weighted 2-norm of R (the Newton direction descends it): full steps
-// unless they make things worse (a contact opening or closing can send the first iterate far
-// at large dt).
+// The minimum of the potential along delta (potentialLineSearch); where delta does not descend
+// it, backtracking on the weighted 2-norm of R: full steps unless they make things worse (a
+// contact opening or closing can send the first iterate far at large dt).
 void EnergyConsistentIntegrator::Step::lineSearch()
 {
+    if (potentialLineSearch()) return;
     const double merit = rowWeight.cwiseProduct(R).squaredNorm();
     double lambda = 1.0, resTrial = 0.0, scaleTrial = 0.0;
     for (int ls = 0; ls < 10; ++ls, lambda *= 0.5) {
@@ -475,6 +515,41 @@ void EnergyConsistentIntegrator::Step::lineSearch()
     scale = scaleTrial;
 }
 
+// The minimum of the step's incremental potential along the Newton direction. R is the
+// gradient of Phi(u) = (u - dt v_n)^T M (u - dt v_n)/2 - dt^2/2 (W.u - contact potentials)
+// (exactly for the stick springs and the penalty at fixed frames, nearly for the rest), and
+// Phi is convex on each branch: f(lambda) = delta . R(u + lambda delta) grows with lambda.
+// A step to where f changes sign is a step to the lowest Phi on the line; regula falsi
+// (Illinois) on f finds it. False when delta is no descent direction (f(0) >= 0).
+bool EnergyConsistentIntegrator::Step::potentialLineSearch()
+{
+    const double f0 = delta.dot(R);
+    if (!(f0 < 0.0)) return false;
+    double lo = 0.0, flo = f0, hi = 1.0;
+    double resTrial = 0.0, scaleTrial = 0.0;
+    qTrial = q1 + delta;
+    resTrial = residual(qTrial, Rtrial, scaleTrial);
+    double fhi = delta.dot(Rtrial);
+    double lambda = 1.0;
+    int side = 0;
+    for (int ls = 0; ls < 8 && std::isfinite(fhi) && fhi > 0.25*std::abs(f0); ++ls) {
+        // f crosses zero in (lo, hi)
+        lambda = lo + (hi - lo)*flo/(flo - fhi);
+        qTrial = q1 + lambda*delta;
+        resTrial = residual(qTrial, Rtrial, scaleTrial);
+        const double f = delta.dot(Rtrial);
+        if (std::abs(f) <= 0.25*std::abs(f0)) break;
+        if (f < 0.0) { lo = lambda; flo = f; if (side == -1) fhi *= 0.5; side = -1; }
+        else { hi = lambda; fhi = f; if (side == 1) flo *= 0.5; side = 1; }
+    }
+    if (!std::isfinite(fhi) || !Rtrial.allFinite()) return false;
+    q1 = qTrial;
+    R = Rtrial;
+    res = resTrial;
+    scale = scaleTrial;
+    return true;
+}
+
 // 5. failure (the World is as it was): why
 std::string EnergyConsistentIntegrator::Step::failure() const
 {
@@ -486,8 +561,6 @@ std::string EnergyConsistentIntegrator::Step::failure() const
        << "): relative residual " << res << " after " << iterations
        << " iterations (tolerance " << settings.tolerance << ", cap "
        << settings.maxIterations << ")";
-    if (res <= std::max(settings.tolerance, floorRel))
-        os << ": the contacts' stick/slip states did not settle";
     return os.str();
 }
 
@@ -508,6 +581,14 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
 //    diagnostics
 StepReport EnergyConsistentIntegrator::Step::commit()
 {
+    Workspace& ws = *self.ws_;
+    std::swap(ws.lastU2, ws.lastU);
+    ws.lastU = q1;
+    ws.lastDt = dt;
+    if (ws.summing) {
+        if (ws.pieceSum.size() == n) ws.pieceSum += q1;
+        else ws.pieceSum = q1;
+    }
     double frictionDissipation = 0.0, dampingDissipation = 0.0, externalWork = 0.0;
     for (int j = 0; j < nd; ++j) {
         if (dof[j] < 0) continue;
@@ -571,6 +652,8 @@ StepReport EnergyConsistentIntegrator::Step::commit()
     world.updateEnergy();
     world.diagnostics.largestOverlapRatio = largestOverlap;
     ++world.diagnostics.steps;
+    ws.lastTime = world.time;
+    ws.lastSteps = world.diagnostics.steps;
 
     StepReport report;
     report.newtonIterations = iterations;
