@@ -1,0 +1,104 @@
+// Newton on a stiff frictional heap (EnergyConsistentIntegrator.hpp, stage 4): the hexagonal
+// heap of 55 spheres (d = 1 cm, 2650 kg/m^3, base fixed, built at gap 0, kn = kt = 1e10 N/m,
+// mu 0.7, undamped) under gravity, at 10 and 100 times the explicit critical step. Counts of
+// Newton iterations (never times), the step cuts, the energy budget, and the end state against
+// the explicit integrator's over the same simulated time. Measured (2026-12-17): 10.4
+// iterations per step at 10x, none cut; 6.7 at 100x, the first step cut; the heap within
+// 4e-9 d of its start and 1e-9 d of the explicit end state, the budget's total constant to
+// 4e-15 of sum W d. The bounds: 1e-6 d (a heap that slides or sinks is far beyond it), 1e-12
+// (energy created at a rate the guard would never see in 100 steps).
+#include "dda/ContactPass.hpp"
+#include "dda/EnergyConsistentIntegrator.hpp"
+#include "dda/ExplicitIntegrator.hpp"
+#include "dda/HexPile.hpp"
+#include "dda/World.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+constexpr double d = 0.01;
+
+dda::World stiffHeap()
+{
+    dda::SceneSettings s;
+    s.shape = dda::ParticleShape::sphere;
+    s.gx = 0.0;
+    s.gy = -9.81;
+    s.contact = {1e10, 1e10, 0.7, 0.0};
+    dda::World w(s, dda::makeHexPile(10, 10, d, 2650.0));
+    dda::evaluateContacts(w);
+    return w;
+}
+
+double largestDistance(const dda::World& a, const dda::World& b)
+{
+    double m = 0.0;
+    for (std::size_t i = 0; i < a.discs.size(); ++i)
+        m = std::max(m, std::hypot(a.discs[i].x - b.discs[i].x, a.discs[i].y - b.discs[i].y));
+    return m;
+}
+
+struct HeapRun
+{
+    double meanIterations = 0.0;
+    int cutSteps = 0;
+    double stayPut = 0.0;          // largest displacement from the start / d
+    double fromExplicit = 0.0;     // largest distance to the explicit end state / d
+    double energyGrowth = 0.0;     // largest growth of the budget's total / sum W d
+};
+
+HeapRun run(double factor, int steps)
+{
+    const dda::World start = stiffHeap();
+    const double dt = factor*dda::explicitCriticalStep(start);
+    double weightScale = 0.0;   // sum W d of the free grains: the guard's energy scale
+    for (const dda::Disc& q : start.discs)
+        if (!q.fixed) weightScale += q.mass*9.81*d;
+    dda::World w = start;
+    dda::EnergyConsistentIntegrator ec;
+    HeapRun r;
+    long iterations = 0;
+    const double e0 = w.energy.total();
+    for (int n = 0; n < steps; ++n) {
+        const dda::StepReport rep = ec.step(w, dt);
+        iterations += rep.newtonIterations;
+        r.cutSteps += !rep.message.empty();
+        r.energyGrowth = std::max(r.energyGrowth, (w.energy.total() - e0)/weightScale);
+    }
+    r.meanIterations = double(iterations)/steps;
+    r.stayPut = largestDistance(w, start)/d;
+    dda::World we = start;
+    dda::ExplicitIntegrator ex;
+    const long n = long(std::ceil(steps*factor/0.3));
+    for (long k = 0; k < n; ++k) ex.step(we, steps*dt/n);
+    r.fromExplicit = largestDistance(w, we)/d;
+    return r;
+}
+
+} // namespace
+
+TEST(StiffHeapNewton, TenTimesTheCriticalStepConvergesEveryStepWithoutCuts)
+{
+    const HeapRun r = run(10.0, 100);
+    EXPECT_EQ(r.cutSteps, 0);
+    EXPECT_LE(r.meanIterations, 11.0);
+    EXPECT_LT(r.stayPut, 1e-6);
+    EXPECT_LT(r.fromExplicit, 1e-6);
+    EXPECT_LT(r.energyGrowth, 1e-12);
+}
+
+TEST(StiffHeapNewton, HundredTimesTheCriticalStepInAtMostEightIterations)
+{
+    // only the first step (from gap 0 at rest: the free-fall predictor overlaps every
+    // contact by 3e3 times its static value) is cut
+    const HeapRun r = run(100.0, 100);
+    EXPECT_LE(r.cutSteps, 1);
+    EXPECT_LE(r.meanIterations, 8.0);
+    EXPECT_LT(r.stayPut, 1e-6);
+    EXPECT_LT(r.fromExplicit, 1e-6);
+    EXPECT_LT(r.energyGrowth, 1e-12);
+}
