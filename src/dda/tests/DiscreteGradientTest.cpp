@@ -199,6 +199,40 @@ TEST(DiscreteGradientTangential, SlipReturnsToTheCoulombLimitAndDissipates)
     EXPECT_NEAR(t.fT, -mu*fN, 1e-12);
 }
 
+TEST(DiscreteGradientTangential, SlipForceIsTheCoulombForceOfTheStepWhateverTheSpringHeld)
+{
+    // a sliding contact whose normal force grows or falls: the force is mu fN of the step,
+    // not the mean of the old and the new cap
+    const double kt = 1e5, mu = 0.4;
+    for (double fN : {5.0, 10.0, 20.0})
+        for (double gT0 : {-4e-5, 0.0, 2e-5, 4e-5}) {
+            const TangentialStep s = tangentialStep(kt, mu, fN, gT0, 1e-3);
+            EXPECT_EQ(s.branch.slip, 2);
+            EXPECT_NEAR(s.fT, mu*fN, 1e-12*mu*fN) << fN << " " << gT0;
+            EXPECT_NEAR(s.gT1, mu*fN/kt, 1e-18);
+            EXPECT_GE(s.dissipated, 0.0);
+            EXPECT_NEAR(s.dissipated, s.fT*1e-3 - (s.energy1 - s.energy0), 1e-12);
+        }
+}
+
+TEST(DiscreteGradientTangential, ForceIsContinuousAcrossStickPartialSlipAndSlip)
+{
+    // fT(dgT) through the kinks |trial| = cap and |m| = cap: no jump, and the slope is the
+    // stick spring's kt/2 up to the second kink, 0 beyond
+    const double kt = 1e5, mu = 0.4, fN = 10.0, gT0 = 1e-5, cap = mu*fN/kt;   // cap 4e-5
+    const double kinks[2] = {cap - gT0, 2.0*(cap - gT0)};   // trial = cap, m = cap
+    for (double k : kinks) {
+        const TangentialStep a = tangentialStep(kt, mu, fN, gT0, k*(1.0 - 1e-9));
+        const TangentialStep b = tangentialStep(kt, mu, fN, gT0, k*(1.0 + 1e-9));
+        EXPECT_NE(a.branch.slip, b.branch.slip);
+        EXPECT_NEAR(a.fT, b.fT, 1e-8*mu*fN);
+    }
+    const TangentialStep p = tangentialStep(kt, mu, fN, gT0, 0.5*(kinks[0] + kinks[1]));
+    EXPECT_EQ(p.branch.slip, 1);
+    EXPECT_NEAR(p.gT1, cap, 1e-18);
+    EXPECT_NEAR(p.dissipated, 0.5*kt*(p.trial*p.trial - cap*cap), 1e-15);
+}
+
 TEST(DiscreteGradientTangential, WorkIsNeverPositiveOnRandomSteps)
 {
     // -fT dgT is the work done on the bodies; the spring's energy change plus it must be <= 0,

@@ -94,21 +94,22 @@ double tangentialIncrement(P2 t, P2 dxA, double dthetaA, double lA,
 //! perp(n/|n|) = (-n_y, n_x)/|n|; zero vector if n = 0.
 P2 unitTangent(P2 n);
 
-//! Which piece of the (piecewise smooth) tangential law a step is on. Newton iterations
-//! that straddle its kinks can cycle, so the integrator freezes the branch after a few
-//! iterations, converges on the smooth piece and then checks that the branch is consistent
-//! (DDA's open-close iteration on contact states), switching with nextBranch() if not.
+//! Which piece of the (piecewise smooth) tangential law a step is on (see tangentialStep).
+//! The disc integrator picks it afresh at every Newton iterate; the polygon integrator
+//! freezes it after a few iterations, converges on the smooth piece and then checks that the
+//! branch is consistent (DDA's open-close iteration on contact states), switching with
+//! nextBranch() if not.
 struct TangentialBranch
 {
     int clamp = 0;  //!< 0: gT0' = gT0;  +-1: gT0' = +-cap (the spring held more than the cap)
-    int slip  = 0;  //!< 0: stick, gT1 = trial;  +-1: slip, gT1 = +-cap
+    int slip  = 0;  //!< 0: stick;  +-1: partial slip;  +-2: slip (see tangentialStep)
     bool operator==(const TangentialBranch& o) const { return clamp == o.clamp && slip == o.slip; }
 };
 
 struct TangentialStep
 {
     double gT0 = 0.0;          //!< spring elongation at n (the pair's history) [m]
-    double gT1 = 0.0;          //!< spring elongation at n+1 (new history) [m]
+    double gT1 = 0.0;          //!< spring elongation at n+1 (new history) [m], |gT1| <= cap
     double trial = 0.0;        //!< gT0' + dgT [m]
     double cap = 0.0;          //!< mu fN/kt [m] (infinite when mu < 0)
     double fT = 0.0;           //!< algorithmic tangential force [N]: Q . dq = -fT dgT
@@ -120,34 +121,39 @@ struct TangentialStep
     bool consistent = true;    //!< branch agrees with the data (always, when not forced)
 };
 
-//! Stick: the discrete gradient of (kt/2) gT^2, fT = kt (gT0 + gT1)/2 (the midpoint rule is the
-//! exact discrete gradient of a quadratic), gT1 = gT0 + dgT, so fT dgT = energy1 - energy0.
-//! Slip (return mapping), with cap = mu fN / kt, fN the step's algorithmic normal force:
-//!   1. gT0' = clamp(gT0, -cap, cap) (the spring cannot hold more than the new limit: the excess
-//!      (kt/2)(gT0^2 - gT0'^2) >= 0 is released by slip and dissipated);
-//!   2. trial gT0' + dgT; if |trial| > cap: gT1 = sign(trial) cap, else gT1 = trial;
-//!   3. fT = kt (gT0' + gT1)/2, |fT| <= mu fN.
-//! Then dissipated = kt (gT0' + gT1)/2 * (trial - gT1) + (kt/2)(gT0^2 - gT0'^2) >= 0: the
-//! first factor has the sign of the plastic slip (trial - gT1) since |gT0'| <= cap.
-//! fT is continuous in dgT and fN (kinks only, at |gT0| = cap and |trial| = cap), so Newton
-//! sees no jump. mu < 0 means "no Coulomb limit" (pure spring); mu = 0 or fN = 0 gives
-//! fT = 0, gT1 = 0.
+//! The spring over the step, with cap = mu fN / kt, fN the step's algorithmic normal force:
+//!   1. gT0' = clamp(gT0, -cap, cap) (the spring cannot hold more than the new limit: the
+//!      excess (kt/2)(gT0^2 - gT0'^2) >= 0 is released by slip and dissipated);
+//!   2. trial = gT0' + dgT, and the stick spring's mid-step value m = (gT0' + trial)/2;
+//!   3. stick, |trial| <= cap: gT1 = trial, fT = kt m (the midpoint rule is the exact
+//!      discrete gradient of a quadratic: fT dgT = energy1 - energy0);
+//!      partial slip, |trial| > cap >= |m|: the spring ends at the cap, gT1 = sign(trial) cap,
+//!      fT = kt m, dissipated (kt/2)(trial^2 - cap^2) >= 0;
+//!      slip, |m| > cap: gT1 = sign(m) cap, fT = sign(m) mu fN, the Coulomb force of the step;
+//!      dissipated = (kt/2)(3 cap - s gT0')(cap - s gT0') + kt cap s (dgT - 2 (gT1 - gT0'))
+//!      >= 0, both parts non-negative on the branch (s = sign(m), |gT0'| <= cap).
+//! So |fT| <= mu fN, and a sliding contact's force is mu fN_{n+1/2} whatever the spring held:
+//! a slide is second order in dt also under a varying normal force (a force kt (gT0' + cap)/2
+//! would lag the normal force by half a step while it grows: first order). fT is continuous
+//! in dgT and fN (kinks only, at |gT0| = cap, |trial| = cap and |m| = cap), so Newton sees no
+//! jump. mu < 0 means "no Coulomb limit" (pure spring); mu = 0 or fN = 0 gives fT = 0,
+//! gT1 = 0.
 TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, double dgT);
 
 //! The same law on a given branch (extended smoothly beyond its range). consistent tells
-//! whether the data agree with the branch: the clamp and slip need their inequalities to a
-//! relative 1e-9 of cap (so that dissipated >= -1e-9 kt cap^2); stick is accepted up to
-//! |trial| <= cap (1 + 1e-6) (elastic: the energy stays exact, the Coulomb limit is exceeded
-//! by at most 1e-6 relative) -- this slack keeps a contact resting at the Coulomb limit from
-//! cycling between stick and slip. With cap = 0 both slip directions are consistent (they
-//! are the same function).
+//! whether the data agree with the branch: the clamp and the slip need their inequalities to a
+//! relative 1e-9 of cap (so that dissipated >= -1e-9 kt cap^2); stick (|trial|) and partial slip
+//! (|m|) are accepted up to cap (1 + 1e-6) (the energy stays exact, the Coulomb limit is
+//! exceeded by at most 1e-6 relative) -- this slack keeps a contact resting at the Coulomb
+//! limit from cycling between stick and slip. With cap = 0 all slip states are consistent
+//! (they are the same function).
 TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, double dgT,
                               const TangentialBranch& forced);
 
-//! The branch to try after an inconsistent forced evaluation s: the clamp the data ask for;
-//! then one kink at a time, a slip whose trial fell back inside the cone sticks (rather than
-//! slipping the other way: that is how a resting pile would cycle between the two slip
-//! directions), a stick outside the cone slips along its trial; with cap = 0, never stick.
+//! The branch to try after an inconsistent forced evaluation s: the clamp the data ask for,
+//! then the free law's slip state, except that a slip whose direction would reverse sticks
+//! (that is how a resting pile would cycle between the two slip directions); with cap = 0,
+//! never stick.
 TangentialBranch nextBranch(const TangentialStep& s);
 
 // ---------------------------------------------------------------------------------------------
@@ -179,8 +185,8 @@ DampingStep normalDampingStep(double c, double g0, double g1, double dt);
 //   lever arms: disc-disc l_i = r_i + gm/2, gm = |x_{n+1/2}| - (r_i + r_k), dl/dX = xm/(4|xm|);
 //               wall l_i = r_i + (g0 + g1)/2, dl/dX = n1/2,
 //   dgT = t . (dx_k - dx_i) - l_i dth_i - l_k dth_k,
-//   on the step's tangential branch (clamp c, slip s): cap = mu max(A, 0)/kt,
-//   g0' = c cap or gT0, gT1 = s cap or g0' + dgT, fT = kt (g0' + gT1)/2,
+//   on the step's tangential branch (tangentialStep): cap = mu max(A, 0)/kt,
+//   g0' = c cap or gT0, fT = kt (2 g0' + dgT)/2 (stick, partial slip) or +-kt cap (slip),
 //   Q_i = (-A w + fT t, fT l_i), Q_k = (A w - fT t, fT l_k)   (wall: Q_i = (A w + fT t, fT l_i)).
 // At a kink of the law (the branch boundaries, a contact opening) it is the derivative of the
 // branch the step is evaluated on: an element of the generalised (Clarke) Jacobian, which is

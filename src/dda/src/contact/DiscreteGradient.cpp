@@ -187,13 +187,27 @@ TangentialStep tangentialOnBranch(double kt, double mu, double fN, double gT0, d
     s.cap = limited ? std::max(0.0, mu*fN/kt) : std::numeric_limits<double>::infinity();
     const double g0c = limited && b.clamp != 0 ? b.clamp*s.cap : gT0;
     s.trial = g0c + dgT;
-    s.gT1 = limited && b.slip != 0 ? b.slip*s.cap : s.trial;
     s.slipping = b.clamp != 0 || b.slip != 0;
-    s.fT = 0.5*kt*(g0c + s.gT1);
+    const double clampPart = 0.5*kt*(gT0*gT0 - g0c*g0c);
+    const int dir = b.slip > 0 ? 1 : -1;
+    if (!limited || b.slip == 0) {                 // stick
+        s.gT1 = s.trial;
+        s.fT = 0.5*kt*(g0c + s.gT1);
+        s.dissipated = clampPart;
+    } else if (b.slip == 1 || b.slip == -1) {      // partial slip: the spring ends at the cap
+        s.gT1 = dir*s.cap;
+        s.fT = 0.5*kt*(g0c + s.trial);
+        s.dissipated = 0.5*kt*(s.trial - s.gT1)*(s.trial + s.gT1) + clampPart;
+    } else {                                       // slip: the Coulomb force of the step
+        s.gT1 = dir*s.cap;
+        s.fT = kt*s.gT1;
+        // fT dgT - (energy1 - energy0) as a sum of parts >= 0 on the branch's range:
+        // dgT = 2 (gT1 - g0') + e with dir e >= 0
+        const double e = dgT - 2.0*(s.gT1 - g0c);
+        s.dissipated = 0.5*kt*(3.0*s.cap - dir*g0c)*(s.cap - dir*g0c)
+                     + kt*s.cap*dir*e + clampPart;
+    }
     s.energy1 = 0.5*kt*s.gT1*s.gT1;
-    // Written as a sum of the two non-negative parts (not fT dgT - dE) so it is >= 0 to
-    // round-off; equal to fT dgT - (energy1 - energy0) up to round-off.
-    s.dissipated = s.fT*(s.trial - s.gT1) + 0.5*kt*(gT0*gT0 - g0c*g0c);
     return s;
 }
 
@@ -203,6 +217,15 @@ namespace {
 constexpr double slipTolerance = 1e-9;   // relative to cap: energy
 constexpr double stickTolerance = 1e-6;  // relative to cap: Coulomb (energy exact)
 int signOf(double v) { return v > 0.0 ? 1 : -1; }
+
+// The free law's slip state for the clamped start g0c and the trial (cap finite).
+int slipState(double cap, double g0c, double trial)
+{
+    const double mid = 0.5*(g0c + trial);   // the stick spring at mid-step
+    if (std::abs(mid) > cap) return 2*signOf(mid);
+    if (std::abs(trial) > cap) return signOf(trial);
+    return 0;
+}
 } // namespace
 
 TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, double dgT)
@@ -216,8 +239,8 @@ TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, doubl
     if (mu >= 0.0) {
         const double cap = std::max(0.0, mu*fN/kt);
         if (std::abs(gT0) > cap) b.clamp = signOf(gT0);
-        const double trial = (b.clamp != 0 ? b.clamp*cap : gT0) + dgT;
-        if (std::abs(trial) > cap) b.slip = signOf(trial);
+        const double g0c = b.clamp != 0 ? b.clamp*cap : gT0;
+        b.slip = slipState(cap, g0c, g0c + dgT);
     }
     return tangentialOnBranch(kt, mu, fN, gT0, dgT, b);
 }
@@ -231,10 +254,16 @@ TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, doubl
     // clamp: energy (a clamp that raises the spring to the cap would create energy)
     const bool clampOk = forced.clamp == 0 ? std::abs(gT0) <= cap*(1.0 + slipTolerance)
                                            : forced.clamp*gT0 >= cap*(1.0 - slipTolerance);
-    // With cap = 0 (no normal force in the step) both slip directions are the same function
-    // (gT1 = 0, fT = kt gT0'/2 = 0): either is consistent.
-    const bool slipOk = forced.slip == 0 ? std::abs(s.trial) <= cap*(1.0 + stickTolerance)
-                      : cap == 0.0 || forced.slip*s.trial >= cap*(1.0 - slipTolerance);
+    // With cap = 0 (no normal force in the step) all slip states are the same function
+    // (gT1 = 0, fT = 0 for the slip, fT = kt g0'/2 = 0 for the partial slip): any is consistent.
+    const double mid = 0.5*(s.trial + (forced.clamp != 0 ? forced.clamp*cap : gT0));
+    const double up = cap*(1.0 + stickTolerance), down = cap*(1.0 - slipTolerance);
+    const int dir = forced.slip > 0 ? 1 : -1;
+    bool slipOk = true;
+    if (forced.slip == 0) slipOk = std::abs(s.trial) <= up;
+    else if (forced.slip == 1 || forced.slip == -1)
+        slipOk = cap == 0.0 || (dir*s.trial >= down && std::abs(mid) <= up);
+    else slipOk = cap == 0.0 || dir*mid >= down;
     s.consistent = slipOk && clampOk;
     return s;
 }
@@ -245,16 +274,16 @@ TangentialBranch nextBranch(const TangentialStep& s)
     const double cap = s.cap;
     if (std::abs(s.gT0) > cap*(1.0 + slipTolerance)) b.clamp = signOf(s.gT0);
     else if (b.clamp != 0 && b.clamp*s.gT0 < cap*(1.0 - slipTolerance)) b.clamp = 0;
-    // the trial of the new clamp
-    const double trial = s.trial - (s.branch.clamp != 0 ? s.branch.clamp*cap : s.gT0)
-                       + (b.clamp != 0 ? b.clamp*cap : s.gT0);
-    if (cap == 0.0) {
-        b.slip = signOf(trial);              // no normal force: never stick
-    } else if (b.slip != 0 && b.slip*trial < cap*(1.0 - slipTolerance)) {
-        b.slip = 0;                          // fell back inside the cone: stick
-    } else if (b.slip == 0 && std::abs(trial) > cap*(1.0 + stickTolerance)) {
-        b.slip = signOf(trial);              // left the cone: slip along the trial
-    }
+    // the trial with the new clamp
+    const double g0old = s.branch.clamp != 0 ? s.branch.clamp*cap : s.gT0;
+    const double g0new = b.clamp != 0 ? b.clamp*cap : s.gT0;
+    const double trial = s.trial - g0old + g0new;
+    const int next = slipState(cap, g0new, trial);
+    if (cap == 0.0) b.slip = next != 0 ? next : 2*signOf(trial);   // no normal force: never stick
+    // a slip whose direction would reverse sticks first (a resting pile would otherwise cycle
+    // between the two slip directions)
+    else if (b.slip != 0 && next != 0 && (next > 0) != (b.slip > 0)) b.slip = 0;
+    else b.slip = next;
     return b;
 }
 
@@ -389,11 +418,9 @@ ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double 
     if (limited && A > 0.0 && e.tangential.cap > 0.0) dCap.add(m.mu/m.kt, dA);
     Row dG0c;
     if (limited && b.clamp != 0) dG0c.add(b.clamp, dCap);
-    Row dGT1;
-    if (limited && b.slip != 0) dGT1.add(b.slip, dCap);
-    else dGT1.add(1.0, dG0c).add(1.0, dDgT);
-    Row dFT;
-    dFT.add(0.5*m.kt, dG0c).add(0.5*m.kt, dGT1);
+    Row dFT;   // slip: fT = +-kt cap; stick and partial slip: fT = kt (2 g0' + dgT)/2
+    if (limited && (b.slip == 2 || b.slip == -2)) dFT.add((b.slip > 0 ? 1.0 : -1.0)*m.kt, dCap);
+    else dFT.add(m.kt, dG0c).add(0.5*m.kt, dDgT);
     addRow(e.dQ, 0, t.x, dFT); addRow(e.dQ, 0, fT, dTx);
     addRow(e.dQ, 1, t.y, dFT); addRow(e.dQ, 1, fT, dTy);
     addRow(e.dQ, 2, e.li, dFT); addRow(e.dQ, 2, fT, dLi);

@@ -227,17 +227,22 @@ TEST(PolygonEnergyConsistent, DiscRollsAndBlockSlidesInTheSameScene)
 
 TEST(PolygonEnergyConsistent, DampedFallingBlockComesToRest)
 {
+    // At 2 dt_crit the impacts take about 1.5 steps each: how the block bounces and turns on
+    // its corners before it settles depends on the law's details (measured: with the slipping
+    // force lagging the normal force by half a step, still 6.9e-5 m/s at 0.3 s; with the
+    // Coulomb force of the step, at 0.3 s still rocking at 3.3e-2 m/s, at rest by 0.5 s; the
+    // explicit integrator at 0.3 dt_crit is at rest by 0.1 s): hence 0.5 s.
     dda::PolygonScene scene = droppedBlock(0.3);
     dda::PolygonEnergyConsistentIntegrator ec;
     const double dt = 2.0*dda::polygonSceneCriticalStep(scene);
-    run(scene, ec, dt, long(0.3/dt));
+    run(scene, ec, dt, long(0.5/dt));
     const dda::PolygonBody& b = scene.polygons[0];
     const double m = b.mass;
     // at rest lying on its long face: centroid at h/2 less the static overlap of the two
     // corner springs m g/(2 kn); turned by a multiple of pi (long face down)
     const double yRest = 0.003 - 0.5*m*g/1e6;
     const double turns = b.theta/pi;
-    std::printf("damped block after 0.3 s: y %.9f m (rest %.9f), theta/pi %.6f, speed %.2e m/s, "
+    std::printf("damped block after 0.5 s: y %.9f m (rest %.9f), theta/pi %.6f, speed %.2e m/s, "
                 "omega %.2e 1/s, dissipated friction %.3e J, damping %.3e J\n", b.y, yRest, turns,
                 std::hypot(b.vx, b.vy), b.omega, scene.energy().dissipatedFriction,
                 scene.energy().dissipatedDamping);
@@ -321,14 +326,16 @@ TEST(PolygonEnergyConsistent, StepsFarAboveTheExplicitCriticalStepStayBounded)
     // resolved; the budget holds all the same, so the energy never exceeds E0 (+ its bound), the
     // overlap stays a small fraction of the size, and the block ends at rest on its long face.
     // The midpoint rule damps the normal vibration by only 0.95 (20 dt_crit) and 0.98 (50) per
-    // step (omega = sqrt(2 kn/m), omega dt = 21 and 52, zeta 0.3): hence 2 s.
+    // step (omega = sqrt(2 kn/m), omega dt = 21 and 52, zeta 0.3), and the rocking on the
+    // corners' tangential springs only when they slip: hence 4 s (measured at 50 dt_crit, the
+    // end speed 1.0e-4, 1.4e-4, 7.5e-5, 3.2e-5 m/s after 2, 2.5, 3, 4 s).
     for (double ratio : {20.0, 50.0})
     {
         dda::PolygonScene scene = droppedBlock(0.3);
         dda::PolygonEnergyConsistentIntegrator ec;
         const double dt = ratio*dda::polygonSceneCriticalStep(scene);
         const double e0 = scene.energy().total();
-        const BudgetRun r = runBudget(scene, ec, dt, long(2.0/dt));
+        const BudgetRun r = runBudget(scene, ec, dt, long(4.0/dt));
         const dda::PolygonBody& b = scene.polygons[0];
         const dda::EnergyBudget e = scene.energy();
         const double state = e.kinetic + e.gravitational + e.elastic();
