@@ -197,7 +197,8 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::ddaPropertiesEntries()
         {
             {"particleShape", "sphere", "",
                 "sphere | cylinder (physics.md \"Grain shape in a 2D model\")"},
-            {"gravity", mandatory, "m/s^2", "(gx gy) or (gx gy 0), |g| > 0"},
+            {"gravity", mandatory, "m/s^2",
+                "(gx gy) or (gx gy 0); |g| > 0 for beds and thresholds"},
             {"fluid", "none (no buoyancy)", "",
                 "the fluid; mandatory for the coupling and the threshold"
                 " utilities", &fluidEntries()},
@@ -344,7 +345,11 @@ dda::ParticleShape Foam::ddaFoam::readParticleShape
 }
 
 
-Foam::vector2D Foam::ddaFoam::readGravity(const dictionary& ddaProperties)
+Foam::vector2D Foam::ddaFoam::readGravity
+(
+    const dictionary& ddaProperties,
+    const bool allowZero
+)
 {
     const scalarList g
     (
@@ -372,11 +377,12 @@ Foam::vector2D Foam::ddaFoam::readGravity(const dictionary& ddaProperties)
     if
     (
         !std::isfinite(gravity.x()) || !std::isfinite(gravity.y())
-     || !positiveFinite(mag(gravity))
+     || !(allowZero || positiveFinite(mag(gravity)))
     )
     {
         FatalIOErrorInFunction(entryStream(ddaProperties, "gravity"))
-            << "Entry 'gravity' [m/s^2] must have a finite magnitude > 0,"
+            << "Entry 'gravity' [m/s^2] must have a finite magnitude"
+            << (allowZero ? "," : " > 0,")
             << " found: gravity " << listText(g).c_str() << ';' << nl
             << exit(FatalIOError);
     }

@@ -138,8 +138,9 @@ dda::ParticleShape readParticleShape
 );
 
 //- gravity (gx gy) or (gx gy gz) [m/s^2], mandatory. The discs move in the
-//- x-y plane: gz must be 0, and |g| > 0.
-vector2D readGravity(const dictionary& ddaProperties);
+//- x-y plane: gz must be 0, and |g| > 0 unless allowZero (a scene of its own:
+//- collisions, a free body; beds and thresholds need gravity).
+vector2D readGravity(const dictionary& ddaProperties, bool allowZero = false);
 
 //- Grain density discs { rho [kg/m^3]; }, mandatory and > 0.
 scalar readGrainDensity(const dictionary& ddaProperties);

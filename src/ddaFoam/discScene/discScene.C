@@ -211,7 +211,7 @@ void Foam::ddaFoam::discScene::read()
     // --- settings --------------------------------------------------------
     dda::SceneSettings settings;
     settings.shape = readParticleShape(dict, dda::ParticleShape::sphere);
-    const vector2D g = readGravity(dict);
+    const vector2D g = readGravity(dict, true);   // (0 0): collisions, free bodies
     settings.gx = g.x();
     settings.gy = g.y();
     if (dict.found("fluid"))
