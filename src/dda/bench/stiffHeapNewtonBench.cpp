@@ -8,6 +8,7 @@
 //     T=0            simulated time [s]; 0: 100 steps of the energyConsistent run
 //     explicit=1     also run explicit at 0.3 dtCrit over the same time (the end-state reference)
 //     tolerance=1e-10 maxIterations=25 maxStepCuts=6   ImplicitSettings
+//     verbose=0      1: the iterations of every step
 //
 // Prints one line of key=value: dtCrit, steps, iterations per step (mean, max), the steps
 // that were cut, CPU of the step loops (CLOCK_PROCESS_CPUTIME_ID, set-up excluded) and per
@@ -106,6 +107,9 @@ int main(int argc, char** argv)
             iterations += r.newtonIterations;
             most = std::max(most, r.newtonIterations);
             if (!r.message.empty()) ++cuts;
+            if (num(args, "verbose", 0.0) != 0.0)
+                std::printf("step %ld iterations %d%s\n", done + 1, r.newtonIterations,
+                            r.message.empty() ? "" : " (cut)");
         }
     } catch (const std::exception& e) {
         error = e.what();

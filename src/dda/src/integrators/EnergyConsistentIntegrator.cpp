@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 
@@ -101,6 +102,11 @@ struct EnergyConsistentIntegrator::Workspace
     // a cut step's pieces summed, to stand for the whole step in lastU
     Eigen::VectorXd pieceSum;
     bool summing = false;
+    // the pairs (key, unknowns) and the size the LU's symbolic analysis was done for: a step
+    // with the same pairs reuses it
+    std::vector<std::uint64_t> pattern;
+    // steps for which the iterative solver is left out after it failed
+    int iterativeRest = 0;
 };
 
 namespace {
@@ -468,15 +474,16 @@ bool EnergyConsistentIntegrator::Step::newton()
 }
 
 // J delta = -R: SparseLU (J is not symmetric with friction; the symbolic analysis is reused
-// while the pairs do not change), or from iterativeFrom unknowns BiCGSTAB + Jacobi first.
-// False when the solver fails.
+// while the pairs do not change, across iterations and steps), or from iterativeFrom unknowns
+// BiCGSTAB + Jacobi first. False when the solver fails.
 bool EnergyConsistentIntegrator::Step::newtonDirection()
 {
     Eigen::SparseMatrix<double>& J = self.ws_->J;
     auto& lu = self.ws_->lu;
     jacobian(q1, J);
-    if (n >= iterativeFrom) {
-        auto& it = self.ws_->bicg;
+    Workspace& ws = *self.ws_;
+    if (n >= iterativeFrom && ws.iterativeRest == 0) {
+        auto& it = ws.bicg;
         it.setTolerance(1e-12);
         it.setMaxIterations(200);
         it.compute(J);
@@ -484,9 +491,26 @@ bool EnergyConsistentIntegrator::Step::newtonDirection()
             delta = it.solve(-R);
             if (it.info() == Eigen::Success && delta.allFinite()) return true;
         }
+        // Jacobi-preconditioned BiCGSTAB converges while J is dominated by the mass matrix
+        // (dt up to a few dtCrit); on a stiff bed at 10-100 dtCrit it does not within 200
+        // iterations and the LU follows anyway (325-disc heap at 100 dtCrit: 28 s with it,
+        // 16 s without): left out for the next steps
+        ws.iterativeRest = 20;
     }
-    if (analysedSet != pairSet) {   // the symbolic analysis is redone only for new pairs
-        lu.analyzePattern(J);
+    if (analysedSet != pairSet) {
+        // the symbolic analysis is redone only for new pairs, also from step to step
+        std::vector<std::uint64_t> pattern;
+        pattern.reserve(2*pd.size() + 2);
+        pattern.push_back(std::uint64_t(n));
+        pattern.push_back(friction ? 1u : 0u);
+        for (const PairData& p : pd) {
+            pattern.push_back(Contact::makeKey(p.i, p.k, p.wall));
+            pattern.push_back((std::uint64_t(std::uint32_t(p.dofI)) << 32) | std::uint32_t(p.dofK));
+        }
+        if (pattern != ws.pattern) {
+            lu.analyzePattern(J);
+            ws.pattern = std::move(pattern);
+        }
         analysedSet = pairSet;
     }
     lu.factorize(J);
@@ -585,6 +609,7 @@ StepReport EnergyConsistentIntegrator::Step::commit()
     std::swap(ws.lastU2, ws.lastU);
     ws.lastU = q1;
     ws.lastDt = dt;
+    if (ws.iterativeRest > 0) --ws.iterativeRest;
     if (ws.summing) {
         if (ws.pieceSum.size() == n) ws.pieceSum += q1;
         else ws.pieceSum = q1;
