@@ -10,7 +10,8 @@
 //     tolerance=1e-10 maxIterations=25 maxStepCuts=6   ImplicitSettings
 //     verbose=0      1: the iterations of every step
 //
-// Prints one line of key=value: dtCrit, steps, iterations per step (mean, max), the steps
+// Prints one line of key=value: dtCrit, steps, iterations per step (mean, mean over the
+// second half of the steps, max), the steps
 // that were cut, CPU of the step loops (CLOCK_PROCESS_CPUTIME_ID, set-up excluded) and per
 // simulated second, the largest displacement from the start over d (the heap "stays put")
 // and the largest distance between the two integrators' end states over d.
@@ -97,7 +98,7 @@ int main(int argc, char** argv)
     dda::EnergyConsistentIntegrator ec(is, int(num(args, "maxStepCuts", 6)));
     dda::World w = start;
     dda::evaluateContacts(w);
-    long iterations = 0, cuts = 0, done = 0;
+    long iterations = 0, cuts = 0, done = 0, lateIterations = 0;
     int most = 0;
     std::string error;
     const double c0 = cpuSeconds();
@@ -105,6 +106,7 @@ int main(int argc, char** argv)
         for (; done < steps; ++done) {
             const dda::StepReport r = ec.step(w, dt);
             iterations += r.newtonIterations;
+            if (2*done >= steps) lateIterations += r.newtonIterations;
             most = std::max(most, r.newtonIterations);
             if (!r.message.empty()) ++cuts;
             if (num(args, "verbose", 0.0) != 0.0)
@@ -117,10 +119,13 @@ int main(int argc, char** argv)
     const double cpuEc = cpuSeconds() - c0;
 
     std::printf("discs=%zu dtCrit=%.4e factor=%g dt=%.4e T=%.4e steps=%ld done=%ld "
-                "newtonMean=%.3f newtonMax=%d cutSteps=%ld cpu=%.4g cpuPerSimSecond=%.4g "
+                "newtonMean=%.3f newtonMeanLate=%.3f newtonMax=%d cutSteps=%ld cpu=%.4g "
+                "cpuPerSimSecond=%.4g "
                 "stayPut=%.3e",
                 start.discs.size(), dtCrit, dt/dtCrit, dt, T, steps, done,
-                done ? double(iterations)/done : 0.0, most, cuts, cpuEc, cpuEc/T,
+                done ? double(iterations)/done : 0.0,
+                done > steps/2 ? double(lateIterations)/(done - (steps + 1)/2) : 0.0,
+                most, cuts, cpuEc, cpuEc/T,
                 largestDistance(w, start)/d);
     if (num(args, "explicit", 1.0) != 0.0 && error.empty()) {
         dda::ExplicitIntegrator ex;

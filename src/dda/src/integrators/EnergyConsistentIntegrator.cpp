@@ -37,7 +37,7 @@ struct PairData
     double c = 0.0;            // damping coefficient c = 2 zeta sqrt(kn m_eff) [N s/m]
     P2 a, b;                   // the wall's end points
     // the tangential branch at the last Newton iterate, and whether the one before had it
-    // too (the Jacobian of a pair whose branch has just changed is taken on stick: Newton)
+    // too (the Jacobian of a pair whose branch has just changed is taken on stick: newton())
     dg::TangentialBranch branchBefore;
     bool settled = false;
 };
@@ -440,7 +440,10 @@ void EnergyConsistentIntegrator::Step::predictor()
 // slipping pair has no tangential stiffness and the rotations only their small inertia:
 //  - the Jacobian of a pair whose branch changed at the last iterate is taken on stick (its
 //    spring's stiffness), so the step after a switch stays short; pairs that kept their branch
-//    get their exact derivative (quadratic convergence once the branches have settled);
+//    get their exact derivative (quadratic convergence once the branches have settled). The
+//    first two iterations count every slipping pair as changed (the predictor's branches are
+//    not a guess worth trusting: measured, trusting them costs a cut step on the 55-disc heap
+//    at 10 dtCrit);
 //  - the line search goes to the minimum of the step's incremental potential along the
 //    direction (potentialLineSearch), not to a decrease of |R| (non-smooth at the kinks).
 // True when converged.
