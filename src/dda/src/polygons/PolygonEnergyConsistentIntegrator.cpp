@@ -506,8 +506,9 @@ void PolygonEnergyConsistentIntegrator::Step::pointForces(const Eigen::VectorXd&
 }
 
 // Newton from the predictor. The tangential law is piecewise smooth (stick/slip, and the
-// clamp of an old spring to a smaller cap); iterates that straddle its kinks can cycle. As
-// the disc integrator (EnergyConsistentIntegrator.cpp, DDA's open-close iteration): the first
+// clamp of an old spring to a smaller cap); iterates that straddle its kinks can cycle. As in
+// DDA's open-close iteration (the disc integrator, EnergyConsistentIntegrator.cpp, uses a
+// semi-smooth Newton instead): the first
 // freeIterations iterations pick each point's branch afresh; then the branches are frozen,
 // Newton converges on the smooth piece, the branches are checked, inconsistent ones switched
 // (dg::nextBranch) and Newton continues. True when converged on consistent branches.

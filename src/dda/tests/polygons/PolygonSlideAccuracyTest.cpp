@@ -61,8 +61,8 @@ double pushedBlockX(double dt)
 
 TEST(PolygonSlideAccuracy, BlockOnASlopeWithVibratingContactsSlidesAtTheCoulombAcceleration)
 {
-    // Measured (2026-12-17) at dt = 1e-4: 1.2e-4, against 22 % (6.2 % with kn = 1e6) when a
-    // slipping point's force lagged its normal force by half a step
+    // Measured (2026-12-17) at dt = 1e-4: 1.2e-4; a slipping force kt (gT0' + cap)/2, which lags
+    // the normal force by half a step, gives 22 % (6.2 % with kn = 1e6)
     const double e = blockSlopeError(1e-4);
     std::printf("block on a slope, dt 1e-4: relative error of the distance %.3e\n", e);
     EXPECT_LT(std::abs(e), 1e-2);

@@ -30,8 +30,8 @@
 //     stick / return-mapped slip with the clamp of an old spring, and Coulomb cap
 //     mu (kn <-g_mid> - fD)), history g_T0 of the point's key at n, force fT on i along t at p;
 //     its work is exactly -fT dgT = -(kt/2 (gT1^2 - gT0^2) + dissipated), dissipated >= 0;
-//     stick/slip branches frozen after 4 Newton iterations and switched until consistent, as
-//     EnergyConsistentIntegrator.cpp (DDA's open-close iteration);
+//     stick/slip branches frozen after 4 Newton iterations and switched until consistent
+//     (DDA's open-close iteration);
 //   - damping: fD = c dgN/dt (c = 2 zeta sqrt(kn m_eff), m_eff as the explicit pass) limited to
 //     |fD| <= kn <-g_mid> (continuous as a point appears or leaves; no tension), on k -fD n;
 //     its work is exactly -fD dgN <= 0.
