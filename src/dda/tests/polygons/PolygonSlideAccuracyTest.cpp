@@ -14,6 +14,9 @@ using namespace ddaPolyTest;
 
 namespace {
 
+// the scene type of PolygonTestScenes.hpp's scenes
+using Scene = decltype(blockOnSlope(0.0, 0.0));
+
 // A square block of side 1 cm (2650 kg/m^3) set on the floor at gap 0 under gravity tilted by
 // 20 degrees, kn = kt = 1e7, mu 0.2, undamped: its two corner springs vibrate about the static
 // overlap (the normal force swings between 0 and twice the weight's normal part) while it
@@ -23,7 +26,7 @@ double blockSlopeError(double dt)
     const double a = 20.0*pi/180.0, mu = 0.2, side = 0.01, T = 0.5;
     dda::SceneSettings s = settings(1e7, 1e7, mu, 0.0, g*std::sin(a), -g*std::cos(a));
     dda::PolygonBody block = dda::rectanglePolygon(side, side, 0.0, 0.5*side, 2650, false);
-    dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+    Scene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
     dda::PolygonEnergyConsistentIntegrator ec;
     const double x0 = scene.polygons[0].x;
     run(scene, ec, dt, std::lround(T/dt));
@@ -43,7 +46,7 @@ double pushedBlockX(double dt)
     const double m = 2650*side*side;
     block.y -= 0.5*m*g/kn;
     block.vx = 0.5;
-    dda::PolygonScene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
+    Scene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
     // a tolerance far below the discretisation errors compared
     dda::ImplicitSettings is;
     is.tolerance = 1e-14;
