@@ -25,8 +25,9 @@
 //   4. Newton on the increments u = q_{n+1} - q_n (free of the round-off of |q|): assemble R
 //      and the sparse Jacobian J = M - dt^2/2 dF/du (every pair's block in closed form,
 //      DiscreteGradient.hpp contactStep), solve with SparseLU (J is not symmetric with
-//      friction; the symbolic analysis is reused while the pairs do not change), or from 600
-//      unknowns with BiCGSTAB + Jacobi (SparseLU if it fails); re-detect the pairs if a disc
+//      friction; the symbolic analysis is reused while the pairs do not change, also from
+//      step to step), or from 600 unknowns with BiCGSTAB + Jacobi (SparseLU if it fails, and
+//      then for the next 20 steps); re-detect the pairs if a disc
 //      moved further than the margin. Friction is piecewise smooth (stick/slip, clamp): a
 //      semi-smooth Newton, each pair on the branch its law picks at the iterate, with two
 //      safeguards against cycling between branches (a slipping pair has no tangential
