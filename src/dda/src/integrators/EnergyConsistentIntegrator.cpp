@@ -36,10 +36,12 @@ struct PairData
     double gT0 = 0.0;          // tangential history at n
     double c = 0.0;            // damping coefficient c = 2 zeta sqrt(kn m_eff) [N s/m]
     P2 a, b;                   // the wall's end points
-    // the tangential branch at the last Newton iterate, and whether the one before had it
-    // too (the Jacobian of a pair whose branch has just changed is taken on stick: newton())
+    // the tangential branch at the last Newton iterate, whether the one before had it too,
+    // and how often it changed in this solve (the Jacobian of a pair whose branch has just
+    // changed for the first or second time is taken on stick: newton())
     dg::TangentialBranch branchBefore;
     bool settled = false;
+    int switches = 0;
 };
 
 // Position (x, y, theta) of a body at n and its trial increment over the step. The Newton
@@ -107,11 +109,20 @@ struct EnergyConsistentIntegrator::Workspace
     std::vector<std::uint64_t> pattern;
     // steps for which the iterative solver is left out after it failed
     int iterativeRest = 0;
+    // the tangential branch of every pair at the end of the last two steps committed (with
+    // lastU, lastU2), sorted by pair key: the branches Newton's start is expected to have
+    std::vector<std::pair<std::uint64_t, dg::TangentialBranch>> lastBranches, lastBranches2;
 };
 
 namespace {
 // Unknowns above which the iterative solver is tried first.
 constexpr int iterativeFrom = 600;
+// Newton stops at a third of the round-off floor (residual()) when that is above the
+// tolerance: the floor bounds the noise of R from above, and a step accepted at the bound
+// itself keeps an error of that size (a sphere sliding on a 20 degree slope from gap 0,
+// SlideAccuracyTest: 5.2e-7 of the distance at the floor, 4.9e-8 at a third, 1.3e-8 at a
+// tenth, where the 55-disc heap at 10 dtCrit needs 5.0 iterations per step and cuts a step).
+constexpr double floorMargin = 1.0/3.0;
 }
 
 EnergyConsistentIntegrator::~EnergyConsistentIntegrator() = default;
@@ -178,6 +189,7 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     };
     Workspace& ws = *ws_;
     const Eigen::VectorXd lastBefore = ws.lastU;
+    const auto branchesBefore = ws.lastBranches;
     ws.summing = true;
     ws.pieceSum.resize(0);
     int deepest = 0;
@@ -195,6 +207,7 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     // the whole step's increments start the next step's Newton (predictor)
     ws.lastU2 = lastBefore;
     ws.lastU = ws.pieceSum;
+    ws.lastBranches2 = branchesBefore;
     ws.lastDt = dt;
     ws.lastTime = world.time;
     ws.lastSteps = world.diagnostics.steps;
@@ -238,6 +251,7 @@ struct EnergyConsistentIntegrator::Step
     double residual(const Eigen::VectorXd& q, Eigen::VectorXd& R, double& scale);
     void jacobian(const Eigen::VectorXd& q, Eigen::SparseMatrix<double>& J);
     void predictor();
+    void expectBranches(const std::vector<std::pair<std::uint64_t, dg::TangentialBranch>>& expected);
     bool newton();
     bool newtonDirection();
     void lineSearch();
@@ -392,7 +406,7 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
     for (std::size_t c = 0; c < pd.size(); ++c) {
         const PairData& p = pd[c];
         dg::TangentialBranch b = evals[c].tangential.branch;
-        if (!p.settled) b.slip = 0;
+        if (!p.settled && p.switches < 2) b.slip = 0;
         evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
                      law, friction, dt, true, e, &b);
         const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
@@ -425,13 +439,34 @@ void EnergyConsistentIntegrator::Step::predictor()
     // compared by the size of R itself: a relative residual can be small because the start
     // is far off (its terms, the scale, are large)
     double best = res*scale;
+    int chosen = 0;
     for (int k = 0; k < 3; ++k) {
         if (candidates[k]->size() != n || (k > 0 && !history)) continue;
         double s = 0.0;
         const double r = residual(*candidates[k], Rtrial, s)*s;
-        if (r < best) { q1 = *candidates[k]; best = r; }
+        if (r < best) { q1 = *candidates[k]; best = r; chosen = k; }
     }
     res = residual(q1, R, scale);   // evals of the chosen start
+    if (history) expectBranches(chosen == 2 ? ws.lastBranches2 : ws.lastBranches);
+}
+
+// The branch predictor: a pair whose branch at the start is the one it ended with in the step
+// the start was taken from (the step before last for its increments, else the last step)
+// counts as settled, and gets its exact Jacobian in the first iteration; the other pairs, as
+// changed, get the stick one. Measured on the 55-disc heap (kn 1e10): 6.2 -> 5.0 iterations
+// per step at 10 dtCrit, 4.3 -> 3.0 at 100 (with the last step's branches for every start:
+// 6.0 and one cut step at 10 dtCrit).
+void EnergyConsistentIntegrator::Step::expectBranches(
+    const std::vector<std::pair<std::uint64_t, dg::TangentialBranch>>& expected)
+{
+    std::size_t b = 0;
+    for (std::size_t c = 0; c < pd.size(); ++c) {
+        const std::uint64_t key = Contact::makeKey(pd[c].i, pd[c].k, pd[c].wall);
+        while (b < expected.size() && expected[b].first < key) ++b;
+        if (b == expected.size() || expected[b].first != key) continue;
+        pd[c].branchBefore = expected[b].second;
+        pd[c].settled = expected[b].second == evals[c].tangential.branch;
+    }
 }
 
 // 4. Newton. The tangential law is piecewise smooth (stick/slip, and the clamp of an old
@@ -440,10 +475,13 @@ void EnergyConsistentIntegrator::Step::predictor()
 // slipping pair has no tangential stiffness and the rotations only their small inertia:
 //  - the Jacobian of a pair whose branch changed at the last iterate is taken on stick (its
 //    spring's stiffness), so the step after a switch stays short; pairs that kept their branch
-//    get their exact derivative (quadratic convergence once the branches have settled). The
-//    first two iterations count every slipping pair as changed (the predictor's branches are
-//    not a guess worth trusting: measured, trusting them costs a cut step on the 55-disc heap
-//    at 10 dtCrit);
+//    get their exact derivative (quadratic convergence once the branches have settled). At
+//    the start a pair counts as changed unless its branch is the one of the step the start
+//    came from (expectBranches). From its third change in the solve on, a pair gets its
+//    exact derivative even right after a change: a pair that keeps switching would otherwise
+//    be solved for on a branch it is not on at every iterate (measured on the 55-disc heap,
+//    kn 1e10, 10 dtCrit: 5.0 -> 4.5 iterations per step; from the second change on: 5.4 and
+//    a cut step);
 //  - the line search goes to the minimum of the step's incremental potential along the
 //    direction (potentialLineSearch), not to a decrease of |R| (non-smooth at the kinks).
 // True when converged.
@@ -457,7 +495,8 @@ bool EnergyConsistentIntegrator::Step::newton()
         // at least one iteration: a start that already meets the tolerance (dt v_n on a
         // scene in equilibrium) would otherwise let the error grow to the tolerance, step
         // after step, never corrected
-        if (iterations > 0 && res <= std::max(settings.tolerance, floorRel)) return true;
+        if (iterations > 0 && res <= std::max(settings.tolerance, floorMargin*floorRel))
+            return true;
         if (iterations >= settings.maxIterations) return false;
         ++iterations;
         if (!newtonDirection()) return false;
@@ -470,6 +509,7 @@ bool EnergyConsistentIntegrator::Step::newton()
         }
         for (std::size_t c = 0; c < pd.size(); ++c) {
             pd[c].settled = pd[c].branchBefore == evals[c].tangential.branch;
+            if (!pd[c].settled) ++pd[c].switches;
             pd[c].branchBefore = evals[c].tangential.branch;
         }
         self.history_.push_back(res);
@@ -630,6 +670,11 @@ StepReport EnergyConsistentIntegrator::Step::commit()
     world.wrapIntoPeriod();
     ContactList next;
     next.contacts.reserve(pd.size());
+    std::swap(ws.lastBranches, ws.lastBranches2);
+    ws.lastBranches.clear();
+    for (std::size_t c = 0; c < pd.size(); ++c)
+        ws.lastBranches.emplace_back(Contact::makeKey(pd[c].i, pd[c].k, pd[c].wall),
+                                     evals[c].tangential.branch);
     double largestOverlap = 0.0;
     for (std::size_t c = 0; c < pd.size(); ++c) {
         const PairData& p = pd[c];
