@@ -2,8 +2,8 @@
 // heap of 55 spheres (d = 1 cm, 2650 kg/m^3, base fixed, built at gap 0, kn = kt = 1e10 N/m,
 // mu 0.7, undamped) under gravity, at 10 and 100 times the explicit critical step. Counts of
 // Newton iterations (never times), the step cuts, the energy budget, and the end state against
-// the explicit integrator's over the same simulated time. Measured (2026-12-17): 6.2
-// iterations per step at 10x, 4.3 at 100x, no step cut; the heap within 3e-9 d of its start
+// the explicit integrator's over the same simulated time. Measured (2026-12-17): 4.46
+// iterations per step at 10x, 3.08 at 100x, no step cut; the heap within 3e-9 d of its start
 // and 1e-9 d of the explicit end state, the budget's total constant to 4e-15 of sum W d. The bounds: 1e-6 d (a heap that slides or sinks is far beyond it), 1e-12
 // (energy created at a rate the guard would never see in 100 steps).
 #include "dda/ContactPass.hpp"
@@ -80,11 +80,11 @@ HeapRun run(double factor, int steps)
 
 } // namespace
 
-TEST(StiffHeapNewton, TenTimesTheCriticalStepConvergesEveryStepWithoutCuts)
+TEST(StiffHeapNewton, TenTimesTheCriticalStepConvergesEveryStepInAtMostFiveIterations)
 {
     const HeapRun r = run(10.0, 100);
     EXPECT_EQ(r.cutSteps, 0);
-    EXPECT_LE(r.meanIterations, 7.0);
+    EXPECT_LE(r.meanIterations, 5.0);
     EXPECT_LT(r.stayPut, 1e-6);
     EXPECT_LT(r.fromExplicit, 1e-6);
     EXPECT_LT(r.energyGrowth, 1e-12);
