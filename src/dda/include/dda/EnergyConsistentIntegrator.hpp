@@ -33,11 +33,14 @@
 //      safeguards against cycling between branches (a slipping pair has no tangential
 //      stiffness, and on a stiff bed at a long step the rotations then only their small
 //      inertia): the Jacobian of a pair whose branch changed at the last iterate is taken on
-//      stick, and the line search goes to the minimum of the step's incremental potential
-//      along the Newton direction (regula falsi on delta . R; |R| backtracking when delta is
-//      no descent direction for it). At least one iteration; converged when the relative
-//      residual |R|/(size of its terms) is below the tolerance, or below the round-off floor
-//      eps (r_i + r_k + |x|)(kn + kt) of the contacts when that is larger.
+//      stick (for its first two changes in the step; a pair that goes on switching gets its
+//      exact one), a pair whose branch at the start is the one it ended with in the step the
+//      start came from counts as unchanged, and the line search goes to the minimum of the
+//      step's incremental potential along the Newton direction (regula falsi on delta . R;
+//      |R| backtracking when delta is no descent direction for it). At least one iteration;
+//      converged when the relative residual |R|/(size of its terms) is below the tolerance,
+//      or below a third of the round-off floor eps (r_i + r_k + |x|)(kn + kt) of the
+//      contacts when that is larger.
 //   5. not converged within the cap -> the step is cut in two halves, recursively (DDA's
 //      practice), down to maxStepCuts halvings; beyond, throw dda::Error (step, time, residual,
 //      iterations) with the World left at the start of the step

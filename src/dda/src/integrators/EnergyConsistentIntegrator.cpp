@@ -356,7 +356,7 @@ Pose EnergyConsistentIntegrator::Step::pose(int j, int dofj, const Eigen::Vector
 // R(u) = M (u - dt v0) - dt^2/2 F(q); scale = the size of its terms (for the relative
 // residual). The round-off floor: the gaps carry an error ~ eps (r_i + r_k + |coordinates|),
 // which the stiffnesses turn into a force noise; a relative residual below it is unreachable
-// (stiff contacts in a resting pile). Newton stops at max(tolerance, floor).
+// (stiff contacts in a resting pile). Newton stops at max(tolerance, floorMargin floor).
 double EnergyConsistentIntegrator::Step::residual(const Eigen::VectorXd& q, Eigen::VectorXd& R,
                                                   double& scale)
 {
@@ -453,9 +453,9 @@ void EnergyConsistentIntegrator::Step::predictor()
 // The branch predictor: a pair whose branch at the start is the one it ended with in the step
 // the start was taken from (the step before last for its increments, else the last step)
 // counts as settled, and gets its exact Jacobian in the first iteration; the other pairs, as
-// changed, get the stick one. Measured on the 55-disc heap (kn 1e10): 6.2 -> 5.0 iterations
-// per step at 10 dtCrit, 4.3 -> 3.0 at 100 (with the last step's branches for every start:
-// 6.0 and one cut step at 10 dtCrit).
+// changed, get the stick one. Measured on the 55-disc heap (kn 1e10), alone: 6.2 -> 5.0
+// iterations per step at 10 dtCrit, 4.3 -> 3.0 at 100 (with the last step's branches for
+// every start: 6.0 and one cut step at 10 dtCrit).
 void EnergyConsistentIntegrator::Step::expectBranches(
     const std::vector<std::pair<std::uint64_t, dg::TangentialBranch>>& expected)
 {
