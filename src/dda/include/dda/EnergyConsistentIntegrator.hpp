@@ -33,8 +33,8 @@
 //      safeguards against cycling between branches (a slipping pair has no tangential
 //      stiffness, and on a stiff bed at a long step the rotations then only their small
 //      inertia): the Jacobian of a pair whose branch changed at the last iterate is taken on
-//      stick (for its first two changes in the step; a pair that goes on switching gets its
-//      exact one), a pair whose branch at the start is the one it ended with in the step the
+//      stick (at the start and after its first change in the step; a pair that goes on
+//      switching gets its exact one), a pair whose branch at the start is the one it ended with in the step the
 //      start came from counts as unchanged, and the line search goes to the minimum of the
 //      step's incremental potential along the Newton direction (regula falsi on delta . R;
 //      |R| backtracking when delta is no descent direction for it). At least one iteration;

@@ -37,8 +37,9 @@ struct PairData
     double c = 0.0;            // damping coefficient c = 2 zeta sqrt(kn m_eff) [N s/m]
     P2 a, b;                   // the wall's end points
     // the tangential branch at the last Newton iterate, whether the one before had it too,
-    // and how often it changed in this solve (the Jacobian of a pair whose branch has just
-    // changed for the first or second time is taken on stick: newton())
+    // and how often it changed in this solve (the Jacobian of a pair whose branch differs
+    // from the expected one at the start, or has just changed for the first time, is taken
+    // on stick: newton())
     dg::TangentialBranch branchBefore;
     bool settled = false;
     int switches = 0;
@@ -477,10 +478,10 @@ void EnergyConsistentIntegrator::Step::expectBranches(
 //    spring's stiffness), so the step after a switch stays short; pairs that kept their branch
 //    get their exact derivative (quadratic convergence once the branches have settled). At
 //    the start a pair counts as changed unless its branch is the one of the step the start
-//    came from (expectBranches). From its third change in the solve on, a pair gets its
+//    came from (expectBranches). From its second change in the solve on, a pair gets its
 //    exact derivative even right after a change: a pair that keeps switching would otherwise
 //    be solved for on a branch it is not on at every iterate (measured on the 55-disc heap,
-//    kn 1e10, 10 dtCrit: 5.0 -> 4.5 iterations per step; from the second change on: 5.4 and
+//    kn 1e10, 10 dtCrit: 5.0 -> 4.5 iterations per step; from the first change on: 5.4 and
 //    a cut step);
 //  - the line search goes to the minimum of the step's incremental potential along the
 //    direction (potentialLineSearch), not to a decrease of |R| (non-smooth at the kinks).
