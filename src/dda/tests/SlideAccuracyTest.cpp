@@ -92,8 +92,10 @@ double pushedX(double dt)
 
 TEST(SlideAccuracy, DiscOnASlopeWithAVibratingContactSlidesAtTheCoulombAcceleration)
 {
-    // Measured (2026-12-17) at dt = 1e-4: 2.3e-10 (cylinder) and 1.6e-10 (sphere); a slipping
-    // force kt (gT0' + cap)/2, which lags the normal force by half a step, gives 1.6 % and 1.1 %.
+    // Measured (2026-12-17) at dt = 1e-4: 2.3e-10 (cylinder) and 6.8e-8 (sphere: Newton's stop
+    // at a third of the round-off floor, EnergyConsistentIntegrator.cpp; 1.6e-10 when each step
+    // took three iterations); a slipping force kt (gT0' + cap)/2, which lags the normal force
+    // by half a step, gives 1.6 % and 1.1 %.
     for (dda::ParticleShape shape : {dda::ParticleShape::cylinder, dda::ParticleShape::sphere}) {
         const double e = slopeError(shape, 1e-4);
         std::printf("slope, dt 1e-4: relative error of the distance %.3e\n", e);

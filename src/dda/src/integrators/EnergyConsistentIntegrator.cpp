@@ -121,7 +121,7 @@ constexpr int iterativeFrom = 600;
 // Newton stops at a third of the round-off floor (residual()) when that is above the
 // tolerance: the floor bounds the noise of R from above, and a step accepted at the bound
 // itself keeps an error of that size (a sphere sliding on a 20 degree slope from gap 0,
-// SlideAccuracyTest: 5.2e-7 of the distance at the floor, 4.9e-8 at a third, 1.3e-8 at a
+// SlideAccuracyTest: 5.2e-7 of the distance at the floor, 6.8e-8 at a third, 1.3e-8 at a
 // tenth, where the 55-disc heap at 10 dtCrit needs 5.0 iterations per step and cuts a step).
 constexpr double floorMargin = 1.0/3.0;
 }
