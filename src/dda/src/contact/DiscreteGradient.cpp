@@ -187,13 +187,27 @@ TangentialStep tangentialOnBranch(double kt, double mu, double fN, double gT0, d
     s.cap = limited ? std::max(0.0, mu*fN/kt) : std::numeric_limits<double>::infinity();
     const double g0c = limited && b.clamp != 0 ? b.clamp*s.cap : gT0;
     s.trial = g0c + dgT;
-    s.gT1 = limited && b.slip != 0 ? b.slip*s.cap : s.trial;
     s.slipping = b.clamp != 0 || b.slip != 0;
-    s.fT = 0.5*kt*(g0c + s.gT1);
+    const double clampPart = 0.5*kt*(gT0*gT0 - g0c*g0c);
+    const int dir = b.slip > 0 ? 1 : -1;
+    if (!limited || b.slip == 0) {                 // stick
+        s.gT1 = s.trial;
+        s.fT = 0.5*kt*(g0c + s.gT1);
+        s.dissipated = clampPart;
+    } else if (b.slip == 1 || b.slip == -1) {      // partial slip: the spring ends at the cap
+        s.gT1 = dir*s.cap;
+        s.fT = 0.5*kt*(g0c + s.trial);
+        s.dissipated = 0.5*kt*(s.trial - s.gT1)*(s.trial + s.gT1) + clampPart;
+    } else {                                       // slip: the Coulomb force of the step
+        s.gT1 = dir*s.cap;
+        s.fT = kt*s.gT1;
+        // fT dgT - (energy1 - energy0) as a sum of parts >= 0 on the branch's range:
+        // dgT = 2 (gT1 - g0') + e with dir e >= 0
+        const double e = dgT - 2.0*(s.gT1 - g0c);
+        s.dissipated = 0.5*kt*(3.0*s.cap - dir*g0c)*(s.cap - dir*g0c)
+                     + kt*s.cap*dir*e + clampPart;
+    }
     s.energy1 = 0.5*kt*s.gT1*s.gT1;
-    // Written as a sum of the two non-negative parts (not fT dgT - dE) so it is >= 0 to
-    // round-off; equal to fT dgT - (energy1 - energy0) up to round-off.
-    s.dissipated = s.fT*(s.trial - s.gT1) + 0.5*kt*(gT0*gT0 - g0c*g0c);
     return s;
 }
 
@@ -203,6 +217,15 @@ namespace {
 constexpr double slipTolerance = 1e-9;   // relative to cap: energy
 constexpr double stickTolerance = 1e-6;  // relative to cap: Coulomb (energy exact)
 int signOf(double v) { return v > 0.0 ? 1 : -1; }
+
+// The free law's slip state for the clamped start g0c and the trial (cap finite).
+int slipState(double cap, double g0c, double trial)
+{
+    const double mid = 0.5*(g0c + trial);   // the stick spring at mid-step
+    if (std::abs(mid) > cap) return 2*signOf(mid);
+    if (std::abs(trial) > cap) return signOf(trial);
+    return 0;
+}
 } // namespace
 
 TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, double dgT)
@@ -216,8 +239,8 @@ TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, doubl
     if (mu >= 0.0) {
         const double cap = std::max(0.0, mu*fN/kt);
         if (std::abs(gT0) > cap) b.clamp = signOf(gT0);
-        const double trial = (b.clamp != 0 ? b.clamp*cap : gT0) + dgT;
-        if (std::abs(trial) > cap) b.slip = signOf(trial);
+        const double g0c = b.clamp != 0 ? b.clamp*cap : gT0;
+        b.slip = slipState(cap, g0c, g0c + dgT);
     }
     return tangentialOnBranch(kt, mu, fN, gT0, dgT, b);
 }
@@ -231,10 +254,16 @@ TangentialStep tangentialStep(double kt, double mu, double fN, double gT0, doubl
     // clamp: energy (a clamp that raises the spring to the cap would create energy)
     const bool clampOk = forced.clamp == 0 ? std::abs(gT0) <= cap*(1.0 + slipTolerance)
                                            : forced.clamp*gT0 >= cap*(1.0 - slipTolerance);
-    // With cap = 0 (no normal force in the step) both slip directions are the same function
-    // (gT1 = 0, fT = kt gT0'/2 = 0): either is consistent.
-    const bool slipOk = forced.slip == 0 ? std::abs(s.trial) <= cap*(1.0 + stickTolerance)
-                      : cap == 0.0 || forced.slip*s.trial >= cap*(1.0 - slipTolerance);
+    // With cap = 0 (no normal force in the step) all slip states are the same function
+    // (gT1 = 0, fT = 0 for the slip, fT = kt g0'/2 = 0 for the partial slip): any is consistent.
+    const double mid = 0.5*(s.trial + (forced.clamp != 0 ? forced.clamp*cap : gT0));
+    const double up = cap*(1.0 + stickTolerance), down = cap*(1.0 - slipTolerance);
+    const int dir = forced.slip > 0 ? 1 : -1;
+    bool slipOk = true;
+    if (forced.slip == 0) slipOk = std::abs(s.trial) <= up;
+    else if (forced.slip == 1 || forced.slip == -1)
+        slipOk = cap == 0.0 || (dir*s.trial >= down && std::abs(mid) <= up);
+    else slipOk = cap == 0.0 || dir*mid >= down;
     s.consistent = slipOk && clampOk;
     return s;
 }
@@ -245,16 +274,16 @@ TangentialBranch nextBranch(const TangentialStep& s)
     const double cap = s.cap;
     if (std::abs(s.gT0) > cap*(1.0 + slipTolerance)) b.clamp = signOf(s.gT0);
     else if (b.clamp != 0 && b.clamp*s.gT0 < cap*(1.0 - slipTolerance)) b.clamp = 0;
-    // the trial of the new clamp
-    const double trial = s.trial - (s.branch.clamp != 0 ? s.branch.clamp*cap : s.gT0)
-                       + (b.clamp != 0 ? b.clamp*cap : s.gT0);
-    if (cap == 0.0) {
-        b.slip = signOf(trial);              // no normal force: never stick
-    } else if (b.slip != 0 && b.slip*trial < cap*(1.0 - slipTolerance)) {
-        b.slip = 0;                          // fell back inside the cone: stick
-    } else if (b.slip == 0 && std::abs(trial) > cap*(1.0 + stickTolerance)) {
-        b.slip = signOf(trial);              // left the cone: slip along the trial
-    }
+    // the trial with the new clamp
+    const double g0old = s.branch.clamp != 0 ? s.branch.clamp*cap : s.gT0;
+    const double g0new = b.clamp != 0 ? b.clamp*cap : s.gT0;
+    const double trial = s.trial - g0old + g0new;
+    const int next = slipState(cap, g0new, trial);
+    if (cap == 0.0) b.slip = next != 0 ? next : 2*signOf(trial);   // no normal force: never stick
+    // a slip whose direction would reverse sticks first (a resting pile would otherwise cycle
+    // between the two slip directions)
+    else if (b.slip != 0 && next != 0 && (next > 0) != (b.slip > 0)) b.slip = 0;
+    else b.slip = next;
     return b;
 }
 
@@ -267,6 +296,140 @@ DampingStep normalDampingStep(double c, double g0, double g1, double dt)
     s.dfD_dg1 = g1 < 0.0 ? c/dt : 0.0;
     s.dissipated = s.fD*(g1 - g0);
     return s;
+}
+
+namespace {
+
+// A row of derivatives by z = (dx_i, dy_i, dth_i, dx_k, dy_k, dth_k).
+struct Row
+{
+    double v[6] = {0, 0, 0, 0, 0, 0};
+    Row& add(double s, const Row& o) { for (int c = 0; c < 6; ++c) v[c] += s*o.v[c]; return *this; }
+};
+
+// d/dz of a function of X given its gradient gX by X: X = x_k - x_i + const for two discs,
+// X = c_i for a wall.
+Row byX(bool wall, P2 gX)
+{
+    Row r;
+    r.v[0] = wall ? gX.x : -gX.x;
+    r.v[1] = wall ? gX.y : -gX.y;
+    if (!wall) { r.v[3] = gX.x; r.v[4] = gX.y; }
+    return r;
+}
+
+void addRow(double (&dQ)[6][6], int row, double s, const Row& r)
+{
+    for (int c = 0; c < 6; ++c) dQ[row][c] += s*r.v[c];
+}
+
+} // namespace
+
+ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double gT0,
+                        const double z[6], double dt, const TangentialBranch* forced,
+                        bool withJacobian)
+{
+    ContactStep e;
+    const bool wall = g.wall;
+    const P2 dxi{z[0], z[1]};
+    const P2 dxk = wall ? P2{} : P2{z[3], z[4]};
+    const double dthi = z[2], dthk = wall ? 0.0 : z[5];
+    P2 xm;   // disc-disc: x_k - x_i at mid-step
+    if (!wall) {
+        const P2 x1 = g.x0 + (dxk - dxi);
+        e.normal = discDiscNormal(m.kn, g.ri + g.rk, g.x0, x1);
+        // lever arms: ContactLaw's middle of the overlap at the mid-step distance, so that
+        // l_i + l_k = |x_{n+1/2}| and the tangential forces conserve angular momentum
+        xm = g.x0 + 0.5*(dxk - dxi);
+        const double gm = norm(xm) - (g.ri + g.rk);
+        e.li = g.ri + 0.5*gm;
+        e.lk = g.rk + 0.5*gm;
+    } else {
+        e.normal = discSegmentNormal(m.kn, g.ri, g.a, g.b, g.x0, g.x0 + dxi);
+        e.li = g.ri + 0.5*(e.normal.g0 + e.normal.g1);   // centre to the wall, mid-step
+        e.lk = 0.0;
+    }
+    // For two discs "B" is k and w points from i to k; for a wall the disc is "B" and w points
+    // from the wall to the disc, so the normal from i to k is -w.
+    const double sgn = wall ? -1.0 : 1.0;
+    const P2 w = e.normal.w;
+    const double wl = norm(w);
+    e.n = wl > 0.0 ? (sgn/wl)*w : P2{0.0, sgn};
+    e.damping = normalDampingStep(m.c, e.normal.g0, e.normal.g1, dt);
+    const double A = e.normal.fN - e.damping.fD;    // along w on "B"
+    const double sB = wall ? 1.0 : -1.0;            // sign of A w in Q_i
+    e.Q[0] = sB*A*w.x; e.Q[1] = sB*A*w.y;
+    if (!wall) { e.Q[3] = A*w.x; e.Q[4] = A*w.y; }
+
+    Row dA, dTx, dTy, dLi, dLk, dDgT;
+    if (withJacobian) {
+        const double ddPi = penaltyDiscreteDerivativeDg1(m.kn, e.normal.g0, e.normal.g1);
+        const P2 dAdX = (-ddPi - e.damping.dfD_dg1)*e.normal.n1;
+        dA = byX(wall, dAdX);
+        const M22 MAw = outer(w, dAdX) + A*e.normal.dW;
+        const Row rx = byX(wall, {MAw.xx, MAw.xy}), ry = byX(wall, {MAw.yx, MAw.yy});
+        addRow(e.dQ, 0, sB, rx);
+        addRow(e.dQ, 1, sB, ry);
+        if (!wall) { addRow(e.dQ, 3, 1.0, rx); addRow(e.dQ, 4, 1.0, ry); }
+    }
+
+    if (!m.friction) {
+        e.tangential.gT0 = gT0;
+        return e;
+    }
+    const P2 t{-e.n.y, e.n.x};
+    const double dgT = tangentialIncrement(t, dxi, dthi, e.li, dxk, dthk, e.lk);
+    // Coulomb cap with the step's compressive normal force incl. damping (ContactLaw.hpp)
+    const double fNcap = std::max(0.0, A);
+    e.tangential = forced ? tangentialStep(m.kt, m.mu, fNcap, gT0, dgT, *forced)
+                          : tangentialStep(m.kt, m.mu, fNcap, gT0, dgT);
+    const double fT = e.tangential.fT;   // on i along +t, on k along -t
+    e.Q[0] += fT*t.x;  e.Q[1] += fT*t.y;  e.Q[2] += fT*e.li;
+    if (!wall) { e.Q[3] -= fT*t.x;  e.Q[4] -= fT*t.y;  e.Q[5] += fT*e.lk; }
+    if (!withJacobian || m.kt <= 0.0) return e;
+
+    // the turning tangent: n = sgn w/|w|, dn/dX = sgn (I - w w^T/|w|^2) dW/|w|, t = perp(n)
+    if (wl > 0.0) {
+        const P2 u = (1.0/wl)*w;
+        const M22 P{1.0 - u.x*u.x, -u.x*u.y, -u.y*u.x, 1.0 - u.y*u.y};
+        const M22& W = e.normal.dW;
+        const M22 dn = (sgn/wl)*M22{P.xx*W.xx + P.xy*W.yx, P.xx*W.xy + P.xy*W.yy,
+                                    P.yx*W.xx + P.yy*W.yx, P.yx*W.xy + P.yy*W.yy};
+        dTx = byX(wall, {-dn.yx, -dn.yy});
+        dTy = byX(wall, {dn.xx, dn.xy});
+    }
+    if (!wall) {
+        const double lm = norm(xm);
+        if (lm > 0.0) dLi = byX(false, (0.25/lm)*xm);
+        dLk = dLi;
+    } else {
+        dLi = byX(true, 0.5*e.normal.n1);
+    }
+    // dgT = t.(dx_k - dx_i) - l_i dth_i - l_k dth_k
+    const P2 D = dxk - dxi;
+    dDgT.add(D.x, dTx).add(D.y, dTy).add(-dthi, dLi).add(-dthk, dLk);
+    dDgT.v[0] -= t.x; dDgT.v[1] -= t.y; dDgT.v[2] -= e.li;
+    if (!wall) { dDgT.v[3] += t.x; dDgT.v[4] += t.y; dDgT.v[5] -= e.lk; }
+
+    // the branch's law (tangentialOnBranch), differentiated
+    const TangentialBranch& b = e.tangential.branch;
+    const bool limited = m.mu >= 0.0;
+    Row dCap;
+    if (limited && A > 0.0 && e.tangential.cap > 0.0) dCap.add(m.mu/m.kt, dA);
+    Row dG0c;
+    if (limited && b.clamp != 0) dG0c.add(b.clamp, dCap);
+    Row dFT;   // slip: fT = +-kt cap; stick and partial slip: fT = kt (2 g0' + dgT)/2
+    if (limited && (b.slip == 2 || b.slip == -2)) dFT.add((b.slip > 0 ? 1.0 : -1.0)*m.kt, dCap);
+    else dFT.add(m.kt, dG0c).add(0.5*m.kt, dDgT);
+    addRow(e.dQ, 0, t.x, dFT); addRow(e.dQ, 0, fT, dTx);
+    addRow(e.dQ, 1, t.y, dFT); addRow(e.dQ, 1, fT, dTy);
+    addRow(e.dQ, 2, e.li, dFT); addRow(e.dQ, 2, fT, dLi);
+    if (!wall) {
+        addRow(e.dQ, 3, -t.x, dFT); addRow(e.dQ, 3, -fT, dTx);
+        addRow(e.dQ, 4, -t.y, dFT); addRow(e.dQ, 4, -fT, dTy);
+        addRow(e.dQ, 5, e.lk, dFT); addRow(e.dQ, 5, fT, dLk);
+    }
+    return e;
 }
 
 } // namespace dg

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 
@@ -35,19 +36,13 @@ struct PairData
     double gT0 = 0.0;          // tangential history at n
     double c = 0.0;            // damping coefficient c = 2 zeta sqrt(kn m_eff) [N s/m]
     P2 a, b;                   // the wall's end points
-    bool frozen = false;       // tangential branch held fixed (see the Newton loop)
-    dg::TangentialBranch branch;
-};
-
-// What one pair does over the step, for trial end positions.
-struct PairEval
-{
-    double Q[6] = {0, 0, 0, 0, 0, 0};  // generalised forces (fx, fy, torque) on i, then on k
-    dg::NormalStep normal;
-    dg::TangentialStep tangential;
-    dg::DampingStep damping;
-    P2 n;                              // unit mid-step normal from i to k (ContactLaw.hpp)
-    double li = 0.0, lk = 0.0;         // mid-step lever arms [m]
+    // the tangential branch at the last Newton iterate, whether the one before had it too,
+    // and how often it changed in this solve (the Jacobian of a pair whose branch differs
+    // from the expected one at the start, or has just changed for the first time, is taken
+    // on stick: newton())
+    dg::TangentialBranch branchBefore;
+    bool settled = false;
+    int switches = 0;
 };
 
 // Position (x, y, theta) of a body at n and its trial increment over the step. The Newton
@@ -55,71 +50,27 @@ struct PairEval
 // round-off of |q| (a resting pile moves by 1e-9 of its coordinates in a step).
 struct Pose { double x0, y0, th0, dx, dy, dth; };
 
-enum Parts { normalPart = 1, tangentialPart = 2, dampingPart = 4, allParts = 7 };
-
-// The pair's algorithmic forces (DiscreteGradient.hpp for the conventions). For disc-disc the
-// discrete-gradient "B" is k and w points from i to k; for a wall the disc (i) is "B" and w
-// points from the wall to the disc, so the ContactLaw normal (from i to k) is -w.
+// The pair's algorithmic forces over the step (DiscreteGradient.hpp, contactStep), with the
+// pair's block of the Jacobian when asked for.
 void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const ContactSettings& law,
-                  bool friction, bool damping, double dt, int parts, PairEval& e)
+                  bool friction, double dt, bool withJacobian, dg::ContactStep& e,
+                  const dg::TangentialBranch* forced = nullptr)
 {
-    for (double& q : e.Q) q = 0.0;
-    P2 w;
-    const double dxi = I.dx, dyi = I.dy;
-    double dxk = 0.0, dyk = 0.0, dthk = 0.0;
+    dg::ContactGeometry g;
+    g.wall = p.wall;
+    g.ri = p.ri;
     if (!p.wall) {
-        const P2 x0{K.x0 + p.shiftK - I.x0, K.y0 - I.y0};
-        const P2 x1{x0.x + (K.dx - I.dx), x0.y + (K.dy - I.dy)};
-        e.normal = dg::discDiscNormal(law.kn, p.ri + p.rk, x0, x1);
-        w = e.normal.w;
-        const double wl = std::sqrt(w.x*w.x + w.y*w.y);
-        e.n = wl > 0.0 ? P2{w.x/wl, w.y/wl} : P2{0.0, 1.0};
-        // Lever arms: ContactLaw's middle of the overlap at the mid-step distance, so that
-        // l_i + l_k = |x_{n+1/2}| and the tangential forces conserve angular momentum.
-        const double xm = x0.x + 0.5*(K.dx - I.dx), ym = x0.y + 0.5*(K.dy - I.dy);
-        const double gm = std::sqrt(xm*xm + ym*ym) - (p.ri + p.rk);
-        e.li = p.ri + 0.5*gm;
-        e.lk = p.rk + 0.5*gm;
-        dxk = K.dx; dyk = K.dy; dthk = K.dth;
+        g.x0 = {K.x0 + p.shiftK - I.x0, K.y0 - I.y0};
+        g.rk = p.rk;
     } else {
-        e.normal = dg::discSegmentNormal(law.kn, p.ri, p.a, p.b, {I.x0, I.y0},
-                                         {I.x0 + I.dx, I.y0 + I.dy});
-        w = e.normal.w;
-        const double wl = std::sqrt(w.x*w.x + w.y*w.y);
-        e.n = wl > 0.0 ? P2{-w.x/wl, -w.y/wl} : P2{0.0, -1.0};
-        e.li = p.ri + 0.5*(e.normal.g0 + e.normal.g1);  // centre to the wall, mid-step
-        e.lk = 0.0;
+        g.x0 = {I.x0, I.y0};
+        g.a = p.a;
+        g.b = p.b;
     }
-    // (fN - fD) w on "B"
-    double fAlongW = 0.0;
-    if (parts & normalPart) fAlongW += e.normal.fN;
-    e.damping = damping ? dg::normalDampingStep(p.c, e.normal.g0, e.normal.g1, dt)
-                        : dg::DampingStep{};
-    if (parts & dampingPart) fAlongW -= e.damping.fD;
-    if (!p.wall) {
-        e.Q[0] = -fAlongW*w.x; e.Q[1] = -fAlongW*w.y;
-        e.Q[3] =  fAlongW*w.x; e.Q[4] =  fAlongW*w.y;
-    } else {
-        e.Q[0] = fAlongW*w.x; e.Q[1] = fAlongW*w.y;
-    }
-
-    if (friction) {
-        const P2 t{-e.n.y, e.n.x};
-        const double dgT = dg::tangentialIncrement(t, {dxi, dyi}, I.dth, e.li,
-                                                   {dxk, dyk}, dthk, e.lk);
-        // Coulomb cap with the step's compressive normal force incl. damping (ContactLaw.hpp).
-        const double fNcap = std::max(0.0, e.normal.fN - e.damping.fD);
-        e.tangential = p.frozen ? dg::tangentialStep(law.kt, law.mu, fNcap, p.gT0, dgT, p.branch)
-                                : dg::tangentialStep(law.kt, law.mu, fNcap, p.gT0, dgT);
-        if (parts & tangentialPart) {
-            const double fT = e.tangential.fT;   // on i along +t, on k along -t
-            e.Q[0] += fT*t.x;  e.Q[1] += fT*t.y;  e.Q[2] += fT*e.li;
-            if (!p.wall) { e.Q[3] -= fT*t.x;  e.Q[4] -= fT*t.y;  e.Q[5] += fT*e.lk; }
-        }
-    } else {
-        e.tangential = dg::TangentialStep{};
-        e.tangential.gT0 = p.gT0;
-    }
+    dg::ContactModel m;
+    m.kn = law.kn; m.kt = law.kt; m.mu = law.mu; m.c = p.c; m.friction = friction;
+    const double z[6] = {I.dx, I.dy, I.dth, K.dx, K.dy, K.dth};
+    e = dg::contactStep(g, m, p.gT0, z, dt, forced, withJacobian);
 }
 
 std::string str(double v)
@@ -145,12 +96,34 @@ struct EnergyConsistentIntegrator::Workspace
     // returned), they cost page faults, 15 % of a step of 10,000 discs (docs/performance.md)
     std::vector<Eigen::Triplet<double>> triplets;
     std::vector<PairData> pairs;
-    std::vector<PairEval> evals;
+    std::vector<dg::ContactStep> evals;
+    // the increments of the last two steps committed, for the predictor (valid while the
+    // World is the one the last step left, with the same step and unknowns)
+    Eigen::VectorXd lastU, lastU2;
+    double lastTime = 0.0, lastDt = 0.0;
+    long lastSteps = -1;
+    // a cut step's pieces summed, to stand for the whole step in lastU
+    Eigen::VectorXd pieceSum;
+    bool summing = false;
+    // the pairs (key, unknowns) and the size the LU's symbolic analysis was done for: a step
+    // with the same pairs reuses it
+    std::vector<std::uint64_t> pattern;
+    // steps for which the iterative solver is left out after it failed
+    int iterativeRest = 0;
+    // the tangential branch of every pair at the end of the last two steps committed (with
+    // lastU, lastU2), sorted by pair key: the branches Newton's start is expected to have
+    std::vector<std::pair<std::uint64_t, dg::TangentialBranch>> lastBranches, lastBranches2;
 };
 
 namespace {
 // Unknowns above which the iterative solver is tried first.
 constexpr int iterativeFrom = 600;
+// Newton stops at a third of the round-off floor (residual()) when that is above the
+// tolerance: the floor bounds the noise of R from above, and a step accepted at the bound
+// itself keeps an error of that size (a sphere sliding on a 20 degree slope from gap 0,
+// SlideAccuracyTest: 5.2e-7 of the distance at the floor, 6.8e-8 at a third, 1.3e-8 at a
+// tenth, where the 55-disc heap at 10 dtCrit needs 5.0 iterations per step and cuts a step).
+constexpr double floorMargin = 1.0/3.0;
 }
 
 EnergyConsistentIntegrator::~EnergyConsistentIntegrator() = default;
@@ -218,7 +191,15 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
         throw Error(failure + "; also with the step cut to deltaT/"
                     + std::to_string(1L << depth) + ": " + pieceFailure);
     };
-    const int deepest = detail::halvingSteps(dt, maxStepCuts_, piece, giveUp);
+    Workspace& ws = *ws_;
+    const Eigen::VectorXd lastBefore = ws.lastU;
+    const auto branchesBefore = ws.lastBranches;
+    ws.summing = true;
+    ws.pieceSum.resize(0);
+    int deepest = 0;
+    try { deepest = detail::halvingSteps(dt, maxStepCuts_, piece, giveUp); }
+    catch (...) { ws.summing = false; throw; }
+    ws.summing = false;
     if (deepest == 0) return report;
 
     world.time = t0 + dt;
@@ -227,6 +208,13 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     report.converged = true;
     report.message = "step cut to deltaT/" + std::to_string(1L << deepest)
                    + " (Newton did not converge on the whole step)";
+    // the whole step's increments start the next step's Newton (predictor)
+    ws.lastU2 = lastBefore;
+    ws.lastU = ws.pieceSum;
+    ws.lastBranches2 = branchesBefore;
+    ws.lastDt = dt;
+    ws.lastTime = world.time;
+    ws.lastSteps = world.diagnostics.steps;
     return report;
 }
 
@@ -249,17 +237,15 @@ struct EnergyConsistentIntegrator::Step
     double reach = 0.0;   // displacement of a disc [m] the candidates cover
     int pairSet = 0;      // bumped by every detection: the Jacobian's pattern follows the pairs
     std::vector<PairData>& pd;
-    std::vector<PairEval>& evals;
+    std::vector<dg::ContactStep>& evals;
     const Pose wallPose{0, 0, 0, 0, 0, 0};
     double floorRel = 0.0;
     Eigen::VectorXd noise;
     std::vector<Eigen::Triplet<double>>& trip;
-    Eigen::VectorXd qq;
     // the Newton iteration
     Eigen::VectorXd R, Rtrial, qTrial, delta;
     double scale = 0.0, res = 0.0;
     int iterations = 0;
-    bool frozen = false;
     int analysedSet = -1;
 
     Step(EnergyConsistentIntegrator& integrator, World& w, double h);
@@ -268,11 +254,12 @@ struct EnergyConsistentIntegrator::Step
     Pose pose(int j, int dofj, const Eigen::VectorXd& q) const;
     double residual(const Eigen::VectorXd& q, Eigen::VectorXd& R, double& scale);
     void jacobian(const Eigen::VectorXd& q, Eigen::SparseMatrix<double>& J);
-    void differencedBlocks(const PairData& p, const Eigen::VectorXd& q);
-    void freezeBranches();
+    void predictor();
+    void expectBranches(const std::vector<std::pair<std::uint64_t, dg::TangentialBranch>>& expected);
     bool newton();
     bool newtonDirection();
     void lineSearch();
+    bool potentialLineSearch();
     std::string failure() const;
     StepReport commit();
 };
@@ -307,7 +294,13 @@ EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, W
     baseMargin = world.settings.broadPhaseMargin;
     dmax = std::max(world.largestDiameter, 1e-300);
     pd.clear();
-    detect(1.5*largestMove(q1) + 1e-12*dmax);
+    const Workspace& ws = *self.ws_;
+    const bool history = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time
+                      && ws.lastDt == dt;
+    double move = largestMove(q1);
+    for (const Eigen::VectorXd* u : {&ws.lastU, &ws.lastU2})
+        if (history && u->size() == n) move = std::max(move, largestMove(*u));
+    detect(1.5*move + 1e-12*dmax);
 }
 
 double EnergyConsistentIntegrator::Step::largestMove(const Eigen::VectorXd& q) const
@@ -367,7 +360,7 @@ Pose EnergyConsistentIntegrator::Step::pose(int j, int dofj, const Eigen::Vector
 // R(u) = M (u - dt v0) - dt^2/2 F(q); scale = the size of its terms (for the relative
 // residual). The round-off floor: the gaps carry an error ~ eps (r_i + r_k + |coordinates|),
 // which the stiffnesses turn into a force noise; a relative residual below it is unreachable
-// (stiff contacts in a resting pile). Newton stops at max(tolerance, floor).
+// (stiff contacts in a resting pile). Newton stops at max(tolerance, floorMargin floor).
 double EnergyConsistentIntegrator::Step::residual(const Eigen::VectorXd& q, Eigen::VectorXd& R,
                                                   double& scale)
 {
@@ -379,8 +372,8 @@ double EnergyConsistentIntegrator::Step::residual(const Eigen::VectorXd& q, Eige
         const PairData& p = pd[c];
         const Pose I = pose(p.i, p.dofI, q);
         const Pose K = p.wall ? wallPose : pose(p.k, p.dofK, q);
-        evaluatePair(p, I, K, law, friction, damping, dt, allParts, evals[c]);
-        const PairEval& e = evals[c];
+        evaluatePair(p, I, K, law, friction, dt, false, evals[c]);
+        const dg::ContactStep& e = evals[c];
         const double L = p.ri + p.rk + (p.wall ? std::abs(I.x0) + std::abs(I.y0)
                                       + std::abs(p.a.x) + std::abs(p.a.y) : 0.0);
         const double nz = 4.0*eps*L*(law.kn + (friction ? law.kt : 0.0));
@@ -404,145 +397,140 @@ double EnergyConsistentIntegrator::Step::residual(const Eigen::VectorXd& q, Eige
     return scale > 0.0 ? r/scale : r;
 }
 
-// J = M - dt^2/2 dF/dq. Normal blocks analytic (DiscreteGradient.hpp); tangential and
-// damping blocks by differences of evaluatePair over the pair's free unknowns
-// (differencedBlocks).
+// J = M - dt^2/2 dF/du, the pairs' blocks in closed form (DiscreteGradient.hpp, contactStep)
+// on the branches of the residual's evaluation. Every pair writes its whole block, zeros
+// included, so that the pattern depends on the pairs only (the symbolic analysis is reused).
 void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
                                                 Eigen::SparseMatrix<double>& J)
 {
     trip.clear();
-    qq = q;
     for (int a = 0; a < n; ++a) trip.emplace_back(a, a, mass[a]);
+    const int nb = friction ? 3 : 2;   // without friction nothing depends on the rotations
+    dg::ContactStep e;
     for (std::size_t c = 0; c < pd.size(); ++c) {
         const PairData& p = pd[c];
-        const dg::M22& D = evals[c].normal.dForceB;  // d(force on "B")/d(x_B - x_A)
-        const double Dm[2][2] = {{D.xx, D.xy}, {D.yx, D.yy}};
-        // disc-disc: F_k = f(x_k - x_i), F_i = -F_k; wall: F_i = f(x_i)
-        const int ia = p.wall ? -1 : p.dofI, kb = p.wall ? p.dofI : p.dofK;
-        for (int r = 0; r < 2; ++r)
-            for (int s = 0; s < 2; ++s) {
-                const double v = -h2*Dm[r][s];
-                if (kb >= 0) trip.emplace_back(kb + r, kb + s, v);
-                if (ia >= 0) trip.emplace_back(ia + r, ia + s, v);
-                if (ia >= 0 && kb >= 0) {
-                    trip.emplace_back(ia + r, kb + s, -v);
-                    trip.emplace_back(kb + r, ia + s, -v);
-                }
+        dg::TangentialBranch b = evals[c].tangential.branch;
+        if (!p.settled && p.switches < 2) b.slip = 0;
+        evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
+                     law, friction, dt, true, e, &b);
+        const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
+        for (int rb = 0; rb < 2; ++rb) {
+            if (dofs[rb] < 0) continue;
+            for (int cb = 0; cb < 2; ++cb) {
+                if (dofs[cb] < 0) continue;
+                for (int r = 0; r < nb; ++r)
+                    for (int s = 0; s < nb; ++s)
+                        trip.emplace_back(dofs[rb] + r, dofs[cb] + s, -h2*e.dQ[3*rb + r][3*cb + s]);
             }
-        if (!friction && !damping) continue;
-        // a candidate that is open at both ends (beyond the difference step) carries no
-        // force on any nearby iterate: nothing to differentiate
-        const dg::NormalStep& ns = evals[c].normal;
-        if (ns.g0 >= 0.0 && ns.g1 > 1e-6*(p.ri + p.rk)) continue;
-        differencedBlocks(p, q);
+        }
     }
     J.resize(n, n);
     J.setFromTriplets(trip.begin(), trip.end());
 }
 
-// The tangential and damping blocks of pair p: their analytic form (stick/slip branches, the
-// turning tangent, the cap's dependence on fN) is long and error-prone. Forward differences
-// from the pair's force at q: 1 + 6 evaluations instead of the 12 of central ones; the
-// Jacobian only steers Newton (the converged step is that of the residual), and its O(h)
-// error, h = 1e-7 r, costs no iterations.
-void EnergyConsistentIntegrator::Step::differencedBlocks(const PairData& p,
-                                                         const Eigen::VectorXd& q)
+// 2. (continued) The start of Newton: of the free-fall predictor, the motion at constant
+// velocity (dt v_n) and the increments of the last two steps (a stiff bed stepped far beyond
+// its contact time rattles with a period of about two steps), the one of smallest residual.
+// Only a start: the step is the root of R whichever it is.
+void EnergyConsistentIntegrator::Step::predictor()
 {
-    const int parts = (friction ? tangentialPart : 0) | (damping ? dampingPart : 0);
-    const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
-    PairEval e0;
-    evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
-                 law, friction, damping, dt, parts, e0);
-    for (int body = 0; body < 2; ++body) {
-        if (dofs[body] < 0) continue;
-        for (int s = 0; s < 3; ++s) {
-            const int col = dofs[body] + s;
-            const double r = body == 0 ? p.ri : p.rk;
-            const double hstep = s < 2 ? 1e-7*r : 1e-7;
-            PairEval ep;
-            qq[col] = q[col] + hstep;
-            evaluatePair(p, pose(p.i, p.dofI, qq), p.wall ? wallPose : pose(p.k, p.dofK, qq),
-                         law, friction, damping, dt, parts, ep);
-            qq[col] = q[col];
-            for (int rb = 0; rb < 2; ++rb) {
-                if (dofs[rb] < 0) continue;
-                for (int t = 0; t < 3; ++t) {
-                    const double dQ = (ep.Q[3*rb + t] - e0.Q[3*rb + t])/hstep;
-                    // zeros kept: the pattern depends on the pairs only
-                    trip.emplace_back(dofs[rb] + t, col, -h2*dQ);
-                }
-            }
-        }
+    res = residual(q1, R, scale);
+    const Workspace& ws = *self.ws_;
+    const bool history = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time
+                      && ws.lastDt == dt;
+    const Eigen::VectorXd constantVelocity = dt*v0;
+    const Eigen::VectorXd* candidates[3] = {&constantVelocity, &ws.lastU, &ws.lastU2};
+    // compared by the size of R itself: a relative residual can be small because the start
+    // is far off (its terms, the scale, are large)
+    double best = res*scale;
+    int chosen = 0;
+    for (int k = 0; k < 3; ++k) {
+        if (candidates[k]->size() != n || (k > 0 && !history)) continue;
+        double s = 0.0;
+        const double r = residual(*candidates[k], Rtrial, s)*s;
+        if (r < best) { q1 = *candidates[k]; best = r; chosen = k; }
     }
+    res = residual(q1, R, scale);   // evals of the chosen start
+    if (history) expectBranches(chosen == 2 ? ws.lastBranches2 : ws.lastBranches);
 }
 
-void EnergyConsistentIntegrator::Step::freezeBranches()
+// The branch predictor: a pair whose branch at the start is the one it ended with in the step
+// the start was taken from (the step before last for its increments, else the last step)
+// counts as settled, and gets its exact Jacobian in the first iteration; the other pairs, as
+// changed, get the stick one. Measured on the 55-disc heap (kn 1e10), alone: 6.2 -> 5.0
+// iterations per step at 10 dtCrit, 4.3 -> 3.0 at 100 (with the last step's branches for
+// every start: 6.0 and one cut step at 10 dtCrit).
+void EnergyConsistentIntegrator::Step::expectBranches(
+    const std::vector<std::pair<std::uint64_t, dg::TangentialBranch>>& expected)
 {
-    // the branches the free law picks at the current iterate (evals are current)
+    std::size_t b = 0;
     for (std::size_t c = 0; c < pd.size(); ++c) {
-        pd[c].branch = evals[c].tangential.branch;
-        pd[c].frozen = true;
+        const std::uint64_t key = Contact::makeKey(pd[c].i, pd[c].k, pd[c].wall);
+        while (b < expected.size() && expected[b].first < key) ++b;
+        if (b == expected.size() || expected[b].first != key) continue;
+        pd[c].branchBefore = expected[b].second;
+        pd[c].settled = expected[b].second == evals[c].tangential.branch;
     }
 }
 
 // 4. Newton. The tangential law is piecewise smooth (stick/slip, and the clamp of an old
-// spring to a smaller cap); iterates that straddle its kinks can cycle, which a resting pile
-// with contacts at the Coulomb limit does readily. So, as in DDA's open-close iteration: the
-// first freeIterations iterations pick each pair's branch afresh; then the branches are
-// frozen, Newton converges on the smooth piece, and the branches are checked; inconsistent
-// ones are switched and Newton continues. True when converged on consistent branches.
+// spring to a smaller cap): a semi-smooth Newton, the law's branch chosen afresh at every
+// iterate. Two safeguards keep it from cycling between branches on a stiff bed, where a
+// slipping pair has no tangential stiffness and the rotations only their small inertia:
+//  - the Jacobian of a pair whose branch changed at the last iterate is taken on stick (its
+//    spring's stiffness), so the step after a switch stays short; pairs that kept their branch
+//    get their exact derivative (quadratic convergence once the branches have settled). At
+//    the start a pair counts as changed unless its branch is the one of the step the start
+//    came from (expectBranches). From its second change in the solve on, a pair gets its
+//    exact derivative even right after a change: a pair that keeps switching would otherwise
+//    be solved for on a branch it is not on at every iterate (measured on the 55-disc heap,
+//    kn 1e10, 10 dtCrit: 5.0 -> 4.5 iterations per step; from the first change on: 5.4 and
+//    a cut step);
+//  - the line search goes to the minimum of the step's incremental potential along the
+//    direction (potentialLineSearch), not to a decrease of |R| (non-smooth at the kinks).
+// True when converged.
 bool EnergyConsistentIntegrator::Step::newton()
 {
-    const int freeIterations = 4;
     const ImplicitSettings& settings = self.settings_;
     self.history_.clear();
-    res = residual(q1, R, scale);
+    predictor();
     self.history_.push_back(res);
-    int quietSwitches = 0;   // branch switches since the last Newton iteration
     for (;;) {
-        if (res <= std::max(settings.tolerance, floorRel)) {
-            bool consistent = true;
-            if (frozen)
-                for (const PairEval& e : evals) consistent = consistent && e.tangential.consistent;
-            if (consistent) return true;
-            // Switch the inconsistent branches (dg::nextBranch: one kink at a time)
-            for (std::size_t c = 0; c < pd.size(); ++c)
-                if (!evals[c].tangential.consistent) pd[c].branch = dg::nextBranch(evals[c].tangential);
-            res = residual(q1, R, scale);
-            // a switch that changed nothing measurable: check the new branches at once
-            if (res <= std::max(settings.tolerance, floorRel) && ++quietSwitches < 4) continue;
-        }
+        // at least one iteration: a start that already meets the tolerance (dt v_n on a
+        // scene in equilibrium) would otherwise let the error grow to the tolerance, step
+        // after step, never corrected
+        if (iterations > 0 && res <= std::max(settings.tolerance, floorMargin*floorRel))
+            return true;
         if (iterations >= settings.maxIterations) return false;
-        if (friction && !frozen && iterations >= freeIterations) {
-            freezeBranches();
-            frozen = true;
-        }
         ++iterations;
-        quietSwitches = 0;
         if (!newtonDirection()) return false;
         lineSearch();
         const double move = largestMove(q1);
         if (move > reach) {
-            // a disc left the region the candidates cover: widen and re-evaluate (the new
-            // pairs start free; the branches are then frozen again)
+            // a disc left the region the candidates cover: widen and re-evaluate
             detect(1.5*move);
             res = residual(q1, R, scale);
-            if (frozen) { freezeBranches(); res = residual(q1, R, scale); }
+        }
+        for (std::size_t c = 0; c < pd.size(); ++c) {
+            pd[c].settled = pd[c].branchBefore == evals[c].tangential.branch;
+            if (!pd[c].settled) ++pd[c].switches;
+            pd[c].branchBefore = evals[c].tangential.branch;
         }
         self.history_.push_back(res);
     }
 }
 
 // J delta = -R: SparseLU (J is not symmetric with friction; the symbolic analysis is reused
-// while the pairs do not change), or from iterativeFrom unknowns BiCGSTAB + Jacobi first.
-// False when the solver fails.
+// while the pairs do not change, across iterations and steps), or from iterativeFrom unknowns
+// BiCGSTAB + Jacobi first. False when the solver fails.
 bool EnergyConsistentIntegrator::Step::newtonDirection()
 {
     Eigen::SparseMatrix<double>& J = self.ws_->J;
     auto& lu = self.ws_->lu;
     jacobian(q1, J);
-    if (n >= iterativeFrom) {
-        auto& it = self.ws_->bicg;
+    Workspace& ws = *self.ws_;
+    if (n >= iterativeFrom && ws.iterativeRest == 0) {
+        auto& it = ws.bicg;
         it.setTolerance(1e-12);
         it.setMaxIterations(200);
         it.compute(J);
@@ -550,9 +538,26 @@ bool EnergyConsistentIntegrator::Step::newtonDirection()
             delta = it.solve(-R);
             if (it.info() == Eigen::Success && delta.allFinite()) return true;
         }
+        // Jacobi-preconditioned BiCGSTAB converges while J is dominated by the mass matrix
+        // (dt up to a few dtCrit); on a stiff bed at 10-100 dtCrit it does not within 200
+        // iterations and the LU follows anyway (325-disc heap at 100 dtCrit: 28 s with it,
+        // 16 s without): left out for the next steps
+        ws.iterativeRest = 20;
     }
-    if (analysedSet != pairSet) {   // the symbolic analysis is redone only for new pairs
-        lu.analyzePattern(J);
+    if (analysedSet != pairSet) {
+        // the symbolic analysis is redone only for new pairs, also from step to step
+        std::vector<std::uint64_t> pattern;
+        pattern.reserve(2*pd.size() + 2);
+        pattern.push_back(std::uint64_t(n));
+        pattern.push_back(friction ? 1u : 0u);
+        for (const PairData& p : pd) {
+            pattern.push_back(Contact::makeKey(p.i, p.k, p.wall));
+            pattern.push_back((std::uint64_t(std::uint32_t(p.dofI)) << 32) | std::uint32_t(p.dofK));
+        }
+        if (pattern != ws.pattern) {
+            lu.analyzePattern(J);
+            ws.pattern = std::move(pattern);
+        }
         analysedSet = pairSet;
     }
     lu.factorize(J);
@@ -561,11 +566,12 @@ bool EnergyConsistentIntegrator::Step::newtonDirection()
     return lu.info() == Eigen::Success && delta.allFinite();
 }
 
-// Backtracking on the weighted 2-norm of R (the Newton direction descends it): full steps
-// unless they make things worse (a contact opening or closing can send the first iterate far
-// at large dt).
+// The minimum of the potential along delta (potentialLineSearch); where delta does not descend
+// it, backtracking on the weighted 2-norm of R: full steps unless they make things worse (a
+// contact opening or closing can send the first iterate far at large dt).
 void EnergyConsistentIntegrator::Step::lineSearch()
 {
+    if (potentialLineSearch()) return;
     const double merit = rowWeight.cwiseProduct(R).squaredNorm();
     double lambda = 1.0, resTrial = 0.0, scaleTrial = 0.0;
     for (int ls = 0; ls < 10; ++ls, lambda *= 0.5) {
@@ -580,6 +586,41 @@ void EnergyConsistentIntegrator::Step::lineSearch()
     scale = scaleTrial;
 }
 
+// The minimum of the step's incremental potential along the Newton direction. R is the
+// gradient of Phi(u) = (u - dt v_n)^T M (u - dt v_n)/2 - dt^2/2 (W.u - contact potentials)
+// (exactly for the stick springs and the penalty at fixed frames, nearly for the rest), and
+// Phi is convex on each branch: f(lambda) = delta . R(u + lambda delta) grows with lambda.
+// A step to where f changes sign is a step to the lowest Phi on the line; regula falsi
+// (Illinois) on f finds it. False when delta is no descent direction (f(0) >= 0).
+bool EnergyConsistentIntegrator::Step::potentialLineSearch()
+{
+    const double f0 = delta.dot(R);
+    if (!(f0 < 0.0)) return false;
+    double lo = 0.0, flo = f0, hi = 1.0;
+    double resTrial = 0.0, scaleTrial = 0.0;
+    qTrial = q1 + delta;
+    resTrial = residual(qTrial, Rtrial, scaleTrial);
+    double fhi = delta.dot(Rtrial);
+    double lambda = 1.0;
+    int side = 0;
+    for (int ls = 0; ls < 8 && std::isfinite(fhi) && fhi > 0.25*std::abs(f0); ++ls) {
+        // f crosses zero in (lo, hi)
+        lambda = lo + (hi - lo)*flo/(flo - fhi);
+        qTrial = q1 + lambda*delta;
+        resTrial = residual(qTrial, Rtrial, scaleTrial);
+        const double f = delta.dot(Rtrial);
+        if (std::abs(f) <= 0.25*std::abs(f0)) break;
+        if (f < 0.0) { lo = lambda; flo = f; if (side == -1) fhi *= 0.5; side = -1; }
+        else { hi = lambda; fhi = f; if (side == 1) flo *= 0.5; side = 1; }
+    }
+    if (!std::isfinite(fhi) || !Rtrial.allFinite()) return false;
+    q1 = qTrial;
+    R = Rtrial;
+    res = resTrial;
+    scale = scaleTrial;
+    return true;
+}
+
 // 5. failure (the World is as it was): why
 std::string EnergyConsistentIntegrator::Step::failure() const
 {
@@ -591,8 +632,6 @@ std::string EnergyConsistentIntegrator::Step::failure() const
        << "): relative residual " << res << " after " << iterations
        << " iterations (tolerance " << settings.tolerance << ", cap "
        << settings.maxIterations << ")";
-    if (res <= std::max(settings.tolerance, floorRel))
-        os << ": the contacts' stick/slip states did not settle";
     return os.str();
 }
 
@@ -613,6 +652,15 @@ StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::str
 //    diagnostics
 StepReport EnergyConsistentIntegrator::Step::commit()
 {
+    Workspace& ws = *self.ws_;
+    std::swap(ws.lastU2, ws.lastU);
+    ws.lastU = q1;
+    ws.lastDt = dt;
+    if (ws.iterativeRest > 0) --ws.iterativeRest;
+    if (ws.summing) {
+        if (ws.pieceSum.size() == n) ws.pieceSum += q1;
+        else ws.pieceSum = q1;
+    }
     double frictionDissipation = 0.0, dampingDissipation = 0.0, externalWork = 0.0;
     for (int j = 0; j < nd; ++j) {
         if (dof[j] < 0) continue;
@@ -626,10 +674,15 @@ StepReport EnergyConsistentIntegrator::Step::commit()
     world.wrapIntoPeriod();
     ContactList next;
     next.contacts.reserve(pd.size());
+    std::swap(ws.lastBranches, ws.lastBranches2);
+    ws.lastBranches.clear();
+    for (std::size_t c = 0; c < pd.size(); ++c)
+        ws.lastBranches.emplace_back(Contact::makeKey(pd[c].i, pd[c].k, pd[c].wall),
+                                     evals[c].tangential.branch);
     double largestOverlap = 0.0;
     for (std::size_t c = 0; c < pd.size(); ++c) {
         const PairData& p = pd[c];
-        const PairEval& e = evals[c];
+        const dg::ContactStep& e = evals[c];
         frictionDissipation += e.tangential.dissipated;
         dampingDissipation += e.damping.dissipated;
         if (!(e.normal.g1 < 0.0)) {
@@ -677,6 +730,8 @@ StepReport EnergyConsistentIntegrator::Step::commit()
     world.updateEnergy();
     world.diagnostics.largestOverlapRatio = largestOverlap;
     ++world.diagnostics.steps;
+    ws.lastTime = world.time;
+    ws.lastSteps = world.diagnostics.steps;
 
     StepReport report;
     report.newtonIterations = iterations;
