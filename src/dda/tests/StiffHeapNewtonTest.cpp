@@ -78,24 +78,27 @@ HeapRun run(double factor, int steps)
     return r;
 }
 
-} // namespace
-
-TEST(StiffHeapNewton, TenTimesTheCriticalStepConvergesEveryStepInAtMostFiveIterations)
+// Every step converged uncut in at most maxMeanIterations on average, the heap where it was
+// and where the explicit integrator leaves it (to 1e-6 d), and no energy made
+void expectConvergedAtRest(const HeapRun& r, double maxMeanIterations)
 {
-    const HeapRun r = run(10.0, 100);
     EXPECT_EQ(r.cutSteps, 0);
-    EXPECT_LE(r.meanIterations, 5.0);
+    EXPECT_LE(r.meanIterations, maxMeanIterations);
     EXPECT_LT(r.stayPut, 1e-6);
     EXPECT_LT(r.fromExplicit, 1e-6);
     EXPECT_LT(r.energyGrowth, 1e-12);
 }
 
+} // namespace
+
+TEST(StiffHeapNewton, TenTimesTheCriticalStepConvergesEveryStepInAtMostFiveIterations)
+{
+    const HeapRun r = run(10.0, 100);
+    expectConvergedAtRest(r, 5.0);
+}
+
 TEST(StiffHeapNewton, HundredTimesTheCriticalStepConvergesEveryStepInAtMostFiveIterations)
 {
     const HeapRun r = run(100.0, 100);
-    EXPECT_EQ(r.cutSteps, 0);
-    EXPECT_LE(r.meanIterations, 5.0);
-    EXPECT_LT(r.stayPut, 1e-6);
-    EXPECT_LT(r.fromExplicit, 1e-6);
-    EXPECT_LT(r.energyGrowth, 1e-12);
+    expectConvergedAtRest(r, 5.0);
 }
