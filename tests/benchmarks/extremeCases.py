@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Outcome table of extremeCases.sh (issue 7): results/extremeCases-<host>.txt ->
+"""Outcome table of extremeCases.sh: results/extremeCases-<host>.txt ->
 results/extremeCases-<host>-table.txt (one row per point: sweep, parameter, integrator, dt,
 outcome, the key errors, and the message of a stopped or inaccurate run, shortened)."""
 import os

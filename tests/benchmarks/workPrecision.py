@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Tables and work-precision plots of workPrecision.sh (issue 7).
+"""Tables and work-precision plots of workPrecision.sh.
 
     workPrecision.py results/workPrecision-<host>.txt results/
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Checks of tests/polygonScene (issue 8), from the <time>/polygons.csv files of
+"""Checks of tests/polygonScene, from the <time>/polygons.csv files of
 ddaSolver runs of tutorials/polygons/blockOnSlope.
 
   slope CASE ANGLE_DEG MU [frictionless]

@@ -1,7 +1,7 @@
 #!/usr/bin/env -S sh -c 'exec "${DDAFOAM_PYTHON:-/usr/bin/python3}" "$0" "$@"'
 # Runs under $DDAFOAM_PYTHON (etc/bashrc: a python3 with numpy and matplotlib), not
 # whichever python3 comes first on PATH.
-"""Error against run time of shieldsCurve (issue 4, "Accuracy and error against run time").
+"""Error against run time of shieldsCurve ("Accuracy and error against run time").
 
     accuracyStudy.py [OUTDIR]
 
