@@ -60,3 +60,41 @@ TEST(ExplicitPairList, NoticesChangedSettingsAndDiscsMovedByTheCaller)
     EXPECT_EQ(world.contacts.size(), 1u);
     EXPECT_EQ(verlet.pairListBuilds(), builds + 1);
 }
+
+// A caller that sets world.time between steps (ddaPisoFoam puts the sum of its sub-steps on
+// the fluid's time after each fluid step) changes no stage of the step: the list and the
+// contact forces carried over stay valid, so neither the builds nor the trajectory change.
+TEST(ExplicitPairList, KeepsTheListWhenTheCallerSetsTheTime)
+{
+    std::vector<dda::Disc> discs = dda::makeHexPile(8, 6, 0.01, 2650, false);
+    for (std::size_t a = 0; a < discs.size(); ++a) discs[a].vy = -0.05*double(a % 3);
+    const std::vector<dda::Wall> w = {wall(-0.1, 0.0, 0.15, 0.0), wall(0.15, 0.0, 0.15, 0.2)};
+
+    dda::World kept(slidingPile(), discs, w), reset(slidingPile(), discs, w);
+    dda::ExplicitIntegrator a, b;
+    const double dt = 0.5*a.stableStep(kept);
+    const int substeps = 5;
+    for (int n = 1; n <= 600; ++n)
+    {
+        a.step(kept, dt);
+        b.step(reset, dt);
+        // a time that the sum of the steps misses by round-off
+        if (n % substeps == 0) reset.time = std::nextafter(reset.time, 1.0);
+    }
+    EXPECT_NE(kept.time, reset.time);
+    EXPECT_GT(a.pairListBuilds(), 1);            // the pile slides: the list is rebuilt ...
+    EXPECT_LT(a.pairListBuilds(), 600 / substeps);   // ... less often than the time is set
+    EXPECT_EQ(b.pairListBuilds(), a.pairListBuilds());
+    ASSERT_EQ(kept.contacts.size(), reset.contacts.size());
+    for (std::size_t d = 0; d < discs.size(); ++d)
+    {
+        const dda::Disc &p = kept.discs[d], &q = reset.discs[d];
+        EXPECT_EQ(p.x, q.x) << "disc " << d;
+        EXPECT_EQ(p.y, q.y) << "disc " << d;
+        EXPECT_EQ(p.omega, q.omega) << "disc " << d;
+    }
+    for (std::size_t c = 0; c < kept.contacts.size(); ++c)
+        EXPECT_EQ(kept.contacts.contacts[c].gT, reset.contacts.contacts[c].gT);
+    EXPECT_EQ(kept.energy.total(), reset.energy.total());
+    EXPECT_EQ(kept.energy.dissipatedFriction, reset.energy.dissipatedFriction);
+}

@@ -48,10 +48,12 @@
 // so forces sum in the same order however old the list is: a run continued from a restart
 // (which rebuilds the list from world.contacts) repeats the uninterrupted one to round-off.
 // world.discs and world.contacts stay the complete state; the cache is used only while the
-// world is the one this integrator left at its last step (same World object, step count,
-// time and contact list, same settings, models, walls and number of discs) and rebuilt
-// otherwise. Changing a disc's d, rho, fixed, mass, inertia or volume in place between steps
-// is not seen: call sceneChanged() after doing so.
+// world is the one this integrator left at its last step (same World object, step count
+// and contact list, same settings, models, walls and number of discs) and rebuilt
+// otherwise. world.time is not part of it (no stage reads it): a caller may set it between
+// steps, as ddaPisoFoam does to put the sum of its sub-steps on the fluid's time. Changing
+// a disc's d, rho, fixed, mass, inertia or volume in place between steps is not seen: call
+// sceneChanged() after doing so.
 //
 // Stable step: for a linear spring k between effective mass m_eff (with damping ratio zeta)
 // central differences are stable for dt < 2/omega (sqrt(1 + zeta^2) - zeta),
@@ -237,7 +239,6 @@ private:
     bool               continuing_ = false;
     const World*       lastWorld_ = nullptr;
     long               lastSteps_ = 0;
-    double             lastTime_ = 0.0;
     const Contact*     lastContacts_ = nullptr;
     std::size_t        lastContactCount_ = 0;
 

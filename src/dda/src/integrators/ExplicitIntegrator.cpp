@@ -175,7 +175,7 @@ void ExplicitIntegrator::setUpScene(const World& world)
 bool ExplicitIntegrator::continuing(const World& world) const
 {
     return continuing_ && lastWorld_ == &world && world.contactsCurrent
-        && world.diagnostics.steps == lastSteps_ && world.time == lastTime_
+        && world.diagnostics.steps == lastSteps_
         && world.contacts.contacts.data() == lastContacts_
         && world.contacts.size() == lastContactCount_;
 }
@@ -681,7 +681,6 @@ void ExplicitIntegrator::commit(World& world, double dt, bool finite, const Step
     continuing_ = true;
     lastWorld_ = &world;
     lastSteps_ = world.diagnostics.steps;
-    lastTime_ = world.time;
     lastContacts_ = world.contacts.contacts.data();
     lastContactCount_ = world.contacts.size();
 }
