@@ -140,7 +140,8 @@ private:
     //! slots of next_ (kept, the count returned, for the touching pairs; touching_ per
     //! pair); periodic: disc pairs through their nearest image.
     template<bool periodic>
-    std::size_t gapPass(const World& world);
+    std::size_t gapPass(const World& world, std::size_t q0, std::size_t q1,
+                        std::vector<Contact>& next);
     bool continuing(const World& world) const;
 
     //! What a step sums, committed at stage 8 [J]
@@ -159,10 +160,15 @@ private:
     double kickDrift(const World& world, double dt, StepSums& sums);
     std::size_t gapTwo(std::size_t q, const Body* b, Contact* slot, std::size_t m,
                        char* touching) const;
-    void lawPass(const World& world, double dt, StepSums& sums);
+    void contactPass(const World& world, double dt, StepSums& sums);
     template<bool damping, bool friction>
-    std::size_t lawPairs(const World& world, double dt, StepSums& sums);
+    void lawPairs(const World& world, double dt, std::size_t block0, std::size_t block1,
+                  Contact* slot);
+    void lawBlocks(const World& world, double dt, std::size_t block0, std::size_t block1,
+                   Contact* slot);
+    void buildGatherLists();
     struct Load;
+    struct PairForce;
     //! What the law pass reads: copies of the settings, the step, the arrays
     struct LawPass
     {
@@ -170,18 +176,18 @@ private:
         ActiveModels active;
         double kn, kt, dt;   //!< [N/m], [N/m], [s]
         const Body* b;
-        Load* fc;
+        PairForce* f;
     };
     //! What it sums [J], and the largest overlap ratio [-]
     struct LawSums { double friction, damping, elasticN, elasticT, overlap; };
     template<bool damping>
     void pairOpened(const World& world, Pair& p, const LawPass& k, LawSums& s) const;
     template<bool damping, bool friction>
-    void contactLaw(const World& world, Pair& p, Contact& c, const LawPass& k,
-                    LawSums& s) const;
+    void contactLaw(const World& world, Pair& p, Contact& c, PairForce& f,
+                    const LawPass& k, LawSums& s) const;
     double gapAtEnd(const World& world, int i, int k, bool wall) const;
     double gapAtStart(const World& world, int i, int k, bool wall) const;
-    bool kickAndEnergy(double dt, StepSums& sums);
+    bool gatherKickAndEnergy(double dt, StepSums& sums);
     void commit(World& world, double dt, bool finite, const StepSums& sums);
 
     //! The general path (scenes with polygons, ExplicitBodiesStep.cpp)
@@ -224,6 +230,24 @@ private:
     std::vector<double> x_, y_;          // centres for the broad phase (pair-list builds)
     std::vector<Load>   contactForce_;   // contact forces and torques of the pass
     std::vector<Load>   load_;           // weight + external loads of the step
+
+    // Threads (Threads.hpp): the pair loops write each pair's forces into its own slot of
+    // pairForce_; each disc then sums its pairs' slots in the order of gather_ (its pairs in
+    // increasing pair index, as the serial sum over the pairs adds them); the step's sums
+    // are formed per fixed block of pairs or discs, then over the blocks in order.
+    static constexpr std::size_t pairBlock = 1024, discBlock = 512;
+    //! fewest pairs and discs per thread: below, a loop runs on fewer threads (its hand-over
+    //! would cost more than it saves)
+    static constexpr std::size_t pairGrain = 1024, discGrain = 512;
+    //! force [N] on i, torques [N m] on i and on k of one touching pair (on k: -x, -y)
+    struct PairForce { double x = 0.0, y = 0.0, ti = 0.0, tk = 0.0; };
+    std::vector<PairForce>     pairForce_;
+    std::vector<std::uint32_t> gatherStart_;   // per disc, into gather_ (n + 1)
+    std::vector<std::uint32_t> gather_;        // 2 q + 1 when the disc is the pair's k
+    std::vector<LawSums>       lawSums_;       // per block of pairs
+    std::vector<double>        discSums_;      // per block of discs: 3 sums each
+    std::vector<std::vector<Contact>> threadContacts_;   // contacts of threads 1 .. T-1
+    std::vector<std::size_t>   threadCounts_;            // their numbers, per thread
 
     // pair list (stage 5) and where the discs were when it was built
     std::vector<Pair>          pairs_, oldPairs_;

@@ -2,6 +2,7 @@
 #include "dda/ContactPass.hpp"
 #include "dda/Error.hpp"
 #include "dda/NarrowPhase.hpp"
+#include "dda/Threads.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -243,7 +244,33 @@ double ExplicitIntegrator::buildPairList(const World& world)
         pairs_.push_back(p);
     }
     for (; o < oldPairs_.size(); ++o) released += 0.5*law.kt*oldPairs_[o].gT*oldPairs_[o].gT;
+    buildGatherLists();
     return released;
+}
+
+// Per disc, its pairs in increasing pair index: the order in which the serial loop over the
+// pairs adds their forces to it (its pairs (i, k) with i < k by i, then its own by k, then
+// its walls), so that the gathered sum is the serial one to the bit.
+void ExplicitIntegrator::buildGatherLists()
+{
+    const std::size_t n = bodies_.size(), nPairs = pairs_.size();
+    if (2*nPairs >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
+        throw Error("dda::ExplicitIntegrator: more than 2^31 candidate pairs");
+    gatherStart_.assign(n + 1, 0);
+    for (const Pair& p : pairs_)
+    {
+        ++gatherStart_[p.i + 1];
+        if (!p.wall()) ++gatherStart_[p.k + 1];
+    }
+    for (std::size_t a = 0; a < n; ++a) gatherStart_[a + 1] += gatherStart_[a];
+    gather_.resize(gatherStart_[n]);
+    std::vector<std::uint32_t> fill(gatherStart_.begin(), gatherStart_.end() - 1);
+    for (std::size_t q = 0; q < nPairs; ++q)
+    {
+        const Pair& p = pairs_[q];
+        gather_[fill[p.i]++] = std::uint32_t(2*q);
+        if (!p.wall()) gather_[fill[p.k]++] = std::uint32_t(2*q + 1);
+    }
 }
 
 // --- the step ---------------------------------------------------------------------------
@@ -257,10 +284,8 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
     const double moved2 = kickDrift(world, dt, sums);       // 3, 4
     const double skinHalf = broadPhaseInflation(world);     // 5
     if (!continued || !(moved2 <= skinHalf*skinHalf)) sums.frictionDissipation += buildPairList(world);
-    if (world.settings.period) gapPass<true>(world);        // 6a
-    else gapPass<false>(world);
-    lawPass(world, dt, sums);                               // 6b
-    const bool finite = kickAndEnergy(dt, sums);            // 7
+    contactPass(world, dt, sums);                           // 6a, 6b
+    const bool finite = gatherKickAndEnergy(dt, sums);      // 7
     commit(world, dt, finite, sums);                        // 8
     return StepReport{};
 }
@@ -309,43 +334,59 @@ double ExplicitIntegrator::kickDrift(const World& world, double dt, StepSums& su
 {
     const std::vector<Disc>& discs = world.discs;
     const std::size_t n = discs.size();
+    const std::size_t nBlocks = blocksFor(n, discBlock);
     const double h = 0.5*dt;
-    double externalWork = 0.0, moved2 = 0.0;
-    Body* b = bodies_.data();
-    Load* load = load_.data();
-    const Load* fc = contactForce_.data();
-    const DiscConstants* kd = constants_.data();
-    const Point* built = built_.data();
-    for (std::size_t a = 0; a < n; ++a)
+    discSums_.assign(nBlocks, 0.0);
+    std::vector<double> moved(threadCount(), 0.0);   // per thread
+    runOnThreads([&](int t, int T)
     {
-        const Disc& d = discs[a];
-        Body& q = b[a];
-        if (fixed_[a])
+        Body* b = bodies_.data();
+        Load* load = load_.data();
+        const Load* fc = contactForce_.data();
+        const DiscConstants* kd = constants_.data();
+        const Point* built = built_.data();
+        double moved2 = 0.0;
+        const auto share = shareOf(nBlocks, t, T);
+        for (std::size_t blk = share.first; blk < share.second; ++blk)
         {
-            // fixed discs never move; their velocity is ignored (taken as 0)
-            q.x = d.x; q.y = d.y; q.theta = d.theta;
-            q.vx = q.vy = q.w = 0.0;
-            load[a] = Load{};
+            double externalWork = 0.0;
+            const std::size_t a1 = std::min(n, (blk + 1)*discBlock);
+            for (std::size_t a = blk*discBlock; a < a1; ++a)
+            {
+                const Disc& d = discs[a];
+                Body& q = b[a];
+                if (fixed_[a])
+                {
+                    // fixed discs never move; their velocity is ignored (taken as 0)
+                    q.x = d.x; q.y = d.y; q.theta = d.theta;
+                    q.vx = q.vy = q.w = 0.0;
+                    load[a] = Load{};
+                }
+                else
+                {
+                    Load& l = load[a];
+                    l.x = kd[a].weightX + d.extFx;
+                    l.y = kd[a].weightY + d.extFy;
+                    l.t = d.extTorque;
+                    q.vx = d.vx + h*(l.x + fc[a].x)*kd[a].invM;
+                    q.vy = d.vy + h*(l.y + fc[a].y)*kd[a].invM;
+                    q.w  = d.omega + h*(l.t + fc[a].t)*kd[a].invI;
+                    q.x = d.x + dt*q.vx;
+                    q.y = d.y + dt*q.vy;
+                    q.theta = d.theta + dt*q.w;
+                    externalWork += dt*(d.extFx*q.vx + d.extFy*q.vy + d.extTorque*q.w);
+                }
+                const double dx = q.x - built[a].x, dy = q.y - built[a].y;
+                moved2 = std::max(moved2, dx*dx + dy*dy);
+            }
+            discSums_[blk] = externalWork;
         }
-        else
-        {
-            Load& l = load[a];
-            l.x = kd[a].weightX + d.extFx;
-            l.y = kd[a].weightY + d.extFy;
-            l.t = d.extTorque;
-            q.vx = d.vx + h*(l.x + fc[a].x)*kd[a].invM;
-            q.vy = d.vy + h*(l.y + fc[a].y)*kd[a].invM;
-            q.w  = d.omega + h*(l.t + fc[a].t)*kd[a].invI;
-            q.x = d.x + dt*q.vx;
-            q.y = d.y + dt*q.vy;
-            q.theta = d.theta + dt*q.w;
-            externalWork += dt*(d.extFx*q.vx + d.extFy*q.vy + d.extTorque*q.w);
-        }
-        const double dx = q.x - built[a].x, dy = q.y - built[a].y;
-        moved2 = std::max(moved2, dx*dx + dy*dy);
-    }
+        moved[t] = moved2;
+    }, n, discGrain);
+    double externalWork = 0.0;
+    for (double w : discSums_) externalWork += w;
     sums.externalWork = externalWork;
-    return moved2;
+    return *std::max_element(moved.begin(), moved.end());   // (a maximum: exact in any order)
 }
 
 // 6a. the gaps and normals of all pairs at x_{n+1}, first: a short loop whose square roots
@@ -361,11 +402,12 @@ double ExplicitIntegrator::kickDrift(const World& world, double dt, StepSums& su
 //     image (World.hpp, Period): its own instance, so that the scene without a period runs
 //     the loop it always ran. Returns the slots filled (the touching pairs).
 template<bool periodic>
-std::size_t ExplicitIntegrator::gapPass(const World& world)
+std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std::size_t q1,
+                                        std::vector<Contact>& next)
 {
-    const std::size_t nPairs = pairs_.size();
-    std::vector<Contact>& next = next_.contacts;
-    const std::size_t guess = std::min(nPairs, world.contacts.size() + 16) + 2;
+    const std::size_t nPairs = q1 - q0;   // (of this range)
+    const std::size_t all = pairs_.size();
+    const std::size_t guess = std::min(nPairs, world.contacts.size()*nPairs/std::max<std::size_t>(all, 1) + 16) + 2;
     if (next.size() < guess) next.resize(guess);
     Contact* slot = next.data();
     std::size_t slots = next.size();
@@ -376,7 +418,6 @@ std::size_t ExplicitIntegrator::gapPass(const World& world)
         slot = next.data();
         slots = next.size();
     };
-    touching_.resize(nPairs);
     char* touching = touching_.data();   // of the pairs: g_N < 0
     const Body* b = bodies_.data();
     const Wall* walls = world.walls.data();
@@ -405,11 +446,11 @@ std::size_t ExplicitIntegrator::gapPass(const World& world)
         touching[q] = touches;
         m += touches;   // (no branch: whether a pair touches flickers)
     };
-    std::size_t q = 0;
+    std::size_t q = q0;
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
     if constexpr (!periodic)
     {
-        for (; q + 1 < nPairs; )
+        for (; q + 1 < q1; )
         {
             if (pairs_[q].wall() || pairs_[q + 1].wall()) { gapOne(q); ++q; continue; }
             reserveSlots(m);
@@ -418,7 +459,7 @@ std::size_t ExplicitIntegrator::gapPass(const World& world)
         }
     }
 #endif
-    for (; q < nPairs; ++q) gapOne(q);
+    for (; q < q1; ++q) gapOne(q);
     return m;
 }
 
@@ -466,57 +507,120 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Body* b, Cont
 }
 #endif
 
-// 6b. the law, budget and forces F_{n+1} of the pairs, in key order: one instance per
-//     combination of the models (the flags are then constants: no tests in the loop, fewer
-//     registers taken). Shrinks the new contact list to the touching pairs.
-void ExplicitIntegrator::lawPass(const World& world, double dt, StepSums& sums)
+// 6. the pass over the pairs on T threads: thread t takes a contiguous run of whole blocks of
+//    pairs, their gaps (6a) into its own contact buffer (thread 0: straight into the new
+//    world.contacts), then their law (6b); each pair's forces go to its own slot of
+//    pairForce_, each block's budget terms to its own LawSums. The buffers are then joined in
+//    thread order (the touching pairs in key order, as from one thread), the budget summed
+//    over the blocks in order: the same numbers for every T.
+void ExplicitIntegrator::contactPass(const World& world, double dt, StepSums& sums)
 {
-    std::fill(contactForce_.begin(), contactForce_.end(), Load{});
+    const std::size_t nPairs = pairs_.size();
+    const std::size_t nBlocks = blocksFor(nPairs, pairBlock);
+    const int threads = threadCount();
+    touching_.resize(nPairs);
+    pairForce_.resize(nPairs);
+    lawSums_.resize(nBlocks);
+    threadContacts_.resize(threads);
+    threadCounts_.assign(threads, 0);
+    const bool periodic = world.settings.period.has_value();
+    int buffers = 1;   // the threads that ran 6a, each with its buffer
+    runOnThreads([&](int t, int T)
+    {
+        if (t == 0) buffers = T;
+        const auto share = shareOf(nBlocks, t, T);
+        const std::size_t q0 = std::min(nPairs, share.first*pairBlock);
+        const std::size_t q1 = std::min(nPairs, share.second*pairBlock);
+        std::vector<Contact>& next = t == 0 ? next_.contacts : threadContacts_[t];
+        threadCounts_[t] = periodic ? gapPass<true>(world, q0, q1, next)
+                                    : gapPass<false>(world, q0, q1, next);
+        lawBlocks(world, dt, share.first, share.second, next.data());
+    }, nPairs, pairGrain);
+
+    std::size_t m = 0;
+    for (std::size_t c : threadCounts_) m += c;
+    // (shrinks, or grows once to the largest contact count: Contact is trivially
+    // destructible, and thread 0's part stays where it was written)
+    next_.contacts.resize(m);
+    runOnThreads([&](int t, int T)
+    {
+        const auto share = shareOf(std::size_t(buffers - 1), t, T);
+        for (std::size_t u = share.first + 1; u < share.second + 1; ++u)
+        {
+            std::size_t offset = 0;
+            for (std::size_t v = 0; v < u; ++v) offset += threadCounts_[v];
+            std::copy_n(threadContacts_[u].begin(), threadCounts_[u],
+                        next_.contacts.begin() + offset);
+        }
+    }, std::size_t(buffers - 1), 1);
+
+    LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
+    for (const LawSums& block : lawSums_)
+    {
+        s.friction += block.friction;
+        s.damping += block.damping;
+        s.elasticN += block.elasticN;
+        s.elasticT += block.elasticT;
+        s.overlap = std::max(s.overlap, block.overlap);
+    }
+    sums.frictionDissipation += s.friction;
+    sums.dampingDissipation += s.damping;
+    sums.elasticN = s.elasticN;
+    sums.elasticT = s.elasticT;
+    sums.overlap = s.overlap;
+}
+
+// 6b for the blocks [block0, block1), their touching pairs' slots from slot on: one instance
+// per combination of the models (the flags are then constants: no tests in the loop, fewer
+// registers taken).
+void ExplicitIntegrator::lawBlocks(const World& world, double dt, std::size_t block0,
+                                   std::size_t block1, Contact* slot)
+{
     const ActiveModels& models = world.models;
-    std::size_t m;
     if (models.damping)
-        m = models.friction ? lawPairs<true, true>(world, dt, sums)
-                            : lawPairs<true, false>(world, dt, sums);
+    {
+        if (models.friction) lawPairs<true, true>(world, dt, block0, block1, slot);
+        else lawPairs<true, false>(world, dt, block0, block1, slot);
+    }
     else
-        m = models.friction ? lawPairs<false, true>(world, dt, sums)
-                            : lawPairs<false, false>(world, dt, sums);
-    next_.contacts.resize(m);   // (only shrinks: Contact is trivially destructible)
+    {
+        if (models.friction) lawPairs<false, true>(world, dt, block0, block1, slot);
+        else lawPairs<false, false>(world, dt, block0, block1, slot);
+    }
 }
 
 template<bool damping, bool friction>
-std::size_t ExplicitIntegrator::lawPairs(const World& world, double dt, StepSums& sums)
+void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t block0,
+                                  std::size_t block1, Contact* slot)
 {
     // local copies of the settings and raw pointers: the stores into the force arrays then
     // cannot alias them, and the compiler keeps them in registers
     LawPass k{world.settings.contact, world.models, world.settings.contact.kn,
-              world.settings.contact.kt, dt, bodies_.data(), contactForce_.data()};
+              world.settings.contact.kt, dt, bodies_.data(), pairForce_.data()};
     k.active.damping = damping;
     k.active.friction = friction;
-    Contact* slot = next_.contacts.data();
     const char* touching = touching_.data();
-    std::size_t mLaw = 0;   // slots read
-    // the sums in locals (kept in registers: the force stores cannot alias them)
-    LawSums s{sums.frictionDissipation, sums.dampingDissipation, 0.0, 0.0, 0.0};
     const std::size_t nPairs = pairs_.size();
-    for (std::size_t q = 0; q < nPairs; ++q)
+    for (std::size_t blk = block0; blk < block1; ++blk)
     {
-        Pair& p = pairs_[q];
-        if (!touching[q])
+        // the block's sums in locals (kept in registers: the force stores cannot alias them)
+        LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
+        const std::size_t q1 = std::min(nPairs, (blk + 1)*pairBlock);
+        for (std::size_t q = blk*pairBlock; q < q1; ++q)
         {
-            // A pair open already (g_N = 0 stored: all its history is 0) is left as it is:
-            // about half the pairs of a heap stay open, and rewriting their zeros every step
-            // would only dirty their cache lines.
-            if (p.gN != 0.0) pairOpened<damping>(world, p, k, s);
-            continue;
+            Pair& p = pairs_[q];
+            if (!touching[q])
+            {
+                // A pair open already (g_N = 0 stored: all its history is 0) is left as it
+                // is: about half the pairs of a heap stay open, and rewriting their zeros
+                // every step would only dirty their cache lines.
+                if (p.gN != 0.0) pairOpened<damping>(world, p, k, s);
+                continue;
+            }
+            contactLaw<damping, friction>(world, p, *slot++, k.f[q], k, s);
         }
-        contactLaw<damping, friction>(world, p, slot[mLaw++], k, s);
+        lawSums_[blk] = s;
     }
-    sums.frictionDissipation = s.friction;
-    sums.dampingDissipation = s.damping;
-    sums.elasticN = s.elasticN;
-    sums.elasticT = s.elasticT;
-    sums.overlap = s.overlap;
-    return mLaw;
 }
 
 // gap of a pair at x_{n+1} (the integrator's arrays) and at x_n (world.discs, not yet
@@ -556,7 +660,7 @@ inline void ExplicitIntegrator::pairOpened(const World& world, Pair& p, const La
 // on both discs, the budget terms, the history in place and the rest of the contact.
 template<bool damping, bool friction>
 inline void ExplicitIntegrator::contactLaw(const World& world, Pair& p, Contact& c,
-                                           const LawPass& k, LawSums& s) const
+                                           PairForce& f, const LawPass& k, LawSums& s) const
 {
     const Body* b = k.b;
     const int i = p.i, o = p.other();
@@ -585,20 +689,12 @@ inline void ExplicitIntegrator::contactLaw(const World& world, Pair& p, Contact&
     const double fD = r.fN + k.kn*gN;
     if constexpr (damping) s.damping -= 0.5*(fDold + fD)*(gN - gNold);  // f_D,n = 0 if new
 
-    // F_{n+1}: on i -fN n + fT t, torque l_i fT; on k the opposite, torque l_k fT
-    const double fx = -r.fN*nx - r.fT*ny;
-    const double fy = -r.fN*ny + r.fT*nx;
-    Load& fi = k.fc[i];
-    fi.x += fx;
-    fi.y += fy;
-    fi.t += li*r.fT;
-    if (!wall)
-    {
-        Load& fk = k.fc[o];
-        fk.x -= fx;
-        fk.y -= fy;
-        fk.t += lk*r.fT;
-    }
+    // F_{n+1}: on i -fN n + fT t, torque l_i fT; on k the opposite, torque l_k fT (summed
+    // per disc at stage 7)
+    f.x = -r.fN*nx - r.fT*ny;
+    f.y = -r.fN*ny + r.fT*nx;
+    f.ti = li*r.fT;
+    f.tk = lk*r.fT;
 
     // history in place, and the rest of the contact for world.contacts
     p.gT = r.gT; p.gN = gN; p.fD = fD;
@@ -611,34 +707,69 @@ inline void ExplicitIntegrator::contactLaw(const World& world, Pair& p, Contact&
     if (-gN > s.overlap*dRef) s.overlap = std::max(s.overlap, -gN/dRef);
 }
 
-// 7. second half kick, and the kinetic and gravitational energy as World::updateEnergy sums
-//    them (fixed discs add exactly 0: zero mass, inertia and weight in these arrays); false
-//    when the state is not finite
-bool ExplicitIntegrator::kickAndEnergy(double dt, StepSums& sums)
+// 7. each disc's contact forces F_{n+1}, summed from its pairs' slots in the order of its
+//    gather list (the serial order), the second half kick, and the kinetic and gravitational
+//    energy as World::updateEnergy sums them (fixed discs add exactly 0: zero mass, inertia
+//    and weight in these arrays), per block of discs; false when the state is not finite
+bool ExplicitIntegrator::gatherKickAndEnergy(double dt, StepSums& sums)
 {
     const double h = 0.5*dt;
-    bool finite = true;
-    double kinetic = 0.0, gravitational = 0.0;
-    const Load* load = load_.data();
-    const Load* fc = contactForce_.data();
-    const DiscConstants* kd = constants_.data();
-    Body* b = bodies_.data();
     const std::size_t n = bodies_.size();
-    // (fixed discs: invM = invI = 0 and zero loads, so their velocity stays 0; no branch)
-    for (std::size_t a = 0; a < n; ++a)
+    const std::size_t nBlocks = blocksFor(n, discBlock);
+    discSums_.assign(2*nBlocks, 0.0);
+    std::vector<char> finite(threadCount(), 1);   // per thread
+    runOnThreads([&](int t, int T)
     {
-        const DiscConstants& k = kd[a];
-        Body& q = b[a];
-        q.vx += h*(load[a].x + fc[a].x)*k.invM;
-        q.vy += h*(load[a].y + fc[a].y)*k.invM;
-        q.w  += h*(load[a].t + fc[a].t)*k.invI;
-        finite &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w);
-        kinetic += 0.5*k.mass*(q.vx*q.vx + q.vy*q.vy) + 0.5*k.inertia*q.w*q.w;
-        gravitational -= k.weightX*q.x + k.weightY*q.y;
+        const Load* load = load_.data();
+        Load* fc = contactForce_.data();
+        const DiscConstants* kd = constants_.data();
+        const PairForce* pf = pairForce_.data();
+        const char* touching = touching_.data();
+        const std::uint32_t* start = gatherStart_.data();
+        const std::uint32_t* gather = gather_.data();
+        Body* b = bodies_.data();
+        bool ok = true;
+        const auto share = shareOf(nBlocks, t, T);
+        for (std::size_t blk = share.first; blk < share.second; ++blk)
+        {
+            double kinetic = 0.0, gravitational = 0.0;
+            const std::size_t a1 = std::min(n, (blk + 1)*discBlock);
+            for (std::size_t a = blk*discBlock; a < a1; ++a)
+            {
+                Load f;
+                for (std::uint32_t e = start[a]; e < start[a + 1]; ++e)
+                {
+                    const std::uint32_t q = gather[e] >> 1;
+                    if (!touching[q]) continue;
+                    const PairForce& p = pf[q];
+                    if (gather[e] & 1u) { f.x -= p.x; f.y -= p.y; f.t += p.tk; }
+                    else { f.x += p.x; f.y += p.y; f.t += p.ti; }
+                }
+                fc[a] = f;
+                // (fixed discs: invM = invI = 0 and zero loads, so their velocity stays 0)
+                const DiscConstants& k = kd[a];
+                Body& q = b[a];
+                q.vx += h*(load[a].x + f.x)*k.invM;
+                q.vy += h*(load[a].y + f.y)*k.invM;
+                q.w  += h*(load[a].t + f.t)*k.invI;
+                ok &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w);
+                kinetic += 0.5*k.mass*(q.vx*q.vx + q.vy*q.vy) + 0.5*k.inertia*q.w*q.w;
+                gravitational -= k.weightX*q.x + k.weightY*q.y;
+            }
+            discSums_[2*blk] = kinetic;
+            discSums_[2*blk + 1] = gravitational;
+        }
+        finite[t] = ok;
+    }, n, discGrain);
+    double kinetic = 0.0, gravitational = 0.0;
+    for (std::size_t blk = 0; blk < nBlocks; ++blk)
+    {
+        kinetic += discSums_[2*blk];
+        gravitational += discSums_[2*blk + 1];
     }
     sums.kinetic = kinetic;
     sums.gravitational = gravitational;
-    return finite;
+    return std::all_of(finite.begin(), finite.end(), [](char c) { return c != 0; });
 }
 
 // 8. commit, or throw with the world untouched (the pairs' history is then rebuilt from
@@ -655,14 +786,18 @@ void ExplicitIntegrator::commit(World& world, double dt, bool finite, const Step
         throw Error(os.str());
     }
     const std::size_t n = world.discs.size();
-    for (std::size_t a = 0; a < n; ++a)
+    runOnThreads([&](int t, int T)
     {
-        if (fixed_[a]) continue;
-        Disc& d = world.discs[a];
-        const Body& q = bodies_[a];
-        d.x = q.x; d.y = q.y; d.theta = q.theta;
-        d.vx = q.vx; d.vy = q.vy; d.omega = q.w;
-    }
+        const auto share = shareOf(n, t, T);
+        for (std::size_t a = share.first; a < share.second; ++a)
+        {
+            if (fixed_[a]) continue;
+            Disc& d = world.discs[a];
+            const Body& q = bodies_[a];
+            d.x = q.x; d.y = q.y; d.theta = q.theta;
+            d.vx = q.vx; d.vy = q.vy; d.omega = q.w;
+        }
+    }, n, discGrain);
     world.contacts.contacts.swap(next_.contacts);
     world.time += dt;
     world.energy.kinetic = sums.kinetic;

@@ -1,0 +1,67 @@
+#pragma once
+// The library's threads: one pool of std::thread workers, created at the first parallel
+// loop and kept, that runs a body on T threads (the caller is thread 0) and returns when all
+// are done.
+//
+// Why std::thread and not OpenMP: libdda.a is linked into every OpenFOAM library and
+// application of the project; OpenMP would need -fopenmp (libgomp) on every one of those
+// links, std::thread needs nothing beyond the C library (glibc >= 2.34 has pthreads in it).
+//
+// Determinism: a body gets (t, T) and picks its own share. The callers split their work into
+// fixed-size blocks whose size does not depend on T (blocksFor/blockRange below), give each
+// thread a contiguous run of whole blocks, and sum each block on its own and then the blocks
+// in order on one thread: every sum is then the same for every T, to the bit. No atomics on
+// doubles anywhere.
+//
+// T: setThreadCount(T); at start-up T = defaultThreadCount(), which is OMP_NUM_THREADS when
+// set (its first entry, like OpenMP), else the cores available
+// (std::thread::hardware_concurrency). A parallel run of the OpenFOAM adapter sets 1 per
+// rank. A body that itself calls runOnThreads (nested), or a call made while another thread
+// runs the pool, runs on the calling thread alone (T = 1): same results, no dead-lock.
+
+#include <algorithm>
+#include <cstddef>
+#include <type_traits>
+#include <utility>
+
+namespace dda {
+
+//! Threads the parallel loops use (>= 1).
+int threadCount();
+
+//! Sets it; T must be >= 1 (throws dda::Error). The pool grows on its next use.
+void setThreadCount(int T);
+
+//! OMP_NUM_THREADS's first entry when set (throws dda::Error naming the variable and its
+//! value when that is not a positive integer), else std::thread::hardware_concurrency (1
+//! when unknown).
+int defaultThreadCount();
+
+namespace detail {
+void runOnThreads(void (*body)(void* context, int t, int T), void* context, int T);
+}
+
+//! Runs body(t, T) for t = 0 .. T-1 on T = threadCount() threads (body(0, 1) alone when
+//! T = 1); returns when all have returned. An exception in any body is rethrown here (the
+//! first one, by t). With items and grain: at most items/grain threads (at least 1), so that
+//! a small loop does not pay for the hand-over (a few microseconds) more than it gains.
+template<class Body>
+void runOnThreads(Body&& body, std::size_t items = 0, std::size_t grain = 0)
+{
+    int T = threadCount();
+    if (grain > 0 && items/grain < std::size_t(T)) T = std::max<int>(1, int(items/grain));
+    using B = std::remove_reference_t<Body>;
+    auto call = [](void* context, int t, int T) { (*static_cast<B*>(context))(t, T); };
+    detail::runOnThreads(call, const_cast<void*>(static_cast<const void*>(&body)), T);
+}
+
+//! Number of blocks of `block` items covering n items.
+inline std::size_t blocksFor(std::size_t n, std::size_t block) { return (n + block - 1)/block; }
+
+//! Thread t's contiguous share [first, last) of `count` items (blocks), of T threads.
+inline std::pair<std::size_t, std::size_t> shareOf(std::size_t count, int t, int T)
+{
+    return {count*std::size_t(t)/std::size_t(T), count*std::size_t(t + 1)/std::size_t(T)};
+}
+
+} // namespace dda

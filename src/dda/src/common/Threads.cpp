@@ -1,0 +1,181 @@
+// The pool of Threads.hpp: T - 1 workers wait on a condition variable for a new generation
+// of work, run their share, count themselves done; the caller runs share 0 and waits for the
+// count. A short spin before each wait keeps the hand-over cheap between the stages of a step
+// (a few microseconds apart) without burning a core while the library is idle.
+
+#include "dda/Threads.hpp"
+#include "dda/Error.hpp"
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdlib>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace dda {
+
+namespace {
+
+class Pool
+{
+public:
+    ~Pool()
+    {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            stop_ = true;
+            ++generation_;
+        }
+        wake_.notify_all();
+        for (std::thread& w : workers_) w.join();
+    }
+
+    void run(void (*body)(void*, int, int), void* context, int T)
+    {
+        while (static_cast<int>(workers_.size()) < T - 1)
+        {
+            const int t = static_cast<int>(workers_.size()) + 1;
+            errors_.resize(t + 1);
+            workers_.emplace_back([this, t] { work(t); });
+        }
+        errors_.assign(T, nullptr);
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            body_ = body;
+            context_ = context;
+            T_ = T;
+            pending_.store(T - 1, std::memory_order_relaxed);
+            generation_.fetch_add(1, std::memory_order_release);
+        }
+        wake_.notify_all();
+        share(0);
+        for (int spin = 0; pending_.load(std::memory_order_acquire) != 0; ++spin)
+        {
+            if (spin < 20000) continue;
+            std::unique_lock<std::mutex> lock(mutex_);
+            done_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
+        }
+        for (std::exception_ptr& e : errors_)
+            if (e) std::rethrow_exception(e);
+    }
+
+private:
+    void share(int t)
+    {
+        try { body_(context_, t, T_); }
+        catch (...) { errors_[t] = std::current_exception(); }
+    }
+
+    void work(int t)
+    {
+        unsigned long seen = 0;
+        for (;;)
+        {
+            unsigned long g = generation_.load(std::memory_order_acquire);
+            for (int spin = 0; g == seen && spin < 20000; ++spin)
+                g = generation_.load(std::memory_order_acquire);
+            if (g == seen)
+            {
+                std::unique_lock<std::mutex> lock(mutex_);
+                wake_.wait(lock, [&] { return generation_.load() != seen; });
+                g = generation_.load();
+            }
+            seen = g;
+            if (stop_) return;
+            if (t >= T_) continue;   // not needed for this generation
+            share(t);
+            if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1)
+            {
+                std::lock_guard<std::mutex> lock(mutex_);
+                done_.notify_one();
+            }
+        }
+    }
+
+    std::vector<std::thread> workers_;
+    std::vector<std::exception_ptr> errors_;
+    std::mutex mutex_;
+    std::condition_variable wake_, done_;
+    std::atomic<unsigned long> generation_{0};
+    std::atomic<int> pending_{0};
+    bool stop_ = false;
+    void (*body_)(void*, int, int) = nullptr;
+    void* context_ = nullptr;
+    int T_ = 1;
+};
+
+std::atomic<int> threads_{0};        // 0: not yet set (defaultThreadCount at first use)
+std::mutex poolMutex_;               // one caller at a time runs the pool
+thread_local bool insidePool_ = false;
+
+Pool& pool()
+{
+    static Pool p;
+    return p;
+}
+
+} // namespace
+
+int defaultThreadCount()
+{
+    const char* env = std::getenv("OMP_NUM_THREADS");
+    if (env && *env)
+    {
+        // its first entry (OpenMP reads "4,2" as 4 at the outer level)
+        const std::string value(env);
+        const std::string first = value.substr(0, value.find(','));
+        std::size_t used = 0;
+        long T = 0;
+        try { T = std::stol(first, &used); } catch (...) { used = 0; }
+        if (used == 0 || used != first.size() || T < 1 || T > 4096)
+        {
+            std::ostringstream os;
+            os << "dda threads: environment variable OMP_NUM_THREADS = '" << value
+               << "' is not a positive integer (the number of threads)";
+            throw Error(os.str());
+        }
+        return static_cast<int>(T);
+    }
+    const unsigned cores = std::thread::hardware_concurrency();
+    return cores > 0 ? static_cast<int>(cores) : 1;
+}
+
+int threadCount()
+{
+    int T = threads_.load();
+    if (T == 0)
+    {
+        T = defaultThreadCount();
+        int unset = 0;
+        if (!threads_.compare_exchange_strong(unset, T)) T = unset;
+    }
+    return T;
+}
+
+void setThreadCount(int T)
+{
+    if (T < 1)
+    {
+        std::ostringstream os;
+        os << "dda threads: the number of threads must be >= 1, got " << T;
+        throw Error(os.str());
+    }
+    threads_.store(T);
+}
+
+void detail::runOnThreads(void (*body)(void*, int, int), void* context, int T)
+{
+    if (T == 1 || insidePool_) { body(context, 0, 1); return; }
+    std::unique_lock<std::mutex> lock(poolMutex_, std::try_to_lock);
+    if (!lock.owns_lock()) { body(context, 0, 1); return; }
+    insidePool_ = true;
+    struct Leave { ~Leave() { insidePool_ = false; } } leave;
+    pool().run(body, context, T);
+}
+
+} // namespace dda

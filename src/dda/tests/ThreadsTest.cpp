@@ -1,0 +1,172 @@
+// The explicit step on T threads gives the same numbers, to the bit, for every T: the pairs'
+// forces are gathered per disc in the serial order and the step's sums are formed over blocks
+// whose size does not depend on T (Threads.hpp, ExplicitIntegrator.hpp).
+#include "TestScenes.hpp"
+#include "dda/Error.hpp"
+#include "dda/HexPile.hpp"
+#include "dda/Threads.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+using namespace ddaTest;
+
+namespace {
+
+//! Sets the library's thread count for one scope and puts the old one back.
+struct ThreadCount
+{
+    int old;
+    explicit ThreadCount(int T) : old(dda::threadCount()) { dda::setThreadCount(T); }
+    ~ThreadCount() { dda::setThreadCount(old); }
+};
+
+//! A heap of 2016 free discs (base 63) on a floor between two side walls, with friction
+//! and damping, under tilted gravity, its discs started with a pattern of velocities: it
+//! slides, rolls and settles; contacts open and close and the pair list is rebuilt.
+dda::World settlingHeap(bool periodic)
+{
+    dda::SceneSettings s;
+    s.shape = dda::ParticleShape::cylinder;
+    s.gx = 2.0;
+    s.gy = -9.81;
+    s.contact = {1e5, 8e4, 0.5, 0.3};
+    const double d = 0.01;
+    std::vector<dda::Disc> discs = dda::makeHexPile(63, 63, d, 2650, false);
+    for (std::size_t a = 0; a < discs.size(); ++a)
+    {
+        discs[a].vx = 0.02*double(int(a % 7) - 3);
+        discs[a].vy = -0.03*double(a % 5);
+        discs[a].omega = 0.5*double(int(a % 3) - 1);
+    }
+    std::vector<dda::Wall> walls = {wall(-0.2, 0.0, 0.9, 0.0)};
+    if (periodic) s.period = dda::Period{-0.2, 1.1};
+    else
+    {
+        walls.push_back(wall(-0.02, 0.0, -0.02, 0.7));
+        walls.push_back(wall(0.65, 0.7, 0.65, 0.0));
+    }
+    return dda::World(s, discs, walls);
+}
+
+//! The settling heap after `steps` explicit steps on T threads.
+dda::World runOnThreads(int T, bool periodic, long steps, long* builds)
+{
+    ThreadCount threads(T);
+    dda::World world = settlingHeap(periodic);
+    dda::ExplicitIntegrator verlet;
+    const double dt = 0.9*verlet.stableStep(world);
+    run(world, verlet, dt, steps);
+    *builds = verlet.pairListBuilds();
+    return world;
+}
+
+void expectBitIdentical(const dda::World& a, const dda::World& b, int T)
+{
+    ASSERT_EQ(a.discs.size(), b.discs.size());
+    int differing = 0;
+    for (std::size_t d = 0; d < a.discs.size(); ++d)
+    {
+        const dda::Disc &p = a.discs[d], &q = b.discs[d];
+        differing += p.x != q.x || p.y != q.y || p.theta != q.theta || p.vx != q.vx
+                  || p.vy != q.vy || p.omega != q.omega;
+    }
+    EXPECT_EQ(differing, 0) << "discs whose state differs on " << T << " threads";
+    ASSERT_EQ(a.contacts.size(), b.contacts.size()) << T << " threads";
+    int contactsDiffering = 0;
+    for (std::size_t c = 0; c < a.contacts.size(); ++c)
+    {
+        const dda::Contact &p = a.contacts.contacts[c], &q = b.contacts.contacts[c];
+        contactsDiffering += p.key() != q.key() || p.gN != q.gN || p.gT != q.gT
+                          || p.fN != q.fN || p.fT != q.fT || p.nx != q.nx || p.ny != q.ny;
+    }
+    EXPECT_EQ(contactsDiffering, 0) << "contacts that differ on " << T << " threads";
+    const dda::EnergyBudget &e = a.energy, &f = b.energy;
+    EXPECT_EQ(e.kinetic, f.kinetic) << T << " threads";
+    EXPECT_EQ(e.gravitational, f.gravitational) << T << " threads";
+    EXPECT_EQ(e.elasticNormal, f.elasticNormal) << T << " threads";
+    EXPECT_EQ(e.elasticTangential, f.elasticTangential) << T << " threads";
+    EXPECT_EQ(e.dissipatedFriction, f.dissipatedFriction) << T << " threads";
+    EXPECT_EQ(e.dissipatedDamping, f.dissipatedDamping) << T << " threads";
+    EXPECT_EQ(e.externalWork, f.externalWork) << T << " threads";
+    EXPECT_EQ(a.diagnostics.largestOverlapRatio, b.diagnostics.largestOverlapRatio);
+}
+
+void expectSameOnEveryThreadCount(bool periodic)
+{
+    const long steps = 400;
+    long builds1 = 0;
+    const dda::World one = runOnThreads(1, periodic, steps, &builds1);
+    // the scene does what the test needs: motion, a pair list rebuilt, contacts, a budget
+    EXPECT_GT(builds1, 2);
+    EXPECT_GT(one.contacts.size(), 3000u);
+    EXPECT_GT(one.energy.dissipatedFriction, 0.0);
+    EXPECT_GT(one.energy.dissipatedDamping, 0.0);
+    EXPECT_GT(one.energy.kinetic, 0.0);
+    for (int T : {2, 3})
+    {
+        long builds = 0;
+        const dda::World many = runOnThreads(T, periodic, steps, &builds);
+        EXPECT_EQ(builds, builds1);
+        expectBitIdentical(one, many, T);
+    }
+}
+
+} // namespace
+
+TEST(Threads, ExplicitHeapIsBitIdenticalOnOneTwoAndThreeThreads)
+{
+    expectSameOnEveryThreadCount(false);
+}
+
+TEST(Threads, PeriodicExplicitHeapIsBitIdenticalOnOneTwoAndThreeThreads)
+{
+    expectSameOnEveryThreadCount(true);
+}
+
+TEST(Threads, CountComesFromOmpNumThreads)
+{
+    const char* old = std::getenv("OMP_NUM_THREADS");
+    const std::string saved = old ? old : "";
+    setenv("OMP_NUM_THREADS", "3", 1);
+    EXPECT_EQ(dda::defaultThreadCount(), 3);
+    setenv("OMP_NUM_THREADS", "2,1", 1);   // OpenMP's nested list: its first entry
+    EXPECT_EQ(dda::defaultThreadCount(), 2);
+    for (const char* bad : {"0", "-2", "two", "2x"})
+    {
+        setenv("OMP_NUM_THREADS", bad, 1);
+        try
+        {
+            dda::defaultThreadCount();
+            ADD_FAILURE() << "OMP_NUM_THREADS=" << bad << " accepted";
+        }
+        catch (const dda::Error& e)
+        {
+            EXPECT_NE(std::string(e.what()).find(std::string("'") + bad + "'"), std::string::npos)
+                << e.what();
+        }
+    }
+    unsetenv("OMP_NUM_THREADS");
+    EXPECT_GE(dda::defaultThreadCount(), 1);
+    if (old) setenv("OMP_NUM_THREADS", saved.c_str(), 1);
+    EXPECT_THROW(dda::setThreadCount(0), dda::Error);
+}
+
+TEST(Threads, EveryThreadRunsItsShareOnce)
+{
+    ThreadCount threads(3);
+    std::vector<int> seen(3, 0);
+    int reportedT = 0;
+    dda::runOnThreads([&](int t, int T) { ++seen[t]; if (t == 0) reportedT = T; });
+    EXPECT_EQ(reportedT, 3);
+    EXPECT_EQ(seen, std::vector<int>({1, 1, 1}));
+    // the shares of 10 blocks on 3 threads cover them once, in order
+    EXPECT_EQ(dda::shareOf(10, 0, 3), std::make_pair(std::size_t(0), std::size_t(3)));
+    EXPECT_EQ(dda::shareOf(10, 1, 3), std::make_pair(std::size_t(3), std::size_t(6)));
+    EXPECT_EQ(dda::shareOf(10, 2, 3), std::make_pair(std::size_t(6), std::size_t(10)));
+    // an exception in a worker's share reaches the caller
+    EXPECT_THROW(dda::runOnThreads([](int t, int) { if (t == 2) throw dda::Error("share 2"); }),
+                 dda::Error);
+}
