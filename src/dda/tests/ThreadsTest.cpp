@@ -3,6 +3,7 @@
 // whose size does not depend on T (Threads.hpp, ExplicitIntegrator.hpp).
 #include "TestScenes.hpp"
 #include "dda/Error.hpp"
+#include "dda/Exposure.hpp"
 #include "dda/HexPile.hpp"
 #include "dda/Threads.hpp"
 
@@ -169,4 +170,40 @@ TEST(Threads, EveryThreadRunsItsShareOnce)
     // an exception in a worker's share reaches the caller
     EXPECT_THROW(dda::runOnThreads([](int t, int) { if (t == 2) throw dda::Error("share 2"); }),
                  dda::Error);
+}
+
+TEST(Threads, ExposureIsBitIdenticalOnOneTwoAndThreeThreads)
+{
+    // a bed of 10 layers of 800 discs with jittered heights (exposureBench's bed), so that
+    // the envelope has crossings everywhere and most discs are buried
+    std::vector<dda::Disc> discs;
+    const double d = 1e-3;
+    for (int l = 0; l < 10; ++l)
+        for (int i = 0; i < 800; ++i)
+            discs.push_back(disc((i + 0.5*(l % 2))*d,
+                                 l*std::sqrt(3.0)/2*d + 1e-5*d*std::sin(7.0*i + l), d, 2650));
+    auto envelope = [&](int T)
+    {
+        ThreadCount threads(T);
+        dda::Exposure e(0, 1);
+        e.update(discs);
+        return e;
+    };
+    const dda::Exposure one = envelope(1);
+    EXPECT_GT(one.nExposed(), 700);    // about the top layer
+    EXPECT_LT(one.nExposed(), 1700);
+    for (int T : {2, 3})
+    {
+        const dda::Exposure many = envelope(T);
+        ASSERT_EQ(one.segments().size(), many.segments().size()) << T << " threads";
+        int differing = 0;
+        for (std::size_t k = 0; k < one.segments().size(); ++k)
+        {
+            const dda::EnvelopeSegment &a = one.segments()[k], &b = many.segments()[k];
+            differing += a.s0 != b.s0 || a.s1 != b.s1 || a.disc != b.disc;
+        }
+        EXPECT_EQ(differing, 0) << "segments that differ on " << T << " threads";
+        for (int i = 0; i < int(discs.size()); i += 97)
+            EXPECT_EQ(one.exposedWidth()[i], many.exposedWidth()[i]) << "disc " << i << ", " << T << " threads";
+    }
 }

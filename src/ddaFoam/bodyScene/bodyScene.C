@@ -15,6 +15,7 @@
 #include "dda/ContactPass.hpp"
 #include "dda/DiscIo.hpp"
 #include "dda/Error.hpp"
+#include "dda/Threads.hpp"
 #include "dda/polygons/PolygonCollision.hpp"
 #include "dda/polygons/PolygonIo.hpp"
 #include "dda/polygons/PolygonSceneRestart.hpp"
@@ -23,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
@@ -605,6 +607,19 @@ Foam::ddaFoam::bodyScene::bodyScene
     imposedPeriod_(imposedPeriod),
     imposedBy_(imposedBy)
 {
+    // The library's threads (dda/Threads.hpp): OMP_NUM_THREADS when set, else the cores
+    // available in a serial run and 1 per rank in a parallel one (its ranks share the cores).
+    try
+    {
+        const bool fromEnvironment =
+            std::getenv("OMP_NUM_THREADS") || !Pstream::parRun();
+        dda::setThreadCount(fromEnvironment ? dda::defaultThreadCount() : 1);
+    }
+    catch (const dda::Error& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+    Info<< "DDA: " << dda::threadCount() << " thread(s) per process" << endl;
     read();
     if (checkedStep < 0) checkStableStep(runTime_.deltaTValue());
     else if (checkedStep > 0) checkStableStep(checkedStep);

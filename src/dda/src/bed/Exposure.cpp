@@ -2,6 +2,7 @@
 
 #include "dda/Exposure.hpp"
 #include "dda/Error.hpp"
+#include "dda/Threads.hpp"
 #include "common/Checks.hpp"
 
 #include <algorithm>
@@ -129,13 +130,21 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<char>& i
     std::vector<double>& cs = cs_;
     std::vector<double>& ch = ch_;
     std::vector<double>& r = r_;
-    for (int i = 0; i < n; ++i)
+    // The loops over every disc run on T threads (Threads.hpp), each writing its own discs'
+    // entries, or its own copy of the column bounds, joined by a maximum (exact in any
+    // order): the envelope is the same for every T. The rest works on the live discs only.
+    constexpr std::size_t grain = 2048;   // fewest discs per thread
+    runOnThreads([&](int t, int T)
     {
-        cs[i] = s(discs[i].x, discs[i].y);
-        ch[i] = h(discs[i].x, discs[i].y);
-        r[i] = discs[i].radius();
-        discOf_[i] = i;
-    }
+        const auto share = shareOf(std::size_t(n), t, T);
+        for (int i = int(share.first); i < int(share.second); ++i)
+        {
+            cs[i] = s(discs[i].x, discs[i].y);
+            ch[i] = h(discs[i].x, discs[i].y);
+            r[i] = discs[i].radius();
+            discOf_[i] = i;
+        }
+    }, std::size_t(n), grain);
     if (periodic()) addPeriodicImages();
     const int nAll = static_cast<int>(cs.size());   // discs, then images
     double rMax = 0.0, sMin = INFINITY, sMax = -INFINITY;
@@ -161,21 +170,33 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<char>& i
         const double q = r[i]*r[i] - (v - cs[i])*(v - cs[i]);
         return ch[i] + std::sqrt(std::max(0.0, q));
     };
-    for (int i = 0; i < nAll; ++i)
+    std::vector<std::vector<double>> lbOf(threadCount());   // threads 1 .. T-1
+    int lbThreads = 1;
+    runOnThreads([&](int t, int T)
     {
-        if (!counted(i)) continue;
-        const int k0 = static_cast<int>(std::ceil((cs[i] - r[i] - sMin)/c));
-        const int k1 = static_cast<int>(std::floor((cs[i] + r[i] - sMin)/c)) - 1;
-        for (int k = std::max(k0, 0); k <= std::min(k1, nc - 1); ++k)
+        if (t == 0) lbThreads = T;
+        std::vector<double>& bound = t == 0 ? lb : lbOf[t];
+        if (t > 0) bound.assign(nc, -INFINITY);
+        const auto share = shareOf(std::size_t(nAll), t, T);
+        for (int i = int(share.first); i < int(share.second); ++i)
         {
-            const double a = sMin + k*c, b = a + c;
-            lb[k] = std::max(lb[k], std::min(arc(i, a), arc(i, b)));
+            if (!counted(i)) continue;
+            const int k0 = static_cast<int>(std::ceil((cs[i] - r[i] - sMin)/c));
+            const int k1 = static_cast<int>(std::floor((cs[i] + r[i] - sMin)/c)) - 1;
+            for (int k = std::max(k0, 0); k <= std::min(k1, nc - 1); ++k)
+            {
+                const double a = sMin + k*c, b = a + c;
+                bound[k] = std::max(bound[k], std::min(arc(i, a), arc(i, b)));
+            }
         }
-    }
+    }, std::size_t(nAll), grain);
+    for (int t = 1; t < lbThreads; ++t)
+        for (int k = 0; k < nc; ++k) lb[k] = std::max(lb[k], lbOf[t][k]);
     std::vector<char> live(nAll, 1);
-    for (int i = 0; i < nAll; ++i)
+    // disc i is live unless below its columns' bounds over all of its span
+    auto bury = [&](int i)
     {
-        if (!counted(i)) { live[i] = 0; continue; }
+        if (!counted(i)) { live[i] = 0; return; }
         const double a0 = cs[i] - r[i], b0 = cs[i] + r[i];
         const int k0 = std::clamp(static_cast<int>(std::floor((a0 - sMin)/c)), 0, nc - 1);
         const int k1 = std::clamp(static_cast<int>(std::floor((b0 - sMin)/c)), 0, nc - 1);
@@ -188,7 +209,12 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<char>& i
             buried = top < lb[k];
         }
         live[i] = buried ? 0 : 1;
-    }
+    };
+    runOnThreads([&](int t, int T)
+    {
+        const auto share = shareOf(std::size_t(nAll), t, T);
+        for (int i = int(share.first); i < int(share.second); ++i) bury(i);
+    }, std::size_t(nAll), grain);
 
     // --- bucket grid along s, width 2 r_max: a disc's span touches at most 2 buckets
     const double w = 2.0*rMax;

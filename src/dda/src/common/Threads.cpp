@@ -76,19 +76,25 @@ private:
         unsigned long seen = 0;
         for (;;)
         {
-            unsigned long g = generation_.load(std::memory_order_acquire);
-            for (int spin = 0; g == seen && spin < 20000; ++spin)
-                g = generation_.load(std::memory_order_acquire);
-            if (g == seen)
+            for (int spin = 0; spin < 20000; ++spin)
+                if (generation_.load(std::memory_order_acquire) != seen) break;
+            // the generation and its work read together, under the lock: a worker that
+            // skipped a generation (t >= its T) must not mix it with the next one's
+            void (*body)(void*, int, int);
+            void* context;
+            int T;
             {
                 std::unique_lock<std::mutex> lock(mutex_);
                 wake_.wait(lock, [&] { return generation_.load() != seen; });
-                g = generation_.load();
+                seen = generation_.load();
+                if (stop_) return;
+                body = body_;
+                context = context_;
+                T = T_;
             }
-            seen = g;
-            if (stop_) return;
-            if (t >= T_) continue;   // not needed for this generation
-            share(t);
+            if (t >= T) continue;   // not needed for this generation
+            try { body(context, t, T); }
+            catch (...) { errors_[t] = std::current_exception(); }
             if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1)
             {
                 std::lock_guard<std::mutex> lock(mutex_);
