@@ -248,6 +248,8 @@ private:
     std::vector<double>        discSums_;      // per block of discs: 3 sums each
     std::vector<std::vector<Contact>> threadContacts_;   // contacts of threads 1 .. T-1
     std::vector<std::size_t>   threadCounts_;            // their numbers, per thread
+    int                        buffers_ = 1;             // threads that ran the last 6a
+    void joinContacts(int t, int T);
 
     // pair list (stage 5) and where the discs were when it was built
     std::vector<Pair>          pairs_, oldPairs_;

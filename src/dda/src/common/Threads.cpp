@@ -56,7 +56,7 @@ public:
         share(0);
         for (int spin = 0; pending_.load(std::memory_order_acquire) != 0; ++spin)
         {
-            if (spin < 20000) continue;
+            if (spin < 4000) continue;
             std::unique_lock<std::mutex> lock(mutex_);
             done_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
         }
@@ -76,7 +76,7 @@ private:
         unsigned long seen = 0;
         for (;;)
         {
-            for (int spin = 0; spin < 20000; ++spin)
+            for (int spin = 0; spin < 4000; ++spin)
                 if (generation_.load(std::memory_order_acquire) != seen) break;
             // the generation and its work read together, under the lock: a worker that
             // skipped a generation (t >= its T) must not mix it with the next one's

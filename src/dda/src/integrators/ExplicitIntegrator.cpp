@@ -540,19 +540,10 @@ void ExplicitIntegrator::contactPass(const World& world, double dt, StepSums& su
     std::size_t m = 0;
     for (std::size_t c : threadCounts_) m += c;
     // (shrinks, or grows once to the largest contact count: Contact is trivially
-    // destructible, and thread 0's part stays where it was written)
+    // destructible, and thread 0's part stays where it was written); the other threads'
+    // parts are copied in at stage 7
     next_.contacts.resize(m);
-    runOnThreads([&](int t, int T)
-    {
-        const auto share = shareOf(std::size_t(buffers - 1), t, T);
-        for (std::size_t u = share.first + 1; u < share.second + 1; ++u)
-        {
-            std::size_t offset = 0;
-            for (std::size_t v = 0; v < u; ++v) offset += threadCounts_[v];
-            std::copy_n(threadContacts_[u].begin(), threadCounts_[u],
-                        next_.contacts.begin() + offset);
-        }
-    }, std::size_t(buffers - 1), 1);
+    buffers_ = buffers;
 
     LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
     for (const LawSums& block : lawSums_)
@@ -707,6 +698,25 @@ inline void ExplicitIntegrator::contactLaw(const World& world, Pair& p, Contact&
     if (-gN > s.overlap*dRef) s.overlap = std::max(s.overlap, -gN/dRef);
 }
 
+// The contacts of 6a's threads 1 .. buffers_ - 1 into the new world.contacts after thread
+// 0's, in thread order: thread t of T copies its share of them.
+void ExplicitIntegrator::joinContacts(int t, int T)
+{
+    const std::size_t first = threadCounts_[0];
+    const std::size_t total = next_.contacts.size() - first;
+    const auto share = shareOf(total, t, T);
+    std::size_t at = 0;   // of the contacts to copy, where buffer u starts
+    for (int u = 1; u < buffers_ && at < share.second; ++u)
+    {
+        const std::size_t count = threadCounts_[u];
+        const std::size_t from = std::max(at, share.first), to = std::min(at + count, share.second);
+        if (from < to)
+            std::copy(threadContacts_[u].begin() + (from - at), threadContacts_[u].begin() + (to - at),
+                      next_.contacts.begin() + first + from);
+        at += count;
+    }
+}
+
 // 7. each disc's contact forces F_{n+1}, summed from its pairs' slots in the order of its
 //    gather list (the serial order), the second half kick, and the kinetic and gravitational
 //    energy as World::updateEnergy sums them (fixed discs add exactly 0: zero mass, inertia
@@ -729,6 +739,7 @@ bool ExplicitIntegrator::gatherKickAndEnergy(double dt, StepSums& sums)
         const std::uint32_t* gather = gather_.data();
         Body* b = bodies_.data();
         bool ok = true;
+        joinContacts(t, T);
         const auto share = shareOf(nBlocks, t, T);
         for (std::size_t blk = share.first; blk < share.second; ++blk)
         {
