@@ -161,9 +161,10 @@ private:
     std::size_t gapTwo(std::size_t q, const Body* b, Contact* slot, std::size_t m,
                        char* touching) const;
     void contactPass(const World& world, double dt, StepSums& sums);
-    template<bool damping, bool friction>
+    template<bool damping, bool friction, bool direct>
     void lawPairs(const World& world, double dt, std::size_t block0, std::size_t block1,
                   Contact* slot);
+    template<bool direct>
     void lawBlocks(const World& world, double dt, std::size_t block0, std::size_t block1,
                    Contact* slot);
     void buildGatherLists();
@@ -176,13 +177,14 @@ private:
         ActiveModels active;
         double kn, kt, dt;   //!< [N/m], [N/m], [s]
         const Body* b;
-        PairForce* f;
+        PairForce* f;   //!< per pair (the pass on several threads), or
+        Load* fc;       //!< per disc, summed in the pass (on one thread)
     };
     //! What it sums [J], and the largest overlap ratio [-]
     struct LawSums { double friction, damping, elasticN, elasticT, overlap; };
     template<bool damping>
     void pairOpened(const World& world, Pair& p, const LawPass& k, LawSums& s) const;
-    template<bool damping, bool friction>
+    template<bool damping, bool friction, bool direct>
     void contactLaw(const World& world, Pair& p, Contact& c, PairForce& f,
                     const LawPass& k, LawSums& s) const;
     double gapAtEnd(const World& world, int i, int k, bool wall) const;
@@ -249,6 +251,7 @@ private:
     std::vector<std::vector<Contact>> threadContacts_;   // contacts of threads 1 .. T-1
     std::vector<std::size_t>   threadCounts_;            // their numbers, per thread
     int                        buffers_ = 1;             // threads that ran the last 6a
+    bool                       summedInPass_ = false;    // 6b on one thread summed F_{n+1}
     void joinContacts(int t, int T);
 
     // pair list (stage 5) and where the discs were when it was built

@@ -534,7 +534,14 @@ void ExplicitIntegrator::contactPass(const World& world, double dt, StepSums& su
         std::vector<Contact>& next = t == 0 ? next_.contacts : threadContacts_[t];
         threadCounts_[t] = periodic ? gapPass<true>(world, q0, q1, next)
                                     : gapPass<false>(world, q0, q1, next);
-        lawBlocks(world, dt, share.first, share.second, next.data());
+        // on one thread the forces are summed per disc as the pairs go (the same order as
+        // the gather, without the per-pair slots' memory traffic)
+        if (T == 1)
+        {
+            std::fill(contactForce_.begin(), contactForce_.end(), Load{});
+            lawBlocks<true>(world, dt, share.first, share.second, next.data());
+        }
+        else lawBlocks<false>(world, dt, share.first, share.second, next.data());
     }, nPairs, pairGrain);
 
     std::size_t m = 0;
@@ -544,6 +551,7 @@ void ExplicitIntegrator::contactPass(const World& world, double dt, StepSums& su
     // parts are copied in at stage 7
     next_.contacts.resize(m);
     buffers_ = buffers;
+    summedInPass_ = buffers == 1;
 
     LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
     for (const LawSums& block : lawSums_)
@@ -564,30 +572,32 @@ void ExplicitIntegrator::contactPass(const World& world, double dt, StepSums& su
 // 6b for the blocks [block0, block1), their touching pairs' slots from slot on: one instance
 // per combination of the models (the flags are then constants: no tests in the loop, fewer
 // registers taken).
+template<bool direct>
 void ExplicitIntegrator::lawBlocks(const World& world, double dt, std::size_t block0,
                                    std::size_t block1, Contact* slot)
 {
     const ActiveModels& models = world.models;
     if (models.damping)
     {
-        if (models.friction) lawPairs<true, true>(world, dt, block0, block1, slot);
-        else lawPairs<true, false>(world, dt, block0, block1, slot);
+        if (models.friction) lawPairs<true, true, direct>(world, dt, block0, block1, slot);
+        else lawPairs<true, false, direct>(world, dt, block0, block1, slot);
     }
     else
     {
-        if (models.friction) lawPairs<false, true>(world, dt, block0, block1, slot);
-        else lawPairs<false, false>(world, dt, block0, block1, slot);
+        if (models.friction) lawPairs<false, true, direct>(world, dt, block0, block1, slot);
+        else lawPairs<false, false, direct>(world, dt, block0, block1, slot);
     }
 }
 
-template<bool damping, bool friction>
+template<bool damping, bool friction, bool direct>
 void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t block0,
                                   std::size_t block1, Contact* slot)
 {
     // local copies of the settings and raw pointers: the stores into the force arrays then
     // cannot alias them, and the compiler keeps them in registers
     LawPass k{world.settings.contact, world.models, world.settings.contact.kn,
-              world.settings.contact.kt, dt, bodies_.data(), pairForce_.data()};
+              world.settings.contact.kt, dt, bodies_.data(), pairForce_.data(),
+              contactForce_.data()};
     k.active.damping = damping;
     k.active.friction = friction;
     const char* touching = touching_.data();
@@ -608,7 +618,7 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blo
                 if (p.gN != 0.0) pairOpened<damping>(world, p, k, s);
                 continue;
             }
-            contactLaw<damping, friction>(world, p, *slot++, k.f[q], k, s);
+            contactLaw<damping, friction, direct>(world, p, *slot++, k.f[q], k, s);
         }
         lawSums_[blk] = s;
     }
@@ -649,7 +659,7 @@ inline void ExplicitIntegrator::pairOpened(const World& world, Pair& p, const La
 
 // The law of a touching pair p whose geometry 6a wrote into its slot c: the forces F_{n+1}
 // on both discs, the budget terms, the history in place and the rest of the contact.
-template<bool damping, bool friction>
+template<bool damping, bool friction, bool direct>
 inline void ExplicitIntegrator::contactLaw(const World& world, Pair& p, Contact& c,
                                            PairForce& f, const LawPass& k, LawSums& s) const
 {
@@ -680,12 +690,31 @@ inline void ExplicitIntegrator::contactLaw(const World& world, Pair& p, Contact&
     const double fD = r.fN + k.kn*gN;
     if constexpr (damping) s.damping -= 0.5*(fDold + fD)*(gN - gNold);  // f_D,n = 0 if new
 
-    // F_{n+1}: on i -fN n + fT t, torque l_i fT; on k the opposite, torque l_k fT (summed
-    // per disc at stage 7)
-    f.x = -r.fN*nx - r.fT*ny;
-    f.y = -r.fN*ny + r.fT*nx;
-    f.ti = li*r.fT;
-    f.tk = lk*r.fT;
+    // F_{n+1}: on i -fN n + fT t, torque l_i fT; on k the opposite, torque l_k fT (on
+    // several threads into the pair's slot, summed per disc at stage 7)
+    const double fx = -r.fN*nx - r.fT*ny;
+    const double fy = -r.fN*ny + r.fT*nx;
+    if constexpr (direct)
+    {
+        Load& fi = k.fc[i];
+        fi.x += fx;
+        fi.y += fy;
+        fi.t += li*r.fT;
+        if (!wall)
+        {
+            Load& fk = k.fc[o];
+            fk.x -= fx;
+            fk.y -= fy;
+            fk.t += lk*r.fT;
+        }
+    }
+    else
+    {
+        f.x = fx;
+        f.y = fy;
+        f.ti = li*r.fT;
+        f.tk = lk*r.fT;
+    }
 
     // history in place, and the rest of the contact for world.contacts
     p.gT = r.gT; p.gN = gN; p.fD = fD;
@@ -738,6 +767,7 @@ bool ExplicitIntegrator::gatherKickAndEnergy(double dt, StepSums& sums)
         const std::uint32_t* start = gatherStart_.data();
         const std::uint32_t* gather = gather_.data();
         Body* b = bodies_.data();
+        const bool summed = summedInPass_;
         bool ok = true;
         joinContacts(t, T);
         const auto share = shareOf(nBlocks, t, T);
@@ -748,15 +778,19 @@ bool ExplicitIntegrator::gatherKickAndEnergy(double dt, StepSums& sums)
             for (std::size_t a = blk*discBlock; a < a1; ++a)
             {
                 Load f;
-                for (std::uint32_t e = start[a]; e < start[a + 1]; ++e)
+                if (summed) f = fc[a];
+                else
                 {
-                    const std::uint32_t q = gather[e] >> 1;
-                    if (!touching[q]) continue;
-                    const PairForce& p = pf[q];
-                    if (gather[e] & 1u) { f.x -= p.x; f.y -= p.y; f.t += p.tk; }
-                    else { f.x += p.x; f.y += p.y; f.t += p.ti; }
+                    for (std::uint32_t e = start[a]; e < start[a + 1]; ++e)
+                    {
+                        const std::uint32_t q = gather[e] >> 1;
+                        if (!touching[q]) continue;
+                        const PairForce& p = pf[q];
+                        if (gather[e] & 1u) { f.x -= p.x; f.y -= p.y; f.t += p.tk; }
+                        else { f.x += p.x; f.y += p.y; f.t += p.ti; }
+                    }
+                    fc[a] = f;
                 }
-                fc[a] = f;
                 // (fixed discs: invM = invI = 0 and zero loads, so their velocity stays 0)
                 const DiscConstants& k = kd[a];
                 Body& q = b[a];
