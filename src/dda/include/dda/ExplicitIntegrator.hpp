@@ -39,6 +39,15 @@
 //      work on the integrator's own arrays); else commit: discs, contacts, time, energy
 //      budget, diagnostics
 //
+// Threads (dda/Threads.hpp): stages 3 - 4, 6 and 7 and the commit run on T threads, each
+// taking whole fixed-size blocks of discs or pairs. In 6 each pair writes its forces into its
+// own slot and its contact into its thread's buffer (thread 0: straight into the new
+// world.contacts; the others' are copied in after it at stage 7, in thread order); at stage 7
+// each disc sums its pairs' slots in increasing pair index, the order in which the one-thread
+// pass adds them (there: per disc as it goes, no slots). The step's sums are formed per block
+// and then over the blocks in order, so nothing depends on T: the output is bit-identical for
+// every T, and so is the trajectory to the serial step's. The pair-list build stays serial.
+//
 // Cache (what does not change from step to step, computed once per scene): the stable step,
 // inverse masses, effective weights, damping coefficients of the pairs, and the pair list, a
 // Verlet list of the broad phase's candidates (boxes inflated by h = broadPhaseMargin d_max/2,
