@@ -73,6 +73,8 @@ private:
 
     void work(int t)
     {
+        // (0: a worker created now takes the next generation it finds; any older one had
+        // T <= t, since worker t did not exist then, and is skipped)
         unsigned long seen = 0;
         for (;;)
         {
