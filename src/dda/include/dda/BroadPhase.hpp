@@ -85,6 +85,9 @@ private:
     std::vector<std::uint32_t> cellStart_;
     std::vector<std::uint32_t> sortedDiscs_;
     std::vector<int>           neighbours_;
+    //! the disc queries on threads 1 .. T-1: their pairs and neighbour scratch
+    std::vector<std::vector<CandidatePair>> threadPairs_;
+    std::vector<std::vector<int>>           threadNeighbours_;
 
     // bounding-circle grid buffers
     struct Cell { std::int64_t x, y; };

@@ -1,6 +1,7 @@
 #include "dda/BroadPhase.hpp"
 
 #include "dda/Error.hpp"
+#include "dda/Threads.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -227,31 +228,48 @@ void BroadPhase::gridDiscPairs(const World& world, const Centres& centres, const
     }
     // (bucket tableSize, "outside the dense grid", stays empty: its start equals its end)
 
-    for (int i = 0; i < int(n); ++i)
+    // The queries of the discs on T threads (Threads.hpp), each over a contiguous run of
+    // discs into its own list, the lists joined in thread order: the pairs come in the order
+    // of one thread's loop, for every T.
+    const int threads = threadCount();
+    threadPairs_.resize(threads);
+    threadNeighbours_.resize(threads);
+    int parts = 1;
+    runOnThreads([&](int t, int T)
     {
-        const Disc& a = world.discs[i];
-        const std::int64_t cx = xs.cellX(centres.x(i), invCell), cy = cellCoord(centres.y(i), invCell);
-        neighbours_.clear();
-        for (std::int64_t dy = -1; dy <= 1; ++dy)
-        for (std::int64_t dx = -1; dx <= 1; ++dx)
+        if (t == 0) parts = T;
+        std::vector<CandidatePair>& list = t == 0 ? out : threadPairs_[t];
+        std::vector<int>& neighbours = t == 0 ? neighbours_ : threadNeighbours_[t];
+        list.clear();
+        const auto share = shareOf(n, t, T);
+        for (int i = int(share.first); i < int(share.second); ++i)
         {
-            const std::uint32_t c = cellIndex(xs.neighbourX(cx + dx), cy + dy);
-            for (std::uint32_t s = cellStart_[c]; s < cellStart_[c + 1]; ++s)
+            const Disc& a = world.discs[i];
+            const std::int64_t cx = xs.cellX(centres.x(i), invCell), cy = cellCoord(centres.y(i), invCell);
+            neighbours.clear();
+            for (std::int64_t dy = -1; dy <= 1; ++dy)
+            for (std::int64_t dx = -1; dx <= 1; ++dx)
             {
-                const int k = int(sortedDiscs_[s]);
-                if (k <= i) continue;
-                if (a.fixed && world.discs[k].fixed) continue;
-                if (boxesOverlap(world, centres, xs, i, k, h)) neighbours_.push_back(k);
+                const std::uint32_t c = cellIndex(xs.neighbourX(cx + dx), cy + dy);
+                for (std::uint32_t s = cellStart_[c]; s < cellStart_[c + 1]; ++s)
+                {
+                    const int k = int(sortedDiscs_[s]);
+                    if (k <= i) continue;
+                    if (a.fixed && world.discs[k].fixed) continue;
+                    if (boxesOverlap(world, centres, xs, i, k, h)) neighbours.push_back(k);
+                }
             }
+            // sorted, and unique: two neighbouring cells may share a hash bucket, and with a
+            // period of two columns the left and right neighbours are the same column
+            std::sort(neighbours.begin(), neighbours.end());
+            if (!dense || X::periodic)
+                neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+            for (int k : neighbours) list.push_back({i, k, false});
+            if (world.models.walls) wallPairs(world, centres, i, h, list);
         }
-        // sorted, and unique: two neighbouring cells may share a hash bucket, and with a
-        // period of two columns the left and right neighbours are the same column
-        std::sort(neighbours_.begin(), neighbours_.end());
-        if (!dense || X::periodic)
-            neighbours_.erase(std::unique(neighbours_.begin(), neighbours_.end()), neighbours_.end());
-        for (int k : neighbours_) out.push_back({i, k, false});
-        if (world.models.walls) wallPairs(world, centres, i, h, out);
-    }
+    }, n, 512);   // (at least 512 discs per thread)
+    for (int t = 1; t < parts; ++t)
+        out.insert(out.end(), threadPairs_[t].begin(), threadPairs_[t].end());
 }
 
 // --- pairs with a polygon: bounding circles --------------------------------------------
