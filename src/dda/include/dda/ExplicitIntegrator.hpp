@@ -39,6 +39,17 @@
 //      work on the integrator's own arrays); else commit: discs, contacts, time, energy
 //      budget, diagnostics
 //
+// Threads (dda/Threads.hpp): stages 3 - 4, 6 and 7 and the commit run on T threads, each
+// taking whole fixed-size blocks of discs or pairs. In 6 each pair writes its forces into its
+// own slot and its contact into its thread's buffer (thread 0: straight into the new
+// world.contacts; the others' are copied in after it at stage 7, in thread order); at stage 7
+// each disc sums its pairs' slots in increasing pair index, the order in which the one-thread
+// pass adds them (there: per disc as it goes, no slots). The step's sums are formed per block
+// and then over the blocks in order, so nothing depends on T: the output is bit-identical for
+// every T, and so is the trajectory to the serial step's. At a pair-list build the broad
+// phase's disc queries run on the threads too (BroadPhase.cpp); the history is carried over
+// on one.
+//
 // Cache (what does not change from step to step, computed once per scene): the stable step,
 // inverse masses, effective weights, damping coefficients of the pairs, and the pair list, a
 // Verlet list of the broad phase's candidates (boxes inflated by h = broadPhaseMargin d_max/2,
@@ -142,7 +153,8 @@ private:
     //! slots of next_ (kept, the count returned, for the touching pairs; touching_ per
     //! pair); periodic: disc pairs through their nearest image.
     template<bool periodic>
-    std::size_t gapPass(const World& world);
+    std::size_t gapPass(const World& world, std::size_t q0, std::size_t q1,
+                        std::vector<Contact>& next);
     bool continuing(const World& world) const;
 
     //! What a step sums, committed at stage 8 [J]
@@ -161,10 +173,16 @@ private:
     double kickDrift(const World& world, double dt, StepSums& sums);
     std::size_t gapTwo(std::size_t q, const Body* b, Contact* slot, std::size_t m,
                        char* touching) const;
-    void lawPass(const World& world, double dt, StepSums& sums);
-    template<bool damping, bool friction>
-    std::size_t lawPairs(const World& world, double dt, StepSums& sums);
+    void contactPass(const World& world, double dt, StepSums& sums);
+    template<bool damping, bool friction, bool direct>
+    void lawPairs(const World& world, double dt, std::size_t block0, std::size_t block1,
+                  Contact* slot);
+    template<bool direct>
+    void lawBlocks(const World& world, double dt, std::size_t block0, std::size_t block1,
+                   Contact* slot);
+    void buildGatherLists();
     struct Load;
+    struct PairForce;
     //! What the law pass reads: copies of the settings, the step, the arrays
     struct LawPass
     {
@@ -172,18 +190,19 @@ private:
         ActiveModels active;
         double kn, kt, dt;   //!< [N/m], [N/m], [s]
         const Body* b;
-        Load* fc;
+        PairForce* f;   //!< per pair (the pass on several threads), or
+        Load* fc;       //!< per disc, summed in the pass (on one thread)
     };
     //! What it sums [J], and the largest overlap ratio [-]
     struct LawSums { double friction, damping, elasticN, elasticT, overlap; };
     template<bool damping>
     void pairOpened(const World& world, Pair& p, const LawPass& k, LawSums& s) const;
-    template<bool damping, bool friction>
-    void contactLaw(const World& world, Pair& p, Contact& c, const LawPass& k,
-                    LawSums& s) const;
+    template<bool damping, bool friction, bool direct>
+    void contactLaw(const World& world, Pair& p, Contact& c, PairForce& f,
+                    const LawPass& k, LawSums& s) const;
     double gapAtEnd(const World& world, int i, int k, bool wall) const;
     double gapAtStart(const World& world, int i, int k, bool wall) const;
-    bool kickAndEnergy(double dt, StepSums& sums);
+    bool gatherKickAndEnergy(double dt, StepSums& sums);
     void commit(World& world, double dt, bool finite, const StepSums& sums);
 
     //! The general path (scenes with polygons, ExplicitBodiesStep.cpp)
@@ -226,6 +245,27 @@ private:
     std::vector<double> x_, y_;          // centres for the broad phase (pair-list builds)
     std::vector<Load>   contactForce_;   // contact forces and torques of the pass
     std::vector<Load>   load_;           // weight + external loads of the step
+
+    // Threads (Threads.hpp): the pair loops write each pair's forces into its own slot of
+    // pairForce_; each disc then sums its pairs' slots in the order of gather_ (its pairs in
+    // increasing pair index, as the serial sum over the pairs adds them); the step's sums
+    // are formed per fixed block of pairs or discs, then over the blocks in order.
+    static constexpr std::size_t pairBlock = 1024, discBlock = 512;
+    //! fewest pairs and discs per thread: below, a loop runs on fewer threads (its hand-over
+    //! would cost more than it saves)
+    static constexpr std::size_t pairGrain = 1024, discGrain = 512;
+    //! force [N] on i, torques [N m] on i and on k of one touching pair (on k: -x, -y)
+    struct PairForce { double x = 0.0, y = 0.0, ti = 0.0, tk = 0.0; };
+    std::vector<PairForce>     pairForce_;
+    std::vector<std::uint32_t> gatherStart_;   // per disc, into gather_ (n + 1)
+    std::vector<std::uint32_t> gather_;        // 2 q + 1 when the disc is the pair's k
+    std::vector<LawSums>       lawSums_;       // per block of pairs
+    std::vector<double>        discSums_;      // per block of discs: 3 sums each
+    std::vector<std::vector<Contact>> threadContacts_;   // contacts of threads 1 .. T-1
+    std::vector<std::size_t>   threadCounts_;            // their numbers, per thread
+    int                        buffers_ = 1;             // threads that ran the last 6a
+    bool                       summedInPass_ = false;    // 6b on one thread summed F_{n+1}
+    void joinContacts(int t, int T);
 
     // pair list (stage 5) and where the discs were when it was built
     std::vector<Pair>          pairs_, oldPairs_;
