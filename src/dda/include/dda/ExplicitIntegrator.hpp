@@ -259,6 +259,7 @@ private:
     std::vector<PairForce>     pairForce_;
     std::vector<std::uint32_t> gatherStart_;   // per disc, into gather_ (n + 1)
     std::vector<std::uint32_t> gather_;        // 2 q + 1 when the disc is the pair's k
+    bool gatherBuilt_ = false;                 // gather lists of the current pair list
     std::vector<LawSums>       lawSums_;       // per block of pairs
     std::vector<double>        discSums_;      // per block of discs: 3 sums each
     std::vector<std::vector<Contact>> threadContacts_;   // contacts of threads 1 .. T-1

@@ -208,6 +208,7 @@ void ExplicitIntegrator::sumContactForces(const World& world)
         p.gT = c.gT; p.gN = c.gN; p.fD = c.fN + law.kn*c.gN;   // as stage 6 forms it
         pairs_.push_back(p);
     }
+    gatherBuilt_ = false;
 }
 
 double ExplicitIntegrator::buildPairList(const World& world)
@@ -244,7 +245,7 @@ double ExplicitIntegrator::buildPairList(const World& world)
         pairs_.push_back(p);
     }
     for (; o < oldPairs_.size(); ++o) released += 0.5*law.kt*oldPairs_[o].gT*oldPairs_[o].gT;
-    buildGatherLists();
+    gatherBuilt_ = false;   // built by the first pass that runs on several threads
     return released;
 }
 
@@ -519,7 +520,14 @@ void ExplicitIntegrator::contactPass(const World& world, double dt, StepSums& su
     const std::size_t nBlocks = blocksFor(nPairs, pairBlock);
     const int threads = threadCount();
     touching_.resize(nPairs);
-    pairForce_.resize(nPairs);
+    // the per-pair force slots and the gather lists serve a pass on several threads only: on
+    // one, the forces are summed per disc in the pass (40 bytes a pair not spent)
+    if (threads > 1)
+    {
+        if (!gatherBuilt_) buildGatherLists();
+        gatherBuilt_ = true;
+        pairForce_.resize(nPairs);
+    }
     lawSums_.resize(nBlocks);
     threadContacts_.resize(threads);
     threadCounts_.assign(threads, 0);
