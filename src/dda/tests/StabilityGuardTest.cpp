@@ -344,7 +344,7 @@ TEST(StabilityGuard, CheckIntervalScansAndKeepsEveryKthCall)
     EXPECT_NE(guard.lastGood()->discs[7].y, world.discs[7].y);
 
     // a NaN that is in no energy term (an angle) waits for the scan: a call that asks for it
-    // (full, as before a write) finds it
+    // (full, which bodyScene asks for ahead of every write) finds it
     world.discs[7].theta = std::numeric_limits<double>::quiet_NaN();
     EXPECT_TRUE(guard.observe(world).ok());
     const dda::GuardVerdict v = guard.observe(world, true, true);
