@@ -35,6 +35,17 @@ const dictionary* couplingDict(const dictionary& ddaProperties)
     return ddaProperties.findDict("coupling", keyType::LITERAL);
 }
 
+
+//- <time>/name in the case's folder (of every rank: the global path), with its header line
+autoPtr<OFstream> timeCsv(const Time& runTime, const word& name, const char* header)
+{
+    const fileName file = runTime.globalPath()/runTime.timeName()/name;
+    mkDir(file.path());
+    autoPtr<OFstream> os(new OFstream(file));
+    os() << header;
+    return os;
+}
+
 } // End anonymous namespace
 
 
@@ -811,11 +822,10 @@ void Foam::ddaFoam::bedCoupling::map()
 void Foam::ddaFoam::bedCoupling::writeGrainForces() const
 {
     if (!Pstream::master()) return;
-    const fileName file =
-        mesh_.time().globalPath()/mesh_.time().timeName()/"grainForces.csv";
-    mkDir(file.path());
-    OFstream os(file);
-    os  << "id,x,y,exposedWidth,tauX,tauY,tauZ,uStar,drag,lift,Fx,Fy\n";
+    autoPtr<OFstream> os = timeCsv
+    (
+        mesh_.time(), "grainForces.csv", "id,x,y,exposedWidth,tauX,tauY,tauZ,uStar,drag,lift,Fx,Fy\n"
+    );
     const std::vector<dda::Disc>& discs = scene_.world().discs;
     char buf[512];
     for (std::size_t k = 0; k < grains_.size(); ++k)
@@ -830,7 +840,7 @@ void Foam::ddaFoam::bedCoupling::writeGrainForces() const
             tau_[3*k], tau_[3*k + 1], tau_[3*k + 2], grains_[k].uStar,
             l.drag, l.lift, l.fx, l.fy
         );
-        os  << buf;
+        os() << buf;
     }
 }
 
@@ -900,11 +910,8 @@ void Foam::ddaFoam::bedCoupling::startFlightState()
 void Foam::ddaFoam::bedCoupling::writeFlightState() const
 {
     if (!Pstream::master()) return;
-    const fileName file =
-        mesh_.time().globalPath()/mesh_.time().timeName()/"flightState.csv";
-    mkDir(file.path());
-    OFstream os(file);
-    os  << "id,inFlight,timeAbove\n";
+    autoPtr<OFstream> os =
+        timeCsv(mesh_.time(), "flightState.csv", "id,inFlight,timeAbove\n");
     char buf[128];
     for (std::size_t i = 0; i < membership_.inBed().size(); ++i)
     {
@@ -913,7 +920,7 @@ void Foam::ddaFoam::bedCoupling::writeFlightState() const
             buf, sizeof(buf), "%zu,%d,%.17g\n",
             i, membership_.inFlight(i) ? 1 : 0, membership_.timeAbove(i)
         );
-        os  << buf;
+        os() << buf;
     }
 }
 
@@ -1127,11 +1134,10 @@ void Foam::ddaFoam::bedCoupling::applyFlightDrag(const scalar h)
 void Foam::ddaFoam::bedCoupling::writeFlightForces() const
 {
     if (!Pstream::master()) return;
-    const fileName file =
-        mesh_.time().globalPath()/mesh_.time().timeName()/"flightForces.csv";
-    mkDir(file.path());
-    OFstream os(file);
-    os  << "id,x,y,vx,vy,Ux,Uy,Uz,found,clearance,Rep,Cd,Fx,Fy\n";
+    autoPtr<OFstream> os = timeCsv
+    (
+        mesh_.time(), "flightForces.csv", "id,x,y,vx,vy,Ux,Uy,Uz,found,clearance,Rep,Cd,Fx,Fy\n"
+    );
     const std::vector<dda::Disc>& discs = scene_.world().discs;
     char buf[512];
     for (std::size_t i = 0; i < discs.size(); ++i)
@@ -1152,7 +1158,7 @@ void Foam::ddaFoam::bedCoupling::writeFlightForces() const
             found ? l.Rep : 0.0, found ? l.Cd : 0.0,
             found ? l.fx : 0.0, found ? l.fy : 0.0
         );
-        os  << buf;
+        os() << buf;
     }
 }
 
