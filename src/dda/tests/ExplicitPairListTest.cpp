@@ -8,6 +8,24 @@
 
 using namespace ddaTest;
 
+namespace {
+
+// Two runs of the same scene end in the same state, bit for bit: every disc's position and
+// spin, every contact's tangential spring
+void expectSameDiscsAndSprings(const dda::World& p, const dda::World& q)
+{
+    ASSERT_EQ(p.contacts.size(), q.contacts.size());
+    for (std::size_t d = 0; d < p.discs.size(); ++d)
+    {
+        EXPECT_EQ(p.discs[d].x, q.discs[d].x) << "disc " << d;
+        EXPECT_EQ(p.discs[d].y, q.discs[d].y) << "disc " << d;
+        EXPECT_EQ(p.discs[d].omega, q.discs[d].omega) << "disc " << d;
+    }
+    for (std::size_t c = 0; c < p.contacts.size(); ++c)
+        EXPECT_EQ(p.contacts.contacts[c].gT, q.contacts.contacts[c].gT) << "contact " << c;
+}
+
+} // namespace
 
 TEST(ExplicitPairList, TrajectoryDoesNotDependOnWhenTheListWasBuilt)
 {
@@ -27,16 +45,7 @@ TEST(ExplicitPairList, TrajectoryDoesNotDependOnWhenTheListWasBuilt)
     EXPECT_GT(a.pairListBuilds(), 1);            // the discs moved more than half the skin
     EXPECT_LT(a.pairListBuilds(), 2000 / 4);     // ... but the list was mostly reused
     EXPECT_EQ(b.pairListBuilds(), 2000);
-    ASSERT_EQ(cached.contacts.size(), rebuilt.contacts.size());
-    for (std::size_t d = 0; d < discs.size(); ++d)
-    {
-        const dda::Disc &p = cached.discs[d], &q = rebuilt.discs[d];
-        EXPECT_EQ(p.x, q.x) << "disc " << d;
-        EXPECT_EQ(p.y, q.y) << "disc " << d;
-        EXPECT_EQ(p.omega, q.omega) << "disc " << d;
-    }
-    for (std::size_t c = 0; c < cached.contacts.size(); ++c)
-        EXPECT_EQ(cached.contacts.contacts[c].gT, rebuilt.contacts.contacts[c].gT);
+    expectSameDiscsAndSprings(cached, rebuilt);
     EXPECT_NEAR(cached.energy.total(), rebuilt.energy.total(), 1e-12*std::abs(cached.energy.total()));
 }
 
@@ -85,16 +94,7 @@ TEST(ExplicitPairList, KeepsTheListWhenTheCallerSetsTheTime)
     EXPECT_GT(a.pairListBuilds(), 1);            // the pile slides: the list is rebuilt ...
     EXPECT_LT(a.pairListBuilds(), 600 / substeps);   // ... less often than the time is set
     EXPECT_EQ(b.pairListBuilds(), a.pairListBuilds());
-    ASSERT_EQ(kept.contacts.size(), reset.contacts.size());
-    for (std::size_t d = 0; d < discs.size(); ++d)
-    {
-        const dda::Disc &p = kept.discs[d], &q = reset.discs[d];
-        EXPECT_EQ(p.x, q.x) << "disc " << d;
-        EXPECT_EQ(p.y, q.y) << "disc " << d;
-        EXPECT_EQ(p.omega, q.omega) << "disc " << d;
-    }
-    for (std::size_t c = 0; c < kept.contacts.size(); ++c)
-        EXPECT_EQ(kept.contacts.contacts[c].gT, reset.contacts.contacts[c].gT);
+    expectSameDiscsAndSprings(kept, reset);
     EXPECT_EQ(kept.energy.total(), reset.energy.total());
     EXPECT_EQ(kept.energy.dissipatedFriction, reset.energy.dissipatedFriction);
 }

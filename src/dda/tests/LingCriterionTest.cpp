@@ -1,4 +1,5 @@
 // Single grain on a bed (physics.md, "Single grain on a bed" and "Drag and lift laws").
+#include "TestScenes.hpp"
 #include "dda/LingCriterion.hpp"
 
 #include <gtest/gtest.h>
@@ -177,11 +178,8 @@ TEST(LingCriterion, SpaldingCurveIsContinuousAndSharesTheStokesLimit)
 
 TEST(LingCriterion, ThresholdLimitNamesRoundTrip)
 {
-    ThresholdLimit l = ThresholdLimit::rolling;
-    ASSERT_TRUE(parseThresholdLimit("lifting", l));
-    EXPECT_EQ(l, ThresholdLimit::lifting);
-    EXPECT_STREQ(toString(l), "lifting");
-    ASSERT_TRUE(parseThresholdLimit("rolling", l));
-    EXPECT_STREQ(toString(l), "rolling");
-    EXPECT_FALSE(parseThresholdLimit("sliding", l));
+    ddaTest::expectNamesRoundTrip<ThresholdLimit>(
+        {{ThresholdLimit::lifting, "lifting"}, {ThresholdLimit::rolling, "rolling"}},
+        [](const std::string& w, ThresholdLimit& l) { return parseThresholdLimit(w, l); },
+        "sliding");
 }

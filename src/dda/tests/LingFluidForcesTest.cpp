@@ -1,4 +1,5 @@
 // Drag and lift laws (physics.md, "Drag and lift laws"; paper eqs. 2-6; Ling 1995).
+#include "TestScenes.hpp"
 #include "dda/LingFluidForces.hpp"
 
 #include <gtest/gtest.h>
@@ -152,15 +153,10 @@ TEST(LingFluidForces, LiftIsProportionalToLiftCoefficient)
 
 TEST(LingFluidForces, VelocityModelNamesRoundTrip)
 {
-    VelocityModel m = VelocityModel::spalding;
-    ASSERT_TRUE(parseVelocityModel("ling", m));
-    EXPECT_EQ(m, VelocityModel::lingSwitch);
-    EXPECT_STREQ(toString(m), "ling");
-    ASSERT_TRUE(parseVelocityModel("spalding", m));
-    EXPECT_EQ(m, VelocityModel::spalding);
-    EXPECT_STREQ(toString(m), "spalding");
-    EXPECT_FALSE(parseVelocityModel("Spalding", m));
-    EXPECT_EQ(m, VelocityModel::spalding);
+    ddaTest::expectNamesRoundTrip<VelocityModel>(
+        {{VelocityModel::lingSwitch, "ling"}, {VelocityModel::spalding, "spalding"}},
+        [](const std::string& w, VelocityModel& m) { return parseVelocityModel(w, m); },
+        "Spalding");
 }
 
 TEST(SpaldingFluidVelocity, ReducesToViscousSublayerForSmallYPlus)

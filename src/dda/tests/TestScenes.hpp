@@ -6,6 +6,8 @@
 #include "dda/World.hpp"
 
 #include <cmath>
+#include <initializer_list>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -31,6 +33,25 @@ inline dda::LandformThresholdSettings smallHeapSettings(double leeFactor)
     s.contact = {1e7, 1e7, 0.7, 0.3};
     s.shear.leeFactor = leeFactor;
     return s;
+}
+
+//! Each word of a closed list parses to its value and the value prints as the word again
+//! (toString, found by argument-dependent lookup); a word off the list is refused and leaves
+//! the value alone.
+template<class E, class Parse>
+void expectNamesRoundTrip(std::initializer_list<std::pair<E, const char*>> names, Parse parse,
+                          const char* offTheList)
+{
+    E v = names.begin()->first;
+    for (const auto& [value, word] : names)
+    {
+        ASSERT_TRUE(parse(word, v)) << word;
+        EXPECT_EQ(v, value) << word;
+        EXPECT_STREQ(toString(v), word);
+    }
+    const E before = v;
+    EXPECT_FALSE(parse(offTheList, v)) << offTheList;
+    EXPECT_EQ(v, before);
 }
 
 inline dda::Disc disc(double x, double y, double d, double rho, double vx = 0, double vy = 0)
