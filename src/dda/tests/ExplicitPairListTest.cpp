@@ -25,13 +25,26 @@ void expectSameDiscsAndSprings(const dda::World& p, const dda::World& q)
         EXPECT_EQ(p.contacts.contacts[c].gT, q.contacts.contacts[c].gT) << "contact " << c;
 }
 
+// A hex pile of free discs, two in three of them falling at the start, on a floor against a
+// wall on the right
+std::vector<dda::Disc> fallingPile()
+{
+    std::vector<dda::Disc> discs = dda::makeHexPile(8, 6, 0.01, 2650, false);
+    for (std::size_t a = 0; a < discs.size(); ++a) discs[a].vy = -0.05*double(a % 3);
+    return discs;
+}
+
+std::vector<dda::Wall> floorAndRightWall()
+{
+    return {wall(-0.1, 0.0, 0.15, 0.0), wall(0.15, 0.0, 0.15, 0.2)};
+}
+
 } // namespace
 
 TEST(ExplicitPairList, TrajectoryDoesNotDependOnWhenTheListWasBuilt)
 {
-    std::vector<dda::Disc> discs = dda::makeHexPile(8, 6, 0.01, 2650, false);
-    for (std::size_t a = 0; a < discs.size(); ++a) discs[a].vy = -0.05*double(a % 3);
-    const std::vector<dda::Wall> w = {wall(-0.1, 0.0, 0.15, 0.0), wall(0.15, 0.0, 0.15, 0.2)};
+    const std::vector<dda::Disc> discs = fallingPile();
+    const std::vector<dda::Wall> w = floorAndRightWall();
 
     dda::World cached(slidingPile(), discs, w), rebuilt(slidingPile(), discs, w);
     dda::ExplicitIntegrator a, b;
@@ -75,9 +88,8 @@ TEST(ExplicitPairList, NoticesChangedSettingsAndDiscsMovedByTheCaller)
 // contact forces carried over stay valid, so neither the builds nor the trajectory change.
 TEST(ExplicitPairList, KeepsTheListWhenTheCallerSetsTheTime)
 {
-    std::vector<dda::Disc> discs = dda::makeHexPile(8, 6, 0.01, 2650, false);
-    for (std::size_t a = 0; a < discs.size(); ++a) discs[a].vy = -0.05*double(a % 3);
-    const std::vector<dda::Wall> w = {wall(-0.1, 0.0, 0.15, 0.0), wall(0.15, 0.0, 0.15, 0.2)};
+    const std::vector<dda::Disc> discs = fallingPile();
+    const std::vector<dda::Wall> w = floorAndRightWall();
 
     dda::World kept(slidingPile(), discs, w), reset(slidingPile(), discs, w);
     dda::ExplicitIntegrator a, b;
