@@ -1,6 +1,6 @@
 #!/bin/bash
 #------------------------------------------------------------------------------
-# Issue 7, "Stiff and extreme cases": sweeps kn (1e3 ... 1e14 N/m), a stiff
+# Stiff and extreme cases: sweeps kn (1e3 ... 1e14 N/m), a stiff
 # heap (kn 1e12) with energyConsistent far above the explicit step, the density
 # ratio (1.01 ... 20), the grain size (1 um ... 1 m), the disc count (1 ...
 # 20,000) and u* near the threshold (0.99 ... 1.01), and reports for each point

@@ -1,6 +1,6 @@
 #!/bin/bash
 #------------------------------------------------------------------------------
-# Issue 7: prices the proposals of docs/performance.md one at a time, with the
+# Prices the proposals of docs/performance.md one at a time, with the
 # prototype src/dda/bench/leanExplicitBench.cpp switched back to the library's
 # choices (rebuildEveryStep=1: pair list rebuilt every step as the library's
 # broad phase is; hypot=1: gap with std::hypot as NarrowPhase.cpp), against the

@@ -1,6 +1,6 @@
 #!/bin/bash
 #------------------------------------------------------------------------------
-# Issue 7, "Scaling": cost per step of the library's explicit integrator against
+# Scaling: cost per step of the library's explicit integrator against
 # the number of discs N, on the resting hexagonal heap of peerComparison.sh
 # (same scene, law and dt), N from 100 to 100,000. Fits the exponent b of
 # cost/step ~ N^b and draws results/scaling.png.

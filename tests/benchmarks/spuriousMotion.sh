@@ -1,6 +1,6 @@
 #!/bin/bash
 #------------------------------------------------------------------------------
-# Issue 7, "with no more spurious motion": how much of the resting heap's largest
+# Spurious motion: how much of the resting heap's largest
 # displacement after 5,000 steps is fixed by the scene and how much is chaos.
 # The heap of peerComparison.sh is run by the library, LAMMPS and LIGGGHTS from
 # the same start, and then from starts whose free grains are moved by uniform

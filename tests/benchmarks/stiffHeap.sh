@@ -1,6 +1,6 @@
 #!/bin/bash
 #------------------------------------------------------------------------------
-# Issue 7: the energy-consistent integrator's cost per simulated second on a
+# The energy-consistent integrator's cost per simulated second on a
 # stiff heap (kn = kt = 1e10 N/m) against the explicit one's, at the same
 # accuracy. The resting hexagonal heap of peerComparison.sh (base fixed, d =
 # 0.01 m, mu = 0.5, zeta = 0.3, gravity), nBase rows, run for a simulated time T

@@ -1,6 +1,6 @@
 #!/bin/bash
 #------------------------------------------------------------------------------
-# Issue 7, "Work-precision study": error against CPU time of the explicit and
+# Work-precision study: error against CPU time of the explicit and
 # energyConsistent integrators for dt from well below to well above the
 # explicit critical step (explicitCriticalStep), on five scenes with known
 # answers (src/dda/bench/workPrecisionBench.cpp says what each error is):
