@@ -7,6 +7,7 @@
 #include "ddaSceneDictionaries.H"
 #include "ddaFormat.H"
 #include "integratorModel.H"
+#include "landformDictionaries.H"
 #include "OSspecific.H"
 #include "vector2D.H"
 
@@ -177,21 +178,6 @@ std::optional<dda::Period> readPeriod
             << exit(FatalIOError);
     }
     return imposed;
-}
-
-
-//- A label entry >= 1 of dict, deflt when absent; FatalIOError otherwise
-label readStepCount(const dictionary& dict, const word& key, const label deflt)
-{
-    if (!dict.found(key, keyType::LITERAL)) return deflt;
-    const scalar v = dict.get<scalar>(key, keyType::LITERAL);
-    if (!(v >= 1) || v != std::floor(v) || v > labelMax)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' must be a whole number of steps >= 1,"
-            << " found " << v << exit(FatalIOError);
-    }
-    return label(v);
 }
 
 } // End anonymous namespace
@@ -643,7 +629,11 @@ Foam::ddaFoam::bodyScene::bodyScene
     Info<< "DDA: " << dda::threadCount() << " thread(s) per process" << endl;
     read();
     energyInterval_ =
-        readStepCount(ddaProperties_, "energyInterval", defaultEnergyInterval);
+        getLabelOrDefault
+        (
+            ddaProperties_, "energyInterval", defaultEnergyInterval, 1,
+            "DDA steps between energy rows"
+        );
     if (checkedStep < 0) checkStableStep(runTime_.deltaTValue());
     else if (checkedStep > 0) checkStableStep(checkedStep);
 
@@ -664,7 +654,11 @@ Foam::ddaFoam::bodyScene::bodyScene
             gs.maxOverlap = gd->getOrDefault<scalar>("maxOverlap", gs.maxOverlap);
             gs.checkFinite = gd->getOrDefault<bool>("checkFinite", gs.checkFinite);
             gs.checkInterval =
-                readStepCount(*gd, "checkInterval", gs.checkInterval);
+                getLabelOrDefault
+                (
+                    *gd, "checkInterval", gs.checkInterval, 1,
+                    "DDA steps between complete scans"
+                );
         }
         try
         {

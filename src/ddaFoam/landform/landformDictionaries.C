@@ -54,15 +54,16 @@ Foam::label Foam::ddaFoam::getLabelOrDefault
 )
 {
     if (!dict.found(key, keyType::LITERAL)) return deflt;
-    const label value = dict.get<label>(key, keyType::LITERAL);
-    if (value < lowest)
+    // read as a number, so that 2.5 is refused with this message too
+    const scalar value = dict.get<scalar>(key, keyType::LITERAL);
+    if (!(value >= lowest) || value != std::floor(value) || value > labelMax)
     {
         FatalIOErrorInFunction(entryStream(dict, key))
-            << "Entry '" << key << "' (" << what << ") must be >= " << lowest
-            << ", found: " << key << ' ' << value << ';' << nl
+            << "Entry '" << key << "' (" << what << ") must be a whole number >= "
+            << lowest << ", found: " << key << ' ' << value << ';' << nl
             << exit(FatalIOError);
     }
-    return value;
+    return label(value);
 }
 
 

@@ -95,7 +95,7 @@ scalar getNonNegativeOrDefault
     const char* what
 );
 
-//- The integer entry key of dict, >= lowest; deflt when absent.
+//- The whole-number entry key of dict, >= lowest; deflt when absent.
 label getLabelOrDefault
 (
     const dictionary& dict,
