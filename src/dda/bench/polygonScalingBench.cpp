@@ -18,7 +18,7 @@
 #include "dda/PolygonBody.hpp"
 #include "dda/BroadPhase.hpp"
 #include "dda/ExplicitIntegrator.hpp"
-#include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
+#include "dda/EnergyConsistentIntegrator.hpp"
 #include "dda/ContactPass.hpp"
 #include "dda/World.hpp"
 #include "dda/polygons/PolygonCollision.hpp"

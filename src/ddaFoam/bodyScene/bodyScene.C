@@ -444,7 +444,7 @@ void Foam::ddaFoam::bodyScene::readPolygonScene
     }
 
     // --- integrator: both take polygon scenes with the whole contact law
-    //     (ExplicitIntegrator.hpp, PolygonEnergyConsistentIntegrator.hpp)
+    //     (ExplicitIntegrator.hpp, EnergyConsistentIntegrator.hpp)
     integrator_ = integratorModel::New(dict)->newPolygonIntegrator();
 
     dda::World& scene = *world_;

@@ -8,7 +8,6 @@
 #include "validEntries.H"
 
 #include "dda/EnergyConsistentIntegrator.hpp"
-#include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -81,7 +80,7 @@ Foam::ddaFoam::energyConsistentIntegratorModel::newIntegrator() const
 std::unique_ptr<dda::Integrator>
 Foam::ddaFoam::energyConsistentIntegratorModel::newPolygonIntegrator() const
 {
-    return std::make_unique<dda::PolygonEnergyConsistentIntegrator>(settings_);
+    return std::make_unique<dda::EnergyConsistentIntegrator>(settings_);
 }
 
 

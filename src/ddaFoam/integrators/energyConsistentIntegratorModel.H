@@ -6,8 +6,8 @@ Class
 
 Description
     integrator energyConsistent: the implicit discrete-gradient step
-    (dda/EnergyConsistentIntegrator.hpp,
-    dda/polygons/PolygonEnergyConsistentIntegrator.hpp), stable at any step.
+    (dda/EnergyConsistentIntegrator.hpp) for discs, polygons and both, stable
+    at any step.
     \verbatim
     energyConsistent { tolerance 1e-10; maxIterations 25; }   // optional
     \endverbatim

@@ -227,5 +227,54 @@ ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double 
                         const double z[6], double dt, const TangentialBranch* forced,
                         bool withJacobian);
 
+// ---------------------------------------------------------------------------------------------
+// One contact point over a step: the same law at a point with lever arm vectors, for the
+// contact points of a pair with a polygon (its manifold at mid-step, NarrowPhase.hpp). A disc
+// pair is the special case r_i = l_i n, r_k = -l_k n, for which dgT below is
+// tangentialIncrement's.
+//
+// The material points of i and k at the contact point p move over the step by
+// dx + dtheta perp(r) (r = p - centre, perp(r) = (-r_y, r_x)); d = that of k minus that of i,
+//     dgN = w . d = G . z,   dgT = t . d = T . z,
+// G = (-w, -r_i x w, w, r_k x w), T the same with t = perp(n) (r x a = r_x a_y - r_y a_x),
+// w the gap's gradient by d (ManifoldPoint::w: n, or along the incident edge's normal for a
+// point that slides along that edge). The point
+// carries, on k along +w and on i along -w, the elastic normal force fE >= 0 of the pair's
+// discrete gradient (the integrator adds the pair's correction that makes it exact) minus the
+// damping fD = clamp(c dgN/dt, -fE, fE) (continuous as a point appears or leaves, no tension),
+// and the tangential force fT of tangentialStep on the cap mu (fE - fD): Q = (fE - fD) G - fT T,
+// whose work is exactly Q . z = fE dgN - fD dgN - fT dgT. With n, r held at their mid-step
+// values, dQ/dz is G dA^T - T dfT^T, dA the derivative of fE - fD (fE by dgN: dfE, -kn/2 for
+// the midpoint gap of an overlapping point): exact for the point's law at fixed geometry; the
+// turning of n and r with the bodies is left out (the Jacobian is Newton's, not the residual).
+
+struct PointGeometry
+{
+    P2 n;        //!< unit normal from i to k at mid-step
+    P2 w;        //!< the gap's gradient by d [-] (n for a vertex or a disc)
+    P2 ri, rk;   //!< contact point minus the centres of i and k at mid-step [m] (rk: any for a wall)
+    bool wall = false;   //!< k does not move (z[3..5] are ignored)
+};
+
+struct PointStep
+{
+    double Q[6] = {0, 0, 0, 0, 0, 0};  //!< generalised forces (fx, fy, torque) on i, then on k
+    double dQ[6][6] = {};              //!< dQ[r][c] = dQ_r/dz_c (filled when asked for)
+    double G[6] = {0, 0, 0, 0, 0, 0};  //!< dgN/dz
+    double T[6] = {0, 0, 0, 0, 0, 0};  //!< dgT/dz
+    double dgN = 0.0, dgT = 0.0;       //!< relative normal, tangential displacement [m]
+    double fE = 0.0;                   //!< elastic normal force [N]
+    double fD = 0.0;                   //!< damping force [N] (fE - fD the compression)
+    double dampingDissipated = 0.0;    //!< fD dgN [J] >= 0
+    TangentialStep tangential;
+};
+
+//! The point over a step of dt [s] with increments z, elastic normal force fE [N] and its
+//! derivative dfE by dgN [N/m], tangential history gT0 [m]; on the branch forced when
+//! forced != nullptr. m.c is the point's damping coefficient.
+PointStep pointStep(const PointGeometry& g, const ContactModel& m, double fE, double dfE,
+                    double gT0, const double z[6], double dt, const TangentialBranch* forced,
+                    bool withJacobian);
+
 } // namespace dg
 } // namespace dda

@@ -3,7 +3,9 @@
 // Bravo, Perez-Aparicio & Laursen 2010) as physics.md fixes it ("Time integration",
 // "The discrete-gradient contact force", "Friction and DDA's own practice").
 //
-// Unknowns: q_{n+1} = (x, y, theta) of every free disc (fixed discs and walls do not move). Implicit midpoint structure
+// One integrator for scenes of discs, of convex polygons and of both. Unknowns: q_{n+1} =
+// (x, y, theta) of every free disc, then of every free polygon (fixed bodies and walls do not
+// move). Implicit midpoint structure
 //     q_{n+1} - q_n = dt v_{n+1/2},   v_{n+1/2} = (v_n + v_{n+1})/2,
 //     M (v_{n+1} - v_n) = dt F_alg(q_n, q_{n+1}),
 // eliminated to the residual  R(q_{n+1}) = M (q_{n+1} - q_n - dt v_n) - dt^2/2 F_alg = 0.
@@ -15,16 +17,27 @@
 // World's EnergyBudget total is conserved to the Newton tolerance at any dt (frictionless,
 // undamped) and never grows otherwise.
 //
+// The contacts are contact points. A disc pair (disc-disc, disc-wall) is one point whose lever
+// arms lie along the normal, with its geometry in closed form over the step (dg::contactStep).
+// A pair with a polygon (polygon-polygon, polygon-disc, polygon-wall) has the points of the
+// narrow phase's manifold (NarrowPhase.hpp, the table's polygon entries in libdda_polygons),
+// found afresh at mid-step and at n+1 for every iterate; each is a point with a normal, a gap,
+// the gap's gradient and lever arm vectors to the two centres (dg::pointStep: the same
+// tangential law, damping and elastic force, and its Jacobian block in closed form), and the
+// pair's normal force is made an exact discrete gradient of its penalty energy by a central
+// correction (EnergyConsistentIntegrator.cpp, "The pairs with a polygon"). Both kinds share
+// the unknowns, the sparse Jacobian, the Newton iteration and the commit.
+//
 // One step, in this order:
 //   1. contacts evaluated at the start (evaluateContacts) if the World has not done it
 //   2. predictor q = q_n + dt v_n + dt^2/2 M^-1 (weight + external loads); Newton starts
 //      from it, from dt v_n or from the increments of the last two steps (kept while the
 //      World is the one the last step left, at the same dt), whichever has the smallest |R|
-//   3. candidate pairs from the broad phase at q_n with its margin widened to cover the step's
-//      motion (a pair that can close during the step is a candidate)
+//   3. candidate pairs (every kind) from the broad phase at q_n with its margin widened to cover
+//      the step's motion (a pair that can close during the step is a candidate)
 //   4. Newton on the increments u = q_{n+1} - q_n (free of the round-off of |q|): assemble R
 //      and the sparse Jacobian J = M - dt^2/2 dF/du (every pair's block in closed form,
-//      DiscreteGradient.hpp contactStep), solve with SparseLU (J is not symmetric with
+//      DiscreteGradient.hpp contactStep, pointStep), solve with SparseLU (J is not symmetric with
 //      friction; the symbolic analysis is reused while the pairs do not change, also from
 //      step to step), or from 600 unknowns with BiCGSTAB + Jacobi (SparseLU if it fails, and
 //      then for the next 20 steps); re-detect the pairs if a disc
@@ -44,7 +57,7 @@
 //   5. not converged within the cap -> the step is cut in two halves, recursively (DDA's
 //      practice), down to maxStepCuts halvings; beyond, throw dda::Error (step, time, residual,
 //      iterations) with the World left at the start of the step
-//   6. commit: positions, v_{n+1} = 2 (q_{n+1} - q_n)/dt - v_n, new contact list (pairs that
+//   6. commit: positions, v_{n+1} = 2 (q_{n+1} - q_n)/dt - v_n, new contact list (points that
 //      overlap at n+1, with their new g_T), energy accumulators, time, diagnostics
 
 #include "dda/BroadPhase.hpp"

@@ -79,6 +79,12 @@ struct ManifoldPoint
     Point2 p;                  //!< contact point: middle of the overlap [m]
     double gN = 0.0;           //!< gap [m], < 0
     std::uint32_t feature = 0; //!< feature id (PolygonCollision.hpp; 0 for disc pairs)
+    //! the gap's gradient by the displacement of k's material point at p relative to i's [-]
+    //! (first order, bodies held at their orientation): the normal n for a vertex of the
+    //! incident edge and for a disc; for a point where a side plane of the reference face cut
+    //! the incident edge, the point slides along that edge, and w = +-n_inc/(n_inc . n_ref)
+    //! (PolygonCollision.cpp). The energy-consistent step's point forces act along it.
+    Point2 w;
 };
 
 //! The contact points of a pair: one normal, at most two points.

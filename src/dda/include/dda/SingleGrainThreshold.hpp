@@ -100,7 +100,7 @@ struct SingleGrainSettings
     //! When set, builds the integrator of every run in place of makeIntegrator(integrator,
     //! explicitSettings, implicitSettings) (integrator then names the scheme in messages)
     IntegratorMaker newIntegrator;
-    //! As newIntegrator, for polygon grains (PolygonGrain.hpp; else makePolygonIntegrator)
+    //! As newIntegrator, for polygon grains (PolygonGrain.hpp; else makeIntegrator)
     std::function<std::unique_ptr<Integrator>()> newPolygonIntegrator;
     //! kn d/W [-]; > 0: kn = knScaled W/d per size (and kt scaled with it); <= 0: contact.kn.
     double knScaled = 1.0e4;

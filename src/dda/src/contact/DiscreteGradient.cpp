@@ -432,5 +432,61 @@ ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double 
     return e;
 }
 
+PointStep pointStep(const PointGeometry& g, const ContactModel& m, double fE, double dfE,
+                    double gT0, const double z[6], double dt, const TangentialBranch* forced,
+                    bool withJacobian)
+{
+    PointStep e;
+    const P2 n = g.n, w = g.w, t{-n.y, n.x};
+    auto cross = [](P2 r, P2 a) { return r.x*a.y - r.y*a.x; };
+    const double G[6] = {-w.x, -w.y, -cross(g.ri, w), w.x, w.y, cross(g.rk, w)};
+    const double T[6] = {-t.x, -t.y, -cross(g.ri, t), t.x, t.y, cross(g.rk, t)};
+    const int nz = g.wall ? 3 : 6;
+    for (int c = 0; c < nz; ++c) {
+        e.G[c] = G[c];
+        e.T[c] = T[c];
+        e.dgN += G[c]*z[c];
+        e.dgT += T[c]*z[c];
+    }
+    e.fE = fE;
+    // d(fE)/dz = dfE G; the damping's, c/dt G inside the clamp, that of its bound outside
+    double dFD = 0.0;   // d fD / d dgN
+    if (m.c > 0.0) {
+        const double fD = m.c*e.dgN/dt;
+        e.fD = std::clamp(fD, -fE, fE);
+        dFD = fD > fE ? dfE : fD < -fE ? -dfE : m.c/dt;
+        e.dampingDissipated = e.fD*e.dgN;
+    }
+    const double A = fE - e.fD;
+    const double dA = dfE - dFD;   // by dgN
+    if (m.friction) {
+        const double fNcap = std::max(0.0, A);
+        e.tangential = forced ? tangentialStep(m.kt, m.mu, fNcap, gT0, e.dgT, *forced)
+                              : tangentialStep(m.kt, m.mu, fNcap, gT0, e.dgT);
+    } else {
+        e.tangential.gT0 = gT0;
+    }
+    const double fT = e.tangential.fT;
+    for (int c = 0; c < nz; ++c) e.Q[c] = A*e.G[c] - fT*e.T[c];
+    if (!withJacobian) return e;
+
+    // fT by dgN (through the cap) and by dgT (the spring), on the evaluated branch
+    double dFTn = 0.0, dFTt = 0.0;
+    if (m.friction) {
+        const TangentialBranch& b = e.tangential.branch;
+        const bool limited = m.mu >= 0.0;
+        const double dCap = limited && A > 0.0 && e.tangential.cap > 0.0 ? m.mu/m.kt*dA : 0.0;
+        if (limited && (b.slip == 2 || b.slip == -2)) dFTn = (b.slip > 0 ? 1.0 : -1.0)*m.kt*dCap;
+        else {
+            if (limited && b.clamp != 0) dFTn = m.kt*b.clamp*dCap;
+            dFTt = 0.5*m.kt;
+        }
+    }
+    for (int r = 0; r < nz; ++r)
+        for (int c = 0; c < nz; ++c)
+            e.dQ[r][c] = e.G[r]*dA*e.G[c] - e.T[r]*(dFTn*e.G[c] + dFTt*e.T[c]);
+    return e;
+}
+
 } // namespace dg
 } // namespace dda

@@ -17,6 +17,7 @@ Manifold onePoint(const Disc& a, const ContactGeometry& g)
     m.count = 1;
     m.points[0].gN = g.gN;
     m.points[0].p = {a.x + g.li*g.nx, a.y + g.li*g.ny};
+    m.points[0].w = {g.nx, g.ny};
     return m;
 }
 

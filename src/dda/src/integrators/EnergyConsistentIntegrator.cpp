@@ -5,6 +5,7 @@
 #include "dda/ContactPass.hpp"
 #include "dda/DiscreteGradient.hpp"
 #include "dda/Error.hpp"
+#include "dda/NarrowPhase.hpp"
 #include "dda/PenaltyCoulombContact.hpp"
 #include "dda/World.hpp"
 #include "integrators/StepHalving.hpp"
@@ -43,6 +44,48 @@ struct PairData
     dg::TangentialBranch branchBefore;
     bool settled = false;
     int switches = 0;
+};
+
+// Start-of-step data of a pair with a polygon: i the polygon, k a polygon, a disc or a wall as
+// its kind says. Its contact points at any configuration are the narrow phase's
+// (NarrowPhase.hpp), at most two; their springs are kept under their feature.
+struct PolygonPairData
+{
+    int i = 0, k = 0;
+    ContactKind kind = ContactKind::polygonPolygon;
+    int dofI = -1, dofK = -1;  // first unknown of i / k, -1 when fixed (or a wall)
+    double c = 0.0;            // damping coefficient of its points [N s/m]
+    double sizeRef = 0.0;      // the size its overlap ratio is measured against [m]
+    double V0 = 0.0;           // penalty energy of its contacts at n [J]
+    double noise0 = 0.0;       // round-off of V0 [J]
+    int count0 = 0;            // its contacts at n: their features and springs
+    std::uint32_t feature0[2] = {0, 0};
+    double gT0[2] = {0.0, 0.0};
+    // each point's branch at the last Jacobian and how often it changed in this solve (the
+    // stick Jacobian after a change, as for disc pairs: newton())
+    int known = 0;
+    std::uint32_t knownFeature[2] = {0, 0};
+    dg::TangentialBranch knownBranch[2];
+    int switches[2] = {0, 0};
+
+    double springAt(std::uint32_t feature) const
+    {
+        for (int a = 0; a < count0; ++a) if (feature0[a] == feature) return gT0[a];
+        return 0.0;
+    }
+};
+
+// One evaluation of a polygon pair at a trial increment: its points at mid-step (friction,
+// damping, the elastic force) and at n+1 (the energy, the contacts committed), and the pair's
+// generalised forces with the discrete gradient's correction
+struct PolygonPairEval
+{
+    Manifold mid, end;
+    dg::PointGeometry geometry[2];
+    dg::PointStep point[2];
+    double V1 = 0.0;
+    double Q[6] = {0, 0, 0, 0, 0, 0};
+    bool ccdFailed = false;
 };
 
 // Position (x, y, theta) of a body at n and its trial increment over the step. The Newton
@@ -113,6 +156,9 @@ struct EnergyConsistentIntegrator::Workspace
     // the tangential branch of every pair at the end of the last two steps committed (with
     // lastU, lastU2), sorted by pair key: the branches Newton's start is expected to have
     std::vector<std::pair<std::uint64_t, dg::TangentialBranch>> lastBranches, lastBranches2;
+    // the pairs with a polygon (key, unknowns) the symbolic analysis was done for: pattern
+    // holds the disc pairs only, and is cleared when these change
+    std::vector<std::uint64_t> polygonPattern;
 };
 
 namespace {
@@ -149,9 +195,6 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
 {
     if (!(dt > 0.0) || !std::isfinite(dt))
         throw Error("energyConsistent: deltaT must be > 0, got " + str(dt));
-    if (!world.polygons.empty())
-        throw Error("energyConsistent: this integrator steps discs only; a scene with polygons"
-                    " takes PolygonEnergyConsistentIntegrator (makePolygonIntegrator)");
     // the whole step, else pieces (StepHalving.hpp); the copy of the world is made only
     // when the whole step failed (attempt leaves the world as it was)
     const double t0 = world.time;
@@ -230,7 +273,9 @@ struct EnergyConsistentIntegrator::Step
     const int nd;
     const double h2;                      // dt^2/2
     std::vector<int> dof;                 // first unknown of each disc, -1 when fixed
-    int n = 0;                            // unknowns: 3 per free disc
+    const int np;
+    std::vector<int> polyDof;             // first unknown of each polygon, -1 when fixed
+    int n = 0;                            // unknowns: 3 per free disc, then per free polygon
     Eigen::VectorXd q0, v0, mass, fConst, rowWeight;
     Eigen::VectorXd q1;                   // the increments q_{n+1} - q_n (see Pose)
     double baseMargin = 0.0, dmax = 0.0;
@@ -247,6 +292,12 @@ struct EnergyConsistentIntegrator::Step
     double scale = 0.0, res = 0.0;
     int iterations = 0;
     int analysedSet = -1;
+    // the pairs with a polygon, their evaluations at pevalsAt, the polygons' vertices of the
+    // configuration the narrow phase is asked about
+    std::vector<PolygonPairData> ppd;
+    std::vector<PolygonPairEval> pevals;
+    Eigen::VectorXd pevalsAt;
+    std::vector<std::vector<Point2>> verts;
 
     Step(EnergyConsistentIntegrator& integrator, World& w, double h);
     double largestMove(const Eigen::VectorXd& q) const;
@@ -262,6 +313,16 @@ struct EnergyConsistentIntegrator::Step
     bool potentialLineSearch();
     std::string failure() const;
     StepReport commit();
+    // the pairs with a polygon
+    void detectPolygonPair(const CandidatePair& cp);
+    Manifold polygonManifold(const PolygonPairData& p, const Eigen::VectorXd& q, double s,
+                             P2& ci, P2& ck);
+    void evaluatePolygonPair(const PolygonPairData& p, const Eigen::VectorXd& q,
+                             PolygonPairEval& e);
+    void polygonForces(const Eigen::VectorXd& q, Eigen::VectorXd& F, Eigen::VectorXd& Fabs);
+    void polygonJacobian(const Eigen::VectorXd& q);
+    double commitPolygonBodies();
+    void commitPolygonContacts(ContactList& next, double& friction, double& damping);
 };
 
 // The unknowns; 2. the predictor (exact for constant forces); 3. the candidate pairs, their
@@ -271,10 +332,12 @@ EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, W
 :
     self(integrator), world(w), dt(h),
     law(w.settings.contact), friction(w.models.friction), damping(w.models.damping),
-    nd(int(w.discs.size())), h2(0.5*h*h), dof(nd, -1), pd(integrator.ws_->pairs),
-    evals(integrator.ws_->evals), trip(integrator.ws_->triplets)
+    nd(int(w.discs.size())), h2(0.5*h*h), dof(nd, -1), np(int(w.polygons.size())),
+    polyDof(np, -1), pd(integrator.ws_->pairs), evals(integrator.ws_->evals),
+    trip(integrator.ws_->triplets)
 {
     for (int j = 0; j < nd; ++j) if (!world.discs[j].fixed) { dof[j] = n; n += 3; }
+    for (int j = 0; j < np; ++j) if (!world.polygons[j].fixed) { polyDof[j] = n; n += 3; }
     for (Eigen::VectorXd* v : {&q0, &v0, &mass, &fConst, &rowWeight, &noise, &R, &Rtrial,
                                &qTrial, &delta})
         v->resize(n);
@@ -290,9 +353,26 @@ EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, W
         // rotation rows in force units (divided by r) for the norms
         rowWeight.segment<3>(a) << 1.0, 1.0, 1.0/d.radius();
     }
+    double polygonDiameter = 0.0;
+    for (int j = 0; j < np; ++j) {
+        const PolygonBody& p = world.polygons[j];
+        polygonDiameter = std::max(polygonDiameter, 2.0*p.boundingRadius);
+        if (polyDof[j] < 0) continue;
+        const int a = polyDof[j];
+        q0.segment<3>(a) << p.x, p.y, p.theta;
+        v0.segment<3>(a) << p.vx, p.vy, p.omega;
+        mass.segment<3>(a) << p.mass, p.mass, p.inertia;
+        fConst.segment<3>(a) << world.weightX(p) + p.extFx, world.weightY(p) + p.extFy,
+                                p.extTorque;
+        rowWeight.segment<3>(a) << 1.0, 1.0, 1.0/p.boundingRadius;
+    }
+    verts.resize(np);
     q1 = dt*v0 + h2*fConst.cwiseQuotient(mass);
     baseMargin = world.settings.broadPhaseMargin;
-    dmax = std::max(world.largestDiameter, 1e-300);
+    // the broad phase's margin is relative to the discs' largest diameter when there are
+    // discs (the polygons' margin, relative to the largest body, is then at least as wide)
+    dmax = std::max(world.largestDiameter > 0.0 ? world.largestDiameter : polygonDiameter,
+                    1e-300);
     pd.clear();
     const Workspace& ws = *self.ws_;
     const bool history = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time
@@ -308,6 +388,10 @@ double EnergyConsistentIntegrator::Step::largestMove(const Eigen::VectorXd& q) c
     double m = 0.0;
     for (int j = 0; j < nd; ++j)
         if (dof[j] >= 0) m = std::max(m, std::sqrt(q[dof[j]]*q[dof[j]] + q[dof[j] + 1]*q[dof[j] + 1]));
+    // a polygon's bounding circle moves with its centre
+    for (int j = 0; j < np; ++j)
+        if (polyDof[j] >= 0)
+            m = std::max(m, std::sqrt(q[polyDof[j]]*q[polyDof[j]] + q[polyDof[j] + 1]*q[polyDof[j] + 1]));
     return m;
 }
 
@@ -324,7 +408,10 @@ void EnergyConsistentIntegrator::Step::detect(double move)
     ++pairSet;
     pd.clear();
     pd.reserve(self.pairs_.size());
+    ppd.clear();
+    pevalsAt.resize(0);
     for (const CandidatePair& cp : self.pairs_) {
+        if (polygonKind(cp.kind)) { detectPolygonPair(cp); continue; }
         PairData p;
         p.i = cp.i; p.k = cp.k; p.wall = cp.wall;
         const Disc& di = world.discs[cp.i];
@@ -347,6 +434,19 @@ void EnergyConsistentIntegrator::Step::detect(double move)
             p.c = 2.0*law.normalDamping*std::sqrt(law.kn*contactEffectiveMass(
                       di, cp.wall ? nullptr : &world.discs[cp.k]));
         pd.push_back(p);
+    }
+    if (np == 0) return;
+    // new pairs with a polygon change the Jacobian's pattern: a new symbolic analysis
+    Workspace& ws = *self.ws_;
+    std::vector<std::uint64_t> pattern;
+    pattern.reserve(2*ppd.size());
+    for (const PolygonPairData& p : ppd) {
+        pattern.push_back(Contact::makeKey(p.i, p.k, p.kind));
+        pattern.push_back((std::uint64_t(std::uint32_t(p.dofI)) << 32) | std::uint32_t(p.dofK));
+    }
+    if (pattern != ws.polygonPattern) {
+        ws.pattern.clear();
+        ws.polygonPattern = std::move(pattern);
     }
 }
 
@@ -386,6 +486,7 @@ double EnergyConsistentIntegrator::Step::residual(const Eigen::VectorXd& q, Eige
             if (p.dofK >= 0) { F[p.dofK + s] += e.Q[3 + s]; Fabs[p.dofK + s] += std::abs(e.Q[3 + s]); }
         }
     }
+    if (!ppd.empty()) polygonForces(q, F, Fabs);
     const Eigen::VectorXd inertial = mass.cwiseProduct(q - dt*v0);
     R = inertial - h2*F;
     scale = std::max({rowWeight.cwiseProduct(inertial).lpNorm<Eigen::Infinity>(),
@@ -424,6 +525,7 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
             }
         }
     }
+    if (!ppd.empty()) polygonJacobian(q);
     J.resize(n, n);
     J.setFromTriplets(trip.begin(), trip.end());
 }
@@ -671,6 +773,7 @@ StepReport EnergyConsistentIntegrator::Step::commit()
         d.x = q0[a] + q1[a]; d.y = q0[a + 1] + q1[a + 1]; d.theta = q0[a + 2] + q1[a + 2];
         d.vx = v1[0]; d.vy = v1[1]; d.omega = v1[2];
     }
+    if (np > 0) externalWork += commitPolygonBodies();
     world.wrapIntoPeriod();
     ContactList next;
     next.contacts.reserve(pd.size());
@@ -709,11 +812,14 @@ StepReport EnergyConsistentIntegrator::Step::commit()
         const double dmin = p.wall ? 2.0*p.ri : 2.0*std::min(p.ri, p.rk);
         largestOverlap = std::max(largestOverlap, -e.normal.g1/dmin);
     }
-    // contacts of the old list the candidates missed (cannot happen: they overlap at n)
+    if (np > 0) commitPolygonContacts(next, frictionDissipation, dampingDissipation);
+    // disc contacts of the old list the candidates missed (cannot happen: they overlap at n)
     // (both lists are sorted by key: one merge walk)
     {
         std::size_t c = 0;
-        for (const Contact& old : world.contacts.contacts) {
+        const std::size_t discContacts = world.contacts.polygonBegin();
+        for (std::size_t o = 0; o < discContacts; ++o) {
+            const Contact& old = world.contacts.contacts[o];
             const std::uint64_t key = old.key();
             while (c < pd.size() && Contact::makeKey(pd[c].i, pd[c].k, pd[c].wall) < key) ++c;
             const bool found = c < pd.size()
@@ -738,6 +844,329 @@ StepReport EnergyConsistentIntegrator::Step::commit()
     report.residual = res;
     report.converged = true;
     return report;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The pairs with a polygon. A pair's contact points (the narrow phase's manifold, NarrowPhase.hpp)
+// are found afresh at the mid-step and the end configurations of every Newton iterate; each
+// point is a point with a normal, a gap, the gap's gradient w and lever arm vectors to the two
+// centres (dg::pointStep). The normal force is a discrete gradient of the pair's penalty energy
+// V_p = sum of kn/2 g^2 over its points (Gonzalez 1996): the mid-step points' elastic forces
+// kn <-g_mid> along w (the gradient of V_p there) plus a correction C_p that makes it exact,
+//     C_p . u = -(V_p(n+1) - V_p(n) + sum of fE dgN),
+// a central force pair along the mid-step line of centres when both bodies move and their
+// centres approach (|d . du| >= 0.1 |du|: linear and angular momentum are kept), else along
+// the mass-weighted increment of the moving bodies. V_p(n) is that of the World's contacts,
+// the energy the budget holds. A mismatch within 4 times the round-off of its terms is left
+// uncorrected: the correction would be a force ~ noise/|u|, unbounded as the bodies come to
+// rest. Friction and damping act at the mid-step points, under their key (i, kind, k, feature),
+// with the spring of the contact at n of the same key.
+
+// the candidate's data at n: unknowns, damping, the energy and springs of its contacts at n
+void EnergyConsistentIntegrator::Step::detectPolygonPair(const CandidatePair& cp)
+{
+    PolygonPairData p;
+    p.i = cp.i; p.k = cp.k; p.kind = cp.kind;
+    const PolygonBody& P = world.polygons[cp.i];
+    p.dofI = polyDof[cp.i];
+    double mk = 0.0;   // 0: immovable
+    const double Ra = P.boundingRadius;
+    p.sizeRef = 2.0*Ra;
+    if (cp.kind == ContactKind::polygonPolygon) {
+        const PolygonBody& Q = world.polygons[cp.k];
+        p.dofK = polyDof[cp.k];
+        mk = Q.fixed ? 0.0 : Q.mass;
+        p.sizeRef = 2.0*std::min(Ra, Q.boundingRadius);
+    } else if (cp.kind == ContactKind::polygonDisc) {
+        const Disc& D = world.discs[cp.k];
+        p.dofK = dof[cp.k];
+        mk = D.fixed ? 0.0 : D.mass;
+        p.sizeRef = std::min(2.0*Ra, D.d);
+    }
+    if (p.dofI < 0 && p.dofK < 0) return;
+    if (damping) {
+        // m_eff as the explicit pass (ContactPass.cpp): both free, or the free one
+        const double mi = P.fixed ? 0.0 : P.mass;
+        p.c = dampingCoefficient(law, world.models,
+                                 (mi > 0.0 && mk > 0.0) ? mi*mk/(mi + mk) : std::max(mi, mk));
+    }
+    const std::vector<Contact>& cs = world.contacts.contacts;
+    const std::uint64_t key = Contact::makeKey(cp.i, cp.k, cp.kind);
+    auto it = std::lower_bound(cs.begin() + std::ptrdiff_t(world.contacts.polygonBegin()), cs.end(),
+                               key, [](const Contact& c, std::uint64_t k) { return c.key() < k; });
+    const double eps = std::numeric_limits<double>::epsilon();
+    for (; it != cs.end() && it->key() == key && p.count0 < 2; ++it) {
+        p.feature0[p.count0] = it->feature;
+        p.gT0[p.count0++] = it->gT;
+        p.V0 += 0.5*law.kn*it->gN*it->gN;
+        p.noise0 += law.kn*std::abs(it->gN)*eps*(std::abs(it->px) + std::abs(it->py) + 2.0*Ra);
+    }
+    ppd.push_back(p);
+}
+
+// The pair's manifold with its bodies at n + s u (the World's bodies are moved there for the
+// narrow phase and put back exactly); ci, ck the centres there
+Manifold EnergyConsistentIntegrator::Step::polygonManifold(const PolygonPairData& p,
+                                                           const Eigen::VectorXd& q, double s,
+                                                           P2& ci, P2& ck)
+{
+    struct Moved { double* x; double* y; double* th; double x0, y0, th0; };
+    Moved moved[2];
+    int count = 0;
+    auto move = [&](double& x, double& y, double& th, int dofb) {
+        moved[count++] = Moved{&x, &y, &th, x, y, th};
+        if (dofb < 0) return;
+        x += s*q[dofb]; y += s*q[dofb + 1]; th += s*q[dofb + 2];
+    };
+    PolygonBody& P = world.polygons[p.i];
+    move(P.x, P.y, P.theta, p.dofI);
+    P.worldVertices(verts[p.i]);
+    ci = {P.x, P.y};
+    ck = {0.0, 0.0};
+    if (p.kind == ContactKind::polygonPolygon) {
+        PolygonBody& Q = world.polygons[p.k];
+        move(Q.x, Q.y, Q.theta, p.dofK);
+        Q.worldVertices(verts[p.k]);
+        ck = {Q.x, Q.y};
+    } else if (p.kind == ContactKind::polygonDisc) {
+        Disc& D = world.discs[p.k];
+        move(D.x, D.y, D.theta, p.dofK);
+        ck = {D.x, D.y};
+    }
+    Manifold m = narrowPhase(p.kind)(NarrowPhaseInput{world, verts}, p.i, p.k);
+    for (int b = 0; b < count; ++b) {
+        *moved[b].x = moved[b].x0; *moved[b].y = moved[b].y0; *moved[b].th = moved[b].th0;
+    }
+    if (m.count == 2 && m.points[1].feature < m.points[0].feature)
+        std::swap(m.points[0], m.points[1]);
+    return m;
+}
+
+// The pair at increments q: its points at mid-step and at n+1, their forces, the correction
+void EnergyConsistentIntegrator::Step::evaluatePolygonPair(const PolygonPairData& p,
+                                                           const Eigen::VectorXd& q,
+                                                           PolygonPairEval& e)
+{
+    const double eps = std::numeric_limits<double>::epsilon();
+    const double kn = law.kn;
+    const double Ra = world.polygons[p.i].boundingRadius;
+    P2 ci, ck;
+    e.end = polygonManifold(p, q, 1.0, ci, ck);
+    e.mid = polygonManifold(p, q, 0.5, ci, ck);
+    e.ccdFailed = e.end.ccdFailed;
+    double z[6] = {0, 0, 0, 0, 0, 0};
+    for (int s = 0; s < 3; ++s) {
+        if (p.dofI >= 0) z[s] = q[p.dofI + s];
+        if (p.dofK >= 0) z[3 + s] = q[p.dofK + s];
+    }
+    double noise = p.noise0;
+    e.V1 = 0.0;
+    for (int a = 0; a < e.end.count; ++a) {
+        const ManifoldPoint& mp = e.end.points[a];
+        e.V1 += 0.5*kn*mp.gN*mp.gN;
+        noise += kn*std::abs(mp.gN)*eps*(std::abs(mp.p.x) + std::abs(mp.p.y) + 2.0*Ra);
+    }
+    dg::ContactModel m;
+    m.kn = kn; m.kt = law.kt; m.mu = law.mu; m.c = p.c; m.friction = friction;
+    std::fill(e.Q, e.Q + 6, 0.0);
+    double work = 0.0;   // of the mid-step elastic forces, sum of fE dgN [J]
+    for (int a = 0; a < e.mid.count; ++a) {
+        const ManifoldPoint& mp = e.mid.points[a];
+        dg::PointGeometry& g = e.geometry[a];
+        g.n = {e.mid.n.x, e.mid.n.y};
+        g.w = mp.w.x == 0.0 && mp.w.y == 0.0 ? g.n : P2{mp.w.x, mp.w.y};
+        g.ri = {mp.p.x - ci.x, mp.p.y - ci.y};
+        g.rk = {mp.p.x - ck.x, mp.p.y - ck.y};
+        g.wall = p.kind == ContactKind::polygonWall;
+        e.point[a] = dg::pointStep(g, m, -kn*mp.gN, -0.5*kn, p.springAt(mp.feature), z, dt,
+                                   nullptr, false);
+        for (int c = 0; c < 6; ++c) e.Q[c] += e.point[a].Q[c];
+        work += e.point[a].fE*e.point[a].dgN;
+        noise += kn*std::abs(mp.gN)*eps*(std::abs(mp.p.x) + std::abs(mp.p.y) + 2.0*Ra);
+    }
+    const double mismatch = e.V1 - p.V0 + work;
+    noise += 4.0*eps*std::abs(work);
+    if (!(std::abs(mismatch) > 4.0*noise)) return;
+    if (p.dofI >= 0 && p.dofK >= 0) {
+        const double dx = ck.x - ci.x, dy = ck.y - ci.y, len = std::hypot(dx, dy);
+        const double rx = z[3] - z[0], ry = z[4] - z[1];
+        const double D = len > 0.0 ? (dx*rx + dy*ry)/len : 0.0;
+        if (D != 0.0 && std::abs(D) > 0.1*std::hypot(rx, ry)) {
+            const double sc = -mismatch/D;
+            e.Q[3] += sc*dx/len; e.Q[4] += sc*dy/len;
+            e.Q[0] -= sc*dx/len; e.Q[1] -= sc*dy/len;
+            return;
+        }
+    }
+    double uMu = 0.0;
+    for (int s = 0; s < 3; ++s) {
+        if (p.dofI >= 0) uMu += mass[p.dofI + s]*z[s]*z[s];
+        if (p.dofK >= 0) uMu += mass[p.dofK + s]*z[3 + s]*z[3 + s];
+    }
+    if (!(uMu > 0.0)) return;
+    for (int s = 0; s < 3; ++s) {
+        if (p.dofI >= 0) e.Q[s] -= mismatch/uMu*mass[p.dofI + s]*z[s];
+        if (p.dofK >= 0) e.Q[3 + s] -= mismatch/uMu*mass[p.dofK + s]*z[3 + s];
+    }
+}
+
+// Every polygon pair's forces into F (and their sizes into Fabs), with the round-off floor of
+// the residual (as the disc pairs': the gaps are differences of coordinates)
+void EnergyConsistentIntegrator::Step::polygonForces(const Eigen::VectorXd& q, Eigen::VectorXd& F,
+                                                     Eigen::VectorXd& Fabs)
+{
+    const double eps = std::numeric_limits<double>::epsilon();
+    pevals.resize(ppd.size());
+    for (std::size_t c = 0; c < ppd.size(); ++c) {
+        const PolygonPairData& p = ppd[c];
+        PolygonPairEval& e = pevals[c];
+        evaluatePolygonPair(p, q, e);
+        const PolygonBody& P = world.polygons[p.i];
+        const double L = std::abs(P.x) + std::abs(P.y) + 2.0*P.boundingRadius;
+        const double nz = 4.0*eps*L*(law.kn + (friction ? law.kt : 0.0))*std::max(e.mid.count, 1);
+        for (int s = 0; s < 3; ++s) {
+            if (p.dofI >= 0) {
+                F[p.dofI + s] += e.Q[s]; Fabs[p.dofI + s] += std::abs(e.Q[s]);
+                if (s < 2) noise[p.dofI + s] += nz;
+            }
+            if (p.dofK >= 0) {
+                F[p.dofK + s] += e.Q[3 + s]; Fabs[p.dofK + s] += std::abs(e.Q[3 + s]);
+                if (s < 2) noise[p.dofK + s] += nz;
+            }
+        }
+    }
+    pevalsAt = q;
+}
+
+// The polygon pairs' blocks of J, each point's dg::pointStep derivative on its branch: the
+// stick one for a point whose branch changed since the last Jacobian (its first two changes in
+// the solve), as for disc pairs (newton()). The correction's derivative is left out. Every
+// pair writes its whole block, zeros included: the pattern depends on the pairs only.
+void EnergyConsistentIntegrator::Step::polygonJacobian(const Eigen::VectorXd& q)
+{
+    if (pevalsAt.size() != q.size() || pevalsAt != q) {
+        Eigen::VectorXd F = fConst, Fabs = fConst;
+        polygonForces(q, F, Fabs);
+    }
+    dg::ContactModel m;
+    m.kn = law.kn; m.kt = law.kt; m.mu = law.mu; m.friction = friction;
+    double dQ[6][6];
+    for (std::size_t c = 0; c < ppd.size(); ++c) {
+        PolygonPairData& p = ppd[c];
+        const PolygonPairEval& e = pevals[c];
+        m.c = p.c;
+        double z[6] = {0, 0, 0, 0, 0, 0};
+        for (int s = 0; s < 3; ++s) {
+            if (p.dofI >= 0) z[s] = q[p.dofI + s];
+            if (p.dofK >= 0) z[3 + s] = q[p.dofK + s];
+        }
+        for (auto& row : dQ) std::fill(row, row + 6, 0.0);
+        int known = 0;
+        std::uint32_t knownFeature[2] = {0, 0};
+        dg::TangentialBranch knownBranch[2];
+        int switches[2] = {0, 0};
+        for (int a = 0; a < e.mid.count; ++a) {
+            const std::uint32_t f = e.mid.points[a].feature;
+            const dg::TangentialBranch now = e.point[a].tangential.branch;
+            int before = -1;
+            for (int b = 0; b < p.known; ++b) if (p.knownFeature[b] == f) before = b;
+            const bool settled = before >= 0 && p.knownBranch[before] == now;
+            const int sw = (before >= 0 ? p.switches[before] : 0) + (settled ? 0 : 1);
+            dg::TangentialBranch b = now;
+            if (!settled && sw <= 2) b.slip = 0;
+            const dg::PointStep ps = dg::pointStep(e.geometry[a], m, e.point[a].fE, -0.5*law.kn,
+                                                   p.springAt(f), z, dt, &b, true);
+            for (int r = 0; r < 6; ++r)
+                for (int s = 0; s < 6; ++s) dQ[r][s] += ps.dQ[r][s];
+            knownFeature[known] = f;
+            knownBranch[known] = now;
+            switches[known++] = sw;
+        }
+        p.known = known;
+        for (int a = 0; a < known; ++a) {
+            p.knownFeature[a] = knownFeature[a];
+            p.knownBranch[a] = knownBranch[a];
+            p.switches[a] = switches[a];
+        }
+        const int dofs[2] = {p.dofI, p.dofK};
+        for (int rb = 0; rb < 2; ++rb) {
+            if (dofs[rb] < 0) continue;
+            for (int cb = 0; cb < 2; ++cb) {
+                if (dofs[cb] < 0) continue;
+                for (int r = 0; r < 3; ++r)
+                    for (int s = 0; s < 3; ++s)
+                        trip.emplace_back(dofs[rb] + r, dofs[cb] + s, -h2*dQ[3*rb + r][3*cb + s]);
+            }
+        }
+    }
+}
+
+// positions and velocities of the polygons; the external work of their loads
+double EnergyConsistentIntegrator::Step::commitPolygonBodies()
+{
+    double externalWork = 0.0;
+    for (int j = 0; j < np; ++j) {
+        if (polyDof[j] < 0) continue;
+        PolygonBody& p = world.polygons[j];
+        const int a = polyDof[j];
+        externalWork += p.extFx*q1[a] + p.extFy*q1[a + 1] + p.extTorque*q1[a + 2];
+        const Eigen::Vector3d v1 = 2.0*q1.segment<3>(a)/dt - v0.segment<3>(a);
+        p.x = q0[a] + q1[a]; p.y = q0[a + 1] + q1[a + 1]; p.theta = q0[a + 2] + q1[a + 2];
+        p.vx = v1[0]; p.vy = v1[1]; p.omega = v1[2];
+    }
+    return externalWork;
+}
+
+// The contacts with a polygon at n+1: the points of the end configuration, each with the forces
+// and the new spring of the mid-step point of its key (none: the elastic force alone, no
+// spring). Dissipation: the friction and damping of every mid-step point; a spring of n that no
+// mid-step point carries on, and a mid-step spring that no end point carries on, are released
+// by slip (as the explicit pass does when a contact ends). Appended to next in key order.
+void EnergyConsistentIntegrator::Step::commitPolygonContacts(ContactList& next, double& friction_,
+                                                             double& damping_)
+{
+    const std::size_t first = next.contacts.size();
+    double largest = 0.0;
+    long fallbacks = 0;
+    for (std::size_t c = 0; c < ppd.size(); ++c) {
+        const PolygonPairData& p = ppd[c];
+        const PolygonPairEval& e = pevals[c];
+        if (e.ccdFailed) ++fallbacks;
+        for (int a = 0; a < e.mid.count; ++a) {
+            friction_ += e.point[a].tangential.dissipated;
+            damping_ += e.point[a].dampingDissipated;
+        }
+        for (int b = 0; b < p.count0; ++b) {
+            bool carried = false;
+            for (int a = 0; a < e.mid.count; ++a) carried = carried || e.mid.points[a].feature == p.feature0[b];
+            if (!carried) friction_ += 0.5*law.kt*p.gT0[b]*p.gT0[b];
+        }
+        bool kept[2] = {false, false};
+        for (int a = 0; a < e.end.count; ++a) {
+            const ManifoldPoint& mp = e.end.points[a];
+            Contact ct;
+            ct.i = p.i; ct.k = p.k; ct.kind = p.kind; ct.wall = p.kind == ContactKind::polygonWall;
+            ct.feature = mp.feature;
+            ct.gN = mp.gN; ct.nx = e.end.n.x; ct.ny = e.end.n.y; ct.px = mp.p.x; ct.py = mp.p.y;
+            ct.fN = -law.kn*mp.gN;
+            for (int b = 0; b < e.mid.count; ++b) {
+                if (e.mid.points[b].feature != mp.feature) continue;
+                const dg::PointStep& ps = e.point[b];
+                ct.fN = ps.fE - ps.fD;
+                ct.fT = ps.tangential.fT;
+                ct.gT = friction ? ps.tangential.gT1 : 0.0;
+                ct.slipping = ps.tangential.slipping;
+                kept[b] = true;
+            }
+            next.contacts.push_back(ct);
+            largest = std::max(largest, -mp.gN/p.sizeRef);
+        }
+        for (int b = 0; b < e.mid.count; ++b)
+            if (!kept[b]) friction_ += e.point[b].tangential.energy1;
+    }
+    std::sort(next.contacts.begin() + std::ptrdiff_t(first), next.contacts.end());
+    world.diagnostics.largestPolygonOverlapRatio = largest;
+    world.diagnostics.ccdFallbacks += fallbacks;
 }
 
 } // namespace dda

@@ -1,9 +1,8 @@
 #pragma once
 // Internal (not installed): DDA's practice of cutting a step that does not converge
-// (physics.md, "Friction and DDA's own practice"), shared by the implicit integrators of disc
-// scenes (EnergyConsistentIntegrator.cpp) and of polygon scenes
-// (PolygonEnergyConsistentIntegrator.cpp). Each piece is itself energy consistent, so the
-// whole step is.
+// (physics.md, "Friction and DDA's own practice"), for the implicit integrator
+// (EnergyConsistentIntegrator.cpp). Each piece is itself energy consistent, so the whole step
+// is.
 
 #include <algorithm>
 #include <cmath>

@@ -286,8 +286,16 @@ Manifold polygonManifold(const std::vector<Point2>& a, const std::vector<Point2>
     const double u1 = dot(t, {c1[1].q.x - v1.x, c1[1].q.y - v1.y}) - L;
     if (clip(c1, u0, u1, featureId(m.referenceIsB, j, true, (j + 1) % R.size()), c2) < 2) return m;
 
-    // 4. points below the reference face
+    // 4. points below the reference face. The gap's gradient w (NarrowPhase.hpp): an incident
+    // vertex moves with its body, g = n_ref . (v - v1), so w = n; a cut point stays on the side
+    // plane and slides along the incident edge, whose line n_inc . (x - b) = 0 moves by
+    // n_inc . delta under a relative displacement delta of the incident body, so that
+    // g = n_inc . (b - a)/(n_inc . n_ref) changes by (n_inc . delta)/(n_inc . n_ref). In i -> k
+    // terms delta is the displacement of k relative to i when i is the reference, its opposite
+    // otherwise. |n_inc . n_ref| >= cos(pi/3): the incident face is the most opposed one.
     m.n = m.referenceIsB ? Point2{-nr.x, -nr.y} : nr;
+    const Point2 ni = faceNormal(I, inc);
+    const double sw = (m.referenceIsB ? -1.0 : 1.0)/dot(ni, nr);
     for (const ClipPoint& c : c2)
     {
         const double g = dot(nr, {c.q.x - v1.x, c.q.y - v1.y});
@@ -296,6 +304,8 @@ Manifold polygonManifold(const std::vector<Point2>& a, const std::vector<Point2>
         p.gN = g;
         p.p = {c.q.x - 0.5*g*nr.x, c.q.y - 0.5*g*nr.y};
         p.feature = c.feature;
+        const bool cut = (c.feature >> 15) & 1u;
+        p.w = cut ? Point2{sw*ni.x, sw*ni.y} : m.n;
     }
     return m;
 }
@@ -346,6 +356,7 @@ Manifold polygonDiscManifold(const std::vector<Point2>& a, Point2 c, double r)
     m.points[0].gN = g;
     m.points[0].p = {p.x + 0.5*g*nrm.x, p.y + 0.5*g*nrm.y};
     m.points[0].feature = 0;
+    m.points[0].w = nrm;
     return m;
 }
 

@@ -5,7 +5,7 @@
 #include "dda/LingCriterion.hpp"
 #include "dda/ContactPass.hpp"
 #include "dda/polygons/PolygonCollision.hpp"
-#include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
+#include "dda/IntegratorFactory.hpp"
 
 #include "common/Checks.hpp"
 #include "thresholds/ThresholdScene.hpp"
@@ -151,7 +151,7 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings,
     newIntegrator_ = s.newPolygonIntegrator;
     if (!newIntegrator_)
         newIntegrator_ = [name = s.integrator, e = s.explicitSettings, i = s.implicitSettings]
-                         { return makePolygonIntegrator(name, e, i); };
+                         { return makeIntegrator(name, e, i); };
     setUpRuns();
 }
 

@@ -17,7 +17,7 @@
 // budgetBound() sums this over the steps of a run, from the states before and after each step,
 // plus the round-off of the energies (8 eps of the sum of their magnitudes per step).
 #include "PolygonTestScenes.hpp"
-#include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
+#include "dda/EnergyConsistentIntegrator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -85,7 +85,7 @@ struct BudgetRun
     double largestOverlap = 0.0;
 };
 
-BudgetRun runBudget(dda::World& scene, dda::PolygonEnergyConsistentIntegrator& ec, double dt,
+BudgetRun runBudget(dda::World& scene, dda::EnergyConsistentIntegrator& ec, double dt,
                     long n)
 {
     const double tol = ec.settings().tolerance, eps = std::numeric_limits<double>::epsilon();
@@ -129,7 +129,7 @@ BudgetRun runBudget(dda::World& scene, dda::PolygonEnergyConsistentIntegrator& e
 SlideResult slideImplicit(double a, double ratio)
 {
     dda::World scene = blockOnSlope(a, mu);
-    dda::PolygonEnergyConsistentIntegrator ec;
+    dda::EnergyConsistentIntegrator ec;
     return measureSlide(scene, ec, ratio*dda::explicitCriticalStep(scene), 0.1);
 }
 
@@ -191,7 +191,7 @@ TEST(PolygonEnergyConsistent, DiscRollsAndBlockSlidesInTheSameScene)
         disc.d = 0.01; disc.rho = 2650; disc.x = -0.5;
         disc.y = 0.005 - 2650*pi*0.25e-4*g*std::cos(a)/1e6;   // at its static overlap
         dda::World scene(block.settings, {disc}, block.walls, block.polygons);
-        dda::PolygonEnergyConsistentIntegrator ec;
+        dda::EnergyConsistentIntegrator ec;
         const double dt = 2.0*dda::explicitCriticalStep(scene);
         run(scene, ec, dt, long(0.1/dt));
         const long n = long(0.05/dt);
@@ -234,7 +234,7 @@ TEST(PolygonEnergyConsistent, DampedFallingBlockComesToRest)
     // Coulomb force of the step, at 0.3 s still rocking at 3.3e-2 m/s, at rest by 0.5 s; the
     // explicit integrator at 0.3 dt_crit is at rest by 0.1 s): hence 0.5 s.
     dda::World scene = droppedBlock(0.3);
-    dda::PolygonEnergyConsistentIntegrator ec;
+    dda::EnergyConsistentIntegrator ec;
     const double dt = 2.0*dda::explicitCriticalStep(scene);
     run(scene, ec, dt, long(0.5/dt));
     const dda::PolygonBody& b = scene.polygons[0];
@@ -264,7 +264,7 @@ TEST(PolygonEnergyConsistent, EnergyBudgetClosesToTheNewtonTolerance)
     for (double zeta : {0.0, 0.3})
     {
         dda::World scene = droppedBlock(zeta);
-        dda::PolygonEnergyConsistentIntegrator ec;
+        dda::EnergyConsistentIntegrator ec;
         const double dt = 1.0*dda::explicitCriticalStep(scene);
         const BudgetRun r = runBudget(scene, ec, dt, long(0.15/dt));
         const dda::EnergyBudget e = scene.energy;
@@ -283,7 +283,7 @@ TEST(PolygonEnergyConsistent, EnergyBudgetClosesToTheNewtonTolerance)
         dda::Disc disc;
         disc.x = 0.012; disc.y = -0.002; disc.d = 0.008; disc.rho = 2650; disc.vx = -0.4;
         dda::World scene(s, {disc}, {}, {hex, sq});
-        dda::PolygonEnergyConsistentIntegrator ec;
+        dda::EnergyConsistentIntegrator ec;
         const double dt = 2.0*dda::explicitCriticalStep(scene);
         auto momentum = [&]() {
             double px = 0, py = 0, L = 0;
@@ -333,7 +333,7 @@ TEST(PolygonEnergyConsistent, StepsFarAboveTheExplicitCriticalStepStayBounded)
     for (double ratio : {20.0, 50.0})
     {
         dda::World scene = droppedBlock(0.3);
-        dda::PolygonEnergyConsistentIntegrator ec;
+        dda::EnergyConsistentIntegrator ec;
         const double dt = ratio*dda::explicitCriticalStep(scene);
         const double e0 = scene.energy.total();
         const BudgetRun r = runBudget(scene, ec, dt, long(4.0/dt));

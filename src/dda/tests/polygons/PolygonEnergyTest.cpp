@@ -4,7 +4,7 @@
 // with dt_crit = explicitCriticalStep (the pair's stable step). energyConsistent
 // (frictionless) conserves it to the Newton tolerance at any step.
 #include "PolygonTestScenes.hpp"
-#include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
+#include "dda/EnergyConsistentIntegrator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -135,7 +135,7 @@ TEST(PolygonEnergy, EnergyConsistentConservesEnergyToNewtonToleranceInFrictionle
             dda::PolygonBody block = dda::rectanglePolygon(side, 0.6*side, 0.0, side, 2650, false);
             block.theta = 30.0*pi/180.0;
             dda::World scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
-            dda::PolygonEnergyConsistentIntegrator implicit;
+            dda::EnergyConsistentIntegrator implicit;
             const double dt = ratio*explicitCriticalStep(scene);
             const double e0 = scene.energy.total();
             double worst = 0.0;
@@ -153,7 +153,7 @@ TEST(PolygonEnergy, EnergyConsistentConservesEnergyToNewtonToleranceInFrictionle
         }
         {
             dda::World scene = hexagonSquareDisc();
-            dda::PolygonEnergyConsistentIntegrator implicit;
+            dda::EnergyConsistentIntegrator implicit;
             const double dt = ratio*explicitCriticalStep(scene);
             const Momentum m0 = momentum(scene);
             const double e0 = scene.energy.total();

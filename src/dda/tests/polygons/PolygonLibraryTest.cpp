@@ -6,6 +6,7 @@
 #include "dda/ContactPass.hpp"
 #include "dda/EnergyConsistentIntegrator.hpp"
 #include "dda/Error.hpp"
+#include "dda/IntegratorFactory.hpp"
 #include "dda/ExplicitIntegrator.hpp"
 #include "dda/polygons/PolygonCollision.hpp"
 #include "dda/polygons/PolygonIo.hpp"
@@ -71,11 +72,11 @@ TEST(PolygonLibrary, DiscsOnlySceneNeverCallsLibccd)
 
 TEST(PolygonLibrary, IntegratorsByName)
 {
-    EXPECT_STREQ(dda::makePolygonIntegrator("explicit")->name(), "explicit");
-    EXPECT_STREQ(dda::makePolygonIntegrator("energyConsistent")->name(), "energyConsistent");
+    EXPECT_STREQ(dda::makeIntegrator("explicit")->name(), "explicit");
+    EXPECT_STREQ(dda::makeIntegrator("energyConsistent")->name(), "energyConsistent");
     try
     {
-        dda::makePolygonIntegrator("verlet");
+        dda::makeIntegrator("verlet");
         FAIL() << "an unknown integrator name was accepted";
     }
     catch (const dda::Error& e)

@@ -3,7 +3,7 @@
 // law), so a block's slide is second order in dt also when its normal force varies. Undamped.
 #include "PolygonTestScenes.hpp"
 
-#include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
+#include "dda/EnergyConsistentIntegrator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -27,7 +27,7 @@ double blockSlopeError(double dt)
     dda::SceneSettings s = settings(1e7, 1e7, mu, 0.0, g*std::sin(a), -g*std::cos(a));
     dda::PolygonBody block = dda::rectanglePolygon(side, side, 0.0, 0.5*side, 2650, false);
     Scene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
-    dda::PolygonEnergyConsistentIntegrator ec;
+    dda::EnergyConsistentIntegrator ec;
     const double x0 = scene.polygons[0].x;
     run(scene, ec, dt, std::lround(T/dt));
     const double expected = 0.5*g*(std::sin(a) - mu*std::cos(a))*T*T;
@@ -50,7 +50,7 @@ double pushedBlockX(double dt)
     // a tolerance far below the discretisation errors compared
     dda::ImplicitSettings is;
     is.tolerance = 1e-14;
-    dda::PolygonEnergyConsistentIntegrator ec(is);
+    dda::EnergyConsistentIntegrator ec(is);
     const long n = std::lround(T/dt);
     for (long k = 0; k < n; ++k) {
         scene.polygons[0].extFx = 0.5*m*g;

@@ -2,7 +2,7 @@
 // Helpers shared by the polygon tests.
 
 #include "dda/ExplicitIntegrator.hpp"
-#include "dda/polygons/PolygonEnergyConsistentIntegrator.hpp"
+#include "dda/EnergyConsistentIntegrator.hpp"
 #include "dda/ContactPass.hpp"
 #include "dda/World.hpp"
 #include "dda/polygons/PolygonCollision.hpp"

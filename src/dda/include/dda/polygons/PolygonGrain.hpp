@@ -27,7 +27,7 @@
 // bisection in log u* from theta 0.3x .. 3x of an estimate). The mode at motion: lifting (no
 // contact), rolling (|rotation| d/2 > displacement/2: tipping over the downstream grain),
 // sliding otherwise. Integrator explicit (ExplicitIntegrator) or energyConsistent
-// (PolygonEnergyConsistentIntegrator).
+// (EnergyConsistentIntegrator).
 //
 // Statics estimate (tippingTheta): at the threshold of tipping over the downstream grain, the
 // upstream contact has unloaded and the whole load passes through the downstream contact point
