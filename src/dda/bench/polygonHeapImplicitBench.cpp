@@ -7,23 +7,27 @@
 // explicit integrator (0.15 s at half its stable step, the same for every run). Then
 // energyConsistent at ratio times the explicit critical step, `steps` steps (default 40).
 // Output per ratio: steps, Newton iterations per step, cut steps, contact points at the end,
-// the heap's mean height change [m], process CPU s per step (the machine is shared: CPU time).
+// the heap's mean height change [m], process CPU s per step (the machine is shared: CPU time);
+// a run that stops (Newton fails also on the cut steps) says where and why.
 //
 //     polygonHeapImplicitBench [steps] [ratio ... (default 2 10)]
 //
 // Built against dda_polygons (the CMakeLists links it to this bench only).
 
 #include "dda/EnergyConsistentIntegrator.hpp"
+#include "dda/Error.hpp"
 #include "dda/ExplicitIntegrator.hpp"
 #include "dda/PolygonBody.hpp"
 #include "dda/World.hpp"
 #include "dda/polygons/PolygonCollision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace {
@@ -86,18 +90,27 @@ int main(int argc, char** argv)
         dda::World scene = settled;
         const double dt = ratio*dda::explicitCriticalStep(scene);
         dda::EnergyConsistentIntegrator ec;
-        long iterations = 0, cuts = 0;
+        long iterations = 0, cuts = 0, done = 0;
+        std::string failure;
         const std::clock_t c0 = std::clock();
-        for (long k = 0; k < steps; ++k)
+        try
         {
-            const dda::StepReport r = ec.step(scene, dt);
-            iterations += r.newtonIterations;
-            if (!r.message.empty()) ++cuts;
+            for (; done < steps; ++done)
+            {
+                const dda::StepReport r = ec.step(scene, dt);
+                iterations += r.newtonIterations;
+                if (!r.message.empty()) ++cuts;
+            }
         }
+        catch (const dda::Error& e) { failure = e.what(); }
         const double cpu = double(std::clock() - c0)/CLOCKS_PER_SEC;
-        std::printf("  %8.1f %7ld %10.2f %6ld %9zu %12.3e %12.4e\n", ratio, steps,
-                    double(iterations)/steps, cuts, scene.contacts.size(),
-                    meanY(scene) - meanY(settled), cpu/steps);
+        const long n = std::max(done, 1L);
+        std::printf("  %8.1f %7ld %10.2f %6ld %9zu %12.3e %12.4e\n", ratio, done,
+                    double(iterations)/n, cuts, scene.contacts.size(),
+                    meanY(scene) - meanY(settled), cpu/n);
+        if (!failure.empty())
+            std::printf("# dt/dtCrit %.1f: stopped in step %ld of %ld: %s\n", ratio, done + 1, steps,
+                        failure.c_str());
         std::fflush(stdout);
     }
     return 0;

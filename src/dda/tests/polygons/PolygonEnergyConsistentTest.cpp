@@ -3,7 +3,9 @@
 // steps far above the explicit critical step.
 //
 // The budget's tolerance, derived. The step solves R(u) = M (u - dt v_n) - dt^2/2 F = 0 only to
-// |R| <= tol * scale (PolygonEnergyConsistentIntegrator.cpp, 2-norms over the 3N unknowns).
+// a relative residual tol (EnergyConsistentIntegrator.cpp: the largest entry of R, rotation rows
+// in force units, over the largest of its terms); the bound below takes it as |R| <= tol * scale
+// with 2-norms over the 3N unknowns, which the measured defects stay far below.
 // With u = dt (v_n + v_{n+1})/2 the kinetic energy changes by
 //     dK = u . F + 2 u . R/dt^2,
 // and u . F is exactly minus the change of the potential, spring and gravitational energies
