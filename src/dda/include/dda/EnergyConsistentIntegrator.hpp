@@ -26,15 +26,16 @@
 // tangential law, damping and elastic force, and its Jacobian block in closed form), and the
 // pair's normal force is made an exact discrete gradient of its penalty energy by a central
 // correction (EnergyConsistentIntegrator.cpp, "The pairs with a polygon"). Both kinds share
-// the unknowns, the sparse Jacobian, the Newton iteration and the commit.
+// the unknowns, the candidates of the one broad phase (every kind of pair), the sparse
+// Jacobian, the Newton iteration and the commit (every contact point overlapping at n+1).
 //
 // One step, in this order:
 //   1. contacts evaluated at the start (evaluateContacts) if the World has not done it
 //   2. predictor q = q_n + dt v_n + dt^2/2 M^-1 (weight + external loads); Newton starts
 //      from it, from dt v_n or from the increments of the last two steps (kept while the
 //      World is the one the last step left, at the same dt), whichever has the smallest |R|
-//   3. candidate pairs (every kind) from the broad phase at q_n with its margin widened to cover
-//      the step's motion (a pair that can close during the step is a candidate)
+//   3. candidate pairs from the broad phase at q_n with its margin widened to cover the step's
+//      motion (a pair that can close during the step is a candidate)
 //   4. Newton on the increments u = q_{n+1} - q_n (free of the round-off of |q|): assemble R
 //      and the sparse Jacobian J = M - dt^2/2 dF/du (every pair's block in closed form,
 //      DiscreteGradient.hpp contactStep, pointStep), solve with SparseLU (J is not symmetric with
@@ -57,7 +58,7 @@
 //   5. not converged within the cap -> the step is cut in two halves, recursively (DDA's
 //      practice), down to maxStepCuts halvings; beyond, throw dda::Error (step, time, residual,
 //      iterations) with the World left at the start of the step
-//   6. commit: positions, v_{n+1} = 2 (q_{n+1} - q_n)/dt - v_n, new contact list (points that
+//   6. commit: positions, v_{n+1} = 2 (q_{n+1} - q_n)/dt - v_n, new contact list (pairs that
 //      overlap at n+1, with their new g_T), energy accumulators, time, diagnostics
 
 #include "dda/BroadPhase.hpp"
