@@ -3,7 +3,9 @@
 // Bravo, Perez-Aparicio & Laursen 2010) as physics.md fixes it ("Time integration",
 // "The discrete-gradient contact force", "Friction and DDA's own practice").
 //
-// Unknowns: q_{n+1} = (x, y, theta) of every free disc (fixed discs and walls do not move). Implicit midpoint structure
+// One integrator for scenes of discs, of convex polygons and of both. Unknowns: q_{n+1} =
+// (x, y, theta) of every free disc, then of every free polygon (fixed bodies and walls do not
+// move). Implicit midpoint structure
 //     q_{n+1} - q_n = dt v_{n+1/2},   v_{n+1/2} = (v_n + v_{n+1})/2,
 //     M (v_{n+1} - v_n) = dt F_alg(q_n, q_{n+1}),
 // eliminated to the residual  R(q_{n+1}) = M (q_{n+1} - q_n - dt v_n) - dt^2/2 F_alg = 0.
@@ -15,6 +17,18 @@
 // World's EnergyBudget total is conserved to the Newton tolerance at any dt (frictionless,
 // undamped) and never grows otherwise.
 //
+// The contacts are contact points. A disc pair (disc-disc, disc-wall) is one point whose lever
+// arms lie along the normal, with its geometry in closed form over the step (dg::contactStep).
+// A pair with a polygon (polygon-polygon, polygon-disc, polygon-wall) has the points of the
+// narrow phase's manifold (NarrowPhase.hpp, the table's polygon entries in libdda_polygons),
+// found afresh at mid-step and at n+1 for every iterate; each is a point with a normal, a gap,
+// the gap's gradient and lever arm vectors to the two centres (dg::pointStep: the same
+// tangential law, damping and elastic force, and its Jacobian block in closed form), and the
+// pair's normal force is made an exact discrete gradient of its penalty energy by a central
+// correction (EnergyConsistentIntegrator.cpp, "The pairs with a polygon"). Both kinds share
+// the unknowns, the candidates of the one broad phase (every kind of pair), the sparse
+// Jacobian, the Newton iteration and the commit (every contact point overlapping at n+1).
+//
 // One step, in this order:
 //   1. contacts evaluated at the start (evaluateContacts) if the World has not done it
 //   2. predictor q = q_n + dt v_n + dt^2/2 M^-1 (weight + external loads); Newton starts
@@ -24,7 +38,7 @@
 //      motion (a pair that can close during the step is a candidate)
 //   4. Newton on the increments u = q_{n+1} - q_n (free of the round-off of |q|): assemble R
 //      and the sparse Jacobian J = M - dt^2/2 dF/du (every pair's block in closed form,
-//      DiscreteGradient.hpp contactStep), solve with SparseLU (J is not symmetric with
+//      DiscreteGradient.hpp contactStep, pointStep), solve with SparseLU (J is not symmetric with
 //      friction; the symbolic analysis is reused while the pairs do not change, also from
 //      step to step), or from 600 unknowns with BiCGSTAB + Jacobi (SparseLU if it fails, and
 //      then for the next 20 steps); re-detect the pairs if a disc
