@@ -445,7 +445,7 @@ void Foam::ddaFoam::bodyScene::readPolygonScene
 
     // --- integrator: both take polygon scenes with the whole contact law
     //     (ExplicitIntegrator.hpp, EnergyConsistentIntegrator.hpp)
-    integrator_ = integratorModel::New(dict)->newPolygonIntegrator();
+    integrator_ = integratorModel::New(dict)->newIntegrator();
 
     dda::World& scene = *world_;
     if (restart)

@@ -294,10 +294,6 @@ dda::SingleGrainSettings Foam::ddaFoam::readSingleGrainSettings
     settings.explicitSettings = integrator.explicitSettings;
     settings.implicitSettings = integrator.implicitSettings;
     settings.newIntegrator = [model]() { return model->newIntegrator(); };
-    settings.newPolygonIntegrator = [model]()
-    {
-        return model->newPolygonIntegrator();
-    };
 
     return settings;
 }

@@ -77,13 +77,6 @@ Foam::ddaFoam::energyConsistentIntegratorModel::newIntegrator() const
 }
 
 
-std::unique_ptr<dda::Integrator>
-Foam::ddaFoam::energyConsistentIntegratorModel::newPolygonIntegrator() const
-{
-    return std::make_unique<dda::EnergyConsistentIntegrator>(settings_);
-}
-
-
 Foam::ddaFoam::integratorSettings
 Foam::ddaFoam::energyConsistentIntegratorModel::settings() const
 {

@@ -67,13 +67,6 @@ Foam::ddaFoam::explicitIntegratorModel::newIntegrator() const
 }
 
 
-std::unique_ptr<dda::Integrator>
-Foam::ddaFoam::explicitIntegratorModel::newPolygonIntegrator() const
-{
-    return std::make_unique<dda::ExplicitIntegrator>(settings_);
-}
-
-
 Foam::ddaFoam::integratorSettings
 Foam::ddaFoam::explicitIntegratorModel::settings() const
 {

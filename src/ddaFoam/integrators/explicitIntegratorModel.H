@@ -47,8 +47,6 @@ public:
 
     const validEntries& subDictEntries() const override { return entryList(); }
     std::unique_ptr<dda::Integrator> newIntegrator() const override;
-    std::unique_ptr<dda::Integrator>
-        newPolygonIntegrator() const override;
     integratorSettings settings() const override;
 };
 

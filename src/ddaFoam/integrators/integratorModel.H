@@ -103,12 +103,8 @@ public:
         //- The entries of this model's sub-dictionary
         virtual const validEntries& subDictEntries() const = 0;
 
-        //- A new integrator of disc scenes
+        //- A new integrator of scenes of discs, polygons or both
         virtual std::unique_ptr<dda::Integrator> newIntegrator() const = 0;
-
-        //- A new integrator of scenes with polygons
-        virtual std::unique_ptr<dda::Integrator>
-            newPolygonIntegrator() const = 0;
 
         //- The choice in the library's terms (the threshold searches'
         //- messages, the explicit step of their settling)

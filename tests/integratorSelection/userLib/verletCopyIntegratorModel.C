@@ -51,12 +51,6 @@ public:
         return std::make_unique<dda::ExplicitIntegrator>(settings_);
     }
 
-    std::unique_ptr<dda::Integrator>
-    newPolygonIntegrator() const override
-    {
-        return std::make_unique<dda::ExplicitIntegrator>(settings_);
-    }
-
     integratorSettings settings() const override
     {
         integratorSettings s;

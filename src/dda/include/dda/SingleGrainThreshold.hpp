@@ -97,11 +97,10 @@ struct SingleGrainSettings
     std::string integrator = "explicit";  //!< explicit | energyConsistent (IntegratorFactory)
     ExplicitSettings explicitSettings;
     ImplicitSettings implicitSettings;
-    //! When set, builds the integrator of every run in place of makeIntegrator(integrator,
-    //! explicitSettings, implicitSettings) (integrator then names the scheme in messages)
+    //! When set, builds the integrator of every run (disc or polygon grain) in place of
+    //! makeIntegrator(integrator, explicitSettings, implicitSettings) (integrator then names
+    //! the scheme in messages)
     IntegratorMaker newIntegrator;
-    //! As newIntegrator, for polygon grains (PolygonGrain.hpp; else makeIntegrator)
-    std::function<std::unique_ptr<Integrator>()> newPolygonIntegrator;
     //! kn d/W [-]; > 0: kn = knScaled W/d per size (and kt scaled with it); <= 0: contact.kn.
     double knScaled = 1.0e4;
     double stepsPerContactTime = 20.0;  //!< deltaT = t_c/stepsPerContactTime [-], > 0

@@ -148,7 +148,7 @@ SingleGrainThreshold::SingleGrainThreshold(const SingleGrainSettings& settings,
     tg_ = std::sqrt(d*p.mass/W_);
     dt_ = tc_/s.stepsPerContactTime;
     m_ = p.mass;
-    newIntegrator_ = s.newPolygonIntegrator;
+    newIntegrator_ = s.newIntegrator;
     if (!newIntegrator_)
         newIntegrator_ = [name = s.integrator, e = s.explicitSettings, i = s.implicitSettings]
                          { return makeIntegrator(name, e, i); };
