@@ -13,6 +13,7 @@
 #include "HashSet.H"
 #include "DynamicList.H"
 
+#include "dda/BedBodies.hpp"
 #include "dda/ContactPass.hpp"
 #include "dda/DiscIo.hpp"
 #include "dda/Error.hpp"
@@ -180,18 +181,18 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
     );
     const dictionary& dict = props.subDict("coupling");
 
-    if (props.found("polygons", keyType::LITERAL))
-    {
-        FatalIOErrorInFunction(props)
-            << "The coupling drives discs only: a scene with 'polygons' is"
-            << " not supported by ddaPisoFoam's coupling (use couple off)"
-            << exit(FatalIOError);
-    }
-
     const labelList bed =
         bedShear::findPatches(mesh, dict.get<wordRes>("bedPatches"), dict);
     if (dict.getOrDefault<Switch>("moveBed", false))
     {
+        // the bed motion follows the envelope of discs (bedMotion.H)
+        if (props.found("polygons", keyType::LITERAL))
+        {
+            FatalIOErrorInFunction(entryStream(dict, "moveBed"))
+                << "Entry 'moveBed' is 'yes' in a scene with 'polygons': the bed"
+                << " patch follows the discs only. Use 'moveBed no' with"
+                << " polygons" << exit(FatalIOError);
+        }
         bedMotion::checkMesh(mesh, bed, dict);
         bedMotion::checkEntries(dict);
     }
@@ -415,12 +416,14 @@ Foam::ddaFoam::bedCoupling::bedCoupling
         );
     }
 
-    for (const dda::Disc& d : scene_.world().discs)
+    const dda::World& world = scene_.world();
+    for (std::size_t b = 0; b < dda::bodyCount(world); ++b)
     {
-        anyFree_ = anyFree_ || !d.fixed;
-        x0_.push_back(d.x);
-        y0_.push_back(d.y);
+        anyFree_ = anyFree_ || !dda::bodyFixed(world, b);
+        x0_.push_back(dda::bodyX(world, b));
+        y0_.push_back(dda::bodyY(world, b));
     }
+    bodyInBed_.assign(world.polygons.size(), 1);
     startFlightState();
 
     // a periodic scene (the bed tangent is then +-x): the discs wrap, the
@@ -436,7 +439,12 @@ Foam::ddaFoam::bedCoupling::bedCoupling
     );
 
     Info<< "ddaPisoFoam: coupling on: " << scene_.world().discs.size()
-        << " discs (" << (anyFree_ ? "some free" : "all fixed: no DDA steps")
+        << " discs";
+    if (!world.polygons.empty())
+    {
+        Info<< " and " << world.polygons.size() << " polygons";
+    }
+    Info<< " (" << (anyFree_ ? "some free" : "all fixed: no DDA steps")
         << "), bed patches";
     for (const label patchi : shear_.patchIDs())
     {
@@ -714,9 +722,13 @@ Foam::label Foam::ddaFoam::bedCoupling::substeps(scalar deltaT) const
     {
         h = stable;
     }
-    else if (world.smallestFreeMass > 0)
+    else if (world.smallestFreeMass > 0 || world.smallestFreePolygonMass > 0)
     {
-        const scalar mEff = 0.5*world.smallestFreeMass;
+        // the lightest free body, disc or polygon
+        scalar mMin = world.smallestFreeMass;
+        const scalar mPolygon = world.smallestFreePolygonMass;
+        if (mPolygon > 0 && (!(mMin > 0) || mPolygon < mMin)) mMin = mPolygon;
+        const scalar mEff = 0.5*mMin;
         const scalar tc =
             constant::mathematical::pi*std::sqrt(mEff/world.settings.contact.kn);
         h = tc/stepsPerContact_;
@@ -739,22 +751,34 @@ Foam::label Foam::ddaFoam::bedCoupling::substeps(scalar deltaT) const
 }
 
 
+const std::vector<char>& Foam::ddaFoam::bedCoupling::bodiesInBed()
+{
+    const std::vector<char>& discs = membership_.inBed();
+    const std::size_t nPolygons = scene_.world().polygons.size();
+    if (nPolygons == 0) return discs;
+    // polygons are grains of the bed (the flight rule is the discs')
+    bodyInBed_.assign(discs.begin(), discs.end());
+    bodyInBed_.resize(discs.size() + nPolygons, 1);
+    return bodyInBed_;
+}
+
+
 void Foam::ddaFoam::bedCoupling::map()
 {
-    const std::vector<dda::Disc>& discs = scene_.world().discs;
-    const label nDiscs = label(discs.size());
+    const dda::World& world0 = scene_.world();
+    const label nBodies = label(dda::bodyCount(world0));
 
     if (!exposureCurrent_ || anyFree_)
     {
-        exposure_.update(discs, membership_.inBed());
+        exposure_.update(world0.discs, world0.polygons, bodiesInBed());
         exposureCurrent_ = true;
     }
     if (motion_) collectFaces();    // the bed faces have moved
 
     // --- this rank's faces, then the sum over the ranks
-    List<scalar> sums(4*nDiscs, Zero);
+    List<scalar> sums(4*nBodies, Zero);
     {
-        std::vector<double> local(4*nDiscs, 0.0);
+        std::vector<double> local(4*nBodies, 0.0);
         label facei = 0;
         for (const label patchi : shear_.patchIDs())
         {
@@ -778,7 +802,7 @@ void Foam::ddaFoam::bedCoupling::map()
     // --- the grains and their flow
     grains_.clear();
     tau_.clear();
-    for (label i = 0; i < nDiscs; ++i)
+    for (label i = 0; i < nBodies; ++i)
     {
         const scalar w = sums[4*i];
         if (!(w > 0)) continue;
@@ -800,12 +824,7 @@ void Foam::ddaFoam::bedCoupling::map()
 
     // --- loads: zero everywhere, then on the exposed grains
     dda::World& world = scene_.world();
-    for (dda::Disc& d : world.discs)
-    {
-        d.extFx = 0;
-        d.extFy = 0;
-        d.extTorque = 0;
-    }
+    dda::clearBodyLoads(world);
     try
     {
         loads_ = forces_->apply(world, grains_);
@@ -826,7 +845,7 @@ void Foam::ddaFoam::bedCoupling::writeGrainForces() const
     (
         mesh_.time(), "grainForces.csv", "id,x,y,exposedWidth,tauX,tauY,tauZ,uStar,drag,lift,Fx,Fy\n"
     );
-    const std::vector<dda::Disc>& discs = scene_.world().discs;
+    const dda::World& world = scene_.world();
     char buf[512];
     for (std::size_t k = 0; k < grains_.size(); ++k)
     {
@@ -836,7 +855,7 @@ void Foam::ddaFoam::bedCoupling::writeGrainForces() const
         (
             buf, sizeof(buf),
             "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-            i, discs[i].x, discs[i].y, exposure_.exposedWidth()[i],
+            i, dda::bodyX(world, i), dda::bodyY(world, i), exposure_.exposedWidth()[i],
             tau_[3*k], tau_[3*k + 1], tau_[3*k + 2], grains_[k].uStar,
             l.drag, l.lift, l.fx, l.fy
         );
@@ -1228,13 +1247,13 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
         shear_.stats(meanTau, maxTau);
         for (const dda::ExposedGrain& g : grains_) maxU = max(maxU, g.uStar);
         scalar maxDisp = 0;
-        const std::vector<dda::Disc>& discs = scene_.world().discs;
-        for (std::size_t i = 0; i < discs.size(); ++i)
+        const dda::World& world = scene_.world();
+        for (std::size_t i = 0; i < dda::bodyCount(world); ++i)
         {
-            if (discs[i].fixed) continue;
+            if (dda::bodyFixed(world, i)) continue;
             // (a cyclic channel: the displacement through the seam)
-            const scalar dx = scene_.world().imageDx(discs[i].x - x0_[i]);
-            maxDisp = max(maxDisp, std::hypot(dx, discs[i].y - y0_[i]));
+            const scalar dx = world.imageDx(dda::bodyX(world, i) - x0_[i]);
+            maxDisp = max(maxDisp, std::hypot(dx, dda::bodyY(world, i) - y0_[i]));
         }
         log_()
             << runTime.value() << ' ' << lastSubsteps_ << ' '

@@ -178,14 +178,18 @@ private:
         //- This rank's bed faces: span along t [m] and area [m^2]
         scalarField faceS0_, faceS1_, faceArea_;
 
-        //- Last mapping, per disc (identical on every rank)
+        //- The bed mask over the bodies (discs, then polygons:
+        //  dda/BedBodies.hpp) when the scene has polygons
+        std::vector<char> bodyInBed_;
+
+        //- Last mapping, per body (identical on every rank)
         std::vector<double> sums_;
         std::vector<dda::ExposedGrain> grains_;
         std::vector<dda::GrainLoad> loads_;
         std::vector<double> tau_;   // 3 per grain
         label lastSubsteps_;
 
-        //- Positions of the discs at the start of this run [m]
+        //- Positions of the bodies at the start of this run [m]
         std::vector<double> x0_, y0_;
 
         autoPtr<OFstream> log_;
@@ -261,6 +265,10 @@ private:
         //- Drag on the grains in flight from their velocity now (one
         //  sub-step of length h)
         void applyFlightDrag(scalar h);
+
+        //- Which bodies make the envelope: the discs of the bed (the
+        //  flight rule's), and every polygon
+        const std::vector<char>& bodiesInBed();
 
         void collectFaces();
         label substeps(scalar deltaT) const;

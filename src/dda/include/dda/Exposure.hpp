@@ -34,8 +34,22 @@
 // an end, kept over [s_p, s_p + L) only (segments clipped there; an image's piece is owned by
 // its disc). A bed face near one end then sees the discs near the other, and a disc on the
 // seam has the exposed width and the faces it would have in the middle.
+//
+// Polygons (update with polygons): the grains are the bodies of BedBodies.hpp, discs first,
+// then polygons; every index below (EnvelopeSegment::disc, exposedWidth, the mapping's sums)
+// is a body index. A convex polygon's outline seen from the fluid is its upper chain, the
+// largest h of its points at each s,
+//     H_p(s) = max { p.n : p in the polygon, p.t = s }     (concave and piecewise linear),
+// and it enters the envelope as a disc's arc does: H(s) = max over the bodies, the polygon
+// exposed where it is the maximiser, |E_p| its exposed width. The breakpoints add the polygon's
+// vertices (where H_p changes slope) and the crossings of its edges with the other bodies'
+// outlines (edge-circle roots of a quadratic, edge-edge intersections), so the envelope stays
+// exact. Polygons are never dropped by the burying pass (nor do they raise its bounds: fewer
+// dropped discs, the same envelope). No periodic bed with polygons (the World refuses a period
+// with polygons).
 
 #include "dda/Disc.hpp"
+#include "dda/PolygonBody.hpp"
 
 #include <vector>
 
@@ -46,7 +60,7 @@ struct EnvelopeSegment
 {
     double s0;  //!< [m]
     double s1;  //!< [m], > s0
-    int disc;   //!< index in the disc list, -1 for a gap
+    int disc;   //!< body index (discs, then polygons: BedBodies.hpp), -1 for a gap
 };
 
 class Exposure
@@ -69,6 +83,13 @@ public:
     //! Throws dda::Error when a non-empty mask is not of the discs' size.
     void update(const std::vector<Disc>& discs, const std::vector<char>& inBed);
 
+    //! The envelope of discs and polygons (the bodies of BedBodies.hpp: discs, then
+    //! polygons), over those with inBed[b] != 0 (an empty mask takes every body). Without
+    //! polygons it is the update above, to the bit. Throws dda::Error when a non-empty mask is
+    //! not of the bodies' size, or for polygons on a periodic bed.
+    void update(const std::vector<Disc>& discs, const std::vector<PolygonBody>& polygons,
+                const std::vector<char>& inBed);
+
     double nx() const { return nx_; }
     double ny() const { return ny_; }
     double tx() const { return ny_; }   //!< tangent t = (ny, -nx)
@@ -80,7 +101,7 @@ public:
     //! neighbouring segments of the same owner merged.
     const std::vector<EnvelopeSegment>& segments() const { return segments_; }
 
-    //! |E_i| [m] per disc (0: buried).
+    //! |E_i| [m] per body (0: buried).
     const std::vector<double>& exposedWidth() const { return width_; }
     bool exposed(int i) const { return width_[i] > 0.0; }
     int nExposed() const;
@@ -101,7 +122,11 @@ private:
     std::vector<double> width_;
     std::vector<double> cs_, ch_, r_;   // discs in the (s, h) frame, from the last update
                                         // (then their periodic images)
-    std::vector<int> discOf_;           // disc of each entry of cs_ (an image: its disc)
+    std::vector<int> discOf_;           // body of each entry of cs_ (an image: its disc)
+    // polygons: entry -> first vertex in ps_/ph_ (-1: a disc), vertex count; the vertices
+    // (ccw) in the (s, h) frame
+    std::vector<int> polyFirst_, polyCount_;
+    std::vector<double> ps_, ph_;
 
     // work space
     std::vector<double> breaks_;
@@ -110,6 +135,11 @@ private:
 
     std::size_t firstSegmentEndingAfter(double s) const;
     void addPeriodicImages();
+    bool isPolygonEntry(int i) const { return !polyFirst_.empty() && polyFirst_[i] >= 0; }
+    //! H_p(s) of polygon entry i [m]; -infinity outside its span
+    double polygonTop(int i, double s) const;
+    //! The s of every crossing of polygon entry i's edges with entry j's outline
+    void addPolygonCrossings(int i, int j);
     //! Appends [s0, s1] of owner to the segments (clipped to the period, merged with the
     //! last one when it is the same owner's and they meet).
     void addSegment(double s0, double s1, int owner);

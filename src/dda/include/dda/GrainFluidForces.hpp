@@ -1,8 +1,9 @@
 #pragma once
-// Fluid forces on the exposed discs of a bed:
-// each exposed disc sees a local friction velocity u* and a flow direction along the bed;
-// it gets Ling's drag along the flow and lift along the bed normal, both at its centre
-// (paper section 5: no torque), with the laws of LingFluidForces.hpp (physics.md,
+// Fluid forces on the exposed grains of a bed, discs and polygons alike (BedBodies.hpp):
+// each exposed grain sees a local friction velocity u* and a flow direction along the bed;
+// it gets Ling's drag along the flow and lift along the bed normal, both at its centre (a
+// polygon: its centroid, with the sphere of its equivalent diameter d_eq = sqrt(4 A/pi), as
+// the prescribed-shear polygon threshold, PolygonGrain.hpp) (paper section 5: no torque), with the laws of LingFluidForces.hpp (physics.md,
 // "Drag and lift laws"; the velocity model, lingSwitch or spalding, is in FluidForceSettings).
 //
 // Units. The Ling laws give the force on a sphere of diameter d, in N.
@@ -41,10 +42,10 @@ class World;
 struct Disc;
 struct SceneSettings;
 
-//! One exposed disc and the flow it sees.
+//! One exposed grain and the flow it sees.
 struct ExposedGrain
 {
-    std::size_t disc = 0;  //!< index into World::discs
+    std::size_t disc = 0;  //!< body index (BedBodies.hpp): discs, then polygons
     double uStar = 0.0;    //!< local friction velocity u* [m/s], >= 0
     double flowX = 1.0;    //!< flow direction along the bed, unit vector [-]
     double flowY = 0.0;
@@ -73,10 +74,11 @@ public:
     //! perpendicular (|flow . normal| > 1e-6 after normalising; they are normalised here).
     GrainLoad load(double d, const ExposedGrain& grain) const;
 
-    //! Sets extFx, extFy of every listed disc to loadFactor x load (loadFactor in [0, 1] lets a
-    //! caller ramp the load in). extTorque and the discs not listed are left alone (the forces
-    //! act at the centre). Returns the loads, in the order of grains. Throws dda::Error for a
-    //! disc index out of range (nothing is changed then) or as load().
+    //! Sets extFx, extFy of every listed body (disc or polygon, BedBodies.hpp) to
+    //! loadFactor x load(d) with d its diameter or d_eq (loadFactor in [0, 1] lets a caller
+    //! ramp the load in). extTorque and the bodies not listed are left alone (the forces act
+    //! at the centre). Returns the loads, in the order of grains. Throws dda::Error for a body
+    //! index out of range (nothing is changed then) or as load().
     std::vector<GrainLoad> apply(World& world, const std::vector<ExposedGrain>& grains,
                                  double loadFactor = 1.0) const;
 

@@ -133,6 +133,9 @@ void BedMembership::measure(const World& world)
     for (const Contact& c : world.contacts.contacts)
     {
         if (!(c.gN < 0.0)) continue;
+        // a pair with a polygon is keyed by the polygon (i); polygons are grains of the bed
+        if (c.kind == ContactKind::polygonDisc) { touches_[c.k] = 1; continue; }
+        if (polygonKind(c.kind)) continue;
         if (c.wall) { touches_[c.i] = 1; continue; }
         if (inBed_[c.k]) touches_[c.i] = 1;
         if (inBed_[c.i]) touches_[c.k] = 1;

@@ -45,6 +45,7 @@ double Exposure::height(double s) const
     const std::size_t k = firstSegmentEndingAfter(s);
     if (k >= segments_.size() || segments_[k].s0 > s || segments_[k].disc < 0) return -INFINITY;
     const int i = segments_[k].disc;
+    if (isPolygonEntry(i)) return polygonTop(i, s);
     double ds = s - cs_[i];
     if (periodic()) ds -= periodLength_*std::nearbyint(ds/periodLength_);   // the owner's image
     const double q = r_[i]*r_[i] - ds*ds;
@@ -103,21 +104,89 @@ void Exposure::addSegment(double s0, double s1, int owner)
 }
 
 
+double Exposure::polygonTop(int i, double s) const
+{
+    const int first = polyFirst_[i], m = polyCount_[i];
+    double top = -INFINITY;
+    for (int k = 0; k < m; ++k)
+    {
+        const int a = first + k, b = first + (k + 1)%m;
+        const double lo = std::min(ps_[a], ps_[b]), hi = std::max(ps_[a], ps_[b]);
+        // an edge along n is covered by its neighbours' ends
+        if (s < lo || s > hi || !(hi > lo)) continue;
+        top = std::max(top, ph_[a] + (ph_[b] - ph_[a])*(s - ps_[a])/(ps_[b] - ps_[a]));
+    }
+    return top;
+}
+
+
+void Exposure::addPolygonCrossings(int i, int j)
+{
+    const int first = polyFirst_[i], m = polyCount_[i];
+    auto inUnit = [](double t) { return t >= 0.0 && t <= 1.0; };
+    for (int k = 0; k < m; ++k)
+    {
+        const int a = first + k, b = first + (k + 1)%m;
+        const double es = ps_[b] - ps_[a], eh = ph_[b] - ph_[a];
+        if (!isPolygonEntry(j))
+        {
+            // |a + t e - c_j|^2 = r_j^2, t in [0, 1]
+            const double fs = ps_[a] - cs_[j], fh = ph_[a] - ch_[j];
+            const double A = es*es + eh*eh, B = fs*es + fh*eh;
+            const double C = fs*fs + fh*fh - r_[j]*r_[j];
+            const double q = B*B - A*C;
+            if (!(A > 0.0) || q < 0.0) continue;
+            const double root = std::sqrt(q);
+            for (const double t : {(-B - root)/A, (-B + root)/A})
+            {
+                if (inUnit(t)) breaks_.push_back(ps_[a] + t*es);
+            }
+            continue;
+        }
+        const int firstJ = polyFirst_[j], mJ = polyCount_[j];
+        for (int l = 0; l < mJ; ++l)
+        {
+            const int c = firstJ + l, d = firstJ + (l + 1)%mJ;
+            const double fs = ps_[d] - ps_[c], fh = ph_[d] - ph_[c];
+            const double den = es*fh - eh*fs;
+            if (den == 0.0) continue;   // parallel: their ends are breakpoints already
+            const double gs = ps_[c] - ps_[a], gh = ph_[c] - ph_[a];
+            const double t = (gs*fh - gh*fs)/den, u = (gs*eh - gh*es)/den;
+            if (inUnit(t) && inUnit(u)) breaks_.push_back(ps_[a] + t*es);
+        }
+    }
+}
+
+
 void Exposure::update(const std::vector<Disc>& discs)
 {
-    update(discs, std::vector<char>());
+    update(discs, std::vector<PolygonBody>(), std::vector<char>());
 }
 
 
 void Exposure::update(const std::vector<Disc>& discs, const std::vector<char>& inBed)
 {
-    const int n = static_cast<int>(discs.size());
-    if (!inBed.empty() && inBed.size() != discs.size())
+    update(discs, std::vector<PolygonBody>(), inBed);
+}
+
+
+void Exposure::update(const std::vector<Disc>& discs, const std::vector<PolygonBody>& polygons,
+                      const std::vector<char>& inBed)
+{
+    const int nDiscs = static_cast<int>(discs.size());
+    const int n = nDiscs + static_cast<int>(polygons.size());
+    if (!inBed.empty() && inBed.size() != std::size_t(n))
     {
         std::ostringstream os;
         os << "dda::Exposure: the bed mask has " << inBed.size() << " entries for "
            << discs.size() << " discs";
+        if (!polygons.empty()) os << " and " << polygons.size() << " polygons";
         throw Error(os.str());
+    }
+    if (!polygons.empty() && periodic())
+    {
+        throw Error("dda::Exposure: a periodic bed takes discs only (the scene's polygons"
+                    " have no periodic images)");
     }
     // i runs over the discs and then their periodic images (discOf_: the disc of each)
     auto counted = [&](int i) { return inBed.empty() || inBed[discOf_[i]] != 0; };
@@ -130,13 +199,15 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<char>& i
     std::vector<double>& cs = cs_;
     std::vector<double>& ch = ch_;
     std::vector<double>& r = r_;
+    polyFirst_.clear();
+    polyCount_.clear();
     // The loops over every disc run on T threads (Threads.hpp), each writing its own discs'
     // entries, or its own copy of the column bounds, joined by a maximum (exact in any
     // order): the envelope is the same for every T. The rest works on the live discs only.
     constexpr std::size_t grain = 2048;   // fewest discs per thread
     runOnThreads([&](int t, int T)
     {
-        const auto share = shareOf(std::size_t(n), t, T);
+        const auto share = shareOf(std::size_t(nDiscs), t, T);
         for (int i = int(share.first); i < int(share.second); ++i)
         {
             cs[i] = s(discs[i].x, discs[i].y);
@@ -144,7 +215,33 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<char>& i
             r[i] = discs[i].radius();
             discOf_[i] = i;
         }
-    }, std::size_t(n), grain);
+    }, std::size_t(nDiscs), grain);
+    if (!polygons.empty())
+    {
+        // a polygon's entry: its centroid and bounding radius (its s-span lies within
+        // cs -+ r, which the buckets and the pair search need), and its vertices
+        polyFirst_.assign(n, -1);
+        polyCount_.assign(n, 0);
+        ps_.clear();
+        ph_.clear();
+        std::vector<Point2> v;
+        for (int p = 0; p < n - nDiscs; ++p)
+        {
+            const int i = nDiscs + p;
+            cs[i] = s(polygons[p].x, polygons[p].y);
+            ch[i] = h(polygons[p].x, polygons[p].y);
+            r[i] = polygons[p].boundingRadius;
+            discOf_[i] = i;
+            polygons[p].worldVertices(v);
+            polyFirst_[i] = static_cast<int>(ps_.size());
+            polyCount_[i] = static_cast<int>(v.size());
+            for (const Point2& q : v)
+            {
+                ps_.push_back(s(q.x, q.y));
+                ph_.push_back(h(q.x, q.y));
+            }
+        }
+    }
     if (periodic()) addPeriodicImages();
     const int nAll = static_cast<int>(cs.size());   // discs, then images
     double rMax = 0.0, sMin = INFINITY, sMax = -INFINITY;
@@ -180,7 +277,7 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<char>& i
         const auto share = shareOf(std::size_t(nAll), t, T);
         for (int i = int(share.first); i < int(share.second); ++i)
         {
-            if (!counted(i)) continue;
+            if (!counted(i) || isPolygonEntry(i)) continue;
             const int k0 = static_cast<int>(std::ceil((cs[i] - r[i] - sMin)/c));
             const int k1 = static_cast<int>(std::floor((cs[i] + r[i] - sMin)/c)) - 1;
             for (int k = std::max(k0, 0); k <= std::min(k1, nc - 1); ++k)
@@ -197,6 +294,7 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<char>& i
     auto bury = [&](int i)
     {
         if (!counted(i)) { live[i] = 0; return; }
+        if (isPolygonEntry(i)) return;      // never dropped
         const double a0 = cs[i] - r[i], b0 = cs[i] + r[i];
         const int k0 = std::clamp(static_cast<int>(std::floor((a0 - sMin)/c)), 0, nc - 1);
         const int k1 = std::clamp(static_cast<int>(std::floor((b0 - sMin)/c)), 0, nc - 1);
@@ -237,8 +335,16 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<char>& i
     for (int i = 0; i < nAll; ++i)
     {
         if (!live[i]) continue;
-        breaks_.push_back(cs[i] - r[i]);
-        breaks_.push_back(cs[i] + r[i]);
+        if (isPolygonEntry(i))
+        {
+            // its span's ends and the kinks of its upper chain
+            for (int k = 0; k < polyCount_[i]; ++k) breaks_.push_back(ps_[polyFirst_[i] + k]);
+        }
+        else
+        {
+            breaks_.push_back(cs[i] - r[i]);
+            breaks_.push_back(cs[i] + r[i]);
+        }
         order_.push_back(i);
     }
     const int nLive = static_cast<int>(order_.size());
@@ -253,6 +359,12 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<char>& i
         {
             const int j = order_[b];
             if (cs[j] - cs[i] >= r[i] + rMax) break;
+            if (isPolygonEntry(i) || isPolygonEntry(j))
+            {
+                if (isPolygonEntry(i)) addPolygonCrossings(i, j);
+                else addPolygonCrossings(j, i);
+                continue;
+            }
             const double ds = cs[j] - cs[i], dh = ch[j] - ch[i];
             const double dist = std::hypot(ds, dh);
             if (!(dist > 0.0) || dist >= r[i] + r[j] || dist <= std::abs(r[i] - r[j])) continue;
@@ -278,9 +390,18 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<char>& i
         double best = -INFINITY;
         for (int i : buckets_[bucketOf(m)])
         {
-            const double q = r[i]*r[i] - (m - cs[i])*(m - cs[i]);
-            if (q <= 0.0) continue;
-            const double top = ch[i] + std::sqrt(q);
+            double top;
+            if (isPolygonEntry(i))
+            {
+                top = polygonTop(i, m);
+                if (top == -INFINITY) continue;
+            }
+            else
+            {
+                const double q = r[i]*r[i] - (m - cs[i])*(m - cs[i]);
+                if (q <= 0.0) continue;
+                top = ch[i] + std::sqrt(q);
+            }
             if (top > best || (top == best && i < owner)) { best = top; owner = i; }
         }
         if (owner >= 0) owner = discOf_[owner];

@@ -2,6 +2,7 @@
 #include "dda/Error.hpp"
 #include "common/Checks.hpp"
 #include "dda/World.hpp"
+#include "dda/BedBodies.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -90,23 +91,22 @@ std::vector<GrainLoad> GrainFluidForces::apply(World& world, const std::vector<E
 {
     std::vector<GrainLoad> loads;
     loads.reserve(grains.size());
+    const std::size_t nBodies = bodyCount(world);
     // compute everything first: a bad grain leaves the World untouched
     for (const ExposedGrain& g : grains)
     {
-        if (g.disc >= world.discs.size())
+        if (g.disc >= nBodies)
         {
             std::ostringstream os;
-            os << "dda::GrainFluidForces: disc index " << g.disc << " out of range (the scene has "
-               << world.discs.size() << " discs)";
+            os << "dda::GrainFluidForces: body index " << g.disc << " out of range (the scene has "
+               << world.discs.size() << " discs and " << world.polygons.size() << " polygons)";
             throw Error(os.str());
         }
-        loads.push_back(load(world.discs[g.disc].d, g));
+        loads.push_back(load(bodyDiameter(world, g.disc), g));
     }
     for (std::size_t a = 0; a < grains.size(); ++a)
     {
-        Disc& disc = world.discs[grains[a].disc];
-        disc.extFx = loadFactor*loads[a].fx;
-        disc.extFy = loadFactor*loads[a].fy;
+        setBodyForce(world, grains[a].disc, loadFactor*loads[a].fx, loadFactor*loads[a].fy);
     }
     return loads;
 }
