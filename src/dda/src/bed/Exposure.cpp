@@ -230,7 +230,7 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<PolygonB
             const int i = nDiscs + p;
             cs[i] = s(polygons[p].x, polygons[p].y);
             ch[i] = h(polygons[p].x, polygons[p].y);
-            r[i] = polygons[p].boundingRadius;
+            r[i] = 0.0;
             discOf_[i] = i;
             polygons[p].worldVertices(v);
             polyFirst_[i] = static_cast<int>(ps_.size());
@@ -239,6 +239,7 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<PolygonB
             {
                 ps_.push_back(s(q.x, q.y));
                 ph_.push_back(h(q.x, q.y));
+                r[i] = std::max(r[i], std::hypot(ps_.back() - cs[i], ph_.back() - ch[i]));
             }
         }
     }
