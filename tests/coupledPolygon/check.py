@@ -3,7 +3,8 @@
 24-gon against the prescribed-shear polygon threshold of the same grain and
 bed (angularShieldsCurve), the 24-gon against the disc, and the polygon's
 load and exposure in the coupled run.
-    check.py ANGULARSHIELDS.DAT SQUARECASE GON24CASE
+    check.py ANGULARSHIELDS.DAT SQUARECASE GON24CASE RESTARTCASE
+RESTARTCASE: the square continued from its 0.1 s to 0.2 s.
 Onset: the first fluid step at which the polygon's centroid is displaced by
 more than 1 % of d (coupling.dat maxDisplacement, the only free body), its
 u* the mapped bed shear (uniform in Couette flow), as tests/singleGrain."""
@@ -21,6 +22,7 @@ from ddatest import check, coupling_table, finish, read_table  # noqa: E402
 from foamio import read_csv  # noqa: E402
 
 refPath, cases = sys.argv[1], {"square": (sys.argv[2], 4), "gon24": (sys.argv[3], 24)}
+restart = sys.argv[4]
 d, s, g, nu, rhoF = onset.D, onset.S, onset.G, onset.NU, 1000.0
 uCr = onset.critical_ustar()
 ref = {r["shape"]: r for r in read_table(refPath)}
@@ -94,6 +96,37 @@ for name, (case, sides) in cases.items():
         check("squareOwnsItsWidth", 0 <= short <= abs(p["theta"]) * 1e-3 * d,
               f"exposed width {grain['exposedWidth']:.12e} m, its extent {extent:.12e} m (tilt"
               f" {p['theta']:.2e} rad): {short:.2e} m short, bound {abs(p['theta']) * 1e-3 * d:.1e}")
+
+# The restart: the polygon's pose, velocity and contact springs and its load at 0.2 s as the
+# uninterrupted run's. The flow restarts to round-off only (Allrun): bounds 1e-12 d on
+# positions, 1e-12 sqrt(g d) on velocities, 1e-12 of the load; a lost spring would be off by
+# its stretch (~1e-3 d), a lost load or contact by far more.
+def rows_of(case, name):
+    with open(os.path.join(case, "0.2", name)) as f:
+        return list(csv.DictReader(f))
+
+
+a, b = rows_of(restart, "polygons.csv")[0], rows_of(cases["square"][0], "polygons.csv")[0]
+vScale = math.sqrt(g * d)
+dPos = max(abs(float(a[k]) - float(b[k])) for k in ("x", "y")) / d
+dRot = abs(float(a["theta"]) - float(b["theta"]))
+dVel = max(abs(float(a[k]) - float(b[k])) for k in ("vx", "vy")) / vScale
+dSpin = abs(float(a["omega"]) - float(b["omega"])) * d / vScale
+check("restartContinuesThePolygon", dPos < 1e-12 and dRot < 1e-12 and dVel < 1e-12 and dSpin < 1e-12,
+      f"at 0.2 s: position {dPos:.1e} d, rotation {dRot:.1e} rad, velocity {dVel:.1e} and spin {dSpin:.1e}"
+      f" of sqrt(g d) from the uninterrupted run (limit 1e-12)")
+ca, cb = rows_of(restart, "polygonContacts.csv"), rows_of(cases["square"][0], "polygonContacts.csv")
+keys = [k for k in ca[0] if k not in ("i", "kind", "k", "feature", "wall")] if ca else []
+dSpring = max((abs(float(x[k]) - float(y[k])) / max(1e-300, max(abs(float(y[k])) for y in cb))
+               for x, y in zip(ca, cb) for k in keys), default=float("nan"))
+check("restartKeepsTheContacts", len(ca) == len(cb) > 0
+      and all(x[k] == y[k] for x, y in zip(ca, cb) for k in ("i", "k")) and dSpring < 1e-9,
+      f"{len(ca)} polygon contacts at 0.2 s ({len(cb)} uninterrupted), their columns within {dSpring:.1e}"
+      f" of the largest of each (limit 1e-9)")
+la = next(f for f in read_csv(os.path.join(restart, "0.2", "grainForces.csv")) if int(f["id"]) == 10)
+lb = next(f for f in read_csv(os.path.join(cases["square"][0], "0.2", "grainForces.csv")) if int(f["id"]) == 10)
+dLoad = max(abs(la[k] / lb[k] - 1) for k in ("Fx", "Fy", "uStar", "exposedWidth"))
+check("restartLoadsThePolygonAlike", dLoad < 1e-12, f"load, u*, exposed width within {dLoad:.1e} (limit 1e-12)")
 
 # The 24-gon's faces at -+30 deg from the vertical touch the grains where a disc would: the
 # pivot-to-centroid line is the disc's 60 deg but for the contact's offset from the face's

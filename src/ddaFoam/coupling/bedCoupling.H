@@ -33,6 +33,15 @@ Description
     fluidForces { velocityModel ling; ... }  // optional (ddaDictionaries.H)
     \endverbatim
 
+    Polygons: the scene's 'polygons' (bodyScene.H) are grains like the discs:
+    the per-grain stages run over the bodies of dda/BedBodies.hpp (discs,
+    then polygons; a polygon's diameter is d_eq = sqrt(4 A/pi), the d of the
+    prescribed-shear polygon threshold), a polygon's outline in the envelope
+    is its upper chain (dda/Exposure.hpp), and it is always a grain of the
+    bed (the flight rule and the sediment flux are the discs'). Refused with
+    polygons: moveBed yes (the bed follows the discs), a cyclic channel (the
+    polygon contacts have no periodic images).
+
     Cyclic channels: when the streamwise ends of the mesh are a cyclic (or
     cyclicAMI) pair (meshPeriod.H), the disc scene is periodic along x with
     the mesh's length from its upstream end (bodyScene.H 'periodic'; an
@@ -80,7 +89,8 @@ Description
     Output, per write time (master): the field wallShearStress, the discs
     (bodyScene.H) and <time>/grainForces.csv
         id,x,y,exposedWidth,tauX,tauY,tauZ,uStar,drag,lift,Fx,Fy
-    for every exposed disc with bed faces over it, <time>/bedShear.csv
+    for every exposed grain with bed faces over it (id: the body index),
+    <time>/bedShear.csv
         x,y,z,tauX,tauY,tauZ,area
     for every bed face (bedShear.H), <time>/flightForces.csv
         id,x,y,vx,vy,Ux,Uy,Uz,found,clearance,Rep,Cd,Fx,Fy
