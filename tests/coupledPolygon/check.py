@@ -3,8 +3,9 @@
 24-gon against the prescribed-shear polygon threshold of the same grain and
 bed (angularShieldsCurve), the 24-gon against the disc, and the polygon's
 load and exposure in the coupled run.
-    check.py ANGULARSHIELDS.DAT SQUARECASE GON24CASE RESTARTCASE
-RESTARTCASE: the square continued from its 0.1 s to 0.2 s.
+    check.py ANGULARSHIELDS.DAT SQUARECASE GON24CASE RESTARTCASE PARALLELCASE
+RESTARTCASE: the square continued from its 0.1 s to 0.2 s; PARALLELCASE: the
+square on 2 ranks to 0.1 s.
 Onset: the first fluid step at which the polygon's centroid is displaced by
 more than 1 % of d (coupling.dat maxDisplacement, the only free body), its
 u* the mapped bed shear (uniform in Couette flow), as tests/singleGrain."""
@@ -22,7 +23,7 @@ from ddatest import check, coupling_table, finish, read_table  # noqa: E402
 from foamio import read_csv  # noqa: E402
 
 refPath, cases = sys.argv[1], {"square": (sys.argv[2], 4), "gon24": (sys.argv[3], 24)}
-restart = sys.argv[4]
+restart, parallel = sys.argv[4], sys.argv[5]
 d, s, g, nu, rhoF = onset.D, onset.S, onset.G, onset.NU, 1000.0
 uCr = onset.critical_ustar()
 ref = {r["shape"]: r for r in read_table(refPath)}
@@ -98,35 +99,44 @@ for name, (case, sides) in cases.items():
               f" {p['theta']:.2e} rad): {short:.2e} m short, bound {abs(p['theta']) * 1e-3 * d:.1e}")
 
 # The restart: the polygon's pose, velocity and contact springs and its load at 0.2 s as the
-# uninterrupted run's. The flow restarts to round-off only (Allrun): bounds 1e-12 d on
-# positions, 1e-12 sqrt(g d) on velocities, 1e-12 of the load; a lost spring would be off by
-# its stretch (~1e-3 d), a lost load or contact by far more.
-def rows_of(case, name):
-    with open(os.path.join(case, "0.2", name)) as f:
+# uninterrupted run's; 2 ranks as the serial run at 0.1 s (the bed-face sums reduced in another
+# order). The flow restarts to round-off only (Allrun): bounds 1e-12 d on positions,
+# 1e-12 sqrt(g d) on velocities, 1e-12 of the load; a lost spring would be off by its stretch
+# (~1e-3 d), a lost load, contact or a polygon missing on a rank by far more.
+def rows_of(case, name, time="0.2"):
+    with open(os.path.join(case, time, name)) as f:
         return list(csv.DictReader(f))
 
 
-a, b = rows_of(restart, "polygons.csv")[0], rows_of(cases["square"][0], "polygons.csv")[0]
 vScale = math.sqrt(g * d)
-dPos = max(abs(float(a[k]) - float(b[k])) for k in ("x", "y")) / d
-dRot = abs(float(a["theta"]) - float(b["theta"]))
-dVel = max(abs(float(a[k]) - float(b[k])) for k in ("vx", "vy")) / vScale
-dSpin = abs(float(a["omega"]) - float(b["omega"])) * d / vScale
-check("restartContinuesThePolygon", dPos < 1e-12 and dRot < 1e-12 and dVel < 1e-12 and dSpin < 1e-12,
-      f"at 0.2 s: position {dPos:.1e} d, rotation {dRot:.1e} rad, velocity {dVel:.1e} and spin {dSpin:.1e}"
-      f" of sqrt(g d) from the uninterrupted run (limit 1e-12)")
+
+
+def same_polygon(name, other, time, what):
+    """The square's pose, velocity and load at time in case other and in the serial run."""
+    a, b = rows_of(other, "polygons.csv", time)[0], rows_of(cases["square"][0], "polygons.csv", time)[0]
+    dPos = max(abs(float(a[k]) - float(b[k])) for k in ("x", "y")) / d
+    dRot = abs(float(a["theta"]) - float(b["theta"]))
+    dVel = max(abs(float(a[k]) - float(b[k])) for k in ("vx", "vy")) / vScale
+    dSpin = abs(float(a["omega"]) - float(b["omega"])) * d / vScale
+    check(name, dPos < 1e-12 and dRot < 1e-12 and dVel < 1e-12 and dSpin < 1e-12,
+          f"at {time} s: position {dPos:.1e} d, rotation {dRot:.1e} rad, velocity {dVel:.1e} and spin"
+          f" {dSpin:.1e} of sqrt(g d) from {what} (limit 1e-12)")
+    la = next(f for f in read_csv(os.path.join(other, time, "grainForces.csv")) if int(f["id"]) == 10)
+    lb = next(f for f in read_csv(os.path.join(cases["square"][0], time, "grainForces.csv")) if int(f["id"]) == 10)
+    dLoad = max(abs(la[k] / lb[k] - 1) for k in ("Fx", "Fy", "uStar", "exposedWidth"))
+    check(name + "Load", dLoad < 1e-12, f"load, u*, exposed width within {dLoad:.1e} of {what} (limit 1e-12)")
+
+
+same_polygon("restartContinuesThePolygon", restart, "0.2", "the uninterrupted run")
 ca, cb = rows_of(restart, "polygonContacts.csv"), rows_of(cases["square"][0], "polygonContacts.csv")
-keys = [k for k in ca[0] if k not in ("i", "kind", "k", "feature", "wall")] if ca else []
+keys = [k for k in ca[0] if k not in ("i", "kind", "k", "feature", "wall", "slipping")] if ca else []
 dSpring = max((abs(float(x[k]) - float(y[k])) / max(1e-300, max(abs(float(y[k])) for y in cb))
                for x, y in zip(ca, cb) for k in keys), default=float("nan"))
 check("restartKeepsTheContacts", len(ca) == len(cb) > 0
-      and all(x[k] == y[k] for x, y in zip(ca, cb) for k in ("i", "k")) and dSpring < 1e-9,
+      and all(x[k] == y[k] for x, y in zip(ca, cb) for k in ("i", "k", "slipping")) and dSpring < 1e-9,
       f"{len(ca)} polygon contacts at 0.2 s ({len(cb)} uninterrupted), their columns within {dSpring:.1e}"
       f" of the largest of each (limit 1e-9)")
-la = next(f for f in read_csv(os.path.join(restart, "0.2", "grainForces.csv")) if int(f["id"]) == 10)
-lb = next(f for f in read_csv(os.path.join(cases["square"][0], "0.2", "grainForces.csv")) if int(f["id"]) == 10)
-dLoad = max(abs(la[k] / lb[k] - 1) for k in ("Fx", "Fy", "uStar", "exposedWidth"))
-check("restartLoadsThePolygonAlike", dLoad < 1e-12, f"load, u*, exposed width within {dLoad:.1e} (limit 1e-12)")
+same_polygon("twoRanksAsSerial", parallel, "0.1", "the serial run")
 
 # The 24-gon's faces at -+30 deg from the vertical touch the grains where a disc would: the
 # pivot-to-centroid line is the disc's 60 deg but for the contact's offset from the face's
