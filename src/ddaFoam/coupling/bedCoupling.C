@@ -5,6 +5,7 @@
 #include "bedCoupling.H"
 #include "meshPeriod.H"
 #include "ddaDictionaries.H"
+#include "polygonDictionaries.H"
 #include "Switch.H"
 #include "OSspecific.H"
 #include "vector2D.H"
@@ -15,6 +16,7 @@
 
 #include "dda/BedBodies.hpp"
 #include "dda/ContactPass.hpp"
+#include "dda/polygons/PolygonIo.hpp"
 #include "dda/DiscIo.hpp"
 #include "dda/Error.hpp"
 
@@ -593,6 +595,38 @@ void Foam::ddaFoam::bedCoupling::checkBedPatches
         catch (const dda::Error&)
         {}
     }
+    // and the polygons (bodyScene reports bad ones itself): their extent
+    // along the bed and their bottom along the normal
+    std::vector<dda::PolygonBody> polygons;
+    if (props.found("polygons", keyType::LITERAL))
+    {
+        const fileName file =
+            mesh.time().globalPath()/mesh.time().timeName()/"polygons.csv";
+        try
+        {
+            polygons = isFile(file)
+              ? dda::readPolygonsCsv(file)
+              : readPolygons(props, mesh.time().globalPath());
+        }
+        catch (const dda::Error&)
+        {}
+    }
+    std::vector<scalar> pLo, pHi, pBottom;
+    for (const dda::PolygonBody& p : polygons)
+    {
+        std::vector<dda::Point2> v;
+        p.worldVertices(v);
+        scalar lo = GREAT, hi = -GREAT, bottom = GREAT;
+        for (const dda::Point2& q : v)
+        {
+            lo = min(lo, q.x*t.x() + q.y*t.y());
+            hi = max(hi, q.x*t.x() + q.y*t.y());
+            bottom = min(bottom, q.x*n.x() + q.y*n.y());
+        }
+        pLo.push_back(lo);
+        pHi.push_back(hi);
+        pBottom.push_back(bottom);
+    }
 
     const pointField& points = mesh.points();
     for (const label patchi : bed)
@@ -619,7 +653,7 @@ void Foam::ddaFoam::bedCoupling::checkBedPatches
                 << " fluid, into the bed; a lid's along the bed normal). Is '"
                 << pp.name() << "' the lid?" << exit(FatalIOError);
         }
-        if (discs.empty()) continue;
+        if (discs.empty() && polygons.empty()) continue;
 
         // Its extent along the bed and its top along the normal
         scalar sLo = GREAT, sHi = -GREAT, top = -GREAT;
@@ -641,14 +675,22 @@ void Foam::ddaFoam::bedCoupling::checkBedPatches
             grainUnder = grainUnder
              || (s + r > sLo && s - r < sHi && h - r < top);
         }
+        for (std::size_t k = 0; k < polygons.size(); ++k)
+        {
+            grainUnder = grainUnder
+             || (pHi[k] > sLo && pLo[k] < sHi && pBottom[k] < top);
+        }
         if (!grainUnder)
         {
+            const std::string andPolygons = polygons.empty() ? std::string()
+              : " and " + std::to_string(polygons.size()) + " polygons";
             FatalIOErrorInFunction(entryStream(dict, "bedPatches"))
                 << "Entry 'bedPatches': patch '" << pp.name() << "' has no"
                 << " grain under it: it spans " << sLo << " to " << sHi
                 << " m along the bed (tangent " << t << "), up to " << top
                 << " m along the bed normal " << n << ", and none of the "
-                << label(discs.size()) << " discs reaches into that"
+                << label(discs.size()) << " discs"
+                << andPolygons.c_str() << " reaches into that"
                 << exit(FatalIOError);
         }
     }

@@ -240,8 +240,9 @@ private:
             const bool meshIsPeriodic
         );
         //- Every bed patch faces the grains (its faces' mean outward
-        //  normal against bedNormal: a lid's is along it) and has a disc
-        //  of the start state under it; FatalIOError on entry bedPatches
+        //  normal against bedNormal: a lid's is along it) and has a grain
+        //  (disc or polygon) of the start state under it; FatalIOError on
+        //  entry bedPatches
         //  otherwise (called by validate, before the scene writes)
         static void checkBedPatches
         (
