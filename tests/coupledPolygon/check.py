@@ -3,9 +3,9 @@
 24-gon against the prescribed-shear polygon threshold of the same grain and
 bed (angularShieldsCurve), the 24-gon against the disc, and the polygon's
 load and exposure in the coupled run.
-    check.py ANGULARSHIELDS.DAT SQUARECASE GON24CASE RESTARTCASE PARALLELCASE
+    check.py ANGULARSHIELDS.DAT SQUARECASE GON24CASE RESTARTCASE PARALLELCASE ECCASE
 RESTARTCASE: the square continued from its 0.1 s to 0.2 s; PARALLELCASE: the
-square on 2 ranks to 0.1 s.
+square on 2 ranks to 0.1 s; ECCASE: the square with energyConsistent for 0.01 s.
 Onset: the first fluid step at which the polygon's centroid is displaced by
 more than 1 % of d (coupling.dat maxDisplacement, the only free body), its
 u* the mapped bed shear (uniform in Couette flow), as tests/singleGrain."""
@@ -23,7 +23,7 @@ from ddatest import check, coupling_table, finish, read_table  # noqa: E402
 from foamio import read_csv  # noqa: E402
 
 refPath, cases = sys.argv[1], {"square": (sys.argv[2], 4), "gon24": (sys.argv[3], 24)}
-restart, parallel = sys.argv[4], sys.argv[5]
+restart, parallel, implicit = sys.argv[4], sys.argv[5], sys.argv[6]
 d, s, g, nu, rhoF = onset.D, onset.S, onset.G, onset.NU, 1000.0
 uCr = onset.critical_ustar()
 ref = {r["shape"]: r for r in read_table(refPath)}
@@ -137,6 +137,18 @@ check("restartKeepsTheContacts", len(ca) == len(cb) > 0
       f"{len(ca)} polygon contacts at 0.2 s ({len(cb)} uninterrupted), their columns within {dSpring:.1e}"
       f" of the largest of each (limit 1e-9)")
 same_polygon("twoRanksAsSerial", parallel, "0.1", "the serial run")
+
+# energyConsistent: n = ceil(deltaT stepsPerContact/t_c), t_c = pi sqrt(m_eff/kn), m_eff = m/2
+# with m the polygon's (the sphere rule of d_eq: rho_s pi d^3/6), the only free body (a rule on
+# the discs alone would give no contact time, 1 sub-step); kn 1, stepsPerContact 20 (default)
+m = 2650.0 * math.pi * d ** 3 / 6
+nExpected = math.ceil(2.5e-4 * 20 / (math.pi * math.sqrt(0.5 * m / 1.0)))
+rows = coupling_table(implicit)
+subs = sorted({int(row["substeps"]) for row in rows})
+moved = max(row["maxDisplacement"] for row in rows) / d
+check("energyConsistentSubstepsOfThePolygon", subs == [nExpected] and moved < onset.MOVED,
+      f"{len(rows)} fluid steps of {subs} sub-steps, expected {nExpected} (t_c of m = {m:.4e} kg);"
+      f" the square moved {moved:.1e} d (at rest, limit {onset.MOVED})")
 
 # The 24-gon's faces at -+30 deg from the vertical touch the grains where a disc would: the
 # pivot-to-centroid line is the disc's 60 deg but for the contact's offset from the face's

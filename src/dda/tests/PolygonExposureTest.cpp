@@ -1,6 +1,9 @@
 // The bed envelope and the fluid forces with polygon grains (Exposure.hpp "Polygons",
-// BedBodies.hpp, GrainFluidForces.hpp), on configurations with exact answers.
+// BedBodies.hpp, GrainFluidForces.hpp) and the flight rule beside polygons, on configurations
+// with exact answers.
 #include "dda/BedBodies.hpp"
+#include "dda/BedMembership.hpp"
+#include "dda/Contact.hpp"
 #include "dda/Error.hpp"
 #include "dda/Exposure.hpp"
 #include "dda/GrainFluidForces.hpp"
@@ -180,4 +183,40 @@ TEST(PolygonFluidForces, PolygonTakesTheLoadOfTheSphereOfItsEquivalentDiameter)
         dda::clearBodyLoads(w);
         EXPECT_EQ(w.polygons[0].extFx, 0.0);
     }
+}
+
+TEST(PolygonBedMembership, DiscTouchingAPolygonIsInTheBedAndPolygonPairsAreSkipped)
+{
+    // a free disc high above everything (clearance +infinity: no disc or wall below it) is a
+    // grain released in flight, unless it touches a polygon, a grain of the bed. Contacts with
+    // a polygon are keyed by the polygon (i = polygon index): a polygon-wall or polygon-polygon
+    // contact says nothing about disc i, even where that index exists.
+    dda::SceneSettings s;
+    s.contact = {1e3, 1e3, 0.5, 0.0};
+    const double d = 1e-3;
+    dda::World w(s, {at(0, 10*d, d), at(0.1, 10*d, d)}, {});
+    for (dda::Disc& c : w.discs) c.fixed = false;
+    auto contact = [](int i, dda::ContactKind kind, int k, bool wall)
+    {
+        dda::Contact c;
+        c.i = i; c.kind = kind; c.k = k; c.wall = wall; c.gN = -1e-9;
+        return c;
+    };
+    dda::BedMembership m(0, 1, dda::FlightSettings{});
+    m.initialise(w);
+    EXPECT_TRUE(m.inFlight(0));
+    EXPECT_TRUE(m.inFlight(1));
+    // polygon 0 touches disc 1; polygon 1 touches a wall and polygon 0 (indices 0 and 1 are
+    // discs too: they must not count for discs 0 and 1)
+    w.contacts.contacts = {contact(0, dda::ContactKind::polygonDisc, 1, false),
+                           contact(1, dda::ContactKind::polygonWall, 0, true),
+                           contact(0, dda::ContactKind::polygonPolygon, 1, false)};
+    m.initialise(w);
+    EXPECT_TRUE(m.inFlight(0));
+    EXPECT_FALSE(m.inFlight(1));
+    // in flight, it lands on touching the polygon
+    m.setState(1, true, 0.0);
+    m.update(w, 1e-3);
+    EXPECT_FALSE(m.inFlight(1));
+    EXPECT_TRUE(m.inFlight(0));
 }
