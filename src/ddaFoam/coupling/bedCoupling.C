@@ -183,18 +183,23 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
     );
     const dictionary& dict = props.subDict("coupling");
 
+    // the bed motion follows the envelope of discs (bedMotion.H)
+    if
+    (
+        props.found("polygons", keyType::LITERAL)
+     && dict.getOrDefault<Switch>("moveBed", false)
+    )
+    {
+        FatalIOErrorInFunction(entryStream(dict, "moveBed"))
+            << "Entry 'moveBed' is 'yes' in a scene with 'polygons': the bed"
+            << " patch follows the discs only. Use 'moveBed no' with polygons"
+            << exit(FatalIOError);
+    }
+
     const labelList bed =
         bedShear::findPatches(mesh, dict.get<wordRes>("bedPatches"), dict);
     if (dict.getOrDefault<Switch>("moveBed", false))
     {
-        // the bed motion follows the envelope of discs (bedMotion.H)
-        if (props.found("polygons", keyType::LITERAL))
-        {
-            FatalIOErrorInFunction(entryStream(dict, "moveBed"))
-                << "Entry 'moveBed' is 'yes' in a scene with 'polygons': the bed"
-                << " patch follows the discs only. Use 'moveBed no' with"
-                << " polygons" << exit(FatalIOError);
-        }
         bedMotion::checkMesh(mesh, bed, dict);
         bedMotion::checkEntries(dict);
     }
@@ -425,7 +430,6 @@ Foam::ddaFoam::bedCoupling::bedCoupling
         x0_.push_back(dda::bodyX(world, b));
         y0_.push_back(dda::bodyY(world, b));
     }
-    bodyInBed_.assign(world.polygons.size(), 1);
     startFlightState();
 
     // a periodic scene (the bed tangent is then +-x): the discs wrap, the
