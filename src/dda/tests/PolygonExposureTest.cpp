@@ -208,9 +208,10 @@ TEST(PolygonBedMembership, DiscTouchingAPolygonIsInTheBedAndPolygonPairsAreSkipp
     EXPECT_TRUE(m.inFlight(1));
     // polygon 0 touches disc 1; polygon 1 touches a wall and polygon 0 (indices 0 and 1 are
     // discs too: they must not count for discs 0 and 1)
-    w.contacts.contacts = {contact(0, dda::ContactKind::polygonDisc, 1, false),
-                           contact(1, dda::ContactKind::polygonWall, 0, true),
-                           contact(0, dda::ContactKind::polygonPolygon, 1, false)};
+    w.contacts.contacts = std::vector<dda::Contact>{
+        contact(0, dda::ContactKind::polygonDisc, 1, false),
+        contact(1, dda::ContactKind::polygonWall, 0, true),
+        contact(0, dda::ContactKind::polygonPolygon, 1, false)};
     m.initialise(w);
     EXPECT_TRUE(m.inFlight(0));
     EXPECT_FALSE(m.inFlight(1));
