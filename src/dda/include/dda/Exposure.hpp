@@ -135,6 +135,10 @@ private:
 
     std::size_t firstSegmentEndingAfter(double s) const;
     void addPeriodicImages();
+    //! Entries nDiscs.. of cs_, ch_, r_ (sized already): the polygons' centroids, bounding
+    //! radii (their s-span lies within cs -+ r, which the buckets and the pair search need)
+    //! and vertices
+    void addPolygonEntries(const std::vector<PolygonBody>& polygons, int nDiscs);
     bool isPolygonEntry(int i) const { return !polyFirst_.empty() && polyFirst_[i] >= 0; }
     //! H_p(s) of polygon entry i [m]; -infinity outside its span
     double polygonTop(int i, double s) const;

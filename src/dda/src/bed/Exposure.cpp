@@ -158,6 +158,39 @@ void Exposure::addPolygonCrossings(int i, int j)
 }
 
 
+void Exposure::addPolygonEntries(const std::vector<PolygonBody>& polygons, int nDiscs)
+{
+    const int n = nDiscs + static_cast<int>(polygons.size());
+    std::vector<double>& cs = cs_;
+    std::vector<double>& ch = ch_;
+    std::vector<double>& r = r_;
+    // a polygon's entry: its centroid and bounding radius (its s-span lies within
+    // cs -+ r, which the buckets and the pair search need), and its vertices
+    polyFirst_.assign(n, -1);
+    polyCount_.assign(n, 0);
+    ps_.clear();
+    ph_.clear();
+    std::vector<Point2> v;
+    for (int p = 0; p < n - nDiscs; ++p)
+    {
+        const int i = nDiscs + p;
+        cs[i] = s(polygons[p].x, polygons[p].y);
+        ch[i] = h(polygons[p].x, polygons[p].y);
+        r[i] = 0.0;
+        discOf_[i] = i;
+        polygons[p].worldVertices(v);
+        polyFirst_[i] = static_cast<int>(ps_.size());
+        polyCount_[i] = static_cast<int>(v.size());
+        for (const Point2& q : v)
+        {
+            ps_.push_back(s(q.x, q.y));
+            ph_.push_back(h(q.x, q.y));
+            r[i] = std::max(r[i], std::hypot(ps_.back() - cs[i], ph_.back() - ch[i]));
+        }
+    }
+}
+
+
 void Exposure::update(const std::vector<Disc>& discs)
 {
     update(discs, std::vector<PolygonBody>(), std::vector<char>());
@@ -216,33 +249,7 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<PolygonB
             discOf_[i] = i;
         }
     }, std::size_t(nDiscs), grain);
-    if (!polygons.empty())
-    {
-        // a polygon's entry: its centroid and bounding radius (its s-span lies within
-        // cs -+ r, which the buckets and the pair search need), and its vertices
-        polyFirst_.assign(n, -1);
-        polyCount_.assign(n, 0);
-        ps_.clear();
-        ph_.clear();
-        std::vector<Point2> v;
-        for (int p = 0; p < n - nDiscs; ++p)
-        {
-            const int i = nDiscs + p;
-            cs[i] = s(polygons[p].x, polygons[p].y);
-            ch[i] = h(polygons[p].x, polygons[p].y);
-            r[i] = 0.0;
-            discOf_[i] = i;
-            polygons[p].worldVertices(v);
-            polyFirst_[i] = static_cast<int>(ps_.size());
-            polyCount_[i] = static_cast<int>(v.size());
-            for (const Point2& q : v)
-            {
-                ps_.push_back(s(q.x, q.y));
-                ph_.push_back(h(q.x, q.y));
-                r[i] = std::max(r[i], std::hypot(ps_.back() - cs[i], ph_.back() - ch[i]));
-            }
-        }
-    }
+    if (!polygons.empty()) addPolygonEntries(polygons, nDiscs);
     if (periodic()) addPeriodicImages();
     const int nAll = static_cast<int>(cs.size());   // discs, then images
     double rMax = 0.0, sMin = INFINITY, sMax = -INFINITY;
