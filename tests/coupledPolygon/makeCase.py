@@ -10,7 +10,7 @@ polygons); plane Couette flow satisfies both conditions. A floor wall one
 grain below the row catches a grain that rolls off its end.
     makeCase.py CASE SIDES MU FROM TO ENDTIME DELTAT
 FROM, TO: u*/u*_cr at t = 0 and at ENDTIME; MU the contact friction.
-Prints nothing; the geometry is in geometry(), which check.py imports."""
+Prints nothing (vertices() gives the seated polygon)."""
 import math
 import os
 import re
