@@ -5,6 +5,7 @@
 #include "bedCoupling.H"
 #include "meshPeriod.H"
 #include "ddaDictionaries.H"
+#include "polygonDictionaries.H"
 #include "Switch.H"
 #include "OSspecific.H"
 #include "vector2D.H"
@@ -13,7 +14,9 @@
 #include "HashSet.H"
 #include "DynamicList.H"
 
+#include "dda/BedBodies.hpp"
 #include "dda/ContactPass.hpp"
+#include "dda/polygons/PolygonIo.hpp"
 #include "dda/DiscIo.hpp"
 #include "dda/Error.hpp"
 
@@ -180,11 +183,16 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
     );
     const dictionary& dict = props.subDict("coupling");
 
-    if (props.found("polygons", keyType::LITERAL))
+    // the bed motion follows the envelope of discs (bedMotion.H)
+    if
+    (
+        props.found("polygons", keyType::LITERAL)
+     && dict.getOrDefault<Switch>("moveBed", false)
+    )
     {
-        FatalIOErrorInFunction(props)
-            << "The coupling drives discs only: a scene with 'polygons' is"
-            << " not supported by ddaPisoFoam's coupling (use couple off)"
+        FatalIOErrorInFunction(entryStream(dict, "moveBed"))
+            << "Entry 'moveBed' is 'yes' in a scene with 'polygons': the bed"
+            << " patch follows the discs only. Use 'moveBed no' with polygons"
             << exit(FatalIOError);
     }
 
@@ -415,11 +423,12 @@ Foam::ddaFoam::bedCoupling::bedCoupling
         );
     }
 
-    for (const dda::Disc& d : scene_.world().discs)
+    const dda::World& world = scene_.world();
+    for (std::size_t b = 0; b < dda::bodyCount(world); ++b)
     {
-        anyFree_ = anyFree_ || !d.fixed;
-        x0_.push_back(d.x);
-        y0_.push_back(d.y);
+        anyFree_ = anyFree_ || !dda::bodyFixed(world, b);
+        x0_.push_back(dda::bodyX(world, b));
+        y0_.push_back(dda::bodyY(world, b));
     }
     startFlightState();
 
@@ -436,7 +445,12 @@ Foam::ddaFoam::bedCoupling::bedCoupling
     );
 
     Info<< "ddaPisoFoam: coupling on: " << scene_.world().discs.size()
-        << " discs (" << (anyFree_ ? "some free" : "all fixed: no DDA steps")
+        << " discs";
+    if (!world.polygons.empty())
+    {
+        Info<< " and " << world.polygons.size() << " polygons";
+    }
+    Info<< " (" << (anyFree_ ? "some free" : "all fixed: no DDA steps")
         << "), bed patches";
     for (const label patchi : shear_.patchIDs())
     {
@@ -585,6 +599,38 @@ void Foam::ddaFoam::bedCoupling::checkBedPatches
         catch (const dda::Error&)
         {}
     }
+    // and the polygons (bodyScene reports bad ones itself): their extent
+    // along the bed and their bottom along the normal
+    std::vector<dda::PolygonBody> polygons;
+    if (props.found("polygons", keyType::LITERAL))
+    {
+        const fileName file =
+            mesh.time().globalPath()/mesh.time().timeName()/"polygons.csv";
+        try
+        {
+            polygons = isFile(file)
+              ? dda::readPolygonsCsv(file)
+              : readPolygons(props, mesh.time().globalPath());
+        }
+        catch (const dda::Error&)
+        {}
+    }
+    std::vector<scalar> pLo, pHi, pBottom;
+    for (const dda::PolygonBody& p : polygons)
+    {
+        std::vector<dda::Point2> v;
+        p.worldVertices(v);
+        scalar lo = GREAT, hi = -GREAT, bottom = GREAT;
+        for (const dda::Point2& q : v)
+        {
+            lo = min(lo, q.x*t.x() + q.y*t.y());
+            hi = max(hi, q.x*t.x() + q.y*t.y());
+            bottom = min(bottom, q.x*n.x() + q.y*n.y());
+        }
+        pLo.push_back(lo);
+        pHi.push_back(hi);
+        pBottom.push_back(bottom);
+    }
 
     const pointField& points = mesh.points();
     for (const label patchi : bed)
@@ -611,7 +657,7 @@ void Foam::ddaFoam::bedCoupling::checkBedPatches
                 << " fluid, into the bed; a lid's along the bed normal). Is '"
                 << pp.name() << "' the lid?" << exit(FatalIOError);
         }
-        if (discs.empty()) continue;
+        if (discs.empty() && polygons.empty()) continue;
 
         // Its extent along the bed and its top along the normal
         scalar sLo = GREAT, sHi = -GREAT, top = -GREAT;
@@ -633,14 +679,22 @@ void Foam::ddaFoam::bedCoupling::checkBedPatches
             grainUnder = grainUnder
              || (s + r > sLo && s - r < sHi && h - r < top);
         }
+        for (std::size_t k = 0; k < polygons.size(); ++k)
+        {
+            grainUnder = grainUnder
+             || (pHi[k] > sLo && pLo[k] < sHi && pBottom[k] < top);
+        }
         if (!grainUnder)
         {
+            const std::string andPolygons = polygons.empty() ? std::string()
+              : " and " + std::to_string(polygons.size()) + " polygons";
             FatalIOErrorInFunction(entryStream(dict, "bedPatches"))
                 << "Entry 'bedPatches': patch '" << pp.name() << "' has no"
                 << " grain under it: it spans " << sLo << " to " << sHi
                 << " m along the bed (tangent " << t << "), up to " << top
                 << " m along the bed normal " << n << ", and none of the "
-                << label(discs.size()) << " discs reaches into that"
+                << label(discs.size()) << " discs"
+                << andPolygons.c_str() << " reaches into that"
                 << exit(FatalIOError);
         }
     }
@@ -714,9 +768,13 @@ Foam::label Foam::ddaFoam::bedCoupling::substeps(scalar deltaT) const
     {
         h = stable;
     }
-    else if (world.smallestFreeMass > 0)
+    else if (world.smallestFreeMass > 0 || world.smallestFreePolygonMass > 0)
     {
-        const scalar mEff = 0.5*world.smallestFreeMass;
+        // the lightest free body, disc or polygon
+        scalar mMin = world.smallestFreeMass;
+        const scalar mPolygon = world.smallestFreePolygonMass;
+        if (mPolygon > 0 && (!(mMin > 0) || mPolygon < mMin)) mMin = mPolygon;
+        const scalar mEff = 0.5*mMin;
         const scalar tc =
             constant::mathematical::pi*std::sqrt(mEff/world.settings.contact.kn);
         h = tc/stepsPerContact_;
@@ -739,22 +797,34 @@ Foam::label Foam::ddaFoam::bedCoupling::substeps(scalar deltaT) const
 }
 
 
+const std::vector<char>& Foam::ddaFoam::bedCoupling::bodiesInBed()
+{
+    const std::vector<char>& discs = membership_.inBed();
+    const std::size_t nPolygons = scene_.world().polygons.size();
+    if (nPolygons == 0) return discs;
+    // polygons are grains of the bed (the flight rule is the discs')
+    bodyInBed_.assign(discs.begin(), discs.end());
+    bodyInBed_.resize(discs.size() + nPolygons, 1);
+    return bodyInBed_;
+}
+
+
 void Foam::ddaFoam::bedCoupling::map()
 {
-    const std::vector<dda::Disc>& discs = scene_.world().discs;
-    const label nDiscs = label(discs.size());
+    const dda::World& world0 = scene_.world();
+    const label nBodies = label(dda::bodyCount(world0));
 
     if (!exposureCurrent_ || anyFree_)
     {
-        exposure_.update(discs, membership_.inBed());
+        exposure_.update(world0.discs, world0.polygons, bodiesInBed());
         exposureCurrent_ = true;
     }
     if (motion_) collectFaces();    // the bed faces have moved
 
     // --- this rank's faces, then the sum over the ranks
-    List<scalar> sums(4*nDiscs, Zero);
+    List<scalar> sums(4*nBodies, Zero);
     {
-        std::vector<double> local(4*nDiscs, 0.0);
+        std::vector<double> local(4*nBodies, 0.0);
         label facei = 0;
         for (const label patchi : shear_.patchIDs())
         {
@@ -778,7 +848,7 @@ void Foam::ddaFoam::bedCoupling::map()
     // --- the grains and their flow
     grains_.clear();
     tau_.clear();
-    for (label i = 0; i < nDiscs; ++i)
+    for (label i = 0; i < nBodies; ++i)
     {
         const scalar w = sums[4*i];
         if (!(w > 0)) continue;
@@ -800,12 +870,7 @@ void Foam::ddaFoam::bedCoupling::map()
 
     // --- loads: zero everywhere, then on the exposed grains
     dda::World& world = scene_.world();
-    for (dda::Disc& d : world.discs)
-    {
-        d.extFx = 0;
-        d.extFy = 0;
-        d.extTorque = 0;
-    }
+    dda::clearBodyLoads(world);
     try
     {
         loads_ = forces_->apply(world, grains_);
@@ -826,7 +891,7 @@ void Foam::ddaFoam::bedCoupling::writeGrainForces() const
     (
         mesh_.time(), "grainForces.csv", "id,x,y,exposedWidth,tauX,tauY,tauZ,uStar,drag,lift,Fx,Fy\n"
     );
-    const std::vector<dda::Disc>& discs = scene_.world().discs;
+    const dda::World& world = scene_.world();
     char buf[512];
     for (std::size_t k = 0; k < grains_.size(); ++k)
     {
@@ -836,7 +901,7 @@ void Foam::ddaFoam::bedCoupling::writeGrainForces() const
         (
             buf, sizeof(buf),
             "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-            i, discs[i].x, discs[i].y, exposure_.exposedWidth()[i],
+            i, dda::bodyX(world, i), dda::bodyY(world, i), exposure_.exposedWidth()[i],
             tau_[3*k], tau_[3*k + 1], tau_[3*k + 2], grains_[k].uStar,
             l.drag, l.lift, l.fx, l.fy
         );
@@ -1228,13 +1293,13 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
         shear_.stats(meanTau, maxTau);
         for (const dda::ExposedGrain& g : grains_) maxU = max(maxU, g.uStar);
         scalar maxDisp = 0;
-        const std::vector<dda::Disc>& discs = scene_.world().discs;
-        for (std::size_t i = 0; i < discs.size(); ++i)
+        const dda::World& world = scene_.world();
+        for (std::size_t i = 0; i < dda::bodyCount(world); ++i)
         {
-            if (discs[i].fixed) continue;
+            if (dda::bodyFixed(world, i)) continue;
             // (a cyclic channel: the displacement through the seam)
-            const scalar dx = scene_.world().imageDx(discs[i].x - x0_[i]);
-            maxDisp = max(maxDisp, std::hypot(dx, discs[i].y - y0_[i]));
+            const scalar dx = world.imageDx(dda::bodyX(world, i) - x0_[i]);
+            maxDisp = max(maxDisp, std::hypot(dx, dda::bodyY(world, i) - y0_[i]));
         }
         log_()
             << runTime.value() << ' ' << lastSubsteps_ << ' '

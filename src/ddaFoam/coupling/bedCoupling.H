@@ -33,6 +33,15 @@ Description
     fluidForces { velocityModel ling; ... }  // optional (ddaDictionaries.H)
     \endverbatim
 
+    Polygons: the scene's 'polygons' (bodyScene.H) are grains like the discs:
+    the per-grain stages run over the bodies of dda/BedBodies.hpp (discs,
+    then polygons; a polygon's diameter is d_eq = sqrt(4 A/pi), the d of the
+    prescribed-shear polygon threshold), a polygon's outline in the envelope
+    is its upper chain (dda/Exposure.hpp), and it is always a grain of the
+    bed (the flight rule and the sediment flux are the discs'). Refused with
+    polygons: moveBed yes (the bed follows the discs), a cyclic channel (the
+    polygon contacts have no periodic images).
+
     Cyclic channels: when the streamwise ends of the mesh are a cyclic (or
     cyclicAMI) pair (meshPeriod.H), the disc scene is periodic along x with
     the mesh's length from its upstream end (bodyScene.H 'periodic'; an
@@ -80,7 +89,8 @@ Description
     Output, per write time (master): the field wallShearStress, the discs
     (bodyScene.H) and <time>/grainForces.csv
         id,x,y,exposedWidth,tauX,tauY,tauZ,uStar,drag,lift,Fx,Fy
-    for every exposed disc with bed faces over it, <time>/bedShear.csv
+    for every exposed grain with bed faces over it (id: the body index),
+    <time>/bedShear.csv
         x,y,z,tauX,tauY,tauZ,area
     for every bed face (bedShear.H), <time>/flightForces.csv
         id,x,y,vx,vy,Ux,Uy,Uz,found,clearance,Rep,Cd,Fx,Fy
@@ -178,14 +188,18 @@ private:
         //- This rank's bed faces: span along t [m] and area [m^2]
         scalarField faceS0_, faceS1_, faceArea_;
 
-        //- Last mapping, per disc (identical on every rank)
+        //- The bed mask over the bodies (discs, then polygons:
+        //  dda/BedBodies.hpp) when the scene has polygons
+        std::vector<char> bodyInBed_;
+
+        //- Last mapping, per body (identical on every rank)
         std::vector<double> sums_;
         std::vector<dda::ExposedGrain> grains_;
         std::vector<dda::GrainLoad> loads_;
         std::vector<double> tau_;   // 3 per grain
         label lastSubsteps_;
 
-        //- Positions of the discs at the start of this run [m]
+        //- Positions of the bodies at the start of this run [m]
         std::vector<double> x0_, y0_;
 
         autoPtr<OFstream> log_;
@@ -226,8 +240,9 @@ private:
             const bool meshIsPeriodic
         );
         //- Every bed patch faces the grains (its faces' mean outward
-        //  normal against bedNormal: a lid's is along it) and has a disc
-        //  of the start state under it; FatalIOError on entry bedPatches
+        //  normal against bedNormal: a lid's is along it) and has a grain
+        //  (disc or polygon) of the start state under it; FatalIOError on
+        //  entry bedPatches
         //  otherwise (called by validate, before the scene writes)
         static void checkBedPatches
         (
@@ -261,6 +276,10 @@ private:
         //- Drag on the grains in flight from their velocity now (one
         //  sub-step of length h)
         void applyFlightDrag(scalar h);
+
+        //- Which bodies make the envelope: the discs of the bed (the
+        //  flight rule's), and every polygon
+        const std::vector<char>& bodiesInBed();
 
         void collectFaces();
         label substeps(scalar deltaT) const;
