@@ -788,6 +788,27 @@ void Foam::ddaFoam::bodyScene::advance
 }
 
 
+void Foam::ddaFoam::bodyScene::advancedOutside
+(
+    scalar dt,
+    label nSub,
+    scalar cpuSeconds
+)
+{
+    stopStepClock();
+    if (guard_)
+    {
+        const dda::GuardVerdict v = guard_->observe(*world_, true);
+        if (!v.ok()) guardFailed(v, dt/max(nSub, label(1)));
+    }
+    stepsThisRun_ += nSub;
+    energyScale_ = max(energyScale_, energy().kinetic + energy().elastic());
+    largestOverlap_ = max(largestOverlap_, largestOverlapRatio());
+    energyRowAfter(dda::StepReport());
+    stepCpu_ += cpuSeconds;
+}
+
+
 dda::StepReport Foam::ddaFoam::bodyScene::stepOnce(scalar dt, bool keep)
 {
     dda::StepReport report;

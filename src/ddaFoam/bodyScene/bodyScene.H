@@ -276,6 +276,12 @@ public:
         const std::function<void(scalar)>& beforeStep
     );
 
+    //- nSub sub-steps of dt/nSub taken outside this scene (a rank's share
+    //  of the discs, parallel/discDecomposition.H) and already merged into
+    //  world(): counts them and their CPU seconds, runs the guard once
+    //  (keeping the state) and writes the energy row when one is due
+    void advancedOutside(scalar dt, label nSub, scalar cpuSeconds);
+
     //- Total DDA steps taken in this run
     label stepsThisRun() const { return stepsThisRun_; }
 

@@ -85,6 +85,10 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::couplingEntries()
             {"stepsPerContact", "20", "-",
                 "auto with energyConsistent: sub-steps per contact time"},
             {"maxSubsteps", "1000000", "", "auto: stop above this, >= 1"},
+            {"discDecomposition", "replicated", "",
+                "replicated | shared: with -parallel, every rank advances"
+                " every disc, or the discs of its strip along x (explicit"
+                " integrator, discs only)"},
             // moveBed's entries, read by bedMotion.C
             {"moveBed", "no", "", "yes: the bed patches follow the discs"},
             {"smoothingWidth", "the largest diameter", "m",
@@ -188,6 +192,7 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
             << exit(FatalIOError);
     }
 
+    discDecomposition::read(props, dict);
     const labelList bed =
         bedShear::findPatches(mesh, dict.get<wordRes>("bedPatches"), dict);
     if (dict.getOrDefault<Switch>("moveBed", false))
@@ -422,6 +427,15 @@ Foam::ddaFoam::bedCoupling::bedCoupling
         y0_.push_back(d.y);
     }
     startFlightState();
+    if
+    (
+        discDecomposition::read(scene_.dict(), cdict)
+     == discDecomposition::mode::shared
+     && Pstream::parRun() && anyFree_
+    )
+    {
+        decomposition_.reset(new discDecomposition(scene_));
+    }
 
     // a periodic scene (the bed tangent is then +-x): the discs wrap, the
     // gates repeat every period
@@ -1191,7 +1205,16 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     if (anyFree_)
     {
         lastSubsteps_ = substeps(deltaT);
-        if (membership_.nInFlight() > 0)
+        if (decomposition_)
+        {
+            std::function<void(scalar)> drag;
+            if (membership_.nInFlight() > 0)
+            {
+                drag = [this](scalar h) { applyFlightDrag(h); };
+            }
+            decomposition_->advance(scene_, deltaT, lastSubsteps_, drag);
+        }
+        else if (membership_.nInFlight() > 0)
         {
             scene_.advance
             (
@@ -1293,6 +1316,7 @@ void Foam::ddaFoam::bedCoupling::write()
 void Foam::ddaFoam::bedCoupling::summary() const
 {
     if (anyFree_) scene_.summary("ddaPisoFoam", "flow, coupling and output");
+    if (decomposition_) decomposition_->summary();
     const label n = max(nSteps_ - 1, label(1));
     const scalar coupling = sumShear_ + sumMap_ + sumDda_ + sumMesh_;
     Info<< nl << "ddaPisoFoam: mean wall-clock per fluid step over "

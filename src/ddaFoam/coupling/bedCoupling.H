@@ -24,6 +24,7 @@ Description
                                     // (bedMotion.H)
         stepsPerContact 20;         // auto + energyConsistent [-]
         maxSubsteps     1000000;    // auto: stop above this [-]
+        discDecomposition replicated; // -parallel: replicated | shared
         flight                      // optional: grains in flight
         {
             liftOffHeight   0.5;    // clearance above the bed / d [-], > 0
@@ -73,8 +74,11 @@ Description
                             the implicit scheme, physics.md);
           substeps N:       n = N (explicit: stopped if above the stable
                             step).
-        No free disc: no DDA step at all.  The DDA advances identically on
-        every rank; only the master writes.
+        No free disc: no DDA step at all.  discDecomposition replicated
+        (default): the DDA advances identically on every rank;
+        discDecomposition shared: every rank advances the discs of its
+        strip along x, and the whole scene is merged on every rank after
+        the sub-steps (discDecomposition.H). Only the master writes.
      6. the flight rule (dda::BedMembership) on the discs at the new time.
 
     Output, per write time (master): the field wallShearStress, the discs
@@ -107,6 +111,7 @@ SourceFiles
 #include "bedMotion.H"
 #include "bodyScene.H"
 #include "sedimentFlux.H"
+#include "discDecomposition.H"
 
 #include "dda/BedMembership.hpp"
 #include "dda/Exposure.hpp"
@@ -148,6 +153,9 @@ private:
         std::unique_ptr<dda::GrainFluidForces> forces_;
         std::unique_ptr<bedMotion> motion_;
         std::unique_ptr<sedimentFlux> flux_;
+        //- discDecomposition shared on several ranks: the ranks share the
+        //  DDA sub-steps (discDecomposition.H)
+        std::unique_ptr<discDecomposition> decomposition_;
 
         //- Which discs are in flight, and their drag
         dda::BedMembership membership_;

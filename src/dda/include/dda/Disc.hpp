@@ -21,6 +21,10 @@ struct Disc
     double d     = 0.0;     //!< diameter [m], > 0
     double rho   = 2650.0;  //!< density [kg/m^3], > 0
     bool   fixed = false;   //!< fixed discs never move (their velocity is ignored)
+    //! A copy of a disc that another process advances (a halo disc of a decomposed scene):
+    //! the explicit integrator kicks it with extFx, extFy, extTorque as its whole load (the
+    //! owner's weight + loads + contact forces) and leaves it out of the energy budget.
+    bool   halo  = false;
 
     // --- derived at set-up (World constructor) from ParticleShape ---------------------
     double mass    = 0.0;  //!< [kg] (sphere) or [kg/m] (cylinder); also stored for fixed discs

@@ -163,10 +163,13 @@ void ExplicitIntegrator::setUpScene(const World& world)
         DiscConstants& k = constants_[a];
         k.invM = d.fixed ? 0.0 : 1.0/d.mass;
         k.invI = d.fixed ? 0.0 : 1.0/d.inertia;
-        k.mass = d.fixed ? 0.0 : d.mass;         // (for the kinetic energy of stage 7)
-        k.inertia = d.fixed ? 0.0 : d.inertia;
-        k.weightX = d.fixed ? 0.0 : world.weightX(d);   // (fixed discs have no load)
-        k.weightY = d.fixed ? 0.0 : world.weightY(d);
+        // (for the kinetic energy of stage 7; a halo disc's is its owner's)
+        const bool counted = !d.fixed && !d.halo;
+        k.mass = counted ? d.mass : 0.0;
+        k.inertia = counted ? d.inertia : 0.0;
+        // (fixed discs have no load; a halo disc's weight is in its extFx, extFy)
+        k.weightX = counted ? world.weightX(d) : 0.0;
+        k.weightY = counted ? world.weightY(d) : 0.0;
         bodies_[a].r = d.radius();
     }
     sceneValid_ = true;
@@ -369,13 +372,16 @@ double ExplicitIntegrator::kickDrift(const World& world, double dt, StepSums& su
                     l.x = kd[a].weightX + d.extFx;
                     l.y = kd[a].weightY + d.extFy;
                     l.t = d.extTorque;
-                    q.vx = d.vx + h*(l.x + fc[a].x)*kd[a].invM;
-                    q.vy = d.vy + h*(l.y + fc[a].y)*kd[a].invM;
-                    q.w  = d.omega + h*(l.t + fc[a].t)*kd[a].invI;
+                    // a halo disc: extFx.. is its owner's whole F_n (Disc.hpp)
+                    const Load c = d.halo ? Load{} : fc[a];
+                    q.vx = d.vx + h*(l.x + c.x)*kd[a].invM;
+                    q.vy = d.vy + h*(l.y + c.y)*kd[a].invM;
+                    q.w  = d.omega + h*(l.t + c.t)*kd[a].invI;
                     q.x = d.x + dt*q.vx;
                     q.y = d.y + dt*q.vy;
                     q.theta = d.theta + dt*q.w;
-                    externalWork += dt*(d.extFx*q.vx + d.extFy*q.vy + d.extTorque*q.w);
+                    if (!d.halo)
+                        externalWork += dt*(d.extFx*q.vx + d.extFy*q.vy + d.extTorque*q.w);
                 }
                 const double dx = q.x - built[a].x, dy = q.y - built[a].y;
                 moved2 = std::max(moved2, dx*dx + dy*dy);

@@ -1,0 +1,525 @@
+/*---------------------------------------------------------------------------*\
+  ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
+\*---------------------------------------------------------------------------*/
+
+#include "discDecomposition.H"
+#include "Pstream.H"
+#include "PstreamReduceOps.H"
+#include "UIPstream.H"
+#include "UOPstream.H"
+
+#include "dda/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <limits>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Doubles per disc of the halo exchange: x y theta vx vy omega Fx Fy T
+constexpr int haloValues = 9;
+
+//- Doubles per owned disc of the merge: id x y theta vx vy omega
+constexpr int discValues = 7;
+
+//- Doubles per contact of the merge (Contact.hpp, disc kinds)
+constexpr int contactValues = 15;
+
+double cpuNow()
+{
+    return double(std::clock())/CLOCKS_PER_SEC;
+}
+
+void packContact(const dda::Contact& c, int i, int k, Foam::scalarList& buf, Foam::label& n)
+{
+    const double v[contactValues] =
+    {
+        double(i), double(k), c.wall ? 1.0 : 0.0, c.slipping ? 1.0 : 0.0,
+        double(c.feature), c.gT, c.gN, c.nx, c.ny, c.li, c.lk, c.px, c.py,
+        c.fN, c.fT
+    };
+    for (int j = 0; j < contactValues; ++j) buf[n++] = v[j];
+}
+
+dda::Contact unpackContact(const Foam::scalar* v)
+{
+    dda::Contact c;
+    c.i = int(v[0]);
+    c.k = int(v[1]);
+    c.wall = v[2] != 0;
+    c.kind = c.wall ? dda::ContactKind::discWall : dda::ContactKind::discDisc;
+    c.slipping = v[3] != 0;
+    c.feature = std::uint32_t(v[4]);
+    c.gT = v[5]; c.gN = v[6]; c.nx = v[7]; c.ny = v[8];
+    c.li = v[9]; c.lk = v[10]; c.px = v[11]; c.py = v[12];
+    c.fN = v[13]; c.fT = v[14];
+    return c;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+const Foam::Enum<Foam::ddaFoam::discDecomposition::mode>&
+Foam::ddaFoam::discDecomposition::modeNames()
+{
+    static const Enum<mode> names
+    ({
+        {mode::replicated, "replicated"},
+        {mode::shared, "shared"},
+    });
+    return names;
+}
+
+
+Foam::ddaFoam::discDecomposition::mode
+Foam::ddaFoam::discDecomposition::read
+(
+    const dictionary& ddaProperties,
+    const dictionary& couplingDict
+)
+{
+    const word name = couplingDict.getOrDefault<word>
+    (
+        "discDecomposition", modeNames()[mode::replicated]
+    );
+    if (!modeNames().found(name))
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "Entry 'discDecomposition' in " << couplingDict.name()
+            << ": unknown value " << name << "; expected one of "
+            << modeNames() << exit(FatalIOError);
+    }
+    const mode m = modeNames()[name];
+    if (m != mode::shared) return m;
+    const word integrator = ddaProperties.getOrDefault<word>("integrator", "");
+    if (integrator != "explicit")
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "Entry 'discDecomposition shared' in " << couplingDict.name()
+            << " needs 'integrator explicit', not '" << integrator
+            << "' (the implicit step solves every contact of the scene at"
+            << " once); use 'discDecomposition replicated'"
+            << exit(FatalIOError);
+    }
+    if (ddaProperties.found("polygons"))
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "Entry 'discDecomposition shared' in " << couplingDict.name()
+            << ": a scene with 'polygons' cannot be shared (only discs);"
+            << " use 'discDecomposition replicated'" << exit(FatalIOError);
+    }
+    return m;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
+
+Foam::ddaFoam::discDecomposition::discDecomposition(const bodyScene& scene)
+:
+    model_(integratorModel::New(scene.dict())),
+    nProcs_(Pstream::nProcs()),
+    myProc_(Pstream::myProcNo()),
+    width_(0),
+    allowed_(0),
+    work0_(0), friction0_(0), damping0_(0),
+    splits_(0), maxHeld_(0), maxOwned_(0),
+    cpuStep_(0), cpuExchange_(0), cpuMerge_(0)
+{
+    const dda::World& w = scene.world();
+    const double dMax = w.largestDiameter;
+    width_ = (1 + w.settings.broadPhaseMargin)*dMax + dMax;
+    allowed_ = 0.5*dMax;
+
+    // edges at equal disc counts of the centres at the start
+    std::vector<double> xs;
+    xs.reserve(w.discs.size());
+    for (const dda::Disc& d : w.discs) xs.push_back(d.x);
+    std::sort(xs.begin(), xs.end());
+    const std::size_t n = xs.size();
+    for (label p = 1; p < nProcs_; ++p)
+    {
+        const std::size_t k = std::min(n - 1, std::size_t(p)*n/std::size_t(nProcs_));
+        const double edge = (k == 0) ? xs[0] : 0.5*(xs[k - 1] + xs[k]);
+        edges_.push_back(edge);
+    }
+    Info<< "ddaPisoFoam: discDecomposition shared: " << nProcs_
+        << " strips along x, edges (";
+    for (std::size_t e = 0; e < edges_.size(); ++e)
+    {
+        Info<< (e ? " " : "") << edges_[e];
+    }
+    Info<< "), halo width " << width_ << " m ("
+        << width_/max(dMax, VSMALL) << " d_max)" << endl;
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+int Foam::ddaFoam::discDecomposition::ownerOf(double x) const
+{
+    return int(std::upper_bound(edges_.begin(), edges_.end(), x) - edges_.begin());
+}
+
+
+double Foam::ddaFoam::discDecomposition::gapTo
+(
+    const dda::World& scene,
+    double x,
+    int p
+) const
+{
+    const double inf = std::numeric_limits<double>::infinity();
+    double lo = p > 0 ? edges_[p - 1] : -inf;
+    double hi = p < nProcs_ - 1 ? edges_[p] : inf;
+    auto gap = [&](double y) { return y < lo ? lo - y : (y >= hi ? y - hi : 0.0); };
+    if (!scene.settings.period) return gap(x);
+    // the strips tile the period: the outer ones end at its ends
+    const double x0 = scene.settings.period->origin, L = scene.settings.period->length;
+    if (p == 0) lo = x0;
+    if (p == nProcs_ - 1) hi = x0 + L;
+    return std::min(gap(x), std::min(gap(x - L), gap(x + L)));
+}
+
+
+void Foam::ddaFoam::discDecomposition::split(const dda::World& scene)
+{
+    const std::size_t n = scene.discs.size();
+    owner_.assign(n, 0);
+    localIndex_.assign(n, -1);
+    local_.clear();
+    sendTo_.assign(nProcs_, std::vector<int>());
+    recvFrom_.assign(nProcs_, std::vector<int>());
+    for (std::size_t i = 0; i < n; ++i) owner_[i] = ownerOf(scene.discs[i].x);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const dda::Disc& d = scene.discs[i];
+        const int o = owner_[i];
+        if (o == myProc_ || gapTo(scene, d.x, myProc_) <= width_)
+        {
+            localIndex_[i] = int(local_.size());
+            local_.push_back(int(i));
+            if (o != myProc_ && !d.fixed) recvFrom_[o].push_back(int(i));
+        }
+        if (o != myProc_ || d.fixed) continue;
+        for (int p = 0; p < nProcs_; ++p)
+        {
+            if (p != myProc_ && gapTo(scene, d.x, p) <= width_)
+            {
+                sendTo_[p].push_back(int(i));
+            }
+        }
+    }
+
+    std::vector<dda::Disc> discs;
+    discs.reserve(local_.size());
+    label owned = 0;
+    for (const int i : local_)
+    {
+        discs.push_back(scene.discs[i]);
+        discs.back().halo = owner_[i] != myProc_;
+        owned += discs.back().halo ? 0 : 1;
+    }
+    try
+    {
+        world_.reset(new dda::World(scene.settings, discs, scene.walls));
+    }
+    catch (const dda::Error& e)
+    {
+        FatalErrorInFunction
+            << "discDecomposition: the discs of rank " << myProc_ << ": "
+            << e.what() << exit(FatalError);
+    }
+    // the contacts between discs held here, renumbered: the map is
+    // increasing, so the list stays in key order
+    dda::World& w = *world_;
+    for (const dda::Contact& c : scene.contacts.contacts)
+    {
+        const int i = localIndex_[c.i];
+        const int k = c.wall ? c.k : localIndex_[c.k];
+        if (i < 0 || k < 0) continue;
+        dda::Contact local = c;
+        local.i = i;
+        local.k = k;
+        w.contacts.contacts.push_back(local);
+    }
+    w.contactsCurrent = true;
+    w.time = scene.time;
+    w.diagnostics.steps = scene.diagnostics.steps;
+    work0_ = w.energy.externalWork;
+    friction0_ = w.energy.dissipatedFriction;
+    damping0_ = w.energy.dissipatedDamping;
+    x0_.resize(discs.size());
+    y0_.resize(discs.size());
+    for (std::size_t a = 0; a < discs.size(); ++a)
+    {
+        x0_[a] = w.discs[a].x;
+        y0_[a] = w.discs[a].y;
+    }
+    // a new World: a new integrator, with no cache of an earlier one
+    integrator_ = model_->newIntegrator();
+    ++splits_;
+    maxHeld_ = max(maxHeld_, label(local_.size()));
+    maxOwned_ = max(maxOwned_, owned);
+    if (splits_ == 1)
+    {
+        Pout<< "discDecomposition: rank " << myProc_ << " holds "
+            << local_.size() << " of " << n << " discs: " << owned
+            << " owned + " << label(local_.size()) - owned << " halo" << endl;
+    }
+}
+
+
+void Foam::ddaFoam::discDecomposition::exchange()
+{
+    dda::World& w = *world_;
+    const std::size_t n = w.discs.size();
+
+    // F_n of the discs sent: weight + loads + the contact forces of the
+    // contacts, summed per disc in key order (the integrator's sums)
+    std::vector<double> fx(n, 0.0), fy(n, 0.0), ft(n, 0.0);
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        const double cx = -c.fN*c.nx - c.fT*c.ny;
+        const double cy = -c.fN*c.ny + c.fT*c.nx;
+        fx[c.i] += cx;
+        fy[c.i] += cy;
+        ft[c.i] += c.li*c.fT;
+        if (!c.wall)
+        {
+            fx[c.k] -= cx;
+            fy[c.k] -= cy;
+            ft[c.k] += c.lk*c.fT;
+        }
+    }
+
+    std::vector<scalarList> sendBuf(nProcs_), recvBuf(nProcs_);
+    const label start = UPstream::nRequests();
+    for (int p = 0; p < nProcs_; ++p)
+    {
+        if (recvFrom_[p].empty()) continue;
+        recvBuf[p].setSize(haloValues*recvFrom_[p].size());
+        UIPstream::read
+        (
+            Pstream::commsTypes::nonBlocking, p,
+            reinterpret_cast<char*>(recvBuf[p].data()),
+            recvBuf[p].byteSize()
+        );
+    }
+    for (int p = 0; p < nProcs_; ++p)
+    {
+        if (sendTo_[p].empty()) continue;
+        scalarList& buf = sendBuf[p];
+        buf.setSize(haloValues*sendTo_[p].size());
+        label m = 0;
+        for (const int i : sendTo_[p])
+        {
+            const int a = localIndex_[i];
+            const dda::Disc& d = w.discs[a];
+            buf[m++] = d.x; buf[m++] = d.y; buf[m++] = d.theta;
+            buf[m++] = d.vx; buf[m++] = d.vy; buf[m++] = d.omega;
+            buf[m++] = (w.weightX(d) + d.extFx) + fx[a];
+            buf[m++] = (w.weightY(d) + d.extFy) + fy[a];
+            buf[m++] = d.extTorque + ft[a];
+        }
+        UOPstream::write
+        (
+            Pstream::commsTypes::nonBlocking, p,
+            reinterpret_cast<const char*>(buf.cdata()), buf.byteSize()
+        );
+    }
+    UPstream::waitRequests(start);
+    for (int p = 0; p < nProcs_; ++p)
+    {
+        label m = 0;
+        const scalarList& buf = recvBuf[p];
+        for (const int i : recvFrom_[p])
+        {
+            dda::Disc& d = w.discs[localIndex_[i]];
+            d.x = buf[m++]; d.y = buf[m++]; d.theta = buf[m++];
+            d.vx = buf[m++]; d.vy = buf[m++]; d.omega = buf[m++];
+            d.extFx = buf[m++]; d.extFy = buf[m++]; d.extTorque = buf[m++];
+        }
+    }
+}
+
+
+bool Foam::ddaFoam::discDecomposition::movedTooFar() const
+{
+    const dda::World& w = *world_;
+    bool far = false;
+    for (std::size_t a = 0; a < w.discs.size() && !far; ++a)
+    {
+        const double dx = w.imageDx(w.discs[a].x - x0_[a]);
+        const double dy = w.discs[a].y - y0_[a];
+        far = dx*dx + dy*dy > allowed_*allowed_;
+    }
+    return returnReduce(far, orOp<bool>());
+}
+
+
+void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
+{
+    const dda::World& w = *world_;
+
+    // this rank's owned discs, and the contacts of which it owns the first
+    // disc (every contact of an owned disc is held here, above)
+    label nOwned = 0, nContacts = 0;
+    for (const dda::Disc& d : w.discs) nOwned += d.halo ? 0 : 1;
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        nContacts += w.discs[c.i].halo ? 0 : 1;
+    }
+    const label head = 6;
+    List<scalarList> all(nProcs_);
+    scalarList& mine = all[myProc_];
+    mine.setSize(head + discValues*nOwned + contactValues*nContacts);
+    label m = 0;
+    mine[m++] = nOwned;
+    mine[m++] = nContacts;
+    mine[m++] = w.energy.externalWork - work0_;
+    mine[m++] = w.energy.dissipatedFriction - friction0_;
+    mine[m++] = w.energy.dissipatedDamping - damping0_;
+    mine[m++] = w.diagnostics.largestOverlapRatio;
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    {
+        const dda::Disc& d = w.discs[a];
+        if (d.halo) continue;
+        mine[m++] = local_[a];
+        mine[m++] = d.x; mine[m++] = d.y; mine[m++] = d.theta;
+        mine[m++] = d.vx; mine[m++] = d.vy; mine[m++] = d.omega;
+    }
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        if (w.discs[c.i].halo) continue;
+        packContact(c, local_[c.i], c.wall ? c.k : local_[c.k], mine, m);
+    }
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+
+    // the whole scene from them, on every rank; the sums in rank order
+    double work = 0, friction = 0, damping = 0, overlap = 0;
+    std::vector<dda::Contact> contacts;
+    for (int p = 0; p < nProcs_; ++p)
+    {
+        const scalarList& buf = all[p];
+        const label np = label(buf[0]), nc = label(buf[1]);
+        work += buf[2];
+        friction += buf[3];
+        damping += buf[4];
+        overlap = std::max(overlap, double(buf[5]));
+        const scalar* v = buf.cdata() + head;
+        for (label j = 0; j < np; ++j, v += discValues)
+        {
+            dda::Disc& d = scene.discs[std::size_t(v[0])];
+            d.x = v[1]; d.y = v[2]; d.theta = v[3];
+            d.vx = v[4]; d.vy = v[5]; d.omega = v[6];
+        }
+        for (label j = 0; j < nc; ++j, v += contactValues)
+        {
+            contacts.push_back(unpackContact(v));
+        }
+    }
+    std::sort(contacts.begin(), contacts.end());
+    scene.contacts.contacts.swap(contacts);
+    scene.contactsCurrent = true;
+    scene.time = w.time;
+    scene.diagnostics.steps += nSub;
+    scene.diagnostics.largestOverlapRatio = overlap;
+    scene.updateEnergy();
+    scene.energy.externalWork += work;
+    scene.energy.dissipatedFriction += friction;
+    scene.energy.dissipatedDamping += damping;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
+
+void Foam::ddaFoam::discDecomposition::advance
+(
+    bodyScene& scene,
+    scalar dt,
+    label nSub,
+    const std::function<void(scalar)>& beforeStep
+)
+{
+    const double c0 = cpuNow();
+    dda::World& whole = scene.world();
+    split(whole);
+    const scalar h = dt/max(nSub, label(1));
+    label sinceSplit = 0;
+    double stepCpu = 0, exchangeCpu = 0;
+    for (label k = 0; k < max(nSub, label(1)); ++k)
+    {
+        const double t0 = cpuNow();
+        if (k > 0 && movedTooFar())
+        {
+            merge(whole, sinceSplit);
+            split(whole);
+            sinceSplit = 0;
+        }
+        dda::World& w = *world_;
+        if (beforeStep)
+        {
+            // the loads of the whole scene from the state of the discs this
+            // rank advances; those of its owned discs are taken
+            for (std::size_t a = 0; a < w.discs.size(); ++a)
+            {
+                if (w.discs[a].halo) continue;
+                dda::Disc& d = whole.discs[local_[a]];
+                const dda::Disc& s = w.discs[a];
+                d.x = s.x; d.y = s.y; d.theta = s.theta;
+                d.vx = s.vx; d.vy = s.vy; d.omega = s.omega;
+            }
+            beforeStep(h);
+            for (std::size_t a = 0; a < w.discs.size(); ++a)
+            {
+                if (w.discs[a].halo) continue;
+                const dda::Disc& d = whole.discs[local_[a]];
+                w.discs[a].extFx = d.extFx;
+                w.discs[a].extFy = d.extFy;
+                w.discs[a].extTorque = d.extTorque;
+            }
+        }
+        exchange();
+        const double t1 = cpuNow();
+        try
+        {
+            integrator_->step(w, h);
+        }
+        catch (const dda::Error& e)
+        {
+            FatalErrorInFunction
+                << "The DDA sub-step from time " << w.time << " (deltaT "
+                << h << ") of rank " << myProc_ << " failed:" << nl
+                << "    " << e.what() << exit(FatalError);
+        }
+        ++sinceSplit;
+        const double t2 = cpuNow();
+        exchangeCpu += t1 - t0;
+        stepCpu += t2 - t1;
+    }
+    const double t3 = cpuNow();
+    merge(whole, sinceSplit);
+    cpuStep_ += stepCpu;
+    cpuExchange_ += exchangeCpu;
+    cpuMerge_ += cpuNow() - t3;
+    scene.advancedOutside(dt, nSub, cpuNow() - c0);
+}
+
+
+void Foam::ddaFoam::discDecomposition::summary() const
+{
+    Pout<< "discDecomposition: rank " << myProc_ << ": at most " << maxHeld_
+        << " discs held, " << maxOwned_ << " owned; " << splits_
+        << " splits; CPU s: sub-steps " << cpuStep_ << ", exchanges and"
+        << " loads " << cpuExchange_ << ", merges " << cpuMerge_ << endl;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,207 @@
+/*---------------------------------------------------------------------------*\
+  ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
+-------------------------------------------------------------------------------
+Class
+    Foam::ddaFoam::discDecomposition
+
+Description
+    The discs of ddaPisoFoam -parallel shared out over the ranks
+    (coupling { discDecomposition shared; }, docs/coupling.md "Parallel
+    runs").
+
+    Strips along x, one per rank, their edges fixed at the start so that
+    each strip holds N/P of the discs (by their centres; a periodic scene's
+    strips tile its period, the first and last ranks are then neighbours).
+    A rank owns the discs whose centre is in its strip and holds, besides,
+    a HALO: every disc of another strip whose centre is within
+        W = (1 + broadPhaseMargin) d_max + d_max
+    of its strip (dda::Disc::halo). The rank's own dda::World holds these
+    discs in increasing global id, so its contact keys, pair order and the
+    order of every force sum are the ones of the whole scene: an owned
+    disc's forces are the serial ones to the bit.
+
+    Every sub-step, before the step, each owner sends the discs that
+    another rank holds as halo (its send list, the same on both sides:
+    every rank derives every rank's lists from the same scene):
+    x, y, theta, vx, vy, omega and its whole load F_n (weight + external
+    loads + the contact forces of its contacts, summed in key order as the
+    integrator sums them). The explicit integrator kicks a halo disc with
+    that load only (Disc.hpp), so its half-step state x_{n+1}, v_{n+1/2},
+    which the contact pass reads, is the owner's to the bit; a halo disc's
+    end-of-step velocity is not and is replaced by the next exchange.
+    Contact history: a contact of an owned disc has its partner within
+    d_max, hence in the halo, from its first overlap on: both ranks that
+    hold it evaluate it from the same states.
+
+    The coupling keeps the whole scene (bodyScene::world()) on every rank:
+    exposure, mapping, the flight rule, the flux and the outputs read it.
+    After the sub-steps of a fluid step each rank sends its owned discs and
+    their contacts (by their first disc) to every rank (gatherList,
+    scatterList), which rebuild the whole scene from them: every rank then
+    holds the same bits, those a serial run holds. The next fluid step
+    starts from a new split of the scene with the discs' new owners (a
+    disc crossing a strip edge is handed over with its contacts there).
+    Within a fluid step a disc may move d_max/2 from where the split found
+    it (then nothing that was beyond W can reach an owned disc); a disc
+    that moves further triggers a new split at that sub-step.
+
+    Energy budget of the whole scene after the merge: kinetic,
+    gravitational and elastic terms from its discs and contacts
+    (World::updateEnergy), the external work summed over the owners (in
+    rank order). The dissipation is the sum of the ranks' pair passes: a
+    contact between discs of two strips is evaluated, and its dissipation
+    counted, by both ranks (the budget's total grows by that much more than
+    a serial run's).
+
+    Only the explicit integrator on a disc scene (no polygons) can be
+    shared: the implicit step couples every contact of the scene in one
+    Newton solve.
+
+SourceFiles
+    discDecomposition.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ddaFoam_discDecomposition_H
+#define ddaFoam_discDecomposition_H
+
+#include "dictionary.H"
+#include "Enum.H"
+
+#include "bodyScene.H"
+#include "integratorModel.H"
+
+#include "dda/World.hpp"
+#include "dda/Integrator.hpp"
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace ddaFoam
+{
+
+class discDecomposition
+{
+public:
+
+    //- coupling { discDecomposition <mode>; }
+    enum class mode
+    {
+        replicated,     //!< every rank holds and advances every disc
+        shared          //!< every rank advances its strip (above)
+    };
+
+    static const Enum<mode>& modeNames();
+
+    //- The entry of the coupling dictionary (default replicated); shared
+    //  with an integrator or scene that cannot be shared is a
+    //  FatalIOError naming the entry
+    static mode read
+    (
+        const dictionary& ddaProperties,
+        const dictionary& couplingDict
+    );
+
+
+private:
+
+    // Private data
+
+        //- Builds the integrator of each rank's World
+        autoPtr<integratorModel> model_;
+
+        label nProcs_, myProc_;
+
+        //- Inner strip edges along x, nProcs - 1 of them, increasing
+        std::vector<double> edges_;
+
+        //- Halo width W [m] and the displacement allowed between splits
+        double width_, allowed_;
+
+        //- Per disc of the scene: its owner at the last split
+        std::vector<int> owner_;
+
+        //- This rank's discs (global ids, increasing), and per global id
+        //  its index here (-1: not held)
+        std::vector<int> local_;
+        std::vector<int> localIndex_;
+
+        //- Per rank: the free discs of this rank that rank holds as halo,
+        //  and the free halo discs of this rank that rank owns (global ids,
+        //  increasing)
+        std::vector<std::vector<int>> sendTo_, recvFrom_;
+
+        //- Positions of this rank's discs at the split [m]
+        std::vector<double> x0_, y0_;
+
+        std::unique_ptr<dda::World> world_;
+        std::unique_ptr<dda::Integrator> integrator_;
+
+        //- Cumulative energy terms of world_ at the split [J]
+        double work0_, friction0_, damping0_;
+
+        //- Statistics: splits, the largest count held and owned
+        label splits_, maxHeld_, maxOwned_;
+
+        //- CPU seconds of this rank's sub-steps, exchanges and merges
+        scalar cpuStep_, cpuExchange_, cpuMerge_;
+
+
+    // Private Member Functions
+
+        //- The rank whose strip holds x
+        int ownerOf(double x) const;
+
+        //- Distance [m] from x to strip p (0 inside; through the period
+        //  when there is one)
+        double gapTo(const dda::World& scene, double x, int p) const;
+
+        //- Splits scene: owners, lists, this rank's World and integrator
+        void split(const dda::World& scene);
+
+        //- Halo exchange before a sub-step (collective)
+        void exchange();
+
+        //- Every rank's owned discs and contacts into scene (collective)
+        void merge(dda::World& scene, label nSub);
+
+        //- Any disc of any rank moved more than allowed_ since the split
+        //  (collective)
+        bool movedTooFar() const;
+
+
+public:
+
+    //- Strips of the scene at the start over the ranks of this run
+    discDecomposition(const bodyScene& scene);
+
+
+    // Member Functions
+
+        //- Advances scene.world() by dt in nSub sub-steps, every rank its
+        //  strip (beforeStep(h) sets the loads of the whole scene before
+        //  each sub-step from its discs' state, which is this rank's for
+        //  its owned discs); the whole scene merged at the end (collective)
+        void advance
+        (
+            bodyScene& scene,
+            scalar dt,
+            label nSub,
+            const std::function<void(scalar)>& beforeStep
+        );
+
+        //- The per-rank lines of the end of the run
+        void summary() const;
+};
+
+} // End namespace ddaFoam
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
