@@ -7,6 +7,7 @@
 #include "PstreamReduceOps.H"
 #include "UIPstream.H"
 #include "UOPstream.H"
+#include "DynamicList.H"
 
 #include "dda/Error.hpp"
 
@@ -349,6 +350,38 @@ void Foam::ddaFoam::discDecomposition::exchange()
 }
 
 
+void Foam::ddaFoam::discDecomposition::share
+(
+    dda::World& scene,
+    const std::vector<char>& inBed
+) const
+{
+    const dda::World& w = *world_;
+    List<scalarList> all(nProcs_);
+    DynamicList<scalar> mine;
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    {
+        const dda::Disc& d = w.discs[a];
+        if (d.halo || d.fixed || inBed[local_[a]]) continue;
+        const scalar v[discValues] =
+            {scalar(local_[a]), d.x, d.y, d.theta, d.vx, d.vy, d.omega};
+        for (const scalar x : v) mine.append(x);
+    }
+    all[myProc_].transfer(mine);
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    for (const scalarList& buf : all)
+    {
+        for (label j = 0; j + discValues <= buf.size(); j += discValues)
+        {
+            dda::Disc& d = scene.discs[std::size_t(buf[j])];
+            d.x = buf[j + 1]; d.y = buf[j + 2]; d.theta = buf[j + 3];
+            d.vx = buf[j + 4]; d.vy = buf[j + 5]; d.omega = buf[j + 6];
+        }
+    }
+}
+
+
 bool Foam::ddaFoam::discDecomposition::movedTooFar() const
 {
     const dda::World& w = *world_;
@@ -445,13 +478,17 @@ void Foam::ddaFoam::discDecomposition::advance
     bodyScene& scene,
     scalar dt,
     label nSub,
-    const std::function<void(scalar)>& beforeStep
+    const std::function<void(scalar)>& beforeStep,
+    const std::vector<char>& inBed
 )
 {
     const double c0 = cpuNow();
     dda::World& whole = scene.world();
     split(whole);
     const scalar h = dt/max(nSub, label(1));
+    const bool anyLoose =
+        beforeStep
+     && std::find(inBed.begin(), inBed.end(), char(0)) != inBed.end();
     label sinceSplit = 0;
     double stepCpu = 0, exchangeCpu = 0;
     for (label k = 0; k < max(nSub, label(1)); ++k)
@@ -476,6 +513,7 @@ void Foam::ddaFoam::discDecomposition::advance
                 d.x = s.x; d.y = s.y; d.theta = s.theta;
                 d.vx = s.vx; d.vy = s.vy; d.omega = s.omega;
             }
+            if (anyLoose) share(whole, inBed);
             beforeStep(h);
             for (std::size_t a = 0; a < w.discs.size(); ++a)
             {

@@ -170,6 +170,10 @@ private:
         //- Every rank's owned discs and contacts into scene (collective)
         void merge(dda::World& scene, label nSub);
 
+        //- The state of every free disc not inBed (in flight) from its
+        //  owner into scene on every rank (collective)
+        void share(dda::World& scene, const std::vector<char>& inBed) const;
+
         //- Any disc of any rank moved more than allowed_ since the split
         //  (collective)
         bool movedTooFar() const;
@@ -184,15 +188,18 @@ public:
     // Member Functions
 
         //- Advances scene.world() by dt in nSub sub-steps, every rank its
-        //  strip (beforeStep(h) sets the loads of the whole scene before
-        //  each sub-step from its discs' state, which is this rank's for
-        //  its owned discs); the whole scene merged at the end (collective)
+        //  strip; the whole scene merged at the end (collective).
+        //  beforeStep(h) sets the loads of the whole scene before each
+        //  sub-step from the discs' state: that of the discs not inBed is
+        //  brought from their owners to every rank first, so that every
+        //  rank computes their loads as a serial run does
         void advance
         (
             bodyScene& scene,
             scalar dt,
             label nSub,
-            const std::function<void(scalar)>& beforeStep
+            const std::function<void(scalar)>& beforeStep,
+            const std::vector<char>& inBed
         );
 
         //- The per-rank lines of the end of the run

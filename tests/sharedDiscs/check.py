@@ -1,0 +1,81 @@
+#!/usr/bin/env python3
+"""The flat bed of tests/sharedDiscs run serially, on 2 ranks replicated and
+on 2 ranks shared (discDecomposition.H): the ranks' shares of the discs, the
+shared run against the replicated one (the same flow decomposition: equal
+to the bit) and against the serial one (round-off of the flow's sums)."""
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from foamio import read_csv  # noqa: E402
+from ddatest import check, coupling_table, finish, read_table, written_times  # noqa: E402
+
+serial, replicated, shared = sys.argv[1:4]
+d = 2e-4
+log = open(os.path.join(shared, "log.ddaPisoFoam")).read()
+
+# the shares: "[r] discDecomposition: rank r holds H of N discs: O owned + X halo"
+shares = [tuple(int(g) for g in m.groups()) for m in
+          re.finditer(r"rank (\d+) holds (\d+) of (\d+) discs: (\d+) owned \+ (\d+) halo", log)]
+n = shares[0][2] if shares else 0
+ok = len(shares) == 2 and {s[0] for s in shares} == {0, 1} and sum(s[3] for s in shares) == n and all(
+    abs(s[3] - n / 2) <= 0.1 * n / 2 and s[1] <= 1.1 * n / 2 for s in shares)
+check("halfTheDiscsPerRank", ok, ", ".join(f"rank {s[0]}: {s[1]} of {s[2]} held ({s[3]} owned + {s[4]} halo)"
+                                           for s in sorted(shares)))
+edges = [float(x) for x in re.search(r"strips along x, edges \(([^)]*)\)", log).group(1).split()]
+
+
+def owner(x):
+    return sum(1 for e in edges if x >= e)
+
+
+times = written_times(shared)
+check("writeTimes", times == written_times(replicated) == written_times(serial) == ["0.025", "0.05"],
+      f"discs written at {times}")
+cols = ("x", "y", "theta", "vx", "vy", "omega")
+for t in times:
+    r, s = read_csv(os.path.join(replicated, t, "discs.csv")), read_csv(os.path.join(shared, t, "discs.csv"))
+    e = max(abs(a[k] - b[k]) for a, b in zip(r, s) for k in cols) if len(r) == len(s) == n else 1.0
+    check(f"sharedEqualsReplicated_t{t}", e == 0.0, f"{len(s)} discs, largest difference of {cols} {e:.1e}")
+    same = [f for f in ("contacts.csv", "grainForces.csv", "flightForces.csv", "flightState.csv")
+            if open(os.path.join(replicated, t, f)).read() == open(os.path.join(shared, t, f)).read()]
+    check(f"sameFiles_t{t}", len(same) == 4, f"identical: {', '.join(same)}")
+cr, cs = coupling_table(replicated), coupling_table(shared)
+keys = ("time", "substeps", "exposedGrains", "loadedGrains", "meanBedShear", "maxBedShear", "maxUStar",
+        "maxDisplacement", "inFlight")
+check("sameCouplingEveryStep", len(cr) == len(cs) > 0 and all(a[k] == b[k] for a, b in zip(cr, cs) for k in keys),
+      f"{len(cs)} fluid steps, columns {', '.join(keys)} equal")
+fr = open(os.path.join(replicated, "postProcessing", "ddaCoupling", "0", "sedimentFlux.dat")).read()
+fs = open(os.path.join(shared, "postProcessing", "ddaCoupling", "0", "sedimentFlux.dat")).read()
+check("sameSedimentFlux", fr == fs, "sedimentFlux.dat identical")
+
+# serial against shared: round-off of the flow's sums, amplified as the grains tumble
+for t, bound in (("0.025", 1e-9), ("0.05", None)):
+    a, b = read_csv(os.path.join(serial, t, "discs.csv")), read_csv(os.path.join(shared, t, "discs.csv"))
+    c = read_csv(os.path.join(replicated, t, "discs.csv"))
+    e = max(abs(p[k] - q[k]) for p, q in zip(a, b) for k in ("x", "y")) / d
+    eRep = max(abs(p[k] - q[k]) for p, q in zip(a, c) for k in ("x", "y")) / d
+    if bound:
+        check(f"sameAsSerial_t{t}", e < bound, f"max |x difference| {e:.1e} d (bound {bound:g} d)")
+    else:
+        # the bound: the replicated run's own distance to the serial one
+        check(f"sameAsSerial_t{t}", e <= eRep,
+              f"max |x difference| {e:.1e} d, the replicated run's {eRep:.1e} d")
+start, end = read_csv(os.path.join(shared, "constant", "discs.csv")), read_csv(os.path.join(shared, "0.05", "discs.csv"))
+crossed = sum(1 for a, b in zip(start, end) if owner(a["x"]) != owner(b["x"]))
+check("handedOver", crossed > 0, f"{crossed} discs end in another strip than they started in")
+
+# the state terms of the merged scene (World::updateEnergy) against the replicated run's
+# integrator sums: the same discs, summed in another order (the file's 12 digits)
+es, er, eh = (read_table(os.path.join(c, "postProcessing", "dda", "0", "energy.dat"))
+              for c in (serial, replicated, shared))
+kin = max(abs(a[k] - b[k]) / max(abs(x[k]) for x in er) for a, b in zip(er, eh)
+          for k in ("kinetic", "gravitational", "elasticNormal", "elasticTangential"))
+check("stateEnergyAsReplicated", len(er) == len(eh) == len(es) and kin < 1e-10,
+      f"{len(eh)} energy rows, largest difference of the kinetic, gravitational and elastic terms"
+      f" {kin:.1e} of their largest")
+dis = [(r[-1][k], s[-1][k]) for k in ("dissipatedFriction", "dissipatedDamping") for r, s in [(es, eh)]]
+print("INFO dissipation (serial, shared): friction %.4g %.4g J, damping %.4g %.4g J: pairs across a strip edge"
+      " count on both ranks" % (dis[0][0], dis[0][1], dis[1][0], dis[1][1]))
+finish()
