@@ -91,8 +91,10 @@ Description
     copy: the last written time folder is then the last good state).
 
     In a parallel run (ddaPisoFoam -parallel) every rank holds the whole
-    scene and advances it identically; files are read from and written to
-    the global case folder (not processorN), by the master only.
+    scene and advances it identically (or, with discDecomposition shared,
+    each rank advances its share and the scene is merged back:
+    advancedOutside); files are read from and written to the global case
+    folder (not processorN), by the master only.
 
 SourceFiles
     bodyScene.C

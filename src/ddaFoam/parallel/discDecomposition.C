@@ -217,6 +217,12 @@ void Foam::ddaFoam::discDecomposition::split(const dda::World& scene)
         }
     }
 
+    sent_.assign(local_.size(), 0);
+    for (const std::vector<int>& list : sendTo_)
+    {
+        for (const int i : list) sent_[localIndex_[i]] = 1;
+    }
+
     std::vector<dda::Disc> discs;
     discs.reserve(local_.size());
     label owned = 0;
@@ -283,19 +289,26 @@ void Foam::ddaFoam::discDecomposition::exchange()
 
     // F_n of the discs sent: weight + loads + the contact forces of the
     // contacts, summed per disc in key order (the integrator's sums)
-    std::vector<double> fx(n, 0.0), fy(n, 0.0), ft(n, 0.0);
+    fx_.assign(n, 0.0);
+    fy_.assign(n, 0.0);
+    ft_.assign(n, 0.0);
     for (const dda::Contact& c : w.contacts.contacts)
     {
+        const bool k = !c.wall && sent_[c.k];
+        if (!sent_[c.i] && !k) continue;
         const double cx = -c.fN*c.nx - c.fT*c.ny;
         const double cy = -c.fN*c.ny + c.fT*c.nx;
-        fx[c.i] += cx;
-        fy[c.i] += cy;
-        ft[c.i] += c.li*c.fT;
-        if (!c.wall)
+        if (sent_[c.i])
         {
-            fx[c.k] -= cx;
-            fy[c.k] -= cy;
-            ft[c.k] += c.lk*c.fT;
+            fx_[c.i] += cx;
+            fy_[c.i] += cy;
+            ft_[c.i] += c.li*c.fT;
+        }
+        if (k)
+        {
+            fx_[c.k] -= cx;
+            fy_[c.k] -= cy;
+            ft_[c.k] += c.lk*c.fT;
         }
     }
 
@@ -324,9 +337,9 @@ void Foam::ddaFoam::discDecomposition::exchange()
             const dda::Disc& d = w.discs[a];
             buf[m++] = d.x; buf[m++] = d.y; buf[m++] = d.theta;
             buf[m++] = d.vx; buf[m++] = d.vy; buf[m++] = d.omega;
-            buf[m++] = (w.weightX(d) + d.extFx) + fx[a];
-            buf[m++] = (w.weightY(d) + d.extFy) + fy[a];
-            buf[m++] = d.extTorque + ft[a];
+            buf[m++] = (w.weightX(d) + d.extFx) + fx_[a];
+            buf[m++] = (w.weightY(d) + d.extFy) + fy_[a];
+            buf[m++] = d.extTorque + ft_[a];
         }
         UOPstream::write
         (

@@ -136,6 +136,10 @@ private:
         //  increasing)
         std::vector<std::vector<int>> sendTo_, recvFrom_;
 
+        //- Per disc here: some rank holds it as halo; their loads [N, N m]
+        std::vector<char> sent_;
+        std::vector<double> fx_, fy_, ft_;
+
         //- Positions of this rank's discs at the split [m]
         std::vector<double> x0_, y0_;
 
