@@ -75,7 +75,12 @@ kin = max(abs(a[k] - b[k]) / max(abs(x[k]) for x in er) for a, b in zip(er, eh)
 check("stateEnergyAsReplicated", len(er) == len(eh) == len(es) and kin < 1e-10,
       f"{len(eh)} energy rows, largest difference of the kinetic, gravitational and elastic terms"
       f" {kin:.1e} of their largest")
-dis = [(r[-1][k], s[-1][k]) for k in ("dissipatedFriction", "dissipatedDamping") for r, s in [(es, eh)]]
-print("INFO dissipation (serial, shared): friction %.4g %.4g J, damping %.4g %.4g J: pairs across a strip edge"
-      " count on both ranks" % (dis[0][0], dis[0][1], dis[1][0], dis[1][1]))
+# the dissipation: each pair counted once, by the owner of its first disc (the halo pairs'
+# recomputed from their contacts and the displacements: round-off of v = dx/dt)
+dis = max(abs(a[k] - b[k]) / max(abs(x[k]) for x in er) for a, b in zip(er, eh)
+          for k in ("dissipatedFriction", "dissipatedDamping", "externalWork"))
+check("dissipationAsReplicated", len(er) == len(eh) and dis < 1e-9,
+      f"largest difference of the dissipated friction and damping energy and the external work"
+      f" {dis:.1e} of their largest (friction {eh[-1]['dissipatedFriction']:.4g} J, damping"
+      f" {eh[-1]['dissipatedDamping']:.4g} J at the end)")
 finish()

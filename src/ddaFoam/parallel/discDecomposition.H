@@ -48,10 +48,12 @@ Description
     Energy budget of the whole scene after the merge: kinetic,
     gravitational and elastic terms from its discs and contacts
     (World::updateEnergy), the external work summed over the owners (in
-    rank order). The dissipation is the sum of the ranks' pair passes: a
-    contact between discs of two strips is evaluated, and its dissipation
-    counted, by both ranks (the budget's total grows by that much more than
-    a serial run's).
+    rank order). The dissipation: each rank's pair pass, less that of its
+    contacts whose first disc is halo there (the owner of that disc counts
+    them), recomputed after each sub-step from the contacts before and
+    after it with the integrator's formulas (ExplicitIntegrator.cpp,
+    contactLaw and pairOpened) and the half-step velocities from the
+    displacements, summed over the ranks in rank order.
 
     Only the explicit integrator on a disc scene (no polygons) can be
     shared: the implicit step couples every contact of the scene in one
@@ -149,6 +151,15 @@ private:
         //- Cumulative energy terms of world_ at the split [J]
         double work0_, friction0_, damping0_;
 
+        //- A contact whose first disc is halo here, before a sub-step
+        struct haloContact { std::uint64_t key; double gT, gN, fD; };
+        std::vector<haloContact> before_;
+        //- x_n, y_n, theta_n of this rank's discs before a sub-step
+        std::vector<double> xn_, yn_, tn_;
+        //- The dissipation [J] of those contacts since the split, which
+        //  the owner of their first disc counts: left out of this rank's
+        double haloFriction_, haloDamping_;
+
         //- Statistics: splits, the largest count held and owned
         label splits_, maxHeld_, maxOwned_;
 
@@ -177,6 +188,15 @@ private:
         //- The state of every free disc not inBed (in flight) from its
         //  owner into scene on every rank (collective)
         void share(dda::World& scene, const std::vector<char>& inBed) const;
+
+        //- Before a sub-step: what haloDissipation needs
+        void keepHaloContacts();
+
+        //- After a sub-step of h: the dissipation of the contacts whose
+        //  first disc is halo here, as the integrator sums it (its half-step
+        //  velocities from the displacements), added to haloFriction_ and
+        //  haloDamping_
+        void haloDissipation(double h);
 
         //- Any disc of any rank moved more than allowed_ since the split
         //  (collective)
