@@ -130,7 +130,7 @@ Foam::ddaFoam::discDecomposition::discDecomposition(const bodyScene& scene)
     width_(0),
     allowed_(0),
     work0_(0), friction0_(0), damping0_(0),
-    haloFriction_(0), haloDamping_(0),
+    haloFriction_(0), haloDamping_(0), haloWork_(0),
     splits_(0), maxHeld_(0), maxOwned_(0),
     cpuStep_(0), cpuExchange_(0), cpuMerge_(0)
 {
@@ -260,7 +260,7 @@ void Foam::ddaFoam::discDecomposition::split(const dda::World& scene)
     w.contactsCurrent = true;
     w.time = scene.time;
     w.diagnostics.steps = scene.diagnostics.steps;
-    haloFriction_ = haloDamping_ = 0;
+    haloFriction_ = haloDamping_ = haloWork_ = 0;
     work0_ = w.energy.externalWork;
     friction0_ = w.energy.dissipatedFriction;
     damping0_ = w.energy.dissipatedDamping;
@@ -490,6 +490,18 @@ void Foam::ddaFoam::discDecomposition::haloDissipation(double h)
     for (; o < before_.size(); ++o) opened(before_[o]);
     haloFriction_ += fr;
     haloDamping_ += dm;
+
+    // a halo disc wrapped through the period: World::wrapIntoPeriod
+    // counted its weight's work (-w_x shift), which its owner counts
+    if (!w.settings.period || w.settings.gx == 0) return;
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    {
+        const dda::Disc& d = w.discs[a];
+        if (!d.halo || d.fixed) continue;
+        const double dx = d.x - xn_[a];
+        const double shift = dx - w.imageDx(dx);
+        if (shift != 0) haloWork_ -= w.weightX(d)*shift;
+    }
 }
 
 
@@ -526,7 +538,7 @@ void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
     label m = 0;
     mine[m++] = nOwned;
     mine[m++] = nContacts;
-    mine[m++] = w.energy.externalWork - work0_;
+    mine[m++] = w.energy.externalWork - work0_ - haloWork_;
     mine[m++] = w.energy.dissipatedFriction - friction0_ - haloFriction_;
     mine[m++] = w.energy.dissipatedDamping - damping0_ - haloDamping_;
     mine[m++] = w.diagnostics.largestOverlapRatio;

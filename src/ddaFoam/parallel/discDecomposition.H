@@ -48,7 +48,9 @@ Description
     Energy budget of the whole scene after the merge: kinetic,
     gravitational and elastic terms from its discs and contacts
     (World::updateEnergy), the external work summed over the owners (in
-    rank order). The dissipation: each rank's pair pass, less that of its
+    rank order, less the work a rank counts for a halo disc's wrap
+    through the period (gx != 0). The dissipation: each rank's pair pass,
+    less that of its
     contacts whose first disc is halo there (the owner of that disc counts
     them), recomputed after each sub-step from the contacts before and
     after it with the integrator's formulas (ExplicitIntegrator.cpp,
@@ -157,8 +159,9 @@ private:
         //- x_n, y_n, theta_n of this rank's discs before a sub-step
         std::vector<double> xn_, yn_, tn_;
         //- The dissipation [J] of those contacts since the split, which
-        //  the owner of their first disc counts: left out of this rank's
-        double haloFriction_, haloDamping_;
+        //  the owner of their first disc counts, and the work of the
+        //  halo discs' wraps through the period: left out of this rank's
+        double haloFriction_, haloDamping_, haloWork_;
 
         //- Statistics: splits, the largest count held and owned
         label splits_, maxHeld_, maxOwned_;
