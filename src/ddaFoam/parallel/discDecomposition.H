@@ -47,15 +47,15 @@ Description
 
     Energy budget of the whole scene after the merge: kinetic,
     gravitational and elastic terms from its discs and contacts
-    (World::updateEnergy), the external work summed over the owners (in
+    (World::updateEnergy); the external work summed over the owners in
     rank order, less the work a rank counts for a halo disc's wrap
-    through the period (gx != 0). The dissipation: each rank's pair pass,
-    less that of its
-    contacts whose first disc is halo there (the owner of that disc counts
-    them), recomputed after each sub-step from the contacts before and
-    after it with the integrator's formulas (ExplicitIntegrator.cpp,
-    contactLaw and pairOpened) and the half-step velocities from the
-    displacements, summed over the ranks in rank order.
+    through the period (gx != 0); the dissipation: each rank's pair pass
+    less that of its contacts whose first disc is halo there (the owner of
+    that disc counts them), recomputed after each sub-step from the
+    contacts before and after it with the integrator's formulas
+    (ExplicitIntegrator.cpp, contactLaw and pairOpened) and the half-step
+    velocities from the displacements, summed over the ranks in rank
+    order.
 
     Only the explicit integrator on a disc scene (no polygons) can be
     shared: the implicit step couples every contact of the scene in one
