@@ -91,8 +91,10 @@ Description
     copy: the last written time folder is then the last good state).
 
     In a parallel run (ddaPisoFoam -parallel) every rank holds the whole
-    scene and advances it identically; files are read from and written to
-    the global case folder (not processorN), by the master only.
+    scene and advances it identically (or, with discDecomposition shared,
+    each rank advances its share and the scene is merged back:
+    advancedOutside); files are read from and written to the global case
+    folder (not processorN), by the master only.
 
 SourceFiles
     bodyScene.C
@@ -275,6 +277,12 @@ public:
         label nSub,
         const std::function<void(scalar)>& beforeStep
     );
+
+    //- nSub sub-steps of dt/nSub taken outside this scene (a rank's share
+    //  of the discs, parallel/discDecomposition.H) and already merged into
+    //  world(): counts them and their CPU seconds, runs the guard once
+    //  (keeping the state) and writes the energy row when one is due
+    void advancedOutside(scalar dt, label nSub, scalar cpuSeconds);
 
     //- Total DDA steps taken in this run
     label stepsThisRun() const { return stepsThisRun_; }
