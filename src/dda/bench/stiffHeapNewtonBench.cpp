@@ -11,7 +11,8 @@
 //     verbose=0      1: the iterations of every step
 //
 // Prints one line of key=value: dtCrit, steps, iterations per step (mean, mean over the
-// second half of the steps, max), the steps
+// second half of the steps, max; newtonAll: the mean with the iterations of the attempts that
+// failed and were cut), the steps
 // that were cut, CPU of the step loops (CLOCK_PROCESS_CPUTIME_ID, set-up excluded) and per
 // simulated second, the largest displacement from the start over d (the heap "stays put")
 // and the largest distance between the two integrators' end states over d.
@@ -119,13 +120,13 @@ int main(int argc, char** argv)
     const double cpuEc = cpuSeconds() - c0;
 
     std::printf("discs=%zu dtCrit=%.4e factor=%g dt=%.4e T=%.4e steps=%ld done=%ld "
-                "newtonMean=%.3f newtonMeanLate=%.3f newtonMax=%d cutSteps=%ld cpu=%.4g "
+                "newtonMean=%.3f newtonMeanLate=%.3f newtonMax=%d newtonAll=%.3f cutSteps=%ld cpu=%.4g "
                 "cpuPerSimSecond=%.4g "
                 "stayPut=%.3e",
                 start.discs.size(), dtCrit, dt/dtCrit, dt, T, steps, done,
                 done ? double(iterations)/done : 0.0,
                 done > steps/2 ? double(lateIterations)/(done - (steps + 1)/2) : 0.0,
-                most, cuts, cpuEc, cpuEc/T,
+                most, done ? double(ec.newtonIterationsTotal())/done : 0.0, cuts, cpuEc, cpuEc/T,
                 largestDistance(w, start)/d);
     if (num(args, "explicit", 1.0) != 0.0 && error.empty()) {
         dda::ExplicitIntegrator ex;

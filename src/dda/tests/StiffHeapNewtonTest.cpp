@@ -6,6 +6,9 @@
 // iterations per step at 10x, 3.08 at 100x, no step cut; the heap within 3e-9 d of its start
 // and 1e-9 d of the explicit end state, the budget's total constant to 4e-15 of sum W d. The bounds: 1e-6 d (a heap that slides or sinks is far beyond it), 1e-12
 // (energy created at a rate the guard would never see in 100 steps).
+// The heap of 78 (base row 12) at 100x cuts steps: there the count is of every iteration,
+// those of the attempts that were given up included (newtonIterationsTotal), 4.07 per step
+// with the stagnation rule of EnergyConsistentIntegrator.hpp (stage 5), 4.48 without it.
 #include "dda/ContactPass.hpp"
 #include "dda/EnergyConsistentIntegrator.hpp"
 #include "dda/ExplicitIntegrator.hpp"
@@ -21,14 +24,14 @@ namespace {
 
 constexpr double d = 0.01;
 
-dda::World stiffHeap()
+dda::World stiffHeap(int nBase = 10)
 {
     dda::SceneSettings s;
     s.shape = dda::ParticleShape::sphere;
     s.gx = 0.0;
     s.gy = -9.81;
     s.contact = {1e10, 1e10, 0.7, 0.0};
-    dda::World w(s, dda::makeHexPile(10, 10, d, 2650.0));
+    dda::World w(s, dda::makeHexPile(nBase, nBase, d, 2650.0));
     dda::evaluateContacts(w);
     return w;
 }
@@ -44,15 +47,16 @@ double largestDistance(const dda::World& a, const dda::World& b)
 struct HeapRun
 {
     double meanIterations = 0.0;
+    double meanAllIterations = 0.0;   // with the iterations of the attempts that were cut
     int cutSteps = 0;
     double stayPut = 0.0;          // largest displacement from the start / d
     double fromExplicit = 0.0;     // largest distance to the explicit end state / d
     double energyGrowth = 0.0;     // largest growth of the budget's total / sum W d
 };
 
-HeapRun run(double factor, int steps)
+HeapRun run(double factor, int steps, int nBase = 10)
 {
-    const dda::World start = stiffHeap();
+    const dda::World start = stiffHeap(nBase);
     const double dt = factor*dda::explicitCriticalStep(start);
     double weightScale = 0.0;   // sum W d of the free grains: the guard's energy scale
     for (const dda::Disc& q : start.discs)
@@ -69,6 +73,7 @@ HeapRun run(double factor, int steps)
         r.energyGrowth = std::max(r.energyGrowth, (w.energy.total() - e0)/weightScale);
     }
     r.meanIterations = double(iterations)/steps;
+    r.meanAllIterations = double(ec.newtonIterationsTotal())/steps;
     r.stayPut = largestDistance(w, start)/d;
     dda::World we = start;
     dda::ExplicitIntegrator ex;
@@ -101,4 +106,16 @@ TEST(StiffHeapNewton, HundredTimesTheCriticalStepConvergesEveryStepInAtMostFiveI
 {
     const HeapRun r = run(100.0, 100);
     expectConvergedAtRest(r, 5.0);
+}
+
+// The 78-disc heap at 100x: two steps are cut (an attempt that stagnates is given up at once),
+// every iteration counted; the heap at rest and where the explicit integrator leaves it
+TEST(StiffHeapNewton, SeventyEightDiscsAtHundredTimesTheCriticalStepGiveUpStagnatingAttempts)
+{
+    const HeapRun r = run(100.0, 100, 12);
+    EXPECT_LE(r.cutSteps, 2);
+    EXPECT_LE(r.meanAllIterations, 4.3);
+    EXPECT_LT(r.stayPut, 1e-6);
+    EXPECT_LT(r.fromExplicit, 1e-6);
+    EXPECT_LT(r.energyGrowth, 1e-12);
 }

@@ -41,9 +41,11 @@
 //      converged when the relative residual |R|/(size of its terms) is below the tolerance,
 //      or below a third of the round-off floor eps (r_i + r_k + |x|)(kn + kt) of the
 //      contacts when that is larger.
-//   5. not converged within the cap -> the step is cut in two halves, recursively (DDA's
-//      practice), down to maxStepCuts halvings; beyond, throw dda::Error (step, time, residual,
-//      iterations) with the World left at the start of the step
+//   5. not converged within the cap, or stagnating while a cut is left (the best residual of
+//      the last 8 iterates not below half the best before them) -> the step is cut in two
+//      halves, recursively (DDA's practice), down to maxStepCuts halvings; beyond, throw
+//      dda::Error (step, time, residual, iterations) with the World left at the start of the
+//      step
 //   6. commit: positions, v_{n+1} = 2 (q_{n+1} - q_n)/dt - v_n, new contact list (pairs that
 //      overlap at n+1, with their new g_T), energy accumulators, time, diagnostics
 
@@ -79,6 +81,10 @@ public:
 
     //! Relative residual after each Newton iteration of the last step (index 0: predictor).
     const std::vector<double>& residualHistory() const { return history_; }
+
+    //! Newton iterations of every step since construction, those of the attempts that failed
+    //! and were cut included (StepReport counts the pieces that converged only).
+    long newtonIterationsTotal() const;
 
     //! Number of candidate pairs of the last step (after any re-detection).
     std::size_t candidatePairs() const { return pairs_.size(); }

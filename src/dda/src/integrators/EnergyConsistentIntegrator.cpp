@@ -110,6 +110,11 @@ struct EnergyConsistentIntegrator::Workspace
     std::vector<std::uint64_t> pattern;
     // steps for which the iterative solver is left out after it failed
     int iterativeRest = 0;
+    // whether the attempt under way can still be cut (newton() may then give up on a
+    // stagnating iteration before the cap)
+    bool canCut = false;
+    // Newton iterations of every attempt, the failed ones included
+    long iterationsTotal = 0;
     // the tangential branch of every pair at the end of the last two steps committed (with
     // lastU, lastU2), sorted by pair key: the branches Newton's start is expected to have
     std::vector<std::pair<std::uint64_t, dg::TangentialBranch>> lastBranches, lastBranches2;
@@ -124,6 +129,14 @@ constexpr int iterativeFrom = 600;
 // SlideAccuracyTest: 5.2e-7 of the distance at the floor, 6.8e-8 at a third, 1.3e-8 at a
 // tenth, where the 55-disc heap at 10 dtCrit needs 5.0 iterations per step and cuts a step).
 constexpr double floorMargin = 1.0/3.0;
+// Newton gives up on an attempt that can still be cut when the best relative residual of
+// its last stagnationWindow iterates is not below stagnationFactor times the best before
+// them: such an attempt almost never converges within the cap (325-disc heap, kn 1e10, at
+// 100 dtCrit: 89 of the 92 attempts that failed at the cap of 25 stagnate so, 3 of the 192
+// that converged; at 10 dtCrit 12 of 12 and 1 of 112), and cutting it at once spares the
+// rest of the cap. A window of 6 cuts steps of the 55-disc heap at 10 dtCrit that converge.
+constexpr int stagnationWindow = 8;
+constexpr double stagnationFactor = 0.5;
 }
 
 EnergyConsistentIntegrator::~EnergyConsistentIntegrator() = default;
@@ -163,6 +176,7 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     auto piece = [&](double h, int depth)
     {
         std::string f;
+        ws_->canCut = depth < maxStepCuts_;
         const StepReport r = attempt(world, h, f);
         if (!f.empty())
         {
@@ -257,6 +271,7 @@ struct EnergyConsistentIntegrator::Step
     void predictor();
     void expectBranches(const std::vector<std::pair<std::uint64_t, dg::TangentialBranch>>& expected);
     bool newton();
+    bool stagnating() const;
     bool newtonDirection();
     void lineSearch();
     bool potentialLineSearch();
@@ -501,8 +516,9 @@ bool EnergyConsistentIntegrator::Step::newton()
         // after step, never corrected
         if (iterations > 0 && res <= std::max(settings.tolerance, floorMargin*floorRel))
             return true;
-        if (iterations >= settings.maxIterations) return false;
+        if (iterations >= settings.maxIterations || stagnating()) return false;
         ++iterations;
+        ++self.ws_->iterationsTotal;
         if (!newtonDirection()) return false;
         lineSearch();
         const double move = largestMove(q1);
@@ -518,6 +534,18 @@ bool EnergyConsistentIntegrator::Step::newton()
         }
         self.history_.push_back(res);
     }
+}
+
+// True when the attempt can still be cut and the best relative residual of the last
+// stagnationWindow iterates is not below stagnationFactor times the best before them.
+bool EnergyConsistentIntegrator::Step::stagnating() const
+{
+    const std::vector<double>& h = self.history_;
+    if (!self.ws_->canCut || int(h.size()) <= stagnationWindow) return false;
+    const auto recentStart = h.end() - stagnationWindow;
+    const double before = *std::min_element(h.begin(), recentStart);
+    const double recent = *std::min_element(recentStart, h.end());
+    return recent > stagnationFactor*before;
 }
 
 // J delta = -R: SparseLU (J is not symmetric with friction; the symbolic analysis is reused
@@ -632,7 +660,15 @@ std::string EnergyConsistentIntegrator::Step::failure() const
        << "): relative residual " << res << " after " << iterations
        << " iterations (tolerance " << settings.tolerance << ", cap "
        << settings.maxIterations << ")";
+    if (iterations < settings.maxIterations)
+        os << ", given up as stagnating (the best residual of the last " << stagnationWindow
+           << " iterations not below " << stagnationFactor << " of the best before)";
     return os.str();
+}
+
+long EnergyConsistentIntegrator::newtonIterationsTotal() const
+{
+    return ws_->iterationsTotal;
 }
 
 StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::string& failure)
