@@ -3,7 +3,7 @@
 # Newton of the energy-consistent integrator on stiff frictional heaps, against
 # the explicit integrator (docs/accuracy.md, "Stiff frictional heaps"). The
 # hexagonal heap of dda::makeHexPile (spheres d = 1 cm, 2650 kg/m^3, base fixed,
-# built at gap 0, kt = kn, mu 0.7, undamped) of 55 and 325 discs, for each kn
+# built at gap 0, kt = kn, mu 0.7, undamped) of 55, 78 and 325 discs, for each kn
 # and each dt = factor * dtCrit: 100 energyConsistent steps, then explicit at
 # 0.3 dtCrit over the same simulated time (its end state is the reference: the
 # heap must agree to 1e-3 d). One line per run from src/dda/bench/
@@ -11,9 +11,9 @@
 # second half, largest; cut steps; CPU per simulated second of both; the
 # distance of the end states / d).
 #
-#   tests/benchmarks/stiffHeapNewton.sh [-n "10 25"] [-k "1e8 1e10 1e12"]
+#   tests/benchmarks/stiffHeapNewton.sh [-n "10 12 25"] [-k "1e8 1e10 1e12"]
 #       [-f "1 10 100"] [-c 1]
-#     -n  nBase values (10: 55 discs, 25: 325)   -k  kn [N/m]
+#     -n  nBase values (10: 55 discs, 12: 78, 25: 325)   -k  kn [N/m]
 #     -f  dt/dtCrit values                         -c  core to pin to
 # Writes results/stiffHeapNewton-<host>.txt. A benchmark, not a test (~3 min).
 #------------------------------------------------------------------------------
@@ -22,7 +22,7 @@ cd "${0%/*}/../.." || exit 1
 root=$PWD
 here=$root/tests/benchmarks
 
-bases="10 25" kns="1e8 1e10 1e12" factors="1 10 100" core=1
+bases="10 12 25" kns="1e8 1e10 1e12" factors="1 10 100" core=1
 while getopts "n:k:f:c:h" opt; do
     case "$opt" in
     n) bases=$OPTARG ;; k) kns=$OPTARG ;; f) factors=$OPTARG ;; c) core=$OPTARG ;;

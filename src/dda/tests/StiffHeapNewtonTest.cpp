@@ -7,8 +7,9 @@
 // and 1e-9 d of the explicit end state, the budget's total constant to 4e-15 of sum W d. The bounds: 1e-6 d (a heap that slides or sinks is far beyond it), 1e-12
 // (energy created at a rate the guard would never see in 100 steps).
 // The heap of 78 (base row 12) at 100x cuts steps: there the count is of every iteration,
-// those of the attempts that were given up included (newtonIterationsTotal), 4.07 per step
-// with the stagnation rule of EnergyConsistentIntegrator.hpp (stage 5), 4.48 without it.
+// those of the attempts that were given up included (newtonIterationsTotal): 3.98 per step;
+// 4.07 without the rescaled start of a cut step's pieces (EnergyConsistentIntegrator.hpp,
+// stage 2), 4.48 without that and the stagnation rule (stage 5).
 #include "dda/ContactPass.hpp"
 #include "dda/EnergyConsistentIntegrator.hpp"
 #include "dda/ExplicitIntegrator.hpp"

@@ -19,7 +19,8 @@
 //   1. contacts evaluated at the start (evaluateContacts) if the World has not done it
 //   2. predictor q = q_n + dt v_n + dt^2/2 M^-1 (weight + external loads); Newton starts
 //      from it, from dt v_n or from the increments of the last two steps (kept while the
-//      World is the one the last step left, at the same dt), whichever has the smallest |R|
+//      World is the one the last step left, at the same dt; at another dt, a cut step's
+//      first piece, the last increments scaled by dt/dt_last), whichever has the smallest |R|
 //   3. candidate pairs from the broad phase at q_n with its margin widened to cover the step's
 //      motion (a pair that can close during the step is a candidate)
 //   4. Newton on the increments u = q_{n+1} - q_n (free of the round-off of |q|): assemble R

@@ -446,27 +446,35 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
 // 2. (continued) The start of Newton: of the free-fall predictor, the motion at constant
 // velocity (dt v_n) and the increments of the last two steps (a stiff bed stepped far beyond
 // its contact time rattles with a period of about two steps), the one of smallest residual.
-// Only a start: the step is the root of R whichever it is.
+// On the first piece of a cut step (or the first step of another length) the last step's
+// increments scaled to the new length, dt/dt_last u_n, stand for them (325-disc heap, kn
+// 1e10, 100 dtCrit: 32.1 -> 25.4 iterations per step counting the attempts given up; the
+// pieces otherwise start from free fall or dt v_n only). Only a start: the step is the root
+// of R whichever it is.
 void EnergyConsistentIntegrator::Step::predictor()
 {
     res = residual(q1, R, scale);
     const Workspace& ws = *self.ws_;
-    const bool history = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time
-                      && ws.lastDt == dt;
+    const bool same = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time;
+    const bool history = same && ws.lastDt == dt;
+    const bool rescaled = same && ws.lastDt != dt && ws.lastDt > 0.0 && ws.lastU.size() == n;
     const Eigen::VectorXd constantVelocity = dt*v0;
-    const Eigen::VectorXd* candidates[3] = {&constantVelocity, &ws.lastU, &ws.lastU2};
+    const Eigen::VectorXd scaledLast = rescaled ? Eigen::VectorXd((dt/ws.lastDt)*ws.lastU)
+                                                : Eigen::VectorXd();
+    const Eigen::VectorXd* candidates[4] = {&constantVelocity, &ws.lastU, &ws.lastU2, &scaledLast};
     // compared by the size of R itself: a relative residual can be small because the start
     // is far off (its terms, the scale, are large)
     double best = res*scale;
     int chosen = 0;
-    for (int k = 0; k < 3; ++k) {
-        if (candidates[k]->size() != n || (k > 0 && !history)) continue;
+    for (int k = 0; k < 4; ++k) {
+        if (candidates[k]->size() != n || (k > 0 && k < 3 && !history)) continue;
         double s = 0.0;
         const double r = residual(*candidates[k], Rtrial, s)*s;
         if (r < best) { q1 = *candidates[k]; best = r; chosen = k; }
     }
     res = residual(q1, R, scale);   // evals of the chosen start
-    if (history) expectBranches(chosen == 2 ? ws.lastBranches2 : ws.lastBranches);
+    if (history || (rescaled && chosen == 3))
+        expectBranches(chosen == 2 ? ws.lastBranches2 : ws.lastBranches);
 }
 
 // The branch predictor: a pair whose branch at the start is the one it ended with in the step
