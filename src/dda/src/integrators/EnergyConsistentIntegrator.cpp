@@ -315,6 +315,10 @@ EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, W
     double move = largestMove(q1);
     for (const Eigen::VectorXd* u : {&ws.lastU, &ws.lastU2})
         if (history && u->size() == n) move = std::max(move, largestMove(*u));
+    // the last increments scaled to this step's length, a start too (predictor())
+    if (!history && ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time
+        && ws.lastDt > 0.0 && ws.lastU.size() == n)
+        move = std::max(move, largestMove(ws.lastU)*dt/ws.lastDt);
     detect(1.5*move + 1e-12*dmax);
 }
 
