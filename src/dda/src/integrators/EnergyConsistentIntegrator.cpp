@@ -153,6 +153,11 @@ struct EnergyConsistentIntegrator::Workspace
     std::vector<std::uint64_t> pattern;
     // steps for which the iterative solver is left out after it failed
     int iterativeRest = 0;
+    // whether the attempt under way can still be cut (newton() may then give up on a
+    // stagnating iteration before the cap)
+    bool canCut = false;
+    // Newton iterations of every attempt, the failed ones included
+    long iterationsTotal = 0;
     // the tangential branch of every pair at the end of the last two steps committed (with
     // lastU, lastU2), sorted by pair key: the branches Newton's start is expected to have
     std::vector<std::pair<std::uint64_t, dg::TangentialBranch>> lastBranches, lastBranches2;
@@ -170,6 +175,14 @@ constexpr int iterativeFrom = 600;
 // SlideAccuracyTest: 5.2e-7 of the distance at the floor, 6.8e-8 at a third, 1.3e-8 at a
 // tenth, where the 55-disc heap at 10 dtCrit needs 5.0 iterations per step and cuts a step).
 constexpr double floorMargin = 1.0/3.0;
+// Newton gives up on an attempt that can still be cut when the best relative residual of
+// its last stagnationWindow iterates is not below stagnationFactor times the best before
+// them: such an attempt almost never converges within the cap (325-disc heap, kn 1e10, at
+// 100 dtCrit: 89 of the 92 attempts that failed at the cap of 25 stagnate so, 3 of the 192
+// that converged; at 10 dtCrit 12 of 12 and 1 of 112), and cutting it at once spares the
+// rest of the cap. A window of 6 cuts steps of the 55-disc heap at 10 dtCrit that converge.
+constexpr int stagnationWindow = 8;
+constexpr double stagnationFactor = 0.5;
 }
 
 EnergyConsistentIntegrator::~EnergyConsistentIntegrator() = default;
@@ -206,6 +219,7 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     auto piece = [&](double h, int depth)
     {
         std::string f;
+        ws_->canCut = depth < maxStepCuts_;
         const StepReport r = attempt(world, h, f);
         if (!f.empty())
         {
@@ -308,6 +322,7 @@ struct EnergyConsistentIntegrator::Step
     void predictor();
     void expectBranches(const std::vector<std::pair<std::uint64_t, dg::TangentialBranch>>& expected);
     bool newton();
+    bool stagnating() const;
     bool newtonDirection();
     void lineSearch();
     bool potentialLineSearch();
@@ -380,6 +395,10 @@ EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, W
     double move = largestMove(q1);
     for (const Eigen::VectorXd* u : {&ws.lastU, &ws.lastU2})
         if (history && u->size() == n) move = std::max(move, largestMove(*u));
+    // the last increments scaled to this step's length, a start too (predictor())
+    if (!history && ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time
+        && ws.lastDt > 0.0 && ws.lastU.size() == n)
+        move = std::max(move, largestMove(ws.lastU)*dt/ws.lastDt);
     detect(1.5*move + 1e-12*dmax);
 }
 
@@ -533,27 +552,35 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
 // 2. (continued) The start of Newton: of the free-fall predictor, the motion at constant
 // velocity (dt v_n) and the increments of the last two steps (a stiff bed stepped far beyond
 // its contact time rattles with a period of about two steps), the one of smallest residual.
-// Only a start: the step is the root of R whichever it is.
+// On the first piece of a cut step (or the first step of another length) the last step's
+// increments scaled to the new length, dt/dt_last u_n, stand for them (325-disc heap, kn
+// 1e10, 100 dtCrit: 32.1 -> 25.4 iterations per step counting the attempts given up; the
+// pieces otherwise start from free fall or dt v_n only). Only a start: the step is the root
+// of R whichever it is.
 void EnergyConsistentIntegrator::Step::predictor()
 {
     res = residual(q1, R, scale);
     const Workspace& ws = *self.ws_;
-    const bool history = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time
-                      && ws.lastDt == dt;
+    const bool same = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time;
+    const bool history = same && ws.lastDt == dt;
+    const bool rescaled = same && ws.lastDt != dt && ws.lastDt > 0.0 && ws.lastU.size() == n;
     const Eigen::VectorXd constantVelocity = dt*v0;
-    const Eigen::VectorXd* candidates[3] = {&constantVelocity, &ws.lastU, &ws.lastU2};
+    const Eigen::VectorXd scaledLast = rescaled ? Eigen::VectorXd((dt/ws.lastDt)*ws.lastU)
+                                                : Eigen::VectorXd();
+    const Eigen::VectorXd* candidates[4] = {&constantVelocity, &ws.lastU, &ws.lastU2, &scaledLast};
     // compared by the size of R itself: a relative residual can be small because the start
     // is far off (its terms, the scale, are large)
     double best = res*scale;
     int chosen = 0;
-    for (int k = 0; k < 3; ++k) {
-        if (candidates[k]->size() != n || (k > 0 && !history)) continue;
+    for (int k = 0; k < 4; ++k) {
+        if (candidates[k]->size() != n || (k > 0 && k < 3 && !history)) continue;
         double s = 0.0;
         const double r = residual(*candidates[k], Rtrial, s)*s;
         if (r < best) { q1 = *candidates[k]; best = r; chosen = k; }
     }
     res = residual(q1, R, scale);   // evals of the chosen start
-    if (history) expectBranches(chosen == 2 ? ws.lastBranches2 : ws.lastBranches);
+    if (history || (rescaled && chosen == 3))
+        expectBranches(chosen == 2 ? ws.lastBranches2 : ws.lastBranches);
 }
 
 // The branch predictor: a pair whose branch at the start is the one it ended with in the step
@@ -603,8 +630,9 @@ bool EnergyConsistentIntegrator::Step::newton()
         // after step, never corrected
         if (iterations > 0 && res <= std::max(settings.tolerance, floorMargin*floorRel))
             return true;
-        if (iterations >= settings.maxIterations) return false;
+        if (iterations >= settings.maxIterations || stagnating()) return false;
         ++iterations;
+        ++self.ws_->iterationsTotal;
         if (!newtonDirection()) return false;
         lineSearch();
         const double move = largestMove(q1);
@@ -620,6 +648,18 @@ bool EnergyConsistentIntegrator::Step::newton()
         }
         self.history_.push_back(res);
     }
+}
+
+// True when the attempt can still be cut and the best relative residual of the last
+// stagnationWindow iterates is not below stagnationFactor times the best before them.
+bool EnergyConsistentIntegrator::Step::stagnating() const
+{
+    const std::vector<double>& h = self.history_;
+    if (!self.ws_->canCut || int(h.size()) <= stagnationWindow) return false;
+    const auto recentStart = h.end() - stagnationWindow;
+    const double before = *std::min_element(h.begin(), recentStart);
+    const double recent = *std::min_element(recentStart, h.end());
+    return recent > stagnationFactor*before;
 }
 
 // J delta = -R: SparseLU (J is not symmetric with friction; the symbolic analysis is reused
@@ -734,7 +774,15 @@ std::string EnergyConsistentIntegrator::Step::failure() const
        << "): relative residual " << res << " after " << iterations
        << " iterations (tolerance " << settings.tolerance << ", cap "
        << settings.maxIterations << ")";
+    if (iterations < settings.maxIterations)
+        os << ", given up as stagnating (the best residual of the last " << stagnationWindow
+           << " iterations not below " << stagnationFactor << " of the best before)";
     return os.str();
+}
+
+long EnergyConsistentIntegrator::newtonIterationsTotal() const
+{
+    return ws_->iterationsTotal;
 }
 
 StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::string& failure)
