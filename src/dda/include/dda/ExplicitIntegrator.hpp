@@ -96,10 +96,14 @@ struct ExplicitSettings
 //! +infinity when no body is free.
 double explicitCriticalStep(const World& world);
 
-class ExplicitIntegrator : public Integrator
+class ExplicitIntegrator : public Integrator, private ContactSource
 {
 public:
     explicit ExplicitIntegrator(ExplicitSettings settings = {});
+    //! Fills the contacts of the world it left, if still owed (ContactVector::defer).
+    ~ExplicitIntegrator() override;
+    ExplicitIntegrator(const ExplicitIntegrator&) = delete;
+    ExplicitIntegrator& operator=(const ExplicitIntegrator&) = delete;
 
     StepReport step(World& world, double dt) override;
     const char* name() const override { return "explicit"; }
@@ -120,7 +124,8 @@ public:
 private:
     //! A candidate pair of the Verlet list with its history: the values of its last
     //! evaluation, all 0 while the pair is not in contact. (40 bytes: the wall flag is the
-    //! sign of k.)
+    //! sign of k.) With touching_ and the discs' positions it is the contact record of
+    //! world.contacts (fillContacts): n, l_i, l_k from the positions, f_T = kt g_T.
     struct Pair
     {
         int    i = 0;      //!< disc index
@@ -128,7 +133,7 @@ private:
         double c  = 0.0;   //!< damping coefficient [N s/m]
         double gT = 0.0;   //!< tangential elongation [m] (the force is kt g_T)
         double gN = 0.0;   //!< gap [m]
-        double fD = 0.0;   //!< damping part of the normal force, f_N - kn <-g_N> [N]
+        double fN = 0.0;   //!< normal force [N] (its damping part is f_N + kn g_N)
         bool wall() const { return k < 0; }
         int other() const { return k < 0 ? ~k : k; }   //!< disc or wall index
         std::uint64_t key() const { return Contact::makeKey(i, other(), wall()); }
@@ -149,13 +154,20 @@ private:
     void setUpScene(const World& world);
     void sumContactForces(const World& world);
     double buildPairList(const World& world);
-    //! Stage 6a: gap and normal of every pair at the bodies' positions, written into the
-    //! slots of next_ (kept, the count returned, for the touching pairs; touching_ per
-    //! pair); periodic: disc pairs through their nearest image.
+    //! The geometry of a touching pair at x_{n+1}, from stage 6a to 6b (NarrowPhase.hpp)
+    struct Gap { double gN, nx, ny, li, lk; };
+    //! Stage 6a: gap and normal of the pairs [q0, q1) (at most pairBlock) at the bodies'
+    //! positions, written into the slots from slot on (kept, the count returned, for the
+    //! touching pairs; touching_ per pair); periodic: disc pairs through their nearest image.
     template<bool periodic>
-    std::size_t gapPass(const World& world, std::size_t q0, std::size_t q1,
-                        std::vector<Contact>& next);
+    std::size_t gapPass(const World& world, std::size_t q0, std::size_t q1, Gap* slot);
     bool continuing(const World& world) const;
+    //! Before anything of the last step's state is overwritten: the world it left gets its
+    //! contacts unless this step continues it.
+    void settleDeferred(const World& world);
+    // ContactSource: world.contacts from the pair list, touching_ and the positions
+    void fillContacts(std::vector<Contact>& out) override;
+    void contactsReleased(const ContactVector* list) override;
 
     //! What a step sums, committed at stage 8 [J]
     struct StepSums
@@ -171,15 +183,13 @@ private:
     [[noreturn]] void refuseStep(const World& world, double dt, double dtMax) const;
     bool startForces(World& world);
     double kickDrift(const World& world, double dt, StepSums& sums);
-    std::size_t gapTwo(std::size_t q, const Body* b, Contact* slot, std::size_t m,
+    std::size_t gapTwo(std::size_t q, const Body* b, Gap* slot, std::size_t m,
                        char* touching) const;
     void contactPass(const World& world, double dt, StepSums& sums);
     template<bool damping, bool friction, bool direct>
-    void lawPairs(const World& world, double dt, std::size_t block0, std::size_t block1,
-                  Contact* slot);
+    void lawPairs(const World& world, double dt, std::size_t blk, const Gap* slot);
     template<bool direct>
-    void lawBlocks(const World& world, double dt, std::size_t block0, std::size_t block1,
-                   Contact* slot);
+    void lawBlock(const World& world, double dt, std::size_t blk, const Gap* slot);
     void buildGatherLists();
     struct Load;
     struct PairForce;
@@ -197,13 +207,16 @@ private:
     struct LawSums { double friction, damping, elasticN, elasticT, overlap; };
     template<bool damping>
     void pairOpened(const World& world, Pair& p, const LawPass& k, LawSums& s) const;
+    //! (returns the pair's touching_ flag: touchingFlag, plus slippingFlag when capped)
     template<bool damping, bool friction, bool direct>
-    void contactLaw(const World& world, Pair& p, Contact& c, PairForce& f,
+    char contactLaw(const World& world, Pair& p, const Gap& c, PairForce& f,
                     const LawPass& k, LawSums& s) const;
+    static constexpr char touchingFlag = 1, slippingFlag = 2;
     double gapAtEnd(const World& world, int i, int k, bool wall) const;
     double gapAtStart(const World& world, int i, int k, bool wall) const;
     bool gatherKickAndEnergy(double dt, StepSums& sums);
     void commit(World& world, double dt, bool finite, const StepSums& sums);
+    [[noreturn]] void throwNonFinite(const World& world, double dt);
 
     //! The general path (scenes with polygons, ExplicitBodiesStep.cpp)
     StepReport stepBodies(World& world, double dt);
@@ -262,16 +275,14 @@ private:
     bool gatherBuilt_ = false;                 // gather lists of the current pair list
     std::vector<LawSums>       lawSums_;       // per block of pairs
     std::vector<double>        discSums_;      // per block of discs: 3 sums each
-    std::vector<std::vector<Contact>> threadContacts_;   // contacts of threads 1 .. T-1
-    std::vector<std::size_t>   threadCounts_;            // their numbers, per thread
-    int                        buffers_ = 1;             // threads that ran the last 6a
+    //! per thread: the geometry of one block's touching pairs (6a -> 6b, in cache)
+    std::vector<std::vector<Gap>> gapScratch_;
     bool                       summedInPass_ = false;    // 6b on one thread summed F_{n+1}
-    void joinContacts(int t, int T);
 
     // pair list (stage 5) and where the discs were when it was built
     std::vector<Pair>          pairs_, oldPairs_;
     std::vector<CandidatePair> candidates_;
-    std::vector<char>          touching_;   // of the pairs, stage 6a (g_N < 0)
+    std::vector<char>          touching_;   // of the pairs: touchingFlag (g_N < 0), slippingFlag
     std::vector<Point>         built_;   // x, y of the discs at the last build
     BroadPhase                 broadPhase_;
     long                       builds_ = 0;
@@ -280,8 +291,12 @@ private:
     bool               continuing_ = false;
     const World*       lastWorld_ = nullptr;
     long               lastSteps_ = 0;
-    const Contact*     lastContacts_ = nullptr;
-    std::size_t        lastContactCount_ = 0;
+    std::uint64_t      lastContactsVersion_ = 0;
+    //! its world.contacts while they are owed (filled from the pairs when read)
+    ContactVector*     deferred_ = nullptr;
+    //! bodies_ holds the positions of the deferred contacts (else world.discs does: a step
+    //! that failed after its drift)
+    bool               bodiesAtEnd_ = false;
 
     ContactList next_;
 };

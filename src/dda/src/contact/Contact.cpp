@@ -1,6 +1,7 @@
 #include "dda/Contact.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 namespace dda {
 
@@ -15,6 +16,12 @@ auto findIn(Vec& v, std::uint64_t key) -> decltype(&v[0])
 }
 
 } // namespace
+
+std::uint64_t ContactVector::nextVersion()
+{
+    static std::atomic<std::uint64_t> counter{0};
+    return ++counter;
+}
 
 const Contact* ContactList::find(int i, int k, bool wall) const
 {

@@ -93,6 +93,11 @@ ExplicitIntegrator::ExplicitIntegrator(ExplicitSettings settings)
     }
 }
 
+ExplicitIntegrator::~ExplicitIntegrator()
+{
+    if (deferred_) deferred_->materialise();
+}
+
 double ExplicitIntegrator::stableStep(const World& world) const
 {
     return settings_.safetyFactor*explicitCriticalStep(world);
@@ -175,10 +180,71 @@ void ExplicitIntegrator::setUpScene(const World& world)
 
 bool ExplicitIntegrator::continuing(const World& world) const
 {
+    const ContactVector& contacts = world.contacts.contacts;
     return continuing_ && lastWorld_ == &world && world.contactsCurrent
         && world.diagnostics.steps == lastSteps_
-        && world.contacts.contacts.data() == lastContacts_
-        && world.contacts.size() == lastContactCount_;
+        && contacts.version() == lastContactsVersion_
+        && (contacts.deferredTo() == nullptr || deferred_ == &contacts);
+}
+
+void ExplicitIntegrator::settleDeferred(const World& world)
+{
+    if (!deferred_) return;
+    const bool continues = deferred_ == &world.contacts.contacts && sceneValid_
+                        && scene_.matches(world) && continuing(world);
+    if (!continues) deferred_->materialise();
+}
+
+// world.contacts as the one-pass step would have written them: the touching pairs in key
+// order, their geometry from the positions of the step's end (the same functions and
+// operands as stage 6a: the same bits), their forces and history from the pair.
+void ExplicitIntegrator::fillContacts(std::vector<Contact>& out)
+{
+    deferred_ = nullptr;
+    const World& world = *lastWorld_;
+    const double kt = world.settings.contact.kt;
+    const bool friction = world.models.friction;
+    const double periodL = world.settings.period ? world.settings.period->length : 0.0;
+    std::size_t m = 0;
+    for (char t : touching_) m += (t & touchingFlag) != 0;
+    out.clear();
+    out.reserve(m);
+    auto position = [&](int a) -> Point
+    {
+        if (bodiesAtEnd_) return Point{bodies_[a].x, bodies_[a].y};
+        return Point{world.discs[a].x, world.discs[a].y};
+    };
+    for (std::size_t q = 0; q < pairs_.size(); ++q)
+    {
+        if (!(touching_[q] & touchingFlag)) continue;
+        const Pair& p = pairs_[q];
+        const int i = p.i, k = p.other();
+        const Point xi = position(i);
+        ContactGeometry g;
+        if (p.wall()) g = discWallGeometry(xi.x, xi.y, bodies_[i].r, world.walls[k]);
+        else
+        {
+            const Point xk = position(k);
+            double dx = xk.x - xi.x;
+            if (periodL > 0.0) dx = nearestImage(dx, periodL);
+            g = discDiscGeometry(dx, xk.y - xi.y, bodies_[i].r, bodies_[k].r);
+        }
+        Contact c;
+        c.i = i; c.k = k; c.wall = p.wall();
+        c.kind = p.wall() ? ContactKind::discWall : ContactKind::discDisc;
+        c.slipping = (touching_[q] & slippingFlag) != 0;
+        c.gT = p.gT;
+        c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
+        c.px = c.py = 0.0;
+        c.fN = p.fN;
+        c.fT = friction ? kt*p.gT : 0.0;
+        out.push_back(c);
+    }
+}
+
+void ExplicitIntegrator::contactsReleased(const ContactVector* list)
+{
+    if (deferred_ == list) deferred_ = nullptr;
 }
 
 void ExplicitIntegrator::sumContactForces(const World& world)
@@ -187,7 +253,6 @@ void ExplicitIntegrator::sumContactForces(const World& world)
     // (restart) starts from exactly the forces the uninterrupted one carries over.
     std::fill(contactForce_.begin(), contactForce_.end(), Load{});
     pairs_.clear();   // the history the next pair-list build carries over
-    const ContactSettings& law = world.settings.contact;
     for (const Contact& c : world.contacts.contacts)
     {
         const double fx = -c.fN*c.nx - c.fT*c.ny;
@@ -205,7 +270,7 @@ void ExplicitIntegrator::sumContactForces(const World& world)
         }
         Pair p;
         p.i = c.i; p.k = c.wall ? ~c.k : c.k;
-        p.gT = c.gT; p.gN = c.gN; p.fD = c.fN + law.kn*c.gN;   // as stage 6 forms it
+        p.gT = c.gT; p.gN = c.gN; p.fN = c.fN;
         pairs_.push_back(p);
     }
     gatherBuilt_ = false;
@@ -278,6 +343,7 @@ void ExplicitIntegrator::buildGatherLists()
 
 StepReport ExplicitIntegrator::step(World& world, double dt)
 {
+    settleDeferred(world);
     if (!world.polygons.empty()) return stepBodies(world, dt);
     checkStep(world, dt);                                   // 1
     const bool continued = startForces(world);              // 2
@@ -339,6 +405,8 @@ double ExplicitIntegrator::kickDrift(const World& world, double dt, StepSums& su
     const double h = 0.5*dt;
     discSums_.assign(nBlocks, 0.0);
     std::vector<double> moved(threadCount(), 0.0);   // per thread
+    std::vector<char> finite(threadCount(), 1);
+    bodiesAtEnd_ = false;   // (the deferred contacts' positions are world.discs' from here)
     runOnThreads([&](int t, int T)
     {
         Body* b = bodies_.data();
@@ -347,6 +415,7 @@ double ExplicitIntegrator::kickDrift(const World& world, double dt, StepSums& su
         const DiscConstants* kd = constants_.data();
         const Point* built = built_.data();
         double moved2 = 0.0;
+        bool ok = true;
         const auto share = shareOf(nBlocks, t, T);
         for (std::size_t blk = share.first; blk < share.second; ++blk)
         {
@@ -376,6 +445,7 @@ double ExplicitIntegrator::kickDrift(const World& world, double dt, StepSums& su
                     q.y = d.y + dt*q.vy;
                     q.theta = d.theta + dt*q.w;
                     externalWork += dt*(d.extFx*q.vx + d.extFy*q.vy + d.extTorque*q.w);
+                    ok &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w + l.x + l.y + l.t);
                 }
                 const double dx = q.x - built[a].x, dy = q.y - built[a].y;
                 moved2 = std::max(moved2, dx*dx + dy*dy);
@@ -383,42 +453,31 @@ double ExplicitIntegrator::kickDrift(const World& world, double dt, StepSums& su
             discSums_[blk] = externalWork;
         }
         moved[t] = moved2;
+        finite[t] = ok;
     }, n, discGrain);
+    // a non-finite half step stops here, before the pass changes the pairs' history (the
+    // state of world.contacts until the commit)
+    if (std::find(finite.begin(), finite.end(), 0) != finite.end()) throwNonFinite(world, dt);
     double externalWork = 0.0;
     for (double w : discSums_) externalWork += w;
     sums.externalWork = externalWork;
     return *std::max_element(moved.begin(), moved.end());   // (a maximum: exact in any order)
 }
 
-// 6a. the gaps and normals of all pairs at x_{n+1}, first: a short loop whose square roots
-//     and divisions overlap from pair to pair (in one loop with the law, the long chain of
-//     dependent operations per pair would leave the processor waiting). The new
-//     world.contacts is written straight into its slots (no per-contact push_back, no
-//     zero-filled temporary): a pair's geometry goes into the next free slot, which it keeps
-//     only when the pair touches; 6b reads it back from there and adds the forces (the slot
-//     is the pairs' only geometry scratch). The buffer is grown on demand, to one slot more
-//     than the contacts so far, so that it is value-initialised (zeroed) only where it is
-//     used: in a heap about half the pairs are open, and sizing it for all pairs would zero
-//     those slots every step. In a periodic scene a disc pair's x distance is to its nearest
-//     image (World.hpp, Period): its own instance, so that the scene without a period runs
-//     the loop it always ran. Returns the slots filled (the touching pairs).
+// 6a. the gaps and normals of a block's pairs at x_{n+1}, first: a short loop whose square
+//     roots and divisions overlap from pair to pair (in one loop with the law, the long chain
+//     of dependent operations per pair would leave the processor waiting). A pair's geometry
+//     goes into the next free slot of the thread's scratch, which it keeps only when the pair
+//     touches; 6b reads it back from there. The scratch holds one block (pairBlock + 2
+//     slots, ~40 KB), so it stays in the cache between the two loops: nothing of a contact is
+//     written to memory but its pair's history. In a periodic scene a disc pair's x
+//     distance is to its nearest image (World.hpp, Period): its own instance, so that the
+//     scene without a period runs the loop it always ran. Returns the slots filled (the
+//     touching pairs).
 template<bool periodic>
 std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std::size_t q1,
-                                        std::vector<Contact>& next)
+                                        Gap* slot)
 {
-    const std::size_t nPairs = q1 - q0;   // (of this range)
-    const std::size_t all = pairs_.size();
-    const std::size_t guess = std::min(nPairs, world.contacts.size()*nPairs/std::max<std::size_t>(all, 1) + 16) + 2;
-    if (next.size() < guess) next.resize(guess);
-    Contact* slot = next.data();
-    std::size_t slots = next.size();
-    auto reserveSlots = [&](std::size_t m)   // slots m and m + 1 writable
-    {
-        if (m + 2 <= slots) return;
-        next.resize(std::min(nPairs, m + nPairs/8) + 2);
-        slot = next.data();
-        slots = next.size();
-    };
     char* touching = touching_.data();   // of the pairs: g_N < 0
     const Body* b = bodies_.data();
     const Wall* walls = world.walls.data();
@@ -428,8 +487,7 @@ std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std:
     {
         const Pair& p = pairs_[q];
         const int i = p.i, k = p.other();
-        reserveSlots(m);
-        Contact& c = slot[m];
+        Gap& c = slot[m];
         ContactGeometry g;
         if (p.wall()) g = discWallGeometry(b[i].x, b[i].y, b[i].r, walls[k]);
         else
@@ -440,8 +498,6 @@ std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std:
             if (discsApart(dx, dy, b[i].r, b[k].r)) g.gN = 1.0;   // open, no sqrt
             else g = discDiscGeometry(dx, dy, b[i].r, b[k].r);
         }
-        c.i = i; c.k = k; c.wall = p.wall();
-        c.kind = p.wall() ? ContactKind::discWall : ContactKind::discDisc;
         c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
         const bool touches = g.gN < 0.0;
         touching[q] = touches;
@@ -454,7 +510,6 @@ std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std:
         for (; q + 1 < q1; )
         {
             if (pairs_[q].wall() || pairs_[q + 1].wall()) { gapOne(q); ++q; continue; }
-            reserveSlots(m);
             m = gapTwo(q, b, slot, m, touching);
             q += 2;
         }
@@ -471,7 +526,7 @@ std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std:
 // scalar loop. A pair found apart gets g_N >= 0 here as there (no early exit, the lanes are
 // computed anyway). (-DDDA_EXPLICIT_SCALAR builds the scalar loop only: to check that the
 // two agree.) Slots m and m + 1 must be writable; returns the slots filled after the two.
-inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Body* b, Contact* slot,
+inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Body* b, Gap* slot,
                                               std::size_t m, char* touching) const
 {
     const Pair& p0 = pairs_[q];
@@ -490,14 +545,12 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Body* b, Cont
     const __m128d gN = _mm_sub_pd(dist, _mm_add_pd(ri, rk));
     const __m128d half = _mm_mul_pd(_mm_set1_pd(0.5), gN);
     const __m128d li = _mm_add_pd(ri, half), lk = _mm_add_pd(rk, half);
-    Contact& c0 = slot[m];
-    c0.i = i0; c0.k = k0; c0.wall = false; c0.kind = ContactKind::discDisc;
+    Gap& c0 = slot[m];
     _mm_storel_pd(&c0.gN, gN); _mm_storel_pd(&c0.nx, nx); _mm_storel_pd(&c0.ny, ny);
     _mm_storel_pd(&c0.li, li); _mm_storel_pd(&c0.lk, lk);
     const bool t0 = c0.gN < 0.0;
     m += t0;
-    Contact& c1 = slot[m];
-    c1.i = i1; c1.k = k1; c1.wall = false; c1.kind = ContactKind::discDisc;
+    Gap& c1 = slot[m];
     _mm_storeh_pd(&c1.gN, gN); _mm_storeh_pd(&c1.nx, nx); _mm_storeh_pd(&c1.ny, ny);
     _mm_storeh_pd(&c1.li, li); _mm_storeh_pd(&c1.lk, lk);
     const bool t1 = c1.gN < 0.0;
@@ -509,11 +562,10 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Body* b, Cont
 #endif
 
 // 6. the pass over the pairs on T threads: thread t takes a contiguous run of whole blocks of
-//    pairs, their gaps (6a) into its own contact buffer (thread 0: straight into the new
-//    world.contacts), then their law (6b); each pair's forces go to its own slot of
-//    pairForce_, each block's budget terms to its own LawSums. The buffers are then joined in
-//    thread order (the touching pairs in key order, as from one thread), the budget summed
-//    over the blocks in order: the same numbers for every T.
+//    pairs and runs, block by block, their gaps (6a) into its scratch and then their law
+//    (6b); each pair's forces go to its own slot of pairForce_ (on one thread: straight into
+//    the discs' sums), each block's budget terms to its own LawSums, summed over the blocks
+//    in order: the same numbers for every T.
 void ExplicitIntegrator::contactPass(const World& world, double dt, StepSums& sums)
 {
     const std::size_t nPairs = pairs_.size();
@@ -529,37 +581,28 @@ void ExplicitIntegrator::contactPass(const World& world, double dt, StepSums& su
         pairForce_.resize(nPairs);
     }
     lawSums_.resize(nBlocks);
-    threadContacts_.resize(threads);
-    threadCounts_.assign(threads, 0);
+    gapScratch_.resize(threads);
     const bool periodic = world.settings.period.has_value();
-    int buffers = 1;   // the threads that ran 6a, each with its buffer
+    bool direct = true;   // the pass ran on one thread
     runOnThreads([&](int t, int T)
     {
-        if (t == 0) buffers = T;
-        const auto share = shareOf(nBlocks, t, T);
-        const std::size_t q0 = std::min(nPairs, share.first*pairBlock);
-        const std::size_t q1 = std::min(nPairs, share.second*pairBlock);
-        std::vector<Contact>& next = t == 0 ? next_.contacts : threadContacts_[t];
-        threadCounts_[t] = periodic ? gapPass<true>(world, q0, q1, next)
-                                    : gapPass<false>(world, q0, q1, next);
+        if (t == 0) direct = T == 1;
+        std::vector<Gap>& scratch = gapScratch_[t];
+        if (scratch.size() < pairBlock + 2) scratch.resize(pairBlock + 2);
         // on one thread the forces are summed per disc as the pairs go (the same order as
         // the gather, without the per-pair slots' memory traffic)
-        if (T == 1)
+        if (T == 1) std::fill(contactForce_.begin(), contactForce_.end(), Load{});
+        const auto share = shareOf(nBlocks, t, T);
+        for (std::size_t blk = share.first; blk < share.second; ++blk)
         {
-            std::fill(contactForce_.begin(), contactForce_.end(), Load{});
-            lawBlocks<true>(world, dt, share.first, share.second, next.data());
+            const std::size_t q0 = blk*pairBlock, q1 = std::min(nPairs, q0 + pairBlock);
+            if (periodic) gapPass<true>(world, q0, q1, scratch.data());
+            else gapPass<false>(world, q0, q1, scratch.data());
+            if (T == 1) lawBlock<true>(world, dt, blk, scratch.data());
+            else lawBlock<false>(world, dt, blk, scratch.data());
         }
-        else lawBlocks<false>(world, dt, share.first, share.second, next.data());
     }, nPairs, pairGrain);
-
-    std::size_t m = 0;
-    for (std::size_t c : threadCounts_) m += c;
-    // (shrinks, or grows once to the largest contact count: Contact is trivially
-    // destructible, and thread 0's part stays where it was written); the other threads'
-    // parts are copied in at stage 7
-    next_.contacts.resize(m);
-    buffers_ = buffers;
-    summedInPass_ = buffers == 1;
+    summedInPass_ = direct;
 
     LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
     for (const LawSums& block : lawSums_)
@@ -577,29 +620,29 @@ void ExplicitIntegrator::contactPass(const World& world, double dt, StepSums& su
     sums.overlap = s.overlap;
 }
 
-// 6b for the blocks [block0, block1), their touching pairs' slots from slot on: one instance
-// per combination of the models (the flags are then constants: no tests in the loop, fewer
+// 6b for the block blk, its touching pairs' geometry from slot on: one instance per
+// combination of the models (the flags are then constants: no tests in the loop, fewer
 // registers taken).
 template<bool direct>
-void ExplicitIntegrator::lawBlocks(const World& world, double dt, std::size_t block0,
-                                   std::size_t block1, Contact* slot)
+void ExplicitIntegrator::lawBlock(const World& world, double dt, std::size_t blk,
+                                  const Gap* slot)
 {
     const ActiveModels& models = world.models;
     if (models.damping)
     {
-        if (models.friction) lawPairs<true, true, direct>(world, dt, block0, block1, slot);
-        else lawPairs<true, false, direct>(world, dt, block0, block1, slot);
+        if (models.friction) lawPairs<true, true, direct>(world, dt, blk, slot);
+        else lawPairs<true, false, direct>(world, dt, blk, slot);
     }
     else
     {
-        if (models.friction) lawPairs<false, true, direct>(world, dt, block0, block1, slot);
-        else lawPairs<false, false, direct>(world, dt, block0, block1, slot);
+        if (models.friction) lawPairs<false, true, direct>(world, dt, blk, slot);
+        else lawPairs<false, false, direct>(world, dt, blk, slot);
     }
 }
 
 template<bool damping, bool friction, bool direct>
-void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t block0,
-                                  std::size_t block1, Contact* slot)
+void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk,
+                                  const Gap* slot)
 {
     // local copies of the settings and raw pointers: the stores into the force arrays then
     // cannot alias them, and the compiler keeps them in registers
@@ -608,28 +651,25 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blo
               contactForce_.data()};
     k.active.damping = damping;
     k.active.friction = friction;
-    const char* touching = touching_.data();
+    char* touching = touching_.data();
     const std::size_t nPairs = pairs_.size();
-    for (std::size_t blk = block0; blk < block1; ++blk)
+    // the block's sums in locals (kept in registers: the force stores cannot alias them)
+    LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
+    const std::size_t q1 = std::min(nPairs, (blk + 1)*pairBlock);
+    for (std::size_t q = blk*pairBlock; q < q1; ++q)
     {
-        // the block's sums in locals (kept in registers: the force stores cannot alias them)
-        LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
-        const std::size_t q1 = std::min(nPairs, (blk + 1)*pairBlock);
-        for (std::size_t q = blk*pairBlock; q < q1; ++q)
+        Pair& p = pairs_[q];
+        if (!touching[q])
         {
-            Pair& p = pairs_[q];
-            if (!touching[q])
-            {
-                // A pair open already (g_N = 0 stored: all its history is 0) is left as it
-                // is: about half the pairs of a heap stay open, and rewriting their zeros
-                // every step would only dirty their cache lines.
-                if (p.gN != 0.0) pairOpened<damping>(world, p, k, s);
-                continue;
-            }
-            contactLaw<damping, friction, direct>(world, p, *slot++, k.f[q], k, s);
+            // A pair open already (g_N = 0 stored: all its history is 0) is left as it
+            // is: about half the pairs of a heap stay open, and rewriting their zeros
+            // every step would only dirty their cache lines.
+            if (p.gN != 0.0) pairOpened<damping>(world, p, k, s);
+            continue;
         }
-        lawSums_[blk] = s;
+        touching[q] = contactLaw<damping, friction, direct>(world, p, *slot++, k.f[q], k, s);
     }
+    lawSums_[blk] = s;
 }
 
 // gap of a pair at x_{n+1} (the integrator's arrays) and at x_n (world.discs, not yet
@@ -661,21 +701,25 @@ inline void ExplicitIntegrator::pairOpened(const World& world, Pair& p, const La
     // (f_D,n+1 = 0 since open): -(f_D,n + 0)/2 (g_N,n+1 - g_N,n), with the gap it has at
     // x_{n+1} (> 0). Leaving it out made the damping budget first order in dt (a part-step
     // at every opening); rare, so not in 6a.
-    if constexpr (damping) s.damping -= 0.5*p.fD*(gapAtEnd(world, p.i, p.other(), p.wall()) - p.gN);
-    p.gT = p.gN = p.fD = 0.0;
+    if constexpr (damping)
+    {
+        const double fD = p.fN + k.kn*p.gN;   // its damping part, as the law formed it
+        s.damping -= 0.5*fD*(gapAtEnd(world, p.i, p.other(), p.wall()) - p.gN);
+    }
+    p.gT = p.gN = p.fN = 0.0;
 }
 
 // The law of a touching pair p whose geometry 6a wrote into its slot c: the forces F_{n+1}
-// on both discs, the budget terms, the history in place and the rest of the contact.
+// on both discs, the budget terms and the history in place.
 template<bool damping, bool friction, bool direct>
-inline void ExplicitIntegrator::contactLaw(const World& world, Pair& p, Contact& c,
+inline char ExplicitIntegrator::contactLaw(const World& world, Pair& p, const Gap& c,
                                            PairForce& f, const LawPass& k, LawSums& s) const
 {
     const Body* b = k.b;
     const int i = p.i, o = p.other();
     const bool wall = p.wall();
     const double gN = c.gN, nx = c.nx, ny = c.ny, li = c.li, lk = c.lk;
-    const double gTold = p.gT, fDold = p.fD;
+    const double gTold = p.gT, fDold = p.fN + k.kn*p.gN;   // (0 for a new contact)
     // a contact that closed in this step: its damping work from the gap at x_n (> 0) on, as
     // for one that opens (F_n = 0 then): -(0 + f_D,n+1)/2 (g_N,n+1 - g_N,n) with the real
     // g_N,n, not 0 (world.discs still holds x_n). Rare, hence the branch.
@@ -724,34 +768,15 @@ inline void ExplicitIntegrator::contactLaw(const World& world, Pair& p, Contact&
         f.tk = lk*r.fT;
     }
 
-    // history in place, and the rest of the contact for world.contacts
-    p.gT = r.gT; p.gN = gN; p.fD = fD;
-    c.gT = r.gT; c.fN = r.fN; c.fT = r.fT; c.slipping = r.slipping;
+    // history in place: with the geometry, the record of world.contacts (fillContacts)
+    p.gT = r.gT; p.gN = gN; p.fN = r.fN;
 
     s.elasticN += 0.5*k.kn*gN*gN;
     s.elasticT += 0.5*k.kt*r.gT*r.gT;
     // largest -g_N / min(d_i, d_k); divided only when it grows
     const double dRef = 2.0*(wall ? b[i].r : std::min(b[i].r, b[o].r));
     if (-gN > s.overlap*dRef) s.overlap = std::max(s.overlap, -gN/dRef);
-}
-
-// The contacts of 6a's threads 1 .. buffers_ - 1 into the new world.contacts after thread
-// 0's, in thread order: thread t of T copies its share of them.
-void ExplicitIntegrator::joinContacts(int t, int T)
-{
-    const std::size_t first = threadCounts_[0];
-    const std::size_t total = next_.contacts.size() - first;
-    const auto share = shareOf(total, t, T);
-    std::size_t at = 0;   // of the contacts to copy, where buffer u starts
-    for (int u = 1; u < buffers_ && at < share.second; ++u)
-    {
-        const std::size_t count = threadCounts_[u];
-        const std::size_t from = std::max(at, share.first), to = std::min(at + count, share.second);
-        if (from < to)
-            std::copy(threadContacts_[u].begin() + (from - at), threadContacts_[u].begin() + (to - at),
-                      next_.contacts.begin() + first + from);
-        at += count;
-    }
+    return r.slipping ? char(touchingFlag | slippingFlag) : touchingFlag;
 }
 
 // 7. each disc's contact forces F_{n+1}, summed from its pairs' slots in the order of its
@@ -777,7 +802,6 @@ bool ExplicitIntegrator::gatherKickAndEnergy(double dt, StepSums& sums)
         Body* b = bodies_.data();
         const bool summed = summedInPass_;
         bool ok = true;
-        joinContacts(t, T);
         const auto share = shareOf(nBlocks, t, T);
         for (std::size_t blk = share.first; blk < share.second; ++blk)
         {
@@ -825,19 +849,21 @@ bool ExplicitIntegrator::gatherKickAndEnergy(double dt, StepSums& sums)
     return std::all_of(finite.begin(), finite.end(), [](char c) { return c != 0; });
 }
 
+void ExplicitIntegrator::throwNonFinite(const World& world, double dt)
+{
+    continuing_ = false;
+    std::ostringstream os;
+    os << "dda::ExplicitIntegrator: non-finite state in the step from time " << world.time
+       << " s with deltaT = " << dt << " s (step " << world.diagnostics.steps + 1
+       << "); the state before the step is kept";
+    throw Error(os.str());
+}
+
 // 8. commit, or throw with the world untouched (the pairs' history is then rebuilt from
 //    world.contacts at the next step)
 void ExplicitIntegrator::commit(World& world, double dt, bool finite, const StepSums& sums)
 {
-    if (!finite)
-    {
-        continuing_ = false;
-        std::ostringstream os;
-        os << "dda::ExplicitIntegrator: non-finite state in the step from time " << world.time
-           << " s with deltaT = " << dt << " s (step " << world.diagnostics.steps + 1
-           << "); the state before the step is kept";
-        throw Error(os.str());
-    }
+    if (!finite) throwNonFinite(world, dt);
     const std::size_t n = world.discs.size();
     runOnThreads([&](int t, int T)
     {
@@ -851,7 +877,6 @@ void ExplicitIntegrator::commit(World& world, double dt, bool finite, const Step
             d.vx = q.vx; d.vy = q.vy; d.omega = q.w;
         }
     }, n, discGrain);
-    world.contacts.contacts.swap(next_.contacts);
     world.time += dt;
     world.energy.kinetic = sums.kinetic;
     world.energy.gravitational = sums.gravitational;
@@ -866,11 +891,15 @@ void ExplicitIntegrator::commit(World& world, double dt, bool finite, const Step
     // rebuilt at the next step: they moved by a period since the list was built)
     world.wrapIntoPeriod();
 
+    // world.contacts: the touching pairs, written when read (fillContacts)
+    world.contacts.contacts.defer(this);
+    deferred_ = &world.contacts.contacts;
+    bodiesAtEnd_ = true;
+
     continuing_ = true;
     lastWorld_ = &world;
     lastSteps_ = world.diagnostics.steps;
-    lastContacts_ = world.contacts.contacts.data();
-    lastContactCount_ = world.contacts.size();
+    lastContactsVersion_ = world.contacts.contacts.version();
 }
 
 } // namespace dda
