@@ -310,6 +310,10 @@ double ExplicitIntegrator::buildPairList(const World& world)
         pairs_.push_back(p);
     }
     for (; o < oldPairs_.size(); ++o) released += 0.5*law.kt*oldPairs_[o].gT*oldPairs_[o].gT;
+    // the old list and the candidates are not kept between builds (a few per run): 52 bytes
+    // a pair less memory for the run
+    std::vector<Pair>().swap(oldPairs_);
+    std::vector<CandidatePair>().swap(candidates_);
     gatherBuilt_ = false;   // built by the first pass that runs on several threads
     return released;
 }
