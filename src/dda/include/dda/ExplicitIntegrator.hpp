@@ -26,29 +26,35 @@
 //   4. drift      x_{n+1}   = x_n + dt v_{n+1/2}      (external work += F_ext . dx)
 //   5. pair list: rebuilt (BroadPhase at x_{n+1}, history carried over by key) when some disc
 //      has moved more than half the skin since the last build
-//   6. the pass over the pairs at x_{n+1} with v_{n+1/2}, in key order:
-//      6a. gaps and normals of all pairs (NarrowPhase.hpp; two pairs per SSE2 instruction),
-//          written straight into the slots of the new world.contacts
+//   6. the pass over the pairs at x_{n+1} with v_{n+1/2}, in key order, block by block of
+//      pairBlock pairs:
+//      6a. gaps and normals of the block's pairs (NarrowPhase.hpp; two pairs per SSE2
+//          instruction), the touching ones' into a scratch of one block (it stays in cache)
 //      6b. the law (penaltyCoulomb, PenaltyCoulombContact.hpp) with g_T += v_t,{n+1/2} dt and
 //          the damping with v_n,{n+1/2} as in ContactPass.hpp, energy-budget terms, F_{n+1}
-//          summed, history updated in place, the rest of each contact written. The damping
+//          summed, the history (g_T, g_N, f_N, slipping) updated in place. The damping
 //          work counts the part-steps in which a contact closes (from its gap at x_n) or
 //          opens (to its gap at x_{n+1}): the budget is second order in dt
 //   7. half kick  v_{n+1}   = v_{n+1/2} + dt/2 M^-1 F_{n+1}
 //   8. non-finite state -> throw, the world still in its state before the step (stages 3 - 7
-//      work on the integrator's own arrays); else commit: discs, contacts, time, energy
-//      budget, diagnostics
+//      work on the integrator's own arrays; a non-finite half step stops after 4, before
+//      the pairs' history changes); else commit: discs, time, energy budget, diagnostics,
+//      and world.contacts deferred to the integrator (ContactVector::defer, Contact.hpp):
+//      the records are written from the pair list, the touching flags and the positions of
+//      the step's end when someone reads them (an output, the guard's scan, another
+//      integrator, a copy of the World), bit for bit those the pass evaluated, and never
+//      while nobody does. The integrator fills them before it steps another World, sets
+//      up again, or is destroyed.
 //
-// Threads (dda/Threads.hpp): stages 3 - 4, 6 and 7 and the commit run on T threads, each
-// taking whole fixed-size blocks of discs or pairs. In 6 each pair writes its forces into its
-// own slot and its contact into its thread's buffer (thread 0: straight into the new
-// world.contacts; the others' are copied in after it at stage 7, in thread order); at stage 7
-// each disc sums its pairs' slots in increasing pair index, the order in which the one-thread
-// pass adds them (there: per disc as it goes, no slots). The step's sums are formed per block
-// and then over the blocks in order, so nothing depends on T: the output is bit-identical for
-// every T, and so is the trajectory to the serial step's. At a pair-list build the broad
-// phase's disc queries run on the threads too (BroadPhase.cpp); the history is carried over
-// on one.
+// Threads (dda/Threads.hpp): stages 3 - 8 run in one parallel region on T threads, the
+// stages separated by a ThreadBarrier (when the pair list is rebuilt, the region ends after
+// 4 and a second one runs 6 - 8), each thread taking whole fixed-size blocks of discs or
+// pairs. In 6 each pair writes its forces into its own slot; at stage 7 each disc sums its
+// pairs' slots in increasing pair index, the order in which the one-thread pass adds them
+// (there: per disc as it goes, no slots). The step's sums are formed per block and then over
+// the blocks in order, so nothing depends on T: the output is bit-identical for every T, and
+// so is the trajectory to the serial step's. At a pair-list build the broad phase's disc
+// queries run on the threads too (BroadPhase.cpp); the history is carried over on one.
 //
 // Cache (what does not change from step to step, computed once per scene): the stable step,
 // inverse masses, effective weights, damping coefficients of the pairs, and the pair list, a
@@ -58,10 +64,10 @@
 // every step (discs moved between steps by the caller included). Pairs are kept sorted by key,
 // so forces sum in the same order however old the list is: a run continued from a restart
 // (which rebuilds the list from world.contacts) repeats the uninterrupted one to round-off.
-// world.discs and world.contacts stay the complete state; the cache is used only while the
-// world is the one this integrator left at its last step (same World object, step count
-// and contact list, same settings, models, walls and number of discs) and rebuilt
-// otherwise. world.time is not part of it (no stage reads it): a caller may set it between
+// world.discs and world.contacts (filled when read) stay the complete state; the cache is
+// used only while the world is the one this integrator left at its last step (same World
+// object, step count and contact list version, same settings, models, walls and number of
+// discs) and rebuilt otherwise. world.time is not part of it (no stage reads it): a caller may set it between
 // steps, as ddaPisoFoam does to put the sum of its sub-steps on the fluid's time. Changing
 // a disc's d, rho, fixed, mass, inertia or volume in place between steps is not seen: call
 // sceneChanged() after doing so.
@@ -82,6 +88,7 @@
 #include "dda/Integrator.hpp"
 #include "dda/NarrowPhase.hpp"
 #include "dda/PenaltyCoulombContact.hpp"
+#include "dda/Threads.hpp"
 
 #include <vector>
 
@@ -182,10 +189,15 @@ private:
     //! Throws the message that refuses dt (not > 0, or above dtMax)
     [[noreturn]] void refuseStep(const World& world, double dt, double dtMax) const;
     bool startForces(World& world);
-    double kickDrift(const World& world, double dt, StepSums& sums);
+    void prepareRegion(const World& world);
+    static bool allOf(const std::vector<char>& flags, int T);
+    static double sumBlocks(const std::vector<double>& sums, std::size_t stride, std::size_t offset);
+    void kickDriftPart(const World& world, double dt, int t, int T);
+    void passKickCommitPart(World& world, double dt, int t, int T);
     std::size_t gapTwo(std::size_t q, const Body* b, Gap* slot, std::size_t m,
                        char* touching) const;
-    void contactPass(const World& world, double dt, StepSums& sums);
+    void contactPassPart(const World& world, double dt, int t, int T);
+    void passSums(StepSums& sums) const;
     template<bool damping, bool friction, bool direct>
     void lawPairs(const World& world, double dt, std::size_t blk, const Gap* slot);
     template<bool direct>
@@ -214,8 +226,9 @@ private:
     static constexpr char touchingFlag = 1, slippingFlag = 2;
     double gapAtEnd(const World& world, int i, int k, bool wall) const;
     double gapAtStart(const World& world, int i, int k, bool wall) const;
-    bool gatherKickAndEnergy(double dt, StepSums& sums);
-    void commit(World& world, double dt, bool finite, const StepSums& sums);
+    void gatherKickPart(double dt, int t, int T);
+    void commitDiscsPart(World& world, int t, int T) const;
+    void commit(World& world, double dt, const StepSums& sums);
     [[noreturn]] void throwNonFinite(const World& world, double dt);
 
     //! The general path (scenes with polygons, ExplicitBodiesStep.cpp)
@@ -274,7 +287,12 @@ private:
     std::vector<std::uint32_t> gather_;        // 2 q + 1 when the disc is the pair's k
     bool gatherBuilt_ = false;                 // gather lists of the current pair list
     std::vector<LawSums>       lawSums_;       // per block of pairs
-    std::vector<double>        discSums_;      // per block of discs: 3 sums each
+    std::vector<double>        workSums_;      // per block of discs: external work
+    std::vector<double>        energySums_;    // per block of discs: kinetic, gravitational
+    std::vector<double>        moved_;         // per thread: largest displacement^2 [m^2]
+    std::vector<char>          kickFinite_, gatherFinite_;   // per thread
+    int                        regionThreads_ = 1;           // T of the last region
+    ThreadBarrier              barrier_;
     //! per thread: the geometry of one block's touching pairs (6a -> 6b, in cache)
     std::vector<std::vector<Gap>> gapScratch_;
     bool                       summedInPass_ = false;    // 6b on one thread summed F_{n+1}

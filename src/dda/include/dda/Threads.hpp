@@ -20,6 +20,9 @@
 // runs the pool, runs on the calling thread alone (T = 1): same results, no dead-lock.
 
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
 #include <cstddef>
 #include <type_traits>
 #include <utility>
@@ -54,6 +57,21 @@ void runOnThreads(Body&& body, std::size_t items = 0, std::size_t grain = 0)
     auto call = [](void* context, int t, int T) { (*static_cast<B*>(context))(t, T); };
     detail::runOnThreads(call, const_cast<void*>(static_cast<const void*>(&body)), T);
 }
+
+//! The stages of one parallel region: inside a runOnThreads body, wait(T) returns on each of
+//! the T threads once all T have called it (what each wrote before is then visible to all).
+//! Waiting spins briefly, then sleeps. Every thread of the body must reach every wait:
+//! nothing between two waits may throw.
+class ThreadBarrier
+{
+public:
+    void wait(int T);
+private:
+    std::atomic<int> arrived_{0};
+    std::atomic<unsigned> generation_{0};
+    std::mutex mutex_;
+    std::condition_variable wake_;
+};
 
 //! Number of blocks of `block` items covering n items.
 inline std::size_t blocksFor(std::size_t n, std::size_t block) { return (n + block - 1)/block; }

@@ -120,7 +120,9 @@ public:
     std::vector<PolygonBody> polygons;
 
     // --- state besides the discs ---------------------------------------------------------
-    ContactList contacts;       //!< active contacts with history, sorted (disc pairs first)
+    //! active contacts with history, sorted (disc pairs first); after an explicit step the
+    //! records are written when first read (ContactVector, Contact.hpp)
+    ContactList contacts;
     bool   contactsCurrent = false;  //!< contacts (incl. forces) evaluated at the current state
     double time = 0.0;          //!< [s]
 

@@ -1,7 +1,8 @@
 // The pool of Threads.hpp: T - 1 workers wait on a condition variable for a new generation
 // of work, run their share, count themselves done; the caller runs share 0 and waits for the
-// count. A short spin before each wait keeps the hand-over cheap between the stages of a step
-// (a few microseconds apart) without burning a core while the library is idle.
+// count. A short spin before each wait keeps the hand-over cheap between consecutive regions
+// without burning a core while the library is idle; the stages inside one region are
+// separated by a ThreadBarrier (a spin, then a sleep), not by a hand-over each.
 
 #include "dda/Threads.hpp"
 #include "dda/Error.hpp"
@@ -20,6 +21,13 @@
 namespace dda {
 
 namespace {
+
+inline void pause()
+{
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
 
 class Pool
 {
@@ -174,6 +182,32 @@ void setThreadCount(int T)
         throw Error(os.str());
     }
     threads_.store(T);
+}
+
+void ThreadBarrier::wait(int T)
+{
+    if (T <= 1) return;
+    const unsigned g = generation_.load(std::memory_order_acquire);
+    if (arrived_.fetch_add(1, std::memory_order_acq_rel) == T - 1)
+    {
+        arrived_.store(0, std::memory_order_relaxed);
+        {
+            std::lock_guard<std::mutex> lock(mutex_);   // (a sleeper checks under it)
+            generation_.fetch_add(1, std::memory_order_release);
+        }
+        wake_.notify_all();
+        return;
+    }
+    // The stages of a step are microseconds apart: spin a little. A thread that the machine
+    // has descheduled (more threads than free cores) is then waited for asleep, not by
+    // holding the core it needs.
+    for (int spin = 0; spin < 1000; ++spin)
+    {
+        if (generation_.load(std::memory_order_acquire) != g) return;
+        pause();
+    }
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait(lock, [&] { return generation_.load(std::memory_order_acquire) != g; });
 }
 
 void detail::runOnThreads(void (*body)(void*, int, int), void* context, int T)

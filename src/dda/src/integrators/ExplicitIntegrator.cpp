@@ -351,14 +351,93 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
     if (!world.polygons.empty()) return stepBodies(world, dt);
     checkStep(world, dt);                                   // 1
     const bool continued = startForces(world);              // 2
+    prepareRegion(world);
+    // One parallel region runs stages 3 - 8 (the discs' commit), the stages separated by a
+    // barrier. When the pair list must be rebuilt (5), the region ends after 4; the build
+    // runs (its disc queries on the threads), and a second region runs 6 - 8.
+    const double skinHalf = broadPhaseInflation(world);
+    bool rest = false;   // 6 - 8 ran in the first region
+    runOnThreads([&](int t, int T)
+    {
+        if (t == 0) regionThreads_ = T;
+        kickDriftPart(world, dt, t, T);                     // 3, 4
+        barrier_.wait(T);
+        if (!allOf(kickFinite_, T)) return;
+        const double moved2 = *std::max_element(moved_.begin(), moved_.begin() + T);
+        if (!continued || !(moved2 <= skinHalf*skinHalf)) return;   // 5
+        if (t == 0) rest = true;
+        passKickCommitPart(world, dt, t, T);                // 6 - 8
+    }, world.discs.size(), discGrain);
+    // a non-finite half step stops here, before the pass changes the pairs' history (the
+    // state of world.contacts until the commit)
+    if (!allOf(kickFinite_, regionThreads_)) throwNonFinite(world, dt);
     StepSums sums;
-    const double moved2 = kickDrift(world, dt, sums);       // 3, 4
-    const double skinHalf = broadPhaseInflation(world);     // 5
-    if (!continued || !(moved2 <= skinHalf*skinHalf)) sums.frictionDissipation += buildPairList(world);
-    contactPass(world, dt, sums);                           // 6a, 6b
-    const bool finite = gatherKickAndEnergy(dt, sums);      // 7
-    commit(world, dt, finite, sums);                        // 8
+    sums.externalWork = sumBlocks(workSums_, 1, 0);
+    if (!rest)
+    {
+        sums.frictionDissipation += buildPairList(world);  // 5
+        prepareRegion(world);
+        runOnThreads([&](int t, int T) { passKickCommitPart(world, dt, t, T); },
+                     world.discs.size(), discGrain);
+    }
+    if (!allOf(gatherFinite_, regionThreads_)) throwNonFinite(world, dt);
+    passSums(sums);
+    sums.kinetic = sumBlocks(energySums_, 2, 0);
+    sums.gravitational = sumBlocks(energySums_, 2, 1);
+    commit(world, dt, sums);                                // 8
     return StepReport{};
+}
+
+// 6 - 8 on thread t of T: the pass, the second half kick, the discs' commit (only when every
+// disc's state is finite: a thread that finds its share finite cannot know the others')
+void ExplicitIntegrator::passKickCommitPart(World& world, double dt, int t, int T)
+{
+    if (t == 0) regionThreads_ = T;
+    contactPassPart(world, dt, t, T);                       // 6a, 6b
+    barrier_.wait(T);
+    gatherKickPart(dt, t, T);                               // 7
+    barrier_.wait(T);
+    if (allOf(gatherFinite_, T)) commitDiscsPart(world, t, T);   // 8: discs
+}
+
+// The step's arrays sized before a region (nothing inside one may throw: every thread must
+// reach every barrier), per thread for threadCount() threads, per block.
+void ExplicitIntegrator::prepareRegion(const World& world)
+{
+    const int threads = threadCount();
+    const std::size_t n = world.discs.size(), nPairs = pairs_.size();
+    workSums_.resize(blocksFor(n, discBlock));
+    energySums_.resize(2*blocksFor(n, discBlock));
+    moved_.assign(threads, 0.0);
+    kickFinite_.assign(threads, 1);
+    gatherFinite_.assign(threads, 1);
+    regionThreads_ = 1;
+    touching_.resize(nPairs);
+    lawSums_.resize(blocksFor(nPairs, pairBlock));
+    if (gapScratch_.size() < std::size_t(threads)) gapScratch_.resize(threads);
+    for (std::vector<Gap>& g : gapScratch_)
+        if (g.size() < pairBlock + 2) g.resize(pairBlock + 2);
+    // the per-pair force slots and the gather lists serve a pass on several threads only: on
+    // one, the forces are summed per disc in the pass (40 bytes a pair not spent)
+    if (threads > 1)
+    {
+        if (!gatherBuilt_) buildGatherLists();
+        gatherBuilt_ = true;
+        pairForce_.resize(nPairs);
+    }
+}
+
+bool ExplicitIntegrator::allOf(const std::vector<char>& flags, int T)
+{
+    return std::find(flags.begin(), flags.begin() + T, 0) == flags.begin() + T;
+}
+
+double ExplicitIntegrator::sumBlocks(const std::vector<double>& sums, std::size_t stride,
+                                     std::size_t offset)
+{
+    double total = 0.0;
+    for (std::size_t b = offset; b < sums.size(); b += stride) total += sums[b];
+    return total;
 }
 
 // 1. stable step: the scene's set-up when it changed, dt checked against its stable step
@@ -398,20 +477,17 @@ bool ExplicitIntegrator::startForces(World& world)
     return continued;
 }
 
-// 3.-4. half kick and drift, into the integrator's arrays (world.discs stays x_n, v_n until
-//       the commit); returns the square of the largest displacement since the pair list was
-//       built
-double ExplicitIntegrator::kickDrift(const World& world, double dt, StepSums& sums)
+// 3.-4. half kick and drift of thread t's share, into the integrator's arrays (world.discs
+//       stays x_n, v_n until the commit); per thread the square of the largest displacement
+//       since the pair list was built and whether the state is finite, per block the
+//       external work
+void ExplicitIntegrator::kickDriftPart(const World& world, double dt, int t, int T)
 {
     const std::vector<Disc>& discs = world.discs;
     const std::size_t n = discs.size();
     const std::size_t nBlocks = blocksFor(n, discBlock);
     const double h = 0.5*dt;
-    discSums_.assign(nBlocks, 0.0);
-    std::vector<double> moved(threadCount(), 0.0);   // per thread
-    std::vector<char> finite(threadCount(), 1);
-    bodiesAtEnd_ = false;   // (the deferred contacts' positions are world.discs' from here)
-    runOnThreads([&](int t, int T)
+    if (t == 0) bodiesAtEnd_ = false;   // (the deferred contacts' positions: world.discs')
     {
         Body* b = bodies_.data();
         Load* load = load_.data();
@@ -454,18 +530,11 @@ double ExplicitIntegrator::kickDrift(const World& world, double dt, StepSums& su
                 const double dx = q.x - built[a].x, dy = q.y - built[a].y;
                 moved2 = std::max(moved2, dx*dx + dy*dy);
             }
-            discSums_[blk] = externalWork;
+            workSums_[blk] = externalWork;
         }
-        moved[t] = moved2;
-        finite[t] = ok;
-    }, n, discGrain);
-    // a non-finite half step stops here, before the pass changes the pairs' history (the
-    // state of world.contacts until the commit)
-    if (std::find(finite.begin(), finite.end(), 0) != finite.end()) throwNonFinite(world, dt);
-    double externalWork = 0.0;
-    for (double w : discSums_) externalWork += w;
-    sums.externalWork = externalWork;
-    return *std::max_element(moved.begin(), moved.end());   // (a maximum: exact in any order)
+        moved_[t] = moved2;
+        kickFinite_[t] = ok;
+    }
 }
 
 // 6a. the gaps and normals of a block's pairs at x_{n+1}, first: a short loop whose square
@@ -565,49 +634,34 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Body* b, Gap*
 }
 #endif
 
-// 6. the pass over the pairs on T threads: thread t takes a contiguous run of whole blocks of
-//    pairs and runs, block by block, their gaps (6a) into its scratch and then their law
-//    (6b); each pair's forces go to its own slot of pairForce_ (on one thread: straight into
-//    the discs' sums), each block's budget terms to its own LawSums, summed over the blocks
-//    in order: the same numbers for every T.
-void ExplicitIntegrator::contactPass(const World& world, double dt, StepSums& sums)
+// 6. the pass over the pairs, thread t of T: a contiguous run of whole blocks of pairs,
+//    block by block their gaps (6a) into the thread's scratch and then their law (6b); each
+//    pair's forces go to its own slot of pairForce_ (on one thread: straight into the discs'
+//    sums), each block's budget terms to its own LawSums, summed over the blocks in order
+//    (passSums): the same numbers for every T.
+void ExplicitIntegrator::contactPassPart(const World& world, double dt, int t, int T)
 {
     const std::size_t nPairs = pairs_.size();
     const std::size_t nBlocks = blocksFor(nPairs, pairBlock);
-    const int threads = threadCount();
-    touching_.resize(nPairs);
-    // the per-pair force slots and the gather lists serve a pass on several threads only: on
-    // one, the forces are summed per disc in the pass (40 bytes a pair not spent)
-    if (threads > 1)
-    {
-        if (!gatherBuilt_) buildGatherLists();
-        gatherBuilt_ = true;
-        pairForce_.resize(nPairs);
-    }
-    lawSums_.resize(nBlocks);
-    gapScratch_.resize(threads);
     const bool periodic = world.settings.period.has_value();
-    bool direct = true;   // the pass ran on one thread
-    runOnThreads([&](int t, int T)
+    if (t == 0) summedInPass_ = T == 1;
+    Gap* scratch = gapScratch_[t].data();
+    // on one thread the forces are summed per disc as the pairs go (the same order as the
+    // gather, without the per-pair slots' memory traffic)
+    if (T == 1) std::fill(contactForce_.begin(), contactForce_.end(), Load{});
+    const auto share = shareOf(nBlocks, t, T);
+    for (std::size_t blk = share.first; blk < share.second; ++blk)
     {
-        if (t == 0) direct = T == 1;
-        std::vector<Gap>& scratch = gapScratch_[t];
-        if (scratch.size() < pairBlock + 2) scratch.resize(pairBlock + 2);
-        // on one thread the forces are summed per disc as the pairs go (the same order as
-        // the gather, without the per-pair slots' memory traffic)
-        if (T == 1) std::fill(contactForce_.begin(), contactForce_.end(), Load{});
-        const auto share = shareOf(nBlocks, t, T);
-        for (std::size_t blk = share.first; blk < share.second; ++blk)
-        {
-            const std::size_t q0 = blk*pairBlock, q1 = std::min(nPairs, q0 + pairBlock);
-            if (periodic) gapPass<true>(world, q0, q1, scratch.data());
-            else gapPass<false>(world, q0, q1, scratch.data());
-            if (T == 1) lawBlock<true>(world, dt, blk, scratch.data());
-            else lawBlock<false>(world, dt, blk, scratch.data());
-        }
-    }, nPairs, pairGrain);
-    summedInPass_ = direct;
+        const std::size_t q0 = blk*pairBlock, q1 = std::min(nPairs, q0 + pairBlock);
+        if (periodic) gapPass<true>(world, q0, q1, scratch);
+        else gapPass<false>(world, q0, q1, scratch);
+        if (T == 1) lawBlock<true>(world, dt, blk, scratch);
+        else lawBlock<false>(world, dt, blk, scratch);
+    }
+}
 
+void ExplicitIntegrator::passSums(StepSums& sums) const
+{
     LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
     for (const LawSums& block : lawSums_)
     {
@@ -787,14 +841,11 @@ inline char ExplicitIntegrator::contactLaw(const World& world, Pair& p, const Ga
 //    gather list (the serial order), the second half kick, and the kinetic and gravitational
 //    energy as World::updateEnergy sums them (fixed discs add exactly 0: zero mass, inertia
 //    and weight in these arrays), per block of discs; false when the state is not finite
-bool ExplicitIntegrator::gatherKickAndEnergy(double dt, StepSums& sums)
+void ExplicitIntegrator::gatherKickPart(double dt, int t, int T)
 {
     const double h = 0.5*dt;
     const std::size_t n = bodies_.size();
     const std::size_t nBlocks = blocksFor(n, discBlock);
-    discSums_.assign(2*nBlocks, 0.0);
-    std::vector<char> finite(threadCount(), 1);   // per thread
-    runOnThreads([&](int t, int T)
     {
         const Load* load = load_.data();
         Load* fc = contactForce_.data();
@@ -837,20 +888,11 @@ bool ExplicitIntegrator::gatherKickAndEnergy(double dt, StepSums& sums)
                 kinetic += 0.5*k.mass*(q.vx*q.vx + q.vy*q.vy) + 0.5*k.inertia*q.w*q.w;
                 gravitational -= k.weightX*q.x + k.weightY*q.y;
             }
-            discSums_[2*blk] = kinetic;
-            discSums_[2*blk + 1] = gravitational;
+            energySums_[2*blk] = kinetic;
+            energySums_[2*blk + 1] = gravitational;
         }
-        finite[t] = ok;
-    }, n, discGrain);
-    double kinetic = 0.0, gravitational = 0.0;
-    for (std::size_t blk = 0; blk < nBlocks; ++blk)
-    {
-        kinetic += discSums_[2*blk];
-        gravitational += discSums_[2*blk + 1];
+        gatherFinite_[t] = ok;
     }
-    sums.kinetic = kinetic;
-    sums.gravitational = gravitational;
-    return std::all_of(finite.begin(), finite.end(), [](char c) { return c != 0; });
 }
 
 void ExplicitIntegrator::throwNonFinite(const World& world, double dt)
@@ -865,22 +907,22 @@ void ExplicitIntegrator::throwNonFinite(const World& world, double dt)
 
 // 8. commit, or throw with the world untouched (the pairs' history is then rebuilt from
 //    world.contacts at the next step)
-void ExplicitIntegrator::commit(World& world, double dt, bool finite, const StepSums& sums)
+void ExplicitIntegrator::commitDiscsPart(World& world, int t, int T) const
 {
-    if (!finite) throwNonFinite(world, dt);
     const std::size_t n = world.discs.size();
-    runOnThreads([&](int t, int T)
+    const auto share = shareOf(n, t, T);
+    for (std::size_t a = share.first; a < share.second; ++a)
     {
-        const auto share = shareOf(n, t, T);
-        for (std::size_t a = share.first; a < share.second; ++a)
-        {
-            if (fixed_[a]) continue;
-            Disc& d = world.discs[a];
-            const Body& q = bodies_[a];
-            d.x = q.x; d.y = q.y; d.theta = q.theta;
-            d.vx = q.vx; d.vy = q.vy; d.omega = q.w;
-        }
-    }, n, discGrain);
+        if (fixed_[a]) continue;
+        Disc& d = world.discs[a];
+        const Body& q = bodies_[a];
+        d.x = q.x; d.y = q.y; d.theta = q.theta;
+        d.vx = q.vx; d.vy = q.vy; d.omega = q.w;
+    }
+}
+
+void ExplicitIntegrator::commit(World& world, double dt, const StepSums& sums)
+{
     world.time += dt;
     world.energy.kinetic = sums.kinetic;
     world.energy.gravitational = sums.gravitational;
