@@ -316,7 +316,7 @@ private:
     //! that failed after its drift)
     bool               bodiesAtEnd_ = false;
 
-    ContactList next_;
+    ContactList next_;   // the general path's new contacts (ExplicitBodiesStep.cpp)
 };
 
 } // namespace dda
