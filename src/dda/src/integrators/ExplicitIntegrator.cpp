@@ -525,10 +525,11 @@ void ExplicitIntegrator::kickDriftPart(const World& world, double dt, int t, int
                     q.y = d.y + dt*q.vy;
                     q.theta = d.theta + dt*q.w;
                     externalWork += dt*(d.extFx*q.vx + d.extFy*q.vy + d.extTorque*q.w);
-                    ok &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w + l.x + l.y + l.t);
                 }
                 const double dx = q.x - built[a].x, dy = q.y - built[a].y;
                 moved2 = std::max(moved2, dx*dx + dy*dy);
+                const Load& l = load[a];
+                ok &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w + l.x + l.y + l.t);
             }
             workSums_[blk] = externalWork;
         }
