@@ -186,3 +186,34 @@ TEST(DeferredContacts, NonFiniteStepKeepsTheRecordsOfTheStateBefore)
     expectSameRecords(w.contacts, before);
     EXPECT_EQ(w.discs[7].x, twin.discs[7].x);
 }
+
+TEST(DeferredContacts, ChangesOfSizeFillFirstAndGiveANewVersion)
+{
+    CountingSource source;
+    dda::ContactVector v;
+    v.defer(&source);
+    std::uint64_t version = v.version();
+    dda::Contact c;
+    c.gN = -2e-6;
+    v.push_back(c);                          // appended to the filled contact
+    EXPECT_EQ(source.fills, 1);
+    ASSERT_EQ(v.size(), 2u);
+    EXPECT_EQ(v[0].gN, -1e-6);
+    EXPECT_EQ(v[1].gN, -2e-6);
+    EXPECT_NE(v.version(), version);
+    version = v.version();
+    v.emplace_back().gN = -3e-6;
+    v.insert(v.begin(), c);
+    EXPECT_NE(v.version(), version);
+    ASSERT_EQ(v.size(), 4u);
+    EXPECT_EQ(v.front().gN, -2e-6);
+    EXPECT_EQ(v.back().gN, -3e-6);
+    v.erase(v.begin(), v.begin() + 1);
+    v.pop_back();
+    ASSERT_EQ(v.size(), 2u);
+    EXPECT_EQ(v[0].gN, -1e-6);
+    v.defer(&source);
+    std::vector<dda::Contact>& raw = v;      // a reference for changes: filled, new version
+    EXPECT_EQ(source.fills, 2);
+    EXPECT_EQ(raw.size(), 1u);
+}

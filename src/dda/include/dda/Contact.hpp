@@ -10,6 +10,7 @@
 // that the state "bodies + contacts" is a complete restart state.
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace dda {
@@ -161,6 +162,21 @@ public:
     void reserve(std::size_t n) { vec_().reserve(n); }
     void resize(std::size_t n) { vec_().resize(n); touch(); }
     void push_back(const Contact& c) { vec_().push_back(c); touch(); }
+    template<class... Args>
+    Contact& emplace_back(Args&&... args)
+    {
+        Contact& c = vec_().emplace_back(std::forward<Args>(args)...);
+        touch();
+        return c;
+    }
+    void pop_back() { vec_().pop_back(); touch(); }
+    iterator insert(const_iterator at, const Contact& c)
+    {
+        const auto offset = at - v_.cbegin();
+        vec_();
+        touch();
+        return v_.insert(v_.begin() + offset, c);
+    }
     template<class It>
     iterator insert(const_iterator at, It first, It last)
     {
