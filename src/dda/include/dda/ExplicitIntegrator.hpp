@@ -26,29 +26,35 @@
 //   4. drift      x_{n+1}   = x_n + dt v_{n+1/2}      (external work += F_ext . dx)
 //   5. pair list: rebuilt (BroadPhase at x_{n+1}, history carried over by key) when some disc
 //      has moved more than half the skin since the last build
-//   6. the pass over the pairs at x_{n+1} with v_{n+1/2}, in key order:
-//      6a. gaps and normals of all pairs (NarrowPhase.hpp; two pairs per SSE2 instruction),
-//          written straight into the slots of the new world.contacts
+//   6. the pass over the pairs at x_{n+1} with v_{n+1/2}, in key order, block by block of
+//      pairBlock pairs:
+//      6a. gaps and normals of the block's pairs (NarrowPhase.hpp; two pairs per SSE2
+//          instruction), the touching ones' into a scratch of one block (it stays in cache)
 //      6b. the law (penaltyCoulomb, PenaltyCoulombContact.hpp) with g_T += v_t,{n+1/2} dt and
 //          the damping with v_n,{n+1/2} as in ContactPass.hpp, energy-budget terms, F_{n+1}
-//          summed, history updated in place, the rest of each contact written. The damping
+//          summed, the history (g_T, g_N, f_N, slipping) updated in place. The damping
 //          work counts the part-steps in which a contact closes (from its gap at x_n) or
 //          opens (to its gap at x_{n+1}): the budget is second order in dt
 //   7. half kick  v_{n+1}   = v_{n+1/2} + dt/2 M^-1 F_{n+1}
 //   8. non-finite state -> throw, the world still in its state before the step (stages 3 - 7
-//      work on the integrator's own arrays); else commit: discs, contacts, time, energy
-//      budget, diagnostics
+//      work on the integrator's own arrays; a non-finite half step stops after 4, before
+//      the pairs' history changes); else commit: discs, time, energy budget, diagnostics,
+//      and world.contacts deferred to the integrator (ContactVector::defer, Contact.hpp):
+//      the records are written from the pair list, the touching flags and the positions of
+//      the step's end when someone reads them (an output, the guard's scan, another
+//      integrator, a copy of the World), bit for bit those the pass evaluated, and never
+//      while nobody does. The integrator fills them before it steps another World, sets
+//      up again, or is destroyed.
 //
-// Threads (dda/Threads.hpp): stages 3 - 4, 6 and 7 and the commit run on T threads, each
-// taking whole fixed-size blocks of discs or pairs. In 6 each pair writes its forces into its
-// own slot and its contact into its thread's buffer (thread 0: straight into the new
-// world.contacts; the others' are copied in after it at stage 7, in thread order); at stage 7
-// each disc sums its pairs' slots in increasing pair index, the order in which the one-thread
-// pass adds them (there: per disc as it goes, no slots). The step's sums are formed per block
-// and then over the blocks in order, so nothing depends on T: the output is bit-identical for
-// every T, and so is the trajectory to the serial step's. At a pair-list build the broad
-// phase's disc queries run on the threads too (BroadPhase.cpp); the history is carried over
-// on one.
+// Threads (dda/Threads.hpp): stages 3 - 8 run in one parallel region on T threads, the
+// stages separated by a ThreadBarrier (when the pair list is rebuilt, the region ends after
+// 4 and a second one runs 6 - 8), each thread taking whole fixed-size blocks of discs or
+// pairs. In 6 each pair writes its forces into its own slot; at stage 7 each disc sums its
+// pairs' slots in increasing pair index, the order in which the one-thread pass adds them
+// (there: per disc as it goes, no slots). The step's sums are formed per block and then over
+// the blocks in order, so nothing depends on T: the output is bit-identical for every T, and
+// so is the trajectory to the serial step's. At a pair-list build the broad phase's disc
+// queries run on the threads too (BroadPhase.cpp); the history is carried over on one.
 //
 // Cache (what does not change from step to step, computed once per scene): the stable step,
 // inverse masses, effective weights, damping coefficients of the pairs, and the pair list, a
@@ -58,10 +64,10 @@
 // every step (discs moved between steps by the caller included). Pairs are kept sorted by key,
 // so forces sum in the same order however old the list is: a run continued from a restart
 // (which rebuilds the list from world.contacts) repeats the uninterrupted one to round-off.
-// world.discs and world.contacts stay the complete state; the cache is used only while the
-// world is the one this integrator left at its last step (same World object, step count
-// and contact list, same settings, models, walls and number of discs) and rebuilt
-// otherwise. world.time is not part of it (no stage reads it): a caller may set it between
+// world.discs and world.contacts (filled when read) stay the complete state; the cache is
+// used only while the world is the one this integrator left at its last step (same World
+// object, step count and contact list version, same settings, models, walls and number of
+// discs) and rebuilt otherwise. world.time is not part of it (no stage reads it): a caller may set it between
 // steps, as ddaPisoFoam does to put the sum of its sub-steps on the fluid's time. Changing
 // a disc's d, rho, fixed, mass, inertia or volume in place between steps is not seen: call
 // sceneChanged() after doing so.
@@ -82,6 +88,7 @@
 #include "dda/Integrator.hpp"
 #include "dda/NarrowPhase.hpp"
 #include "dda/PenaltyCoulombContact.hpp"
+#include "dda/Threads.hpp"
 
 #include <vector>
 
@@ -96,10 +103,14 @@ struct ExplicitSettings
 //! +infinity when no body is free.
 double explicitCriticalStep(const World& world);
 
-class ExplicitIntegrator : public Integrator
+class ExplicitIntegrator : public Integrator, private ContactSource
 {
 public:
     explicit ExplicitIntegrator(ExplicitSettings settings = {});
+    //! Fills the contacts of the world it left, if still owed (ContactVector::defer).
+    ~ExplicitIntegrator() override;
+    ExplicitIntegrator(const ExplicitIntegrator&) = delete;
+    ExplicitIntegrator& operator=(const ExplicitIntegrator&) = delete;
 
     StepReport step(World& world, double dt) override;
     const char* name() const override { return "explicit"; }
@@ -120,7 +131,8 @@ public:
 private:
     //! A candidate pair of the Verlet list with its history: the values of its last
     //! evaluation, all 0 while the pair is not in contact. (40 bytes: the wall flag is the
-    //! sign of k.)
+    //! sign of k.) With touching_ and the discs' positions it is the contact record of
+    //! world.contacts (fillContacts): n, l_i, l_k from the positions, f_T = kt g_T.
     struct Pair
     {
         int    i = 0;      //!< disc index
@@ -128,7 +140,7 @@ private:
         double c  = 0.0;   //!< damping coefficient [N s/m]
         double gT = 0.0;   //!< tangential elongation [m] (the force is kt g_T)
         double gN = 0.0;   //!< gap [m]
-        double fD = 0.0;   //!< damping part of the normal force, f_N - kn <-g_N> [N]
+        double fN = 0.0;   //!< normal force [N] (its damping part is f_N + kn g_N)
         bool wall() const { return k < 0; }
         int other() const { return k < 0 ? ~k : k; }   //!< disc or wall index
         std::uint64_t key() const { return Contact::makeKey(i, other(), wall()); }
@@ -149,13 +161,20 @@ private:
     void setUpScene(const World& world);
     void sumContactForces(const World& world);
     double buildPairList(const World& world);
-    //! Stage 6a: gap and normal of every pair at the bodies' positions, written into the
-    //! slots of next_ (kept, the count returned, for the touching pairs; touching_ per
-    //! pair); periodic: disc pairs through their nearest image.
+    //! The geometry of a touching pair at x_{n+1}, from stage 6a to 6b (NarrowPhase.hpp)
+    struct Gap { double gN, nx, ny, li, lk; };
+    //! Stage 6a: gap and normal of the pairs [q0, q1) (at most pairBlock) at the bodies'
+    //! positions, written into the slots from slot on (kept, the count returned, for the
+    //! touching pairs; touching_ per pair); periodic: disc pairs through their nearest image.
     template<bool periodic>
-    std::size_t gapPass(const World& world, std::size_t q0, std::size_t q1,
-                        std::vector<Contact>& next);
+    std::size_t gapPass(const World& world, std::size_t q0, std::size_t q1, Gap* slot);
     bool continuing(const World& world) const;
+    //! Before anything of the last step's state is overwritten: the world it left gets its
+    //! contacts unless this step continues it.
+    void settleDeferred(const World& world);
+    // ContactSource: world.contacts from the pair list, touching_ and the positions
+    void fillContacts(std::vector<Contact>& out) override;
+    void contactsReleased(const ContactVector* list) override;
 
     //! What a step sums, committed at stage 8 [J]
     struct StepSums
@@ -170,16 +189,19 @@ private:
     //! Throws the message that refuses dt (not > 0, or above dtMax)
     [[noreturn]] void refuseStep(const World& world, double dt, double dtMax) const;
     bool startForces(World& world);
-    double kickDrift(const World& world, double dt, StepSums& sums);
-    std::size_t gapTwo(std::size_t q, const Body* b, Contact* slot, std::size_t m,
+    void prepareRegion(const World& world);
+    static bool allOf(const std::vector<char>& flags, int T);
+    static double sumBlocks(const std::vector<double>& sums, std::size_t stride, std::size_t offset);
+    void kickDriftPart(const World& world, double dt, int t, int T);
+    void passKickCommitPart(World& world, double dt, int t, int T);
+    std::size_t gapTwo(std::size_t q, const Body* b, Gap* slot, std::size_t m,
                        char* touching) const;
-    void contactPass(const World& world, double dt, StepSums& sums);
+    void contactPassPart(const World& world, double dt, int t, int T);
+    void passSums(StepSums& sums) const;
     template<bool damping, bool friction, bool direct>
-    void lawPairs(const World& world, double dt, std::size_t block0, std::size_t block1,
-                  Contact* slot);
+    void lawPairs(const World& world, double dt, std::size_t blk, const Gap* slot);
     template<bool direct>
-    void lawBlocks(const World& world, double dt, std::size_t block0, std::size_t block1,
-                   Contact* slot);
+    void lawBlock(const World& world, double dt, std::size_t blk, const Gap* slot);
     void buildGatherLists();
     struct Load;
     struct PairForce;
@@ -197,13 +219,17 @@ private:
     struct LawSums { double friction, damping, elasticN, elasticT, overlap; };
     template<bool damping>
     void pairOpened(const World& world, Pair& p, const LawPass& k, LawSums& s) const;
+    //! (returns the pair's touching_ flag: touchingFlag, plus slippingFlag when capped)
     template<bool damping, bool friction, bool direct>
-    void contactLaw(const World& world, Pair& p, Contact& c, PairForce& f,
+    char contactLaw(const World& world, Pair& p, const Gap& c, PairForce& f,
                     const LawPass& k, LawSums& s) const;
+    static constexpr char touchingFlag = 1, slippingFlag = 2;
     double gapAtEnd(const World& world, int i, int k, bool wall) const;
     double gapAtStart(const World& world, int i, int k, bool wall) const;
-    bool gatherKickAndEnergy(double dt, StepSums& sums);
-    void commit(World& world, double dt, bool finite, const StepSums& sums);
+    void gatherKickPart(double dt, int t, int T);
+    void commitDiscsPart(World& world, int t, int T) const;
+    void commit(World& world, double dt, const StepSums& sums);
+    [[noreturn]] void throwNonFinite(const World& world, double dt);
 
     //! The general path (scenes with polygons, ExplicitBodiesStep.cpp)
     StepReport stepBodies(World& world, double dt);
@@ -261,17 +287,20 @@ private:
     std::vector<std::uint32_t> gather_;        // 2 q + 1 when the disc is the pair's k
     bool gatherBuilt_ = false;                 // gather lists of the current pair list
     std::vector<LawSums>       lawSums_;       // per block of pairs
-    std::vector<double>        discSums_;      // per block of discs: 3 sums each
-    std::vector<std::vector<Contact>> threadContacts_;   // contacts of threads 1 .. T-1
-    std::vector<std::size_t>   threadCounts_;            // their numbers, per thread
-    int                        buffers_ = 1;             // threads that ran the last 6a
+    std::vector<double>        workSums_;      // per block of discs: external work
+    std::vector<double>        energySums_;    // per block of discs: kinetic, gravitational
+    std::vector<double>        moved_;         // per thread: largest displacement^2 [m^2]
+    std::vector<char>          kickFinite_, gatherFinite_;   // per thread
+    int                        regionThreads_ = 1;           // T of the last region
+    ThreadBarrier              barrier_;
+    //! per thread: the geometry of one block's touching pairs (6a -> 6b, in cache)
+    std::vector<std::vector<Gap>> gapScratch_;
     bool                       summedInPass_ = false;    // 6b on one thread summed F_{n+1}
-    void joinContacts(int t, int T);
 
     // pair list (stage 5) and where the discs were when it was built
     std::vector<Pair>          pairs_, oldPairs_;
     std::vector<CandidatePair> candidates_;
-    std::vector<char>          touching_;   // of the pairs, stage 6a (g_N < 0)
+    std::vector<char>          touching_;   // of the pairs: touchingFlag (g_N < 0), slippingFlag
     std::vector<Point>         built_;   // x, y of the discs at the last build
     BroadPhase                 broadPhase_;
     long                       builds_ = 0;
@@ -280,10 +309,14 @@ private:
     bool               continuing_ = false;
     const World*       lastWorld_ = nullptr;
     long               lastSteps_ = 0;
-    const Contact*     lastContacts_ = nullptr;
-    std::size_t        lastContactCount_ = 0;
+    std::uint64_t      lastContactsVersion_ = 0;
+    //! its world.contacts while they are owed (filled from the pairs when read)
+    ContactVector*     deferred_ = nullptr;
+    //! bodies_ holds the positions of the deferred contacts (else world.discs does: a step
+    //! that failed after its drift)
+    bool               bodiesAtEnd_ = false;
 
-    ContactList next_;
+    ContactList next_;   // the general path's new contacts (ExplicitBodiesStep.cpp)
 };
 
 } // namespace dda
