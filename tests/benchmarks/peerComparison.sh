@@ -2,27 +2,40 @@
 #------------------------------------------------------------------------------
 # The same resting hexagonal heap run by the DDA library (its benchmark loop and the
 # ddaSolver application on a case folder), LAMMPS and LIGGGHTS in their fastest serial
-# granular styles, one after the other, interleaved within every repetition.
+# granular styles, one after the other, interleaved within every repetition; and the
+# threaded row: LAMMPS with -sf omp on 2 threads beside ddaSolver on 2 threads.
 #
 #   tests/benchmarks/peerComparison.sh [-n "1000 5000 20000 200000"] [-s 5000] [-r 3]
-#                                      [-1 100000] [-c 1] [-o FILE] [--codes="..."]
-#     -n  grain counts (each rounded up to a full triangular pile)
+#                                      [-1 100000] [-c 1] [-t 0,1] [-o FILE] [--codes="..."]
+#                                      [--omp-build=debian|native]
+#     -n  grain counts, separated by spaces or commas (-n 5050,20100); each rounded up to a
+#         full triangular pile
 #     -s  steps per run (the same for every code)
 #     -r  repetitions of every run; the summary keeps the fastest (least disturbed by
 #         other processes), the raw file keeps them all
 #     -1  sizes at or above this run once (default 100000: the 200k row, ~15 min, once)
-#     -c  the core to pin the serial runs to (taskset -c); the threaded row takes two cores
+#     -c  the core to pin the serial runs to (taskset -c)
+#     -t  the two cores of the threaded rows (taskset -c, default 0,1)
 #     -o  raw results file (default tests/benchmarks/results/peerComparison-<host>.txt)
-#     --codes  which to run, in this order within a repetition (default all but lean):
+#     --omp-build  the LAMMPS of the lammpsOmp rows: the build of peer/buildLammpsOmp.sh
+#         -v debian (default: Debian's flags, -O2) or -v native (-O3 -march=native); the
+#         environment variable LAMMPS_OMP=/path/to/lmp overrides it
+#     --codes  which to run, in this order within a repetition (default all but lean and
+#         lammpsMpi2):
 #         dda         the library's explicit integrator in src/dda/bench/peerComparisonBench
 #         ddaSolver   the application on a case folder of the same scene (peer/pile.py case)
 #         lammps      LAMMPS pair gran/hooke/history (its fastest granular style)
 #         lammpsGran  LAMMPS pair granular (hooke, linear_history): the style of earlier tables
 #         liggghts    LIGGGHTS pair gran model hooke/stiffness
-#         lammpsOmp   LAMMPS gran/hooke/history with -sf omp -pk omp 2 on two cores (needs
-#                     a LAMMPS with the OPENMP package: Debian's 20220106 has none)
-#         lammpsMpi2  LAMMPS gran/hooke/history on 2 MPI ranks (mpirun -np 2), two cores: the
-#                     two-core row where -sf omp is missing
+#         lammpsOmp1  LAMMPS gran/hooke/history, one core, run by the LAMMPS with the OPENMP
+#                     package (peer/buildLammpsOmp.sh: Debian's source, 20220106) without
+#                     the suffix: the threaded row's own serial time
+#         lammpsOmp   the same LAMMPS with -sf omp -pk omp 2 (gran/hooke/history/omp,
+#                     nve/sphere/omp, OMP_NUM_THREADS=2) on the two cores of -t
+#         ddaSolver2  ddaSolver on the same case with OMP_NUM_THREADS=2 on the cores of -t;
+#                     its loop[s] column is the steps' CPU time summed over both threads,
+#                     so compare the threaded rows by their whole-process wall clock
+#         lammpsMpi2  LAMMPS gran/hooke/history on 2 MPI ranks (mpirun -np 2), two cores
 #         lean        src/dda/bench/leanExplicitBench.cpp, a prototype, NOT the library
 #
 # Needs: cmake + a C++17 compiler + Eigen (the library), ddaSolver on PATH (source
@@ -39,7 +52,13 @@
 #   broad-phase margin (0.1 d) checked every step, no output inside the loop
 #   (thermo only at the first and last step, final state written after the loop;
 #   ddaSolver: one write time, the end, and its energy rows every energyInterval steps),
-#   one MPI rank, one thread (two for lammpsOmp), pinned. Rate = grains x steps / time.
+#   one MPI rank, one thread, pinned; the threaded rows (lammpsOmp, ddaSolver2) two
+#   threads of one process on the same two cores, and the thread count each code reports
+#   is checked (a row whose log names another count is FAILED). Rate = grains x steps / time.
+#   Trajectories: every row's final state is compared with the first repetition of the
+#   reference row of its family (lammps for the LAMMPS rows, dda for ddaSolver, ddaSolver
+#   for ddaSolver2): the largest distance of a grain from its place there, over d, after
+#   the size's repetitions (a "# trajectories" line; ddaSolver2 must give 0, bit-identity).
 #
 # Times per run: the loop (the codes' "Loop time", wall clock; ddaSolver: the CPU time of its
 # steps, summary.dat discCpu_s), the loop's CPU time (user + system of the process less that
@@ -49,17 +68,23 @@
 #------------------------------------------------------------------------------
 . "$(dirname "$0")/common.sh" || exit 1
 
-sizes="1000 5000 20000 200000" steps=5000 reps=3 onceFrom=100000 core=1 out=""
-codes="dda ddaSolver lammps lammpsGran liggghts lammpsMpi2"
-while getopts "n:s:r:1:c:o:h-:" opt; do
+sizes="1000 5000 20000 200000" steps=5000 reps=3 onceFrom=100000 core=1 cores2=0,1 out=""
+codes="dda ddaSolver lammps lammpsGran liggghts lammpsOmp1 lammpsOmp ddaSolver2"
+ompBuild=debian
+while getopts "n:s:r:1:c:t:o:h-:" opt; do
     case "$opt" in
-    n) sizes=$OPTARG ;;
+    n) sizes=${OPTARG//,/ } ;;
     s) steps=$OPTARG ;;
     r) reps=$OPTARG ;;
     1) onceFrom=$OPTARG ;;
     c) core=$OPTARG ;;
+    t) cores2=$OPTARG ;;
     o) out=$OPTARG ;;
-    -) case "$OPTARG" in codes=*) codes=${OPTARG#codes=} ;; *) echo "unknown --$OPTARG" 1>&2; exit 2 ;; esac ;;
+    -) case "$OPTARG" in
+       codes=*) codes=${OPTARG#codes=} ;;
+       omp-build=*) ompBuild=${OPTARG#omp-build=} ;;
+       *) echo "unknown --$OPTARG" 1>&2; exit 2 ;;
+       esac ;;
     h) bench_help; exit 0 ;;
     *) exit 2 ;;
     esac
@@ -85,10 +110,19 @@ need() {   # need PROGRAM PACKAGE
     fi
     command -v "$1" >/dev/null || { echo "peerComparison: $1 missing (apt-get install $2)" 1>&2; exit 1; }
 }
-{ has lammps || has lammpsGran || has lammpsOmp || has lammpsMpi2; } && need lmp lammps
+{ has lammps || has lammpsGran || has lammpsMpi2; } && need lmp lammps
 has lammpsMpi2 && need mpirun openmpi-bin
 has liggghts && need liggghts liggghts
-has ddaSolver && { command -v ddaSolver >/dev/null || { echo "peerComparison: ddaSolver not on PATH (source etc/bashrc)" 1>&2; exit 1; }; }
+{ has ddaSolver || has ddaSolver2; } && { command -v ddaSolver >/dev/null || { echo "peerComparison: ddaSolver not on PATH (source etc/bashrc)" 1>&2; exit 1; }; }
+lmpOmp=""
+if has lammpsOmp || has lammpsOmp1; then
+    lmpOmp=${LAMMPS_OMP:-$("$here/peer/buildLammpsOmp.sh" -p -v "$ompBuild")}
+    [ -n "$lmpOmp" ] && [ -x "$lmpOmp" ] || {
+        echo "peerComparison: no LAMMPS with OPENMP for lammpsOmp, lammpsOmp1: build it with" \
+             "tests/benchmarks/peer/buildLammpsOmp.sh -v $ompBuild (~1 h on 2 busy cores), set" \
+             "LAMMPS_OMP, or leave them out with --codes=..." 1>&2; exit 1; }
+    "$lmpOmp" -h 2>/dev/null | grep -q OPENMP || { echo "peerComparison: $lmpOmp has no OPENMP package" 1>&2; exit 1; }
+fi
 
 build=${DDA_BENCH_BUILD:-$root/build/bench}
 if has dda || has lean; then
@@ -115,12 +149,14 @@ launch() {
         /usr/bin/time -v -o "$log.time" taskset -c "$core" "$exe" \
             integrator=explicit nBase="$nb" steps="$nsteps" dt="$DT" d=$d rho=$rho \
             kn=$kn kt=$kt mu=$mu zeta=$zeta out="$dump" >"$log" 2>&1 ;;
-    ddaSolver)
+    ddaSolver|ddaSolver2)
         # a fresh copy of the case: ddaSolver writes its time folder, VTK and postProcessing
-        local c=$log.case
+        local c=$log.case threads=1 cpus=$core
+        [ "$code" = ddaSolver2 ] && threads=2 cpus=$cores2
         rm -rf "$c"; cp -r "$work/case$nb" "$c"
         sed -i "s/^endTime .*/endTime $(endTime "$nsteps");/" "$c/system/controlDict"
-        /usr/bin/time -v -o "$log.time" taskset -c "$core" ddaSolver -case "$c" >"$log" 2>&1
+        OMP_NUM_THREADS=$threads /usr/bin/time -v -o "$log.time" taskset -c "$cpus" \
+            ddaSolver -case "$c" >"$log" 2>&1
         # the final state as "id x y vx vy omega" (ids from 1, as the peers')
         local last; last=$(cd "$c" && ls -d [0-9]* 2>/dev/null | sort -g | tail -1)
         awk -F, 'NR > 1 { printf "%d %s %s %s %s %s\n", $1 + 1, $2, $3, $5, $6, $7 }' \
@@ -130,15 +166,17 @@ launch() {
             printf "Loop time of %s on 1 procs for %d steps with %d atoms\n", $10, $2, n }' \
             "$c/postProcessing/dda/0/summary.dat" >>"$log" 2>/dev/null
         rm -rf "$c" ;;
-    lammps|lammpsGran|lammpsOmp|lammpsMpi2|liggghts)
+    lammps|lammpsGran|lammpsOmp|lammpsOmp1|lammpsMpi2|liggghts)
         exe=lmp deck=$here/peer/in.lammps
         local -a pre=(taskset -c "$core")
         case $code in
         lammps) extra=(-var style hookeHistory) ;;
         lammpsGran) extra=(-var style granular) ;;
-        lammpsOmp) extra=(-var style hookeHistory -sf omp -pk omp 2); pre=(taskset -c 0,1) ;;
+        lammpsOmp1) exe=$lmpOmp extra=(-var style hookeHistory) ;;
+        lammpsOmp) exe=$lmpOmp extra=(-var style hookeHistory -sf omp -pk omp 2)
+            pre=(taskset -c "$cores2") ;;
         lammpsMpi2) extra=(-var style hookeHistory)
-            pre=(mpirun --allow-run-as-root -np 2 --bind-to core --cpu-set 0,1 -x OMP_NUM_THREADS=1) ;;
+            pre=(mpirun --allow-run-as-root -np 2 --bind-to core --cpu-set "$cores2" -x OMP_NUM_THREADS=1) ;;
         liggghts) exe=liggghts deck=$here/peer/in.liggghts ;;
         esac
         OMP_NUM_THREADS=$([ "$code" = lammpsOmp ] && echo 2 || echo 1) \
@@ -167,6 +205,22 @@ setupCpu() {
     cpuSeconds "$log.time"
 }
 
+# threadsSeen CODE LOG: the thread count the run's log reports (ddaSolver: "DDA: T
+# thread(s) per process"; LAMMPS: "... MPI tasks x T OpenMP threads", "no" = 1); for
+# lammpsOmp 0 unless the pair style LAMMPS built its list for is gran/hooke/history/omp
+threadsSeen() {
+    case $1 in
+    ddaSolver*) sed -n 's/^DDA: \([0-9]*\) thread(s) per process.*/\1/p' "$2" | tail -1 ;;
+    lammps*)
+        if [ "$1" = lammpsOmp ] && ! grep -q 'pair gran/hooke/history/omp' "$2"; then
+            echo 0; return
+        fi
+        sed -n 's/.*CPU use with [0-9]* MPI tasks x \([0-9a-z]*\) OpenMP threads.*/\1/p' "$2" \
+            | tail -1 | sed 's/^no$/1/' ;;
+    esac
+}
+threadsWanted() { case $1 in lammpsOmp|ddaSolver2) echo 2 ;; *) echo 1 ;; esac; }
+
 # run CODE NBASE REP SETUPCPU -> one raw line
 run() {
     local code=$1 nb=$2 rep=$3 setup=$4 log=$work/$1-$2-$3.log dump=$work/$1-$2-$3.final
@@ -185,6 +239,17 @@ run() {
         echo "$code $nb $rep FAILED rc=$rc load=$l0/$l1 (log follows)"; sed 's/^/#   /' "$log" | tail -20
         return
     fi
+    local threads=""
+    case $code in
+    ddaSolver*|lammps*)
+        threads=$(threadsSeen "$code" "$log")
+        if [ "$threads" != "$(threadsWanted "$code")" ]; then
+            echo "$code $nb $rep FAILED: ${threads:-no} thread(s) reported, $(threadsWanted "$code") wanted (log follows)"
+            sed 's/^/#   /' "$log" | tail -20
+            return
+        fi
+        threads=" threads=$threads" ;;
+    esac
     motion=$("$py" "$here/peer/pile.py" analyse "$nb" $d $rho "$dump")
     case $code in
     lammps*|liggghts) planar=" neighbourBuilds=$(sed -n 's/^Neighbor list builds = *\([0-9]*\).*/\1/p' "$log" | tail -1)" ;;
@@ -194,6 +259,7 @@ run() {
         # one layer of spheres: every z must still be exactly 0 (column 7 of the dump)
         planar="$planar zNonZero=$(awk '$1 ~ /^[0-9]+$/ && NF >= 7 && $7 != 0 {n++} END {print n+0}' "$dump")"
     fi
+    planar="$planar$threads"
     set -- $loop
     awk -v c="$code" -v nb="$nb" -v r="$rep" -v t="$1" -v s="$2" -v n="$3" -v rss="$rss" \
         -v m="$motion" -v l0="$l0" -v l1="$l1" -v cpu="$cpu" -v cs="$cpus" -v c0="$setup" \
@@ -205,11 +271,44 @@ run() {
                w, cs, n*s/w, n*s/cs, p }'
 }
 
+# trajectories NBASE REPS: a "# trajectories" line, every row's final states against the
+# first repetition of its reference rows (maxErr/d of each repetition)
+trajectories() {
+    local nb=$1 reps=$2 code ref rep line="# trajectories at $(( $1*($1 + 1)/2 )) grains, maxErr/d per repetition:"
+    for code in $codes; do
+        for ref in $(refsOf "$code"); do
+            has "$ref" && [ -s "$work/$ref-$nb-1.final" ] || continue
+            [ "$code" = "$ref" ] && [ "$reps" -lt 2 ] && continue
+            line="$line  $code/$ref"
+            for rep in $(seq 1 "$reps"); do
+                [ "$code" = "$ref" ] && [ "$rep" = 1 ] && continue
+                if [ -s "$work/$code-$nb-$rep.final" ]; then
+                    line="$line $("$py" "$here/peer/pile.py" compare "$nb" $d $rho \
+                        "$work/$ref-$nb-1.final" "$work/$code-$nb-$rep.final" | cut -d' ' -f1)"
+                else
+                    line="$line -"
+                fi
+            done
+        done
+    done
+    echo "$line"
+}
+refsOf() {
+    case $1 in
+    lammpsOmp) echo lammpsOmp1 lammps ;;
+    lammps*|liggghts) echo lammps ;;
+    ddaSolver) echo dda ;;
+    ddaSolver2) echo ddaSolver ;;
+    dda) echo dda ;;
+    esac
+}
+
 {
     echo "# peerComparison.sh, $(date -u '+%Y-%m-%d %H:%M UTC'), host $host"
-    echo "# cpu: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc --all) cores; serial runs pinned to core $core (1 MPI rank, OMP_NUM_THREADS=1); lammpsOmp: cores 0,1, 2 OpenMP threads; lammpsMpi2: 2 MPI ranks bound to cores 0,1"
+    echo "# cpu: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc --all) cores; serial runs pinned to core $core (1 MPI rank, OMP_NUM_THREADS=1); lammpsOmp, ddaSolver2: cores $cores2, 2 threads of one process (OMP_NUM_THREADS=2); lammpsMpi2: 2 MPI ranks bound to cores $cores2"
     echo "# library: $(git -C "$root" rev-parse --short HEAD 2>/dev/null) ($(git -C "$root" status --porcelain -- src applications | wc -l) changed/new files under src, applications), $(c++ --version | head -1), CMAKE_BUILD_TYPE=Release"
     echo "# lammps: $(lmp -h 2>/dev/null | sed -n 's/^Large-scale[^-]*- //p' | head -1) ($(dpkg-query -W -f '${Version}' lammps 2>/dev/null))"
+    [ -n "$lmpOmp" ] && echo "# lammpsOmp, lammpsOmp1: $lmpOmp ($("$lmpOmp" -h 2>/dev/null | sed -n 's/^Large-scale[^-]*- //p' | head -1); peer/buildLammpsOmp.sh -v $ompBuild: $(sed -n 's/^CMAKE_CXX_FLAGS:STRING=//p' "$(dirname "$lmpOmp")/build/CMakeCache.txt" 2>/dev/null)); threaded rows on cores $cores2"
     echo "# liggghts: $(dpkg-query -W -f '${Version}' liggghts 2>/dev/null)"
     echo "# memory: $(free -g | awk '/^Mem:/ { print $2 }') GiB; load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)"
     echo "# scene: resting hexagonal pile (dda::makeHexPile), base row fixed, d=$d m rho=$rho kg/m^3 spheres, m=$MASS kg, g=9.81"
@@ -235,6 +334,7 @@ for target in $sizes; do
             echo "$line" | tee -a "$out"
         done
     done
+    trajectories "$nb" "$n" | tee -a "$out"
 done
 
 # --- summary: the fastest repetition of each (code, size) ---------------------
@@ -246,7 +346,8 @@ for line in open(sys.argv[1]):
     if not w or w[0].startswith("#") or "FAILED" in line or len(w) < 19:
         continue
     rows.setdefault((w[0], int(w[1])), []).append(w)
-order = ("dda", "ddaSolver", "lammps", "lammpsGran", "liggghts", "lammpsOmp", "lammpsMpi2", "lean")
+order = ("dda", "ddaSolver", "lammps", "lammpsGran", "liggghts", "lammpsOmp1", "lammpsOmp",
+         "ddaSolver2", "lammpsMpi2", "lean")
 best = lambda k, col: max(float(w[col]) for w in rows[k])
 print("# summary, best repetition of each column: code grains | loop: particle-steps/s wall, /CPU-s"
       " | whole process: /wall-s, /CPU-s | peak RSS [MiB] | maxDisp/d KE[J] (first repetition)")
@@ -268,5 +369,15 @@ for n in sorted({k[1] for k in rows}):
                       f" {best((mine, n), 14)/best((peer, n), 14):.2f} loop (CPU)")
     if ("ddaSolver", n) in rows and ("dda", n) in rows:
         print(f"#   ddaSolver's steps / the bench's loop = {best(('ddaSolver', n), 14)/best(('dda', n), 14):.3f} (loop CPU)")
+    # the threaded rows: wall clock is what two threads buy; CPU is what they cost
+    for a, b, what in (("ddaSolver2", "lammpsOmp", "2 threads against 2 threads"),
+                       ("lammpsOmp", "lammpsOmp1", "LAMMPS -sf omp 2 threads against its own serial"),
+                       ("ddaSolver2", "ddaSolver", "ddaSolver 2 threads against 1"),
+                       ("lammpsOmp1", "lammps", "the OPENMP build's serial against Debian's lmp")):
+        if (a, n) in rows and (b, n) in rows:
+            loop = (f", {best((a, n), 6)/best((b, n), 6):.2f} loop (wall)"
+                    if not a.startswith("ddaSolver") else "")
+            print(f"#   {a} / {b} = {best((a, n), 17)/best((b, n), 17):.2f} whole process (wall),"
+                  f" {best((a, n), 18)/best((b, n), 18):.2f} whole process (CPU){loop}: {what}")
 EOF
 echo "peerComparison: results in $out"
