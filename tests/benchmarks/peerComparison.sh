@@ -18,8 +18,9 @@
 #     -t  the two cores of the threaded rows (taskset -c, default 0,1)
 #     -o  raw results file (default tests/benchmarks/results/peerComparison-<host>.txt)
 #     --omp-build  the LAMMPS of the lammpsOmp rows: the build of peer/buildLammpsOmp.sh
-#         -v debian (default: Debian's flags, -O2) or -v native (-O3 -march=native); the
-#         environment variable LAMMPS_OMP=/path/to/lmp overrides it
+#         -v native (default: -O3 -march=native, the faster: 14 % less CPU than Debian's
+#         flags on the 20,100-grain heap, docs/performance.md) or -v debian (Debian's flags,
+#         -O2); the environment variable LAMMPS_OMP=/path/to/lmp overrides it
 #     --codes  which to run, in this order within a repetition (default all but lean and
 #         lammpsMpi2):
 #         dda         the library's explicit integrator in src/dda/bench/peerComparisonBench
@@ -31,7 +32,11 @@
 #                     package (peer/buildLammpsOmp.sh: Debian's source, 20220106) without
 #                     the suffix: the threaded row's own serial time
 #         lammpsOmp   the same LAMMPS with -sf omp -pk omp 2 (gran/hooke/history/omp,
-#                     nve/sphere/omp, OMP_NUM_THREADS=2) on the two cores of -t
+#                     nve/sphere/omp, OMP_NUM_THREADS=2) on the two cores of -t, OpenMP's
+#                     default wait policy (a waiting thread spins before it sleeps)
+#         lammpsOmpP  the same with OMP_WAIT_POLICY=passive (a waiting thread sleeps at
+#                     once): slower on two free cores, far faster on a loaded machine,
+#                     where a spinning thread takes the core its partner needs
 #         ddaSolver2  ddaSolver on the same case with OMP_NUM_THREADS=2 on the cores of -t;
 #                     its loop[s] column is the steps' CPU time summed over both threads,
 #                     so compare the threaded rows by their whole-process wall clock
@@ -52,7 +57,7 @@
 #   broad-phase margin (0.1 d) checked every step, no output inside the loop
 #   (thermo only at the first and last step, final state written after the loop;
 #   ddaSolver: one write time, the end, and its energy rows every energyInterval steps),
-#   one MPI rank, one thread, pinned; the threaded rows (lammpsOmp, ddaSolver2) two
+#   one MPI rank, one thread, pinned; the threaded rows (lammpsOmp*, ddaSolver2) two
 #   threads of one process on the same two cores, and the thread count each code reports
 #   is checked (a row whose log names another count is FAILED). Rate = grains x steps / time.
 #   Trajectories: every row's final state is compared with the first repetition of the
@@ -69,8 +74,8 @@
 . "$(dirname "$0")/common.sh" || exit 1
 
 sizes="1000 5000 20000 200000" steps=5000 reps=3 onceFrom=100000 core=1 cores2=0,1 out=""
-codes="dda ddaSolver lammps lammpsGran liggghts lammpsOmp1 lammpsOmp ddaSolver2"
-ompBuild=debian
+codes="dda ddaSolver lammps lammpsGran liggghts lammpsOmp1 lammpsOmp lammpsOmpP ddaSolver2"
+ompBuild=native
 while getopts "n:s:r:1:c:t:o:h-:" opt; do
     case "$opt" in
     n) sizes=${OPTARG//,/ } ;;
@@ -115,10 +120,10 @@ has lammpsMpi2 && need mpirun openmpi-bin
 has liggghts && need liggghts liggghts
 { has ddaSolver || has ddaSolver2; } && { command -v ddaSolver >/dev/null || { echo "peerComparison: ddaSolver not on PATH (source etc/bashrc)" 1>&2; exit 1; }; }
 lmpOmp=""
-if has lammpsOmp || has lammpsOmp1; then
+if has lammpsOmp || has lammpsOmpP || has lammpsOmp1; then
     lmpOmp=${LAMMPS_OMP:-$("$here/peer/buildLammpsOmp.sh" -p -v "$ompBuild")}
     [ -n "$lmpOmp" ] && [ -x "$lmpOmp" ] || {
-        echo "peerComparison: no LAMMPS with OPENMP for lammpsOmp, lammpsOmp1: build it with" \
+        echo "peerComparison: no LAMMPS with OPENMP for lammpsOmp, lammpsOmpP, lammpsOmp1: build it with" \
              "tests/benchmarks/peer/buildLammpsOmp.sh -v $ompBuild (~1 h on 2 busy cores), set" \
              "LAMMPS_OMP, or leave them out with --codes=..." 1>&2; exit 1; }
     "$lmpOmp" -h 2>/dev/null | grep -q OPENMP || { echo "peerComparison: $lmpOmp has no OPENMP package" 1>&2; exit 1; }
@@ -166,20 +171,21 @@ launch() {
             printf "Loop time of %s on 1 procs for %d steps with %d atoms\n", $10, $2, n }' \
             "$c/postProcessing/dda/0/summary.dat" >>"$log" 2>/dev/null
         rm -rf "$c" ;;
-    lammps|lammpsGran|lammpsOmp|lammpsOmp1|lammpsMpi2|liggghts)
+    lammps|lammpsGran|lammpsOmp|lammpsOmpP|lammpsOmp1|lammpsMpi2|liggghts)
         exe=lmp deck=$here/peer/in.lammps
-        local -a pre=(taskset -c "$core")
+        local -a pre=(taskset -c "$core") wait=()
         case $code in
         lammps) extra=(-var style hookeHistory) ;;
         lammpsGran) extra=(-var style granular) ;;
         lammpsOmp1) exe=$lmpOmp extra=(-var style hookeHistory) ;;
-        lammpsOmp) exe=$lmpOmp extra=(-var style hookeHistory -sf omp -pk omp 2)
-            pre=(taskset -c "$cores2") ;;
+        lammpsOmp|lammpsOmpP) exe=$lmpOmp extra=(-var style hookeHistory -sf omp -pk omp 2)
+            pre=(taskset -c "$cores2")
+            [ "$code" = lammpsOmpP ] && wait=(OMP_WAIT_POLICY=passive) ;;
         lammpsMpi2) extra=(-var style hookeHistory)
             pre=(mpirun --allow-run-as-root -np 2 --bind-to core --cpu-set "$cores2" -x OMP_NUM_THREADS=1) ;;
         liggghts) exe=liggghts deck=$here/peer/in.liggghts ;;
         esac
-        OMP_NUM_THREADS=$([ "$code" = lammpsOmp ] && echo 2 || echo 1) \
+        env OMP_NUM_THREADS="$(threadsWanted "$code")" "${wait[@]}" \
         /usr/bin/time -v -o "$log.time" "${pre[@]}" "$exe" -nocite -log none -in "$deck" \
             -var data "$work/pile$nb.data" -var dump "$dump" -var nsteps "$nsteps" -var dt "$DT" \
             -var skin "$SKIN" -var kn $kn -var kt $kt -var mu $mu \
@@ -212,14 +218,14 @@ threadsSeen() {
     case $1 in
     ddaSolver*) sed -n 's/^DDA: \([0-9]*\) thread(s) per process.*/\1/p' "$2" | tail -1 ;;
     lammps*)
-        if [ "$1" = lammpsOmp ] && ! grep -q 'pair gran/hooke/history/omp' "$2"; then
+        if [[ $1 == lammpsOmp* ]] && [ "$1" != lammpsOmp1 ] && ! grep -q 'pair gran/hooke/history/omp' "$2"; then
             echo 0; return
         fi
         sed -n 's/.*CPU use with [0-9]* MPI tasks x \([0-9a-z]*\) OpenMP threads.*/\1/p' "$2" \
             | tail -1 | sed 's/^no$/1/' ;;
     esac
 }
-threadsWanted() { case $1 in lammpsOmp|ddaSolver2) echo 2 ;; *) echo 1 ;; esac; }
+threadsWanted() { case $1 in lammpsOmp|lammpsOmpP|ddaSolver2) echo 2 ;; *) echo 1 ;; esac; }
 
 # run CODE NBASE REP SETUPCPU -> one raw line
 run() {
@@ -295,7 +301,7 @@ trajectories() {
 }
 refsOf() {
     case $1 in
-    lammpsOmp) echo lammpsOmp1 lammps ;;
+    lammpsOmp|lammpsOmpP) echo lammpsOmp1 lammps ;;
     lammps*|liggghts) echo lammps ;;
     ddaSolver) echo dda ;;
     ddaSolver2) echo ddaSolver ;;
@@ -305,11 +311,12 @@ refsOf() {
 
 {
     echo "# peerComparison.sh, $(date -u '+%Y-%m-%d %H:%M UTC'), host $host"
-    echo "# cpu: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc --all) cores; serial runs pinned to core $core (1 MPI rank, OMP_NUM_THREADS=1); lammpsOmp, ddaSolver2: cores $cores2, 2 threads of one process (OMP_NUM_THREADS=2); lammpsMpi2: 2 MPI ranks bound to cores $cores2"
+    echo "# cpu: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc --all) cores; serial runs pinned to core $core (1 MPI rank, OMP_NUM_THREADS=1); lammpsOmp, lammpsOmpP, ddaSolver2: cores $cores2, 2 threads of one process (OMP_NUM_THREADS=2); lammpsMpi2: 2 MPI ranks bound to cores $cores2"
     echo "# library: $(git -C "$root" rev-parse --short HEAD 2>/dev/null) ($(git -C "$root" status --porcelain -- src applications | wc -l) changed/new files under src, applications), $(c++ --version | head -1), CMAKE_BUILD_TYPE=Release"
     echo "# lammps: $(lmp -h 2>/dev/null | sed -n 's/^Large-scale[^-]*- //p' | head -1) ($(dpkg-query -W -f '${Version}' lammps 2>/dev/null))"
-    [ -n "$lmpOmp" ] && echo "# lammpsOmp, lammpsOmp1: $lmpOmp ($("$lmpOmp" -h 2>/dev/null | sed -n 's/^Large-scale[^-]*- //p' | head -1); peer/buildLammpsOmp.sh -v $ompBuild: $(sed -n 's/^CMAKE_CXX_FLAGS:STRING=//p' "$(dirname "$lmpOmp")/build/CMakeCache.txt" 2>/dev/null)); threaded rows on cores $cores2"
+    [ -n "$lmpOmp" ] && echo "# lammpsOmp, lammpsOmpP, lammpsOmp1: $lmpOmp ($("$lmpOmp" -h 2>/dev/null | sed -n 's/^Large-scale[^-]*- //p' | head -1); peer/buildLammpsOmp.sh -v $ompBuild: $(sed -n 's/^CMAKE_CXX_FLAGS:STRING=//p' "$(dirname "$lmpOmp")/build/CMakeCache.txt" 2>/dev/null)); threaded rows on cores $cores2"
     echo "# liggghts: $(dpkg-query -W -f '${Version}' liggghts 2>/dev/null)"
+    echo "# OpenMP environment of the threaded rows: $(env | grep -E '^(OMP_|GOMP_)' | grep -v '^OMP_NUM_THREADS=' | tr '\n' ' ')(OMP_NUM_THREADS set per row)"
     echo "# memory: $(free -g | awk '/^Mem:/ { print $2 }') GiB; load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)"
     echo "# scene: resting hexagonal pile (dda::makeHexPile), base row fixed, d=$d m rho=$rho kg/m^3 spheres, m=$MASS kg, g=9.81"
     echo "# law: kn=$kn kt=$kt N/m, mu=$mu, zeta=$zeta -> c=$CFREE (free-free) $CBASE (free-base) N s/m, no tangential damping (gran/hooke/history: gamma_n=$GAMMAN 1/s, base mass $MBASE kg)"
@@ -321,7 +328,7 @@ refsOf() {
 for target in $sizes; do
     bench_rows "$target"
     "$py" "$here/peer/pile.py" data "$nb" $d $rho "$work/pile$nb.data" || exit 1
-    if has ddaSolver; then
+    if has ddaSolver || has ddaSolver2; then
         "$py" "$here/peer/pile.py" case "$nb" $d $rho $kn $kt $mu $zeta "$DT" "$steps" "$work/case$nb" || exit 1
     fi
     declare -A setup=()
@@ -347,8 +354,9 @@ for line in open(sys.argv[1]):
         continue
     rows.setdefault((w[0], int(w[1])), []).append(w)
 order = ("dda", "ddaSolver", "lammps", "lammpsGran", "liggghts", "lammpsOmp1", "lammpsOmp",
-         "ddaSolver2", "lammpsMpi2", "lean")
+         "lammpsOmpP", "ddaSolver2", "lammpsMpi2", "lean")
 best = lambda k, col: max(float(w[col]) for w in rows[k])
+q = lambda a, b: a/b if b else float("nan")
 print("# summary, best repetition of each column: code grains | loop: particle-steps/s wall, /CPU-s"
       " | whole process: /wall-s, /CPU-s | peak RSS [MiB] | maxDisp/d KE[J] (first repetition)")
 for n in sorted({k[1] for k in rows}):
@@ -362,22 +370,25 @@ for n in sorted({k[1] for k in rows}):
     for mine in ("ddaSolver", "dda"):
         if (mine, n) not in rows:
             continue
-        for peer in ("lammps", "liggghts", "lammpsOmp", "lammpsMpi2"):
+        for peer in ("lammps", "liggghts", "lammpsOmp1"):
             if (peer, n) in rows:
-                print(f"#   {mine} / {peer} = {best((mine, n), 18)/best((peer, n), 18):.2f} whole process"
-                      f" (CPU), {best((mine, n), 17)/best((peer, n), 17):.2f} whole process (wall),"
-                      f" {best((mine, n), 14)/best((peer, n), 14):.2f} loop (CPU)")
+                print(f"#   {mine} / {peer} = {q(best((mine, n), 18), best((peer, n), 18)):.2f} whole process"
+                      f" (CPU), {q(best((mine, n), 17), best((peer, n), 17)):.2f} whole process (wall),"
+                      f" {q(best((mine, n), 14), best((peer, n), 14)):.2f} loop (CPU)")
     if ("ddaSolver", n) in rows and ("dda", n) in rows:
-        print(f"#   ddaSolver's steps / the bench's loop = {best(('ddaSolver', n), 14)/best(('dda', n), 14):.3f} (loop CPU)")
+        print(f"#   ddaSolver's steps / the bench's loop = {q(best(('ddaSolver', n), 14), best(('dda', n), 14)):.3f} (loop CPU)")
     # the threaded rows: wall clock is what two threads buy; CPU is what they cost
     for a, b, what in (("ddaSolver2", "lammpsOmp", "2 threads against 2 threads"),
+                       ("ddaSolver2", "lammpsOmpP", "2 threads against 2 passive threads"),
+                       ("lammpsOmpP", "lammpsOmp1", "LAMMPS -sf omp 2 passive threads against its own serial"),
+                       ("ddaSolver2", "lammpsMpi2", "2 threads against 2 MPI ranks"),
                        ("lammpsOmp", "lammpsOmp1", "LAMMPS -sf omp 2 threads against its own serial"),
                        ("ddaSolver2", "ddaSolver", "ddaSolver 2 threads against 1"),
                        ("lammpsOmp1", "lammps", "the OPENMP build's serial against Debian's lmp")):
         if (a, n) in rows and (b, n) in rows:
-            loop = (f", {best((a, n), 6)/best((b, n), 6):.2f} loop (wall)"
+            loop = (f", {q(best((a, n), 6), best((b, n), 6)):.2f} loop (wall)"
                     if not a.startswith("ddaSolver") else "")
-            print(f"#   {a} / {b} = {best((a, n), 17)/best((b, n), 17):.2f} whole process (wall),"
-                  f" {best((a, n), 18)/best((b, n), 18):.2f} whole process (CPU){loop}: {what}")
+            print(f"#   {a} / {b} = {q(best((a, n), 17), best((b, n), 17)):.2f} whole process (wall),"
+                  f" {q(best((a, n), 18), best((b, n), 18)):.2f} whole process (CPU){loop}: {what}")
 EOF
 echo "peerComparison: results in $out"
