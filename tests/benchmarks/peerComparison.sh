@@ -124,7 +124,7 @@ if has lammpsOmp || has lammpsOmpP || has lammpsOmp1; then
     lmpOmp=${LAMMPS_OMP:-$("$here/peer/buildLammpsOmp.sh" -p -v "$ompBuild")}
     [ -n "$lmpOmp" ] && [ -x "$lmpOmp" ] || {
         echo "peerComparison: no LAMMPS with OPENMP for lammpsOmp, lammpsOmpP, lammpsOmp1: build it with" \
-             "tests/benchmarks/peer/buildLammpsOmp.sh -v $ompBuild (~1 h on 2 busy cores), set" \
+             "tests/benchmarks/peer/buildLammpsOmp.sh -v $ompBuild (~20 min on 2 busy cores), set" \
              "LAMMPS_OMP, or leave them out with --codes=..." 1>&2; exit 1; }
     "$lmpOmp" -h 2>/dev/null | grep -q OPENMP || { echo "peerComparison: $lmpOmp has no OPENMP package" 1>&2; exit 1; }
 fi
