@@ -137,28 +137,12 @@ int main(int argc, char *argv[])
     // The progress line's details: the fluid steps, the DDA sub-steps of
     // the last one and the disc-steps per second of wall clock (flow
     // included) since the last line
-    label fluidSteps = 0, ddaStepsAtLine = 0;
+    label fluidSteps = 0;
     const auto progressUpdate = [&](const bool force)
     {
         if (!force && !progress.due()) return;
         std::string details = ddaFoam::format("fluid step %d", int(fluidSteps));
-        if (coupling.valid())
-        {
-            label nFree = 0;
-            for (const dda::Disc& d : coupling->scene().world().discs)
-            {
-                nFree += d.fixed ? 0 : 1;
-            }
-            const label steps = coupling->scene().stepsThisRun();
-            const scalar dt = progress.sinceLastLine();
-            details += ddaFoam::format
-            (
-                ", %d sub-steps, %.4g disc-steps/s",
-                int(coupling->lastSubsteps()),
-                dt > 0 ? nFree*(steps - ddaStepsAtLine)/dt : 0.0
-            );
-            ddaStepsAtLine = steps;
-        }
+        if (coupling.valid()) details += coupling->progress(progress.sinceLastLine());
         progress.update(runTime.value(), details, true);
     };
 

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "bedCoupling.H"
+#include "ddaFormat.H"
 #include "meshPeriod.H"
 #include "ddaDictionaries.H"
 #include "polygonDictionaries.H"
@@ -1378,6 +1379,25 @@ void Foam::ddaFoam::bedCoupling::write()
         mesh_.time().globalPath()/mesh_.time().timeName()/"bedShear.csv"
     );
     if (log_.valid()) log_().flush();
+}
+
+
+std::string Foam::ddaFoam::bedCoupling::progress(const scalar seconds)
+{
+    const dda::World& w = scene_.world();
+    label nFree = 0;
+    for (const dda::Disc& d : w.discs) nFree += d.fixed ? 0 : 1;
+    for (const dda::PolygonBody& p : w.polygons) nFree += p.fixed ? 0 : 1;
+    const label steps = scene_.stepsThisRun();
+    const scalar rate =
+        seconds > 0 ? nFree*(steps - stepsAtProgress_)/seconds : 0.0;
+    stepsAtProgress_ = steps;
+    // "disc-steps/s" is the word of disc scenes' logs; with polygons they count too
+    return ddaFoam::format
+    (
+        ", %d sub-steps, %.4g %s-steps/s", int(lastSubsteps_), rate,
+        w.polygons.empty() ? "disc" : "body"
+    );
 }
 
 

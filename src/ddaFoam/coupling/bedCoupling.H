@@ -207,6 +207,9 @@ private:
         std::vector<double> tau_;   // 3 per grain
         label lastSubsteps_;
 
+        //- The scene's steps at the last progress line
+        label stepsAtProgress_ = 0;
+
         //- Positions of the bodies at the start of this run [m]
         std::vector<double> x0_, y0_;
 
@@ -320,6 +323,12 @@ public:
 
         //- The end-of-run lines
         void summary() const;
+
+        //- The coupling's part of a progress line: sub-steps of the last
+        //  fluid step and free-body steps per second over the seconds
+        //  since the call before ("disc-steps/s"; "body-steps/s" with
+        //  polygons)
+        std::string progress(const scalar seconds);
 
         //- moveBed yes
         bool moveBed() const { return bool(motion_); }
