@@ -1,21 +1,28 @@
 /*---------------------------------------------------------------------------*\
   ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
+-------------------------------------------------------------------------------
+    integrator energyConsistent (libraryIntegratorModel.H): the implicit
+    discrete-gradient step for discs, polygons and both, stable at any step.
+    \verbatim
+    energyConsistent { tolerance 1e-10; maxIterations 25; }   // optional
+    \endverbatim
 \*---------------------------------------------------------------------------*/
 
-#include "energyConsistentIntegratorModel.H"
+#include "libraryIntegratorModel.H"
 #include "addToRunTimeSelectionTable.H"
 #include "ddaDictionaries.H"
 #include "validEntries.H"
-
-#include "dda/EnergyConsistentIntegrator.hpp"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
 {
+    defineTemplateTypeNameAndDebugWithName
+    (
+        ddaFoam::energyConsistentIntegratorModel, "energyConsistent", 0
+    );
 namespace ddaFoam
 {
-    defineTypeNameAndDebug(energyConsistentIntegratorModel, 0);
     addToRunTimeSelectionTable
     (
         integratorModel,
@@ -26,32 +33,27 @@ namespace ddaFoam
 }
 
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::ddaFoam::energyConsistentIntegratorModel::energyConsistentIntegratorModel
-(
-    const dictionary& ddaProperties
-)
+template<>
+void Foam::ddaFoam::energyConsistentIntegratorModel::read(const dictionary& sub)
 {
-    const dictionary* sub = ddaProperties.findDict(typeName);
-    if (!sub) return;
     settings_.tolerance = getPositiveOrDefault
     (
-        *sub, "tolerance", settings_.tolerance, "Newton tolerance"
+        sub, "tolerance", settings_.tolerance, "Newton tolerance"
     );
     settings_.maxIterations =
-        sub->getOrDefault<label>("maxIterations", settings_.maxIterations);
+        sub.getOrDefault<label>("maxIterations", settings_.maxIterations);
     if (settings_.maxIterations < 1)
     {
-        FatalIOErrorInFunction(*sub)
+        FatalIOErrorInFunction(sub)
             << "Entry 'maxIterations' must be >= 1, found "
             << settings_.maxIterations << exit(FatalIOError);
     }
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
+template<>
 const Foam::ddaFoam::validEntries&
 Foam::ddaFoam::energyConsistentIntegratorModel::entryList()
 {
@@ -67,23 +69,6 @@ Foam::ddaFoam::energyConsistentIntegratorModel::entryList()
         }
     );
     return list;
-}
-
-
-std::unique_ptr<dda::Integrator>
-Foam::ddaFoam::energyConsistentIntegratorModel::newIntegrator() const
-{
-    return std::make_unique<dda::EnergyConsistentIntegrator>(settings_);
-}
-
-
-Foam::ddaFoam::integratorSettings
-Foam::ddaFoam::energyConsistentIntegratorModel::settings() const
-{
-    integratorSettings s;
-    s.name = typeName;
-    s.implicitSettings = settings_;
-    return s;
 }
 
 

@@ -1,8 +1,14 @@
 /*---------------------------------------------------------------------------*\
   ddaFoam: the OpenFOAM adapter of the DDA library (src/dda)
+-------------------------------------------------------------------------------
+    integrator explicit (libraryIntegratorModel.H): velocity Verlet over
+    discs and polygons, refused above its stable step.
+    \verbatim
+    explicit        { safetyFactor 0.3; }   // optional; in (0, 1]
+    \endverbatim
 \*---------------------------------------------------------------------------*/
 
-#include "explicitIntegratorModel.H"
+#include "libraryIntegratorModel.H"
 #include "addToRunTimeSelectionTable.H"
 #include "validEntries.H"
 
@@ -10,9 +16,12 @@
 
 namespace Foam
 {
+    defineTemplateTypeNameAndDebugWithName
+    (
+        ddaFoam::explicitIntegratorModel, "explicit", 0
+    );
 namespace ddaFoam
 {
-    defineTypeNameAndDebug(explicitIntegratorModel, 0);
     addToRunTimeSelectionTable
     (
         integratorModel,
@@ -23,28 +32,23 @@ namespace ddaFoam
 }
 
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::ddaFoam::explicitIntegratorModel::explicitIntegratorModel
-(
-    const dictionary& ddaProperties
-)
+template<>
+void Foam::ddaFoam::explicitIntegratorModel::read(const dictionary& sub)
 {
-    const dictionary* sub = ddaProperties.findDict(typeName);
-    if (!sub) return;
     settings_.safetyFactor =
-        sub->getOrDefault<scalar>("safetyFactor", settings_.safetyFactor);
+        sub.getOrDefault<scalar>("safetyFactor", settings_.safetyFactor);
     if (!(settings_.safetyFactor > 0 && settings_.safetyFactor <= 1))
     {
-        FatalIOErrorInFunction(*sub)
+        FatalIOErrorInFunction(sub)
             << "Entry 'safetyFactor' must be in (0, 1], found "
             << settings_.safetyFactor << exit(FatalIOError);
     }
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
+template<>
 const Foam::ddaFoam::validEntries&
 Foam::ddaFoam::explicitIntegratorModel::entryList()
 {
@@ -57,23 +61,6 @@ Foam::ddaFoam::explicitIntegratorModel::entryList()
         }
     );
     return list;
-}
-
-
-std::unique_ptr<dda::Integrator>
-Foam::ddaFoam::explicitIntegratorModel::newIntegrator() const
-{
-    return std::make_unique<dda::ExplicitIntegrator>(settings_);
-}
-
-
-Foam::ddaFoam::integratorSettings
-Foam::ddaFoam::explicitIntegratorModel::settings() const
-{
-    integratorSettings s;
-    s.name = typeName;
-    s.explicitSettings = settings_;
-    return s;
 }
 
 

@@ -12,9 +12,10 @@ Description
     \endverbatim
     A model reads its own sub-dictionary (named after its type) and builds
     the plain dda integrators (src/dda knows nothing of OpenFOAM). The types
-    are those of the constructor table: explicitIntegratorModel,
-    energyConsistentIntegratorModel, and any a case's libs (...) adds; an
-    unknown type stops the run with OpenFOAM's list of the valid ones.
+    are those of the constructor table: the library's explicit and
+    energyConsistent (libraryIntegratorModel.H) and any a case's libs (...)
+    adds; an unknown type stops the run with OpenFOAM's list of the valid
+    ones.
 
     Adding one in a user library:
     \verbatim
