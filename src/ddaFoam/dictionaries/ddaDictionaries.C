@@ -25,6 +25,30 @@ bool positiveFinite(const Foam::scalar x)
 }
 
 
+//- The scalar entry key of dict, finite and > 0 (>= 0 when zeroAllowed);
+//- what says what it is, with its unit, for the message
+Foam::scalar getBounded
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const char* what,
+    const bool zeroAllowed
+)
+{
+    using namespace Foam;
+    const scalar value = dict.get<scalar>(key, keyType::LITERAL);
+    if (!(zeroAllowed ? value >= 0 : value > 0) || !std::isfinite(value))
+    {
+        FatalIOErrorInFunction(ddaFoam::entryStream(dict, key))
+            << "Entry '" << key << "' (" << what
+            << ") must be a finite number " << (zeroAllowed ? ">= 0" : "> 0")
+            << ", found: " << key << ' ' << value << ';' << nl
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+
 //- "(a b c)": a list as written in a dictionary (flatOutput would print
 //- "2(a b)", and a uniform list as "2{0}")
 template<class T>
@@ -63,18 +87,7 @@ Foam::scalar Foam::ddaFoam::getPositive
     const char* what
 )
 {
-    const scalar value = dict.get<scalar>(key, keyType::LITERAL);
-
-    if (!positiveFinite(value))
-    {
-        FatalIOErrorInFunction(entryStream(dict, key))
-            << "Entry '" << key << "' (" << what
-            << ") must be a finite number > 0, found: "
-            << key << ' ' << value << ';' << nl
-            << exit(FatalIOError);
-    }
-
-    return value;
+    return getBounded(dict, key, what, false);
 }
 
 
@@ -92,6 +105,57 @@ Foam::scalar Foam::ddaFoam::getPositiveOrDefault
     }
 
     return getPositive(dict, key, what);
+}
+
+
+Foam::scalar Foam::ddaFoam::getNonNegativeOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const char* what
+)
+{
+    if (!dict.found(key, keyType::LITERAL)) return deflt;
+    return getBounded(dict, key, what, true);
+}
+
+
+Foam::label Foam::ddaFoam::getLabelOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const label lowest,
+    const char* what
+)
+{
+    if (!dict.found(key, keyType::LITERAL)) return deflt;
+    // read as a number, so that 2.5 is refused with this message too
+    const scalar value = dict.get<scalar>(key, keyType::LITERAL);
+    if (!(value >= lowest) || value != std::floor(value) || value > labelMax)
+    {
+        FatalIOErrorInFunction(entryStream(dict, key))
+            << "Entry '" << key << "' (" << what << ") must be a whole number >= "
+            << lowest << ", found: " << key << ' ' << value << ';' << nl
+            << exit(FatalIOError);
+    }
+    return label(value);
+}
+
+
+void Foam::ddaFoam::readScalarsOrDefault
+(
+    const dictionary& dict,
+    std::initializer_list<optionalScalar> entries
+)
+{
+    for (const optionalScalar& e : entries)
+    {
+        e.value = e.lowest == optionalScalar::positive
+            ? getPositiveOrDefault(dict, e.key, e.value, e.what)
+            : getNonNegativeOrDefault(dict, e.key, e.value, e.what);
+    }
 }
 
 
@@ -309,25 +373,19 @@ dda::FluidForceSettings Foam::ddaFoam::readFluidForces
     const dictionary& dict =
         ddaProperties.subDict("fluidForces", keyType::LITERAL);
 
-    settings.laminarLimit = getPositiveOrDefault
+    readScalarsOrDefault
     (
-        dict, "laminarLimit", settings.laminarLimit,
-        "Re* of the laminar-turbulent switch [-]"
-    );
-    settings.liftCoefficient = getPositiveOrDefault
-    (
-        dict, "liftCoefficient", settings.liftCoefficient,
-        "lift coefficient C_L [-]"
-    );
-    settings.newtonDragCd = getPositiveOrDefault
-    (
-        dict, "newtonDragCd", settings.newtonDragCd,
-        "drag coefficient above newtonReynolds [-]"
-    );
-    settings.newtonReynolds = getPositiveOrDefault
-    (
-        dict, "newtonReynolds", settings.newtonReynolds,
-        "grain Reynolds number where C_d becomes newtonDragCd [-]"
+        dict,
+        {
+            optionalScalar{"laminarLimit", settings.laminarLimit,
+                "Re* of the laminar-turbulent switch [-]"},
+            optionalScalar{"liftCoefficient", settings.liftCoefficient,
+                "lift coefficient C_L [-]"},
+            optionalScalar{"newtonDragCd", settings.newtonDragCd,
+                "drag coefficient above newtonReynolds [-]"},
+            optionalScalar{"newtonReynolds", settings.newtonReynolds,
+                "grain Reynolds number where C_d becomes newtonDragCd [-]"},
+        }
     );
 
     velocityModel::New(dict)->apply(settings);

@@ -45,6 +45,8 @@ SourceFiles
 #include "vector2D.H"
 #include "wordList.H"
 
+#include <initializer_list>
+
 #include "validEntries.H"
 
 #include "dda/Fluid.hpp"
@@ -77,6 +79,46 @@ scalar getPositiveOrDefault
     const word& key,
     const scalar deflt,
     const char* what
+);
+
+//- The scalar entry key of dict, >= 0; deflt when absent.
+scalar getNonNegativeOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const char* what
+);
+
+//- The whole-number entry key of dict, >= lowest; deflt when absent.
+label getLabelOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const label lowest,
+    const char* what
+);
+
+//- One optional scalar entry of a reader's table (readScalarsOrDefault): its
+//- key, the setting it is read into (holding the default), what it is with
+//- its unit (for the message), and its bound: > 0, or >= 0
+struct optionalScalar
+{
+    enum bound { positive, nonNegative };
+
+    const char* key;
+    scalar& value;
+    const char* what;
+    bound lowest = positive;
+};
+
+//- Each entry of the table in turn, as getPositiveOrDefault or
+//- getNonNegativeOrDefault (its bound) with its setting as the default
+void readScalarsOrDefault
+(
+    const dictionary& dict,
+    std::initializer_list<optionalScalar> entries
 );
 
 //- The word entry key of dict, which must be one of valid.

@@ -105,25 +105,20 @@ Foam::ddaFoam::thresholdBisection Foam::ddaFoam::readThresholdRun
     (
         dict, "maxRuns", 200, 1, "bisection: DDA runs per grain size at most"
     );
-    settings.motionTolerance = getPositiveOrDefault
+    readScalarsOrDefault
     (
-        dict, "motionTolerance", settings.motionTolerance,
-        "displacement that counts as motion, fraction of d [-]"
-    );
-    settings.window = getPositiveOrDefault
-    (
-        dict, "window", settings.window,
-        "detection window at full load, in t_g = sqrt(d/g') [-]"
-    );
-    settings.rampTime = getNonNegativeOrDefault
-    (
-        dict, "rampTime", settings.rampTime,
-        "ramp-in of the fluid load, in t_g = sqrt(d/g') [-]"
-    );
-    settings.stepsPerContactTime = getPositiveOrDefault
-    (
-        dict, "stepsPerContactTime", settings.stepsPerContactTime,
-        "DDA steps per contact time pi sqrt(m/kn) [-]"
+        dict,
+        {
+            optionalScalar{"motionTolerance", settings.motionTolerance,
+                "displacement that counts as motion, fraction of d [-]"},
+            optionalScalar{"window", settings.window,
+                "detection window at full load, in t_g = sqrt(d/g') [-]"},
+            optionalScalar{"rampTime", settings.rampTime,
+                "ramp-in of the fluid load, in t_g = sqrt(d/g') [-]",
+                optionalScalar::nonNegative},
+            optionalScalar{"stepsPerContactTime", settings.stepsPerContactTime,
+                "DDA steps per contact time pi sqrt(m/kn) [-]"},
+        }
     );
     settings.knScaled = dict.found("knScaled", keyType::LITERAL)
       ? getPositive(dict, "knScaled", "dimensionless stiffness kn d/W [-]")

@@ -22,51 +22,6 @@ constexpr double pi = 3.14159265358979323846;
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::ddaFoam::getNonNegativeOrDefault
-(
-    const dictionary& dict,
-    const word& key,
-    const scalar deflt,
-    const char* what
-)
-{
-    if (!dict.found(key, keyType::LITERAL)) return deflt;
-    const scalar value = dict.get<scalar>(key, keyType::LITERAL);
-    if (!(value >= 0) || !std::isfinite(value))
-    {
-        FatalIOErrorInFunction(entryStream(dict, key))
-            << "Entry '" << key << "' (" << what
-            << ") must be a finite number >= 0, found: "
-            << key << ' ' << value << ';' << nl
-            << exit(FatalIOError);
-    }
-    return value;
-}
-
-
-Foam::label Foam::ddaFoam::getLabelOrDefault
-(
-    const dictionary& dict,
-    const word& key,
-    const label deflt,
-    const label lowest,
-    const char* what
-)
-{
-    if (!dict.found(key, keyType::LITERAL)) return deflt;
-    // read as a number, so that 2.5 is refused with this message too
-    const scalar value = dict.get<scalar>(key, keyType::LITERAL);
-    if (!(value >= lowest) || value != std::floor(value) || value > labelMax)
-    {
-        FatalIOErrorInFunction(entryStream(dict, key))
-            << "Entry '" << key << "' (" << what << ") must be a whole number >= "
-            << lowest << ", found: " << key << ' ' << value << ';' << nl
-            << exit(FatalIOError);
-    }
-    return label(value);
-}
-
-
 void Foam::ddaFoam::checkLandformAngle
 (
     const dictionary& dict,
@@ -255,12 +210,17 @@ void Foam::ddaFoam::readLandformThreshold
     dda::LandformThresholdSettings& s
 )
 {
-    s.knScaled = getPositiveOrDefault(dict, "knScaled", s.knScaled, "kn d/W [-]");
-    s.settleTime = getNonNegativeOrDefault(dict, "settleTime", s.settleTime, "[t_g]");
-    s.restTime = getPositiveOrDefault(dict, "restTime", s.restTime, "[t_g]");
-    s.settleDamping = getNonNegativeOrDefault
+    readScalarsOrDefault
     (
-        dict, "settleDamping", s.settleDamping, "damping ratio while settling [-]"
+        dict,
+        {
+            optionalScalar{"knScaled", s.knScaled, "kn d/W [-]"},
+            optionalScalar{"settleTime", s.settleTime, "[t_g]",
+                optionalScalar::nonNegative},
+            optionalScalar{"restTime", s.restTime, "[t_g]"},
+            optionalScalar{"settleDamping", s.settleDamping,
+                "damping ratio while settling [-]", optionalScalar::nonNegative},
+        }
     );
     if (!(s.settleDamping < 1))
     {
@@ -268,12 +228,17 @@ void Foam::ddaFoam::readLandformThreshold
             << "Entry 'settleDamping' must be below 1, found: "
             << s.settleDamping << nl << exit(FatalIOError);
     }
-    s.settleViscousRate = getNonNegativeOrDefault
+    readScalarsOrDefault
     (
-        dict, "settleViscousRate", s.settleViscousRate, "[1/t_g]"
+        dict,
+        {
+            optionalScalar{"settleViscousRate", s.settleViscousRate, "[1/t_g]",
+                optionalScalar::nonNegative},
+            optionalScalar{"rampTime", s.rampTime, "[t_g]",
+                optionalScalar::nonNegative},
+            optionalScalar{"window", s.window, "[t_g]"},
+        }
     );
-    s.rampTime = getNonNegativeOrDefault(dict, "rampTime", s.rampTime, "[t_g]");
-    s.window = getPositiveOrDefault(dict, "window", s.window, "[t_g]");
 
     if (const dictionary* sh = dict.findDict("shear", keyType::LITERAL))
     {

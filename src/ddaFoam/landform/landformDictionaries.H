@@ -68,6 +68,7 @@ SourceFiles
 #define ddaFoam_landformDictionaries_H
 
 #include "dictionary.H"
+#include "ddaDictionaries.H"
 #include "fileName.H"
 #include "scalarList.H"
 #include "validEntries.H"
@@ -85,25 +86,6 @@ namespace Foam
 {
 namespace ddaFoam
 {
-
-//- The scalar entry key of dict, >= 0; deflt when absent.
-scalar getNonNegativeOrDefault
-(
-    const dictionary& dict,
-    const word& key,
-    const scalar deflt,
-    const char* what
-);
-
-//- The whole-number entry key of dict, >= lowest; deflt when absent.
-label getLabelOrDefault
-(
-    const dictionary& dict,
-    const word& key,
-    const label deflt,
-    const label lowest,
-    const char* what
-);
 
 //- Checks a side angle [deg] (the entry 'alpha' of dict; value given so that
 //- a list element can be checked): 0 < alpha <= 60, alpha < atan(mu)
