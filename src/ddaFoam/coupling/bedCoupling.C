@@ -39,6 +39,22 @@ const dictionary* couplingDict(const dictionary& ddaProperties)
 }
 
 
+//- constant/ddaProperties of the mesh's case, read and not registered (the
+//- selector and the checks read it on their own)
+IOobject unregisteredPropertiesIO(const fvMesh& mesh)
+{
+    return IOobject
+    (
+        "ddaProperties",
+        mesh.time().constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+}
+
+
 //- <time>/name in the case's folder (of every rank: the global path), with its header line
 autoPtr<OFstream> timeCsv(const Time& runTime, const word& name, const char* header)
 {
@@ -119,15 +135,7 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::couplingEntries()
 Foam::autoPtr<Foam::ddaFoam::bedCoupling>
 Foam::ddaFoam::bedCoupling::New(const fvMesh& mesh, const scalar nuFlow)
 {
-    IOobject io
-    (
-        "ddaProperties",
-        mesh.time().constant(),
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
+    IOobject io(unregisteredPropertiesIO(mesh));
     if (!io.typeHeaderOk<IOdictionary>(true))
     {
         Info<< "ddaPisoFoam: no constant/ddaProperties: flow only (pisoFoam)"
@@ -173,18 +181,7 @@ Foam::scalar Foam::ddaFoam::bedCoupling::validate
     const bool meshIsPeriodic
 )
 {
-    const IOdictionary props
-    (
-        IOobject
-        (
-            "ddaProperties",
-            mesh.time().constant(),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
+    const IOdictionary props(unregisteredPropertiesIO(mesh));
     const dictionary& dict = props.subDict("coupling");
 
     // the bed motion follows the envelope of discs (bedMotion.H)
