@@ -1,6 +1,7 @@
 #include "dda/ContactIo.hpp"
 #include "dda/World.hpp"
 #include "io/CsvTable.hpp"
+#include "io/OutputFile.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -9,8 +10,7 @@ namespace dda {
 
 void writeContactsCsv(const std::string& path, const ContactList& list)
 {
-    std::unique_ptr<std::FILE, int(*)(std::FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
-    if (!f) throw Error("dda::writeContactsCsv: cannot write " + path);
+    const output::File f = output::open(path, "dda::writeContactsCsv");
     std::fputs("i,k,wall,gT,gN,nx,ny,li,lk,fN,fT,slipping\n", f.get());
     for (const Contact& c : list.contacts)
     {

@@ -1,6 +1,7 @@
 #include "dda/DiscIo.hpp"
 #include "dda/World.hpp"
 #include "io/CsvTable.hpp"
+#include "io/OutputFile.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -55,8 +56,7 @@ std::vector<Disc> readDiscsCsv(const std::string& path, const DiscDefaults& defa
 
 void writeDiscsCsv(const std::string& path, const std::vector<Disc>& discs)
 {
-    std::unique_ptr<std::FILE, int(*)(std::FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
-    if (!f) throw Error("dda::writeDiscsCsv: cannot write " + path);
+    const output::File f = output::open(path, "dda::writeDiscsCsv");
     std::fputs("id,x,y,theta,vx,vy,omega,d,fixed,rho\n", f.get());
     for (std::size_t a = 0; a < discs.size(); ++a)
     {

@@ -1,6 +1,7 @@
 #include "dda/Restart.hpp"
 #include "dda/ContactIo.hpp"
 #include "io/CsvTable.hpp"
+#include "io/OutputFile.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -13,8 +14,7 @@ void writeRestart(const std::string& dir, const World& world)
     writeDiscsCsv(dir + "/discs.csv", world);
     writeContactsCsv(dir + "/contacts.csv", world.contacts);
     const std::string path = dir + "/ddaState.csv";
-    std::unique_ptr<std::FILE, int(*)(std::FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
-    if (!f) throw Error("dda::writeRestart: cannot write " + path);
+    const output::File f = output::open(path, "dda::writeRestart");
     // a periodic scene also records its period: a restart with another one would start
     // from discs outside it, or from contacts that no longer match the geometry
     const std::optional<Period>& period = world.settings.period;

@@ -1,22 +1,16 @@
 #include "dda/VtkWriter.hpp"
 #include "dda/Error.hpp"
 #include "dda/World.hpp"
+#include "io/OutputFile.hpp"
 
 #include <cstdio>
-#include <memory>
 
 namespace dda {
 
 namespace {
 
-using File = std::unique_ptr<std::FILE, int(*)(std::FILE*)>;
-
-File open(const std::string& path, const char* who)
-{
-    File f(std::fopen(path.c_str(), "w"), &std::fclose);
-    if (!f) throw Error(std::string(who) + ": cannot write " + path);
-    return f;
-}
+using output::File;
+using output::open;
 
 // JSON string escaping for file names
 std::string jsonString(const std::string& s)
@@ -53,16 +47,7 @@ void writeVtk(const std::string& path, const World& world)
     std::fprintf(o, "POINT_DATA %zu\n", n);
     std::fputs("SCALARS radius double 1\nLOOKUP_TABLE default\n", o);
     for (const Disc& d : discs) std::fprintf(o, "%.17g\n", d.radius());
-    std::fputs("VECTORS velocity double\n", o);
-    for (const Disc& d : discs) std::fprintf(o, "%.17g %.17g 0\n", d.vx, d.vy);
-    std::fputs("SCALARS omega double 1\nLOOKUP_TABLE default\n", o);
-    for (const Disc& d : discs) std::fprintf(o, "%.17g\n", d.omega);
-    std::fputs("SCALARS theta double 1\nLOOKUP_TABLE default\n", o);
-    for (const Disc& d : discs) std::fprintf(o, "%.17g\n", d.theta);
-    std::fputs("SCALARS fixed int 1\nLOOKUP_TABLE default\n", o);
-    for (const Disc& d : discs) std::fprintf(o, "%d\n", d.fixed ? 1 : 0);
-    std::fputs("SCALARS id int 1\nLOOKUP_TABLE default\n", o);
-    for (std::size_t a = 0; a < n; ++a) std::fprintf(o, "%zu\n", a);
+    output::writeVtkBodyFields(o, discs);
     if (std::ferror(o)) throw Error("dda::writeVtk: error writing " + path);
 }
 

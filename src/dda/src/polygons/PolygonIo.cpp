@@ -3,6 +3,7 @@
 #include "dda/ContactIo.hpp"
 #include "dda/Restart.hpp"
 #include "io/CsvTable.hpp"
+#include "io/OutputFile.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -15,17 +16,11 @@ namespace dda {
 
 namespace {
 
-using File = std::unique_ptr<std::FILE, int(*)(std::FILE*)>;
+using output::File;
+using output::open;
 
 //! polygonContacts.csv's kind column: 0 polygon, 1 disc, 2 wall
 int fileKind(ContactKind kind) { return int(kind) - int(ContactKind::polygonPolygon); }
-
-File open(const std::string& path, const char* who)
-{
-    File f(std::fopen(path.c_str(), "w"), &std::fclose);
-    if (!f) throw Error(std::string(who) + ": cannot write " + path);
-    return f;
-}
 
 } // namespace
 
@@ -133,16 +128,7 @@ void writePolygonsVtk(const std::string& path, const std::vector<PolygonBody>& p
     }
     const std::size_t n = polys.size();
     std::fprintf(o, "CELL_DATA %zu\n", n);
-    std::fputs("VECTORS velocity double\n", o);
-    for (const PolygonBody& p : polys) std::fprintf(o, "%.17g %.17g 0\n", p.vx, p.vy);
-    std::fputs("SCALARS omega double 1\nLOOKUP_TABLE default\n", o);
-    for (const PolygonBody& p : polys) std::fprintf(o, "%.17g\n", p.omega);
-    std::fputs("SCALARS theta double 1\nLOOKUP_TABLE default\n", o);
-    for (const PolygonBody& p : polys) std::fprintf(o, "%.17g\n", p.theta);
-    std::fputs("SCALARS fixed int 1\nLOOKUP_TABLE default\n", o);
-    for (const PolygonBody& p : polys) std::fprintf(o, "%d\n", p.fixed ? 1 : 0);
-    std::fputs("SCALARS id int 1\nLOOKUP_TABLE default\n", o);
-    for (std::size_t a = 0; a < n; ++a) std::fprintf(o, "%zu\n", a);
+    output::writeVtkBodyFields(o, polys);
     if (std::ferror(o)) throw Error("dda::writePolygonsVtk: error writing " + path);
 }
 
