@@ -16,6 +16,7 @@
 // the same relaxation time and the same terminal speed.
 
 #include "dda/Fluid.hpp"
+#include "dda/GrainForceModel.hpp"
 #include "dda/LingFluidForces.hpp"
 #include "dda/ParticleShape.hpp"
 
@@ -31,11 +32,14 @@ struct FlightLoad
     double Cd = 0.0;    //!< [-], reported as 0 when the slip is 0
 };
 
-class FlightDrag
+class FlightDrag : public GrainForceModel
 {
 public:
     //! Throws dda::Error for fluid.rho <= 0 or fluid.nu <= 0 (or non-finite).
-    FlightDrag(const Fluid& fluid, const FluidForceSettings& settings, ParticleShape shape);
+    FlightDrag(const Fluid& fluid, const FluidForceSettings& settings, ParticleShape shape)
+    :
+        GrainForceModel(fluid, settings, shape, "dda::FlightDrag")
+    {}
 
     //! Drag on a grain of diameter d [m] with velocity (vx, vy) [m/s] in a fluid moving at
     //! (ux, uy) [m/s] at its centre. Throws dda::Error for d <= 0 or a non-finite velocity.
@@ -44,16 +48,6 @@ public:
     //! Force per unit slip speed at slip speed w [m/s], |F|/w [N s/m] (or per metre): the
     //! inverse relaxation time times the mass; for step-size checks.
     double dragRate(double d, double w) const;
-
-    //! Factor from the sphere force [N] to the grain's load: 1 (sphere) or 3/(2 d) [1/m].
-    double shapeFactor(double d) const;
-
-    const Fluid& fluid() const { return fluid_; }
-
-private:
-    Fluid fluid_;
-    FluidForceSettings settings_;
-    ParticleShape shape_;
 };
 
 //! Terminal settling speed [m/s] of a grain of diameter d [m] and density rhoS [kg/m^3]

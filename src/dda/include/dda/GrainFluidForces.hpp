@@ -29,6 +29,7 @@
 // from the bed (into the fluid), flow along the bed (normal . flow = 0).
 
 #include "dda/Fluid.hpp"
+#include "dda/GrainForceModel.hpp"
 #include "dda/LingFluidForces.hpp"
 #include "dda/ParticleShape.hpp"
 
@@ -63,11 +64,14 @@ struct GrainLoad
     GrainFlowForces sphere{};  //!< Ling's sphere forces [N] and the sampled V_f, G, C_d, Re_p
 };
 
-class GrainFluidForces
+class GrainFluidForces : public GrainForceModel
 {
 public:
     //! Throws dda::Error for fluid.rho <= 0 or fluid.nu <= 0 (or non-finite).
-    GrainFluidForces(const Fluid& fluid, const FluidForceSettings& settings, ParticleShape shape);
+    GrainFluidForces(const Fluid& fluid, const FluidForceSettings& settings, ParticleShape shape)
+    :
+        GrainForceModel(fluid, settings, shape, "dda::GrainFluidForces")
+    {}
 
     //! Load on a disc of diameter d [m] (see the file comment for units). Throws dda::Error
     //! for u* < 0 or non-finite, d <= 0, a zero or non-finite direction, or flow and normal not
@@ -81,18 +85,6 @@ public:
     //! index out of range (nothing is changed then) or as load().
     std::vector<GrainLoad> apply(World& world, const std::vector<ExposedGrain>& grains,
                                  double loadFactor = 1.0) const;
-
-    //! Factor from the sphere force [N] to the disc's load: 1 (sphere) or 3/(2 d) [1/m].
-    double shapeFactor(double d) const;
-
-    const Fluid& fluid() const { return fluid_; }
-    const FluidForceSettings& settings() const { return settings_; }
-    ParticleShape shape() const { return shape_; }
-
-private:
-    Fluid fluid_;
-    FluidForceSettings settings_;
-    ParticleShape shape_;
 };
 
 //! The scene's fluid-force model: none (std::nullopt) when forces is empty; otherwise one

@@ -24,18 +24,6 @@ double sphereDragRate(double d, double w, const Fluid& fluid, const FluidForceSe
 
 } // namespace
 
-FlightDrag::FlightDrag(const Fluid& fluid, const FluidForceSettings& settings,
-                       ParticleShape shape)
-:
-    fluid_(fluid),
-    settings_(settings),
-    shape_(shape)
-{
-    detail::Checks{"dda::FlightDrag"}.requireFluid(fluid);
-}
-
-double FlightDrag::shapeFactor(double d) const { return sphereForceFactor(shape_, d); }
-
 double FlightDrag::dragRate(double d, double w) const
 {
     return shapeFactor(d)*sphereDragRate(d, std::abs(w), fluid_, settings_);

@@ -29,18 +29,6 @@ void normalise(double& x, double& y, const char* what)
 
 } // namespace
 
-GrainFluidForces::GrainFluidForces(const Fluid& fluid, const FluidForceSettings& settings,
-                                   ParticleShape shape)
-:
-    fluid_(fluid),
-    settings_(settings),
-    shape_(shape)
-{
-    detail::Checks{"dda::GrainFluidForces"}.requireFluid(fluid);
-}
-
-double GrainFluidForces::shapeFactor(double d) const { return sphereForceFactor(shape_, d); }
-
 GrainLoad GrainFluidForces::load(double d, const ExposedGrain& grain) const
 {
     if (!(grain.uStar >= 0.0) || !std::isfinite(grain.uStar))
