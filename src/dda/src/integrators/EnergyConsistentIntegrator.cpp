@@ -116,6 +116,23 @@ void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const Contact
     e = dg::contactStep(g, m, p.gT0, z, dt, forced, withJacobian);
 }
 
+// The blocks of a pair's -h2 dQ in J, as triplets: rows and columns of body dofs[0] (i) and
+// dofs[1] (k), the first nb of each body's three unknowns; a body of dof < 0 (a wall, fixed)
+// has none
+void addPairBlocks(std::vector<Eigen::Triplet<double>>& trip, const int dofs[2], int nb,
+                   double h2, const double (&dQ)[6][6])
+{
+    for (int rb = 0; rb < 2; ++rb) {
+        if (dofs[rb] < 0) continue;
+        for (int cb = 0; cb < 2; ++cb) {
+            if (dofs[cb] < 0) continue;
+            for (int r = 0; r < nb; ++r)
+                for (int s = 0; s < nb; ++s)
+                    trip.emplace_back(dofs[rb] + r, dofs[cb] + s, -h2*dQ[3*rb + r][3*cb + s]);
+        }
+    }
+}
+
 std::string str(double v)
 {
     std::ostringstream os;
@@ -336,7 +353,8 @@ struct EnergyConsistentIntegrator::Step
                              PolygonPairEval& e);
     void polygonForces(const Eigen::VectorXd& q, Eigen::VectorXd& F, Eigen::VectorXd& Fabs);
     void polygonJacobian(const Eigen::VectorXd& q);
-    double commitPolygonBodies();
+    template<class Body>
+    double commitBodies(std::vector<Body>& bodies, const std::vector<int>& dofs);
     void commitPolygonContacts(ContactList& next, double& friction, double& damping);
 };
 
@@ -534,15 +552,7 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
         evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
                      law, friction, dt, true, e, &b);
         const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
-        for (int rb = 0; rb < 2; ++rb) {
-            if (dofs[rb] < 0) continue;
-            for (int cb = 0; cb < 2; ++cb) {
-                if (dofs[cb] < 0) continue;
-                for (int r = 0; r < nb; ++r)
-                    for (int s = 0; s < nb; ++s)
-                        trip.emplace_back(dofs[rb] + r, dofs[cb] + s, -h2*e.dQ[3*rb + r][3*cb + s]);
-            }
-        }
+        addPairBlocks(trip, dofs, nb, h2, e.dQ);
     }
     if (!ppd.empty()) polygonJacobian(q);
     J.resize(n, n);
@@ -811,17 +821,9 @@ StepReport EnergyConsistentIntegrator::Step::commit()
         if (ws.pieceSum.size() == n) ws.pieceSum += q1;
         else ws.pieceSum = q1;
     }
-    double frictionDissipation = 0.0, dampingDissipation = 0.0, externalWork = 0.0;
-    for (int j = 0; j < nd; ++j) {
-        if (dof[j] < 0) continue;
-        Disc& d = world.discs[j];
-        const int a = dof[j];
-        externalWork += d.extFx*q1[a] + d.extFy*q1[a + 1] + d.extTorque*q1[a + 2];
-        const Eigen::Vector3d v1 = 2.0*q1.segment<3>(a)/dt - v0.segment<3>(a);
-        d.x = q0[a] + q1[a]; d.y = q0[a + 1] + q1[a + 1]; d.theta = q0[a + 2] + q1[a + 2];
-        d.vx = v1[0]; d.vy = v1[1]; d.omega = v1[2];
-    }
-    if (np > 0) externalWork += commitPolygonBodies();
+    double frictionDissipation = 0.0, dampingDissipation = 0.0;
+    double externalWork = commitBodies(world.discs, dof);
+    if (np > 0) externalWork += commitBodies(world.polygons, polyDof);
     world.wrapIntoPeriod();
     ContactList next;
     next.contacts.reserve(pd.size());
@@ -1137,30 +1139,25 @@ void EnergyConsistentIntegrator::Step::polygonJacobian(const Eigen::VectorXd& q)
             p.switches[a] = switches[a];
         }
         const int dofs[2] = {p.dofI, p.dofK};
-        for (int rb = 0; rb < 2; ++rb) {
-            if (dofs[rb] < 0) continue;
-            for (int cb = 0; cb < 2; ++cb) {
-                if (dofs[cb] < 0) continue;
-                for (int r = 0; r < 3; ++r)
-                    for (int s = 0; s < 3; ++s)
-                        trip.emplace_back(dofs[rb] + r, dofs[cb] + s, -h2*dQ[3*rb + r][3*cb + s]);
-            }
-        }
+        addPairBlocks(trip, dofs, 3, h2, dQ);
     }
 }
 
-// positions and velocities of the polygons; the external work of their loads
-double EnergyConsistentIntegrator::Step::commitPolygonBodies()
+// positions and velocities of the bodies (discs or polygons) with unknowns, dofs[j] the first
+// of body j's three (-1: fixed); the external work of their loads over the step
+template<class Body>
+double EnergyConsistentIntegrator::Step::commitBodies(std::vector<Body>& bodies,
+                                                      const std::vector<int>& dofs)
 {
     double externalWork = 0.0;
-    for (int j = 0; j < np; ++j) {
-        if (polyDof[j] < 0) continue;
-        PolygonBody& p = world.polygons[j];
-        const int a = polyDof[j];
-        externalWork += p.extFx*q1[a] + p.extFy*q1[a + 1] + p.extTorque*q1[a + 2];
+    for (int j = 0; j < int(bodies.size()); ++j) {
+        if (dofs[j] < 0) continue;
+        Body& b = bodies[j];
+        const int a = dofs[j];
+        externalWork += b.extFx*q1[a] + b.extFy*q1[a + 1] + b.extTorque*q1[a + 2];
         const Eigen::Vector3d v1 = 2.0*q1.segment<3>(a)/dt - v0.segment<3>(a);
-        p.x = q0[a] + q1[a]; p.y = q0[a + 1] + q1[a + 1]; p.theta = q0[a + 2] + q1[a + 2];
-        p.vx = v1[0]; p.vy = v1[1]; p.omega = v1[2];
+        b.x = q0[a] + q1[a]; b.y = q0[a + 1] + q1[a + 1]; b.theta = q0[a + 2] + q1[a + 2];
+        b.vx = v1[0]; b.vy = v1[1]; b.omega = v1[2];
     }
     return externalWork;
 }
