@@ -1,26 +1,19 @@
 // The closed-form Jacobian of one contact over a step (DiscreteGradient.hpp, contactStep):
 // normal penalty, damping and the tangential spring on each of its branches, checked
 // against central finite differences of the forces themselves.
+#include "StepJacobianChecks.hpp"
+
 #include "dda/DiscreteGradient.hpp"
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <random>
 
 using namespace dda::dg;
+using namespace ddaTest::stepLaw;
 
 namespace {
-
-constexpr double kn = 1e5, kt = 4e4, mu = 0.4, c = 50.0, dt = 1e-3;
-
-ContactModel model(bool damped)
-{
-    ContactModel m;
-    m.kn = kn; m.kt = kt; m.mu = mu; m.c = damped ? c : 0.0; m.friction = true;
-    return m;
-}
 
 // Largest |analytic - central difference| over the pair's block, and the block's size; the
 // differences on the branch the analytic block was taken on (the forced law extends it
@@ -30,24 +23,10 @@ void compare(const ContactGeometry& g, const ContactModel& m, double gT0, const 
 {
     const ContactStep e = contactStep(g, m, gT0, z, dt, nullptr, true);
     branch = e.tangential.branch;
-    err = 0.0;
-    size = 0.0;
-    const int cols = g.wall ? 3 : 6;
-    for (int col = 0; col < cols; ++col) {
-        const double h = 1e-7;
-        double zp[6], zm[6];
-        std::copy(z, z + 6, zp);
-        std::copy(z, z + 6, zm);
-        zp[col] += h;
-        zm[col] -= h;
-        const ContactStep ep = contactStep(g, m, gT0, zp, dt, &branch, false);
-        const ContactStep em = contactStep(g, m, gT0, zm, dt, &branch, false);
-        for (int r = 0; r < cols; ++r) {
-            const double fd = (ep.Q[r] - em.Q[r])/(2.0*h);
-            err = std::max(err, std::abs(e.dQ[r][col] - fd));
-            size = std::max(size, std::abs(fd));
-        }
-    }
+    ddaTest::centralDifferences(
+        e.dQ, z, g.wall ? 3 : 6,
+        [&](const double* zc) { return contactStep(g, m, gT0, zc, dt, &branch, false); },
+        [](int) { return 1e-7; }, err, size);
 }
 
 } // namespace
@@ -56,7 +35,7 @@ TEST(ContactStepJacobian, DiscDiscMatchesCentralDifferencesOnEveryBranch)
 {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    int stick = 0, slip = 0, clamp = 0, checked = 0;
+    ddaTest::BranchCounts branches;
     for (int k = 0; k < 400; ++k) {
         ContactGeometry g;
         g.ri = 0.5;
@@ -74,15 +53,10 @@ TEST(ContactStepJacobian, DiscDiscMatchesCentralDifferencesOnEveryBranch)
         TangentialBranch b;
         compare(g, m, gT0, z, err, size, b);
         EXPECT_LT(err, 1e-6*size) << "sample " << k;
-        ++checked;
-        stick += b.slip == 0;
-        slip += b.slip != 0;
-        clamp += b.clamp != 0;
+        branches.add(b);
     }
-    EXPECT_GT(checked, 300);
-    EXPECT_GT(stick, 30);
-    EXPECT_GT(slip, 30);
-    EXPECT_GT(clamp, 30);
+    EXPECT_GT(branches.checked, 300);
+    branches.expectEachMoreThan(30);
 }
 
 TEST(ContactStepJacobian, DiscWallMatchesCentralDifferencesOnFaceAndEnd)

@@ -3,6 +3,8 @@
 // pairs with a polygon. Its closed-form Jacobian against central finite differences on every
 // branch, its work against the law's energies, its momentum balance, and the disc pair as
 // the case of lever arms along the normal.
+#include "StepJacobianChecks.hpp"
+
 #include "dda/DiscreteGradient.hpp"
 
 #include <gtest/gtest.h>
@@ -13,17 +15,9 @@
 #include <random>
 
 using namespace dda::dg;
+using namespace ddaTest::stepLaw;
 
 namespace {
-
-constexpr double kn = 1e5, kt = 4e4, mu = 0.4, c = 50.0, dt = 1e-3;
-
-ContactModel model(bool damped)
-{
-    ContactModel m;
-    m.kn = kn; m.kt = kt; m.mu = mu; m.c = damped ? c : 0.0; m.friction = true;
-    return m;
-}
 
 // A point with an elastic force that follows its normal displacement, fE = fE0 - kn/2 dgN
 // (the midpoint gap of an overlapping point), as the integrator's Jacobian assumes
@@ -60,7 +54,7 @@ TEST(PointStep, JacobianMatchesCentralDifferencesOnEveryBranch)
 {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    int stick = 0, slip = 0, clamp = 0, checked = 0;
+    ddaTest::BranchCounts branches;
     for (int k = 0; k < 600; ++k) {
         const bool damped = k % 2 == 1, wall = k % 5 == 0;
         const PointGeometry g = randomGeometry(rng, k % 3 == 0, wall);
@@ -75,34 +69,18 @@ TEST(PointStep, JacobianMatchesCentralDifferencesOnEveryBranch)
         const TangentialBranch b = e.tangential.branch;
         if (!(e.fE > 0.0) || !(e.fE - e.fD > 0.0)) continue;
         double err = 0.0, size = 0.0;
-        const int cols = wall ? 3 : 6;
-        for (int col = 0; col < cols; ++col) {
-            const double h = 1e-9*(col % 3 == 2 ? 1e3 : 1.0);
-            double zp[6], zm[6];
-            std::copy(z, z + 6, zp);
-            std::copy(z, z + 6, zm);
-            zp[col] += h;
-            zm[col] -= h;
-            const PointStep ep = at(g, m, fE0, gT0, zp, &b, false);
-            const PointStep em = at(g, m, fE0, gT0, zm, &b, false);
-            for (int r = 0; r < cols; ++r) {
-                const double fd = (ep.Q[r] - em.Q[r])/(2.0*h);
-                err = std::max(err, std::abs(e.dQ[r][col] - fd));
-                size = std::max(size, std::abs(fd));
-            }
-        }
-        ++checked;
-        if (b.slip == 0) ++stick; else ++slip;
-        if (b.clamp != 0) ++clamp;
+        ddaTest::centralDifferences(
+            e.dQ, z, wall ? 3 : 6,
+            [&](const double* zc) { return at(g, m, fE0, gT0, zc, &b, false); },
+            [](int col) { return 1e-9*(col % 3 == 2 ? 1e3 : 1.0); }, err, size);
+        branches.add(b);
         // the law is piecewise quadratic in z on a branch: central differences are exact up
         // to round-off, ~1e-16 |Q|/h
         EXPECT_LT(err, 1e-6*size) << "case " << k << ", branch " << b.clamp << "/" << b.slip;
     }
-    std::printf("pointStep Jacobian: %d cases (stick %d, slip %d, clamped %d)\n", checked, stick,
-                slip, clamp);
-    EXPECT_GT(stick, 20);
-    EXPECT_GT(slip, 20);
-    EXPECT_GT(clamp, 20);
+    std::printf("pointStep Jacobian: %d cases (stick %d, slip %d, clamped %d)\n",
+                branches.checked, branches.stick, branches.slip, branches.clamp);
+    branches.expectEachMoreThan(20);
 }
 
 TEST(PointStep, WorkIsTheLawsEnergyAndDissipationAndMomentumIsKept)
