@@ -2,6 +2,8 @@
 // law): while a contact slips, its force is the Coulomb force of the step's algorithmic normal
 // force, mu fN_{n+1/2}, so a slide is second order in dt also when the normal force varies.
 // Undamped contacts throughout (the normal spring's vibration is not damped away).
+#include "TestScenes.hpp"
+
 #include "dda/ContactPass.hpp"
 #include "dda/EnergyConsistentIntegrator.hpp"
 #include "dda/World.hpp"
@@ -75,16 +77,9 @@ double pushedX(double dt)
     // already slipping: the spring at the Coulomb limit, against the motion
     dda::Contact& ct = w.contacts.contacts.at(0);
     ct.gT = (ct.fT > 0.0 ? 1.0 : -1.0)*0.2*ct.fN/1e7;
-    // a tolerance far below the discretisation errors compared (1e-10 would leave 1e-8 m)
-    dda::ImplicitSettings is;
-    is.tolerance = 1e-14;
-    dda::EnergyConsistentIntegrator ec(is);
-    const long n = std::lround(T/dt);
-    for (long k = 0; k < n; ++k) {
-        w.discs[0].extFx = 1.5*m*g;
-        w.discs[0].extFy = -0.5*m*g*std::sin(omega*(k + 0.5)*dt);
-        ec.step(w, dt);
-    }
+    // a Newton tolerance far below the discretisation errors compared (1e-10 would leave
+    // 1e-8 m)
+    ddaTest::slideUnderOscillatingLoad(w, &dda::World::discs, 1.5*m*g, 0.5*m*g, omega, T, dt);
     return w.discs[0].x;
 }
 
@@ -106,14 +101,7 @@ TEST(SlideAccuracy, DiscOnASlopeWithAVibratingContactSlidesAtTheCoulombAccelerat
 
 TEST(SlideAccuracy, SlideUnderAnOscillatingNormalLoadIsSecondOrderInDeltaT)
 {
-    // errors against dt/16: e(dt)/e(dt/2) = 4 for a second-order scheme (2 for first order)
     // Measured (2026-12-17): ratio 4.05, 4.08, 3.94, 3.79 at dt = 8e-4, 4e-4, 2e-4, 1e-4
     // (errors 6.6e-7 ... 1.1e-8 m); below, the solver's round-off floor (1e-9 m) shows.
-    const double dt = 2e-4;
-    const double ref = pushedX(dt/16.0);
-    const double e1 = std::abs(pushedX(dt) - ref), e2 = std::abs(pushedX(dt/2.0) - ref);
-    std::printf("oscillating load: |x(dt) - x_ref| %.3e m, |x(dt/2) - x_ref| %.3e m, ratio %.3f\n",
-                e1, e2, e1/e2);
-    EXPECT_GT(e1/e2, 3.5);
-    EXPECT_LT(e1/e2, 4.5);
+    ddaTest::expectSecondOrder(pushedX, 2e-4, "oscillating load");
 }

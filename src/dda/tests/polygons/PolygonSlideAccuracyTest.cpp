@@ -47,16 +47,8 @@ double pushedBlockX(double dt)
     block.y -= 0.5*m*g/kn;
     block.vx = 0.5;
     Scene scene(s, {}, {wall(-1, 0, 1, 0, "floor")}, {block});
-    // a tolerance far below the discretisation errors compared
-    dda::ImplicitSettings is;
-    is.tolerance = 1e-14;
-    dda::EnergyConsistentIntegrator ec(is);
-    const long n = std::lround(T/dt);
-    for (long k = 0; k < n; ++k) {
-        scene.polygons[0].extFx = 0.5*m*g;
-        scene.polygons[0].extFy = -0.5*m*g*std::sin(omega*(k + 0.5)*dt);
-        ec.step(scene, dt);
-    }
+    ddaTest::slideUnderOscillatingLoad(scene, &dda::World::polygons, 0.5*m*g, 0.5*m*g, omega, T,
+                                       dt);
     return scene.polygons[0].x;
 }
 
@@ -74,12 +66,5 @@ TEST(PolygonSlideAccuracy, BlockOnASlopeWithVibratingContactsSlidesAtTheCoulombA
 
 TEST(PolygonSlideAccuracy, SlideUnderAnOscillatingNormalLoadIsSecondOrderInDeltaT)
 {
-    // errors against dt/16: e(dt)/e(dt/2) = 4 for a second-order scheme (2 for first order)
-    const double dt = 2e-4;
-    const double ref = pushedBlockX(dt/16.0);
-    const double e1 = std::abs(pushedBlockX(dt) - ref), e2 = std::abs(pushedBlockX(dt/2.0) - ref);
-    std::printf("block, oscillating load: |x(dt) - x_ref| %.3e m, |x(dt/2) - x_ref| %.3e m, "
-                "ratio %.3f\n", e1, e2, e1/e2);
-    EXPECT_GT(e1/e2, 3.5);
-    EXPECT_LT(e1/e2, 4.5);
+    ddaTest::expectSecondOrder(pushedBlockX, 2e-4, "block, oscillating load");
 }
