@@ -52,6 +52,22 @@ double gapOf(const dda::World& w)
          - w.discs[0].radius() - w.discs[1].radius();
 }
 
+// A stiff closing contact: two unit discs at a gap of 3e-3 closing at 2 m/s, kn = 1e8 (the
+// step-cut tests: a step of 1e-3 is 4.5 contact times)
+dda::World stiffClosingPair()
+{
+    return dda::World(scene(1e8, 0.0, 0.0), {disc(-0.5015, 0.0, 1.0, unitRho, 1.0),
+                                             disc(0.5015, 0.0, 1.0, unitRho, -1.0)});
+}
+
+// Newton capped at two iterations: the stiff closing pair's step cannot be solved whole
+dda::ImplicitSettings twoIterations()
+{
+    dda::ImplicitSettings is;
+    is.maxIterations = 2;
+    return is;
+}
+
 struct ImpactResult
 {
     double restitution = 0.0;      // -(relative normal velocity out)/(in)
@@ -417,10 +433,8 @@ TEST(EnergyConsistentNewton, StepCutWhenNewtonStallsKeepsTheEnergy)
     // With an iteration cap of 2 a stiff closing contact cannot be solved in one step of
     // 4.5 contact times; the integrator halves the step (DDA's practice) and still conserves
     // the energy and gives restitution 1.
-    dda::World world(scene(1e8, 0.0, 0.0),
-                     {disc(-0.5015, 0.0, 1.0, unitRho, 1.0), disc(0.5015, 0.0, 1.0, unitRho, -1.0)});
-    dda::ImplicitSettings is;
-    is.maxIterations = 2;
+    dda::World world = stiffClosingPair();
+    const dda::ImplicitSettings is = twoIterations();
     dda::EnergyConsistentIntegrator ec(is);
     const double e0 = world.energy.total();
     int cut = 0;
@@ -465,10 +479,8 @@ TEST(EnergyConsistentDamping, RestitutionOfTheDampingRatioAndBalancedBudget)
 TEST(EnergyConsistentStepCut, CutStepEqualsItsPiecesAndNoCutsKeepsTheWorld)
 {
     // the scene of StepCutWhenNewtonStallsKeepsTheEnergy: a stiff closing contact, cap 2
-    dda::World world(scene(1e8, 0.0, 0.0),
-                     {disc(-0.5015, 0.0, 1.0, unitRho, 1.0), disc(0.5015, 0.0, 1.0, unitRho, -1.0)});
-    dda::ImplicitSettings is;
-    is.maxIterations = 2;
+    dda::World world = stiffClosingPair();
+    const dda::ImplicitSettings is = twoIterations();
     dda::EnergyConsistentIntegrator ec(is);
     const double dt = 1e-3;
     int compared = 0, refused = 0;

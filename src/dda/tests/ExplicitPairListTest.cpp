@@ -25,8 +25,7 @@ void expectSameDiscsAndSprings(const dda::World& p, const dda::World& q)
         EXPECT_EQ(p.contacts.contacts[c].gT, q.contacts.contacts[c].gT) << "contact " << c;
 }
 
-// A hex pile of free discs, two in three of them falling at the start, on a floor against a
-// wall on the right
+// A hex pile of free discs, two in three of them falling at the start
 std::vector<dda::Disc> fallingPile()
 {
     std::vector<dda::Disc> discs = dda::makeHexPile(8, 6, 0.01, 2650, false);
@@ -34,19 +33,18 @@ std::vector<dda::Disc> fallingPile()
     return discs;
 }
 
-std::vector<dda::Wall> floorAndRightWall()
+// The pile on a floor against a wall on the right, in the sliding pile's settings
+dda::World fallingPileScene()
 {
-    return {wall(-0.1, 0.0, 0.15, 0.0), wall(0.15, 0.0, 0.15, 0.2)};
+    return dda::World(slidingPile(), fallingPile(),
+                      {wall(-0.1, 0.0, 0.15, 0.0), wall(0.15, 0.0, 0.15, 0.2)});
 }
 
 } // namespace
 
 TEST(ExplicitPairList, TrajectoryDoesNotDependOnWhenTheListWasBuilt)
 {
-    const std::vector<dda::Disc> discs = fallingPile();
-    const std::vector<dda::Wall> w = floorAndRightWall();
-
-    dda::World cached(slidingPile(), discs, w), rebuilt(slidingPile(), discs, w);
+    dda::World cached = fallingPileScene(), rebuilt = fallingPileScene();
     dda::ExplicitIntegrator a, b;
     const double dt = 0.5*a.stableStep(cached);
     for (int n = 0; n < 2000; ++n)
@@ -88,10 +86,7 @@ TEST(ExplicitPairList, NoticesChangedSettingsAndDiscsMovedByTheCaller)
 // contact forces carried over stay valid, so neither the builds nor the trajectory change.
 TEST(ExplicitPairList, KeepsTheListWhenTheCallerSetsTheTime)
 {
-    const std::vector<dda::Disc> discs = fallingPile();
-    const std::vector<dda::Wall> w = floorAndRightWall();
-
-    dda::World kept(slidingPile(), discs, w), reset(slidingPile(), discs, w);
+    dda::World kept = fallingPileScene(), reset = fallingPileScene();
     dda::ExplicitIntegrator a, b;
     const double dt = 0.5*a.stableStep(kept);
     const int substeps = 5;
