@@ -8,6 +8,7 @@
 #     bench_build peerComparisonBench  # build=..., the targets built
 #     bench_work ddaScaling            # work=a scratch folder, removed at exit
 #     bench_help                       # -h: the script's comment block
+#     bench_options "n:sizes p=profile" "$@"   # the script's options
 #     bench_machine                    # '# cpu: ...' line of a results file
 #     bench_rows 20000                 # nb, n: the smallest full heap of 20000 grains
 # A benchmark is not a test: nothing here runs in tests/Alltest or CI.
@@ -21,6 +22,45 @@ cd "$root" || exit 1
 
 # bench_help: prints the calling script's comment block (its usage)
 bench_help() { sed -n '3,/^#-----/p' "$self"; }
+
+# bench_options "SPEC ..." "$@": the script's options, each SPEC one of
+#     x:var    -x ARG sets var=ARG
+#     x=var    -x sets var=true
+#     name:var --name=ARG sets var=ARG (a name of two or more letters)
+# -h prints the usage (bench_help) and exits 0; an unknown option exits 2 (getopts names
+# it; an unknown long one: "unknown --name")
+bench_options() {
+    local spec=$1 letters="" entry name opt
+    shift
+    for entry in $spec; do
+        name=${entry%%[:=]*}
+        if [ ${#name} -gt 1 ]; then
+            case $letters in *-:*) ;; *) letters+="-:" ;; esac
+        elif [ "${entry:1:1}" = : ]; then
+            letters+="$name:"
+        else
+            letters+=$name
+        fi
+    done
+    OPTIND=1
+    while getopts "${letters}h" opt; do
+        [ "$opt" = h ] && { bench_help; exit 0; }
+        for entry in $spec; do
+            name=${entry%%[:=]*}
+            if [ "$opt" = - ] && [ ${#name} -gt 1 ] && [ "${OPTARG#"$name"=}" != "$OPTARG" ]; then
+                printf -v "${entry#*:}" %s "${OPTARG#"$name"=}"
+                continue 2
+            elif [ "$opt" = "$name" ]; then
+                if [ "${entry:1:1}" = : ]; then printf -v "${entry#*:}" %s "$OPTARG"
+                else printf -v "${entry#*=}" %s true
+                fi
+                continue 2
+            fi
+        done
+        [ "$opt" = - ] && echo "unknown --$OPTARG" 1>&2
+        exit 2
+    done
+}
 
 # bench_results NAME [DIR]: out=DIR/NAME-<host>.txt (DIR: results/), DIR made
 bench_results() {

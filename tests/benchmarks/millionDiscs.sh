@@ -18,17 +18,7 @@
 . "$(dirname "$0")/common.sh" || exit 1
 
 sizes="20000 1000000" steps=300 core=1 massif=false out=""
-while getopts "n:s:c:mo:h" opt; do
-    case "$opt" in
-    n) sizes=$OPTARG ;;
-    s) steps=$OPTARG ;;
-    c) core=$OPTARG ;;
-    m) massif=true ;;
-    o) out=$OPTARG ;;
-    h) bench_help; exit 0 ;;
-    *) exit 2 ;;
-    esac
-done
+bench_options "n:sizes s:steps c:core m=massif o:out" "$@"
 command -v ddaSolver >/dev/null || { echo "millionDiscs: ddaSolver not on PATH (source etc/bashrc)" 1>&2; exit 1; }
 [ -n "$out" ] || bench_results millionDiscs
 mkdir -p "$(dirname "$out")"

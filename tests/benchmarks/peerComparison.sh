@@ -76,24 +76,9 @@
 sizes="1000 5000 20000 200000" steps=5000 reps=3 onceFrom=100000 core=1 cores2=0,1 out=""
 codes="dda ddaSolver lammps lammpsGran liggghts lammpsOmp1 lammpsOmp lammpsOmpP ddaSolver2"
 ompBuild=native
-while getopts "n:s:r:1:c:t:o:h-:" opt; do
-    case "$opt" in
-    n) sizes=${OPTARG//,/ } ;;
-    s) steps=$OPTARG ;;
-    r) reps=$OPTARG ;;
-    1) onceFrom=$OPTARG ;;
-    c) core=$OPTARG ;;
-    t) cores2=$OPTARG ;;
-    o) out=$OPTARG ;;
-    -) case "$OPTARG" in
-       codes=*) codes=${OPTARG#codes=} ;;
-       omp-build=*) ompBuild=${OPTARG#omp-build=} ;;
-       *) echo "unknown --$OPTARG" 1>&2; exit 2 ;;
-       esac ;;
-    h) bench_help; exit 0 ;;
-    *) exit 2 ;;
-    esac
-done
+bench_options "n:sizes s:steps r:reps 1:onceFrom c:core t:cores2 o:out codes:codes
+               omp-build:ompBuild" "$@"
+sizes=${sizes//,/ }
 [ -n "$out" ] || bench_results peerComparison
 mkdir -p "$(dirname "$out")"
 

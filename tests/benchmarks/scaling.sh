@@ -23,20 +23,7 @@
 . "$(dirname "$0")/common.sh" || exit 1
 
 sizes="100 300 1000 3000 10000 30000 100000" work=3e7 reps=3 core=1 profile=false lean=false implicit=false implicitSteps=5
-while getopts "n:w:r:c:pliI:h" opt; do
-    case "$opt" in
-    n) sizes=$OPTARG ;;
-    w) work=$OPTARG ;;
-    r) reps=$OPTARG ;;
-    c) core=$OPTARG ;;
-    p) profile=true ;;
-    l) lean=true ;;
-    i) implicit=true ;;
-    I) implicitSteps=$OPTARG ;;
-    h) bench_help; exit 0 ;;
-    *) exit 2 ;;
-    esac
-done
+bench_options "n:sizes w:work r:reps c:core p=profile l=lean i=implicit I:implicitSteps" "$@"
 bench_results scaling
 
 d=0.01 rho=2650 kn=1e6 kt=1e6 mu=0.5 zeta=0.3 dtFraction=0.05

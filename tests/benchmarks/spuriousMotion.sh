@@ -25,19 +25,7 @@
 . "$(dirname "$0")/common.sh" || exit 1
 
 target=20000 steps=5000 eps=1e-12 seeds="1 2 3 4 5" core=1 out="" codes="dda lammps liggghts"
-while getopts "n:s:e:k:c:o:h-:" opt; do
-    case "$opt" in
-    n) target=$OPTARG ;;
-    s) steps=$OPTARG ;;
-    e) eps=$OPTARG ;;
-    k) seeds=$OPTARG ;;
-    c) core=$OPTARG ;;
-    o) out=$OPTARG ;;
-    -) case "$OPTARG" in codes=*) codes=${OPTARG#codes=} ;; *) echo "unknown --$OPTARG" 1>&2; exit 2 ;; esac ;;
-    h) bench_help; exit 0 ;;
-    *) exit 2 ;;
-    esac
-done
+bench_options "n:target s:steps e:eps k:seeds c:core o:out codes:codes" "$@"
 if [ -n "$out" ]; then mkdir -p "$(dirname "$out")"; else bench_results spuriousMotion; fi
 
 d=0.01 rho=2650 kn=1e6 kt=1e6 mu=0.5 zeta=0.3 dtFraction=0.05
