@@ -53,33 +53,37 @@ def vertices(sides):
     return [(xc + x, yc + y) for x, y in local], (xc, yc), R
 
 
+def substitute(path, *subs, flags=0):
+    """Every match of each (pattern, replacement) of subs, in turn, in the file path."""
+    text = open(path).read()
+    for pattern, repl in subs:
+        text = re.sub(pattern, repl, text, flags=flags)
+    open(path, "w").write(text)
+
+
+def open_ends(path, inlet, outlet):
+    """The inlet { } and outlet { } entries of the file path replaced."""
+    substitute(path, (r"inlet\s*\{[^}]*\}", inlet), (r"outlet\s*\{[^}]*\}", outlet))
+
+
 def write(case, sides, mu, uFrom, uTo, endTime, deltaT):
     sys.path.insert(0, os.path.join(os.environ["DDAFOAM_PROJECT_DIR"], "tutorials", "channel", "singleGrain"))
     import onset
     uCr = onset.critical_ustar()
     # the mesh: open ends
-    path = os.path.join(case, "system", "blockMeshDict")
-    text = open(path).read()
-    text = re.sub(r"inlet\s*\{[^}]*\}", "inlet   { type patch; faces ((0 4 7 3)); }", text)
-    text = re.sub(r"outlet\s*\{[^}]*\}", "outlet  { type patch; faces ((1 2 6 5)); }", text)
-    open(path, "w").write(text)
+    open_ends(os.path.join(case, "system", "blockMeshDict"),
+              "inlet   { type patch; faces ((0 4 7 3)); }", "outlet  { type patch; faces ((1 2 6 5)); }")
     # the flow: the lid from u* = uFrom u*_cr to uTo u*_cr (U_lid = u*^2 H/nu), linear in u*
     path = os.path.join(case, "0.orig", "U")
-    text = open(path).read()
     rows = 20
     table = "\n".join(
         f"            ({float(endTime) * k / rows:.10g} ({(uCr * (uFrom + (uTo - uFrom) * k / rows)) ** 2 * H / NU:.10g} 0 0))"
         for k in range(rows + 1))
-    text = re.sub(r"uniformValue\s+table\s*\(.*?\n\s*\);", "uniformValue    table\n        (\n" + table + "\n        );",
-                  text, flags=re.S)
-    text = re.sub(r"inlet\s*\{[^}]*\}", "inlet        { type zeroGradient; }", text)
-    text = re.sub(r"outlet\s*\{[^}]*\}", "outlet       { type zeroGradient; }", text)
-    open(path, "w").write(text)
-    path = os.path.join(case, "0.orig", "p")
-    text = open(path).read()
-    text = re.sub(r"inlet\s*\{[^}]*\}", "inlet        { type fixedValue; value uniform 0; }", text)
-    text = re.sub(r"outlet\s*\{[^}]*\}", "outlet       { type fixedValue; value uniform 0; }", text)
-    open(path, "w").write(text)
+    substitute(path, (r"uniformValue\s+table\s*\(.*?\n\s*\);",
+                      "uniformValue    table\n        (\n" + table + "\n        );"), flags=re.S)
+    open_ends(path, "inlet        { type zeroGradient; }", "outlet       { type zeroGradient; }")
+    open_ends(os.path.join(case, "0.orig", "p"), "inlet        { type fixedValue; value uniform 0; }",
+              "outlet       { type fixedValue; value uniform 0; }")
     # the grains: the fixed row, and the polygon
     path = os.path.join(case, "constant", "discs.csv")
     lines = open(path).read().splitlines()
@@ -95,11 +99,10 @@ def write(case, sides, mu, uFrom, uTo, endTime, deltaT):
     text = text.replace("fluidForces",
                         f"polygons        ( {{ vertices ({vtext}); rho {RHO:g}; fixed no; }} );\n{floor}\n\nfluidForces", 1)
     open(path, "w").write(text)
-    path = os.path.join(case, "system", "controlDict")
-    text = open(path).read()
-    for key, value in (("endTime", endTime), ("deltaT", deltaT), ("writeInterval", "0.1")):
-        text = re.sub(rf"^{key}\s+[^;]*;", f"{key} {value};", text, flags=re.M)
-    open(path, "w").write(text)
+    substitute(os.path.join(case, "system", "controlDict"),
+               *[(rf"^{key}\s+[^;]*;", f"{key} {value};")
+                 for key, value in (("endTime", endTime), ("deltaT", deltaT), ("writeInterval", "0.1"))],
+               flags=re.M)
 
 
 if __name__ == "__main__":
