@@ -133,6 +133,11 @@ void addPairBlocks(std::vector<Eigen::Triplet<double>>& trip, const int dofs[2],
     }
 }
 
+// The length that turns a body's rotation row into force units: a disc's radius, a
+// polygon's bounding radius
+double rotationRadius(const Disc& d) { return d.radius(); }
+double rotationRadius(const PolygonBody& p) { return p.boundingRadius; }
+
 std::string str(double v)
 {
     std::ostringstream os;
@@ -354,6 +359,8 @@ struct EnergyConsistentIntegrator::Step
     void polygonForces(const Eigen::VectorXd& q, Eigen::VectorXd& F, Eigen::VectorXd& Fabs);
     void polygonJacobian(const Eigen::VectorXd& q);
     template<class Body>
+    void loadBodies(const std::vector<Body>& bodies, const std::vector<int>& dofs);
+    template<class Body>
     double commitBodies(std::vector<Body>& bodies, const std::vector<int>& dofs);
     void commitPolygonContacts(ContactList& next, double& friction, double& damping);
 };
@@ -374,31 +381,11 @@ EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, W
     for (Eigen::VectorXd* v : {&q0, &v0, &mass, &fConst, &rowWeight, &noise, &R, &Rtrial,
                                &qTrial, &delta})
         v->resize(n);
-    for (int j = 0; j < nd; ++j) {
-        if (dof[j] < 0) continue;
-        const Disc& d = world.discs[j];
-        const int a = dof[j];
-        q0.segment<3>(a) << d.x, d.y, d.theta;
-        v0.segment<3>(a) << d.vx, d.vy, d.omega;
-        mass.segment<3>(a) << d.mass, d.mass, d.inertia;
-        fConst.segment<3>(a) << world.weightX(d) + d.extFx, world.weightY(d) + d.extFy,
-                                d.extTorque;
-        // rotation rows in force units (divided by r) for the norms
-        rowWeight.segment<3>(a) << 1.0, 1.0, 1.0/d.radius();
-    }
+    loadBodies(world.discs, dof);
+    loadBodies(world.polygons, polyDof);
     double polygonDiameter = 0.0;
-    for (int j = 0; j < np; ++j) {
-        const PolygonBody& p = world.polygons[j];
+    for (const PolygonBody& p : world.polygons)
         polygonDiameter = std::max(polygonDiameter, 2.0*p.boundingRadius);
-        if (polyDof[j] < 0) continue;
-        const int a = polyDof[j];
-        q0.segment<3>(a) << p.x, p.y, p.theta;
-        v0.segment<3>(a) << p.vx, p.vy, p.omega;
-        mass.segment<3>(a) << p.mass, p.mass, p.inertia;
-        fConst.segment<3>(a) << world.weightX(p) + p.extFx, world.weightY(p) + p.extFy,
-                                p.extTorque;
-        rowWeight.segment<3>(a) << 1.0, 1.0, 1.0/p.boundingRadius;
-    }
     verts.resize(np);
     q1 = dt*v0 + h2*fConst.cwiseQuotient(mass);
     baseMargin = world.settings.broadPhaseMargin;
@@ -1140,6 +1127,26 @@ void EnergyConsistentIntegrator::Step::polygonJacobian(const Eigen::VectorXd& q)
         }
         const int dofs[2] = {p.dofI, p.dofK};
         addPairBlocks(trip, dofs, 3, h2, dQ);
+    }
+}
+
+// q0, v0, the mass, the constant loads and the row weights of the bodies (discs or polygons)
+// with unknowns, dofs[j] the first of body j's three (-1: fixed); the rotation rows in force
+// units (divided by the body's radius, a polygon's bounding radius) for the norms
+template<class Body>
+void EnergyConsistentIntegrator::Step::loadBodies(const std::vector<Body>& bodies,
+                                                  const std::vector<int>& dofs)
+{
+    for (int j = 0; j < int(bodies.size()); ++j) {
+        if (dofs[j] < 0) continue;
+        const Body& b = bodies[j];
+        const int a = dofs[j];
+        q0.segment<3>(a) << b.x, b.y, b.theta;
+        v0.segment<3>(a) << b.vx, b.vy, b.omega;
+        mass.segment<3>(a) << b.mass, b.mass, b.inertia;
+        fConst.segment<3>(a) << world.weightX(b) + b.extFx, world.weightY(b) + b.extFy,
+                                b.extTorque;
+        rowWeight.segment<3>(a) << 1.0, 1.0, 1.0/rotationRadius(b);
     }
 }
 
