@@ -114,6 +114,21 @@ void runTo(dda::World& world, dda::Integrator& integ, double dt, double T,
     }
 }
 
+//! runTo with the integrator of name; the largest energy growth over the run in units of
+//! scale, set to the StabilityGuard's energy scale of w at the start
+double runWithEnergyGrowth(dda::World& w, const std::string& name, double dt, double T,
+                           double& scale)
+{
+    auto integ = integratorFor(name);
+    scale = dda::StabilityGuard().energyScale(w);
+    const double e0 = w.energy.total();
+    double growth = 0.0;
+    runTo(w, *integ, dt, T, name, [&](const dda::World& x) {
+        growth = std::max(growth, (x.energy.total() - e0)/scale);
+    });
+    return growth;
+}
+
 dda::Disc disc(double x, double y, double d, double rho, double vx = 0, double vy = 0)
 {
     dda::Disc c;
@@ -284,13 +299,8 @@ Case heapRest()
     c.dtCrit = dda::explicitCriticalStep(*settled);
     c.run = [=](const std::string& name, double dt) {
         dda::World w = *settled;
-        auto integ = integratorFor(name);
-        const double scale = dda::StabilityGuard().energyScale(w);
-        const double e0 = w.energy.total();
-        double growth = 0.0;
-        runTo(w, *integ, dt, 0.01, name, [&](const dda::World& x) {
-            growth = std::max(growth, (x.energy.total() - e0)/scale);
-        });
+        double scale = 0.0;
+        const double growth = runWithEnergyGrowth(w, name, dt, 0.01, scale);
         double disp = 0.0;
         for (std::size_t a = 0; a < w.discs.size(); ++a)
             disp = std::max(disp, std::hypot(w.discs[a].x - settled->discs[a].x,
@@ -322,13 +332,8 @@ Case heapSettle()
     c.dtCrit = crit;
     c.run = [=](const std::string& name, double dt) {
         dda::World w = *start;
-        auto integ = integratorFor(name);
-        const double scale = dda::StabilityGuard().energyScale(w);
-        const double e0 = w.energy.total();
-        double growth = 0.0;
-        runTo(w, *integ, dt, T, name, [&](const dda::World& x) {
-            growth = std::max(growth, (x.energy.total() - e0)/scale);
-        });
+        double scale = 0.0;
+        const double growth = runWithEnergyGrowth(w, name, dt, T, scale);
         double err = 0.0;
         for (std::size_t a = 0; a < w.discs.size(); ++a)
             err = std::max(err, std::hypot(w.discs[a].x - ref->discs[a].x, w.discs[a].y - ref->discs[a].y));
