@@ -108,6 +108,17 @@ Foam::scalar Foam::ddaFoam::getPositiveOrDefault
 }
 
 
+Foam::scalar Foam::ddaFoam::getNonNegative
+(
+    const dictionary& dict,
+    const word& key,
+    const char* what
+)
+{
+    return getBounded(dict, key, what, true);
+}
+
+
 Foam::scalar Foam::ddaFoam::getNonNegativeOrDefault
 (
     const dictionary& dict,
@@ -117,7 +128,7 @@ Foam::scalar Foam::ddaFoam::getNonNegativeOrDefault
 )
 {
     if (!dict.found(key, keyType::LITERAL)) return deflt;
-    return getBounded(dict, key, what, true);
+    return getNonNegative(dict, key, what);
 }
 
 

@@ -81,6 +81,10 @@ scalar getPositiveOrDefault
     const char* what
 );
 
+//- The scalar entry key of dict, which must be finite and >= 0 (what as
+//- for getPositive).
+scalar getNonNegative(const dictionary& dict, const word& key, const char* what);
+
 //- The scalar entry key of dict, >= 0; deflt when absent.
 scalar getNonNegativeOrDefault
 (

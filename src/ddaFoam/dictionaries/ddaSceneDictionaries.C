@@ -12,27 +12,6 @@
 
 #include <cmath>
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-Foam::scalar getNonNegative(const Foam::dictionary& dict, const Foam::word& key)
-{
-    using namespace Foam;
-    const scalar value = dict.get<scalar>(key);
-    if (!(value >= 0))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' must be >= 0, found " << value
-            << exit(FatalIOError);
-    }
-    return value;
-}
-
-} // End anonymous namespace
-
-
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
 const Foam::ddaFoam::validEntries& Foam::ddaFoam::contactEntries()
@@ -146,8 +125,14 @@ dda::ContactSettings Foam::ddaFoam::readContactSettings
 
     dda::ContactSettings contact;
     contact.kn = getPositive(contactDict, "kn", "normal penalty stiffness");
-    contact.kt = getNonNegative(contactDict, "kt");
-    contact.mu = getNonNegative(contactDict, "mu");
+    contact.kt = getNonNegative
+    (
+        contactDict, "kt", "tangential penalty stiffness [N/m]"
+    );
+    contact.mu = getNonNegative
+    (
+        contactDict, "mu", "Coulomb friction coefficient [-]"
+    );
     contact.normalDamping =
         contactDict.getOrDefault<scalar>("normalDamping", 0);
     if
