@@ -130,7 +130,6 @@ Foam::ddaFoam::discDecomposition::discDecomposition(const bodyScene& scene)
     width_(0),
     allowed_(0),
     work0_(0), friction0_(0), damping0_(0),
-    haloFriction_(0), haloDamping_(0), haloWork_(0),
     splits_(0), maxHeld_(0), maxOwned_(0),
     cpuStep_(0), cpuExchange_(0), cpuMerge_(0)
 {
@@ -260,7 +259,6 @@ void Foam::ddaFoam::discDecomposition::split(const dda::World& scene)
     w.contactsCurrent = true;
     w.time = scene.time;
     w.diagnostics.steps = scene.diagnostics.steps;
-    haloFriction_ = haloDamping_ = haloWork_ = 0;
     work0_ = w.energy.externalWork;
     friction0_ = w.energy.dissipatedFriction;
     damping0_ = w.energy.dissipatedDamping;
@@ -398,113 +396,6 @@ void Foam::ddaFoam::discDecomposition::share
 }
 
 
-void Foam::ddaFoam::discDecomposition::keepHaloContacts()
-{
-    const dda::World& w = *world_;
-    const double kn = w.settings.contact.kn;
-    before_.clear();
-    for (const dda::Contact& c : w.contacts.contacts)
-    {
-        if (!w.discs[c.i].halo) continue;
-        before_.push_back({c.key(), c.gT, c.gN, c.fN + kn*c.gN});
-    }
-    const std::size_t n = w.discs.size();
-    xn_.resize(n);
-    yn_.resize(n);
-    tn_.resize(n);
-    for (std::size_t a = 0; a < n; ++a)
-    {
-        xn_[a] = w.discs[a].x;
-        yn_[a] = w.discs[a].y;
-        tn_[a] = w.discs[a].theta;
-    }
-}
-
-
-void Foam::ddaFoam::discDecomposition::haloDissipation(double h)
-{
-    const dda::World& w = *world_;
-    const double kn = w.settings.contact.kn, kt = w.settings.contact.kt;
-    const bool friction = w.models.friction, damping = w.models.damping;
-    // the gap of a pair at x_n; a disc's velocity over the step from its
-    // displacement (through the period: a wrap moves it by L)
-    auto gapBefore = [&](const dda::Contact& c)
-    {
-        const int i = c.i, k = c.k;
-        const double ri = w.discs[i].radius();
-        if (c.wall) return dda::discWallGeometry(xn_[i], yn_[i], ri, w.walls[k]).gN;
-        return dda::discDiscGeometry
-        (
-            w.imageDx(xn_[k] - xn_[i]), yn_[k] - yn_[i], ri, w.discs[k].radius()
-        ).gN;
-    };
-    auto velocity = [&](int a, double& vx, double& vy, double& om)
-    {
-        const dda::Disc& d = w.discs[a];
-        vx = w.imageDx(d.x - xn_[a])/h;
-        vy = (d.y - yn_[a])/h;
-        om = (d.theta - tn_[a])/h;
-    };
-    double fr = 0, dm = 0;
-    // a contact open at x_{n+1} (pairOpened): its spring to friction, the
-    // damping force's work to the gap it has then
-    auto opened = [&](const haloContact& b)
-    {
-        fr += 0.5*kt*b.gT*b.gT;
-        if (!damping) return;
-        const int i = int(b.key >> 32), k = int(b.key & 0x7fffffffu);
-        const dda::Disc& di = w.discs[i];
-        const double gEnd = ((b.key >> 31) & 1u)
-          ? dda::discWallGeometry(di.x, di.y, di.radius(), w.walls[k]).gN
-          : dda::discDiscGeometry
-            (
-                w.imageDx(w.discs[k].x - di.x), w.discs[k].y - di.y,
-                di.radius(), w.discs[k].radius()
-            ).gN;
-        dm -= 0.5*b.fD*(gEnd - b.gN);
-    };
-    std::size_t o = 0;
-    for (const dda::Contact& c : w.contacts.contacts)
-    {
-        if (!w.discs[c.i].halo) continue;
-        const std::uint64_t key = c.key();
-        for (; o < before_.size() && before_[o].key < key; ++o) opened(before_[o]);
-        const bool held = o < before_.size() && before_[o].key == key;
-        const double gTold = held ? before_[o].gT : 0.0;
-        const double fDold = held ? before_[o].fD : 0.0;
-        const double gNold = held ? before_[o].gN : gapBefore(c);
-        if (held) ++o;
-        // relative velocity of the contact points at v_{n+1/2} (contactLaw)
-        double vxi, vyi, wi, vxk = 0, vyk = 0, wk = 0;
-        velocity(c.i, vxi, vyi, wi);
-        if (!c.wall) velocity(c.k, vxk, vyk, wk);
-        const double dvx = vxk - vxi, dvy = vyk - vyi;
-        const double spin = c.li*wi + (c.wall ? 0.0 : c.lk*wk);
-        const double vt = dvx*(-c.ny) + dvy*c.nx - spin;
-        if (friction)
-        {
-            fr += 0.5*(kt*gTold + c.fT)*vt*h - 0.5*kt*(c.gT*c.gT - gTold*gTold);
-        }
-        if (damping) dm -= 0.5*(fDold + c.fN + kn*c.gN)*(c.gN - gNold);
-    }
-    for (; o < before_.size(); ++o) opened(before_[o]);
-    haloFriction_ += fr;
-    haloDamping_ += dm;
-
-    // a halo disc wrapped through the period: World::wrapIntoPeriod
-    // counted its weight's work (-w_x shift), which its owner counts
-    if (!w.settings.period || w.settings.gx == 0) return;
-    for (std::size_t a = 0; a < w.discs.size(); ++a)
-    {
-        const dda::Disc& d = w.discs[a];
-        if (!d.halo || d.fixed) continue;
-        const double dx = d.x - xn_[a];
-        const double shift = dx - w.imageDx(dx);
-        if (shift != 0) haloWork_ -= w.weightX(d)*shift;
-    }
-}
-
-
 bool Foam::ddaFoam::discDecomposition::movedTooFar() const
 {
     const dda::World& w = *world_;
@@ -538,9 +429,9 @@ void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
     label m = 0;
     mine[m++] = nOwned;
     mine[m++] = nContacts;
-    mine[m++] = w.energy.externalWork - work0_ - haloWork_;
-    mine[m++] = w.energy.dissipatedFriction - friction0_ - haloFriction_;
-    mine[m++] = w.energy.dissipatedDamping - damping0_ - haloDamping_;
+    mine[m++] = w.energy.externalWork - work0_;
+    mine[m++] = w.energy.dissipatedFriction - friction0_;
+    mine[m++] = w.energy.dissipatedDamping - damping0_;
     mine[m++] = w.diagnostics.largestOverlapRatio;
     for (std::size_t a = 0; a < w.discs.size(); ++a)
     {
@@ -648,7 +539,6 @@ void Foam::ddaFoam::discDecomposition::advance
             }
         }
         exchange();
-        keepHaloContacts();
         const double t1 = cpuNow();
         try
         {
@@ -661,7 +551,6 @@ void Foam::ddaFoam::discDecomposition::advance
                 << h << ") of rank " << myProc_ << " failed:" << nl
                 << "    " << e.what() << exit(FatalError);
         }
-        haloDissipation(h);
         ++sinceSplit;
         const double t2 = cpuNow();
         exchangeCpu += t1 - t0;

@@ -150,18 +150,10 @@ private:
         std::unique_ptr<dda::World> world_;
         std::unique_ptr<dda::Integrator> integrator_;
 
-        //- Cumulative energy terms of world_ at the split [J]
+        //- Cumulative energy terms of world_ at the split [J] (the
+        //  integrator leaves out the halo discs' work and the dissipation
+        //  of the contacts whose first disc is halo: their owners count them)
         double work0_, friction0_, damping0_;
-
-        //- A contact whose first disc is halo here, before a sub-step
-        struct haloContact { std::uint64_t key; double gT, gN, fD; };
-        std::vector<haloContact> before_;
-        //- x_n, y_n, theta_n of this rank's discs before a sub-step
-        std::vector<double> xn_, yn_, tn_;
-        //- The dissipation [J] of those contacts since the split, which
-        //  the owner of their first disc counts, and the work of the
-        //  halo discs' wraps through the period: left out of this rank's
-        double haloFriction_, haloDamping_, haloWork_;
 
         //- Statistics: splits, the largest count held and owned
         label splits_, maxHeld_, maxOwned_;
@@ -191,15 +183,6 @@ private:
         //- The state of every free disc not inBed (in flight) from its
         //  owner into scene on every rank (collective)
         void share(dda::World& scene, const std::vector<char>& inBed) const;
-
-        //- Before a sub-step: what haloDissipation needs
-        void keepHaloContacts();
-
-        //- After a sub-step of h: the dissipation of the contacts whose
-        //  first disc is halo here, as the integrator sums it (its half-step
-        //  velocities from the displacements), added to haloFriction_ and
-        //  haloDamping_
-        void haloDissipation(double h);
 
         //- Any disc of any rank moved more than allowed_ since the split
         //  (collective)

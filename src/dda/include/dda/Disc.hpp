@@ -23,7 +23,8 @@ struct Disc
     bool   fixed = false;   //!< fixed discs never move (their velocity is ignored)
     //! A copy of a disc that another process advances (a halo disc of a decomposed scene):
     //! the explicit integrator kicks it with extFx, extFy, extTorque as its whole load (the
-    //! owner's weight + loads + contact forces) and leaves it out of the energy budget.
+    //! owner's weight + loads + contact forces) and leaves it out of the energy budget: its
+    //! kinetic energy, its work, and the dissipation of the pairs it is the first disc of.
     bool   halo  = false;
 
     // --- derived at set-up (World constructor) from ParticleShape ---------------------

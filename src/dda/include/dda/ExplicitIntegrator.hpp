@@ -198,8 +198,10 @@ private:
                        char* touching) const;
     void contactPassPart(const World& world, double dt, int t, int T);
     void passSums(StepSums& sums) const;
-    template<bool damping, bool friction, bool direct>
+    template<bool damping, bool friction, bool direct, bool halos>
     void lawPairs(const World& world, double dt, std::size_t blk, const Gap* slot);
+    template<bool direct, bool halos>
+    void lawModels(const World& world, double dt, std::size_t blk, const Gap* slot);
     template<bool direct>
     void lawBlock(const World& world, double dt, std::size_t blk, const Gap* slot);
     void buildGatherLists();
@@ -265,6 +267,9 @@ private:
     };
     std::vector<DiscConstants> constants_;
     std::vector<char>   fixed_;
+    //! Disc::halo per disc, filled only when the scene has halo discs (anyHalo_)
+    std::vector<char>   halo_;
+    bool anyHalo_ = false;
 
     // state inside a step (stages 3 - 7) and the forces and loads per disc
     std::vector<Body>   bodies_;

@@ -161,10 +161,14 @@ void ExplicitIntegrator::setUpScene(const World& world)
     load_.assign(n, Load{});
     built_.assign(n, Point{});
     fixed_.assign(n, 0);
+    anyHalo_ = std::any_of(world.discs.begin(), world.discs.end(),
+                           [](const Disc& d) { return d.halo; });
+    halo_.assign(anyHalo_ ? n : 0, 0);
     for (std::size_t a = 0; a < n; ++a)
     {
         const Disc& d = world.discs[a];
         fixed_[a] = d.fixed;
+        if (anyHalo_) halo_[a] = d.halo;
         DiscConstants& k = constants_[a];
         k.invM = d.fixed ? 0.0 : 1.0/d.mass;
         k.invI = d.fixed ? 0.0 : 1.0/d.inertia;
@@ -692,20 +696,28 @@ template<bool direct>
 void ExplicitIntegrator::lawBlock(const World& world, double dt, std::size_t blk,
                                   const Gap* slot)
 {
+    if (anyHalo_) lawModels<direct, true>(world, dt, blk, slot);
+    else lawModels<direct, false>(world, dt, blk, slot);
+}
+
+template<bool direct, bool halos>
+void ExplicitIntegrator::lawModels(const World& world, double dt, std::size_t blk,
+                                   const Gap* slot)
+{
     const ActiveModels& models = world.models;
     if (models.damping)
     {
-        if (models.friction) lawPairs<true, true, direct>(world, dt, blk, slot);
-        else lawPairs<true, false, direct>(world, dt, blk, slot);
+        if (models.friction) lawPairs<true, true, direct, halos>(world, dt, blk, slot);
+        else lawPairs<true, false, direct, halos>(world, dt, blk, slot);
     }
     else
     {
-        if (models.friction) lawPairs<false, true, direct>(world, dt, blk, slot);
-        else lawPairs<false, false, direct>(world, dt, blk, slot);
+        if (models.friction) lawPairs<false, true, direct, halos>(world, dt, blk, slot);
+        else lawPairs<false, false, direct, halos>(world, dt, blk, slot);
     }
 }
 
-template<bool damping, bool friction, bool direct>
+template<bool damping, bool friction, bool direct, bool halos>
 void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk,
                                   const Gap* slot)
 {
@@ -720,19 +732,34 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
     const std::size_t nPairs = pairs_.size();
     // the block's sums in locals (kept in registers: the force stores cannot alias them)
     LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
-    const std::size_t q1 = std::min(nPairs, (blk + 1)*pairBlock);
-    for (std::size_t q = blk*pairBlock; q < q1; ++q)
+    // a pair whose first disc is a halo copy (Disc.hpp): the process that owns that disc
+    // counts the pair's dissipation, so here it goes to a sum of its own
+    LawSums owners{0.0, 0.0, 0.0, 0.0, 0.0};
+    const auto law = [&](Pair& p, std::size_t q, LawSums& sums)
     {
-        Pair& p = pairs_[q];
         if (!touching[q])
         {
             // A pair open already (g_N = 0 stored: all its history is 0) is left as it
             // is: about half the pairs of a heap stay open, and rewriting their zeros
             // every step would only dirty their cache lines.
-            if (p.gN != 0.0) pairOpened<damping>(world, p, k, s);
-            continue;
+            if (p.gN != 0.0) pairOpened<damping>(world, p, k, sums);
+            return;
         }
-        touching[q] = contactLaw<damping, friction, direct>(world, p, *slot++, k.f[q], k, s);
+        touching[q] = contactLaw<damping, friction, direct>(world, p, *slot++, k.f[q], k, sums);
+    };
+    const std::size_t q1 = std::min(nPairs, (blk + 1)*pairBlock);
+    for (std::size_t q = blk*pairBlock; q < q1; ++q)
+    {
+        Pair& p = pairs_[q];
+        if (halos && halo_[p.i]) law(p, q, owners);
+        else law(p, q, s);
+    }
+    if constexpr (halos)
+    {
+        // its elastic energy and overlap are state, the same on every process
+        s.elasticN += owners.elasticN;
+        s.elasticT += owners.elasticT;
+        s.overlap = std::max(s.overlap, owners.overlap);
     }
     lawSums_[blk] = s;
 }

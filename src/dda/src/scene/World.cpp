@@ -165,7 +165,8 @@ int World::wrapIntoPeriod()
         const double shift = d.x - before;
         const double w = weightX(d);
         energy.gravitational -= w*shift;
-        energy.externalWork -= w*shift;
+        // (a halo disc's work is counted by the process that owns it)
+        if (!d.halo) energy.externalWork -= w*shift;
         ++moved;
     }
     return moved;
