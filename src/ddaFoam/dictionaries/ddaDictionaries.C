@@ -99,12 +99,7 @@ Foam::scalar Foam::ddaFoam::getPositiveOrDefault
     const char* what
 )
 {
-    if (!dict.found(key, keyType::LITERAL))
-    {
-        return deflt;
-    }
-
-    return getPositive(dict, key, what);
+    return dict.found(key, keyType::LITERAL) ? getPositive(dict, key, what) : deflt;
 }
 
 
@@ -127,8 +122,7 @@ Foam::scalar Foam::ddaFoam::getNonNegativeOrDefault
     const char* what
 )
 {
-    if (!dict.found(key, keyType::LITERAL)) return deflt;
-    return getNonNegative(dict, key, what);
+    return dict.found(key, keyType::LITERAL) ? getNonNegative(dict, key, what) : deflt;
 }
 
 
