@@ -8,7 +8,12 @@
 //     T=0            simulated time [s]; 0: 100 steps of the energyConsistent run
 //     explicit=1     also run explicit at 0.3 dtCrit over the same time (the end-state reference)
 //     tolerance=1e-10 maxIterations=25 maxStepCuts=6   ImplicitSettings
+//     chi=0          ImplicitSettings::highFrequencyDissipation
 //     verbose=0      1: the iterations of every step
+//     rattle=0       1: per step, the kinetic and elastic energy, the pairs whose overlap
+//                    alternates (its change reverses sign from one step to the next), the
+//                    pairs that open or close and the stick/slip changes; and the kinetic
+//                    energy of the explicit run at the same instants
 //
 // Prints one line of key=value: dtCrit, steps, iterations per step (mean, mean over the
 // second half of the steps, max; newtonAll: the mean with the iterations of the attempts that
@@ -26,6 +31,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
@@ -71,6 +77,52 @@ double largestDistance(const dda::World& a, const dda::World& b)
     return m;
 }
 
+//! The state of the contact list a step leaves, for the rattle's per-step counts.
+struct RattleState
+{
+    std::map<std::uint64_t, double> gN;       //!< overlap of every active pair
+    std::map<std::uint64_t, double> dgN;      //!< its change over the last step
+    std::map<std::uint64_t, bool>   slipping;
+};
+
+double kineticEnergy(const dda::World& w)
+{
+    double e = 0.0;
+    for (const dda::Disc& c : w.discs)
+        if (!c.fixed) e += 0.5*c.mass*(c.vx*c.vx + c.vy*c.vy) + 0.5*c.inertia*c.omega*c.omega;
+    return e;
+}
+
+//! Counts of one step against the state of the one before; updates the state.
+void rattleLine(const dda::World& w, RattleState& st, long step, int iterations, double g0)
+{
+    RattleState nx;
+    int alternating = 0, opened = 0, closed = 0, slipChanges = 0;
+    for (const dda::Contact& c : w.contacts.contacts) {
+        const std::uint64_t key = c.key();
+        nx.gN[key] = c.gN;
+        nx.slipping[key] = c.slipping;
+        const auto g = st.gN.find(key);
+        const double before = g == st.gN.end() ? 0.0 : g->second;
+        const double change = c.gN - before;
+        nx.dgN[key] = change;
+        const auto d = st.dgN.find(key);
+        if (d != st.dgN.end() && change*d->second < 0.0) ++alternating;
+        if (g == st.gN.end()) ++closed;
+        const auto sl = st.slipping.find(key);
+        if (sl != st.slipping.end() && sl->second != c.slipping) ++slipChanges;
+    }
+    for (const auto& kv : st.gN)
+        if (!nx.gN.count(kv.first)) ++opened;
+    const double kinetic = kineticEnergy(w);
+    std::printf("rattle step=%ld it=%d pairs=%zu kinetic=%.4e elastic=%.4e gravitational=%.4e "
+                "friction=%.4e alternating=%d closed=%d opened=%d slipChanges=%d\n",
+                step, iterations, w.contacts.size(), kinetic, w.energy.elastic(),
+                w.energy.gravitational - g0, w.energy.dissipatedFriction, alternating, closed, opened,
+                slipChanges);
+    st = std::move(nx);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -96,12 +148,32 @@ int main(int argc, char** argv)
     dda::ImplicitSettings is;
     is.tolerance = num(args, "tolerance", is.tolerance);
     is.maxIterations = int(num(args, "maxIterations", is.maxIterations));
+    is.highFrequencyDissipation = num(args, "chi", 0.0);
     dda::EnergyConsistentIntegrator ec(is, int(num(args, "maxStepCuts", 6)));
     dda::World w = start;
     dda::evaluateContacts(w);
     long iterations = 0, cuts = 0, done = 0, lateIterations = 0;
     int most = 0;
     std::string error;
+    const bool rattle = num(args, "rattle", 0.0) != 0.0;
+    RattleState rs;
+    const double g0 = w.energy.gravitational;
+    if (rattle) {
+        // The potential energy of the heap at rest (gravity + springs), from the explicit
+        // integrator with damped contacts run until the heap is still: the rattle's energy is
+        // kinetic + elastic + gravitational minus it.
+        dda::SceneSettings damped = s;
+        damped.contact.normalDamping = 0.5;
+        dda::World rest(damped, dda::makeHexPile(nBase, nBase, d, rho));
+        dda::evaluateContacts(rest);
+        dda::ExplicitIntegrator ex;
+        const double h = 0.2*dda::explicitCriticalStep(rest);
+        for (long k = 0; k < long(num(args, "restSteps", 40000)); ++k) ex.step(rest, h);
+        std::printf("rest kinetic=%.3e potential=%.6e (elastic %.6e, gravitational %.6e)\n",
+                    kineticEnergy(rest), rest.energy.elastic() + rest.energy.gravitational - g0,
+                    rest.energy.elastic(), rest.energy.gravitational - g0);
+        rattleLine(w, rs, 0, 0, g0);
+    }
     const double c0 = cpuSeconds();
     try {
         for (; done < steps; ++done) {
@@ -110,6 +182,7 @@ int main(int argc, char** argv)
             if (2*done >= steps) lateIterations += r.newtonIterations;
             most = std::max(most, r.newtonIterations);
             if (!r.message.empty()) ++cuts;
+            if (rattle) rattleLine(w, rs, done + 1, r.newtonIterations, g0);
             if (num(args, "verbose", 0.0) != 0.0)
                 std::printf("step %ld iterations %d%s\n", done + 1, r.newtonIterations,
                             r.message.empty() ? "" : " (cut)");
@@ -122,12 +195,13 @@ int main(int argc, char** argv)
     std::printf("discs=%zu dtCrit=%.4e factor=%g dt=%.4e T=%.4e steps=%ld done=%ld "
                 "newtonMean=%.3f newtonMeanLate=%.3f newtonMax=%d newtonAll=%.3f cutSteps=%ld cpu=%.4g "
                 "cpuPerSimSecond=%.4g "
-                "stayPut=%.3e",
+                "stayPut=%.3e chi=%g highFrequencyDissipated=%.4e",
                 start.discs.size(), dtCrit, dt/dtCrit, dt, T, steps, done,
                 done ? double(iterations)/done : 0.0,
                 done > steps/2 ? double(lateIterations)/(done - (steps + 1)/2) : 0.0,
                 most, done ? double(ec.newtonIterationsTotal())/done : 0.0, cuts, cpuEc, cpuEc/T,
-                largestDistance(w, start)/d);
+                largestDistance(w, start)/d, is.highFrequencyDissipation,
+                w.energy.dissipatedHighFrequency);
     if (num(args, "explicit", 1.0) != 0.0 && error.empty()) {
         dda::ExplicitIntegrator ex;
         dda::World we = start;
@@ -135,7 +209,14 @@ int main(int argc, char** argv)
         const double h = 0.3*dtCrit;
         const long n = std::max(1L, long(std::ceil(T/h)));
         const double c1 = cpuSeconds();
-        for (long k = 0; k < n; ++k) ex.step(we, T/n);
+        const long every = std::max(1L, n/steps);
+        for (long k = 0; k < n; ++k) {
+            ex.step(we, T/n);
+            if (rattle && (k + 1) % every == 0)
+                std::printf("explicit t=%.4e kinetic=%.4e elastic=%.4e gravitational=%.4e\n",
+                            we.time, kineticEnergy(we), we.energy.elastic(),
+                            we.energy.gravitational - g0);
+        }
         const double cpuEx = cpuSeconds() - c1;
         std::printf(" explicitSteps=%ld explicitCpu=%.4g explicitCpuPerSimSecond=%.4g "
                     "endStateDiff=%.3e cpuRatio=%.3g",

@@ -172,6 +172,26 @@ struct DampingStep
 DampingStep normalDampingStep(double c, double g0, double g1, double dt);
 
 // ---------------------------------------------------------------------------------------------
+// High-frequency dissipation of the penalty (Armero & Romero 2001, "On the formulation of
+// high-frequency dissipative time-stepping algorithms for nonlinear dynamics. Part I: low-order
+// methods for two model problems and nonlinear elastodynamics", Comput. Methods Appl. Mech.
+// Engrg. 190, 2603-2649: the algorithmic stress of the energy-momentum scheme plus chi/2 times
+// the jump of the stress over the step). Here it is done in the pair's strain, the gap: the
+// normal force magnitude fN of the discrete gradient gets
+//     fH = -(chi/2) (fN(g1) - fN(g0)) = (chi/2) kn (o1 - o0),   fN(g) = kn <-g>, o = min(g, 0),
+// along w like the damping (force on B = -fH w), so that with R = 0 the pair's work is
+// -(Pi(g1) - Pi(g0)) - fH (g1 - g0), and fH (g1 - g0) = (chi/2) kn (o1 - o0)(g1 - g0) >= 0 is
+// dissipated (o is non-decreasing in g: never negative, whatever the geometry). It has the
+// form of the damping with c = chi kn dt/2. A contact mode of omega dt >> 1 whose pair stays
+// closed is then multiplied by -(1 - chi)/(1 + chi) per step instead of -1 (the step's
+// trapezoidal limit); a mode with omega dt << 1 loses a fraction of order chi (omega dt)^2 of its
+// energy per step (first order in dt for chi > 0).
+
+//! fD: fH [N] (force on B = -fH w), dfD_dg1: its derivative by g1 [N/m], dissipated: fH
+//! (g1 - g0) [J] >= 0. All zero for chi = 0.
+DampingStep highFrequencyStep(double chi, double kn, double g0, double g1);
+
+// ---------------------------------------------------------------------------------------------
 // One contact over a step, all parts together, with the derivative of its generalised forces
 // by the step's increments: the pair's block of the Newton Jacobian, in closed form.
 //
@@ -179,8 +199,8 @@ DampingStep normalDampingStep(double c, double g0, double g1, double dt);
 // the two bodies over the step (for a wall only the disc i moves: z[3..5] are ignored).
 // The normal n, tangent t, lever arms and the gap all follow the increments, so the chain
 // rule runs through every one of them:
-//   X = x_{n+1} (x_k - x_i, or the disc's centre for a wall), A = fN - fD (along w on "B"),
-//   dA/dX = -(dPi'(g1) + dfD/dg1) n1,          d(A w)/dX = w (x) dA/dX + A dW,
+//   X = x_{n+1} (x_k - x_i, or the disc's centre for a wall), A = fN - fD - fH (along w on "B"),
+//   dA/dX = -(dPi'(g1) + dfD/dg1 + dfH/dg1) n1,          d(A w)/dX = w (x) dA/dX + A dW,
 //   n = +-w/|w|:  dn/dX = +-(I - w w^T/|w|^2) dW/|w|,   t = perp(n),
 //   lever arms: disc-disc l_i = r_i + gm/2, gm = |x_{n+1/2}| - (r_i + r_k), dl/dX = xm/(4|xm|);
 //               wall l_i = r_i + (g0 + g1)/2, dl/dX = n1/2,
@@ -208,6 +228,7 @@ struct ContactModel
     double mu = 0.0;          //!< [-]
     double c = 0.0;           //!< damping coefficient [N s/m] (0: none)
     bool friction = false;    //!< tangential spring and Coulomb limit
+    double highFrequencyDissipation = 0.0;  //!< chi in [0, 1) of highFrequencyStep [-]
 };
 
 struct ContactStep
@@ -217,6 +238,7 @@ struct ContactStep
     NormalStep normal;
     TangentialStep tangential;
     DampingStep damping;
+    DampingStep highFrequency;         //!< highFrequencyStep (on the normal force like damping)
     P2 n;                              //!< unit mid-step normal from i to k (ContactLaw.hpp)
     double li = 0.0, lk = 0.0;         //!< mid-step lever arms [m]
 };

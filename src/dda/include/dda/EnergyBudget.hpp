@@ -13,7 +13,10 @@
 //   dissipatedFriction += sum over contacts of (f_T,n + f_T,n+1)/2 dg_T - kt/2 (g_T,n+1^2 - g_T,n^2)
 //                         (+ kt/2 g_T^2 of contacts that opened)                (~ slip work >= 0)
 //   dissipatedDamping  += sum over contacts of -(f_D,n + f_D,n+1)/2 (g_N,n+1 - g_N,n)
-//                         (~ c (dg_N/dt)^2 dt >= 0)
+//                         (~ c (dg_N/dt)^2 dt >= 0), plus the energy-consistent step's
+//                         high-frequency dissipation when it is asked for (DiscreteGradient.hpp,
+//                         highFrequencyStep: chi/2 kn (o_n+1 - o_n)(g_N,n+1 - g_N,n) >= 0), of
+//                         which dissipatedHighFrequency says how much (not a term of total)
 //   externalWork       += sum over free discs of F_ext . (x_{n+1} - x_n)
 //                         + T_ext (theta_{n+1} - theta_n)  (loads constant over the step)
 // Gravitational energy is the potential of the effective weight (m - rho_f V) g (buoyancy
@@ -31,6 +34,9 @@ struct EnergyBudget
     double dissipatedFriction = 0.0;  //!< cumulative, >= 0
     double dissipatedDamping  = 0.0;  //!< cumulative, >= 0
     double externalWork       = 0.0;  //!< cumulative work of the external loads
+    //! cumulative, >= 0: the numerical part of dissipatedDamping (already in it), since the
+    //! World was built or its accumulators reset (a restart file does not keep it)
+    double dissipatedHighFrequency = 0.0;
 
     double elastic() const { return elasticNormal + elasticTangential; }
     double total() const

@@ -17,6 +17,20 @@
 // World's EnergyBudget total is conserved to the Newton tolerance at any dt (frictionless,
 // undamped) and never grows otherwise.
 //
+// High-frequency dissipation (ImplicitSettings::highFrequencyDissipation = chi, default 0):
+// the step is the implicit midpoint rule, A-stable but not L-stable: a contact mode of
+// omega dt >> 1 is multiplied by -1 every step, so that on an undamped bed at a long step the
+// energy a heap releases when it settles stays in its stiff contact modes as a step-to-step
+// alternation of the overlaps (and every Newton solve has the same hundreds of open/close and
+// stick/slip changes to find). chi > 0 adds to the normal force of every disc pair the
+// Armero-Romero term (chi/2)(fN(g_{n+1}) - fN(g_n)) (DiscreteGradient.hpp, highFrequencyStep):
+// such a mode is multiplied by -(1 - chi)/(1 + chi) instead, the energy identity still holds
+// exactly with the dissipated amount chi/2 kn (o_{n+1} - o_n)(g_{n+1} - g_n) >= 0 booked in
+// the EnergyBudget's dissipatedDamping (and apart in dissipatedHighFrequency), and the
+// resolved motion (omega dt << 1) loses a fraction of order chi (omega dt)^2 per step. For
+// chi = 0 every result is that of the discrete gradient alone, bit for bit. Disc contacts
+// only: a scene with polygons and chi > 0 is refused (dda::Error).
+//
 // The contacts are contact points. A disc pair (disc-disc, disc-wall) is one point whose lever
 // arms lie along the normal, with its geometry in closed form over the step (dg::contactStep).
 // A pair with a polygon (polygon-polygon, polygon-disc, polygon-wall) has the points of the

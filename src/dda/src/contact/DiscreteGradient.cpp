@@ -298,6 +298,17 @@ DampingStep normalDampingStep(double c, double g0, double g1, double dt)
     return s;
 }
 
+DampingStep highFrequencyStep(double chi, double kn, double g0, double g1)
+{
+    DampingStep s;
+    if (!(chi > 0.0)) return s;
+    const double o0 = std::min(g0, 0.0), o1 = std::min(g1, 0.0);
+    s.fD = 0.5*chi*kn*(o1 - o0);
+    s.dfD_dg1 = g1 < 0.0 ? 0.5*chi*kn : 0.0;
+    s.dissipated = s.fD*(g1 - g0);
+    return s;
+}
+
 namespace {
 
 // A row of derivatives by z = (dx_i, dy_i, dth_i, dx_k, dy_k, dth_k).
@@ -356,7 +367,9 @@ ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double 
     const double wl = norm(w);
     e.n = wl > 0.0 ? (sgn/wl)*w : P2{0.0, sgn};
     e.damping = normalDampingStep(m.c, e.normal.g0, e.normal.g1, dt);
-    const double A = e.normal.fN - e.damping.fD;    // along w on "B"
+    e.highFrequency = highFrequencyStep(m.highFrequencyDissipation, m.kn, e.normal.g0,
+                                        e.normal.g1);
+    const double A = e.normal.fN - e.damping.fD - e.highFrequency.fD;    // along w on "B"
     const double sB = wall ? 1.0 : -1.0;            // sign of A w in Q_i
     e.Q[0] = sB*A*w.x; e.Q[1] = sB*A*w.y;
     if (!wall) { e.Q[3] = A*w.x; e.Q[4] = A*w.y; }
@@ -364,7 +377,7 @@ ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double 
     Row dA, dTx, dTy, dLi, dLk, dDgT;
     if (withJacobian) {
         const double ddPi = penaltyDiscreteDerivativeDg1(m.kn, e.normal.g0, e.normal.g1);
-        const P2 dAdX = (-ddPi - e.damping.dfD_dg1)*e.normal.n1;
+        const P2 dAdX = (-ddPi - e.damping.dfD_dg1 - e.highFrequency.dfD_dg1)*e.normal.n1;
         dA = byX(wall, dAdX);
         const M22 MAw = outer(w, dAdX) + A*e.normal.dW;
         const Row rx = byX(wall, {MAw.xx, MAw.xy}), ry = byX(wall, {MAw.yx, MAw.yy});
@@ -379,7 +392,8 @@ ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double 
     }
     const P2 t{-e.n.y, e.n.x};
     const double dgT = tangentialIncrement(t, dxi, dthi, e.li, dxk, dthk, e.lk);
-    // Coulomb cap with the step's compressive normal force incl. damping (ContactLaw.hpp)
+    // Coulomb cap with the step's compressive normal force incl. damping and the high-frequency
+    // term (ContactLaw.hpp)
     const double fNcap = std::max(0.0, A);
     e.tangential = forced ? tangentialStep(m.kt, m.mu, fNcap, gT0, dgT, *forced)
                           : tangentialStep(m.kt, m.mu, fNcap, gT0, dgT);

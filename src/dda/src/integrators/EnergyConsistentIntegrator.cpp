@@ -96,7 +96,7 @@ struct Pose { double x0, y0, th0, dx, dy, dth; };
 // The pair's algorithmic forces over the step (DiscreteGradient.hpp, contactStep), with the
 // pair's block of the Jacobian when asked for.
 void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const ContactSettings& law,
-                  bool friction, double dt, bool withJacobian, dg::ContactStep& e,
+                  bool friction, double chi, double dt, bool withJacobian, dg::ContactStep& e,
                   const dg::TangentialBranch* forced = nullptr)
 {
     dg::ContactGeometry g;
@@ -112,6 +112,7 @@ void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const Contact
     }
     dg::ContactModel m;
     m.kn = law.kn; m.kt = law.kt; m.mu = law.mu; m.c = p.c; m.friction = friction;
+    m.highFrequencyDissipation = chi;
     const double z[6] = {I.dx, I.dy, I.dth, K.dx, K.dy, K.dth};
     e = dg::contactStep(g, m, p.gT0, z, dt, forced, withJacobian);
 }
@@ -219,6 +220,10 @@ EnergyConsistentIntegrator::EnergyConsistentIntegrator(ImplicitSettings settings
     if (!(settings_.tolerance > 0.0) || settings_.maxIterations < 1)
         throw Error("energyConsistent: tolerance must be > 0 and maxIterations >= 1, got "
                     + str(settings_.tolerance) + " and " + std::to_string(settings_.maxIterations));
+    const double chi = settings_.highFrequencyDissipation;
+    if (!(chi >= 0.0 && chi < 1.0))
+        throw Error("energyConsistent: highFrequencyDissipation must be in [0, 1), got "
+                    + str(chi));
 }
 
 double EnergyConsistentIntegrator::stableStep(const World&) const
@@ -230,6 +235,13 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
 {
     if (!(dt > 0.0) || !std::isfinite(dt))
         throw Error("energyConsistent: deltaT must be > 0, got " + str(dt));
+    // the contact points of a polygon pair carry their own normal law (pointStep), which has
+    // no high-frequency term: refused rather than left undamped without a word
+    if (settings_.highFrequencyDissipation > 0.0 && !world.polygons.empty())
+        throw Error("energyConsistent: highFrequencyDissipation "
+                    + str(settings_.highFrequencyDissipation)
+                    + " is for disc contacts only; the scene has "
+                    + std::to_string(world.polygons.size()) + " polygons (set it to 0)");
     // the whole step, else pieces (StepHalving.hpp); the copy of the world is made only
     // when the whole step failed (attempt leaves the world as it was)
     const double t0 = world.time;
@@ -306,6 +318,7 @@ struct EnergyConsistentIntegrator::Step
     const double dt;
     const ContactSettings& law;
     const bool friction, damping;
+    const double chi;   //!< ImplicitSettings::highFrequencyDissipation
     const int nd;
     const double h2;                      // dt^2/2
     std::vector<int> dof;                 // first unknown of each disc, -1 when fixed
@@ -372,6 +385,7 @@ EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, W
 :
     self(integrator), world(w), dt(h),
     law(w.settings.contact), friction(w.models.friction), damping(w.models.damping),
+    chi(integrator.settings_.highFrequencyDissipation),
     nd(int(w.discs.size())), h2(0.5*h*h), dof(nd, -1), np(int(w.polygons.size())),
     polyDof(np, -1), pd(integrator.ws_->pairs), evals(integrator.ws_->evals),
     trip(integrator.ws_->triplets)
@@ -496,7 +510,7 @@ double EnergyConsistentIntegrator::Step::residual(const Eigen::VectorXd& q, Eige
         const PairData& p = pd[c];
         const Pose I = pose(p.i, p.dofI, q);
         const Pose K = p.wall ? wallPose : pose(p.k, p.dofK, q);
-        evaluatePair(p, I, K, law, friction, dt, false, evals[c]);
+        evaluatePair(p, I, K, law, friction, chi, dt, false, evals[c]);
         const dg::ContactStep& e = evals[c];
         const double L = p.ri + p.rk + (p.wall ? std::abs(I.x0) + std::abs(I.y0)
                                       + std::abs(p.a.x) + std::abs(p.a.y) : 0.0);
@@ -537,7 +551,7 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
         dg::TangentialBranch b = evals[c].tangential.branch;
         if (!p.settled && p.switches < 2) b.slip = 0;
         evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
-                     law, friction, dt, true, e, &b);
+                     law, friction, chi, dt, true, e, &b);
         const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
         addPairBlocks(trip, dofs, nb, h2, e.dQ);
     }
@@ -808,7 +822,7 @@ StepReport EnergyConsistentIntegrator::Step::commit()
         if (ws.pieceSum.size() == n) ws.pieceSum += q1;
         else ws.pieceSum = q1;
     }
-    double frictionDissipation = 0.0, dampingDissipation = 0.0;
+    double frictionDissipation = 0.0, dampingDissipation = 0.0, highFrequencyDissipation = 0.0;
     double externalWork = commitBodies(world.discs, dof);
     if (np > 0) externalWork += commitBodies(world.polygons, polyDof);
     world.wrapIntoPeriod();
@@ -825,6 +839,7 @@ StepReport EnergyConsistentIntegrator::Step::commit()
         const dg::ContactStep& e = evals[c];
         frictionDissipation += e.tangential.dissipated;
         dampingDissipation += e.damping.dissipated;
+        highFrequencyDissipation += e.highFrequency.dissipated;
         if (!(e.normal.g1 < 0.0)) {
             // separated at n+1: the contact is dropped and its spring released by slip
             frictionDissipation += e.tangential.energy1;
@@ -842,7 +857,7 @@ StepReport EnergyConsistentIntegrator::Step::commit()
         ct.nx = nsign*e.normal.n1.x; ct.ny = nsign*e.normal.n1.y;
         ct.li = p.wall ? p.ri + e.normal.g1 : p.ri + 0.5*e.normal.g1;
         ct.lk = p.wall ? 0.0 : p.rk + 0.5*e.normal.g1;
-        ct.fN = e.normal.fN - e.damping.fD;
+        ct.fN = e.normal.fN - e.damping.fD - e.highFrequency.fD;
         ct.fT = e.tangential.fT;
         ct.slipping = e.tangential.slipping;
         next.contacts.push_back(ct);
@@ -868,7 +883,9 @@ StepReport EnergyConsistentIntegrator::Step::commit()
     world.contactsCurrent = true;
     world.time += dt;
     world.energy.dissipatedFriction += frictionDissipation;
-    world.energy.dissipatedDamping += dampingDissipation;
+    // the high-frequency term is booked with the damping (EnergyBudget.hpp), and apart
+    world.energy.dissipatedDamping += dampingDissipation + highFrequencyDissipation;
+    world.energy.dissipatedHighFrequency += highFrequencyDissipation;
     world.energy.externalWork += externalWork;
     world.updateEnergy();
     world.diagnostics.largestOverlapRatio = largestOverlap;

@@ -215,6 +215,7 @@ void World::resetEnergyAccumulators()
     energy.dissipatedFriction = 0.0;
     energy.dissipatedDamping = 0.0;
     energy.externalWork = 0.0;
+    energy.dissipatedHighFrequency = 0.0;
 }
 
 } // namespace dda
