@@ -136,3 +136,47 @@ TEST(ContactStepJacobian, ForcesAreThoseOfThePiecesAndConserveMomentum)
                       - (e.tangential.energy1 - e.tangential.energy0) - e.tangential.dissipated,
                 1e-9*(e.normal.energy0 + e.tangential.energy0));
 }
+
+TEST(ContactStepJacobian, HighFrequencyTermMatchesCentralDifferences)
+{
+    // the law with chi = 0.4 (DiscreteGradient.hpp, highFrequencyStep): on the normal force
+    // like the damping, and in the Coulomb cap; disc-disc and disc-wall, every branch
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    ddaTest::BranchCounts branches;
+    int walls = 0;
+    for (int k = 0; k < 400; ++k) {
+        ContactGeometry g;
+        g.ri = 0.5;
+        g.wall = k % 4 == 3;
+        double z[6] = {1e-3*u(rng), 1e-3*u(rng), 1e-2*u(rng), 1e-3*u(rng), 1e-3*u(rng),
+                       1e-2*u(rng)};
+        if (g.wall) {
+            g.a = {-1.0, 0.0};
+            g.b = {1.0, 0.0};
+            g.x0 = {0.5*u(rng), g.ri*(1.0 - 0.02 - 0.01*u(rng))};
+            z[3] = z[4] = z[5] = 0.0;
+        } else {
+            g.rk = 0.4 + 0.2*std::abs(u(rng));
+            const double a = 3.14159*u(rng);
+            const double r0 = (g.ri + g.rk)*(1.0 - 0.01 - 0.005*u(rng));
+            g.x0 = {r0*std::cos(a), r0*std::sin(a)};
+        }
+        const double gT0 = 2e-2*u(rng);
+        ContactModel m = model(k % 2 == 0);
+        m.highFrequencyDissipation = 0.4;
+        const ContactStep e = contactStep(g, m, gT0, z, dt, nullptr, false);
+        if (!(e.normal.g1 < -1e-4)) continue;
+        if (g.wall && !(e.normal.w.x == 0.0)) continue;
+        ASSERT_GT(e.highFrequency.dfD_dg1, 0.0);
+        double err = 0.0, size = 0.0;
+        TangentialBranch b;
+        compare(g, m, gT0, z, err, size, b);
+        EXPECT_LT(err, 1e-6*size) << "sample " << k;
+        branches.add(b);
+        walls += g.wall;
+    }
+    EXPECT_GT(branches.checked, 250);
+    EXPECT_GT(walls, 50);
+    branches.expectEachMoreThan(20);
+}
