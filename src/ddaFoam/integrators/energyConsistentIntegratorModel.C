@@ -4,7 +4,11 @@
     integrator energyConsistent (libraryIntegratorModel.H): the implicit
     discrete-gradient step for discs, polygons and both, stable at any step.
     \verbatim
-    energyConsistent { tolerance 1e-10; maxIterations 25; }   // optional
+    energyConsistent                                  // optional
+    {
+        tolerance 1e-10; maxIterations 25;
+        highFrequencyDissipation 0;                   // chi in [0, 1)
+    }
     \endverbatim
 \*---------------------------------------------------------------------------*/
 
@@ -50,6 +54,17 @@ void Foam::ddaFoam::energyConsistentIntegratorModel::read(const dictionary& sub)
             << "Entry 'maxIterations' must be >= 1, found "
             << settings_.maxIterations << exit(FatalIOError);
     }
+    settings_.highFrequencyDissipation = getNonNegativeOrDefault
+    (
+        sub, "highFrequencyDissipation", settings_.highFrequencyDissipation,
+        "numerical dissipation of the stiff contact modes [-]"
+    );
+    if (!(settings_.highFrequencyDissipation < 1))
+    {
+        FatalIOErrorInFunction(entryStream(sub, "highFrequencyDissipation"))
+            << "Entry 'highFrequencyDissipation' must be below 1, found "
+            << settings_.highFrequencyDissipation << exit(FatalIOError);
+    }
 }
 
 
@@ -66,6 +81,9 @@ Foam::ddaFoam::energyConsistentIntegratorModel::entryList()
                 "relative Newton residual at which a step stops, > 0"},
             {"maxIterations", shown(d.maxIterations), "",
                 "Newton iterations per step at most, >= 1"},
+            {"highFrequencyDissipation", shown(d.highFrequencyDissipation), "-",
+                "chi in [0, 1): the stiff contact modes of disc pairs damped by "
+                "(1 - chi)/(1 + chi) per step (0: energy conserved)"},
         }
     );
     return list;
