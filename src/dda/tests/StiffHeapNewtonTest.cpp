@@ -55,7 +55,7 @@ struct HeapRun
     double energyGrowth = 0.0;     // largest growth of the budget's total / sum W d
 };
 
-HeapRun run(double factor, int steps, int nBase = 10)
+HeapRun run(double factor, int steps, int nBase = 10, double chi = 0.0)
 {
     const dda::World start = stiffHeap(nBase);
     const double dt = factor*dda::explicitCriticalStep(start);
@@ -63,7 +63,9 @@ HeapRun run(double factor, int steps, int nBase = 10)
     for (const dda::Disc& q : start.discs)
         if (!q.fixed) weightScale += q.mass*9.81*d;
     dda::World w = start;
-    dda::EnergyConsistentIntegrator ec;
+    dda::ImplicitSettings is;
+    is.highFrequencyDissipation = chi;
+    dda::EnergyConsistentIntegrator ec(is);
     HeapRun r;
     long iterations = 0;
     const double e0 = w.energy.total();
@@ -119,4 +121,20 @@ TEST(StiffHeapNewton, SeventyEightDiscsAtHundredTimesTheCriticalStepGiveUpStagna
     EXPECT_LT(r.stayPut, 1e-6);
     EXPECT_LT(r.fromExplicit, 1e-6);
     EXPECT_LT(r.energyGrowth, 1e-12);
+}
+
+// The 78-disc heap with the high-frequency dissipation chi = 0.5 (EnergyConsistentIntegrator.hpp):
+// measured (2026-12-17) 2.08 iterations per step at 10x and 1.64 at 100x, every iteration
+// counted, no step cut (at chi = 0: 8.08 with a cut step, and 3.98 with two); the heap at rest,
+// where the explicit integrator leaves it, and the budget's total never above its start
+TEST(StiffHeapNewton, SeventyEightDiscsWithHighFrequencyDissipationConvergeEveryStep)
+{
+    for (double factor : {10.0, 100.0}) {
+        const HeapRun r = run(factor, 100, 12, 0.5);
+        EXPECT_EQ(r.cutSteps, 0) << factor;
+        EXPECT_LE(r.meanAllIterations, factor < 50.0 ? 2.5 : 2.0) << factor;
+        EXPECT_LT(r.stayPut, 1e-6) << factor;
+        EXPECT_LT(r.fromExplicit, 1e-6) << factor;
+        EXPECT_LT(r.energyGrowth, 1e-12) << factor;
+    }
 }
