@@ -12,26 +12,31 @@
 # distance of the end states / d).
 #
 #   tests/benchmarks/stiffHeapNewton.sh [-n "10 12 25"] [-k "1e8 1e10 1e12"]
-#       [-f "1 10 100"] [-c 1]
+#       [-f "1 10 100"] [-x "0 0.05 0.1 0.2 0.5"] [-c 1]
 #     -n  nBase values (10: 55 discs, 12: 78, 25: 325)   -k  kn [N/m]
 #     -f  dt/dtCrit values                         -c  core to pin to
-# Writes results/stiffHeapNewton-<host>.txt. A benchmark, not a test (~3 min).
+#     -x  highFrequencyDissipation values (chi; default 0 only); with -x also
+#         src/dda/bench/stiffHeapNewtonBenchAccuracy for those chi (slides, impact)
+# Writes results/stiffHeapNewton-<host>.txt (with -x: stiffHeapNewton-chi-<host>.txt).
+# A benchmark, not a test (~3 min).
 #------------------------------------------------------------------------------
 self=$(readlink -f "$0")
 cd "${0%/*}/../.." || exit 1
 root=$PWD
 here=$root/tests/benchmarks
 
-bases="10 12 25" kns="1e8 1e10 1e12" factors="1 10 100" core=1
-while getopts "n:k:f:c:h" opt; do
+bases="10 12 25" kns="1e8 1e10 1e12" factors="1 10 100" chis="" core=1
+while getopts "n:k:f:x:c:h" opt; do
     case "$opt" in
     n) bases=$OPTARG ;; k) kns=$OPTARG ;; f) factors=$OPTARG ;; c) core=$OPTARG ;;
+    x) chis=$OPTARG ;;
     h) sed -n '3,/^#-----/p' "$self"; exit 0 ;;
     *) exit 2 ;;
     esac
 done
 host=$(hostname -s 2>/dev/null || echo machine)
 out=$here/results/stiffHeapNewton-$host.txt
+[ -z "$chis" ] || out=$here/results/stiffHeapNewton-chi-$host.txt
 mkdir -p "$here/results"
 
 build=${DDA_BENCH_BUILD:-$root/build/bench}
@@ -51,9 +56,18 @@ bench=$build/stiffHeapNewtonBench
 for nb in $bases; do
     for kn in $kns; do
         for f in $factors; do
-            line=$(taskset -c "$core" "$bench" nBase="$nb" kn="$kn" factor="$f" 2>&1 | head -n 2 | tr '\n' ' ')
-            echo "kn=$kn $line (load $(cut -d' ' -f1 /proc/loadavg))" | tee -a "$out"
+            for chi in ${chis:-0}; do
+                line=$(taskset -c "$core" "$bench" nBase="$nb" kn="$kn" factor="$f" chi="$chi" 2>&1 \
+                       | head -n 2 | tr '\n' ' ')
+                echo "kn=$kn $line (load $(cut -d' ' -f1 /proc/loadavg))" | tee -a "$out"
+            done
         done
     done
 done
+if [ -n "$chis" ]; then
+    # the price of chi in accuracy: the slides of docs/accuracy.md and a resolved impact
+    cmake --build "$build" --target stiffHeapNewtonBenchAccuracy -j 2 >>"$build/log.build" 2>&1 \
+        || { echo "stiffHeapNewton: accuracy bench build failed, see $build/log.build" 1>&2; exit 1; }
+    taskset -c "$core" "$build/stiffHeapNewtonBenchAccuracy" $chis | tee -a "$out"
+fi
 echo "stiffHeapNewton: results in $out"
