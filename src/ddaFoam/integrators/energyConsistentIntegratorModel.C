@@ -65,6 +65,18 @@ void Foam::ddaFoam::energyConsistentIntegratorModel::read(const dictionary& sub)
             << "Entry 'highFrequencyDissipation' must be below 1, found "
             << settings_.highFrequencyDissipation << exit(FatalIOError);
     }
+    // the library refuses it on polygon contacts at the first step; here before any output
+    if
+    (
+        settings_.highFrequencyDissipation > 0
+     && sub.parent().found("polygons", keyType::LITERAL)
+    )
+    {
+        FatalIOErrorInFunction(entryStream(sub, "highFrequencyDissipation"))
+            << "Entry 'highFrequencyDissipation' " << settings_.highFrequencyDissipation
+            << " is for disc contacts only, and the scene has 'polygons' (set it to 0)"
+            << exit(FatalIOError);
+    }
 }
 
 
