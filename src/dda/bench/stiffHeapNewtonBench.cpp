@@ -118,7 +118,8 @@ void rattleLine(const dda::World& w, RattleState& st, long step, int iterations,
     std::printf("rattle step=%ld it=%d pairs=%zu kinetic=%.4e elastic=%.4e gravitational=%.4e "
                 "friction=%.4e alternating=%d closed=%d opened=%d slipChanges=%d\n",
                 step, iterations, w.contacts.size(), kinetic, w.energy.elastic(),
-                w.energy.gravitational - g0, w.energy.dissipatedFriction, alternating, closed, opened,
+                w.energy.gravitational - g0, w.energy.dissipatedFriction, alternating, closed,
+                opened,
                 slipChanges);
     st = std::move(nx);
 }

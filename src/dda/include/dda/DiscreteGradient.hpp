@@ -183,10 +183,10 @@ DampingStep normalDampingStep(double c, double g0, double g1, double dt);
 // -(Pi(g1) - Pi(g0)) - fH (g1 - g0), and fH (g1 - g0) = (chi/2) kn (o1 - o0)(g1 - g0) >= 0 is
 // dissipated (o is non-decreasing in g: never negative, whatever the geometry). It has the
 // form of the damping with c = chi kn dt/2 (and like it can pull, on a pair that opens by more
-// than about its overlap (1 - chi)/chi within one step). A contact mode of omega dt >> 1 whose pair stays
-// closed is then multiplied by -(1 - chi)/(1 + chi) per step instead of -1 (the step's
-// trapezoidal limit); a mode with omega dt << 1 loses a fraction of order chi (omega dt)^2 of its
-// energy per step (first order in dt for chi > 0).
+// than its overlap times (1 - chi)/chi within one step). A contact mode of omega dt >> 1 whose
+// pair stays closed is then multiplied by -(1 - chi)/(1 + chi) per step instead of -1 (the
+// step's trapezoidal limit); a mode with omega dt << 1 loses a fraction of order
+// chi (omega dt)^2 of its energy per step (first order in dt for chi > 0).
 
 //! fD: fH [N] (force on B = -fH w), dfD_dg1: its derivative by g1 [N/m], dissipated: fH
 //! (g1 - g0) [J] >= 0. All zero for chi = 0.

@@ -31,8 +31,8 @@ struct ImplicitSettings
 {
     double tolerance = 1.0e-10;  //!< relative residual at which Newton stops [-]
     int    maxIterations = 25;   //!< Newton iteration cap per step
-    //! chi in [0, 1): numerical dissipation of the stiff contact modes (EnergyConsistentIntegrator.hpp);
-    //! 0 conserves energy (the discrete gradient alone)
+    //! chi in [0, 1): numerical dissipation of the stiff contact modes
+    //! (EnergyConsistentIntegrator.hpp); 0 conserves energy (the discrete gradient alone)
     double highFrequencyDissipation = 0.0;
 };
 
