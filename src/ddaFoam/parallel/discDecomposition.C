@@ -130,8 +130,9 @@ Foam::ddaFoam::discDecomposition::discDecomposition(const bodyScene& scene)
     width_(0),
     allowed_(0),
     work0_(0), friction0_(0), damping0_(0),
-    splits_(0), maxHeld_(0), maxOwned_(0),
-    cpuStep_(0), cpuExchange_(0), cpuMerge_(0)
+    fresh_(false),
+    splits_(0), handedOver_(0), maxHeld_(0), maxOwned_(0),
+    cpuStep_(0), cpuExchange_(0), cpuSplit_(0), cpuMerge_(0)
 {
     const dda::World& w = scene.world();
     const double dMax = w.largestDiameter;
@@ -192,12 +193,22 @@ double Foam::ddaFoam::discDecomposition::gapTo
 void Foam::ddaFoam::discDecomposition::split(const dda::World& scene)
 {
     const std::size_t n = scene.discs.size();
+    // the discs this rank now owns that another rank owned at the split
+    // before: handed over here with their contacts
+    const std::vector<int> before(owner_);
     owner_.assign(n, 0);
     localIndex_.assign(n, -1);
     local_.clear();
     sendTo_.assign(nProcs_, std::vector<int>());
     recvFrom_.assign(nProcs_, std::vector<int>());
-    for (std::size_t i = 0; i < n; ++i) owner_[i] = ownerOf(scene.discs[i].x);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        owner_[i] = ownerOf(scene.discs[i].x);
+        if (before.size() == n && owner_[i] == myProc_ && before[i] != myProc_)
+        {
+            ++handedOver_;
+        }
+    }
     for (std::size_t i = 0; i < n; ++i)
     {
         const dda::Disc& d = scene.discs[i];
@@ -271,6 +282,7 @@ void Foam::ddaFoam::discDecomposition::split(const dda::World& scene)
     }
     // a new World: a new integrator, with no cache of an earlier one
     integrator_ = model_->newIntegrator();
+    fresh_ = true;
     ++splits_;
     maxHeld_ = max(maxHeld_, label(local_.size()));
     maxOwned_ = max(maxOwned_, owned);
@@ -482,6 +494,10 @@ void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
     scene.energy.externalWork += work;
     scene.energy.dissipatedFriction += friction;
     scene.energy.dissipatedDamping += damping;
+    // the next merge adds what the rank's World counts from here on
+    work0_ = w.energy.externalWork;
+    friction0_ = w.energy.dissipatedFriction;
+    damping0_ = w.energy.dissipatedDamping;
 }
 
 
@@ -498,22 +514,35 @@ void Foam::ddaFoam::discDecomposition::advance
 {
     const double c0 = cpuNow();
     dda::World& whole = scene.world();
-    split(whole);
+    double splitCpu = 0;
+    if (!world_)
+    {
+        split(whole);
+        splitCpu += cpuNow() - c0;
+    }
+    else
+    {
+        takeLoads(whole);
+    }
     const scalar h = dt/max(nSub, label(1));
     const bool anyLoose =
         beforeStep
      && std::find(inBed.begin(), inBed.end(), char(0)) != inBed.end();
-    label sinceSplit = 0;
+    label sinceMerge = 0;
     double stepCpu = 0, exchangeCpu = 0;
     for (label k = 0; k < max(nSub, label(1)); ++k)
     {
         const double t0 = cpuNow();
-        if (k > 0 && movedTooFar())
+        if (!fresh_ && movedTooFar())
         {
-            merge(whole, sinceSplit);
+            // the whole scene is current at the start of a fluid step
+            if (sinceMerge > 0) merge(whole, sinceMerge);
+            sinceMerge = 0;
             split(whole);
-            sinceSplit = 0;
+            splitCpu += cpuNow() - t0;
         }
+        fresh_ = false;
+        const double t1 = cpuNow();
         dda::World& w = *world_;
         if (beforeStep)
         {
@@ -529,17 +558,10 @@ void Foam::ddaFoam::discDecomposition::advance
             }
             if (anyLoose) share(whole, inBed);
             beforeStep(h);
-            for (std::size_t a = 0; a < w.discs.size(); ++a)
-            {
-                if (w.discs[a].halo) continue;
-                const dda::Disc& d = whole.discs[local_[a]];
-                w.discs[a].extFx = d.extFx;
-                w.discs[a].extFy = d.extFy;
-                w.discs[a].extTorque = d.extTorque;
-            }
+            takeLoads(whole);
         }
         exchange();
-        const double t1 = cpuNow();
+        const double t2 = cpuNow();
         try
         {
             integrator_->step(w, h);
@@ -551,17 +573,39 @@ void Foam::ddaFoam::discDecomposition::advance
                 << h << ") of rank " << myProc_ << " failed:" << nl
                 << "    " << e.what() << exit(FatalError);
         }
-        ++sinceSplit;
-        const double t2 = cpuNow();
-        exchangeCpu += t1 - t0;
-        stepCpu += t2 - t1;
+        ++sinceMerge;
+        const double t3 = cpuNow();
+        exchangeCpu += t2 - t1;
+        stepCpu += t3 - t2;
     }
-    const double t3 = cpuNow();
-    merge(whole, sinceSplit);
+    const double t4 = cpuNow();
+    merge(whole, sinceMerge);
     cpuStep_ += stepCpu;
     cpuExchange_ += exchangeCpu;
-    cpuMerge_ += cpuNow() - t3;
+    cpuSplit_ += splitCpu;
+    cpuMerge_ += cpuNow() - t4;
+    label held = label(world_->discs.size()), owned = 0;
+    for (const dda::Disc& d : world_->discs) owned += d.halo ? 0 : 1;
+    Pout<< "discDecomposition: rank " << myProc_ << " at time " << whole.time
+        << ": " << held << " discs held, " << owned << " owned" << endl;
     scene.advancedOutside(dt, nSub, cpuNow() - c0);
+}
+
+
+void Foam::ddaFoam::discDecomposition::takeLoads(const dda::World& whole)
+{
+    dda::World& w = *world_;
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    {
+        if (w.discs[a].halo) continue;
+        const dda::Disc& d = whole.discs[local_[a]];
+        w.discs[a].extFx = d.extFx;
+        w.discs[a].extFy = d.extFy;
+        w.discs[a].extTorque = d.extTorque;
+    }
+    // the rank's World runs on the scene's clock, as a serial run's
+    w.time = whole.time;
+    w.diagnostics.steps = whole.diagnostics.steps;
 }
 
 
@@ -569,8 +613,10 @@ void Foam::ddaFoam::discDecomposition::summary() const
 {
     Pout<< "discDecomposition: rank " << myProc_ << ": at most " << maxHeld_
         << " discs held, " << maxOwned_ << " owned; " << splits_
-        << " splits; CPU s: sub-steps " << cpuStep_ << ", exchanges and"
-        << " loads " << cpuExchange_ << ", merges " << cpuMerge_ << endl;
+        << " splits, " << handedOver_ << " discs handed over to this rank;"
+        << " CPU s: sub-steps " << cpuStep_ << ", exchanges and loads "
+        << cpuExchange_ << ", splits " << cpuSplit_ << ", merges "
+        << cpuMerge_ << endl;
 }
 
 

@@ -155,11 +155,16 @@ private:
         //  of the contacts whose first disc is halo: their owners count them)
         double work0_, friction0_, damping0_;
 
-        //- Statistics: splits, the largest count held and owned
-        label splits_, maxHeld_, maxOwned_;
+        //- No sub-step since the last split
+        bool fresh_;
 
-        //- CPU seconds of this rank's sub-steps, exchanges and merges
-        scalar cpuStep_, cpuExchange_, cpuMerge_;
+        //- Statistics: splits, discs handed over to this rank, the largest
+        //  count held and owned
+        label splits_, handedOver_, maxHeld_, maxOwned_;
+
+        //- CPU seconds of this rank's sub-steps, exchanges (with the
+        //  loads), splits and merges
+        scalar cpuStep_, cpuExchange_, cpuSplit_, cpuMerge_;
 
 
     // Private Member Functions
@@ -173,6 +178,10 @@ private:
 
         //- Splits scene: owners, lists, this rank's World and integrator
         void split(const dda::World& scene);
+
+        //- The loads the coupling set on the whole scene's discs into this
+        //  rank's owned discs, and the scene's time and step count
+        void takeLoads(const dda::World& whole);
 
         //- Halo exchange before a sub-step (collective)
         void exchange();
