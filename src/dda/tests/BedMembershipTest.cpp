@@ -117,6 +117,44 @@ TEST(BedMembership, LandsWhenTouchingAWallAndNotWhenTouchingAnotherGrainInFlight
     EXPECT_FALSE(m.inFlight(1));
 }
 
+TEST(BedMembership, TouchingPairsGiveTheRuleOfTheContacts)
+{
+    // the scene of the test above, the contacts handed over as (i, k) pairs (k = -1: a wall)
+    // instead of read from world.contacts: the same decisions, call by call
+    const dda::SceneSettings st = frictionless(1e5);
+    const std::vector<dda::Disc> pair{disc(0, 5*d, d, 2650), disc(0.999*d, 5*d, d, 2650)};
+    dda::World w(st, pair, {wall(-0.1, 0, 0.1, 0), wall(-0.0004, -0.1, -0.0004, 0.1)});
+    dda::evaluateContacts(w);
+    std::vector<std::pair<int, int>> touching;
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        if (c.gN < 0.0) touching.emplace_back(c.i, c.wall ? -1 : c.k);
+    }
+    ASSERT_EQ(touching.size(), 2u);   // the pair and grain 0 against the side wall
+    dda::BedMembership a(0, 1, dda::FlightSettings{}), b(0, 1, dda::FlightSettings{});
+    for (dda::BedMembership* m : {&a, &b})
+    {
+        m->initialise(w);
+        m->setState(0, true, 0.0);
+        m->setState(1, true, 0.0);
+    }
+    const int expected[2][2] = {{0, 1}, {0, 0}};   // in flight after calls 1 and 2
+    for (int call = 0; call < 2; ++call)
+    {
+        a.update(w, 1e-3);
+        b.update(w, touching, 1e-3);
+        for (std::size_t i = 0; i < 2; ++i)
+        {
+            EXPECT_EQ(int(a.inFlight(i)), expected[call][i]) << "call " << call << " disc " << i;
+            EXPECT_EQ(b.inFlight(i), a.inFlight(i)) << "call " << call << " disc " << i;
+            EXPECT_EQ(b.clearance(i), a.clearance(i));
+            EXPECT_EQ(b.timeAbove(i), a.timeAbove(i));
+        }
+    }
+    EXPECT_THROW(b.update(w, {{0, 2}}, 1e-3), dda::Error);
+    EXPECT_THROW(b.update(w, {{-1, 0}}, 1e-3), dda::Error);
+}
+
 TEST(BedMembership, GrainHoppingOverItsNeighboursStaysInTheBed)
 {
     // A grain pushed along a row of fixed grains (a push of up to its weight that fades as

@@ -1294,7 +1294,15 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
         }
     }
     scene_.world().time = runTime.value();
-    if (anyFree_) membership_.update(scene_.world(), deltaT);
+    if (anyFree_ && decomposition_)
+    {
+        // the shared scene holds no contacts between writes
+        membership_.update(scene_.world(), decomposition_->touching(), deltaT);
+    }
+    else if (anyFree_)
+    {
+        membership_.update(scene_.world(), deltaT);
+    }
     flux_->update(scene_.world(), runTime.value(), deltaT);
     const clock::time_point t3 = clock::now();
 
@@ -1367,6 +1375,7 @@ void Foam::ddaFoam::bedCoupling::moveMesh(dynamicFvMesh& mesh)
 
 void Foam::ddaFoam::bedCoupling::write()
 {
+    if (decomposition_) decomposition_->completeScene(scene_);
     scene_.write();
     writeGrainForces();
     writeFlightForces();

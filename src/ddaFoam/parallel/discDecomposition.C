@@ -426,25 +426,45 @@ void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
 {
     const dda::World& w = *world_;
 
-    // this rank's owned discs, and the contacts of which it owns the first
-    // disc (every contact of an owned disc is held here, above)
-    label nOwned = 0, nContacts = 0;
-    for (const dda::Disc& d : w.discs) nOwned += d.halo ? 0 : 1;
+    // this rank's owned discs, the state terms of the energy over them and
+    // over the contacts of which it owns the first disc (the sums of
+    // World::updateEnergy), and those contacts that touch (gN < 0) for the
+    // flight rule
+    label nOwned = 0, nTouching = 0;
+    double kinetic = 0, gravitational = 0, elasticN = 0, elasticT = 0;
+    for (const dda::Disc& d : w.discs)
+    {
+        if (d.halo) continue;
+        ++nOwned;
+        if (d.fixed) continue;
+        kinetic +=
+            0.5*d.mass*(d.vx*d.vx + d.vy*d.vy) + 0.5*d.inertia*d.omega*d.omega;
+        gravitational -= w.weightX(d)*d.x + w.weightY(d)*d.y;
+    }
+    const double kn = w.settings.contact.kn, kt = w.settings.contact.kt;
     for (const dda::Contact& c : w.contacts.contacts)
     {
-        nContacts += w.discs[c.i].halo ? 0 : 1;
+        if (w.discs[c.i].halo) continue;
+        elasticN += 0.5*kn*c.gN*c.gN;
+        elasticT += 0.5*kt*c.gT*c.gT;
+        nTouching += c.gN < 0 ? 1 : 0;
     }
-    const label head = 6;
+    const label head = 11;
     List<scalarList> all(nProcs_);
     scalarList& mine = all[myProc_];
-    mine.setSize(head + discValues*nOwned + contactValues*nContacts);
+    mine.setSize(head + discValues*nOwned + 2*nTouching);
     label m = 0;
     mine[m++] = nOwned;
-    mine[m++] = nContacts;
+    mine[m++] = nTouching;
     mine[m++] = w.energy.externalWork - work0_;
     mine[m++] = w.energy.dissipatedFriction - friction0_;
     mine[m++] = w.energy.dissipatedDamping - damping0_;
     mine[m++] = w.diagnostics.largestOverlapRatio;
+    mine[m++] = kinetic;
+    mine[m++] = gravitational;
+    mine[m++] = elasticN;
+    mine[m++] = elasticT;
+    mine[m++] = 0;
     for (std::size_t a = 0; a < w.discs.size(); ++a)
     {
         const dda::Disc& d = w.discs[a];
@@ -455,23 +475,31 @@ void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
     }
     for (const dda::Contact& c : w.contacts.contacts)
     {
-        if (w.discs[c.i].halo) continue;
-        packContact(c, local_[c.i], c.wall ? c.k : local_[c.k], mine, m);
+        if (w.discs[c.i].halo || !(c.gN < 0)) continue;
+        mine[m++] = local_[c.i];
+        mine[m++] = c.wall ? -1 : local_[c.k];
     }
     Pstream::gatherList(all);
     Pstream::scatterList(all);
 
-    // the whole scene from them, on every rank; the sums in rank order
+    // the discs of the whole scene, on every rank; the sums in rank order.
+    // The scene keeps no contacts between writes (completeScene)
     double work = 0, friction = 0, damping = 0, overlap = 0;
-    std::vector<dda::Contact> contacts;
+    dda::EnergyBudget& e = scene.energy;
+    e.kinetic = e.gravitational = e.elasticNormal = e.elasticTangential = 0;
+    touching_.clear();
     for (int p = 0; p < nProcs_; ++p)
     {
         const scalarList& buf = all[p];
-        const label np = label(buf[0]), nc = label(buf[1]);
+        const label np = label(buf[0]), nt = label(buf[1]);
         work += buf[2];
         friction += buf[3];
         damping += buf[4];
         overlap = std::max(overlap, double(buf[5]));
+        e.kinetic += buf[6];
+        e.gravitational += buf[7];
+        e.elasticNormal += buf[8];
+        e.elasticTangential += buf[9];
         const scalar* v = buf.cdata() + head;
         for (label j = 0; j < np; ++j, v += discValues)
         {
@@ -479,25 +507,74 @@ void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
             d.x = v[1]; d.y = v[2]; d.theta = v[3];
             d.vx = v[4]; d.vy = v[5]; d.omega = v[6];
         }
-        for (label j = 0; j < nc; ++j, v += contactValues)
+        for (label j = 0; j < nt; ++j, v += 2)
         {
-            contacts.push_back(unpackContact(v));
+            touching_.emplace_back(int(v[0]), int(v[1]));
+        }
+    }
+    {
+        std::vector<dda::Contact> none;
+        scene.contacts.contacts.swap(none);
+    }
+    scene.contactsCurrent = false;
+    scene.time = w.time;
+    scene.diagnostics.steps += nSub;
+    scene.diagnostics.largestOverlapRatio = overlap;
+    e.externalWork += work;
+    e.dissipatedFriction += friction;
+    e.dissipatedDamping += damping;
+    // the next merge adds what the rank's World counts from here on
+    work0_ = w.energy.externalWork;
+    friction0_ = w.energy.dissipatedFriction;
+    damping0_ = w.energy.dissipatedDamping;
+}
+
+
+void Foam::ddaFoam::discDecomposition::completeScene
+(
+    dda::World& scene,
+    bool everyRank
+) const
+{
+    const dda::World& w = *world_;
+    label nContacts = 0;
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        nContacts += w.discs[c.i].halo ? 0 : 1;
+    }
+    List<scalarList> all(nProcs_);
+    scalarList& mine = all[myProc_];
+    mine.setSize(contactValues*nContacts);
+    label m = 0;
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        if (w.discs[c.i].halo) continue;
+        packContact(c, local_[c.i], c.wall ? c.k : local_[c.k], mine, m);
+    }
+    Pstream::gatherList(all);
+    if (everyRank) Pstream::scatterList(all);
+    if (!everyRank && !Pstream::master()) return;
+
+    std::vector<dda::Contact> contacts;
+    label n = 0;
+    for (const scalarList& buf : all) n += buf.size()/contactValues;
+    contacts.reserve(n);
+    for (const scalarList& buf : all)
+    {
+        for (label j = 0; j + contactValues <= buf.size(); j += contactValues)
+        {
+            contacts.push_back(unpackContact(buf.cdata() + j));
         }
     }
     std::sort(contacts.begin(), contacts.end());
     scene.contacts.contacts.swap(contacts);
     scene.contactsCurrent = true;
-    scene.time = w.time;
-    scene.diagnostics.steps += nSub;
-    scene.diagnostics.largestOverlapRatio = overlap;
-    scene.updateEnergy();
-    scene.energy.externalWork += work;
-    scene.energy.dissipatedFriction += friction;
-    scene.energy.dissipatedDamping += damping;
-    // the next merge adds what the rank's World counts from here on
-    work0_ = w.energy.externalWork;
-    friction0_ = w.energy.dissipatedFriction;
-    damping0_ = w.energy.dissipatedDamping;
+}
+
+
+void Foam::ddaFoam::discDecomposition::completeScene(bodyScene& scene) const
+{
+    completeScene(scene.world(), false);
 }
 
 
@@ -533,16 +610,18 @@ void Foam::ddaFoam::discDecomposition::advance
     for (label k = 0; k < max(nSub, label(1)); ++k)
     {
         const double t0 = cpuNow();
+        double thisSplit = 0;
         if (!fresh_ && movedTooFar())
         {
-            // the whole scene is current at the start of a fluid step
+            // the hand-over: the whole scene with its contacts on every
+            // rank, split again
             if (sinceMerge > 0) merge(whole, sinceMerge);
             sinceMerge = 0;
+            completeScene(whole, true);
             split(whole);
-            splitCpu += cpuNow() - t0;
+            thisSplit = cpuNow() - t0;
         }
         fresh_ = false;
-        const double t1 = cpuNow();
         dda::World& w = *world_;
         if (beforeStep)
         {
@@ -575,7 +654,10 @@ void Foam::ddaFoam::discDecomposition::advance
         }
         ++sinceMerge;
         const double t3 = cpuNow();
-        exchangeCpu += t2 - t1;
+        // the check for a new split (a reduction: the waits for the other
+        // ranks are in it) counts with the exchanges
+        splitCpu += thisSplit;
+        exchangeCpu += t2 - t0 - thisSplit;
         stepCpu += t3 - t2;
     }
     const double t4 = cpuNow();

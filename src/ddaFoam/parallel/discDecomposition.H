@@ -80,6 +80,7 @@ SourceFiles
 
 #include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -155,6 +156,9 @@ private:
         //  of the contacts whose first disc is halo: their owners count them)
         double work0_, friction0_, damping0_;
 
+        //- The touching pairs of the last merge (global ids)
+        std::vector<std::pair<int, int>> touching_;
+
         //- No sub-step since the last split
         bool fresh_;
 
@@ -186,8 +190,14 @@ private:
         //- Halo exchange before a sub-step (collective)
         void exchange();
 
-        //- Every rank's owned discs and contacts into scene (collective)
+        //- Every rank's owned discs into scene, with the energy budget
+        //  and the touching pairs (collective); the scene's contacts are
+        //  dropped
         void merge(dda::World& scene, label nSub);
+
+        //- Every rank's contacts (by their first disc) into scene, on every
+        //  rank or on the master only (collective)
+        void completeScene(dda::World& scene, bool everyRank) const;
 
         //- The state of every free disc not inBed (in flight) from its
         //  owner into scene on every rank (collective)
@@ -220,6 +230,17 @@ public:
             const std::function<void(scalar)>& beforeStep,
             const std::vector<char>& inBed
         );
+
+        //- The contacts of the scene on the master, before it writes
+        //  (collective)
+        void completeScene(bodyScene& scene) const;
+
+        //- The touching contacts of the scene at the last merge, as pairs
+        //  of disc ids (-1: a wall), for the flight rule
+        const std::vector<std::pair<int, int>>& touching() const
+        {
+            return touching_;
+        }
 
         //- The per-rank lines of the end of the run
         void summary() const;

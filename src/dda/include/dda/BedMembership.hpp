@@ -29,6 +29,7 @@
 #include "dda/World.hpp"
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace dda {
@@ -57,6 +58,13 @@ public:
     //! The disc list must have the size of the last initialise().
     void update(const World& world, double dt);
 
+    //! The same rule with the active contacts given as pairs (i, k) of disc indices (k < 0: a
+    //! wall) instead of world.contacts, for a scene whose contacts are held elsewhere (the
+    //! ranks that share it out); disc-disc and disc-wall contacts only. Throws dda::Error for
+    //! an index outside the discs.
+    void update(const World& world, const std::vector<std::pair<int, int>>& touching,
+                double dt);
+
     //! 1 for the discs of the bed (fixed ones included), 0 for those in flight: the mask of
     //! Exposure::update.
     const std::vector<char>& inBed() const { return inBed_; }
@@ -84,8 +92,13 @@ private:
     std::vector<double> cs_, ch_, top_;
     std::vector<std::vector<int>> buckets_;
 
-    //! clearance_ and touches_ from the discs, walls, contacts and inBed_
+    //! clearance_ from the discs, walls and inBed_; touches_ cleared
     void measure(const World& world);
+    //! touches_ from the active contacts of world.contacts
+    void markContacts(const World& world);
+    void checkSize(const World& world) const;
+    //! The rule's decisions from clearance_ and touches_
+    void apply(const World& world, double dt);
     bool clearOfBed(const World& world, std::size_t i) const;
 };
 

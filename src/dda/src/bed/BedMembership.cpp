@@ -130,6 +130,11 @@ void BedMembership::measure(const World& world)
         clearance_[i] = best;
     }
 
+}
+
+
+void BedMembership::markContacts(const World& world)
+{
     for (const Contact& c : world.contacts.contacts)
     {
         if (!(c.gN < 0.0)) continue;
@@ -155,6 +160,7 @@ void BedMembership::initialise(const World& world)
     inBed_.assign(n, 1);
     timeAbove_.assign(n, 0.0);
     measure(world);
+    markContacts(world);
     for (std::size_t i = 0; i < n; ++i)
     {
         if (!world.discs[i].fixed && clearOfBed(world, i)) inBed_[i] = 0;
@@ -162,7 +168,7 @@ void BedMembership::initialise(const World& world)
 }
 
 
-void BedMembership::update(const World& world, double dt)
+void BedMembership::checkSize(const World& world) const
 {
     if (world.discs.size() != inBed_.size())
     {
@@ -171,7 +177,44 @@ void BedMembership::update(const World& world, double dt)
            << inBed_.size();
         throw Error(os.str());
     }
+}
+
+
+void BedMembership::update(const World& world, double dt)
+{
+    checkSize(world);
     measure(world);
+    markContacts(world);
+    apply(world, dt);
+}
+
+
+void BedMembership::update(const World& world, const std::vector<std::pair<int, int>>& touching,
+                           double dt)
+{
+    checkSize(world);
+    measure(world);
+    const int n = int(inBed_.size());
+    for (const std::pair<int, int>& p : touching)
+    {
+        const int i = p.first, k = p.second;
+        if (i < 0 || i >= n || k >= n)
+        {
+            std::ostringstream os;
+            os << "dda::BedMembership: touching pair (" << i << ", " << k << ") outside the "
+               << n << " discs";
+            throw Error(os.str());
+        }
+        if (k < 0) { touches_[i] = 1; continue; }
+        if (inBed_[k]) touches_[i] = 1;
+        if (inBed_[i]) touches_[k] = 1;
+    }
+    apply(world, dt);
+}
+
+
+void BedMembership::apply(const World& world, double dt)
+{
     std::vector<char> next(inBed_);
     for (std::size_t i = 0; i < inBed_.size(); ++i)
     {
