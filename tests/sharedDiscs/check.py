@@ -23,6 +23,23 @@ ok = len(shares) == 2 and {s[0] for s in shares} == {0, 1} and sum(s[3] for s in
     abs(s[3] - n / 2) <= 0.1 * n / 2 and s[1] <= 1.1 * n / 2 for s in shares)
 check("halfTheDiscsPerRank", ok, ", ".join(f"rank {s[0]}: {s[1]} of {s[2]} held ({s[3]} owned + {s[4]} halo)"
                                            for s in sorted(shares)))
+# the rank's World is kept between fluid steps: its share every fluid step
+# "[r] discDecomposition: rank r at time t: H discs held, O owned"
+steps = [(int(m.group(1)), int(m.group(2)), int(m.group(3))) for m in
+         re.finditer(r"rank (\d+) at time \S+: (\d+) discs held, (\d+) owned", log)]
+nFluid = len(coupling_table(shared))
+bad = [s for s in steps if abs(s[2] - n / 2) > 0.1 * n / 2 or s[1] > 1.1 * n / 2]
+check("halfTheDiscsEveryFluidStep", n > 0 and len(steps) == 2 * nFluid and not bad,
+      f"{len(steps)} per-rank counts over {nFluid} fluid steps, owned {min(s[2] for s in steps)}-"
+      f"{max(s[2] for s in steps)}, held at most {max(s[1] for s in steps)} of {n}"
+      + (f"; outside 10 % of half: {bad[:3]}" if bad else "") if steps else "no per-step counts logged")
+# "[r] discDecomposition: rank r: at most ... ; S splits, H discs handed over to this rank"
+ends = [(int(m.group(1)), int(m.group(2)), int(m.group(3))) for m in
+        re.finditer(r"rank (\d+): at most .*?; (\d+) splits, (\d+) discs handed over", log)]
+check("handOvers", len(ends) == 2 and all(e[1] == ends[0][1] for e in ends) and 0 < ends[0][1] < nFluid
+      and sum(e[2] for e in ends) > 0,
+      ", ".join(f"rank {e[0]}: {e[1]} splits, {e[2]} discs handed over to it" for e in sorted(ends))
+      + f" ({nFluid} fluid steps)")
 edges = [float(x) for x in re.search(r"strips along x, edges \(([^)]*)\)", log).group(1).split()]
 
 

@@ -132,7 +132,7 @@ Foam::ddaFoam::discDecomposition::discDecomposition(const bodyScene& scene)
     work0_(0), friction0_(0), damping0_(0),
     fresh_(false),
     splits_(0), handedOver_(0), maxHeld_(0), maxOwned_(0),
-    cpuStep_(0), cpuExchange_(0), cpuSplit_(0), cpuMerge_(0)
+    cpuStep_(0), cpuExchange_(0), cpuWait_(0), cpuSplit_(0), cpuMerge_(0)
 {
     const dda::World& w = scene.world();
     const double dMax = w.largestDiameter;
@@ -360,7 +360,9 @@ void Foam::ddaFoam::discDecomposition::exchange()
             reinterpret_cast<const char*>(buf.cdata()), buf.byteSize()
         );
     }
+    const double w0 = cpuNow();
     UPstream::waitRequests(start);
+    cpuWait_ += cpuNow() - w0;
     for (int p = 0; p < nProcs_; ++p)
     {
         label m = 0;
@@ -559,12 +561,13 @@ void Foam::ddaFoam::discDecomposition::completeScene
     label n = 0;
     for (const scalarList& buf : all) n += buf.size()/contactValues;
     contacts.reserve(n);
-    for (const scalarList& buf : all)
+    for (scalarList& buf : all)
     {
         for (label j = 0; j + contactValues <= buf.size(); j += contactValues)
         {
             contacts.push_back(unpackContact(buf.cdata() + j));
         }
+        buf.clear();    // the peak memory: one rank's buffer at a time
     }
     std::sort(contacts.begin(), contacts.end());
     scene.contacts.contacts.swap(contacts);
@@ -611,7 +614,9 @@ void Foam::ddaFoam::discDecomposition::advance
     {
         const double t0 = cpuNow();
         double thisSplit = 0;
-        if (!fresh_ && movedTooFar())
+        const bool far = !fresh_ && movedTooFar();
+        cpuWait_ += fresh_ ? 0 : cpuNow() - t0;
+        if (far)
         {
             // the hand-over: the whole scene with its contacts on every
             // rank, split again
@@ -697,8 +702,8 @@ void Foam::ddaFoam::discDecomposition::summary() const
         << " discs held, " << maxOwned_ << " owned; " << splits_
         << " splits, " << handedOver_ << " discs handed over to this rank;"
         << " CPU s: sub-steps " << cpuStep_ << ", exchanges and loads "
-        << cpuExchange_ << ", splits " << cpuSplit_ << ", merges "
-        << cpuMerge_ << endl;
+        << cpuExchange_ << " (of which waits " << cpuWait_ << "), splits "
+        << cpuSplit_ << ", merges " << cpuMerge_ << endl;
 }
 
 

@@ -167,8 +167,10 @@ private:
         label splits_, handedOver_, maxHeld_, maxOwned_;
 
         //- CPU seconds of this rank's sub-steps, exchanges (with the
-        //  loads), splits and merges
-        scalar cpuStep_, cpuExchange_, cpuSplit_, cpuMerge_;
+        //  loads and the split check), of these the waits for the other
+        //  ranks (the halo's receipt and the split check's reduction),
+        //  splits and merges
+        scalar cpuStep_, cpuExchange_, cpuWait_, cpuSplit_, cpuMerge_;
 
 
     // Private Member Functions
