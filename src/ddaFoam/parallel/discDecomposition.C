@@ -8,6 +8,7 @@
 #include "UIPstream.H"
 #include "UOPstream.H"
 #include "DynamicList.H"
+#include "PstreamBuffers.H"
 
 #include "dda/Error.hpp"
 #include "dda/NarrowPhase.hpp"
@@ -190,7 +191,23 @@ double Foam::ddaFoam::discDecomposition::gapTo
 }
 
 
-void Foam::ddaFoam::discDecomposition::split(const dda::World& scene)
+bool Foam::ddaFoam::discDecomposition::heldBy
+(
+    const dda::World& scene,
+    int i,
+    int p
+) const
+{
+    const double x = scene.discs[i].x;
+    return ownerOf(x) == p || gapTo(scene, x, p) <= width_;
+}
+
+
+void Foam::ddaFoam::discDecomposition::split
+(
+    const dda::World& scene,
+    const std::vector<dda::Contact>& contacts
+)
 {
     const std::size_t n = scene.discs.size();
     // the discs this rank now owns that another rank owned at the split
@@ -213,7 +230,7 @@ void Foam::ddaFoam::discDecomposition::split(const dda::World& scene)
     {
         const dda::Disc& d = scene.discs[i];
         const int o = owner_[i];
-        if (o == myProc_ || gapTo(scene, d.x, myProc_) <= width_)
+        if (heldBy(scene, int(i), myProc_))
         {
             localIndex_[i] = int(local_.size());
             local_.push_back(int(i));
@@ -257,7 +274,7 @@ void Foam::ddaFoam::discDecomposition::split(const dda::World& scene)
     // the contacts between discs held here, renumbered: the map is
     // increasing, so the list stays in key order
     dda::World& w = *world_;
-    for (const dda::Contact& c : scene.contacts.contacts)
+    for (const dda::Contact& c : contacts)
     {
         const int i = localIndex_[c.i];
         const int k = c.wall ? c.k : localIndex_[c.k];
@@ -532,6 +549,64 @@ void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
 }
 
 
+std::vector<dda::Contact>
+Foam::ddaFoam::discDecomposition::handOverContacts
+(
+    const dda::World& scene
+) const
+{
+    // every contact of which this rank owns the first disc, to every rank
+    // that will hold both its discs (scene: the discs' states now)
+    const dda::World& w = *world_;
+    std::vector<dda::Contact> mine;
+    std::vector<DynamicList<scalar>> out(nProcs_);
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        if (w.discs[c.i].halo) continue;
+        dda::Contact g = c;
+        g.i = local_[c.i];
+        g.k = c.wall ? c.k : local_[c.k];
+        for (int p = 0; p < nProcs_; ++p)
+        {
+            if (!heldBy(scene, g.i, p) || (!g.wall && !heldBy(scene, g.k, p)))
+            {
+                continue;
+            }
+            if (p == myProc_)
+            {
+                mine.push_back(g);
+                continue;
+            }
+            scalarList one(contactValues);
+            label m = 0;
+            packContact(g, g.i, g.k, one, m);
+            out[p].append(one);
+        }
+    }
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    for (int p = 0; p < nProcs_; ++p)
+    {
+        if (p == myProc_) continue;
+        UOPstream os(p, buffers);
+        os << scalarList(std::move(out[p]));
+    }
+    buffers.finishedSends();
+    for (int p = 0; p < nProcs_; ++p)
+    {
+        if (p == myProc_) continue;
+        UIPstream is(p, buffers);
+        scalarList in;
+        is >> in;
+        for (label j = 0; j + contactValues <= in.size(); j += contactValues)
+        {
+            mine.push_back(unpackContact(in.cdata() + j));
+        }
+    }
+    std::sort(mine.begin(), mine.end());
+    return mine;
+}
+
+
 void Foam::ddaFoam::discDecomposition::completeScene
 (
     dda::World& scene,
@@ -597,7 +672,7 @@ void Foam::ddaFoam::discDecomposition::advance
     double splitCpu = 0;
     if (!world_)
     {
-        split(whole);
+        split(whole, whole.contacts.contacts);
         splitCpu += cpuNow() - c0;
     }
     else
@@ -618,12 +693,11 @@ void Foam::ddaFoam::discDecomposition::advance
         cpuWait_ += fresh_ ? 0 : cpuNow() - t0;
         if (far)
         {
-            // the hand-over: the whole scene with its contacts on every
-            // rank, split again
+            // the hand-over: the discs' states are current in the whole
+            // scene, the contacts come from the owners of their first discs
             if (sinceMerge > 0) merge(whole, sinceMerge);
             sinceMerge = 0;
-            completeScene(whole, true);
-            split(whole);
+            split(whole, handOverContacts(whole));
             thisSplit = cpuNow() - t0;
         }
         fresh_ = false;

@@ -182,8 +182,22 @@ private:
         //  when there is one)
         double gapTo(const dda::World& scene, double x, int p) const;
 
-        //- Splits scene: owners, lists, this rank's World and integrator
-        void split(const dda::World& scene);
+        //- Whether rank p holds disc i of scene (owned or halo) when split
+        //  from the discs' positions now
+        bool heldBy(const dda::World& scene, int i, int p) const;
+
+        //- Splits scene: owners, lists, this rank's World and integrator;
+        //  contacts: those of the discs held here, global ids, key order
+        //  (more may be given)
+        void split
+        (
+            const dda::World& scene,
+            const std::vector<dda::Contact>& contacts
+        );
+
+        //- The hand-over: the contacts this rank will hold at a split of
+        //  scene now, from the ranks that own their first discs (collective)
+        std::vector<dda::Contact> handOverContacts(const dda::World& scene) const;
 
         //- The loads the coupling set on the whole scene's discs into this
         //  rank's owned discs, and the scene's time and step count
