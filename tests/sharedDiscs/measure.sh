@@ -5,8 +5,8 @@
 # (default 1000 grains per row, 20 loose layers: 21,000 discs, 10 fluid steps
 # of 5e-4 s, 2 cells per mm along x). Prints per run and rank the peak RSS
 # (/usr/bin/time -v), the CPU seconds of the DDA (serial and replicated: the
-# summary's 'discs'; shared: each rank's sub-steps, exchanges, merges) and
-# the wall time. Not a case test (it asserts nothing): a measurement.
+# summary's 'discs'; shared: each rank's sub-steps, exchanges (of which
+# waits), splits, merges) and the wall time. Not a case test (it asserts nothing): a measurement.
 . "${DDAFOAM_PROJECT_DIR:?source etc/bashrc first}/etc/RunFunctions"
 testWork sharedDiscsMeasure
 py="${DDAFOAM_PYTHON:-python3}"

@@ -85,9 +85,11 @@ Description
                             step).
         No free disc: no DDA step at all.  discDecomposition replicated
         (default): the DDA advances identically on every rank;
-        discDecomposition shared: every rank advances the discs of its
-        strip along x, and the whole scene is merged on every rank after
-        the sub-steps (discDecomposition.H). Only the master writes.
+        discDecomposition shared: every rank keeps and advances the discs
+        of its strip along x, and the whole scene's discs (not their
+        contacts) are gathered on every rank after the sub-steps; the
+        flight rule reads the touching pairs, the master the contacts at
+        write times (discDecomposition.H). Only the master writes.
      6. the flight rule (dda::BedMembership) on the discs at the new time.
 
     Output, per write time (master): the field wallShearStress, the discs

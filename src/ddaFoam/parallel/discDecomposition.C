@@ -607,52 +607,60 @@ Foam::ddaFoam::discDecomposition::handOverContacts
 }
 
 
-void Foam::ddaFoam::discDecomposition::completeScene
-(
-    dda::World& scene,
-    bool everyRank
-) const
+void Foam::ddaFoam::discDecomposition::completeScene(bodyScene& scene) const
 {
+    // the other ranks' contacts of which they own the first disc to the
+    // master, which takes its own from its World (the peak memory: one
+    // rank's buffer at a time)
     const dda::World& w = *world_;
-    label nContacts = 0;
-    for (const dda::Contact& c : w.contacts.contacts)
-    {
-        nContacts += w.discs[c.i].halo ? 0 : 1;
-    }
     List<scalarList> all(nProcs_);
-    scalarList& mine = all[myProc_];
-    mine.setSize(contactValues*nContacts);
-    label m = 0;
-    for (const dda::Contact& c : w.contacts.contacts)
+    if (!Pstream::master())
     {
-        if (w.discs[c.i].halo) continue;
-        packContact(c, local_[c.i], c.wall ? c.k : local_[c.k], mine, m);
+        label nContacts = 0;
+        for (const dda::Contact& c : w.contacts.contacts)
+        {
+            nContacts += w.discs[c.i].halo ? 0 : 1;
+        }
+        scalarList& mine = all[myProc_];
+        mine.setSize(contactValues*nContacts);
+        label m = 0;
+        for (const dda::Contact& c : w.contacts.contacts)
+        {
+            if (w.discs[c.i].halo) continue;
+            packContact(c, local_[c.i], c.wall ? c.k : local_[c.k], mine, m);
+        }
     }
     Pstream::gatherList(all);
-    if (everyRank) Pstream::scatterList(all);
-    if (!everyRank && !Pstream::master()) return;
+    if (!Pstream::master()) return;
 
     std::vector<dda::Contact> contacts;
     label n = 0;
     for (const scalarList& buf : all) n += buf.size()/contactValues;
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        n += w.discs[c.i].halo ? 0 : 1;
+    }
     contacts.reserve(n);
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        if (w.discs[c.i].halo) continue;
+        dda::Contact g = c;
+        g.i = local_[c.i];
+        g.k = c.wall ? c.k : local_[c.k];
+        contacts.push_back(g);
+    }
     for (scalarList& buf : all)
     {
         for (label j = 0; j + contactValues <= buf.size(); j += contactValues)
         {
             contacts.push_back(unpackContact(buf.cdata() + j));
         }
-        buf.clear();    // the peak memory: one rank's buffer at a time
+        buf.clear();
     }
     std::sort(contacts.begin(), contacts.end());
-    scene.contacts.contacts.swap(contacts);
-    scene.contactsCurrent = true;
-}
-
-
-void Foam::ddaFoam::discDecomposition::completeScene(bodyScene& scene) const
-{
-    completeScene(scene.world(), false);
+    dda::World& whole = scene.world();
+    whole.contacts.contacts.swap(contacts);
+    whole.contactsCurrent = true;
 }
 
 

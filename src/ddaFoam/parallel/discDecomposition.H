@@ -12,13 +12,14 @@ Description
     Strips along x, one per rank, their edges fixed at the start so that
     each strip holds N/P of the discs (by their centres; a periodic scene's
     strips tile its period, the first and last ranks are then neighbours).
-    A rank owns the discs whose centre is in its strip and holds, besides,
-    a HALO: every disc of another strip whose centre is within
+    At a split a rank owns the discs whose centre is in its strip and holds,
+    besides, a HALO: every disc of another strip whose centre is within
         W = (1 + broadPhaseMargin) d_max + d_max
     of its strip (dda::Disc::halo). The rank's own dda::World holds these
     discs in increasing global id, so its contact keys, pair order and the
     order of every force sum are the ones of the whole scene: an owned
-    disc's forces are the serial ones to the bit.
+    disc's forces are the serial ones to the bit. The World and its
+    integrator are kept from one fluid step to the next.
 
     Every sub-step, before the step, each owner sends the discs that
     another rank holds as halo (its send list, the same on both sides:
@@ -33,29 +34,30 @@ Description
     d_max, hence in the halo, from its first overlap on: both ranks that
     hold it evaluate it from the same states.
 
-    The coupling keeps the whole scene (bodyScene::world()) on every rank:
-    exposure, mapping, the flight rule, the flux and the outputs read it.
-    After the sub-steps of a fluid step each rank sends its owned discs and
-    their contacts (by their first disc) to every rank (gatherList,
-    scatterList), which rebuild the whole scene from them: every rank then
-    holds the same bits, those a serial run holds. The next fluid step
-    starts from a new split of the scene with the discs' new owners (a
-    disc crossing a strip edge is handed over with its contacts there).
-    Within a fluid step a disc may move d_max/2 from where the split found
-    it (then nothing that was beyond W can reach an owned disc); a disc
-    that moves further triggers a new split at that sub-step.
+    New split (the hand-over): when a disc held anywhere has moved more
+    than d_max/2 since the split (checked before every sub-step, reduced),
+    the owned discs' states are gathered on every rank, each rank sends the
+    contacts of which it owns the first disc to the ranks that will hold
+    both discs, and every rank splits again: a disc that crossed a strip
+    edge changes owner with its contacts. Within that displacement nothing
+    that was beyond W can reach an owned disc.
 
-    Energy budget of the whole scene after the merge: kinetic,
-    gravitational and elastic terms from its discs and contacts
-    (World::updateEnergy); the external work summed over the owners in
-    rank order, less the work a rank counts for a halo disc's wrap
-    through the period (gx != 0); the dissipation: each rank's pair pass
-    less that of its contacts whose first disc is halo there (the owner of
-    that disc counts them), recomputed after each sub-step from the
-    contacts before and after it with the integrator's formulas
-    (ExplicitIntegrator.cpp, contactLaw and pairOpened) and the half-step
-    velocities from the displacements, summed over the ranks in rank
-    order.
+    The coupling reads the whole scene (bodyScene::world()) on every rank
+    for its discs only: after the sub-steps of a fluid step each rank sends
+    every rank its owned discs' states, its share of the energy and its
+    touching contacts as pairs of disc ids (touching(), for the flight
+    rule); the scene keeps no contacts. completeScene gathers them to the
+    master before it writes, in key order: the files are those of a serial
+    or replicated run.
+
+    Energy budget of the whole scene: kinetic, gravitational and elastic
+    terms summed per rank over its owned discs and the contacts of which it
+    owns the first disc (World::updateEnergy's sums), then over the ranks in
+    rank order; the external work and the dissipation likewise, each rank's
+    since the gather before: the explicit integrator leaves out a halo
+    disc's work (the wrap through the period included) and the dissipation
+    of the contacts whose first disc is a halo copy (their owners count
+    them).
 
     Only the explicit integrator on a disc scene (no polygons) can be
     shared: the implicit step couples every contact of the scene in one
@@ -211,10 +213,6 @@ private:
         //  dropped
         void merge(dda::World& scene, label nSub);
 
-        //- Every rank's contacts (by their first disc) into scene, on every
-        //  rank or on the master only (collective)
-        void completeScene(dda::World& scene, bool everyRank) const;
-
         //- The state of every free disc not inBed (in flight) from its
         //  owner into scene on every rank (collective)
         void share(dda::World& scene, const std::vector<char>& inBed) const;
@@ -233,7 +231,7 @@ public:
     // Member Functions
 
         //- Advances scene.world() by dt in nSub sub-steps, every rank its
-        //  strip; the whole scene merged at the end (collective).
+        //  strip; the whole scene's discs gathered at the end (collective).
         //  beforeStep(h) sets the loads of the whole scene before each
         //  sub-step from the discs' state: that of the discs not inBed is
         //  brought from their owners to every rank first, so that every
