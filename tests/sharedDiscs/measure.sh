@@ -6,7 +6,9 @@
 # of 5e-4 s, 2 cells per mm along x). Prints per run and rank the peak RSS
 # (/usr/bin/time -v), the CPU seconds of the DDA (serial and replicated: the
 # summary's 'discs'; shared: each rank's sub-steps, exchanges (of which
-# waits), splits, merges) and the wall time. Not a case test (it asserts nothing): a measurement.
+# waits), splits, merges), the master's wall-clock per fluid step of the
+# coupling (shear, exposure + mapping + reduction, DDA) and the wall time.
+# Not a case test (it asserts nothing): a measurement.
 . "${DDAFOAM_PROJECT_DIR:?source etc/bashrc first}/etc/RunFunctions"
 testWork sharedDiscsMeasure
 py="${DDAFOAM_PYTHON:-python3}"
@@ -35,6 +37,6 @@ for c in serial replicated shared; do
              "CPU $(awk '/User time/ {u=$4} /System time/ {s=$4} END {print u+s}' "$r") s," \
              "wall $(awk '/Elapsed/ {print $8}' "$r")"
     done
-    grep -h -E "CPU .* discs|discDecomposition: rank .*(holds|at most)" "$work/$c/log.ddaPisoFoam" | sed "s/^/    /"
+    grep -h -E "CPU .* discs|discDecomposition: rank .*(holds|at most)|^ *coupling .* ms: shear" "$work/$c/log.ddaPisoFoam" | sed "s/^ */    /"
 done
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
