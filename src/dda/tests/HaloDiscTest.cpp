@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 using namespace ddaTest;
@@ -176,4 +177,43 @@ TEST(HaloDiscs, TwoStripsGiveTheWholeScenesTrajectoryToTheBit)
     const double kinetic = left.world->energy.kinetic + right.world->energy.kinetic;
     EXPECT_NEAR(kinetic, whole.energy.kinetic, 1e-12*whole.energy.kinetic);
     EXPECT_GT(whole.energy.kinetic, 0.0);
+}
+
+TEST(HaloDiscs, LastContactLoadIsTheSumOfTheContactsInKeyOrder)
+{
+    // what a rank sends as a halo disc's load: the integrator's own F_{n+1} sums, bit for bit
+    // the sums of world.contacts in key order; refused for a World it did not step last, or
+    // whose contacts changed since
+    dda::World w = slidingHeap();
+    std::unique_ptr<dda::Integrator> integrator(new dda::ExplicitIntegrator());
+    double fx = 1, fy = 1, t = 1;
+    EXPECT_FALSE(integrator->lastContactLoad(w, 0, fx, fy, t));   // no step yet
+    EXPECT_EQ(fx, 1.0);
+    const double dt = integrator->stableStep(w);
+    for (int step = 0; step < 40; ++step) integrator->step(w, dt);
+    const std::size_t n = w.discs.size();
+    std::vector<double> sx(n, 0.0), sy(n, 0.0), st(n, 0.0);
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        const double cx = -c.fN*c.nx - c.fT*c.ny, cy = -c.fN*c.ny + c.fT*c.nx;
+        sx[c.i] += cx; sy[c.i] += cy; st[c.i] += c.li*c.fT;
+        if (c.wall) continue;
+        sx[c.k] -= cx; sy[c.k] -= cy; st[c.k] += c.lk*c.fT;
+    }
+    ASSERT_GT(w.contacts.size(), n);
+    std::size_t loaded = 0;
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        ASSERT_TRUE(integrator->lastContactLoad(w, a, fx, fy, t));
+        EXPECT_EQ(fx, sx[a]) << "disc " << a;
+        EXPECT_EQ(fy, sy[a]) << "disc " << a;
+        EXPECT_EQ(t, st[a]) << "disc " << a;
+        loaded += fx != 0.0 ? 1 : 0;
+    }
+    EXPECT_GT(loaded, n/2);
+    EXPECT_FALSE(integrator->lastContactLoad(w, n, fx, fy, t));
+    dda::World other = w;
+    EXPECT_FALSE(integrator->lastContactLoad(other, 0, fx, fy, t));
+    w.contacts.contacts.pop_back();
+    EXPECT_FALSE(integrator->lastContactLoad(w, 0, fx, fy, t));
 }

@@ -312,16 +312,12 @@ void Foam::ddaFoam::discDecomposition::split
 }
 
 
-void Foam::ddaFoam::discDecomposition::exchange()
+void Foam::ddaFoam::discDecomposition::sumContactLoads()
 {
-    dda::World& w = *world_;
-    const std::size_t n = w.discs.size();
-
-    // F_n of the discs sent: weight + loads + the contact forces of the
-    // contacts, summed per disc in key order (the integrator's sums)
-    fx_.assign(n, 0.0);
-    fy_.assign(n, 0.0);
-    ft_.assign(n, 0.0);
+    const dda::World& w = *world_;
+    std::fill(fx_.begin(), fx_.end(), 0.0);
+    std::fill(fy_.begin(), fy_.end(), 0.0);
+    std::fill(ft_.begin(), ft_.end(), 0.0);
     for (const dda::Contact& c : w.contacts.contacts)
     {
         const bool k = !c.wall && sent_[c.k];
@@ -341,6 +337,28 @@ void Foam::ddaFoam::discDecomposition::exchange()
             ft_[c.k] += c.lk*c.fT;
         }
     }
+}
+
+
+void Foam::ddaFoam::discDecomposition::exchange()
+{
+    dda::World& w = *world_;
+    const std::size_t n = w.discs.size();
+
+    // F_n of the discs sent: weight + loads + the contact forces, those the
+    // integrator summed at its last step of this World, or, before its first
+    // (a new split), the contacts' summed per disc in key order as it sums
+    // them (reading world.contacts makes it write out its contact records)
+    fx_.resize(n);
+    fy_.resize(n);
+    ft_.resize(n);
+    bool summed = true;
+    for (std::size_t a = 0; a < n && summed; ++a)
+    {
+        summed = !sent_[a]
+         || integrator_->lastContactLoad(w, a, fx_[a], fy_[a], ft_[a]);
+    }
+    if (!summed) sumContactLoads();
 
     std::vector<scalarList> sendBuf(nProcs_), recvBuf(nProcs_);
     const label start = UPstream::nRequests();

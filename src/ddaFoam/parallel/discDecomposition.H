@@ -205,6 +205,11 @@ private:
         //  rank's owned discs, and the scene's time and step count
         void takeLoads(const dda::World& whole);
 
+        //- The contact forces of the discs sent, summed per disc from the
+        //  World's contacts in key order (the integrator's sums), into
+        //  fx_, fy_, ft_
+        void sumContactLoads();
+
         //- Halo exchange before a sub-step (collective)
         void exchange();
 

@@ -128,6 +128,10 @@ public:
     //! Pair-list builds since construction (diagnostics, benchmarks).
     long pairListBuilds() const { return builds_; }
 
+    //! The contact forces the second half kick of the last step added to disc a (Integrator.hpp)
+    bool lastContactLoad(const World& world, std::size_t a, double& fx, double& fy,
+                         double& torque) const override;
+
 private:
     //! A candidate pair of the Verlet list with its history: the values of its last
     //! evaluation, all 0 while the pair is not in contact. (40 bytes: the wall flag is the

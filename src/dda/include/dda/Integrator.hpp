@@ -10,6 +10,7 @@
 //   - external loads Disc::extFx/extFy/extTorque are held constant over the step;
 //   - on failure throws dda::Error and leaves the world in its state before the step.
 
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
@@ -51,6 +52,17 @@ public:
     //! What sets stableStep(world), for the messages that refuse a step ("" when nothing
     //! does); numbers in the stream's default format.
     virtual std::string stableStepBasis(const World& world) const = 0;
+
+    //! The contact force [N] and torque [N m] on disc a that the last step of world summed (its
+    //! F_{n+1}, the contact part of the next step's F_n), in the integrator's own order; false,
+    //! with nothing written, when it keeps no such sums or world is not the World it stepped
+    //! last, unchanged since (the caller then sums world.contacts).
+    virtual bool lastContactLoad(const World& world, std::size_t a, double& fx, double& fy,
+                                 double& torque) const
+    {
+        (void)world; (void)a; (void)fx; (void)fy; (void)torque;
+        return false;
+    }
 };
 
 //! Builds a new integrator: how a caller that chooses it (the OpenFOAM adapter's run-time

@@ -194,6 +194,19 @@ bool ExplicitIntegrator::continuing(const World& world) const
         && (contacts.deferredTo() == nullptr || deferred_ == &contacts);
 }
 
+bool ExplicitIntegrator::lastContactLoad(const World& world, std::size_t a, double& fx,
+                                         double& fy, double& torque) const
+{
+    // contactForce_ holds F_{n+1} of every disc after a step (stage 7), which the next step
+    // takes as its F_n while it continues this world
+    if (!continuing(world) || a >= contactForce_.size()) return false;
+    const Load& f = contactForce_[a];
+    fx = f.x;
+    fy = f.y;
+    torque = f.t;
+    return true;
+}
+
 void ExplicitIntegrator::settleDeferred(const World& world)
 {
     if (!deferred_) return;
