@@ -4,7 +4,6 @@
 
 #include "discDecomposition.H"
 #include "Pstream.H"
-#include "PstreamReduceOps.H"
 #include "UIPstream.H"
 #include "UOPstream.H"
 #include "DynamicList.H"
@@ -340,7 +339,7 @@ void Foam::ddaFoam::discDecomposition::sumContactLoads()
 }
 
 
-void Foam::ddaFoam::discDecomposition::exchange()
+bool Foam::ddaFoam::discDecomposition::exchange(bool far)
 {
     dda::World& w = *world_;
     const std::size_t n = w.discs.size();
@@ -362,10 +361,13 @@ void Foam::ddaFoam::discDecomposition::exchange()
 
     std::vector<scalarList> sendBuf(nProcs_), recvBuf(nProcs_);
     const label start = UPstream::nRequests();
+    // a message to and from every other rank, its first value the sender's
+    // verdict of the split check: every rank learns every verdict with the
+    // halo, without a reduction of its own
     for (int p = 0; p < nProcs_; ++p)
     {
-        if (recvFrom_[p].empty()) continue;
-        recvBuf[p].setSize(haloValues*recvFrom_[p].size());
+        if (p == myProc_) continue;
+        recvBuf[p].setSize(1 + haloValues*recvFrom_[p].size());
         UIPstream::read
         (
             Pstream::commsTypes::nonBlocking, p,
@@ -375,10 +377,11 @@ void Foam::ddaFoam::discDecomposition::exchange()
     }
     for (int p = 0; p < nProcs_; ++p)
     {
-        if (sendTo_[p].empty()) continue;
+        if (p == myProc_) continue;
         scalarList& buf = sendBuf[p];
-        buf.setSize(haloValues*sendTo_[p].size());
+        buf.setSize(1 + haloValues*sendTo_[p].size());
         label m = 0;
+        buf[m++] = far ? 1 : 0;
         for (const int i : sendTo_[p])
         {
             const int a = localIndex_[i];
@@ -398,10 +401,13 @@ void Foam::ddaFoam::discDecomposition::exchange()
     const double w0 = cpuNow();
     UPstream::waitRequests(start);
     cpuWait_ += cpuNow() - w0;
+    bool anyFar = far;
     for (int p = 0; p < nProcs_; ++p)
     {
+        if (p == myProc_) continue;
         label m = 0;
         const scalarList& buf = recvBuf[p];
+        anyFar = anyFar || buf[m++] != 0;
         for (const int i : recvFrom_[p])
         {
             dda::Disc& d = w.discs[localIndex_[i]];
@@ -410,6 +416,7 @@ void Foam::ddaFoam::discDecomposition::exchange()
             d.extFx = buf[m++]; d.extFy = buf[m++]; d.extTorque = buf[m++];
         }
     }
+    return anyFar;
 }
 
 
@@ -455,7 +462,7 @@ bool Foam::ddaFoam::discDecomposition::movedTooFar() const
         const double dy = w.discs[a].y - y0_[a];
         far = dx*dx + dy*dy > allowed_*allowed_;
     }
-    return returnReduce(far, orOp<bool>());
+    return far;
 }
 
 
@@ -715,28 +722,16 @@ void Foam::ddaFoam::discDecomposition::advance
     {
         const double t0 = cpuNow();
         double thisSplit = 0;
-        const bool far = !fresh_ && movedTooFar();
-        cpuWait_ += fresh_ ? 0 : cpuNow() - t0;
-        if (far)
-        {
-            // the hand-over: the discs' states are current in the whole
-            // scene, the contacts come from the owners of their first discs
-            if (sinceMerge > 0) merge(whole, sinceMerge);
-            sinceMerge = 0;
-            split(whole, handOverContacts(whole));
-            thisSplit = cpuNow() - t0;
-        }
-        fresh_ = false;
-        dda::World& w = *world_;
+        dda::World* w = world_.get();
         if (beforeStep)
         {
             // the loads of the whole scene from the state of the discs this
             // rank advances; those of its owned discs are taken
-            for (std::size_t a = 0; a < w.discs.size(); ++a)
+            for (std::size_t a = 0; a < w->discs.size(); ++a)
             {
-                if (w.discs[a].halo) continue;
+                if (w->discs[a].halo) continue;
                 dda::Disc& d = whole.discs[local_[a]];
-                const dda::Disc& s = w.discs[a];
+                const dda::Disc& s = w->discs[a];
                 d.x = s.x; d.y = s.y; d.theta = s.theta;
                 d.vx = s.vx; d.vy = s.vy; d.omega = s.omega;
             }
@@ -744,23 +739,36 @@ void Foam::ddaFoam::discDecomposition::advance
             beforeStep(h);
             takeLoads(whole);
         }
-        exchange();
+        if (exchange(!fresh_ && movedTooFar()))
+        {
+            // the hand-over: the discs' states are current in the whole
+            // scene (their loads too), the contacts come from the owners of
+            // their first discs; then the halo of the new split
+            const double s0 = cpuNow();
+            if (sinceMerge > 0) merge(whole, sinceMerge);
+            sinceMerge = 0;
+            split(whole, handOverContacts(whole));
+            w = world_.get();
+            thisSplit = cpuNow() - s0;
+            exchange(false);
+        }
+        fresh_ = false;
         const double t2 = cpuNow();
         try
         {
-            integrator_->step(w, h);
+            integrator_->step(*w, h);
         }
         catch (const dda::Error& e)
         {
             FatalErrorInFunction
-                << "The DDA sub-step from time " << w.time << " (deltaT "
+                << "The DDA sub-step from time " << w->time << " (deltaT "
                 << h << ") of rank " << myProc_ << " failed:" << nl
                 << "    " << e.what() << exit(FatalError);
         }
         ++sinceMerge;
         const double t3 = cpuNow();
-        // the check for a new split (a reduction: the waits for the other
-        // ranks are in it) counts with the exchanges
+        // the loads and the exchanges (the split check with them), less a
+        // new split
         splitCpu += thisSplit;
         exchangeCpu += t2 - t0 - thisSplit;
         stepCpu += t3 - t2;

@@ -210,8 +210,10 @@ private:
         //  fx_, fy_, ft_
         void sumContactLoads();
 
-        //- Halo exchange before a sub-step (collective)
-        void exchange();
+        //- Halo exchange before a sub-step, with every rank's verdict of the
+        //  split check (far: this rank's); whether any rank's is true
+        //  (collective)
+        bool exchange(bool far);
 
         //- Every rank's owned discs into scene, with the energy budget
         //  and the touching pairs (collective); the scene's contacts are
@@ -222,8 +224,7 @@ private:
         //  owner into scene on every rank (collective)
         void share(dda::World& scene, const std::vector<char>& inBed) const;
 
-        //- Any disc of any rank moved more than allowed_ since the split
-        //  (collective)
+        //- A disc held here moved more than allowed_ since the split
         bool movedTooFar() const;
 
 
