@@ -25,8 +25,9 @@ Description
     another rank holds as halo (its send list, the same on both sides:
     every rank derives every rank's lists from the same scene):
     x, y, theta, vx, vy, omega and its whole load F_n (weight + external
-    loads + the contact forces of its contacts, summed in key order as the
-    integrator sums them). The explicit integrator kicks a halo disc with
+    loads + the contact forces the integrator summed at its last step,
+    dda::Integrator::lastContactLoad; before a new World's first step, its
+    contacts' summed in key order, as the integrator sums them). The explicit integrator kicks a halo disc with
     that load only (Disc.hpp), so its half-step state x_{n+1}, v_{n+1/2},
     which the contact pass reads, is the owner's to the bit; a halo disc's
     end-of-step velocity is not and is replaced by the next exchange.
@@ -35,7 +36,8 @@ Description
     hold it evaluate it from the same states.
 
     New split (the hand-over): when a disc held anywhere has moved more
-    than d_max/2 since the split (checked before every sub-step, reduced),
+    than d_max/2 since the split (checked before every sub-step, each rank's
+    verdict first in its halo message to every other rank),
     the owned discs' states are gathered on every rank, each rank sends the
     contacts of which it owns the first disc to the ranks that will hold
     both discs, and every rank splits again: a disc that crossed a strip
@@ -170,8 +172,7 @@ private:
 
         //- CPU seconds of this rank's sub-steps, exchanges (with the
         //  loads and the split check), of these the waits for the other
-        //  ranks (the halo's receipt and the split check's reduction),
-        //  splits and merges
+        //  ranks' halo messages, splits and merges
         scalar cpuStep_, cpuExchange_, cpuWait_, cpuSplit_, cpuMerge_;
 
 
