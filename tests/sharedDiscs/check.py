@@ -33,9 +33,11 @@ check("halfTheDiscsEveryFluidStep", n > 0 and len(steps) == 2 * nFluid and not b
       f"{len(steps)} per-rank counts over {nFluid} fluid steps, owned {min(s[2] for s in steps)}-"
       f"{max(s[2] for s in steps)}, held at most {max(s[1] for s in steps)} of {n}"
       + (f"; outside 10 % of half: {bad[:3]}" if bad else "") if steps else "no per-step counts logged")
-# "[r] discDecomposition: rank r: at most ... ; S splits, H discs handed over to this rank"
+# "[r] discDecomposition: rank r: at most ... ; S splits (E with new strip edges), H discs
+# handed over to this rank"
 ends = [(int(m.group(1)), int(m.group(2)), int(m.group(3))) for m in
-        re.finditer(r"rank (\d+): at most .*?; (\d+) splits, (\d+) discs handed over", log)]
+        re.finditer(r"rank (\d+): at most .*?; (\d+) splits \(\d+ with new strip edges\), (\d+) discs"
+                    r" handed over", log)]
 check("handOvers", len(ends) == 2 and all(e[1] == ends[0][1] for e in ends) and 0 < ends[0][1] < nFluid
       and sum(e[2] for e in ends) > 0,
       ", ".join(f"rank {e[0]}: {e[1]} splits, {e[2]} discs handed over to it" for e in sorted(ends))

@@ -109,6 +109,9 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::couplingEntries()
                 "replicated | shared: with -parallel, every rank advances"
                 " every disc, or the discs of its strip along x (explicit"
                 " integrator, discs only)"},
+            {"maxImbalance", "0.1", "-",
+                "shared: new strip edges at a split when a strip's disc"
+                " count departs from N/P by more than this fraction, > 0"},
             // moveBed's entries, read by bedMotion.C
             {"moveBed", "no", "", "yes: the bed patches follow the discs"},
             {"smoothingWidth", "the largest diameter", "m",
@@ -441,7 +444,7 @@ Foam::ddaFoam::bedCoupling::bedCoupling
      && Pstream::parRun() && anyFree_
     )
     {
-        decomposition_.reset(new discDecomposition(scene_));
+        decomposition_.reset(new discDecomposition(scene_, cdict));
     }
 
     // a periodic scene (the bed tangent is then +-x): the discs wrap, the

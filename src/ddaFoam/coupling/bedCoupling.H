@@ -25,6 +25,7 @@ Description
         stepsPerContact 20;         // auto + energyConsistent [-]
         maxSubsteps     1000000;    // auto: stop above this [-]
         discDecomposition replicated; // -parallel: replicated | shared
+        maxImbalance    0.1;        // shared: new strip edges above this [-]
         flight                      // optional: grains in flight
         {
             liftOffHeight   0.5;    // clearance above the bed / d [-], > 0

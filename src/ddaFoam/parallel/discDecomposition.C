@@ -8,6 +8,7 @@
 #include "UOPstream.H"
 #include "DynamicList.H"
 #include "PstreamBuffers.H"
+#include "ddaDictionaries.H"
 
 #include "dda/Error.hpp"
 #include "dda/NarrowPhase.hpp"
@@ -116,41 +117,48 @@ Foam::ddaFoam::discDecomposition::read
             << ": a scene with 'polygons' cannot be shared (only discs);"
             << " use 'discDecomposition replicated'" << exit(FatalIOError);
     }
+    readMaxImbalance(couplingDict);
     return m;
+}
+
+
+Foam::scalar Foam::ddaFoam::discDecomposition::readMaxImbalance
+(
+    const dictionary& couplingDict
+)
+{
+    return getPositiveOrDefault
+    (
+        couplingDict, "maxImbalance", 0.1,
+        "largest departure of a strip's disc count from N/P, a fraction [-]"
+    );
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
 
-Foam::ddaFoam::discDecomposition::discDecomposition(const bodyScene& scene)
+Foam::ddaFoam::discDecomposition::discDecomposition
+(
+    const bodyScene& scene,
+    const dictionary& couplingDict
+)
 :
     model_(integratorModel::New(scene.dict())),
     nProcs_(Pstream::nProcs()),
     myProc_(Pstream::myProcNo()),
     width_(0),
     allowed_(0),
+    maxImbalance_(readMaxImbalance(couplingDict)),
     work0_(0), friction0_(0), damping0_(0),
     fresh_(false),
-    splits_(0), handedOver_(0), maxHeld_(0), maxOwned_(0),
+    splits_(0), handedOver_(0), rebalances_(0), maxHeld_(0), maxOwned_(0),
     cpuStep_(0), cpuExchange_(0), cpuWait_(0), cpuSplit_(0), cpuMerge_(0)
 {
     const dda::World& w = scene.world();
     const double dMax = w.largestDiameter;
     width_ = (1 + w.settings.broadPhaseMargin)*dMax + dMax;
     allowed_ = 0.5*dMax;
-
-    // edges at equal disc counts of the centres at the start
-    std::vector<double> xs;
-    xs.reserve(w.discs.size());
-    for (const dda::Disc& d : w.discs) xs.push_back(d.x);
-    std::sort(xs.begin(), xs.end());
-    const std::size_t n = xs.size();
-    for (label p = 1; p < nProcs_; ++p)
-    {
-        const std::size_t k = std::min(n - 1, std::size_t(p)*n/std::size_t(nProcs_));
-        const double edge = (k == 0) ? xs[0] : 0.5*(xs[k - 1] + xs[k]);
-        edges_.push_back(edge);
-    }
+    setEdges(w);
     Info<< "ddaPisoFoam: discDecomposition shared: " << nProcs_
         << " strips along x, edges (";
     for (std::size_t e = 0; e < edges_.size(); ++e)
@@ -158,7 +166,8 @@ Foam::ddaFoam::discDecomposition::discDecomposition(const bodyScene& scene)
         Info<< (e ? " " : "") << edges_[e];
     }
     Info<< "), halo width " << width_ << " m ("
-        << width_/max(dMax, VSMALL) << " d_max)" << endl;
+        << width_/max(dMax, VSMALL) << " d_max), new edges above "
+        << 100*maxImbalance_ << " % imbalance" << endl;
 }
 
 
@@ -187,6 +196,49 @@ double Foam::ddaFoam::discDecomposition::gapTo
     if (p == 0) lo = x0;
     if (p == nProcs_ - 1) hi = x0 + L;
     return std::min(gap(x), std::min(gap(x - L), gap(x + L)));
+}
+
+
+void Foam::ddaFoam::discDecomposition::setEdges(const dda::World& scene)
+{
+    // edges at equal disc counts of the centres
+    std::vector<double> xs;
+    xs.reserve(scene.discs.size());
+    for (const dda::Disc& d : scene.discs) xs.push_back(d.x);
+    std::sort(xs.begin(), xs.end());
+    const std::size_t n = xs.size();
+    edges_.clear();
+    for (label p = 1; p < nProcs_; ++p)
+    {
+        const std::size_t k = std::min(n - 1, std::size_t(p)*n/std::size_t(nProcs_));
+        const double edge = (k == 0) ? xs[0] : 0.5*(xs[k - 1] + xs[k]);
+        edges_.push_back(edge);
+    }
+}
+
+
+bool Foam::ddaFoam::discDecomposition::imbalanced(const dda::World& scene) const
+{
+    std::vector<label> count(nProcs_, 0);
+    for (const dda::Disc& d : scene.discs) ++count[ownerOf(d.x)];
+    const double share = double(scene.discs.size())/nProcs_;
+    for (const label c : count)
+    {
+        if (std::abs(c - share) > maxImbalance_*share) return true;
+    }
+    return false;
+}
+
+
+void Foam::ddaFoam::discDecomposition::resplit(const dda::World& scene)
+{
+    // every rank decides from the same discs: the same edges everywhere
+    if (imbalanced(scene))
+    {
+        setEdges(scene);
+        ++rebalances_;
+    }
+    split(scene, handOverContacts(scene));
 }
 
 
@@ -708,6 +760,12 @@ void Foam::ddaFoam::discDecomposition::advance
         split(whole, whole.contacts.contacts);
         splitCpu += cpuNow() - c0;
     }
+    else if (imbalanced(whole))
+    {
+        // the scene's discs (their loads too) are current between fluid steps
+        resplit(whole);
+        splitCpu += cpuNow() - c0;
+    }
     else
     {
         takeLoads(whole);
@@ -747,7 +805,7 @@ void Foam::ddaFoam::discDecomposition::advance
             const double s0 = cpuNow();
             if (sinceMerge > 0) merge(whole, sinceMerge);
             sinceMerge = 0;
-            split(whole, handOverContacts(whole));
+            resplit(whole);
             w = world_.get();
             thisSplit = cpuNow() - s0;
             exchange(false);
@@ -808,7 +866,8 @@ void Foam::ddaFoam::discDecomposition::summary() const
 {
     Pout<< "discDecomposition: rank " << myProc_ << ": at most " << maxHeld_
         << " discs held, " << maxOwned_ << " owned; " << splits_
-        << " splits, " << handedOver_ << " discs handed over to this rank;"
+        << " splits (" << rebalances_ << " with new strip edges), "
+        << handedOver_ << " discs handed over to this rank;"
         << " CPU s: sub-steps " << cpuStep_ << ", exchanges and loads "
         << cpuExchange_ << " (of which waits " << cpuWait_ << "), splits "
         << cpuSplit_ << ", merges " << cpuMerge_ << endl;

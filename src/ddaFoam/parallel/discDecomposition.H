@@ -9,9 +9,12 @@ Description
     (coupling { discDecomposition shared; }, docs/coupling.md "Parallel
     runs").
 
-    Strips along x, one per rank, their edges fixed at the start so that
-    each strip holds N/P of the discs (by their centres; a periodic scene's
-    strips tile its period, the first and last ranks are then neighbours).
+    Strips along x, one per rank, their edges set so that each strip holds
+    N/P of the discs (by their centres; a periodic scene's strips tile its
+    period, the first and last ranks are then neighbours): at the start,
+    and again at a split when a strip's count departs from N/P by more than
+    coupling { maxImbalance 0.1; } of it (checked at every new split and at
+    the start of every fluid step, from the same discs on every rank).
     At a split a rank owns the discs whose centre is in its strip and holds,
     besides, a HALO: every disc of another strip whose centre is within
         W = (1 + broadPhaseMargin) d_max + d_max
@@ -116,6 +119,9 @@ public:
         const dictionary& couplingDict
     );
 
+    //- coupling { maxImbalance <f>; } (default 0.1, > 0: FatalIOError)
+    static scalar readMaxImbalance(const dictionary& couplingDict);
+
 
 private:
 
@@ -131,6 +137,10 @@ private:
 
         //- Halo width W [m] and the displacement allowed between splits
         double width_, allowed_;
+
+        //- New strip edges at a split when a strip's disc count departs
+        //  from N/P by more than this fraction
+        double maxImbalance_;
 
         //- Per disc of the scene: its owner at the last split
         std::vector<int> owner_;
@@ -166,9 +176,9 @@ private:
         //- No sub-step since the last split
         bool fresh_;
 
-        //- Statistics: splits, discs handed over to this rank, the largest
-        //  count held and owned
-        label splits_, handedOver_, maxHeld_, maxOwned_;
+        //- Statistics: splits, discs handed over to this rank, splits with
+        //  new edges, the largest count held and owned
+        label splits_, handedOver_, rebalances_, maxHeld_, maxOwned_;
 
         //- CPU seconds of this rank's sub-steps, exchanges (with the
         //  loads and the split check), of these the waits for the other
@@ -180,6 +190,17 @@ private:
 
         //- The rank whose strip holds x
         int ownerOf(double x) const;
+
+        //- Strip edges at equal counts of the discs' centres of scene
+        void setEdges(const dda::World& scene);
+
+        //- Some strip's count of scene's centres departs from N/P by more
+        //  than maxImbalance_ of it
+        bool imbalanced(const dda::World& scene) const;
+
+        //- A new split of scene (the discs' states current), with new
+        //  edges when imbalanced (collective)
+        void resplit(const dda::World& scene);
 
         //- Distance [m] from x to strip p (0 inside; through the period
         //  when there is one)
@@ -232,7 +253,8 @@ private:
 public:
 
     //- Strips of the scene at the start over the ranks of this run
-    discDecomposition(const bodyScene& scene);
+    //  (couplingDict: maxImbalance)
+    discDecomposition(const bodyScene& scene, const dictionary& couplingDict);
 
 
     // Member Functions
