@@ -109,6 +109,9 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::couplingEntries()
                 "replicated | shared: with -parallel, every rank advances"
                 " every disc, or the discs of its strip along x (explicit"
                 " integrator, discs only)"},
+            {"maxImbalance", "0.1", "-",
+                "shared: new strip edges at a split when a strip's disc"
+                " count departs from N/P by more than this fraction, > 0"},
             // moveBed's entries, read by bedMotion.C
             {"moveBed", "no", "", "yes: the bed patches follow the discs"},
             {"smoothingWidth", "the largest diameter", "m",
@@ -441,7 +444,7 @@ Foam::ddaFoam::bedCoupling::bedCoupling
      && Pstream::parRun() && anyFree_
     )
     {
-        decomposition_.reset(new discDecomposition(scene_));
+        decomposition_.reset(new discDecomposition(scene_, cdict));
     }
 
     // a periodic scene (the bed tangent is then +-x): the discs wrap, the
@@ -1294,7 +1297,15 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
         }
     }
     scene_.world().time = runTime.value();
-    if (anyFree_) membership_.update(scene_.world(), deltaT);
+    if (anyFree_ && decomposition_)
+    {
+        // the shared scene holds no contacts between writes
+        membership_.update(scene_.world(), decomposition_->touching(), deltaT);
+    }
+    else if (anyFree_)
+    {
+        membership_.update(scene_.world(), deltaT);
+    }
     flux_->update(scene_.world(), runTime.value(), deltaT);
     const clock::time_point t3 = clock::now();
 
@@ -1367,6 +1378,7 @@ void Foam::ddaFoam::bedCoupling::moveMesh(dynamicFvMesh& mesh)
 
 void Foam::ddaFoam::bedCoupling::write()
 {
+    if (decomposition_) decomposition_->completeScene(scene_);
     scene_.write();
     writeGrainForces();
     writeFlightForces();

@@ -4,10 +4,11 @@
 
 #include "discDecomposition.H"
 #include "Pstream.H"
-#include "PstreamReduceOps.H"
 #include "UIPstream.H"
 #include "UOPstream.H"
 #include "DynamicList.H"
+#include "PstreamBuffers.H"
+#include "ddaDictionaries.H"
 
 #include "dda/Error.hpp"
 #include "dda/NarrowPhase.hpp"
@@ -116,40 +117,48 @@ Foam::ddaFoam::discDecomposition::read
             << ": a scene with 'polygons' cannot be shared (only discs);"
             << " use 'discDecomposition replicated'" << exit(FatalIOError);
     }
+    readMaxImbalance(couplingDict);
     return m;
+}
+
+
+Foam::scalar Foam::ddaFoam::discDecomposition::readMaxImbalance
+(
+    const dictionary& couplingDict
+)
+{
+    return getPositiveOrDefault
+    (
+        couplingDict, "maxImbalance", 0.1,
+        "largest departure of a strip's disc count from N/P, a fraction [-]"
+    );
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
 
-Foam::ddaFoam::discDecomposition::discDecomposition(const bodyScene& scene)
+Foam::ddaFoam::discDecomposition::discDecomposition
+(
+    const bodyScene& scene,
+    const dictionary& couplingDict
+)
 :
     model_(integratorModel::New(scene.dict())),
     nProcs_(Pstream::nProcs()),
     myProc_(Pstream::myProcNo()),
     width_(0),
     allowed_(0),
+    maxImbalance_(readMaxImbalance(couplingDict)),
     work0_(0), friction0_(0), damping0_(0),
-    splits_(0), maxHeld_(0), maxOwned_(0),
-    cpuStep_(0), cpuExchange_(0), cpuMerge_(0)
+    fresh_(false),
+    splits_(0), handedOver_(0), rebalances_(0), maxHeld_(0), maxOwned_(0),
+    cpuStep_(0), cpuExchange_(0), cpuWait_(0), cpuSplit_(0), cpuMerge_(0)
 {
     const dda::World& w = scene.world();
     const double dMax = w.largestDiameter;
     width_ = (1 + w.settings.broadPhaseMargin)*dMax + dMax;
     allowed_ = 0.5*dMax;
-
-    // edges at equal disc counts of the centres at the start
-    std::vector<double> xs;
-    xs.reserve(w.discs.size());
-    for (const dda::Disc& d : w.discs) xs.push_back(d.x);
-    std::sort(xs.begin(), xs.end());
-    const std::size_t n = xs.size();
-    for (label p = 1; p < nProcs_; ++p)
-    {
-        const std::size_t k = std::min(n - 1, std::size_t(p)*n/std::size_t(nProcs_));
-        const double edge = (k == 0) ? xs[0] : 0.5*(xs[k - 1] + xs[k]);
-        edges_.push_back(edge);
-    }
+    setEdges(w);
     Info<< "ddaPisoFoam: discDecomposition shared: " << nProcs_
         << " strips along x, edges (";
     for (std::size_t e = 0; e < edges_.size(); ++e)
@@ -157,7 +166,8 @@ Foam::ddaFoam::discDecomposition::discDecomposition(const bodyScene& scene)
         Info<< (e ? " " : "") << edges_[e];
     }
     Info<< "), halo width " << width_ << " m ("
-        << width_/max(dMax, VSMALL) << " d_max)" << endl;
+        << width_/max(dMax, VSMALL) << " d_max), new edges above "
+        << 100*maxImbalance_ << " % imbalance" << endl;
 }
 
 
@@ -189,20 +199,89 @@ double Foam::ddaFoam::discDecomposition::gapTo
 }
 
 
-void Foam::ddaFoam::discDecomposition::split(const dda::World& scene)
+void Foam::ddaFoam::discDecomposition::setEdges(const dda::World& scene)
+{
+    // edges at equal disc counts of the centres
+    std::vector<double> xs;
+    xs.reserve(scene.discs.size());
+    for (const dda::Disc& d : scene.discs) xs.push_back(d.x);
+    std::sort(xs.begin(), xs.end());
+    const std::size_t n = xs.size();
+    edges_.clear();
+    for (label p = 1; p < nProcs_; ++p)
+    {
+        const std::size_t k = std::min(n - 1, std::size_t(p)*n/std::size_t(nProcs_));
+        const double edge = (k == 0) ? xs[0] : 0.5*(xs[k - 1] + xs[k]);
+        edges_.push_back(edge);
+    }
+}
+
+
+bool Foam::ddaFoam::discDecomposition::imbalanced(const dda::World& scene) const
+{
+    std::vector<label> count(nProcs_, 0);
+    for (const dda::Disc& d : scene.discs) ++count[ownerOf(d.x)];
+    const double share = double(scene.discs.size())/nProcs_;
+    for (const label c : count)
+    {
+        if (std::abs(c - share) > maxImbalance_*share) return true;
+    }
+    return false;
+}
+
+
+void Foam::ddaFoam::discDecomposition::resplit(const dda::World& scene)
+{
+    // every rank decides from the same discs: the same edges everywhere
+    if (imbalanced(scene))
+    {
+        setEdges(scene);
+        ++rebalances_;
+    }
+    split(scene, handOverContacts(scene));
+}
+
+
+bool Foam::ddaFoam::discDecomposition::heldBy
+(
+    const dda::World& scene,
+    int i,
+    int p
+) const
+{
+    const double x = scene.discs[i].x;
+    return ownerOf(x) == p || gapTo(scene, x, p) <= width_;
+}
+
+
+void Foam::ddaFoam::discDecomposition::split
+(
+    const dda::World& scene,
+    const std::vector<dda::Contact>& contacts
+)
 {
     const std::size_t n = scene.discs.size();
+    // the discs this rank now owns that another rank owned at the split
+    // before: handed over here with their contacts
+    const std::vector<int> before(owner_);
     owner_.assign(n, 0);
     localIndex_.assign(n, -1);
     local_.clear();
     sendTo_.assign(nProcs_, std::vector<int>());
     recvFrom_.assign(nProcs_, std::vector<int>());
-    for (std::size_t i = 0; i < n; ++i) owner_[i] = ownerOf(scene.discs[i].x);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        owner_[i] = ownerOf(scene.discs[i].x);
+        if (before.size() == n && owner_[i] == myProc_ && before[i] != myProc_)
+        {
+            ++handedOver_;
+        }
+    }
     for (std::size_t i = 0; i < n; ++i)
     {
         const dda::Disc& d = scene.discs[i];
         const int o = owner_[i];
-        if (o == myProc_ || gapTo(scene, d.x, myProc_) <= width_)
+        if (heldBy(scene, int(i), myProc_))
         {
             localIndex_[i] = int(local_.size());
             local_.push_back(int(i));
@@ -246,7 +325,7 @@ void Foam::ddaFoam::discDecomposition::split(const dda::World& scene)
     // the contacts between discs held here, renumbered: the map is
     // increasing, so the list stays in key order
     dda::World& w = *world_;
-    for (const dda::Contact& c : scene.contacts.contacts)
+    for (const dda::Contact& c : contacts)
     {
         const int i = localIndex_[c.i];
         const int k = c.wall ? c.k : localIndex_[c.k];
@@ -271,6 +350,7 @@ void Foam::ddaFoam::discDecomposition::split(const dda::World& scene)
     }
     // a new World: a new integrator, with no cache of an earlier one
     integrator_ = model_->newIntegrator();
+    fresh_ = true;
     ++splits_;
     maxHeld_ = max(maxHeld_, label(local_.size()));
     maxOwned_ = max(maxOwned_, owned);
@@ -283,16 +363,12 @@ void Foam::ddaFoam::discDecomposition::split(const dda::World& scene)
 }
 
 
-void Foam::ddaFoam::discDecomposition::exchange()
+void Foam::ddaFoam::discDecomposition::sumContactLoads()
 {
-    dda::World& w = *world_;
-    const std::size_t n = w.discs.size();
-
-    // F_n of the discs sent: weight + loads + the contact forces of the
-    // contacts, summed per disc in key order (the integrator's sums)
-    fx_.assign(n, 0.0);
-    fy_.assign(n, 0.0);
-    ft_.assign(n, 0.0);
+    const dda::World& w = *world_;
+    std::fill(fx_.begin(), fx_.end(), 0.0);
+    std::fill(fy_.begin(), fy_.end(), 0.0);
+    std::fill(ft_.begin(), ft_.end(), 0.0);
     for (const dda::Contact& c : w.contacts.contacts)
     {
         const bool k = !c.wall && sent_[c.k];
@@ -312,13 +388,38 @@ void Foam::ddaFoam::discDecomposition::exchange()
             ft_[c.k] += c.lk*c.fT;
         }
     }
+}
+
+
+bool Foam::ddaFoam::discDecomposition::exchange(bool far)
+{
+    dda::World& w = *world_;
+    const std::size_t n = w.discs.size();
+
+    // F_n of the discs sent: weight + loads + the contact forces, those the
+    // integrator summed at its last step of this World, or, before its first
+    // (a new split), the contacts' summed per disc in key order as it sums
+    // them (reading world.contacts makes it write out its contact records)
+    fx_.resize(n);
+    fy_.resize(n);
+    ft_.resize(n);
+    bool summed = true;
+    for (std::size_t a = 0; a < n && summed; ++a)
+    {
+        summed = !sent_[a]
+         || integrator_->lastContactLoad(w, a, fx_[a], fy_[a], ft_[a]);
+    }
+    if (!summed) sumContactLoads();
 
     std::vector<scalarList> sendBuf(nProcs_), recvBuf(nProcs_);
     const label start = UPstream::nRequests();
+    // a message to and from every other rank, its first value the sender's
+    // verdict of the split check: every rank learns every verdict with the
+    // halo, without a reduction of its own
     for (int p = 0; p < nProcs_; ++p)
     {
-        if (recvFrom_[p].empty()) continue;
-        recvBuf[p].setSize(haloValues*recvFrom_[p].size());
+        if (p == myProc_) continue;
+        recvBuf[p].setSize(1 + haloValues*recvFrom_[p].size());
         UIPstream::read
         (
             Pstream::commsTypes::nonBlocking, p,
@@ -328,10 +429,11 @@ void Foam::ddaFoam::discDecomposition::exchange()
     }
     for (int p = 0; p < nProcs_; ++p)
     {
-        if (sendTo_[p].empty()) continue;
+        if (p == myProc_) continue;
         scalarList& buf = sendBuf[p];
-        buf.setSize(haloValues*sendTo_[p].size());
+        buf.setSize(1 + haloValues*sendTo_[p].size());
         label m = 0;
+        buf[m++] = far ? 1 : 0;
         for (const int i : sendTo_[p])
         {
             const int a = localIndex_[i];
@@ -348,11 +450,16 @@ void Foam::ddaFoam::discDecomposition::exchange()
             reinterpret_cast<const char*>(buf.cdata()), buf.byteSize()
         );
     }
+    const double w0 = cpuNow();
     UPstream::waitRequests(start);
+    cpuWait_ += cpuNow() - w0;
+    bool anyFar = far;
     for (int p = 0; p < nProcs_; ++p)
     {
+        if (p == myProc_) continue;
         label m = 0;
         const scalarList& buf = recvBuf[p];
+        anyFar = anyFar || buf[m++] != 0;
         for (const int i : recvFrom_[p])
         {
             dda::Disc& d = w.discs[localIndex_[i]];
@@ -361,6 +468,7 @@ void Foam::ddaFoam::discDecomposition::exchange()
             d.extFx = buf[m++]; d.extFy = buf[m++]; d.extTorque = buf[m++];
         }
     }
+    return anyFar;
 }
 
 
@@ -406,7 +514,7 @@ bool Foam::ddaFoam::discDecomposition::movedTooFar() const
         const double dy = w.discs[a].y - y0_[a];
         far = dx*dx + dy*dy > allowed_*allowed_;
     }
-    return returnReduce(far, orOp<bool>());
+    return far;
 }
 
 
@@ -414,25 +522,45 @@ void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
 {
     const dda::World& w = *world_;
 
-    // this rank's owned discs, and the contacts of which it owns the first
-    // disc (every contact of an owned disc is held here, above)
-    label nOwned = 0, nContacts = 0;
-    for (const dda::Disc& d : w.discs) nOwned += d.halo ? 0 : 1;
+    // this rank's owned discs, the state terms of the energy over them and
+    // over the contacts of which it owns the first disc (the sums of
+    // World::updateEnergy), and those contacts that touch (gN < 0) for the
+    // flight rule
+    label nOwned = 0, nTouching = 0;
+    double kinetic = 0, gravitational = 0, elasticN = 0, elasticT = 0;
+    for (const dda::Disc& d : w.discs)
+    {
+        if (d.halo) continue;
+        ++nOwned;
+        if (d.fixed) continue;
+        kinetic +=
+            0.5*d.mass*(d.vx*d.vx + d.vy*d.vy) + 0.5*d.inertia*d.omega*d.omega;
+        gravitational -= w.weightX(d)*d.x + w.weightY(d)*d.y;
+    }
+    const double kn = w.settings.contact.kn, kt = w.settings.contact.kt;
     for (const dda::Contact& c : w.contacts.contacts)
     {
-        nContacts += w.discs[c.i].halo ? 0 : 1;
+        if (w.discs[c.i].halo) continue;
+        elasticN += 0.5*kn*c.gN*c.gN;
+        elasticT += 0.5*kt*c.gT*c.gT;
+        nTouching += c.gN < 0 ? 1 : 0;
     }
-    const label head = 6;
+    const label head = 11;
     List<scalarList> all(nProcs_);
     scalarList& mine = all[myProc_];
-    mine.setSize(head + discValues*nOwned + contactValues*nContacts);
+    mine.setSize(head + discValues*nOwned + 2*nTouching);
     label m = 0;
     mine[m++] = nOwned;
-    mine[m++] = nContacts;
+    mine[m++] = nTouching;
     mine[m++] = w.energy.externalWork - work0_;
     mine[m++] = w.energy.dissipatedFriction - friction0_;
     mine[m++] = w.energy.dissipatedDamping - damping0_;
     mine[m++] = w.diagnostics.largestOverlapRatio;
+    mine[m++] = kinetic;
+    mine[m++] = gravitational;
+    mine[m++] = elasticN;
+    mine[m++] = elasticT;
+    mine[m++] = 0;
     for (std::size_t a = 0; a < w.discs.size(); ++a)
     {
         const dda::Disc& d = w.discs[a];
@@ -443,23 +571,31 @@ void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
     }
     for (const dda::Contact& c : w.contacts.contacts)
     {
-        if (w.discs[c.i].halo) continue;
-        packContact(c, local_[c.i], c.wall ? c.k : local_[c.k], mine, m);
+        if (w.discs[c.i].halo || !(c.gN < 0)) continue;
+        mine[m++] = local_[c.i];
+        mine[m++] = c.wall ? -1 : local_[c.k];
     }
     Pstream::gatherList(all);
     Pstream::scatterList(all);
 
-    // the whole scene from them, on every rank; the sums in rank order
+    // the discs of the whole scene, on every rank; the sums in rank order.
+    // The scene keeps no contacts between writes (completeScene)
     double work = 0, friction = 0, damping = 0, overlap = 0;
-    std::vector<dda::Contact> contacts;
+    dda::EnergyBudget& e = scene.energy;
+    e.kinetic = e.gravitational = e.elasticNormal = e.elasticTangential = 0;
+    touching_.clear();
     for (int p = 0; p < nProcs_; ++p)
     {
         const scalarList& buf = all[p];
-        const label np = label(buf[0]), nc = label(buf[1]);
+        const label np = label(buf[0]), nt = label(buf[1]);
         work += buf[2];
         friction += buf[3];
         damping += buf[4];
         overlap = std::max(overlap, double(buf[5]));
+        e.kinetic += buf[6];
+        e.gravitational += buf[7];
+        e.elasticNormal += buf[8];
+        e.elasticTangential += buf[9];
         const scalar* v = buf.cdata() + head;
         for (label j = 0; j < np; ++j, v += discValues)
         {
@@ -467,21 +603,141 @@ void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
             d.x = v[1]; d.y = v[2]; d.theta = v[3];
             d.vx = v[4]; d.vy = v[5]; d.omega = v[6];
         }
-        for (label j = 0; j < nc; ++j, v += contactValues)
+        for (label j = 0; j < nt; ++j, v += 2)
         {
-            contacts.push_back(unpackContact(v));
+            touching_.emplace_back(int(v[0]), int(v[1]));
         }
     }
-    std::sort(contacts.begin(), contacts.end());
-    scene.contacts.contacts.swap(contacts);
-    scene.contactsCurrent = true;
+    {
+        std::vector<dda::Contact> none;
+        scene.contacts.contacts.swap(none);
+    }
+    scene.contactsCurrent = false;
     scene.time = w.time;
     scene.diagnostics.steps += nSub;
     scene.diagnostics.largestOverlapRatio = overlap;
-    scene.updateEnergy();
-    scene.energy.externalWork += work;
-    scene.energy.dissipatedFriction += friction;
-    scene.energy.dissipatedDamping += damping;
+    e.externalWork += work;
+    e.dissipatedFriction += friction;
+    e.dissipatedDamping += damping;
+    // the next merge adds what the rank's World counts from here on
+    work0_ = w.energy.externalWork;
+    friction0_ = w.energy.dissipatedFriction;
+    damping0_ = w.energy.dissipatedDamping;
+}
+
+
+std::vector<dda::Contact>
+Foam::ddaFoam::discDecomposition::handOverContacts
+(
+    const dda::World& scene
+) const
+{
+    // every contact of which this rank owns the first disc, to every rank
+    // that will hold both its discs (scene: the discs' states now)
+    const dda::World& w = *world_;
+    std::vector<dda::Contact> mine;
+    std::vector<DynamicList<scalar>> out(nProcs_);
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        if (w.discs[c.i].halo) continue;
+        dda::Contact g = c;
+        g.i = local_[c.i];
+        g.k = c.wall ? c.k : local_[c.k];
+        for (int p = 0; p < nProcs_; ++p)
+        {
+            if (!heldBy(scene, g.i, p) || (!g.wall && !heldBy(scene, g.k, p)))
+            {
+                continue;
+            }
+            if (p == myProc_)
+            {
+                mine.push_back(g);
+                continue;
+            }
+            scalarList one(contactValues);
+            label m = 0;
+            packContact(g, g.i, g.k, one, m);
+            out[p].append(one);
+        }
+    }
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    for (int p = 0; p < nProcs_; ++p)
+    {
+        if (p == myProc_) continue;
+        UOPstream os(p, buffers);
+        os << scalarList(std::move(out[p]));
+    }
+    buffers.finishedSends();
+    for (int p = 0; p < nProcs_; ++p)
+    {
+        if (p == myProc_) continue;
+        UIPstream is(p, buffers);
+        scalarList in;
+        is >> in;
+        for (label j = 0; j + contactValues <= in.size(); j += contactValues)
+        {
+            mine.push_back(unpackContact(in.cdata() + j));
+        }
+    }
+    std::sort(mine.begin(), mine.end());
+    return mine;
+}
+
+
+void Foam::ddaFoam::discDecomposition::completeScene(bodyScene& scene) const
+{
+    // the other ranks' contacts of which they own the first disc to the
+    // master, which takes its own from its World (the peak memory: one
+    // rank's buffer at a time)
+    const dda::World& w = *world_;
+    List<scalarList> all(nProcs_);
+    if (!Pstream::master())
+    {
+        label nContacts = 0;
+        for (const dda::Contact& c : w.contacts.contacts)
+        {
+            nContacts += w.discs[c.i].halo ? 0 : 1;
+        }
+        scalarList& mine = all[myProc_];
+        mine.setSize(contactValues*nContacts);
+        label m = 0;
+        for (const dda::Contact& c : w.contacts.contacts)
+        {
+            if (w.discs[c.i].halo) continue;
+            packContact(c, local_[c.i], c.wall ? c.k : local_[c.k], mine, m);
+        }
+    }
+    Pstream::gatherList(all);
+    if (!Pstream::master()) return;
+
+    std::vector<dda::Contact> contacts;
+    label n = 0;
+    for (const scalarList& buf : all) n += buf.size()/contactValues;
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        n += w.discs[c.i].halo ? 0 : 1;
+    }
+    contacts.reserve(n);
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        if (w.discs[c.i].halo) continue;
+        dda::Contact g = c;
+        g.i = local_[c.i];
+        g.k = c.wall ? c.k : local_[c.k];
+        contacts.push_back(g);
+    }
+    for (scalarList& buf : all)
+    {
+        for (label j = 0; j + contactValues <= buf.size(); j += contactValues)
+        {
+            contacts.push_back(unpackContact(buf.cdata() + j));
+        }
+        buf.clear();
+    }
+    std::sort(contacts.begin(), contacts.end());
+    dda::World& whole = scene.world();
+    whole.contacts.contacts.swap(contacts);
+    whole.contactsCurrent = true;
 }
 
 
@@ -498,70 +754,111 @@ void Foam::ddaFoam::discDecomposition::advance
 {
     const double c0 = cpuNow();
     dda::World& whole = scene.world();
-    split(whole);
+    double splitCpu = 0;
+    if (!world_)
+    {
+        split(whole, whole.contacts.contacts);
+        splitCpu += cpuNow() - c0;
+    }
+    else if (imbalanced(whole))
+    {
+        // the scene's discs (their loads too) are current between fluid steps
+        resplit(whole);
+        splitCpu += cpuNow() - c0;
+    }
+    else
+    {
+        takeLoads(whole);
+    }
     const scalar h = dt/max(nSub, label(1));
     const bool anyLoose =
         beforeStep
      && std::find(inBed.begin(), inBed.end(), char(0)) != inBed.end();
-    label sinceSplit = 0;
+    label sinceMerge = 0;
     double stepCpu = 0, exchangeCpu = 0;
     for (label k = 0; k < max(nSub, label(1)); ++k)
     {
         const double t0 = cpuNow();
-        if (k > 0 && movedTooFar())
-        {
-            merge(whole, sinceSplit);
-            split(whole);
-            sinceSplit = 0;
-        }
-        dda::World& w = *world_;
+        double thisSplit = 0;
+        dda::World* w = world_.get();
         if (beforeStep)
         {
             // the loads of the whole scene from the state of the discs this
             // rank advances; those of its owned discs are taken
-            for (std::size_t a = 0; a < w.discs.size(); ++a)
+            for (std::size_t a = 0; a < w->discs.size(); ++a)
             {
-                if (w.discs[a].halo) continue;
+                if (w->discs[a].halo) continue;
                 dda::Disc& d = whole.discs[local_[a]];
-                const dda::Disc& s = w.discs[a];
+                const dda::Disc& s = w->discs[a];
                 d.x = s.x; d.y = s.y; d.theta = s.theta;
                 d.vx = s.vx; d.vy = s.vy; d.omega = s.omega;
             }
             if (anyLoose) share(whole, inBed);
             beforeStep(h);
-            for (std::size_t a = 0; a < w.discs.size(); ++a)
-            {
-                if (w.discs[a].halo) continue;
-                const dda::Disc& d = whole.discs[local_[a]];
-                w.discs[a].extFx = d.extFx;
-                w.discs[a].extFy = d.extFy;
-                w.discs[a].extTorque = d.extTorque;
-            }
+            takeLoads(whole);
         }
-        exchange();
-        const double t1 = cpuNow();
+        if (exchange(!fresh_ && movedTooFar()))
+        {
+            // the hand-over: the discs' states are current in the whole
+            // scene (their loads too), the contacts come from the owners of
+            // their first discs; then the halo of the new split
+            const double s0 = cpuNow();
+            if (sinceMerge > 0) merge(whole, sinceMerge);
+            sinceMerge = 0;
+            resplit(whole);
+            w = world_.get();
+            thisSplit = cpuNow() - s0;
+            exchange(false);
+        }
+        fresh_ = false;
+        const double t2 = cpuNow();
         try
         {
-            integrator_->step(w, h);
+            integrator_->step(*w, h);
         }
         catch (const dda::Error& e)
         {
             FatalErrorInFunction
-                << "The DDA sub-step from time " << w.time << " (deltaT "
+                << "The DDA sub-step from time " << w->time << " (deltaT "
                 << h << ") of rank " << myProc_ << " failed:" << nl
                 << "    " << e.what() << exit(FatalError);
         }
-        ++sinceSplit;
-        const double t2 = cpuNow();
-        exchangeCpu += t1 - t0;
-        stepCpu += t2 - t1;
+        ++sinceMerge;
+        const double t3 = cpuNow();
+        // the loads and the exchanges (the split check with them), less a
+        // new split
+        splitCpu += thisSplit;
+        exchangeCpu += t2 - t0 - thisSplit;
+        stepCpu += t3 - t2;
     }
-    const double t3 = cpuNow();
-    merge(whole, sinceSplit);
+    const double t4 = cpuNow();
+    merge(whole, sinceMerge);
     cpuStep_ += stepCpu;
     cpuExchange_ += exchangeCpu;
-    cpuMerge_ += cpuNow() - t3;
+    cpuSplit_ += splitCpu;
+    cpuMerge_ += cpuNow() - t4;
+    label held = label(world_->discs.size()), owned = 0;
+    for (const dda::Disc& d : world_->discs) owned += d.halo ? 0 : 1;
+    Pout<< "discDecomposition: rank " << myProc_ << " at time " << whole.time
+        << ": " << held << " discs held, " << owned << " owned" << endl;
     scene.advancedOutside(dt, nSub, cpuNow() - c0);
+}
+
+
+void Foam::ddaFoam::discDecomposition::takeLoads(const dda::World& whole)
+{
+    dda::World& w = *world_;
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    {
+        if (w.discs[a].halo) continue;
+        const dda::Disc& d = whole.discs[local_[a]];
+        w.discs[a].extFx = d.extFx;
+        w.discs[a].extFy = d.extFy;
+        w.discs[a].extTorque = d.extTorque;
+    }
+    // the rank's World runs on the scene's clock, as a serial run's
+    w.time = whole.time;
+    w.diagnostics.steps = whole.diagnostics.steps;
 }
 
 
@@ -569,8 +866,11 @@ void Foam::ddaFoam::discDecomposition::summary() const
 {
     Pout<< "discDecomposition: rank " << myProc_ << ": at most " << maxHeld_
         << " discs held, " << maxOwned_ << " owned; " << splits_
-        << " splits; CPU s: sub-steps " << cpuStep_ << ", exchanges and"
-        << " loads " << cpuExchange_ << ", merges " << cpuMerge_ << endl;
+        << " splits (" << rebalances_ << " with new strip edges), "
+        << handedOver_ << " discs handed over to this rank;"
+        << " CPU s: sub-steps " << cpuStep_ << ", exchanges and loads "
+        << cpuExchange_ << " (of which waits " << cpuWait_ << "), splits "
+        << cpuSplit_ << ", merges " << cpuMerge_ << endl;
 }
 
 

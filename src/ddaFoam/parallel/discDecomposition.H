@@ -9,23 +9,28 @@ Description
     (coupling { discDecomposition shared; }, docs/coupling.md "Parallel
     runs").
 
-    Strips along x, one per rank, their edges fixed at the start so that
-    each strip holds N/P of the discs (by their centres; a periodic scene's
-    strips tile its period, the first and last ranks are then neighbours).
-    A rank owns the discs whose centre is in its strip and holds, besides,
-    a HALO: every disc of another strip whose centre is within
+    Strips along x, one per rank, their edges set so that each strip holds
+    N/P of the discs (by their centres; a periodic scene's strips tile its
+    period, the first and last ranks are then neighbours): at the start,
+    and again at a split when a strip's count departs from N/P by more than
+    coupling { maxImbalance 0.1; } of it (checked at every new split and at
+    the start of every fluid step, from the same discs on every rank).
+    At a split a rank owns the discs whose centre is in its strip and holds,
+    besides, a HALO: every disc of another strip whose centre is within
         W = (1 + broadPhaseMargin) d_max + d_max
     of its strip (dda::Disc::halo). The rank's own dda::World holds these
     discs in increasing global id, so its contact keys, pair order and the
     order of every force sum are the ones of the whole scene: an owned
-    disc's forces are the serial ones to the bit.
+    disc's forces are the serial ones to the bit. The World and its
+    integrator are kept from one fluid step to the next.
 
     Every sub-step, before the step, each owner sends the discs that
     another rank holds as halo (its send list, the same on both sides:
     every rank derives every rank's lists from the same scene):
     x, y, theta, vx, vy, omega and its whole load F_n (weight + external
-    loads + the contact forces of its contacts, summed in key order as the
-    integrator sums them). The explicit integrator kicks a halo disc with
+    loads + the contact forces the integrator summed at its last step,
+    dda::Integrator::lastContactLoad; before a new World's first step, its
+    contacts' summed in key order, as the integrator sums them). The explicit integrator kicks a halo disc with
     that load only (Disc.hpp), so its half-step state x_{n+1}, v_{n+1/2},
     which the contact pass reads, is the owner's to the bit; a halo disc's
     end-of-step velocity is not and is replaced by the next exchange.
@@ -33,29 +38,31 @@ Description
     d_max, hence in the halo, from its first overlap on: both ranks that
     hold it evaluate it from the same states.
 
-    The coupling keeps the whole scene (bodyScene::world()) on every rank:
-    exposure, mapping, the flight rule, the flux and the outputs read it.
-    After the sub-steps of a fluid step each rank sends its owned discs and
-    their contacts (by their first disc) to every rank (gatherList,
-    scatterList), which rebuild the whole scene from them: every rank then
-    holds the same bits, those a serial run holds. The next fluid step
-    starts from a new split of the scene with the discs' new owners (a
-    disc crossing a strip edge is handed over with its contacts there).
-    Within a fluid step a disc may move d_max/2 from where the split found
-    it (then nothing that was beyond W can reach an owned disc); a disc
-    that moves further triggers a new split at that sub-step.
+    New split (the hand-over): when a disc held anywhere has moved more
+    than d_max/2 since the split (checked before every sub-step, each rank's
+    verdict first in its halo message to every other rank),
+    the owned discs' states are gathered on every rank, each rank sends the
+    contacts of which it owns the first disc to the ranks that will hold
+    both discs, and every rank splits again: a disc that crossed a strip
+    edge changes owner with its contacts. Within that displacement nothing
+    that was beyond W can reach an owned disc.
 
-    Energy budget of the whole scene after the merge: kinetic,
-    gravitational and elastic terms from its discs and contacts
-    (World::updateEnergy); the external work summed over the owners in
-    rank order, less the work a rank counts for a halo disc's wrap
-    through the period (gx != 0); the dissipation: each rank's pair pass
-    less that of its contacts whose first disc is halo there (the owner of
-    that disc counts them), recomputed after each sub-step from the
-    contacts before and after it with the integrator's formulas
-    (ExplicitIntegrator.cpp, contactLaw and pairOpened) and the half-step
-    velocities from the displacements, summed over the ranks in rank
-    order.
+    The coupling reads the whole scene (bodyScene::world()) on every rank
+    for its discs only: after the sub-steps of a fluid step each rank sends
+    every rank its owned discs' states, its share of the energy and its
+    touching contacts as pairs of disc ids (touching(), for the flight
+    rule); the scene keeps no contacts. completeScene gathers them to the
+    master before it writes, in key order: the files are those of a serial
+    or replicated run.
+
+    Energy budget of the whole scene: kinetic, gravitational and elastic
+    terms summed per rank over its owned discs and the contacts of which it
+    owns the first disc (World::updateEnergy's sums), then over the ranks in
+    rank order; the external work and the dissipation likewise, each rank's
+    since the gather before: the explicit integrator leaves out a halo
+    disc's work (the wrap through the period included) and the dissipation
+    of the contacts whose first disc is a halo copy (their owners count
+    them).
 
     Only the explicit integrator on a disc scene (no polygons) can be
     shared: the implicit step couples every contact of the scene in one
@@ -80,6 +87,7 @@ SourceFiles
 
 #include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -111,6 +119,9 @@ public:
         const dictionary& couplingDict
     );
 
+    //- coupling { maxImbalance <f>; } (default 0.1, > 0: FatalIOError)
+    static scalar readMaxImbalance(const dictionary& couplingDict);
+
 
 private:
 
@@ -126,6 +137,10 @@ private:
 
         //- Halo width W [m] and the displacement allowed between splits
         double width_, allowed_;
+
+        //- New strip edges at a split when a strip's disc count departs
+        //  from N/P by more than this fraction
+        double maxImbalance_;
 
         //- Per disc of the scene: its owner at the last split
         std::vector<int> owner_;
@@ -155,11 +170,20 @@ private:
         //  of the contacts whose first disc is halo: their owners count them)
         double work0_, friction0_, damping0_;
 
-        //- Statistics: splits, the largest count held and owned
-        label splits_, maxHeld_, maxOwned_;
+        //- The touching pairs of the last merge (global ids)
+        std::vector<std::pair<int, int>> touching_;
 
-        //- CPU seconds of this rank's sub-steps, exchanges and merges
-        scalar cpuStep_, cpuExchange_, cpuMerge_;
+        //- No sub-step since the last split
+        bool fresh_;
+
+        //- Statistics: splits, discs handed over to this rank, splits with
+        //  new edges, the largest count held and owned
+        label splits_, handedOver_, rebalances_, maxHeld_, maxOwned_;
+
+        //- CPU seconds of this rank's sub-steps, exchanges (with the
+        //  loads and the split check), of these the waits for the other
+        //  ranks' halo messages, splits and merges
+        scalar cpuStep_, cpuExchange_, cpuWait_, cpuSplit_, cpuMerge_;
 
 
     // Private Member Functions
@@ -167,38 +191,76 @@ private:
         //- The rank whose strip holds x
         int ownerOf(double x) const;
 
+        //- Strip edges at equal counts of the discs' centres of scene
+        void setEdges(const dda::World& scene);
+
+        //- Some strip's count of scene's centres departs from N/P by more
+        //  than maxImbalance_ of it
+        bool imbalanced(const dda::World& scene) const;
+
+        //- A new split of scene (the discs' states current), with new
+        //  edges when imbalanced (collective)
+        void resplit(const dda::World& scene);
+
         //- Distance [m] from x to strip p (0 inside; through the period
         //  when there is one)
         double gapTo(const dda::World& scene, double x, int p) const;
 
-        //- Splits scene: owners, lists, this rank's World and integrator
-        void split(const dda::World& scene);
+        //- Whether rank p holds disc i of scene (owned or halo) when split
+        //  from the discs' positions now
+        bool heldBy(const dda::World& scene, int i, int p) const;
 
-        //- Halo exchange before a sub-step (collective)
-        void exchange();
+        //- Splits scene: owners, lists, this rank's World and integrator;
+        //  contacts: those of the discs held here, global ids, key order
+        //  (more may be given)
+        void split
+        (
+            const dda::World& scene,
+            const std::vector<dda::Contact>& contacts
+        );
 
-        //- Every rank's owned discs and contacts into scene (collective)
+        //- The hand-over: the contacts this rank will hold at a split of
+        //  scene now, from the ranks that own their first discs (collective)
+        std::vector<dda::Contact> handOverContacts(const dda::World& scene) const;
+
+        //- The loads the coupling set on the whole scene's discs into this
+        //  rank's owned discs, and the scene's time and step count
+        void takeLoads(const dda::World& whole);
+
+        //- The contact forces of the discs sent, summed per disc from the
+        //  World's contacts in key order (the integrator's sums), into
+        //  fx_, fy_, ft_
+        void sumContactLoads();
+
+        //- Halo exchange before a sub-step, with every rank's verdict of the
+        //  split check (far: this rank's); whether any rank's is true
+        //  (collective)
+        bool exchange(bool far);
+
+        //- Every rank's owned discs into scene, with the energy budget
+        //  and the touching pairs (collective); the scene's contacts are
+        //  dropped
         void merge(dda::World& scene, label nSub);
 
         //- The state of every free disc not inBed (in flight) from its
         //  owner into scene on every rank (collective)
         void share(dda::World& scene, const std::vector<char>& inBed) const;
 
-        //- Any disc of any rank moved more than allowed_ since the split
-        //  (collective)
+        //- A disc held here moved more than allowed_ since the split
         bool movedTooFar() const;
 
 
 public:
 
     //- Strips of the scene at the start over the ranks of this run
-    discDecomposition(const bodyScene& scene);
+    //  (couplingDict: maxImbalance)
+    discDecomposition(const bodyScene& scene, const dictionary& couplingDict);
 
 
     // Member Functions
 
         //- Advances scene.world() by dt in nSub sub-steps, every rank its
-        //  strip; the whole scene merged at the end (collective).
+        //  strip; the whole scene's discs gathered at the end (collective).
         //  beforeStep(h) sets the loads of the whole scene before each
         //  sub-step from the discs' state: that of the discs not inBed is
         //  brought from their owners to every rank first, so that every
@@ -211,6 +273,17 @@ public:
             const std::function<void(scalar)>& beforeStep,
             const std::vector<char>& inBed
         );
+
+        //- The contacts of the scene on the master, before it writes
+        //  (collective)
+        void completeScene(bodyScene& scene) const;
+
+        //- The touching contacts of the scene at the last merge, as pairs
+        //  of disc ids (-1: a wall), for the flight rule
+        const std::vector<std::pair<int, int>>& touching() const
+        {
+            return touching_;
+        }
 
         //- The per-rank lines of the end of the run
         void summary() const;
