@@ -615,12 +615,14 @@ Foam::ddaFoam::bodyScene::bodyScene
     stepsAtRow_(0)
 {
     // The library's threads (dda/Threads.hpp): OMP_NUM_THREADS when set, else the cores
-    // available in a serial run and 1 per rank in a parallel one (its ranks share the cores).
+    // available in a serial run and 1 per rank in a parallel one (its ranks share the cores,
+    // so no rank pins its threads to them: the cores are the MPI launcher's to hand out).
     try
     {
         const bool fromEnvironment =
             std::getenv("OMP_NUM_THREADS") || !Pstream::parRun();
         dda::setThreadCount(fromEnvironment ? dda::defaultThreadCount() : 1);
+        dda::setThreadPinning(!Pstream::parRun() && dda::defaultThreadPinning());
     }
     catch (const dda::Error& e)
     {

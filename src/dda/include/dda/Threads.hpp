@@ -14,10 +14,24 @@
 // doubles anywhere.
 //
 // T: setThreadCount(T); at start-up T = defaultThreadCount(), which is OMP_NUM_THREADS when
-// set (its first entry, like OpenMP), else the cores available
-// (std::thread::hardware_concurrency). A parallel run of the OpenFOAM adapter sets 1 per
-// rank. A body that itself calls runOnThreads (nested), or a call made while another thread
-// runs the pool, runs on the calling thread alone (T = 1): same results, no dead-lock.
+// set (its first entry, like OpenMP), else the cores available (the process's affinity mask,
+// sched_getaffinity: `taskset -c 1` gives 1). A parallel run of the OpenFOAM adapter sets 1
+// per rank. A body that itself calls runOnThreads (nested), or a call made while another
+// thread runs the pool, runs on the calling thread alone (T = 1): same results, no
+// dead-lock.
+//
+// Pinning (asked for with OMP_PROC_BIND, as OpenMP's; off by default, as libgomp's): on
+// T > 1 threads the pool binds thread t (the caller is 0) to the t-th core of the process's
+// affinity mask (as it was at the first parallel loop), so that the threads neither share a
+// core nor migrate between the stages of a step. Only when the mask has at least T cores
+// (`taskset -c 1` with T = 2: no pinning); a parallel run of the OpenFOAM adapter never pins
+// (its ranks share the cores, and their masks are the MPI launcher's business). Off by
+// default because on a machine that other processes load a pinned thread waits for its own
+// core while the other is free: the 20,100-disc bench on 2 threads at load 2 took 4.2 - 5.9 s
+// pinned against 2.3 - 3.4 s not (docs/performance.md, "Threads").
+// A loop that runs on one thread changes no pin (a small loop of a pinned run must not
+// cost two system calls); a loop on several threads with pinning off, or on more threads
+// than the mask has cores, gives every thread the whole mask back.
 
 #include <algorithm>
 #include <atomic>
@@ -36,9 +50,21 @@ int threadCount();
 void setThreadCount(int T);
 
 //! OMP_NUM_THREADS's first entry when set (throws dda::Error naming the variable and its
-//! value when that is not a positive integer), else std::thread::hardware_concurrency (1
-//! when unknown).
+//! value when that is not a positive integer), else the cores of the process's affinity
+//! mask (std::thread::hardware_concurrency when it cannot be read, 1 when unknown).
 int defaultThreadCount();
+
+//! Whether the pool pins its threads (above): OMP_PROC_BIND unset or false -> false; true,
+//! close, spread, master, primary -> true (throws dda::Error naming the variable and its
+//! value otherwise).
+bool defaultThreadPinning();
+
+//! Turns pinning on or off for the following parallel loops (at start-up
+//! defaultThreadPinning()).
+void setThreadPinning(bool pin);
+
+//! Whether the last parallel loop on more than one thread ran with its threads pinned.
+bool threadsPinned();
 
 namespace detail {
 void runOnThreads(void (*body)(void* context, int t, int T), void* context, int T);

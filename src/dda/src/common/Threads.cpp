@@ -7,7 +7,11 @@
 #include "dda/Threads.hpp"
 #include "dda/Error.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <atomic>
+#include <cctype>
 #include <condition_variable>
 #include <cstdlib>
 #include <exception>
@@ -43,14 +47,17 @@ public:
         for (std::thread& w : workers_) w.join();
     }
 
-    void run(void (*body)(void*, int, int), void* context, int T)
+    void run(void (*body)(void*, int, int), void* context, int T, bool pin)
     {
         while (static_cast<int>(workers_.size()) < T - 1)
         {
             const int t = static_cast<int>(workers_.size()) + 1;
             errors_.resize(t + 1);
             workers_.emplace_back([this, t] { work(t); });
+            // (a new thread has its creator's mask: a pinned caller's single core)
+            workerCore_.push_back(callerPinned_ ? inherited : wholeMask);
         }
+        bind(pin, T);
         errors_.assign(T, nullptr);
         {
             std::lock_guard<std::mutex> lock(mutex_);
@@ -72,7 +79,68 @@ public:
             if (e) std::rethrow_exception(e);
     }
 
+    bool pinned() const { return callerPinned_; }
+
 private:
+    static void setMask(pthread_t thread, const cpu_set_t& mask)
+    {
+        // (a refusal, e.g. by a container's policy, leaves the thread where it was: only the
+        // speed depends on it)
+        pthread_setaffinity_np(thread, sizeof(cpu_set_t), &mask);
+    }
+
+    static cpu_set_t onlyCore(int cpu)
+    {
+        cpu_set_t one;
+        CPU_ZERO(&one);
+        CPU_SET(cpu, &one);
+        return one;
+    }
+
+    // Thread t on the t-th core of the process's mask, when pinning is asked for and the mask
+    // has T cores; else every thread back on the whole mask. Only changes are applied.
+    void bind(bool pin, int T)
+    {
+        if (!maskRead_)
+        {
+            CPU_ZERO(&mask_);
+            if (sched_getaffinity(0, sizeof(cpu_set_t), &mask_) == 0)
+                for (int c = 0; c < CPU_SETSIZE; ++c)
+                    if (CPU_ISSET(c, &mask_)) cores_.push_back(c);
+            maskRead_ = true;
+        }
+        const bool want = pin && T > 1 && static_cast<int>(cores_.size()) >= T;
+        if (want)
+        {
+            if (!callerPinned_ || !pthread_equal(caller_, pthread_self()))
+            {
+                caller_ = pthread_self();
+                setMask(caller_, onlyCore(cores_[0]));
+                callerPinned_ = true;
+            }
+            for (int t = 1; t < T; ++t)
+            {
+                if (workerCore_[t - 1] == cores_[t]) continue;
+                setMask(workers_[t - 1].native_handle(), onlyCore(cores_[t]));
+                workerCore_[t - 1] = cores_[t];
+            }
+        }
+        else
+        {
+            if (callerPinned_ && pthread_equal(caller_, pthread_self()))
+            {
+                setMask(caller_, mask_);
+                callerPinned_ = false;
+            }
+            for (std::size_t w = 0; w < workers_.size(); ++w)
+            {
+                if (workerCore_[w] == wholeMask) continue;
+                setMask(workers_[w].native_handle(), mask_);
+                workerCore_[w] = wholeMask;
+            }
+        }
+    }
+
     void share(int t)
     {
         try { body_(context_, t, T_); }
@@ -114,6 +182,14 @@ private:
     }
 
     std::vector<std::thread> workers_;
+    //! per worker: the core it is pinned to, or
+    static constexpr int wholeMask = -1, inherited = -2;
+    std::vector<int> workerCore_;
+    cpu_set_t mask_;                 // the process's, at the first parallel loop
+    std::vector<int> cores_;         // its cores, in increasing order
+    bool maskRead_ = false;
+    pthread_t caller_{};             // the thread pinned as thread 0
+    bool callerPinned_ = false;
     std::vector<std::exception_ptr> errors_;
     std::mutex mutex_;
     std::condition_variable wake_, done_;
@@ -126,6 +202,8 @@ private:
 };
 
 std::atomic<int> threads_{0};        // 0: not yet set (defaultThreadCount at first use)
+std::atomic<int> pinning_{-1};       // -1: not yet set (defaultThreadPinning at first use)
+std::atomic<bool> pinned_{false};    // the last loop on several threads
 std::mutex poolMutex_;               // one caller at a time runs the pool
 thread_local bool insidePool_ = false;
 
@@ -157,9 +235,57 @@ int defaultThreadCount()
         }
         return static_cast<int>(T);
     }
+    cpu_set_t mask;
+    CPU_ZERO(&mask);
+    if (sched_getaffinity(0, sizeof(cpu_set_t), &mask) == 0 && CPU_COUNT(&mask) > 0)
+        return CPU_COUNT(&mask);
     const unsigned cores = std::thread::hardware_concurrency();
     return cores > 0 ? static_cast<int>(cores) : 1;
 }
+
+bool defaultThreadPinning()
+{
+    const char* env = std::getenv("OMP_PROC_BIND");
+    if (!env || !*env) return false;
+    std::string value(env);
+    std::string word;
+    for (char c : value.substr(0, value.find(',')))
+        word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (word == "false") return false;
+    if (word == "true" || word == "close" || word == "spread" || word == "master"
+     || word == "primary") return true;
+    std::ostringstream os;
+    os << "dda threads: environment variable OMP_PROC_BIND = '" << value
+       << "' is not one of false, true, close, spread, master, primary (whether threads are "
+          "pinned to cores)";
+    throw Error(os.str());
+}
+
+void setThreadPinning(bool pin)
+{
+    pinning_.store(pin ? 1 : 0);
+}
+
+bool threadsPinned()
+{
+    return pinned_.load();
+}
+
+namespace {
+
+bool threadPinning()
+{
+    int pin = pinning_.load();
+    if (pin < 0)
+    {
+        pin = defaultThreadPinning() ? 1 : 0;
+        int unset = -1;
+        if (!pinning_.compare_exchange_strong(unset, pin)) pin = unset;
+    }
+    return pin == 1;
+}
+
+} // namespace
 
 int threadCount()
 {
@@ -217,7 +343,8 @@ void detail::runOnThreads(void (*body)(void*, int, int), void* context, int T)
     if (!lock.owns_lock()) { body(context, 0, 1); return; }
     insidePool_ = true;
     struct Leave { ~Leave() { insidePool_ = false; } } leave;
-    pool().run(body, context, T);
+    pool().run(body, context, T, threadPinning());
+    pinned_.store(pool().pinned());
 }
 
 } // namespace dda
