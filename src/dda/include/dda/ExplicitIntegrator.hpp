@@ -198,13 +198,19 @@ private:
                        char* touching) const;
     void contactPassPart(const World& world, double dt, int t, int T);
     void passSums(StepSums& sums) const;
-    template<bool damping, bool friction, bool direct, bool halos>
+    //! How the law pass hands each pair's forces to its discs: into the pair's slot (summed
+    //! per disc at stage 7), straight into the discs' sums (one thread), or straight into the
+    //! sums of the discs the thread owns and into the slot for the others (several threads,
+    //! ownership built for their number: buildOwnership)
+    enum class ForceSum { slots, direct, owned };
+    template<bool damping, bool friction, ForceSum sum, bool halos>
     void lawPairs(const World& world, double dt, std::size_t blk, const Gap* slot);
-    template<bool direct, bool halos>
+    template<ForceSum sum, bool halos>
     void lawModels(const World& world, double dt, std::size_t blk, const Gap* slot);
-    template<bool direct>
+    template<ForceSum sum>
     void lawBlock(const World& world, double dt, std::size_t blk, const Gap* slot);
     void buildGatherLists();
+    void buildOwnership(int T);
     struct Load;
     struct PairForce;
     //! What the law pass reads: copies of the settings, the step, the arrays
@@ -214,16 +220,17 @@ private:
         ActiveModels active;
         double kn, kt, dt;   //!< [N/m], [N/m], [s]
         const Body* b;
-        PairForce* f;   //!< per pair (the pass on several threads), or
-        Load* fc;       //!< per disc, summed in the pass (on one thread)
+        PairForce* f;   //!< per pair (the pass on several threads), and/or
+        Load* fc;       //!< per disc, summed in the pass (on one thread; owned discs)
+        const char* own;   //!< per pair: ownI, ownK, needsSlot (ForceSum::owned)
     };
     //! What it sums [J], and the largest overlap ratio [-]
     struct LawSums { double friction, damping, elasticN, elasticT, overlap; };
     template<bool damping>
     void pairOpened(const World& world, Pair& p, const LawPass& k, LawSums& s) const;
     //! (returns the pair's touching_ flag: touchingFlag, plus slippingFlag when capped)
-    template<bool damping, bool friction, bool direct>
-    char contactLaw(const World& world, Pair& p, const Gap& c, PairForce& f,
+    template<bool damping, bool friction, ForceSum sum>
+    char contactLaw(const World& world, Pair& p, const Gap& c, std::size_t q,
                     const LawPass& k, LawSums& s) const;
     static constexpr char touchingFlag = 1, slippingFlag = 2;
     double gapAtEnd(const World& world, int i, int k, bool wall) const;
@@ -291,6 +298,15 @@ private:
     std::vector<std::uint32_t> gatherStart_;   // per disc, into gather_ (n + 1)
     std::vector<std::uint32_t> gather_;        // 2 q + 1 when the disc is the pair's k
     bool gatherBuilt_ = false;                 // gather lists of the current pair list
+    //! Ownership (ForceSum::owned): a disc all of whose pairs lie in one thread's share of
+    //! the pass is that thread's, which sums its forces in the pass in increasing pair index
+    //! (the serial order) instead of through the slots; only the other discs (those whose
+    //! pairs straddle two shares, and those without pairs) are gathered from the slots.
+    static constexpr char ownI = 1, ownK = 2, needsSlot = 4;
+    std::vector<int>           owner_;         // per disc: its thread, or -1
+    std::vector<char>          pairOwned_;     // per pair: ownI | ownK | needsSlot
+    std::vector<std::size_t>   ownedFirst_, ownedLast_;   // per thread: its discs within
+    int                        ownedThreads_ = 0;         // T of owner_ (0: not built)
     std::vector<LawSums>       lawSums_;       // per block of pairs
     std::vector<double>        workSums_;      // per block of discs: external work
     std::vector<double>        energySums_;    // per block of discs: kinetic, gravitational
@@ -301,6 +317,7 @@ private:
     //! per thread: the geometry of one block's touching pairs (6a -> 6b, in cache)
     std::vector<std::vector<Gap>> gapScratch_;
     bool                       summedInPass_ = false;    // 6b on one thread summed F_{n+1}
+    bool                       ownedInPass_ = false;     // 6b summed the owned discs' F_{n+1}
 
     // pair list (stage 5) and where the discs were when it was built
     std::vector<Pair>          pairs_, oldPairs_;

@@ -350,6 +350,50 @@ void ExplicitIntegrator::buildGatherLists()
     }
 }
 
+// Which discs each of T threads owns in the pass (ForceSum::owned): those whose pairs (in
+// increasing index: the gather list's first and last) all fall into the thread's share of
+// the pass's blocks. In a heap numbered row by row a disc's pairs are a few rows of indices
+// apart, so all but the discs near the shares' ends are owned.
+void ExplicitIntegrator::buildOwnership(int T)
+{
+    const std::size_t n = bodies_.size(), nPairs = pairs_.size();
+    const std::size_t nBlocks = blocksFor(nPairs, pairBlock);
+    std::vector<std::size_t> firstBlock(T + 1);
+    for (int t = 0; t <= T; ++t) firstBlock[t] = t < T ? shareOf(nBlocks, t, T).first : nBlocks;
+    const auto threadOf = [&](std::size_t q)
+    {
+        const std::size_t blk = q/pairBlock;
+        int t = 0;
+        while (t + 1 < T && firstBlock[t + 1] <= blk) ++t;
+        return t;
+    };
+    owner_.assign(n, -1);
+    ownedFirst_.assign(T, n);
+    ownedLast_.assign(T, 0);
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        const std::uint32_t e0 = gatherStart_[a], e1 = gatherStart_[a + 1];
+        if (e0 == e1) continue;   // no pairs: its sum, 0, comes from the (empty) gather
+        const int t = threadOf(gather_[e0] >> 1);
+        if (threadOf(gather_[e1 - 1] >> 1) != t) continue;
+        owner_[a] = t;
+        ownedFirst_[t] = std::min(ownedFirst_[t], a);
+        ownedLast_[t] = a + 1;
+    }
+    pairOwned_.assign(nPairs, 0);
+    for (std::size_t q = 0; q < nPairs; ++q)
+    {
+        const Pair& p = pairs_[q];
+        const int t = threadOf(q);
+        char own = owner_[p.i] == t ? ownI : 0;
+        if (!p.wall() && owner_[p.k] == t) own |= ownK;
+        const char all = p.wall() ? ownI : char(ownI | ownK);
+        if (own != all) own |= needsSlot;
+        pairOwned_[q] = own;
+    }
+    ownedThreads_ = T;
+}
+
 // --- the step ---------------------------------------------------------------------------
 
 StepReport ExplicitIntegrator::step(World& world, double dt)
@@ -428,9 +472,17 @@ void ExplicitIntegrator::prepareRegion(const World& world)
     // one, the forces are summed per disc in the pass (40 bytes a pair not spent)
     if (threads > 1)
     {
-        if (!gatherBuilt_) buildGatherLists();
+        if (!gatherBuilt_)
+        {
+            buildGatherLists();
+            ownedThreads_ = 0;
+        }
         gatherBuilt_ = true;
         pairForce_.resize(nPairs);
+        // the threads the region will run on (runOnThreads with the discs and discGrain)
+        int T = threads;
+        if (n/discGrain < std::size_t(T)) T = std::max<int>(1, int(n/discGrain));
+        if (T > 1 && ownedThreads_ != T) buildOwnership(T);
     }
 }
 
@@ -655,19 +707,33 @@ void ExplicitIntegrator::contactPassPart(const World& world, double dt, int t, i
     const std::size_t nPairs = pairs_.size();
     const std::size_t nBlocks = blocksFor(nPairs, pairBlock);
     const bool periodic = world.settings.period.has_value();
-    if (t == 0) summedInPass_ = T == 1;
-    Gap* scratch = gapScratch_[t].data();
     // on one thread the forces are summed per disc as the pairs go (the same order as the
-    // gather, without the per-pair slots' memory traffic)
+    // gather, without the per-pair slots' memory traffic); on several, so are those of the
+    // discs the thread owns (buildOwnership), when it was built for this T
+    const bool owned = T > 1 && ownedThreads_ == T;
+    if (t == 0)
+    {
+        summedInPass_ = T == 1;
+        ownedInPass_ = owned;
+    }
+    Gap* scratch = gapScratch_[t].data();
     if (T == 1) std::fill(contactForce_.begin(), contactForce_.end(), Load{});
+    if (owned)
+    {
+        Load* fc = contactForce_.data();
+        const int* owner = owner_.data();
+        for (std::size_t a = ownedFirst_[t]; a < ownedLast_[t]; ++a)
+            if (owner[a] == t) fc[a] = Load{};
+    }
     const auto share = shareOf(nBlocks, t, T);
     for (std::size_t blk = share.first; blk < share.second; ++blk)
     {
         const std::size_t q0 = blk*pairBlock, q1 = std::min(nPairs, q0 + pairBlock);
         if (periodic) gapPass<true>(world, q0, q1, scratch);
         else gapPass<false>(world, q0, q1, scratch);
-        if (T == 1) lawBlock<true>(world, dt, blk, scratch);
-        else lawBlock<false>(world, dt, blk, scratch);
+        if (T == 1) lawBlock<ForceSum::direct>(world, dt, blk, scratch);
+        else if (owned) lawBlock<ForceSum::owned>(world, dt, blk, scratch);
+        else lawBlock<ForceSum::slots>(world, dt, blk, scratch);
     }
 }
 
@@ -692,32 +758,32 @@ void ExplicitIntegrator::passSums(StepSums& sums) const
 // 6b for the block blk, its touching pairs' geometry from slot on: one instance per
 // combination of the models (the flags are then constants: no tests in the loop, fewer
 // registers taken).
-template<bool direct>
+template<ExplicitIntegrator::ForceSum sum>
 void ExplicitIntegrator::lawBlock(const World& world, double dt, std::size_t blk,
                                   const Gap* slot)
 {
-    if (anyHalo_) lawModels<direct, true>(world, dt, blk, slot);
-    else lawModels<direct, false>(world, dt, blk, slot);
+    if (anyHalo_) lawModels<sum, true>(world, dt, blk, slot);
+    else lawModels<sum, false>(world, dt, blk, slot);
 }
 
-template<bool direct, bool halos>
+template<ExplicitIntegrator::ForceSum sum, bool halos>
 void ExplicitIntegrator::lawModels(const World& world, double dt, std::size_t blk,
                                    const Gap* slot)
 {
     const ActiveModels& models = world.models;
     if (models.damping)
     {
-        if (models.friction) lawPairs<true, true, direct, halos>(world, dt, blk, slot);
-        else lawPairs<true, false, direct, halos>(world, dt, blk, slot);
+        if (models.friction) lawPairs<true, true, sum, halos>(world, dt, blk, slot);
+        else lawPairs<true, false, sum, halos>(world, dt, blk, slot);
     }
     else
     {
-        if (models.friction) lawPairs<false, true, direct, halos>(world, dt, blk, slot);
-        else lawPairs<false, false, direct, halos>(world, dt, blk, slot);
+        if (models.friction) lawPairs<false, true, sum, halos>(world, dt, blk, slot);
+        else lawPairs<false, false, sum, halos>(world, dt, blk, slot);
     }
 }
 
-template<bool damping, bool friction, bool direct, bool halos>
+template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum, bool halos>
 void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk,
                                   const Gap* slot)
 {
@@ -725,7 +791,7 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
     // cannot alias them, and the compiler keeps them in registers
     LawPass k{world.settings.contact, world.models, world.settings.contact.kn,
               world.settings.contact.kt, dt, bodies_.data(), pairForce_.data(),
-              contactForce_.data()};
+              contactForce_.data(), pairOwned_.data()};
     k.active.damping = damping;
     k.active.friction = friction;
     char* touching = touching_.data();
@@ -745,7 +811,7 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
             if (p.gN != 0.0) pairOpened<damping>(world, p, k, sums);
             return;
         }
-        touching[q] = contactLaw<damping, friction, direct>(world, p, *slot++, k.f[q], k, sums);
+        touching[q] = contactLaw<damping, friction, sum>(world, p, *slot++, q, k, sums);
     };
     const std::size_t q1 = std::min(nPairs, (blk + 1)*pairBlock);
     for (std::size_t q = blk*pairBlock; q < q1; ++q)
@@ -803,9 +869,9 @@ inline void ExplicitIntegrator::pairOpened(const World& world, Pair& p, const La
 
 // The law of a touching pair p whose geometry 6a wrote into its slot c: the forces F_{n+1}
 // on both discs, the budget terms and the history in place.
-template<bool damping, bool friction, bool direct>
+template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum>
 inline char ExplicitIntegrator::contactLaw(const World& world, Pair& p, const Gap& c,
-                                           PairForce& f, const LawPass& k, LawSums& s) const
+                                           std::size_t q, const LawPass& k, LawSums& s) const
 {
     const Body* b = k.b;
     const int i = p.i, o = p.other();
@@ -838,22 +904,26 @@ inline char ExplicitIntegrator::contactLaw(const World& world, Pair& p, const Ga
     // several threads into the pair's slot, summed per disc at stage 7)
     const double fx = -r.fN*nx - r.fT*ny;
     const double fy = -r.fN*ny + r.fT*nx;
-    if constexpr (direct)
+    // (the same operations on every path: a disc's sum gets the same bits)
+    const char own = sum == ForceSum::owned ? k.own[q]
+                   : sum == ForceSum::direct ? char(ownI | ownK) : needsSlot;
+    if (own & ownI)
     {
         Load& fi = k.fc[i];
         fi.x += fx;
         fi.y += fy;
         fi.t += li*r.fT;
-        if (!wall)
-        {
-            Load& fk = k.fc[o];
-            fk.x -= fx;
-            fk.y -= fy;
-            fk.t += lk*r.fT;
-        }
     }
-    else
+    if (!wall && (own & ownK))
     {
+        Load& fk = k.fc[o];
+        fk.x -= fx;
+        fk.y -= fy;
+        fk.t += lk*r.fT;
+    }
+    if (own & needsSlot)
+    {
+        PairForce& f = k.f[q];
         f.x = fx;
         f.y = fy;
         f.ti = li*r.fT;
@@ -890,6 +960,7 @@ void ExplicitIntegrator::gatherKickPart(double dt, int t, int T)
         const std::uint32_t* gather = gather_.data();
         Body* b = bodies_.data();
         const bool summed = summedInPass_;
+        const int* owner = ownedInPass_ ? owner_.data() : nullptr;
         bool ok = true;
         const auto share = shareOf(nBlocks, t, T);
         for (std::size_t blk = share.first; blk < share.second; ++blk)
@@ -899,7 +970,7 @@ void ExplicitIntegrator::gatherKickPart(double dt, int t, int T)
             for (std::size_t a = blk*discBlock; a < a1; ++a)
             {
                 Load f;
-                if (summed) f = fc[a];
+                if (summed || (owner && owner[a] >= 0)) f = fc[a];
                 else
                 {
                     for (std::uint32_t e = start[a]; e < start[a + 1]; ++e)
