@@ -31,6 +31,17 @@ target_include_directories(dda PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(dda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dda PUBLIC Eigen3::Eigen)
 target_compile_options(dda PRIVATE -Wall -Wextra)
+# This machine's instructions (-march=native) without those that round twice as once:
+# no FMA (GCC 12's vectoriser fuses a*b - c*d into vfmaddsub even with -ffp-contract=off, and
+# Eigen then uses FMA too), hence no AVX-512 (Eigen needs FMA with it). So built, every result
+# is that of the default build, bit for bit (peerComparisonBench out= files at 5,050 and
+# 20,100 discs, cmp). Measured no faster (docs/performance.md: the AVX-512 + FMA build ran 4 %
+# faster but its trajectories differ after one step), and a library built so runs only on
+# CPUs like this one: off by default.
+option(DDA_NATIVE "Build the library for this CPU (-march=native, no FMA: same results)" OFF)
+if(DDA_NATIVE)
+  target_compile_options(dda PRIVATE -march=native -mno-avx512f -mno-fma -ffp-contract=off)
+endif()
 
 if(DDA_BUILD_TESTS)
   enable_testing()
