@@ -135,7 +135,8 @@ void fill(std::vector<Record>& records, bool byThreads)
     auto part = [&](int t, int T)
     {
         const auto share = dda::shareOf(blocks, t, T);
-        for (std::size_t a = share.first*recordBlock; a < std::min(n, share.second*recordBlock); ++a)
+        const std::size_t a1 = std::min(n, share.second*recordBlock);
+        for (std::size_t a = share.first*recordBlock; a < a1; ++a)
             for (int k = 0; k < 8; ++k) records[a].v[k] = 1e-3*double(k + 1) + 1e-9*double(a);
     };
     if (byThreads) dda::runOnThreads(part);

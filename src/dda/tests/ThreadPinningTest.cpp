@@ -99,7 +99,8 @@ TEST(ThreadPinning, OmpProcBindReadAsOpenMpDoes)
     const std::string saved = old ? old : "";
     unsetenv("OMP_PROC_BIND");
     EXPECT_FALSE(dda::defaultThreadPinning());
-    for (const char* on : {"true", "TRUE", "close", "spread", "master", "primary", "spread,close"})
+    for (const char* on :
+         {"true", "TRUE", "close", "spread", "master", "primary", "spread,close"})
     {
         setenv("OMP_PROC_BIND", on, 1);
         EXPECT_TRUE(dda::defaultThreadPinning()) << on;
