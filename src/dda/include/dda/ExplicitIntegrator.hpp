@@ -305,6 +305,7 @@ private:
     static constexpr char ownI = 1, ownK = 2, needsSlot = 4;
     std::vector<int>           owner_;         // per disc: its thread, or -1
     std::vector<char>          pairOwned_;     // per pair: ownI | ownK | needsSlot
+    std::vector<char>          blockOwned_;    // per block of pairs: no pair needs a slot
     std::vector<std::size_t>   ownedFirst_, ownedLast_;   // per thread: its discs within
     int                        ownedThreads_ = 0;         // T of owner_ (0: not built)
     std::vector<LawSums>       lawSums_;       // per block of pairs

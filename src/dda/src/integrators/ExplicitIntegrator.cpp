@@ -381,6 +381,7 @@ void ExplicitIntegrator::buildOwnership(int T)
         ownedLast_[t] = a + 1;
     }
     pairOwned_.assign(nPairs, 0);
+    blockOwned_.assign(nBlocks, 1);
     for (std::size_t q = 0; q < nPairs; ++q)
     {
         const Pair& p = pairs_[q];
@@ -388,7 +389,11 @@ void ExplicitIntegrator::buildOwnership(int T)
         char own = owner_[p.i] == t ? ownI : 0;
         if (!p.wall() && owner_[p.k] == t) own |= ownK;
         const char all = p.wall() ? ownI : char(ownI | ownK);
-        if (own != all) own |= needsSlot;
+        if (own != all)
+        {
+            own |= needsSlot;
+            blockOwned_[q/pairBlock] = 0;
+        }
         pairOwned_[q] = own;
     }
     ownedThreads_ = T;
@@ -731,7 +736,10 @@ void ExplicitIntegrator::contactPassPart(const World& world, double dt, int t, i
         const std::size_t q0 = blk*pairBlock, q1 = std::min(nPairs, q0 + pairBlock);
         if (periodic) gapPass<true>(world, q0, q1, scratch);
         else gapPass<false>(world, q0, q1, scratch);
-        if (T == 1) lawBlock<ForceSum::direct>(world, dt, blk, scratch);
+        // (a block whose pairs' discs are all the thread's: the one-thread loop, no test per
+        // pair; most blocks are, all but those at a share's ends)
+        if (T == 1 || (owned && blockOwned_[blk]))
+            lawBlock<ForceSum::direct>(world, dt, blk, scratch);
         else if (owned) lawBlock<ForceSum::owned>(world, dt, blk, scratch);
         else lawBlock<ForceSum::slots>(world, dt, blk, scratch);
     }
