@@ -5,7 +5,8 @@
 //     nBase=10       base row of the triangular pile (dda::makeHexPile, base fixed, gap 0)
 //     kn=1e10 kt=kn mu=0.7 zeta=0   contact law (sphere d = 1 cm, 2650 kg/m^3, gravity -9.81)
 //     factor=10      energyConsistent dt = factor * explicitCriticalStep
-//     T=0            simulated time [s]; 0: 100 steps of the energyConsistent run
+//     T=0            simulated time [s]; 0: `steps` steps of the energyConsistent run
+//     steps=100      (with T=0)
 //     explicit=1     also run explicit at 0.3 dtCrit over the same time (the end-state reference)
 //     tolerance=1e-10 maxIterations=25 maxStepCuts=6   ImplicitSettings
 //     chi=0          ImplicitSettings::highFrequencyDissipation
@@ -14,6 +15,10 @@
 //                    alternates (its change reverses sign from one step to the next), the
 //                    pairs that open or close and the stick/slip changes; and the kinetic
 //                    energy of the explicit run at the same instants
+//     trace=0        N > 0: every Newton iterate of the attempts of steps 1 - N
+//                    (EnergyConsistentIntegrator::IterateTrace: residual, lambda, the pairs
+//                    that flip open <-> closed and stick <-> slip, of them back flips to the
+//                    state of two iterates ago), and their sums over those steps
 //
 // Prints one line of key=value: dtCrit, steps, iterations per step (mean, mean over the
 // second half of the steps, max; newtonAll: the mean with the iterations of the attempts that
@@ -124,6 +129,27 @@ void rattleLine(const dda::World& w, RattleState& st, long step, int iterations,
     st = std::move(nx);
 }
 
+//! The iterates of one step's attempts, one line each, then the step's sums.
+void printTrace(const std::vector<dda::EnergyConsistentIntegrator::IterateTrace>& trace)
+{
+    long it = 0, oc = 0, ocBack = 0, ss = 0, ssBack = 0, br = 0, brBack = 0, small = 0, back = 0;
+    for (const auto& t : trace) {
+        std::printf("iterate step=%ld dt=%.4e it=%d res=%.3e lambda=%.3g%s closed=%d/%d "
+                    "slipping=%d openClose=%d back=%d stickSlip=%d back=%d branch=%d back=%d\n",
+                    t.step, t.dt, t.iteration, t.residual, t.lambda,
+                    t.backtracked ? " (|R|)" : "", t.closed, t.pairs, t.slipping, t.openClose,
+                    t.openCloseBack, t.stickSlip, t.stickSlipBack, t.branch, t.branchBack);
+        if (t.iteration == 0) continue;
+        ++it; oc += t.openClose; ocBack += t.openCloseBack; ss += t.stickSlip;
+        ssBack += t.stickSlipBack; br += t.branch; brBack += t.branchBack;
+        small += t.lambda < 0.05; back += t.backtracked;
+    }
+    if (!trace.empty())
+        std::printf("traceStep step=%ld iterations=%ld openClose=%ld back=%ld stickSlip=%ld "
+                    "back=%ld branch=%ld back=%ld lambdaBelow0.05=%ld backtracked=%ld\n",
+                    trace.front().step, it, oc, ocBack, ss, ssBack, br, brBack, small, back);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -142,7 +168,7 @@ int main(int argc, char** argv)
     const double dtCrit = dda::explicitCriticalStep(start);
     const double dt = num(args, "factor", 10.0)*dtCrit;
     double T = num(args, "T", 0.0);
-    if (!(T > 0.0)) T = 100.0*dt;
+    if (!(T > 0.0)) T = num(args, "steps", 100.0)*dt;
     const long steps = std::max(1L, long(std::lround(T/dt)));
     T = steps*dt;
 
@@ -175,6 +201,8 @@ int main(int argc, char** argv)
                     rest.energy.elastic(), rest.energy.gravitational - g0);
         rattleLine(w, rs, 0, 0, g0);
     }
+    const long traceSteps = long(num(args, "trace", 0.0));
+    if (traceSteps > 0) ec.traceIterates(true);
     const double c0 = cpuSeconds();
     try {
         for (; done < steps; ++done) {
@@ -183,6 +211,10 @@ int main(int argc, char** argv)
             if (2*done >= steps) lateIterations += r.newtonIterations;
             most = std::max(most, r.newtonIterations);
             if (!r.message.empty()) ++cuts;
+            if (done < traceSteps) {
+                printTrace(ec.iterateTrace());
+                ec.traceIterates(done + 1 < traceSteps);
+            }
             if (rattle) rattleLine(w, rs, done + 1, r.newtonIterations, g0);
             if (num(args, "verbose", 0.0) != 0.0)
                 std::printf("step %ld iterations %d%s\n", done + 1, r.newtonIterations,

@@ -138,3 +138,50 @@ TEST(StiffHeapNewton, SeventyEightDiscsWithHighFrequencyDissipationConvergeEvery
         EXPECT_LT(r.energyGrowth, 1e-12) << factor;
     }
 }
+
+// The iterate trace (EnergyConsistentIntegrator::IterateTrace) of the 55-disc heap at 10x from
+// gap 0, first 5 steps (none is cut): one row for the start and one per iteration of each step,
+// the last row's residual the step's, its closed pairs the contacts the step commits; a flip
+// count at least the change of the closed count and of its parity, back flips among the flips,
+// lambda in (0, 1]. Tracing does not change the steps: the same positions, bit for bit.
+TEST(StiffHeapNewton, IterateTraceCountsTheFlipsOfTheIteratesAndLeavesTheStepsAlone)
+{
+    const dda::World start = stiffHeap();
+    const double dt = 10.0*dda::explicitCriticalStep(start);
+    dda::World traced = start, plain = start;
+    dda::EnergyConsistentIntegrator ecTraced, ecPlain;
+    ecTraced.traceIterates(true);
+    std::size_t seen = 0;
+    for (int n = 0; n < 5; ++n) {
+        const dda::StepReport rep = ecTraced.step(traced, dt);
+        ecPlain.step(plain, dt);
+        ASSERT_TRUE(rep.message.empty());
+        const auto& trace = ecTraced.iterateTrace();
+        ASSERT_EQ(trace.size() - seen, std::size_t(rep.newtonIterations) + 1) << n;
+        for (std::size_t r = seen; r < trace.size(); ++r) {
+            const auto& t = trace[r];
+            EXPECT_EQ(t.step, n + 1);
+            EXPECT_EQ(t.iteration, int(r - seen));
+            if (t.iteration == 0) continue;
+            const auto& before = trace[r - 1];
+            const int change = std::abs(t.closed - before.closed);
+            EXPECT_GE(t.openClose, change);
+            EXPECT_EQ((t.openClose - change) % 2, 0);
+            EXPECT_LE(t.openCloseBack, t.openClose);
+            EXPECT_LE(t.stickSlipBack, t.stickSlip);
+            EXPECT_LE(t.stickSlip, t.branch);
+            EXPECT_GT(t.lambda, 0.0);
+            EXPECT_LE(t.lambda, 1.0);
+        }
+        EXPECT_EQ(trace.back().residual, rep.residual);
+        EXPECT_EQ(std::size_t(trace.back().closed), traced.contacts.size());
+        seen = trace.size();
+    }
+    EXPECT_GT(ecTraced.iterateTrace().front().pairs, 0);
+    EXPECT_TRUE(ecPlain.iterateTrace().empty());
+    for (std::size_t i = 0; i < start.discs.size(); ++i) {
+        EXPECT_EQ(traced.discs[i].x, plain.discs[i].x);
+        EXPECT_EQ(traced.discs[i].y, plain.discs[i].y);
+        EXPECT_EQ(traced.discs[i].theta, plain.discs[i].theta);
+    }
+}

@@ -120,6 +120,26 @@ public:
 
     int maxStepCuts() const { return maxStepCuts_; }
 
+    //! One Newton iterate of an attempt (diagnostics for the benchmarks): the pairs' states at
+    //! the iterate against the last two iterates (a back flip returns to the state of two
+    //! iterates ago: a 2-cycle), the line search's step length and the relative residual.
+    struct IterateTrace
+    {
+        long step = 0;             //!< the World's step number being made (1 = the first)
+        double dt = 0.0;           //!< the attempt's step length [s] (< the step's: a piece)
+        int iteration = 0;         //!< 0: the start (no direction, lambda 0)
+        double residual = 0.0;     //!< relative residual at the iterate
+        double lambda = 0.0;       //!< step length along the Newton direction
+        bool backtracked = false;  //!< |R| backtracking instead of the potential line search
+        int pairs = 0, closed = 0, slipping = 0;
+        int openClose = 0, openCloseBack = 0;   //!< flips open <-> closed, of them back flips
+        int stickSlip = 0, stickSlipBack = 0;   //!< stick <-> slip flips (slip != 0 or not)
+        int branch = 0, branchBack = 0;         //!< any change of the tangential branch
+    };
+    //! Records every iterate of every attempt from now on (off by default: nothing kept).
+    void traceIterates(bool on) { tracing_ = on; trace_.clear(); }
+    const std::vector<IterateTrace>& iterateTrace() const { return trace_; }
+
 private:
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);
@@ -138,6 +158,8 @@ private:
     BroadPhase                 broadPhase_;
     std::vector<CandidatePair> pairs_;
     std::vector<double>        history_;
+    bool                       tracing_ = false;
+    std::vector<IterateTrace>  trace_;
 };
 
 } // namespace dda

@@ -44,6 +44,9 @@ struct PairData
     dg::TangentialBranch branchBefore;
     bool settled = false;
     int switches = 0;
+    // the states of the last two iterates, for the iterate trace only
+    dg::TangentialBranch traceBranch, traceBranch2;
+    bool closedBefore = false, closedBefore2 = false;
 };
 
 // Start-of-step data of a pair with a polygon: i the polygon, k a polygon, a disc or a wall as
@@ -339,6 +342,8 @@ struct EnergyConsistentIntegrator::Step
     // the Newton iteration
     Eigen::VectorXd R, Rtrial, qTrial, delta;
     double scale = 0.0, res = 0.0;
+    double stepLength = 0.0;    // the last line search's lambda
+    bool backtracked = false;   // the last line search fell back to |R| backtracking
     int iterations = 0;
     int analysedSet = -1;
     // the pairs with a polygon, their evaluations at pevalsAt, the polygons' vertices of the
@@ -361,6 +366,7 @@ struct EnergyConsistentIntegrator::Step
     bool newtonDirection();
     void lineSearch();
     bool potentialLineSearch();
+    void traceIterate();
     std::string failure() const;
     StepReport commit();
     // the pairs with a polygon
@@ -635,6 +641,7 @@ bool EnergyConsistentIntegrator::Step::newton()
     self.history_.clear();
     predictor();
     self.history_.push_back(res);
+    if (self.tracing_) traceIterate();
     for (;;) {
         // at least one iteration: a start that already meets the tolerance (dt v_n on a
         // scene in equilibrium) would otherwise let the error grow to the tolerance, step
@@ -658,7 +665,46 @@ bool EnergyConsistentIntegrator::Step::newton()
             pd[c].branchBefore = evals[c].tangential.branch;
         }
         self.history_.push_back(res);
+        if (self.tracing_) traceIterate();
     }
+}
+
+// The iterate's record (IterateTrace), against the states of the last two iterates, which
+// then shift by one iterate.
+void EnergyConsistentIntegrator::Step::traceIterate()
+{
+    IterateTrace t;
+    t.step = world.diagnostics.steps + 1;
+    t.dt = dt;
+    t.iteration = iterations;
+    t.residual = res;
+    t.lambda = iterations > 0 ? stepLength : 0.0;
+    t.backtracked = iterations > 0 && backtracked;
+    t.pairs = int(pd.size());
+    for (std::size_t c = 0; c < pd.size(); ++c) {
+        PairData& p = pd[c];
+        const bool closed = evals[c].normal.g1 < 0.0;
+        const dg::TangentialBranch b = evals[c].tangential.branch;
+        t.closed += closed;
+        t.slipping += b.slip != 0;
+        if (iterations > 0) {
+            const bool oc = closed != p.closedBefore;
+            t.openClose += oc;
+            t.openCloseBack += oc && iterations > 1 && closed == p.closedBefore2;
+            const dg::TangentialBranch& last = p.traceBranch;
+            const bool ss = (b.slip != 0) != (last.slip != 0);
+            t.stickSlip += ss;
+            t.stickSlipBack += ss && iterations > 1 && (b.slip != 0) == (p.traceBranch2.slip != 0);
+            const bool bc = !(b == last);
+            t.branch += bc;
+            t.branchBack += bc && iterations > 1 && b == p.traceBranch2;
+        }
+        p.closedBefore2 = p.closedBefore;
+        p.closedBefore = closed;
+        p.traceBranch2 = p.traceBranch;
+        p.traceBranch = b;
+    }
+    self.trace_.push_back(t);
 }
 
 // True when the attempt can still be cut and the best relative residual of the last
@@ -724,11 +770,14 @@ bool EnergyConsistentIntegrator::Step::newtonDirection()
 // contact opening or closing can send the first iterate far at large dt).
 void EnergyConsistentIntegrator::Step::lineSearch()
 {
+    backtracked = false;
     if (potentialLineSearch()) return;
+    backtracked = true;
     const double merit = rowWeight.cwiseProduct(R).squaredNorm();
     double lambda = 1.0, resTrial = 0.0, scaleTrial = 0.0;
     for (int ls = 0; ls < 10; ++ls, lambda *= 0.5) {
         qTrial = q1 + lambda*delta;
+        stepLength = lambda;
         resTrial = residual(qTrial, Rtrial, scaleTrial);
         const double m = rowWeight.cwiseProduct(Rtrial).squaredNorm();
         if (std::isfinite(m) && m < (1.0 - 1e-4*lambda)*merit) break;
@@ -767,6 +816,7 @@ bool EnergyConsistentIntegrator::Step::potentialLineSearch()
         else { hi = lambda; fhi = f; if (side == 1) flo *= 0.5; side = 1; }
     }
     if (!std::isfinite(fhi) || !Rtrial.allFinite()) return false;
+    stepLength = lambda;
     q1 = qTrial;
     R = Rtrial;
     res = resTrial;
