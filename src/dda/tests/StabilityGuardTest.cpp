@@ -353,6 +353,38 @@ TEST(StabilityGuard, CheckIntervalScansAndKeepsEveryKthCall)
     EXPECT_EQ(guard.lastGoodTime(), atStep20.time);
 }
 
+TEST(StabilityGuard, ACallOverSeveralStepsCountsThemTowardsTheInterval)
+{
+    // checkInterval 10: one call per step scans and keeps at steps 10 and 20; calls that
+    // each look back over 5 steps (observe(w, true, false, 5) every 5th step) scan and keep
+    // at the same steps, the same states to the bit
+    GuardedPile perStep(10), perFive(10);
+    for (int n = 1; n <= 23; ++n)
+    {
+        perStep.verlet.step(perStep.world, perStep.dt);
+        ASSERT_TRUE(perStep.guard.observe(perStep.world).ok());
+        perFive.verlet.step(perFive.world, perFive.dt);
+        if (n % 5 == 0)
+        {
+            ASSERT_TRUE(perFive.guard.observe(perFive.world, true, false, 5).ok());
+            EXPECT_EQ(perFive.guard.callsSinceScan(), perStep.guard.callsSinceScan()) << n;
+            EXPECT_EQ(perFive.guard.lastGoodTime(), perStep.guard.lastGoodTime()) << n;
+        }
+    }
+    ASSERT_TRUE(perFive.guard.lastGood().has_value());
+    EXPECT_EQ(perFive.guard.lastGood()->time, perStep.guard.lastGood()->time);
+    EXPECT_GT(perFive.guard.lastGood()->time, 19.5*perStep.dt);
+    EXPECT_LT(perFive.guard.lastGood()->time, 20.5*perStep.dt);
+    for (std::size_t a = 0; a < perStep.world.discs.size(); ++a)
+    {
+        EXPECT_EQ(perFive.guard.lastGood()->discs[a].y, perStep.guard.lastGood()->discs[a].y);
+    }
+    // steps < 1 counts as one
+    perFive.guard.reset(perFive.world);
+    ASSERT_TRUE(perFive.guard.observe(perFive.world, true, false, 0).ok());
+    EXPECT_EQ(perFive.guard.callsSinceScan(), 1);
+}
+
 TEST(StabilityGuard, NonFiniteStateInTheBudgetIsCaughtBetweenScans)
 {
     // A step that makes a velocity NaN makes the kinetic energy NaN in the same step: the call

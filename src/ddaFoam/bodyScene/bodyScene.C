@@ -798,7 +798,11 @@ void Foam::ddaFoam::bodyScene::advancedOutside
     stopStepClock();
     if (guard_)
     {
-        const dda::GuardVerdict v = guard_->observe(*world_, true);
+        // the nSub sub-steps count towards the guard's checkInterval as
+        // in a run that observes each: its scans (and last good states)
+        // fall at the same steps
+        const dda::GuardVerdict v =
+            guard_->observe(*world_, true, false, int(max(nSub, label(1))));
         if (!v.ok()) guardFailed(v, dt/max(nSub, label(1)));
     }
     stepsThisRun_ += nSub;
@@ -864,6 +868,7 @@ void Foam::ddaFoam::bodyScene::guardFailed
     if (guard_->lastGood())
     {
         *world_ = *guard_->lastGood();
+        if (completeLastGood_) completeLastGood_(*world_);
         where = Time::timeName(world_->time);
         writeState(where);
         where = casePath()/where;

@@ -140,6 +140,10 @@ class bodyScene
         //- Blow-up guard after every step: guard { ... }
         std::unique_ptr<dda::StabilityGuard> guard_;
 
+        //- Completes the last good state restored before it is written
+        //  (setLastGoodCompletion; collective when set)
+        std::function<void(dda::World&)> completeLastGood_;
+
         //- The case has 'polygons' (the World holds them next to the discs)
         bool polygons_ = false;
         std::vector<dda::SeriesEntry> polygonVtkSeries_;
@@ -283,6 +287,21 @@ public:
     //  world(): counts them and their CPU seconds, runs the guard once
     //  (keeping the state) and writes the energy row when one is due
     void advancedOutside(scalar dt, label nSub, scalar cpuSeconds);
+
+    //- The guard's last good state (nullptr: none kept)
+    const dda::World* lastGood() const
+    {
+        return guard_ && guard_->lastGood() ? &*guard_->lastGood() : nullptr;
+    }
+
+    //- complete(w) is called on the last good state when the guard stops
+    //  the run, after it is restored and before it is written (a scene that
+    //  keeps part of its state elsewhere: the contacts of a shared run,
+    //  parallel/discDecomposition.H); on every rank
+    void setLastGoodCompletion(std::function<void(dda::World&)> complete)
+    {
+        completeLastGood_ = std::move(complete);
+    }
 
     //- Total DDA steps taken in this run
     label stepsThisRun() const { return stepsThisRun_; }

@@ -445,6 +445,12 @@ Foam::ddaFoam::bedCoupling::bedCoupling
     )
     {
         decomposition_.reset(new discDecomposition(scene_, cdict));
+        // the guard's copy of the shared scene holds no contacts: a stop
+        // writes those the ranks kept of that state
+        scene_.setLastGoodCompletion
+        (
+            [this](dda::World& good) { decomposition_->completeLastGood(good); }
+        );
     }
 
     // a periodic scene (the bed tangent is then +-x): the discs wrap, the
@@ -1380,6 +1386,8 @@ void Foam::ddaFoam::bedCoupling::write()
 {
     if (decomposition_) decomposition_->completeScene(scene_);
     scene_.write();
+    // the guard's complete scan before the write may have kept this state
+    if (decomposition_) decomposition_->noteLastGood(scene_);
     writeGrainForces();
     writeFlightForces();
     writeFlightState();

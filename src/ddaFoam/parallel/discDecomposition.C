@@ -150,6 +150,7 @@ Foam::ddaFoam::discDecomposition::discDecomposition
     allowed_(0),
     maxImbalance_(readMaxImbalance(couplingDict)),
     work0_(0), friction0_(0), damping0_(0),
+    goodSteps_(-1),
     fresh_(false),
     splits_(0), handedOver_(0), rebalances_(0), maxHeld_(0), maxOwned_(0),
     cpuStep_(0), cpuExchange_(0), cpuWait_(0), cpuSplit_(0), cpuMerge_(0)
@@ -684,60 +685,102 @@ Foam::ddaFoam::discDecomposition::handOverContacts
 }
 
 
-void Foam::ddaFoam::discDecomposition::completeScene(bodyScene& scene) const
+std::vector<dda::Contact>
+Foam::ddaFoam::discDecomposition::ownedContacts() const
 {
-    // the other ranks' contacts of which they own the first disc to the
-    // master, which takes its own from its World (the peak memory: one
-    // rank's buffer at a time)
     const dda::World& w = *world_;
-    List<scalarList> all(nProcs_);
-    if (!Pstream::master())
-    {
-        label nContacts = 0;
-        for (const dda::Contact& c : w.contacts.contacts)
-        {
-            nContacts += w.discs[c.i].halo ? 0 : 1;
-        }
-        scalarList& mine = all[myProc_];
-        mine.setSize(contactValues*nContacts);
-        label m = 0;
-        for (const dda::Contact& c : w.contacts.contacts)
-        {
-            if (w.discs[c.i].halo) continue;
-            packContact(c, local_[c.i], c.wall ? c.k : local_[c.k], mine, m);
-        }
-    }
-    Pstream::gatherList(all);
-    if (!Pstream::master()) return;
-
-    std::vector<dda::Contact> contacts;
     label n = 0;
-    for (const scalarList& buf : all) n += buf.size()/contactValues;
     for (const dda::Contact& c : w.contacts.contacts)
     {
         n += w.discs[c.i].halo ? 0 : 1;
     }
-    contacts.reserve(n);
+    std::vector<dda::Contact> mine;
+    mine.reserve(n);
     for (const dda::Contact& c : w.contacts.contacts)
     {
         if (w.discs[c.i].halo) continue;
         dda::Contact g = c;
         g.i = local_[c.i];
         g.k = c.wall ? c.k : local_[c.k];
-        contacts.push_back(g);
+        mine.push_back(g);
     }
+    return mine;
+}
+
+
+void Foam::ddaFoam::discDecomposition::gatherContacts
+(
+    std::vector<dda::Contact> mine,
+    dda::World& target
+) const
+{
+    // the other ranks' contacts to the master (the peak memory: one rank's
+    // buffer at a time), which adds its own
+    List<scalarList> all(nProcs_);
+    if (!Pstream::master())
+    {
+        scalarList& buf = all[myProc_];
+        buf.setSize(contactValues*label(mine.size()));
+        label m = 0;
+        for (const dda::Contact& c : mine) packContact(c, c.i, c.k, buf, m);
+        std::vector<dda::Contact>().swap(mine);
+    }
+    Pstream::gatherList(all);
+    if (!Pstream::master()) return;
+
+    label n = label(mine.size());
+    for (const scalarList& buf : all) n += buf.size()/contactValues;
+    mine.reserve(n);
     for (scalarList& buf : all)
     {
         for (label j = 0; j + contactValues <= buf.size(); j += contactValues)
         {
-            contacts.push_back(unpackContact(buf.cdata() + j));
+            mine.push_back(unpackContact(buf.cdata() + j));
         }
         buf.clear();
     }
-    std::sort(contacts.begin(), contacts.end());
-    dda::World& whole = scene.world();
-    whole.contacts.contacts.swap(contacts);
-    whole.contactsCurrent = true;
+    std::sort(mine.begin(), mine.end());
+    target.contacts.contacts.swap(mine);
+    target.contactsCurrent = true;
+}
+
+
+void Foam::ddaFoam::discDecomposition::completeScene(bodyScene& scene) const
+{
+    gatherContacts(ownedContacts(), scene.world());
+}
+
+
+void Foam::ddaFoam::discDecomposition::noteLastGood(const bodyScene& scene)
+{
+    // the guard copies the scene when it keeps it: then its time and step
+    // count are the scene's now
+    const dda::World* good = scene.lastGood();
+    const dda::World& now = scene.world();
+    if
+    (
+        !world_ || !good
+     || good->diagnostics.steps != now.diagnostics.steps
+     || good->time != now.time
+     || label(good->diagnostics.steps) == goodSteps_
+    )
+    {
+        return;
+    }
+    goodContacts_ = ownedContacts();
+    goodSteps_ = label(good->diagnostics.steps);
+}
+
+
+void Foam::ddaFoam::discDecomposition::completeLastGood(dda::World& good) const
+{
+    // a state kept before the first merge is the scene as read, with its
+    // contacts; a kept state after it is one noteLastGood saw
+    if (goodSteps_ < 0 || label(good.diagnostics.steps) != goodSteps_)
+    {
+        return;
+    }
+    gatherContacts(goodContacts_, good);
 }
 
 
@@ -842,6 +885,7 @@ void Foam::ddaFoam::discDecomposition::advance
     Pout<< "discDecomposition: rank " << myProc_ << " at time " << whole.time
         << ": " << held << " discs held, " << owned << " owned" << endl;
     scene.advancedOutside(dt, nSub, cpuNow() - c0);
+    noteLastGood(scene);
 }
 
 

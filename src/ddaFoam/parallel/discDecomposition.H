@@ -53,7 +53,11 @@ Description
     touching contacts as pairs of disc ids (touching(), for the flight
     rule); the scene keeps no contacts. completeScene gathers them to the
     master before it writes, in key order: the files are those of a serial
-    or replicated run.
+    or replicated run. The guard's copy of the last good state is of the
+    scene, hence without contacts: each rank keeps its own contacts of that
+    state (noteLastGood), and when the guard stops the run they are
+    gathered to the master into the restored state (completeLastGood), so
+    that it writes the last good state a replicated run writes.
 
     Energy budget of the whole scene: kinetic, gravitational and elastic
     terms summed per rank over its owned discs and the contacts of which it
@@ -173,6 +177,13 @@ private:
         //- The touching pairs of the last merge (global ids)
         std::vector<std::pair<int, int>> touching_;
 
+        //- The contacts of which this rank owns the first disc (global
+        //  ids, key order) at the scene's last good state, and its step
+        //  count (-1: none kept; the guard's copy of a state before the
+        //  first merge holds its contacts itself)
+        std::vector<dda::Contact> goodContacts_;
+        label goodSteps_;
+
         //- No sub-step since the last split
         bool fresh_;
 
@@ -249,6 +260,18 @@ private:
         //- A disc held here moved more than allowed_ since the split
         bool movedTooFar() const;
 
+        //- The contacts of which this rank owns the first disc, global ids,
+        //  key order
+        std::vector<dda::Contact> ownedContacts() const;
+
+        //- The contacts of every rank (mine: this rank's, global ids) into
+        //  target on the master, in key order (collective)
+        void gatherContacts
+        (
+            std::vector<dda::Contact> mine,
+            dda::World& target
+        ) const;
+
 
 public:
 
@@ -277,6 +300,16 @@ public:
         //- The contacts of the scene on the master, before it writes
         //  (collective)
         void completeScene(bodyScene& scene) const;
+
+        //- When the guard has just kept the scene's state as its last good
+        //  one (bodyScene::lastGood), keeps this rank's contacts of it:
+        //  after the guard's every look at the scene
+        void noteLastGood(const bodyScene& scene);
+
+        //- The contacts of the last good state into good, restored from
+        //  the guard's copy, on the master (collective; the same decision
+        //  on every rank, whose scenes are the same)
+        void completeLastGood(dda::World& good) const;
 
         //- The touching contacts of the scene at the last merge, as pairs
         //  of disc ids (-1: a wall), for the flight rule

@@ -124,9 +124,13 @@ public:
     //! about as dear as the check itself).
     //! full = true: the complete scan now, whatever checkInterval says (before the caller
     //! writes the state); a passing full call that keeps also becomes the last good state.
-    GuardVerdict observe(const World& world, bool keep = true, bool full = false);
+    //! steps: the steps this call looks back over (>= 1; a caller that advanced the World
+    //! elsewhere by several steps and calls once for them), counted towards checkInterval as
+    //! that many calls, so that the scans fall where one call per step puts them.
+    GuardVerdict observe(const World& world, bool keep = true, bool full = false,
+                         int steps = 1);
 
-    //! Calls since the last complete scan (0 right after one).
+    //! Calls (steps, see observe) since the last complete scan (0 right after one).
     int callsSinceScan() const { return sinceScan_; }
 
     //! Stateless: checks after, with the energy growth measured from before (one step, or any

@@ -177,11 +177,11 @@ void StabilityGuard::reset(const World& world)
     else lastGood_.reset();
 }
 
-GuardVerdict StabilityGuard::observe(const World& world, bool keep, bool full)
+GuardVerdict StabilityGuard::observe(const World& world, bool keep, bool full, int steps)
 {
     if (!started_) reset(world);
     const double dt = world.time - lastTime_;
-    ++sinceScan_;
+    sinceScan_ += std::max(steps, 1);
     // the scan and the copy at kept calls only: the last good state is then one the caller
     // can restart from (the end of an outer step)
     const bool scan = full || (keep && sinceScan_ >= settings_.checkInterval);
