@@ -571,6 +571,20 @@ void Foam::ddaFoam::bodyScene::writeState(const word& timeName) const
 }
 
 
+void Foam::ddaFoam::bodyScene::flushEnergyLog() const
+{
+    if (!energyLog_) return;
+    try
+    {
+        energyLog_->flush();
+    }
+    catch (const dda::Error& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+}
+
+
 void Foam::ddaFoam::bodyScene::writeEnergyRow(const dda::StepReport& report)
 {
     if (!energyLog_) return;   // not the master
@@ -833,6 +847,7 @@ dda::StepReport Foam::ddaFoam::bodyScene::stepOnce(scalar dt, bool keep)
         // The World is still at its last good state: keep it on disk.
         const word lastGood = Time::timeName(world().time);
         writeState(lastGood);
+        flushEnergyLog();
         FatalErrorInFunction
             << "The DDA step from time " << world().time << " (step "
             << label(world().diagnostics.steps) + 1 << ", deltaT " << dt
@@ -872,6 +887,14 @@ void Foam::ddaFoam::bodyScene::guardFailed
         where = Time::timeName(world_->time);
         writeState(where);
         where = casePath()/where;
+    }
+    flushEnergyLog();
+    // every rank stops here (the same scene, the same verdict): none aborts
+    // the run before the master has written the last good state
+    if (Pstream::parRun())
+    {
+        bool written = true;
+        reduce(written, andOp<bool>());
     }
     FatalErrorInFunction
         << "The DDA run went wrong in the step to time " << v.time

@@ -220,6 +220,10 @@ class bodyScene
         //  it and stops with the verdict's message
         void guardFailed(const dda::GuardVerdict& v, scalar dt);
 
+        //- The energy rows written so far onto the disk, before a stop (a
+        //  parallel stop aborts without closing the file)
+        void flushEnergyLog() const;
+
         //- The 'explicit' integrator's step check, before any output
         void checkStableStep(scalar deltaT) const;
 

@@ -26,6 +26,10 @@ public:
     //! One line for the world's current state and the report of the step that led to it.
     void write(const World& world, const StepReport& report);
 
+    //! The lines written so far onto the disk (before a stop that may not close the file,
+    //! e.g. an MPI abort). Throws dda::Error when the write fails.
+    void flush();
+
     //! The header line (without newline), e.g. for other writers.
     static const char* header();
 

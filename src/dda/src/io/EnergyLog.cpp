@@ -44,4 +44,12 @@ void EnergyLog::write(const World& w, const StepReport& report)
     if (std::ferror(file_)) throw Error("dda::EnergyLog: error writing " + path_);
 }
 
+void EnergyLog::flush()
+{
+    if (std::fflush(file_) != 0 || std::ferror(file_))
+    {
+        throw Error("dda::EnergyLog: error writing " + path_);
+    }
+}
+
 } // namespace dda
