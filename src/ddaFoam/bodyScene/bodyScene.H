@@ -289,7 +289,8 @@ public:
     //- nSub sub-steps of dt/nSub taken outside this scene (a rank's share
     //  of the discs, parallel/discDecomposition.H) and already merged into
     //  world(): counts them and their CPU seconds, runs the guard once
-    //  (keeping the state) and writes the energy row when one is due
+    //  (keeping the state; the call counts as nSub towards its
+    //  checkInterval) and writes the energy row when one is due
     void advancedOutside(scalar dt, label nSub, scalar cpuSeconds);
 
     //- The guard's last good state (nullptr: none kept)

@@ -54,7 +54,8 @@
 // and keeps at every call.
 // For large scenes keepLastGood may be off (the caller's last written state is then its last
 // good state): the copy doubles the World's memory. A caller that advances in sub-steps keeps
-// once per outer step: observe(w, false) inside it.
+// once per outer step: observe(w, false) inside it; one whose sub-steps are taken elsewhere
+// (a World shared out over ranks) calls observe(w, true, false, nSub) once after them.
 
 #include "dda/World.hpp"
 
