@@ -19,7 +19,11 @@ Description
       stable at any step.
     \verbatim
     explicit         { safetyFactor 0.3; }      // optional; in (0, 1]
-    energyConsistent { tolerance 1e-10; maxIterations 25; }   // optional
+    energyConsistent                           // optional
+    {
+        tolerance 1e-10; maxIterations 25;
+        highFrequencyDissipation 0;            // chi in [0, 1)
+    }
     \endverbatim
 
 SourceFiles
