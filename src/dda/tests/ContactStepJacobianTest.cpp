@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -180,62 +179,4 @@ TEST(ContactStepJacobian, HighFrequencyTermMatchesCentralDifferences)
     EXPECT_GT(branches.checked, 250);
     EXPECT_GT(walls, 50);
     branches.expectEachMoreThan(20);
-}
-
-TEST(ContactStepJacobian, RegularisedSlipChangesTheJacobianOnlyByTheBandsSlope)
-{
-    // ContactModel::slipBand: on full slip the Jacobian gains kt min(1/2, cap/(band |dgT|))
-    // times (dQ/dfT) (x) (d dgT/dz), with d dgT/dz from central differences of the spring's
-    // trial elongation; the forces and the energies stay the exact law's, bit for bit
-    std::mt19937 rng(17);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    int checked = 0, capped = 0;
-    for (int k = 0; k < 400; ++k) {
-        ContactGeometry g;
-        g.ri = 0.5;
-        g.rk = 0.4 + 0.2*std::abs(u(rng));
-        const double a = 3.14159*u(rng);
-        const double r0 = (g.ri + g.rk)*(1.0 - 0.01 - 0.005*u(rng));
-        g.x0 = {r0*std::cos(a), r0*std::sin(a)};
-        // rotations that slip the pair by up to 10 times its cap (about 9e-3 m)
-        const double z[6] = {1e-3*u(rng), 1e-3*u(rng), 1e-1*u(rng),
-                             1e-3*u(rng), 1e-3*u(rng), 1e-1*u(rng)};
-        const double gT0 = 5e-3*u(rng);
-        ContactModel m = model(k % 2 == 0);
-        const ContactStep exact = contactStep(g, m, gT0, z, dt, nullptr, true);
-        const TangentialBranch b = exact.tangential.branch;
-        if (!(exact.normal.g1 < -1e-4) || std::abs(b.slip) != 2 || b.clamp != 0) continue;
-        m.slipBand = 3.0;
-        const ContactStep reg = contactStep(g, m, gT0, z, dt, nullptr, true);
-        for (int r = 0; r < 6; ++r) EXPECT_EQ(reg.Q[r], exact.Q[r]);
-        EXPECT_EQ(reg.tangential.fT, exact.tangential.fT);
-        EXPECT_EQ(reg.tangential.dissipated, exact.tangential.dissipated);
-        const double dgT = exact.tangential.trial - gT0;
-        const double ks = m.kt*std::min(0.5, exact.tangential.cap/(3.0*std::abs(dgT)));
-        capped += ks == 0.5*m.kt;
-        const P2 t{-exact.n.y, exact.n.x};
-        const double dQdfT[6] = {t.x, t.y, exact.li, -t.x, -t.y, exact.lk};
-        double dDgT[6];
-        for (int c = 0; c < 6; ++c) {
-            double zp[6], zm[6];
-            std::copy(z, z + 6, zp);
-            std::copy(z, z + 6, zm);
-            zp[c] += 1e-7;
-            zm[c] -= 1e-7;
-            dDgT[c] = (contactStep(g, m, gT0, zp, dt, &b, false).tangential.trial
-                       - contactStep(g, m, gT0, zm, dt, &b, false).tangential.trial)/2e-7;
-        }
-        double err = 0.0, size = 0.0;
-        for (int r = 0; r < 6; ++r)
-            for (int c = 0; c < 6; ++c) {
-                const double added = ks*dQdfT[r]*dDgT[c];
-                err = std::max(err, std::abs(reg.dQ[r][c] - exact.dQ[r][c] - added));
-                size = std::max(size, std::abs(added));
-            }
-        EXPECT_GT(size, 0.0) << "sample " << k;
-        EXPECT_LT(err, 1e-6*size) << "sample " << k;
-        ++checked;
-    }
-    EXPECT_GT(checked, 30);
-    EXPECT_LT(capped, checked);
 }

@@ -230,9 +230,6 @@ struct ContactModel
     double c = 0.0;           //!< damping coefficient [N s/m] (0: none)
     bool friction = false;    //!< tangential spring and Coulomb limit
     double highFrequencyDissipation = 0.0;  //!< chi in [0, 1) of highFrequencyStep [-]
-    //! > 0: the Jacobian (only) of a fully slipping contact is that of the Coulomb law
-    //! regularised over a band of slipBand |dgT| around the step's slip (contactStep); 0: exact
-    double slipBand = 0.0;
 };
 
 struct ContactStep

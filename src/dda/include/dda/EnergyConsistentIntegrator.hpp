@@ -140,17 +140,6 @@ public:
     void traceIterates(bool on) { tracing_ = on; trace_.clear(); }
     const std::vector<IterateTrace>& iterateTrace() const { return trace_; }
 
-    //! Experiments on Newton's path through the tiny Coulomb caps of a heap started at gap 0
-    //! (docs/accuracy.md, "The start of the 325-disc heap"; off by default, neither changes the
-    //! law at R = 0): band > 0, the Jacobian of the fully slipping disc pairs regularised over
-    //! band |dgT| (dg::ContactModel::slipBand), its slope times decay^(iteration - 1);
-    //! trust > 0, a Newton step shortened so that no slipping pair's slip increment moves by
-    //! more than trust times its cap.
-    void slipExperiment(double band, double decay, double trust)
-    {
-        slipBand_ = band; slipDecay_ = decay; slipTrust_ = trust;
-    }
-
 private:
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);
@@ -171,7 +160,6 @@ private:
     std::vector<double>        history_;
     bool                       tracing_ = false;
     std::vector<IterateTrace>  trace_;
-    double slipBand_ = 0.0, slipDecay_ = 1.0, slipTrust_ = 0.0;
 };
 
 } // namespace dda

@@ -433,15 +433,7 @@ ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double 
     Row dG0c;
     if (limited && b.clamp != 0) dG0c.add(b.clamp, dCap);
     Row dFT;   // slip: fT = +-kt cap; stick and partial slip: fT = kt (2 g0' + dgT)/2
-    if (limited && (b.slip == 2 || b.slip == -2)) {
-        dFT.add((b.slip > 0 ? 1.0 : -1.0)*m.kt, dCap);
-        // the regularised (viscous) Coulomb law fT = mu fN dgT/eps for |dgT| < eps (Oden &
-        // Pires 1983, J. Appl. Mech. 50, 67 - 76; Wriggers 2006, Computational Contact
-        // Mechanics, 5.2), eps = slipBand |dgT|: its slope kt cap/eps, at most the stick
-        // spring's kt/2, in the Jacobian only (the residual keeps the exact law)
-        if (m.slipBand > 0.0 && dgT != 0.0)
-            dFT.add(m.kt*std::min(0.5, e.tangential.cap/(m.slipBand*std::abs(dgT))), dDgT);
-    }
+    if (limited && (b.slip == 2 || b.slip == -2)) dFT.add((b.slip > 0 ? 1.0 : -1.0)*m.kt, dCap);
     else dFT.add(m.kt, dG0c).add(0.5*m.kt, dDgT);
     addRow(e.dQ, 0, t.x, dFT); addRow(e.dQ, 0, fT, dTx);
     addRow(e.dQ, 1, t.y, dFT); addRow(e.dQ, 1, fT, dTy);

@@ -100,7 +100,7 @@ struct Pose { double x0, y0, th0, dx, dy, dth; };
 // pair's block of the Jacobian when asked for.
 void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const ContactSettings& law,
                   bool friction, double chi, double dt, bool withJacobian, dg::ContactStep& e,
-                  const dg::TangentialBranch* forced = nullptr, double slipBand = 0.0)
+                  const dg::TangentialBranch* forced = nullptr)
 {
     dg::ContactGeometry g;
     g.wall = p.wall;
@@ -116,7 +116,6 @@ void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const Contact
     dg::ContactModel m;
     m.kn = law.kn; m.kt = law.kt; m.mu = law.mu; m.c = p.c; m.friction = friction;
     m.highFrequencyDissipation = chi;
-    m.slipBand = slipBand;
     const double z[6] = {I.dx, I.dy, I.dth, K.dx, K.dy, K.dth};
     e = dg::contactStep(g, m, p.gT0, z, dt, forced, withJacobian);
 }
@@ -366,7 +365,6 @@ struct EnergyConsistentIntegrator::Step
     bool stagnating() const;
     bool newtonDirection();
     void lineSearch();
-    void trustSlip();
     bool potentialLineSearch();
     void traceIterate();
     std::string failure() const;
@@ -554,15 +552,12 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
     for (int a = 0; a < n; ++a) trip.emplace_back(a, a, mass[a]);
     const int nb = friction ? 3 : 2;   // without friction nothing depends on the rotations
     dg::ContactStep e;
-    // the slope of the regularised slip (slipExperiment) shrinks with the iterates: band grows
-    const double band = self.slipBand_ > 0.0
-        ? self.slipBand_*std::pow(self.slipDecay_, std::max(0, iterations - 1)) : 0.0;
     for (std::size_t c = 0; c < pd.size(); ++c) {
         const PairData& p = pd[c];
         dg::TangentialBranch b = evals[c].tangential.branch;
         if (!p.settled && p.switches < 2) b.slip = 0;
         evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
-                     law, friction, chi, dt, true, e, &b, band);
+                     law, friction, chi, dt, true, e, &b);
         const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
         addPairBlocks(trip, dofs, nb, h2, e.dQ);
     }
@@ -657,7 +652,6 @@ bool EnergyConsistentIntegrator::Step::newton()
         ++iterations;
         ++self.ws_->iterationsTotal;
         if (!newtonDirection()) return false;
-        if (self.slipTrust_ > 0.0) trustSlip();
         lineSearch();
         const double move = largestMove(q1);
         if (move > reach) {
@@ -769,29 +763,6 @@ bool EnergyConsistentIntegrator::Step::newtonDirection()
     if (lu.info() != Eigen::Success) return false;
     delta = lu.solve(-R);
     return lu.info() == Eigen::Success && delta.allFinite();
-}
-
-// The trust region of slipExperiment: delta scaled down so that no disc pair that slips at
-// the iterate (full slip) changes its slip increment dgT by more than trust times its cap
-// (a Newton step on the current branches is valid only that far).
-void EnergyConsistentIntegrator::Step::trustSlip()
-{
-    if (!friction) return;
-    qTrial = q1 + delta;
-    dg::ContactStep e;
-    double lambda = 1.0;
-    for (std::size_t c = 0; c < pd.size(); ++c) {
-        const dg::TangentialStep& t0 = evals[c].tangential;
-        // an open pair (cap 0) has no stick band to keep the step within
-        if ((t0.branch.slip != 2 && t0.branch.slip != -2) || !(t0.cap > 0.0)) continue;
-        const PairData& p = pd[c];
-        evaluatePair(p, pose(p.i, p.dofI, qTrial), p.wall ? wallPose : pose(p.k, p.dofK, qTrial),
-                     law, friction, chi, dt, false, e);
-        const double change = std::abs(e.tangential.trial - t0.trial);
-        const double allowed = self.slipTrust_*std::max(t0.cap, e.tangential.cap);
-        if (change > allowed) lambda = std::min(lambda, allowed/change);
-    }
-    delta *= lambda;
 }
 
 // The minimum of the potential along delta (potentialLineSearch); where delta does not descend
