@@ -27,6 +27,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
+#include <sstream>
+#include <utility>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
@@ -834,6 +836,10 @@ dda::StepReport Foam::ddaFoam::bodyScene::stepOnce(scalar dt, bool keep)
     dda::StepReport report;
     try
     {
+        if (testStepFails(label(world_->diagnostics.steps) + 1, false))
+        {
+            throw dda::Error("DDAFOAM_TEST_FAIL_STEP: a failure for the tests");
+        }
         if (polygons_)
         {
             libccdFpeGuard guard;
@@ -846,10 +852,13 @@ dda::StepReport Foam::ddaFoam::bodyScene::stepOnce(scalar dt, bool keep)
     }
     catch (const dda::Error& e)
     {
-        // The World is still at its last good state: keep it on disk.
+        // The World is still at its last good state: keep it on disk. Every
+        // rank of a replicated run fails here (the same scene): none aborts
+        // the run before the master has written it
         const word lastGood = Time::timeName(world().time);
         writeState(lastGood);
         flushEnergyLog();
+        waitForMaster();
         FatalErrorInFunction
             << "The DDA step from time " << world().time << " (step "
             << label(world().diagnostics.steps) + 1 << ", deltaT " << dt
@@ -874,15 +883,61 @@ dda::StepReport Foam::ddaFoam::bodyScene::stepOnce(scalar dt, bool keep)
 }
 
 
-void Foam::ddaFoam::bodyScene::guardFailed
-(
-    const dda::GuardVerdict& v,
-    const scalar dt
-)
+bool Foam::ddaFoam::bodyScene::testStepFails(const label step, const bool shared)
 {
-    const label failedStep = world_->diagnostics.steps;
+    static const char* const name = "DDAFOAM_TEST_FAIL_STEP";
+    static const std::pair<label, label> at = []
+    {
+        const char* env = std::getenv(name);
+        if (!env || !*env) return std::make_pair(label(-1), label(-1));
+        std::istringstream is(env);
+        long s = -1, r = -1;
+        std::string rest;
+        if (!(is >> s >> r) || (is >> rest) || s < 1 || r < 0)
+        {
+            FatalErrorInFunction
+                << "Environment variable " << name << " = '" << env
+                << "': expected 'STEP RANK' (a DDA step >= 1, a rank >= 0)"
+                << exit(FatalError);
+        }
+        return std::make_pair(label(s), label(r));
+    }();
+    if (at.first < 0 || step != at.first) return false;
+    return !shared || at.second == Pstream::myProcNo();
+}
+
+
+void Foam::ddaFoam::bodyScene::waitForMaster() const
+{
+    if (Pstream::parRun())
+    {
+        bool written = true;
+        reduce(written, andOp<bool>());
+    }
+}
+
+
+std::string Foam::ddaFoam::bodyScene::everyRanksText(const std::string& mine)
+{
+    if (!Pstream::parRun()) return mine;
+    List<string> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = mine;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    std::string joined;
+    for (const string& s : all)
+    {
+        if (s.empty()) continue;
+        joined += (joined.empty() ? "" : "\n    ") + std::string(s);
+    }
+    return joined;
+}
+
+
+Foam::word Foam::ddaFoam::bodyScene::writeLastGood()
+{
     word where = "the last written time folder";
-    if (guard_->lastGood())
+    if (guard_ && guard_->lastGood())
     {
         *world_ = *guard_->lastGood();
         if (completeLastGood_) completeLastGood_(*world_);
@@ -891,13 +946,21 @@ void Foam::ddaFoam::bodyScene::guardFailed
         where = casePath()/where;
     }
     flushEnergyLog();
-    // every rank stops here (the same scene, the same verdict): none aborts
-    // the run before the master has written the last good state
-    if (Pstream::parRun())
-    {
-        bool written = true;
-        reduce(written, andOp<bool>());
-    }
+    // none aborts the run before the master has written the last good state
+    waitForMaster();
+    return where;
+}
+
+
+void Foam::ddaFoam::bodyScene::guardFailed
+(
+    const dda::GuardVerdict& v,
+    const scalar dt
+)
+{
+    // every rank stops here (the same scene, the same verdict)
+    const label failedStep = world_->diagnostics.steps;
+    const word where = writeLastGood();
     FatalErrorInFunction
         << "The DDA run went wrong in the step to time " << v.time
         << " (step " << failedStep << ", deltaT "
@@ -908,13 +971,42 @@ void Foam::ddaFoam::bodyScene::guardFailed
 }
 
 
+void Foam::ddaFoam::bodyScene::stepFailedOnSomeRank(const std::string& mine)
+{
+    const std::string reason = everyRanksText(mine);
+    const word where = writeLastGood();
+    FatalErrorInFunction
+        << "A DDA sub-step failed:" << nl << "    " << reason.c_str() << nl
+        << "    The last good state is in " << where.c_str()
+        << exit(FatalError);
+}
+
+
 void Foam::ddaFoam::bodyScene::write()
 {
     stopStepClock();
     // the complete scan before anything of this state is written
     if (guard_)
     {
-        const dda::GuardVerdict v = guard_->observe(*world_, true, true);
+        dda::GuardVerdict v = guard_->observe(*world_, true, true);
+        if (Pstream::parRun())
+        {
+            // the contacts of a shared scene are on the master alone at a
+            // write: a verdict on them is the master's, and every rank stops
+            // with it (the stop's gathers are collective)
+            bool ok = v.ok();
+            reduce(ok, andOp<bool>());
+            if (!ok)
+            {
+                const std::string why = everyRanksText(v.ok() ? "" : v.message);
+                if (v.ok())
+                {
+                    v.failure = dda::GuardFailure::nonFinite;
+                    v.time = world_->time;
+                }
+                v.message = why;
+            }
+        }
         if (!v.ok()) guardFailed(v, runTime_.deltaTValue());
     }
     const word timeName = runTime_.timeName();

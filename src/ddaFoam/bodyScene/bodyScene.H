@@ -220,6 +220,20 @@ class bodyScene
         //  it and stops with the verdict's message
         void guardFailed(const dda::GuardVerdict& v, scalar dt);
 
+        //- Restores the guard's last good state (when it keeps one),
+        //  completes it (setLastGoodCompletion), writes it, flushes the
+        //  energy rows and waits for the master's write; the folder written
+        //  (collective in a parallel run)
+        word writeLastGood();
+
+        //- Every rank waits here for the others (after the master's write:
+        //  a parallel stop aborts the run)
+        void waitForMaster() const;
+
+        //- The non-empty texts of every rank, in rank order, on every rank
+        //  (collective in a parallel run)
+        static std::string everyRanksText(const std::string& mine);
+
         //- The energy rows written so far onto the disk, before a stop (a
         //  parallel stop aborts without closing the file)
         void flushEnergyLog() const;
@@ -292,6 +306,20 @@ public:
     //  (keeping the state; the call counts as nSub towards its
     //  checkInterval) and writes the energy row when one is due
     void advancedOutside(scalar dt, label nSub, scalar cpuSeconds);
+
+    //- For the tests only, off by default: the environment variable
+    //  DDAFOAM_TEST_FAIL_STEP="STEP RANK" makes the DDA step number STEP
+    //  (diagnostics.steps + 1 before it) throw a dda::Error, on rank RANK
+    //  of a shared run (shared), on every rank otherwise (every rank of a
+    //  serial or replicated run holds the whole scene); a malformed value
+    //  is a FatalError naming the variable
+    static bool testStepFails(label step, bool shared);
+
+    //- A DDA sub-step of a shared run failed on some rank, every rank
+    //  having learnt it at the same sub-step (mine: this rank's reason,
+    //  empty on the others): restores the guard's last good state, writes
+    //  it and stops with every failing rank's reason (collective)
+    void stepFailedOnSomeRank(const std::string& mine);
 
     //- The guard's last good state (nullptr: none kept)
     const dda::World* lastGood() const

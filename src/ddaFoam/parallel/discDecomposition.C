@@ -17,6 +17,8 @@
 #include <cmath>
 #include <ctime>
 #include <limits>
+#include <sstream>
+#include <string>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
@@ -392,7 +394,8 @@ void Foam::ddaFoam::discDecomposition::sumContactLoads()
 }
 
 
-bool Foam::ddaFoam::discDecomposition::exchange(bool far)
+Foam::ddaFoam::discDecomposition::verdicts
+Foam::ddaFoam::discDecomposition::exchange(bool far, bool failed)
 {
     dda::World& w = *world_;
     const std::size_t n = w.discs.size();
@@ -414,13 +417,14 @@ bool Foam::ddaFoam::discDecomposition::exchange(bool far)
 
     std::vector<scalarList> sendBuf(nProcs_), recvBuf(nProcs_);
     const label start = UPstream::nRequests();
-    // a message to and from every other rank, its first value the sender's
-    // verdict of the split check: every rank learns every verdict with the
-    // halo, without a reduction of its own
+    // a message to and from every other rank, its first values the
+    // sender's verdicts of the split check and of its last sub-step: every
+    // rank learns every verdict with the halo, without a reduction of its own
+    const label head = 2;
     for (int p = 0; p < nProcs_; ++p)
     {
         if (p == myProc_) continue;
-        recvBuf[p].setSize(1 + haloValues*recvFrom_[p].size());
+        recvBuf[p].setSize(head + haloValues*recvFrom_[p].size());
         UIPstream::read
         (
             Pstream::commsTypes::nonBlocking, p,
@@ -432,9 +436,10 @@ bool Foam::ddaFoam::discDecomposition::exchange(bool far)
     {
         if (p == myProc_) continue;
         scalarList& buf = sendBuf[p];
-        buf.setSize(1 + haloValues*sendTo_[p].size());
+        buf.setSize(head + haloValues*sendTo_[p].size());
         label m = 0;
         buf[m++] = far ? 1 : 0;
+        buf[m++] = failed ? 1 : 0;
         for (const int i : sendTo_[p])
         {
             const int a = localIndex_[i];
@@ -454,13 +459,14 @@ bool Foam::ddaFoam::discDecomposition::exchange(bool far)
     const double w0 = cpuNow();
     UPstream::waitRequests(start);
     cpuWait_ += cpuNow() - w0;
-    bool anyFar = far;
+    verdicts any{far, failed};
     for (int p = 0; p < nProcs_; ++p)
     {
         if (p == myProc_) continue;
         label m = 0;
         const scalarList& buf = recvBuf[p];
-        anyFar = anyFar || buf[m++] != 0;
+        any.far = any.far || buf[m++] != 0;
+        any.failed = any.failed || buf[m++] != 0;
         for (const int i : recvFrom_[p])
         {
             dda::Disc& d = w.discs[localIndex_[i]];
@@ -469,7 +475,7 @@ bool Foam::ddaFoam::discDecomposition::exchange(bool far)
             d.extFx = buf[m++]; d.extFy = buf[m++]; d.extTorque = buf[m++];
         }
     }
-    return anyFar;
+    return any;
 }
 
 
@@ -519,7 +525,12 @@ bool Foam::ddaFoam::discDecomposition::movedTooFar() const
 }
 
 
-void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
+bool Foam::ddaFoam::discDecomposition::merge
+(
+    dda::World& scene,
+    label nSub,
+    bool failed
+)
 {
     const dda::World& w = *world_;
 
@@ -561,7 +572,7 @@ void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
     mine[m++] = gravitational;
     mine[m++] = elasticN;
     mine[m++] = elasticT;
-    mine[m++] = 0;
+    mine[m++] = failed ? 1 : 0;
     for (std::size_t a = 0; a < w.discs.size(); ++a)
     {
         const dda::Disc& d = w.discs[a];
@@ -582,6 +593,7 @@ void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
     // the discs of the whole scene, on every rank; the sums in rank order.
     // The scene keeps no contacts between writes (completeScene)
     double work = 0, friction = 0, damping = 0, overlap = 0;
+    bool anyFailed = false;
     dda::EnergyBudget& e = scene.energy;
     e.kinetic = e.gravitational = e.elasticNormal = e.elasticTangential = 0;
     touching_.clear();
@@ -597,6 +609,7 @@ void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
         e.gravitational += buf[7];
         e.elasticNormal += buf[8];
         e.elasticTangential += buf[9];
+        anyFailed = anyFailed || buf[10] != 0;
         const scalar* v = buf.cdata() + head;
         for (label j = 0; j < np; ++j, v += discValues)
         {
@@ -624,6 +637,7 @@ void Foam::ddaFoam::discDecomposition::merge(dda::World& scene, label nSub)
     work0_ = w.energy.externalWork;
     friction0_ = w.energy.dissipatedFriction;
     damping0_ = w.energy.dissipatedDamping;
+    return anyFailed;
 }
 
 
@@ -819,6 +833,11 @@ void Foam::ddaFoam::discDecomposition::advance
      && std::find(inBed.begin(), inBed.end(), char(0)) != inBed.end();
     label sinceMerge = 0;
     double stepCpu = 0, exchangeCpu = 0;
+    // this rank's reason when its last sub-step failed (it then takes part
+    // in the loads and the exchange of the next sub-step, which tell every
+    // rank, or in the merge after the last)
+    std::string failure;
+    bool anyFailed = false;
     for (label k = 0; k < max(nSub, label(1)); ++k)
     {
         const double t0 = cpuNow();
@@ -840,7 +859,14 @@ void Foam::ddaFoam::discDecomposition::advance
             beforeStep(h);
             takeLoads(whole);
         }
-        if (exchange(!fresh_ && movedTooFar()))
+        const verdicts any =
+            exchange(!fresh_ && failure.empty() && movedTooFar(), !failure.empty());
+        if (any.failed)
+        {
+            anyFailed = true;
+            break;
+        }
+        if (any.far)
         {
             // the hand-over: the discs' states are current in the whole
             // scene (their loads too), the contacts come from the owners of
@@ -855,17 +881,7 @@ void Foam::ddaFoam::discDecomposition::advance
         }
         fresh_ = false;
         const double t2 = cpuNow();
-        try
-        {
-            integrator_->step(*w, h);
-        }
-        catch (const dda::Error& e)
-        {
-            FatalErrorInFunction
-                << "The DDA sub-step from time " << w->time << " (deltaT "
-                << h << ") of rank " << myProc_ << " failed:" << nl
-                << "    " << e.what() << exit(FatalError);
-        }
+        failure = stepOnce(*w, h);
         ++sinceMerge;
         const double t3 = cpuNow();
         // the loads and the exchanges (the split check with them), less a
@@ -875,7 +891,13 @@ void Foam::ddaFoam::discDecomposition::advance
         stepCpu += t3 - t2;
     }
     const double t4 = cpuNow();
-    merge(whole, sinceMerge);
+    if (!anyFailed) anyFailed = merge(whole, sinceMerge, !failure.empty());
+    if (anyFailed)
+    {
+        // every rank is here at the same sub-step
+        if (!failure.empty()) Pout<< failure.c_str() << endl;
+        scene.stepFailedOnSomeRank(failure);
+    }
     cpuStep_ += stepCpu;
     cpuExchange_ += exchangeCpu;
     cpuSplit_ += splitCpu;
@@ -886,6 +908,35 @@ void Foam::ddaFoam::discDecomposition::advance
         << ": " << held << " discs held, " << owned << " owned" << endl;
     scene.advancedOutside(dt, nSub, cpuNow() - c0);
     noteLastGood(scene);
+}
+
+
+std::string Foam::ddaFoam::discDecomposition::stepOnce
+(
+    dda::World& w,
+    scalar h
+)
+{
+    const label step = label(w.diagnostics.steps) + 1;
+    const double t = w.time;
+    try
+    {
+        if (bodyScene::testStepFails(step, true))
+        {
+            throw dda::Error("DDAFOAM_TEST_FAIL_STEP: a failure for the tests");
+        }
+        integrator_->step(w, h);
+    }
+    catch (const dda::Error& e)
+    {
+        std::ostringstream os;
+        os.precision(12);
+        os  << "The DDA sub-step from time " << t << " s (step " << step
+            << ", deltaT " << h << " s) of rank " << myProc_ << " failed: "
+            << e.what();
+        return os.str();
+    }
+    return std::string();
 }
 
 

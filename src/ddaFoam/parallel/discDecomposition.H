@@ -38,6 +38,15 @@ Description
     d_max, hence in the halo, from its first overlap on: both ranks that
     hold it evaluate it from the same states.
 
+    A sub-step that fails on a rank (dda::Error: a non-finite state, say)
+    leaves that rank's World at its state before the step and its reason
+    kept on that rank; the rank goes on to the next synchronisation (the
+    next sub-step's halo exchange, or the merge after the last), where its
+    verdict reaches every rank, and every rank stops there together
+    (bodyScene::stepFailedOnSomeRank): the guard's last good state restored
+    and completed with its contacts, written by the master, every rank
+    waiting for the write, the failing ranks' reasons in the stop's message.
+
     New split (the hand-over): when a disc held anywhere has moved more
     than d_max/2 since the split (checked before every sub-step, each rank's
     verdict first in its halo message to every other rank),
@@ -91,6 +100,7 @@ SourceFiles
 
 #include <functional>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -243,19 +253,31 @@ private:
         //  fx_, fy_, ft_
         void sumContactLoads();
 
-        //- Halo exchange before a sub-step, with every rank's verdict of the
-        //  split check (far: this rank's); whether any rank's is true
-        //  (collective)
-        bool exchange(bool far);
+        //- Any rank's verdicts, carried by the halo messages
+        struct verdicts
+        {
+            bool far;       //!< a disc moved too far: a new split
+            bool failed;    //!< a sub-step failed: every rank stops
+        };
+
+        //- Halo exchange before a sub-step, with every rank's verdicts of
+        //  the split check and of its last sub-step (far, failed: this
+        //  rank's); any rank's (collective)
+        verdicts exchange(bool far, bool failed = false);
 
         //- Every rank's owned discs into scene, with the energy budget
         //  and the touching pairs (collective); the scene's contacts are
-        //  dropped
-        void merge(dda::World& scene, label nSub);
+        //  dropped. failed: this rank's last sub-step failed; whether any
+        //  rank's did
+        bool merge(dda::World& scene, label nSub, bool failed = false);
 
         //- The state of every free disc not inBed (in flight) from its
         //  owner into scene on every rank (collective)
         void share(dda::World& scene, const std::vector<char>& inBed) const;
+
+        //- One sub-step of w by h; empty, or why it failed (this rank, the
+        //  step, the time; w is then at its state before the step)
+        std::string stepOnce(dda::World& w, scalar h);
 
         //- A disc held here moved more than allowed_ since the split
         bool movedTooFar() const;
