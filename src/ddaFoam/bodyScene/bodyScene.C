@@ -791,13 +791,17 @@ void Foam::ddaFoam::bodyScene::advance
     stopStepClock();
     const std::clock_t c0 = std::clock();
     const scalar h = dt/max(nSub, label(1));
+    // the caller's clock steps by dt (the fluid's: its time plus deltaT)
+    const scalar end = world_->time + dt;
     dda::StepReport total;
     for (label k = 0; k < max(nSub, label(1)); ++k)
     {
         if (beforeStep) beforeStep(h);
         // the copy of the last good state once per fluid step, not per
         // sub-step: a restart from it starts at a time of the flow fields
-        const dda::StepReport r = stepOnce(h, k == max(nSub, label(1)) - 1);
+        const bool last = k == max(nSub, label(1)) - 1;
+        const dda::StepReport r =
+            stepOnce(h, last, last ? std::optional<scalar>(end) : std::nullopt);
         total.newtonIterations += r.newtonIterations;
         total.residual = max(total.residual, r.residual);
     }
@@ -831,7 +835,12 @@ void Foam::ddaFoam::bodyScene::advancedOutside
 }
 
 
-dda::StepReport Foam::ddaFoam::bodyScene::stepOnce(scalar dt, bool keep)
+dda::StepReport Foam::ddaFoam::bodyScene::stepOnce
+(
+    scalar dt,
+    bool keep,
+    const std::optional<scalar>& endTime
+)
 {
     dda::StepReport report;
     try
@@ -866,6 +875,9 @@ dda::StepReport Foam::ddaFoam::bodyScene::stepOnce(scalar dt, bool keep)
             << "    The last good state is written in "
             << casePath()/lastGood << exit(FatalError);
     }
+    // the sum of the sub-steps differs from the caller's clock in the last
+    // bits: the state the guard keeps has the caller's time
+    if (endTime) world_->time = *endTime;
     if (guard_)
     {
         const dda::GuardVerdict v = guard_->observe(*world_, keep);

@@ -242,8 +242,14 @@ class bodyScene
         void checkStableStep(scalar deltaT) const;
 
         //- One DDA step, without the energy row; keep: a passing state
-        //  becomes the guard's last good state
-        dda::StepReport stepOnce(scalar dt, bool keep = true);
+        //  becomes the guard's last good state; endTime: the World's time
+        //  after the step (the caller's clock at the end of a fluid step)
+        dda::StepReport stepOnce
+        (
+            scalar dt,
+            bool keep = true,
+            const std::optional<scalar>& endTime = std::nullopt
+        );
 
         //- The case folder: the global one in a parallel run
         fileName casePath() const { return runTime_.globalPath(); }

@@ -811,6 +811,8 @@ void Foam::ddaFoam::discDecomposition::advance
 {
     const double c0 = cpuNow();
     dda::World& whole = scene.world();
+    // the caller's clock steps by dt (the fluid's: its time plus deltaT)
+    const double end = whole.time + dt;
     double splitCpu = 0;
     if (!world_)
     {
@@ -906,6 +908,10 @@ void Foam::ddaFoam::discDecomposition::advance
     for (const dda::Disc& d : world_->discs) owned += d.halo ? 0 : 1;
     Pout<< "discDecomposition: rank " << myProc_ << " at time " << whole.time
         << ": " << held << " discs held, " << owned << " owned" << endl;
+    // the sum of the sub-steps differs from the caller's clock in the last
+    // bits: the state the guard keeps has the caller's time, as in a
+    // replicated run (bodyScene::advance)
+    whole.time = end;
     scene.advancedOutside(dt, nSub, cpuNow() - c0);
     noteLastGood(scene);
 }
