@@ -146,6 +146,32 @@ TEST(World, RejectsBadSettingsNamingTheEntry)
     EXPECT_NE(message(s, {}, {wall(1, 1, 1, 1)}).find("zero length"), std::string::npos);
 }
 
+TEST(World, RefusesStatesWhoseEnergyOverflowsBeforeComputingIt)
+{
+    // m = 2650 pi 0.01^3/6 = 1.4e-3 kg: v^2 m overflows from |v| ~ 1e154 (log sum >= 300);
+    // the refusal must come before the arithmetic (an overflow traps in the applications)
+    auto message = [](std::vector<dda::Disc> d) {
+        try { dda::World world(dda::SceneSettings{}, d, {}); }
+        catch (const dda::Error& e) { return std::string(e.what()); }
+        return std::string();
+    };
+    dda::Disc fast = disc(0, 0, 0.01, 2650);
+    fast.vx = 1e308;
+    EXPECT_NE(message({fast}).find("disc 0: velocity (vx 1e+308"), std::string::npos);
+    fast.vx = 0; fast.omega = -1e160;
+    EXPECT_NE(message({fast}).find("kinetic energy"), std::string::npos);
+    dda::Disc far = disc(0, 1e305, 0.01, 2650);
+    EXPECT_NE(message({far}).find("disc 0: position"), std::string::npos);
+    dda::Disc huge = disc(0, 0, 1e100, 1e30);
+    EXPECT_NE(message({huge}).find("give a mass beyond"), std::string::npos);
+    // large but representable: accepted, and its energy is the finite 0.5 m v^2
+    dda::Disc quick = disc(0, 0, 0.01, 2650);
+    quick.vx = 1e140;
+    EXPECT_EQ(message({quick}), "");
+    dda::World w(dda::SceneSettings{}, {quick}, {});
+    EXPECT_DOUBLE_EQ(w.energy.kinetic, 0.5*w.discs[0].mass*1e280);
+}
+
 TEST(World, SelectsOnlyTheModelsTheSceneUses)
 {
     dda::World bare(frictionless(1e6), {disc(0, 0, 1, 1)});

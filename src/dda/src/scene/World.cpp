@@ -23,6 +23,25 @@ void require(bool ok, const std::string& message)
     if (!ok) throw Error(message);
 }
 
+//! log10 |v|, far below any double's for v = 0: a product of terms is a finite double when the
+//! sum of their logs stays below 300 (DBL_MAX is 1.8e308; the margin covers the sums of terms)
+double lg(double v) { return v == 0.0 ? -1000.0 : std::log10(std::fabs(v)); }
+
+//! The energy budget squares a body's velocities and multiplies its position by its weight:
+//! a state whose terms would overflow is refused before any of that arithmetic runs (an
+//! overflow traps in an application with floating-point exceptions enabled).
+void requireRepresentableState(double mass, double inertia, double x, double y, double vx,
+                               double vy, double omega, double g, const std::string& who)
+{
+    const double lm = lg(mass);
+    require(lm + 2*std::max(lg(vx), lg(vy)) < 300.0 && lg(inertia) + 2*lg(omega) < 300.0,
+            who + ": velocity (vx " + str(vx) + ", vy " + str(vy) + ", omega " + str(omega)
+            + ") too large: its kinetic energy is beyond the range of a double");
+    require(lm + lg(g) + std::max(lg(x), lg(y)) < 300.0,
+            who + ": position (x " + str(x) + ", y " + str(y)
+            + ") too large: its gravitational energy is beyond the range of a double");
+}
+
 void validate(const SceneSettings& s, const std::vector<Disc>& discs, const std::vector<Wall>& walls)
 {
     const ContactSettings& c = s.contact;
@@ -107,15 +126,24 @@ World::World(const SceneSettings& s, std::vector<Disc> d, std::vector<Wall> w,
              && std::isfinite(q.vx) && std::isfinite(q.vy) && std::isfinite(q.omega),
                 who + ": position and velocity must be finite");
         computeMassProperties(q, settings.shape, who.c_str());
+        requireRepresentableState(q.mass, q.inertia, q.x, q.y, q.vx, q.vy, q.omega,
+                                  std::max(std::fabs(settings.gx), std::fabs(settings.gy)), who);
         if (!q.fixed && (smallestFreePolygonMass == 0.0 || q.mass < smallestFreePolygonMass))
             smallestFreePolygonMass = q.mass;
     }
 
-    for (Disc& disc : discs)
+    const double gMax = std::max(std::fabs(settings.gx), std::fabs(settings.gy));
+    for (std::size_t a = 0; a < discs.size(); ++a)
     {
+        Disc& disc = discs[a];
+        require(lg(disc.rho) + 3*lg(disc.d) < 300.0,
+                "dda::World: disc " + std::to_string(a) + ": d " + str(disc.d) + " and rho "
+                + str(disc.rho) + " give a mass beyond the range of a double");
         disc.volume  = grainVolume(settings.shape, disc.d);
         disc.mass    = grainMass(settings.shape, disc.d, disc.rho);
         disc.inertia = grainInertia(settings.shape, disc.d, disc.rho);
+        requireRepresentableState(disc.mass, disc.inertia, disc.x, disc.y, disc.vx, disc.vy,
+                                  disc.omega, gMax, "dda::World: disc " + std::to_string(a));
         largestDiameter = std::max(largestDiameter, disc.d);
         if (!disc.fixed && (smallestFreeMass == 0.0 || disc.mass < smallestFreeMass))
             smallestFreeMass = disc.mass;
