@@ -99,6 +99,8 @@ if(DDA_BUILD_BENCH)
     else()
       add_executable(${name} ${src})
       target_link_libraries(${name} PRIVATE dda)
+      # a bench may measure a test's scene (tests/SlideScenes.hpp) beyond what the test asserts
+      target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     endif()
   endforeach()
 endif()

@@ -13,6 +13,8 @@
 //   impact     two equal frictionless unit discs, +-1 m/s, kn = 1e6 (the physics.md regression
 //              set-up) at dt = dtCrit/10, dtCrit and 10 dtCrit: restitution (exact: 1)
 
+#include "SlideScenes.hpp"   // src/dda/tests: the scenes of SlideAccuracyTest
+
 #include "dda/ContactPass.hpp"
 #include "dda/EnergyConsistentIntegrator.hpp"
 #include "dda/ExplicitIntegrator.hpp"
@@ -25,7 +27,7 @@
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846, g = 9.81;
+using ddaTest::slide::pi;
 
 dda::Disc grain(double x, double y, double d, double rho = 2650.0)
 {
@@ -34,64 +36,11 @@ dda::Disc grain(double x, double y, double d, double rho = 2650.0)
     return c;
 }
 
-dda::Wall segment(double x0, double y0, double x1, double y1)
-{
-    dda::Wall w;
-    w.x0 = x0; w.y0 = y0; w.x1 = x1; w.y1 = y1;
-    return w;
-}
-
-dda::ImplicitSettings settings(double chi, double tolerance = 1e-10)
+dda::ImplicitSettings settings(double chi)
 {
     dda::ImplicitSettings is;
-    is.tolerance = tolerance;
     is.highFrequencyDissipation = chi;
     return is;
-}
-
-double slopeError(dda::ParticleShape shape, double chi)
-{
-    const double a = 20.0*pi/180.0, r = 0.005, mu = 0.05, T = 0.5, dt = 1e-4;
-    const double ca = std::cos(a), sa = std::sin(a);
-    dda::SceneSettings s;
-    s.shape = shape;
-    s.gx = 0.0;
-    s.gy = -g;
-    s.contact = {1e7, 1e7, mu, 0.0};
-    dda::World w(s, {grain(r*sa, r*ca, 2.0*r)}, {segment(-20.0*ca, 20.0*sa, 5.0*ca, -5.0*sa)});
-    dda::evaluateContacts(w);
-    dda::EnergyConsistentIntegrator ec(settings(chi));
-    const double x0 = w.discs[0].x, y0 = w.discs[0].y;
-    const long n = std::lround(T/dt);
-    for (long k = 0; k < n; ++k) ec.step(w, dt);
-    const double dist = std::hypot(w.discs[0].x - x0, w.discs[0].y - y0);
-    return dist/(0.5*g*(sa - mu*ca)*T*T) - 1.0;
-}
-
-double pushedX(double dt, double chi)
-{
-    const double r = 0.005, T = 0.2, omega = 2.0*pi/0.05;
-    dda::SceneSettings s;
-    s.shape = dda::ParticleShape::cylinder;
-    s.gx = 0.0;
-    s.gy = -g;
-    s.contact = {1e7, 1e7, 0.2, 0.0};
-    const dda::World probe(s, {grain(0.0, r, 2.0*r)});
-    const double m = probe.discs[0].mass;
-    dda::Disc c = grain(0.0, r - m*g/1e7, 2.0*r);
-    c.vx = 0.5;
-    dda::World w(s, {c}, {segment(-1.0, 0.0, 1.0, 0.0)});
-    dda::evaluateContacts(w);
-    dda::Contact& ct = w.contacts.contacts.at(0);
-    ct.gT = (ct.fT > 0.0 ? 1.0 : -1.0)*0.2*ct.fN/1e7;
-    dda::EnergyConsistentIntegrator ec(settings(chi, 1e-14));
-    const long n = std::lround(T/dt);
-    for (long k = 0; k < n; ++k) {
-        w.discs[0].extFx = 1.5*m*g;
-        w.discs[0].extFy = -0.5*m*g*std::sin(omega*(k + 0.5)*dt);
-        ec.step(w, dt);
-    }
-    return w.discs[0].x;
 }
 
 double restitution(double stepsPerCrit, double chi)
@@ -129,11 +78,13 @@ int main(int argc, char** argv)
     for (int i = 1; i < argc; ++i) chis.push_back(std::atof(argv[i]));
     if (chis.empty()) chis = {0.0, 0.05, 0.1, 0.2, 0.5};
     for (double chi : chis) {
-        const double ec = slopeError(dda::ParticleShape::cylinder, chi);
-        const double es = slopeError(dda::ParticleShape::sphere, chi);
-        const double ref = pushedX(2e-4/16.0, chi);
-        const double e1 = std::abs(pushedX(2e-4, chi) - ref);
-        const double e2 = std::abs(pushedX(1e-4, chi) - ref);
+        using ddaTest::slide::pushedX;
+        using ddaTest::slide::slopeError;
+        const double ec = slopeError(dda::ParticleShape::cylinder, 1e-4, settings(chi));
+        const double es = slopeError(dda::ParticleShape::sphere, 1e-4, settings(chi));
+        const double ref = pushedX(2e-4/16.0, settings(chi));
+        const double e1 = std::abs(pushedX(2e-4, settings(chi)) - ref);
+        const double e2 = std::abs(pushedX(1e-4, settings(chi)) - ref);
         std::printf("chi=%g slopeCylinder=%.3e slopeSphere=%.3e pushedError2e-4=%.3e "
                     "pushedError1e-4=%.3e pushedRatio=%.3f restitution(dtCrit/10)=%.6f "
                     "restitution(dtCrit)=%.6f restitution(10dtCrit)=%.6f\n",

@@ -5,6 +5,7 @@
 #include "dda/ExplicitIntegrator.hpp"
 #include "dda/LandformThreshold.hpp"
 #include "dda/World.hpp"
+#include "SlideScenes.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -115,26 +116,6 @@ void expectSameBody(const Body& back, const Body& body)
     EXPECT_EQ(back.omega, body.omega);
     EXPECT_EQ(back.rho, body.rho);
     EXPECT_EQ(back.fixed, body.fixed);
-}
-
-//! The slide-accuracy tests' load: for T (round(T/dt) steps) the first body of the list bodies
-//! (&dda::World::discs or ::polygons) is pushed along x by fx and pressed down by
-//! fy0 sin(omega t), set at mid-step (a load is held constant over a step); the
-//! energy-consistent integrator with a Newton tolerance far below the discretisation errors
-//! the tests compare.
-template<class Bodies>
-void slideUnderOscillatingLoad(dda::World& w, Bodies dda::World::*bodies, double fx, double fy0,
-                               double omega, double T, double dt)
-{
-    dda::ImplicitSettings is;
-    is.tolerance = 1e-14;
-    dda::EnergyConsistentIntegrator ec(is);
-    const long n = std::lround(T/dt);
-    for (long k = 0; k < n; ++k) {
-        (w.*bodies)[0].extFx = fx;
-        (w.*bodies)[0].extFy = -fy0*std::sin(omega*(k + 0.5)*dt);
-        ec.step(w, dt);
-    }
 }
 
 //! x(dt) is second order in dt: its errors against x(dt/16) at dt and dt/2 have the ratio 4

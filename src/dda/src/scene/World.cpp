@@ -118,6 +118,7 @@ World::World(const SceneSettings& s, std::vector<Disc> d, std::vector<Wall> w,
                 "dda::World: polygon bodies need the polygon narrow phase (library"
                 " dda_polygons): call dda::registerPolygonContacts() before building the scene");
     }
+    const double gMax = std::max(std::fabs(settings.gx), std::fabs(settings.gy));
     for (std::size_t a = 0; a < polygons.size(); ++a)
     {
         PolygonBody& q = polygons[a];
@@ -126,13 +127,11 @@ World::World(const SceneSettings& s, std::vector<Disc> d, std::vector<Wall> w,
              && std::isfinite(q.vx) && std::isfinite(q.vy) && std::isfinite(q.omega),
                 who + ": position and velocity must be finite");
         computeMassProperties(q, settings.shape, who.c_str());
-        requireRepresentableState(q.mass, q.inertia, q.x, q.y, q.vx, q.vy, q.omega,
-                                  std::max(std::fabs(settings.gx), std::fabs(settings.gy)), who);
+        requireRepresentableState(q.mass, q.inertia, q.x, q.y, q.vx, q.vy, q.omega, gMax, who);
         if (!q.fixed && (smallestFreePolygonMass == 0.0 || q.mass < smallestFreePolygonMass))
             smallestFreePolygonMass = q.mass;
     }
 
-    const double gMax = std::max(std::fabs(settings.gx), std::fabs(settings.gy));
     for (std::size_t a = 0; a < discs.size(); ++a)
     {
         Disc& disc = discs[a];
