@@ -23,6 +23,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 #include <sstream>
 
@@ -30,6 +31,12 @@
 
 namespace
 {
+
+//- This process's CPU seconds
+double cpuNow()
+{
+    return double(std::clock())/CLOCKS_PER_SEC;
+}
 
 using namespace Foam;
 
@@ -835,11 +842,14 @@ void Foam::ddaFoam::bedCoupling::map()
     const dda::World& world0 = scene_.world();
     const label nBodies = label(dda::bodyCount(world0));
 
+    const double c0 = cpuNow();
     if (!exposureCurrent_ || anyFree_)
     {
         exposure_.update(world0.discs, world0.polygons, bodiesInBed());
         exposureCurrent_ = true;
     }
+    const double c1 = cpuNow();
+    cpu_[cpuExposure] += c1 - c0;
     if (motion_) collectFaces();    // the bed faces have moved
 
     // --- this rank's faces, then the sum over the ranks
@@ -865,6 +875,8 @@ void Foam::ddaFoam::bedCoupling::map()
     }
     Pstream::listCombineGather(sums, plusEqOp<scalar>());
     Pstream::listCombineScatter(sums);
+    const double c2 = cpuNow();
+    cpu_[cpuMapping] += c2 - c1;
 
     // --- the grains and their flow
     grains_.clear();
@@ -902,6 +914,7 @@ void Foam::ddaFoam::bedCoupling::map()
             << "Fluid forces at time " << mesh_.time().timeName() << ": "
             << e.what() << exit(FatalError);
     }
+    cpu_[cpuForces] += cpuNow() - c2;
 }
 
 
@@ -1261,14 +1274,19 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     const clock::time_point t0 = clock::now();
 
     // 1. shear
+    const double c0 = cpuNow();
     shear_.update(devReff);
     const clock::time_point t1 = clock::now();
+    cpu_[cpuShear] += cpuNow() - c0;
 
     // 2.-4. exposure, mapping (with the reduction), forces on the bed;
     // the flow at the grains in flight
     map();
+    const double c1 = cpuNow();
     sampleFlow();
     const clock::time_point t2 = clock::now();
+    const double c2 = cpuNow();
+    cpu_[cpuFlightFlow] += c2 - c1;
 
     // 5. DDA sub-steps to the fluid's new time, the drag of the grains in
     // flight from their velocity at each sub-step; 6. the flight rule
@@ -1303,6 +1321,8 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
         }
     }
     scene_.world().time = runTime.value();
+    const double c3 = cpuNow();
+    cpu_[cpuAdvance] += c3 - c2;
     if (anyFree_ && decomposition_)
     {
         // the shared scene holds no contacts between writes
@@ -1312,8 +1332,11 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     {
         membership_.update(scene_.world(), deltaT);
     }
+    const double c4 = cpuNow();
+    cpu_[cpuRule] += c4 - c3;
     flux_->update(scene_.world(), runTime.value(), deltaT);
     const clock::time_point t3 = clock::now();
+    cpu_[cpuFlux] += cpuNow() - c4;
 
     // the mesh motion (moveBed) ran between lastExit_ and t0, before PISO
     tFlow_ = seconds(lastExit_, t0) - tMesh_;
@@ -1422,6 +1445,16 @@ void Foam::ddaFoam::bedCoupling::summary() const
 {
     if (anyFree_) scene_.summary("ddaPisoFoam", "flow, coupling and output");
     if (decomposition_) decomposition_->summary();
+    const std::string cpu = ddaFoam::format
+    (
+        "CPU s: shear %.3f, exposure %.3f, mapping %.3f, fluid forces %.3f,"
+        " flow at grains in flight %.3f, DDA advance %.3f, flight rule %.3f,"
+        " flux %.3f",
+        cpu_[cpuShear], cpu_[cpuExposure], cpu_[cpuMapping], cpu_[cpuForces],
+        cpu_[cpuFlightFlow], cpu_[cpuAdvance], cpu_[cpuRule], cpu_[cpuFlux]
+    );
+    Pout<< "ddaPisoFoam: rank " << Pstream::myProcNo() << ' ' << cpu.c_str()
+        << endl;
     const label n = max(nSteps_ - 1, label(1));
     const scalar coupling = sumShear_ + sumMap_ + sumDda_ + sumMesh_;
     Info<< nl << "ddaPisoFoam: mean wall-clock per fluid step over "

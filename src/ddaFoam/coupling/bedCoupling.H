@@ -225,6 +225,16 @@ private:
         scalar sumFlow_, sumShear_, sumMap_, sumDda_, sumMesh_;
         label nSteps_;
 
+        //- This rank's CPU seconds of the coupling's parts over the run
+        //  (the summary's per-rank line): what the ranks share and what
+        //  each rank does over the whole scene
+        enum cpuPart
+        {
+            cpuShear, cpuExposure, cpuMapping, cpuForces, cpuFlightFlow,
+            cpuAdvance, cpuRule, cpuFlux, cpuParts
+        };
+        scalar cpu_[cpuParts] = {};
+
 
     // Private Member Functions
 

@@ -9,6 +9,7 @@
 #include "DynamicList.H"
 #include "PstreamBuffers.H"
 #include "ddaDictionaries.H"
+#include "ddaFormat.H"
 
 #include "dda/Error.hpp"
 #include "dda/NarrowPhase.hpp"
@@ -155,7 +156,8 @@ Foam::ddaFoam::discDecomposition::discDecomposition
     goodSteps_(-1),
     fresh_(false),
     splits_(0), handedOver_(0), rebalances_(0), maxHeld_(0), maxOwned_(0),
-    cpuStep_(0), cpuExchange_(0), cpuWait_(0), cpuSplit_(0), cpuMerge_(0)
+    cpuStep_(0), cpuExchange_(0), cpuWait_(0), cpuSplit_(0), cpuMerge_(0),
+    cpuGuard_(0)
 {
     const dda::World& w = scene.world();
     const double dMax = w.largestDiameter;
@@ -465,8 +467,11 @@ Foam::ddaFoam::discDecomposition::exchange(bool far, bool failed)
         if (p == myProc_) continue;
         label m = 0;
         const scalarList& buf = recvBuf[p];
-        any.far = any.far || buf[m++] != 0;
-        any.failed = any.failed || buf[m++] != 0;
+        // both values read whatever this rank's verdicts: the discs follow
+        const bool farThere = buf[m++] != 0;
+        const bool failedThere = buf[m++] != 0;
+        any.far = any.far || farThere;
+        any.failed = any.failed || failedThere;
         for (const int i : recvFrom_[p])
         {
             dda::Disc& d = w.discs[localIndex_[i]];
@@ -912,8 +917,10 @@ void Foam::ddaFoam::discDecomposition::advance
     // bits: the state the guard keeps has the caller's time, as in a
     // replicated run (bodyScene::advance)
     whole.time = end;
-    scene.advancedOutside(dt, nSub, cpuNow() - c0);
+    const double g0 = cpuNow();
+    scene.advancedOutside(dt, nSub, g0 - c0);
     noteLastGood(scene);
+    cpuGuard_ += cpuNow() - g0;
 }
 
 
@@ -969,9 +976,14 @@ void Foam::ddaFoam::discDecomposition::summary() const
         << " discs held, " << maxOwned_ << " owned; " << splits_
         << " splits (" << rebalances_ << " with new strip edges), "
         << handedOver_ << " discs handed over to this rank;"
-        << " CPU s: sub-steps " << cpuStep_ << ", exchanges and loads "
-        << cpuExchange_ << " (of which waits " << cpuWait_ << "), splits "
-        << cpuSplit_ << ", merges " << cpuMerge_ << endl;
+        << ddaFoam::format
+           (
+               " CPU s: sub-steps %.3f, exchanges and loads %.3f (of which"
+               " waits %.3f), splits %.3f, merges %.3f, guard %.3f",
+               cpuStep_, cpuExchange_, cpuWait_, cpuSplit_, cpuMerge_,
+               cpuGuard_
+           ).c_str()
+        << endl;
 }
 
 

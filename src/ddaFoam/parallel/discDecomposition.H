@@ -206,6 +206,9 @@ private:
         //  ranks' halo messages, splits and merges
         scalar cpuStep_, cpuExchange_, cpuWait_, cpuSplit_, cpuMerge_;
 
+        //- CPU seconds of the guard's looks at the scene after the merges
+        scalar cpuGuard_;
+
 
     // Private Member Functions
 
