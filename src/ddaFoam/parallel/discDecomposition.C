@@ -156,6 +156,7 @@ Foam::ddaFoam::discDecomposition::discDecomposition
     goodSteps_(-1),
     fresh_(false),
     splits_(0), handedOver_(0), rebalances_(0), maxHeld_(0), maxOwned_(0),
+    splitsDueOnSeveral_(0),
     cpuStep_(0), cpuExchange_(0), cpuWait_(0), cpuSplit_(0), cpuMerge_(0),
     cpuGuard_(0)
 {
@@ -201,6 +202,29 @@ double Foam::ddaFoam::discDecomposition::gapTo
     if (p == 0) lo = x0;
     if (p == nProcs_ - 1) hi = x0 + L;
     return std::min(gap(x), std::min(gap(x - L), gap(x + L)));
+}
+
+
+double Foam::ddaFoam::discDecomposition::edgeDistance
+(
+    const dda::World& scene,
+    double x
+) const
+{
+    double best = std::numeric_limits<double>::infinity();
+    for (const double e : edges_)
+    {
+        best = std::min(best, std::abs(scene.imageDx(x - e)));
+    }
+    if (scene.settings.period && nProcs_ > 1)
+    {
+        // the strips tile the period: its ends are the last strip's edge
+        best = std::min
+        (
+            best, std::abs(scene.imageDx(x - scene.settings.period->origin))
+        );
+    }
+    return best;
 }
 
 
@@ -348,10 +372,13 @@ void Foam::ddaFoam::discDecomposition::split
     damping0_ = w.energy.dissipatedDamping;
     x0_.resize(discs.size());
     y0_.resize(discs.size());
+    reach_.resize(discs.size());
     for (std::size_t a = 0; a < discs.size(); ++a)
     {
         x0_[a] = w.discs[a].x;
         y0_[a] = w.discs[a].y;
+        reach_[a] = w.discs[a].halo ? 0.0
+          : allowed_ + std::max(0.0, edgeDistance(w, x0_[a]) - width_);
     }
     // a new World: a new integrator, with no cache of an earlier one
     integrator_ = model_->newIntegrator();
@@ -461,7 +488,7 @@ Foam::ddaFoam::discDecomposition::exchange(bool far, bool failed)
     const double w0 = cpuNow();
     UPstream::waitRequests(start);
     cpuWait_ += cpuNow() - w0;
-    verdicts any{far, failed};
+    verdicts any{far, failed, far ? 1 : 0};
     for (int p = 0; p < nProcs_; ++p)
     {
         if (p == myProc_) continue;
@@ -471,6 +498,7 @@ Foam::ddaFoam::discDecomposition::exchange(bool far, bool failed)
         const bool farThere = buf[m++] != 0;
         const bool failedThere = buf[m++] != 0;
         any.far = any.far || farThere;
+        any.nFar += farThere ? 1 : 0;
         any.failed = any.failed || failedThere;
         for (const int i : recvFrom_[p])
         {
@@ -522,9 +550,10 @@ bool Foam::ddaFoam::discDecomposition::movedTooFar() const
     bool far = false;
     for (std::size_t a = 0; a < w.discs.size() && !far; ++a)
     {
+        if (w.discs[a].halo) continue;
         const double dx = w.imageDx(w.discs[a].x - x0_[a]);
         const double dy = w.discs[a].y - y0_[a];
-        far = dx*dx + dy*dy > allowed_*allowed_;
+        far = dx*dx + dy*dy > reach_[a]*reach_[a];
     }
     return far;
 }
@@ -879,6 +908,7 @@ void Foam::ddaFoam::discDecomposition::advance
             // scene (their loads too), the contacts come from the owners of
             // their first discs; then the halo of the new split
             const double s0 = cpuNow();
+            splitsDueOnSeveral_ += any.nFar > 1 ? 1 : 0;
             if (sinceMerge > 0) merge(whole, sinceMerge);
             sinceMerge = 0;
             resplit(whole);
@@ -975,7 +1005,8 @@ void Foam::ddaFoam::discDecomposition::summary() const
     Pout<< "discDecomposition: rank " << myProc_ << ": at most " << maxHeld_
         << " discs held, " << maxOwned_ << " owned; " << splits_
         << " splits (" << rebalances_ << " with new strip edges), "
-        << handedOver_ << " discs handed over to this rank;"
+        << handedOver_ << " discs handed over to this rank; "
+        << splitsDueOnSeveral_ << " splits due on more than one rank at once;"
         << ddaFoam::format
            (
                " CPU s: sub-steps %.3f, exchanges and loads %.3f (of which"

@@ -47,9 +47,19 @@ Description
     and completed with its contacts, written by the master, every rank
     waiting for the write, the failing ranks' reasons in the stop's message.
 
-    New split (the hand-over): when a disc held anywhere has moved more
-    than d_max/2 since the split (checked before every sub-step, each rank's
-    verdict first in its halo message to every other rank),
+    New split (the hand-over): when a disc has moved further than its
+    reach since the split,
+        r_i = d_max/2 + max(0, e_i - W),
+    e_i the distance along x of its centre at the split from the nearest
+    strip edge (checked by its owner before every sub-step, each rank's
+    verdict first in its halo message to every other rank). Why that is
+    enough: for a disc i owned by rank p and a disc j that p does not hold,
+    their centres were at least e_i + g_j apart at the split, g_j > W the
+    gap of j to p's strip, and e_j <= g_j (the nearest edge of p's strip
+    is an edge); so while both stay within their reach they are more than
+    e_i + g_j - r_i - r_j >= W - d_max = (1 + broadPhaseMargin) d_max
+    apart, out of contact. A disc deep in a strip may move W-wide distances
+    without a split, a disc near an edge d_max/2, as the rule was for all;
     the owned discs' states are gathered on every rank, each rank sends the
     contacts of which it owns the first disc to the ranks that will hold
     both discs, and every rank splits again: a disc that crossed a strip
@@ -176,6 +186,11 @@ private:
         //- Positions of this rank's discs at the split [m]
         std::vector<double> x0_, y0_;
 
+        //- Per disc here: how far it may move from its position at the
+        //  split before a new split is needed [m] (owned discs; the halo's
+        //  are their owners' to check)
+        std::vector<double> reach_;
+
         std::unique_ptr<dda::World> world_;
         std::unique_ptr<dda::Integrator> integrator_;
 
@@ -200,6 +215,9 @@ private:
         //- Statistics: splits, discs handed over to this rank, splits with
         //  new edges, the largest count held and owned
         label splits_, handedOver_, rebalances_, maxHeld_, maxOwned_;
+
+        //- Statistics: the new splits that more than one rank found due
+        label splitsDueOnSeveral_;
 
         //- CPU seconds of this rank's sub-steps, exchanges (with the
         //  loads and the split check), of these the waits for the other
@@ -229,6 +247,10 @@ private:
         //- Distance [m] from x to strip p (0 inside; through the period
         //  when there is one)
         double gapTo(const dda::World& scene, double x, int p) const;
+
+        //- Distance [m] along x from x to the nearest strip edge (through
+        //  the period when there is one, whose ends are an edge then)
+        double edgeDistance(const dda::World& scene, double x) const;
 
         //- Whether rank p holds disc i of scene (owned or halo) when split
         //  from the discs' positions now
@@ -261,6 +283,7 @@ private:
         {
             bool far;       //!< a disc moved too far: a new split
             bool failed;    //!< a sub-step failed: every rank stops
+            int nFar;       //!< the ranks that found a disc too far
         };
 
         //- Halo exchange before a sub-step, with every rank's verdicts of
@@ -282,7 +305,7 @@ private:
         //  step, the time; w is then at its state before the step)
         std::string stepOnce(dda::World& w, scalar h);
 
-        //- A disc held here moved more than allowed_ since the split
+        //- A disc owned here moved further than its reach since the split
         bool movedTooFar() const;
 
         //- The contacts of which this rank owns the first disc, global ids,
