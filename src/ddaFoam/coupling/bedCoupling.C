@@ -21,6 +21,7 @@
 #include "dda/DiscIo.hpp"
 #include "dda/Error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -852,8 +853,18 @@ void Foam::ddaFoam::bedCoupling::map()
     cpu_[cpuExposure] += c1 - c0;
     if (motion_) collectFaces();    // the bed faces have moved
 
-    // --- this rank's faces, then the sum over the ranks
-    List<scalar> sums(4*nBodies, Zero);
+    // --- this rank's faces, then the sum over the ranks of the sums of
+    // the bodies that own a part of the envelope (the others' are zero on
+    // every rank; every rank has the same envelope): a reduction of the
+    // exposed grains, not of the scene
+    std::vector<label> owners;
+    for (const dda::EnvelopeSegment& seg : exposure_.segments())
+    {
+        if (seg.disc >= 0) owners.push_back(seg.disc);
+    }
+    std::sort(owners.begin(), owners.end());
+    owners.erase(std::unique(owners.begin(), owners.end()), owners.end());
+    List<scalar> sums(4*label(owners.size()), Zero);
     {
         std::vector<double> local(4*nBodies, 0.0);
         label facei = 0;
@@ -871,7 +882,13 @@ void Foam::ddaFoam::bedCoupling::map()
                 ++facei;
             }
         }
-        forAll(sums, k) sums[k] = local[k];
+        forAll(owners, j)
+        {
+            for (label c = 0; c < 4; ++c)
+            {
+                sums[4*j + c] = local[4*std::size_t(owners[j]) + c];
+            }
+        }
     }
     Pstream::listCombineGather(sums, plusEqOp<scalar>());
     Pstream::listCombineScatter(sums);
@@ -881,11 +898,12 @@ void Foam::ddaFoam::bedCoupling::map()
     // --- the grains and their flow
     grains_.clear();
     tau_.clear();
-    for (label i = 0; i < nBodies; ++i)
+    forAll(owners, j)
     {
-        const scalar w = sums[4*i];
+        const label i = owners[j];
+        const scalar w = sums[4*j];
         if (!(w > 0)) continue;
-        const vector tau(sums[4*i + 1]/w, sums[4*i + 2]/w, sums[4*i + 3]/w);
+        const vector tau(sums[4*j + 1]/w, sums[4*j + 2]/w, sums[4*j + 3]/w);
         const scalar along = -(tau.x()*exposure_.tx() + tau.y()*exposure_.ty());
         dda::ExposedGrain g;
         g.disc = std::size_t(i);
@@ -1193,7 +1211,12 @@ void Foam::ddaFoam::bedCoupling::applyFlightDrag(const scalar h)
     std::vector<dda::Disc>& discs = scene_.world().discs;
     for (std::size_t i = 0; i < discs.size(); ++i)
     {
-        if (!flightFound_[i]) continue;
+        // a shared scene: each disc's drag on its owner, from its state
+        // there (flightForces.csv gathers them: gatherFlightLoads)
+        if (!flightFound_[i] || (decomposition_ && !decomposition_->owns(i)))
+        {
+            continue;
+        }
         dda::Disc& d = discs[i];
         try
         {
@@ -1225,6 +1248,34 @@ void Foam::ddaFoam::bedCoupling::applyFlightDrag(const scalar h)
                 << "Drag of disc " << label(i) << " in flight at time "
                 << mesh_.time().timeName() << ": " << e.what()
                 << exit(FatalError);
+        }
+    }
+}
+
+
+void Foam::ddaFoam::bedCoupling::gatherFlightLoads()
+{
+    // the last sub-step's drag of each disc in flight is its owner's
+    const label nValues = 6;
+    List<scalarList> all(Pstream::nProcs());
+    DynamicList<scalar> mine;
+    for (std::size_t i = 0; i < flightLoads_.size(); ++i)
+    {
+        if (!membership_.inFlight(i) || !decomposition_->owns(i)) continue;
+        const dda::FlightLoad& l = flightLoads_[i];
+        const scalar v[nValues] = {scalar(i), l.fx, l.fy, l.slip, l.Rep, l.Cd};
+        for (const scalar x : v) mine.append(x);
+    }
+    all[Pstream::myProcNo()].transfer(mine);
+    Pstream::gatherList(all);
+    if (!Pstream::master()) return;
+    for (const scalarList& buf : all)
+    {
+        for (label j = 0; j + nValues <= buf.size(); j += nValues)
+        {
+            dda::FlightLoad& l = flightLoads_[std::size_t(buf[j])];
+            l.fx = buf[j + 1]; l.fy = buf[j + 2]; l.slip = buf[j + 3];
+            l.Rep = buf[j + 4]; l.Cd = buf[j + 5];
         }
     }
 }
@@ -1302,10 +1353,7 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
             {
                 drag = [this](scalar h) { applyFlightDrag(h); };
             }
-            decomposition_->advance
-            (
-                scene_, deltaT, lastSubsteps_, drag, membership_.inBed()
-            );
+            decomposition_->advance(scene_, deltaT, lastSubsteps_, drag);
         }
         else if (membership_.nInFlight() > 0)
         {
@@ -1412,6 +1460,7 @@ void Foam::ddaFoam::bedCoupling::write()
     // the guard's complete scan before the write may have kept this state
     if (decomposition_) decomposition_->noteLastGood(scene_);
     writeGrainForces();
+    if (decomposition_) gatherFlightLoads();
     writeFlightForces();
     writeFlightState();
     shear_.writeTable

@@ -309,6 +309,10 @@ private:
         label substeps(scalar deltaT) const;
         void map();
         void writeGrainForces() const;
+        //- discDecomposition shared: the drag of the discs in flight from
+        //  their owners to the master (collective), before it writes them
+        void gatherFlightLoads();
+
         void writeFlightForces() const;
 
 

@@ -512,38 +512,6 @@ Foam::ddaFoam::discDecomposition::exchange(bool far, bool failed)
 }
 
 
-void Foam::ddaFoam::discDecomposition::share
-(
-    dda::World& scene,
-    const std::vector<char>& inBed
-) const
-{
-    const dda::World& w = *world_;
-    List<scalarList> all(nProcs_);
-    DynamicList<scalar> mine;
-    for (std::size_t a = 0; a < w.discs.size(); ++a)
-    {
-        const dda::Disc& d = w.discs[a];
-        if (d.halo || d.fixed || inBed[local_[a]]) continue;
-        const scalar v[discValues] =
-            {scalar(local_[a]), d.x, d.y, d.theta, d.vx, d.vy, d.omega};
-        for (const scalar x : v) mine.append(x);
-    }
-    all[myProc_].transfer(mine);
-    Pstream::gatherList(all);
-    Pstream::scatterList(all);
-    for (const scalarList& buf : all)
-    {
-        for (label j = 0; j + discValues <= buf.size(); j += discValues)
-        {
-            dda::Disc& d = scene.discs[std::size_t(buf[j])];
-            d.x = buf[j + 1]; d.y = buf[j + 2]; d.theta = buf[j + 3];
-            d.vx = buf[j + 4]; d.vy = buf[j + 5]; d.omega = buf[j + 6];
-        }
-    }
-}
-
-
 bool Foam::ddaFoam::discDecomposition::movedTooFar() const
 {
     const dda::World& w = *world_;
@@ -839,8 +807,7 @@ void Foam::ddaFoam::discDecomposition::advance
     bodyScene& scene,
     scalar dt,
     label nSub,
-    const std::function<void(scalar)>& beforeStep,
-    const std::vector<char>& inBed
+    const std::function<void(scalar)>& beforeStep
 )
 {
     const double c0 = cpuNow();
@@ -864,9 +831,6 @@ void Foam::ddaFoam::discDecomposition::advance
         takeLoads(whole);
     }
     const scalar h = dt/max(nSub, label(1));
-    const bool anyLoose =
-        beforeStep
-     && std::find(inBed.begin(), inBed.end(), char(0)) != inBed.end();
     label sinceMerge = 0;
     double stepCpu = 0, exchangeCpu = 0;
     // this rank's reason when its last sub-step failed (it then takes part
@@ -881,8 +845,9 @@ void Foam::ddaFoam::discDecomposition::advance
         dda::World* w = world_.get();
         if (beforeStep)
         {
-            // the loads of the whole scene from the state of the discs this
-            // rank advances; those of its owned discs are taken
+            // the loads of this rank's owned discs from their state (the
+            // loads of the others are their owners' to set); taken into its
+            // World
             for (std::size_t a = 0; a < w->discs.size(); ++a)
             {
                 if (w->discs[a].halo) continue;
@@ -891,7 +856,6 @@ void Foam::ddaFoam::discDecomposition::advance
                 d.x = s.x; d.y = s.y; d.theta = s.theta;
                 d.vx = s.vx; d.vy = s.vy; d.omega = s.omega;
             }
-            if (anyLoose) share(whole, inBed);
             beforeStep(h);
             takeLoads(whole);
         }
@@ -913,6 +877,13 @@ void Foam::ddaFoam::discDecomposition::advance
             sinceMerge = 0;
             resplit(whole);
             w = world_.get();
+            if (beforeStep)
+            {
+                // a disc handed over here has its loads from its former
+                // owner: set them here, from the same (merged) state
+                beforeStep(h);
+                takeLoads(whole);
+            }
             thisSplit = cpuNow() - s0;
             exchange(false);
         }

@@ -297,10 +297,6 @@ private:
         //  rank's did
         bool merge(dda::World& scene, label nSub, bool failed = false);
 
-        //- The state of every free disc not inBed (in flight) from its
-        //  owner into scene on every rank (collective)
-        void share(dda::World& scene, const std::vector<char>& inBed) const;
-
         //- One sub-step of w by h; empty, or why it failed (this rank, the
         //  step, the time; w is then at its state before the step)
         std::string stepOnce(dda::World& w, scalar h);
@@ -332,18 +328,24 @@ public:
 
         //- Advances scene.world() by dt in nSub sub-steps, every rank its
         //  strip; the whole scene's discs gathered at the end (collective).
-        //  beforeStep(h) sets the loads of the whole scene before each
-        //  sub-step from the discs' state: that of the discs not inBed is
-        //  brought from their owners to every rank first, so that every
-        //  rank computes their loads as a serial run does
+        //  beforeStep(h) sets before each sub-step the loads of the discs
+        //  this rank owns (owns(i)) in scene.world() from their state, which
+        //  is current there for them (the other discs' are of the last
+        //  merge: their owners set their loads)
         void advance
         (
             bodyScene& scene,
             scalar dt,
             label nSub,
-            const std::function<void(scalar)>& beforeStep,
-            const std::vector<char>& inBed
+            const std::function<void(scalar)>& beforeStep
         );
+
+        //- Whether this rank owns disc i of the scene (since the last
+        //  split; false before the first)
+        bool owns(std::size_t i) const
+        {
+            return i < owner_.size() && owner_[i] == myProc_;
+        }
 
         //- The contacts of the scene on the master, before it writes
         //  (collective)
