@@ -1353,7 +1353,10 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
             {
                 drag = [this](scalar h) { applyFlightDrag(h); };
             }
-            decomposition_->advance(scene_, deltaT, lastSubsteps_, drag);
+            decomposition_->advance
+            (
+                scene_, deltaT, lastSubsteps_, drag, membership_.inBed()
+            );
         }
         else if (membership_.nInFlight() > 0)
         {

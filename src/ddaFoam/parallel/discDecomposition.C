@@ -158,7 +158,8 @@ Foam::ddaFoam::discDecomposition::discDecomposition
     splits_(0), handedOver_(0), rebalances_(0), maxHeld_(0), maxOwned_(0),
     splitsDueOnSeveral_(0),
     cpuStep_(0), cpuExchange_(0), cpuWait_(0), cpuSplit_(0), cpuMerge_(0),
-    cpuGuard_(0)
+    cpuGuard_(0),
+    inBed_(nullptr)
 {
     const dda::World& w = scene.world();
     const double dMax = w.largestDiameter;
@@ -527,6 +528,33 @@ bool Foam::ddaFoam::discDecomposition::movedTooFar() const
 }
 
 
+std::vector<char> Foam::ddaFoam::discDecomposition::untouched() const
+{
+    // BedMembership's rule: a touching contact (gN < 0) marks its first disc
+    // when it is a wall contact or its second disc is of the bed, and its
+    // second disc when its first is of the bed
+    const dda::World& w = *world_;
+    auto bed = [this](int a)
+    {
+        const std::size_t i = std::size_t(local_[a]);
+        return !inBed_ || i >= inBed_->size() || (*inBed_)[i] != 0;
+    };
+    std::vector<char> touches(w.discs.size(), 0);
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        if (!(c.gN < 0)) continue;
+        if (c.wall || bed(c.k)) touches[c.i] = 1;
+        if (!c.wall && bed(c.i)) touches[c.k] = 1;
+    }
+    std::vector<char> loose(w.discs.size(), 0);
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    {
+        loose[a] = !w.discs[a].halo && !touches[a];
+    }
+    return loose;
+}
+
+
 bool Foam::ddaFoam::discDecomposition::merge
 (
     dda::World& scene,
@@ -538,8 +566,10 @@ bool Foam::ddaFoam::discDecomposition::merge
 
     // this rank's owned discs, the state terms of the energy over them and
     // over the contacts of which it owns the first disc (the sums of
-    // World::updateEnergy), and those contacts that touch (gN < 0) for the
-    // flight rule
+    // World::updateEnergy), and for the flight rule the owned discs that
+    // touch neither a wall nor a disc of the bed (few: the others touch):
+    // this rank's World holds every contact of its owned discs
+    const std::vector<char> loose = untouched();
     label nOwned = 0, nTouching = 0;
     double kinetic = 0, gravitational = 0, elasticN = 0, elasticT = 0;
     for (const dda::Disc& d : w.discs)
@@ -557,12 +587,15 @@ bool Foam::ddaFoam::discDecomposition::merge
         if (w.discs[c.i].halo) continue;
         elasticN += 0.5*kn*c.gN*c.gN;
         elasticT += 0.5*kt*c.gT*c.gT;
-        nTouching += c.gN < 0 ? 1 : 0;
+    }
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    {
+        nTouching += loose[a] ? 1 : 0;
     }
     const label head = 11;
     List<scalarList> all(nProcs_);
     scalarList& mine = all[myProc_];
-    mine.setSize(head + discValues*nOwned + 2*nTouching);
+    mine.setSize(head + discValues*nOwned + nTouching);
     label m = 0;
     mine[m++] = nOwned;
     mine[m++] = nTouching;
@@ -583,11 +616,9 @@ bool Foam::ddaFoam::discDecomposition::merge
         mine[m++] = d.x; mine[m++] = d.y; mine[m++] = d.theta;
         mine[m++] = d.vx; mine[m++] = d.vy; mine[m++] = d.omega;
     }
-    for (const dda::Contact& c : w.contacts.contacts)
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
     {
-        if (w.discs[c.i].halo || !(c.gN < 0)) continue;
-        mine[m++] = local_[c.i];
-        mine[m++] = c.wall ? -1 : local_[c.k];
+        if (loose[a]) mine[m++] = local_[a];
     }
     Pstream::gatherList(all);
     Pstream::scatterList(all);
@@ -598,7 +629,7 @@ bool Foam::ddaFoam::discDecomposition::merge
     bool anyFailed = false;
     dda::EnergyBudget& e = scene.energy;
     e.kinetic = e.gravitational = e.elasticNormal = e.elasticTangential = 0;
-    touching_.clear();
+    std::vector<char> touches(scene.discs.size(), 1);
     for (int p = 0; p < nProcs_; ++p)
     {
         const scalarList& buf = all[p];
@@ -619,10 +650,16 @@ bool Foam::ddaFoam::discDecomposition::merge
             d.x = v[1]; d.y = v[2]; d.theta = v[3];
             d.vx = v[4]; d.vy = v[5]; d.omega = v[6];
         }
-        for (label j = 0; j < nt; ++j, v += 2)
+        for (label j = 0; j < nt; ++j, ++v)
         {
-            touching_.emplace_back(int(v[0]), int(v[1]));
+            touches[std::size_t(v[0])] = 0;
         }
+    }
+    // the rule marks a disc that touches as a wall contact would
+    touching_.clear();
+    for (std::size_t i = 0; i < touches.size(); ++i)
+    {
+        if (touches[i]) touching_.emplace_back(int(i), -1);
     }
     {
         std::vector<dda::Contact> none;
@@ -807,9 +844,11 @@ void Foam::ddaFoam::discDecomposition::advance
     bodyScene& scene,
     scalar dt,
     label nSub,
-    const std::function<void(scalar)>& beforeStep
+    const std::function<void(scalar)>& beforeStep,
+    const std::vector<char>& inBed
 )
 {
+    inBed_ = &inBed;
     const double c0 = cpuNow();
     dda::World& whole = scene.world();
     // the caller's clock steps by dt (the fluid's: its time plus deltaT)

@@ -68,9 +68,11 @@ Description
 
     The coupling reads the whole scene (bodyScene::world()) on every rank
     for its discs only: after the sub-steps of a fluid step each rank sends
-    every rank its owned discs' states, its share of the energy and its
-    touching contacts as pairs of disc ids (touching(), for the flight
-    rule); the scene keeps no contacts. completeScene gathers them to the
+    every rank its owned discs' states, its share of the energy and, for
+    the flight rule, its owned discs that touch neither a wall nor a disc
+    of the bed (its World holds every contact of its owned discs; the
+    others, most of the scene, touch: touching() gives them as wall
+    contacts); the scene keeps no contacts. completeScene gathers them to the
     master before it writes, in key order: the files are those of a serial
     or replicated run. The guard's copy of the last good state is of the
     scene, hence without contacts: each rank keeps its own contacts of that
@@ -199,7 +201,8 @@ private:
         //  of the contacts whose first disc is halo: their owners count them)
         double work0_, friction0_, damping0_;
 
-        //- The touching pairs of the last merge (global ids)
+        //- The flight rule's discs that touch, at the last merge, as wall
+        //  contacts (i, -1)
         std::vector<std::pair<int, int>> touching_;
 
         //- The contacts of which this rank owns the first disc (global
@@ -226,6 +229,10 @@ private:
 
         //- CPU seconds of the guard's looks at the scene after the merges
         scalar cpuGuard_;
+
+        //- The flight rule's mask of the discs of the bed (per disc of the
+        //  scene; none: every disc) for the fluid step being advanced
+        const std::vector<char>* inBed_;
 
 
     // Private Member Functions
@@ -291,8 +298,12 @@ private:
         //  rank's); any rank's (collective)
         verdicts exchange(bool far, bool failed = false);
 
+        //- Per disc here: owned and touching neither a wall nor a disc of
+        //  the bed (*inBed_) in a contact with gN < 0
+        std::vector<char> untouched() const;
+
         //- Every rank's owned discs into scene, with the energy budget
-        //  and the touching pairs (collective); the scene's contacts are
+        //  and the flight rule's touching discs (collective); the scene's contacts are
         //  dropped. failed: this rank's last sub-step failed; whether any
         //  rank's did
         bool merge(dda::World& scene, label nSub, bool failed = false);
@@ -331,13 +342,15 @@ public:
         //  beforeStep(h) sets before each sub-step the loads of the discs
         //  this rank owns (owns(i)) in scene.world() from their state, which
         //  is current there for them (the other discs' are of the last
-        //  merge: their owners set their loads)
+        //  merge: their owners set their loads). inBed: the flight rule's
+        //  mask of the bed's discs (BedMembership::inBed), for touching()
         void advance
         (
             bodyScene& scene,
             scalar dt,
             label nSub,
-            const std::function<void(scalar)>& beforeStep
+            const std::function<void(scalar)>& beforeStep,
+            const std::vector<char>& inBed
         );
 
         //- Whether this rank owns disc i of the scene (since the last
@@ -361,8 +374,9 @@ public:
         //  on every rank, whose scenes are the same)
         void completeLastGood(dda::World& good) const;
 
-        //- The touching contacts of the scene at the last merge, as pairs
-        //  of disc ids (-1: a wall), for the flight rule
+        //- For the flight rule (BedMembership::update): the discs that, at
+        //  the last merge, touch a wall or a disc of the bed (as the rule
+        //  marks them from the scene's contacts), as pairs (i, -1)
         const std::vector<std::pair<int, int>>& touching() const
         {
             return touching_;
