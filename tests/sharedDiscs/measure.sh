@@ -48,7 +48,7 @@ for c in ${RUNS:-serial replicated shared}; do
              "wall $(awk '/Elapsed/ {print $8}' "$r")"
     done
     grep -h -E "CPU .* discs|ddaPisoFoam: .*CPU s:|discDecomposition: rank .*(holds|at most)|^ *coupling .* ms: shear" "$work/$c/log.ddaPisoFoam" | sed "s/^ */    /"
-    awk '/^DDA: .* in flight$/ {n++; if ($(NF-2) > m) m = $(NF-2)} END {print "    " n " fluid steps, at most " m+0 " grains in flight"}' \
+    awk '/^DDA: .* in flight$/ {n++; g = $(NF-5); if ($(NF-2) > m) m = $(NF-2)} END {print "    " n " fluid steps, at most " m+0 " grains in flight, " g " grains loaded at the last"}' \
         "$work/$c/log.ddaPisoFoam"
 done
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -120,6 +120,10 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::couplingEntries()
             {"maxImbalance", "0.1", "-",
                 "shared: new strip edges at a split when a strip's disc"
                 " count departs from N/P by more than this fraction, > 0"},
+            {"haloReach", "1", "-",
+                "shared: how much further than d_max/2 a disc near a strip"
+                " edge may move before a new split, in d_max (the halo is"
+                " twice as much wider), >= 0"},
             // moveBed's entries, read by bedMotion.C
             {"moveBed", "no", "", "yes: the bed patches follow the discs"},
             {"smoothingWidth", "the largest diameter", "m",

@@ -26,6 +26,7 @@ Description
         maxSubsteps     1000000;    // auto: stop above this [-]
         discDecomposition replicated; // -parallel: replicated | shared
         maxImbalance    0.1;        // shared: new strip edges above this [-]
+        haloReach       1;          // shared: reach past d_max/2 near an edge / d_max [-]
         flight                      // optional: grains in flight
         {
             liftOffHeight   0.5;    // clearance above the bed / d [-], > 0

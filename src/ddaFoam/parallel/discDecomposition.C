@@ -121,7 +121,22 @@ Foam::ddaFoam::discDecomposition::read
             << " use 'discDecomposition replicated'" << exit(FatalIOError);
     }
     readMaxImbalance(couplingDict);
+    readHaloReach(couplingDict);
     return m;
+}
+
+
+Foam::scalar Foam::ddaFoam::discDecomposition::readHaloReach
+(
+    const dictionary& couplingDict
+)
+{
+    return getNonNegativeOrDefault
+    (
+        couplingDict, "haloReach", 1.0,
+        "how much further than d_max/2 a disc near a strip edge may move"
+        " before a new split, in d_max [-]"
+    );
 }
 
 
@@ -159,12 +174,16 @@ Foam::ddaFoam::discDecomposition::discDecomposition
     splitsDueOnSeveral_(0),
     cpuStep_(0), cpuExchange_(0), cpuWait_(0), cpuSplit_(0), cpuMerge_(0),
     cpuGuard_(0),
+    cpuHandOver_(0),
+    cpuNewWorld_(0),
+    cpuWorldBuild_(0),
     inBed_(nullptr)
 {
     const dda::World& w = scene.world();
     const double dMax = w.largestDiameter;
-    width_ = (1 + w.settings.broadPhaseMargin)*dMax + dMax;
-    allowed_ = 0.5*dMax;
+    const double reach = readHaloReach(couplingDict)*dMax;
+    width_ = (1 + w.settings.broadPhaseMargin)*dMax + dMax + 2*reach;
+    allowed_ = 0.5*dMax + reach;
     setEdges(w);
     Info<< "ddaPisoFoam: discDecomposition shared: " << nProcs_
         << " strips along x, edges (";
@@ -268,7 +287,12 @@ void Foam::ddaFoam::discDecomposition::resplit(const dda::World& scene)
         setEdges(scene);
         ++rebalances_;
     }
-    split(scene, handOverContacts(scene));
+    const double c0 = cpuNow();
+    const std::vector<dda::Contact> contacts = handOverContacts(scene);
+    const double c1 = cpuNow();
+    split(scene, contacts);
+    cpuHandOver_ += c1 - c0;
+    cpuNewWorld_ += cpuNow() - c1;
 }
 
 
@@ -344,7 +368,9 @@ void Foam::ddaFoam::discDecomposition::split
     }
     try
     {
+        const double c0 = cpuNow();
         world_.reset(new dda::World(scene.settings, discs, scene.walls));
+        cpuWorldBuild_ += cpuNow() - c0;
     }
     catch (const dda::Error& e)
     {
@@ -1020,9 +1046,11 @@ void Foam::ddaFoam::discDecomposition::summary() const
         << ddaFoam::format
            (
                " CPU s: sub-steps %.3f, exchanges and loads %.3f (of which"
-               " waits %.3f), splits %.3f, merges %.3f, guard %.3f",
-               cpuStep_, cpuExchange_, cpuWait_, cpuSplit_, cpuMerge_,
-               cpuGuard_
+               " waits %.3f), splits %.3f (contacts handed over %.3f, new"
+               " Worlds %.3f, of which dda::World's constructor %.3f), merges"
+               " %.3f, guard %.3f",
+               cpuStep_, cpuExchange_, cpuWait_, cpuSplit_, cpuHandOver_,
+               cpuNewWorld_, cpuWorldBuild_, cpuMerge_, cpuGuard_
            ).c_str()
         << endl;
 }

@@ -17,7 +17,8 @@ Description
     the start of every fluid step, from the same discs on every rank).
     At a split a rank owns the discs whose centre is in its strip and holds,
     besides, a HALO: every disc of another strip whose centre is within
-        W = (1 + broadPhaseMargin) d_max + d_max
+        W = (1 + broadPhaseMargin) d_max + d_max + 2 X,
+        X = haloReach d_max (coupling { haloReach 1; }),
     of its strip (dda::Disc::halo). The rank's own dda::World holds these
     discs in increasing global id, so its contact keys, pair order and the
     order of every force sum are the ones of the whole scene: an owned
@@ -49,7 +50,7 @@ Description
 
     New split (the hand-over): when a disc has moved further than its
     reach since the split,
-        r_i = d_max/2 + max(0, e_i - W),
+        r_i = d_max/2 + X + max(0, e_i - W),
     e_i the distance along x of its centre at the split from the nearest
     strip edge (checked by its owner before every sub-step, each rank's
     verdict first in its halo message to every other rank). Why that is
@@ -57,9 +58,10 @@ Description
     their centres were at least e_i + g_j apart at the split, g_j > W the
     gap of j to p's strip, and e_j <= g_j (the nearest edge of p's strip
     is an edge); so while both stay within their reach they are more than
-    e_i + g_j - r_i - r_j >= W - d_max = (1 + broadPhaseMargin) d_max
+    e_i + g_j - r_i - r_j >= W - d_max - 2 X = (1 + broadPhaseMargin) d_max
     apart, out of contact. A disc deep in a strip may move W-wide distances
-    without a split, a disc near an edge d_max/2, as the rule was for all;
+    without a split, a disc near an edge d_max/2 + X: a wider halo (a few
+    more discs exchanged every sub-step) for fewer splits;
     the owned discs' states are gathered on every rank, each rank sends the
     contacts of which it owns the first disc to the ranks that will hold
     both discs, and every rank splits again: a disc that crossed a strip
@@ -148,6 +150,9 @@ public:
     //- coupling { maxImbalance <f>; } (default 0.1, > 0: FatalIOError)
     static scalar readMaxImbalance(const dictionary& couplingDict);
 
+    //- coupling { haloReach <f>; } (default 1, >= 0: FatalIOError)
+    static scalar readHaloReach(const dictionary& couplingDict);
+
 
 private:
 
@@ -227,8 +232,13 @@ private:
         //  ranks' halo messages, splits and merges
         scalar cpuStep_, cpuExchange_, cpuWait_, cpuSplit_, cpuMerge_;
 
-        //- CPU seconds of the guard's looks at the scene after the merges
-        scalar cpuGuard_;
+        //- CPU seconds of the guard's looks at the scene after the merges,
+        //  and of the splits' parts: the contacts handed over, the new
+        //  Worlds and integrators
+        scalar cpuGuard_, cpuHandOver_, cpuNewWorld_;
+
+        //- CPU seconds in dda::World's constructor of every split
+        scalar cpuWorldBuild_;
 
         //- The flight rule's mask of the discs of the bed (per disc of the
         //  scene; none: every disc) for the fluid step being advanced
