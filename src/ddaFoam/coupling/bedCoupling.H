@@ -61,9 +61,10 @@ Description
         (dda/Exposure.hpp), recomputed only when some disc is free;
      3. mapping: every rank adds its own bed faces to per-disc sums (face
         area shared out by the part of its span over each exposed width,
-        dda::addBedFace), then the sums are reduced over the ranks
-        (Pstream::listCombineGather/Scatter, plusEqOp): every rank holds the
-        same bits;
+        dda::addBedFace), then the sums of the bodies that own a part of
+        the envelope (the others' are zero everywhere) are reduced over the
+        ranks (Pstream::listCombineGather/Scatter, plusEqOp): every rank
+        holds the same bits;
      4. forces: per exposed disc with mapped shear tau_i (OpenFOAM's sign,
         the stress of the wall on the fluid), u* = sqrt(|tau_i|), flow
         direction along the bed tangent t with the sign of -tau_i.t; Ling
@@ -90,8 +91,10 @@ Description
         discDecomposition shared: every rank keeps and advances the discs
         of its strip along x, and the whole scene's discs (not their
         contacts) are gathered on every rank after the sub-steps; the
-        flight rule reads the touching pairs, the master the contacts at
-        write times (discDecomposition.H). Only the master writes.
+        flight rule reads the discs that touch, the master the contacts at
+        write times (discDecomposition.H); the drag of a grain in flight is
+        evaluated on its owner only and gathered to the master for
+        flightForces.csv. Only the master writes.
      6. the flight rule (dda::BedMembership) on the discs at the new time.
 
     Output, per write time (master): the field wallShearStress, the discs
