@@ -140,6 +140,17 @@ public:
     void traceIterates(bool on) { tracing_ = on; trace_.clear(); }
     const std::vector<IterateTrace>& iterateTrace() const { return trace_; }
 
+    //! Newton's start, for the benchmarks' measurements (0: the default of step 2 above).
+    //! 1: also the explicit predictor u = dt v_n + dt^2/2 M^-1 F(q_n) and the symplectic
+    //! Euler step u = dt v_n + dt^2 M^-1 F(q_n) as candidates (F with the contact forces at
+    //! q_n); 2: also the explicit integrator's increment over the step (sub-steps at its
+    //! stable step) as a candidate; 3: that increment as the start, always; 4: the
+    //! frictionless solve of the step first, its root the frictional Newton's start;
+    //! 5: the same, its root a candidate against the default starts; 6, 7: as 2, 3 with twice
+    //! the explicit run's mean increment over the step (the midpoint rule's end state of a
+    //! stiff mode).
+    void startExperiment(int mode) { startMode_ = mode; }
+
 private:
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);
@@ -160,6 +171,7 @@ private:
     std::vector<double>        history_;
     bool                       tracing_ = false;
     std::vector<IterateTrace>  trace_;
+    int                        startMode_ = 0;
 };
 
 } // namespace dda

@@ -5,6 +5,7 @@
 #include "dda/ContactPass.hpp"
 #include "dda/DiscreteGradient.hpp"
 #include "dda/Error.hpp"
+#include "dda/ExplicitIntegrator.hpp"
 #include "dda/NarrowPhase.hpp"
 #include "dda/PenaltyCoulombContact.hpp"
 #include "dda/World.hpp"
@@ -320,7 +321,8 @@ struct EnergyConsistentIntegrator::Step
     World& world;
     const double dt;
     const ContactSettings& law;
-    const bool friction, damping;
+    bool friction;
+    const bool damping;
     const double chi;   //!< ImplicitSettings::highFrequencyDissipation
     const int nd;
     const double h2;                      // dt^2/2
@@ -330,6 +332,8 @@ struct EnergyConsistentIntegrator::Step
     int n = 0;                            // unknowns: 3 per free disc, then per free polygon
     Eigen::VectorXd q0, v0, mass, fConst, rowWeight;
     Eigen::VectorXd q1;                   // the increments q_{n+1} - q_n (see Pose)
+    Eigen::VectorXd explicitStart;        // the explicit integrator's increment (startMode_)
+    int iterationBase = 0;                // iterations of an earlier phase of the solve
     double baseMargin = 0.0, dmax = 0.0;
     double reach = 0.0;   // displacement of a disc [m] the candidates cover
     int pairSet = 0;      // bumped by every detection: the Jacobian's pattern follows the pairs
@@ -360,6 +364,9 @@ struct EnergyConsistentIntegrator::Step
     double residual(const Eigen::VectorXd& q, Eigen::VectorXd& R, double& scale);
     void jacobian(const Eigen::VectorXd& q, Eigen::SparseMatrix<double>& J);
     void predictor();
+    Eigen::VectorXd explicitPrediction(bool averaged) const;
+    bool iterate();
+    void frictionlessStart();
     void expectBranches(const std::vector<std::pair<std::uint64_t, dg::TangentialBranch>>& expected);
     bool newton();
     bool stagnating() const;
@@ -418,6 +425,10 @@ EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, W
     const bool history = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time
                       && ws.lastDt == dt;
     double move = largestMove(q1);
+    if (self.startMode_ >= 2 && self.startMode_ != 4 && self.startMode_ != 5) {
+        explicitStart = explicitPrediction(self.startMode_ >= 6);
+        move = std::max(move, largestMove(explicitStart));
+    }
     for (const Eigen::VectorXd* u : {&ws.lastU, &ws.lastU2})
         if (history && u->size() == n) move = std::max(move, largestMove(*u));
     // the last increments scaled to this step's length, a start too (predictor())
@@ -576,6 +587,11 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
 // of R whichever it is.
 void EnergyConsistentIntegrator::Step::predictor()
 {
+    if (self.startMode_ == 3 || self.startMode_ == 7) {
+        q1 = explicitStart;
+        res = residual(q1, R, scale);
+        return;
+    }
     res = residual(q1, R, scale);
     const Workspace& ws = *self.ws_;
     const bool same = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time;
@@ -594,6 +610,21 @@ void EnergyConsistentIntegrator::Step::predictor()
         double s = 0.0;
         const double r = residual(*candidates[k], Rtrial, s)*s;
         if (r < best) { q1 = *candidates[k]; best = r; chosen = k; }
+    }
+    std::vector<Eigen::VectorXd> extra;
+    if (self.startMode_ == 1) {
+        // R(0) = -M dt v_n - dt^2/2 F(q_n): u = -M^-1 R(0) is the explicit predictor
+        double s = 0.0;
+        residual(Eigen::VectorXd::Zero(n), Rtrial, s);
+        const Eigen::VectorXd u = -Rtrial.cwiseQuotient(mass);
+        extra.push_back(u);
+        extra.push_back(2.0*u - constantVelocity);
+    }
+    if (self.startMode_ == 2 || self.startMode_ == 6) extra.push_back(explicitStart);
+    for (const Eigen::VectorXd& u : extra) {
+        double s = 0.0;
+        const double r = residual(u, Rtrial, s)*s;
+        if (r < best) { q1 = u; best = r; chosen = 4; }
     }
     res = residual(q1, R, scale);   // evals of the chosen start
     if (history || (rescaled && chosen == 3))
@@ -637,18 +668,84 @@ void EnergyConsistentIntegrator::Step::expectBranches(
 // True when converged.
 bool EnergyConsistentIntegrator::Step::newton()
 {
-    const ImplicitSettings& settings = self.settings_;
     self.history_.clear();
     predictor();
     self.history_.push_back(res);
     if (self.tracing_) traceIterate();
+    if (friction && (self.startMode_ == 4 || self.startMode_ == 5)) frictionlessStart();
+    return iterate();
+}
+
+// The frictionless solve of the step from the predictor's start; its root starts the
+// frictional Newton (startMode_ 4), or competes with the predictor's start (5). Its
+// iterations count.
+void EnergyConsistentIntegrator::Step::frictionlessStart()
+{
+    const Eigen::VectorXd start = q1;
+    const double startR = res*scale;
+    friction = false;
+    analysedSet = -1;
+    res = residual(q1, R, scale);
+    iterate();
+    friction = true;
+    analysedSet = -1;
+    iterationBase = iterations;
+    for (PairData& p : pd) {
+        p.settled = false;
+        p.switches = 0;
+    }
+    res = residual(q1, R, scale);
+    if (self.startMode_ == 5 && res*scale > startR) {
+        q1 = start;
+        res = residual(q1, R, scale);
+    }
+    for (std::size_t c = 0; c < pd.size(); ++c) pd[c].branchBefore = evals[c].tangential.branch;
+    self.history_.clear();
+    self.history_.push_back(res);
+}
+
+// The explicit integrator's increment over the step, in sub-steps at its stable step, on a
+// copy of the World; averaged: twice the mean increment over the sub-steps (trapezoid rule),
+// the midpoint rule's end state of a stiff mode (its reflection about the mean, where the
+// mode oscillates) from an explicit run that resolves it
+Eigen::VectorXd EnergyConsistentIntegrator::Step::explicitPrediction(bool averaged) const
+{
+    Eigen::VectorXd u = q1, sum = Eigen::VectorXd::Zero(n);
+    World w = world;
+    auto add = [&](double weight)
+    {
+        for (int j = 0; j < nd; ++j) {
+            if (dof[j] < 0) continue;
+            u[dof[j]] = world.imageDx(w.discs[j].x - world.discs[j].x);
+            u[dof[j] + 1] = w.discs[j].y - world.discs[j].y;
+            u[dof[j] + 2] = w.discs[j].theta - world.discs[j].theta;
+            for (int s = 0; s < 3; ++s) sum[dof[j] + s] += weight*u[dof[j] + s];
+        }
+    };
+    {
+        ExplicitIntegrator ex;
+        const long k = std::max(1L, long(std::ceil(dt/ex.stableStep(w))));
+        for (long s = 0; s < k; ++s) {
+            ex.step(w, dt/double(k));
+            add(s + 1 < k ? 1.0/double(k) : 0.5/double(k));
+        }
+    }
+    if (!averaged) return u;
+    for (int j = 0; j < nd; ++j)
+        if (dof[j] >= 0) for (int s = 0; s < 3; ++s) u[dof[j] + s] = 2.0*sum[dof[j] + s];
+    return u;
+}
+
+bool EnergyConsistentIntegrator::Step::iterate()
+{
+    const ImplicitSettings& settings = self.settings_;
     for (;;) {
         // at least one iteration: a start that already meets the tolerance (dt v_n on a
         // scene in equilibrium) would otherwise let the error grow to the tolerance, step
         // after step, never corrected
-        if (iterations > 0 && res <= std::max(settings.tolerance, floorMargin*floorRel))
+        if (iterations > iterationBase && res <= std::max(settings.tolerance, floorMargin*floorRel))
             return true;
-        if (iterations >= settings.maxIterations || stagnating()) return false;
+        if (iterations - iterationBase >= settings.maxIterations || stagnating()) return false;
         ++iterations;
         ++self.ws_->iterationsTotal;
         if (!newtonDirection()) return false;
