@@ -148,8 +148,14 @@ public:
     //! frictionless solve of the step first, its root the frictional Newton's start;
     //! 5: the same, its root a candidate against the default starts; 6, 7: as 2, 3 with twice
     //! the explicit run's mean increment over the step (the midpoint rule's end state of a
-    //! stiff mode).
+    //! stiff mode); 8, 9: as 6, 7 on an attempt without the last steps' increments (the
+    //! first step, the pieces of a cut step) only.
     void startExperiment(int mode) { startMode_ = mode; }
+    //! The Jacobian of a pair that changed branch at the last iterate and has changed at least
+    //! twice in the solve (for the benchmarks; 0: the default): 1: if it returned to the branch
+    //! of the iterate before, the mean of the two branches' derivatives; 2: the same whenever
+    //! it changed.
+    void kinkExperiment(int mode) { kinkMode_ = mode; }
 
 private:
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
@@ -172,6 +178,7 @@ private:
     bool                       tracing_ = false;
     std::vector<IterateTrace>  trace_;
     int                        startMode_ = 0;
+    int                        kinkMode_ = 0;
 };
 
 } // namespace dda

@@ -45,6 +45,9 @@ struct PairData
     dg::TangentialBranch branchBefore;
     bool settled = false;
     int switches = 0;
+    // the branch of the iterate before the last, and whether the last iterate returned to it
+    dg::TangentialBranch branchBefore2;
+    bool flippedBack = false;
     // the states of the last two iterates, for the iterate trace only
     dg::TangentialBranch traceBranch, traceBranch2;
     bool closedBefore = false, closedBefore2 = false;
@@ -425,8 +428,9 @@ EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, W
     const bool history = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time
                       && ws.lastDt == dt;
     double move = largestMove(q1);
-    if (self.startMode_ >= 2 && self.startMode_ != 4 && self.startMode_ != 5) {
-        explicitStart = explicitPrediction(self.startMode_ >= 6);
+    const int mode = self.startMode_;
+    if ((mode >= 2 && mode <= 7 && mode != 4 && mode != 5) || (mode >= 8 && !history)) {
+        explicitStart = explicitPrediction(mode >= 6);
         move = std::max(move, largestMove(explicitStart));
     }
     for (const Eigen::VectorXd* u : {&ws.lastU, &ws.lastU2})
@@ -567,8 +571,18 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
         const PairData& p = pd[c];
         dg::TangentialBranch b = evals[c].tangential.branch;
         if (!p.settled && p.switches < 2) b.slip = 0;
-        evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
-                     law, friction, chi, dt, true, e, &b);
+        const Pose I = pose(p.i, p.dofI, q), K = p.wall ? wallPose : pose(p.k, p.dofK, q);
+        evaluatePair(p, I, K, law, friction, chi, dt, true, e, &b);
+        const int km = self.kinkMode_;
+        if (friction && km > 0 && p.switches >= 2 && !p.settled && (km == 2 || p.flippedBack)) {
+            // a pair that goes back and forth over a kink: the mean of the two branches'
+            // derivatives (an element of the generalised Jacobian at the kink)
+            dg::ContactStep e2;
+            const dg::TangentialBranch other = p.branchBefore2;
+            evaluatePair(p, I, K, law, friction, chi, dt, true, e2, &other);
+            for (int r = 0; r < 6; ++r)
+                for (int c2 = 0; c2 < 6; ++c2) e.dQ[r][c2] = 0.5*(e.dQ[r][c2] + e2.dQ[r][c2]);
+        }
         const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
         addPairBlocks(trip, dofs, nb, h2, e.dQ);
     }
@@ -587,7 +601,7 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
 // of R whichever it is.
 void EnergyConsistentIntegrator::Step::predictor()
 {
-    if (self.startMode_ == 3 || self.startMode_ == 7) {
+    if (self.startMode_ == 3 || self.startMode_ == 7 || (self.startMode_ == 9 && explicitStart.size() == n)) {
         q1 = explicitStart;
         res = residual(q1, R, scale);
         return;
@@ -620,7 +634,8 @@ void EnergyConsistentIntegrator::Step::predictor()
         extra.push_back(u);
         extra.push_back(2.0*u - constantVelocity);
     }
-    if (self.startMode_ == 2 || self.startMode_ == 6) extra.push_back(explicitStart);
+    if ((self.startMode_ == 2 || self.startMode_ == 6 || self.startMode_ == 8) && explicitStart.size() == n)
+        extra.push_back(explicitStart);
     for (const Eigen::VectorXd& u : extra) {
         double s = 0.0;
         const double r = residual(u, Rtrial, s)*s;
@@ -693,6 +708,7 @@ void EnergyConsistentIntegrator::Step::frictionlessStart()
     for (PairData& p : pd) {
         p.settled = false;
         p.switches = 0;
+        p.flippedBack = false;
     }
     res = residual(q1, R, scale);
     if (self.startMode_ == 5 && res*scale > startR) {
@@ -757,9 +773,12 @@ bool EnergyConsistentIntegrator::Step::iterate()
             res = residual(q1, R, scale);
         }
         for (std::size_t c = 0; c < pd.size(); ++c) {
-            pd[c].settled = pd[c].branchBefore == evals[c].tangential.branch;
+            const dg::TangentialBranch b = evals[c].tangential.branch;
+            pd[c].settled = pd[c].branchBefore == b;
             if (!pd[c].settled) ++pd[c].switches;
-            pd[c].branchBefore = evals[c].tangential.branch;
+            pd[c].flippedBack = !pd[c].settled && b == pd[c].branchBefore2;
+            pd[c].branchBefore2 = pd[c].branchBefore;
+            pd[c].branchBefore = b;
         }
         self.history_.push_back(res);
         if (self.tracing_) traceIterate();
