@@ -149,7 +149,8 @@ public:
     //! 5: the same, its root a candidate against the default starts; 6, 7: as 2, 3 with twice
     //! the explicit run's mean increment over the step (the midpoint rule's end state of a
     //! stiff mode); 8, 9: as 6, 7 on an attempt without the last steps' increments (the
-    //! first step, the pieces of a cut step) only.
+    //! first step, the pieces of a cut step) only; 10, 11: as 9, 7 with every pair's exact
+    //! Jacobian from the first iteration (the start's branches trusted).
     void startExperiment(int mode) { startMode_ = mode; }
     //! The Jacobian of a pair that changed branch at the last iterate and has changed at least
     //! twice in the solve (for the benchmarks; 0: the default): 1: if it returned to the branch

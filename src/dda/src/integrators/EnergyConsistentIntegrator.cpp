@@ -429,7 +429,7 @@ EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, W
                       && ws.lastDt == dt;
     double move = largestMove(q1);
     const int mode = self.startMode_;
-    if ((mode >= 2 && mode <= 7 && mode != 4 && mode != 5) || (mode >= 8 && !history)) {
+    if ((mode >= 2 && mode <= 7 && mode != 4 && mode != 5) || mode == 11 || (mode >= 8 && !history)) {
         explicitStart = explicitPrediction(mode >= 6);
         move = std::max(move, largestMove(explicitStart));
     }
@@ -601,9 +601,16 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
 // of R whichever it is.
 void EnergyConsistentIntegrator::Step::predictor()
 {
-    if (self.startMode_ == 3 || self.startMode_ == 7 || (self.startMode_ == 9 && explicitStart.size() == n)) {
+    const int mode = self.startMode_;
+    if (mode == 3 || mode == 7 || mode == 11
+        || ((mode == 9 || mode == 10) && explicitStart.size() == n)) {
         q1 = explicitStart;
         res = residual(q1, R, scale);
+        if (mode >= 10)
+            for (std::size_t c = 0; c < pd.size(); ++c) {
+                pd[c].settled = true;
+                pd[c].branchBefore = evals[c].tangential.branch;
+            }
         return;
     }
     res = residual(q1, R, scale);
