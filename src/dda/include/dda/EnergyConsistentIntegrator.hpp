@@ -140,24 +140,6 @@ public:
     void traceIterates(bool on) { tracing_ = on; trace_.clear(); }
     const std::vector<IterateTrace>& iterateTrace() const { return trace_; }
 
-    //! Newton's start, for the benchmarks' measurements (0: the default of step 2 above).
-    //! 1: also the explicit predictor u = dt v_n + dt^2/2 M^-1 F(q_n) and the symplectic
-    //! Euler step u = dt v_n + dt^2 M^-1 F(q_n) as candidates (F with the contact forces at
-    //! q_n); 2: also the explicit integrator's increment over the step (sub-steps at its
-    //! stable step) as a candidate; 3: that increment as the start, always; 4: the
-    //! frictionless solve of the step first, its root the frictional Newton's start;
-    //! 5: the same, its root a candidate against the default starts; 6, 7: as 2, 3 with twice
-    //! the explicit run's mean increment over the step (the midpoint rule's end state of a
-    //! stiff mode); 8, 9: as 6, 7 on an attempt without the last steps' increments (the
-    //! first step, the pieces of a cut step) only; 10, 11: as 9, 7 with every pair's exact
-    //! Jacobian from the first iteration (the start's branches trusted).
-    void startExperiment(int mode) { startMode_ = mode; }
-    //! The Jacobian of a pair that changed branch at the last iterate and has changed at least
-    //! twice in the solve (for the benchmarks; 0: the default): 1: if it returned to the branch
-    //! of the iterate before, the mean of the two branches' derivatives; 2: the same whenever
-    //! it changed.
-    void kinkExperiment(int mode) { kinkMode_ = mode; }
-
 private:
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);
@@ -178,8 +160,6 @@ private:
     std::vector<double>        history_;
     bool                       tracing_ = false;
     std::vector<IterateTrace>  trace_;
-    int                        startMode_ = 0;
-    int                        kinkMode_ = 0;
 };
 
 } // namespace dda

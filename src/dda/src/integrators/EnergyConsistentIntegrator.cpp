@@ -5,7 +5,6 @@
 #include "dda/ContactPass.hpp"
 #include "dda/DiscreteGradient.hpp"
 #include "dda/Error.hpp"
-#include "dda/ExplicitIntegrator.hpp"
 #include "dda/NarrowPhase.hpp"
 #include "dda/PenaltyCoulombContact.hpp"
 #include "dda/World.hpp"
@@ -45,9 +44,6 @@ struct PairData
     dg::TangentialBranch branchBefore;
     bool settled = false;
     int switches = 0;
-    // the branch of the iterate before the last, and whether the last iterate returned to it
-    dg::TangentialBranch branchBefore2;
-    bool flippedBack = false;
     // the states of the last two iterates, for the iterate trace only
     dg::TangentialBranch traceBranch, traceBranch2;
     bool closedBefore = false, closedBefore2 = false;
@@ -324,8 +320,7 @@ struct EnergyConsistentIntegrator::Step
     World& world;
     const double dt;
     const ContactSettings& law;
-    bool friction;
-    const bool damping;
+    const bool friction, damping;
     const double chi;   //!< ImplicitSettings::highFrequencyDissipation
     const int nd;
     const double h2;                      // dt^2/2
@@ -335,8 +330,6 @@ struct EnergyConsistentIntegrator::Step
     int n = 0;                            // unknowns: 3 per free disc, then per free polygon
     Eigen::VectorXd q0, v0, mass, fConst, rowWeight;
     Eigen::VectorXd q1;                   // the increments q_{n+1} - q_n (see Pose)
-    Eigen::VectorXd explicitStart;        // the explicit integrator's increment (startMode_)
-    int iterationBase = 0;                // iterations of an earlier phase of the solve
     double baseMargin = 0.0, dmax = 0.0;
     double reach = 0.0;   // displacement of a disc [m] the candidates cover
     int pairSet = 0;      // bumped by every detection: the Jacobian's pattern follows the pairs
@@ -367,9 +360,6 @@ struct EnergyConsistentIntegrator::Step
     double residual(const Eigen::VectorXd& q, Eigen::VectorXd& R, double& scale);
     void jacobian(const Eigen::VectorXd& q, Eigen::SparseMatrix<double>& J);
     void predictor();
-    Eigen::VectorXd explicitPrediction(bool averaged) const;
-    bool iterate();
-    void frictionlessStart();
     void expectBranches(const std::vector<std::pair<std::uint64_t, dg::TangentialBranch>>& expected);
     bool newton();
     bool stagnating() const;
@@ -428,11 +418,6 @@ EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, W
     const bool history = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time
                       && ws.lastDt == dt;
     double move = largestMove(q1);
-    const int mode = self.startMode_;
-    if ((mode >= 2 && mode <= 7 && mode != 4 && mode != 5) || mode == 11 || (mode >= 8 && !history)) {
-        explicitStart = explicitPrediction(mode >= 6);
-        move = std::max(move, largestMove(explicitStart));
-    }
     for (const Eigen::VectorXd* u : {&ws.lastU, &ws.lastU2})
         if (history && u->size() == n) move = std::max(move, largestMove(*u));
     // the last increments scaled to this step's length, a start too (predictor())
@@ -571,18 +556,8 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
         const PairData& p = pd[c];
         dg::TangentialBranch b = evals[c].tangential.branch;
         if (!p.settled && p.switches < 2) b.slip = 0;
-        const Pose I = pose(p.i, p.dofI, q), K = p.wall ? wallPose : pose(p.k, p.dofK, q);
-        evaluatePair(p, I, K, law, friction, chi, dt, true, e, &b);
-        const int km = self.kinkMode_;
-        if (friction && km > 0 && p.switches >= 2 && !p.settled && (km == 2 || p.flippedBack)) {
-            // a pair that goes back and forth over a kink: the mean of the two branches'
-            // derivatives (an element of the generalised Jacobian at the kink)
-            dg::ContactStep e2;
-            const dg::TangentialBranch other = p.branchBefore2;
-            evaluatePair(p, I, K, law, friction, chi, dt, true, e2, &other);
-            for (int r = 0; r < 6; ++r)
-                for (int c2 = 0; c2 < 6; ++c2) e.dQ[r][c2] = 0.5*(e.dQ[r][c2] + e2.dQ[r][c2]);
-        }
+        evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
+                     law, friction, chi, dt, true, e, &b);
         const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
         addPairBlocks(trip, dofs, nb, h2, e.dQ);
     }
@@ -601,18 +576,6 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
 // of R whichever it is.
 void EnergyConsistentIntegrator::Step::predictor()
 {
-    const int mode = self.startMode_;
-    if (mode == 3 || mode == 7 || mode == 11
-        || ((mode == 9 || mode == 10) && explicitStart.size() == n)) {
-        q1 = explicitStart;
-        res = residual(q1, R, scale);
-        if (mode >= 10)
-            for (std::size_t c = 0; c < pd.size(); ++c) {
-                pd[c].settled = true;
-                pd[c].branchBefore = evals[c].tangential.branch;
-            }
-        return;
-    }
     res = residual(q1, R, scale);
     const Workspace& ws = *self.ws_;
     const bool same = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time;
@@ -631,22 +594,6 @@ void EnergyConsistentIntegrator::Step::predictor()
         double s = 0.0;
         const double r = residual(*candidates[k], Rtrial, s)*s;
         if (r < best) { q1 = *candidates[k]; best = r; chosen = k; }
-    }
-    std::vector<Eigen::VectorXd> extra;
-    if (self.startMode_ == 1) {
-        // R(0) = -M dt v_n - dt^2/2 F(q_n): u = -M^-1 R(0) is the explicit predictor
-        double s = 0.0;
-        residual(Eigen::VectorXd::Zero(n), Rtrial, s);
-        const Eigen::VectorXd u = -Rtrial.cwiseQuotient(mass);
-        extra.push_back(u);
-        extra.push_back(2.0*u - constantVelocity);
-    }
-    if ((self.startMode_ == 2 || self.startMode_ == 6 || self.startMode_ == 8) && explicitStart.size() == n)
-        extra.push_back(explicitStart);
-    for (const Eigen::VectorXd& u : extra) {
-        double s = 0.0;
-        const double r = residual(u, Rtrial, s)*s;
-        if (r < best) { q1 = u; best = r; chosen = 4; }
     }
     res = residual(q1, R, scale);   // evals of the chosen start
     if (history || (rescaled && chosen == 3))
@@ -690,85 +637,18 @@ void EnergyConsistentIntegrator::Step::expectBranches(
 // True when converged.
 bool EnergyConsistentIntegrator::Step::newton()
 {
+    const ImplicitSettings& settings = self.settings_;
     self.history_.clear();
     predictor();
     self.history_.push_back(res);
     if (self.tracing_) traceIterate();
-    if (friction && (self.startMode_ == 4 || self.startMode_ == 5)) frictionlessStart();
-    return iterate();
-}
-
-// The frictionless solve of the step from the predictor's start; its root starts the
-// frictional Newton (startMode_ 4), or competes with the predictor's start (5). Its
-// iterations count.
-void EnergyConsistentIntegrator::Step::frictionlessStart()
-{
-    const Eigen::VectorXd start = q1;
-    const double startR = res*scale;
-    friction = false;
-    analysedSet = -1;
-    res = residual(q1, R, scale);
-    iterate();
-    friction = true;
-    analysedSet = -1;
-    iterationBase = iterations;
-    for (PairData& p : pd) {
-        p.settled = false;
-        p.switches = 0;
-        p.flippedBack = false;
-    }
-    res = residual(q1, R, scale);
-    if (self.startMode_ == 5 && res*scale > startR) {
-        q1 = start;
-        res = residual(q1, R, scale);
-    }
-    for (std::size_t c = 0; c < pd.size(); ++c) pd[c].branchBefore = evals[c].tangential.branch;
-    self.history_.clear();
-    self.history_.push_back(res);
-}
-
-// The explicit integrator's increment over the step, in sub-steps at its stable step, on a
-// copy of the World; averaged: twice the mean increment over the sub-steps (trapezoid rule),
-// the midpoint rule's end state of a stiff mode (its reflection about the mean, where the
-// mode oscillates) from an explicit run that resolves it
-Eigen::VectorXd EnergyConsistentIntegrator::Step::explicitPrediction(bool averaged) const
-{
-    Eigen::VectorXd u = q1, sum = Eigen::VectorXd::Zero(n);
-    World w = world;
-    auto add = [&](double weight)
-    {
-        for (int j = 0; j < nd; ++j) {
-            if (dof[j] < 0) continue;
-            u[dof[j]] = world.imageDx(w.discs[j].x - world.discs[j].x);
-            u[dof[j] + 1] = w.discs[j].y - world.discs[j].y;
-            u[dof[j] + 2] = w.discs[j].theta - world.discs[j].theta;
-            for (int s = 0; s < 3; ++s) sum[dof[j] + s] += weight*u[dof[j] + s];
-        }
-    };
-    {
-        ExplicitIntegrator ex;
-        const long k = std::max(1L, long(std::ceil(dt/ex.stableStep(w))));
-        for (long s = 0; s < k; ++s) {
-            ex.step(w, dt/double(k));
-            add(s + 1 < k ? 1.0/double(k) : 0.5/double(k));
-        }
-    }
-    if (!averaged) return u;
-    for (int j = 0; j < nd; ++j)
-        if (dof[j] >= 0) for (int s = 0; s < 3; ++s) u[dof[j] + s] = 2.0*sum[dof[j] + s];
-    return u;
-}
-
-bool EnergyConsistentIntegrator::Step::iterate()
-{
-    const ImplicitSettings& settings = self.settings_;
     for (;;) {
         // at least one iteration: a start that already meets the tolerance (dt v_n on a
         // scene in equilibrium) would otherwise let the error grow to the tolerance, step
         // after step, never corrected
-        if (iterations > iterationBase && res <= std::max(settings.tolerance, floorMargin*floorRel))
+        if (iterations > 0 && res <= std::max(settings.tolerance, floorMargin*floorRel))
             return true;
-        if (iterations - iterationBase >= settings.maxIterations || stagnating()) return false;
+        if (iterations >= settings.maxIterations || stagnating()) return false;
         ++iterations;
         ++self.ws_->iterationsTotal;
         if (!newtonDirection()) return false;
@@ -780,12 +660,9 @@ bool EnergyConsistentIntegrator::Step::iterate()
             res = residual(q1, R, scale);
         }
         for (std::size_t c = 0; c < pd.size(); ++c) {
-            const dg::TangentialBranch b = evals[c].tangential.branch;
-            pd[c].settled = pd[c].branchBefore == b;
+            pd[c].settled = pd[c].branchBefore == evals[c].tangential.branch;
             if (!pd[c].settled) ++pd[c].switches;
-            pd[c].flippedBack = !pd[c].settled && b == pd[c].branchBefore2;
-            pd[c].branchBefore2 = pd[c].branchBefore;
-            pd[c].branchBefore = b;
+            pd[c].branchBefore = evals[c].tangential.branch;
         }
         self.history_.push_back(res);
         if (self.tracing_) traceIterate();
