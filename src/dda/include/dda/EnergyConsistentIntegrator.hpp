@@ -140,6 +140,12 @@ public:
     void traceIterates(bool on) { tracing_ = on; trace_.clear(); }
     const std::vector<IterateTrace>& iterateTrace() const { return trace_; }
 
+    //! The Coulomb caps in the Jacobian, for the benchmarks (0: the default, their exact
+    //! derivative): 1: where the Newton direction is no descent direction of the potential,
+    //! the direction of the Jacobian with the caps held, before |R| backtracking; 2: the caps
+    //! held in every Jacobian.
+    void capExperiment(int mode) { capMode_ = mode; }
+
 private:
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);
@@ -160,6 +166,7 @@ private:
     std::vector<double>        history_;
     bool                       tracing_ = false;
     std::vector<IterateTrace>  trace_;
+    int                        capMode_ = 0;
 };
 
 } // namespace dda
