@@ -237,6 +237,7 @@ int main(int argc, char** argv)
                 most, done ? double(ec.newtonIterationsTotal())/done : 0.0, cuts, cpuEc, cpuEc/T,
                 largestDistance(w, start)/d, is.highFrequencyDissipation,
                 w.energy.dissipatedHighFrequency);
+    std::printf(" capFallbacks=%ld", ec.capFallbacks());
     if (num(args, "explicit", 1.0) != 0.0 && error.empty()) {
         dda::ExplicitIntegrator ex;
         dda::World we = start;

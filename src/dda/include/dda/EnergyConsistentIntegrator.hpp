@@ -145,6 +145,8 @@ public:
     //! the direction of the Jacobian with the caps held, before |R| backtracking; 2: the caps
     //! held in every Jacobian.
     void capExperiment(int mode) { capMode_ = mode; }
+    //! Directions computed with the caps held in mode 1 (each a Jacobian and a solve more)
+    long capFallbacks() const { return capFallbacks_; }
 
 private:
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
@@ -167,6 +169,7 @@ private:
     bool                       tracing_ = false;
     std::vector<IterateTrace>  trace_;
     int                        capMode_ = 0;
+    long                       capFallbacks_ = 0;
 };
 
 } // namespace dda

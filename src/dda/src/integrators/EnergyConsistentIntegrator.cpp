@@ -779,6 +779,7 @@ void EnergyConsistentIntegrator::Step::lineSearch()
         // direction of the potential where the exact one is not
         const Eigen::VectorXd exact = delta;
         frozenCap = true;
+        ++self.capFallbacks_;
         const bool ok = newtonDirection();
         frozenCap = false;
         if (ok && potentialLineSearch()) return;
