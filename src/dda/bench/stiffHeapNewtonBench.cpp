@@ -10,7 +10,6 @@
 //     explicit=1     also run explicit at 0.3 dtCrit over the same time (the end-state reference)
 //     tolerance=1e-10 maxIterations=25 maxStepCuts=6   ImplicitSettings
 //     chi=0          ImplicitSettings::highFrequencyDissipation
-//     cap=0          the Coulomb caps in the Jacobian (EnergyConsistentIntegrator::capExperiment)
 //     verbose=0      1: the iterations of every step
 //     rattle=0       1: per step, the kinetic and elastic energy, the pairs whose overlap
 //                    alternates (its change reverses sign from one step to the next), the
@@ -178,7 +177,6 @@ int main(int argc, char** argv)
     is.maxIterations = int(num(args, "maxIterations", is.maxIterations));
     is.highFrequencyDissipation = num(args, "chi", 0.0);
     dda::EnergyConsistentIntegrator ec(is, int(num(args, "maxStepCuts", 6)));
-    ec.capExperiment(int(num(args, "cap", 0)));
     dda::World w = start;
     dda::evaluateContacts(w);
     long iterations = 0, cuts = 0, done = 0, lateIterations = 0;
@@ -237,7 +235,6 @@ int main(int argc, char** argv)
                 most, done ? double(ec.newtonIterationsTotal())/done : 0.0, cuts, cpuEc, cpuEc/T,
                 largestDistance(w, start)/d, is.highFrequencyDissipation,
                 w.energy.dissipatedHighFrequency);
-    std::printf(" capFallbacks=%ld", ec.capFallbacks());
     if (num(args, "explicit", 1.0) != 0.0 && error.empty()) {
         dda::ExplicitIntegrator ex;
         dda::World we = start;

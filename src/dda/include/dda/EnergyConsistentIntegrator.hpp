@@ -140,14 +140,6 @@ public:
     void traceIterates(bool on) { tracing_ = on; trace_.clear(); }
     const std::vector<IterateTrace>& iterateTrace() const { return trace_; }
 
-    //! The Coulomb caps in the Jacobian, for the benchmarks (0: the default, their exact
-    //! derivative): 1: where the Newton direction is no descent direction of the potential,
-    //! the direction of the Jacobian with the caps held, before |R| backtracking; 2: the caps
-    //! held in every Jacobian.
-    void capExperiment(int mode) { capMode_ = mode; }
-    //! Directions computed with the caps held in mode 1 (each a Jacobian and a solve more)
-    long capFallbacks() const { return capFallbacks_; }
-
 private:
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);
@@ -168,8 +160,6 @@ private:
     std::vector<double>        history_;
     bool                       tracing_ = false;
     std::vector<IterateTrace>  trace_;
-    int                        capMode_ = 0;
-    long                       capFallbacks_ = 0;
 };
 
 } // namespace dda
