@@ -10,8 +10,6 @@
 //     explicit=1     also run explicit at 0.3 dtCrit over the same time (the end-state reference)
 //     tolerance=1e-10 maxIterations=25 maxStepCuts=6   ImplicitSettings
 //     chi=0          ImplicitSettings::highFrequencyDissipation
-//     block=0        the Jacobian at a kink that stopped the line search
-//                    (EnergyConsistentIntegrator::blockExperiment)
 //     verbose=0      1: the iterations of every step
 //     rattle=0       1: per step, the kinetic and elastic energy, the pairs whose overlap
 //                    alternates (its change reverses sign from one step to the next), the
@@ -179,7 +177,6 @@ int main(int argc, char** argv)
     is.maxIterations = int(num(args, "maxIterations", is.maxIterations));
     is.highFrequencyDissipation = num(args, "chi", 0.0);
     dda::EnergyConsistentIntegrator ec(is, int(num(args, "maxStepCuts", 6)));
-    ec.blockExperiment(int(num(args, "block", 0)));
     dda::World w = start;
     dda::evaluateContacts(w);
     long iterations = 0, cuts = 0, done = 0, lateIterations = 0;

@@ -140,15 +140,6 @@ public:
     void traceIterates(bool on) { tracing_ = on; trace_.clear(); }
     const std::vector<IterateTrace>& iterateTrace() const { return trace_; }
 
-    //! The Jacobian of a pair whose kink stopped the last |R| backtracking (its branch at the
-    //! smallest rejected step differs from the one at the iterate), for the benchmarks (0: the
-    //! default, its own branch's): 1: the branch beyond the kink; 2: the mean of the two; 3: the
-    //! branch beyond, kept until the pair changes branch; 4: Newton on the beyond branch's own
-    //! linearisation (its Jacobian and its forces at the iterate) for the next iteration;
-    //! 5: the Jacobian unchanged, an attempt that can be cut given up when the same pairs stop
-    //! the backtracking (lambda < 0.1) at two iterates at most two apart.
-    void blockExperiment(int mode) { blockMode_ = mode; }
-
 private:
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);
@@ -169,7 +160,6 @@ private:
     std::vector<double>        history_;
     bool                       tracing_ = false;
     std::vector<IterateTrace>  trace_;
-    int                        blockMode_ = 0;
 };
 
 } // namespace dda

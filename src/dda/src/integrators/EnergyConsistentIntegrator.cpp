@@ -15,7 +15,6 @@
 #include <Eigen/SparseLU>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -45,9 +44,6 @@ struct PairData
     dg::TangentialBranch branchBefore;
     bool settled = false;
     int switches = 0;
-    // the branch the last line search stopped short of (blockMode_): valid when blocked
-    dg::TangentialBranch beyond;
-    bool blocked = false;
     // the states of the last two iterates, for the iterate trace only
     dg::TangentialBranch traceBranch, traceBranch2;
     bool closedBefore = false, closedBefore2 = false;
@@ -348,10 +344,6 @@ struct EnergyConsistentIntegrator::Step
     double scale = 0.0, res = 0.0;
     double stepLength = 0.0;    // the last line search's lambda
     bool backtracked = false;   // the last line search fell back to |R| backtracking
-    Eigen::VectorXd rhsShift;   // blockMode_ 4: R on the blocked pairs' beyond branches - R
-    std::vector<std::size_t> lastBlockers;   // blockMode_ 5
-    int lastBlockIteration = -10;
-    bool stalled = false;
     int iterations = 0;
     int analysedSet = -1;
     // the pairs with a polygon, their evaluations at pevalsAt, the polygons' vertices of the
@@ -557,7 +549,6 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
                                                 Eigen::SparseMatrix<double>& J)
 {
     trip.clear();
-    rhsShift = Eigen::VectorXd::Zero(n);
     for (int a = 0; a < n; ++a) trip.emplace_back(a, a, mass[a]);
     const int nb = friction ? 3 : 2;   // without friction nothing depends on the rotations
     dg::ContactStep e;
@@ -565,28 +556,8 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
         const PairData& p = pd[c];
         dg::TangentialBranch b = evals[c].tangential.branch;
         if (!p.settled && p.switches < 2) b.slip = 0;
-        const bool useBeyond = p.blocked && self.blockMode_ > 0 && self.blockMode_ < 5;
-        if (useBeyond && self.blockMode_ != 2) b = p.beyond;
         evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
                      law, friction, chi, dt, true, e, &b);
-        if (useBeyond && self.blockMode_ == 2) {
-            // the mean of the derivatives on the two sides of the kink
-            dg::ContactStep e2;
-            const dg::TangentialBranch other = p.beyond;
-            evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
-                         law, friction, chi, dt, true, e2, &other);
-            for (int r = 0; r < 6; ++r)
-                for (int c2 = 0; c2 < 6; ++c2) e.dQ[r][c2] = 0.5*(e.dQ[r][c2] + e2.dQ[r][c2]);
-        }
-        if (useBeyond && self.blockMode_ == 4) {
-            // Newton on the beyond branch's own linearisation: its forces at the iterate too
-            const int dd[2] = {p.dofI, p.wall ? -1 : p.dofK};
-            for (int side = 0; side < 2; ++side)
-                if (dd[side] >= 0)
-                    for (int r = 0; r < 3; ++r)
-                        rhsShift[dd[side] + r] -= h2*(e.Q[3*side + r] - evals[c].Q[3*side + r]);
-        }
-        if (self.blockMode_ != 3) pd[c].blocked = false;
         const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
         addPairBlocks(trip, dofs, nb, h2, e.dQ);
     }
@@ -677,8 +648,7 @@ bool EnergyConsistentIntegrator::Step::newton()
         // after step, never corrected
         if (iterations > 0 && res <= std::max(settings.tolerance, floorMargin*floorRel))
             return true;
-        if (iterations >= settings.maxIterations || stagnating() || (stalled && self.ws_->canCut))
-            return false;
+        if (iterations >= settings.maxIterations || stagnating()) return false;
         ++iterations;
         ++self.ws_->iterationsTotal;
         if (!newtonDirection()) return false;
@@ -691,7 +661,7 @@ bool EnergyConsistentIntegrator::Step::newton()
         }
         for (std::size_t c = 0; c < pd.size(); ++c) {
             pd[c].settled = pd[c].branchBefore == evals[c].tangential.branch;
-            if (!pd[c].settled) { ++pd[c].switches; pd[c].blocked = false; }
+            if (!pd[c].settled) ++pd[c].switches;
             pd[c].branchBefore = evals[c].tangential.branch;
         }
         self.history_.push_back(res);
@@ -764,7 +734,7 @@ bool EnergyConsistentIntegrator::Step::newtonDirection()
         it.setMaxIterations(200);
         it.compute(J);
         if (it.info() == Eigen::Success) {
-            delta = it.solve(-(R + rhsShift));
+            delta = it.solve(-R);
             if (it.info() == Eigen::Success && delta.allFinite()) return true;
         }
         // Jacobi-preconditioned BiCGSTAB converges while J is dominated by the mass matrix
@@ -791,7 +761,7 @@ bool EnergyConsistentIntegrator::Step::newtonDirection()
     }
     lu.factorize(J);
     if (lu.info() != Eigen::Success) return false;
-    delta = lu.solve(-(R + rhsShift));
+    delta = lu.solve(-R);
     return lu.info() == Eigen::Success && delta.allFinite();
 }
 
@@ -805,58 +775,11 @@ void EnergyConsistentIntegrator::Step::lineSearch()
     backtracked = true;
     const double merit = rowWeight.cwiseProduct(R).squaredNorm();
     double lambda = 1.0, resTrial = 0.0, scaleTrial = 0.0;
-    std::vector<dg::TangentialBranch> b0;
-    std::vector<char> c0;
-    const bool diag = self.tracing_ && world.diagnostics.steps == 0;
-    if (diag) for (const dg::ContactStep& e : evals) { b0.push_back(e.tangential.branch); c0.push_back(e.normal.g1 < 0.0); }
-    const int bm = self.blockMode_;
-    if (bm > 0 && !diag) for (const dg::ContactStep& e : evals) b0.push_back(e.tangential.branch);
-    std::vector<dg::TangentialBranch> rejected;   // the branches at the last rejected lambda
     for (int ls = 0; ls < 10; ++ls, lambda *= 0.5) {
         qTrial = q1 + lambda*delta;
         stepLength = lambda;
         resTrial = residual(qTrial, Rtrial, scaleTrial);
         const double m = rowWeight.cwiseProduct(Rtrial).squaredNorm();
-        if (bm > 0) {
-            if (std::isfinite(m) && m < (1.0 - 1e-4*lambda)*merit) {
-                // the pairs whose branch differs at the smallest rejected step from the start's:
-                // the kinks that stopped the step
-                std::vector<std::size_t> blockers;
-                if (!rejected.empty() && lambda < 1.0)
-                    for (std::size_t c = 0; c < pd.size(); ++c)
-                        if (!(rejected[c] == b0[c]) && friction) {
-                            if (bm == 5) { blockers.push_back(c); continue; }
-                            pd[c].blocked = true;
-                            pd[c].beyond = rejected[c];
-                        }
-                if (bm == 5 && !blockers.empty() && lambda < 0.1) {
-                    // the same kinks stop the step again: Newton is at a positive minimum of
-                    // |R| there (no root near), an attempt that can be cut is given up
-                    if (blockers == lastBlockers && iterations - lastBlockIteration <= 2)
-                        stalled = true;
-                    lastBlockers = blockers;
-                    lastBlockIteration = iterations;
-                }
-            } else {
-                rejected.clear();
-                for (const dg::ContactStep& e : evals) rejected.push_back(e.tangential.branch);
-            }
-        }
-        if (diag) {
-            int oc = 0, sp = 0, ps = 0, ss = 0, cl = 0;
-            for (std::size_t c = 0; c < evals.size(); ++c) {
-                const dg::TangentialBranch& b = evals[c].tangential.branch;
-                oc += (evals[c].normal.g1 < 0.0) != bool(c0[c]);
-                const int a0 = std::abs(b0[c].slip), a1 = std::abs(b.slip);
-                sp += (a0 == 0) != (a1 == 0) && (a0 == 1 || a1 == 1);
-                ps += (a0 == 1 && a1 == 2) || (a0 == 2 && a1 == 1);
-                ss += (a0 == 0) != (a1 == 0) && (a0 == 2 || a1 == 2);
-                ss += a0 == a1 && a0 != 0 && b.slip != b0[c].slip;
-                cl += b.clamp != b0[c].clamp;
-            }
-            std::fprintf(stderr, "bt it=%d dt=%.3e f0=%.3e lambda=%g res=%.4e meritRatio=%.4f openClose=%d stickPartial=%d partialSlip=%d stickSlipOrReverse=%d clamp=%d\n",
-                         iterations, dt, delta.dot(R), lambda, resTrial, m/merit, oc, sp, ps, ss, cl);
-        }
         if (std::isfinite(m) && m < (1.0 - 1e-4*lambda)*merit) break;
     }
     q1 = qTrial;
