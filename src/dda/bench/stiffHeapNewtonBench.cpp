@@ -177,7 +177,6 @@ int main(int argc, char** argv)
     is.maxIterations = int(num(args, "maxIterations", is.maxIterations));
     is.highFrequencyDissipation = num(args, "chi", 0.0);
     dda::EnergyConsistentIntegrator ec(is, int(num(args, "maxStepCuts", 6)));
-    ec.rootCheck(int(num(args, "rootCheck", 0)));
     dda::World w = start;
     dda::evaluateContacts(w);
     long iterations = 0, cuts = 0, done = 0, lateIterations = 0;

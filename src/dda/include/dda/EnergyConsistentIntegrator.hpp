@@ -140,14 +140,9 @@ public:
     void traceIterates(bool on) { tracing_ = on; trace_.clear(); }
     const std::vector<IterateTrace>& iterateTrace() const { return trace_; }
 
-    //! After a cut step, Newton on the whole step again from the sum of the pieces'
-    //! increments, up to this many iterations, with a line to stderr (0: off; benchmarks)
-    void rootCheck(int iterations) { rootCheck_ = iterations; }
-
 private:
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);
-    void checkRoot(const World& start, double dt, long stepNo, int pieces);
 
     //! The sparse solver and its buffers, kept from step to step (Eigen stays out of this
     //! header; a fresh SparseLU per step returned its workspace to the OS and page-faulted
@@ -165,7 +160,6 @@ private:
     std::vector<double>        history_;
     bool                       tracing_ = false;
     std::vector<IterateTrace>  trace_;
-    int                        rootCheck_ = 0;
 };
 
 } // namespace dda

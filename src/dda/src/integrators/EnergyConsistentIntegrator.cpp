@@ -15,7 +15,6 @@
 #include <Eigen/SparseLU>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -191,8 +190,6 @@ struct EnergyConsistentIntegrator::Workspace
     // the pairs with a polygon (key, unknowns) the symbolic analysis was done for: pattern
     // holds the disc pairs only, and is cleared when these change
     std::vector<std::uint64_t> polygonPattern;
-    // a start imposed on the next attempt (the root check of the benchmarks)
-    Eigen::VectorXd forcedStart;
 };
 
 namespace {
@@ -298,7 +295,6 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     catch (...) { ws.summing = false; throw; }
     ws.summing = false;
     if (deepest == 0) return report;
-    if (rootCheck_ && backup) checkRoot(*backup, dt, steps0 + 1, 1 << deepest);
 
     world.time = t0 + dt;
     world.diagnostics.steps = steps0 + 1;
@@ -580,11 +576,6 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
 // of R whichever it is.
 void EnergyConsistentIntegrator::Step::predictor()
 {
-    if (self.ws_->forcedStart.size() == n) {
-        q1 = self.ws_->forcedStart;
-        res = residual(q1, R, scale);
-        return;
-    }
     res = residual(q1, R, scale);
     const Workspace& ws = *self.ws_;
     const bool same = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time;
@@ -1295,37 +1286,6 @@ void EnergyConsistentIntegrator::Step::commitPolygonContacts(ContactList& next, 
     std::sort(next.contacts.begin() + std::ptrdiff_t(first), next.contacts.end());
     world.diagnostics.largestPolygonOverlapRatio = largest;
     world.diagnostics.ccdFallbacks += fallbacks;
-}
-
-
-void EnergyConsistentIntegrator::checkRoot(const World& start, double dt, long stepNo, int pieces)
-{
-    Workspace& ws = *ws_;
-    // the whole step again, from the sum of its pieces' increments: does Newton converge
-    // from next to the answer the pieces found?
-    World w2 = start;
-    if (!w2.contactsCurrent) evaluateContacts(w2);
-    ws.forcedStart = ws.pieceSum;
-    const bool canCut = ws.canCut, tracing = tracing_;
-    const int rest = ws.iterativeRest, cap = settings_.maxIterations;
-    const long total = ws.iterationsTotal;
-    const std::vector<double> history = history_;
-    ws.canCut = false;
-    tracing_ = false;
-    settings_.maxIterations = rootCheck_;
-    Step s(*this, w2, dt);
-    const bool ok = s.newton();
-    std::fprintf(stderr, "rootCheck step=%ld dt=%.4e pieces=%d converged=%d iterations=%d "
-                 "start=%.3e end=%.3e best=%.3e\n", stepNo, dt, pieces, int(ok),
-                 s.iterations, history_.front(), s.res,
-                 *std::min_element(history_.begin(), history_.end()));
-    ws.forcedStart.resize(0);
-    ws.canCut = canCut;
-    tracing_ = tracing;
-    ws.iterativeRest = rest;
-    settings_.maxIterations = cap;
-    ws.iterationsTotal = total;
-    history_ = history;
 }
 
 } // namespace dda
