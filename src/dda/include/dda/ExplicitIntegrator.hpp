@@ -38,8 +38,16 @@
 //   7. half kick  v_{n+1}   = v_{n+1/2} + dt/2 M^-1 F_{n+1}
 //   8. non-finite state -> throw, the world still in its state before the step (stages 3 - 7
 //      work on the integrator's own arrays; a non-finite half step stops after 4, before
-//      the pairs' history changes); else commit: discs, time, energy budget, diagnostics,
-//      and world.contacts deferred to the integrator (ContactVector::defer, Contact.hpp):
+//      the pairs' history changes); else commit: time, energy budget, diagnostics, the
+//      discs' state and world.contacts, both deferred to the integrator (DiscVector::defer,
+//      DiscVector.hpp; ContactVector::defer, Contact.hpp). The discs' state stays in the
+//      integrator's arrays (two of them: the state at the step's start and the one the step
+//      writes, swapped at the next step) and is written into world.discs when someone reads
+//      it; the next step starts from those arrays and from the loads it read last, unless
+//      world.discs has a new version (a non-const access: loads written, a disc moved, the
+//      vector assigned), when it reads the records again, loads included. (A periodic
+//      scene writes the discs at the commit: the wrap into the period moves them.)
+//      The contacts:
 //      the records are written from the pair list, the touching flags and the positions of
 //      the step's end when someone reads them (an output, the guard's scan, another
 //      integrator, a copy of the World), bit for bit those the pass evaluated, and never
@@ -69,7 +77,7 @@
 // object, step count and contact list version, same settings, models, walls and number of
 // discs) and rebuilt otherwise. world.time is not part of it (no stage reads it): a caller may set it between
 // steps, as ddaPisoFoam does to put the sum of its sub-steps on the fluid's time. Changing
-// a disc's d, rho, fixed, mass, inertia or volume in place between steps is not seen: call
+// a disc's d, rho, fixed, halo, mass, inertia or volume in place between steps is not seen: call
 // sceneChanged() after doing so.
 //
 // Stable step: for a linear spring k between effective mass m_eff (with damping ratio zeta)
@@ -103,11 +111,11 @@ struct ExplicitSettings
 //! +infinity when no body is free.
 double explicitCriticalStep(const World& world);
 
-class ExplicitIntegrator : public Integrator, private ContactSource
+class ExplicitIntegrator : public Integrator, private ContactSource, private DiscSource
 {
 public:
     explicit ExplicitIntegrator(ExplicitSettings settings = {});
-    //! Fills the contacts of the world it left, if still owed (ContactVector::defer).
+    //! Fills the discs' state and the contacts of the world it left, if still owed.
     ~ExplicitIntegrator() override;
     ExplicitIntegrator(const ExplicitIntegrator&) = delete;
     ExplicitIntegrator& operator=(const ExplicitIntegrator&) = delete;
@@ -179,6 +187,12 @@ private:
     // ContactSource: world.contacts from the pair list, touching_ and the positions
     void fillContacts(std::vector<Contact>& out) override;
     void contactsReleased(const ContactVector* list) override;
+    // DiscSource: the discs' state from the arrays of the last commit
+    void fillDiscs(std::vector<Disc>& out) override;
+    void discsReleased(const DiscVector* list) override;
+    //! Before stage 3: whether the step starts from the integrator's arrays (fromBodies_)
+    //! or from world.discs (filled first), and the arrays swapped accordingly
+    void chooseStart(const World& world);
 
     //! What a step sums, committed at stage 8 [J]
     struct StepSums
@@ -197,6 +211,9 @@ private:
     static bool allOf(const std::vector<char>& flags, int T);
     static double sumBlocks(const std::vector<double>& sums, std::size_t stride, std::size_t offset);
     void kickDriftPart(const World& world, double dt, int t, int T);
+    //! (from the arrays or from the records; with the external loads or without: all 0)
+    template<bool fromBodies, bool ext>
+    void kickDrift(const World& world, double dt, int t, int T);
     void passKickCommitPart(World& world, double dt, int t, int T);
     std::size_t gapTwo(std::size_t q, const Body* b, Gap* slot, std::size_t m,
                        char* touching) const;
@@ -284,6 +301,14 @@ private:
 
     // state inside a step (stages 3 - 7) and the forces and loads per disc
     std::vector<Body>   bodies_;
+    //! the state at the step's start x_n, v_n when the step starts from the arrays (the last
+    //! step's bodies_, swapped in); radii in both
+    std::vector<Body>   start_;
+    //! the external loads extFx, extFy, extTorque of world.discs as last read; anyExt_:
+    //! some is not 0 (else the external work is 0 and the kick leaves it out)
+    std::vector<Load>   ext_;
+    bool                anyExt_ = true;
+    std::vector<char>   extSeen_;   // per thread: a load not 0 among its discs
     std::vector<double> x_, y_;          // centres for the broad phase (pair-list builds)
     std::vector<Load>   contactForce_;   // contact forces and torques of the pass
     std::vector<Load>   load_;           // weight + external loads of the step
@@ -342,6 +367,18 @@ private:
     //! bodies_ holds the positions of the deferred contacts (else world.discs does: a step
     //! that failed after its drift)
     bool               bodiesAtEnd_ = false;
+    //! its world.discs while their state is owed (filled from the arrays when read)
+    DiscVector*        deferredDiscs_ = nullptr;
+    //! the last commit left the state in the arrays (else in world.discs: periodic scenes)
+    bool               stateInBodies_ = false;
+    //! the state of the last commit is in start_ (swapped there by a step that then failed,
+    //! or that runs now), else in bodies_
+    bool               committedInStart_ = false;
+    //! this step's kick reads start_ and ext_ (else world.discs)
+    bool               fromBodies_ = false;
+    std::uint64_t      lastDiscsVersion_ = 0;
+    //! where a periodic scene's stage 8 writes the discs (world.discs, nullptr otherwise)
+    Disc*              commitTo_ = nullptr;
 
     ContactList next_;   // the general path's new contacts (ExplicitBodiesStep.cpp)
 };

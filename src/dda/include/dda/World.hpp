@@ -29,6 +29,7 @@
 #include "dda/Contact.hpp"
 #include "dda/ContactLaw.hpp"
 #include "dda/Disc.hpp"
+#include "dda/DiscVector.hpp"
 #include "dda/EnergyBudget.hpp"
 #include "dda/Fluid.hpp"
 #include "dda/ParticleShape.hpp"
@@ -115,7 +116,9 @@ public:
     // --- scene -------------------------------------------------------------------------
     SceneSettings      settings;
     ActiveModels       models;
-    std::vector<Disc>  discs;
+    //! the discs; after an explicit step their state is written when first read (DiscVector.hpp:
+    //! read through a const reference what is only read)
+    DiscVector         discs;
     std::vector<Wall>  walls;
     std::vector<PolygonBody> polygons;
 

@@ -76,7 +76,9 @@ struct PeriodicX
 template<class Centres, class X>
 bool boxesOverlap(const World& world, const Centres& c, const X& xs, int a, int b, double h)
 {
-    const double reach = world.discs[a].radius() + world.discs[b].radius() + 2.0*h;
+    // (radii: properties, never owed: DiscVector::records)
+    const std::vector<Disc>& d = world.discs.records();
+    const double reach = d[a].radius() + d[b].radius() + 2.0*h;
     return std::abs(xs.dx(c.x(b) - c.x(a))) < reach && std::abs(c.y(b) - c.y(a)) < reach;
 }
 
@@ -90,7 +92,7 @@ bool boxMeetsWall(double x, double y, double radius, const Wall& w, double h)
 template<class Centres>
 void wallPairs(const World& world, const Centres& c, int i, double h, std::vector<CandidatePair>& out)
 {
-    const Disc& a = world.discs[i];
+    const Disc& a = world.discs.records()[i];   // (its radius and flag)
     if (a.fixed) return;
     for (int w = 0; w < int(world.walls.size()); ++w)
         if (boxMeetsWall(c.x(i), c.y(i), a.radius(), world.walls[w], h)) out.push_back({i, w, true, ContactKind::discWall});
@@ -104,10 +106,11 @@ void allPairsAt(const World& world, const Centres& c, const X& xs, std::vector<C
     const int n = int(world.discs.size());
     for (int i = 0; i < n; ++i)
     {
-        const Disc& a = world.discs[i];
+        const std::vector<Disc>& d = world.discs.records();   // (the fixed flags)
+        const Disc& a = d[i];
         for (int k = i + 1; k < n; ++k)
         {
-            if (a.fixed && world.discs[k].fixed) continue;
+            if (a.fixed && d[k].fixed) continue;
             if (boxesOverlap(world, c, xs, i, k, h)) out.push_back({i, k, false});
         }
         if (world.models.walls) wallPairs(world, c, i, h, out);
@@ -244,7 +247,9 @@ void BroadPhase::gridDiscPairs(const World& world, const Centres& centres, const
         const auto share = shareOf(n, t, T);
         for (int i = int(share.first); i < int(share.second); ++i)
         {
-            const Disc& a = world.discs[i];
+            // (properties only: a centre comes from centres)
+            const std::vector<Disc>& d = world.discs.records();
+            const Disc& a = d[i];
             const std::int64_t cx = xs.cellX(centres.x(i), invCell), cy = cellCoord(centres.y(i), invCell);
             neighbours.clear();
             for (std::int64_t dy = -1; dy <= 1; ++dy)
@@ -255,7 +260,7 @@ void BroadPhase::gridDiscPairs(const World& world, const Centres& centres, const
                 {
                     const int k = int(sortedDiscs_[s]);
                     if (k <= i) continue;
-                    if (a.fixed && world.discs[k].fixed) continue;
+                    if (a.fixed && d[k].fixed) continue;
                     if (boxesOverlap(world, centres, xs, i, k, h)) neighbours.push_back(k);
                 }
             }

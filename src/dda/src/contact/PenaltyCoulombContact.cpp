@@ -35,7 +35,7 @@ void loads(const World& world, const std::vector<Body>& bodies, DiscForces& forc
 
 void accumulateForces(const World& world, DiscForces& forces)
 {
-    loads(world, world.discs, forces);
+    loads(world, world.discs.vec(), forces);
     for (const Contact& c : world.contacts.contacts)
     {
         if (polygonKind(c.kind)) break;   // the disc contacts come first (Contact.hpp)

@@ -401,7 +401,7 @@ EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, W
     for (Eigen::VectorXd* v : {&q0, &v0, &mass, &fConst, &rowWeight, &noise, &R, &Rtrial,
                                &qTrial, &delta})
         v->resize(n);
-    loadBodies(world.discs, dof);
+    loadBodies(world.discs.vec(), dof);
     loadBodies(world.polygons, polyDof);
     double polygonDiameter = 0.0;
     for (const PolygonBody& p : world.polygons)
@@ -873,7 +873,7 @@ StepReport EnergyConsistentIntegrator::Step::commit()
         else ws.pieceSum = q1;
     }
     double frictionDissipation = 0.0, dampingDissipation = 0.0, highFrequencyDissipation = 0.0;
-    double externalWork = commitBodies(world.discs, dof);
+    double externalWork = commitBodies(world.discs.edit(), dof);
     if (np > 0) externalWork += commitBodies(world.polygons, polyDof);
     world.wrapIntoPeriod();
     ContactList next;

@@ -59,7 +59,7 @@ void restore(std::vector<Body>& bodies, const std::vector<Kin>& in)
 // the state at n of every body, for a step that goes wrong
 void ExplicitIntegrator::backUpBodies(const World& world)
 {
-    save(world.discs, discBackup_);
+    save(world.discs.vec(), discBackup_);
     save(world.polygons, polygonBackup_);
 }
 
@@ -67,7 +67,7 @@ void ExplicitIntegrator::backUpBodies(const World& world)
 void ExplicitIntegrator::restoreBodiesAndThrow(World& world, double dt)
 {
     world.contacts.contacts.swap(next_.contacts);
-    restore(world.discs, discBackup_);
+    restore(world.discs.edit(), discBackup_);
     restore(world.polygons, polygonBackup_);
     std::ostringstream os;
     os << "dda::ExplicitIntegrator: non-finite state in the step from time "

@@ -55,9 +55,10 @@ double bodiesCriticalStep(const World& world)
 double explicitCriticalStep(const World& world)
 {
     if (!world.polygons.empty()) return bodiesCriticalStep(world);
-    // stiffest contact: smallest free disc (its r^2/I sets the tangential effective mass)
+    // stiffest contact: smallest free disc (its r^2/I sets the tangential effective mass);
+    // properties only, never owed (DiscVector::records)
     const Disc* lightest = nullptr;
-    for (const Disc& d : world.discs)
+    for (const Disc& d : world.discs.records())
         if (!d.fixed && (!lightest || d.mass < lightest->mass)) lightest = &d;
     // a lone disc without walls never has a contact
     const bool pairs = world.discs.size() > 1;
@@ -95,6 +96,7 @@ ExplicitIntegrator::ExplicitIntegrator(ExplicitSettings settings)
 
 ExplicitIntegrator::~ExplicitIntegrator()
 {
+    if (deferredDiscs_) deferredDiscs_->materialise();
     if (deferred_) deferred_->materialise();
 }
 
@@ -144,6 +146,9 @@ bool ExplicitIntegrator::SceneKey::matches(const World& w) const
 
 void ExplicitIntegrator::setUpScene(const World& world)
 {
+    // the arrays are about to be replaced: what the world is owed is written first
+    world.discs.materialise();
+    stateInBodies_ = committedInStart_ = false;
     scene_.world = &world;
     scene_.discs = world.discs.size();
     scene_.walls.clear();
@@ -156,6 +161,8 @@ void ExplicitIntegrator::setUpScene(const World& world)
     const std::size_t n = world.discs.size();
     bodies_.assign(n, Body{});
     for (auto* v : {&x_, &y_}) v->assign(n, 0.0);
+    ext_.assign(n, Load{});
+    anyExt_ = true;
     constants_.assign(n, DiscConstants{});
     contactForce_.assign(n, Load{});
     load_.assign(n, Load{});
@@ -181,6 +188,7 @@ void ExplicitIntegrator::setUpScene(const World& world)
         k.weightY = counted ? world.weightY(d) : 0.0;
         bodies_[a].r = d.radius();
     }
+    start_ = bodies_;
     sceneValid_ = true;
     continuing_ = false;   // damping coefficients of the pairs may have changed
 }
@@ -209,6 +217,8 @@ bool ExplicitIntegrator::lastContactLoad(const World& world, std::size_t a, doub
 
 void ExplicitIntegrator::settleDeferred(const World& world)
 {
+    if (deferredDiscs_ && !(deferredDiscs_ == &world.discs && sceneValid_ && scene_.matches(world)))
+        deferredDiscs_->materialise();
     if (!deferred_) return;
     const bool continues = deferred_ == &world.contacts.contacts && sceneValid_
                         && scene_.matches(world) && continuing(world);
@@ -265,6 +275,48 @@ void ExplicitIntegrator::fillContacts(std::vector<Contact>& out)
 void ExplicitIntegrator::contactsReleased(const ContactVector* list)
 {
     if (deferred_ == list) deferred_ = nullptr;
+}
+
+// world.discs' state as the commit would have written it: the free discs' from the arrays of
+// the last commit (fixed discs keep theirs: the step never writes them)
+void ExplicitIntegrator::fillDiscs(std::vector<Disc>& out)
+{
+    deferredDiscs_ = nullptr;
+    const std::vector<Body>& state = committedInStart_ ? start_ : bodies_;
+    const std::size_t n = std::min(out.size(), state.size());
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        if (fixed_[a]) continue;
+        Disc& d = out[a];
+        const Body& q = state[a];
+        d.x = q.x; d.y = q.y; d.theta = q.theta;
+        d.vx = q.vx; d.vy = q.vy; d.omega = q.w;
+    }
+}
+
+void ExplicitIntegrator::discsReleased(const DiscVector* list)
+{
+    if (deferredDiscs_ == list) deferredDiscs_ = nullptr;
+}
+
+// The step starts from the arrays when world.discs is the vector of the last commit, unchanged
+// since (its version: no non-const access); then the state of the last commit goes to start_
+// (the kick reads it there and writes bodies_). Otherwise from the records, filled first.
+void ExplicitIntegrator::chooseStart(const World& world)
+{
+    fromBodies_ = stateInBodies_ && lastWorld_ == &world && world.discs.version() == lastDiscsVersion_;
+    if (fromBodies_)
+    {
+        if (!committedInStart_) bodies_.swap(start_);
+        committedInStart_ = true;
+        // (the deferred contacts' positions are now world.discs', filled from start_)
+        bodiesAtEnd_ = false;
+    }
+    else
+    {
+        world.discs.materialise();
+        stateInBodies_ = committedInStart_ = false;
+    }
 }
 
 void ExplicitIntegrator::sumContactForces(const World& world)
@@ -324,9 +376,9 @@ double ExplicitIntegrator::buildPairList(const World& world)
         if (o < oldPairs_.size() && oldPairs_[o].key() == k) p = oldPairs_[o++];
         p.i = cp.i;
         p.k = cp.wall ? ~cp.k : cp.k;
-        const Disc& a = world.discs[cp.i];
+        const std::vector<Disc>& d = world.discs.records();   // (masses: never owed)
         p.c = dampingCoefficient(law, world.models,
-                                 contactEffectiveMass(a, cp.wall ? nullptr : &world.discs[cp.k]));
+                                 contactEffectiveMass(d[cp.i], cp.wall ? nullptr : &d[cp.k]));
         pairs_.push_back(p);
     }
     for (; o < oldPairs_.size(); ++o) released += 0.5*law.kt*oldPairs_[o].gT*oldPairs_[o].gT;
@@ -420,6 +472,9 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
     if (!world.polygons.empty()) return stepBodies(world, dt);
     checkStep(world, dt);                                   // 1
     const bool continued = startForces(world);              // 2
+    chooseStart(world);
+    // (a periodic scene writes its discs at the commit: the wrap moves them)
+    commitTo_ = world.settings.period ? world.discs.data() : nullptr;
     prepareRegion(world);
     // One parallel region runs stages 3 - 8 (the discs' commit), the stages separated by a
     // barrier. When the pair list must be rebuilt (5), the region ends after 4; the build
@@ -439,6 +494,9 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
     }, world.discs.size(), discGrain);
     // a non-finite half step stops here, before the pass changes the pairs' history (the
     // state of world.contacts until the commit)
+    if (!fromBodies_)
+        anyExt_ = std::find(extSeen_.begin(), extSeen_.begin() + regionThreads_, 1)
+               != extSeen_.begin() + regionThreads_;
     if (!allOf(kickFinite_, regionThreads_)) throwNonFinite(world, dt);
     StepSums sums;
     sums.externalWork = sumBlocks(workSums_, 1, 0);
@@ -480,6 +538,7 @@ void ExplicitIntegrator::prepareRegion(const World& world)
     moved_.assign(threads, 0.0);
     kickFinite_.assign(threads, 1);
     gatherFinite_.assign(threads, 1);
+    extSeen_.assign(threads, 0);
     regionThreads_ = 1;
     touching_.resize(nPairs);
     lawSums_.resize(blocksFor(nPairs, pairBlock));
@@ -560,62 +619,101 @@ bool ExplicitIntegrator::startForces(World& world)
 //       external work
 void ExplicitIntegrator::kickDriftPart(const World& world, double dt, int t, int T)
 {
-    const std::vector<Disc>& discs = world.discs;
-    const std::size_t n = discs.size();
+    if (t == 0) bodiesAtEnd_ = false;   // (the deferred contacts' positions: world.discs')
+    if (!fromBodies_) kickDrift<false, true>(world, dt, t, T);
+    else if (anyExt_) kickDrift<true, true>(world, dt, t, T);
+    else kickDrift<true, false>(world, dt, t, T);
+}
+
+// From the records (fromBodies false): x_n, v_n and the loads of world.discs, the loads kept
+// (load_, ext_) for the steps that start from the arrays. From the arrays: x_n, v_n of
+// start_, the loads as kept. The same operations on the same operands either way; without
+// external loads (ext false: all 0) the external work is +0 either way and is left out.
+template<bool fromBodies, bool ext>
+void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
+{
+    const Disc* discs = world.discs.records().data();   // (filled by chooseStart when read)
+    const std::size_t n = world.discs.size();
     const std::size_t nBlocks = blocksFor(n, discBlock);
     const double h = 0.5*dt;
-    if (t == 0) bodiesAtEnd_ = false;   // (the deferred contacts' positions: world.discs')
+    Body* b = bodies_.data();
+    const Body* s = start_.data();
+    Load* load = load_.data();
+    Load* extLoad = ext_.data();
+    const Load* fc = contactForce_.data();
+    const DiscConstants* kd = constants_.data();
+    const Point* built = built_.data();
+    const char* halo = anyHalo_ ? halo_.data() : nullptr;
+    double moved2 = 0.0;
+    bool ok = true, extSeen = false;
+    const auto share = shareOf(nBlocks, t, T);
+    for (std::size_t blk = share.first; blk < share.second; ++blk)
     {
-        Body* b = bodies_.data();
-        Load* load = load_.data();
-        const Load* fc = contactForce_.data();
-        const DiscConstants* kd = constants_.data();
-        const Point* built = built_.data();
-        double moved2 = 0.0;
-        bool ok = true;
-        const auto share = shareOf(nBlocks, t, T);
-        for (std::size_t blk = share.first; blk < share.second; ++blk)
+        double externalWork = 0.0;
+        const std::size_t a1 = std::min(n, (blk + 1)*discBlock);
+        for (std::size_t a = blk*discBlock; a < a1; ++a)
         {
-            double externalWork = 0.0;
-            const std::size_t a1 = std::min(n, (blk + 1)*discBlock);
-            for (std::size_t a = blk*discBlock; a < a1; ++a)
+            Body& q = b[a];
+            if (fixed_[a])
             {
-                const Disc& d = discs[a];
-                Body& q = b[a];
-                if (fixed_[a])
+                // fixed discs never move; their velocity is ignored (taken as 0)
+                if constexpr (fromBodies) q = s[a];
+                else
                 {
-                    // fixed discs never move; their velocity is ignored (taken as 0)
+                    const Disc& d = discs[a];
                     q.x = d.x; q.y = d.y; q.theta = d.theta;
                     q.vx = q.vy = q.w = 0.0;
                     load[a] = Load{};
+                    extLoad[a] = Load{};
+                }
+            }
+            else
+            {
+                double x, y, theta, vx, vy, w;
+                Load e;
+                bool isHalo;
+                if constexpr (fromBodies)
+                {
+                    const Body& p = s[a];
+                    x = p.x; y = p.y; theta = p.theta; vx = p.vx; vy = p.vy; w = p.w;
+                    if constexpr (ext) e = extLoad[a];
+                    isHalo = halo && halo[a];
                 }
                 else
                 {
+                    const Disc& d = discs[a];
+                    x = d.x; y = d.y; theta = d.theta; vx = d.vx; vy = d.vy; w = d.omega;
+                    e = Load{d.extFx, d.extFy, d.extTorque};
+                    extLoad[a] = e;
+                    extSeen |= e.x != 0.0 || e.y != 0.0 || e.t != 0.0;
                     Load& l = load[a];
-                    l.x = kd[a].weightX + d.extFx;
-                    l.y = kd[a].weightY + d.extFy;
-                    l.t = d.extTorque;
-                    // a halo disc: extFx.. is its owner's whole F_n (Disc.hpp)
-                    const Load c = d.halo ? Load{} : fc[a];
-                    q.vx = d.vx + h*(l.x + c.x)*kd[a].invM;
-                    q.vy = d.vy + h*(l.y + c.y)*kd[a].invM;
-                    q.w  = d.omega + h*(l.t + c.t)*kd[a].invI;
-                    q.x = d.x + dt*q.vx;
-                    q.y = d.y + dt*q.vy;
-                    q.theta = d.theta + dt*q.w;
-                    if (!d.halo)
-                        externalWork += dt*(d.extFx*q.vx + d.extFy*q.vy + d.extTorque*q.w);
+                    l.x = kd[a].weightX + e.x;
+                    l.y = kd[a].weightY + e.y;
+                    l.t = e.t;
+                    isHalo = d.halo;
                 }
-                const double dx = q.x - built[a].x, dy = q.y - built[a].y;
-                moved2 = std::max(moved2, dx*dx + dy*dy);
                 const Load& l = load[a];
-                ok &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w + l.x + l.y + l.t);
+                // a halo disc: extFx.. is its owner's whole F_n (Disc.hpp)
+                const Load c = isHalo ? Load{} : fc[a];
+                q.vx = vx + h*(l.x + c.x)*kd[a].invM;
+                q.vy = vy + h*(l.y + c.y)*kd[a].invM;
+                q.w  = w + h*(l.t + c.t)*kd[a].invI;
+                q.x = x + dt*q.vx;
+                q.y = y + dt*q.vy;
+                q.theta = theta + dt*q.w;
+                if constexpr (ext)
+                    if (!isHalo) externalWork += dt*(e.x*q.vx + e.y*q.vy + e.t*q.w);
             }
-            workSums_[blk] = externalWork;
+            const double dx = q.x - built[a].x, dy = q.y - built[a].y;
+            moved2 = std::max(moved2, dx*dx + dy*dy);
+            const Load& l = load[a];
+            ok &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w + l.x + l.y + l.t);
         }
-        moved_[t] = moved2;
-        kickFinite_[t] = ok;
+        workSums_[blk] = externalWork;
     }
+    moved_[t] = moved2;
+    kickFinite_[t] = ok;
+    extSeen_[t] = extSeen;
 }
 
 // 6a. the gaps and normals of a block's pairs at x_{n+1}, first: a short loop whose square
@@ -863,9 +961,11 @@ double ExplicitIntegrator::gapAtEnd(const World& world, int i, int k, bool wall)
 double ExplicitIntegrator::gapAtStart(const World& world, int i, int k, bool wall) const
 {
     const Body* b = bodies_.data();
-    const Disc& a = world.discs[i];
+    // x_n: in start_ when the step started from the arrays, else in the records
+    const std::vector<Disc>& d = world.discs.records();
+    const Point a = fromBodies_ ? Point{start_[i].x, start_[i].y} : Point{d[i].x, d[i].y};
     if (wall) return discWallGeometry(a.x, a.y, b[i].r, world.walls[k]).gN;
-    const Disc& c = world.discs[k];
+    const Point c = fromBodies_ ? Point{start_[k].x, start_[k].y} : Point{d[k].x, d[k].y};
     return discDiscGeometry(world.imageDx(c.x - a.x), c.y - a.y, b[i].r, b[k].r).gN;
 }
 
@@ -901,7 +1001,7 @@ inline char ExplicitIntegrator::contactLaw(const World& world, Pair& p, const Ga
     const double gTold = p.gT, fDold = p.fN + k.kn*p.gN;   // (0 for a new contact)
     // a contact that closed in this step: its damping work from the gap at x_n (> 0) on, as
     // for one that opens (F_n = 0 then): -(0 + f_D,n+1)/2 (g_N,n+1 - g_N,n) with the real
-    // g_N,n, not 0 (world.discs still holds x_n). Rare, hence the branch.
+    // g_N,n, not 0 (gapAtStart: x_n is still at hand). Rare, hence the branch.
     const double gNold = damping && p.gN == 0.0 ? gapAtStart(world, i, o, wall) : p.gN;
 
     // relative velocity of the contact points at v_{n+1/2} (fixed discs: 0)
@@ -1035,12 +1135,14 @@ void ExplicitIntegrator::throwNonFinite(const World& world, double dt)
 //    world.contacts at the next step)
 void ExplicitIntegrator::commitDiscsPart(World& world, int t, int T) const
 {
+    // (only a periodic scene's discs are written here; the others' state stays owed)
+    if (!commitTo_) return;
     const std::size_t n = world.discs.size();
     const auto share = shareOf(n, t, T);
     for (std::size_t a = share.first; a < share.second; ++a)
     {
         if (fixed_[a]) continue;
-        Disc& d = world.discs[a];
+        Disc& d = commitTo_[a];
         const Body& q = bodies_[a];
         d.x = q.x; d.y = q.y; d.theta = q.theta;
         d.vx = q.vx; d.vy = q.vy; d.omega = q.w;
@@ -1067,6 +1169,15 @@ void ExplicitIntegrator::commit(World& world, double dt, const StepSums& sums)
     world.contacts.contacts.defer(this);
     deferred_ = &world.contacts.contacts;
     bodiesAtEnd_ = true;
+    // world.discs: the state in bodies_, written when read (fillDiscs)
+    committedInStart_ = false;
+    stateInBodies_ = !commitTo_;
+    if (stateInBodies_)
+    {
+        world.discs.defer(this);
+        deferredDiscs_ = &world.discs;
+    }
+    lastDiscsVersion_ = world.discs.version();
 
     continuing_ = true;
     lastWorld_ = &world;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <sstream>
 
 namespace dda {
@@ -170,6 +171,32 @@ double weight(const World& w, const Body& b, double gc)
 }
 
 } // namespace
+
+std::uint64_t DiscVector::nextVersion()
+{
+    static std::atomic<std::uint64_t> counter{0};
+    return ++counter;
+}
+
+// One lock for every vector: fills are rare (at an output, a scan, a copy), and the readers
+// that race for the first access of one vector then wait for one fill.
+void DiscVector::fillLocked() const
+{
+    static std::mutex lock;
+    const std::lock_guard<std::mutex> guard(lock);
+    DiscSource* s = source_.load(std::memory_order_relaxed);
+    if (!s) return;
+    s->fillDiscs(v_);
+    source_.store(nullptr, std::memory_order_release);
+}
+
+void DiscVector::release()
+{
+    DiscSource* s = source_.load(std::memory_order_relaxed);
+    if (!s) return;
+    source_.store(nullptr, std::memory_order_relaxed);
+    s->discsReleased(this);
+}
 
 double World::weightX(const Disc& disc) const { return weight(*this, disc, settings.gx); }
 double World::weightY(const Disc& disc) const { return weight(*this, disc, settings.gy); }
