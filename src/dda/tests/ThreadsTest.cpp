@@ -17,11 +17,18 @@ using namespace ddaTest;
 namespace {
 
 //! Sets the library's thread count for one scope and puts the old one back.
+//! T threads, and a step on several of them from 512 discs a thread on (the 2016-disc heap
+//! below would otherwise run on one: Threads.hpp, discsPerThread)
 struct ThreadCount
 {
     int old;
-    explicit ThreadCount(int T) : old(dda::threadCount()) { dda::setThreadCount(T); }
-    ~ThreadCount() { dda::setThreadCount(old); }
+    std::size_t oldDiscs;
+    explicit ThreadCount(int T) : old(dda::threadCount()), oldDiscs(dda::discsPerThread())
+    {
+        dda::setThreadCount(T);
+        dda::setDiscsPerThread(512);
+    }
+    ~ThreadCount() { dda::setThreadCount(old); dda::setDiscsPerThread(oldDiscs); }
 };
 
 //! A heap of 2016 free discs (base 63) on a floor between two side walls, with friction
@@ -153,6 +160,33 @@ TEST(Threads, CountComesFromOmpNumThreads)
     EXPECT_GE(dda::defaultThreadCount(), 1);
     if (old) setenv("OMP_NUM_THREADS", saved.c_str(), 1);
     EXPECT_THROW(dda::setThreadCount(0), dda::Error);
+}
+
+TEST(Threads, DiscsPerThreadComeFromTheMeasurementOrTheEnvironment)
+{
+    const char* old = std::getenv("DDA_DISCS_PER_THREAD");
+    const std::string saved = old ? old : "";
+    unsetenv("DDA_DISCS_PER_THREAD");
+    EXPECT_EQ(dda::defaultDiscsPerThread(), dda::measuredDiscsPerThread);
+    setenv("DDA_DISCS_PER_THREAD", "256", 1);
+    EXPECT_EQ(dda::defaultDiscsPerThread(), 256u);
+    for (const char* bad : {"0", "-5", "many", "12k"})
+    {
+        setenv("DDA_DISCS_PER_THREAD", bad, 1);
+        try
+        {
+            dda::defaultDiscsPerThread();
+            ADD_FAILURE() << "DDA_DISCS_PER_THREAD=" << bad << " accepted";
+        }
+        catch (const dda::Error& e)
+        {
+            EXPECT_NE(std::string(e.what()).find(std::string("'") + bad + "'"), std::string::npos)
+                << e.what();
+        }
+    }
+    if (old) setenv("DDA_DISCS_PER_THREAD", saved.c_str(), 1);
+    else unsetenv("DDA_DISCS_PER_THREAD");
+    EXPECT_THROW(dda::setDiscsPerThread(0), dda::Error);
 }
 
 TEST(Threads, EveryThreadRunsItsShareOnce)

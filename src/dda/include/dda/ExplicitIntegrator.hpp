@@ -318,9 +318,6 @@ private:
     // increasing pair index, as the serial sum over the pairs adds them); the step's sums
     // are formed per fixed block of pairs or discs, then over the blocks in order.
     static constexpr std::size_t pairBlock = 1024, discBlock = 512;
-    //! fewest pairs and discs per thread: below, a loop runs on fewer threads (its hand-over
-    //! would cost more than it saves)
-    static constexpr std::size_t pairGrain = 1024, discGrain = 512;
     //! force [N] on i, torques [N m] on i and on k of one touching pair (on k: -x, -y)
     struct PairForce { double x = 0.0, y = 0.0, ti = 0.0, tk = 0.0; };
     std::vector<PairForce>     pairForce_;

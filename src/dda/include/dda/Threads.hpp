@@ -70,6 +70,27 @@ namespace detail {
 void runOnThreads(void (*body)(void* context, int t, int T), void* context, int T);
 }
 
+//! The fewest discs per thread of an explicit disc step (ExplicitIntegrator) and of the broad
+//! phase's disc queries: a step of n discs runs on at most n/N threads (at least 1). Below
+//! it a second thread loses: a step of 1,035 discs takes ~45 us on one thread, not much more
+//! than the three hand-overs per step cost when a waiting thread has to be woken. Measured
+//! on a quiet 2-vCPU VM (docs/performance.md, "Threads that never lose"): 2 threads were
+//! 0.71x one at 1,035 discs, 1.11x at 5,050, 1.52x at 20,100; the crossover, ~3,300 discs,
+//! is below 2 x 2,048, so a scene of up to 4,095 discs runs on one thread whatever
+//! OMP_NUM_THREADS says (the result is the same for every T anyway).
+constexpr std::size_t measuredDiscsPerThread = 2048;
+
+//! N for the following steps (at start-up defaultDiscsPerThread()).
+std::size_t discsPerThread();
+
+//! DDA_DISCS_PER_THREAD when set (throws dda::Error naming the variable and its value when
+//! that is not a positive integer), else measuredDiscsPerThread. (To measure the crossover,
+//! or to run a small scene on several threads, as the tests of the threads do.)
+std::size_t defaultDiscsPerThread();
+
+//! Sets N (>= 1; throws dda::Error otherwise).
+void setDiscsPerThread(std::size_t n);
+
 //! Runs body(t, T) for t = 0 .. T-1 on T = threadCount() threads (body(0, 1) alone when
 //! T = 1); returns when all have returned. An exception in any body is rethrown here (the
 //! first one, by t). With items and grain: at most items/grain threads (at least 1), so that

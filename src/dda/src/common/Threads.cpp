@@ -287,6 +287,46 @@ bool threadPinning()
 
 } // namespace
 
+namespace {
+
+std::atomic<std::size_t> discsPerThread_{0};   // 0: not read yet
+
+} // namespace
+
+std::size_t defaultDiscsPerThread()
+{
+    const char* env = std::getenv("DDA_DISCS_PER_THREAD");
+    if (!env || !*env) return measuredDiscsPerThread;
+    const std::string value(env);
+    std::size_t used = 0;
+    long n = 0;
+    try { n = std::stol(value, &used); } catch (...) { used = 0; }
+    if (used == 0 || used != value.size() || n < 1)
+    {
+        std::ostringstream os;
+        os << "dda threads: environment variable DDA_DISCS_PER_THREAD = '" << value
+           << "' is not a positive integer (the fewest discs per thread of a step)";
+        throw Error(os.str());
+    }
+    return std::size_t(n);
+}
+
+std::size_t discsPerThread()
+{
+    std::size_t n = discsPerThread_.load(std::memory_order_relaxed);
+    if (n > 0) return n;
+    n = defaultDiscsPerThread();
+    std::size_t unset = 0;
+    if (!discsPerThread_.compare_exchange_strong(unset, n)) n = unset;
+    return n;
+}
+
+void setDiscsPerThread(std::size_t n)
+{
+    if (n < 1) throw Error("dda threads: the fewest discs per thread of a step must be >= 1, got 0");
+    discsPerThread_.store(n);
+}
+
 int threadCount()
 {
     int T = threads_.load();

@@ -272,7 +272,7 @@ void BroadPhase::gridDiscPairs(const World& world, const Centres& centres, const
             for (int k : neighbours) list.push_back({i, k, false});
             if (world.models.walls) wallPairs(world, centres, i, h, list);
         }
-    }, n, 512);   // (at least 512 discs per thread)
+    }, n, discsPerThread());   // (the step's threads: Threads.hpp)
     for (int t = 1; t < parts; ++t)
         out.insert(out.end(), threadPairs_[t].begin(), threadPairs_[t].end());
 }

@@ -491,7 +491,7 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
         if (!continued || !(moved2 <= skinHalf*skinHalf)) return;   // 5
         if (t == 0) rest = true;
         passKickCommitPart(world, dt, t, T);                // 6 - 8
-    }, world.discs.size(), discGrain);
+    }, world.discs.size(), discsPerThread());
     // a non-finite half step stops here, before the pass changes the pairs' history (the
     // state of world.contacts until the commit)
     if (!fromBodies_)
@@ -505,7 +505,7 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
         sums.frictionDissipation += buildPairList(world);  // 5
         prepareRegion(world);
         runOnThreads([&](int t, int T) { passKickCommitPart(world, dt, t, T); },
-                     world.discs.size(), discGrain);
+                     world.discs.size(), discsPerThread());
     }
     if (!allOf(gatherFinite_, regionThreads_)) throwNonFinite(world, dt);
     passSums(sums);
@@ -545,9 +545,14 @@ void ExplicitIntegrator::prepareRegion(const World& world)
     if (gapScratch_.size() < std::size_t(threads)) gapScratch_.resize(threads);
     for (std::vector<Gap>& g : gapScratch_)
         if (g.size() < pairBlock + 2) g.resize(pairBlock + 2);
+    // the threads the region will run on (runOnThreads with the discs and the fewest discs
+    // per thread of a step, Threads.hpp)
+    int T = threads;
+    const std::size_t grain = discsPerThread();
+    if (n/grain < std::size_t(T)) T = std::max<int>(1, int(n/grain));
     // the per-pair force slots and the gather lists serve a pass on several threads only: on
     // one, the forces are summed per disc in the pass (40 bytes a pair not spent)
-    if (threads > 1)
+    if (T > 1)
     {
         if (!gatherBuilt_)
         {
@@ -556,10 +561,7 @@ void ExplicitIntegrator::prepareRegion(const World& world)
         }
         gatherBuilt_ = true;
         pairForce_.resize(nPairs);
-        // the threads the region will run on (runOnThreads with the discs and discGrain)
-        int T = threads;
-        if (n/discGrain < std::size_t(T)) T = std::max<int>(1, int(n/discGrain));
-        if (T > 1 && ownedThreads_ != T) buildOwnership(T);
+        if (ownedThreads_ != T) buildOwnership(T);
     }
 }
 
