@@ -211,7 +211,8 @@ private:
     static bool allOf(const std::vector<char>& flags, int T);
     static double sumBlocks(const std::vector<double>& sums, std::size_t stride, std::size_t offset);
     void kickDriftPart(const World& world, double dt, int t, int T);
-    //! (from the arrays or from the records; with the external loads or without: all 0)
+    //! (from the arrays or from the records; with the external loads or without: all +0,
+    //! the load then the weight alone, taken from constants_ instead of load_)
     template<bool fromBodies, bool ext>
     void kickDrift(const World& world, double dt, int t, int T);
     void passKickCommitPart(World& world, double dt, int t, int T);
@@ -257,6 +258,9 @@ private:
     double gapAtEnd(const World& world, int i, int k, bool wall) const;
     double gapAtStart(const World& world, int i, int k, bool wall) const;
     void gatherKickPart(double dt, int t, int T);
+    //! (weightOnly: the load is the weight alone, kd's, not load_'s: see kickDrift)
+    template<bool weightOnly>
+    void gatherKick(double dt, int t, int T);
     void commitDiscsPart(World& world, int t, int T) const;
     void commit(World& world, double dt, const StepSums& sums);
     [[noreturn]] void throwNonFinite(const World& world, double dt);
@@ -275,14 +279,16 @@ private:
     SceneKey            scene_;
     bool                sceneValid_ = false;
     double              stableStep_ = 0.0;
-    //! Per disc, read together by the kick loops (one stream, not six). Fixed discs: all 0
-    //! (they neither move nor add kinetic or gravitational energy).
+    //! Per disc, read together by the kick loops (one stream, not four); the masses, read by
+    //! the second kick's energy sums only, in an array of their own (the first kick then
+    //! reads 32 bytes a disc, not 48). Fixed discs: all 0 (they neither move nor add kinetic
+    //! or gravitational energy).
     struct DiscConstants
     {
         double invM = 0.0, invI = 0.0;        //!< [1/kg], [1/(kg m^2)]
-        double mass = 0.0, inertia = 0.0;     //!< [kg], [kg m^2]
         double weightX = 0.0, weightY = 0.0;  //!< effective weight [N]
     };
+    struct Masses { double mass = 0.0, inertia = 0.0; };   //!< [kg], [kg m^2]
     struct Load { double x = 0.0, y = 0.0, t = 0.0; };   //!< force [N] and torque [N m]
     struct Point { double x = 0.0, y = 0.0; };          //!< [m]
     //! State of a disc inside a step (stages 3 - 7) with its radius: one cache line, so that
@@ -294,6 +300,7 @@ private:
         double theta = 0.0;                                      //!< [rad]
     };
     std::vector<DiscConstants> constants_;
+    std::vector<Masses> masses_;
     std::vector<char>   fixed_;
     //! Disc::halo per disc, filled only when the scene has halo discs (anyHalo_)
     std::vector<char>   halo_;

@@ -164,6 +164,7 @@ void ExplicitIntegrator::setUpScene(const World& world)
     ext_.assign(n, Load{});
     anyExt_ = true;
     constants_.assign(n, DiscConstants{});
+    masses_.assign(n, Masses{});
     contactForce_.assign(n, Load{});
     load_.assign(n, Load{});
     built_.assign(n, Point{});
@@ -181,8 +182,8 @@ void ExplicitIntegrator::setUpScene(const World& world)
         k.invI = d.fixed ? 0.0 : 1.0/d.inertia;
         // (for the kinetic energy of stage 7; a halo disc's is its owner's)
         const bool counted = !d.fixed && !d.halo;
-        k.mass = counted ? d.mass : 0.0;
-        k.inertia = counted ? d.inertia : 0.0;
+        masses_[a].mass = counted ? d.mass : 0.0;
+        masses_[a].inertia = counted ? d.inertia : 0.0;
         // (fixed discs have no load; a halo disc's weight is in its extFx, extFy)
         k.weightX = counted ? world.weightX(d) : 0.0;
         k.weightY = counted ? world.weightY(d) : 0.0;
@@ -629,8 +630,10 @@ void ExplicitIntegrator::kickDriftPart(const World& world, double dt, int t, int
 
 // From the records (fromBodies false): x_n, v_n and the loads of world.discs, the loads kept
 // (load_, ext_) for the steps that start from the arrays. From the arrays: x_n, v_n of
-// start_, the loads as kept. The same operations on the same operands either way; without
-// external loads (ext false: all 0) the external work is +0 either way and is left out.
+// start_, the loads as kept. The same operations on the same operands either way. Without
+// external loads (ext false: every one +0, anyExt_) the external work is +0 either way and is
+// left out, and the load is the weight + 0 (load_ holds weight + (+0): the same bits), formed
+// from constants_ instead of read from load_ (24 bytes a disc less to read).
 template<bool fromBodies, bool ext>
 void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
 {
@@ -687,14 +690,16 @@ void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
                     x = d.x; y = d.y; theta = d.theta; vx = d.vx; vy = d.vy; w = d.omega;
                     e = Load{d.extFx, d.extFy, d.extTorque};
                     extLoad[a] = e;
-                    extSeen |= e.x != 0.0 || e.y != 0.0 || e.t != 0.0;
+                    // (-0 counts: weight + (-0) is not weight + 0 for a weight of -0)
+                    extSeen |= e.x != 0.0 || e.y != 0.0 || e.t != 0.0 || std::signbit(e.x)
+                             || std::signbit(e.y) || std::signbit(e.t);
                     Load& l = load[a];
                     l.x = kd[a].weightX + e.x;
                     l.y = kd[a].weightY + e.y;
                     l.t = e.t;
                     isHalo = d.halo;
                 }
-                const Load& l = load[a];
+                const Load l = ext ? load[a] : Load{kd[a].weightX + 0.0, kd[a].weightY + 0.0, 0.0};
                 // a halo disc: extFx.. is its owner's whole F_n (Disc.hpp)
                 const Load c = isHalo ? Load{} : fc[a];
                 q.vx = vx + h*(l.x + c.x)*kd[a].invM;
@@ -708,7 +713,8 @@ void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
             }
             const double dx = q.x - built[a].x, dy = q.y - built[a].y;
             moved2 = std::max(moved2, dx*dx + dy*dy);
-            const Load& l = load[a];
+            const Load l = ext || fixed_[a] ? load[a]
+                         : Load{kd[a].weightX + 0.0, kd[a].weightY + 0.0, 0.0};
             ok &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w + l.x + l.y + l.t);
         }
         workSums_[blk] = externalWork;
@@ -1070,6 +1076,13 @@ inline char ExplicitIntegrator::contactLaw(const World& world, Pair& p, const Ga
 //    and weight in these arrays), per block of discs; false when the state is not finite
 void ExplicitIntegrator::gatherKickPart(double dt, int t, int T)
 {
+    if (fromBodies_ && !anyExt_) gatherKick<true>(dt, t, T);
+    else gatherKick<false>(dt, t, T);
+}
+
+template<bool weightOnly>
+void ExplicitIntegrator::gatherKick(double dt, int t, int T)
+{
     const double h = 0.5*dt;
     const std::size_t n = bodies_.size();
     const std::size_t nBlocks = blocksFor(n, discBlock);
@@ -1077,6 +1090,7 @@ void ExplicitIntegrator::gatherKickPart(double dt, int t, int T)
         const Load* load = load_.data();
         Load* fc = contactForce_.data();
         const DiscConstants* kd = constants_.data();
+        const Masses* masses = masses_.data();
         const PairForce* pf = pairForce_.data();
         const char* touching = touching_.data();
         const std::uint32_t* start = gatherStart_.data();
@@ -1108,12 +1122,15 @@ void ExplicitIntegrator::gatherKickPart(double dt, int t, int T)
                 }
                 // (fixed discs: invM = invI = 0 and zero loads, so their velocity stays 0)
                 const DiscConstants& k = kd[a];
+                // (weight + 0 and 0: the bits of load_, kickDrift; fixed discs' are 0 + 0)
+                const Load l = weightOnly ? Load{k.weightX + 0.0, k.weightY + 0.0, 0.0} : load[a];
                 Body& q = b[a];
-                q.vx += h*(load[a].x + f.x)*k.invM;
-                q.vy += h*(load[a].y + f.y)*k.invM;
-                q.w  += h*(load[a].t + f.t)*k.invI;
+                q.vx += h*(l.x + f.x)*k.invM;
+                q.vy += h*(l.y + f.y)*k.invM;
+                q.w  += h*(l.t + f.t)*k.invI;
                 ok &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w);
-                kinetic += 0.5*k.mass*(q.vx*q.vx + q.vy*q.vy) + 0.5*k.inertia*q.w*q.w;
+                const Masses& mi = masses[a];
+                kinetic += 0.5*mi.mass*(q.vx*q.vx + q.vy*q.vy) + 0.5*mi.inertia*q.w*q.w;
                 gravitational -= k.weightX*q.x + k.weightY*q.y;
             }
             energySums_[2*blk] = kinetic;
