@@ -61,12 +61,12 @@ Description
     e_i + g_j - r_i - r_j >= W - d_max - 2 X = (1 + broadPhaseMargin) d_max
     apart, out of contact. A disc deep in a strip may move W-wide distances
     without a split, a disc near an edge d_max/2 + X: a wider halo (a few
-    more discs exchanged every sub-step) for fewer splits;
+    more discs exchanged every sub-step) for fewer splits. At a new split
     the owned discs' states are gathered on every rank, each rank sends the
     contacts of which it owns the first disc to the ranks that will hold
     both discs, and every rank splits again: a disc that crossed a strip
-    edge changes owner with its contacts. Within that displacement nothing
-    that was beyond W can reach an owned disc.
+    edge changes owner with its contacts, and the loads of the grains in
+    flight are set again on their new owners.
 
     The coupling reads the whole scene (bodyScene::world()) on every rank
     for its discs only: after the sub-steps of a fluid step each rank sends
