@@ -21,8 +21,10 @@
 #include "dda/DiscIo.hpp"
 #include "dda/Error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 #include <sstream>
 
@@ -30,6 +32,12 @@
 
 namespace
 {
+
+//- This process's CPU seconds
+double cpuNow()
+{
+    return double(std::clock())/CLOCKS_PER_SEC;
+}
 
 using namespace Foam;
 
@@ -112,6 +120,10 @@ const Foam::ddaFoam::validEntries& Foam::ddaFoam::couplingEntries()
             {"maxImbalance", "0.1", "-",
                 "shared: new strip edges at a split when a strip's disc"
                 " count departs from N/P by more than this fraction, > 0"},
+            {"haloReach", "1", "-",
+                "shared: how much further than d_max/2 a disc near a strip"
+                " edge may move before a new split, in d_max (the halo is"
+                " twice as much wider), >= 0"},
             // moveBed's entries, read by bedMotion.C
             {"moveBed", "no", "", "yes: the bed patches follow the discs"},
             {"smoothingWidth", "the largest diameter", "m",
@@ -835,15 +847,28 @@ void Foam::ddaFoam::bedCoupling::map()
     const dda::World& world0 = scene_.world();
     const label nBodies = label(dda::bodyCount(world0));
 
+    const double c0 = cpuNow();
     if (!exposureCurrent_ || anyFree_)
     {
         exposure_.update(world0.discs, world0.polygons, bodiesInBed());
         exposureCurrent_ = true;
     }
+    const double c1 = cpuNow();
+    cpu_[cpuExposure] += c1 - c0;
     if (motion_) collectFaces();    // the bed faces have moved
 
-    // --- this rank's faces, then the sum over the ranks
-    List<scalar> sums(4*nBodies, Zero);
+    // --- this rank's faces, then the sum over the ranks of the sums of
+    // the bodies that own a part of the envelope (the others' are zero on
+    // every rank; every rank has the same envelope): a reduction of the
+    // exposed grains, not of the scene
+    std::vector<label> owners;
+    for (const dda::EnvelopeSegment& seg : exposure_.segments())
+    {
+        if (seg.disc >= 0) owners.push_back(seg.disc);
+    }
+    std::sort(owners.begin(), owners.end());
+    owners.erase(std::unique(owners.begin(), owners.end()), owners.end());
+    List<scalar> sums(4*label(owners.size()), Zero);
     {
         std::vector<double> local(4*nBodies, 0.0);
         label facei = 0;
@@ -861,19 +886,28 @@ void Foam::ddaFoam::bedCoupling::map()
                 ++facei;
             }
         }
-        forAll(sums, k) sums[k] = local[k];
+        forAll(owners, j)
+        {
+            for (label c = 0; c < 4; ++c)
+            {
+                sums[4*j + c] = local[4*std::size_t(owners[j]) + c];
+            }
+        }
     }
     Pstream::listCombineGather(sums, plusEqOp<scalar>());
     Pstream::listCombineScatter(sums);
+    const double c2 = cpuNow();
+    cpu_[cpuMapping] += c2 - c1;
 
     // --- the grains and their flow
     grains_.clear();
     tau_.clear();
-    for (label i = 0; i < nBodies; ++i)
+    forAll(owners, j)
     {
-        const scalar w = sums[4*i];
+        const label i = owners[j];
+        const scalar w = sums[4*j];
         if (!(w > 0)) continue;
-        const vector tau(sums[4*i + 1]/w, sums[4*i + 2]/w, sums[4*i + 3]/w);
+        const vector tau(sums[4*j + 1]/w, sums[4*j + 2]/w, sums[4*j + 3]/w);
         const scalar along = -(tau.x()*exposure_.tx() + tau.y()*exposure_.ty());
         dda::ExposedGrain g;
         g.disc = std::size_t(i);
@@ -902,6 +936,7 @@ void Foam::ddaFoam::bedCoupling::map()
             << "Fluid forces at time " << mesh_.time().timeName() << ": "
             << e.what() << exit(FatalError);
     }
+    cpu_[cpuForces] += cpuNow() - c2;
 }
 
 
@@ -1180,7 +1215,12 @@ void Foam::ddaFoam::bedCoupling::applyFlightDrag(const scalar h)
     std::vector<dda::Disc>& discs = scene_.world().discs;
     for (std::size_t i = 0; i < discs.size(); ++i)
     {
-        if (!flightFound_[i]) continue;
+        // a shared scene: each disc's drag on its owner, from its state
+        // there (flightForces.csv gathers them: gatherFlightLoads)
+        if (!flightFound_[i] || (decomposition_ && !decomposition_->owns(i)))
+        {
+            continue;
+        }
         dda::Disc& d = discs[i];
         try
         {
@@ -1212,6 +1252,34 @@ void Foam::ddaFoam::bedCoupling::applyFlightDrag(const scalar h)
                 << "Drag of disc " << label(i) << " in flight at time "
                 << mesh_.time().timeName() << ": " << e.what()
                 << exit(FatalError);
+        }
+    }
+}
+
+
+void Foam::ddaFoam::bedCoupling::gatherFlightLoads()
+{
+    // the last sub-step's drag of each disc in flight is its owner's
+    const label nValues = 6;
+    List<scalarList> all(Pstream::nProcs());
+    DynamicList<scalar> mine;
+    for (std::size_t i = 0; i < flightLoads_.size(); ++i)
+    {
+        if (!membership_.inFlight(i) || !decomposition_->owns(i)) continue;
+        const dda::FlightLoad& l = flightLoads_[i];
+        const scalar v[nValues] = {scalar(i), l.fx, l.fy, l.slip, l.Rep, l.Cd};
+        for (const scalar x : v) mine.append(x);
+    }
+    all[Pstream::myProcNo()].transfer(mine);
+    Pstream::gatherList(all);
+    if (!Pstream::master()) return;
+    for (const scalarList& buf : all)
+    {
+        for (label j = 0; j + nValues <= buf.size(); j += nValues)
+        {
+            dda::FlightLoad& l = flightLoads_[std::size_t(buf[j])];
+            l.fx = buf[j + 1]; l.fy = buf[j + 2]; l.slip = buf[j + 3];
+            l.Rep = buf[j + 4]; l.Cd = buf[j + 5];
         }
     }
 }
@@ -1261,14 +1329,19 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     const clock::time_point t0 = clock::now();
 
     // 1. shear
+    const double c0 = cpuNow();
     shear_.update(devReff);
     const clock::time_point t1 = clock::now();
+    cpu_[cpuShear] += cpuNow() - c0;
 
     // 2.-4. exposure, mapping (with the reduction), forces on the bed;
     // the flow at the grains in flight
     map();
+    const double c1 = cpuNow();
     sampleFlow();
     const clock::time_point t2 = clock::now();
+    const double c2 = cpuNow();
+    cpu_[cpuFlightFlow] += c2 - c1;
 
     // 5. DDA sub-steps to the fluid's new time, the drag of the grains in
     // flight from their velocity at each sub-step; 6. the flight rule
@@ -1303,6 +1376,8 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
         }
     }
     scene_.world().time = runTime.value();
+    const double c3 = cpuNow();
+    cpu_[cpuAdvance] += c3 - c2;
     if (anyFree_ && decomposition_)
     {
         // the shared scene holds no contacts between writes
@@ -1312,8 +1387,11 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     {
         membership_.update(scene_.world(), deltaT);
     }
+    const double c4 = cpuNow();
+    cpu_[cpuRule] += c4 - c3;
     flux_->update(scene_.world(), runTime.value(), deltaT);
     const clock::time_point t3 = clock::now();
+    cpu_[cpuFlux] += cpuNow() - c4;
 
     // the mesh motion (moveBed) ran between lastExit_ and t0, before PISO
     tFlow_ = seconds(lastExit_, t0) - tMesh_;
@@ -1389,6 +1467,7 @@ void Foam::ddaFoam::bedCoupling::write()
     // the guard's complete scan before the write may have kept this state
     if (decomposition_) decomposition_->noteLastGood(scene_);
     writeGrainForces();
+    if (decomposition_) gatherFlightLoads();
     writeFlightForces();
     writeFlightState();
     shear_.writeTable
@@ -1422,6 +1501,16 @@ void Foam::ddaFoam::bedCoupling::summary() const
 {
     if (anyFree_) scene_.summary("ddaPisoFoam", "flow, coupling and output");
     if (decomposition_) decomposition_->summary();
+    const std::string cpu = ddaFoam::format
+    (
+        "CPU s: shear %.3f, exposure %.3f, mapping %.3f, fluid forces %.3f,"
+        " flow at grains in flight %.3f, DDA advance %.3f, flight rule %.3f,"
+        " flux %.3f",
+        cpu_[cpuShear], cpu_[cpuExposure], cpu_[cpuMapping], cpu_[cpuForces],
+        cpu_[cpuFlightFlow], cpu_[cpuAdvance], cpu_[cpuRule], cpu_[cpuFlux]
+    );
+    Pout<< "ddaPisoFoam: rank " << Pstream::myProcNo() << ' ' << cpu.c_str()
+        << endl;
     const label n = max(nSteps_ - 1, label(1));
     const scalar coupling = sumShear_ + sumMap_ + sumDda_ + sumMesh_;
     Info<< nl << "ddaPisoFoam: mean wall-clock per fluid step over "

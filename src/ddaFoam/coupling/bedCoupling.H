@@ -26,6 +26,7 @@ Description
         maxSubsteps     1000000;    // auto: stop above this [-]
         discDecomposition replicated; // -parallel: replicated | shared
         maxImbalance    0.1;        // shared: new strip edges above this [-]
+        haloReach       1;          // shared: reach past d_max/2 near an edge / d_max [-]
         flight                      // optional: grains in flight
         {
             liftOffHeight   0.5;    // clearance above the bed / d [-], > 0
@@ -60,9 +61,10 @@ Description
         (dda/Exposure.hpp), recomputed only when some disc is free;
      3. mapping: every rank adds its own bed faces to per-disc sums (face
         area shared out by the part of its span over each exposed width,
-        dda::addBedFace), then the sums are reduced over the ranks
-        (Pstream::listCombineGather/Scatter, plusEqOp): every rank holds the
-        same bits;
+        dda::addBedFace), then the sums of the bodies that own a part of
+        the envelope (the others' are zero everywhere) are reduced over the
+        ranks (Pstream::listCombineGather/Scatter, plusEqOp): every rank
+        holds the same bits;
      4. forces: per exposed disc with mapped shear tau_i (OpenFOAM's sign,
         the stress of the wall on the fluid), u* = sqrt(|tau_i|), flow
         direction along the bed tangent t with the sign of -tau_i.t; Ling
@@ -89,8 +91,10 @@ Description
         discDecomposition shared: every rank keeps and advances the discs
         of its strip along x, and the whole scene's discs (not their
         contacts) are gathered on every rank after the sub-steps; the
-        flight rule reads the touching pairs, the master the contacts at
-        write times (discDecomposition.H). Only the master writes.
+        flight rule reads the discs that touch, the master the contacts at
+        write times (discDecomposition.H); the drag of a grain in flight is
+        evaluated on its owner only and gathered to the master for
+        flightForces.csv. Only the master writes.
      6. the flight rule (dda::BedMembership) on the discs at the new time.
 
     Output, per write time (master): the field wallShearStress, the discs
@@ -225,6 +229,16 @@ private:
         scalar sumFlow_, sumShear_, sumMap_, sumDda_, sumMesh_;
         label nSteps_;
 
+        //- This rank's CPU seconds of the coupling's parts over the run
+        //  (the summary's per-rank line): what the ranks share and what
+        //  each rank does over the whole scene
+        enum cpuPart
+        {
+            cpuShear, cpuExposure, cpuMapping, cpuForces, cpuFlightFlow,
+            cpuAdvance, cpuRule, cpuFlux, cpuParts
+        };
+        scalar cpu_[cpuParts] = {};
+
 
     // Private Member Functions
 
@@ -299,6 +313,10 @@ private:
         label substeps(scalar deltaT) const;
         void map();
         void writeGrainForces() const;
+        //- discDecomposition shared: the drag of the discs in flight from
+        //  their owners to the master (collective), before it writes them
+        void gatherFlightLoads();
+
         void writeFlightForces() const;
 
 

@@ -9,6 +9,7 @@
 #include "DynamicList.H"
 #include "PstreamBuffers.H"
 #include "ddaDictionaries.H"
+#include "ddaFormat.H"
 
 #include "dda/Error.hpp"
 #include "dda/NarrowPhase.hpp"
@@ -120,7 +121,22 @@ Foam::ddaFoam::discDecomposition::read
             << " use 'discDecomposition replicated'" << exit(FatalIOError);
     }
     readMaxImbalance(couplingDict);
+    readHaloReach(couplingDict);
     return m;
+}
+
+
+Foam::scalar Foam::ddaFoam::discDecomposition::readHaloReach
+(
+    const dictionary& couplingDict
+)
+{
+    return getNonNegativeOrDefault
+    (
+        couplingDict, "haloReach", 1.0,
+        "how much further than d_max/2 a disc near a strip edge may move"
+        " before a new split, in d_max [-]"
+    );
 }
 
 
@@ -155,12 +171,19 @@ Foam::ddaFoam::discDecomposition::discDecomposition
     goodSteps_(-1),
     fresh_(false),
     splits_(0), handedOver_(0), rebalances_(0), maxHeld_(0), maxOwned_(0),
-    cpuStep_(0), cpuExchange_(0), cpuWait_(0), cpuSplit_(0), cpuMerge_(0)
+    splitsDueOnSeveral_(0),
+    cpuStep_(0), cpuExchange_(0), cpuWait_(0), cpuSplit_(0), cpuMerge_(0),
+    cpuGuard_(0),
+    cpuHandOver_(0),
+    cpuNewWorld_(0),
+    cpuWorldBuild_(0),
+    inBed_(nullptr)
 {
     const dda::World& w = scene.world();
     const double dMax = w.largestDiameter;
-    width_ = (1 + w.settings.broadPhaseMargin)*dMax + dMax;
-    allowed_ = 0.5*dMax;
+    const double reach = readHaloReach(couplingDict)*dMax;
+    width_ = (1 + w.settings.broadPhaseMargin)*dMax + dMax + 2*reach;
+    allowed_ = 0.5*dMax + reach;
     setEdges(w);
     Info<< "ddaPisoFoam: discDecomposition shared: " << nProcs_
         << " strips along x, edges (";
@@ -199,6 +222,29 @@ double Foam::ddaFoam::discDecomposition::gapTo
     if (p == 0) lo = x0;
     if (p == nProcs_ - 1) hi = x0 + L;
     return std::min(gap(x), std::min(gap(x - L), gap(x + L)));
+}
+
+
+double Foam::ddaFoam::discDecomposition::edgeDistance
+(
+    const dda::World& scene,
+    double x
+) const
+{
+    double best = std::numeric_limits<double>::infinity();
+    for (const double e : edges_)
+    {
+        best = std::min(best, std::abs(scene.imageDx(x - e)));
+    }
+    if (scene.settings.period && nProcs_ > 1)
+    {
+        // the strips tile the period: its ends are the last strip's edge
+        best = std::min
+        (
+            best, std::abs(scene.imageDx(x - scene.settings.period->origin))
+        );
+    }
+    return best;
 }
 
 
@@ -241,7 +287,12 @@ void Foam::ddaFoam::discDecomposition::resplit(const dda::World& scene)
         setEdges(scene);
         ++rebalances_;
     }
-    split(scene, handOverContacts(scene));
+    const double c0 = cpuNow();
+    const std::vector<dda::Contact> contacts = handOverContacts(scene);
+    const double c1 = cpuNow();
+    split(scene, contacts);
+    cpuHandOver_ += c1 - c0;
+    cpuNewWorld_ += cpuNow() - c1;
 }
 
 
@@ -317,7 +368,9 @@ void Foam::ddaFoam::discDecomposition::split
     }
     try
     {
+        const double c0 = cpuNow();
         world_.reset(new dda::World(scene.settings, discs, scene.walls));
+        cpuWorldBuild_ += cpuNow() - c0;
     }
     catch (const dda::Error& e)
     {
@@ -346,10 +399,13 @@ void Foam::ddaFoam::discDecomposition::split
     damping0_ = w.energy.dissipatedDamping;
     x0_.resize(discs.size());
     y0_.resize(discs.size());
+    reach_.resize(discs.size());
     for (std::size_t a = 0; a < discs.size(); ++a)
     {
         x0_[a] = w.discs[a].x;
         y0_[a] = w.discs[a].y;
+        reach_[a] = w.discs[a].halo ? 0.0
+          : allowed_ + std::max(0.0, edgeDistance(w, x0_[a]) - width_);
     }
     // a new World: a new integrator, with no cache of an earlier one
     integrator_ = model_->newIntegrator();
@@ -459,14 +515,18 @@ Foam::ddaFoam::discDecomposition::exchange(bool far, bool failed)
     const double w0 = cpuNow();
     UPstream::waitRequests(start);
     cpuWait_ += cpuNow() - w0;
-    verdicts any{far, failed};
+    verdicts any{far, failed, far ? 1 : 0};
     for (int p = 0; p < nProcs_; ++p)
     {
         if (p == myProc_) continue;
         label m = 0;
         const scalarList& buf = recvBuf[p];
-        any.far = any.far || buf[m++] != 0;
-        any.failed = any.failed || buf[m++] != 0;
+        // both values read whatever this rank's verdicts: the discs follow
+        const bool farThere = buf[m++] != 0;
+        const bool failedThere = buf[m++] != 0;
+        any.far = any.far || farThere;
+        any.nFar += farThere ? 1 : 0;
+        any.failed = any.failed || failedThere;
         for (const int i : recvFrom_[p])
         {
             dda::Disc& d = w.discs[localIndex_[i]];
@@ -479,49 +539,45 @@ Foam::ddaFoam::discDecomposition::exchange(bool far, bool failed)
 }
 
 
-void Foam::ddaFoam::discDecomposition::share
-(
-    dda::World& scene,
-    const std::vector<char>& inBed
-) const
-{
-    const dda::World& w = *world_;
-    List<scalarList> all(nProcs_);
-    DynamicList<scalar> mine;
-    for (std::size_t a = 0; a < w.discs.size(); ++a)
-    {
-        const dda::Disc& d = w.discs[a];
-        if (d.halo || d.fixed || inBed[local_[a]]) continue;
-        const scalar v[discValues] =
-            {scalar(local_[a]), d.x, d.y, d.theta, d.vx, d.vy, d.omega};
-        for (const scalar x : v) mine.append(x);
-    }
-    all[myProc_].transfer(mine);
-    Pstream::gatherList(all);
-    Pstream::scatterList(all);
-    for (const scalarList& buf : all)
-    {
-        for (label j = 0; j + discValues <= buf.size(); j += discValues)
-        {
-            dda::Disc& d = scene.discs[std::size_t(buf[j])];
-            d.x = buf[j + 1]; d.y = buf[j + 2]; d.theta = buf[j + 3];
-            d.vx = buf[j + 4]; d.vy = buf[j + 5]; d.omega = buf[j + 6];
-        }
-    }
-}
-
-
 bool Foam::ddaFoam::discDecomposition::movedTooFar() const
 {
     const dda::World& w = *world_;
     bool far = false;
     for (std::size_t a = 0; a < w.discs.size() && !far; ++a)
     {
+        if (w.discs[a].halo) continue;
         const double dx = w.imageDx(w.discs[a].x - x0_[a]);
         const double dy = w.discs[a].y - y0_[a];
-        far = dx*dx + dy*dy > allowed_*allowed_;
+        far = dx*dx + dy*dy > reach_[a]*reach_[a];
     }
     return far;
+}
+
+
+std::vector<char> Foam::ddaFoam::discDecomposition::untouched() const
+{
+    // BedMembership's rule: a touching contact (gN < 0) marks its first disc
+    // when it is a wall contact or its second disc is of the bed, and its
+    // second disc when its first is of the bed
+    const dda::World& w = *world_;
+    auto bed = [this](int a)
+    {
+        const std::size_t i = std::size_t(local_[a]);
+        return !inBed_ || i >= inBed_->size() || (*inBed_)[i] != 0;
+    };
+    std::vector<char> touches(w.discs.size(), 0);
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        if (!(c.gN < 0)) continue;
+        if (c.wall || bed(c.k)) touches[c.i] = 1;
+        if (!c.wall && bed(c.i)) touches[c.k] = 1;
+    }
+    std::vector<char> loose(w.discs.size(), 0);
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    {
+        loose[a] = !w.discs[a].halo && !touches[a];
+    }
+    return loose;
 }
 
 
@@ -536,8 +592,10 @@ bool Foam::ddaFoam::discDecomposition::merge
 
     // this rank's owned discs, the state terms of the energy over them and
     // over the contacts of which it owns the first disc (the sums of
-    // World::updateEnergy), and those contacts that touch (gN < 0) for the
-    // flight rule
+    // World::updateEnergy), and for the flight rule the owned discs that
+    // touch neither a wall nor a disc of the bed (few: the others touch):
+    // this rank's World holds every contact of its owned discs
+    const std::vector<char> loose = untouched();
     label nOwned = 0, nTouching = 0;
     double kinetic = 0, gravitational = 0, elasticN = 0, elasticT = 0;
     for (const dda::Disc& d : w.discs)
@@ -555,12 +613,15 @@ bool Foam::ddaFoam::discDecomposition::merge
         if (w.discs[c.i].halo) continue;
         elasticN += 0.5*kn*c.gN*c.gN;
         elasticT += 0.5*kt*c.gT*c.gT;
-        nTouching += c.gN < 0 ? 1 : 0;
+    }
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    {
+        nTouching += loose[a] ? 1 : 0;
     }
     const label head = 11;
     List<scalarList> all(nProcs_);
     scalarList& mine = all[myProc_];
-    mine.setSize(head + discValues*nOwned + 2*nTouching);
+    mine.setSize(head + discValues*nOwned + nTouching);
     label m = 0;
     mine[m++] = nOwned;
     mine[m++] = nTouching;
@@ -581,11 +642,9 @@ bool Foam::ddaFoam::discDecomposition::merge
         mine[m++] = d.x; mine[m++] = d.y; mine[m++] = d.theta;
         mine[m++] = d.vx; mine[m++] = d.vy; mine[m++] = d.omega;
     }
-    for (const dda::Contact& c : w.contacts.contacts)
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
     {
-        if (w.discs[c.i].halo || !(c.gN < 0)) continue;
-        mine[m++] = local_[c.i];
-        mine[m++] = c.wall ? -1 : local_[c.k];
+        if (loose[a]) mine[m++] = local_[a];
     }
     Pstream::gatherList(all);
     Pstream::scatterList(all);
@@ -596,7 +655,7 @@ bool Foam::ddaFoam::discDecomposition::merge
     bool anyFailed = false;
     dda::EnergyBudget& e = scene.energy;
     e.kinetic = e.gravitational = e.elasticNormal = e.elasticTangential = 0;
-    touching_.clear();
+    std::vector<char> touches(scene.discs.size(), 1);
     for (int p = 0; p < nProcs_; ++p)
     {
         const scalarList& buf = all[p];
@@ -617,10 +676,16 @@ bool Foam::ddaFoam::discDecomposition::merge
             d.x = v[1]; d.y = v[2]; d.theta = v[3];
             d.vx = v[4]; d.vy = v[5]; d.omega = v[6];
         }
-        for (label j = 0; j < nt; ++j, v += 2)
+        for (label j = 0; j < nt; ++j, ++v)
         {
-            touching_.emplace_back(int(v[0]), int(v[1]));
+            touches[std::size_t(v[0])] = 0;
         }
+    }
+    // the rule marks a disc that touches as a wall contact would
+    touching_.clear();
+    for (std::size_t i = 0; i < touches.size(); ++i)
+    {
+        if (touches[i]) touching_.emplace_back(int(i), -1);
     }
     {
         std::vector<dda::Contact> none;
@@ -809,6 +874,7 @@ void Foam::ddaFoam::discDecomposition::advance
     const std::vector<char>& inBed
 )
 {
+    inBed_ = &inBed;
     const double c0 = cpuNow();
     dda::World& whole = scene.world();
     // the caller's clock steps by dt (the fluid's: its time plus deltaT)
@@ -830,9 +896,6 @@ void Foam::ddaFoam::discDecomposition::advance
         takeLoads(whole);
     }
     const scalar h = dt/max(nSub, label(1));
-    const bool anyLoose =
-        beforeStep
-     && std::find(inBed.begin(), inBed.end(), char(0)) != inBed.end();
     label sinceMerge = 0;
     double stepCpu = 0, exchangeCpu = 0;
     // this rank's reason when its last sub-step failed (it then takes part
@@ -847,8 +910,9 @@ void Foam::ddaFoam::discDecomposition::advance
         dda::World* w = world_.get();
         if (beforeStep)
         {
-            // the loads of the whole scene from the state of the discs this
-            // rank advances; those of its owned discs are taken
+            // the loads of this rank's owned discs from their state (the
+            // loads of the others are their owners' to set); taken into its
+            // World
             for (std::size_t a = 0; a < w->discs.size(); ++a)
             {
                 if (w->discs[a].halo) continue;
@@ -857,7 +921,6 @@ void Foam::ddaFoam::discDecomposition::advance
                 d.x = s.x; d.y = s.y; d.theta = s.theta;
                 d.vx = s.vx; d.vy = s.vy; d.omega = s.omega;
             }
-            if (anyLoose) share(whole, inBed);
             beforeStep(h);
             takeLoads(whole);
         }
@@ -874,10 +937,18 @@ void Foam::ddaFoam::discDecomposition::advance
             // scene (their loads too), the contacts come from the owners of
             // their first discs; then the halo of the new split
             const double s0 = cpuNow();
+            splitsDueOnSeveral_ += any.nFar > 1 ? 1 : 0;
             if (sinceMerge > 0) merge(whole, sinceMerge);
             sinceMerge = 0;
             resplit(whole);
             w = world_.get();
+            if (beforeStep)
+            {
+                // a disc handed over here has its loads from its former
+                // owner: set them here, from the same (merged) state
+                beforeStep(h);
+                takeLoads(whole);
+            }
             thisSplit = cpuNow() - s0;
             exchange(false);
         }
@@ -912,8 +983,10 @@ void Foam::ddaFoam::discDecomposition::advance
     // bits: the state the guard keeps has the caller's time, as in a
     // replicated run (bodyScene::advance)
     whole.time = end;
-    scene.advancedOutside(dt, nSub, cpuNow() - c0);
+    const double g0 = cpuNow();
+    scene.advancedOutside(dt, nSub, g0 - c0);
     noteLastGood(scene);
+    cpuGuard_ += cpuNow() - g0;
 }
 
 
@@ -968,10 +1041,18 @@ void Foam::ddaFoam::discDecomposition::summary() const
     Pout<< "discDecomposition: rank " << myProc_ << ": at most " << maxHeld_
         << " discs held, " << maxOwned_ << " owned; " << splits_
         << " splits (" << rebalances_ << " with new strip edges), "
-        << handedOver_ << " discs handed over to this rank;"
-        << " CPU s: sub-steps " << cpuStep_ << ", exchanges and loads "
-        << cpuExchange_ << " (of which waits " << cpuWait_ << "), splits "
-        << cpuSplit_ << ", merges " << cpuMerge_ << endl;
+        << handedOver_ << " discs handed over to this rank; "
+        << splitsDueOnSeveral_ << " splits due on more than one rank at once;"
+        << ddaFoam::format
+           (
+               " CPU s: sub-steps %.3f, exchanges and loads %.3f (of which"
+               " waits %.3f), splits %.3f (contacts handed over %.3f, new"
+               " Worlds %.3f, of which dda::World's constructor %.3f), merges"
+               " %.3f, guard %.3f",
+               cpuStep_, cpuExchange_, cpuWait_, cpuSplit_, cpuHandOver_,
+               cpuNewWorld_, cpuWorldBuild_, cpuMerge_, cpuGuard_
+           ).c_str()
+        << endl;
 }
 
 

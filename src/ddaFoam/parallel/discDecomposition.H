@@ -17,7 +17,8 @@ Description
     the start of every fluid step, from the same discs on every rank).
     At a split a rank owns the discs whose centre is in its strip and holds,
     besides, a HALO: every disc of another strip whose centre is within
-        W = (1 + broadPhaseMargin) d_max + d_max
+        W = (1 + broadPhaseMargin) d_max + d_max + 2 X,
+        X = haloReach d_max (coupling { haloReach 1; }),
     of its strip (dda::Disc::halo). The rank's own dda::World holds these
     discs in increasing global id, so its contact keys, pair order and the
     order of every force sum are the ones of the whole scene: an owned
@@ -47,20 +48,33 @@ Description
     and completed with its contacts, written by the master, every rank
     waiting for the write, the failing ranks' reasons in the stop's message.
 
-    New split (the hand-over): when a disc held anywhere has moved more
-    than d_max/2 since the split (checked before every sub-step, each rank's
-    verdict first in its halo message to every other rank),
+    New split (the hand-over): when a disc has moved further than its
+    reach since the split,
+        r_i = d_max/2 + X + max(0, e_i - W),
+    e_i the distance along x of its centre at the split from the nearest
+    strip edge (checked by its owner before every sub-step, each rank's
+    verdict first in its halo message to every other rank). Why that is
+    enough: for a disc i owned by rank p and a disc j that p does not hold,
+    their centres were at least e_i + g_j apart at the split, g_j > W the
+    gap of j to p's strip, and e_j <= g_j (the nearest edge of p's strip
+    is an edge); so while both stay within their reach they are more than
+    e_i + g_j - r_i - r_j >= W - d_max - 2 X = (1 + broadPhaseMargin) d_max
+    apart, out of contact. A disc deep in a strip may move W-wide distances
+    without a split, a disc near an edge d_max/2 + X: a wider halo (a few
+    more discs exchanged every sub-step) for fewer splits. At a new split
     the owned discs' states are gathered on every rank, each rank sends the
     contacts of which it owns the first disc to the ranks that will hold
     both discs, and every rank splits again: a disc that crossed a strip
-    edge changes owner with its contacts. Within that displacement nothing
-    that was beyond W can reach an owned disc.
+    edge changes owner with its contacts, and the loads of the grains in
+    flight are set again on their new owners.
 
     The coupling reads the whole scene (bodyScene::world()) on every rank
     for its discs only: after the sub-steps of a fluid step each rank sends
-    every rank its owned discs' states, its share of the energy and its
-    touching contacts as pairs of disc ids (touching(), for the flight
-    rule); the scene keeps no contacts. completeScene gathers them to the
+    every rank its owned discs' states, its share of the energy and, for
+    the flight rule, its owned discs that touch neither a wall nor a disc
+    of the bed (its World holds every contact of its owned discs; the
+    others, most of the scene, touch: touching() gives them as wall
+    contacts); the scene keeps no contacts. completeScene gathers them to the
     master before it writes, in key order: the files are those of a serial
     or replicated run. The guard's copy of the last good state is of the
     scene, hence without contacts: each rank keeps its own contacts of that
@@ -136,6 +150,9 @@ public:
     //- coupling { maxImbalance <f>; } (default 0.1, > 0: FatalIOError)
     static scalar readMaxImbalance(const dictionary& couplingDict);
 
+    //- coupling { haloReach <f>; } (default 1, >= 0: FatalIOError)
+    static scalar readHaloReach(const dictionary& couplingDict);
+
 
 private:
 
@@ -176,6 +193,11 @@ private:
         //- Positions of this rank's discs at the split [m]
         std::vector<double> x0_, y0_;
 
+        //- Per disc here: how far it may move from its position at the
+        //  split before a new split is needed [m] (owned discs; the halo's
+        //  are their owners' to check)
+        std::vector<double> reach_;
+
         std::unique_ptr<dda::World> world_;
         std::unique_ptr<dda::Integrator> integrator_;
 
@@ -184,7 +206,8 @@ private:
         //  of the contacts whose first disc is halo: their owners count them)
         double work0_, friction0_, damping0_;
 
-        //- The touching pairs of the last merge (global ids)
+        //- The flight rule's discs that touch, at the last merge, as wall
+        //  contacts (i, -1)
         std::vector<std::pair<int, int>> touching_;
 
         //- The contacts of which this rank owns the first disc (global
@@ -201,10 +224,25 @@ private:
         //  new edges, the largest count held and owned
         label splits_, handedOver_, rebalances_, maxHeld_, maxOwned_;
 
+        //- Statistics: the new splits that more than one rank found due
+        label splitsDueOnSeveral_;
+
         //- CPU seconds of this rank's sub-steps, exchanges (with the
         //  loads and the split check), of these the waits for the other
         //  ranks' halo messages, splits and merges
         scalar cpuStep_, cpuExchange_, cpuWait_, cpuSplit_, cpuMerge_;
+
+        //- CPU seconds of the guard's looks at the scene after the merges,
+        //  and of the splits' parts: the contacts handed over, the new
+        //  Worlds and integrators
+        scalar cpuGuard_, cpuHandOver_, cpuNewWorld_;
+
+        //- CPU seconds in dda::World's constructor of every split
+        scalar cpuWorldBuild_;
+
+        //- The flight rule's mask of the discs of the bed (per disc of the
+        //  scene; none: every disc) for the fluid step being advanced
+        const std::vector<char>* inBed_;
 
 
     // Private Member Functions
@@ -226,6 +264,10 @@ private:
         //- Distance [m] from x to strip p (0 inside; through the period
         //  when there is one)
         double gapTo(const dda::World& scene, double x, int p) const;
+
+        //- Distance [m] along x from x to the nearest strip edge (through
+        //  the period when there is one, whose ends are an edge then)
+        double edgeDistance(const dda::World& scene, double x) const;
 
         //- Whether rank p holds disc i of scene (owned or halo) when split
         //  from the discs' positions now
@@ -258,6 +300,7 @@ private:
         {
             bool far;       //!< a disc moved too far: a new split
             bool failed;    //!< a sub-step failed: every rank stops
+            int nFar;       //!< the ranks that found a disc too far
         };
 
         //- Halo exchange before a sub-step, with every rank's verdicts of
@@ -265,21 +308,21 @@ private:
         //  rank's); any rank's (collective)
         verdicts exchange(bool far, bool failed = false);
 
+        //- Per disc here: owned and touching neither a wall nor a disc of
+        //  the bed (*inBed_) in a contact with gN < 0
+        std::vector<char> untouched() const;
+
         //- Every rank's owned discs into scene, with the energy budget
-        //  and the touching pairs (collective); the scene's contacts are
+        //  and the flight rule's touching discs (collective); the scene's contacts are
         //  dropped. failed: this rank's last sub-step failed; whether any
         //  rank's did
         bool merge(dda::World& scene, label nSub, bool failed = false);
-
-        //- The state of every free disc not inBed (in flight) from its
-        //  owner into scene on every rank (collective)
-        void share(dda::World& scene, const std::vector<char>& inBed) const;
 
         //- One sub-step of w by h; empty, or why it failed (this rank, the
         //  step, the time; w is then at its state before the step)
         std::string stepOnce(dda::World& w, scalar h);
 
-        //- A disc held here moved more than allowed_ since the split
+        //- A disc owned here moved further than its reach since the split
         bool movedTooFar() const;
 
         //- The contacts of which this rank owns the first disc, global ids,
@@ -306,10 +349,11 @@ public:
 
         //- Advances scene.world() by dt in nSub sub-steps, every rank its
         //  strip; the whole scene's discs gathered at the end (collective).
-        //  beforeStep(h) sets the loads of the whole scene before each
-        //  sub-step from the discs' state: that of the discs not inBed is
-        //  brought from their owners to every rank first, so that every
-        //  rank computes their loads as a serial run does
+        //  beforeStep(h) sets before each sub-step the loads of the discs
+        //  this rank owns (owns(i)) in scene.world() from their state, which
+        //  is current there for them (the other discs' are of the last
+        //  merge: their owners set their loads). inBed: the flight rule's
+        //  mask of the bed's discs (BedMembership::inBed), for touching()
         void advance
         (
             bodyScene& scene,
@@ -318,6 +362,13 @@ public:
             const std::function<void(scalar)>& beforeStep,
             const std::vector<char>& inBed
         );
+
+        //- Whether this rank owns disc i of the scene (since the last
+        //  split; false before the first)
+        bool owns(std::size_t i) const
+        {
+            return i < owner_.size() && owner_[i] == myProc_;
+        }
 
         //- The contacts of the scene on the master, before it writes
         //  (collective)
@@ -333,8 +384,9 @@ public:
         //  on every rank, whose scenes are the same)
         void completeLastGood(dda::World& good) const;
 
-        //- The touching contacts of the scene at the last merge, as pairs
-        //  of disc ids (-1: a wall), for the flight rule
+        //- For the flight rule (BedMembership::update): the discs that, at
+        //  the last merge, touch a wall or a disc of the bed (as the rule
+        //  marks them from the scene's contacts), as pairs (i, -1)
         const std::vector<std::pair<int, int>>& touching() const
         {
             return touching_;
