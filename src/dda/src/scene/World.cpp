@@ -24,6 +24,14 @@ void require(bool ok, const std::string& message)
     if (!ok) throw Error(message);
 }
 
+//! require() for the checks run once per body: the message is built only when the check
+//! fails (building it for every disc of a million-disc scene took seconds).
+template<class MakeMessage>
+void requireEach(bool ok, const MakeMessage& makeMessage)
+{
+    if (!ok) throw Error(makeMessage());
+}
+
 //! log10 |v|, far below any double's for v = 0: a product of terms is a finite double when the
 //! sum of their logs stays below 300 (DBL_MAX is 1.8e308; the margin covers the sums of terms)
 double lg(double v) { return v == 0.0 ? -1000.0 : std::log10(std::fabs(v)); }
@@ -31,16 +39,20 @@ double lg(double v) { return v == 0.0 ? -1000.0 : std::log10(std::fabs(v)); }
 //! The energy budget squares a body's velocities and multiplies its position by its weight:
 //! a state whose terms would overflow is refused before any of that arithmetic runs (an
 //! overflow traps in an application with floating-point exceptions enabled).
+//! who is "disc" or "polygon", index the body's.
 void requireRepresentableState(double mass, double inertia, double x, double y, double vx,
-                               double vy, double omega, double g, const std::string& who)
+                               double vy, double omega, double g, const char* who,
+                               std::size_t index)
 {
     const double lm = lg(mass);
-    require(lm + 2*std::max(lg(vx), lg(vy)) < 300.0 && lg(inertia) + 2*lg(omega) < 300.0,
-            who + ": velocity (vx " + str(vx) + ", vy " + str(vy) + ", omega " + str(omega)
-            + ") too large: its kinetic energy is beyond the range of a double");
-    require(lm + lg(g) + std::max(lg(x), lg(y)) < 300.0,
-            who + ": position (x " + str(x) + ", y " + str(y)
-            + ") too large: its gravitational energy is beyond the range of a double");
+    requireEach(lm + 2*std::max(lg(vx), lg(vy)) < 300.0 && lg(inertia) + 2*lg(omega) < 300.0,
+            [&]{ return "dda::World: " + std::string(who) + " " + std::to_string(index)
+                 + ": velocity (vx " + str(vx) + ", vy " + str(vy) + ", omega " + str(omega)
+                 + ") too large: its kinetic energy is beyond the range of a double"; });
+    requireEach(lm + lg(g) + std::max(lg(x), lg(y)) < 300.0,
+            [&]{ return "dda::World: " + std::string(who) + " " + std::to_string(index)
+                 + ": position (x " + str(x) + ", y " + str(y)
+                 + ") too large: its gravitational energy is beyond the range of a double"; });
 }
 
 void validate(const SceneSettings& s, const std::vector<Disc>& discs, const std::vector<Wall>& walls)
@@ -78,16 +90,19 @@ void validate(const SceneSettings& s, const std::vector<Disc>& discs, const std:
     for (std::size_t a = 0; a < discs.size(); ++a)
     {
         const Disc& d = discs[a];
-        const std::string id = "dda::World: disc " + std::to_string(a) + ": ";
-        require(std::isfinite(d.d) && d.d > 0.0, id + "d must be > 0, got " + str(d.d));
-        require(std::isfinite(d.rho) && d.rho > 0.0, id + "rho must be > 0, got " + str(d.rho));
-        require(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.theta)
-             && std::isfinite(d.vx) && std::isfinite(d.vy) && std::isfinite(d.omega),
-                id + "position and velocity must be finite");
+        const auto id = [a]{ return "dda::World: disc " + std::to_string(a) + ": "; };
+        requireEach(std::isfinite(d.d) && d.d > 0.0,
+                    [&]{ return id() + "d must be > 0, got " + str(d.d); });
+        requireEach(std::isfinite(d.rho) && d.rho > 0.0,
+                    [&]{ return id() + "rho must be > 0, got " + str(d.rho); });
+        requireEach(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.theta)
+                 && std::isfinite(d.vx) && std::isfinite(d.vy) && std::isfinite(d.omega),
+                    [&]{ return id() + "position and velocity must be finite"; });
         if (s.period)
-            require(d.x >= s.period->origin && d.x < s.period->origin + s.period->length,
-                    id + "x = " + str(d.x) + " m outside the period [" + str(s.period->origin)
-                    + ", " + str(s.period->origin + s.period->length) + ")");
+            requireEach(d.x >= s.period->origin && d.x < s.period->origin + s.period->length,
+                    [&]{ return id() + "x = " + str(d.x) + " m outside the period ["
+                         + str(s.period->origin) + ", "
+                         + str(s.period->origin + s.period->length) + ")"; });
     }
     for (std::size_t w = 0; w < walls.size(); ++w)
     {
@@ -128,7 +143,8 @@ World::World(const SceneSettings& s, std::vector<Disc> d, std::vector<Wall> w,
              && std::isfinite(q.vx) && std::isfinite(q.vy) && std::isfinite(q.omega),
                 who + ": position and velocity must be finite");
         computeMassProperties(q, settings.shape, who.c_str());
-        requireRepresentableState(q.mass, q.inertia, q.x, q.y, q.vx, q.vy, q.omega, gMax, who);
+        requireRepresentableState(q.mass, q.inertia, q.x, q.y, q.vx, q.vy, q.omega, gMax,
+                                  "polygon", a);
         if (!q.fixed && (smallestFreePolygonMass == 0.0 || q.mass < smallestFreePolygonMass))
             smallestFreePolygonMass = q.mass;
     }
@@ -136,14 +152,14 @@ World::World(const SceneSettings& s, std::vector<Disc> d, std::vector<Wall> w,
     for (std::size_t a = 0; a < discs.size(); ++a)
     {
         Disc& disc = discs[a];
-        require(lg(disc.rho) + 3*lg(disc.d) < 300.0,
-                "dda::World: disc " + std::to_string(a) + ": d " + str(disc.d) + " and rho "
-                + str(disc.rho) + " give a mass beyond the range of a double");
+        requireEach(lg(disc.rho) + 3*lg(disc.d) < 300.0,
+                [&]{ return "dda::World: disc " + std::to_string(a) + ": d " + str(disc.d)
+                     + " and rho " + str(disc.rho) + " give a mass beyond the range of a double"; });
         disc.volume  = grainVolume(settings.shape, disc.d);
         disc.mass    = grainMass(settings.shape, disc.d, disc.rho);
         disc.inertia = grainInertia(settings.shape, disc.d, disc.rho);
         requireRepresentableState(disc.mass, disc.inertia, disc.x, disc.y, disc.vx, disc.vy,
-                                  disc.omega, gMax, "dda::World: disc " + std::to_string(a));
+                                  disc.omega, gMax, "disc", a);
         largestDiameter = std::max(largestDiameter, disc.d);
         if (!disc.fixed && (smallestFreeMass == 0.0 || disc.mass < smallestFreeMass))
             smallestFreeMass = disc.mass;
