@@ -177,6 +177,8 @@ int main(int argc, char** argv)
     is.maxIterations = int(num(args, "maxIterations", is.maxIterations));
     is.highFrequencyDissipation = num(args, "chi", 0.0);
     dda::EnergyConsistentIntegrator ec(is, int(num(args, "maxStepCuts", 6)));
+    ec.restartFromPieces(int(num(args, "restart", ec.restartFromPieces())));
+    ec.restartMode(int(num(args, "restartMode", 0)));
     dda::World w = start;
     dda::evaluateContacts(w);
     long iterations = 0, cuts = 0, done = 0, lateIterations = 0;
@@ -228,13 +230,14 @@ int main(int argc, char** argv)
     std::printf("discs=%zu dtCrit=%.4e factor=%g dt=%.4e T=%.4e steps=%ld done=%ld "
                 "newtonMean=%.3f newtonMeanLate=%.3f newtonMax=%d newtonAll=%.3f cutSteps=%ld cpu=%.4g "
                 "cpuPerSimSecond=%.4g "
-                "stayPut=%.3e chi=%g highFrequencyDissipated=%.4e",
+                "stayPut=%.3e chi=%g highFrequencyDissipated=%.4e restarts=%ld/%ld",
                 start.discs.size(), dtCrit, dt/dtCrit, dt, T, steps, done,
                 done ? double(iterations)/done : 0.0,
                 done > steps/2 ? double(lateIterations)/(done - (steps + 1)/2) : 0.0,
                 most, done ? double(ec.newtonIterationsTotal())/done : 0.0, cuts, cpuEc, cpuEc/T,
                 largestDistance(w, start)/d, is.highFrequencyDissipation,
-                w.energy.dissipatedHighFrequency);
+                w.energy.dissipatedHighFrequency, ec.restartsConverged(),
+                ec.restartsConverged() + ec.restartsFailed());
     if (num(args, "explicit", 1.0) != 0.0 && error.empty()) {
         dda::ExplicitIntegrator ex;
         dda::World we = start;

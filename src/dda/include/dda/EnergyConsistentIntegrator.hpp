@@ -140,9 +140,23 @@ public:
     void traceIterates(bool on) { tracing_ = on; trace_.clear(); }
     const std::vector<IterateTrace>& iterateTrace() const { return trace_; }
 
+    //! When the whole step fails and has been done by pieces: Newton on the whole step again,
+    //! started from the sum of the pieces' increments, up to maxIterations (0: off). If it
+    //! converges, the whole step's own solution is the step (no cut; the pieces' iterations
+    //! and the restart's are the step's count), else the pieces are (a cut).
+    void restartFromPieces(int maxIterations) { restartCap_ = maxIterations; }
+    int restartFromPieces() const { return restartCap_; }
+    void restartMode(int m) { restartMode_ = m; }
+    //! Restarts since construction that converged (the step taken whole) / did not.
+    long restartsConverged() const { return restartsConverged_; }
+    long restartsFailed() const { return restartsFailed_; }
+
 private:
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);
+    //! The restart of restartFromPieces over dt from start; on success world is its end
+    //! and true returned, else world (the pieces' end) is untouched.
+    bool restartWhole(const World& start, World& world, double dt, StepReport& report);
 
     //! The sparse solver and its buffers, kept from step to step (Eigen stays out of this
     //! header; a fresh SparseLU per step returned its workspace to the OS and page-faulted
@@ -160,6 +174,9 @@ private:
     std::vector<double>        history_;
     bool                       tracing_ = false;
     std::vector<IterateTrace>  trace_;
+    int                        restartCap_ = 0;
+    int                        restartMode_ = 0;
+    long                       restartsConverged_ = 0, restartsFailed_ = 0;
 };
 
 } // namespace dda

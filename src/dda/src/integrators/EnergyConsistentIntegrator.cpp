@@ -190,6 +190,8 @@ struct EnergyConsistentIntegrator::Workspace
     // the pairs with a polygon (key, unknowns) the symbolic analysis was done for: pattern
     // holds the disc pairs only, and is cleared when these change
     std::vector<std::uint64_t> polygonPattern;
+    // the start of a restart from the pieces (restartFromPieces): their increments summed
+    Eigen::VectorXd forcedStart;
 };
 
 namespace {
@@ -295,6 +297,12 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     catch (...) { ws.summing = false; throw; }
     ws.summing = false;
     if (deepest == 0) return report;
+    if (restartCap_ > 0 && backup && restartWhole(*backup, world, dt, report))
+    {
+        ws.lastU2 = lastBefore;
+        ws.lastBranches2 = branchesBefore;
+        return report;
+    }
 
     world.time = t0 + dt;
     world.diagnostics.steps = steps0 + 1;
@@ -424,6 +432,7 @@ EnergyConsistentIntegrator::Step::Step(EnergyConsistentIntegrator& integrator, W
     if (!history && ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time
         && ws.lastDt > 0.0 && ws.lastU.size() == n)
         move = std::max(move, largestMove(ws.lastU)*dt/ws.lastDt);
+    if (ws.forcedStart.size() == n) move = std::max(move, largestMove(ws.forcedStart));
     detect(1.5*move + 1e-12*dmax);
 }
 
@@ -576,8 +585,14 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
 // of R whichever it is.
 void EnergyConsistentIntegrator::Step::predictor()
 {
-    res = residual(q1, R, scale);
     const Workspace& ws = *self.ws_;
+    if (ws.forcedStart.size() == n) {
+        q1 = ws.forcedStart;
+        res = residual(q1, R, scale);
+        if (self.restartMode_ & 2) expectBranches(ws.lastBranches);
+        return;
+    }
+    res = residual(q1, R, scale);
     const bool same = ws.lastSteps == world.diagnostics.steps && ws.lastTime == world.time;
     const bool history = same && ws.lastDt == dt;
     const bool rescaled = same && ws.lastDt != dt && ws.lastDt > 0.0 && ws.lastU.size() == n;
@@ -844,6 +859,46 @@ std::string EnergyConsistentIntegrator::Step::failure() const
 long EnergyConsistentIntegrator::newtonIterationsTotal() const
 {
     return ws_->iterationsTotal;
+}
+
+// The whole step from its pieces' summed increments. On the stiff frictional heaps the whole
+// step's Newton from free fall stalls at a local minimum of |R| at a stick/slip kink (the
+// return-mapped slip law's R is no gradient), while the step has a root next to the pieces'
+// answer (docs/accuracy.md, "The start of the 325-disc heap"). The stagnation rule applies:
+// the pieces are there to fall back on.
+bool EnergyConsistentIntegrator::restartWhole(const World& start, World& world, double dt,
+                                              StepReport& report)
+{
+    Workspace& ws = *ws_;
+    World whole = start;
+    if (!whole.contactsCurrent) evaluateContacts(whole);
+    const int cap = settings_.maxIterations;
+    ws.forcedStart = ws.pieceSum;
+    ws.canCut = !(restartMode_ & 1);
+    settings_.maxIterations = restartCap_;
+    bool converged = false;
+    try {
+        Step s(*this, whole, dt);
+        converged = s.newton();
+        ws.forcedStart.resize(0);
+        settings_.maxIterations = cap;
+        if (!converged) {
+            ++restartsFailed_;
+            return false;
+        }
+        const StepReport r = s.commit();
+        report.newtonIterations += r.newtonIterations;
+        report.residual = r.residual;
+    } catch (...) {
+        ws.forcedStart.resize(0);
+        settings_.maxIterations = cap;
+        throw;
+    }
+    ++restartsConverged_;
+    report.converged = true;
+    report.message.clear();
+    world = std::move(whole);
+    return true;
 }
 
 StepReport EnergyConsistentIntegrator::attempt(World& world, double dt, std::string& failure)
