@@ -179,6 +179,7 @@ int main(int argc, char** argv)
     dda::EnergyConsistentIntegrator ec(is, int(num(args, "maxStepCuts", 6)));
     ec.restartFromPieces(int(num(args, "restart", ec.restartFromPieces())));
     ec.restartMode(int(num(args, "restartMode", 0)));
+    ec.heldCapDirection(num(args, "cap", 0.0) != 0.0);
     dda::World w = start;
     dda::evaluateContacts(w);
     long iterations = 0, cuts = 0, done = 0, lateIterations = 0;

@@ -147,6 +147,11 @@ public:
     void restartFromPieces(int maxIterations) { restartCap_ = maxIterations; }
     int restartFromPieces() const { return restartCap_; }
     void restartMode(int m) { restartMode_ = m; }
+    //! Where the Newton direction is no descent direction of the potential, the direction
+    //! of the Jacobian with the Coulomb caps held, before |R| backtracking (off by default)
+    void heldCapDirection(bool on) { heldCap_ = on; }
+    //! Directions so computed since construction (each a Jacobian and a solve more)
+    long heldCapDirections() const { return heldCapDirections_; }
     //! Restarts since construction that converged (the step taken whole) / did not.
     long restartsConverged() const { return restartsConverged_; }
     long restartsFailed() const { return restartsFailed_; }
@@ -176,6 +181,8 @@ private:
     std::vector<IterateTrace>  trace_;
     int                        restartCap_ = 0;
     int                        restartMode_ = 0;
+    bool                       heldCap_ = false;
+    long                       heldCapDirections_ = 0;
     long                       restartsConverged_ = 0, restartsFailed_ = 0;
 };
 

@@ -100,7 +100,7 @@ struct Pose { double x0, y0, th0, dx, dy, dth; };
 // pair's block of the Jacobian when asked for.
 void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const ContactSettings& law,
                   bool friction, double chi, double dt, bool withJacobian, dg::ContactStep& e,
-                  const dg::TangentialBranch* forced = nullptr)
+                  const dg::TangentialBranch* forced = nullptr, bool frozenCap = false)
 {
     dg::ContactGeometry g;
     g.wall = p.wall;
@@ -116,6 +116,7 @@ void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const Contact
     dg::ContactModel m;
     m.kn = law.kn; m.kt = law.kt; m.mu = law.mu; m.c = p.c; m.friction = friction;
     m.highFrequencyDissipation = chi;
+    m.frozenCap = frozenCap;
     const double z[6] = {I.dx, I.dy, I.dth, K.dx, K.dy, K.dth};
     e = dg::contactStep(g, m, p.gT0, z, dt, forced, withJacobian);
 }
@@ -354,6 +355,7 @@ struct EnergyConsistentIntegrator::Step
     bool backtracked = false;   // the last line search fell back to |R| backtracking
     int iterations = 0;
     int analysedSet = -1;
+    bool frozenCap = false;     // the Jacobian with the Coulomb caps held (heldCapDirection)
     // the pairs with a polygon, their evaluations at pevalsAt, the polygons' vertices of the
     // configuration the narrow phase is asked about
     std::vector<PolygonPairData> ppd;
@@ -566,7 +568,7 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
         dg::TangentialBranch b = evals[c].tangential.branch;
         if (!p.settled && p.switches < 2) b.slip = 0;
         evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
-                     law, friction, chi, dt, true, e, &b);
+                     law, friction, chi, dt, true, e, &b, frozenCap);
         const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
         addPairBlocks(trip, dofs, nb, h2, e.dQ);
     }
@@ -787,6 +789,17 @@ void EnergyConsistentIntegrator::Step::lineSearch()
 {
     backtracked = false;
     if (potentialLineSearch()) return;
+    if (self.heldCap_ && friction) {
+        // the direction of the Jacobian with the caps held: nearly symmetric, so a descent
+        // direction of the potential where the exact one is not
+        const Eigen::VectorXd exact = delta;
+        frozenCap = true;
+        ++self.heldCapDirections_;
+        const bool ok = newtonDirection();
+        frozenCap = false;
+        if (ok && potentialLineSearch()) return;
+        delta = exact;
+    }
     backtracked = true;
     const double merit = rowWeight.cwiseProduct(R).squaredNorm();
     double lambda = 1.0, resTrial = 0.0, scaleTrial = 0.0;
