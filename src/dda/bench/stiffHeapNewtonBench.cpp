@@ -177,9 +177,7 @@ int main(int argc, char** argv)
     is.maxIterations = int(num(args, "maxIterations", is.maxIterations));
     is.highFrequencyDissipation = num(args, "chi", 0.0);
     dda::EnergyConsistentIntegrator ec(is, int(num(args, "maxStepCuts", 6)));
-    ec.restartFromPieces(int(num(args, "restart", ec.restartFromPieces())));
-    ec.restartMode(int(num(args, "restartMode", 0)));
-    ec.heldCapDirection(num(args, "cap", 0.0) != 0.0);
+    ec.restartFromPieces(num(args, "restart", ec.restartFromPieces()) != 0.0);
     dda::World w = start;
     dda::evaluateContacts(w);
     long iterations = 0, cuts = 0, done = 0, lateIterations = 0;

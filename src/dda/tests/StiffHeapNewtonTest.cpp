@@ -6,10 +6,12 @@
 // iterations per step at 10x, 3.08 at 100x, no step cut; the heap within 3e-9 d of its start
 // and 1e-9 d of the explicit end state, the budget's total constant to 4e-15 of sum W d. The bounds: 1e-6 d (a heap that slides or sinks is far beyond it), 1e-12
 // (energy created at a rate the guard would never see in 100 steps).
-// The heap of 78 (base row 12) at 100x cuts steps: there the count is of every iteration,
-// those of the attempts that were given up included (newtonIterationsTotal): 3.98 per step;
-// 4.07 without the rescaled start of a cut step's pieces (EnergyConsistentIntegrator.hpp,
-// stage 2), 4.48 without that and the stagnation rule (stage 5).
+// The heap of 78 (base row 12) at 100x stalls on whole steps: there the count is of every
+// iteration, those of the attempts that were given up included (newtonIterationsTotal). Without
+// the restart of a stalled whole step from its pieces (EnergyConsistentIntegrator.hpp, stage 5)
+// two steps are cut, 3.98 iterations per step (4.07 without the rescaled start of a cut
+// step's pieces, stage 2; 4.48 without that and the stagnation rule); with it (the default)
+// both restarts converge and no step is cut, 4.34 per step.
 #include "dda/ContactPass.hpp"
 #include "dda/EnergyConsistentIntegrator.hpp"
 #include "dda/ExplicitIntegrator.hpp"
@@ -50,12 +52,13 @@ struct HeapRun
     double meanIterations = 0.0;
     double meanAllIterations = 0.0;   // with the iterations of the attempts that were cut
     int cutSteps = 0;
+    long restartsConverged = 0, restarts = 0;   // whole steps solved again from their pieces
     double stayPut = 0.0;          // largest displacement from the start / d
     double fromExplicit = 0.0;     // largest distance to the explicit end state / d
     double energyGrowth = 0.0;     // largest growth of the budget's total / sum W d
 };
 
-HeapRun run(double factor, int steps, int nBase = 10, double chi = 0.0)
+HeapRun run(double factor, int steps, int nBase = 10, double chi = 0.0, bool restart = true)
 {
     const dda::World start = stiffHeap(nBase);
     const double dt = factor*dda::explicitCriticalStep(start);
@@ -66,6 +69,7 @@ HeapRun run(double factor, int steps, int nBase = 10, double chi = 0.0)
     dda::ImplicitSettings is;
     is.highFrequencyDissipation = chi;
     dda::EnergyConsistentIntegrator ec(is);
+    ec.restartFromPieces(restart);
     HeapRun r;
     long iterations = 0;
     const double e0 = w.energy.total();
@@ -77,6 +81,8 @@ HeapRun run(double factor, int steps, int nBase = 10, double chi = 0.0)
     }
     r.meanIterations = double(iterations)/steps;
     r.meanAllIterations = double(ec.newtonIterationsTotal())/steps;
+    r.restartsConverged = ec.restartsConverged();
+    r.restarts = ec.restartsConverged() + ec.restartsFailed();
     r.stayPut = largestDistance(w, start)/d;
     dda::World we = start;
     dda::ExplicitIntegrator ex;
@@ -111,16 +117,48 @@ TEST(StiffHeapNewton, HundredTimesTheCriticalStepConvergesEveryStepInAtMostFiveI
     expectConvergedAtRest(r, 5.0);
 }
 
-// The 78-disc heap at 100x: two steps are cut (an attempt that stagnates is given up at once),
-// every iteration counted; the heap at rest and where the explicit integrator leaves it
+// The 78-disc heap at 100x: without the restart from the pieces two steps are cut (an attempt
+// that stagnates is given up at once); with it those two whole steps converge from their
+// pieces' increments and none is cut. Every iteration counted; the heap at rest and where the
+// explicit integrator leaves it
 TEST(StiffHeapNewton, SeventyEightDiscsAtHundredTimesTheCriticalStepGiveUpStagnatingAttempts)
 {
+    const HeapRun cut = run(100.0, 100, 12, 0.0, false);
+    EXPECT_LE(cut.cutSteps, 2);
+    EXPECT_EQ(cut.restarts, 0);
+    EXPECT_LE(cut.meanAllIterations, 4.3);
     const HeapRun r = run(100.0, 100, 12);
+    EXPECT_EQ(r.cutSteps, 0);
+    EXPECT_EQ(r.restartsConverged, cut.cutSteps);
+    EXPECT_EQ(r.restarts, r.restartsConverged);
+    // the restarts' iterations are on top of the pieces': 3.98 -> 4.34 per step
+    EXPECT_LE(r.meanAllIterations, 4.5);
+    for (const HeapRun* h : {&cut, &r}) {
+        EXPECT_LT(h->stayPut, 1e-6);
+        EXPECT_LT(h->fromExplicit, 1e-6);
+        EXPECT_LT(h->energyGrowth, 1e-12);
+    }
+}
+
+// The 325-disc heap (base row 25) at 10x with chi = 0.5, where the whole steps stall at a
+// stick/slip kink from free fall in steps 1 - 20 (docs/accuracy.md, "The start of the 325-disc
+// heap"): measured (2026-12-17) 7.58 iterations per step with 9 steps cut without the restart
+// from the pieces, 6.91 with 2 cut (4 of 6 restarts converged) with it
+TEST(StiffHeapNewton, ThreeHundredDiscsRestartedFromTheirPiecesCutFewerSteps)
+{
+    const HeapRun cut = run(10.0, 100, 25, 0.5, false);
+    const HeapRun r = run(10.0, 100, 25, 0.5);
+    EXPECT_GE(cut.cutSteps, 8);
     EXPECT_LE(r.cutSteps, 2);
-    EXPECT_LE(r.meanAllIterations, 4.3);
-    EXPECT_LT(r.stayPut, 1e-6);
-    EXPECT_LT(r.fromExplicit, 1e-6);
-    EXPECT_LT(r.energyGrowth, 1e-12);
+    EXPECT_GE(r.restartsConverged, 4);
+    EXPECT_EQ(r.cutSteps, r.restarts - r.restartsConverged);
+    EXPECT_LE(r.meanAllIterations, 7.0);
+    EXPECT_LT(r.meanAllIterations, cut.meanAllIterations);
+    for (const HeapRun* h : {&cut, &r}) {
+        EXPECT_LT(h->stayPut, 1e-6);
+        EXPECT_LT(h->fromExplicit, 1e-6);
+        EXPECT_LT(h->energyGrowth, 1e-12);
+    }
 }
 
 // The 78-disc heap with the high-frequency dissipation chi = 0.5 (EnergyConsistentIntegrator.hpp):

@@ -230,9 +230,6 @@ struct ContactModel
     double c = 0.0;           //!< damping coefficient [N s/m] (0: none)
     bool friction = false;    //!< tangential spring and Coulomb limit
     double highFrequencyDissipation = 0.0;  //!< chi in [0, 1) of highFrequencyStep [-]
-    //! Jacobian only: the Coulomb cap held at its value (its derivative by the normal force
-    //! left out), so that a slipping pair's force does not couple to the normal motion
-    bool frozenCap = false;
 };
 
 struct ContactStep

@@ -74,7 +74,12 @@
 //      the last 8 iterates not below half the best before them) -> the step is cut in two
 //      halves, recursively (DDA's practice), down to maxStepCuts halvings; beyond, throw
 //      dda::Error (step, time, residual, iterations) with the World left at the start of the
-//      step
+//      step. Once the pieces are done, Newton on the whole step again, from the sum of the
+//      pieces' increments (restartFromPieces): the whole step from free fall can stall at a
+//      local minimum of |R| at a stick/slip kink (the return-mapped slip law's R is no
+//      gradient) while it has a root next to the pieces' answer. If that converges (same cap
+//      and stagnation rule), the step is the whole step's own solution, not cut; else the
+//      pieces stand (a cut step)
 //   6. commit: positions, v_{n+1} = 2 (q_{n+1} - q_n)/dt - v_n, new contact list (pairs that
 //      overlap at n+1, with their new g_T), energy accumulators, time, diagnostics
 
@@ -141,17 +146,12 @@ public:
     const std::vector<IterateTrace>& iterateTrace() const { return trace_; }
 
     //! When the whole step fails and has been done by pieces: Newton on the whole step again,
-    //! started from the sum of the pieces' increments, up to maxIterations (0: off). If it
-    //! converges, the whole step's own solution is the step (no cut; the pieces' iterations
-    //! and the restart's are the step's count), else the pieces are (a cut).
-    void restartFromPieces(int maxIterations) { restartCap_ = maxIterations; }
-    int restartFromPieces() const { return restartCap_; }
-    void restartMode(int m) { restartMode_ = m; }
-    //! Where the Newton direction is no descent direction of the potential, the direction
-    //! of the Jacobian with the Coulomb caps held, before |R| backtracking (off by default)
-    void heldCapDirection(bool on) { heldCap_ = on; }
-    //! Directions so computed since construction (each a Jacobian and a solve more)
-    long heldCapDirections() const { return heldCapDirections_; }
+    //! started from the sum of the pieces' increments, with the same iteration cap and
+    //! stagnation rule. If it converges, the whole step's own solution is the step (no cut;
+    //! the pieces' iterations and the restart's are the step's count), else the pieces are
+    //! (a cut). On by default.
+    void restartFromPieces(bool on) { restart_ = on; }
+    bool restartFromPieces() const { return restart_; }
     //! Restarts since construction that converged (the step taken whole) / did not.
     long restartsConverged() const { return restartsConverged_; }
     long restartsFailed() const { return restartsFailed_; }
@@ -179,10 +179,7 @@ private:
     std::vector<double>        history_;
     bool                       tracing_ = false;
     std::vector<IterateTrace>  trace_;
-    int                        restartCap_ = 0;
-    int                        restartMode_ = 0;
-    bool                       heldCap_ = false;
-    long                       heldCapDirections_ = 0;
+    bool                       restart_ = true;
     long                       restartsConverged_ = 0, restartsFailed_ = 0;
 };
 

@@ -429,7 +429,7 @@ ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double 
     const TangentialBranch& b = e.tangential.branch;
     const bool limited = m.mu >= 0.0;
     Row dCap;
-    if (!m.frozenCap && limited && A > 0.0 && e.tangential.cap > 0.0) dCap.add(m.mu/m.kt, dA);
+    if (limited && A > 0.0 && e.tangential.cap > 0.0) dCap.add(m.mu/m.kt, dA);
     Row dG0c;
     if (limited && b.clamp != 0) dG0c.add(b.clamp, dCap);
     Row dFT;   // slip: fT = +-kt cap; stick and partial slip: fT = kt (2 g0' + dgT)/2

@@ -100,7 +100,7 @@ struct Pose { double x0, y0, th0, dx, dy, dth; };
 // pair's block of the Jacobian when asked for.
 void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const ContactSettings& law,
                   bool friction, double chi, double dt, bool withJacobian, dg::ContactStep& e,
-                  const dg::TangentialBranch* forced = nullptr, bool frozenCap = false)
+                  const dg::TangentialBranch* forced = nullptr)
 {
     dg::ContactGeometry g;
     g.wall = p.wall;
@@ -116,7 +116,6 @@ void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const Contact
     dg::ContactModel m;
     m.kn = law.kn; m.kt = law.kt; m.mu = law.mu; m.c = p.c; m.friction = friction;
     m.highFrequencyDissipation = chi;
-    m.frozenCap = frozenCap;
     const double z[6] = {I.dx, I.dy, I.dth, K.dx, K.dy, K.dth};
     e = dg::contactStep(g, m, p.gT0, z, dt, forced, withJacobian);
 }
@@ -298,7 +297,7 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     catch (...) { ws.summing = false; throw; }
     ws.summing = false;
     if (deepest == 0) return report;
-    if (restartCap_ > 0 && backup && restartWhole(*backup, world, dt, report))
+    if (restart_ && backup && restartWhole(*backup, world, dt, report))
     {
         ws.lastU2 = lastBefore;
         ws.lastBranches2 = branchesBefore;
@@ -355,7 +354,6 @@ struct EnergyConsistentIntegrator::Step
     bool backtracked = false;   // the last line search fell back to |R| backtracking
     int iterations = 0;
     int analysedSet = -1;
-    bool frozenCap = false;     // the Jacobian with the Coulomb caps held (heldCapDirection)
     // the pairs with a polygon, their evaluations at pevalsAt, the polygons' vertices of the
     // configuration the narrow phase is asked about
     std::vector<PolygonPairData> ppd;
@@ -568,7 +566,7 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
         dg::TangentialBranch b = evals[c].tangential.branch;
         if (!p.settled && p.switches < 2) b.slip = 0;
         evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
-                     law, friction, chi, dt, true, e, &b, frozenCap);
+                     law, friction, chi, dt, true, e, &b);
         const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
         addPairBlocks(trip, dofs, nb, h2, e.dQ);
     }
@@ -591,7 +589,6 @@ void EnergyConsistentIntegrator::Step::predictor()
     if (ws.forcedStart.size() == n) {
         q1 = ws.forcedStart;
         res = residual(q1, R, scale);
-        if (self.restartMode_ & 2) expectBranches(ws.lastBranches);
         return;
     }
     res = residual(q1, R, scale);
@@ -789,17 +786,6 @@ void EnergyConsistentIntegrator::Step::lineSearch()
 {
     backtracked = false;
     if (potentialLineSearch()) return;
-    if (self.heldCap_ && friction) {
-        // the direction of the Jacobian with the caps held: nearly symmetric, so a descent
-        // direction of the potential where the exact one is not
-        const Eigen::VectorXd exact = delta;
-        frozenCap = true;
-        ++self.heldCapDirections_;
-        const bool ok = newtonDirection();
-        frozenCap = false;
-        if (ok && potentialLineSearch()) return;
-        delta = exact;
-    }
     backtracked = true;
     const double merit = rowWeight.cwiseProduct(R).squaredNorm();
     double lambda = 1.0, resTrial = 0.0, scaleTrial = 0.0;
@@ -885,16 +871,13 @@ bool EnergyConsistentIntegrator::restartWhole(const World& start, World& world, 
     Workspace& ws = *ws_;
     World whole = start;
     if (!whole.contactsCurrent) evaluateContacts(whole);
-    const int cap = settings_.maxIterations;
     ws.forcedStart = ws.pieceSum;
-    ws.canCut = !(restartMode_ & 1);
-    settings_.maxIterations = restartCap_;
+    ws.canCut = true;
     bool converged = false;
     try {
         Step s(*this, whole, dt);
         converged = s.newton();
         ws.forcedStart.resize(0);
-        settings_.maxIterations = cap;
         if (!converged) {
             ++restartsFailed_;
             return false;
@@ -902,9 +885,13 @@ bool EnergyConsistentIntegrator::restartWhole(const World& start, World& world, 
         const StepReport r = s.commit();
         report.newtonIterations += r.newtonIterations;
         report.residual = r.residual;
+    } catch (const Error&) {
+        // the pieces' answer stands: the world is left at their end, a valid step
+        ws.forcedStart.resize(0);
+        ++restartsFailed_;
+        return false;
     } catch (...) {
         ws.forcedStart.resize(0);
-        settings_.maxIterations = cap;
         throw;
     }
     ++restartsConverged_;
