@@ -8,8 +8,9 @@
 # 0.3 dtCrit over the same simulated time (its end state is the reference: the
 # heap must agree to 1e-3 d). One line per run from src/dda/bench/
 # stiffHeapNewtonBench.cpp (Newton iterations per step: mean, mean over the
-# second half, largest; cut steps; CPU per simulated second of both; the
-# distance of the end states / d).
+# second half, largest; cut steps; whole steps restarted from their pieces,
+# converged/all; CPU per simulated second of both; the distance of the end
+# states / d).
 #
 #   tests/benchmarks/stiffHeapNewton.sh [-n "10 12 25"] [-k "1e8 1e10 1e12"]
 #       [-f "1 10 100"] [-x "0 0.05 0.1 0.2 0.5"] [-c 1]
