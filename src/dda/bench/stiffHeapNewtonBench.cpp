@@ -207,6 +207,7 @@ int main(int argc, char** argv)
     const double c0 = cpuSeconds();
     try {
         for (; done < steps; ++done) {
+            const long restarted = ec.restartsConverged();
             const dda::StepReport r = ec.step(w, dt);
             iterations += r.newtonIterations;
             if (2*done >= steps) lateIterations += r.newtonIterations;
@@ -219,7 +220,9 @@ int main(int argc, char** argv)
             if (rattle) rattleLine(w, rs, done + 1, r.newtonIterations, g0);
             if (num(args, "verbose", 0.0) != 0.0)
                 std::printf("step %ld iterations %d%s\n", done + 1, r.newtonIterations,
-                            r.message.empty() ? "" : " (cut)");
+                            !r.message.empty() ? " (cut)"
+                            : ec.restartsConverged() > restarted ? " (restarted from its pieces)"
+                            : "");
         }
     } catch (const std::exception& e) {
         error = e.what();

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace {
 
@@ -53,6 +54,7 @@ struct HeapRun
     double meanAllIterations = 0.0;   // with the iterations of the attempts that were cut
     int cutSteps = 0;
     long restartsConverged = 0, restarts = 0;   // whole steps solved again from their pieces
+    int cutAfterRestart = 0;       // cut steps whose message says the restart failed
     double stayPut = 0.0;          // largest displacement from the start / d
     double fromExplicit = 0.0;     // largest distance to the explicit end state / d
     double energyGrowth = 0.0;     // largest growth of the budget's total / sum W d
@@ -77,6 +79,7 @@ HeapRun run(double factor, int steps, int nBase = 10, double chi = 0.0, bool res
         const dda::StepReport rep = ec.step(w, dt);
         iterations += rep.newtonIterations;
         r.cutSteps += !rep.message.empty();
+        r.cutAfterRestart += rep.message.find("again from the pieces") != std::string::npos;
         r.energyGrowth = std::max(r.energyGrowth, (w.energy.total() - e0)/weightScale);
     }
     r.meanIterations = double(iterations)/steps;
@@ -152,6 +155,8 @@ TEST(StiffHeapNewton, ThreeHundredDiscsRestartedFromTheirPiecesCutFewerSteps)
     EXPECT_LE(r.cutSteps, 2);
     EXPECT_GE(r.restartsConverged, 4);
     EXPECT_EQ(r.cutSteps, r.restarts - r.restartsConverged);
+    EXPECT_EQ(r.cutAfterRestart, r.cutSteps);
+    EXPECT_EQ(cut.cutAfterRestart, 0);
     EXPECT_LE(r.meanAllIterations, 7.0);
     EXPECT_LT(r.meanAllIterations, cut.meanAllIterations);
     for (const HeapRun* h : {&cut, &r}) {

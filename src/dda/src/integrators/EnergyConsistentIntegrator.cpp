@@ -297,7 +297,8 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     catch (...) { ws.summing = false; throw; }
     ws.summing = false;
     if (deepest == 0) return report;
-    if (restart_ && backup && restartWhole(*backup, world, dt, report))
+    const bool restarted = restart_ && backup;
+    if (restarted && restartWhole(*backup, world, dt, report))
     {
         ws.lastU2 = lastBefore;
         ws.lastBranches2 = branchesBefore;
@@ -309,7 +310,9 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     world.diagnostics.largestOverlapRatio = overlap;
     report.converged = true;
     report.message = "step cut to deltaT/" + std::to_string(1L << deepest)
-                   + " (Newton did not converge on the whole step)";
+                   + (restarted ? " (Newton did not converge on the whole step, nor on it again"
+                                  " from the pieces' increments)"
+                                : " (Newton did not converge on the whole step)");
     // the whole step's increments start the next step's Newton (predictor)
     ws.lastU2 = lastBefore;
     ws.lastU = ws.pieceSum;
