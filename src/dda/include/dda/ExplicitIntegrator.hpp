@@ -141,21 +141,26 @@ public:
                          double& torque) const override;
 
 private:
-    //! A candidate pair of the Verlet list with its history: the values of its last
-    //! evaluation, all 0 while the pair is not in contact. (40 bytes: the wall flag is the
-    //! sign of k.) With touching_ and the discs' positions it is the contact record of
-    //! world.contacts (fillContacts): n, l_i, l_k from the positions, f_T = kt g_T.
+    //! A candidate pair of the Verlet list: what stage 6a streams over every pair (8 bytes;
+    //! the wall flag is the sign of k). Its history is a record of its own (History, at the
+    //! same index), read only by pairs that touch or touched at the last evaluation.
     struct Pair
     {
-        int    i = 0;      //!< disc index
-        int    k = 0;      //!< disc index (> i), or ~(wall index) < 0 for a wall
+        int i = 0;   //!< disc index
+        int k = 0;   //!< disc index (> i), or ~(wall index) < 0 for a wall
+        bool wall() const { return k < 0; }
+        int other() const { return k < 0 ? ~k : k; }   //!< disc or wall index
+        std::uint64_t key() const { return Contact::makeKey(i, other(), wall()); }
+    };
+    //! A pair's values of its last evaluation, all 0 but c while the pair is not in contact
+    //! (32 bytes). With the pair, touching_ and the discs' positions it is the contact
+    //! record of world.contacts (fillContacts): n, l_i, l_k from the positions, f_T = kt g_T.
+    struct History
+    {
         double c  = 0.0;   //!< damping coefficient [N s/m]
         double gT = 0.0;   //!< tangential elongation [m] (the force is kt g_T)
         double gN = 0.0;   //!< gap [m]
         double fN = 0.0;   //!< normal force [N] (its damping part is f_N + kn g_N)
-        bool wall() const { return k < 0; }
-        int other() const { return k < 0 ? ~k : k; }   //!< disc or wall index
-        std::uint64_t key() const { return Contact::makeKey(i, other(), wall()); }
     };
 
     //! What the scene's cache depends on, besides the per-disc properties.
@@ -249,12 +254,17 @@ private:
     //! What it sums [J], and the largest overlap ratio [-]
     struct LawSums { double friction, damping, elasticN, elasticT, overlap; };
     template<bool damping>
-    void pairOpened(const World& world, Pair& p, const LawPass& k, LawSums& s) const;
+    void pairOpened(const World& world, const Pair& p, History& h, const LawPass& k,
+                    LawSums& s) const;
     //! (returns the pair's touching_ flag: touchingFlag, plus slippingFlag when capped)
     template<bool damping, bool friction, ForceSum sum>
-    char contactLaw(const World& world, Pair& p, const Gap& c, std::size_t q,
-                    const LawPass& k, LawSums& s) const;
-    static constexpr char touchingFlag = 1, slippingFlag = 2;
+    char contactLaw(const World& world, const Pair& p, History& h, const Gap& c,
+                    std::size_t q, const LawPass& k, LawSums& s) const;
+    //! touching_ per pair: g_N < 0 at the last evaluation (touchingFlag), with it capped
+    //! (slippingFlag); between 6a and 6b also wasFlag: the history's g_N is not 0 (the pair
+    //! touched at its last evaluation, or came so from world.contacts), so that 6b reads the
+    //! history of no other pair
+    static constexpr char touchingFlag = 1, slippingFlag = 2, wasFlag = 4;
     double gapAtEnd(const World& world, int i, int k, bool wall) const;
     double gapAtStart(const World& world, int i, int k, bool wall) const;
     void gatherKickPart(double dt, int t, int T);
@@ -355,8 +365,9 @@ private:
 
     // pair list (stage 5) and where the discs were when it was built
     std::vector<Pair>          pairs_, oldPairs_;
+    std::vector<History>       history_, oldHistory_;   // of pairs_, oldPairs_
     std::vector<CandidatePair> candidates_;
-    std::vector<char>          touching_;   // of the pairs: touchingFlag (g_N < 0), slippingFlag
+    std::vector<char>          touching_;   // of the pairs: the flags above
     std::vector<Point>         built_;   // x, y of the discs at the last build
     BroadPhase                 broadPhase_;
     long                       builds_ = 0;

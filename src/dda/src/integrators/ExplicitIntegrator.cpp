@@ -264,11 +264,12 @@ void ExplicitIntegrator::fillContacts(std::vector<Contact>& out)
         c.i = i; c.k = k; c.wall = p.wall();
         c.kind = p.wall() ? ContactKind::discWall : ContactKind::discDisc;
         c.slipping = (touching_[q] & slippingFlag) != 0;
-        c.gT = p.gT;
+        const History& h = history_[q];
+        c.gT = h.gT;
         c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
         c.px = c.py = 0.0;
-        c.fN = p.fN;
-        c.fT = friction ? kt*p.gT : 0.0;
+        c.fN = h.fN;
+        c.fT = friction ? kt*h.gT : 0.0;
         out.push_back(c);
     }
 }
@@ -326,6 +327,7 @@ void ExplicitIntegrator::sumContactForces(const World& world)
     // (restart) starts from exactly the forces the uninterrupted one carries over.
     std::fill(contactForce_.begin(), contactForce_.end(), Load{});
     pairs_.clear();   // the history the next pair-list build carries over
+    history_.clear();
     for (const Contact& c : world.contacts.contacts)
     {
         const double fx = -c.fN*c.nx - c.fT*c.ny;
@@ -343,8 +345,10 @@ void ExplicitIntegrator::sumContactForces(const World& world)
         }
         Pair p;
         p.i = c.i; p.k = c.wall ? ~c.k : c.k;
-        p.gT = c.gT; p.gN = c.gN; p.fN = c.fN;
         pairs_.push_back(p);
+        History h;
+        h.gT = c.gT; h.gN = c.gN; h.fN = c.fN;
+        history_.push_back(h);
     }
     gatherBuilt_ = false;
 }
@@ -361,31 +365,39 @@ double ExplicitIntegrator::buildPairList(const World& world)
     }
     broadPhase_.findPairs(world, x_, y_, candidates_);
     oldPairs_.swap(pairs_);
+    oldHistory_.swap(history_);
     pairs_.clear();
     pairs_.reserve(candidates_.size());
+    history_.clear();
+    history_.reserve(candidates_.size());
+    touching_.clear();
+    touching_.reserve(candidates_.size());
     double released = 0.0;   // spring energy of contacts no longer among the candidates
     std::size_t o = 0;
+    const auto release = [&](std::size_t old)
+    { released += 0.5*law.kt*oldHistory_[old].gT*oldHistory_[old].gT; };
     for (const CandidatePair& cp : candidates_)
     {
         const std::uint64_t k = Contact::makeKey(cp.i, cp.k, cp.wall);
-        while (o < oldPairs_.size() && oldPairs_[o].key() < k)
-        {
-            released += 0.5*law.kt*oldPairs_[o].gT*oldPairs_[o].gT;
-            ++o;
-        }
+        while (o < oldPairs_.size() && oldPairs_[o].key() < k) release(o++);
+        History h;
+        if (o < oldPairs_.size() && oldPairs_[o].key() == k) h = oldHistory_[o++];
         Pair p;
-        if (o < oldPairs_.size() && oldPairs_[o].key() == k) p = oldPairs_[o++];
         p.i = cp.i;
         p.k = cp.wall ? ~cp.k : cp.k;
-        const std::vector<Disc>& d = world.discs.records();   // (masses: never owed)
-        p.c = dampingCoefficient(law, world.models,
-                                 contactEffectiveMass(d[cp.i], cp.wall ? nullptr : &d[cp.k]));
         pairs_.push_back(p);
+        const std::vector<Disc>& d = world.discs.records();   // (masses: never owed)
+        h.c = dampingCoefficient(law, world.models,
+                                 contactEffectiveMass(d[cp.i], cp.wall ? nullptr : &d[cp.k]));
+        history_.push_back(h);
+        // (6a adds wasFlag from it: the pairs whose history 6b reads)
+        touching_.push_back(h.gN != 0.0 ? touchingFlag : 0);
     }
-    for (; o < oldPairs_.size(); ++o) released += 0.5*law.kt*oldPairs_[o].gT*oldPairs_[o].gT;
-    // the old list and the candidates are not kept between builds (a few per run): 52 bytes
+    for (; o < oldPairs_.size(); ++o) release(o);
+    // the old list and the candidates are not kept between builds (a few per run): 60 bytes
     // a pair less memory for the run
     std::vector<Pair>().swap(oldPairs_);
+    std::vector<History>().swap(oldHistory_);
     std::vector<CandidatePair>().swap(candidates_);
     gatherBuilt_ = false;   // built by the first pass that runs on several threads
     return released;
@@ -760,7 +772,7 @@ std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std:
         }
         c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
         const bool touches = g.gN < 0.0;
-        touching[q] = touches;
+        touching[q] = char(touches) | (touching[q] != 0 ? wasFlag : 0);
         m += touches;   // (no branch: whether a pair touches flickers)
     };
     std::size_t q = q0;
@@ -815,8 +827,8 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Body* b, Gap*
     _mm_storeh_pd(&c1.li, li); _mm_storeh_pd(&c1.lk, lk);
     const bool t1 = c1.gN < 0.0;
     m += t1;
-    touching[q] = t0;
-    touching[q + 1] = t1;
+    touching[q] = char(t0) | (touching[q] != 0 ? wasFlag : 0);
+    touching[q + 1] = char(t1) | (touching[q + 1] != 0 ? wasFlag : 0);
     return m;
 }
 #endif
@@ -928,22 +940,26 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
     // a pair whose first disc is a halo copy (Disc.hpp): the process that owns that disc
     // counts the pair's dissipation, so here it goes to a sum of its own
     LawSums owners{0.0, 0.0, 0.0, 0.0, 0.0};
-    const auto law = [&](Pair& p, std::size_t q, LawSums& sums)
+    History* history = history_.data();
+    const auto law = [&](const Pair& p, std::size_t q, LawSums& sums)
     {
-        if (!touching[q])
+        const char flags = touching[q];
+        // A pair open already (no wasFlag: g_N = 0 stored, all its history 0 but c) is
+        // left as it is, its history not even read: about half the pairs of a heap stay
+        // open, and reading or rewriting their records every step would only cost traffic.
+        if (flags & touchingFlag)
+            touching[q] = contactLaw<damping, friction, sum>(world, p, history[q], *slot++, q,
+                                                             k, sums);
+        else if (flags)
         {
-            // A pair open already (g_N = 0 stored: all its history is 0) is left as it
-            // is: about half the pairs of a heap stay open, and rewriting their zeros
-            // every step would only dirty their cache lines.
-            if (p.gN != 0.0) pairOpened<damping>(world, p, k, sums);
-            return;
+            pairOpened<damping>(world, p, history[q], k, sums);
+            touching[q] = 0;
         }
-        touching[q] = contactLaw<damping, friction, sum>(world, p, *slot++, q, k, sums);
     };
     const std::size_t q1 = std::min(nPairs, (blk + 1)*pairBlock);
     for (std::size_t q = blk*pairBlock; q < q1; ++q)
     {
-        Pair& p = pairs_[q];
+        const Pair& p = pairs_[q];
         if (halos && halo_[p.i]) law(p, q, owners);
         else law(p, q, s);
     }
@@ -980,37 +996,38 @@ double ExplicitIntegrator::gapAtStart(const World& world, int i, int k, bool wal
 // A contact that opened in this step gives its spring energy to friction dissipation (the
 // Coulomb cap takes g_T to 0 with f_N as the pair separates); its history is cleared.
 template<bool damping>
-inline void ExplicitIntegrator::pairOpened(const World& world, Pair& p, const LawPass& k,
-                                           LawSums& s) const
+inline void ExplicitIntegrator::pairOpened(const World& world, const Pair& p, History& h,
+                                           const LawPass& k, LawSums& s) const
 {
-    s.friction += 0.5*k.kt*p.gT*p.gT;
+    s.friction += 0.5*k.kt*h.gT*h.gT;
     // the damping force's work over the step in which the contact opened, as for a contact
     // (f_D,n+1 = 0 since open): -(f_D,n + 0)/2 (g_N,n+1 - g_N,n), with the gap it has at
     // x_{n+1} (> 0). Leaving it out made the damping budget first order in dt (a part-step
     // at every opening); rare, so not in 6a.
     if constexpr (damping)
     {
-        const double fD = p.fN + k.kn*p.gN;   // its damping part, as the law formed it
-        s.damping -= 0.5*fD*(gapAtEnd(world, p.i, p.other(), p.wall()) - p.gN);
+        const double fD = h.fN + k.kn*h.gN;   // its damping part, as the law formed it
+        s.damping -= 0.5*fD*(gapAtEnd(world, p.i, p.other(), p.wall()) - h.gN);
     }
-    p.gT = p.gN = p.fN = 0.0;
+    h.gT = h.gN = h.fN = 0.0;
 }
 
 // The law of a touching pair p whose geometry 6a wrote into its slot c: the forces F_{n+1}
 // on both discs, the budget terms and the history in place.
 template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum>
-inline char ExplicitIntegrator::contactLaw(const World& world, Pair& p, const Gap& c,
-                                           std::size_t q, const LawPass& k, LawSums& s) const
+inline char ExplicitIntegrator::contactLaw(const World& world, const Pair& p, History& h,
+                                           const Gap& c, std::size_t q, const LawPass& k,
+                                           LawSums& s) const
 {
     const Body* b = k.b;
     const int i = p.i, o = p.other();
     const bool wall = p.wall();
     const double gN = c.gN, nx = c.nx, ny = c.ny, li = c.li, lk = c.lk;
-    const double gTold = p.gT, fDold = p.fN + k.kn*p.gN;   // (0 for a new contact)
+    const double gTold = h.gT, fDold = h.fN + k.kn*h.gN;   // (0 for a new contact)
     // a contact that closed in this step: its damping work from the gap at x_n (> 0) on, as
     // for one that opens (F_n = 0 then): -(0 + f_D,n+1)/2 (g_N,n+1 - g_N,n) with the real
     // g_N,n, not 0 (gapAtStart: x_n is still at hand). Rare, hence the branch.
-    const double gNold = damping && p.gN == 0.0 ? gapAtStart(world, i, o, wall) : p.gN;
+    const double gNold = damping && h.gN == 0.0 ? gapAtStart(world, i, o, wall) : h.gN;
 
     // relative velocity of the contact points at v_{n+1/2} (fixed discs: 0)
     const double tx = -ny, ty = nx;
@@ -1021,7 +1038,7 @@ inline char ExplicitIntegrator::contactLaw(const World& world, Pair& p, const Ga
     const double vt = dvx*tx + dvy*ty - spin;
 
     // the law (PenaltyCoulombContact.hpp)
-    const ContactLawResult r = penaltyCoulomb(k.law, k.active, gN, gTold, vt*k.dt, vn, p.c);
+    const ContactLawResult r = penaltyCoulomb(k.law, k.active, gN, gTold, vt*k.dt, vn, h.c);
 
     // work-consistent budget terms, as in ContactPass.cpp
     if constexpr (friction)
@@ -1060,7 +1077,7 @@ inline char ExplicitIntegrator::contactLaw(const World& world, Pair& p, const Ga
     }
 
     // history in place: with the geometry, the record of world.contacts (fillContacts)
-    p.gT = r.gT; p.gN = gN; p.fN = r.fN;
+    h.gT = r.gT; h.gN = gN; h.fN = r.fN;
 
     s.elasticN += 0.5*k.kn*gN*gN;
     s.elasticT += 0.5*k.kt*r.gT*r.gT;
