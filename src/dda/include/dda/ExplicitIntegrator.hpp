@@ -271,6 +271,19 @@ private:
     //! (weightOnly: the load is the weight alone, kd's, not load_'s: see kickDrift)
     template<bool weightOnly>
     void gatherKick(double dt, int t, int T);
+    //! Where stage 7 on one thread stands, run block by block with the pass: the next disc,
+    //! its block's sums so far [J], whether all kicked discs are finite
+    struct KickCursor
+    {
+        std::size_t next = 0;
+        double kinetic = 0.0, gravitational = 0.0;
+        bool ok = true;
+    };
+    template<bool weightOnly>
+    void kickSummed(double dt, std::size_t a1, KickCursor& cursor);
+    template<bool weightOnly>
+    bool kickDisc(std::size_t a, const Load& f, double h, double& kinetic,
+                  double& gravitational);
     void commitDiscsPart(World& world, int t, int T) const;
     void commit(World& world, double dt, const StepSums& sums);
     [[noreturn]] void throwNonFinite(const World& world, double dt);

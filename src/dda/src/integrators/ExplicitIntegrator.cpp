@@ -533,9 +533,9 @@ StepReport ExplicitIntegrator::step(World& world, double dt)
 void ExplicitIntegrator::passKickCommitPart(World& world, double dt, int t, int T)
 {
     if (t == 0) regionThreads_ = T;
-    contactPassPart(world, dt, t, T);                       // 6a, 6b
+    contactPassPart(world, dt, t, T);                       // 6a, 6b (7 on one thread)
     barrier_.wait(T);
-    gatherKickPart(dt, t, T);                               // 7
+    if (T > 1) gatherKickPart(dt, t, T);                    // 7
     barrier_.wait(T);
     if (allOf(gatherFinite_, T)) commitDiscsPart(world, t, T);   // 8: discs
 }
@@ -861,6 +861,14 @@ void ExplicitIntegrator::contactPassPart(const World& world, double dt, int t, i
         for (std::size_t a = ownedFirst_[t]; a < ownedLast_[t]; ++a)
             if (owner[a] == t) fc[a] = Load{};
     }
+    // On one thread stage 7 follows the pass block by block: a disc's pairs all have i <= its
+    // index (sorted by (i, wall, k), k > i), so once the pairs up to the next block's first i
+    // are done, the discs before that i have their F_{n+1} and get their second kick while
+    // their state and forces are still in the cache (a separate loop over the discs read
+    // them from memory again).
+    KickCursor kick;
+    const bool weightOnly = fromBodies_ && !anyExt_;
+    const std::size_t n = bodies_.size();
     const auto share = shareOf(nBlocks, t, T);
     for (std::size_t blk = share.first; blk < share.second; ++blk)
     {
@@ -873,7 +881,60 @@ void ExplicitIntegrator::contactPassPart(const World& world, double dt, int t, i
             lawBlock<ForceSum::direct>(world, dt, blk, scratch);
         else if (owned) lawBlock<ForceSum::owned>(world, dt, blk, scratch);
         else lawBlock<ForceSum::slots>(world, dt, blk, scratch);
+        if (T == 1)
+        {
+            const std::size_t done = q1 < nPairs ? std::size_t(pairs_[q1].i) : n;
+            if (weightOnly) kickSummed<true>(dt, done, kick);
+            else kickSummed<false>(dt, done, kick);
+        }
     }
+    if (T == 1)
+    {
+        if (weightOnly) kickSummed<true>(dt, n, kick);
+        else kickSummed<false>(dt, n, kick);
+        gatherFinite_[0] = kick.ok;
+    }
+}
+
+// Stage 7 on one thread, the discs from cursor.next to a1 (their forces summed in the
+// pass): per block of discs the sums of gatherKick, in the same order from the same 0.
+template<bool weightOnly>
+void ExplicitIntegrator::kickSummed(double dt, std::size_t a1, KickCursor& cursor)
+{
+    const double h = 0.5*dt;
+    const std::size_t n = bodies_.size();
+    for (std::size_t a = cursor.next; a < a1; ++a)
+    {
+        if (a % discBlock == 0) cursor.kinetic = cursor.gravitational = 0.0;
+        cursor.ok &= kickDisc<weightOnly>(a, contactForce_[a], h, cursor.kinetic,
+                                          cursor.gravitational);
+        if ((a + 1) % discBlock == 0 || a + 1 == n)
+        {
+            energySums_[2*(a/discBlock)] = cursor.kinetic;
+            energySums_[2*(a/discBlock) + 1] = cursor.gravitational;
+        }
+    }
+    cursor.next = std::max(cursor.next, a1);
+}
+
+// Disc a's second half kick with its contact forces f (stage 7), its kinetic and
+// gravitational energy added to the sums; false when its state is not finite
+template<bool weightOnly>
+inline bool ExplicitIntegrator::kickDisc(std::size_t a, const Load& f, double h,
+                                         double& kinetic, double& gravitational)
+{
+    // (fixed discs: invM = invI = 0 and zero loads, so their velocity stays 0)
+    const DiscConstants& k = constants_[a];
+    // (weight + 0 and 0: the bits of load_, kickDrift; fixed discs' are 0 + 0)
+    const Load l = weightOnly ? Load{k.weightX + 0.0, k.weightY + 0.0, 0.0} : load_[a];
+    Body& q = bodies_[a];
+    q.vx += h*(l.x + f.x)*k.invM;
+    q.vy += h*(l.y + f.y)*k.invM;
+    q.w  += h*(l.t + f.t)*k.invI;
+    const Masses& mi = masses_[a];
+    kinetic += 0.5*mi.mass*(q.vx*q.vx + q.vy*q.vy) + 0.5*mi.inertia*q.w*q.w;
+    gravitational -= k.weightX*q.x + k.weightY*q.y;
+    return std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w);
 }
 
 void ExplicitIntegrator::passSums(StepSums& sums) const
@@ -1104,15 +1165,11 @@ void ExplicitIntegrator::gatherKick(double dt, int t, int T)
     const std::size_t n = bodies_.size();
     const std::size_t nBlocks = blocksFor(n, discBlock);
     {
-        const Load* load = load_.data();
         Load* fc = contactForce_.data();
-        const DiscConstants* kd = constants_.data();
-        const Masses* masses = masses_.data();
         const PairForce* pf = pairForce_.data();
         const char* touching = touching_.data();
         const std::uint32_t* start = gatherStart_.data();
         const std::uint32_t* gather = gather_.data();
-        Body* b = bodies_.data();
         const bool summed = summedInPass_;
         const int* owner = ownedInPass_ ? owner_.data() : nullptr;
         bool ok = true;
@@ -1137,18 +1194,7 @@ void ExplicitIntegrator::gatherKick(double dt, int t, int T)
                     }
                     fc[a] = f;
                 }
-                // (fixed discs: invM = invI = 0 and zero loads, so their velocity stays 0)
-                const DiscConstants& k = kd[a];
-                // (weight + 0 and 0: the bits of load_, kickDrift; fixed discs' are 0 + 0)
-                const Load l = weightOnly ? Load{k.weightX + 0.0, k.weightY + 0.0, 0.0} : load[a];
-                Body& q = b[a];
-                q.vx += h*(l.x + f.x)*k.invM;
-                q.vy += h*(l.y + f.y)*k.invM;
-                q.w  += h*(l.t + f.t)*k.invI;
-                ok &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w);
-                const Masses& mi = masses[a];
-                kinetic += 0.5*mi.mass*(q.vx*q.vx + q.vy*q.vy) + 0.5*mi.inertia*q.w*q.w;
-                gravitational -= k.weightX*q.x + k.weightY*q.y;
+                ok &= kickDisc<weightOnly>(a, f, h, kinetic, gravitational);
             }
             energySums_[2*blk] = kinetic;
             energySums_[2*blk + 1] = gravitational;
