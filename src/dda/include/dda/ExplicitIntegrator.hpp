@@ -35,7 +35,8 @@
 //          summed, the history (g_T, g_N, f_N, slipping) updated in place. The damping
 //          work counts the part-steps in which a contact closes (from its gap at x_n) or
 //          opens (to its gap at x_{n+1}): the budget is second order in dt
-//   7. half kick  v_{n+1}   = v_{n+1/2} + dt/2 M^-1 F_{n+1}
+//   7. half kick  v_{n+1}   = v_{n+1/2} + dt/2 M^-1 F_{n+1} (on one thread each disc's
+//      right after the block of 6 that completes its pairs, while its state is in cache)
 //   8. non-finite state -> throw, the world still in its state before the step (stages 3 - 7
 //      work on the integrator's own arrays; a non-finite half step stops after 4, before
 //      the pairs' history changes); else commit: time, energy budget, diagnostics, the
@@ -67,8 +68,9 @@
 // Cache (what does not change from step to step, computed once per scene): the stable step,
 // inverse masses, effective weights, damping coefficients of the pairs, and the pair list, a
 // Verlet list of the broad phase's candidates (boxes inflated by h = broadPhaseMargin d_max/2,
-// BroadPhase.hpp), each pair with its history (g_T and its last g_N, f_N, f_T) updated in
-// place. The list is complete while no disc has moved more than h since it was built: checked
+// BroadPhase.hpp), each pair (its two disc indices: all that 6a streams) with its history
+// (g_T and its last g_N, f_N, f_T, and c) in an array of its own, updated in place and read
+// by 6b only for the pairs that touch or touched. The list is complete while no disc has moved more than h since it was built: checked
 // every step (discs moved between steps by the caller included). Pairs are kept sorted by key,
 // so forces sum in the same order however old the list is: a run continued from a restart
 // (which rebuilds the list from world.contacts) repeats the uninterrupted one to round-off.
