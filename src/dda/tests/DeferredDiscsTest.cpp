@@ -123,8 +123,8 @@ TEST(DeferredDiscs, ReadEveryStepWrittenEveryStepOrOnlyAtTheEndGiveTheSameRecord
 {
     // one world read through a const reference after every step (no re-read of the records
     // by the integrator), one written through a non-const access after every step (the
-    // records read again every step: the step as it was before the deferral), one never
-    // read until the end
+    // records read again every step: every state taken from the records), one never read
+    // until the end
     dda::World read = slidingHeap(), written = slidingHeap(), unread = slidingHeap();
     dda::ExplicitIntegrator a, b, c;
     const double dt = 0.5*a.stableStep(read);
