@@ -796,7 +796,19 @@ void Foam::ddaFoam::bodyScene::advance
     dda::StepReport total;
     for (label k = 0; k < max(nSub, label(1)); ++k)
     {
-        if (beforeStep) beforeStep(h);
+        if (beforeStep)
+        {
+            // the caller's loads of this sub-step (the drag of the grains in
+            // flight) fail as a step does: the World is still good
+            try
+            {
+                beforeStep(h);
+            }
+            catch (const dda::Error& e)
+            {
+                stepFailed(e.what(), h);
+            }
+        }
         // the copy of the last good state once per fluid step, not per
         // sub-step: a restart from it starts at a time of the flow fields
         const bool last = k == max(nSub, label(1)) - 1;
@@ -835,6 +847,24 @@ void Foam::ddaFoam::bodyScene::advancedOutside
 }
 
 
+void Foam::ddaFoam::bodyScene::stepFailed(const std::string& why, scalar dt)
+{
+    // The World is still at its last good state: keep it on disk. Every
+    // rank of a replicated run fails here (the same scene): none aborts
+    // the run before the master has written it
+    const word lastGood = Time::timeName(world().time);
+    writeState(lastGood);
+    flushEnergyLog();
+    waitForMaster();
+    FatalErrorInFunction
+        << "The DDA step from time " << world().time << " (step "
+        << label(world().diagnostics.steps) + 1 << ", deltaT " << dt
+        << ") failed:" << nl << "    " << why.c_str() << nl
+        << "    The last good state is written in "
+        << casePath()/lastGood << exit(FatalError);
+}
+
+
 dda::StepReport Foam::ddaFoam::bodyScene::stepOnce
 (
     scalar dt,
@@ -861,19 +891,7 @@ dda::StepReport Foam::ddaFoam::bodyScene::stepOnce
     }
     catch (const dda::Error& e)
     {
-        // The World is still at its last good state: keep it on disk. Every
-        // rank of a replicated run fails here (the same scene): none aborts
-        // the run before the master has written it
-        const word lastGood = Time::timeName(world().time);
-        writeState(lastGood);
-        flushEnergyLog();
-        waitForMaster();
-        FatalErrorInFunction
-            << "The DDA step from time " << world().time << " (step "
-            << label(world().diagnostics.steps) + 1 << ", deltaT " << dt
-            << ") failed:" << nl << "    " << e.what() << nl
-            << "    The last good state is written in "
-            << casePath()/lastGood << exit(FatalError);
+        stepFailed(e.what(), dt);
     }
     // the sum of the sub-steps differs from the caller's clock in the last
     // bits: the state the guard keeps has the caller's time

@@ -241,6 +241,10 @@ class bodyScene
         //- The 'explicit' integrator's step check, before any output
         void checkStableStep(scalar deltaT) const;
 
+        //- Stops the run after a failed DDA step (or its loads): the World,
+        //  still at its state before the step, written first
+        [[noreturn]] void stepFailed(const std::string& why, scalar dt);
+
         //- One DDA step, without the energy row; keep: a passing state
         //  becomes the guard's last good state; endTime: the World's time
         //  after the step (the caller's clock at the end of a fluid step)

@@ -1222,37 +1222,46 @@ void Foam::ddaFoam::bedCoupling::applyFlightDrag(const scalar h)
             continue;
         }
         dda::Disc& d = discs[i];
+        // a failure is a dda::Error: the caller stops the run as at a failed
+        // DDA step (the state before this sub-step, which is good, written),
+        // on every rank of a shared scene at once
+        dda::FlightLoad l;
         try
         {
-            const dda::FlightLoad l = flightDrag_->load
+            l = flightDrag_->load
             (
                 d.d, flightU_[3*i], flightU_[3*i + 1], d.vx, d.vy
             );
-            // explicit in the disc's velocity over a sub-step: stable and
-            // accurate while h is well below the relaxation time m/k
-            const scalar rate = flightDrag_->dragRate(d.d, l.slip);
-            if (h*rate > d.mass)
-            {
-                FatalErrorInFunction
-                    << "The DDA sub-step " << h << " s is above the drag"
-                    << " relaxation time m/k = " << d.mass/rate << " s of"
-                    << " disc " << label(i) << " in flight (d " << d.d
-                    << ", slip " << l.slip << " m/s): its drag would be"
-                    << " unstable. Lower deltaT or raise the sub-steps."
-                    << exit(FatalError);
-            }
-            d.extFx = l.fx;
-            d.extFy = l.fy;
-            d.extTorque = 0;
-            flightLoads_[i] = l;
         }
         catch (const dda::Error& e)
         {
-            FatalErrorInFunction
-                << "Drag of disc " << label(i) << " in flight at time "
-                << mesh_.time().timeName() << ": " << e.what()
-                << exit(FatalError);
+            throw dda::Error
+            (
+                "drag of disc " + std::to_string(i) + " in flight at time "
+              + std::string(mesh_.time().timeName()) + ": " + e.what()
+            );
         }
+        // explicit in the disc's velocity over a sub-step: stable and
+        // accurate while h is well below the relaxation time m/k
+        const scalar rate = flightDrag_->dragRate(d.d, l.slip);
+        if (h*rate > d.mass)
+        {
+            throw dda::Error
+            (
+                ddaFoam::format
+                (
+                    "the DDA sub-step %.6g s is above the drag relaxation"
+                    " time m/k = %.6g s of disc %zu in flight (d %.6g m,"
+                    " slip %.6g m/s): its drag would be unstable. Lower"
+                    " deltaT or raise the sub-steps",
+                    h, d.mass/rate, i, d.d, l.slip
+                )
+            );
+        }
+        d.extFx = l.fx;
+        d.extFy = l.fy;
+        d.extTorque = 0;
+        flightLoads_[i] = l;
     }
 }
 

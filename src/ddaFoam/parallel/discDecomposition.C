@@ -921,7 +921,19 @@ void Foam::ddaFoam::discDecomposition::advance
                 d.x = s.x; d.y = s.y; d.theta = s.theta;
                 d.vx = s.vx; d.vy = s.vy; d.omega = s.omega;
             }
-            beforeStep(h);
+            // a failure of the loads (the drag of a grain in flight this
+            // rank owns) is this rank's verdict, as a failed step's
+            if (failure.empty())
+            {
+                try
+                {
+                    beforeStep(h);
+                }
+                catch (const dda::Error& e)
+                {
+                    failure = loadsFailed(*w, h, e.what());
+                }
+            }
             takeLoads(whole);
         }
         const verdicts any =
@@ -945,8 +957,17 @@ void Foam::ddaFoam::discDecomposition::advance
             if (beforeStep)
             {
                 // a disc handed over here has its loads from its former
-                // owner: set them here, from the same (merged) state
-                beforeStep(h);
+                // owner: set them here, from the same (merged) state; a
+                // failure goes with the next exchange (this rank skips the
+                // step, every rank stops at the next sub-step)
+                try
+                {
+                    beforeStep(h);
+                }
+                catch (const dda::Error& e)
+                {
+                    failure = loadsFailed(*w, h, e.what());
+                }
                 takeLoads(whole);
             }
             thisSplit = cpuNow() - s0;
@@ -954,7 +975,7 @@ void Foam::ddaFoam::discDecomposition::advance
         }
         fresh_ = false;
         const double t2 = cpuNow();
-        failure = stepOnce(*w, h);
+        if (failure.empty()) failure = stepOnce(*w, h);
         ++sinceMerge;
         const double t3 = cpuNow();
         // the loads and the exchanges (the split check with them), less a
@@ -1016,6 +1037,22 @@ std::string Foam::ddaFoam::discDecomposition::stepOnce
         return os.str();
     }
     return std::string();
+}
+
+
+std::string Foam::ddaFoam::discDecomposition::loadsFailed
+(
+    const dda::World& w,
+    scalar h,
+    const char* why
+) const
+{
+    std::ostringstream os;
+    os.precision(12);
+    os  << "The loads of the DDA sub-step from time " << w.time << " s (step "
+        << label(w.diagnostics.steps) + 1 << ", deltaT " << h
+        << " s) on rank " << myProc_ << " failed: " << why;
+    return os.str();
 }
 
 

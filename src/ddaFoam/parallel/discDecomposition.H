@@ -322,6 +322,15 @@ private:
         //  step, the time; w is then at its state before the step)
         std::string stepOnce(dda::World& w, scalar h);
 
+        //- Why the loads of the sub-step of w by h failed (this rank, the
+        //  step, the time), for the verdict of the next exchange
+        std::string loadsFailed
+        (
+            const dda::World& w,
+            scalar h,
+            const char* why
+        ) const;
+
         //- A disc owned here moved further than its reach since the split
         bool movedTooFar() const;
 
