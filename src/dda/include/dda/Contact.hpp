@@ -9,6 +9,9 @@
 // (ContactIo.hpp, PolygonIo.hpp). The record also keeps the forces of its last evaluation, so
 // that the state "bodies + contacts" is a complete restart state.
 
+#include "dda/DeferredVector.hpp"
+
+#include <atomic>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -87,7 +90,16 @@ struct Contact
     bool sameKey(const Contact& o) const { return key() == o.key() && feature == o.feature; }
 };
 
-class ContactVector;
+class ContactSource;
+struct ContactDeferral;
+//! A std::vector<Contact> whose content may be owed by a ContactSource (DeferredVector.hpp):
+//! every access fills it first (once), size() and empty() included, so a reader sees the
+//! contacts of the last evaluation however they are kept. Element access and iteration fill
+//! it; assignment, swap and the changes of size (clear, resize, push_back, insert, erase, a
+//! non-const std::vector reference) also give it a new version(), by which an integrator
+//! sees that the list is no longer the one it left.
+//! A fill happens on the reading thread: read a deferred list from one thread at a time.
+using ContactVector = DeferredVector<Contact, ContactSource, ContactDeferral>;
 
 //! What can fill a ContactVector when it is read (ContactVector::defer): the explicit
 //! integrator keeps the contacts of its last step in its pair list and writes the records of
@@ -103,134 +115,21 @@ protected:
     ~ContactSource() = default;
 };
 
-//! A std::vector<Contact> whose content may be owed by a ContactSource: every access fills
-//! it first (once), so a reader sees the contacts of the last evaluation however they are
-//! kept. Element access and iteration fill it; assignment, swap and the changes of size
-//! (clear, resize, push_back, insert, erase, a non-const std::vector reference) also give it
-//! a new version(), by which an integrator sees that the list is no longer the one it left.
-//! A fill happens on the reading thread: read a deferred list from one thread at a time.
-class ContactVector
+//! The DeferredVector policy of the contacts: a fill may change the size; a write to a
+//! contact's record is not a change the integrator must see; a fill is not locked.
+struct ContactDeferral
 {
-public:
-    using value_type = Contact;
-    using iterator = std::vector<Contact>::iterator;
-    using const_iterator = std::vector<Contact>::const_iterator;
-    using size_type = std::size_t;
-
-    ContactVector() = default;
-    ContactVector(std::vector<Contact> v) : v_(std::move(v)) {}
-    ContactVector(const ContactVector& o) : v_(o.vec()) {}
-    ContactVector(ContactVector&& o) : v_(std::move(o.vec_())) { o.touch(); }
-    ContactVector& operator=(const ContactVector& o)
+    static constexpr bool everyWriteIsChange = false;
+    static constexpr bool sizeOwed = true;
+    static void fill(std::atomic<ContactSource*>& source, std::vector<Contact>& out)
     {
-        if (this != &o) { const std::vector<Contact>& v = o.vec(); release(); v_ = v; touch(); }
-        return *this;
+        ContactSource* s = source.load(std::memory_order_relaxed);
+        if (!s) return;
+        source.store(nullptr, std::memory_order_relaxed);
+        s->fillContacts(out);
     }
-    ContactVector& operator=(ContactVector&& o)
-    {
-        if (this != &o) { std::vector<Contact>& v = o.vec_(); release(); v_ = std::move(v); touch(); o.touch(); }
-        return *this;
-    }
-    ContactVector& operator=(std::vector<Contact> v) { release(); v_ = std::move(v); touch(); return *this; }
-    ~ContactVector() { release(); }
-
-    // --- the contacts (filled first when deferred) ------------------------------------
-    const std::vector<Contact>& vec() const { fill(); return v_; }
-    operator const std::vector<Contact>&() const { return vec(); }
-    //! for changes of any kind: a new version
-    operator std::vector<Contact>&() { touch(); return vec_(); }
-
-    std::size_t size() const { return vec().size(); }
-    bool empty() const { return vec().empty(); }
-    const Contact& operator[](std::size_t q) const { return vec()[q]; }
-    Contact& operator[](std::size_t q) { return vec_()[q]; }
-    const Contact& at(std::size_t q) const { return vec().at(q); }
-    Contact& at(std::size_t q) { return vec_().at(q); }
-    const Contact& front() const { return vec().front(); }
-    Contact& front() { return vec_().front(); }
-    const Contact& back() const { return vec().back(); }
-    Contact& back() { return vec_().back(); }
-    const Contact* data() const { return vec().data(); }
-    Contact* data() { return vec_().data(); }
-    const_iterator begin() const { return vec().begin(); }
-    const_iterator end() const { return vec().end(); }
-    iterator begin() { return vec_().begin(); }
-    iterator end() { return vec_().end(); }
-    std::size_t capacity() const { return v_.capacity(); }
-
-    void clear() { release(); v_.clear(); touch(); }
-    void reserve(std::size_t n) { vec_().reserve(n); }
-    void resize(std::size_t n) { vec_().resize(n); touch(); }
-    void push_back(const Contact& c) { vec_().push_back(c); touch(); }
-    template<class... Args>
-    Contact& emplace_back(Args&&... args)
-    {
-        Contact& c = vec_().emplace_back(std::forward<Args>(args)...);
-        touch();
-        return c;
-    }
-    void pop_back() { vec_().pop_back(); touch(); }
-    iterator insert(const_iterator at, const Contact& c)
-    {
-        const auto offset = at - v_.cbegin();
-        vec_();
-        touch();
-        return v_.insert(v_.begin() + offset, c);
-    }
-    template<class It>
-    iterator insert(const_iterator at, It first, It last)
-    {
-        const auto offset = at - v_.cbegin();
-        vec_();
-        touch();
-        return v_.insert(v_.begin() + offset, first, last);
-    }
-    iterator erase(const_iterator first, const_iterator last)
-    {
-        const auto a = first - v_.cbegin(), b = last - v_.cbegin();
-        vec_();
-        touch();
-        return v_.erase(v_.begin() + a, v_.begin() + b);
-    }
-    void swap(ContactVector& o) { vec_().swap(o.vec_()); touch(); o.touch(); }
-    void swap(std::vector<Contact>& v) { vec_().swap(v); touch(); }
-
-    // --- deferred content ---------------------------------------------------------------
-    //! From now on the content is what source fills, at the first access.
-    void defer(ContactSource* source)
-    {
-        if (source_ != source) release();
-        source_ = source;
-        touch();
-    }
-    //! Fills it now when deferred.
-    void materialise() const { fill(); }
-    ContactSource* deferredTo() const { return source_; }
-    //! Changes when the list is assigned, swapped, resized or deferred; unique across lists.
-    std::uint64_t version() const { return version_; }
-
-private:
-    void fill() const
-    {
-        if (!source_) return;
-        ContactSource* s = source_;
-        source_ = nullptr;
-        s->fillContacts(v_);
-    }
-    std::vector<Contact>& vec_() { fill(); return v_; }
-    void release()
-    {
-        if (!source_) return;
-        ContactSource* s = source_;
-        source_ = nullptr;
-        s->contactsReleased(this);
-    }
-    void touch() { version_ = nextVersion(); }
+    static void release(ContactSource* source, const ContactVector* list) { source->contactsReleased(list); }
     static std::uint64_t nextVersion();
-
-    mutable std::vector<Contact> v_;
-    mutable ContactSource* source_ = nullptr;
-    std::uint64_t version_ = nextVersion();
 };
 
 //! The active contacts, sorted (Contact::operator<): deterministic order, so forces sum in the

@@ -17,7 +17,7 @@ auto findIn(Vec& v, std::uint64_t key) -> decltype(&v[0])
 
 } // namespace
 
-std::uint64_t ContactVector::nextVersion()
+std::uint64_t ContactDeferral::nextVersion()
 {
     static std::atomic<std::uint64_t> counter{0};
     return ++counter;

@@ -188,7 +188,7 @@ double weight(const World& w, const Body& b, double gc)
 
 } // namespace
 
-std::uint64_t DiscVector::nextVersion()
+std::uint64_t DiscDeferral::nextVersion()
 {
     static std::atomic<std::uint64_t> counter{0};
     return ++counter;
@@ -196,22 +196,14 @@ std::uint64_t DiscVector::nextVersion()
 
 // One lock for every vector: fills are rare (at an output, a scan, a copy), and the readers
 // that race for the first access of one vector then wait for one fill.
-void DiscVector::fillLocked() const
+void DiscDeferral::fill(std::atomic<DiscSource*>& source, std::vector<Disc>& out)
 {
     static std::mutex lock;
     const std::lock_guard<std::mutex> guard(lock);
-    DiscSource* s = source_.load(std::memory_order_relaxed);
+    DiscSource* s = source.load(std::memory_order_relaxed);
     if (!s) return;
-    s->fillDiscs(v_);
-    source_.store(nullptr, std::memory_order_release);
-}
-
-void DiscVector::release()
-{
-    DiscSource* s = source_.load(std::memory_order_relaxed);
-    if (!s) return;
-    source_.store(nullptr, std::memory_order_relaxed);
-    s->discsReleased(this);
+    s->fillDiscs(out);
+    source.store(nullptr, std::memory_order_release);
 }
 
 double World::weightX(const Disc& disc) const { return weight(*this, disc, settings.gx); }
