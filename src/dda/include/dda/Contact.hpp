@@ -129,7 +129,6 @@ struct ContactDeferral
         s->fillContacts(out);
     }
     static void release(ContactSource* source, const ContactVector* list) { source->contactsReleased(list); }
-    static std::uint64_t nextVersion();
 };
 
 //! The active contacts, sorted (Contact::operator<): deterministic order, so forces sum in the

@@ -11,8 +11,7 @@
 //   - sizeOwed: true when a fill may change the size, so that size() and empty() fill first;
 //   - fill(source, v): writes what the source owes into v and clears source (under a lock,
 //     or not, as the use needs);
-//   - release(source, vector): tells a source the vector no longer waits on it;
-//   - nextVersion(): a counter, unique across the vectors of one Policy.
+//   - release(source, vector): tells a source the vector no longer waits on it.
 
 #include <atomic>
 #include <cstddef>
@@ -22,6 +21,10 @@
 #include <vector>
 
 namespace dda {
+
+//! A new version for a DeferredVector: one counter for every vector of every kind, so that
+//! two vectors never share a version.
+std::uint64_t nextDeferredVersion();
 
 template<class T, class Source, class Policy>
 class DeferredVector
@@ -134,14 +137,14 @@ public:
     //! Fills it now when deferred.
     void materialise() const { fill(); }
     Source* deferredTo() const { return source_.load(std::memory_order_acquire); }
-    //! Changes at assignment, deferral and the writes the Policy counts; unique across the
-    //! vectors of one Policy. (Not to be called while another thread writes through a
+    //! Changes at assignment, deferral and the writes the Policy counts; unique across
+    //! vectors. (Not to be called while another thread writes through a
     //! non-const access.)
     std::uint64_t version() const
     {
         if (changed_.load(std::memory_order_relaxed))
         {
-            version_ = Policy::nextVersion();
+            version_ = nextDeferredVersion();
             changed_.store(false, std::memory_order_relaxed);
         }
         return version_;
@@ -181,14 +184,14 @@ private:
     }
     void touch()
     {
-        version_ = Policy::nextVersion();
+        version_ = nextDeferredVersion();
         changed_.store(false, std::memory_order_relaxed);
     }
 
     mutable std::vector<T> v_;
     mutable std::atomic<Source*> source_{nullptr};
     mutable std::atomic<bool> changed_{false};
-    mutable std::uint64_t version_ = Policy::nextVersion();
+    mutable std::uint64_t version_ = nextDeferredVersion();
 };
 
 } // namespace dda

@@ -57,7 +57,6 @@ struct DiscDeferral
     static constexpr bool sizeOwed = false;
     static void fill(std::atomic<DiscSource*>& source, std::vector<Disc>& out);
     static void release(DiscSource* source, const DiscVector* list) { source->discsReleased(list); }
-    static std::uint64_t nextVersion();
 };
 
 } // namespace dda

@@ -1,7 +1,6 @@
 #include "dda/Contact.hpp"
 
 #include <algorithm>
-#include <atomic>
 
 namespace dda {
 
@@ -16,12 +15,6 @@ auto findIn(Vec& v, std::uint64_t key) -> decltype(&v[0])
 }
 
 } // namespace
-
-std::uint64_t ContactDeferral::nextVersion()
-{
-    static std::atomic<std::uint64_t> counter{0};
-    return ++counter;
-}
 
 const Contact* ContactList::find(int i, int k, bool wall) const
 {

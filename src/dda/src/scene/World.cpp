@@ -188,12 +188,6 @@ double weight(const World& w, const Body& b, double gc)
 
 } // namespace
 
-std::uint64_t DiscDeferral::nextVersion()
-{
-    static std::atomic<std::uint64_t> counter{0};
-    return ++counter;
-}
-
 // One lock for every vector: fills are rare (at an output, a scan, a copy), and the readers
 // that race for the first access of one vector then wait for one fill.
 void DiscDeferral::fill(std::atomic<DiscSource*>& source, std::vector<Disc>& out)
