@@ -204,13 +204,7 @@ struct Lean
 
 int main(int argc, char** argv)
 {
-    std::map<std::string, std::string> args;
-    for (int i = 1; i < argc; ++i)
-    {
-        const char* eq = std::strchr(argv[i], '=');
-        if (!eq) { std::fprintf(stderr, "leanExplicitBench: expected key=value, got '%s'\n", argv[i]); return 2; }
-        args[std::string(argv[i], std::size_t(eq - argv[i]))] = eq + 1;
-    }
+    const auto args = ddabench::parseArgs(argc, argv, "leanExplicitBench");
     const int nBase = int(num(args, "nBase", 44));
     const long steps = long(num(args, "steps", 5000));
     const double dt = num(args, "dt", 4e-6);

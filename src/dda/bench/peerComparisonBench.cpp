@@ -46,28 +46,13 @@ namespace {
 
 using ddabench::processCpuSeconds;
 using ddabench::num;
-
-std::map<std::string, std::string> parseArgs(int argc, char** argv)
-{
-    std::map<std::string, std::string> a;
-    for (int i = 1; i < argc; ++i)
-    {
-        const char* eq = std::strchr(argv[i], '=');
-        if (!eq)
-        {
-            std::fprintf(stderr, "peerComparisonBench: expected key=value, got '%s'\n", argv[i]);
-            std::exit(2);
-        }
-        a[std::string(argv[i], std::size_t(eq - argv[i]))] = eq + 1;
-    }
-    return a;
-}
+using ddabench::parseArgs;
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-    const auto args = parseArgs(argc, argv);
+    const auto args = parseArgs(argc, argv, "peerComparisonBench");
     const std::string integratorName = args.count("integrator") ? args.at("integrator") : "explicit";
     const int nBase = int(num(args, "nBase", 44));
     const long steps = long(num(args, "steps", 5000));

@@ -27,6 +27,7 @@
 // simulated second, the largest displacement from the start over d (the heap "stays put")
 // and the largest distance between the two integrators' end states over d.
 
+#include "BenchCommon.hpp"
 #include "dda/ContactPass.hpp"
 #include "dda/EnergyConsistentIntegrator.hpp"
 #include "dda/ExplicitIntegrator.hpp"
@@ -47,32 +48,9 @@
 
 namespace {
 
-double cpuSeconds()
-{
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9*double(t.tv_nsec);
-}
-
-std::map<std::string, std::string> parseArgs(int argc, char** argv)
-{
-    std::map<std::string, std::string> a;
-    for (int i = 1; i < argc; ++i) {
-        const char* eq = std::strchr(argv[i], '=');
-        if (!eq) {
-            std::fprintf(stderr, "stiffHeapNewtonBench: expected key=value, got '%s'\n", argv[i]);
-            std::exit(2);
-        }
-        a[std::string(argv[i], std::size_t(eq - argv[i]))] = eq + 1;
-    }
-    return a;
-}
-
-double num(const std::map<std::string, std::string>& a, const char* key, double def)
-{
-    const auto it = a.find(key);
-    return it == a.end() ? def : std::stod(it->second);
-}
+using ddabench::num;
+using ddabench::parseArgs;
+using ddabench::processCpuSeconds;
 
 double largestDistance(const dda::World& a, const dda::World& b)
 {
@@ -154,7 +132,7 @@ void printTrace(const std::vector<dda::EnergyConsistentIntegrator::IterateTrace>
 
 int main(int argc, char** argv)
 {
-    const auto args = parseArgs(argc, argv);
+    const auto args = parseArgs(argc, argv, "stiffHeapNewtonBench");
     const int nBase = int(num(args, "nBase", 10));
     const double d = 0.01, rho = 2650.0;
     const double kn = num(args, "kn", 1e10);
@@ -204,7 +182,7 @@ int main(int argc, char** argv)
     }
     const long traceSteps = long(num(args, "trace", 0.0));
     if (traceSteps > 0) ec.traceIterates(true);
-    const double c0 = cpuSeconds();
+    const double c0 = processCpuSeconds();
     try {
         for (; done < steps; ++done) {
             const long restarted = ec.restartsConverged();
@@ -227,7 +205,7 @@ int main(int argc, char** argv)
     } catch (const std::exception& e) {
         error = e.what();
     }
-    const double cpuEc = cpuSeconds() - c0;
+    const double cpuEc = processCpuSeconds() - c0;
 
     std::printf("discs=%zu dtCrit=%.4e factor=%g dt=%.4e T=%.4e steps=%ld done=%ld "
                 "newtonMean=%.3f newtonMeanLate=%.3f newtonMax=%d newtonAll=%.3f cutSteps=%ld cpu=%.4g "
@@ -246,7 +224,7 @@ int main(int argc, char** argv)
         dda::evaluateContacts(we);
         const double h = 0.3*dtCrit;
         const long n = std::max(1L, long(std::ceil(T/h)));
-        const double c1 = cpuSeconds();
+        const double c1 = processCpuSeconds();
         const long every = std::max(1L, n/steps);
         for (long k = 0; k < n; ++k) {
             ex.step(we, T/n);
@@ -255,7 +233,7 @@ int main(int argc, char** argv)
                             we.time, kineticEnergy(we), we.energy.elastic(),
                             we.energy.gravitational - g0);
         }
-        const double cpuEx = cpuSeconds() - c1;
+        const double cpuEx = processCpuSeconds() - c1;
         std::printf(" explicitSteps=%ld explicitCpu=%.4g explicitCpuPerSimSecond=%.4g "
                     "endStateDiff=%.3e cpuRatio=%.3g",
                     n, cpuEx, cpuEx/T, largestDistance(w, we)/d, cpuEc/cpuEx);

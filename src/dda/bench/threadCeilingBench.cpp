@@ -33,23 +33,8 @@
 namespace {
 
 using ddabench::num;
+using ddabench::parseArgs;
 using ddabench::processCpuSeconds;
-
-std::map<std::string, std::string> parseArgs(int argc, char** argv)
-{
-    std::map<std::string, std::string> a;
-    for (int i = 1; i < argc; ++i)
-    {
-        const char* eq = std::strchr(argv[i], '=');
-        if (!eq)
-        {
-            std::fprintf(stderr, "threadCeilingBench: expected key=value, got '%s'\n", argv[i]);
-            std::exit(1);
-        }
-        a[std::string(argv[i], std::size_t(eq - argv[i]))] = eq + 1;
-    }
-    return a;
-}
 
 struct alignas(64) Record { double v[8]; };
 
@@ -162,7 +147,7 @@ void report(const char* what, const Best& b, int T, double perStep, const char* 
 
 int main(int argc, char** argv)
 {
-    const auto args = parseArgs(argc, argv);
+    const auto args = parseArgs(argc, argv, "threadCeilingBench");
     const int T = int(num(args, "threads", 2));
     const long steps = long(num(args, "steps", 2000));
     const double mib = num(args, "mib", 8), bigMib = num(args, "bigMib", 1024);
