@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <functional>
+#include <initializer_list>
 #include <string>
 
 using namespace ddaTest;
@@ -122,6 +124,28 @@ void expectSameOnEveryThreadCount(bool periodic)
     }
 }
 
+
+//! Each bad value of the environment variable is refused by read() with a dda::Error that
+//! quotes it.
+void expectRefusedNamingTheValue(const char* variable, std::initializer_list<const char*> bad,
+                                 const std::function<void()>& read)
+{
+    for (const char* value : bad)
+    {
+        setenv(variable, value, 1);
+        try
+        {
+            read();
+            ADD_FAILURE() << variable << "=" << value << " accepted";
+        }
+        catch (const dda::Error& e)
+        {
+            EXPECT_NE(std::string(e.what()).find(std::string("'") + value + "'"),
+                      std::string::npos) << e.what();
+        }
+    }
+}
+
 } // namespace
 
 TEST(Threads, ExplicitHeapIsBitIdenticalOnOneTwoAndThreeThreads)
@@ -142,20 +166,8 @@ TEST(Threads, CountComesFromOmpNumThreads)
     EXPECT_EQ(dda::defaultThreadCount(), 3);
     setenv("OMP_NUM_THREADS", "2,1", 1);   // OpenMP's nested list: its first entry
     EXPECT_EQ(dda::defaultThreadCount(), 2);
-    for (const char* bad : {"0", "-2", "two", "2x"})
-    {
-        setenv("OMP_NUM_THREADS", bad, 1);
-        try
-        {
-            dda::defaultThreadCount();
-            ADD_FAILURE() << "OMP_NUM_THREADS=" << bad << " accepted";
-        }
-        catch (const dda::Error& e)
-        {
-            EXPECT_NE(std::string(e.what()).find(std::string("'") + bad + "'"), std::string::npos)
-                << e.what();
-        }
-    }
+    expectRefusedNamingTheValue("OMP_NUM_THREADS", {"0", "-2", "two", "2x"},
+                                [] { dda::defaultThreadCount(); });
     unsetenv("OMP_NUM_THREADS");
     EXPECT_GE(dda::defaultThreadCount(), 1);
     if (old) setenv("OMP_NUM_THREADS", saved.c_str(), 1);
@@ -170,20 +182,8 @@ TEST(Threads, DiscsPerThreadComeFromTheMeasurementOrTheEnvironment)
     EXPECT_EQ(dda::defaultDiscsPerThread(), dda::measuredDiscsPerThread);
     setenv("DDA_DISCS_PER_THREAD", "256", 1);
     EXPECT_EQ(dda::defaultDiscsPerThread(), 256u);
-    for (const char* bad : {"0", "-5", "many", "12k"})
-    {
-        setenv("DDA_DISCS_PER_THREAD", bad, 1);
-        try
-        {
-            dda::defaultDiscsPerThread();
-            ADD_FAILURE() << "DDA_DISCS_PER_THREAD=" << bad << " accepted";
-        }
-        catch (const dda::Error& e)
-        {
-            EXPECT_NE(std::string(e.what()).find(std::string("'") + bad + "'"), std::string::npos)
-                << e.what();
-        }
-    }
+    expectRefusedNamingTheValue("DDA_DISCS_PER_THREAD", {"0", "-5", "many", "12k"},
+                                [] { dda::defaultDiscsPerThread(); });
     if (old) setenv("DDA_DISCS_PER_THREAD", saved.c_str(), 1);
     else unsetenv("DDA_DISCS_PER_THREAD");
     EXPECT_THROW(dda::setDiscsPerThread(0), dda::Error);

@@ -15,6 +15,7 @@
 #include <condition_variable>
 #include <cstdlib>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -213,6 +214,24 @@ Pool& pool()
     return p;
 }
 
+//! text (all of the environment variable's value, or its first entry) as an integer in
+//! [1, largest]; else a dda::Error naming the variable, its value and what it sets
+long positiveInteger(const char* variable, const std::string& value, const std::string& text,
+                     long largest, const char* meaning)
+{
+    std::size_t used = 0;
+    long n = 0;
+    try { n = std::stol(text, &used); } catch (...) { used = 0; }
+    if (used == 0 || used != text.size() || n < 1 || n > largest)
+    {
+        std::ostringstream os;
+        os << "dda threads: environment variable " << variable << " = '" << value
+           << "' is not a positive integer (" << meaning << ")";
+        throw Error(os.str());
+    }
+    return n;
+}
+
 } // namespace
 
 int defaultThreadCount()
@@ -222,18 +241,9 @@ int defaultThreadCount()
     {
         // its first entry (OpenMP reads "4,2" as 4 at the outer level)
         const std::string value(env);
-        const std::string first = value.substr(0, value.find(','));
-        std::size_t used = 0;
-        long T = 0;
-        try { T = std::stol(first, &used); } catch (...) { used = 0; }
-        if (used == 0 || used != first.size() || T < 1 || T > 4096)
-        {
-            std::ostringstream os;
-            os << "dda threads: environment variable OMP_NUM_THREADS = '" << value
-               << "' is not a positive integer (the number of threads)";
-            throw Error(os.str());
-        }
-        return static_cast<int>(T);
+        return static_cast<int>(positiveInteger("OMP_NUM_THREADS", value,
+                                                value.substr(0, value.find(',')), 4096,
+                                                "the number of threads"));
     }
     cpu_set_t mask;
     CPU_ZERO(&mask);
@@ -298,17 +308,9 @@ std::size_t defaultDiscsPerThread()
     const char* env = std::getenv("DDA_DISCS_PER_THREAD");
     if (!env || !*env) return measuredDiscsPerThread;
     const std::string value(env);
-    std::size_t used = 0;
-    long n = 0;
-    try { n = std::stol(value, &used); } catch (...) { used = 0; }
-    if (used == 0 || used != value.size() || n < 1)
-    {
-        std::ostringstream os;
-        os << "dda threads: environment variable DDA_DISCS_PER_THREAD = '" << value
-           << "' is not a positive integer (the fewest discs per thread of a step)";
-        throw Error(os.str());
-    }
-    return std::size_t(n);
+    return std::size_t(positiveInteger("DDA_DISCS_PER_THREAD", value, value,
+                                       std::numeric_limits<long>::max(),
+                                       "the fewest discs per thread of a step"));
 }
 
 std::size_t discsPerThread()
