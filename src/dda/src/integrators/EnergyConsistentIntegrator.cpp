@@ -871,33 +871,30 @@ long EnergyConsistentIntegrator::newtonIterationsTotal() const
 bool EnergyConsistentIntegrator::restartWhole(const World& start, World& world, double dt,
                                               StepReport& report)
 {
+    // the whole step's attempt again, Newton started from the pieces' summed increments
     Workspace& ws = *ws_;
     World whole = start;
-    if (!whole.contactsCurrent) evaluateContacts(whole);
     ws.forcedStart = ws.pieceSum;
     ws.canCut = true;
-    bool converged = false;
+    std::string failure;
+    StepReport r;
     try {
-        Step s(*this, whole, dt);
-        converged = s.newton();
-        ws.forcedStart.resize(0);
-        if (!converged) {
-            ++restartsFailed_;
-            return false;
-        }
-        const StepReport r = s.commit();
-        report.newtonIterations += r.newtonIterations;
-        report.residual = r.residual;
-    } catch (const Error&) {
+        r = attempt(whole, dt, failure);
+    } catch (const Error& e) {
         // the pieces' answer stands: the world is left at their end, a valid step
-        ws.forcedStart.resize(0);
-        ++restartsFailed_;
-        return false;
+        failure = e.what();
     } catch (...) {
         ws.forcedStart.resize(0);
         throw;
     }
+    ws.forcedStart.resize(0);
+    if (!failure.empty()) {
+        ++restartsFailed_;
+        return false;
+    }
     ++restartsConverged_;
+    report.newtonIterations += r.newtonIterations;
+    report.residual = r.residual;
     report.converged = true;
     report.message.clear();
     world = std::move(whole);
