@@ -903,6 +903,19 @@ void Foam::ddaFoam::discDecomposition::advance
     // rank, or in the merge after the last)
     std::string failure;
     bool anyFailed = false;
+    // the caller's loads of this rank's owned discs (the drag of its grains
+    // in flight); their failure is this rank's verdict, as a failed step's
+    const auto loads = [&](const dda::World& w)
+    {
+        try
+        {
+            beforeStep(h);
+        }
+        catch (const dda::Error& e)
+        {
+            failure = loadsFailed(w, h, e.what());
+        }
+    };
     for (label k = 0; k < max(nSub, label(1)); ++k)
     {
         const double t0 = cpuNow();
@@ -921,19 +934,7 @@ void Foam::ddaFoam::discDecomposition::advance
                 d.x = s.x; d.y = s.y; d.theta = s.theta;
                 d.vx = s.vx; d.vy = s.vy; d.omega = s.omega;
             }
-            // a failure of the loads (the drag of a grain in flight this
-            // rank owns) is this rank's verdict, as a failed step's
-            if (failure.empty())
-            {
-                try
-                {
-                    beforeStep(h);
-                }
-                catch (const dda::Error& e)
-                {
-                    failure = loadsFailed(*w, h, e.what());
-                }
-            }
+            if (failure.empty()) loads(*w);
             takeLoads(whole);
         }
         const verdicts any =
@@ -960,14 +961,7 @@ void Foam::ddaFoam::discDecomposition::advance
                 // owner: set them here, from the same (merged) state; a
                 // failure goes with the next exchange (this rank skips the
                 // step, every rank stops at the next sub-step)
-                try
-                {
-                    beforeStep(h);
-                }
-                catch (const dda::Error& e)
-                {
-                    failure = loadsFailed(*w, h, e.what());
-                }
+                loads(*w);
                 takeLoads(whole);
             }
             thisSplit = cpuNow() - s0;
