@@ -156,7 +156,17 @@ public:
     long restartsConverged() const { return restartsConverged_; }
     long restartsFailed() const { return restartsFailed_; }
 
+    //! Variants of the augmented Newton (ImplicitSettings::augmentedFriction), for the
+    //! measurements: guard, the stick linearisation for a pair whose active set just changed
+    //! (its first two changes); search 1, the potential line search on u with lambda carried
+    //! along (Armijo on the merit where it fails); reset, lambda reset to the return-mapped
+    //! forces after the line search where that lowers the merit.
+    void augmentedVariant(bool guard, int search, bool reset)
+    { augGuard_ = guard; augSearch_ = search; augReset_ = reset; }
+
 private:
+    bool augGuard_ = false, augReset_ = false;
+    int augSearch_ = 0;
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);
     //! The restart of restartFromPieces over dt from start; on success world is its end

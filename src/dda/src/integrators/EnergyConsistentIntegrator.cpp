@@ -371,8 +371,9 @@ struct EnergyConsistentIntegrator::Step
     Eigen::VectorXd R, Rtrial, qTrial, delta;
     // the augmented Newton: the pairs' tangential forces, their equations C and active sets
     // (0 stick, +-1 slip), the momentum residual with them, its merit, the direction's part
-    Eigen::VectorXd lam, lamTrial, dlam, C, Ctrial, Raug, RaugTrial;
-    std::vector<int> active, activeTrial;
+    Eigen::VectorXd lam, lamTrial, dlam, C, Ctrial, Raug, RaugTrial, ft, ftTrial;
+    std::vector<int> active, activeTrial, activeBefore, acSwitches;
+    std::vector<char> acChanged;
     double merit = 0.0;
     double scale = 0.0, res = 0.0;
     double stepLength = 0.0;    // the last line search's lambda
@@ -404,7 +405,8 @@ struct EnergyConsistentIntegrator::Step
     bool newtonAugmented();
     double augmentedResidual(const Eigen::VectorXd& q, const Eigen::VectorXd& lam,
                              Eigen::VectorXd& Rstd, double& sc, double& resStd,
-                             Eigen::VectorXd& Ra, Eigen::VectorXd& Cv, std::vector<int>& act);
+                             Eigen::VectorXd& Ra, Eigen::VectorXd& Cv, std::vector<int>& act,
+                             Eigen::VectorXd& ftv);
     bool augmentedDirection();
     void augmentedLineSearch();
     bool potentialLineSearch();
@@ -909,18 +911,21 @@ bool EnergyConsistentIntegrator::Step::augmentedOn() const
 // residual()), R_a, C and the active sets; returns the merit
 double EnergyConsistentIntegrator::Step::augmentedResidual(
     const Eigen::VectorXd& q, const Eigen::VectorXd& lam, Eigen::VectorXd& Rstd, double& sc,
-    double& resStd, Eigen::VectorXd& Ra, Eigen::VectorXd& Cv, std::vector<int>& act)
+    double& resStd, Eigen::VectorXd& Ra, Eigen::VectorXd& Cv, std::vector<int>& act,
+    Eigen::VectorXd& ftv)
 {
     resStd = residual(q, Rstd, sc);
     const double rho = self.settings_.augmentedFriction;
     Eigen::VectorXd F = Eigen::VectorXd::Zero(n);
     Cv.resize(Eigen::Index(pd.size()));
+    ftv.resize(Eigen::Index(pd.size()));
     act.resize(pd.size());
     for (std::size_t c = 0; c < pd.size(); ++c) {
         const dg::TangentialStep& ts = evals[c].tangential;
         const double capF = law.kt*ts.cap;   // mu fN of the step
         const double g0c = ts.branch.clamp != 0 ? ts.branch.clamp*ts.cap : ts.gT0;
         const double ft = 0.5*law.kt*(g0c + ts.trial);
+        ftv[Eigen::Index(c)] = ft;
         const double l = lam[Eigen::Index(c)];
         const double aug = l + rho*(ft - l);
         int a = 0;
@@ -940,6 +945,12 @@ bool EnergyConsistentIntegrator::Step::augmentedDirection()
     const double rho = self.settings_.augmentedFriction;
     std::vector<dg::TangentialJacobian>& tj = self.ws_->tangential;
     tj.assign(pd.size(), dg::TangentialJacobian{});
+    // the branch each pair is linearised on, and its equation's value there
+    std::vector<int> lin(pd.size(), 0);
+    auto linC = [&](std::size_t c) {
+        const Eigen::Index i = Eigen::Index(c);
+        return lin[c] == active[c] ? C[i] : rho*(lam[i] - ft[i]);
+    };
     trip.clear();
     for (int a = 0; a < n; ++a) trip.emplace_back(a, a, mass[a]);
     Eigen::VectorXd rhs = -Raug;
@@ -948,7 +959,9 @@ bool EnergyConsistentIntegrator::Step::augmentedDirection()
     for (std::size_t c = 0; c < pd.size(); ++c) {
         const PairData& p = pd[c];
         dg::TangentialBranch b = evals[c].tangential.branch;
-        b.slip = 2*active[c];
+        const bool guarded = self.augGuard_ && acChanged[c] && acSwitches[c] <= 2;
+        lin[c] = guarded ? 0 : active[c];
+        b.slip = 2*lin[c];
         evaluatePair(p, pose(p.i, p.dofI, q1), p.wall ? wallPose : pose(p.k, p.dofK, q1),
                      law, friction, chi, dt, true, e, &b, &tj[c]);
         const double dl = lam[Eigen::Index(c)] - e.tangential.fT;
@@ -956,8 +969,7 @@ bool EnergyConsistentIntegrator::Step::augmentedDirection()
             for (int k = 0; k < 6; ++k) dQ[r][k] = e.dQ[r][k] + dl*tj[c].dGT[r][k];
         const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
         addPairBlocks(trip, dofs, 3, h2, dQ);
-        const double d = active[c] == 0 ? rho : 1.0;
-        const double s = -h2*C[Eigen::Index(c)]/d;
+        const double s = -h2*linC(c)/(lin[c] == 0 ? rho : 1.0);
         for (int r = 0; r < 3; ++r) {
             if (p.dofI >= 0) rhs[p.dofI + r] += s*tj[c].GT[r];
             if (dofs[1] >= 0) rhs[dofs[1] + r] += s*tj[c].GT[3 + r];
@@ -970,7 +982,7 @@ bool EnergyConsistentIntegrator::Step::augmentedDirection()
     dlam.resize(Eigen::Index(pd.size()));
     for (std::size_t c = 0; c < pd.size(); ++c) {
         const PairData& p = pd[c];
-        double v = -C[Eigen::Index(c)]/(active[c] == 0 ? rho : 1.0);
+        double v = -linC(c)/(lin[c] == 0 ? rho : 1.0);
         for (int r = 0; r < 3; ++r) {
             if (p.dofI >= 0) v += tj[c].dFT[r]*delta[p.dofI + r];
             if (!p.wall && p.dofK >= 0) v += tj[c].dFT[3 + r]*delta[p.dofK + r];
@@ -984,6 +996,12 @@ bool EnergyConsistentIntegrator::Step::augmentedDirection()
 // -2 merit where it is differentiable)
 void EnergyConsistentIntegrator::Step::augmentedLineSearch()
 {
+    if (self.augSearch_ == 1 && potentialLineSearch()) {
+        backtracked = false;
+        lam += stepLength*dlam;
+        merit = augmentedResidual(q1, lam, R, scale, res, Raug, C, active, ft);
+        return;
+    }
     backtracked = true;
     double lambda = 1.0, resTrial = 0.0, scaleTrial = 0.0, mTrial = 0.0;
     for (int ls = 0; ls < 12; ++ls, lambda *= 0.5) {
@@ -991,11 +1009,12 @@ void EnergyConsistentIntegrator::Step::augmentedLineSearch()
         lamTrial = lam + lambda*dlam;
         stepLength = lambda;
         mTrial = augmentedResidual(qTrial, lamTrial, Rtrial, scaleTrial, resTrial, RaugTrial,
-                                   Ctrial, activeTrial);
+                                   Ctrial, activeTrial, ftTrial);
         if (std::isfinite(mTrial) && mTrial <= (1.0 - 2e-4*lambda)*merit) break;
     }
     q1 = qTrial;  lam = lamTrial;  R = Rtrial;  Raug = RaugTrial;  C = Ctrial;
     active = activeTrial;  res = resTrial;  scale = scaleTrial;  merit = mTrial;
+    ft = ftTrial;
 }
 
 // Newton on (u, lambda), started at the predictor's u with lambda its return-mapped forces
@@ -1008,7 +1027,11 @@ bool EnergyConsistentIntegrator::Step::newtonAugmented()
     auto restartForces = [&]() {
         lam.resize(Eigen::Index(pd.size()));
         for (std::size_t c = 0; c < pd.size(); ++c) lam[Eigen::Index(c)] = evals[c].tangential.fT;
-        merit = augmentedResidual(q1, lam, R, scale, res, Raug, C, active);
+        merit = augmentedResidual(q1, lam, R, scale, res, Raug, C, active, ft);
+        activeBefore = active;
+        acSwitches.assign(pd.size(), 0);
+        acChanged.assign(pd.size(), 0);
+        for (std::size_t c = 0; c < pd.size(); ++c) acChanged[c] = !pd[c].settled;
     };
     restartForces();
     self.history_.push_back(res);
@@ -1021,11 +1044,27 @@ bool EnergyConsistentIntegrator::Step::newtonAugmented()
         ++self.ws_->iterationsTotal;
         if (!augmentedDirection()) return false;
         augmentedLineSearch();
+        if (self.augReset_) {
+            Eigen::VectorXd reset(lam.size());
+            for (std::size_t c = 0; c < pd.size(); ++c)
+                reset[Eigen::Index(c)] = evals[c].tangential.fT;
+            const double m = augmentedResidual(q1, reset, Rtrial, scale, res, RaugTrial, Ctrial,
+                                               activeTrial, ftTrial);
+            if (m < merit) {
+                lam = reset; Raug = RaugTrial; C = Ctrial; active = activeTrial; ft = ftTrial;
+                merit = m;
+            }
+        }
         const double move = largestMove(q1);
         if (move > reach) {
             detect(1.5*move);
             restartForces();
         }
+        for (std::size_t c = 0; c < pd.size(); ++c) {
+            acChanged[c] = active[c] != activeBefore[c];
+            acSwitches[c] += acChanged[c];
+        }
+        activeBefore = active;
         self.history_.push_back(res);
         if (self.tracing_) traceIterate();
     }
