@@ -252,6 +252,7 @@ struct TangentialJacobian
     double GT[6] = {0, 0, 0, 0, 0, 0};  //!< dQ/dfT: (t, l_i) on i, (-t, l_k) on k [-, m]
     double dFT[6] = {0, 0, 0, 0, 0, 0}; //!< d fT / dz on the evaluated branch [N/m, N]
     double dGT[6][6] = {};              //!< dGT[r][c] = dGT_r/dz_c (the turning t, the arms)
+    double dCap[6] = {0, 0, 0, 0, 0, 0};//!< d cap / dz (cap = mu fN/kt) [-, m]
 };
 
 //! The contact over a step of dt [s] with increments z (see above), tangential history gT0

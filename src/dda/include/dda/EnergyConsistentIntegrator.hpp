@@ -161,11 +161,13 @@ public:
     //! (its first two changes); search 1, the potential line search on u with lambda carried
     //! along (Armijo on the merit where it fails); reset, lambda reset to the return-mapped
     //! forces after the line search where that lowers the merit.
-    void augmentedVariant(bool guard, int search, bool reset)
-    { augGuard_ = guard; augSearch_ = search; augReset_ = reset; }
+    //! fb: the slip amount an unknown with the Fischer-Burmeister equation instead of
+    //! Alart-Curnier's force.
+    void augmentedVariant(bool guard, int search, bool reset, bool fb = false)
+    { augGuard_ = guard; augSearch_ = search; augReset_ = reset; augFB_ = fb; }
 
 private:
-    bool augGuard_ = false, augReset_ = false;
+    bool augGuard_ = false, augReset_ = false, augFB_ = false;
     int augSearch_ = 0;
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);

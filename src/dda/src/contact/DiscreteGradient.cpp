@@ -452,7 +452,7 @@ ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double 
             tj->GT[r] = G[r];
             for (int c = 0; c < 6; ++c) tj->dGT[r][c] = sG[r]*dG[r]->v[c];
         }
-        for (int c = 0; c < 6; ++c) tj->dFT[c] = dFT.v[c];
+        for (int c = 0; c < 6; ++c) { tj->dFT[c] = dFT.v[c]; tj->dCap[c] = dCap.v[c]; }
     }
     return e;
 }

@@ -409,6 +409,11 @@ struct EnergyConsistentIntegrator::Step
                              Eigen::VectorXd& ftv);
     bool augmentedDirection();
     void augmentedLineSearch();
+    void fbTerms(std::size_t c, const dg::TangentialJacobian& tj, double& phi, double& pb,
+                 double& D, double& m, int& sg, double (&dm)[6]) const;
+    void fbBlend(std::size_t c, const dg::ContactStep& e, const dg::TangentialJacobian& tj,
+                 double (&dQ)[6][6], Eigen::VectorXd& rhs) const;
+    double fbSlipIncrement(std::size_t c, const dg::TangentialJacobian& tj) const;
     bool potentialLineSearch();
     void traceIterate();
     std::string failure() const;
@@ -927,6 +932,18 @@ double EnergyConsistentIntegrator::Step::augmentedResidual(
         const double ft = 0.5*law.kt*(g0c + ts.trial);
         ftv[Eigen::Index(c)] = ft;
         const double l = lam[Eigen::Index(c)];
+        if (self.augFB_) {
+            // Fischer-Burmeister on the slip gamma >= 0 (in m): fT = kt (m - s gamma),
+            // phi(gamma, cap - |m| + gamma) = 0
+            const double m = 0.5*(g0c + ts.trial);
+            const int sg = m >= 0.0 ? 1 : -1;
+            const double a = l, b = ts.cap - std::abs(m) + l;
+            act[c] = sg;
+            Cv[Eigen::Index(c)] = law.kt*(a + b - std::sqrt(a*a + b*b));
+            const double fT = law.kt*(m - sg*l);
+            if (fT != ts.fT) addTangential(pd[c], evals[c], fT - ts.fT, F);
+            continue;
+        }
         const double aug = l + rho*(ft - l);
         int a = 0;
         if (aug > capF || (capF == 0.0 && aug >= 0.0)) a = 1;
@@ -959,6 +976,15 @@ bool EnergyConsistentIntegrator::Step::augmentedDirection()
     for (std::size_t c = 0; c < pd.size(); ++c) {
         const PairData& p = pd[c];
         dg::TangentialBranch b = evals[c].tangential.branch;
+        if (self.augFB_) {
+            b.slip = 0;
+            evaluatePair(p, pose(p.i, p.dofI, q1), p.wall ? wallPose : pose(p.k, p.dofK, q1),
+                         law, friction, chi, dt, true, e, &b, &tj[c]);
+            fbBlend(c, e, tj[c], dQ, rhs);
+            const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
+            addPairBlocks(trip, dofs, 3, h2, dQ);
+            continue;
+        }
         const bool guarded = self.augGuard_ && acChanged[c] && acSwitches[c] <= 2;
         lin[c] = guarded ? 0 : active[c];
         b.slip = 2*lin[c];
@@ -982,6 +1008,10 @@ bool EnergyConsistentIntegrator::Step::augmentedDirection()
     dlam.resize(Eigen::Index(pd.size()));
     for (std::size_t c = 0; c < pd.size(); ++c) {
         const PairData& p = pd[c];
+        if (self.augFB_) {
+            dlam[Eigen::Index(c)] = fbSlipIncrement(c, tj[c]);
+            continue;
+        }
         double v = -linC(c)/(lin[c] == 0 ? rho : 1.0);
         for (int r = 0; r < 3; ++r) {
             if (p.dofI >= 0) v += tj[c].dFT[r]*delta[p.dofI + r];
@@ -990,6 +1020,65 @@ bool EnergyConsistentIntegrator::Step::augmentedDirection()
         dlam[Eigen::Index(c)] = v;
     }
     return dlam.allFinite();
+}
+
+// The Fischer-Burmeister pair's terms at the iterate (augmentedVariant fb): phi (m), its
+// derivative by b (pb), D = d phi/d gamma, the spring's mid-step value m, its sign, dm/dz
+void EnergyConsistentIntegrator::Step::fbTerms(std::size_t c, const dg::TangentialJacobian& tj,
+                                               double& phi, double& pb, double& D, double& m,
+                                               int& sg, double (&dm)[6]) const
+{
+    const dg::TangentialStep& ts = evals[c].tangential;
+    const double g0c = ts.branch.clamp != 0 ? ts.branch.clamp*ts.cap : ts.gT0;
+    m = 0.5*(g0c + ts.trial);
+    sg = m >= 0.0 ? 1 : -1;
+    const double a = lam[Eigen::Index(c)], b = ts.cap - std::abs(m) + a;
+    const double r = std::sqrt(a*a + b*b);
+    phi = a + b - r;
+    const double pa = r > 0.0 ? 1.0 - a/r : 1.0 - std::sqrt(0.5);
+    pb = r > 0.0 ? 1.0 - b/r : 1.0 - std::sqrt(0.5);
+    D = pa + pb;   // d phi/d gamma (da = db = dgamma), > 0
+    for (int k = 0; k < 6; ++k) dm[k] = tj.dFT[k]/law.kt;   // the stick branch's dFT = kt dm
+}
+
+// dQ of the pair with gamma eliminated: the stick evaluation e's plus the blend of its
+// linearised force, dfT = kt ((1 - w) dm + w s dcap) + kt s phi/D with w = pb/D in [0, 1]
+void EnergyConsistentIntegrator::Step::fbBlend(std::size_t c, const dg::ContactStep& e,
+                                               const dg::TangentialJacobian& tj,
+                                               double (&dQ)[6][6], Eigen::VectorXd& rhs) const
+{
+    double phi, pb, D, m, dm[6];
+    int sg;
+    fbTerms(c, tj, phi, pb, D, m, sg, dm);
+    const double w = pb/D;
+    const double fT = law.kt*(m - sg*lam[Eigen::Index(c)]);
+    const double dl = fT - e.tangential.fT;
+    for (int r = 0; r < 6; ++r)
+        for (int k = 0; k < 6; ++k)
+            dQ[r][k] = e.dQ[r][k] + dl*tj.dGT[r][k]
+                     + tj.GT[r]*law.kt*w*(sg*tj.dCap[k] - dm[k]);
+    const PairData& p = pd[c];
+    const double s = h2*law.kt*sg*phi/D;
+    for (int r = 0; r < 3; ++r) {
+        if (p.dofI >= 0) rhs[p.dofI + r] += s*tj.GT[r];
+        if (!p.wall && p.dofK >= 0) rhs[p.dofK + r] += s*tj.GT[3 + r];
+    }
+}
+
+// dgamma = -(phi + pb (dcap - s dm) . du)/D
+double EnergyConsistentIntegrator::Step::fbSlipIncrement(std::size_t c,
+                                                         const dg::TangentialJacobian& tj) const
+{
+    double phi, pb, D, m, dm[6];
+    int sg;
+    fbTerms(c, tj, phi, pb, D, m, sg, dm);
+    const PairData& p = pd[c];
+    double v = 0.0;
+    for (int r = 0; r < 3; ++r) {
+        if (p.dofI >= 0) v += (tj.dCap[r] - sg*dm[r])*delta[p.dofI + r];
+        if (!p.wall && p.dofK >= 0) v += (tj.dCap[3 + r] - sg*dm[3 + r])*delta[p.dofK + r];
+    }
+    return -(phi + pb*v)/D;
 }
 
 // Armijo backtracking on the merit (its derivative along the semi-smooth Newton direction is
@@ -1026,7 +1115,13 @@ bool EnergyConsistentIntegrator::Step::newtonAugmented()
     predictor();
     auto restartForces = [&]() {
         lam.resize(Eigen::Index(pd.size()));
-        for (std::size_t c = 0; c < pd.size(); ++c) lam[Eigen::Index(c)] = evals[c].tangential.fT;
+        for (std::size_t c = 0; c < pd.size(); ++c) {
+            const dg::TangentialStep& ts = evals[c].tangential;
+            const double g0c = ts.branch.clamp != 0 ? ts.branch.clamp*ts.cap : ts.gT0;
+            // Fischer-Burmeister: the slip of the return mapping, max(|m| - cap, 0)
+            lam[Eigen::Index(c)] = self.augFB_
+                ? std::max(0.0, std::abs(0.5*(g0c + ts.trial)) - ts.cap) : ts.fT;
+        }
         merit = augmentedResidual(q1, lam, R, scale, res, Raug, C, active, ft);
         activeBefore = active;
         acSwitches.assign(pd.size(), 0);
