@@ -11,7 +11,7 @@
 //     tolerance=1e-10 maxIterations=25 maxStepCuts=6   ImplicitSettings
 //     chi=0          ImplicitSettings::highFrequencyDissipation
 //     rho=0          ImplicitSettings::augmentedFriction (> 0: the Alart-Curnier Newton)
-//     guard=0 search=0 reset=0 fb=0   EnergyConsistentIntegrator::augmentedVariant
+//     guard=0 search=0 reset=0 fb=0 hybrid=0   EnergyConsistentIntegrator::augmentedVariant
 //     verbose=0      1: the iterations of every step
 //     rattle=0       1: per step, the kinetic and elastic energy, the pairs whose overlap
 //                    alternates (its change reverses sign from one step to the next), the
@@ -160,7 +160,8 @@ int main(int argc, char** argv)
     dda::EnergyConsistentIntegrator ec(is, int(num(args, "maxStepCuts", 6)));
     ec.restartFromPieces(num(args, "restart", ec.restartFromPieces()) != 0.0);
     ec.augmentedVariant(num(args, "guard", 0.0) != 0.0, int(num(args, "search", 0.0)),
-                        num(args, "reset", 0.0) != 0.0, num(args, "fb", 0.0) != 0.0);
+                        num(args, "reset", 0.0) != 0.0, num(args, "fb", 0.0) != 0.0,
+                        num(args, "hybrid", 0.0) != 0.0);
     dda::World w = start;
     dda::evaluateContacts(w);
     long iterations = 0, cuts = 0, done = 0, lateIterations = 0;

@@ -163,11 +163,13 @@ public:
     //! forces after the line search where that lowers the merit.
     //! fb: the slip amount an unknown with the Fischer-Burmeister equation instead of
     //! Alart-Curnier's force.
-    void augmentedVariant(bool guard, int search, bool reset, bool fb = false)
-    { augGuard_ = guard; augSearch_ = search; augReset_ = reset; augFB_ = fb; }
+    //! hybrid: the return-mapped Newton first, the augmented one from where it stagnates.
+    void augmentedVariant(bool guard, int search, bool reset, bool fb = false,
+                          bool hybrid = false)
+    { augGuard_ = guard; augSearch_ = search; augReset_ = reset; augFB_ = fb; augHybrid_ = hybrid; }
 
 private:
-    bool augGuard_ = false, augReset_ = false, augFB_ = false;
+    bool augGuard_ = false, augReset_ = false, augFB_ = false, augHybrid_ = false;
     int augSearch_ = 0;
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);

@@ -402,7 +402,8 @@ struct EnergyConsistentIntegrator::Step
     void lineSearch();
     // the augmented (Alart-Curnier) Newton: each disc pair's tangential force an unknown
     bool augmentedOn() const;
-    bool newtonAugmented();
+    bool newtonAugmented(bool fresh = true);
+    std::size_t stagnationFrom = 0;   // the history's first entry the stagnation rule sees
     double augmentedResidual(const Eigen::VectorXd& q, const Eigen::VectorXd& lam,
                              Eigen::VectorXd& Rstd, double& sc, double& resStd,
                              Eigen::VectorXd& Ra, Eigen::VectorXd& Cv, std::vector<int>& act,
@@ -692,7 +693,7 @@ void EnergyConsistentIntegrator::Step::expectBranches(
 // True when converged.
 bool EnergyConsistentIntegrator::Step::newton()
 {
-    if (augmentedOn()) return newtonAugmented();
+    if (augmentedOn() && !self.augHybrid_) return newtonAugmented();
     const ImplicitSettings& settings = self.settings_;
     self.history_.clear();
     predictor();
@@ -704,7 +705,13 @@ bool EnergyConsistentIntegrator::Step::newton()
         // after step, never corrected
         if (iterations > 0 && res <= std::max(settings.tolerance, floorMargin*floorRel))
             return true;
-        if (iterations >= settings.maxIterations || stagnating()) return false;
+        if (iterations >= settings.maxIterations) return false;
+        if (stagnating()) {
+            if (!augmentedOn()) return false;
+            // hybrid: the augmented Newton from the stalled iterate
+            stagnationFrom = self.history_.size() - 1;
+            return newtonAugmented(false);
+        }
         ++iterations;
         ++self.ws_->iterationsTotal;
         if (!newtonDirection()) return false;
@@ -768,9 +775,10 @@ void EnergyConsistentIntegrator::Step::traceIterate()
 bool EnergyConsistentIntegrator::Step::stagnating() const
 {
     const std::vector<double>& h = self.history_;
-    if (!self.ws_->canCut || int(h.size()) <= stagnationWindow) return false;
+    if (!self.ws_->canCut || int(h.size() - stagnationFrom) <= stagnationWindow) return false;
     const auto recentStart = h.end() - stagnationWindow;
-    const double before = *std::min_element(h.begin(), recentStart);
+    const double before = *std::min_element(h.begin() + std::ptrdiff_t(stagnationFrom),
+                                            recentStart);
     const double recent = *std::min_element(recentStart, h.end());
     return recent > stagnationFactor*before;
 }
@@ -1108,11 +1116,13 @@ void EnergyConsistentIntegrator::Step::augmentedLineSearch()
 
 // Newton on (u, lambda), started at the predictor's u with lambda its return-mapped forces
 // (C = 0); converged on the return-mapped residual at u, as newton()
-bool EnergyConsistentIntegrator::Step::newtonAugmented()
+bool EnergyConsistentIntegrator::Step::newtonAugmented(bool fresh)
 {
     const ImplicitSettings& settings = self.settings_;
-    self.history_.clear();
-    predictor();
+    if (fresh) {
+        self.history_.clear();
+        predictor();
+    }
     auto restartForces = [&]() {
         lam.resize(Eigen::Index(pd.size()));
         for (std::size_t c = 0; c < pd.size(); ++c) {
@@ -1129,8 +1139,10 @@ bool EnergyConsistentIntegrator::Step::newtonAugmented()
         for (std::size_t c = 0; c < pd.size(); ++c) acChanged[c] = !pd[c].settled;
     };
     restartForces();
-    self.history_.push_back(res);
-    if (self.tracing_) traceIterate();
+    if (fresh) {
+        self.history_.push_back(res);
+        if (self.tracing_) traceIterate();
+    }
     for (;;) {
         if (iterations > 0 && res <= std::max(settings.tolerance, floorMargin*floorRel))
             return true;
