@@ -12,6 +12,7 @@
 //     chi=0          ImplicitSettings::highFrequencyDissipation
 //     rho=0          ImplicitSettings::augmentedFriction (> 0: the Alart-Curnier Newton)
 //     guard=0 search=0 reset=0 fb=0 hybrid=0   EnergyConsistentIntegrator::augmentedVariant
+//     restartPrimal=0   EnergyConsistentIntegrator::augmentedRestartPrimal
 //     verbose=0      1: the iterations of every step
 //     rattle=0       1: per step, the kinetic and elastic energy, the pairs whose overlap
 //                    alternates (its change reverses sign from one step to the next), the
@@ -162,6 +163,7 @@ int main(int argc, char** argv)
     ec.augmentedVariant(num(args, "guard", 0.0) != 0.0, int(num(args, "search", 0.0)),
                         num(args, "reset", 0.0) != 0.0, num(args, "fb", 0.0) != 0.0,
                         num(args, "hybrid", 0.0) != 0.0);
+    ec.augmentedRestartPrimal(num(args, "restartPrimal", 0.0) != 0.0);
     dda::World w = start;
     dda::evaluateContacts(w);
     long iterations = 0, cuts = 0, done = 0, lateIterations = 0;

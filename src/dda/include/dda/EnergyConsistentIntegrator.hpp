@@ -167,9 +167,12 @@ public:
     void augmentedVariant(bool guard, int search, bool reset, bool fb = false,
                           bool hybrid = false)
     { augGuard_ = guard; augSearch_ = search; augReset_ = reset; augFB_ = fb; augHybrid_ = hybrid; }
+    //! The restart from the pieces by the return-mapped Newton.
+    void augmentedRestartPrimal(bool on) { augRestartPrimal_ = on; }
 
 private:
     bool augGuard_ = false, augReset_ = false, augFB_ = false, augHybrid_ = false;
+    bool augRestartPrimal_ = false;
     int augSearch_ = 0;
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);

@@ -1214,12 +1214,18 @@ bool EnergyConsistentIntegrator::restartWhole(const World& start, World& world, 
     ws.canCut = true;
     std::string failure;
     StepReport r;
+    // restartPrimal: the restart by the return-mapped Newton whatever augmentedFriction
+    const double rho = settings_.augmentedFriction;
+    if (augRestartPrimal_) settings_.augmentedFriction = 0.0;
     try {
         r = attempt(whole, dt, failure);
+        settings_.augmentedFriction = rho;
     } catch (const Error& e) {
+        settings_.augmentedFriction = rho;
         // the pieces' answer stands: the world is left at their end, a valid step
         failure = e.what();
     } catch (...) {
+        settings_.augmentedFriction = rho;
         ws.forcedStart.resize(0);
         throw;
     }
