@@ -10,9 +10,6 @@
 //     explicit=1     also run explicit at 0.3 dtCrit over the same time (the end-state reference)
 //     tolerance=1e-10 maxIterations=25 maxStepCuts=6   ImplicitSettings
 //     chi=0          ImplicitSettings::highFrequencyDissipation
-//     rho=0          ImplicitSettings::augmentedFriction (> 0: the Alart-Curnier Newton)
-//     guard=0 search=0 reset=0 fb=0 hybrid=0   EnergyConsistentIntegrator::augmentedVariant
-//     restartPrimal=0   EnergyConsistentIntegrator::augmentedRestartPrimal
 //     verbose=0      1: the iterations of every step
 //     rattle=0       1: per step, the kinetic and elastic energy, the pairs whose overlap
 //                    alternates (its change reverses sign from one step to the next), the
@@ -157,13 +154,8 @@ int main(int argc, char** argv)
     is.tolerance = num(args, "tolerance", is.tolerance);
     is.maxIterations = int(num(args, "maxIterations", is.maxIterations));
     is.highFrequencyDissipation = num(args, "chi", 0.0);
-    is.augmentedFriction = num(args, "rho", is.augmentedFriction);
     dda::EnergyConsistentIntegrator ec(is, int(num(args, "maxStepCuts", 6)));
     ec.restartFromPieces(num(args, "restart", ec.restartFromPieces()) != 0.0);
-    ec.augmentedVariant(num(args, "guard", 0.0) != 0.0, int(num(args, "search", 0.0)),
-                        num(args, "reset", 0.0) != 0.0, num(args, "fb", 0.0) != 0.0,
-                        num(args, "hybrid", 0.0) != 0.0);
-    ec.augmentedRestartPrimal(num(args, "restartPrimal", 0.0) != 0.0);
     dda::World w = start;
     dda::evaluateContacts(w);
     long iterations = 0, cuts = 0, done = 0, lateIterations = 0;

@@ -244,23 +244,11 @@ struct ContactStep
     double li = 0.0, lk = 0.0;         //!< mid-step lever arms [m]
 };
 
-//! The tangential force's own derivatives, for a Newton that carries the force fT of a pair as
-//! an unknown of its own (the Alart-Curnier form of EnergyConsistentIntegrator.hpp): the
-//! generalised forces are Q = Q_normal + fT GT(z), so dQ/dz = dQ_normal + fT dGT + GT dFT^T.
-struct TangentialJacobian
-{
-    double GT[6] = {0, 0, 0, 0, 0, 0};  //!< dQ/dfT: (t, l_i) on i, (-t, l_k) on k [-, m]
-    double dFT[6] = {0, 0, 0, 0, 0, 0}; //!< d fT / dz on the evaluated branch [N/m, N]
-    double dGT[6][6] = {};              //!< dGT[r][c] = dGT_r/dz_c (the turning t, the arms)
-    double dCap[6] = {0, 0, 0, 0, 0, 0};//!< d cap / dz (cap = mu fN/kt) [-, m]
-};
-
 //! The contact over a step of dt [s] with increments z (see above), tangential history gT0
-//! [m]; on the branch forced when forced != nullptr, else on the free law's. With withJacobian
-//! and tj != nullptr (and friction, kt > 0), also the tangential force's derivatives.
+//! [m]; on the branch forced when forced != nullptr, else on the free law's.
 ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double gT0,
                         const double z[6], double dt, const TangentialBranch* forced,
-                        bool withJacobian, TangentialJacobian* tj = nullptr);
+                        bool withJacobian);
 
 // ---------------------------------------------------------------------------------------------
 // One contact point over a step: the same law at a point with lever arm vectors, for the

@@ -156,24 +156,7 @@ public:
     long restartsConverged() const { return restartsConverged_; }
     long restartsFailed() const { return restartsFailed_; }
 
-    //! Variants of the augmented Newton (ImplicitSettings::augmentedFriction), for the
-    //! measurements: guard, the stick linearisation for a pair whose active set just changed
-    //! (its first two changes); search 1, the potential line search on u with lambda carried
-    //! along (Armijo on the merit where it fails); reset, lambda reset to the return-mapped
-    //! forces after the line search where that lowers the merit.
-    //! fb: the slip amount an unknown with the Fischer-Burmeister equation instead of
-    //! Alart-Curnier's force.
-    //! hybrid: the return-mapped Newton first, the augmented one from where it stagnates.
-    void augmentedVariant(bool guard, int search, bool reset, bool fb = false,
-                          bool hybrid = false)
-    { augGuard_ = guard; augSearch_ = search; augReset_ = reset; augFB_ = fb; augHybrid_ = hybrid; }
-    //! The restart from the pieces by the return-mapped Newton.
-    void augmentedRestartPrimal(bool on) { augRestartPrimal_ = on; }
-
 private:
-    bool augGuard_ = false, augReset_ = false, augFB_ = false, augHybrid_ = false;
-    bool augRestartPrimal_ = false;
-    int augSearch_ = 0;
     //! One Newton solve over dt; on failure sets failure (world untouched) and returns.
     StepReport attempt(World& world, double dt, std::string& failure);
     //! The restart of restartFromPieces over dt from start; on success world is its end

@@ -35,10 +35,6 @@ struct ImplicitSettings
     //! chi in [0, 1): numerical dissipation of the stiff contact modes
     //! (EnergyConsistentIntegrator.hpp); 0 conserves energy (the discrete gradient alone)
     double highFrequencyDissipation = 0.0;
-    //! rho > 0: Newton carries each disc pair's tangential force as an unknown of its own, with
-    //! the Alart-Curnier equation at augmentation rho [-] (EnergyConsistentIntegrator.hpp,
-    //! stage 4); 0: the force is the return-mapped law's at the iterate. The same step either way
-    double augmentedFriction = 0.0;
 };
 
 class Integrator

@@ -338,7 +338,7 @@ void addRow(double (&dQ)[6][6], int row, double s, const Row& r)
 
 ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double gT0,
                         const double z[6], double dt, const TangentialBranch* forced,
-                        bool withJacobian, TangentialJacobian* tj)
+                        bool withJacobian)
 {
     ContactStep e;
     const bool wall = g.wall;
@@ -442,17 +442,6 @@ ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double 
         addRow(e.dQ, 3, -t.x, dFT); addRow(e.dQ, 3, -fT, dTx);
         addRow(e.dQ, 4, -t.y, dFT); addRow(e.dQ, 4, -fT, dTy);
         addRow(e.dQ, 5, e.lk, dFT); addRow(e.dQ, 5, fT, dLk);
-    }
-    if (tj) {
-        const Row* dG[6] = {&dTx, &dTy, &dLi, &dTx, &dTy, &dLk};
-        const double G[6] = {t.x, t.y, e.li, -t.x, -t.y, e.lk};
-        const double sG[6] = {1.0, 1.0, 1.0, -1.0, -1.0, 1.0};
-        const int rows = wall ? 3 : 6;
-        for (int r = 0; r < rows; ++r) {
-            tj->GT[r] = G[r];
-            for (int c = 0; c < 6; ++c) tj->dGT[r][c] = sG[r]*dG[r]->v[c];
-        }
-        for (int c = 0; c < 6; ++c) { tj->dFT[c] = dFT.v[c]; tj->dCap[c] = dCap.v[c]; }
     }
     return e;
 }

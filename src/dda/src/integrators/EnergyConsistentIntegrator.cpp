@@ -100,8 +100,7 @@ struct Pose { double x0, y0, th0, dx, dy, dth; };
 // pair's block of the Jacobian when asked for.
 void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const ContactSettings& law,
                   bool friction, double chi, double dt, bool withJacobian, dg::ContactStep& e,
-                  const dg::TangentialBranch* forced = nullptr,
-                  dg::TangentialJacobian* tj = nullptr)
+                  const dg::TangentialBranch* forced = nullptr)
 {
     dg::ContactGeometry g;
     g.wall = p.wall;
@@ -118,18 +117,7 @@ void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const Contact
     m.kn = law.kn; m.kt = law.kt; m.mu = law.mu; m.c = p.c; m.friction = friction;
     m.highFrequencyDissipation = chi;
     const double z[6] = {I.dx, I.dy, I.dth, K.dx, K.dy, K.dth};
-    e = dg::contactStep(g, m, p.gT0, z, dt, forced, withJacobian, tj);
-}
-
-// The pair's generalised tangential direction GT (dQ/dfT: (t, l_i) on i, (-t, l_k) on k) at
-// its evaluation e, added times s into the force vector F over the pair's unknowns
-void addTangential(const PairData& p, const dg::ContactStep& e, double s, Eigen::VectorXd& F)
-{
-    const P2 t{-e.n.y, e.n.x};
-    if (p.dofI >= 0) { F[p.dofI] += s*t.x; F[p.dofI + 1] += s*t.y; F[p.dofI + 2] += s*e.li; }
-    if (!p.wall && p.dofK >= 0) {
-        F[p.dofK] -= s*t.x; F[p.dofK + 1] -= s*t.y; F[p.dofK + 2] += s*e.lk;
-    }
+    e = dg::contactStep(g, m, p.gT0, z, dt, forced, withJacobian);
 }
 
 // The blocks of a pair's -h2 dQ in J, as triplets: rows and columns of body dofs[0] (i) and
@@ -204,8 +192,6 @@ struct EnergyConsistentIntegrator::Workspace
     std::vector<std::uint64_t> polygonPattern;
     // the start of a restart from the pieces (restartFromPieces): their increments summed
     Eigen::VectorXd forcedStart;
-    // the pairs' tangential derivatives of the augmented Newton's last Jacobian
-    std::vector<dg::TangentialJacobian> tangential;
 };
 
 namespace {
@@ -243,9 +229,6 @@ EnergyConsistentIntegrator::EnergyConsistentIntegrator(ImplicitSettings settings
     if (!(chi >= 0.0 && chi < 1.0))
         throw Error("energyConsistent: highFrequencyDissipation must be in [0, 1), got "
                     + str(chi));
-    const double rho = settings_.augmentedFriction;
-    if (!(rho >= 0.0) || !std::isfinite(rho))
-        throw Error("energyConsistent: augmentedFriction must be >= 0 (0: off), got " + str(rho));
 }
 
 double EnergyConsistentIntegrator::stableStep(const World&) const
@@ -369,12 +352,6 @@ struct EnergyConsistentIntegrator::Step
     std::vector<Eigen::Triplet<double>>& trip;
     // the Newton iteration
     Eigen::VectorXd R, Rtrial, qTrial, delta;
-    // the augmented Newton: the pairs' tangential forces, their equations C and active sets
-    // (0 stick, +-1 slip), the momentum residual with them, its merit, the direction's part
-    Eigen::VectorXd lam, lamTrial, dlam, C, Ctrial, Raug, RaugTrial, ft, ftTrial;
-    std::vector<int> active, activeTrial, activeBefore, acSwitches;
-    std::vector<char> acChanged;
-    double merit = 0.0;
     double scale = 0.0, res = 0.0;
     double stepLength = 0.0;    // the last line search's lambda
     bool backtracked = false;   // the last line search fell back to |R| backtracking
@@ -398,23 +375,7 @@ struct EnergyConsistentIntegrator::Step
     bool newton();
     bool stagnating() const;
     bool newtonDirection();
-    bool solveDirection(const Eigen::VectorXd& rhs);
     void lineSearch();
-    // the augmented (Alart-Curnier) Newton: each disc pair's tangential force an unknown
-    bool augmentedOn() const;
-    bool newtonAugmented(bool fresh = true);
-    std::size_t stagnationFrom = 0;   // the history's first entry the stagnation rule sees
-    double augmentedResidual(const Eigen::VectorXd& q, const Eigen::VectorXd& lam,
-                             Eigen::VectorXd& Rstd, double& sc, double& resStd,
-                             Eigen::VectorXd& Ra, Eigen::VectorXd& Cv, std::vector<int>& act,
-                             Eigen::VectorXd& ftv);
-    bool augmentedDirection();
-    void augmentedLineSearch();
-    void fbTerms(std::size_t c, const dg::TangentialJacobian& tj, double& phi, double& pb,
-                 double& D, double& m, int& sg, double (&dm)[6]) const;
-    void fbBlend(std::size_t c, const dg::ContactStep& e, const dg::TangentialJacobian& tj,
-                 double (&dQ)[6][6], Eigen::VectorXd& rhs) const;
-    double fbSlipIncrement(std::size_t c, const dg::TangentialJacobian& tj) const;
     bool potentialLineSearch();
     void traceIterate();
     std::string failure() const;
@@ -693,7 +654,6 @@ void EnergyConsistentIntegrator::Step::expectBranches(
 // True when converged.
 bool EnergyConsistentIntegrator::Step::newton()
 {
-    if (augmentedOn() && !self.augHybrid_) return newtonAugmented();
     const ImplicitSettings& settings = self.settings_;
     self.history_.clear();
     predictor();
@@ -705,13 +665,7 @@ bool EnergyConsistentIntegrator::Step::newton()
         // after step, never corrected
         if (iterations > 0 && res <= std::max(settings.tolerance, floorMargin*floorRel))
             return true;
-        if (iterations >= settings.maxIterations) return false;
-        if (stagnating()) {
-            if (!augmentedOn()) return false;
-            // hybrid: the augmented Newton from the stalled iterate
-            stagnationFrom = self.history_.size() - 1;
-            return newtonAugmented(false);
-        }
+        if (iterations >= settings.maxIterations || stagnating()) return false;
         ++iterations;
         ++self.ws_->iterationsTotal;
         if (!newtonDirection()) return false;
@@ -775,10 +729,9 @@ void EnergyConsistentIntegrator::Step::traceIterate()
 bool EnergyConsistentIntegrator::Step::stagnating() const
 {
     const std::vector<double>& h = self.history_;
-    if (!self.ws_->canCut || int(h.size() - stagnationFrom) <= stagnationWindow) return false;
+    if (!self.ws_->canCut || int(h.size()) <= stagnationWindow) return false;
     const auto recentStart = h.end() - stagnationWindow;
-    const double before = *std::min_element(h.begin() + std::ptrdiff_t(stagnationFrom),
-                                            recentStart);
+    const double before = *std::min_element(h.begin(), recentStart);
     const double recent = *std::min_element(recentStart, h.end());
     return recent > stagnationFactor*before;
 }
@@ -788,15 +741,9 @@ bool EnergyConsistentIntegrator::Step::stagnating() const
 // BiCGSTAB + Jacobi first. False when the solver fails.
 bool EnergyConsistentIntegrator::Step::newtonDirection()
 {
-    jacobian(q1, self.ws_->J);
-    return solveDirection(-R);
-}
-
-// J delta = rhs with the Jacobian in the workspace
-bool EnergyConsistentIntegrator::Step::solveDirection(const Eigen::VectorXd& rhs)
-{
     Eigen::SparseMatrix<double>& J = self.ws_->J;
     auto& lu = self.ws_->lu;
+    jacobian(q1, J);
     Workspace& ws = *self.ws_;
     if (n >= iterativeFrom && ws.iterativeRest == 0) {
         auto& it = ws.bicg;
@@ -804,7 +751,7 @@ bool EnergyConsistentIntegrator::Step::solveDirection(const Eigen::VectorXd& rhs
         it.setMaxIterations(200);
         it.compute(J);
         if (it.info() == Eigen::Success) {
-            delta = it.solve(rhs);
+            delta = it.solve(-R);
             if (it.info() == Eigen::Success && delta.allFinite()) return true;
         }
         // Jacobi-preconditioned BiCGSTAB converges while J is dominated by the mass matrix
@@ -831,7 +778,7 @@ bool EnergyConsistentIntegrator::Step::solveDirection(const Eigen::VectorXd& rhs
     }
     lu.factorize(J);
     if (lu.info() != Eigen::Success) return false;
-    delta = lu.solve(rhs);
+    delta = lu.solve(-R);
     return lu.info() == Eigen::Success && delta.allFinite();
 }
 
@@ -894,289 +841,6 @@ bool EnergyConsistentIntegrator::Step::potentialLineSearch()
     return true;
 }
 
-// ---------------------------------------------------------------------------------------------
-// The augmented Newton (ImplicitSettings::augmentedFriction = rho > 0). Alart & Curnier 1991
-// (Comput. Methods Appl. Mech. Engrg. 92, 353-375), the frictional part with the penalty kept:
-// each closed disc pair's tangential force lambda is an unknown, with the equation
-//     C = lambda - proj_[-mu fN, mu fN](lambda + rho (ft(u) - lambda)) = 0,
-// ft = kt (g0' + dgT/2) the stick spring's force of the step (tangentialStep: g0' the clamped
-// history). At C = 0 lambda = proj(ft), the return-mapped force fT of tangentialStep (its stick
-// and partial slip are kt m inside the cap, its slip the cap), so the step (u, lambda) with
-// R = 0 and C = 0 is the step of the return-mapped law, with its energy identities; Newton
-// stops on that law's residual at u. lambda enters the momentum residual in place of fT:
-//     R_a(u, lambda) = M (u - dt v_n) - dt^2/2 (F(u) + sum (lambda - fT(u)) GT(u)).
-// The generalised Jacobian takes each pair on the active set of lambda + rho (ft - lambda), the
-// multiplier iterate's as much as the primal's (the primal-dual active set view of Hintermueller,
-// Ito & Kunisch 2002, SIAM J. Optim. 13, 865-888): stick, dC = rho (dlambda - dft); slip at
-// s = +-1, dC = dlambda - s d(mu fN). Both are dlambda = dFT.du - C/d (dFT the forced branch's
-// derivative of the force, d = rho or 1), eliminated pair by pair: the condensed matrix is
-// contactStep's on that branch with fT replaced by lambda in the turning-frame terms, the
-// pattern and size of the primal Jacobian. Line search: Armijo on |R_a|^2 + |dt^2/2 C|^2.
-
-// Disc scenes with Coulomb friction; polygon pairs keep the return-mapped Newton
-bool EnergyConsistentIntegrator::Step::augmentedOn() const
-{
-    return self.settings_.augmentedFriction > 0.0 && friction && law.mu >= 0.0 && law.kt > 0.0
-        && np == 0;
-}
-
-// Everything at (q, lam): the return-mapped residual (Rstd, sc, resStd and evals, as
-// residual()), R_a, C and the active sets; returns the merit
-double EnergyConsistentIntegrator::Step::augmentedResidual(
-    const Eigen::VectorXd& q, const Eigen::VectorXd& lam, Eigen::VectorXd& Rstd, double& sc,
-    double& resStd, Eigen::VectorXd& Ra, Eigen::VectorXd& Cv, std::vector<int>& act,
-    Eigen::VectorXd& ftv)
-{
-    resStd = residual(q, Rstd, sc);
-    const double rho = self.settings_.augmentedFriction;
-    Eigen::VectorXd F = Eigen::VectorXd::Zero(n);
-    Cv.resize(Eigen::Index(pd.size()));
-    ftv.resize(Eigen::Index(pd.size()));
-    act.resize(pd.size());
-    for (std::size_t c = 0; c < pd.size(); ++c) {
-        const dg::TangentialStep& ts = evals[c].tangential;
-        const double capF = law.kt*ts.cap;   // mu fN of the step
-        const double g0c = ts.branch.clamp != 0 ? ts.branch.clamp*ts.cap : ts.gT0;
-        const double ft = 0.5*law.kt*(g0c + ts.trial);
-        ftv[Eigen::Index(c)] = ft;
-        const double l = lam[Eigen::Index(c)];
-        if (self.augFB_) {
-            // Fischer-Burmeister on the slip gamma >= 0 (in m): fT = kt (m - s gamma),
-            // phi(gamma, cap - |m| + gamma) = 0
-            const double m = 0.5*(g0c + ts.trial);
-            const int sg = m >= 0.0 ? 1 : -1;
-            const double a = l, b = ts.cap - std::abs(m) + l;
-            act[c] = sg;
-            Cv[Eigen::Index(c)] = law.kt*(a + b - std::sqrt(a*a + b*b));
-            const double fT = law.kt*(m - sg*l);
-            if (fT != ts.fT) addTangential(pd[c], evals[c], fT - ts.fT, F);
-            continue;
-        }
-        const double aug = l + rho*(ft - l);
-        int a = 0;
-        if (aug > capF || (capF == 0.0 && aug >= 0.0)) a = 1;
-        else if (aug < -capF || capF == 0.0) a = -1;
-        act[c] = a;
-        Cv[Eigen::Index(c)] = l - (a == 0 ? aug : a*capF);
-        if (l != ts.fT) addTangential(pd[c], evals[c], l - ts.fT, F);
-    }
-    Ra = Rstd - h2*F;
-    return rowWeight.cwiseProduct(Ra).squaredNorm() + h2*h2*Cv.squaredNorm();
-}
-
-// The condensed Jacobian on the active sets at (q1, lam), solved for du; dlam from it
-bool EnergyConsistentIntegrator::Step::augmentedDirection()
-{
-    const double rho = self.settings_.augmentedFriction;
-    std::vector<dg::TangentialJacobian>& tj = self.ws_->tangential;
-    tj.assign(pd.size(), dg::TangentialJacobian{});
-    // the branch each pair is linearised on, and its equation's value there
-    std::vector<int> lin(pd.size(), 0);
-    auto linC = [&](std::size_t c) {
-        const Eigen::Index i = Eigen::Index(c);
-        return lin[c] == active[c] ? C[i] : rho*(lam[i] - ft[i]);
-    };
-    trip.clear();
-    for (int a = 0; a < n; ++a) trip.emplace_back(a, a, mass[a]);
-    Eigen::VectorXd rhs = -Raug;
-    dg::ContactStep e;
-    double dQ[6][6];
-    for (std::size_t c = 0; c < pd.size(); ++c) {
-        const PairData& p = pd[c];
-        dg::TangentialBranch b = evals[c].tangential.branch;
-        if (self.augFB_) {
-            b.slip = 0;
-            evaluatePair(p, pose(p.i, p.dofI, q1), p.wall ? wallPose : pose(p.k, p.dofK, q1),
-                         law, friction, chi, dt, true, e, &b, &tj[c]);
-            fbBlend(c, e, tj[c], dQ, rhs);
-            const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
-            addPairBlocks(trip, dofs, 3, h2, dQ);
-            continue;
-        }
-        const bool guarded = self.augGuard_ && acChanged[c] && acSwitches[c] <= 2;
-        lin[c] = guarded ? 0 : active[c];
-        b.slip = 2*lin[c];
-        evaluatePair(p, pose(p.i, p.dofI, q1), p.wall ? wallPose : pose(p.k, p.dofK, q1),
-                     law, friction, chi, dt, true, e, &b, &tj[c]);
-        const double dl = lam[Eigen::Index(c)] - e.tangential.fT;
-        for (int r = 0; r < 6; ++r)
-            for (int k = 0; k < 6; ++k) dQ[r][k] = e.dQ[r][k] + dl*tj[c].dGT[r][k];
-        const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
-        addPairBlocks(trip, dofs, 3, h2, dQ);
-        const double s = -h2*linC(c)/(lin[c] == 0 ? rho : 1.0);
-        for (int r = 0; r < 3; ++r) {
-            if (p.dofI >= 0) rhs[p.dofI + r] += s*tj[c].GT[r];
-            if (dofs[1] >= 0) rhs[dofs[1] + r] += s*tj[c].GT[3 + r];
-        }
-    }
-    Eigen::SparseMatrix<double>& J = self.ws_->J;
-    J.resize(n, n);
-    J.setFromTriplets(trip.begin(), trip.end());
-    if (!solveDirection(rhs)) return false;
-    dlam.resize(Eigen::Index(pd.size()));
-    for (std::size_t c = 0; c < pd.size(); ++c) {
-        const PairData& p = pd[c];
-        if (self.augFB_) {
-            dlam[Eigen::Index(c)] = fbSlipIncrement(c, tj[c]);
-            continue;
-        }
-        double v = -linC(c)/(lin[c] == 0 ? rho : 1.0);
-        for (int r = 0; r < 3; ++r) {
-            if (p.dofI >= 0) v += tj[c].dFT[r]*delta[p.dofI + r];
-            if (!p.wall && p.dofK >= 0) v += tj[c].dFT[3 + r]*delta[p.dofK + r];
-        }
-        dlam[Eigen::Index(c)] = v;
-    }
-    return dlam.allFinite();
-}
-
-// The Fischer-Burmeister pair's terms at the iterate (augmentedVariant fb): phi (m), its
-// derivative by b (pb), D = d phi/d gamma, the spring's mid-step value m, its sign, dm/dz
-void EnergyConsistentIntegrator::Step::fbTerms(std::size_t c, const dg::TangentialJacobian& tj,
-                                               double& phi, double& pb, double& D, double& m,
-                                               int& sg, double (&dm)[6]) const
-{
-    const dg::TangentialStep& ts = evals[c].tangential;
-    const double g0c = ts.branch.clamp != 0 ? ts.branch.clamp*ts.cap : ts.gT0;
-    m = 0.5*(g0c + ts.trial);
-    sg = m >= 0.0 ? 1 : -1;
-    const double a = lam[Eigen::Index(c)], b = ts.cap - std::abs(m) + a;
-    const double r = std::sqrt(a*a + b*b);
-    phi = a + b - r;
-    const double pa = r > 0.0 ? 1.0 - a/r : 1.0 - std::sqrt(0.5);
-    pb = r > 0.0 ? 1.0 - b/r : 1.0 - std::sqrt(0.5);
-    D = pa + pb;   // d phi/d gamma (da = db = dgamma), > 0
-    for (int k = 0; k < 6; ++k) dm[k] = tj.dFT[k]/law.kt;   // the stick branch's dFT = kt dm
-}
-
-// dQ of the pair with gamma eliminated: the stick evaluation e's plus the blend of its
-// linearised force, dfT = kt ((1 - w) dm + w s dcap) + kt s phi/D with w = pb/D in [0, 1]
-void EnergyConsistentIntegrator::Step::fbBlend(std::size_t c, const dg::ContactStep& e,
-                                               const dg::TangentialJacobian& tj,
-                                               double (&dQ)[6][6], Eigen::VectorXd& rhs) const
-{
-    double phi, pb, D, m, dm[6];
-    int sg;
-    fbTerms(c, tj, phi, pb, D, m, sg, dm);
-    const double w = pb/D;
-    const double fT = law.kt*(m - sg*lam[Eigen::Index(c)]);
-    const double dl = fT - e.tangential.fT;
-    for (int r = 0; r < 6; ++r)
-        for (int k = 0; k < 6; ++k)
-            dQ[r][k] = e.dQ[r][k] + dl*tj.dGT[r][k]
-                     + tj.GT[r]*law.kt*w*(sg*tj.dCap[k] - dm[k]);
-    const PairData& p = pd[c];
-    const double s = h2*law.kt*sg*phi/D;
-    for (int r = 0; r < 3; ++r) {
-        if (p.dofI >= 0) rhs[p.dofI + r] += s*tj.GT[r];
-        if (!p.wall && p.dofK >= 0) rhs[p.dofK + r] += s*tj.GT[3 + r];
-    }
-}
-
-// dgamma = -(phi + pb (dcap - s dm) . du)/D
-double EnergyConsistentIntegrator::Step::fbSlipIncrement(std::size_t c,
-                                                         const dg::TangentialJacobian& tj) const
-{
-    double phi, pb, D, m, dm[6];
-    int sg;
-    fbTerms(c, tj, phi, pb, D, m, sg, dm);
-    const PairData& p = pd[c];
-    double v = 0.0;
-    for (int r = 0; r < 3; ++r) {
-        if (p.dofI >= 0) v += (tj.dCap[r] - sg*dm[r])*delta[p.dofI + r];
-        if (!p.wall && p.dofK >= 0) v += (tj.dCap[3 + r] - sg*dm[3 + r])*delta[p.dofK + r];
-    }
-    return -(phi + pb*v)/D;
-}
-
-// Armijo backtracking on the merit (its derivative along the semi-smooth Newton direction is
-// -2 merit where it is differentiable)
-void EnergyConsistentIntegrator::Step::augmentedLineSearch()
-{
-    if (self.augSearch_ == 1 && potentialLineSearch()) {
-        backtracked = false;
-        lam += stepLength*dlam;
-        merit = augmentedResidual(q1, lam, R, scale, res, Raug, C, active, ft);
-        return;
-    }
-    backtracked = true;
-    double lambda = 1.0, resTrial = 0.0, scaleTrial = 0.0, mTrial = 0.0;
-    for (int ls = 0; ls < 12; ++ls, lambda *= 0.5) {
-        qTrial = q1 + lambda*delta;
-        lamTrial = lam + lambda*dlam;
-        stepLength = lambda;
-        mTrial = augmentedResidual(qTrial, lamTrial, Rtrial, scaleTrial, resTrial, RaugTrial,
-                                   Ctrial, activeTrial, ftTrial);
-        if (std::isfinite(mTrial) && mTrial <= (1.0 - 2e-4*lambda)*merit) break;
-    }
-    q1 = qTrial;  lam = lamTrial;  R = Rtrial;  Raug = RaugTrial;  C = Ctrial;
-    active = activeTrial;  res = resTrial;  scale = scaleTrial;  merit = mTrial;
-    ft = ftTrial;
-}
-
-// Newton on (u, lambda), started at the predictor's u with lambda its return-mapped forces
-// (C = 0); converged on the return-mapped residual at u, as newton()
-bool EnergyConsistentIntegrator::Step::newtonAugmented(bool fresh)
-{
-    const ImplicitSettings& settings = self.settings_;
-    if (fresh) {
-        self.history_.clear();
-        predictor();
-    }
-    auto restartForces = [&]() {
-        lam.resize(Eigen::Index(pd.size()));
-        for (std::size_t c = 0; c < pd.size(); ++c) {
-            const dg::TangentialStep& ts = evals[c].tangential;
-            const double g0c = ts.branch.clamp != 0 ? ts.branch.clamp*ts.cap : ts.gT0;
-            // Fischer-Burmeister: the slip of the return mapping, max(|m| - cap, 0)
-            lam[Eigen::Index(c)] = self.augFB_
-                ? std::max(0.0, std::abs(0.5*(g0c + ts.trial)) - ts.cap) : ts.fT;
-        }
-        merit = augmentedResidual(q1, lam, R, scale, res, Raug, C, active, ft);
-        activeBefore = active;
-        acSwitches.assign(pd.size(), 0);
-        acChanged.assign(pd.size(), 0);
-        for (std::size_t c = 0; c < pd.size(); ++c) acChanged[c] = !pd[c].settled;
-    };
-    restartForces();
-    if (fresh) {
-        self.history_.push_back(res);
-        if (self.tracing_) traceIterate();
-    }
-    for (;;) {
-        if (iterations > 0 && res <= std::max(settings.tolerance, floorMargin*floorRel))
-            return true;
-        if (iterations >= settings.maxIterations || stagnating()) return false;
-        ++iterations;
-        ++self.ws_->iterationsTotal;
-        if (!augmentedDirection()) return false;
-        augmentedLineSearch();
-        if (self.augReset_) {
-            Eigen::VectorXd reset(lam.size());
-            for (std::size_t c = 0; c < pd.size(); ++c)
-                reset[Eigen::Index(c)] = evals[c].tangential.fT;
-            const double m = augmentedResidual(q1, reset, Rtrial, scale, res, RaugTrial, Ctrial,
-                                               activeTrial, ftTrial);
-            if (m < merit) {
-                lam = reset; Raug = RaugTrial; C = Ctrial; active = activeTrial; ft = ftTrial;
-                merit = m;
-            }
-        }
-        const double move = largestMove(q1);
-        if (move > reach) {
-            detect(1.5*move);
-            restartForces();
-        }
-        for (std::size_t c = 0; c < pd.size(); ++c) {
-            acChanged[c] = active[c] != activeBefore[c];
-            acSwitches[c] += acChanged[c];
-        }
-        activeBefore = active;
-        self.history_.push_back(res);
-        if (self.tracing_) traceIterate();
-    }
-}
-
 // 5. failure (the World is as it was): why
 std::string EnergyConsistentIntegrator::Step::failure() const
 {
@@ -1214,18 +878,12 @@ bool EnergyConsistentIntegrator::restartWhole(const World& start, World& world, 
     ws.canCut = true;
     std::string failure;
     StepReport r;
-    // restartPrimal: the restart by the return-mapped Newton whatever augmentedFriction
-    const double rho = settings_.augmentedFriction;
-    if (augRestartPrimal_) settings_.augmentedFriction = 0.0;
     try {
         r = attempt(whole, dt, failure);
-        settings_.augmentedFriction = rho;
     } catch (const Error& e) {
-        settings_.augmentedFriction = rho;
         // the pieces' answer stands: the world is left at their end, a valid step
         failure = e.what();
     } catch (...) {
-        settings_.augmentedFriction = rho;
         ws.forcedStart.resize(0);
         throw;
     }
