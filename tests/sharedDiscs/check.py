@@ -42,6 +42,14 @@ check("handOvers", len(ends) == 2 and all(e[1] == ends[0][1] for e in ends) and 
       and sum(e[2] for e in ends) > 0,
       ", ".join(f"rank {e[0]}: {e[1]} splits, {e[2]} discs handed over to it" for e in sorted(ends))
       + f" ({nFluid} fluid steps)")
+# the envelope per strip, from the rank's discs (owned + halo) at every fluid step but the
+# first (no split yet): "E envelopes of its strip, the last from H discs held (of N)"
+envs = [(int(m.group(1)), int(m.group(2)), int(m.group(3)), int(m.group(4))) for m in
+        re.finditer(r"rank (\d+): at most .*? (\d+) envelopes of its strip, the last from (\d+) discs"
+                    r" held \(of (\d+)\)", log)]
+check("envelopePerRank", len(envs) == 2 and all(e[1] == nFluid - 1 and e[2] <= 1.1 * e[3] / 2 for e in envs),
+      ", ".join(f"rank {e[0]}: {e[1]} envelopes of its strip in {nFluid} fluid steps, the last from {e[2]} of"
+                f" {e[3]} discs" for e in sorted(envs)))
 edges = [float(x) for x in re.search(r"strips along x, edges \(([^)]*)\)", log).group(1).split()]
 
 

@@ -850,7 +850,15 @@ void Foam::ddaFoam::bedCoupling::map()
     const double c0 = cpuNow();
     if (!exposureCurrent_ || anyFree_)
     {
-        exposure_.update(world0.discs, world0.polygons, bodiesInBed());
+        // a shared scene: every rank its strip's envelope, from its discs
+        if
+        (
+            !decomposition_
+         || !decomposition_->exposure(exposure_, membership_.inBed())
+        )
+        {
+            exposure_.update(world0.discs, world0.polygons, bodiesInBed());
+        }
         exposureCurrent_ = true;
     }
     const double c1 = cpuNow();

@@ -167,6 +167,8 @@ Foam::ddaFoam::discDecomposition::discDecomposition
     width_(0),
     allowed_(0),
     maxImbalance_(readMaxImbalance(couplingDict)),
+    exposures_(0),
+    exposureHeld_(0),
     work0_(0), friction0_(0), damping0_(0),
     goodSteps_(-1),
     fresh_(false),
@@ -824,6 +826,76 @@ void Foam::ddaFoam::discDecomposition::gatherContacts
 }
 
 
+bool Foam::ddaFoam::discDecomposition::exposure
+(
+    dda::Exposure& whole,
+    const std::vector<char>& inBed
+)
+{
+    // s = tx x + ty y is +-x to the bit when ty is a zero: a strip of x is
+    // an interval of s (the same decision on every rank)
+    const bool alongX = whole.ty() == 0 && std::abs(whole.tx()) == 1;
+    if (!world_ || !alongX) return false;
+
+    if (!exposure_)
+    {
+        exposure_.reset(new dda::Exposure(whole.nx(), whole.ny()));
+        if (whole.periodic())
+        {
+            exposure_->setPeriod(whole.periodOrigin(), whole.periodLength());
+        }
+    }
+    const dda::World& w = *world_;
+    std::vector<char> mask;
+    if (!inBed.empty())
+    {
+        mask.resize(local_.size());
+        for (std::size_t a = 0; a < local_.size(); ++a)
+        {
+            mask[a] = inBed[std::size_t(local_[a])];
+        }
+    }
+    const std::vector<dda::Disc>& discs = w.discs;
+    exposure_->update(discs, mask);
+    exposureHeld_ = label(discs.size());
+    ++exposures_;
+
+    // this rank's strip along s (the outer strips open: a periodic
+    // envelope is kept within the period already)
+    const double inf = std::numeric_limits<double>::infinity();
+    const double xLo = myProc_ > 0 ? edges_[myProc_ - 1] : -inf;
+    const double xHi = myProc_ < nProcs_ - 1 ? edges_[myProc_] : inf;
+    const bool forward = whole.tx() > 0;
+    const std::vector<dda::EnvelopeSegment> mine = exposure_->piece
+    (
+        forward ? xLo : -xHi, forward ? xHi : -xLo, local_
+    );
+
+    List<scalarList> all(nProcs_);
+    scalarList& buf = all[myProc_];
+    buf.setSize(3*label(mine.size()));
+    forAll(mine, j)
+    {
+        buf[3*j] = mine[j].s0;
+        buf[3*j + 1] = mine[j].s1;
+        buf[3*j + 2] = mine[j].disc;
+    }
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+
+    std::vector<dda::EnvelopeSegment> pieces;
+    for (const scalarList& in : all)
+    {
+        for (label j = 0; j + 3 <= in.size(); j += 3)
+        {
+            pieces.push_back({in[j], in[j + 1], int(in[j + 2])});
+        }
+    }
+    whole.assemble(std::move(pieces), owner_.size());
+    return true;
+}
+
+
 void Foam::ddaFoam::discDecomposition::completeScene(bodyScene& scene) const
 {
     gatherContacts(ownedContacts(), scene.world());
@@ -1074,6 +1146,8 @@ void Foam::ddaFoam::discDecomposition::summary() const
         << " splits (" << rebalances_ << " with new strip edges), "
         << handedOver_ << " discs handed over to this rank; "
         << splitsDueOnSeveral_ << " splits due on more than one rank at once;"
+        << ' ' << exposures_ << " envelopes of its strip, the last from "
+        << exposureHeld_ << " discs held (of " << label(owner_.size()) << ");"
         << ddaFoam::format
            (
                " CPU s: sub-steps %.3f, exchanges and loads %.3f (of which"

@@ -68,8 +68,24 @@ Description
     edge changes owner with its contacts, and the loads of the grains in
     flight are set again on their new owners.
 
-    The coupling reads the whole scene (bodyScene::world()) on every rank
-    for its discs only: after the sub-steps of a fluid step each rank sends
+    Exposure (envelope): each rank computes the bed's envelope over its
+    strip from the discs its World holds, owned and halo, clipped to the
+    strip, and the pieces (the exposed grains' segments, a few per exposed
+    grain) are gathered on every rank and joined (dda::Exposure::piece,
+    assemble): the envelope of the whole scene to the bit. Why the halo
+    covers it: H(s) over the strip is decided by the discs whose span
+    reaches the strip, centres within d_max/2 of it; a disc that p does
+    not hold had a gap g_j > W to p's strip at the split and has moved at
+    most r_j since, so its gap is still at least
+        g_j - r_j >= W - d_max/2 - X > d_max/2
+    (g_j >= e_j): the reach rule that keeps the contacts keeps the
+    envelope too, and no wider halo is needed. The halo discs' positions
+    are their owners' to the bit (the kick above). This needs the bed
+    tangent along +-x (s = +-x exactly); another bed normal, or the first
+    fluid step (no split yet), takes the envelope of the whole scene.
+
+    The rest of the coupling reads the whole scene (bodyScene::world()) on
+    every rank for its discs only: after the sub-steps of a fluid step each rank sends
     every rank its owned discs' states, its share of the energy and, for
     the flight rule, its owned discs that touch neither a wall nor a disc
     of the bed (its World holds every contact of its owned discs; the
@@ -111,6 +127,7 @@ SourceFiles
 
 #include "dda/World.hpp"
 #include "dda/Integrator.hpp"
+#include "dda/Exposure.hpp"
 
 #include <functional>
 #include <memory>
@@ -200,6 +217,13 @@ private:
 
         std::unique_ptr<dda::World> world_;
         std::unique_ptr<dda::Integrator> integrator_;
+
+        //- The envelope of world_'s discs (the bed's frame of the caller's)
+        std::unique_ptr<dda::Exposure> exposure_;
+
+        //- Statistics: the envelopes made per strip, and the discs world_
+        //  held at the last one
+        label exposures_, exposureHeld_;
 
         //- Cumulative energy terms of world_ at the split [J] (the
         //  integrator leaves out the halo discs' work and the dissipation
@@ -378,6 +402,14 @@ public:
         {
             return i < owner_.size() && owner_[i] == myProc_;
         }
+
+        //- The bed's envelope of the whole scene into exposure, every rank
+        //  its strip's from the discs it holds, the pieces gathered on every
+        //  rank (collective). inBed: the mask of the scene's discs (empty:
+        //  every disc). False, exposure untouched, before the first split
+        //  or for a bed tangent not along +-x (then the caller updates it
+        //  from the whole scene); the same answer on every rank
+        bool exposure(dda::Exposure& exposure, const std::vector<char>& inBed);
 
         //- The contacts of the scene on the master, before it writes
         //  (collective)

@@ -74,6 +74,8 @@ public:
     //! Throws dda::Error when the length is not > 0 and finite.
     void setPeriod(double origin, double length);
     bool periodic() const { return periodLength_ > 0.0; }
+    double periodOrigin() const { return periodOrigin_; }   //!< [m] (in s)
+    double periodLength() const { return periodLength_; }   //!< [m], 0: not periodic
 
     //! Recomputes the envelope of discs (all of them, fixed included).
     void update(const std::vector<Disc>& discs);
@@ -108,7 +110,26 @@ public:
 
     //! H(s) [m], the height of the envelope along n at bed coordinate s; -infinity where no
     //! disc is below (a gap, or beyond the assembly). Periodic: s taken into the period.
+    //! Throws dda::Error after assemble() (the pieces carry no discs' frame).
     double height(double s) const;
+
+    //! The envelope over [lo, hi] [m]: the segments clipped there, those of positive length
+    //! kept, owners renumbered through ids (ids[i]: body i's index in the caller's numbering;
+    //! empty: unchanged). Why it is the whole scene's there when this update() was over a
+    //! subset: H(s) is decided by the bodies whose span reaches s, so a subset holding every
+    //! body whose centre is within its radius of [lo, hi] has the breakpoints of the whole
+    //! scene there (and maybe more, of bodies the burying pass keeps for lack of the others,
+    //! which split an interval without changing its owner) and the same owner at each point
+    //! (ties: the lower index, which an increasing ids keeps).
+    std::vector<EnvelopeSegment> piece(double lo, double hi,
+                                       const std::vector<int>& ids = std::vector<int>()) const;
+
+    //! The envelope made of pieces that tile it (any order, disjoint): sorted along s, the
+    //! neighbours of the same owner that meet joined, the widths of nBodies bodies summed
+    //! as update() sums them, so that the pieces of update()'s envelope of the whole scene
+    //! give it back to the bit (segments, widths). height() is then unavailable. Throws
+    //! dda::Error for an owner outside [-1, nBodies) or overlapping pieces.
+    void assemble(std::vector<EnvelopeSegment> pieces, std::size_t nBodies);
 
     //! Calls f(disc, length) for each disc with length = |[s0, s1] ∩ E_disc| > 0, in order
     //! of s. O(log M + overlapping segments).
@@ -118,6 +139,7 @@ public:
 private:
     double nx_, ny_;
     double periodOrigin_ = 0.0, periodLength_ = 0.0;   // along s; length 0: not periodic
+    bool framed_ = true;        // cs_, ch_, r_ are those of segments_ (false after assemble)
     std::vector<EnvelopeSegment> segments_;
     std::vector<double> width_;
     std::vector<double> cs_, ch_, r_;   // discs in the (s, h) frame, from the last update

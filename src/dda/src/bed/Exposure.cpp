@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
 
 namespace dda {
 
@@ -41,6 +42,11 @@ int Exposure::nExposed() const
 
 double Exposure::height(double s) const
 {
+    if (!framed_)
+    {
+        throw Error("dda::Exposure::height: an envelope assembled from pieces has no"
+                    " discs' frame; update() the exposure from the discs first");
+    }
     if (periodic()) s -= periodLength_*std::floor((s - periodOrigin_)/periodLength_);
     const std::size_t k = firstSegmentEndingAfter(s);
     if (k >= segments_.size() || segments_[k].s0 > s || segments_[k].disc < 0) return -INFINITY;
@@ -225,6 +231,7 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<PolygonB
     auto counted = [&](int i) { return inBed.empty() || inBed[discOf_[i]] != 0; };
     segments_.clear();
     width_.assign(n, 0.0);
+    framed_ = true;
     if (n == 0) return;
 
     cs_.assign(n, 0.0); ch_.assign(n, 0.0); r_.assign(n, 0.0);
@@ -414,6 +421,76 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<PolygonB
         }
         if (owner >= 0) owner = discOf_[owner];
         addSegment(s0, s1, owner);
+    }
+    for (const EnvelopeSegment& seg : segments_)
+    {
+        if (seg.disc >= 0) width_[seg.disc] += seg.s1 - seg.s0;
+    }
+}
+
+
+std::vector<EnvelopeSegment> Exposure::piece(double lo, double hi,
+                                             const std::vector<int>& ids) const
+{
+    std::vector<EnvelopeSegment> out;
+    for (std::size_t k = firstSegmentEndingAfter(lo); k < segments_.size(); ++k)
+    {
+        const EnvelopeSegment& seg = segments_[k];
+        if (seg.s0 >= hi) break;
+        const double a = std::max(seg.s0, lo), b = std::min(seg.s1, hi);
+        if (!(b > a)) continue;
+        int owner = seg.disc;
+        if (owner >= 0 && !ids.empty())
+        {
+            if (std::size_t(owner) >= ids.size())
+            {
+                throw Error("dda::Exposure::piece: body " + std::to_string(owner)
+                            + " has no id (" + std::to_string(ids.size()) + " given)");
+            }
+            owner = ids[owner];
+        }
+        out.push_back({a, b, owner});
+    }
+    return out;
+}
+
+
+void Exposure::assemble(std::vector<EnvelopeSegment> pieces, std::size_t nBodies)
+{
+    std::sort(pieces.begin(), pieces.end(),
+              [](const EnvelopeSegment& a, const EnvelopeSegment& b) { return a.s0 < b.s0; });
+    segments_.clear();
+    width_.assign(nBodies, 0.0);
+    framed_ = false;
+    // the discs' frame of an earlier update() is not this envelope's: released
+    std::vector<double>().swap(cs_);
+    std::vector<double>().swap(ch_);
+    std::vector<double>().swap(r_);
+    std::vector<int>().swap(discOf_);
+    polyFirst_.clear(); polyCount_.clear(); ps_.clear(); ph_.clear();
+    for (const EnvelopeSegment& seg : pieces)
+    {
+        if (seg.disc < -1 || (seg.disc >= 0 && std::size_t(seg.disc) >= nBodies)
+         || !(seg.s1 > seg.s0))
+        {
+            throw Error("dda::Exposure::assemble: a piece [" + std::to_string(seg.s0) + ", "
+                        + std::to_string(seg.s1) + "] of body " + std::to_string(seg.disc)
+                        + " (" + std::to_string(nBodies) + " bodies)");
+        }
+        if (!segments_.empty() && seg.s0 < segments_.back().s1)
+        {
+            throw Error("dda::Exposure::assemble: the pieces overlap at s = "
+                        + std::to_string(seg.s0));
+        }
+        if (!segments_.empty() && segments_.back().disc == seg.disc
+         && segments_.back().s1 == seg.s0)
+        {
+            segments_.back().s1 = seg.s1;
+        }
+        else
+        {
+            segments_.push_back(seg);
+        }
     }
     for (const EnvelopeSegment& seg : segments_)
     {
