@@ -50,6 +50,14 @@ envs = [(int(m.group(1)), int(m.group(2)), int(m.group(3)), int(m.group(4))) for
 check("envelopePerRank", len(envs) == 2 and all(e[1] == nFluid - 1 and e[2] <= 1.1 * e[3] / 2 for e in envs),
       ", ".join(f"rank {e[0]}: {e[1]} envelopes of its strip in {nFluid} fluid steps, the last from {e[2]} of"
                 f" {e[3]} discs" for e in sorted(envs)))
+# the flight rule per strip, on the rank's discs, at every fluid step: "R flight rules of its
+# discs, at most S discs' states sent" (the grains in flight and lifting off)
+rules = [(int(m.group(1)), int(m.group(2)), int(m.group(3))) for m in
+         re.finditer(r"rank (\d+): at most .*? (\d+) flight rules of its discs, at most (\d+) discs'"
+                     r" states sent", log)]
+check("flightRulePerRank", len(rules) == 2 and all(r[1] == nFluid and r[2] < n / 2 for r in rules),
+      ", ".join(f"rank {r[0]}: {r[1]} flight rules of its discs in {nFluid} fluid steps, at most {r[2]}"
+                f" states sent" for r in sorted(rules)))
 edges = [float(x) for x in re.search(r"strips along x, edges \(([^)]*)\)", log).group(1).split()]
 
 

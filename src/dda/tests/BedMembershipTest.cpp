@@ -257,3 +257,85 @@ TEST(BedMembership, RejectsBadSettings)
     EXPECT_THROW(dda::checkFlightSettings(s), dda::Error);
     EXPECT_THROW(dda::BedMembership(0, 0, dda::FlightSettings{}), dda::Error);
 }
+
+TEST(BedMembership, StripsWithTheirNeighboursDecideAsTheWholeScene)
+{
+    // A row of 40 fixed grains (uneven) and 40 free ones above its pockets at heights from
+    // touching to about 1.4 d clear, some starting in flight; the scene cut at x = 17.1 d into two
+    // strips, each applying the rule (assign, update) to its discs plus those within d_max of
+    // it, with their own contacts: the verdicts and clearances of each strip's own discs are
+    // the whole scene's to the bit, call by call (lift-off after two calls, landing at once).
+    const dda::SceneSettings st = frictionless(1e5);
+    std::vector<dda::Disc> discs;
+    for (int k = 0; k < 40; ++k)
+    {
+        dda::Disc c = disc((k + 0.5)*d, 0.1*d*(k % 3), d, 2650);   // uneven: no pocket symmetric
+        c.fixed = true;
+        discs.push_back(c);
+    }
+    for (int k = 0; k < 40; ++k)
+    {
+        const double lift = (k % 5 == 0 ? -0.01 : 0.35*(k % 5))*d;   // -0.01 d: overlapping
+        discs.push_back(disc((k + 1)*d, 0.2*d + root3*r + lift, d, 2650));
+    }
+    const dda::World whole(st, discs);
+    dda::World wholeWithContacts = whole;
+    dda::evaluateContacts(wholeWithContacts);
+    dda::FlightSettings fs;
+    fs.liftOffTime = 1.5e-3;
+    dda::BedMembership all(0, 1, fs);
+    all.initialise(wholeWithContacts);
+    for (std::size_t i = 40; i < discs.size(); i += 3) all.setState(i, true, 0.0);
+    const int nInFlight0 = all.nInFlight();
+
+    const double cut = 17.1*d;
+    std::vector<std::vector<int>> ids(2);
+    std::vector<dda::World> strips;
+    for (int p = 0; p < 2; ++p)
+    {
+        std::vector<dda::Disc> held;
+        for (std::size_t i = 0; i < discs.size(); ++i)
+        {
+            const double gap = p == 0 ? discs[i].x - cut : cut - discs[i].x;
+            if (gap > d) continue;
+            held.push_back(discs[i]);
+            ids[p].push_back(int(i));
+        }
+        strips.emplace_back(st, held);
+        dda::evaluateContacts(strips.back());
+    }
+    std::vector<dda::BedMembership> shares(2, dda::BedMembership(0, 1, fs));
+    int changes = 0;
+    for (int call = 0; call < 3; ++call)
+    {
+        std::vector<std::vector<char>> inBed(2);
+        std::vector<std::vector<double>> above(2);
+        for (int p = 0; p < 2; ++p)
+        {
+            for (const int i : ids[p])
+            {
+                inBed[p].push_back(all.inBed()[i]);
+                above[p].push_back(all.timeAbove(i));
+            }
+            shares[p].assign(inBed[p], above[p]);
+            shares[p].update(strips[p], 1e-3);
+        }
+        const std::vector<char> before = all.inBed();
+        all.update(wholeWithContacts, 1e-3);
+        for (std::size_t i = 0; i < discs.size(); ++i) changes += before[i] != all.inBed()[i];
+        for (int p = 0; p < 2; ++p)
+        {
+            for (std::size_t a = 0; a < ids[p].size(); ++a)
+            {
+                const int i = ids[p][a];
+                if ((p == 0) != (discs[i].x < cut)) continue;   // the other strip's disc
+                EXPECT_EQ(shares[p].inFlight(a), all.inFlight(i)) << "call " << call << " disc " << i;
+                EXPECT_EQ(shares[p].timeAbove(a), all.timeAbove(i)) << "call " << call << " disc " << i;
+                EXPECT_EQ(shares[p].clearance(a), all.clearance(i)) << "call " << call << " disc " << i;
+            }
+        }
+    }
+    EXPECT_GT(nInFlight0, 5);
+    EXPECT_GT(changes, 5);   // landings and lift-offs both (9)
+    EXPECT_THROW(shares[0].assign(std::vector<char>(3, 1), std::vector<double>(2, 0.0)), dda::Error);
+}

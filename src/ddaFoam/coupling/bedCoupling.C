@@ -1397,8 +1397,15 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     cpu_[cpuAdvance] += c3 - c2;
     if (anyFree_ && decomposition_)
     {
-        // the shared scene holds no contacts between writes
-        membership_.update(scene_.world(), decomposition_->touching(), deltaT);
+        // the shared scene: every rank the rule for its discs; or over the
+        // whole scene, which holds no contacts between writes
+        if (!decomposition_->flightRule(membership_, deltaT))
+        {
+            membership_.update
+            (
+                scene_.world(), decomposition_->touching(), deltaT
+            );
+        }
     }
     else if (anyFree_)
     {

@@ -169,6 +169,8 @@ Foam::ddaFoam::discDecomposition::discDecomposition
     maxImbalance_(readMaxImbalance(couplingDict)),
     exposures_(0),
     exposureHeld_(0),
+    rules_(0),
+    maxRuleSent_(0),
     work0_(0), friction0_(0), damping0_(0),
     goodSteps_(-1),
     fresh_(false),
@@ -896,6 +898,74 @@ bool Foam::ddaFoam::discDecomposition::exposure
 }
 
 
+bool Foam::ddaFoam::discDecomposition::flightRule
+(
+    dda::BedMembership& whole,
+    double dt
+)
+{
+    // the clearance looks along -n: down a column of x when n = (0, +-1)
+    const bool alongX = whole.nx() == 0 && std::abs(whole.ny()) == 1;
+    if (!world_ || !alongX) return false;
+
+    if (!membership_)
+    {
+        membership_.reset
+        (
+            new dda::BedMembership(whole.nx(), whole.ny(), whole.settings())
+        );
+    }
+    const std::size_t n = local_.size();
+    {
+        std::vector<char> inBed(n);
+        std::vector<double> above(n);
+        for (std::size_t a = 0; a < n; ++a)
+        {
+            const std::size_t i = std::size_t(local_[a]);
+            inBed[a] = whole.inBed()[i];
+            above[a] = whole.timeAbove(i);
+        }
+        membership_->assign(std::move(inBed), std::move(above));
+    }
+    const dda::World& w = *world_;
+    membership_->update(w, dt);
+
+    // the owned discs not at rest in the bed, before or now: (id, in
+    // flight, time above, clearance)
+    List<scalarList> all(nProcs_);
+    DynamicList<scalar> mine;
+    const std::vector<dda::Disc>& discs = w.discs;
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        if (discs[a].halo || discs[a].fixed) continue;
+        const std::size_t i = std::size_t(local_[a]);
+        const bool was = whole.inFlight(i) || whole.timeAbove(i) > 0;
+        const bool is = membership_->inFlight(a) || membership_->timeAbove(a) > 0;
+        if (!was && !is) continue;
+        mine.append(scalar(i));
+        mine.append(membership_->inFlight(a) ? 1 : 0);
+        mine.append(membership_->timeAbove(a));
+        mine.append(membership_->clearance(a));
+    }
+    maxRuleSent_ = max(maxRuleSent_, mine.size()/4);
+    ++rules_;
+    all[myProc_].transfer(mine);
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    for (const scalarList& in : all)
+    {
+        for (label j = 0; j + 4 <= in.size(); j += 4)
+        {
+            whole.setState
+            (
+                std::size_t(in[j]), in[j + 1] != 0, in[j + 2], in[j + 3]
+            );
+        }
+    }
+    return true;
+}
+
+
 void Foam::ddaFoam::discDecomposition::completeScene(bodyScene& scene) const
 {
     gatherContacts(ownedContacts(), scene.world());
@@ -1148,6 +1218,8 @@ void Foam::ddaFoam::discDecomposition::summary() const
         << splitsDueOnSeveral_ << " splits due on more than one rank at once;"
         << ' ' << exposures_ << " envelopes of its strip, the last from "
         << exposureHeld_ << " discs held (of " << label(owner_.size()) << ");"
+        << ' ' << rules_ << " flight rules of its discs, at most "
+        << maxRuleSent_ << " discs' states sent;"
         << ddaFoam::format
            (
                " CPU s: sub-steps %.3f, exchanges and loads %.3f (of which"

@@ -84,6 +84,18 @@ Description
     tangent along +-x (s = +-x exactly); another bed normal, or the first
     fluid step (no split yet), takes the envelope of the whole scene.
 
+    Flight rule: each rank applies the rule (dda::BedMembership) to the
+    discs its World holds, from their entries of the scene's membership,
+    and keeps the verdicts of its owned discs: an owned disc's clearance
+    reads the bed discs whose span along s overlaps its own (within d_max,
+    held by the argument above) and its touches the contacts of the disc,
+    all in the rank's World. The owned discs whose state is not the
+    resting one (in the bed, no time above), before or after, are gathered
+    on every rank into the scene's membership with their clearance (the
+    grains in flight and those lifting off: few). The bed tangent must be
+    along +-x (the clearance looks along -n); else the rule runs over the
+    whole scene with the merge's touching discs (touching()).
+
     The rest of the coupling reads the whole scene (bodyScene::world()) on
     every rank for its discs only: after the sub-steps of a fluid step each rank sends
     every rank its owned discs' states, its share of the energy and, for
@@ -128,6 +140,7 @@ SourceFiles
 #include "dda/World.hpp"
 #include "dda/Integrator.hpp"
 #include "dda/Exposure.hpp"
+#include "dda/BedMembership.hpp"
 
 #include <functional>
 #include <memory>
@@ -224,6 +237,13 @@ private:
         //- Statistics: the envelopes made per strip, and the discs world_
         //  held at the last one
         label exposures_, exposureHeld_;
+
+        //- The flight rule over world_'s discs
+        std::unique_ptr<dda::BedMembership> membership_;
+
+        //- Statistics: the flight rule's applications per strip, and the
+        //  most owned discs of one of them sent to the other ranks
+        label rules_, maxRuleSent_;
 
         //- Cumulative energy terms of world_ at the split [J] (the
         //  integrator leaves out the halo discs' work and the dissipation
@@ -410,6 +430,14 @@ public:
         //  or for a bed tangent not along +-x (then the caller updates it
         //  from the whole scene); the same answer on every rank
         bool exposure(dda::Exposure& exposure, const std::vector<char>& inBed);
+
+        //- The flight rule after dt [s] applied to the scene's membership,
+        //  every rank to its owned discs, from the discs and contacts its
+        //  World holds; their new states gathered on every rank
+        //  (collective). False, membership untouched, before the first
+        //  split or for a bed tangent not along +-x (then the caller
+        //  applies it over the whole scene with touching())
+        bool flightRule(dda::BedMembership& membership, double dt);
 
         //- The contacts of the scene on the master, before it writes
         //  (collective)

@@ -79,7 +79,19 @@ public:
     //! For a restart: sets disc i's state (i within the last initialise()'s size).
     void setState(std::size_t i, bool inFlight, double timeAbove);
 
+    //! The same with the clearance [m] as measured elsewhere (another copy's update of the
+    //! same disc, as a rank of a shared scene measures its own discs).
+    void setState(std::size_t i, bool inFlight, double timeAbove, double clearance);
+
+    //! The state of every disc at once, for a share of a scene's discs (a rank of a shared
+    //! scene: its discs' entries of the scene's membership): the next update() is given a
+    //! World of inBed.size() discs; the clearances are +infinity until it. Throws dda::Error
+    //! when the sizes differ.
+    void assign(std::vector<char> inBed, std::vector<double> timeAbove);
+
     const FlightSettings& settings() const { return settings_; }
+    double nx() const { return nx_; }   //!< the unit bed normal
+    double ny() const { return ny_; }
 
 private:
     double nx_, ny_;

@@ -52,6 +52,28 @@ void BedMembership::setState(std::size_t i, bool inFlight, double timeAbove)
 }
 
 
+void BedMembership::setState(std::size_t i, bool inFlight, double timeAbove, double clearance)
+{
+    setState(i, inFlight, timeAbove);
+    clearance_[i] = clearance;
+}
+
+
+void BedMembership::assign(std::vector<char> inBed, std::vector<double> timeAbove)
+{
+    if (inBed.size() != timeAbove.size())
+    {
+        std::ostringstream os;
+        os << "dda::BedMembership::assign: " << inBed.size() << " memberships and "
+           << timeAbove.size() << " times above";
+        throw Error(os.str());
+    }
+    clearance_.assign(inBed.size(), INFINITY);
+    inBed_.swap(inBed);
+    timeAbove_.swap(timeAbove);
+}
+
+
 void BedMembership::measure(const World& world)
 {
     const std::vector<Disc>& discs = world.discs;
