@@ -171,6 +171,7 @@ Foam::ddaFoam::discDecomposition::discDecomposition
     exposureHeld_(0),
     rules_(0),
     maxRuleSent_(0),
+    cpuExposure_(0), cpuExposureJoin_(0), cpuRule_(0), cpuRuleJoin_(0),
     work0_(0), friction0_(0), damping0_(0),
     goodSteps_(-1),
     fresh_(false),
@@ -857,10 +858,13 @@ bool Foam::ddaFoam::discDecomposition::exposure
             mask[a] = inBed[std::size_t(local_[a])];
         }
     }
+    const double c0 = cpuNow();
     const std::vector<dda::Disc>& discs = w.discs;
     exposure_->update(discs, mask);
     exposureHeld_ = label(discs.size());
     ++exposures_;
+    const double c1 = cpuNow();
+    cpuExposure_ += c1 - c0;
 
     // this rank's strip along s (the outer strips open: a periodic
     // envelope is kept within the period already)
@@ -894,6 +898,7 @@ bool Foam::ddaFoam::discDecomposition::exposure
         }
     }
     whole.assemble(std::move(pieces), owner_.size());
+    cpuExposureJoin_ += cpuNow() - c1;
     return true;
 }
 
@@ -927,8 +932,11 @@ bool Foam::ddaFoam::discDecomposition::flightRule
         }
         membership_->assign(std::move(inBed), std::move(above));
     }
+    const double c0 = cpuNow();
     const dda::World& w = *world_;
     membership_->update(w, dt);
+    const double c1 = cpuNow();
+    cpuRule_ += c1 - c0;
 
     // the owned discs not at rest in the bed, before or now: (id, in
     // flight, time above, clearance)
@@ -962,6 +970,7 @@ bool Foam::ddaFoam::discDecomposition::flightRule
             );
         }
     }
+    cpuRuleJoin_ += cpuNow() - c1;
     return true;
 }
 
@@ -1225,9 +1234,12 @@ void Foam::ddaFoam::discDecomposition::summary() const
                " CPU s: sub-steps %.3f, exchanges and loads %.3f (of which"
                " waits %.3f), splits %.3f (contacts handed over %.3f, new"
                " Worlds %.3f, of which dda::World's constructor %.3f), merges"
-               " %.3f, guard %.3f",
+               " %.3f, guard %.3f, envelopes of the strip %.3f and their"
+               " gathers %.3f, flight rules of the strip %.3f and their"
+               " gathers %.3f",
                cpuStep_, cpuExchange_, cpuWait_, cpuSplit_, cpuHandOver_,
-               cpuNewWorld_, cpuWorldBuild_, cpuMerge_, cpuGuard_
+               cpuNewWorld_, cpuWorldBuild_, cpuMerge_, cpuGuard_,
+               cpuExposure_, cpuExposureJoin_, cpuRule_, cpuRuleJoin_
            ).c_str()
         << endl;
 }

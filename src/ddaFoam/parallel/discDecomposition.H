@@ -245,6 +245,11 @@ private:
         //  most owned discs of one of them sent to the other ranks
         label rules_, maxRuleSent_;
 
+        //- CPU seconds of the envelopes of the strip and of their pieces'
+        //  gathers and joins (the waits for the other ranks included), and
+        //  likewise of the flight rules
+        scalar cpuExposure_, cpuExposureJoin_, cpuRule_, cpuRuleJoin_;
+
         //- Cumulative energy terms of world_ at the split [J] (the
         //  integrator leaves out the halo discs' work and the dissipation
         //  of the contacts whose first disc is halo: their owners count them)
