@@ -47,7 +47,7 @@ for c in ${RUNS:-serial replicated shared}; do
              "CPU $(awk '/User time/ {u=$4} /System time/ {s=$4} END {print u+s}' "$r") s," \
              "wall $(awk '/Elapsed/ {print $8}' "$r")"
     done
-    grep -h -E "CPU .* discs|ddaPisoFoam: .*CPU s:|discDecomposition: rank .*(holds|at most)|^ *coupling .* ms: shear" "$work/$c/log.ddaPisoFoam" | sed "s/^ */    /"
+    grep -h -E "CPU .* discs|ddaPisoFoam: .*CPU s:|resident memory at the end|discDecomposition: rank .*(holds|at most)|^ *coupling .* ms: shear" "$work/$c/log.ddaPisoFoam" | sed "s/^ */    /"
     awk '/^DDA: .* in flight$/ {n++; g = $(NF-5); if ($(NF-2) > m) m = $(NF-2)} END {print "    " n " fluid steps, at most " m+0 " grains in flight, " g " grains loaded at the last"}' \
         "$work/$c/log.ddaPisoFoam"
 done

@@ -14,6 +14,7 @@
 #include "interpolationCellPoint.H"
 #include "HashSet.H"
 #include "DynamicList.H"
+#include "memInfo.H"
 
 #include "dda/BedBodies.hpp"
 #include "dda/ContactPass.hpp"
@@ -1535,6 +1536,12 @@ void Foam::ddaFoam::bedCoupling::summary() const
     );
     Pout<< "ddaPisoFoam: rank " << Pstream::myProcNo() << ' ' << cpu.c_str()
         << endl;
+    // what the rank holds after its last write (the process's peak RSS
+    // includes the start-up's reading and first split of the whole scene)
+    const memInfo mem;
+    Pout<< "ddaPisoFoam: rank " << Pstream::myProcNo()
+        << " resident memory at the end "
+        << ddaFoam::format("%.1f", mem.rss()/1024.0).c_str() << " MiB" << endl;
     const label n = max(nSteps_ - 1, label(1));
     const scalar coupling = sumShear_ + sumMap_ + sumDda_ + sumMesh_;
     Info<< nl << "ddaPisoFoam: mean wall-clock per fluid step over "
