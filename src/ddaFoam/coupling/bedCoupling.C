@@ -14,6 +14,7 @@
 #include "interpolationCellPoint.H"
 #include "HashSet.H"
 #include "DynamicList.H"
+#include "memInfo.H"
 
 #include "dda/BedBodies.hpp"
 #include "dda/ContactPass.hpp"
@@ -850,7 +851,15 @@ void Foam::ddaFoam::bedCoupling::map()
     const double c0 = cpuNow();
     if (!exposureCurrent_ || anyFree_)
     {
-        exposure_.update(world0.discs, world0.polygons, bodiesInBed());
+        // a shared scene: every rank its strip's envelope, from its discs
+        if
+        (
+            !decomposition_
+         || !decomposition_->exposure(exposure_, membership_.inBed())
+        )
+        {
+            exposure_.update(world0.discs, world0.polygons, bodiesInBed());
+        }
         exposureCurrent_ = true;
     }
     const double c1 = cpuNow();
@@ -1389,8 +1398,15 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     cpu_[cpuAdvance] += c3 - c2;
     if (anyFree_ && decomposition_)
     {
-        // the shared scene holds no contacts between writes
-        membership_.update(scene_.world(), decomposition_->touching(), deltaT);
+        // the shared scene: every rank the rule for its discs; or over the
+        // whole scene, which holds no contacts between writes
+        if (!decomposition_->flightRule(membership_, deltaT))
+        {
+            membership_.update
+            (
+                scene_.world(), decomposition_->touching(), deltaT
+            );
+        }
     }
     else if (anyFree_)
     {
@@ -1520,6 +1536,12 @@ void Foam::ddaFoam::bedCoupling::summary() const
     );
     Pout<< "ddaPisoFoam: rank " << Pstream::myProcNo() << ' ' << cpu.c_str()
         << endl;
+    // what the rank holds after its last write (the process's peak RSS
+    // includes the start-up's reading and first split of the whole scene)
+    const memInfo mem;
+    Pout<< "ddaPisoFoam: rank " << Pstream::myProcNo()
+        << " resident memory at the end "
+        << ddaFoam::format("%.1f", mem.rss()/1024.0).c_str() << " MiB" << endl;
     const label n = max(nSteps_ - 1, label(1));
     const scalar coupling = sumShear_ + sumMap_ + sumDda_ + sumMesh_;
     Info<< nl << "ddaPisoFoam: mean wall-clock per fluid step over "

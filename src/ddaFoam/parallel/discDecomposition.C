@@ -167,6 +167,11 @@ Foam::ddaFoam::discDecomposition::discDecomposition
     width_(0),
     allowed_(0),
     maxImbalance_(readMaxImbalance(couplingDict)),
+    exposures_(0),
+    exposureHeld_(0),
+    rules_(0),
+    maxRuleSent_(0),
+    cpuExposure_(0), cpuExposureJoin_(0), cpuRule_(0), cpuRuleJoin_(0),
     work0_(0), friction0_(0), damping0_(0),
     goodSteps_(-1),
     fresh_(false),
@@ -824,6 +829,152 @@ void Foam::ddaFoam::discDecomposition::gatherContacts
 }
 
 
+bool Foam::ddaFoam::discDecomposition::exposure
+(
+    dda::Exposure& whole,
+    const std::vector<char>& inBed
+)
+{
+    // s = tx x + ty y is +-x to the bit when ty is a zero: a strip of x is
+    // an interval of s (the same decision on every rank)
+    const bool alongX = whole.ty() == 0 && std::abs(whole.tx()) == 1;
+    if (!world_ || !alongX) return false;
+
+    if (!exposure_)
+    {
+        exposure_.reset(new dda::Exposure(whole.nx(), whole.ny()));
+        if (whole.periodic())
+        {
+            exposure_->setPeriod(whole.periodOrigin(), whole.periodLength());
+        }
+    }
+    const dda::World& w = *world_;
+    std::vector<char> mask;
+    if (!inBed.empty())
+    {
+        mask.resize(local_.size());
+        for (std::size_t a = 0; a < local_.size(); ++a)
+        {
+            mask[a] = inBed[std::size_t(local_[a])];
+        }
+    }
+    const double c0 = cpuNow();
+    const std::vector<dda::Disc>& discs = w.discs;
+    exposure_->update(discs, mask);
+    exposureHeld_ = label(discs.size());
+    ++exposures_;
+    const double c1 = cpuNow();
+    cpuExposure_ += c1 - c0;
+
+    // this rank's strip along s (the outer strips open: a periodic
+    // envelope is kept within the period already)
+    const double inf = std::numeric_limits<double>::infinity();
+    const double xLo = myProc_ > 0 ? edges_[myProc_ - 1] : -inf;
+    const double xHi = myProc_ < nProcs_ - 1 ? edges_[myProc_] : inf;
+    const bool forward = whole.tx() > 0;
+    const std::vector<dda::EnvelopeSegment> mine = exposure_->piece
+    (
+        forward ? xLo : -xHi, forward ? xHi : -xLo, local_
+    );
+
+    List<scalarList> all(nProcs_);
+    scalarList& buf = all[myProc_];
+    buf.setSize(3*label(mine.size()));
+    forAll(mine, j)
+    {
+        buf[3*j] = mine[j].s0;
+        buf[3*j + 1] = mine[j].s1;
+        buf[3*j + 2] = mine[j].disc;
+    }
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+
+    std::vector<dda::EnvelopeSegment> pieces;
+    for (const scalarList& in : all)
+    {
+        for (label j = 0; j + 3 <= in.size(); j += 3)
+        {
+            pieces.push_back({in[j], in[j + 1], int(in[j + 2])});
+        }
+    }
+    whole.assemble(std::move(pieces), owner_.size());
+    cpuExposureJoin_ += cpuNow() - c1;
+    return true;
+}
+
+
+bool Foam::ddaFoam::discDecomposition::flightRule
+(
+    dda::BedMembership& whole,
+    double dt
+)
+{
+    // the clearance looks along -n: down a column of x when n = (0, +-1)
+    const bool alongX = whole.nx() == 0 && std::abs(whole.ny()) == 1;
+    if (!world_ || !alongX) return false;
+
+    if (!membership_)
+    {
+        membership_.reset
+        (
+            new dda::BedMembership(whole.nx(), whole.ny(), whole.settings())
+        );
+    }
+    const std::size_t n = local_.size();
+    {
+        std::vector<char> inBed(n);
+        std::vector<double> above(n);
+        for (std::size_t a = 0; a < n; ++a)
+        {
+            const std::size_t i = std::size_t(local_[a]);
+            inBed[a] = whole.inBed()[i];
+            above[a] = whole.timeAbove(i);
+        }
+        membership_->assign(std::move(inBed), std::move(above));
+    }
+    const double c0 = cpuNow();
+    const dda::World& w = *world_;
+    membership_->update(w, dt);
+    const double c1 = cpuNow();
+    cpuRule_ += c1 - c0;
+
+    // the owned discs not at rest in the bed, before or now: (id, in
+    // flight, time above, clearance)
+    List<scalarList> all(nProcs_);
+    DynamicList<scalar> mine;
+    const std::vector<dda::Disc>& discs = w.discs;
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        if (discs[a].halo || discs[a].fixed) continue;
+        const std::size_t i = std::size_t(local_[a]);
+        const bool was = whole.inFlight(i) || whole.timeAbove(i) > 0;
+        const bool is = membership_->inFlight(a) || membership_->timeAbove(a) > 0;
+        if (!was && !is) continue;
+        mine.append(scalar(i));
+        mine.append(membership_->inFlight(a) ? 1 : 0);
+        mine.append(membership_->timeAbove(a));
+        mine.append(membership_->clearance(a));
+    }
+    maxRuleSent_ = max(maxRuleSent_, mine.size()/4);
+    ++rules_;
+    all[myProc_].transfer(mine);
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    for (const scalarList& in : all)
+    {
+        for (label j = 0; j + 4 <= in.size(); j += 4)
+        {
+            whole.setState
+            (
+                std::size_t(in[j]), in[j + 1] != 0, in[j + 2], in[j + 3]
+            );
+        }
+    }
+    cpuRuleJoin_ += cpuNow() - c1;
+    return true;
+}
+
+
 void Foam::ddaFoam::discDecomposition::completeScene(bodyScene& scene) const
 {
     gatherContacts(ownedContacts(), scene.world());
@@ -1074,14 +1225,21 @@ void Foam::ddaFoam::discDecomposition::summary() const
         << " splits (" << rebalances_ << " with new strip edges), "
         << handedOver_ << " discs handed over to this rank; "
         << splitsDueOnSeveral_ << " splits due on more than one rank at once;"
+        << ' ' << exposures_ << " envelopes of its strip, the last from "
+        << exposureHeld_ << " discs held (of " << label(owner_.size()) << ");"
+        << ' ' << rules_ << " flight rules of its discs, at most "
+        << maxRuleSent_ << " discs' states sent;"
         << ddaFoam::format
            (
                " CPU s: sub-steps %.3f, exchanges and loads %.3f (of which"
                " waits %.3f), splits %.3f (contacts handed over %.3f, new"
                " Worlds %.3f, of which dda::World's constructor %.3f), merges"
-               " %.3f, guard %.3f",
+               " %.3f, guard %.3f, envelopes of the strip %.3f and their"
+               " gathers %.3f, flight rules of the strip %.3f and their"
+               " gathers %.3f",
                cpuStep_, cpuExchange_, cpuWait_, cpuSplit_, cpuHandOver_,
-               cpuNewWorld_, cpuWorldBuild_, cpuMerge_, cpuGuard_
+               cpuNewWorld_, cpuWorldBuild_, cpuMerge_, cpuGuard_,
+               cpuExposure_, cpuExposureJoin_, cpuRule_, cpuRuleJoin_
            ).c_str()
         << endl;
 }
