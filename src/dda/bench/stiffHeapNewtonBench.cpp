@@ -10,6 +10,11 @@
 //     explicit=1     also run explicit at 0.3 dtCrit over the same time (the end-state reference)
 //     tolerance=1e-10 maxIterations=25 maxStepCuts=6   ImplicitSettings
 //     chi=0          ImplicitSettings::highFrequencyDissipation
+//     heldCaps=0 capFactor=0 capRelax=1   ImplicitSettings::heldCaps, heldCapsFactor,
+//                    heldCapsRelaxation (the Tresca fixed point on the Coulomb caps)
+//     perturb=0 seed=1   the free discs' start positions moved by uniform random amounts in
+//                    [-perturb, perturb] d in x and y (peerComparisonBench's generator): an
+//                    ensemble of starts for counts that swing with the chaotic rattle
 //     verbose=0      1: the iterations of every step
 //     rattle=0       1: per step, the kinetic and elastic energy, the pairs whose overlap
 //                    alternates (its change reverses sign from one step to the next), the
@@ -141,7 +146,22 @@ int main(int argc, char** argv)
     s.gx = 0.0;
     s.gy = -9.81;
     s.contact = {kn, num(args, "kt", kn), num(args, "mu", 0.7), num(args, "zeta", 0.0)};
-    const dda::World start(s, dda::makeHexPile(nBase, nBase, d, rho));
+    std::vector<dda::Disc> discs = dda::makeHexPile(nBase, nBase, d, rho);
+    if (const double eps = num(args, "perturb", 0.0); eps > 0.0) {
+        // 64-bit LCG (Knuth's MMIX constants), top 53 bits: peerComparisonBench's
+        std::uint64_t state = std::uint64_t(num(args, "seed", 1));
+        auto uniform = [&state]() {   // in [-1, 1)
+            state = state*6364136223846793005ull + 1442695040888963407ull;
+            return 2.0*double(state >> 11)*0x1.0p-53 - 1.0;
+        };
+        for (dda::Disc& q : discs) {
+            if (q.fixed) continue;
+            const double ux = uniform(), uy = uniform();
+            q.x += eps*d*ux;
+            q.y += eps*d*uy;
+        }
+    }
+    const dda::World start(s, std::move(discs));
 
     const double dtCrit = dda::explicitCriticalStep(start);
     const double dt = num(args, "factor", 10.0)*dtCrit;
@@ -154,6 +174,9 @@ int main(int argc, char** argv)
     is.tolerance = num(args, "tolerance", is.tolerance);
     is.maxIterations = int(num(args, "maxIterations", is.maxIterations));
     is.highFrequencyDissipation = num(args, "chi", 0.0);
+    is.heldCaps = num(args, "heldCaps", 0.0) != 0.0;
+    is.heldCapsFactor = num(args, "capFactor", is.heldCapsFactor);
+    is.heldCapsRelaxation = num(args, "capRelax", is.heldCapsRelaxation);
     dda::EnergyConsistentIntegrator ec(is, int(num(args, "maxStepCuts", 6)));
     ec.restartFromPieces(num(args, "restart", ec.restartFromPieces()) != 0.0);
     dda::World w = start;
@@ -210,14 +233,16 @@ int main(int argc, char** argv)
     std::printf("discs=%zu dtCrit=%.4e factor=%g dt=%.4e T=%.4e steps=%ld done=%ld "
                 "newtonMean=%.3f newtonMeanLate=%.3f newtonMax=%d newtonAll=%.3f cutSteps=%ld cpu=%.4g "
                 "cpuPerSimSecond=%.4g "
-                "stayPut=%.3e chi=%g highFrequencyDissipated=%.4e restarts=%ld/%ld",
+                "stayPut=%.3e chi=%g highFrequencyDissipated=%.4e restarts=%ld/%ld "
+                "capUpdates=%.3f",
                 start.discs.size(), dtCrit, dt/dtCrit, dt, T, steps, done,
                 done ? double(iterations)/done : 0.0,
                 done > steps/2 ? double(lateIterations)/(done - (steps + 1)/2) : 0.0,
                 most, done ? double(ec.newtonIterationsTotal())/done : 0.0, cuts, cpuEc, cpuEc/T,
                 largestDistance(w, start)/d, is.highFrequencyDissipation,
                 w.energy.dissipatedHighFrequency, ec.restartsConverged(),
-                ec.restartsConverged() + ec.restartsFailed());
+                ec.restartsConverged() + ec.restartsFailed(),
+                done ? double(ec.capUpdates())/done : 0.0);
     if (num(args, "explicit", 1.0) != 0.0 && error.empty()) {
         dda::ExplicitIntegrator ex;
         dda::World we = start;

@@ -100,7 +100,7 @@ struct Pose { double x0, y0, th0, dx, dy, dth; };
 // pair's block of the Jacobian when asked for.
 void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const ContactSettings& law,
                   bool friction, double chi, double dt, bool withJacobian, dg::ContactStep& e,
-                  const dg::TangentialBranch* forced = nullptr)
+                  const dg::TangentialBranch* forced = nullptr, double heldCapForce = -1.0)
 {
     dg::ContactGeometry g;
     g.wall = p.wall;
@@ -117,7 +117,13 @@ void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const Contact
     m.kn = law.kn; m.kt = law.kt; m.mu = law.mu; m.c = p.c; m.friction = friction;
     m.highFrequencyDissipation = chi;
     const double z[6] = {I.dx, I.dy, I.dth, K.dx, K.dy, K.dth};
-    e = dg::contactStep(g, m, p.gT0, z, dt, forced, withJacobian);
+    e = dg::contactStep(g, m, p.gT0, z, dt, forced, withJacobian, heldCapForce);
+}
+
+// The compressive normal force a pair's Coulomb cap is taken from (contactStep's)
+double capForce(const dg::ContactStep& e)
+{
+    return std::max(0.0, e.normal.fN - e.damping.fD - e.highFrequency.fD);
 }
 
 // The blocks of a pair's -h2 dQ in J, as triplets: rows and columns of body dofs[0] (i) and
@@ -184,6 +190,8 @@ struct EnergyConsistentIntegrator::Workspace
     bool canCut = false;
     // Newton iterations of every attempt, the failed ones included
     long iterationsTotal = 0;
+    // updates of the held caps (ImplicitSettings::heldCaps), every attempt
+    long capUpdates = 0;
     // the tangential branch of every pair at the end of the last two steps committed (with
     // lastU, lastU2), sorted by pair key: the branches Newton's start is expected to have
     std::vector<std::pair<std::uint64_t, dg::TangentialBranch>> lastBranches, lastBranches2;
@@ -229,6 +237,10 @@ EnergyConsistentIntegrator::EnergyConsistentIntegrator(ImplicitSettings settings
     if (!(chi >= 0.0 && chi < 1.0))
         throw Error("energyConsistent: highFrequencyDissipation must be in [0, 1), got "
                     + str(chi));
+    const double f = settings_.heldCapsFactor, w = settings_.heldCapsRelaxation;
+    if (!(f >= 0.0 && f < 1.0) || !(w > 0.0 && w <= 1.0))
+        throw Error("energyConsistent: heldCapsFactor must be in [0, 1) and heldCapsRelaxation"
+                    " in (0, 1], got " + str(f) + " and " + str(w));
 }
 
 double EnergyConsistentIntegrator::stableStep(const World&) const
@@ -357,6 +369,14 @@ struct EnergyConsistentIntegrator::Step
     bool backtracked = false;   // the last line search fell back to |R| backtracking
     int iterations = 0;
     int analysedSet = -1;
+    // the Tresca fixed point (ImplicitSettings::heldCaps): each disc pair's held cap force,
+    // whether the residual is evaluated with them, the full (live) residual at q1 and its
+    // pairs' evaluations, and the held problem's residual at the last update of the caps
+    std::vector<double> heldFN;
+    bool holding = false;
+    std::vector<dg::ContactStep> liveEvals;
+    Eigen::VectorXd Rlive;
+    double resLive = 0.0, scaleLive = 0.0, resAtUpdate = 0.0;
     // the pairs with a polygon, their evaluations at pevalsAt, the polygons' vertices of the
     // configuration the narrow phase is asked about
     std::vector<PolygonPairData> ppd;
@@ -373,6 +393,8 @@ struct EnergyConsistentIntegrator::Step
     void predictor();
     void expectBranches(const std::vector<std::pair<std::uint64_t, dg::TangentialBranch>>& expected);
     bool newton();
+    void holdCaps();
+    void updateCaps();
     bool stagnating() const;
     bool newtonDirection();
     void lineSearch();
@@ -528,7 +550,8 @@ double EnergyConsistentIntegrator::Step::residual(const Eigen::VectorXd& q, Eige
         const PairData& p = pd[c];
         const Pose I = pose(p.i, p.dofI, q);
         const Pose K = p.wall ? wallPose : pose(p.k, p.dofK, q);
-        evaluatePair(p, I, K, law, friction, chi, dt, false, evals[c]);
+        evaluatePair(p, I, K, law, friction, chi, dt, false, evals[c], nullptr,
+                     holding ? heldFN[c] : -1.0);
         const dg::ContactStep& e = evals[c];
         const double L = p.ri + p.rk + (p.wall ? std::abs(I.x0) + std::abs(I.y0)
                                       + std::abs(p.a.x) + std::abs(p.a.y) : 0.0);
@@ -569,7 +592,7 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
         dg::TangentialBranch b = evals[c].tangential.branch;
         if (!p.settled && p.switches < 2) b.slip = 0;
         evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
-                     law, friction, chi, dt, true, e, &b);
+                     law, friction, chi, dt, true, e, &b, holding ? heldFN[c] : -1.0);
         const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
         addPairBlocks(trip, dofs, nb, h2, e.dQ);
     }
@@ -657,13 +680,16 @@ bool EnergyConsistentIntegrator::Step::newton()
     const ImplicitSettings& settings = self.settings_;
     self.history_.clear();
     predictor();
+    if (settings.heldCaps && friction) holdCaps();
     self.history_.push_back(res);
     if (self.tracing_) traceIterate();
     for (;;) {
         // at least one iteration: a start that already meets the tolerance (dt v_n on a
         // scene in equilibrium) would otherwise let the error grow to the tolerance, step
-        // after step, never corrected
-        if (iterations > 0 && res <= std::max(settings.tolerance, floorMargin*floorRel))
+        // after step, never corrected. Converged on the full residual (with held caps, the
+        // live one: the step is the same law).
+        if (iterations > 0 && (holding ? resLive : res)
+                              <= std::max(settings.tolerance, floorMargin*floorRel))
             return true;
         if (iterations >= settings.maxIterations || stagnating()) return false;
         ++iterations;
@@ -674,16 +700,61 @@ bool EnergyConsistentIntegrator::Step::newton()
         if (move > reach) {
             // a disc left the region the candidates cover: widen and re-evaluate
             detect(1.5*move);
+            holding = false;
             res = residual(q1, R, scale);
+            if (settings.heldCaps && friction) holdCaps();
         }
+        else if (holding) updateCaps();
         for (std::size_t c = 0; c < pd.size(); ++c) {
             pd[c].settled = pd[c].branchBefore == evals[c].tangential.branch;
             if (!pd[c].settled) ++pd[c].switches;
             pd[c].branchBefore = evals[c].tangential.branch;
         }
-        self.history_.push_back(res);
+        self.history_.push_back(holding ? resLive : res);
         if (self.tracing_) traceIterate();
     }
+}
+
+// The Tresca fixed point's first outer iterate: every disc pair's cap held at the one of the
+// current evaluation (the start Newton took: the full residual and the held one agree there).
+void EnergyConsistentIntegrator::Step::holdCaps()
+{
+    heldFN.resize(pd.size());
+    for (std::size_t c = 0; c < pd.size(); ++c) heldFN[c] = capForce(evals[c]);
+    holding = true;
+    resLive = res;
+    resAtUpdate = res;
+}
+
+// After each iterate of the held problem: the full residual at q1 (the convergence test), and
+// the caps updated from its normal forces once the held problem's residual is below the
+// tolerance, or has fallen by heldCapsFactor since the last update (an inexact outer loop).
+// With the caps just updated (relaxation 1) the held residual is the full one. Panagiotopoulos
+// 1975 (Ing.-Arch. 44, 421 - 432); Kikuchi & Oden 1988 (Contact Problems in Elasticity, ch. 10).
+void EnergyConsistentIntegrator::Step::updateCaps()
+{
+    const ImplicitSettings& settings = self.settings_;
+    evals.swap(liveEvals);
+    holding = false;
+    resLive = residual(q1, Rlive, scaleLive);
+    holding = true;
+    evals.swap(liveEvals);
+    const double target = std::max(settings.tolerance, floorMargin*floorRel);
+    const bool converged = resLive <= target;
+    if (!converged && res > std::max(target, settings.heldCapsFactor*resAtUpdate)) return;
+    const double w = converged ? 1.0 : settings.heldCapsRelaxation;
+    for (std::size_t c = 0; c < pd.size(); ++c)
+        heldFN[c] = (1.0 - w)*heldFN[c] + w*capForce(liveEvals[c]);
+    if (w == 1.0) {
+        evals.swap(liveEvals);
+        R = Rlive;
+        res = resLive;
+        scale = scaleLive;
+    } else {
+        res = residual(q1, R, scale);
+    }
+    resAtUpdate = res;
+    ++self.ws_->capUpdates;
 }
 
 // The iterate's record (IterateTrace), against the states of the last two iterates, which
@@ -861,6 +932,11 @@ std::string EnergyConsistentIntegrator::Step::failure() const
 long EnergyConsistentIntegrator::newtonIterationsTotal() const
 {
     return ws_->iterationsTotal;
+}
+
+long EnergyConsistentIntegrator::capUpdates() const
+{
+    return ws_->capUpdates;
 }
 
 // The whole step from its pieces' summed increments. On the stiff frictional heaps the whole
