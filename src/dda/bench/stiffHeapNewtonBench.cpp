@@ -174,7 +174,7 @@ int main(int argc, char** argv)
     is.tolerance = num(args, "tolerance", is.tolerance);
     is.maxIterations = int(num(args, "maxIterations", is.maxIterations));
     is.highFrequencyDissipation = num(args, "chi", 0.0);
-    is.heldCaps = num(args, "heldCaps", 0.0) != 0.0;
+    is.heldCaps = int(num(args, "heldCaps", 0.0));
     is.heldCapsFactor = num(args, "capFactor", is.heldCapsFactor);
     is.heldCapsRelaxation = num(args, "capRelax", is.heldCapsRelaxation);
     dda::EnergyConsistentIntegrator ec(is, int(num(args, "maxStepCuts", 6)));

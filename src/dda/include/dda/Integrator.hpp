@@ -39,8 +39,10 @@ struct ImplicitSettings
     //! stage 4): Newton on the step with each pair's cap held at mu fN of the last outer
     //! iterate, the caps updated from the new fN once that problem's residual is below the
     //! tolerance (heldCapsFactor 0) or has fallen by heldCapsFactor since the last update,
-    //! under-relaxed by heldCapsRelaxation in (0, 1]; converged on the full residual. Off: false.
-    bool   heldCaps = false;
+    //! under-relaxed by heldCapsRelaxation in (0, 1]; converged on the full residual. 0: off;
+    //! 1: the first caps those of Newton's start; 2: those the step the start came from ended
+    //! with (the branch predictor's step).
+    int    heldCaps = 0;
     double heldCapsFactor = 0.0;
     double heldCapsRelaxation = 1.0;
 };

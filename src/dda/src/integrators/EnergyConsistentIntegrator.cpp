@@ -195,6 +195,8 @@ struct EnergyConsistentIntegrator::Workspace
     // the tangential branch of every pair at the end of the last two steps committed (with
     // lastU, lastU2), sorted by pair key: the branches Newton's start is expected to have
     std::vector<std::pair<std::uint64_t, dg::TangentialBranch>> lastBranches, lastBranches2;
+    // the cap force of every pair at the end of the same steps (heldCaps 2: the first caps held)
+    std::vector<std::pair<std::uint64_t, double>> lastCaps, lastCaps2;
     // the pairs with a polygon (key, unknowns) the symbolic analysis was done for: pattern
     // holds the disc pairs only, and is cleared when these change
     std::vector<std::uint64_t> polygonPattern;
@@ -302,6 +304,7 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     Workspace& ws = *ws_;
     const Eigen::VectorXd lastBefore = ws.lastU;
     const auto branchesBefore = ws.lastBranches;
+    const auto capsBefore = ws.lastCaps;
     ws.summing = true;
     ws.pieceSum.resize(0);
     int deepest = 0;
@@ -314,6 +317,7 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     {
         ws.lastU2 = lastBefore;
         ws.lastBranches2 = branchesBefore;
+        ws.lastCaps2 = capsBefore;
         return report;
     }
 
@@ -329,6 +333,7 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     ws.lastU2 = lastBefore;
     ws.lastU = ws.pieceSum;
     ws.lastBranches2 = branchesBefore;
+    ws.lastCaps2 = capsBefore;
     ws.lastDt = dt;
     ws.lastTime = world.time;
     ws.lastSteps = world.diagnostics.steps;
@@ -377,6 +382,8 @@ struct EnergyConsistentIntegrator::Step
     std::vector<dg::ContactStep> liveEvals;
     Eigen::VectorXd Rlive;
     double resLive = 0.0, scaleLive = 0.0, resAtUpdate = 0.0;
+    // the cap forces of the step the start came from (as expectBranches), or none
+    const std::vector<std::pair<std::uint64_t, double>>* startCaps = nullptr;
     // the pairs with a polygon, their evaluations at pevalsAt, the polygons' vertices of the
     // configuration the narrow phase is asked about
     std::vector<PolygonPairData> ppd;
@@ -638,6 +645,8 @@ void EnergyConsistentIntegrator::Step::predictor()
     res = residual(q1, R, scale);   // evals of the chosen start
     if (history || (rescaled && chosen == 3))
         expectBranches(chosen == 2 ? ws.lastBranches2 : ws.lastBranches);
+    startCaps = history || (rescaled && chosen == 3) ? (chosen == 2 ? &ws.lastCaps2 : &ws.lastCaps)
+                                                     : nullptr;
 }
 
 // The branch predictor: a pair whose branch at the start is the one it ended with in the step
@@ -680,7 +689,7 @@ bool EnergyConsistentIntegrator::Step::newton()
     const ImplicitSettings& settings = self.settings_;
     self.history_.clear();
     predictor();
-    if (settings.heldCaps && friction) holdCaps();
+    if (settings.heldCaps != 0 && friction) holdCaps();
     self.history_.push_back(res);
     if (self.tracing_) traceIterate();
     for (;;) {
@@ -702,7 +711,7 @@ bool EnergyConsistentIntegrator::Step::newton()
             detect(1.5*move);
             holding = false;
             res = residual(q1, R, scale);
-            if (settings.heldCaps && friction) holdCaps();
+            if (settings.heldCaps != 0 && friction) holdCaps();
         }
         else if (holding) updateCaps();
         for (std::size_t c = 0; c < pd.size(); ++c) {
@@ -717,12 +726,24 @@ bool EnergyConsistentIntegrator::Step::newton()
 
 // The Tresca fixed point's first outer iterate: every disc pair's cap held at the one of the
 // current evaluation (the start Newton took: the full residual and the held one agree there).
+// heldCaps 2: the caps of the step the start came from, the branch predictor's (a pair not in
+// it: the start's).
 void EnergyConsistentIntegrator::Step::holdCaps()
 {
     heldFN.resize(pd.size());
     for (std::size_t c = 0; c < pd.size(); ++c) heldFN[c] = capForce(evals[c]);
     holding = true;
     resLive = res;
+    if (self.settings_.heldCaps == 2 && startCaps) {
+        std::size_t b = 0;
+        const auto& caps = *startCaps;
+        for (std::size_t c = 0; c < pd.size(); ++c) {
+            const std::uint64_t key = Contact::makeKey(pd[c].i, pd[c].k, pd[c].wall);
+            while (b < caps.size() && caps[b].first < key) ++b;
+            if (b < caps.size() && caps[b].first == key) heldFN[c] = caps[b].second;
+        }
+        res = residual(q1, R, scale);
+    }
     resAtUpdate = res;
 }
 
@@ -1011,6 +1032,11 @@ StepReport EnergyConsistentIntegrator::Step::commit()
     next.contacts.reserve(pd.size());
     std::swap(ws.lastBranches, ws.lastBranches2);
     ws.lastBranches.clear();
+    std::swap(ws.lastCaps, ws.lastCaps2);
+    ws.lastCaps.clear();
+    for (std::size_t c = 0; c < pd.size(); ++c)
+        ws.lastCaps.emplace_back(Contact::makeKey(pd[c].i, pd[c].k, pd[c].wall),
+                                 capForce(evals[c]));
     for (std::size_t c = 0; c < pd.size(); ++c)
         ws.lastBranches.emplace_back(Contact::makeKey(pd[c].i, pd[c].k, pd[c].wall),
                                      evals[c].tangential.branch);
