@@ -41,7 +41,8 @@ struct ImplicitSettings
     //! tolerance (heldCapsFactor 0) or has fallen by heldCapsFactor since the last update,
     //! under-relaxed by heldCapsRelaxation in (0, 1]; converged on the full residual. 0: off;
     //! 1: the first caps those of Newton's start; 2: those the step the start came from ended
-    //! with (the branch predictor's step).
+    //! with (the branch predictor's step); 3: the caps of every iterate held along its line
+    //! search only (the direction Newton's on the full law).
     int    heldCaps = 0;
     double heldCapsFactor = 0.0;
     double heldCapsRelaxation = 1.0;

@@ -599,7 +599,8 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
         dg::TangentialBranch b = evals[c].tangential.branch;
         if (!p.settled && p.switches < 2) b.slip = 0;
         evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
-                     law, friction, chi, dt, true, e, &b, holding ? heldFN[c] : -1.0);
+                     law, friction, chi, dt, true, e, &b,
+                     holding && self.settings_.heldCaps != 3 ? heldFN[c] : -1.0);
         const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
         addPairBlocks(trip, dofs, nb, h2, e.dQ);
     }
@@ -762,7 +763,8 @@ void EnergyConsistentIntegrator::Step::updateCaps()
     evals.swap(liveEvals);
     const double target = std::max(settings.tolerance, floorMargin*floorRel);
     const bool converged = resLive <= target;
-    if (!converged && res > std::max(target, settings.heldCapsFactor*resAtUpdate)) return;
+    if (!converged && settings.heldCaps != 3
+        && res > std::max(target, settings.heldCapsFactor*resAtUpdate)) return;
     const double w = converged ? 1.0 : settings.heldCapsRelaxation;
     for (std::size_t c = 0; c < pd.size(); ++c)
         heldFN[c] = (1.0 - w)*heldFN[c] + w*capForce(liveEvals[c]);
