@@ -10,8 +10,6 @@
 //     explicit=1     also run explicit at 0.3 dtCrit over the same time (the end-state reference)
 //     tolerance=1e-10 maxIterations=25 maxStepCuts=6   ImplicitSettings
 //     chi=0          ImplicitSettings::highFrequencyDissipation
-//     heldCaps=0 capFactor=0 capRelax=1   ImplicitSettings::heldCaps, heldCapsFactor,
-//                    heldCapsRelaxation (the Tresca fixed point on the Coulomb caps)
 //     perturb=0 seed=1   the free discs' start positions moved by uniform random amounts in
 //                    [-perturb, perturb] d in x and y (peerComparisonBench's generator): an
 //                    ensemble of starts for counts that swing with the chaotic rattle
@@ -174,9 +172,6 @@ int main(int argc, char** argv)
     is.tolerance = num(args, "tolerance", is.tolerance);
     is.maxIterations = int(num(args, "maxIterations", is.maxIterations));
     is.highFrequencyDissipation = num(args, "chi", 0.0);
-    is.heldCaps = int(num(args, "heldCaps", 0.0));
-    is.heldCapsFactor = num(args, "capFactor", is.heldCapsFactor);
-    is.heldCapsRelaxation = num(args, "capRelax", is.heldCapsRelaxation);
     dda::EnergyConsistentIntegrator ec(is, int(num(args, "maxStepCuts", 6)));
     ec.restartFromPieces(num(args, "restart", ec.restartFromPieces()) != 0.0);
     dda::World w = start;
@@ -233,16 +228,14 @@ int main(int argc, char** argv)
     std::printf("discs=%zu dtCrit=%.4e factor=%g dt=%.4e T=%.4e steps=%ld done=%ld "
                 "newtonMean=%.3f newtonMeanLate=%.3f newtonMax=%d newtonAll=%.3f cutSteps=%ld cpu=%.4g "
                 "cpuPerSimSecond=%.4g "
-                "stayPut=%.3e chi=%g highFrequencyDissipated=%.4e restarts=%ld/%ld "
-                "capUpdates=%.3f",
+                "stayPut=%.3e chi=%g highFrequencyDissipated=%.4e restarts=%ld/%ld",
                 start.discs.size(), dtCrit, dt/dtCrit, dt, T, steps, done,
                 done ? double(iterations)/done : 0.0,
                 done > steps/2 ? double(lateIterations)/(done - (steps + 1)/2) : 0.0,
                 most, done ? double(ec.newtonIterationsTotal())/done : 0.0, cuts, cpuEc, cpuEc/T,
                 largestDistance(w, start)/d, is.highFrequencyDissipation,
                 w.energy.dissipatedHighFrequency, ec.restartsConverged(),
-                ec.restartsConverged() + ec.restartsFailed(),
-                done ? double(ec.capUpdates())/done : 0.0);
+                ec.restartsConverged() + ec.restartsFailed());
     if (num(args, "explicit", 1.0) != 0.0 && error.empty()) {
         dda::ExplicitIntegrator ex;
         dda::World we = start;

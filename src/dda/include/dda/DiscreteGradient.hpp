@@ -245,13 +245,10 @@ struct ContactStep
 };
 
 //! The contact over a step of dt [s] with increments z (see above), tangential history gT0
-//! [m]; on the branch forced when forced != nullptr, else on the free law's. heldCapForce >= 0
-//! [N]: the Coulomb cap is mu heldCapForce/kt, held fixed (no derivative through the normal
-//! force: Tresca friction, for which the tangential law is the gradient of a convex function
-//! of the slip); < 0: the cap of the step's own compressive normal force.
+//! [m]; on the branch forced when forced != nullptr, else on the free law's.
 ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double gT0,
                         const double z[6], double dt, const TangentialBranch* forced,
-                        bool withJacobian, double heldCapForce = -1.0);
+                        bool withJacobian);
 
 // ---------------------------------------------------------------------------------------------
 // One contact point over a step: the same law at a point with lever arm vectors, for the

@@ -120,9 +120,6 @@ public:
     //! and were cut included (StepReport counts the pieces that converged only).
     long newtonIterationsTotal() const;
 
-    //! Updates of the held Coulomb caps since construction (ImplicitSettings::heldCaps).
-    long capUpdates() const;
-
     //! Number of candidate pairs of the last step (after any re-detection).
     std::size_t candidatePairs() const { return pairs_.size(); }
 

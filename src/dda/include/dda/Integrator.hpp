@@ -35,17 +35,6 @@ struct ImplicitSettings
     //! chi in [0, 1): numerical dissipation of the stiff contact modes
     //! (EnergyConsistentIntegrator.hpp); 0 conserves energy (the discrete gradient alone)
     double highFrequencyDissipation = 0.0;
-    //! Tresca fixed point on the Coulomb caps of the disc pairs (EnergyConsistentIntegrator.hpp,
-    //! stage 4): Newton on the step with each pair's cap held at mu fN of the last outer
-    //! iterate, the caps updated from the new fN once that problem's residual is below the
-    //! tolerance (heldCapsFactor 0) or has fallen by heldCapsFactor since the last update,
-    //! under-relaxed by heldCapsRelaxation in (0, 1]; converged on the full residual. 0: off;
-    //! 1: the first caps those of Newton's start; 2: those the step the start came from ended
-    //! with (the branch predictor's step); 3: the caps of every iterate held along its line
-    //! search only (the direction Newton's on the full law).
-    int    heldCaps = 0;
-    double heldCapsFactor = 0.0;
-    double heldCapsRelaxation = 1.0;
 };
 
 class Integrator

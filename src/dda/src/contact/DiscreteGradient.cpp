@@ -338,7 +338,7 @@ void addRow(double (&dQ)[6][6], int row, double s, const Row& r)
 
 ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double gT0,
                         const double z[6], double dt, const TangentialBranch* forced,
-                        bool withJacobian, double heldCapForce)
+                        bool withJacobian)
 {
     ContactStep e;
     const bool wall = g.wall;
@@ -394,8 +394,7 @@ ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double 
     const double dgT = tangentialIncrement(t, dxi, dthi, e.li, dxk, dthk, e.lk);
     // Coulomb cap with the step's compressive normal force incl. damping and the high-frequency
     // term (ContactLaw.hpp)
-    const bool held = heldCapForce >= 0.0;
-    const double fNcap = held ? heldCapForce : std::max(0.0, A);
+    const double fNcap = std::max(0.0, A);
     e.tangential = forced ? tangentialStep(m.kt, m.mu, fNcap, gT0, dgT, *forced)
                           : tangentialStep(m.kt, m.mu, fNcap, gT0, dgT);
     const double fT = e.tangential.fT;   // on i along +t, on k along -t
@@ -430,7 +429,7 @@ ContactStep contactStep(const ContactGeometry& g, const ContactModel& m, double 
     const TangentialBranch& b = e.tangential.branch;
     const bool limited = m.mu >= 0.0;
     Row dCap;
-    if (limited && !held && A > 0.0 && e.tangential.cap > 0.0) dCap.add(m.mu/m.kt, dA);
+    if (limited && A > 0.0 && e.tangential.cap > 0.0) dCap.add(m.mu/m.kt, dA);
     Row dG0c;
     if (limited && b.clamp != 0) dG0c.add(b.clamp, dCap);
     Row dFT;   // slip: fT = +-kt cap; stick and partial slip: fT = kt (2 g0' + dgT)/2

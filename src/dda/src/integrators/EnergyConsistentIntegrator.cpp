@@ -100,7 +100,7 @@ struct Pose { double x0, y0, th0, dx, dy, dth; };
 // pair's block of the Jacobian when asked for.
 void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const ContactSettings& law,
                   bool friction, double chi, double dt, bool withJacobian, dg::ContactStep& e,
-                  const dg::TangentialBranch* forced = nullptr, double heldCapForce = -1.0)
+                  const dg::TangentialBranch* forced = nullptr)
 {
     dg::ContactGeometry g;
     g.wall = p.wall;
@@ -117,13 +117,7 @@ void evaluatePair(const PairData& p, const Pose& I, const Pose& K, const Contact
     m.kn = law.kn; m.kt = law.kt; m.mu = law.mu; m.c = p.c; m.friction = friction;
     m.highFrequencyDissipation = chi;
     const double z[6] = {I.dx, I.dy, I.dth, K.dx, K.dy, K.dth};
-    e = dg::contactStep(g, m, p.gT0, z, dt, forced, withJacobian, heldCapForce);
-}
-
-// The compressive normal force a pair's Coulomb cap is taken from (contactStep's)
-double capForce(const dg::ContactStep& e)
-{
-    return std::max(0.0, e.normal.fN - e.damping.fD - e.highFrequency.fD);
+    e = dg::contactStep(g, m, p.gT0, z, dt, forced, withJacobian);
 }
 
 // The blocks of a pair's -h2 dQ in J, as triplets: rows and columns of body dofs[0] (i) and
@@ -190,13 +184,9 @@ struct EnergyConsistentIntegrator::Workspace
     bool canCut = false;
     // Newton iterations of every attempt, the failed ones included
     long iterationsTotal = 0;
-    // updates of the held caps (ImplicitSettings::heldCaps), every attempt
-    long capUpdates = 0;
     // the tangential branch of every pair at the end of the last two steps committed (with
     // lastU, lastU2), sorted by pair key: the branches Newton's start is expected to have
     std::vector<std::pair<std::uint64_t, dg::TangentialBranch>> lastBranches, lastBranches2;
-    // the cap force of every pair at the end of the same steps (heldCaps 2: the first caps held)
-    std::vector<std::pair<std::uint64_t, double>> lastCaps, lastCaps2;
     // the pairs with a polygon (key, unknowns) the symbolic analysis was done for: pattern
     // holds the disc pairs only, and is cleared when these change
     std::vector<std::uint64_t> polygonPattern;
@@ -239,10 +229,6 @@ EnergyConsistentIntegrator::EnergyConsistentIntegrator(ImplicitSettings settings
     if (!(chi >= 0.0 && chi < 1.0))
         throw Error("energyConsistent: highFrequencyDissipation must be in [0, 1), got "
                     + str(chi));
-    const double f = settings_.heldCapsFactor, w = settings_.heldCapsRelaxation;
-    if (!(f >= 0.0 && f < 1.0) || !(w > 0.0 && w <= 1.0))
-        throw Error("energyConsistent: heldCapsFactor must be in [0, 1) and heldCapsRelaxation"
-                    " in (0, 1], got " + str(f) + " and " + str(w));
 }
 
 double EnergyConsistentIntegrator::stableStep(const World&) const
@@ -304,7 +290,6 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     Workspace& ws = *ws_;
     const Eigen::VectorXd lastBefore = ws.lastU;
     const auto branchesBefore = ws.lastBranches;
-    const auto capsBefore = ws.lastCaps;
     ws.summing = true;
     ws.pieceSum.resize(0);
     int deepest = 0;
@@ -317,7 +302,6 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     {
         ws.lastU2 = lastBefore;
         ws.lastBranches2 = branchesBefore;
-        ws.lastCaps2 = capsBefore;
         return report;
     }
 
@@ -333,7 +317,6 @@ StepReport EnergyConsistentIntegrator::step(World& world, double dt)
     ws.lastU2 = lastBefore;
     ws.lastU = ws.pieceSum;
     ws.lastBranches2 = branchesBefore;
-    ws.lastCaps2 = capsBefore;
     ws.lastDt = dt;
     ws.lastTime = world.time;
     ws.lastSteps = world.diagnostics.steps;
@@ -374,16 +357,6 @@ struct EnergyConsistentIntegrator::Step
     bool backtracked = false;   // the last line search fell back to |R| backtracking
     int iterations = 0;
     int analysedSet = -1;
-    // the Tresca fixed point (ImplicitSettings::heldCaps): each disc pair's held cap force,
-    // whether the residual is evaluated with them, the full (live) residual at q1 and its
-    // pairs' evaluations, and the held problem's residual at the last update of the caps
-    std::vector<double> heldFN;
-    bool holding = false;
-    std::vector<dg::ContactStep> liveEvals;
-    Eigen::VectorXd Rlive;
-    double resLive = 0.0, scaleLive = 0.0, resAtUpdate = 0.0;
-    // the cap forces of the step the start came from (as expectBranches), or none
-    const std::vector<std::pair<std::uint64_t, double>>* startCaps = nullptr;
     // the pairs with a polygon, their evaluations at pevalsAt, the polygons' vertices of the
     // configuration the narrow phase is asked about
     std::vector<PolygonPairData> ppd;
@@ -400,8 +373,6 @@ struct EnergyConsistentIntegrator::Step
     void predictor();
     void expectBranches(const std::vector<std::pair<std::uint64_t, dg::TangentialBranch>>& expected);
     bool newton();
-    void holdCaps();
-    void updateCaps();
     bool stagnating() const;
     bool newtonDirection();
     void lineSearch();
@@ -557,8 +528,7 @@ double EnergyConsistentIntegrator::Step::residual(const Eigen::VectorXd& q, Eige
         const PairData& p = pd[c];
         const Pose I = pose(p.i, p.dofI, q);
         const Pose K = p.wall ? wallPose : pose(p.k, p.dofK, q);
-        evaluatePair(p, I, K, law, friction, chi, dt, false, evals[c], nullptr,
-                     holding ? heldFN[c] : -1.0);
+        evaluatePair(p, I, K, law, friction, chi, dt, false, evals[c]);
         const dg::ContactStep& e = evals[c];
         const double L = p.ri + p.rk + (p.wall ? std::abs(I.x0) + std::abs(I.y0)
                                       + std::abs(p.a.x) + std::abs(p.a.y) : 0.0);
@@ -599,8 +569,7 @@ void EnergyConsistentIntegrator::Step::jacobian(const Eigen::VectorXd& q,
         dg::TangentialBranch b = evals[c].tangential.branch;
         if (!p.settled && p.switches < 2) b.slip = 0;
         evaluatePair(p, pose(p.i, p.dofI, q), p.wall ? wallPose : pose(p.k, p.dofK, q),
-                     law, friction, chi, dt, true, e, &b,
-                     holding && self.settings_.heldCaps != 3 ? heldFN[c] : -1.0);
+                     law, friction, chi, dt, true, e, &b);
         const int dofs[2] = {p.dofI, p.wall ? -1 : p.dofK};
         addPairBlocks(trip, dofs, nb, h2, e.dQ);
     }
@@ -646,8 +615,6 @@ void EnergyConsistentIntegrator::Step::predictor()
     res = residual(q1, R, scale);   // evals of the chosen start
     if (history || (rescaled && chosen == 3))
         expectBranches(chosen == 2 ? ws.lastBranches2 : ws.lastBranches);
-    startCaps = history || (rescaled && chosen == 3) ? (chosen == 2 ? &ws.lastCaps2 : &ws.lastCaps)
-                                                     : nullptr;
 }
 
 // The branch predictor: a pair whose branch at the start is the one it ended with in the step
@@ -690,16 +657,13 @@ bool EnergyConsistentIntegrator::Step::newton()
     const ImplicitSettings& settings = self.settings_;
     self.history_.clear();
     predictor();
-    if (settings.heldCaps != 0 && friction) holdCaps();
     self.history_.push_back(res);
     if (self.tracing_) traceIterate();
     for (;;) {
         // at least one iteration: a start that already meets the tolerance (dt v_n on a
         // scene in equilibrium) would otherwise let the error grow to the tolerance, step
-        // after step, never corrected. Converged on the full residual (with held caps, the
-        // live one: the step is the same law).
-        if (iterations > 0 && (holding ? resLive : res)
-                              <= std::max(settings.tolerance, floorMargin*floorRel))
+        // after step, never corrected
+        if (iterations > 0 && res <= std::max(settings.tolerance, floorMargin*floorRel))
             return true;
         if (iterations >= settings.maxIterations || stagnating()) return false;
         ++iterations;
@@ -710,74 +674,16 @@ bool EnergyConsistentIntegrator::Step::newton()
         if (move > reach) {
             // a disc left the region the candidates cover: widen and re-evaluate
             detect(1.5*move);
-            holding = false;
             res = residual(q1, R, scale);
-            if (settings.heldCaps != 0 && friction) holdCaps();
         }
-        else if (holding) updateCaps();
         for (std::size_t c = 0; c < pd.size(); ++c) {
             pd[c].settled = pd[c].branchBefore == evals[c].tangential.branch;
             if (!pd[c].settled) ++pd[c].switches;
             pd[c].branchBefore = evals[c].tangential.branch;
         }
-        self.history_.push_back(holding ? resLive : res);
+        self.history_.push_back(res);
         if (self.tracing_) traceIterate();
     }
-}
-
-// The Tresca fixed point's first outer iterate: every disc pair's cap held at the one of the
-// current evaluation (the start Newton took: the full residual and the held one agree there).
-// heldCaps 2: the caps of the step the start came from, the branch predictor's (a pair not in
-// it: the start's).
-void EnergyConsistentIntegrator::Step::holdCaps()
-{
-    heldFN.resize(pd.size());
-    for (std::size_t c = 0; c < pd.size(); ++c) heldFN[c] = capForce(evals[c]);
-    holding = true;
-    resLive = res;
-    if (self.settings_.heldCaps == 2 && startCaps) {
-        std::size_t b = 0;
-        const auto& caps = *startCaps;
-        for (std::size_t c = 0; c < pd.size(); ++c) {
-            const std::uint64_t key = Contact::makeKey(pd[c].i, pd[c].k, pd[c].wall);
-            while (b < caps.size() && caps[b].first < key) ++b;
-            if (b < caps.size() && caps[b].first == key) heldFN[c] = caps[b].second;
-        }
-        res = residual(q1, R, scale);
-    }
-    resAtUpdate = res;
-}
-
-// After each iterate of the held problem: the full residual at q1 (the convergence test), and
-// the caps updated from its normal forces once the held problem's residual is below the
-// tolerance, or has fallen by heldCapsFactor since the last update (an inexact outer loop).
-// With the caps just updated (relaxation 1) the held residual is the full one. Panagiotopoulos
-// 1975 (Ing.-Arch. 44, 421 - 432); Kikuchi & Oden 1988 (Contact Problems in Elasticity, ch. 10).
-void EnergyConsistentIntegrator::Step::updateCaps()
-{
-    const ImplicitSettings& settings = self.settings_;
-    evals.swap(liveEvals);
-    holding = false;
-    resLive = residual(q1, Rlive, scaleLive);
-    holding = true;
-    evals.swap(liveEvals);
-    const double target = std::max(settings.tolerance, floorMargin*floorRel);
-    const bool converged = resLive <= target;
-    if (!converged && settings.heldCaps != 3
-        && res > std::max(target, settings.heldCapsFactor*resAtUpdate)) return;
-    const double w = converged ? 1.0 : settings.heldCapsRelaxation;
-    for (std::size_t c = 0; c < pd.size(); ++c)
-        heldFN[c] = (1.0 - w)*heldFN[c] + w*capForce(liveEvals[c]);
-    if (w == 1.0) {
-        evals.swap(liveEvals);
-        R = Rlive;
-        res = resLive;
-        scale = scaleLive;
-    } else {
-        res = residual(q1, R, scale);
-    }
-    resAtUpdate = res;
-    ++self.ws_->capUpdates;
 }
 
 // The iterate's record (IterateTrace), against the states of the last two iterates, which
@@ -957,11 +863,6 @@ long EnergyConsistentIntegrator::newtonIterationsTotal() const
     return ws_->iterationsTotal;
 }
 
-long EnergyConsistentIntegrator::capUpdates() const
-{
-    return ws_->capUpdates;
-}
-
 // The whole step from its pieces' summed increments. On the stiff frictional heaps the whole
 // step's Newton from free fall stalls at a local minimum of |R| at a stick/slip kink (the
 // return-mapped slip law's R is no gradient), while the step has a root next to the pieces'
@@ -1034,11 +935,6 @@ StepReport EnergyConsistentIntegrator::Step::commit()
     next.contacts.reserve(pd.size());
     std::swap(ws.lastBranches, ws.lastBranches2);
     ws.lastBranches.clear();
-    std::swap(ws.lastCaps, ws.lastCaps2);
-    ws.lastCaps.clear();
-    for (std::size_t c = 0; c < pd.size(); ++c)
-        ws.lastCaps.emplace_back(Contact::makeKey(pd[c].i, pd[c].k, pd[c].wall),
-                                 capForce(evals[c]));
     for (std::size_t c = 0; c < pd.size(); ++c)
         ws.lastBranches.emplace_back(Contact::makeKey(pd[c].i, pd[c].k, pd[c].wall),
                                      evals[c].tangential.branch);
