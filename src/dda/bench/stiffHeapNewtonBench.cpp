@@ -10,6 +10,9 @@
 //     explicit=1     also run explicit at 0.3 dtCrit over the same time (the end-state reference)
 //     tolerance=1e-10 maxIterations=25 maxStepCuts=6   ImplicitSettings
 //     chi=0          ImplicitSettings::highFrequencyDissipation
+//     perturb=0 seed=1   the free discs' start positions moved by uniform random amounts in
+//                    [-perturb, perturb] d in x and y (peerComparisonBench's generator): an
+//                    ensemble of starts for counts that swing with the chaotic rattle
 //     verbose=0      1: the iterations of every step
 //     rattle=0       1: per step, the kinetic and elastic energy, the pairs whose overlap
 //                    alternates (its change reverses sign from one step to the next), the
@@ -141,7 +144,22 @@ int main(int argc, char** argv)
     s.gx = 0.0;
     s.gy = -9.81;
     s.contact = {kn, num(args, "kt", kn), num(args, "mu", 0.7), num(args, "zeta", 0.0)};
-    const dda::World start(s, dda::makeHexPile(nBase, nBase, d, rho));
+    std::vector<dda::Disc> discs = dda::makeHexPile(nBase, nBase, d, rho);
+    if (const double eps = num(args, "perturb", 0.0); eps > 0.0) {
+        // 64-bit LCG (Knuth's MMIX constants), top 53 bits: peerComparisonBench's
+        std::uint64_t state = std::uint64_t(num(args, "seed", 1));
+        auto uniform = [&state]() {   // in [-1, 1)
+            state = state*6364136223846793005ull + 1442695040888963407ull;
+            return 2.0*double(state >> 11)*0x1.0p-53 - 1.0;
+        };
+        for (dda::Disc& q : discs) {
+            if (q.fixed) continue;
+            const double ux = uniform(), uy = uniform();
+            q.x += eps*d*ux;
+            q.y += eps*d*uy;
+        }
+    }
+    const dda::World start(s, std::move(discs));
 
     const double dtCrit = dda::explicitCriticalStep(start);
     const double dt = num(args, "factor", 10.0)*dtCrit;
