@@ -353,6 +353,31 @@ TEST(StabilityGuard, CheckIntervalScansAndKeepsEveryKthCall)
     EXPECT_EQ(guard.lastGoodTime(), atStep20.time);
 }
 
+TEST(StabilityGuard, DroppingTheCopyKeepsTheCadenceAndTheChecks)
+{
+    // a caller that keeps its own copy: after dropLastGood the guard holds none, its scans and
+    // its last good time fall at the same calls as a guard that copies, and it still trips
+    GuardedPile copying(10), dropping(10);
+    dropping.guard.dropLastGood();
+    EXPECT_FALSE(dropping.guard.lastGood().has_value());
+    EXPECT_FALSE(dropping.guard.settings().keepLastGood);
+    for (int n = 1; n <= 25; ++n)
+    {
+        copying.verlet.step(copying.world, copying.dt);
+        dropping.verlet.step(dropping.world, dropping.dt);
+        ASSERT_TRUE(copying.guard.observe(copying.world).ok());
+        ASSERT_TRUE(dropping.guard.observe(dropping.world).ok());
+        EXPECT_EQ(dropping.guard.callsSinceScan(), copying.guard.callsSinceScan()) << n;
+        EXPECT_EQ(dropping.guard.lastGoodTime(), copying.guard.lastGoodTime()) << n;
+    }
+    EXPECT_EQ(dropping.guard.callsSinceScan(), 5);
+    EXPECT_FALSE(dropping.guard.lastGood().has_value());
+    dropping.world.discs[7].theta = std::numeric_limits<double>::quiet_NaN();
+    const dda::GuardVerdict v = dropping.guard.observe(dropping.world, true, true);
+    EXPECT_EQ(v.failure, dda::GuardFailure::nonFinite);
+    EXPECT_NE(v.message.find("disc 7 theta = nan"), std::string::npos) << v.message;
+}
+
 TEST(StabilityGuard, ACallOverSeveralStepsCountsThemTowardsTheInterval)
 {
     // checkInterval 10: one call per step scans and keeps at steps 10 and 20; calls that

@@ -688,6 +688,7 @@ Foam::ddaFoam::bodyScene::bodyScene
                 << "Entry 'guard': " << e.what() << exit(FatalIOError);
         }
         guard_->reset(*world_);
+        keepLastGood_ = gs.keepLastGood;
     }
 
     // --- checks done: outputs from here on
@@ -835,8 +836,7 @@ void Foam::ddaFoam::bodyScene::advancedOutside
         // the nSub sub-steps count towards the guard's checkInterval as
         // in a run that observes each: its scans (and last good states)
         // fall at the same steps
-        const dda::GuardVerdict v =
-            guard_->observe(*world_, true, false, int(max(nSub, label(1))));
+        const dda::GuardVerdict v = look(false, int(max(nSub, label(1))));
         if (!v.ok()) guardFailed(v, dt/max(nSub, label(1)));
     }
     stepsThisRun_ += nSub;
@@ -964,13 +964,58 @@ std::string Foam::ddaFoam::bodyScene::everyRanksText(const std::string& mine)
 }
 
 
+bool Foam::ddaFoam::bodyScene::shareGuard(sharedGuard& shared)
+{
+    sharedGuard_ = &shared;
+    if (guard_) guard_->dropLastGood();
+    return guard_ && keepLastGood_;
+}
+
+
+dda::GuardVerdict Foam::ddaFoam::bodyScene::look
+(
+    const bool full,
+    const int steps
+)
+{
+    const dda::World& w =
+        sharedGuard_ ? sharedGuard_->guardView(*world_) : *world_;
+    dda::GuardVerdict v = guard_->observe(w, true, full, steps);
+    bool ok = v.ok();
+    if (Pstream::parRun())
+    {
+        // each rank has looked at its part (a shared scene's, or at a
+        // write the master alone at the contacts): every rank stops with
+        // any rank's verdict (the stop's gathers are collective)
+        reduce(ok, andOp<bool>());
+        if (!ok)
+        {
+            const std::string why = everyRanksText(v.ok() ? "" : v.message);
+            if (v.ok())
+            {
+                v.failure = dda::GuardFailure::nonFinite;
+                v.time = world_->time;
+            }
+            v.message = why;
+        }
+    }
+    // a complete scan that passed on every rank has kept this state
+    if (sharedGuard_) sharedGuard_->guardLooked(ok && guard_->callsSinceScan() == 0);
+    return v;
+}
+
+
 Foam::word Foam::ddaFoam::bodyScene::writeLastGood()
 {
     word where = "the last written time folder";
-    if (guard_ && guard_->lastGood())
+    if
+    (
+        sharedGuard_
+      ? sharedGuard_->restoreLastGood(*world_)
+      : guard_ && guard_->lastGood()
+    )
     {
-        *world_ = *guard_->lastGood();
-        if (completeLastGood_) completeLastGood_(*world_);
+        if (!sharedGuard_) *world_ = *guard_->lastGood();
         where = Time::timeName(world_->time);
         writeState(where);
         where = casePath()/where;
@@ -1018,25 +1063,7 @@ void Foam::ddaFoam::bodyScene::write()
     // the complete scan before anything of this state is written
     if (guard_)
     {
-        dda::GuardVerdict v = guard_->observe(*world_, true, true);
-        if (Pstream::parRun())
-        {
-            // the contacts of a shared scene are on the master alone at a
-            // write: a verdict on them is the master's, and every rank stops
-            // with it (the stop's gathers are collective)
-            bool ok = v.ok();
-            reduce(ok, andOp<bool>());
-            if (!ok)
-            {
-                const std::string why = everyRanksText(v.ok() ? "" : v.message);
-                if (v.ok())
-                {
-                    v.failure = dda::GuardFailure::nonFinite;
-                    v.time = world_->time;
-                }
-                v.message = why;
-            }
-        }
+        const dda::GuardVerdict v = look(true, 1);
         if (!v.ok()) guardFailed(v, runTime_.deltaTValue());
     }
     const word timeName = runTime_.timeName();

@@ -128,6 +128,32 @@ namespace Foam
 namespace ddaFoam
 {
 
+//- What each rank's guard watches and keeps in a scene shared out over
+//  ranks (parallel/discDecomposition.H): its own discs and contacts, with
+//  the scene's budget, time and overlap; the ranks' verdicts are reduced
+class sharedGuard
+{
+public:
+
+    virtual ~sharedGuard() = default;
+
+    //- The World this rank's guard looks at, the scene's budget, time and
+    //  diagnostics in it (scene: the scene's discs and these), until
+    //  guardLooked
+    virtual const dda::World& guardView(const dda::World& scene) = 0;
+
+    //- After the look (kept: every rank's guard passed a complete scan
+    //  that keeps, so the view is the last good state; the same on every
+    //  rank)
+    virtual void guardLooked(bool kept) = 0;
+
+    //- Restores the last good state into scene (its discs and contacts on
+    //  the master, its budget, time and diagnostics on every rank);
+    //  collective; false when none is kept
+    virtual bool restoreLastGood(dda::World& scene) = 0;
+};
+
+
 class bodyScene
 {
     // Private data
@@ -140,9 +166,13 @@ class bodyScene
         //- Blow-up guard after every step: guard { ... }
         std::unique_ptr<dda::StabilityGuard> guard_;
 
-        //- Completes the last good state restored before it is written
-        //  (setLastGoodCompletion; collective when set)
-        std::function<void(dda::World&)> completeLastGood_;
+        //- Where the guard looks and what it keeps in a shared scene
+        //  (shareGuard; not owned), else nullptr
+        sharedGuard* sharedGuard_ = nullptr;
+
+        //- The guard's copy was asked for (keepLastGoodLimit), whoever
+        //  keeps it
+        bool keepLastGood_ = false;
 
         //- The case has 'polygons' (the World holds them next to the discs)
         bool polygons_ = false;
@@ -220,8 +250,13 @@ class bodyScene
         //  it and stops with the verdict's message
         void guardFailed(const dda::GuardVerdict& v, scalar dt);
 
-        //- Restores the guard's last good state (when it keeps one),
-        //  completes it (setLastGoodCompletion), writes it, flushes the
+        //- The guard's look at the scene (at a shared scene's view, the
+        //  verdict reduced over the ranks, every failing rank's message in
+        //  it)
+        dda::GuardVerdict look(bool full, int steps);
+
+        //- Restores the guard's last good state (when it keeps one; from
+        //  the ranks' parts in a shared scene), writes it, flushes the
         //  energy rows and waits for the master's write; the folder written
         //  (collective in a parallel run)
         word writeLastGood();
@@ -337,14 +372,10 @@ public:
         return guard_ && guard_->lastGood() ? &*guard_->lastGood() : nullptr;
     }
 
-    //- complete(w) is called on the last good state when the guard stops
-    //  the run, after it is restored and before it is written (a scene that
-    //  keeps part of its state elsewhere: the contacts of a shared run,
-    //  parallel/discDecomposition.H); on every rank
-    void setLastGoodCompletion(std::function<void(dda::World&)> complete)
-    {
-        completeLastGood_ = std::move(complete);
-    }
+    //- From here on the guard looks at shared's view of this rank's part
+    //  and shared keeps the last good state (the guard's own copy freed);
+    //  whether a last good state is to be kept (keepLastGoodLimit)
+    bool shareGuard(sharedGuard& shared);
 
     //- Total DDA steps taken in this run
     label stepsThisRun() const { return stepsThisRun_; }

@@ -458,12 +458,9 @@ Foam::ddaFoam::bedCoupling::bedCoupling
     )
     {
         decomposition_.reset(new discDecomposition(scene_, cdict));
-        // the guard's copy of the shared scene holds no contacts: a stop
-        // writes those the ranks kept of that state
-        scene_.setLastGoodCompletion
-        (
-            [this](dda::World& good) { decomposition_->completeLastGood(good); }
-        );
+        // each rank's guard watches the rank's part, which keeps the last
+        // good state
+        decomposition_->keepLastGood(scene_.shareGuard(*decomposition_));
     }
 
     // a periodic scene (the bed tangent is then +-x): the discs wrap, the
@@ -1489,8 +1486,6 @@ void Foam::ddaFoam::bedCoupling::write()
 {
     if (decomposition_) decomposition_->completeScene(scene_);
     scene_.write();
-    // the guard's complete scan before the write may have kept this state
-    if (decomposition_) decomposition_->noteLastGood(scene_);
     writeGrainForces();
     if (decomposition_) gatherFlightLoads();
     writeFlightForces();

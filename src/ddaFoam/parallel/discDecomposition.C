@@ -173,7 +173,9 @@ Foam::ddaFoam::discDecomposition::discDecomposition
     maxRuleSent_(0),
     cpuExposure_(0), cpuExposureJoin_(0), cpuRule_(0), cpuRuleJoin_(0),
     work0_(0), friction0_(0), damping0_(0),
-    goodSteps_(-1),
+    keepGood_(false),
+    ownTime_(0),
+    viewing_(false),
     fresh_(false),
     splits_(0), handedOver_(0), rebalances_(0), maxHeld_(0), maxOwned_(0),
     splitsDueOnSeveral_(0),
@@ -981,36 +983,88 @@ void Foam::ddaFoam::discDecomposition::completeScene(bodyScene& scene) const
 }
 
 
-void Foam::ddaFoam::discDecomposition::noteLastGood(const bodyScene& scene)
+const dda::World& Foam::ddaFoam::discDecomposition::guardView
+(
+    const dda::World& scene
+)
 {
-    // the guard copies the scene when it keeps it: then its time and step
-    // count are the scene's now
-    const dda::World* good = scene.lastGood();
-    const dda::World& now = scene.world();
-    if
-    (
-        !world_ || !good
-     || good->diagnostics.steps != now.diagnostics.steps
-     || good->time != now.time
-     || label(good->diagnostics.steps) == goodSteps_
-    )
-    {
-        return;
-    }
-    goodContacts_ = ownedContacts();
-    goodSteps_ = label(good->diagnostics.steps);
+    if (!world_) return scene;
+    dda::World& w = *world_;
+    ownEnergy_ = w.energy;
+    ownTime_ = w.time;
+    ownDiagnostics_ = w.diagnostics;
+    w.energy = scene.energy;
+    w.time = scene.time;
+    w.diagnostics = scene.diagnostics;
+    viewing_ = true;
+    return w;
 }
 
 
-void Foam::ddaFoam::discDecomposition::completeLastGood(dda::World& good) const
+void Foam::ddaFoam::discDecomposition::guardLooked(const bool kept)
 {
-    // a state kept before the first merge is the scene as read, with its
-    // contacts; a kept state after it is one noteLastGood saw
-    if (goodSteps_ < 0 || label(good.diagnostics.steps) != goodSteps_)
+    if (!viewing_) return;
+    dda::World& w = *world_;
+    if (kept && keepGood_)
     {
-        return;
+        good_ = w;
+        goodLocal_ = local_;
     }
-    gatherContacts(goodContacts_, good);
+    w.energy = ownEnergy_;
+    w.time = ownTime_;
+    w.diagnostics = ownDiagnostics_;
+    viewing_ = false;
+}
+
+
+bool Foam::ddaFoam::discDecomposition::restoreLastGood(dda::World& scene)
+{
+    // every rank keeps at the same looks (the verdicts are reduced), so
+    // every rank gives the same answer
+    if (!good_) return false;
+    const dda::World& g = *good_;
+    label nOwned = 0;
+    for (const dda::Disc& d : g.discs) nOwned += d.halo ? 0 : 1;
+    List<scalarList> all(nProcs_);
+    scalarList& mine = all[myProc_];
+    mine.setSize(discValues*nOwned);
+    label m = 0;
+    std::vector<dda::Contact> contacts;
+    for (std::size_t a = 0; a < g.discs.size(); ++a)
+    {
+        const dda::Disc& d = g.discs[a];
+        if (d.halo) continue;
+        mine[m++] = goodLocal_[a];
+        mine[m++] = d.x; mine[m++] = d.y; mine[m++] = d.theta;
+        mine[m++] = d.vx; mine[m++] = d.vy; mine[m++] = d.omega;
+    }
+    for (const dda::Contact& c : g.contacts.contacts)
+    {
+        if (g.discs[c.i].halo) continue;
+        dda::Contact k = c;
+        k.i = goodLocal_[c.i];
+        k.k = c.wall ? c.k : goodLocal_[c.k];
+        contacts.push_back(k);
+    }
+    Pstream::gatherList(all);
+    if (Pstream::master())
+    {
+        for (const scalarList& buf : all)
+        {
+            for (label j = 0; j + discValues <= buf.size(); j += discValues)
+            {
+                const scalar* v = buf.cdata() + j;
+                dda::Disc& d = scene.discs[std::size_t(v[0])];
+                d.x = v[1]; d.y = v[2]; d.theta = v[3];
+                d.vx = v[4]; d.vy = v[5]; d.omega = v[6];
+            }
+        }
+    }
+    scene.energy = g.energy;
+    scene.time = g.time;
+    scene.diagnostics = g.diagnostics;
+    gatherContacts(std::move(contacts), scene);
+    return true;
 }
 
 
@@ -1035,6 +1089,13 @@ void Foam::ddaFoam::discDecomposition::advance
     {
         split(whole, whole.contacts.contacts);
         splitCpu += cpuNow() - c0;
+        // the state as read, with its contacts, is the guard's reference:
+        // the last good state until the guard keeps one
+        if (!good_)
+        {
+            guardView(whole);
+            guardLooked(true);
+        }
     }
     else if (imbalanced(whole))
     {
@@ -1151,7 +1212,6 @@ void Foam::ddaFoam::discDecomposition::advance
     whole.time = end;
     const double g0 = cpuNow();
     scene.advancedOutside(dt, nSub, g0 - c0);
-    noteLastGood(scene);
     cpuGuard_ += cpuNow() - g0;
 }
 

@@ -104,11 +104,14 @@ Description
     others, most of the scene, touch: touching() gives them as wall
     contacts); the scene keeps no contacts. completeScene gathers them to the
     master before it writes, in key order: the files are those of a serial
-    or replicated run. The guard's copy of the last good state is of the
-    scene, hence without contacts: each rank keeps its own contacts of that
-    state (noteLastGood), and when the guard stops the run they are
-    gathered to the master into the restored state (completeLastGood), so
-    that it writes the last good state a replicated run writes.
+    or replicated run. Each rank's guard looks at the rank's own World
+    (owned and halo discs, their contacts) with the scene's budget, time and
+    overlap in it (guardView), the verdicts reduced over the ranks
+    (bodyScene::look); the last good state is each rank's copy of that
+    World (guardLooked), and when the guard stops the run the owned discs
+    and the contacts of which a rank owns the first disc are gathered to
+    the master into the scene (restoreLastGood), so that it writes the
+    last good state a replicated run writes.
 
     Energy budget of the whole scene: kinetic, gravitational and elastic
     terms summed per rank over its owned discs and the contacts of which it
@@ -144,6 +147,7 @@ SourceFiles
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -156,6 +160,8 @@ namespace ddaFoam
 {
 
 class discDecomposition
+:
+    public sharedGuard
 {
 public:
 
@@ -259,12 +265,19 @@ private:
         //  contacts (i, -1)
         std::vector<std::pair<int, int>> touching_;
 
-        //- The contacts of which this rank owns the first disc (global
-        //  ids, key order) at the scene's last good state, and its step
-        //  count (-1: none kept; the guard's copy of a state before the
-        //  first merge holds its contacts itself)
-        std::vector<dda::Contact> goodContacts_;
-        label goodSteps_;
+        //- This rank's World at the last good state (the scene's budget,
+        //  time and diagnostics in it) and its discs' global ids; kept
+        //  when keepGood_
+        std::optional<dda::World> good_;
+        std::vector<int> goodLocal_;
+        bool keepGood_;
+
+        //- world_'s own budget, time and diagnostics while the guard looks
+        //  at it (guardView to guardLooked)
+        dda::EnergyBudget ownEnergy_;
+        double ownTime_;
+        dda::StepDiagnostics ownDiagnostics_;
+        bool viewing_;
 
         //- No sub-step since the last split
         bool fresh_;
@@ -448,15 +461,22 @@ public:
         //  (collective)
         void completeScene(bodyScene& scene) const;
 
-        //- When the guard has just kept the scene's state as its last good
-        //  one (bodyScene::lastGood), keeps this rank's contacts of it:
-        //  after the guard's every look at the scene
-        void noteLastGood(const bodyScene& scene);
+        //- Whether the last good state is to be kept
+        //  (bodyScene::shareGuard)
+        void keepLastGood(bool keep) { keepGood_ = keep; }
 
-        //- The contacts of the last good state into good, restored from
-        //  the guard's copy, on the master (collective; the same decision
-        //  on every rank, whose scenes are the same)
-        void completeLastGood(dda::World& good) const;
+        //- This rank's World with scene's budget, time and diagnostics
+        //  (scene itself before the first split)
+        virtual const dda::World& guardView(const dda::World& scene);
+
+        //- world_'s own budget, time and diagnostics back; the view copied
+        //  as the last good state when kept
+        virtual void guardLooked(bool kept);
+
+        //- The last good state's owned discs and contacts gathered to the
+        //  master into scene, its budget, time and diagnostics on every
+        //  rank (collective; the same answer on every rank)
+        virtual bool restoreLastGood(dda::World& scene);
 
         //- For the flight rule (BedMembership::update): the discs that, at
         //  the last merge, touch a wall or a disc of the bed (as the rule

@@ -150,6 +150,11 @@ public:
 
     const GuardSettings& settings() const { return settings_; }
 
+    //! Stops keeping copies and frees the one it holds: for a caller that keeps the last good
+    //! state itself (a World shared out over processes, each keeping its own part of the
+    //! state its guard passed). The reference and the cadence stay as they are.
+    void dropLastGood();
+
 private:
     struct Reference
     {

@@ -177,6 +177,12 @@ void StabilityGuard::reset(const World& world)
     else lastGood_.reset();
 }
 
+void StabilityGuard::dropLastGood()
+{
+    settings_.keepLastGood = false;
+    lastGood_.reset();
+}
+
 GuardVerdict StabilityGuard::observe(const World& world, bool keep, bool full, int steps)
 {
     if (!started_) reset(world);
