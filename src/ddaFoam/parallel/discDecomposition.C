@@ -1046,6 +1046,10 @@ bool Foam::ddaFoam::discDecomposition::restoreLastGood(dda::World& scene)
         k.k = c.wall ? c.k : goodLocal_[c.k];
         contacts.push_back(k);
     }
+    Pout<< "discDecomposition: rank " << myProc_ << " restores its part of"
+        << " the last good state at time " << g.time << ": "
+        << label(g.discs.size()) << " discs held, " << nOwned << " owned, "
+        << label(contacts.size()) << " contacts" << endl;
     Pstream::gatherList(all);
     if (Pstream::master())
     {
