@@ -14,6 +14,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 using namespace ddaTest;
 
@@ -375,6 +376,41 @@ TEST(StabilityGuard, DroppingTheCopyKeepsTheCadenceAndTheChecks)
     dropping.world.discs[7].theta = std::numeric_limits<double>::quiet_NaN();
     const dda::GuardVerdict v = dropping.guard.observe(dropping.world, true, true);
     EXPECT_EQ(v.failure, dda::GuardFailure::nonFinite);
+    EXPECT_NE(v.message.find("disc 7 theta = nan"), std::string::npos) << v.message;
+}
+
+TEST(StabilityGuard, NamedDiscsAreReportedByTheirNames)
+{
+    // a World that is a part of a larger scene: its discs and the discs of its contacts are
+    // named by their numbers there
+    GuardedPile pile(1);
+    auto& [world, verlet, dt, guard] = pile;
+    for (int n = 0; n < 20; ++n) verlet.step(world, dt);
+    ASSERT_TRUE(guard.observe(world).ok());
+    std::vector<int> ids(world.discs.size());
+    for (std::size_t a = 0; a < ids.size(); ++a) ids[a] = int(1000 + 3*a);
+    guard.nameDiscs(&ids);
+    dda::World bad = world;
+    bad.discs[7].theta = std::numeric_limits<double>::quiet_NaN();
+    dda::GuardVerdict v = guard.observe(bad, true, true);
+    EXPECT_EQ(v.failure, dda::GuardFailure::nonFinite);
+    EXPECT_NE(v.message.find("disc 1021 theta = nan"), std::string::npos) << v.message;
+
+    bad = world;
+    ASSERT_FALSE(bad.contacts.contacts.empty());
+    dda::Contact& c = bad.contacts.contacts.front();
+    ASSERT_FALSE(c.wall);
+    c.fT = std::numeric_limits<double>::quiet_NaN();
+    v = guard.observe(bad, true, true);
+    const std::string named = "contact (" + std::to_string(1000 + 3*c.i) + ", disc "
+                            + std::to_string(1000 + 3*c.k) + ") fT = nan";
+    EXPECT_NE(v.message.find(named), std::string::npos) << v.message;
+
+    // unnamed again: the index
+    guard.nameDiscs(nullptr);
+    bad = world;
+    bad.discs[7].theta = std::numeric_limits<double>::quiet_NaN();
+    v = guard.observe(bad, true, true);
     EXPECT_NE(v.message.find("disc 7 theta = nan"), std::string::npos) << v.message;
 }
 

@@ -980,7 +980,9 @@ dda::GuardVerdict Foam::ddaFoam::bodyScene::look
 {
     const dda::World& w =
         sharedGuard_ ? sharedGuard_->guardView(*world_) : *world_;
+    if (sharedGuard_) guard_->nameDiscs(&sharedGuard_->discIds());
     dda::GuardVerdict v = guard_->observe(w, true, full, steps);
+    guard_->nameDiscs(nullptr);
     bool ok = v.ok();
     if (Pstream::parRun())
     {

@@ -151,6 +151,10 @@ public:
     //  the master, its budget, time and diagnostics on every rank);
     //  collective; false when none is kept
     virtual bool restoreLastGood(dda::World& scene) = 0;
+
+    //- The scene's numbers of the view's discs (the guard's messages name
+    //  them so; empty: the view is the scene)
+    virtual const std::vector<int>& discIds() const = 0;
 };
 
 

@@ -478,6 +478,9 @@ public:
         //  rank (collective; the same answer on every rank)
         virtual bool restoreLastGood(dda::World& scene);
 
+        //- The global ids of world_'s discs (empty before the first split)
+        virtual const std::vector<int>& discIds() const { return local_; }
+
         //- For the flight rule (BedMembership::update): the discs that, at
         //  the last merge, touch a wall or a disc of the bed (as the rule
         //  marks them from the scene's contacts), as pairs (i, -1)

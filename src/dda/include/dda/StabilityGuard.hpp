@@ -61,6 +61,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace dda {
 
@@ -155,6 +156,11 @@ public:
     //! state its guard passed). The reference and the cadence stay as they are.
     void dropLastGood();
 
+    //! The numbers the messages give the World's discs: disc a is ids[a] (a World that is a
+    //! part of a larger scene: the discs' numbers there); nullptr or empty: their index. Not
+    //! owned: it must outlive the calls that use it.
+    void nameDiscs(const std::vector<int>* ids) { discIds_ = ids; }
+
 private:
     struct Reference
     {
@@ -176,6 +182,7 @@ private:
     double lastGoodTime_ = 0.0;
     int sinceScan_ = 0;
     std::optional<World> lastGood_;
+    const std::vector<int>* discIds_ = nullptr;
 };
 
 } // namespace dda

@@ -51,12 +51,14 @@ bool budgetFinite(const World& w)
          & std::isfinite(w.diagnostics.largestOverlapRatio);
 }
 
-//! First non-finite value of world: "disc 3 vx = nan", or "" when all are finite.
-std::string firstNonFinite(const World& w, double& value)
+//! First non-finite value of world: "disc 3 vx = nan", or "" when all are finite; a disc a is
+//! named ids[a] when ids is not empty.
+std::string firstNonFinite(const World& w, double& value, const std::vector<int>& ids)
 {
+    auto discName = [&ids](std::size_t a) { return ids.empty() ? long(a) : long(ids[a]); };
     auto bad = [&](double v) { if (std::isfinite(v)) return false; value = v; return true; };
     std::ostringstream os;
-    auto badBody = [&](const char* shape, std::size_t a, const auto& d)
+    auto badBody = [&](const char* shape, long a, const auto& d)
     {
         const struct { const char* name; double v; } f[] = {
             {"x", d.x}, {"y", d.y}, {"theta", d.theta}, {"vx", d.vx}, {"vy", d.vy},
@@ -66,9 +68,9 @@ std::string firstNonFinite(const World& w, double& value)
         return false;
     };
     for (std::size_t a = 0; a < w.discs.size(); ++a)
-        if (badBody("disc", a, w.discs[a])) return os.str();
+        if (badBody("disc", discName(a), w.discs[a])) return os.str();
     for (std::size_t a = 0; a < w.polygons.size(); ++a)
-        if (badBody("polygon", a, w.polygons[a])) return os.str();
+        if (badBody("polygon", long(a), w.polygons[a])) return os.str();
     for (const Contact& c : w.contacts.contacts)
     {
         const struct { const char* name; double v; } f[] = {
@@ -76,9 +78,11 @@ std::string firstNonFinite(const World& w, double& value)
         for (const auto& e : f)
             if (bad(e.v))
             {
-                os << "contact (" << (polygonKind(c.kind) ? "polygon " : "") << c.i << ", "
-                   << (c.wall ? "wall " : c.kind == ContactKind::polygonPolygon ? "polygon " : "disc ")
-                   << c.k << ") "
+                const bool discK = !c.wall && c.kind != ContactKind::polygonPolygon;
+                os << "contact (" << (polygonKind(c.kind) ? "polygon " : "")
+                   << (polygonKind(c.kind) ? long(c.i) : discName(std::size_t(c.i))) << ", "
+                   << (c.wall ? "wall " : discK ? "disc " : "polygon ")
+                   << (discK ? discName(std::size_t(c.k)) : long(c.k)) << ") "
                    << e.name << " = " << e.v;
                 return os.str();
             }
@@ -236,7 +240,8 @@ GuardVerdict StabilityGuard::evaluate(const Reference& ref, const World& w, doub
     if (settings_.checkFinite && !(budgetFinite(w) && (!scan || allFinite(w))))
     {
         double bad = 0.0;
-        const std::string where = firstNonFinite(w, bad);
+        const std::string where =
+            firstNonFinite(w, bad, discIds_ ? *discIds_ : std::vector<int>());
         if (!where.empty())
         {
             const auto out = header();
