@@ -61,6 +61,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace dda {
 
@@ -150,6 +151,16 @@ public:
 
     const GuardSettings& settings() const { return settings_; }
 
+    //! Stops keeping copies and frees the one it holds: for a caller that keeps the last good
+    //! state itself (a World shared out over processes, each keeping its own part of the
+    //! state its guard passed). The reference and the cadence stay as they are.
+    void dropLastGood();
+
+    //! The numbers the messages give the World's discs: disc a is ids[a] (a World that is a
+    //! part of a larger scene: the discs' numbers there); nullptr or empty: their index. Not
+    //! owned: it must outlive the calls that use it.
+    void nameDiscs(const std::vector<int>* ids) { discIds_ = ids; }
+
 private:
     struct Reference
     {
@@ -171,6 +182,7 @@ private:
     double lastGoodTime_ = 0.0;
     int sinceScan_ = 0;
     std::optional<World> lastGood_;
+    const std::vector<int>* discIds_ = nullptr;
 };
 
 } // namespace dda
