@@ -100,6 +100,8 @@
 #include "dda/PenaltyCoulombContact.hpp"
 #include "dda/Threads.hpp"
 
+#include <algorithm>
+#include <cstddef>
 #include <vector>
 
 namespace dda {
@@ -180,11 +182,13 @@ private:
     void setUpScene(const World& world);
     void sumContactForces(const World& world);
     double buildPairList(const World& world);
-    //! The geometry of a touching pair at x_{n+1}, from stage 6a to 6b (NarrowPhase.hpp)
-    struct Gap { double gN, nx, ny, li, lk; };
+    //! The geometry at x_{n+1} of a pair 6b evaluates (it touches now or did at its last
+    //! evaluation), from stage 6a to 6b (NarrowPhase.hpp), with the pair's index q
+    struct Gap { double gN, nx, ny, li, lk; std::size_t q; };
     //! Stage 6a: gap and normal of the pairs [q0, q1) (at most pairBlock) at the bodies'
     //! positions, written into the slots from slot on (kept, the count returned, for the
-    //! touching pairs; touching_ per pair); periodic: disc pairs through their nearest image.
+    //! pairs that touch or touched: those 6b evaluates, in pair order; touching_ per pair);
+    //! periodic: disc pairs through their nearest image.
     template<bool periodic>
     std::size_t gapPass(const World& world, std::size_t q0, std::size_t q1, Gap* slot);
     bool continuing(const World& world) const;
@@ -232,12 +236,16 @@ private:
     //! sums of the discs the thread owns and into the slot for the others (several threads,
     //! ownership built for their number: buildOwnership)
     enum class ForceSum { slots, direct, owned };
+    //! (the slots [slot, slot + m) of stage 6a)
     template<bool damping, bool friction, ForceSum sum, bool halos>
-    void lawPairs(const World& world, double dt, std::size_t blk, const Gap* slot);
+    void lawPairs(const World& world, double dt, std::size_t blk, const Gap* slot,
+                  std::size_t m);
     template<ForceSum sum, bool halos>
-    void lawModels(const World& world, double dt, std::size_t blk, const Gap* slot);
+    void lawModels(const World& world, double dt, std::size_t blk, const Gap* slot,
+                   std::size_t m);
     template<ForceSum sum>
-    void lawBlock(const World& world, double dt, std::size_t blk, const Gap* slot);
+    void lawBlock(const World& world, double dt, std::size_t blk, const Gap* slot,
+                  std::size_t m);
     void buildGatherLists();
     void buildOwnership(int T);
     struct Load;
@@ -262,6 +270,19 @@ private:
     template<bool damping, bool friction, ForceSum sum>
     char contactLaw(const World& world, const Pair& p, History& h, const Gap& c,
                     std::size_t q, const LawPass& k, LawSums& s) const;
+    //! Two touching disc-disc pairs that touched already (slots c0, c1 in this order), one
+    //! SSE2 instruction for both: contactLaw's operations lane by lane, bit-identical
+    template<bool damping, bool friction, ForceSum sum>
+    void contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k, LawSums& s);
+    //! F_{n+1} of pair q (on i: fx, fy, ti; on k: -fx, -fy, tk) handed to its discs
+    template<ForceSum sum>
+    static void addPairForce(const LawPass& k, std::size_t q, int i, int o, bool wall,
+                             double fx, double fy, double ti, double tk);
+    //! The overlap ratio -g_N/dRef into s.overlap (divided only when it grows)
+    static void addOverlap(double gN, double dRef, LawSums& s)
+    {
+        if (-gN > s.overlap*dRef) s.overlap = std::max(s.overlap, -gN/dRef);
+    }
     //! touching_ per pair: g_N < 0 at the last evaluation (touchingFlag), with it capped
     //! (slippingFlag); between 6a and 6b also wasFlag: the history's g_N is not 0 (the pair
     //! touched at its last evaluation, or came so from world.contacts), so that 6b reads the

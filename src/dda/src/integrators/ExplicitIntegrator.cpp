@@ -770,10 +770,10 @@ std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std:
             if (discsApart(dx, dy, b[i].r, b[k].r)) g.gN = 1.0;   // open, no sqrt
             else g = discDiscGeometry(dx, dy, b[i].r, b[k].r);
         }
-        c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
-        const bool touches = g.gN < 0.0;
-        touching[q] = char(touches) | (touching[q] != 0 ? wasFlag : 0);
-        m += touches;   // (no branch: whether a pair touches flickers)
+        c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk; c.q = q;
+        const bool touches = g.gN < 0.0, was = touching[q] != 0;
+        touching[q] = char(touches) | (was ? wasFlag : 0);
+        m += touches | was;   // (no branch: whether a pair touches flickers)
     };
     std::size_t q = q0;
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
@@ -817,18 +817,20 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Body* b, Gap*
     const __m128d gN = _mm_sub_pd(dist, _mm_add_pd(ri, rk));
     const __m128d half = _mm_mul_pd(_mm_set1_pd(0.5), gN);
     const __m128d li = _mm_add_pd(ri, half), lk = _mm_add_pd(rk, half);
+    const int t = _mm_movemask_pd(_mm_cmplt_pd(gN, _mm_setzero_pd()));   // touching lanes
+    const bool w0 = touching[q] != 0, w1 = touching[q + 1] != 0;
     Gap& c0 = slot[m];
     _mm_storel_pd(&c0.gN, gN); _mm_storel_pd(&c0.nx, nx); _mm_storel_pd(&c0.ny, ny);
     _mm_storel_pd(&c0.li, li); _mm_storel_pd(&c0.lk, lk);
-    const bool t0 = c0.gN < 0.0;
-    m += t0;
+    c0.q = q;
+    m += (t & 1) | w0;
     Gap& c1 = slot[m];
     _mm_storeh_pd(&c1.gN, gN); _mm_storeh_pd(&c1.nx, nx); _mm_storeh_pd(&c1.ny, ny);
     _mm_storeh_pd(&c1.li, li); _mm_storeh_pd(&c1.lk, lk);
-    const bool t1 = c1.gN < 0.0;
-    m += t1;
-    touching[q] = char(t0) | (touching[q] != 0 ? wasFlag : 0);
-    touching[q + 1] = char(t1) | (touching[q + 1] != 0 ? wasFlag : 0);
+    c1.q = q + 1;
+    m += (t >> 1) | w1;
+    touching[q] = char((t & 1) | (w0 ? wasFlag : 0));
+    touching[q + 1] = char((t >> 1) | (w1 ? wasFlag : 0));
     return m;
 }
 #endif
@@ -873,14 +875,14 @@ void ExplicitIntegrator::contactPassPart(const World& world, double dt, int t, i
     for (std::size_t blk = share.first; blk < share.second; ++blk)
     {
         const std::size_t q0 = blk*pairBlock, q1 = std::min(nPairs, q0 + pairBlock);
-        if (periodic) gapPass<true>(world, q0, q1, scratch);
-        else gapPass<false>(world, q0, q1, scratch);
+        const std::size_t m = periodic ? gapPass<true>(world, q0, q1, scratch)
+                                       : gapPass<false>(world, q0, q1, scratch);
         // (a block whose pairs' discs are all the thread's: the one-thread loop, no test per
         // pair; most blocks are, all but those at a share's ends)
         if (T == 1 || (owned && blockOwned_[blk]))
-            lawBlock<ForceSum::direct>(world, dt, blk, scratch);
-        else if (owned) lawBlock<ForceSum::owned>(world, dt, blk, scratch);
-        else lawBlock<ForceSum::slots>(world, dt, blk, scratch);
+            lawBlock<ForceSum::direct>(world, dt, blk, scratch, m);
+        else if (owned) lawBlock<ForceSum::owned>(world, dt, blk, scratch, m);
+        else lawBlock<ForceSum::slots>(world, dt, blk, scratch, m);
         if (T == 1)
         {
             const std::size_t done = q1 < nPairs ? std::size_t(pairs_[q1].i) : n;
@@ -955,37 +957,37 @@ void ExplicitIntegrator::passSums(StepSums& sums) const
     sums.overlap = s.overlap;
 }
 
-// 6b for the block blk, its touching pairs' geometry from slot on: one instance per
-// combination of the models (the flags are then constants: no tests in the loop, fewer
-// registers taken).
+// 6b for the block blk, over the slots 6a kept (the pairs that touch or touched, in pair
+// order): one instance per combination of the models (the flags are then constants: no
+// tests in the loop, fewer registers taken).
 template<ExplicitIntegrator::ForceSum sum>
 void ExplicitIntegrator::lawBlock(const World& world, double dt, std::size_t blk,
-                                  const Gap* slot)
+                                  const Gap* slot, std::size_t m)
 {
-    if (anyHalo_) lawModels<sum, true>(world, dt, blk, slot);
-    else lawModels<sum, false>(world, dt, blk, slot);
+    if (anyHalo_) lawModels<sum, true>(world, dt, blk, slot, m);
+    else lawModels<sum, false>(world, dt, blk, slot, m);
 }
 
 template<ExplicitIntegrator::ForceSum sum, bool halos>
 void ExplicitIntegrator::lawModels(const World& world, double dt, std::size_t blk,
-                                   const Gap* slot)
+                                   const Gap* slot, std::size_t m)
 {
     const ActiveModels& models = world.models;
     if (models.damping)
     {
-        if (models.friction) lawPairs<true, true, sum, halos>(world, dt, blk, slot);
-        else lawPairs<true, false, sum, halos>(world, dt, blk, slot);
+        if (models.friction) lawPairs<true, true, sum, halos>(world, dt, blk, slot, m);
+        else lawPairs<true, false, sum, halos>(world, dt, blk, slot, m);
     }
     else
     {
-        if (models.friction) lawPairs<false, true, sum, halos>(world, dt, blk, slot);
-        else lawPairs<false, false, sum, halos>(world, dt, blk, slot);
+        if (models.friction) lawPairs<false, true, sum, halos>(world, dt, blk, slot, m);
+        else lawPairs<false, false, sum, halos>(world, dt, blk, slot, m);
     }
 }
 
 template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum, bool halos>
 void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk,
-                                  const Gap* slot)
+                                  const Gap* slot, std::size_t m)
 {
     // local copies of the settings and raw pointers: the stores into the force arrays then
     // cannot alias them, and the compiler keeps them in registers
@@ -995,35 +997,51 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
     k.active.damping = damping;
     k.active.friction = friction;
     char* touching = touching_.data();
-    const std::size_t nPairs = pairs_.size();
+    const Pair* pairs = pairs_.data();
     // the block's sums in locals (kept in registers: the force stores cannot alias them)
     LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
     // a pair whose first disc is a halo copy (Disc.hpp): the process that owns that disc
     // counts the pair's dissipation, so here it goes to a sum of its own
     LawSums owners{0.0, 0.0, 0.0, 0.0, 0.0};
     History* history = history_.data();
-    const auto law = [&](const Pair& p, std::size_t q, LawSums& sums)
+    // A pair open already (no slot: g_N = 0 stored, all its history 0 but c) is left as it
+    // is, its history not even read: about half the pairs of a heap stay open, and reading
+    // or rewriting their records every step would only cost traffic.
+    const auto one = [&](const Gap& c)
     {
-        const char flags = touching[q];
-        // A pair open already (no wasFlag: g_N = 0 stored, all its history 0 but c) is
-        // left as it is, its history not even read: about half the pairs of a heap stay
-        // open, and reading or rewriting their records every step would only cost traffic.
-        if (flags & touchingFlag)
-            touching[q] = contactLaw<damping, friction, sum>(world, p, history[q], *slot++, q,
-                                                             k, sums);
-        else if (flags)
+        const std::size_t q = c.q;
+        const Pair& p = pairs[q];
+        LawSums& sums = halos && halo_[p.i] ? owners : s;
+        if (touching[q] & touchingFlag)
+            touching[q] = contactLaw<damping, friction, sum>(world, p, history[q], c, q, k, sums);
+        else
         {
             pairOpened<damping>(world, p, history[q], k, sums);
             touching[q] = 0;
         }
     };
-    const std::size_t q1 = std::min(nPairs, (blk + 1)*pairBlock);
-    for (std::size_t q = blk*pairBlock; q < q1; ++q)
+    std::size_t j = 0;
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+    // Two slots at a time when both are the common case: disc-disc pairs in contact that
+    // touched already (a new contact's damping work needs its gap at x_n, gapAtStart), of
+    // discs this process owns. Any other slot goes alone through the scalar law, in order.
+    const auto lanes = [&](const Gap& c)
     {
-        const Pair& p = pairs_[q];
-        if (halos && halo_[p.i]) law(p, q, owners);
-        else law(p, q, s);
+        const Pair& p = pairs[c.q];
+        return (touching[c.q] & touchingFlag) && !p.wall()
+            && (!damping || history[c.q].gN != 0.0) && !(halos && halo_[p.i]);
+    };
+    while (j + 1 < m)
+    {
+        if (lanes(slot[j]) && lanes(slot[j + 1]))
+        {
+            contactLawTwo<damping, friction, sum>(slot[j], slot[j + 1], k, s);
+            j += 2;
+        }
+        else one(slot[j++]);
     }
+#endif
+    for (; j < m; ++j) one(slot[j]);
     if constexpr (halos)
     {
         // its elastic energy and overlap are state, the same on every process
@@ -1033,7 +1051,6 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
     }
     lawSums_[blk] = s;
 }
-
 // gap of a pair at x_{n+1} (the integrator's arrays) and at x_n (world.discs, not yet
 // committed), for the damping work of contacts that open or close (NarrowPhase.hpp)
 double ExplicitIntegrator::gapAtEnd(const World& world, int i, int k, bool wall) const
@@ -1111,6 +1128,23 @@ inline char ExplicitIntegrator::contactLaw(const World& world, const Pair& p, Hi
     // several threads into the pair's slot, summed per disc at stage 7)
     const double fx = -r.fN*nx - r.fT*ny;
     const double fy = -r.fN*ny + r.fT*nx;
+    addPairForce<sum>(k, q, i, o, wall, fx, fy, li*r.fT, lk*r.fT);
+
+    // history in place: with the geometry, the record of world.contacts (fillContacts)
+    h.gT = r.gT; h.gN = gN; h.fN = r.fN;
+
+    s.elasticN += 0.5*k.kn*gN*gN;
+    s.elasticT += 0.5*k.kt*r.gT*r.gT;
+    // largest -g_N / min(d_i, d_k)
+    addOverlap(gN, 2.0*(wall ? b[i].r : std::min(b[i].r, b[o].r)), s);
+    return r.slipping ? char(touchingFlag | slippingFlag) : touchingFlag;
+}
+
+template<ExplicitIntegrator::ForceSum sum>
+inline void ExplicitIntegrator::addPairForce(const LawPass& k, std::size_t q, int i, int o,
+                                             bool wall, double fx, double fy, double ti,
+                                             double tk)
+{
     // (the same operations on every path: a disc's sum gets the same bits)
     const char own = sum == ForceSum::owned ? k.own[q]
                    : sum == ForceSum::direct ? char(ownI | ownK) : needsSlot;
@@ -1119,34 +1153,128 @@ inline char ExplicitIntegrator::contactLaw(const World& world, const Pair& p, Hi
         Load& fi = k.fc[i];
         fi.x += fx;
         fi.y += fy;
-        fi.t += li*r.fT;
+        fi.t += ti;
     }
     if (!wall && (own & ownK))
     {
         Load& fk = k.fc[o];
         fk.x -= fx;
         fk.y -= fy;
-        fk.t += lk*r.fT;
+        fk.t += tk;
     }
     if (own & needsSlot)
     {
         PairForce& f = k.f[q];
         f.x = fx;
         f.y = fy;
-        f.ti = li*r.fT;
-        f.tk = lk*r.fT;
+        f.ti = ti;
+        f.tk = tk;
+    }
+}
+
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+namespace {
+
+// two doubles as one SSE2 register: a in lane 0, b in lane 1 (_mm_set_pd takes lane 1 first)
+inline __m128d lanes2(double a, double b) { return _mm_set_pd(b, a); }
+inline double lane0(__m128d v) { return _mm_cvtsd_f64(v); }
+inline double lane1(__m128d v) { return _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); }
+
+} // namespace
+
+// contactLaw and penaltyCoulomb for two pairs at once: each lane does exactly the scalar
+// IEEE operations, in the scalar association (a*b*c is (a*b)*c, -a*b is (-a)*b), so every
+// result has the scalar bits; the sums, forces and history are then written lane 0 first,
+// as the scalar loop writes pair after pair. std::max(f, 0.0) is maxpd(0, f) (f unless
+// 0 > f), std::min(r_i, r_k) minpd(r_k, r_i), copysign and the slip select are masks.
+template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum>
+inline void ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k,
+                                              LawSums& s)
+{
+    const std::size_t q0 = c0.q, q1 = c1.q;
+    const Pair &p0 = pairs_[q0], &p1 = pairs_[q1];
+    History &h0 = history_[q0], &h1 = history_[q1];
+    const Body* b = k.b;
+    const Body &i0 = b[p0.i], &i1 = b[p1.i], &k0 = b[p0.k], &k1 = b[p1.k];
+    const __m128d gN = lanes2(c0.gN, c1.gN), nx = lanes2(c0.nx, c1.nx);
+    const __m128d ny = lanes2(c0.ny, c1.ny), li = lanes2(c0.li, c1.li);
+    const __m128d lk = lanes2(c0.lk, c1.lk);
+    const __m128d zero = _mm_setzero_pd(), sign = _mm_set1_pd(-0.0);
+    const __m128d kn = _mm_set1_pd(k.kn), kt = _mm_set1_pd(k.kt), dt = _mm_set1_pd(k.dt);
+    const __m128d half = _mm_set1_pd(0.5);
+
+    // relative velocity of the contact points at v_{n+1/2}
+    const __m128d tx = _mm_xor_pd(ny, sign), ty = nx;
+    const __m128d dvx = _mm_sub_pd(lanes2(k0.vx, k1.vx), lanes2(i0.vx, i1.vx));
+    const __m128d dvy = _mm_sub_pd(lanes2(k0.vy, k1.vy), lanes2(i0.vy, i1.vy));
+    const __m128d spin = _mm_add_pd(_mm_mul_pd(li, lanes2(i0.w, i1.w)),
+                                    _mm_mul_pd(lk, lanes2(k0.w, k1.w)));
+    const __m128d vn = _mm_add_pd(_mm_mul_pd(dvx, nx), _mm_mul_pd(dvy, ny));
+    const __m128d vt = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(dvx, tx), _mm_mul_pd(dvy, ty)), spin);
+
+    // the law (penaltyCoulomb)
+    __m128d fN = _mm_mul_pd(_mm_xor_pd(kn, sign), gN);
+    if constexpr (damping) fN = _mm_sub_pd(fN, _mm_mul_pd(lanes2(h0.c, h1.c), vn));
+    const __m128d gTold = lanes2(h0.gT, h1.gT);
+    __m128d gT = zero, fT = zero;
+    int slipping = 0;
+    if constexpr (friction)
+    {
+        const __m128d trial = _mm_add_pd(gTold, _mm_mul_pd(vt, dt));
+        const __m128d cap = _mm_mul_pd(_mm_set1_pd(k.law.mu), _mm_max_pd(zero, fN));
+        const __m128d slip = _mm_cmpgt_pd(_mm_mul_pd(kt, _mm_andnot_pd(sign, trial)), cap);
+        const __m128d onCone = _mm_or_pd(_mm_andnot_pd(sign, _mm_div_pd(cap, kt)),
+                                         _mm_and_pd(sign, trial));
+        gT = _mm_or_pd(_mm_and_pd(slip, onCone), _mm_andnot_pd(slip, trial));
+        fT = _mm_mul_pd(kt, gT);
+        slipping = _mm_movemask_pd(slip);
+
+        // work-consistent friction term
+        const __m128d work = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(half, _mm_add_pd(
+                                 _mm_mul_pd(kt, gTold), fT)), vt), dt);
+        const __m128d spring = _mm_mul_pd(_mm_set1_pd(0.5*k.kt), _mm_sub_pd(
+                                 _mm_mul_pd(gT, gT), _mm_mul_pd(gTold, gTold)));
+        const __m128d term = _mm_sub_pd(work, spring);
+        s.friction += lane0(term);
+        s.friction += lane1(term);
+    }
+    if constexpr (damping)
+    {
+        const __m128d gNold = lanes2(h0.gN, h1.gN);
+        const __m128d fDold = _mm_add_pd(lanes2(h0.fN, h1.fN), _mm_mul_pd(kn, gNold));
+        const __m128d fD = _mm_add_pd(fN, _mm_mul_pd(kn, gN));
+        const __m128d term = _mm_mul_pd(_mm_mul_pd(half, _mm_add_pd(fDold, fD)),
+                                        _mm_sub_pd(gN, gNold));
+        s.damping -= lane0(term);
+        s.damping -= lane1(term);
     }
 
-    // history in place: with the geometry, the record of world.contacts (fillContacts)
-    h.gT = r.gT; h.gN = gN; h.fN = r.fN;
+    // F_{n+1}: on i -fN n + fT t, torque l_i fT; on k the opposite, torque l_k fT
+    const __m128d minusFN = _mm_xor_pd(fN, sign);
+    const __m128d fx = _mm_sub_pd(_mm_mul_pd(minusFN, nx), _mm_mul_pd(fT, ny));
+    const __m128d fy = _mm_add_pd(_mm_mul_pd(minusFN, ny), _mm_mul_pd(fT, nx));
+    const __m128d ti = _mm_mul_pd(li, fT), tk = _mm_mul_pd(lk, fT);
+    addPairForce<sum>(k, q0, p0.i, p0.k, false, lane0(fx), lane0(fy), lane0(ti), lane0(tk));
+    addPairForce<sum>(k, q1, p1.i, p1.k, false, lane1(fx), lane1(fy), lane1(ti), lane1(tk));
 
-    s.elasticN += 0.5*k.kn*gN*gN;
-    s.elasticT += 0.5*k.kt*r.gT*r.gT;
-    // largest -g_N / min(d_i, d_k); divided only when it grows
-    const double dRef = 2.0*(wall ? b[i].r : std::min(b[i].r, b[o].r));
-    if (-gN > s.overlap*dRef) s.overlap = std::max(s.overlap, -gN/dRef);
-    return r.slipping ? char(touchingFlag | slippingFlag) : touchingFlag;
+    // history in place
+    h0.gT = lane0(gT); h0.gN = c0.gN; h0.fN = lane0(fN);
+    h1.gT = lane1(gT); h1.gN = c1.gN; h1.fN = lane1(fN);
+
+    const __m128d eN = _mm_mul_pd(_mm_mul_pd(_mm_set1_pd(0.5*k.kn), gN), gN);
+    s.elasticN += lane0(eN);
+    s.elasticN += lane1(eN);
+    const __m128d eT = _mm_mul_pd(_mm_mul_pd(_mm_set1_pd(0.5*k.kt), gT), gT);
+    s.elasticT += lane0(eT);
+    s.elasticT += lane1(eT);
+    const __m128d dRef = _mm_mul_pd(_mm_set1_pd(2.0),
+                                    _mm_min_pd(lanes2(k0.r, k1.r), lanes2(i0.r, i1.r)));
+    addOverlap(c0.gN, lane0(dRef), s);
+    addOverlap(c1.gN, lane1(dRef), s);
+    touching_[q0] = char(touchingFlag | (slipping & 1 ? slippingFlag : 0));
+    touching_[q1] = char(touchingFlag | (slipping & 2 ? slippingFlag : 0));
 }
+#endif
 
 // 7. each disc's contact forces F_{n+1}, summed from its pairs' slots in the order of its
 //    gather list (the serial order), the second half kick, and the kinetic and gravitational
