@@ -227,8 +227,8 @@ private:
     template<bool fromBodies, bool ext>
     void kickDrift(const World& world, double dt, int t, int T);
     void passKickCommitPart(World& world, double dt, int t, int T);
-    std::size_t gapTwo(std::size_t q, const Body* b, Gap* slot, std::size_t m,
-                       char* touching) const;
+    static std::size_t gapTwo(std::size_t q, const Pair* pairs, const Body* b, Gap* slot,
+                              std::size_t m, const char* touching);
     void contactPassPart(const World& world, double dt, int t, int T);
     void passSums(StepSums& sums) const;
     //! How the law pass hands each pair's forces to its discs: into the pair's slot (summed
@@ -283,11 +283,11 @@ private:
     {
         if (-gN > s.overlap*dRef) s.overlap = std::max(s.overlap, -gN/dRef);
     }
-    //! touching_ per pair: g_N < 0 at the last evaluation (touchingFlag), with it capped
-    //! (slippingFlag); between 6a and 6b also wasFlag: the history's g_N is not 0 (the pair
-    //! touched at its last evaluation, or came so from world.contacts), so that 6b reads the
-    //! history of no other pair
-    static constexpr char touchingFlag = 1, slippingFlag = 2, wasFlag = 4;
+    //! touching_ per pair: g_N < 0 at the last evaluation (touchingFlag; at a pair-list
+    //! build: the history's g_N is not 0, the pair came so from world.contacts), with it
+    //! capped (slippingFlag). 6a gives a slot to the pairs whose flags are not 0 as well as to
+    //! those that touch now, so that 6b reads the history of no other pair.
+    static constexpr char touchingFlag = 1, slippingFlag = 2;
     double gapAtEnd(const World& world, int i, int k, bool wall) const;
     double gapAtStart(const World& world, int i, int k, bool wall) const;
     void gatherKickPart(double dt, int t, int T);

@@ -390,7 +390,7 @@ double ExplicitIntegrator::buildPairList(const World& world)
         h.c = dampingCoefficient(law, world.models,
                                  contactEffectiveMass(d[cp.i], cp.wall ? nullptr : &d[cp.k]));
         history_.push_back(h);
-        // (6a adds wasFlag from it: the pairs whose history 6b reads)
+        // (6a gives a slot to the pairs with flags: those whose history 6b reads)
         touching_.push_back(h.gN != 0.0 ? touchingFlag : 0);
     }
     for (; o < oldPairs_.size(); ++o) release(o);
@@ -739,25 +739,27 @@ void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
 // 6a. the gaps and normals of a block's pairs at x_{n+1}, first: a short loop whose square
 //     roots and divisions overlap from pair to pair (in one loop with the law, the long chain
 //     of dependent operations per pair would leave the processor waiting). A pair's geometry
-//     goes into the next free slot of the thread's scratch, which it keeps only when the pair
-//     touches; 6b reads it back from there. The scratch holds one block (pairBlock + 2
-//     slots, ~40 KB), so it stays in the cache between the two loops: nothing of a contact is
-//     written to memory but its pair's history. In a periodic scene a disc pair's x
-//     distance is to its nearest image (World.hpp, Period): its own instance, so that the
-//     scene without a period runs the loop it always ran. Returns the slots filled (the
-//     touching pairs).
+//     goes into the next free slot of the thread's scratch, which it keeps only when 6b has
+//     to evaluate the pair: it touches now (g_N < 0 in the slot) or did at its last
+//     evaluation (its touching_ flags are not 0). 6b reads it back from there and writes the
+//     pair's flags; a pair without a slot keeps its flags, 0. The scratch holds one block
+//     (pairBlock + 2 slots, ~48 KB), so it stays in the cache between the two loops: nothing
+//     of a contact is written to memory but its pair's history. In a periodic scene a disc
+//     pair's x distance is to its nearest image (World.hpp, Period): its own instance, so
+//     that the scene without a period runs the loop it always ran. Returns the slots filled.
 template<bool periodic>
 std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std::size_t q1,
                                         Gap* slot)
 {
-    char* touching = touching_.data();   // of the pairs: g_N < 0
+    const char* touching = touching_.data();
+    const Pair* pairs = pairs_.data();
     const Body* b = bodies_.data();
     const Wall* walls = world.walls.data();
     const double periodL = world.settings.period ? world.settings.period->length : 0.0;
     std::size_t m = 0;   // slots filled
     auto gapOne = [&](std::size_t q)
     {
-        const Pair& p = pairs_[q];
+        const Pair& p = pairs[q];
         const int i = p.i, k = p.other();
         Gap& c = slot[m];
         ContactGeometry g;
@@ -771,9 +773,7 @@ std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std:
             else g = discDiscGeometry(dx, dy, b[i].r, b[k].r);
         }
         c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk; c.q = q;
-        const bool touches = g.gN < 0.0, was = touching[q] != 0;
-        touching[q] = char(touches) | (was ? wasFlag : 0);
-        m += touches | was;   // (no branch: whether a pair touches flickers)
+        m += (g.gN < 0.0) | (touching[q] != 0);   // (no branch: whether a pair touches flickers)
     };
     std::size_t q = q0;
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
@@ -781,8 +781,8 @@ std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std:
     {
         for (; q + 1 < q1; )
         {
-            if (pairs_[q].wall() || pairs_[q + 1].wall()) { gapOne(q); ++q; continue; }
-            m = gapTwo(q, b, slot, m, touching);
+            if (pairs[q].wall() || pairs[q + 1].wall()) { gapOne(q); ++q; continue; }
+            m = gapTwo(q, pairs, b, slot, m, touching);
             q += 2;
         }
     }
@@ -798,11 +798,11 @@ std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std:
 // scalar loop. A pair found apart gets g_N >= 0 here as there (no early exit, the lanes are
 // computed anyway). (-DDDA_EXPLICIT_SCALAR builds the scalar loop only: to check that the
 // two agree.) Slots m and m + 1 must be writable; returns the slots filled after the two.
-inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Body* b, Gap* slot,
-                                              std::size_t m, char* touching) const
+inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Pair* pairs, const Body* b,
+                                              Gap* slot, std::size_t m, const char* touching)
 {
-    const Pair& p0 = pairs_[q];
-    const Pair& p1 = pairs_[q + 1];
+    const Pair& p0 = pairs[q];
+    const Pair& p1 = pairs[q + 1];
     const int i0 = p0.i, k0 = p0.k, i1 = p1.i, k1 = p1.k;
     // (_mm_set_pd takes lane 1, then lane 0)
     const __m128d dx = _mm_set_pd(b[k1].x - b[i1].x, b[k0].x - b[i0].x);
@@ -829,8 +829,6 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Body* b, Gap*
     _mm_storeh_pd(&c1.li, li); _mm_storeh_pd(&c1.lk, lk);
     c1.q = q + 1;
     m += (t >> 1) | w1;
-    touching[q] = char((t & 1) | (w0 ? wasFlag : 0));
-    touching[q + 1] = char((t >> 1) | (w1 ? wasFlag : 0));
     return m;
 }
 #endif
@@ -1012,7 +1010,7 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
         const std::size_t q = c.q;
         const Pair& p = pairs[q];
         LawSums& sums = halos && halo_[p.i] ? owners : s;
-        if (touching[q] & touchingFlag)
+        if (c.gN < 0.0)
             touching[q] = contactLaw<damping, friction, sum>(world, p, history[q], c, q, k, sums);
         else
         {
@@ -1028,7 +1026,7 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
     const auto lanes = [&](const Gap& c)
     {
         const Pair& p = pairs[c.q];
-        return (touching[c.q] & touchingFlag) && !p.wall()
+        return c.gN < 0.0 && !p.wall()
             && (!damping || history[c.q].gN != 0.0) && !(halos && halo_[p.i]);
     };
     while (j + 1 < m)
