@@ -183,8 +183,17 @@ private:
     void sumContactForces(const World& world);
     double buildPairList(const World& world);
     //! The geometry at x_{n+1} of a pair 6b evaluates (it touches now or did at its last
-    //! evaluation), from stage 6a to 6b (NarrowPhase.hpp), with the pair's index q
-    struct Gap { double gN, nx, ny, li, lk; std::size_t q; };
+    //! evaluation), from stage 6a to 6b (NarrowPhase.hpp), with the pair's index q and
+    //! whether it is the common case (a disc-disc pair that touches now and did at its last
+    //! evaluation: 6b's two-lane law takes it; a new contact's damping work needs its gap
+    //! at x_n, gapAtStart), as tag = 2 q + common
+    struct Gap
+    {
+        double gN, nx, ny, li, lk;
+        std::size_t tag;
+        std::size_t q() const { return tag >> 1; }
+        static std::size_t tagOf(std::size_t q, bool common) { return 2*q + common; }
+    };
     //! Stage 6a: gap and normal of the pairs [q0, q1) (at most pairBlock) at the bodies'
     //! positions, written into the slots from slot on (kept, the count returned, for the
     //! pairs that touch or touched: those 6b evaluates, in pair order; touching_ per pair);

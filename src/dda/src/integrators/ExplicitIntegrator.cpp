@@ -772,8 +772,10 @@ std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std:
             if (discsApart(dx, dy, b[i].r, b[k].r)) g.gN = 1.0;   // open, no sqrt
             else g = discDiscGeometry(dx, dy, b[i].r, b[k].r);
         }
-        c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk; c.q = q;
-        m += (g.gN < 0.0) | (touching[q] != 0);   // (no branch: whether a pair touches flickers)
+        c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
+        const bool touches = g.gN < 0.0, was = touching[q] != 0;
+        c.tag = Gap::tagOf(q, touches && was && !p.wall());
+        m += touches | was;   // (no branch: whether a pair touches flickers)
     };
     std::size_t q = q0;
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
@@ -822,12 +824,12 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Pair* pairs, 
     Gap& c0 = slot[m];
     _mm_storel_pd(&c0.gN, gN); _mm_storel_pd(&c0.nx, nx); _mm_storel_pd(&c0.ny, ny);
     _mm_storel_pd(&c0.li, li); _mm_storel_pd(&c0.lk, lk);
-    c0.q = q;
+    c0.tag = Gap::tagOf(q, (t & 1) && w0);
     m += (t & 1) | w0;
     Gap& c1 = slot[m];
     _mm_storeh_pd(&c1.gN, gN); _mm_storeh_pd(&c1.nx, nx); _mm_storeh_pd(&c1.ny, ny);
     _mm_storeh_pd(&c1.li, li); _mm_storeh_pd(&c1.lk, lk);
-    c1.q = q + 1;
+    c1.tag = Gap::tagOf(q + 1, (t >> 1) && w1);
     m += (t >> 1) | w1;
     return m;
 }
@@ -1007,7 +1009,7 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
     // or rewriting their records every step would only cost traffic.
     const auto one = [&](const Gap& c)
     {
-        const std::size_t q = c.q;
+        const std::size_t q = c.q();
         const Pair& p = pairs[q];
         LawSums& sums = halos && halo_[p.i] ? owners : s;
         if (c.gN < 0.0)
@@ -1020,18 +1022,13 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
     };
     std::size_t j = 0;
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
-    // Two slots at a time when both are the common case: disc-disc pairs in contact that
-    // touched already (a new contact's damping work needs its gap at x_n, gapAtStart), of
-    // discs this process owns. Any other slot goes alone through the scalar law, in order.
-    const auto lanes = [&](const Gap& c)
-    {
-        const Pair& p = pairs[c.q];
-        return c.gN < 0.0 && !p.wall()
-            && (!damping || history[c.q].gN != 0.0) && !(halos && halo_[p.i]);
-    };
+    // Two slots at a time when both are the common case (Gap::common) and, in a scene with
+    // halo discs, of discs this process owns. Any other slot goes alone through the scalar
+    // law, in order.
+    const auto own = [&](const Gap& c) { return !(halos && halo_[pairs[c.q()].i]); };
     while (j + 1 < m)
     {
-        if (lanes(slot[j]) && lanes(slot[j + 1]))
+        if ((slot[j].tag & slot[j + 1].tag & 1) && own(slot[j]) && own(slot[j + 1]))
         {
             contactLawTwo<damping, friction, sum>(slot[j], slot[j + 1], k, s);
             j += 2;
@@ -1189,7 +1186,7 @@ template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum>
 inline void ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k,
                                               LawSums& s)
 {
-    const std::size_t q0 = c0.q, q1 = c1.q;
+    const std::size_t q0 = c0.q(), q1 = c1.q();
     const Pair &p0 = pairs_[q0], &p1 = pairs_[q1];
     History &h0 = history_[q0], &h1 = history_[q1];
     const Body* b = k.b;
