@@ -281,8 +281,11 @@ private:
                     std::size_t q, const LawPass& k, LawSums& s) const;
     //! Two touching disc-disc pairs that touched already (slots c0, c1 in this order), one
     //! SSE2 instruction for both: contactLaw's operations lane by lane, bit-identical
+    //! (the law's constants in both lanes, ExplicitIntegrator.cpp)
+    struct LawLanes;
     template<bool damping, bool friction, ForceSum sum>
-    void contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k, LawSums& s);
+    void contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k, const LawLanes& c,
+                       LawSums& s);
     //! F_{n+1} of pair q (on i: fx, fy, ti; on k: -fx, -fy, tk) handed to its discs
     template<ForceSum sum>
     static void addPairForce(const LawPass& k, std::size_t q, int i, int o, bool wall,

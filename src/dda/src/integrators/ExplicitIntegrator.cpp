@@ -957,6 +957,29 @@ void ExplicitIntegrator::passSums(StepSums& sums) const
     sums.overlap = s.overlap;
 }
 
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+namespace {
+
+// two doubles as one SSE2 register: a in lane 0, b in lane 1 (_mm_set_pd takes lane 1 first)
+inline __m128d lanes2(double a, double b) { return _mm_set_pd(b, a); }
+inline double lane0(__m128d v) { return _mm_cvtsd_f64(v); }
+inline double lane1(__m128d v) { return _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); }
+
+} // namespace
+
+// formed once per block (kept in memory, read as operands: not re-formed per call)
+struct ExplicitIntegrator::LawLanes
+{
+    __m128d kn, kt, dt, mu, half, halfKn, halfKt, two, sign;
+    explicit LawLanes(const LawPass& k)
+    :
+        kn(_mm_set1_pd(k.kn)), kt(_mm_set1_pd(k.kt)), dt(_mm_set1_pd(k.dt)),
+        mu(_mm_set1_pd(k.law.mu)), half(_mm_set1_pd(0.5)), halfKn(_mm_set1_pd(0.5*k.kn)),
+        halfKt(_mm_set1_pd(0.5*k.kt)), two(_mm_set1_pd(2.0)), sign(_mm_set1_pd(-0.0))
+    {}
+};
+#endif
+
 // 6b for the block blk, over the slots 6a kept (the pairs that touch or touched, in pair
 // order): one instance per combination of the models (the flags are then constants: no
 // tests in the loop, fewer registers taken).
@@ -1026,11 +1049,12 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
     // halo discs, of discs this process owns. Any other slot goes alone through the scalar
     // law, in order.
     const auto own = [&](const Gap& c) { return !(halos && halo_[pairs[c.q()].i]); };
+    const LawLanes lanes(k);
     while (j + 1 < m)
     {
         if ((slot[j].tag & slot[j + 1].tag & 1) && own(slot[j]) && own(slot[j + 1]))
         {
-            contactLawTwo<damping, friction, sum>(slot[j], slot[j + 1], k, s);
+            contactLawTwo<damping, friction, sum>(slot[j], slot[j + 1], k, lanes, s);
             j += 2;
         }
         else one(slot[j++]);
@@ -1168,15 +1192,6 @@ inline void ExplicitIntegrator::addPairForce(const LawPass& k, std::size_t q, in
 }
 
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
-namespace {
-
-// two doubles as one SSE2 register: a in lane 0, b in lane 1 (_mm_set_pd takes lane 1 first)
-inline __m128d lanes2(double a, double b) { return _mm_set_pd(b, a); }
-inline double lane0(__m128d v) { return _mm_cvtsd_f64(v); }
-inline double lane1(__m128d v) { return _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); }
-
-} // namespace
-
 // contactLaw and penaltyCoulomb for two pairs at once: each lane does exactly the scalar
 // IEEE operations, in the scalar association (a*b*c is (a*b)*c, -a*b is (-a)*b), so every
 // result has the scalar bits; the sums, forces and history are then written lane 0 first,
@@ -1184,7 +1199,7 @@ inline double lane1(__m128d v) { return _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); }
 // 0 > f), std::min(r_i, r_k) minpd(r_k, r_i), copysign and the slip select are masks.
 template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum>
 inline void ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k,
-                                              LawSums& s)
+                                              const LawLanes& c, LawSums& s)
 {
     const std::size_t q0 = c0.q(), q1 = c1.q();
     const Pair &p0 = pairs_[q0], &p1 = pairs_[q1];
@@ -1194,9 +1209,8 @@ inline void ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, cons
     const __m128d gN = lanes2(c0.gN, c1.gN), nx = lanes2(c0.nx, c1.nx);
     const __m128d ny = lanes2(c0.ny, c1.ny), li = lanes2(c0.li, c1.li);
     const __m128d lk = lanes2(c0.lk, c1.lk);
-    const __m128d zero = _mm_setzero_pd(), sign = _mm_set1_pd(-0.0);
-    const __m128d kn = _mm_set1_pd(k.kn), kt = _mm_set1_pd(k.kt), dt = _mm_set1_pd(k.dt);
-    const __m128d half = _mm_set1_pd(0.5);
+    const __m128d zero = _mm_setzero_pd(), sign = c.sign;
+    const __m128d kn = c.kn, kt = c.kt;
 
     // relative velocity of the contact points at v_{n+1/2}
     const __m128d tx = _mm_xor_pd(ny, sign), ty = nx;
@@ -1215,8 +1229,8 @@ inline void ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, cons
     int slipping = 0;
     if constexpr (friction)
     {
-        const __m128d trial = _mm_add_pd(gTold, _mm_mul_pd(vt, dt));
-        const __m128d cap = _mm_mul_pd(_mm_set1_pd(k.law.mu), _mm_max_pd(zero, fN));
+        const __m128d trial = _mm_add_pd(gTold, _mm_mul_pd(vt, c.dt));
+        const __m128d cap = _mm_mul_pd(c.mu, _mm_max_pd(zero, fN));
         const __m128d slip = _mm_cmpgt_pd(_mm_mul_pd(kt, _mm_andnot_pd(sign, trial)), cap);
         const __m128d onCone = _mm_or_pd(_mm_andnot_pd(sign, _mm_div_pd(cap, kt)),
                                          _mm_and_pd(sign, trial));
@@ -1225,9 +1239,9 @@ inline void ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, cons
         slipping = _mm_movemask_pd(slip);
 
         // work-consistent friction term
-        const __m128d work = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(half, _mm_add_pd(
-                                 _mm_mul_pd(kt, gTold), fT)), vt), dt);
-        const __m128d spring = _mm_mul_pd(_mm_set1_pd(0.5*k.kt), _mm_sub_pd(
+        const __m128d work = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(c.half, _mm_add_pd(
+                                 _mm_mul_pd(kt, gTold), fT)), vt), c.dt);
+        const __m128d spring = _mm_mul_pd(c.halfKt, _mm_sub_pd(
                                  _mm_mul_pd(gT, gT), _mm_mul_pd(gTold, gTold)));
         const __m128d term = _mm_sub_pd(work, spring);
         s.friction += lane0(term);
@@ -1238,7 +1252,7 @@ inline void ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, cons
         const __m128d gNold = lanes2(h0.gN, h1.gN);
         const __m128d fDold = _mm_add_pd(lanes2(h0.fN, h1.fN), _mm_mul_pd(kn, gNold));
         const __m128d fD = _mm_add_pd(fN, _mm_mul_pd(kn, gN));
-        const __m128d term = _mm_mul_pd(_mm_mul_pd(half, _mm_add_pd(fDold, fD)),
+        const __m128d term = _mm_mul_pd(_mm_mul_pd(c.half, _mm_add_pd(fDold, fD)),
                                         _mm_sub_pd(gN, gNold));
         s.damping -= lane0(term);
         s.damping -= lane1(term);
@@ -1256,13 +1270,13 @@ inline void ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, cons
     h0.gT = lane0(gT); h0.gN = c0.gN; h0.fN = lane0(fN);
     h1.gT = lane1(gT); h1.gN = c1.gN; h1.fN = lane1(fN);
 
-    const __m128d eN = _mm_mul_pd(_mm_mul_pd(_mm_set1_pd(0.5*k.kn), gN), gN);
+    const __m128d eN = _mm_mul_pd(_mm_mul_pd(c.halfKn, gN), gN);
     s.elasticN += lane0(eN);
     s.elasticN += lane1(eN);
-    const __m128d eT = _mm_mul_pd(_mm_mul_pd(_mm_set1_pd(0.5*k.kt), gT), gT);
+    const __m128d eT = _mm_mul_pd(_mm_mul_pd(c.halfKt, gT), gT);
     s.elasticT += lane0(eT);
     s.elasticT += lane1(eT);
-    const __m128d dRef = _mm_mul_pd(_mm_set1_pd(2.0),
+    const __m128d dRef = _mm_mul_pd(c.two,
                                     _mm_min_pd(lanes2(k0.r, k1.r), lanes2(i0.r, i1.r)));
     addOverlap(c0.gN, lane0(dRef), s);
     addOverlap(c1.gN, lane1(dRef), s);
