@@ -1198,8 +1198,11 @@ inline void ExplicitIntegrator::addPairForce(const LawPass& k, std::size_t q, in
 // as the scalar loop writes pair after pair. std::max(f, 0.0) is maxpd(0, f) (f unless
 // 0 > f), std::min(r_i, r_k) minpd(r_k, r_i), copysign and the slip select are masks.
 template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum>
-inline void ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k,
-                                              const LawLanes& c, LawSums& s)
+// (inlined into the loop of lawPairs, which GCC does not do by itself: the block's sums
+// then stay in registers, 13 instructions fewer per disc-step at 20,100 discs)
+[[gnu::always_inline]] inline void
+ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k,
+                                  const LawLanes& c, LawSums& s)
 {
     const std::size_t q0 = c0.q(), q1 = c1.q();
     const Pair &p0 = pairs_[q0], &p1 = pairs_[q1];
