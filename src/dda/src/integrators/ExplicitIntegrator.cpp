@@ -684,6 +684,23 @@ void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
                     extLoad[a] = Load{};
                 }
             }
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+            else if constexpr (fromBodies && !ext)
+            {
+                // the common step (from the arrays, weight only): x and y in the two lanes
+                // of one register, the scalar operations lane by lane
+                const Body& p = s[a];
+                const Load c = halo && halo[a] ? Load{} : fc[a];
+                const __m128d load = _mm_add_pd(_mm_loadu_pd(&kd[a].weightX), _mm_setzero_pd());
+                const __m128d v = _mm_add_pd(_mm_load_pd(&p.vx), _mm_mul_pd(_mm_mul_pd(
+                    _mm_set1_pd(h), _mm_add_pd(load, _mm_set_pd(c.y, c.x))),
+                    _mm_set1_pd(kd[a].invM)));
+                _mm_store_pd(&q.vx, v);
+                q.w = p.w + h*(0.0 + c.t)*kd[a].invI;
+                _mm_store_pd(&q.x, _mm_add_pd(_mm_load_pd(&p.x), _mm_mul_pd(_mm_set1_pd(dt), v)));
+                q.theta = p.theta + dt*q.w;
+            }
+#endif
             else
             {
                 double x, y, theta, vx, vy, w;
