@@ -661,6 +661,7 @@ void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
     const DiscConstants* kd = constants_.data();
     const Point* built = built_.data();
     const char* halo = anyHalo_ ? halo_.data() : nullptr;
+    const char* fixed = fixed_.data();
     double moved2 = 0.0;
     bool ok = true, extSeen = false;
     const auto share = shareOf(nBlocks, t, T);
@@ -671,7 +672,7 @@ void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
         for (std::size_t a = blk*discBlock; a < a1; ++a)
         {
             Body& q = b[a];
-            if (fixed_[a])
+            if (fixed[a])
             {
                 // fixed discs never move; their velocity is ignored (taken as 0)
                 if constexpr (fromBodies) q = s[a];
@@ -742,7 +743,7 @@ void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
             }
             const double dx = q.x - built[a].x, dy = q.y - built[a].y;
             moved2 = std::max(moved2, dx*dx + dy*dy);
-            const Load l = ext || fixed_[a] ? load[a]
+            const Load l = ext || fixed[a] ? load[a]
                          : Load{kd[a].weightX + 0.0, kd[a].weightY + 0.0, 0.0};
             ok &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w + l.x + l.y + l.t);
         }
