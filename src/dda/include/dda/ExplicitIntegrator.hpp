@@ -186,7 +186,8 @@ private:
     //! evaluation), from stage 6a to 6b (NarrowPhase.hpp), with the pair's index q and
     //! whether it is the common case (a disc-disc pair that touches now and did at its last
     //! evaluation: 6b's two-lane law takes it; a new contact's damping work needs its gap
-    //! at x_n, gapAtStart), as tag = 2 q + common
+    //! at x_n, gapAtStart), as tag = 2 q + common. li, lk: set for a wall pair only (a disc
+    //! pair's lever arms r + g_N/2 are formed in 6b from the radii)
     struct Gap
     {
         double gN, nx, ny, li, lk;

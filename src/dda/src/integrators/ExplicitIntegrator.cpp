@@ -835,18 +835,15 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Pair* pairs, 
     const __m128d ny = _mm_or_pd(_mm_and_pd(apart, _mm_mul_pd(dy, inv)),
                                  _mm_andnot_pd(apart, _mm_set1_pd(1.0)));
     const __m128d gN = _mm_sub_pd(dist, _mm_add_pd(ri, rk));
-    const __m128d half = _mm_mul_pd(_mm_set1_pd(0.5), gN);
-    const __m128d li = _mm_add_pd(ri, half), lk = _mm_add_pd(rk, half);
+    // (the lever arms r + g_N/2 are formed by 6b from the radii)
     const int t = _mm_movemask_pd(_mm_cmplt_pd(gN, _mm_setzero_pd()));   // touching lanes
     const bool w0 = touching[q] != 0, w1 = touching[q + 1] != 0;
     Gap& c0 = slot[m];
     _mm_storel_pd(&c0.gN, gN); _mm_storel_pd(&c0.nx, nx); _mm_storel_pd(&c0.ny, ny);
-    _mm_storel_pd(&c0.li, li); _mm_storel_pd(&c0.lk, lk);
     c0.tag = Gap::tagOf(q, (t & 1) && w0);
     m += (t & 1) | w0;
     Gap& c1 = slot[m];
     _mm_storeh_pd(&c1.gN, gN); _mm_storeh_pd(&c1.nx, nx); _mm_storeh_pd(&c1.ny, ny);
-    _mm_storeh_pd(&c1.li, li); _mm_storeh_pd(&c1.lk, lk);
     c1.tag = Gap::tagOf(q + 1, (t >> 1) && w1);
     m += (t >> 1) | w1;
     return m;
@@ -1137,7 +1134,10 @@ inline char ExplicitIntegrator::contactLaw(const World& world, const Pair& p, Hi
     const Body* b = k.b;
     const int i = p.i, o = p.other();
     const bool wall = p.wall();
-    const double gN = c.gN, nx = c.nx, ny = c.ny, li = c.li, lk = c.lk;
+    const double gN = c.gN, nx = c.nx, ny = c.ny;
+    // lever arms: a disc pair's r + g_N/2 (discDiscGeometry's operations), a wall pair's
+    // from its slot
+    const double li = wall ? c.li : b[i].r + 0.5*gN, lk = wall ? c.lk : b[o].r + 0.5*gN;
     const double gTold = h.gT, fDold = h.fN + k.kn*h.gN;   // (0 for a new contact)
     // a contact that closed in this step: its damping work from the gap at x_n (> 0) on, as
     // for one that opens (F_n = 0 then): -(0 + f_D,n+1)/2 (g_N,n+1 - g_N,n) with the real
@@ -1228,8 +1228,10 @@ ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k
     const Body* b = k.b;
     const Body &i0 = b[p0.i], &i1 = b[p1.i], &k0 = b[p0.k], &k1 = b[p1.k];
     const __m128d gN = lanes2(c0.gN, c1.gN), nx = lanes2(c0.nx, c1.nx);
-    const __m128d ny = lanes2(c0.ny, c1.ny), li = lanes2(c0.li, c1.li);
-    const __m128d lk = lanes2(c0.lk, c1.lk);
+    const __m128d ny = lanes2(c0.ny, c1.ny);
+    const __m128d ri = lanes2(i0.r, i1.r), rk = lanes2(k0.r, k1.r);
+    const __m128d halfGN = _mm_mul_pd(c.half, gN);
+    const __m128d li = _mm_add_pd(ri, halfGN), lk = _mm_add_pd(rk, halfGN);
     const __m128d zero = _mm_setzero_pd(), sign = c.sign;
     const __m128d kn = c.kn, kt = c.kt;
 
@@ -1297,8 +1299,7 @@ ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k
     const __m128d eT = _mm_mul_pd(_mm_mul_pd(c.halfKt, gT), gT);
     s.elasticT += lane0(eT);
     s.elasticT += lane1(eT);
-    const __m128d dRef = _mm_mul_pd(c.two,
-                                    _mm_min_pd(lanes2(k0.r, k1.r), lanes2(i0.r, i1.r)));
+    const __m128d dRef = _mm_mul_pd(c.two, _mm_min_pd(rk, ri));
     addOverlap(c0.gN, lane0(dRef), s);
     addOverlap(c1.gN, lane1(dRef), s);
     touching_[q0] = char(touchingFlag | (slipping & 1 ? slippingFlag : 0));
