@@ -29,8 +29,12 @@
 //   6. the pass over the pairs at x_{n+1} with v_{n+1/2}, in key order, block by block of
 //      pairBlock pairs:
 //      6a. gaps and normals of the block's pairs (NarrowPhase.hpp; two pairs per SSE2
-//          instruction), the touching ones' into a scratch of one block (it stays in cache)
-//      6b. the law (penaltyCoulomb, PenaltyCoulombContact.hpp) with g_T += v_t,{n+1/2} dt and
+//          instruction), those of the pairs that touch or touched into a scratch of one
+//          block (it stays in cache)
+//      6b. over the scratch, in pair order; two contacts per SSE2 instruction where both are
+//          disc pairs that touched already (the scalar law lane by lane: bit-identical), the
+//          others one by one:
+//          the law (penaltyCoulomb, PenaltyCoulombContact.hpp) with g_T += v_t,{n+1/2} dt and
 //          the damping with v_n,{n+1/2} as in ContactPass.hpp, energy-budget terms, F_{n+1}
 //          summed, the history (g_T, g_N, f_N, slipping) updated in place. The damping
 //          work counts the part-steps in which a contact closes (from its gap at x_n) or

@@ -824,9 +824,12 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Pair* pairs, 
     const Pair& p0 = pairs[q];
     const Pair& p1 = pairs[q + 1];
     const int i0 = p0.i, k0 = p0.k, i1 = p1.i, k1 = p1.k;
+    // x_k - x_i and y_k - y_i of each pair in one subtraction (x, y: one aligned pair of
+    // doubles in a Body), then dx of both pairs in one register and dy in another
+    const __m128d d0 = _mm_sub_pd(_mm_load_pd(&b[k0].x), _mm_load_pd(&b[i0].x));
+    const __m128d d1 = _mm_sub_pd(_mm_load_pd(&b[k1].x), _mm_load_pd(&b[i1].x));
+    const __m128d dx = _mm_unpacklo_pd(d0, d1), dy = _mm_unpackhi_pd(d0, d1);
     // (_mm_set_pd takes lane 1, then lane 0)
-    const __m128d dx = _mm_set_pd(b[k1].x - b[i1].x, b[k0].x - b[i0].x);
-    const __m128d dy = _mm_set_pd(b[k1].y - b[i1].y, b[k0].y - b[i0].y);
     const __m128d ri = _mm_set_pd(b[i1].r, b[i0].r), rk = _mm_set_pd(b[k1].r, b[k0].r);
     const __m128d dist = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)));
     const __m128d inv = _mm_div_pd(_mm_set1_pd(1.0), dist);
