@@ -172,15 +172,13 @@ StepCounts checkStep(dda::World& world, dda::ExplicitIntegrator& integrator, dou
     return StepCounts{int(after.size()), slipping, walls, closed, opened};
 }
 
-} // namespace
-
-TEST(ExplicitLaw, StepIsTheScalarLawPairByPair)
+// 200 checked steps of a pile of 33 free discs falling onto a floor against a wall, gravity
+// tilted (sliding contacts, wall contacts), with the contact law's settings s
+StepCounts checkPile(const dda::SceneSettings& s)
 {
-    // a pile of 33 free discs falling onto a floor against a wall, gravity tilted: friction,
-    // damping, sliding contacts and wall contacts
     std::vector<dda::Disc> pile = dda::makeHexPile(8, 6, 0.01, 2650, false);
     for (std::size_t a = 0; a < pile.size(); ++a) pile[a].vy = -0.05*double(a % 3);
-    dda::World world(slidingPile(), pile, {wall(-0.1, 0.0, 0.15, 0.0), wall(0.15, 0.0, 0.15, 0.2)});
+    dda::World world(s, pile, {wall(-0.1, 0.0, 0.15, 0.0), wall(0.15, 0.0, 0.15, 0.2)});
     dda::ExplicitIntegrator integrator;
     const double dt = 0.5*integrator.stableStep(world);
     run(world, integrator, dt, 300);
@@ -193,16 +191,42 @@ TEST(ExplicitLaw, StepIsTheScalarLawPairByPair)
         all.walls += c.walls;
         all.closed += c.closed;
         all.opened += c.opened;
-        if (HasFailure()) break;
+        if (::testing::Test::HasFailure()) break;
     }
-    // every case of the two-lane law and of its scalar fallback was there
-    EXPECT_GT(all.contacts, 40);
-    EXPECT_GT(all.slipping, 0);
-    EXPECT_LT(all.slipping, 200*all.contacts);
+    // every case of the two-lane law and of its scalar fallback was there (contacts: the
+    // most in one step; undamped and frictionless the pile bounces apart, 17 at most)
+    EXPECT_GT(all.contacts, 10);
     EXPECT_GT(all.walls, 0);
     EXPECT_GT(all.closed, 0);
     EXPECT_GT(all.opened, 0);
+    return all;
+}
+
+} // namespace
+
+// friction and damping: slipping and sticking contacts
+TEST(ExplicitLaw, StepIsTheScalarLawPairByPair)
+{
+    const StepCounts all = checkPile(slidingPile());
+    EXPECT_GT(all.slipping, 0);
+    EXPECT_LT(all.slipping, 200*all.contacts);
     RecordProperty("slippingContactSteps", all.slipping);
     RecordProperty("closedContacts", all.closed);
     RecordProperty("openedContacts", all.opened);
+}
+
+// the law's other instances: without friction, without damping, without either
+TEST(ExplicitLaw, StepIsTheScalarLawWithoutFrictionOrDamping)
+{
+    for (int models = 0; models < 3; ++models)
+    {
+        dda::SceneSettings s = slidingPile();
+        if (models != 1) s.contact.mu = 0.0;
+        if (models != 0) s.contact.normalDamping = 0.0;
+        SCOPED_TRACE(models == 0 ? "no friction" : models == 1 ? "no damping" : "neither");
+        const StepCounts all = checkPile(s);
+        if (models == 1) EXPECT_GT(all.slipping, 0);
+        else EXPECT_EQ(all.slipping, 0);
+        if (HasFailure()) break;
+    }
 }
