@@ -1292,9 +1292,11 @@ ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k
     addPairForce<sum>(k, q0, p0.i, p0.k, false, lane0(fx), lane0(fy), lane0(ti), lane0(tk));
     addPairForce<sum>(k, q1, p1.i, p1.k, false, lane1(fx), lane1(fy), lane1(ti), lane1(tk));
 
-    // history in place
-    h0.gT = lane0(gT); h0.gN = c0.gN; h0.fN = lane0(fN);
-    h1.gT = lane1(gT); h1.gN = c1.gN; h1.fN = lane1(fN);
+    // history in place (g_T, g_N adjacent in a History: one store for both)
+    _mm_storeu_pd(&h0.gT, _mm_unpacklo_pd(gT, gN));
+    _mm_storeu_pd(&h1.gT, _mm_unpackhi_pd(gT, gN));
+    _mm_storel_pd(&h0.fN, fN);
+    _mm_storeh_pd(&h1.fN, fN);
 
     const __m128d eN = _mm_mul_pd(_mm_mul_pd(c.halfKn, gN), gN);
     s.elasticN += lane0(eN);
@@ -1303,8 +1305,14 @@ ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k
     s.elasticT += lane0(eT);
     s.elasticT += lane1(eT);
     const __m128d dRef = _mm_mul_pd(c.two, _mm_min_pd(rk, ri));
-    addOverlap(c0.gN, lane0(dRef), s);
-    addOverlap(c1.gN, lane1(dRef), s);
+    // (neither lane grows the overlap when neither does against the overlap so far: the
+    // second lane's test is against a value at least as large)
+    if (_mm_movemask_pd(_mm_cmpgt_pd(_mm_xor_pd(gN, sign),
+                                     _mm_mul_pd(_mm_set1_pd(s.overlap), dRef))))
+    {
+        addOverlap(c0.gN, lane0(dRef), s);
+        addOverlap(c1.gN, lane1(dRef), s);
+    }
     touching_[q0] = char(touchingFlag | (slipping & 1 ? slippingFlag : 0));
     touching_[q1] = char(touchingFlag | (slipping & 2 ? slippingFlag : 0));
 }
