@@ -29,8 +29,12 @@
 //   6. the pass over the pairs at x_{n+1} with v_{n+1/2}, in key order, block by block of
 //      pairBlock pairs:
 //      6a. gaps and normals of the block's pairs (NarrowPhase.hpp; two pairs per SSE2
-//          instruction), the touching ones' into a scratch of one block (it stays in cache)
-//      6b. the law (penaltyCoulomb, PenaltyCoulombContact.hpp) with g_T += v_t,{n+1/2} dt and
+//          instruction), those of the pairs that touch or touched into a scratch of one
+//          block (it stays in cache)
+//      6b. over the scratch, in pair order; two contacts per SSE2 instruction where both are
+//          disc pairs that touched already (the scalar law lane by lane: bit-identical), the
+//          others one by one:
+//          the law (penaltyCoulomb, PenaltyCoulombContact.hpp) with g_T += v_t,{n+1/2} dt and
 //          the damping with v_n,{n+1/2} as in ContactPass.hpp, energy-budget terms, F_{n+1}
 //          summed, the history (g_T, g_N, f_N, slipping) updated in place. The damping
 //          work counts the part-steps in which a contact closes (from its gap at x_n) or
@@ -100,6 +104,8 @@
 #include "dda/PenaltyCoulombContact.hpp"
 #include "dda/Threads.hpp"
 
+#include <algorithm>
+#include <cstddef>
 #include <vector>
 
 namespace dda {
@@ -180,11 +186,23 @@ private:
     void setUpScene(const World& world);
     void sumContactForces(const World& world);
     double buildPairList(const World& world);
-    //! The geometry of a touching pair at x_{n+1}, from stage 6a to 6b (NarrowPhase.hpp)
-    struct Gap { double gN, nx, ny, li, lk; };
+    //! The geometry at x_{n+1} of a pair 6b evaluates (it touches now or did at its last
+    //! evaluation), from stage 6a to 6b (NarrowPhase.hpp), with the pair's index q and
+    //! whether it is the common case (a disc-disc pair that touches now and did at its last
+    //! evaluation: 6b's two-lane law takes it; a new contact's damping work needs its gap
+    //! at x_n, gapAtStart), as tag = 2 q + common. li, lk: set for a wall pair only (a disc
+    //! pair's lever arms r + g_N/2 are formed in 6b from the radii)
+    struct Gap
+    {
+        double gN, nx, ny, li, lk;
+        std::size_t tag;
+        std::size_t q() const { return tag >> 1; }
+        static std::size_t tagOf(std::size_t q, bool common) { return 2*q + common; }
+    };
     //! Stage 6a: gap and normal of the pairs [q0, q1) (at most pairBlock) at the bodies'
     //! positions, written into the slots from slot on (kept, the count returned, for the
-    //! touching pairs; touching_ per pair); periodic: disc pairs through their nearest image.
+    //! pairs that touch or touched: those 6b evaluates, in pair order; touching_ per pair);
+    //! periodic: disc pairs through their nearest image.
     template<bool periodic>
     std::size_t gapPass(const World& world, std::size_t q0, std::size_t q1, Gap* slot);
     bool continuing(const World& world) const;
@@ -223,8 +241,8 @@ private:
     template<bool fromBodies, bool ext>
     void kickDrift(const World& world, double dt, int t, int T);
     void passKickCommitPart(World& world, double dt, int t, int T);
-    std::size_t gapTwo(std::size_t q, const Body* b, Gap* slot, std::size_t m,
-                       char* touching) const;
+    static std::size_t gapTwo(std::size_t q, const Pair* pairs, const Body* b, Gap* slot,
+                              std::size_t m, const char* touching);
     void contactPassPart(const World& world, double dt, int t, int T);
     void passSums(StepSums& sums) const;
     //! How the law pass hands each pair's forces to its discs: into the pair's slot (summed
@@ -232,12 +250,16 @@ private:
     //! sums of the discs the thread owns and into the slot for the others (several threads,
     //! ownership built for their number: buildOwnership)
     enum class ForceSum { slots, direct, owned };
+    //! (the slots [slot, slot + m) of stage 6a)
     template<bool damping, bool friction, ForceSum sum, bool halos>
-    void lawPairs(const World& world, double dt, std::size_t blk, const Gap* slot);
+    void lawPairs(const World& world, double dt, std::size_t blk, const Gap* slot,
+                  std::size_t m);
     template<ForceSum sum, bool halos>
-    void lawModels(const World& world, double dt, std::size_t blk, const Gap* slot);
+    void lawModels(const World& world, double dt, std::size_t blk, const Gap* slot,
+                   std::size_t m);
     template<ForceSum sum>
-    void lawBlock(const World& world, double dt, std::size_t blk, const Gap* slot);
+    void lawBlock(const World& world, double dt, std::size_t blk, const Gap* slot,
+                  std::size_t m);
     void buildGatherLists();
     void buildOwnership(int T);
     struct Load;
@@ -262,11 +284,27 @@ private:
     template<bool damping, bool friction, ForceSum sum>
     char contactLaw(const World& world, const Pair& p, History& h, const Gap& c,
                     std::size_t q, const LawPass& k, LawSums& s) const;
-    //! touching_ per pair: g_N < 0 at the last evaluation (touchingFlag), with it capped
-    //! (slippingFlag); between 6a and 6b also wasFlag: the history's g_N is not 0 (the pair
-    //! touched at its last evaluation, or came so from world.contacts), so that 6b reads the
-    //! history of no other pair
-    static constexpr char touchingFlag = 1, slippingFlag = 2, wasFlag = 4;
+    //! Two touching disc-disc pairs that touched already (slots c0, c1 in this order), one
+    //! SSE2 instruction for both: contactLaw's operations lane by lane, bit-identical
+    //! (the law's constants in both lanes, ExplicitIntegrator.cpp)
+    struct LawLanes;
+    template<bool damping, bool friction, ForceSum sum>
+    void contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k, const LawLanes& c,
+                       LawSums& s);
+    //! F_{n+1} of pair q (on i: fx, fy, ti; on k: -fx, -fy, tk) handed to its discs
+    template<ForceSum sum>
+    static void addPairForce(const LawPass& k, std::size_t q, int i, int o, bool wall,
+                             double fx, double fy, double ti, double tk);
+    //! The overlap ratio -g_N/dRef into s.overlap (divided only when it grows)
+    static void addOverlap(double gN, double dRef, LawSums& s)
+    {
+        if (-gN > s.overlap*dRef) s.overlap = std::max(s.overlap, -gN/dRef);
+    }
+    //! touching_ per pair: g_N < 0 at the last evaluation (touchingFlag; at a pair-list
+    //! build: the history's g_N is not 0, the pair came so from world.contacts), with it
+    //! capped (slippingFlag). 6a gives a slot to the pairs whose flags are not 0 as well as to
+    //! those that touch now, so that 6b reads the history of no other pair.
+    static constexpr char touchingFlag = 1, slippingFlag = 2;
     double gapAtEnd(const World& world, int i, int k, bool wall) const;
     double gapAtStart(const World& world, int i, int k, bool wall) const;
     void gatherKickPart(double dt, int t, int T);

@@ -390,7 +390,7 @@ double ExplicitIntegrator::buildPairList(const World& world)
         h.c = dampingCoefficient(law, world.models,
                                  contactEffectiveMass(d[cp.i], cp.wall ? nullptr : &d[cp.k]));
         history_.push_back(h);
-        // (6a adds wasFlag from it: the pairs whose history 6b reads)
+        // (6a gives a slot to the pairs with flags: those whose history 6b reads)
         touching_.push_back(h.gN != 0.0 ? touchingFlag : 0);
     }
     for (; o < oldPairs_.size(); ++o) release(o);
@@ -661,6 +661,7 @@ void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
     const DiscConstants* kd = constants_.data();
     const Point* built = built_.data();
     const char* halo = anyHalo_ ? halo_.data() : nullptr;
+    const char* fixed = fixed_.data();
     double moved2 = 0.0;
     bool ok = true, extSeen = false;
     const auto share = shareOf(nBlocks, t, T);
@@ -671,7 +672,7 @@ void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
         for (std::size_t a = blk*discBlock; a < a1; ++a)
         {
             Body& q = b[a];
-            if (fixed_[a])
+            if (fixed[a])
             {
                 // fixed discs never move; their velocity is ignored (taken as 0)
                 if constexpr (fromBodies) q = s[a];
@@ -684,6 +685,23 @@ void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
                     extLoad[a] = Load{};
                 }
             }
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+            else if constexpr (fromBodies && !ext)
+            {
+                // the common step (from the arrays, weight only): x and y in the two lanes
+                // of one register, the scalar operations lane by lane
+                const Body& p = s[a];
+                const Load c = halo && halo[a] ? Load{} : fc[a];
+                const __m128d load = _mm_add_pd(_mm_loadu_pd(&kd[a].weightX), _mm_setzero_pd());
+                const __m128d v = _mm_add_pd(_mm_load_pd(&p.vx), _mm_mul_pd(_mm_mul_pd(
+                    _mm_set1_pd(h), _mm_add_pd(load, _mm_set_pd(c.y, c.x))),
+                    _mm_set1_pd(kd[a].invM)));
+                _mm_store_pd(&q.vx, v);
+                q.w = p.w + h*(0.0 + c.t)*kd[a].invI;
+                _mm_store_pd(&q.x, _mm_add_pd(_mm_load_pd(&p.x), _mm_mul_pd(_mm_set1_pd(dt), v)));
+                q.theta = p.theta + dt*q.w;
+            }
+#endif
             else
             {
                 double x, y, theta, vx, vy, w;
@@ -725,7 +743,7 @@ void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
             }
             const double dx = q.x - built[a].x, dy = q.y - built[a].y;
             moved2 = std::max(moved2, dx*dx + dy*dy);
-            const Load l = ext || fixed_[a] ? load[a]
+            const Load l = ext || fixed[a] ? load[a]
                          : Load{kd[a].weightX + 0.0, kd[a].weightY + 0.0, 0.0};
             ok &= std::isfinite(q.x + q.y + q.theta + q.vx + q.vy + q.w + l.x + l.y + l.t);
         }
@@ -739,25 +757,27 @@ void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
 // 6a. the gaps and normals of a block's pairs at x_{n+1}, first: a short loop whose square
 //     roots and divisions overlap from pair to pair (in one loop with the law, the long chain
 //     of dependent operations per pair would leave the processor waiting). A pair's geometry
-//     goes into the next free slot of the thread's scratch, which it keeps only when the pair
-//     touches; 6b reads it back from there. The scratch holds one block (pairBlock + 2
-//     slots, ~40 KB), so it stays in the cache between the two loops: nothing of a contact is
-//     written to memory but its pair's history. In a periodic scene a disc pair's x
-//     distance is to its nearest image (World.hpp, Period): its own instance, so that the
-//     scene without a period runs the loop it always ran. Returns the slots filled (the
-//     touching pairs).
+//     goes into the next free slot of the thread's scratch, which it keeps only when 6b has
+//     to evaluate the pair: it touches now (g_N < 0 in the slot) or did at its last
+//     evaluation (its touching_ flags are not 0). 6b reads it back from there and writes the
+//     pair's flags; a pair without a slot keeps its flags, 0. The scratch holds one block
+//     (pairBlock + 2 slots, ~48 KB), so it stays in the cache between the two loops: nothing
+//     of a contact is written to memory but its pair's history. In a periodic scene a disc
+//     pair's x distance is to its nearest image (World.hpp, Period): its own instance, so
+//     that the scene without a period runs the loop it always ran. Returns the slots filled.
 template<bool periodic>
 std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std::size_t q1,
                                         Gap* slot)
 {
-    char* touching = touching_.data();   // of the pairs: g_N < 0
+    const char* touching = touching_.data();
+    const Pair* pairs = pairs_.data();
     const Body* b = bodies_.data();
     const Wall* walls = world.walls.data();
     const double periodL = world.settings.period ? world.settings.period->length : 0.0;
     std::size_t m = 0;   // slots filled
     auto gapOne = [&](std::size_t q)
     {
-        const Pair& p = pairs_[q];
+        const Pair& p = pairs[q];
         const int i = p.i, k = p.other();
         Gap& c = slot[m];
         ContactGeometry g;
@@ -771,9 +791,9 @@ std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std:
             else g = discDiscGeometry(dx, dy, b[i].r, b[k].r);
         }
         c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
-        const bool touches = g.gN < 0.0;
-        touching[q] = char(touches) | (touching[q] != 0 ? wasFlag : 0);
-        m += touches;   // (no branch: whether a pair touches flickers)
+        const bool touches = g.gN < 0.0, was = touching[q] != 0;
+        c.tag = Gap::tagOf(q, touches && was && !p.wall());
+        m += touches | was;   // (no branch: whether a pair touches flickers)
     };
     std::size_t q = q0;
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
@@ -781,8 +801,8 @@ std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std:
     {
         for (; q + 1 < q1; )
         {
-            if (pairs_[q].wall() || pairs_[q + 1].wall()) { gapOne(q); ++q; continue; }
-            m = gapTwo(q, b, slot, m, touching);
+            if (pairs[q].wall() || pairs[q + 1].wall()) { gapOne(q); ++q; continue; }
+            m = gapTwo(q, pairs, b, slot, m, touching);
             q += 2;
         }
     }
@@ -798,15 +818,18 @@ std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std:
 // scalar loop. A pair found apart gets g_N >= 0 here as there (no early exit, the lanes are
 // computed anyway). (-DDDA_EXPLICIT_SCALAR builds the scalar loop only: to check that the
 // two agree.) Slots m and m + 1 must be writable; returns the slots filled after the two.
-inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Body* b, Gap* slot,
-                                              std::size_t m, char* touching) const
+inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Pair* pairs, const Body* b,
+                                              Gap* slot, std::size_t m, const char* touching)
 {
-    const Pair& p0 = pairs_[q];
-    const Pair& p1 = pairs_[q + 1];
+    const Pair& p0 = pairs[q];
+    const Pair& p1 = pairs[q + 1];
     const int i0 = p0.i, k0 = p0.k, i1 = p1.i, k1 = p1.k;
+    // x_k - x_i and y_k - y_i of each pair in one subtraction (x, y: one aligned pair of
+    // doubles in a Body), then dx of both pairs in one register and dy in another
+    const __m128d d0 = _mm_sub_pd(_mm_load_pd(&b[k0].x), _mm_load_pd(&b[i0].x));
+    const __m128d d1 = _mm_sub_pd(_mm_load_pd(&b[k1].x), _mm_load_pd(&b[i1].x));
+    const __m128d dx = _mm_unpacklo_pd(d0, d1), dy = _mm_unpackhi_pd(d0, d1);
     // (_mm_set_pd takes lane 1, then lane 0)
-    const __m128d dx = _mm_set_pd(b[k1].x - b[i1].x, b[k0].x - b[i0].x);
-    const __m128d dy = _mm_set_pd(b[k1].y - b[i1].y, b[k0].y - b[i0].y);
     const __m128d ri = _mm_set_pd(b[i1].r, b[i0].r), rk = _mm_set_pd(b[k1].r, b[k0].r);
     const __m128d dist = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)));
     const __m128d inv = _mm_div_pd(_mm_set1_pd(1.0), dist);
@@ -815,20 +838,17 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Body* b, Gap*
     const __m128d ny = _mm_or_pd(_mm_and_pd(apart, _mm_mul_pd(dy, inv)),
                                  _mm_andnot_pd(apart, _mm_set1_pd(1.0)));
     const __m128d gN = _mm_sub_pd(dist, _mm_add_pd(ri, rk));
-    const __m128d half = _mm_mul_pd(_mm_set1_pd(0.5), gN);
-    const __m128d li = _mm_add_pd(ri, half), lk = _mm_add_pd(rk, half);
+    // (the lever arms r + g_N/2 are formed by 6b from the radii)
+    const int t = _mm_movemask_pd(_mm_cmplt_pd(gN, _mm_setzero_pd()));   // touching lanes
+    const bool w0 = touching[q] != 0, w1 = touching[q + 1] != 0;
     Gap& c0 = slot[m];
     _mm_storel_pd(&c0.gN, gN); _mm_storel_pd(&c0.nx, nx); _mm_storel_pd(&c0.ny, ny);
-    _mm_storel_pd(&c0.li, li); _mm_storel_pd(&c0.lk, lk);
-    const bool t0 = c0.gN < 0.0;
-    m += t0;
+    c0.tag = Gap::tagOf(q, (t & 1) && w0);
+    m += (t & 1) | w0;
     Gap& c1 = slot[m];
     _mm_storeh_pd(&c1.gN, gN); _mm_storeh_pd(&c1.nx, nx); _mm_storeh_pd(&c1.ny, ny);
-    _mm_storeh_pd(&c1.li, li); _mm_storeh_pd(&c1.lk, lk);
-    const bool t1 = c1.gN < 0.0;
-    m += t1;
-    touching[q] = char(t0) | (touching[q] != 0 ? wasFlag : 0);
-    touching[q + 1] = char(t1) | (touching[q + 1] != 0 ? wasFlag : 0);
+    c1.tag = Gap::tagOf(q + 1, (t >> 1) && w1);
+    m += (t >> 1) | w1;
     return m;
 }
 #endif
@@ -873,14 +893,14 @@ void ExplicitIntegrator::contactPassPart(const World& world, double dt, int t, i
     for (std::size_t blk = share.first; blk < share.second; ++blk)
     {
         const std::size_t q0 = blk*pairBlock, q1 = std::min(nPairs, q0 + pairBlock);
-        if (periodic) gapPass<true>(world, q0, q1, scratch);
-        else gapPass<false>(world, q0, q1, scratch);
+        const std::size_t m = periodic ? gapPass<true>(world, q0, q1, scratch)
+                                       : gapPass<false>(world, q0, q1, scratch);
         // (a block whose pairs' discs are all the thread's: the one-thread loop, no test per
         // pair; most blocks are, all but those at a share's ends)
         if (T == 1 || (owned && blockOwned_[blk]))
-            lawBlock<ForceSum::direct>(world, dt, blk, scratch);
-        else if (owned) lawBlock<ForceSum::owned>(world, dt, blk, scratch);
-        else lawBlock<ForceSum::slots>(world, dt, blk, scratch);
+            lawBlock<ForceSum::direct>(world, dt, blk, scratch, m);
+        else if (owned) lawBlock<ForceSum::owned>(world, dt, blk, scratch, m);
+        else lawBlock<ForceSum::slots>(world, dt, blk, scratch, m);
         if (T == 1)
         {
             const std::size_t done = q1 < nPairs ? std::size_t(pairs_[q1].i) : n;
@@ -955,37 +975,60 @@ void ExplicitIntegrator::passSums(StepSums& sums) const
     sums.overlap = s.overlap;
 }
 
-// 6b for the block blk, its touching pairs' geometry from slot on: one instance per
-// combination of the models (the flags are then constants: no tests in the loop, fewer
-// registers taken).
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+namespace {
+
+// two doubles as one SSE2 register: a in lane 0, b in lane 1 (_mm_set_pd takes lane 1 first)
+inline __m128d lanes2(double a, double b) { return _mm_set_pd(b, a); }
+inline double lane0(__m128d v) { return _mm_cvtsd_f64(v); }
+inline double lane1(__m128d v) { return _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); }
+
+} // namespace
+
+// formed once per block (kept in memory, read as operands: not re-formed per call)
+struct ExplicitIntegrator::LawLanes
+{
+    __m128d kn, kt, dt, mu, half, halfKn, halfKt, two, sign;
+    explicit LawLanes(const LawPass& k)
+    :
+        kn(_mm_set1_pd(k.kn)), kt(_mm_set1_pd(k.kt)), dt(_mm_set1_pd(k.dt)),
+        mu(_mm_set1_pd(k.law.mu)), half(_mm_set1_pd(0.5)), halfKn(_mm_set1_pd(0.5*k.kn)),
+        halfKt(_mm_set1_pd(0.5*k.kt)), two(_mm_set1_pd(2.0)), sign(_mm_set1_pd(-0.0))
+    {}
+};
+#endif
+
+// 6b for the block blk, over the slots 6a kept (the pairs that touch or touched, in pair
+// order): one instance per combination of the models (the flags are then constants: no
+// tests in the loop, fewer registers taken).
 template<ExplicitIntegrator::ForceSum sum>
 void ExplicitIntegrator::lawBlock(const World& world, double dt, std::size_t blk,
-                                  const Gap* slot)
+                                  const Gap* slot, std::size_t m)
 {
-    if (anyHalo_) lawModels<sum, true>(world, dt, blk, slot);
-    else lawModels<sum, false>(world, dt, blk, slot);
+    if (anyHalo_) lawModels<sum, true>(world, dt, blk, slot, m);
+    else lawModels<sum, false>(world, dt, blk, slot, m);
 }
 
 template<ExplicitIntegrator::ForceSum sum, bool halos>
 void ExplicitIntegrator::lawModels(const World& world, double dt, std::size_t blk,
-                                   const Gap* slot)
+                                   const Gap* slot, std::size_t m)
 {
     const ActiveModels& models = world.models;
     if (models.damping)
     {
-        if (models.friction) lawPairs<true, true, sum, halos>(world, dt, blk, slot);
-        else lawPairs<true, false, sum, halos>(world, dt, blk, slot);
+        if (models.friction) lawPairs<true, true, sum, halos>(world, dt, blk, slot, m);
+        else lawPairs<true, false, sum, halos>(world, dt, blk, slot, m);
     }
     else
     {
-        if (models.friction) lawPairs<false, true, sum, halos>(world, dt, blk, slot);
-        else lawPairs<false, false, sum, halos>(world, dt, blk, slot);
+        if (models.friction) lawPairs<false, true, sum, halos>(world, dt, blk, slot, m);
+        else lawPairs<false, false, sum, halos>(world, dt, blk, slot, m);
     }
 }
 
 template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum, bool halos>
 void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk,
-                                  const Gap* slot)
+                                  const Gap* slot, std::size_t m)
 {
     // local copies of the settings and raw pointers: the stores into the force arrays then
     // cannot alias them, and the compiler keeps them in registers
@@ -995,35 +1038,47 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
     k.active.damping = damping;
     k.active.friction = friction;
     char* touching = touching_.data();
-    const std::size_t nPairs = pairs_.size();
+    const Pair* pairs = pairs_.data();
     // the block's sums in locals (kept in registers: the force stores cannot alias them)
     LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
     // a pair whose first disc is a halo copy (Disc.hpp): the process that owns that disc
     // counts the pair's dissipation, so here it goes to a sum of its own
     LawSums owners{0.0, 0.0, 0.0, 0.0, 0.0};
     History* history = history_.data();
-    const auto law = [&](const Pair& p, std::size_t q, LawSums& sums)
+    // A pair open already (no slot: g_N = 0 stored, all its history 0 but c) is left as it
+    // is, its history not even read: about half the pairs of a heap stay open, and reading
+    // or rewriting their records every step would only cost traffic.
+    const auto one = [&](const Gap& c)
     {
-        const char flags = touching[q];
-        // A pair open already (no wasFlag: g_N = 0 stored, all its history 0 but c) is
-        // left as it is, its history not even read: about half the pairs of a heap stay
-        // open, and reading or rewriting their records every step would only cost traffic.
-        if (flags & touchingFlag)
-            touching[q] = contactLaw<damping, friction, sum>(world, p, history[q], *slot++, q,
-                                                             k, sums);
-        else if (flags)
+        const std::size_t q = c.q();
+        const Pair& p = pairs[q];
+        LawSums& sums = halos && halo_[p.i] ? owners : s;
+        if (c.gN < 0.0)
+            touching[q] = contactLaw<damping, friction, sum>(world, p, history[q], c, q, k, sums);
+        else
         {
             pairOpened<damping>(world, p, history[q], k, sums);
             touching[q] = 0;
         }
     };
-    const std::size_t q1 = std::min(nPairs, (blk + 1)*pairBlock);
-    for (std::size_t q = blk*pairBlock; q < q1; ++q)
+    std::size_t j = 0;
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+    // Two slots at a time when both are the common case (Gap::common) and, in a scene with
+    // halo discs, of discs this process owns. Any other slot goes alone through the scalar
+    // law, in order.
+    const auto own = [&](const Gap& c) { return !(halos && halo_[pairs[c.q()].i]); };
+    const LawLanes lanes(k);
+    while (j + 1 < m)
     {
-        const Pair& p = pairs_[q];
-        if (halos && halo_[p.i]) law(p, q, owners);
-        else law(p, q, s);
+        if ((slot[j].tag & slot[j + 1].tag & 1) && own(slot[j]) && own(slot[j + 1]))
+        {
+            contactLawTwo<damping, friction, sum>(slot[j], slot[j + 1], k, lanes, s);
+            j += 2;
+        }
+        else one(slot[j++]);
     }
+#endif
+    for (; j < m; ++j) one(slot[j]);
     if constexpr (halos)
     {
         // its elastic energy and overlap are state, the same on every process
@@ -1033,7 +1088,6 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
     }
     lawSums_[blk] = s;
 }
-
 // gap of a pair at x_{n+1} (the integrator's arrays) and at x_n (world.discs, not yet
 // committed), for the damping work of contacts that open or close (NarrowPhase.hpp)
 double ExplicitIntegrator::gapAtEnd(const World& world, int i, int k, bool wall) const
@@ -1083,7 +1137,10 @@ inline char ExplicitIntegrator::contactLaw(const World& world, const Pair& p, Hi
     const Body* b = k.b;
     const int i = p.i, o = p.other();
     const bool wall = p.wall();
-    const double gN = c.gN, nx = c.nx, ny = c.ny, li = c.li, lk = c.lk;
+    const double gN = c.gN, nx = c.nx, ny = c.ny;
+    // lever arms: a disc pair's r + g_N/2 (discDiscGeometry's operations), a wall pair's
+    // from its slot
+    const double li = wall ? c.li : b[i].r + 0.5*gN, lk = wall ? c.lk : b[o].r + 0.5*gN;
     const double gTold = h.gT, fDold = h.fN + k.kn*h.gN;   // (0 for a new contact)
     // a contact that closed in this step: its damping work from the gap at x_n (> 0) on, as
     // for one that opens (F_n = 0 then): -(0 + f_D,n+1)/2 (g_N,n+1 - g_N,n) with the real
@@ -1111,6 +1168,23 @@ inline char ExplicitIntegrator::contactLaw(const World& world, const Pair& p, Hi
     // several threads into the pair's slot, summed per disc at stage 7)
     const double fx = -r.fN*nx - r.fT*ny;
     const double fy = -r.fN*ny + r.fT*nx;
+    addPairForce<sum>(k, q, i, o, wall, fx, fy, li*r.fT, lk*r.fT);
+
+    // history in place: with the geometry, the record of world.contacts (fillContacts)
+    h.gT = r.gT; h.gN = gN; h.fN = r.fN;
+
+    s.elasticN += 0.5*k.kn*gN*gN;
+    s.elasticT += 0.5*k.kt*r.gT*r.gT;
+    // largest -g_N / min(d_i, d_k)
+    addOverlap(gN, 2.0*(wall ? b[i].r : std::min(b[i].r, b[o].r)), s);
+    return r.slipping ? char(touchingFlag | slippingFlag) : touchingFlag;
+}
+
+template<ExplicitIntegrator::ForceSum sum>
+inline void ExplicitIntegrator::addPairForce(const LawPass& k, std::size_t q, int i, int o,
+                                             bool wall, double fx, double fy, double ti,
+                                             double tk)
+{
     // (the same operations on every path: a disc's sum gets the same bits)
     const char own = sum == ForceSum::owned ? k.own[q]
                    : sum == ForceSum::direct ? char(ownI | ownK) : needsSlot;
@@ -1119,34 +1193,130 @@ inline char ExplicitIntegrator::contactLaw(const World& world, const Pair& p, Hi
         Load& fi = k.fc[i];
         fi.x += fx;
         fi.y += fy;
-        fi.t += li*r.fT;
+        fi.t += ti;
     }
     if (!wall && (own & ownK))
     {
         Load& fk = k.fc[o];
         fk.x -= fx;
         fk.y -= fy;
-        fk.t += lk*r.fT;
+        fk.t += tk;
     }
     if (own & needsSlot)
     {
         PairForce& f = k.f[q];
         f.x = fx;
         f.y = fy;
-        f.ti = li*r.fT;
-        f.tk = lk*r.fT;
+        f.ti = ti;
+        f.tk = tk;
+    }
+}
+
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+// contactLaw and penaltyCoulomb for two pairs at once: each lane does exactly the scalar
+// IEEE operations, in the scalar association (a*b*c is (a*b)*c, -a*b is (-a)*b), so every
+// result has the scalar bits; the sums, forces and history are then written lane 0 first,
+// as the scalar loop writes pair after pair. std::max(f, 0.0) is maxpd(0, f) (f unless
+// 0 > f), std::min(r_i, r_k) minpd(r_k, r_i), copysign and the slip select are masks.
+template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum>
+// (inlined into the loop of lawPairs, which GCC does not do by itself: the block's sums
+// then stay in registers, 13 instructions fewer per disc-step at 20,100 discs)
+[[gnu::always_inline]] inline void
+ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k,
+                                  const LawLanes& c, LawSums& s)
+{
+    const std::size_t q0 = c0.q(), q1 = c1.q();
+    const Pair &p0 = pairs_[q0], &p1 = pairs_[q1];
+    History &h0 = history_[q0], &h1 = history_[q1];
+    const Body* b = k.b;
+    const Body &i0 = b[p0.i], &i1 = b[p1.i], &k0 = b[p0.k], &k1 = b[p1.k];
+    const __m128d gN = lanes2(c0.gN, c1.gN), nx = lanes2(c0.nx, c1.nx);
+    const __m128d ny = lanes2(c0.ny, c1.ny);
+    const __m128d ri = lanes2(i0.r, i1.r), rk = lanes2(k0.r, k1.r);
+    const __m128d halfGN = _mm_mul_pd(c.half, gN);
+    const __m128d li = _mm_add_pd(ri, halfGN), lk = _mm_add_pd(rk, halfGN);
+    const __m128d zero = _mm_setzero_pd(), sign = c.sign;
+    const __m128d kn = c.kn, kt = c.kt;
+
+    // relative velocity of the contact points at v_{n+1/2}
+    const __m128d tx = _mm_xor_pd(ny, sign), ty = nx;
+    const __m128d dvx = _mm_sub_pd(lanes2(k0.vx, k1.vx), lanes2(i0.vx, i1.vx));
+    const __m128d dvy = _mm_sub_pd(lanes2(k0.vy, k1.vy), lanes2(i0.vy, i1.vy));
+    const __m128d spin = _mm_add_pd(_mm_mul_pd(li, lanes2(i0.w, i1.w)),
+                                    _mm_mul_pd(lk, lanes2(k0.w, k1.w)));
+    const __m128d vn = _mm_add_pd(_mm_mul_pd(dvx, nx), _mm_mul_pd(dvy, ny));
+    const __m128d vt = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(dvx, tx), _mm_mul_pd(dvy, ty)), spin);
+
+    // the law (penaltyCoulomb)
+    __m128d fN = _mm_mul_pd(_mm_xor_pd(kn, sign), gN);
+    if constexpr (damping) fN = _mm_sub_pd(fN, _mm_mul_pd(lanes2(h0.c, h1.c), vn));
+    const __m128d gTold = lanes2(h0.gT, h1.gT);
+    __m128d gT = zero, fT = zero;
+    int slipping = 0;
+    if constexpr (friction)
+    {
+        const __m128d trial = _mm_add_pd(gTold, _mm_mul_pd(vt, c.dt));
+        const __m128d cap = _mm_mul_pd(c.mu, _mm_max_pd(zero, fN));
+        const __m128d slip = _mm_cmpgt_pd(_mm_mul_pd(kt, _mm_andnot_pd(sign, trial)), cap);
+        const __m128d onCone = _mm_or_pd(_mm_andnot_pd(sign, _mm_div_pd(cap, kt)),
+                                         _mm_and_pd(sign, trial));
+        gT = _mm_or_pd(_mm_and_pd(slip, onCone), _mm_andnot_pd(slip, trial));
+        fT = _mm_mul_pd(kt, gT);
+        slipping = _mm_movemask_pd(slip);
+
+        // work-consistent friction term
+        const __m128d work = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(c.half, _mm_add_pd(
+                                 _mm_mul_pd(kt, gTold), fT)), vt), c.dt);
+        const __m128d spring = _mm_mul_pd(c.halfKt, _mm_sub_pd(
+                                 _mm_mul_pd(gT, gT), _mm_mul_pd(gTold, gTold)));
+        const __m128d term = _mm_sub_pd(work, spring);
+        s.friction += lane0(term);
+        s.friction += lane1(term);
+    }
+    if constexpr (damping)
+    {
+        const __m128d gNold = lanes2(h0.gN, h1.gN);
+        const __m128d fDold = _mm_add_pd(lanes2(h0.fN, h1.fN), _mm_mul_pd(kn, gNold));
+        const __m128d fD = _mm_add_pd(fN, _mm_mul_pd(kn, gN));
+        const __m128d term = _mm_mul_pd(_mm_mul_pd(c.half, _mm_add_pd(fDold, fD)),
+                                        _mm_sub_pd(gN, gNold));
+        s.damping -= lane0(term);
+        s.damping -= lane1(term);
     }
 
-    // history in place: with the geometry, the record of world.contacts (fillContacts)
-    h.gT = r.gT; h.gN = gN; h.fN = r.fN;
+    // F_{n+1}: on i -fN n + fT t, torque l_i fT; on k the opposite, torque l_k fT
+    const __m128d minusFN = _mm_xor_pd(fN, sign);
+    const __m128d fx = _mm_sub_pd(_mm_mul_pd(minusFN, nx), _mm_mul_pd(fT, ny));
+    const __m128d fy = _mm_add_pd(_mm_mul_pd(minusFN, ny), _mm_mul_pd(fT, nx));
+    const __m128d ti = _mm_mul_pd(li, fT), tk = _mm_mul_pd(lk, fT);
+    addPairForce<sum>(k, q0, p0.i, p0.k, false, lane0(fx), lane0(fy), lane0(ti), lane0(tk));
+    addPairForce<sum>(k, q1, p1.i, p1.k, false, lane1(fx), lane1(fy), lane1(ti), lane1(tk));
 
-    s.elasticN += 0.5*k.kn*gN*gN;
-    s.elasticT += 0.5*k.kt*r.gT*r.gT;
-    // largest -g_N / min(d_i, d_k); divided only when it grows
-    const double dRef = 2.0*(wall ? b[i].r : std::min(b[i].r, b[o].r));
-    if (-gN > s.overlap*dRef) s.overlap = std::max(s.overlap, -gN/dRef);
-    return r.slipping ? char(touchingFlag | slippingFlag) : touchingFlag;
+    // history in place (g_T, g_N adjacent in a History: one store for both)
+    _mm_storeu_pd(&h0.gT, _mm_unpacklo_pd(gT, gN));
+    _mm_storeu_pd(&h1.gT, _mm_unpackhi_pd(gT, gN));
+    _mm_storel_pd(&h0.fN, fN);
+    _mm_storeh_pd(&h1.fN, fN);
+
+    const __m128d eN = _mm_mul_pd(_mm_mul_pd(c.halfKn, gN), gN);
+    s.elasticN += lane0(eN);
+    s.elasticN += lane1(eN);
+    const __m128d eT = _mm_mul_pd(_mm_mul_pd(c.halfKt, gT), gT);
+    s.elasticT += lane0(eT);
+    s.elasticT += lane1(eT);
+    const __m128d dRef = _mm_mul_pd(c.two, _mm_min_pd(rk, ri));
+    // (neither lane grows the overlap when neither does against the overlap so far: the
+    // second lane's test is against a value at least as large)
+    if (_mm_movemask_pd(_mm_cmpgt_pd(_mm_xor_pd(gN, sign),
+                                     _mm_mul_pd(_mm_set1_pd(s.overlap), dRef))))
+    {
+        addOverlap(c0.gN, lane0(dRef), s);
+        addOverlap(c1.gN, lane1(dRef), s);
+    }
+    touching_[q0] = char(touchingFlag | (slipping & 1 ? slippingFlag : 0));
+    touching_[q1] = char(touchingFlag | (slipping & 2 ? slippingFlag : 0));
 }
+#endif
 
 // 7. each disc's contact forces F_{n+1}, summed from its pairs' slots in the order of its
 //    gather list (the serial order), the second half kick, and the kinetic and gravitational
