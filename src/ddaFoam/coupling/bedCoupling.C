@@ -1411,7 +1411,21 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     }
     const double c4 = cpuNow();
     cpu_[cpuRule] += c4 - c3;
-    flux_->update(scene_.world(), runTime.value(), deltaT);
+    if (decomposition_ && decomposition_->heldWorld())
+    {
+        // the owners count their discs, the crossings gathered
+        const discDecomposition& dd = *decomposition_;
+        flux_->update
+        (
+            *dd.heldWorld(), dd.discIds(),
+            [&dd](std::size_t i) { return dd.owner(i); },
+            runTime.value(), deltaT
+        );
+    }
+    else
+    {
+        flux_->update(scene_.world(), runTime.value(), deltaT);
+    }
     const clock::time_point t3 = clock::now();
     cpu_[cpuFlux] += cpuNow() - c4;
 

@@ -10,6 +10,7 @@
 #include "dda/Error.hpp"
 #include "dda/ParticleShape.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -311,61 +312,87 @@ void Foam::ddaFoam::sedimentFlux::openFile(const label nOutAtStart)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
 
-void Foam::ddaFoam::sedimentFlux::update
+void Foam::ddaFoam::sedimentFlux::count
 (
-    const dda::World& world,
+    label i,
+    double s0,
+    bool out0,
+    double x,
+    double y,
+    double dia,
+    scalar time
+)
+{
+    const double s = x*tx_ + y*ty_;
+    const double h = x*nx_ + y*ny_;
+    const dda::FluxDomain::Exit e = domain_.exit(s, h);
+    const bool out = e != dda::FluxDomain::Exit::none;
+
+    // a step counts when the disc is in the domain at its start or end
+    if (!out0 || !out)
+    {
+        gates_.add
+        (
+            s0, s, dda::grainVolume(dda::ParticleShape::cylinder, dia),
+            area_, net_
+        );
+    }
+    if (out && !out0)
+    {
+        ++leftDomain_;
+        WarningInFunction
+            << "Disc " << i << " left the domain at t = "
+            << g12(time).c_str() << " s: its centre (" << g12(x).c_str()
+            << ' ' << g12(y).c_str() << ") is "
+            << dda::toString(e) << " (bed s = "
+            << shortest(domain_.sMin).c_str() << " to "
+            << shortest(domain_.sMax).c_str() << " m, here "
+            << g12(s).c_str() << "; floor h = "
+            << shortest(domain_.hFloor).c_str() << " m, here "
+            << g12(h).c_str() << "). Counted in"
+            << " sedimentFlux.dat's leftDomain" << endl;
+    }
+    else if (!out && out0)
+    {
+        ++returned_;
+        WarningInFunction
+            << "Disc " << i << " came back into the domain at t = "
+            << g12(time).c_str() << " s, at (" << g12(x).c_str() << ' '
+            << g12(y).c_str() << "); counted in"
+            << " sedimentFlux.dat's returned" << endl;
+    }
+    out_[i] = out;
+    s_[i] = s;
+}
+
+
+bool Foam::ddaFoam::sedimentFlux::counts
+(
+    double s0,
+    bool out0,
+    double x,
+    double y
+) const
+{
+    const double s = x*tx_ + y*ty_;
+    const double h = x*nx_ + y*ny_;
+    const bool out = domain_.exit(s, h) != dda::FluxDomain::Exit::none;
+    if (out != out0) return true;
+    if (out) return false;
+    for (std::size_t k = 0; k < gates_.size(); ++k)
+    {
+        if (gates_.crossings(k, s0, s) != 0) return true;
+    }
+    return false;
+}
+
+
+void Foam::ddaFoam::sedimentFlux::writeRow
+(
     const scalar time,
     const scalar deltaT
 )
 {
-    std::fill(area_.begin(), area_.end(), 0.0);
-    const std::vector<dda::Disc>& discs = world.discs;
-    for (std::size_t i = 0; i < discs.size(); ++i)
-    {
-        const dda::Disc& d = discs[i];
-        if (d.fixed) continue;
-        const double s = d.x*tx_ + d.y*ty_;
-        const double h = d.x*nx_ + d.y*ny_;
-        const dda::FluxDomain::Exit e = domain_.exit(s, h);
-        const bool out = e != dda::FluxDomain::Exit::none;
-
-        // a step counts when the disc is in the domain at its start or end
-        if (!out_[i] || !out)
-        {
-            gates_.add
-            (
-                s_[i], s, dda::grainVolume(dda::ParticleShape::cylinder, d.d),
-                area_, net_
-            );
-        }
-        if (out && !out_[i])
-        {
-            ++leftDomain_;
-            WarningInFunction
-                << "Disc " << label(i) << " left the domain at t = "
-                << g12(time).c_str() << " s: its centre (" << g12(d.x).c_str()
-                << ' ' << g12(d.y).c_str() << ") is "
-                << dda::toString(e) << " (bed s = "
-                << shortest(domain_.sMin).c_str() << " to "
-                << shortest(domain_.sMax).c_str() << " m, here "
-                << g12(s).c_str() << "; floor h = "
-                << shortest(domain_.hFloor).c_str() << " m, here "
-                << g12(h).c_str() << "). Counted in"
-                << " sedimentFlux.dat's leftDomain" << endl;
-        }
-        else if (!out && out_[i])
-        {
-            ++returned_;
-            WarningInFunction
-                << "Disc " << label(i) << " came back into the domain at t = "
-                << g12(time).c_str() << " s, at (" << g12(d.x).c_str() << ' '
-                << g12(d.y).c_str() << "); counted in"
-                << " sedimentFlux.dat's returned" << endl;
-        }
-        out_[i] = out;
-        s_[i] = s;
-    }
-
     if (!file_.valid()) return;
     char buf[64];
     OFstream& os = file_();
@@ -379,6 +406,121 @@ void Foam::ddaFoam::sedimentFlux::update
     for (const long n : net_) os << ' ' << label(n);
     os  << ' ' << leftDomain_ << ' ' << returned_ << '\n';
     os.flush();
+}
+
+
+void Foam::ddaFoam::sedimentFlux::update
+(
+    const dda::World& world,
+    const scalar time,
+    const scalar deltaT
+)
+{
+    std::fill(area_.begin(), area_.end(), 0.0);
+    const std::vector<dda::Disc>& discs = world.discs;
+    for (std::size_t i = 0; i < discs.size(); ++i)
+    {
+        const dda::Disc& d = discs[i];
+        if (d.fixed) continue;
+        count(label(i), s_[i], out_[i], d.x, d.y, d.d, time);
+    }
+    writeRow(time, deltaT);
+}
+
+
+void Foam::ddaFoam::sedimentFlux::update
+(
+    const dda::World& mine,
+    const std::vector<int>& ids,
+    const std::function<int(std::size_t)>& owner,
+    const scalar time,
+    const scalar deltaT
+)
+{
+    const int me = Pstream::myProcNo();
+    const int nProcs = Pstream::nProcs();
+    if (counter_.empty()) counter_.assign(s_.size(), -1);
+
+    // the hand-over: the previous position of each disc counted here at
+    // the last call and owned elsewhere now, to every rank (few: the discs
+    // that crossed a strip edge since); a disc's first counter is every
+    // rank, which set s_, out_ for every disc at the start
+    List<scalarList> moved(nProcs);
+    {
+        std::vector<double> buf;
+        for (std::size_t i = 0; i < counter_.size(); ++i)
+        {
+            if (counter_[i] == me && owner(i) != me)
+            {
+                buf.push_back(double(i));
+                buf.push_back(s_[i]);
+                buf.push_back(out_[i] ? 1 : 0);
+            }
+        }
+        moved[me] = scalarList(label(buf.size()));
+        forAll(moved[me], j) moved[me][j] = buf[j];
+    }
+    Pstream::gatherList(moved);
+    Pstream::scatterList(moved);
+    for (const scalarList& in : moved)
+    {
+        for (label j = 0; j + 3 <= in.size(); j += 3)
+        {
+            const std::size_t i = std::size_t(in[j]);
+            if (owner(i) != me) continue;
+            s_[i] = in[j + 1];
+            out_[i] = in[j + 2] != 0;
+        }
+    }
+
+    // this rank's owned discs: their new positions into s_, out_; the
+    // ones whose step counts for something sent to every rank
+    std::vector<double> buf;
+    for (std::size_t a = 0; a < mine.discs.size(); ++a)
+    {
+        const dda::Disc& d = mine.discs[a];
+        if (d.halo || d.fixed) continue;
+        const std::size_t i = std::size_t(ids[a]);
+        const double s = d.x*tx_ + d.y*ty_;
+        const double h = d.x*nx_ + d.y*ny_;
+        const bool out = domain_.exit(s, h) != dda::FluxDomain::Exit::none;
+        if (counts(s_[i], out_[i], d.x, d.y))
+        {
+            const double c[6] =
+                {double(i), s_[i], out_[i] ? 1.0 : 0.0, d.x, d.y, d.d};
+            buf.insert(buf.end(), c, c + 6);
+        }
+        s_[i] = s;
+        out_[i] = out;
+    }
+    for (std::size_t i = 0; i < counter_.size(); ++i)
+    {
+        counter_[i] = owner(i);
+    }
+    List<scalarList> all(nProcs);
+    all[me] = scalarList(label(buf.size()));
+    forAll(all[me], j) all[me][j] = buf[j];
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+
+    // in disc order, as the whole scene's update sums them
+    std::vector<std::pair<label, const scalar*>> steps;
+    for (const scalarList& in : all)
+    {
+        for (label j = 0; j + 6 <= in.size(); j += 6)
+        {
+            steps.push_back({label(in[j]), &in[j]});
+        }
+    }
+    std::sort(steps.begin(), steps.end());
+
+    std::fill(area_.begin(), area_.end(), 0.0);
+    for (const auto& st : steps)
+    {
+        const scalar* c = st.second;
+        count(st.first, c[1], c[2] != 0, c[3], c[4], c[5], time);
+    }
+    writeRow(time, deltaT);
 }
 
 

@@ -68,6 +68,7 @@ SourceFiles
 #include "dda/FluxGates.hpp"
 #include "dda/World.hpp"
 
+#include <functional>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -98,6 +99,11 @@ class sedimentFlux
         std::vector<double> area_;
         std::vector<long> net_;
 
+        //- Shared scene: per disc, the rank that counted it at the last
+        //  call (-1: none yet); s_, out_ are current for the discs this
+        //  rank counted
+        std::vector<int> counter_;
+
         label leftDomain_;
         label returned_;
 
@@ -111,6 +117,27 @@ class sedimentFlux
         wordList gateNames() const;
 
         void openFile(const label nOutAtStart);
+
+        //- Free disc i's step from s0 (out of the domain then: out0) to its
+        //  centre at (x, y) now, diameter d, in disc order: the gates' sums,
+        //  the exit and return counts and warnings; its s, out now into
+        //  s_, out_
+        void count
+        (
+            label i,
+            double s0,
+            bool out0,
+            double x,
+            double y,
+            double d,
+            scalar time
+        );
+
+        //- Whether count would change a sum or a count
+        bool counts(double s0, bool out0, double x, double y) const;
+
+        //- The step's row of the file (master)
+        void writeRow(const scalar time, const scalar deltaT);
 
 
 public:
@@ -144,6 +171,22 @@ public:
         void update
         (
             const dda::World& world,
+            const scalar time,
+            const scalar deltaT
+        );
+
+        //- update for a scene shared over the ranks (collective): each
+        //  rank counts the discs it owns (owner(i) == this rank) from mine,
+        //  its World holding them (global ids ids, halo discs skipped); the
+        //  previous position of a disc whose owner changed since the last
+        //  call comes from its last counter, and the few discs that crossed
+        //  a gate, left or came back are gathered on every rank and added
+        //  in disc order, the sums of the whole scene's update to the bit
+        void update
+        (
+            const dda::World& mine,
+            const std::vector<int>& ids,
+            const std::function<int(std::size_t)>& owner,
             const scalar time,
             const scalar deltaT
         );

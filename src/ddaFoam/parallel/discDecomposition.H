@@ -441,6 +441,17 @@ public:
             return i < owner_.size() && owner_[i] == myProc_;
         }
 
+        //- The rank that owns disc i of the scene since the last split
+        //  (-1 before the first)
+        int owner(std::size_t i) const
+        {
+            return i < owner_.size() ? owner_[i] : -1;
+        }
+
+        //- This rank's World (owned and halo discs, global ids discIds()),
+        //  at the scene's time after advance; null before the first split
+        const dda::World* heldWorld() const { return world_.get(); }
+
         //- The bed's envelope of the whole scene into exposure, every rank
         //  its strip's from the discs it holds, the pieces gathered on every
         //  rank (collective). inBed: the mask of the scene's discs (empty:
