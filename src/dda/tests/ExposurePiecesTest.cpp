@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -48,8 +49,10 @@ double gap(double x, double lo, double hi, double L)
 // The envelope of discs assembled from the strips [cuts[p], cuts[p + 1]] (increasing; the
 // outer ends the scene's or the period's), each from the discs within d_max of it
 dda::Exposure assembled(const std::vector<dda::Disc>& discs, const std::vector<double>& cuts,
-                        double L, std::vector<char> inBed = std::vector<char>())
+                        double L, std::vector<char> inBed = std::vector<char>(),
+                        bool withCircles = false)
 {
+    std::vector<dda::EnvelopeCircle> circles;
     double dMax = 0.0;
     for (const dda::Disc& c : discs) dMax = std::max(dMax, c.d);
     std::vector<dda::EnvelopeSegment> pieces;
@@ -70,9 +73,22 @@ dda::Exposure assembled(const std::vector<dda::Disc>& discs, const std::vector<d
         e.update(held, mask);
         const std::vector<dda::EnvelopeSegment> mine = e.piece(cuts[p], cuts[p + 1], ids);
         pieces.insert(pieces.begin(), mine.begin(), mine.end());   // any order
+        for (const dda::EnvelopeSegment& seg : mine)
+        {
+            if (seg.disc < 0) continue;
+            const std::size_t a = std::size_t
+            (
+                std::lower_bound(ids.begin(), ids.end(), seg.disc) - ids.begin()
+            );
+            circles.push_back(e.circle(int(a), seg.disc));
+        }
     }
     dda::Exposure whole(0.0, 1.0);
-    whole.assemble(pieces, discs.size());
+    if (L > 0) whole.setPeriod(0.0, L);
+    if (withCircles)
+        whole.assemble(pieces, discs.size(), circles);
+    else
+        whole.assemble(pieces, discs.size());
     return whole;
 }
 
@@ -140,4 +156,55 @@ TEST(ExposurePieces, AnAssembledEnvelopeRefusesHeightAndOverlaps)
     // an update() frames it again
     e.update({at(0.0, 0.0, 1.0)});
     EXPECT_DOUBLE_EQ(e.height(0.0), 0.5);
+}
+
+// H(s) at n points over [lo, hi] of two envelopes, to the bit; the number finite in a
+int expectSameHeights(const dda::Exposure& a, const dda::Exposure& b, double lo, double hi,
+                      int n)
+{
+    int finite = 0;
+    for (int k = 0; k <= n; ++k)
+    {
+        const double s = lo + (hi - lo)*k/n;
+        const double ha = a.height(s), hb = b.height(s);
+        finite += std::isfinite(ha) ? 1 : 0;
+        if (std::isfinite(ha) || std::isfinite(hb)) EXPECT_EQ(ha, hb) << "s = " << s;
+        else EXPECT_EQ(std::isinf(ha), std::isinf(hb)) << "s = " << s;
+    }
+    return finite;
+}
+
+TEST(ExposurePieces, StripsWithTheOwnersCirclesGiveTheWholeHeightToTheBit)
+{
+    const std::vector<dda::Disc> discs = heap();
+    const double inf = std::numeric_limits<double>::infinity();
+    dda::Exposure whole(0.0, 1.0);
+    whole.update(discs);
+    const dda::Exposure joined =
+        assembled(discs, {-inf, discs[7].x, 23.456, inf}, 0.0, {}, true);
+    expectSame(whole, joined);
+    // beyond both ends too (-infinity there)
+    EXPECT_GT(expectSameHeights(whole, joined, -1.0, 41.0, 4201), 3900);
+
+    // periodic, with grains in flight left out (the seam's images included)
+    const double L = 40.0;
+    std::vector<char> inBed(discs.size(), 1);
+    for (std::size_t i = 0; i < discs.size(); i += 5) inBed[i] = 0;
+    dda::Exposure ring(0.0, 1.0);
+    ring.setPeriod(0.0, L);
+    ring.update(discs, inBed);
+    const dda::Exposure ringJoined = assembled(discs, {0.0, 13.3, 27.0, L}, L, inBed, true);
+    expectSame(ring, ringJoined);
+    EXPECT_GT(expectSameHeights(ring, ringJoined, -2.0, 42.0, 4401), 4000);   // 4356: gaps
+
+    // an owner without its circle, or two different circles of one disc, are refused
+    dda::Exposure e(0.0, 1.0);
+    EXPECT_THROW(e.assemble({{0.0, 1.0, 0}, {1.0, 2.0, 1}}, 2, {{0, 0.5, 0.0, 0.5}}),
+                 dda::Error);
+    EXPECT_THROW(e.assemble({{0.0, 1.0, 0}}, 1, {{0, 0.5, 0.0, 0.5}, {0, 0.5, 0.1, 0.5}}),
+                 dda::Error);
+    e.assemble({{0.0, 1.0, 0}, {1.0, 2.0, -1}}, 1, {{0, 0.5, 0.0, 0.5}, {0, 0.5, 0.0, 0.5}});
+    EXPECT_EQ(e.height(0.5), 0.5);
+    EXPECT_EQ(e.height(1.5), -std::numeric_limits<double>::infinity());
+    EXPECT_THROW(e.circle(0, 0), dda::Error);
 }

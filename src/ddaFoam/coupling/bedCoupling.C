@@ -931,10 +931,28 @@ void Foam::ddaFoam::bedCoupling::map()
 
     // --- loads: zero everywhere, then on the exposed grains
     dda::World& world = scene_.world();
-    dda::clearBodyLoads(world);
     try
     {
-        loads_ = forces_->apply(world, grains_);
+        if (decomposition_ && decomposition_->heldWorld())
+        {
+            // every rank the loads of every exposed grain (few, from the
+            // envelope every rank holds and the grains' diameters), set on
+            // the discs it owns only
+            loads_.clear();
+            for (const dda::ExposedGrain& g : grains_)
+            {
+                loads_.push_back
+                (
+                    forces_->load(dda::bodyDiameter(world, g.disc), g)
+                );
+            }
+            setOwnedFluidLoads();
+        }
+        else
+        {
+            dda::clearBodyLoads(world);
+            loads_ = forces_->apply(world, grains_);
+        }
     }
     catch (const dda::Error& e)
     {
@@ -943,6 +961,36 @@ void Foam::ddaFoam::bedCoupling::map()
             << e.what() << exit(FatalError);
     }
     cpu_[cpuForces] += cpuNow() - c2;
+}
+
+
+void Foam::ddaFoam::bedCoupling::setOwnedFluidLoads()
+{
+    // the grain of each disc (the entries of the last grains cleared)
+    if (grainOf_.size() != scene_.world().discs.size())
+    {
+        grainOf_.assign(scene_.world().discs.size(), -1);
+    }
+    for (const std::size_t i : loadedGrains_) grainOf_[i] = -1;
+    loadedGrains_.clear();
+    for (std::size_t k = 0; k < grains_.size(); ++k)
+    {
+        grainOf_[grains_[k].disc] = label(k);
+        loadedGrains_.push_back(grains_[k].disc);
+    }
+
+    std::vector<dda::Disc>& discs = scene_.world().discs;
+    const dda::World& held = *decomposition_->heldWorld();
+    const std::vector<int>& ids = decomposition_->discIds();
+    for (std::size_t a = 0; a < held.discs.size(); ++a)
+    {
+        if (held.discs[a].halo) continue;
+        dda::Disc& d = discs[ids[a]];
+        const label k = grainOf_[ids[a]];
+        d.extFx = k < 0 ? 0 : loads_[k].fx;
+        d.extFy = k < 0 ? 0 : loads_[k].fy;
+        d.extTorque = 0;
+    }
 }
 
 
@@ -1165,11 +1213,20 @@ void Foam::ddaFoam::bedCoupling::sampleFlow()
     std::fill(flightFound_.begin(), flightFound_.end(), 0);
     if (membership_.nInFlight() == 0) return;
 
+    // a shared scene: the centres from the grains' owners
+    const bool shared = decomposition_ && decomposition_->heldWorld();
     std::vector<label> flying;
+    std::vector<point> at;
     for (std::size_t i = 0; i < discs.size(); ++i)
     {
-        if (membership_.inFlight(i)) flying.push_back(label(i));
+        if (!membership_.inFlight(i)) continue;
+        flying.push_back(label(i));
+        at.push_back
+        (
+            shared ? point::zero : point(discs[i].x, discs[i].y, zMid_)
+        );
     }
+    if (shared) flightPositions(flying, at);
 
     // every rank: the cells it holds; then (sum of U, found-count) reduced,
     // so that a centre on a face between two ranks gives the same bits
@@ -1180,8 +1237,7 @@ void Foam::ddaFoam::bedCoupling::sampleFlow()
     List<scalar> sums(4*flying.size(), Zero);
     forAll(flying, k)
     {
-        const dda::Disc& d = discs[flying[k]];
-        const point p(d.x, d.y, zMid_);
+        const point& p = at[k];
         const label celli = findCell(p, rankBox, seedCell_[flying[k]]);
         if (celli < 0) continue;
         const vector u = interp.interpolate(p, celli);
@@ -1206,11 +1262,49 @@ void Foam::ddaFoam::bedCoupling::sampleFlow()
         {
             reportedOutside_[i] = 1;
             WarningInFunction
-                << "Disc " << i << " is in flight at (" << discs[i].x << ' '
-                << discs[i].y << ") at time " << mesh_.time().timeName()
+                << "Disc " << i << " is in flight at (" << at[k].x() << ' '
+                << at[k].y() << ") at time " << mesh_.time().timeName()
                 << ", outside every fluid cell: no fluid force on it while"
                 << " it stays outside (gravity and buoyancy only). Reported"
                 << " once." << endl;
+        }
+    }
+}
+
+
+void Foam::ddaFoam::bedCoupling::flightPositions
+(
+    const std::vector<label>& flying,
+    std::vector<point>& at
+) const
+{
+    // each grain's centre from its owner's World, to every rank (the cell
+    // that holds it may be on any rank)
+    const dda::World& held = *decomposition_->heldWorld();
+    const std::vector<int>& ids = decomposition_->discIds();
+    List<scalarList> all(Pstream::nProcs());
+    DynamicList<scalar> mine;
+    std::size_t k = 0;
+    for (std::size_t a = 0; a < held.discs.size() && k < flying.size(); ++a)
+    {
+        // both increasing in the global id
+        while (k < flying.size() && flying[k] < ids[a]) ++k;
+        if (k == flying.size() || flying[k] != ids[a] || held.discs[a].halo)
+        {
+            continue;
+        }
+        mine.append(scalar(k));
+        mine.append(held.discs[a].x);
+        mine.append(held.discs[a].y);
+    }
+    all[Pstream::myProcNo()].transfer(mine);
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    for (const scalarList& buf : all)
+    {
+        for (label j = 0; j + 3 <= buf.size(); j += 3)
+        {
+            at[std::size_t(buf[j])] = point(buf[j + 1], buf[j + 2], zMid_);
         }
     }
 }
@@ -1372,9 +1466,12 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
             {
                 drag = [this](scalar h) { applyFlightDrag(h); };
             }
+            // a disc handed over at a new split takes its bed load from
+            // the grains' loads on its new owner (each rank sets its own)
             decomposition_->advance
             (
-                scene_, deltaT, lastSubsteps_, drag, membership_.inBed()
+                scene_, deltaT, lastSubsteps_, drag, membership_.inBed(),
+                [this]() { setOwnedFluidLoads(); }
             );
         }
         else if (membership_.nInFlight() > 0)
@@ -1441,21 +1538,13 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     }
     ++nSteps_;
 
+    const scalar maxDisp = largestDisplacement();
     if (log_.valid())
     {
         scalar meanTau = 0, maxTau = 0, maxU = 0;
         // (flushed every step below: a run stopped by a check keeps all its rows)
         shear_.stats(meanTau, maxTau);
         for (const dda::ExposedGrain& g : grains_) maxU = max(maxU, g.uStar);
-        scalar maxDisp = 0;
-        const dda::World& world = scene_.world();
-        for (std::size_t i = 0; i < dda::bodyCount(world); ++i)
-        {
-            if (dda::bodyFixed(world, i)) continue;
-            // (a cyclic channel: the displacement through the seam)
-            const scalar dx = world.imageDx(dda::bodyX(world, i) - x0_[i]);
-            maxDisp = max(maxDisp, std::hypot(dx, dda::bodyY(world, i) - y0_[i]));
-        }
         log_()
             << runTime.value() << ' ' << lastSubsteps_ << ' '
             << exposure_.nExposed() << ' ' << label(grains_.size()) << ' '
@@ -1481,10 +1570,40 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
 }
 
 
+Foam::scalar Foam::ddaFoam::bedCoupling::largestDisplacement() const
+{
+    // a shared scene: each rank its owned discs, the largest over the ranks
+    // (a max: the same bits in any order)
+    const dda::World* held =
+        decomposition_ ? decomposition_->heldWorld() : nullptr;
+    const dda::World& world = held ? *held : scene_.world();
+    scalar maxDisp = 0;
+    for (std::size_t a = 0; a < dda::bodyCount(world); ++a)
+    {
+        if (dda::bodyFixed(world, a) || (held && world.discs[a].halo)) continue;
+        const std::size_t i = held ? decomposition_->discIds()[a] : a;
+        // (a cyclic channel: the displacement through the seam)
+        const scalar dx = world.imageDx(dda::bodyX(world, a) - x0_[i]);
+        maxDisp = max(maxDisp, std::hypot(dx, dda::bodyY(world, a) - y0_[i]));
+    }
+    if (held) reduce(maxDisp, maxOp<scalar>());
+    return maxDisp;
+}
+
+
 void Foam::ddaFoam::bedCoupling::setBedDisplacement()
 {
     meshStart_ = clock::now();
-    exposure_.update(scene_.world().discs, membership_.inBed());
+    // a shared scene: the strips' envelopes with their owners' circles
+    // (height() is what moveBed reads), else the whole scene's
+    if
+    (
+        !decomposition_
+     || !decomposition_->exposure(exposure_, membership_.inBed(), true)
+    )
+    {
+        exposure_.update(scene_.world().discs, membership_.inBed());
+    }
     motion_->setDisplacement(exposure_);
 }
 

@@ -211,6 +211,11 @@ private:
         std::vector<double> sums_;
         std::vector<dda::ExposedGrain> grains_;
         std::vector<dda::GrainLoad> loads_;
+
+        //- discDecomposition shared: per disc of the scene, its index in
+        //  grains_ (-1: none), and the discs given one
+        std::vector<label> grainOf_;
+        std::vector<std::size_t> loadedGrains_;
         std::vector<double> tau_;   // 3 per grain
         label lastSubsteps_;
 
@@ -294,6 +299,14 @@ private:
         //- Fluid velocity at the centres of the grains in flight
         void sampleFlow();
 
+        //- discDecomposition shared: at[k], the centre of the grain in
+        //  flight flying[k], from its owner (collective)
+        void flightPositions
+        (
+            const std::vector<label>& flying,
+            std::vector<point>& at
+        ) const;
+
         //- The cell of this rank that holds p, or -1: a walk over face
         //  neighbours from seed (the nearest centre first), the mesh's
         //  octree only when the walk stalls inside this rank's bounding
@@ -312,6 +325,14 @@ private:
         void collectFaces();
         label substeps(scalar deltaT) const;
         void map();
+
+        //- discDecomposition shared: the fluid loads (loads_ of grains_,
+        //  zero for the other discs) on the discs this rank owns
+        void setOwnedFluidLoads();
+
+        //- The largest displacement of a free body since the start [m]
+        //  (collective in a shared scene: each rank its owned discs)
+        scalar largestDisplacement() const;
         void writeGrainForces() const;
         //- discDecomposition shared: the drag of the discs in flight from
         //  their owners to the master (collective), before it writes them

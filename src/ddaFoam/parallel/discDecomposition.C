@@ -834,7 +834,8 @@ void Foam::ddaFoam::discDecomposition::gatherContacts
 bool Foam::ddaFoam::discDecomposition::exposure
 (
     dda::Exposure& whole,
-    const std::vector<char>& inBed
+    const std::vector<char>& inBed,
+    const bool heights
 )
 {
     // s = tx x + ty y is +-x to the bit when ty is a zero: a strip of x is
@@ -879,27 +880,55 @@ bool Foam::ddaFoam::discDecomposition::exposure
         forward ? xLo : -xHi, forward ? xHi : -xLo, local_
     );
 
+    // the segments, then (heights) the circles of their owners
     List<scalarList> all(nProcs_);
     scalarList& buf = all[myProc_];
-    buf.setSize(3*label(mine.size()));
-    forAll(mine, j)
+    label nOwners = 0;
+    for (const dda::EnvelopeSegment& seg : mine) nOwners += seg.disc >= 0 ? 1 : 0;
+    buf.setSize(1 + 3*label(mine.size()) + (heights ? 4*nOwners : 0));
+    buf[0] = mine.size();
+    label m = 1;
+    for (const dda::EnvelopeSegment& seg : mine)
     {
-        buf[3*j] = mine[j].s0;
-        buf[3*j + 1] = mine[j].s1;
-        buf[3*j + 2] = mine[j].disc;
+        buf[m++] = seg.s0;
+        buf[m++] = seg.s1;
+        buf[m++] = seg.disc;
+    }
+    for (const dda::EnvelopeSegment& seg : mine)
+    {
+        if (!heights || seg.disc < 0) continue;
+        const dda::EnvelopeCircle c =
+            exposure_->circle(localIndex_[seg.disc], seg.disc);
+        buf[m++] = c.disc;
+        buf[m++] = c.s;
+        buf[m++] = c.h;
+        buf[m++] = c.r;
     }
     Pstream::gatherList(all);
     Pstream::scatterList(all);
 
     std::vector<dda::EnvelopeSegment> pieces;
+    std::vector<dda::EnvelopeCircle> circles;
     for (const scalarList& in : all)
     {
-        for (label j = 0; j + 3 <= in.size(); j += 3)
+        const label n = label(in[0]);
+        for (label j = 1; j < 1 + 3*n; j += 3)
         {
             pieces.push_back({in[j], in[j + 1], int(in[j + 2])});
         }
+        for (label j = 1 + 3*n; j + 4 <= in.size(); j += 4)
+        {
+            circles.push_back({int(in[j]), in[j + 1], in[j + 2], in[j + 3]});
+        }
     }
-    whole.assemble(std::move(pieces), owner_.size());
+    if (heights)
+    {
+        whole.assemble(std::move(pieces), owner_.size(), std::move(circles));
+    }
+    else
+    {
+        whole.assemble(std::move(pieces), owner_.size());
+    }
     cpuExposureJoin_ += cpuNow() - c1;
     return true;
 }
@@ -1080,7 +1109,8 @@ void Foam::ddaFoam::discDecomposition::advance
     scalar dt,
     label nSub,
     const std::function<void(scalar)>& beforeStep,
-    const std::vector<char>& inBed
+    const std::vector<char>& inBed,
+    const std::function<void()>& afterSplit
 )
 {
     inBed_ = &inBed;
@@ -1103,8 +1133,14 @@ void Foam::ddaFoam::discDecomposition::advance
     }
     else if (imbalanced(whole))
     {
-        // the scene's discs (their loads too) are current between fluid steps
+        // the scene's discs are current between fluid steps, the loads of
+        // the discs owned here now set by the caller
         resplit(whole);
+        if (afterSplit)
+        {
+            afterSplit();
+            takeLoads(whole);
+        }
         splitCpu += cpuNow() - c0;
     }
     else
@@ -1171,6 +1207,11 @@ void Foam::ddaFoam::discDecomposition::advance
             sinceMerge = 0;
             resplit(whole);
             w = world_.get();
+            if (afterSplit)
+            {
+                afterSplit();
+                takeLoads(whole);
+            }
             if (beforeStep)
             {
                 // a disc handed over here has its loads from its former

@@ -424,14 +424,18 @@ public:
         //  this rank owns (owns(i)) in scene.world() from their state, which
         //  is current there for them (the other discs' are of the last
         //  merge: their owners set their loads). inBed: the flight rule's
-        //  mask of the bed's discs (BedMembership::inBed), for touching()
+        //  mask of the bed's discs (BedMembership::inBed), for touching().
+        //  afterSplit: after a new split, before beforeStep, sets the loads
+        //  of the discs this rank owns now in scene.world() (the caller's
+        //  loads of the discs another rank owned are not kept here)
         void advance
         (
             bodyScene& scene,
             scalar dt,
             label nSub,
             const std::function<void(scalar)>& beforeStep,
-            const std::vector<char>& inBed
+            const std::vector<char>& inBed,
+            const std::function<void()>& afterSplit = {}
         );
 
         //- Whether this rank owns disc i of the scene (since the last
@@ -457,8 +461,15 @@ public:
         //  rank (collective). inBed: the mask of the scene's discs (empty:
         //  every disc). False, exposure untouched, before the first split
         //  or for a bed tangent not along +-x (then the caller updates it
-        //  from the whole scene); the same answer on every rank
-        bool exposure(dda::Exposure& exposure, const std::vector<char>& inBed);
+        //  from the whole scene); the same answer on every rank. heights:
+        //  with the owners' circles, so that exposure.height() is the
+        //  whole scene's too (moveBed)
+        bool exposure
+        (
+            dda::Exposure& exposure,
+            const std::vector<char>& inBed,
+            bool heights = false
+        );
 
         //- The flight rule after dt [s] applied to the scene's membership,
         //  every rank to its owned discs, from the discs and contacts its

@@ -63,6 +63,16 @@ struct EnvelopeSegment
     int disc;   //!< body index (discs, then polygons: BedBodies.hpp), -1 for a gap
 };
 
+//! The upper arc of a disc that owns a segment: its centre (s, h) [m] in the envelope's frame
+//! and its radius r [m], what height() reads over the disc's segments.
+struct EnvelopeCircle
+{
+    int disc;   //!< body index (the caller's numbering)
+    double s;   //!< [m] (in the period when periodic)
+    double h;   //!< [m]
+    double r;   //!< [m]
+};
+
 class Exposure
 {
 public:
@@ -110,7 +120,8 @@ public:
 
     //! H(s) [m], the height of the envelope along n at bed coordinate s; -infinity where no
     //! disc is below (a gap, or beyond the assembly). Periodic: s taken into the period.
-    //! Throws dda::Error after assemble() (the pieces carry no discs' frame).
+    //! Throws dda::Error after assemble() without the owners' circles (the pieces carry no
+    //! discs' frame).
     double height(double s) const;
 
     //! The envelope over [lo, hi] [m]: the segments clipped there, those of positive length
@@ -131,6 +142,19 @@ public:
     //! dda::Error for an owner outside [-1, nBodies) or overlapping pieces.
     void assemble(std::vector<EnvelopeSegment> pieces, std::size_t nBodies);
 
+    //! Disc i's circle from the last update(), named id (the caller's numbering), for the
+    //! owners of a piece. Throws dda::Error after assemble(), for a polygon or an i out of
+    //! range.
+    EnvelopeCircle circle(int i, int id) const;
+
+    //! assemble() with the circles of the pieces' owners (any order; more may be given, a
+    //! disc's given again with each of its pieces): height() is then the one of update()'s
+    //! envelope of the whole scene to the bit, when each circle is the whole scene's (the
+    //! same disc's state). Throws dda::Error as assemble(), for two different circles of one
+    //! disc, or when an owner has none.
+    void assemble(std::vector<EnvelopeSegment> pieces, std::size_t nBodies,
+                  std::vector<EnvelopeCircle> circles);
+
     //! Calls f(disc, length) for each disc with length = |[s0, s1] ∩ E_disc| > 0, in order
     //! of s. O(log M + overlapping segments).
     template<class F>
@@ -140,6 +164,7 @@ private:
     double nx_, ny_;
     double periodOrigin_ = 0.0, periodLength_ = 0.0;   // along s; length 0: not periodic
     bool framed_ = true;        // cs_, ch_, r_ are those of segments_ (false after assemble)
+    std::vector<EnvelopeCircle> circles_;   // after assemble: the owners', sorted by disc
     std::vector<EnvelopeSegment> segments_;
     std::vector<double> width_;
     std::vector<double> cs_, ch_, r_;   // discs in the (s, h) frame, from the last update

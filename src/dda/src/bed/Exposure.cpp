@@ -42,7 +42,7 @@ int Exposure::nExposed() const
 
 double Exposure::height(double s) const
 {
-    if (!framed_)
+    if (!framed_ && circles_.empty())
     {
         throw Error("dda::Exposure::height: an envelope assembled from pieces has no"
                     " discs' frame; update() the exposure from the discs first");
@@ -51,11 +51,26 @@ double Exposure::height(double s) const
     const std::size_t k = firstSegmentEndingAfter(s);
     if (k >= segments_.size() || segments_[k].s0 > s || segments_[k].disc < 0) return -INFINITY;
     const int i = segments_[k].disc;
-    if (isPolygonEntry(i)) return polygonTop(i, s);
-    double ds = s - cs_[i];
+    double cs, ch, r;
+    if (framed_)
+    {
+        if (isPolygonEntry(i)) return polygonTop(i, s);
+        cs = cs_[i]; ch = ch_[i]; r = r_[i];
+    }
+    else
+    {
+        // assemble checked that every owner has its circle
+        const auto c = std::lower_bound
+        (
+            circles_.begin(), circles_.end(), i,
+            [](const EnvelopeCircle& a, int d) { return a.disc < d; }
+        );
+        cs = c->s; ch = c->h; r = c->r;
+    }
+    double ds = s - cs;
     if (periodic()) ds -= periodLength_*std::nearbyint(ds/periodLength_);   // the owner's image
-    const double q = r_[i]*r_[i] - ds*ds;
-    return ch_[i] + std::sqrt(std::max(0.0, q));
+    const double q = r*r - ds*ds;
+    return ch + std::sqrt(std::max(0.0, q));
 }
 
 
@@ -232,6 +247,7 @@ void Exposure::update(const std::vector<Disc>& discs, const std::vector<PolygonB
     segments_.clear();
     width_.assign(n, 0.0);
     framed_ = true;
+    std::vector<EnvelopeCircle>().swap(circles_);
     if (n == 0) return;
 
     cs_.assign(n, 0.0); ch_.assign(n, 0.0); r_.assign(n, 0.0);
@@ -455,8 +471,64 @@ std::vector<EnvelopeSegment> Exposure::piece(double lo, double hi,
 }
 
 
+EnvelopeCircle Exposure::circle(int i, int id) const
+{
+    if (!framed_ || i < 0 || std::size_t(i) >= cs_.size() || isPolygonEntry(i))
+    {
+        throw Error("dda::Exposure::circle: no disc " + std::to_string(i) + " in the frame of"
+                    " the last update() (" + std::to_string(cs_.size()) + " entries"
+                    + (framed_ ? ")" : ", assembled since)"));
+    }
+    return {id, cs_[i], ch_[i], r_[i]};
+}
+
+
+void Exposure::assemble(std::vector<EnvelopeSegment> pieces, std::size_t nBodies,
+                        std::vector<EnvelopeCircle> circles)
+{
+    assemble(std::move(pieces), nBodies);
+    std::sort(circles.begin(), circles.end(),
+              [](const EnvelopeCircle& a, const EnvelopeCircle& b) { return a.disc < b.disc; });
+    // a disc owning segments in two pieces comes with each: one kept
+    std::size_t m = 0;
+    for (std::size_t j = 0; j < circles.size(); ++j)
+    {
+        const EnvelopeCircle& c = circles[j];
+        if (m > 0 && circles[m - 1].disc == c.disc)
+        {
+            const EnvelopeCircle& b = circles[m - 1];
+            if (b.s != c.s || b.h != c.h || b.r != c.r)
+            {
+                throw Error("dda::Exposure::assemble: two different circles of disc "
+                            + std::to_string(c.disc));
+            }
+            continue;
+        }
+        circles[m++] = c;
+    }
+    circles.resize(m);
+    for (const EnvelopeSegment& seg : segments_)
+    {
+        if (seg.disc < 0) continue;
+        const auto c = std::lower_bound
+        (
+            circles.begin(), circles.end(), seg.disc,
+            [](const EnvelopeCircle& a, int d) { return a.disc < d; }
+        );
+        if (c == circles.end() || c->disc != seg.disc)
+        {
+            throw Error("dda::Exposure::assemble: no circle of disc "
+                        + std::to_string(seg.disc) + ", the owner of [" + std::to_string(seg.s0)
+                        + ", " + std::to_string(seg.s1) + "]");
+        }
+    }
+    circles_ = std::move(circles);
+}
+
+
 void Exposure::assemble(std::vector<EnvelopeSegment> pieces, std::size_t nBodies)
 {
+    std::vector<EnvelopeCircle>().swap(circles_);
     std::sort(pieces.begin(), pieces.end(),
               [](const EnvelopeSegment& a, const EnvelopeSegment& b) { return a.s0 < b.s0; });
     segments_.clear();
