@@ -51,6 +51,21 @@ void packContact(const dda::Contact& c, int i, int k, Foam::scalarList& buf, Foa
     for (int j = 0; j < contactValues; ++j) buf[n++] = v[j];
 }
 
+//- An owned disc's state for the merge and the last good state's gather
+void packState(const dda::Disc& d, Foam::label id, Foam::scalarList& buf, Foam::label& n)
+{
+    const double v[discValues] = {double(id), d.x, d.y, d.theta, d.vx, d.vy, d.omega};
+    for (int j = 0; j < discValues; ++j) buf[n++] = v[j];
+}
+
+//- The state packState sent, into the scene's disc of that id
+void unpackState(const Foam::scalar* v, dda::World& scene)
+{
+    dda::Disc& d = scene.discs[std::size_t(v[0])];
+    d.x = v[1]; d.y = v[2]; d.theta = v[3];
+    d.vx = v[4]; d.vy = v[5]; d.omega = v[6];
+}
+
 dda::Contact unpackContact(const Foam::scalar* v)
 {
     dda::Contact c;
@@ -645,9 +660,7 @@ bool Foam::ddaFoam::discDecomposition::merge
     {
         const dda::Disc& d = w.discs[a];
         if (d.halo) continue;
-        mine[m++] = local_[a];
-        mine[m++] = d.x; mine[m++] = d.y; mine[m++] = d.theta;
-        mine[m++] = d.vx; mine[m++] = d.vy; mine[m++] = d.omega;
+        packState(d, local_[a], mine, m);
     }
     for (std::size_t a = 0; a < w.discs.size(); ++a)
     {
@@ -677,12 +690,7 @@ bool Foam::ddaFoam::discDecomposition::merge
         e.elasticTangential += buf[9];
         anyFailed = anyFailed || buf[10] != 0;
         const scalar* v = buf.cdata() + head;
-        for (label j = 0; j < np; ++j, v += discValues)
-        {
-            dda::Disc& d = scene.discs[std::size_t(v[0])];
-            d.x = v[1]; d.y = v[2]; d.theta = v[3];
-            d.vx = v[4]; d.vy = v[5]; d.omega = v[6];
-        }
+        for (label j = 0; j < np; ++j, v += discValues) unpackState(v, scene);
         for (label j = 0; j < nt; ++j, ++v)
         {
             touches[std::size_t(v[0])] = 0;
@@ -1063,9 +1071,7 @@ bool Foam::ddaFoam::discDecomposition::restoreLastGood(dda::World& scene)
     {
         const dda::Disc& d = g.discs[a];
         if (d.halo) continue;
-        mine[m++] = goodLocal_[a];
-        mine[m++] = d.x; mine[m++] = d.y; mine[m++] = d.theta;
-        mine[m++] = d.vx; mine[m++] = d.vy; mine[m++] = d.omega;
+        packState(d, goodLocal_[a], mine, m);
     }
     for (const dda::Contact& c : g.contacts.contacts)
     {
@@ -1086,10 +1092,7 @@ bool Foam::ddaFoam::discDecomposition::restoreLastGood(dda::World& scene)
         {
             for (label j = 0; j + discValues <= buf.size(); j += discValues)
             {
-                const scalar* v = buf.cdata() + j;
-                dda::Disc& d = scene.discs[std::size_t(v[0])];
-                d.x = v[1]; d.y = v[2]; d.theta = v[3];
-                d.vx = v[4]; d.vy = v[5]; d.omega = v[6];
+                unpackState(buf.cdata() + j, scene);
             }
         }
     }
