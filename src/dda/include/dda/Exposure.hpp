@@ -126,7 +126,7 @@ public:
 
     //! The envelope over [lo, hi] [m]: the segments clipped there, those of positive length
     //! kept, owners renumbered through ids (ids[i]: body i's index in the caller's numbering;
-    //! empty: unchanged). Why it is the whole scene's there when this update() was over a
+    //! empty: its own indices). Why it is the whole scene's there when this update() was over a
     //! subset: H(s) is decided by the bodies whose span reaches s, so a subset holding every
     //! body whose centre is within its radius of [lo, hi] has the breakpoints of the whole
     //! scene there (and maybe more, of bodies the burying pass keeps for lack of the others,
