@@ -66,6 +66,22 @@ void unpackState(const Foam::scalar* v, dda::World& scene)
     d.vx = v[4]; d.vy = v[5]; d.omega = v[6];
 }
 
+//- The contacts of a strip's World whose first disc it owns, their discs
+//  numbered as in the scene (ids: a disc's id in the scene by its index)
+std::vector<dda::Contact> contactsOfOwned(const dda::World& w, const std::vector<int>& ids)
+{
+    std::vector<dda::Contact> mine;
+    for (const dda::Contact& c : w.contacts.contacts)
+    {
+        if (w.discs[c.i].halo) continue;
+        dda::Contact g = c;
+        g.i = ids[c.i];
+        g.k = c.wall ? c.k : ids[c.k];
+        mine.push_back(g);
+    }
+    return mine;
+}
+
 dda::Contact unpackContact(const Foam::scalar* v)
 {
     dda::Contact c;
@@ -782,23 +798,7 @@ Foam::ddaFoam::discDecomposition::handOverContacts
 std::vector<dda::Contact>
 Foam::ddaFoam::discDecomposition::ownedContacts() const
 {
-    const dda::World& w = *world_;
-    label n = 0;
-    for (const dda::Contact& c : w.contacts.contacts)
-    {
-        n += w.discs[c.i].halo ? 0 : 1;
-    }
-    std::vector<dda::Contact> mine;
-    mine.reserve(n);
-    for (const dda::Contact& c : w.contacts.contacts)
-    {
-        if (w.discs[c.i].halo) continue;
-        dda::Contact g = c;
-        g.i = local_[c.i];
-        g.k = c.wall ? c.k : local_[c.k];
-        mine.push_back(g);
-    }
-    return mine;
+    return contactsOfOwned(*world_, local_);
 }
 
 
@@ -1066,21 +1066,13 @@ bool Foam::ddaFoam::discDecomposition::restoreLastGood(dda::World& scene)
     scalarList& mine = all[myProc_];
     mine.setSize(discValues*nOwned);
     label m = 0;
-    std::vector<dda::Contact> contacts;
     for (std::size_t a = 0; a < g.discs.size(); ++a)
     {
         const dda::Disc& d = g.discs[a];
         if (d.halo) continue;
         packState(d, goodLocal_[a], mine, m);
     }
-    for (const dda::Contact& c : g.contacts.contacts)
-    {
-        if (g.discs[c.i].halo) continue;
-        dda::Contact k = c;
-        k.i = goodLocal_[c.i];
-        k.k = c.wall ? c.k : goodLocal_[c.k];
-        contacts.push_back(k);
-    }
+    std::vector<dda::Contact> contacts = contactsOfOwned(g, goodLocal_);
     Pout<< "discDecomposition: rank " << myProc_ << " restores its part of"
         << " the last good state at time " << g.time << ": "
         << label(g.discs.size()) << " discs held, " << nOwned << " owned, "
