@@ -4,6 +4,7 @@
 
 #include "sedimentFlux.H"
 #include "ddaDictionaries.H"
+#include "DynamicList.H"
 #include "OSspecific.H"
 #include "vector2D.H"
 
@@ -370,13 +371,10 @@ bool Foam::ddaFoam::sedimentFlux::counts
 (
     double s0,
     bool out0,
-    double x,
-    double y
+    double s,
+    bool out
 ) const
 {
-    const double s = x*tx_ + y*ty_;
-    const double h = x*nx_ + y*ny_;
-    const bool out = domain_.exit(s, h) != dda::FluxDomain::Exit::none;
     if (out != out0) return true;
     if (out) return false;
     for (std::size_t k = 0; k < gates_.size(); ++k)
@@ -447,18 +445,17 @@ void Foam::ddaFoam::sedimentFlux::update
     // rank, which set s_, out_ for every disc at the start
     List<scalarList> moved(nProcs);
     {
-        std::vector<double> buf;
+        DynamicList<scalar> buf;
         for (std::size_t i = 0; i < counter_.size(); ++i)
         {
             if (counter_[i] == me && owner(i) != me)
             {
-                buf.push_back(double(i));
-                buf.push_back(s_[i]);
-                buf.push_back(out_[i] ? 1 : 0);
+                buf.append(double(i));
+                buf.append(s_[i]);
+                buf.append(out_[i] ? 1 : 0);
             }
         }
-        moved[me] = scalarList(label(buf.size()));
-        forAll(moved[me], j) moved[me][j] = buf[j];
+        moved[me].transfer(buf);
     }
     Pstream::gatherList(moved);
     Pstream::scatterList(moved);
@@ -475,7 +472,7 @@ void Foam::ddaFoam::sedimentFlux::update
 
     // this rank's owned discs: their new positions into s_, out_; the
     // ones whose step counts for something sent to every rank
-    std::vector<double> buf;
+    DynamicList<scalar> buf;
     for (std::size_t a = 0; a < mine.discs.size(); ++a)
     {
         const dda::Disc& d = mine.discs[a];
@@ -484,11 +481,12 @@ void Foam::ddaFoam::sedimentFlux::update
         const double s = d.x*tx_ + d.y*ty_;
         const double h = d.x*nx_ + d.y*ny_;
         const bool out = domain_.exit(s, h) != dda::FluxDomain::Exit::none;
-        if (counts(s_[i], out_[i], d.x, d.y))
+        if (counts(s_[i], out_[i], s, out))
         {
-            const double c[6] =
-                {double(i), s_[i], out_[i] ? 1.0 : 0.0, d.x, d.y, d.d};
-            buf.insert(buf.end(), c, c + 6);
+            for (const double c : {double(i), s_[i], out_[i] ? 1.0 : 0.0, d.x, d.y, d.d})
+            {
+                buf.append(c);
+            }
         }
         s_[i] = s;
         out_[i] = out;
@@ -498,8 +496,7 @@ void Foam::ddaFoam::sedimentFlux::update
         counter_[i] = owner(i);
     }
     List<scalarList> all(nProcs);
-    all[me] = scalarList(label(buf.size()));
-    forAll(all[me], j) all[me][j] = buf[j];
+    all[me].transfer(buf);
     Pstream::gatherList(all);
     Pstream::scatterList(all);
 

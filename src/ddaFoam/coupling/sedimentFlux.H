@@ -133,8 +133,9 @@ class sedimentFlux
             scalar time
         );
 
-        //- Whether count would change a sum or a count
-        bool counts(double s0, bool out0, double x, double y) const;
+        //- Whether count would change a sum or a count: a step from s0
+        //  (out of the domain: out0) to s (out)
+        bool counts(double s0, bool out0, double s, bool out) const;
 
         //- The step's row of the file (master)
         void writeRow(const scalar time, const scalar deltaT);
