@@ -933,7 +933,7 @@ void Foam::ddaFoam::bedCoupling::map()
     dda::World& world = scene_.world();
     try
     {
-        if (decomposition_ && decomposition_->heldWorld())
+        if (heldPart())
         {
             // every rank the loads of every exposed grain (few, from the
             // envelope every rank holds and the grains' diameters), set on
@@ -980,7 +980,7 @@ void Foam::ddaFoam::bedCoupling::setOwnedFluidLoads()
     }
 
     std::vector<dda::Disc>& discs = scene_.world().discs;
-    const dda::World& held = *decomposition_->heldWorld();
+    const dda::World& held = *heldPart();
     const std::vector<int>& ids = decomposition_->discIds();
     for (std::size_t a = 0; a < held.discs.size(); ++a)
     {
@@ -1214,7 +1214,7 @@ void Foam::ddaFoam::bedCoupling::sampleFlow()
     if (membership_.nInFlight() == 0) return;
 
     // a shared scene: the centres from the grains' owners
-    const bool shared = decomposition_ && decomposition_->heldWorld();
+    const bool shared = heldPart() != nullptr;
     std::vector<label> flying;
     std::vector<point> at;
     for (std::size_t i = 0; i < discs.size(); ++i)
@@ -1280,7 +1280,7 @@ void Foam::ddaFoam::bedCoupling::flightPositions
 {
     // each grain's centre from its owner's World, to every rank (the cell
     // that holds it may be on any rank)
-    const dda::World& held = *decomposition_->heldWorld();
+    const dda::World& held = *heldPart();
     const std::vector<int>& ids = decomposition_->discIds();
     List<scalarList> all(Pstream::nProcs());
     DynamicList<scalar> mine;
@@ -1508,7 +1508,7 @@ void Foam::ddaFoam::bedCoupling::update(const volSymmTensorField& devReff)
     }
     const double c4 = cpuNow();
     cpu_[cpuRule] += c4 - c3;
-    if (decomposition_ && decomposition_->heldWorld())
+    if (heldPart())
     {
         // the owners count their discs, the crossings gathered
         const discDecomposition& dd = *decomposition_;
@@ -1574,8 +1574,7 @@ Foam::scalar Foam::ddaFoam::bedCoupling::largestDisplacement() const
 {
     // a shared scene: each rank its owned discs, the largest over the ranks
     // (a max: the same bits in any order)
-    const dda::World* held =
-        decomposition_ ? decomposition_->heldWorld() : nullptr;
+    const dda::World* held = heldPart();
     const dda::World& world = held ? *held : scene_.world();
     scalar maxDisp = 0;
     for (std::size_t a = 0; a < dda::bodyCount(world); ++a)

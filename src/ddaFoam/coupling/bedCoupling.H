@@ -326,6 +326,13 @@ private:
         label substeps(scalar deltaT) const;
         void map();
 
+        //- discDecomposition shared, once split: this rank's World (owned
+        //  + halo discs), from which the coupling reads its discs; else null
+        const dda::World* heldPart() const
+        {
+            return decomposition_ ? decomposition_->heldWorld() : nullptr;
+        }
+
         //- discDecomposition shared: the fluid loads (loads_ of grains_,
         //  zero for the other discs) on the discs this rank owns
         void setOwnedFluidLoads();
