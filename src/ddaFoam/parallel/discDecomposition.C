@@ -35,6 +35,10 @@ constexpr int discValues = 7;
 //- Doubles per contact of the merge (Contact.hpp, disc kinds)
 constexpr int contactValues = 15;
 
+//- Doubles per disc handed over at a split: x y theta vx vy omega d rho
+//  fixed Fx Fy T (the World computes mass, inertia, volume from d, rho)
+constexpr int handOverValues = 12;
+
 double cpuNow()
 {
     return double(std::clock())/CLOCKS_PER_SEC;
@@ -222,7 +226,12 @@ Foam::ddaFoam::discDecomposition::discDecomposition
     const double reach = readHaloReach(couplingDict)*dMax;
     width_ = (1 + w.settings.broadPhaseMargin)*dMax + dMax + 2*reach;
     allowed_ = 0.5*dMax + reach;
-    setEdges(w);
+    {
+        std::vector<double> xs;
+        xs.reserve(w.discs.size());
+        for (const dda::Disc& d : w.discs) xs.push_back(d.x);
+        setEdges(std::move(xs));
+    }
     Info<< "ddaPisoFoam: discDecomposition shared: " << nProcs_
         << " strips along x, edges (";
     for (std::size_t e = 0; e < edges_.size(); ++e)
@@ -286,12 +295,9 @@ double Foam::ddaFoam::discDecomposition::edgeDistance
 }
 
 
-void Foam::ddaFoam::discDecomposition::setEdges(const dda::World& scene)
+void Foam::ddaFoam::discDecomposition::setEdges(std::vector<double> xs)
 {
     // edges at equal disc counts of the centres
-    std::vector<double> xs;
-    xs.reserve(scene.discs.size());
-    for (const dda::Disc& d : scene.discs) xs.push_back(d.x);
     std::sort(xs.begin(), xs.end());
     const std::size_t n = xs.size();
     edges_.clear();
@@ -304,11 +310,18 @@ void Foam::ddaFoam::discDecomposition::setEdges(const dda::World& scene)
 }
 
 
-bool Foam::ddaFoam::discDecomposition::imbalanced(const dda::World& scene) const
+bool Foam::ddaFoam::discDecomposition::imbalanced() const
 {
-    std::vector<label> count(nProcs_, 0);
-    for (const dda::Disc& d : scene.discs) ++count[ownerOf(d.x)];
-    const double share = double(scene.discs.size())/nProcs_;
+    // each rank counts its owned discs per strip, the counts summed (exact
+    // in any order): the decision of a count over the whole scene
+    List<label> count(nProcs_, 0);
+    for (const dda::Disc& d : world_->discs)
+    {
+        if (!d.halo) ++count[ownerOf(d.x)];
+    }
+    Pstream::listCombineGather(count, plusEqOp<label>());
+    Pstream::listCombineScatter(count);
+    const double share = double(owner_.size())/nProcs_;
     for (const label c : count)
     {
         if (std::abs(c - share) > maxImbalance_*share) return true;
@@ -317,18 +330,50 @@ bool Foam::ddaFoam::discDecomposition::imbalanced(const dda::World& scene) const
 }
 
 
+std::vector<double> Foam::ddaFoam::discDecomposition::gatherCentres() const
+{
+    // one double per disc from its owner, in the owner's increasing global
+    // ids: every rank knows every rank's list from owner_
+    List<scalarList> all(nProcs_);
+    {
+        DynamicList<scalar> mine;
+        for (const dda::Disc& d : world_->discs)
+        {
+            if (!d.halo) mine.append(d.x);
+        }
+        all[myProc_].transfer(mine);
+    }
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    std::vector<label> next(nProcs_, 0);
+    std::vector<double> xs(owner_.size());
+    for (std::size_t i = 0; i < xs.size(); ++i)
+    {
+        const int p = owner_[i];
+        xs[i] = all[p][next[p]++];
+    }
+    return xs;
+}
+
+
 void Foam::ddaFoam::discDecomposition::resplit(const dda::World& scene)
 {
-    // every rank decides from the same discs: the same edges everywhere
-    if (imbalanced(scene))
+    const double c0 = cpuNow();
+    // every rank decides from the same centres: the same edges everywhere
+    const std::vector<double> xs = gatherCentres();
+    if (imbalanced())
     {
-        setEdges(scene);
+        setEdges(xs);
         ++rebalances_;
     }
-    const double c0 = cpuNow();
-    const std::vector<dda::Contact> contacts = handOverContacts(scene);
+    const std::vector<dda::Contact> contacts = handOverContacts(scene, xs);
     const double c1 = cpuNow();
-    split(scene, contacts);
+    const std::vector<int> before(owner_), beforeLocal(local_);
+    const std::vector<int> beforeIndex(localIndex_);
+    assign(scene, xs);
+    std::vector<dda::Disc> discs =
+        handOverDiscs(scene, xs, before, beforeLocal, beforeIndex);
+    build(scene, std::move(discs), contacts);
     cpuHandOver_ += c1 - c0;
     cpuNewWorld_ += cpuNow() - c1;
 }
@@ -337,22 +382,21 @@ void Foam::ddaFoam::discDecomposition::resplit(const dda::World& scene)
 bool Foam::ddaFoam::discDecomposition::heldBy
 (
     const dda::World& scene,
-    int i,
+    double x,
     int p
 ) const
 {
-    const double x = scene.discs[i].x;
     return ownerOf(x) == p || gapTo(scene, x, p) <= width_;
 }
 
 
-void Foam::ddaFoam::discDecomposition::split
+void Foam::ddaFoam::discDecomposition::assign
 (
     const dda::World& scene,
-    const std::vector<dda::Contact>& contacts
+    const std::vector<double>& xs
 )
 {
-    const std::size_t n = scene.discs.size();
+    const std::size_t n = xs.size();
     // the discs this rank now owns that another rank owned at the split
     // before: handed over here with their contacts
     const std::vector<int> before(owner_);
@@ -363,7 +407,7 @@ void Foam::ddaFoam::discDecomposition::split
     recvFrom_.assign(nProcs_, std::vector<int>());
     for (std::size_t i = 0; i < n; ++i)
     {
-        owner_[i] = ownerOf(scene.discs[i].x);
+        owner_[i] = ownerOf(xs[i]);
         if (before.size() == n && owner_[i] == myProc_ && before[i] != myProc_)
         {
             ++handedOver_;
@@ -371,18 +415,18 @@ void Foam::ddaFoam::discDecomposition::split
     }
     for (std::size_t i = 0; i < n; ++i)
     {
-        const dda::Disc& d = scene.discs[i];
+        const bool fixed = fixed_[i] != 0;
         const int o = owner_[i];
-        if (heldBy(scene, int(i), myProc_))
+        if (heldBy(scene, xs[i], myProc_))
         {
             localIndex_[i] = int(local_.size());
             local_.push_back(int(i));
-            if (o != myProc_ && !d.fixed) recvFrom_[o].push_back(int(i));
+            if (o != myProc_ && !fixed) recvFrom_[o].push_back(int(i));
         }
-        if (o != myProc_ || d.fixed) continue;
+        if (o != myProc_ || fixed) continue;
         for (int p = 0; p < nProcs_; ++p)
         {
-            if (p != myProc_ && gapTo(scene, d.x, p) <= width_)
+            if (p != myProc_ && gapTo(scene, xs[i], p) <= width_)
             {
                 sendTo_[p].push_back(int(i));
             }
@@ -394,20 +438,128 @@ void Foam::ddaFoam::discDecomposition::split
     {
         for (const int i : list) sent_[localIndex_[i]] = 1;
     }
+}
 
+
+std::vector<dda::Disc> Foam::ddaFoam::discDecomposition::handOverDiscs
+(
+    const dda::World& scene,
+    const std::vector<double>& xs,
+    const std::vector<int>& before,
+    const std::vector<int>& beforeLocal,
+    const std::vector<int>& beforeIndex
+) const
+{
+    // the discs this rank holds now that another rank owned: from their
+    // owners at the split before, each owner's list in increasing global id
+    // (both sides derive it from the owners and the new lists); the discs
+    // this rank owned from its own World, in which they are current
+    const dda::World& old = *world_;
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    {
+        std::vector<DynamicList<scalar>> out(nProcs_);
+        for (std::size_t a = 0; a < old.discs.size(); ++a)
+        {
+            const dda::Disc& d = old.discs[a];
+            if (d.halo) continue;
+            const double x = xs[std::size_t(beforeLocal[a])];
+            for (int p = 0; p < nProcs_; ++p)
+            {
+                if (p == myProc_ || !heldBy(scene, x, p)) continue;
+                const scalar v[handOverValues] =
+                {
+                    d.x, d.y, d.theta, d.vx, d.vy, d.omega, d.d, d.rho,
+                    d.fixed ? 1.0 : 0.0, d.extFx, d.extFy, d.extTorque
+                };
+                for (const scalar x : v) out[p].append(x);
+            }
+        }
+        for (int p = 0; p < nProcs_; ++p)
+        {
+            if (p == myProc_) continue;
+            UOPstream os(p, buffers);
+            os << scalarList(std::move(out[p]));
+        }
+    }
+    buffers.finishedSends();
+    List<scalarList> in(nProcs_);
+    for (int p = 0; p < nProcs_; ++p)
+    {
+        if (p == myProc_) continue;
+        UIPstream is(p, buffers);
+        is >> in[p];
+    }
+    std::vector<label> next(nProcs_, 0);
     std::vector<dda::Disc> discs;
     discs.reserve(local_.size());
-    label owned = 0;
+    for (const int i : local_)
+    {
+        const int q = before[i];
+        if (q == myProc_)
+        {
+            discs.push_back(old.discs[beforeIndex[i]]);
+        }
+        else
+        {
+            const scalar* v = in[q].cdata() + next[q];
+            next[q] += handOverValues;
+            dda::Disc d;
+            d.x = v[0]; d.y = v[1]; d.theta = v[2];
+            d.vx = v[3]; d.vy = v[4]; d.omega = v[5];
+            d.d = v[6]; d.rho = v[7]; d.fixed = v[8] != 0;
+            d.extFx = v[9]; d.extFy = v[10]; d.extTorque = v[11];
+            discs.push_back(d);
+        }
+        discs.back().halo = owner_[i] != myProc_;
+    }
+    return discs;
+}
+
+
+void Foam::ddaFoam::discDecomposition::split
+(
+    const dda::World& scene,
+    const std::vector<dda::Contact>& contacts
+)
+{
+    std::vector<double> xs;
+    xs.reserve(scene.discs.size());
+    fixed_.assign(scene.discs.size(), 0);
+    for (std::size_t i = 0; i < scene.discs.size(); ++i)
+    {
+        xs.push_back(scene.discs[i].x);
+        fixed_[i] = scene.discs[i].fixed ? 1 : 0;
+    }
+    assign(scene, xs);
+    std::vector<dda::Disc> discs;
+    discs.reserve(local_.size());
     for (const int i : local_)
     {
         discs.push_back(scene.discs[i]);
         discs.back().halo = owner_[i] != myProc_;
-        owned += discs.back().halo ? 0 : 1;
     }
+    build(scene, std::move(discs), contacts);
+}
+
+
+void Foam::ddaFoam::discDecomposition::build
+(
+    const dda::World& scene,
+    std::vector<dda::Disc> discs,
+    const std::vector<dda::Contact>& contacts
+)
+{
+    label owned = 0;
+    for (const dda::Disc& d : discs) owned += d.halo ? 0 : 1;
+    const std::size_t nHeld = discs.size();
+    world_.reset();
     try
     {
         const double c0 = cpuNow();
-        world_.reset(new dda::World(scene.settings, discs, scene.walls));
+        world_.reset
+        (
+            new dda::World(scene.settings, std::move(discs), scene.walls)
+        );
         cpuWorldBuild_ += cpuNow() - c0;
     }
     catch (const dda::Error& e)
@@ -435,10 +587,10 @@ void Foam::ddaFoam::discDecomposition::split
     work0_ = w.energy.externalWork;
     friction0_ = w.energy.dissipatedFriction;
     damping0_ = w.energy.dissipatedDamping;
-    x0_.resize(discs.size());
-    y0_.resize(discs.size());
-    reach_.resize(discs.size());
-    for (std::size_t a = 0; a < discs.size(); ++a)
+    x0_.resize(nHeld);
+    y0_.resize(nHeld);
+    reach_.resize(nHeld);
+    for (std::size_t a = 0; a < nHeld; ++a)
     {
         x0_[a] = w.discs[a].x;
         y0_[a] = w.discs[a].y;
@@ -454,7 +606,7 @@ void Foam::ddaFoam::discDecomposition::split
     if (splits_ == 1)
     {
         Pout<< "discDecomposition: rank " << myProc_ << " holds "
-            << local_.size() << " of " << n << " discs: " << owned
+            << local_.size() << " of " << owner_.size() << " discs: " << owned
             << " owned + " << label(local_.size()) - owned << " halo" << endl;
     }
 }
@@ -740,11 +892,12 @@ bool Foam::ddaFoam::discDecomposition::merge
 std::vector<dda::Contact>
 Foam::ddaFoam::discDecomposition::handOverContacts
 (
-    const dda::World& scene
+    const dda::World& scene,
+    const std::vector<double>& xs
 ) const
 {
     // every contact of which this rank owns the first disc, to every rank
-    // that will hold both its discs (scene: the discs' states now)
+    // that will hold both its discs (xs: the discs' centres now)
     const dda::World& w = *world_;
     std::vector<dda::Contact> mine;
     std::vector<DynamicList<scalar>> out(nProcs_);
@@ -756,7 +909,11 @@ Foam::ddaFoam::discDecomposition::handOverContacts
         g.k = c.wall ? c.k : local_[c.k];
         for (int p = 0; p < nProcs_; ++p)
         {
-            if (!heldBy(scene, g.i, p) || (!g.wall && !heldBy(scene, g.k, p)))
+            if
+            (
+                !heldBy(scene, xs[g.i], p)
+             || (!g.wall && !heldBy(scene, xs[g.k], p))
+            )
             {
                 continue;
             }
@@ -1126,7 +1283,7 @@ void Foam::ddaFoam::discDecomposition::advance
             guardLooked(true);
         }
     }
-    else if (imbalanced(whole))
+    else if (imbalanced())
     {
         // the scene's discs are current between fluid steps, the loads of
         // the discs owned here now set by the caller

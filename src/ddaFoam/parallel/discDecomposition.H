@@ -209,8 +209,10 @@ private:
         //  from N/P by more than this fraction
         double maxImbalance_;
 
-        //- Per disc of the scene: its owner at the last split
+        //- Per disc of the scene: its owner at the last split, and whether
+        //  it is fixed
         std::vector<int> owner_;
+        std::vector<char> fixed_;
 
         //- This rank's discs (global ids, increasing), and per global id
         //  its index here (-1: not held)
@@ -312,15 +314,20 @@ private:
         //- The rank whose strip holds x
         int ownerOf(double x) const;
 
-        //- Strip edges at equal counts of the discs' centres of scene
-        void setEdges(const dda::World& scene);
+        //- Strip edges at equal counts of the discs' centres xs
+        void setEdges(std::vector<double> xs);
 
-        //- Some strip's count of scene's centres departs from N/P by more
-        //  than maxImbalance_ of it
-        bool imbalanced(const dda::World& scene) const;
+        //- Some strip's count of the discs' centres departs from N/P by
+        //  more than maxImbalance_ of it: each rank counts its owned discs
+        //  (collective)
+        bool imbalanced() const;
 
-        //- A new split of scene (the discs' states current), with new
-        //  edges when imbalanced (collective)
+        //- Every disc's centre x [m] in the scene's order, on every rank,
+        //  from its owner's World (collective)
+        std::vector<double> gatherCentres() const;
+
+        //- A new split from the ranks' Worlds (the discs' states current
+        //  there), with new edges when imbalanced (collective)
         void resplit(const dda::World& scene);
 
         //- Distance [m] from x to strip p (0 inside; through the period
@@ -331,22 +338,53 @@ private:
         //  the period when there is one, whose ends are an edge then)
         double edgeDistance(const dda::World& scene, double x) const;
 
-        //- Whether rank p holds disc i of scene (owned or halo) when split
-        //  from the discs' positions now
-        bool heldBy(const dda::World& scene, int i, int p) const;
+        //- Whether rank p holds a disc centred at x (owned or halo) when
+        //  split now (scene: the settings, the period)
+        bool heldBy(const dda::World& scene, double x, int p) const;
 
-        //- Splits scene: owners, lists, this rank's World and integrator;
-        //  contacts: those of the discs held here, global ids, key order
-        //  (more may be given)
+        //- The first split, of the whole scene: owners, lists, this rank's
+        //  World and integrator; contacts: those of the discs held here,
+        //  global ids, key order (more may be given)
         void split
         (
             const dda::World& scene,
             const std::vector<dda::Contact>& contacts
         );
 
+        //- The owners and the lists of a split of the discs centred at xs
+        void assign(const dda::World& scene, const std::vector<double>& xs);
+
+        //- The discs this rank holds after assign, in its lists' order:
+        //  its own from its World, the others from their owners before
+        //  (before, beforeLocal, beforeIndex: owner_, local_, localIndex_
+        //  of the split before; collective)
+        std::vector<dda::Disc> handOverDiscs
+        (
+            const dda::World& scene,
+            const std::vector<double>& xs,
+            const std::vector<int>& before,
+            const std::vector<int>& beforeLocal,
+            const std::vector<int>& beforeIndex
+        ) const;
+
+        //- This rank's new World of discs (the lists' order, halo flags
+        //  set) with the contacts between them, and its integrator (scene:
+        //  the settings, walls, time)
+        void build
+        (
+            const dda::World& scene,
+            std::vector<dda::Disc> discs,
+            const std::vector<dda::Contact>& contacts
+        );
+
         //- The hand-over: the contacts this rank will hold at a split of
-        //  scene now, from the ranks that own their first discs (collective)
-        std::vector<dda::Contact> handOverContacts(const dda::World& scene) const;
+        //  the discs centred at xs, from the ranks that own their first
+        //  discs (collective)
+        std::vector<dda::Contact> handOverContacts
+        (
+            const dda::World& scene,
+            const std::vector<double>& xs
+        ) const;
 
         //- The loads the coupling set on the whole scene's discs into this
         //  rank's owned discs, and the scene's time and step count
