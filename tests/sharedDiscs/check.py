@@ -42,12 +42,12 @@ check("handOvers", len(ends) == 2 and all(e[1] == ends[0][1] for e in ends) and 
       and sum(e[2] for e in ends) > 0,
       ", ".join(f"rank {e[0]}: {e[1]} splits, {e[2]} discs handed over to it" for e in sorted(ends))
       + f" ({nFluid} fluid steps)")
-# the envelope per strip, from the rank's discs (owned + halo) at every fluid step but the
-# first (no split yet): "E envelopes of its strip, the last from H discs held (of N)"
+# the envelope per strip, from the rank's discs (owned + halo) at every fluid step, the first
+# included (the first split is made before it): "E envelopes of its strip, the last from H discs held (of N)"
 envs = [(int(m.group(1)), int(m.group(2)), int(m.group(3)), int(m.group(4))) for m in
         re.finditer(r"rank (\d+): at most .*? (\d+) envelopes of its strip, the last from (\d+) discs"
                     r" held \(of (\d+)\)", log)]
-check("envelopePerRank", len(envs) == 2 and all(e[1] == nFluid - 1 and e[2] <= 1.1 * e[3] / 2 for e in envs),
+check("envelopePerRank", len(envs) == 2 and all(e[1] == nFluid and e[2] <= 1.1 * e[3] / 2 for e in envs),
       ", ".join(f"rank {e[0]}: {e[1]} envelopes of its strip in {nFluid} fluid steps, the last from {e[2]} of"
                 f" {e[3]} discs" for e in sorted(envs)))
 # the flight rule per strip, on the rank's discs, at every fluid step: "R flight rules of its

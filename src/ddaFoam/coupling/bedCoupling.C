@@ -461,6 +461,8 @@ Foam::ddaFoam::bedCoupling::bedCoupling
         // each rank's guard watches the rank's part, which keeps the last
         // good state
         decomposition_->keepLastGood(scene_.shareGuard(*decomposition_));
+        // split before the first fluid step: no step on the whole scene
+        decomposition_->start(scene_.world());
     }
 
     // a periodic scene (the bed tangent is then +-x): the discs wrap, the

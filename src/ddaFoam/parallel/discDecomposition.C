@@ -1255,6 +1255,18 @@ bool Foam::ddaFoam::discDecomposition::restoreLastGood(dda::World& scene)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
 
+void Foam::ddaFoam::discDecomposition::start(const dda::World& whole)
+{
+    const double c0 = cpuNow();
+    split(whole, whole.contacts.contacts);
+    cpuSplit_ += cpuNow() - c0;
+    // the state as read, with its contacts, is the guard's reference: the
+    // last good state until the guard keeps one
+    guardView(whole);
+    guardLooked(true);
+}
+
+
 void Foam::ddaFoam::discDecomposition::advance
 (
     bodyScene& scene,
@@ -1273,17 +1285,11 @@ void Foam::ddaFoam::discDecomposition::advance
     double splitCpu = 0;
     if (!world_)
     {
-        split(whole, whole.contacts.contacts);
-        splitCpu += cpuNow() - c0;
-        // the state as read, with its contacts, is the guard's reference:
-        // the last good state until the guard keeps one
-        if (!good_)
-        {
-            guardView(whole);
-            guardLooked(true);
-        }
+        FatalErrorInFunction
+            << "discDecomposition: advance before start (the first split)"
+            << exit(FatalError);
     }
-    else if (imbalanced())
+    if (imbalanced())
     {
         // the scene's discs are current between fluid steps, the loads of
         // the discs owned here now set by the caller

@@ -456,6 +456,12 @@ public:
 
     // Member Functions
 
+        //- The first split, of the whole scene as read (its contacts
+        //  included), each rank's World the guard's last good state until
+        //  the guard keeps one; before the first fluid step, after
+        //  keepLastGood (collective)
+        void start(const dda::World& whole);
+
         //- Advances scene.world() by dt in nSub sub-steps, every rank its
         //  strip; the whole scene's discs gathered at the end (collective).
         //  beforeStep(h) sets before each sub-step the loads of the discs
