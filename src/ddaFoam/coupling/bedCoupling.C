@@ -461,8 +461,14 @@ Foam::ddaFoam::bedCoupling::bedCoupling
         // each rank's guard watches the rank's part, which keeps the last
         // good state
         decomposition_->keepLastGood(scene_.shareGuard(*decomposition_));
-        // split before the first fluid step: no step on the whole scene
-        decomposition_->start(scene_.world());
+        // split before the first fluid step: no step on the whole scene.
+        // The envelope and the flight rule go per strip when the bed
+        // tangent is +-x (a strip of x an interval of s); else they read
+        // the whole scene, which every merge then gathers
+        const bool alongX =
+            exposure_.nx() == 0 && std::abs(exposure_.ny()) == 1
+         && membership_.nx() == 0 && std::abs(membership_.ny()) == 1;
+        decomposition_->start(scene_.world(), !alongX);
     }
 
     // a periodic scene (the bed tangent is then +-x): the discs wrap, the

@@ -219,7 +219,8 @@ Foam::ddaFoam::discDecomposition::discDecomposition
     cpuHandOver_(0),
     cpuNewWorld_(0),
     cpuWorldBuild_(0),
-    inBed_(nullptr)
+    inBed_(nullptr),
+    wholeScene_(true)
 {
     const dda::World& w = scene.world();
     const double dMax = w.largestDiameter;
@@ -780,12 +781,15 @@ bool Foam::ddaFoam::discDecomposition::merge
 {
     const dda::World& w = *world_;
 
-    // this rank's owned discs, the state terms of the energy over them and
-    // over the contacts of which it owns the first disc (the sums of
-    // World::updateEnergy), and for the flight rule the owned discs that
-    // touch neither a wall nor a disc of the bed (few: the others touch):
-    // this rank's World holds every contact of its owned discs
-    const std::vector<char> loose = untouched();
+    // the state terms of the energy over this rank's owned discs and over
+    // the contacts of which it owns the first disc (the sums of
+    // World::updateEnergy); when the coupling reads the whole scene between
+    // writes (wholeScene_), the owned discs too and, for the flight rule,
+    // those that touch neither a wall nor a disc of the bed (few: the
+    // others touch): this rank's World holds every contact of its owned
+    // discs
+    const std::vector<char> loose =
+        wholeScene_ ? untouched() : std::vector<char>(w.discs.size(), 0);
     label nOwned = 0, nTouching = 0;
     double kinetic = 0, gravitational = 0, elasticN = 0, elasticT = 0;
     for (const dda::Disc& d : w.discs)
@@ -808,12 +812,13 @@ bool Foam::ddaFoam::discDecomposition::merge
     {
         nTouching += loose[a] ? 1 : 0;
     }
+    const label nSent = wholeScene_ ? nOwned : 0;
     const label head = 11;
     List<scalarList> all(nProcs_);
     scalarList& mine = all[myProc_];
-    mine.setSize(head + discValues*nOwned + nTouching);
+    mine.setSize(head + discValues*nSent + nTouching);
     label m = 0;
-    mine[m++] = nOwned;
+    mine[m++] = nSent;
     mine[m++] = nTouching;
     mine[m++] = w.energy.externalWork - work0_;
     mine[m++] = w.energy.dissipatedFriction - friction0_;
@@ -824,7 +829,7 @@ bool Foam::ddaFoam::discDecomposition::merge
     mine[m++] = elasticN;
     mine[m++] = elasticT;
     mine[m++] = failed ? 1 : 0;
-    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    for (std::size_t a = 0; a < w.discs.size() && nSent > 0; ++a)
     {
         const dda::Disc& d = w.discs[a];
         if (d.halo) continue;
@@ -837,13 +842,15 @@ bool Foam::ddaFoam::discDecomposition::merge
     Pstream::gatherList(all);
     Pstream::scatterList(all);
 
-    // the discs of the whole scene, on every rank; the sums in rank order.
-    // The scene keeps no contacts between writes (completeScene)
+    // the sums in rank order, and (wholeScene_) the discs of the whole
+    // scene on every rank. The scene keeps no contacts between writes, nor
+    // (!wholeScene_) the current states of the discs of other ranks
+    // (completeScene)
     double work = 0, friction = 0, damping = 0, overlap = 0;
     bool anyFailed = false;
     dda::EnergyBudget& e = scene.energy;
     e.kinetic = e.gravitational = e.elasticNormal = e.elasticTangential = 0;
-    std::vector<char> touches(scene.discs.size(), 1);
+    std::vector<char> touches(wholeScene_ ? scene.discs.size() : 0, 1);
     for (int p = 0; p < nProcs_; ++p)
     {
         const scalarList& buf = all[p];
@@ -866,7 +873,7 @@ bool Foam::ddaFoam::discDecomposition::merge
     }
     // the rule marks a disc that touches as a wall contact would
     touching_.clear();
-    for (std::size_t i = 0; i < touches.size(); ++i)
+    for (std::size_t i = 0; i < touches.size() && wholeScene_; ++i)
     {
         if (touches[i]) touching_.emplace_back(int(i), -1);
     }
@@ -1173,7 +1180,53 @@ bool Foam::ddaFoam::discDecomposition::flightRule
 
 void Foam::ddaFoam::discDecomposition::completeScene(bodyScene& scene) const
 {
+    if (!wholeScene_) gatherStates(*world_, local_, scene.world());
     gatherContacts(ownedContacts(), scene.world());
+}
+
+
+void Foam::ddaFoam::discDecomposition::gatherStates
+(
+    const dda::World& w,
+    const std::vector<int>& ids,
+    dda::World& target
+) const
+{
+    List<scalarList> all(nProcs_);
+    scalarList& mine = all[myProc_];
+    label nOwned = 0;
+    for (const dda::Disc& d : w.discs) nOwned += d.halo ? 0 : 1;
+    mine.setSize(discValues*nOwned);
+    label m = 0;
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    {
+        const dda::Disc& d = w.discs[a];
+        if (d.halo) continue;
+        packState(d, ids[a], mine, m);
+    }
+    Pstream::gatherList(all);
+    if (!Pstream::master()) return;
+    for (const scalarList& buf : all)
+    {
+        for (label j = 0; j + discValues <= buf.size(); j += discValues)
+        {
+            unpackState(buf.cdata() + j, target);
+        }
+    }
+}
+
+
+void Foam::ddaFoam::discDecomposition::ownedIntoScene(dda::World& whole) const
+{
+    const dda::World& w = *world_;
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    {
+        if (w.discs[a].halo) continue;
+        dda::Disc& d = whole.discs[local_[a]];
+        const dda::Disc& s = w.discs[a];
+        d.x = s.x; d.y = s.y; d.theta = s.theta;
+        d.vx = s.vx; d.vy = s.vy; d.omega = s.omega;
+    }
 }
 
 
@@ -1219,32 +1272,12 @@ bool Foam::ddaFoam::discDecomposition::restoreLastGood(dda::World& scene)
     const dda::World& g = *good_;
     label nOwned = 0;
     for (const dda::Disc& d : g.discs) nOwned += d.halo ? 0 : 1;
-    List<scalarList> all(nProcs_);
-    scalarList& mine = all[myProc_];
-    mine.setSize(discValues*nOwned);
-    label m = 0;
-    for (std::size_t a = 0; a < g.discs.size(); ++a)
-    {
-        const dda::Disc& d = g.discs[a];
-        if (d.halo) continue;
-        packState(d, goodLocal_[a], mine, m);
-    }
     std::vector<dda::Contact> contacts = contactsOfOwned(g, goodLocal_);
     Pout<< "discDecomposition: rank " << myProc_ << " restores its part of"
         << " the last good state at time " << g.time << ": "
         << label(g.discs.size()) << " discs held, " << nOwned << " owned, "
         << label(contacts.size()) << " contacts" << endl;
-    Pstream::gatherList(all);
-    if (Pstream::master())
-    {
-        for (const scalarList& buf : all)
-        {
-            for (label j = 0; j + discValues <= buf.size(); j += discValues)
-            {
-                unpackState(buf.cdata() + j, scene);
-            }
-        }
-    }
+    gatherStates(g, goodLocal_, scene);
     scene.energy = g.energy;
     scene.time = g.time;
     scene.diagnostics = g.diagnostics;
@@ -1255,8 +1288,13 @@ bool Foam::ddaFoam::discDecomposition::restoreLastGood(dda::World& scene)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
 
-void Foam::ddaFoam::discDecomposition::start(const dda::World& whole)
+void Foam::ddaFoam::discDecomposition::start
+(
+    const dda::World& whole,
+    const bool wholeScene
+)
 {
+    wholeScene_ = wholeScene;
     const double c0 = cpuNow();
     split(whole, whole.contacts.contacts);
     cpuSplit_ += cpuNow() - c0;
@@ -1336,14 +1374,7 @@ void Foam::ddaFoam::discDecomposition::advance
             // the loads of this rank's owned discs from their state (the
             // loads of the others are their owners' to set); taken into its
             // World
-            for (std::size_t a = 0; a < w->discs.size(); ++a)
-            {
-                if (w->discs[a].halo) continue;
-                dda::Disc& d = whole.discs[local_[a]];
-                const dda::Disc& s = w->discs[a];
-                d.x = s.x; d.y = s.y; d.theta = s.theta;
-                d.vx = s.vx; d.vy = s.vy; d.omega = s.omega;
-            }
+            ownedIntoScene(whole);
             if (failure.empty()) loads(*w);
             takeLoads(whole);
         }
@@ -1373,9 +1404,11 @@ void Foam::ddaFoam::discDecomposition::advance
             if (beforeStep)
             {
                 // a disc handed over here has its loads from its former
-                // owner: set them here, from the same (merged) state; a
-                // failure goes with the next exchange (this rank skips the
-                // step, every rank stops at the next sub-step)
+                // owner: set them here, from the same state (handed over
+                // with it); a failure goes with the next exchange (this
+                // rank skips the step, every rank stops at the next
+                // sub-step)
+                ownedIntoScene(whole);
                 loads(*w);
                 takeLoads(whole);
             }

@@ -308,6 +308,10 @@ private:
         //  scene; none: every disc) for the fluid step being advanced
         const std::vector<char>* inBed_;
 
+        //- The coupling reads the whole scene's discs between writes (a bed
+        //  tangent not along +-x): every merge gathers them on every rank
+        bool wholeScene_;
+
 
     // Private Member Functions
 
@@ -438,6 +442,19 @@ private:
         //  key order
         std::vector<dda::Contact> ownedContacts() const;
 
+        //- The states of the owned discs of every rank's w (ids: their
+        //  global ids by index in w) into target on the master (collective)
+        void gatherStates
+        (
+            const dda::World& w,
+            const std::vector<int>& ids,
+            dda::World& target
+        ) const;
+
+        //- The states of this rank's owned discs into the whole scene's
+        //  (the caller's loads read them there)
+        void ownedIntoScene(dda::World& whole) const;
+
         //- The contacts of every rank (mine: this rank's, global ids) into
         //  target on the master, in key order (collective)
         void gatherContacts
@@ -459,8 +476,11 @@ public:
         //- The first split, of the whole scene as read (its contacts
         //  included), each rank's World the guard's last good state until
         //  the guard keeps one; before the first fluid step, after
-        //  keepLastGood (collective)
-        void start(const dda::World& whole);
+        //  keepLastGood (collective). wholeScene: the coupling reads the
+        //  whole scene's discs between writes (a bed tangent not along
+        //  +-x), so every merge gathers them on every rank; else the
+        //  master gathers them before it writes (completeScene)
+        void start(const dda::World& whole, bool wholeScene);
 
         //- Advances scene.world() by dt in nSub sub-steps, every rank its
         //  strip; the whole scene's discs gathered at the end (collective).
@@ -523,7 +543,8 @@ public:
         //  applies it over the whole scene with touching())
         bool flightRule(dda::BedMembership& membership, double dt);
 
-        //- The contacts of the scene on the master, before it writes
+        //- The discs' states (unless every merge gathers them) and the
+        //  contacts of the scene on the master, before it writes
         //  (collective)
         void completeScene(bodyScene& scene) const;
 
