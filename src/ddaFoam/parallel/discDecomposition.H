@@ -14,7 +14,9 @@ Description
     period, the first and last ranks are then neighbours): at the start,
     and again at a split when a strip's count departs from N/P by more than
     coupling { maxImbalance 0.1; } of it (checked at every new split and at
-    the start of every fluid step, from the same discs on every rank).
+    the start of every fluid step from each rank's count of its owned discs
+    per strip, summed over the ranks). The first split is made before the
+    first fluid step (start), from the scene as read.
     At a split a rank owns the discs whose centre is in its strip and holds,
     besides, a HALO: every disc of another strip whose centre is within
         W = (1 + broadPhaseMargin) d_max + d_max + 2 X,
@@ -62,11 +64,14 @@ Description
     apart, out of contact. A disc deep in a strip may move W-wide distances
     without a split, a disc near an edge d_max/2 + X: a wider halo (a few
     more discs exchanged every sub-step) for fewer splits. At a new split
-    the owned discs' states are gathered on every rank, each rank sends the
-    contacts of which it owns the first disc to the ranks that will hold
-    both discs, and every rank splits again: a disc that crossed a strip
-    edge changes owner with its contacts, and the loads of the grains in
-    flight are set again on their new owners.
+    the owned discs' centres are gathered on every rank (one double per
+    disc; every rank derives the new owners and lists from them), each rank
+    sends the contacts of which it owns the first disc to the ranks that
+    will hold both discs and the discs it owned to the other ranks that
+    hold them now, and builds its new World from its old one and the discs
+    received, in increasing global id: a disc that crossed a strip edge
+    changes owner with its contacts, and the loads of the grains in flight
+    are set again on their new owners.
 
     Exposure (envelope): each rank computes the bed's envelope over its
     strip from the discs its World holds, owned and halo, clipped to the
@@ -81,8 +86,8 @@ Description
     (g_j >= e_j): the reach rule that keeps the contacts keeps the
     envelope too, and no wider halo is needed. The halo discs' positions
     are their owners' to the bit (the kick above). This needs the bed
-    tangent along +-x (s = +-x exactly); another bed normal, or the first
-    fluid step (no split yet), takes the envelope of the whole scene.
+    tangent along +-x (s = +-x exactly); another bed normal takes the
+    envelope of the whole scene.
 
     Flight rule: each rank applies the rule (dda::BedMembership) to the
     discs its World holds, from their entries of the scene's membership,
@@ -96,15 +101,18 @@ Description
     along +-x (the clearance looks along -n); else the rule runs over the
     whole scene with the merge's touching discs (touching()).
 
-    The rest of the coupling reads the whole scene (bodyScene::world()) on
-    every rank for its discs only: after the sub-steps of a fluid step each rank sends
-    every rank its owned discs' states, its share of the energy and, for
-    the flight rule, its owned discs that touch neither a wall nor a disc
+    After the sub-steps of a fluid step each rank sends every rank its
+    share of the energy (no disc): between writes a rank holds its own
+    World, and of the whole scene (bodyScene::world()) the per-disc values
+    the coupling sets on its owned discs (loads) or reads (diameters).
+    With a bed tangent not along +-x the coupling reads the whole scene's
+    discs, and every merge sends besides the owned discs' states and, for
+    the flight rule, the owned discs that touch neither a wall nor a disc
     of the bed (its World holds every contact of its owned discs; the
     others, most of the scene, touch: touching() gives them as wall
-    contacts); the scene keeps no contacts. completeScene gathers them to the
-    master before it writes, in key order: the files are those of a serial
-    or replicated run. Each rank's guard looks at the rank's own World
+    contacts). The scene keeps no contacts. completeScene gathers the owned
+    discs' states and the contacts to the master before it writes, in key
+    order: the files are those of a serial or replicated run. Each rank's guard looks at the rank's own World
     (owned and halo discs, their contacts) with the scene's budget, time and
     overlap in it (guardView), the verdicts reduced over the ranks
     (bodyScene::look); the last good state is each rank's copy of that
