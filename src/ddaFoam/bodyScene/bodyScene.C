@@ -29,6 +29,7 @@
 #include <ctime>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
@@ -947,18 +948,54 @@ void Foam::ddaFoam::bodyScene::waitForMaster() const
 }
 
 
-std::string Foam::ddaFoam::bodyScene::everyRanksText(const std::string& mine)
+std::string Foam::ddaFoam::bodyScene::everyRanksText
+(
+    const std::string& mine,
+    const bool nameRanks
+)
 {
     if (!Pstream::parRun()) return mine;
     List<string> all(Pstream::nProcs());
     all[Pstream::myProcNo()] = mine;
     Pstream::gatherList(all);
     Pstream::scatterList(all);
-    std::string joined;
-    for (const string& s : all)
+    // nameRanks: one line per distinct text, after the ranks that gave it
+    // (the guard's verdict on the scene's budget reads the same on every
+    // rank that finds it)
+    std::vector<std::pair<std::string, std::vector<label>>> texts;
+    forAll(all, r)
     {
-        if (s.empty()) continue;
-        joined += (joined.empty() ? "" : "\n    ") + std::string(s);
+        if (all[r].empty()) continue;
+        auto same = std::find_if
+        (
+            texts.begin(), texts.end(),
+            [&](const auto& t) { return nameRanks && t.first == all[r]; }
+        );
+        if (same == texts.end())
+        {
+            texts.push_back({std::string(all[r]), {r}});
+        }
+        else
+        {
+            same->second.push_back(r);
+        }
+    }
+    std::string joined;
+    for (const auto& t : texts)
+    {
+        std::string who;
+        if (nameRanks)
+        {
+            const std::vector<label>& ranks = t.second;
+            who = ranks.size() == 1 ? "rank " : "ranks ";
+            for (std::size_t k = 0; k < ranks.size(); ++k)
+            {
+                if (k > 0) who += k + 1 == ranks.size() ? " and " : ", ";
+                who += std::to_string(ranks[k]);
+            }
+            who += ": ";
+        }
+        joined += (joined.empty() ? "" : "\n    ") + who + t.first;
     }
     return joined;
 }
@@ -992,7 +1029,8 @@ dda::GuardVerdict Foam::ddaFoam::bodyScene::look
         reduce(ok, andOp<bool>());
         if (!ok)
         {
-            const std::string why = everyRanksText(v.ok() ? "" : v.message);
+            const std::string why =
+                everyRanksText(v.ok() ? "" : v.message, true);
             if (v.ok())
             {
                 v.failure = dda::GuardFailure::nonFinite;

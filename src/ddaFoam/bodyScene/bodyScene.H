@@ -270,8 +270,13 @@ class bodyScene
         void waitForMaster() const;
 
         //- The non-empty texts of every rank, in rank order, on every rank
-        //  (collective in a parallel run)
-        static std::string everyRanksText(const std::string& mine);
+        //  (collective in a parallel run); nameRanks: each distinct text
+        //  once, after the ranks that gave it ("ranks 0 and 1: ...")
+        static std::string everyRanksText
+        (
+            const std::string& mine,
+            bool nameRanks = false
+        );
 
         //- The energy rows written so far onto the disk, before a stop (a
         //  parallel stop aborts without closing the file)
