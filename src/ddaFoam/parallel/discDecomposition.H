@@ -424,10 +424,10 @@ private:
         //  the bed (*inBed_) in a contact with gN < 0
         std::vector<char> untouched() const;
 
-        //- Every rank's owned discs into scene, with the energy budget
-        //  and the flight rule's touching discs (collective); the scene's contacts are
-        //  dropped. failed: this rank's last sub-step failed; whether any
-        //  rank's did
+        //- The energy budget of every rank into scene, and with
+        //  wholeScene_ every rank's owned discs and the flight rule's
+        //  touching discs (collective); the scene's contacts are dropped.
+        //  failed: this rank's last sub-step failed; whether any rank's did
         bool merge(dda::World& scene, label nSub, bool failed = false);
 
         //- One sub-step of w by h; empty, or why it failed (this rank, the
@@ -491,11 +491,12 @@ public:
         void start(const dda::World& whole, bool wholeScene);
 
         //- Advances scene.world() by dt in nSub sub-steps, every rank its
-        //  strip; the whole scene's discs gathered at the end (collective).
+        //  strip; the energy budget (and with a bed tangent not along +-x
+        //  the whole scene's discs) gathered at the end (collective).
         //  beforeStep(h) sets before each sub-step the loads of the discs
         //  this rank owns (owns(i)) in scene.world() from their state, which
-        //  is current there for them (the other discs' are of the last
-        //  merge: their owners set their loads). inBed: the flight rule's
+        //  is current there for them (the other discs' are stale: their
+        //  owners set their loads). inBed: the flight rule's
         //  mask of the bed's discs (BedMembership::inBed), for touching().
         //  afterSplit: after a new split, before beforeStep, sets the loads
         //  of the discs this rank owns now in scene.world() (the caller's
