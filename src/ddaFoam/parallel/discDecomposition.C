@@ -35,6 +35,10 @@ constexpr int discValues = 7;
 //- Doubles per contact of the merge (Contact.hpp, disc kinds)
 constexpr int contactValues = 15;
 
+//- Doubles per disc handed over at a split: x y theta vx vy omega d rho
+//  fixed Fx Fy T (the World computes mass, inertia, volume from d, rho)
+constexpr int handOverValues = 12;
+
 double cpuNow()
 {
     return double(std::clock())/CLOCKS_PER_SEC;
@@ -215,14 +219,20 @@ Foam::ddaFoam::discDecomposition::discDecomposition
     cpuHandOver_(0),
     cpuNewWorld_(0),
     cpuWorldBuild_(0),
-    inBed_(nullptr)
+    inBed_(nullptr),
+    wholeScene_(true)
 {
     const dda::World& w = scene.world();
     const double dMax = w.largestDiameter;
     const double reach = readHaloReach(couplingDict)*dMax;
     width_ = (1 + w.settings.broadPhaseMargin)*dMax + dMax + 2*reach;
     allowed_ = 0.5*dMax + reach;
-    setEdges(w);
+    {
+        std::vector<double> xs;
+        xs.reserve(w.discs.size());
+        for (const dda::Disc& d : w.discs) xs.push_back(d.x);
+        setEdges(std::move(xs));
+    }
     Info<< "ddaPisoFoam: discDecomposition shared: " << nProcs_
         << " strips along x, edges (";
     for (std::size_t e = 0; e < edges_.size(); ++e)
@@ -286,12 +296,9 @@ double Foam::ddaFoam::discDecomposition::edgeDistance
 }
 
 
-void Foam::ddaFoam::discDecomposition::setEdges(const dda::World& scene)
+void Foam::ddaFoam::discDecomposition::setEdges(std::vector<double> xs)
 {
     // edges at equal disc counts of the centres
-    std::vector<double> xs;
-    xs.reserve(scene.discs.size());
-    for (const dda::Disc& d : scene.discs) xs.push_back(d.x);
     std::sort(xs.begin(), xs.end());
     const std::size_t n = xs.size();
     edges_.clear();
@@ -304,11 +311,18 @@ void Foam::ddaFoam::discDecomposition::setEdges(const dda::World& scene)
 }
 
 
-bool Foam::ddaFoam::discDecomposition::imbalanced(const dda::World& scene) const
+bool Foam::ddaFoam::discDecomposition::imbalanced() const
 {
-    std::vector<label> count(nProcs_, 0);
-    for (const dda::Disc& d : scene.discs) ++count[ownerOf(d.x)];
-    const double share = double(scene.discs.size())/nProcs_;
+    // each rank counts its owned discs per strip, the counts summed (exact
+    // in any order): the decision of a count over the whole scene
+    List<label> count(nProcs_, 0);
+    for (const dda::Disc& d : world_->discs)
+    {
+        if (!d.halo) ++count[ownerOf(d.x)];
+    }
+    Pstream::listCombineGather(count, plusEqOp<label>());
+    Pstream::listCombineScatter(count);
+    const double share = double(owner_.size())/nProcs_;
     for (const label c : count)
     {
         if (std::abs(c - share) > maxImbalance_*share) return true;
@@ -317,18 +331,50 @@ bool Foam::ddaFoam::discDecomposition::imbalanced(const dda::World& scene) const
 }
 
 
+std::vector<double> Foam::ddaFoam::discDecomposition::gatherCentres() const
+{
+    // one double per disc from its owner, in the owner's increasing global
+    // ids: every rank knows every rank's list from owner_
+    List<scalarList> all(nProcs_);
+    {
+        DynamicList<scalar> mine;
+        for (const dda::Disc& d : world_->discs)
+        {
+            if (!d.halo) mine.append(d.x);
+        }
+        all[myProc_].transfer(mine);
+    }
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    std::vector<label> next(nProcs_, 0);
+    std::vector<double> xs(owner_.size());
+    for (std::size_t i = 0; i < xs.size(); ++i)
+    {
+        const int p = owner_[i];
+        xs[i] = all[p][next[p]++];
+    }
+    return xs;
+}
+
+
 void Foam::ddaFoam::discDecomposition::resplit(const dda::World& scene)
 {
-    // every rank decides from the same discs: the same edges everywhere
-    if (imbalanced(scene))
+    const double c0 = cpuNow();
+    // every rank decides from the same centres: the same edges everywhere
+    const std::vector<double> xs = gatherCentres();
+    if (imbalanced())
     {
-        setEdges(scene);
+        setEdges(xs);
         ++rebalances_;
     }
-    const double c0 = cpuNow();
-    const std::vector<dda::Contact> contacts = handOverContacts(scene);
+    const std::vector<dda::Contact> contacts = handOverContacts(scene, xs);
     const double c1 = cpuNow();
-    split(scene, contacts);
+    const std::vector<int> before(owner_), beforeLocal(local_);
+    const std::vector<int> beforeIndex(localIndex_);
+    assign(scene, xs);
+    std::vector<dda::Disc> discs =
+        handOverDiscs(scene, xs, before, beforeLocal, beforeIndex);
+    build(scene, std::move(discs), contacts);
     cpuHandOver_ += c1 - c0;
     cpuNewWorld_ += cpuNow() - c1;
 }
@@ -337,22 +383,21 @@ void Foam::ddaFoam::discDecomposition::resplit(const dda::World& scene)
 bool Foam::ddaFoam::discDecomposition::heldBy
 (
     const dda::World& scene,
-    int i,
+    double x,
     int p
 ) const
 {
-    const double x = scene.discs[i].x;
     return ownerOf(x) == p || gapTo(scene, x, p) <= width_;
 }
 
 
-void Foam::ddaFoam::discDecomposition::split
+void Foam::ddaFoam::discDecomposition::assign
 (
     const dda::World& scene,
-    const std::vector<dda::Contact>& contacts
+    const std::vector<double>& xs
 )
 {
-    const std::size_t n = scene.discs.size();
+    const std::size_t n = xs.size();
     // the discs this rank now owns that another rank owned at the split
     // before: handed over here with their contacts
     const std::vector<int> before(owner_);
@@ -363,7 +408,7 @@ void Foam::ddaFoam::discDecomposition::split
     recvFrom_.assign(nProcs_, std::vector<int>());
     for (std::size_t i = 0; i < n; ++i)
     {
-        owner_[i] = ownerOf(scene.discs[i].x);
+        owner_[i] = ownerOf(xs[i]);
         if (before.size() == n && owner_[i] == myProc_ && before[i] != myProc_)
         {
             ++handedOver_;
@@ -371,18 +416,18 @@ void Foam::ddaFoam::discDecomposition::split
     }
     for (std::size_t i = 0; i < n; ++i)
     {
-        const dda::Disc& d = scene.discs[i];
+        const bool fixed = fixed_[i] != 0;
         const int o = owner_[i];
-        if (heldBy(scene, int(i), myProc_))
+        if (heldBy(scene, xs[i], myProc_))
         {
             localIndex_[i] = int(local_.size());
             local_.push_back(int(i));
-            if (o != myProc_ && !d.fixed) recvFrom_[o].push_back(int(i));
+            if (o != myProc_ && !fixed) recvFrom_[o].push_back(int(i));
         }
-        if (o != myProc_ || d.fixed) continue;
+        if (o != myProc_ || fixed) continue;
         for (int p = 0; p < nProcs_; ++p)
         {
-            if (p != myProc_ && gapTo(scene, d.x, p) <= width_)
+            if (p != myProc_ && gapTo(scene, xs[i], p) <= width_)
             {
                 sendTo_[p].push_back(int(i));
             }
@@ -394,20 +439,128 @@ void Foam::ddaFoam::discDecomposition::split
     {
         for (const int i : list) sent_[localIndex_[i]] = 1;
     }
+}
 
+
+std::vector<dda::Disc> Foam::ddaFoam::discDecomposition::handOverDiscs
+(
+    const dda::World& scene,
+    const std::vector<double>& xs,
+    const std::vector<int>& before,
+    const std::vector<int>& beforeLocal,
+    const std::vector<int>& beforeIndex
+) const
+{
+    // the discs this rank holds now that another rank owned: from their
+    // owners at the split before, each owner's list in increasing global id
+    // (both sides derive it from the owners and the new lists); the discs
+    // this rank owned from its own World, in which they are current
+    const dda::World& old = *world_;
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    {
+        std::vector<DynamicList<scalar>> out(nProcs_);
+        for (std::size_t a = 0; a < old.discs.size(); ++a)
+        {
+            const dda::Disc& d = old.discs[a];
+            if (d.halo) continue;
+            const double x = xs[std::size_t(beforeLocal[a])];
+            for (int p = 0; p < nProcs_; ++p)
+            {
+                if (p == myProc_ || !heldBy(scene, x, p)) continue;
+                const scalar v[handOverValues] =
+                {
+                    d.x, d.y, d.theta, d.vx, d.vy, d.omega, d.d, d.rho,
+                    d.fixed ? 1.0 : 0.0, d.extFx, d.extFy, d.extTorque
+                };
+                for (const scalar x : v) out[p].append(x);
+            }
+        }
+        for (int p = 0; p < nProcs_; ++p)
+        {
+            if (p == myProc_) continue;
+            UOPstream os(p, buffers);
+            os << scalarList(std::move(out[p]));
+        }
+    }
+    buffers.finishedSends();
+    List<scalarList> in(nProcs_);
+    for (int p = 0; p < nProcs_; ++p)
+    {
+        if (p == myProc_) continue;
+        UIPstream is(p, buffers);
+        is >> in[p];
+    }
+    std::vector<label> next(nProcs_, 0);
     std::vector<dda::Disc> discs;
     discs.reserve(local_.size());
-    label owned = 0;
+    for (const int i : local_)
+    {
+        const int q = before[i];
+        if (q == myProc_)
+        {
+            discs.push_back(old.discs[beforeIndex[i]]);
+        }
+        else
+        {
+            const scalar* v = in[q].cdata() + next[q];
+            next[q] += handOverValues;
+            dda::Disc d;
+            d.x = v[0]; d.y = v[1]; d.theta = v[2];
+            d.vx = v[3]; d.vy = v[4]; d.omega = v[5];
+            d.d = v[6]; d.rho = v[7]; d.fixed = v[8] != 0;
+            d.extFx = v[9]; d.extFy = v[10]; d.extTorque = v[11];
+            discs.push_back(d);
+        }
+        discs.back().halo = owner_[i] != myProc_;
+    }
+    return discs;
+}
+
+
+void Foam::ddaFoam::discDecomposition::split
+(
+    const dda::World& scene,
+    const std::vector<dda::Contact>& contacts
+)
+{
+    std::vector<double> xs;
+    xs.reserve(scene.discs.size());
+    fixed_.assign(scene.discs.size(), 0);
+    for (std::size_t i = 0; i < scene.discs.size(); ++i)
+    {
+        xs.push_back(scene.discs[i].x);
+        fixed_[i] = scene.discs[i].fixed ? 1 : 0;
+    }
+    assign(scene, xs);
+    std::vector<dda::Disc> discs;
+    discs.reserve(local_.size());
     for (const int i : local_)
     {
         discs.push_back(scene.discs[i]);
         discs.back().halo = owner_[i] != myProc_;
-        owned += discs.back().halo ? 0 : 1;
     }
+    build(scene, std::move(discs), contacts);
+}
+
+
+void Foam::ddaFoam::discDecomposition::build
+(
+    const dda::World& scene,
+    std::vector<dda::Disc> discs,
+    const std::vector<dda::Contact>& contacts
+)
+{
+    label owned = 0;
+    for (const dda::Disc& d : discs) owned += d.halo ? 0 : 1;
+    const std::size_t nHeld = discs.size();
+    world_.reset();
     try
     {
         const double c0 = cpuNow();
-        world_.reset(new dda::World(scene.settings, discs, scene.walls));
+        world_.reset
+        (
+            new dda::World(scene.settings, std::move(discs), scene.walls)
+        );
         cpuWorldBuild_ += cpuNow() - c0;
     }
     catch (const dda::Error& e)
@@ -435,10 +588,10 @@ void Foam::ddaFoam::discDecomposition::split
     work0_ = w.energy.externalWork;
     friction0_ = w.energy.dissipatedFriction;
     damping0_ = w.energy.dissipatedDamping;
-    x0_.resize(discs.size());
-    y0_.resize(discs.size());
-    reach_.resize(discs.size());
-    for (std::size_t a = 0; a < discs.size(); ++a)
+    x0_.resize(nHeld);
+    y0_.resize(nHeld);
+    reach_.resize(nHeld);
+    for (std::size_t a = 0; a < nHeld; ++a)
     {
         x0_[a] = w.discs[a].x;
         y0_[a] = w.discs[a].y;
@@ -454,7 +607,7 @@ void Foam::ddaFoam::discDecomposition::split
     if (splits_ == 1)
     {
         Pout<< "discDecomposition: rank " << myProc_ << " holds "
-            << local_.size() << " of " << n << " discs: " << owned
+            << local_.size() << " of " << owner_.size() << " discs: " << owned
             << " owned + " << label(local_.size()) - owned << " halo" << endl;
     }
 }
@@ -628,12 +781,15 @@ bool Foam::ddaFoam::discDecomposition::merge
 {
     const dda::World& w = *world_;
 
-    // this rank's owned discs, the state terms of the energy over them and
-    // over the contacts of which it owns the first disc (the sums of
-    // World::updateEnergy), and for the flight rule the owned discs that
-    // touch neither a wall nor a disc of the bed (few: the others touch):
-    // this rank's World holds every contact of its owned discs
-    const std::vector<char> loose = untouched();
+    // the state terms of the energy over this rank's owned discs and over
+    // the contacts of which it owns the first disc (the sums of
+    // World::updateEnergy); when the coupling reads the whole scene between
+    // writes (wholeScene_), the owned discs too and, for the flight rule,
+    // those that touch neither a wall nor a disc of the bed (few: the
+    // others touch): this rank's World holds every contact of its owned
+    // discs
+    const std::vector<char> loose =
+        wholeScene_ ? untouched() : std::vector<char>(w.discs.size(), 0);
     label nOwned = 0, nTouching = 0;
     double kinetic = 0, gravitational = 0, elasticN = 0, elasticT = 0;
     for (const dda::Disc& d : w.discs)
@@ -656,12 +812,13 @@ bool Foam::ddaFoam::discDecomposition::merge
     {
         nTouching += loose[a] ? 1 : 0;
     }
+    const label nSent = wholeScene_ ? nOwned : 0;
     const label head = 11;
     List<scalarList> all(nProcs_);
     scalarList& mine = all[myProc_];
-    mine.setSize(head + discValues*nOwned + nTouching);
+    mine.setSize(head + discValues*nSent + nTouching);
     label m = 0;
-    mine[m++] = nOwned;
+    mine[m++] = nSent;
     mine[m++] = nTouching;
     mine[m++] = w.energy.externalWork - work0_;
     mine[m++] = w.energy.dissipatedFriction - friction0_;
@@ -672,7 +829,7 @@ bool Foam::ddaFoam::discDecomposition::merge
     mine[m++] = elasticN;
     mine[m++] = elasticT;
     mine[m++] = failed ? 1 : 0;
-    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    for (std::size_t a = 0; a < w.discs.size() && nSent > 0; ++a)
     {
         const dda::Disc& d = w.discs[a];
         if (d.halo) continue;
@@ -685,13 +842,15 @@ bool Foam::ddaFoam::discDecomposition::merge
     Pstream::gatherList(all);
     Pstream::scatterList(all);
 
-    // the discs of the whole scene, on every rank; the sums in rank order.
-    // The scene keeps no contacts between writes (completeScene)
+    // the sums in rank order, and (wholeScene_) the discs of the whole
+    // scene on every rank. The scene keeps no contacts between writes, nor
+    // (!wholeScene_) the current states of the discs of other ranks
+    // (completeScene)
     double work = 0, friction = 0, damping = 0, overlap = 0;
     bool anyFailed = false;
     dda::EnergyBudget& e = scene.energy;
     e.kinetic = e.gravitational = e.elasticNormal = e.elasticTangential = 0;
-    std::vector<char> touches(scene.discs.size(), 1);
+    std::vector<char> touches(wholeScene_ ? scene.discs.size() : 0, 1);
     for (int p = 0; p < nProcs_; ++p)
     {
         const scalarList& buf = all[p];
@@ -714,7 +873,7 @@ bool Foam::ddaFoam::discDecomposition::merge
     }
     // the rule marks a disc that touches as a wall contact would
     touching_.clear();
-    for (std::size_t i = 0; i < touches.size(); ++i)
+    for (std::size_t i = 0; i < touches.size() && wholeScene_; ++i)
     {
         if (touches[i]) touching_.emplace_back(int(i), -1);
     }
@@ -740,11 +899,12 @@ bool Foam::ddaFoam::discDecomposition::merge
 std::vector<dda::Contact>
 Foam::ddaFoam::discDecomposition::handOverContacts
 (
-    const dda::World& scene
+    const dda::World& scene,
+    const std::vector<double>& xs
 ) const
 {
     // every contact of which this rank owns the first disc, to every rank
-    // that will hold both its discs (scene: the discs' states now)
+    // that will hold both its discs (xs: the discs' centres now)
     const dda::World& w = *world_;
     std::vector<dda::Contact> mine;
     std::vector<DynamicList<scalar>> out(nProcs_);
@@ -756,7 +916,11 @@ Foam::ddaFoam::discDecomposition::handOverContacts
         g.k = c.wall ? c.k : local_[c.k];
         for (int p = 0; p < nProcs_; ++p)
         {
-            if (!heldBy(scene, g.i, p) || (!g.wall && !heldBy(scene, g.k, p)))
+            if
+            (
+                !heldBy(scene, xs[g.i], p)
+             || (!g.wall && !heldBy(scene, xs[g.k], p))
+            )
             {
                 continue;
             }
@@ -1016,7 +1180,53 @@ bool Foam::ddaFoam::discDecomposition::flightRule
 
 void Foam::ddaFoam::discDecomposition::completeScene(bodyScene& scene) const
 {
+    if (!wholeScene_) gatherStates(*world_, local_, scene.world());
     gatherContacts(ownedContacts(), scene.world());
+}
+
+
+void Foam::ddaFoam::discDecomposition::gatherStates
+(
+    const dda::World& w,
+    const std::vector<int>& ids,
+    dda::World& target
+) const
+{
+    List<scalarList> all(nProcs_);
+    scalarList& mine = all[myProc_];
+    label nOwned = 0;
+    for (const dda::Disc& d : w.discs) nOwned += d.halo ? 0 : 1;
+    mine.setSize(discValues*nOwned);
+    label m = 0;
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    {
+        const dda::Disc& d = w.discs[a];
+        if (d.halo) continue;
+        packState(d, ids[a], mine, m);
+    }
+    Pstream::gatherList(all);
+    if (!Pstream::master()) return;
+    for (const scalarList& buf : all)
+    {
+        for (label j = 0; j + discValues <= buf.size(); j += discValues)
+        {
+            unpackState(buf.cdata() + j, target);
+        }
+    }
+}
+
+
+void Foam::ddaFoam::discDecomposition::ownedIntoScene(dda::World& whole) const
+{
+    const dda::World& w = *world_;
+    for (std::size_t a = 0; a < w.discs.size(); ++a)
+    {
+        if (w.discs[a].halo) continue;
+        dda::Disc& d = whole.discs[local_[a]];
+        const dda::Disc& s = w.discs[a];
+        d.x = s.x; d.y = s.y; d.theta = s.theta;
+        d.vx = s.vx; d.vy = s.vy; d.omega = s.omega;
+    }
 }
 
 
@@ -1062,32 +1272,12 @@ bool Foam::ddaFoam::discDecomposition::restoreLastGood(dda::World& scene)
     const dda::World& g = *good_;
     label nOwned = 0;
     for (const dda::Disc& d : g.discs) nOwned += d.halo ? 0 : 1;
-    List<scalarList> all(nProcs_);
-    scalarList& mine = all[myProc_];
-    mine.setSize(discValues*nOwned);
-    label m = 0;
-    for (std::size_t a = 0; a < g.discs.size(); ++a)
-    {
-        const dda::Disc& d = g.discs[a];
-        if (d.halo) continue;
-        packState(d, goodLocal_[a], mine, m);
-    }
     std::vector<dda::Contact> contacts = contactsOfOwned(g, goodLocal_);
     Pout<< "discDecomposition: rank " << myProc_ << " restores its part of"
         << " the last good state at time " << g.time << ": "
         << label(g.discs.size()) << " discs held, " << nOwned << " owned, "
         << label(contacts.size()) << " contacts" << endl;
-    Pstream::gatherList(all);
-    if (Pstream::master())
-    {
-        for (const scalarList& buf : all)
-        {
-            for (label j = 0; j + discValues <= buf.size(); j += discValues)
-            {
-                unpackState(buf.cdata() + j, scene);
-            }
-        }
-    }
+    gatherStates(g, goodLocal_, scene);
     scene.energy = g.energy;
     scene.time = g.time;
     scene.diagnostics = g.diagnostics;
@@ -1097,6 +1287,23 @@ bool Foam::ddaFoam::discDecomposition::restoreLastGood(dda::World& scene)
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
+
+void Foam::ddaFoam::discDecomposition::start
+(
+    const dda::World& whole,
+    const bool wholeScene
+)
+{
+    wholeScene_ = wholeScene;
+    const double c0 = cpuNow();
+    split(whole, whole.contacts.contacts);
+    cpuSplit_ += cpuNow() - c0;
+    // the state as read, with its contacts, is the guard's reference: the
+    // last good state until the guard keeps one
+    guardView(whole);
+    guardLooked(true);
+}
+
 
 void Foam::ddaFoam::discDecomposition::advance
 (
@@ -1116,17 +1323,11 @@ void Foam::ddaFoam::discDecomposition::advance
     double splitCpu = 0;
     if (!world_)
     {
-        split(whole, whole.contacts.contacts);
-        splitCpu += cpuNow() - c0;
-        // the state as read, with its contacts, is the guard's reference:
-        // the last good state until the guard keeps one
-        if (!good_)
-        {
-            guardView(whole);
-            guardLooked(true);
-        }
+        FatalErrorInFunction
+            << "discDecomposition: advance before start (the first split)"
+            << exit(FatalError);
     }
-    else if (imbalanced(whole))
+    if (imbalanced())
     {
         // the scene's discs are current between fluid steps, the loads of
         // the discs owned here now set by the caller
@@ -1173,14 +1374,7 @@ void Foam::ddaFoam::discDecomposition::advance
             // the loads of this rank's owned discs from their state (the
             // loads of the others are their owners' to set); taken into its
             // World
-            for (std::size_t a = 0; a < w->discs.size(); ++a)
-            {
-                if (w->discs[a].halo) continue;
-                dda::Disc& d = whole.discs[local_[a]];
-                const dda::Disc& s = w->discs[a];
-                d.x = s.x; d.y = s.y; d.theta = s.theta;
-                d.vx = s.vx; d.vy = s.vy; d.omega = s.omega;
-            }
+            ownedIntoScene(whole);
             if (failure.empty()) loads(*w);
             takeLoads(whole);
         }
@@ -1210,9 +1404,11 @@ void Foam::ddaFoam::discDecomposition::advance
             if (beforeStep)
             {
                 // a disc handed over here has its loads from its former
-                // owner: set them here, from the same (merged) state; a
-                // failure goes with the next exchange (this rank skips the
-                // step, every rank stops at the next sub-step)
+                // owner: set them here, from the same state (handed over
+                // with it); a failure goes with the next exchange (this
+                // rank skips the step, every rank stops at the next
+                // sub-step)
+                ownedIntoScene(whole);
                 loads(*w);
                 takeLoads(whole);
             }

@@ -14,7 +14,9 @@ Description
     period, the first and last ranks are then neighbours): at the start,
     and again at a split when a strip's count departs from N/P by more than
     coupling { maxImbalance 0.1; } of it (checked at every new split and at
-    the start of every fluid step, from the same discs on every rank).
+    the start of every fluid step from each rank's count of its owned discs
+    per strip, summed over the ranks). The first split is made before the
+    first fluid step (start), from the scene as read.
     At a split a rank owns the discs whose centre is in its strip and holds,
     besides, a HALO: every disc of another strip whose centre is within
         W = (1 + broadPhaseMargin) d_max + d_max + 2 X,
@@ -62,11 +64,14 @@ Description
     apart, out of contact. A disc deep in a strip may move W-wide distances
     without a split, a disc near an edge d_max/2 + X: a wider halo (a few
     more discs exchanged every sub-step) for fewer splits. At a new split
-    the owned discs' states are gathered on every rank, each rank sends the
-    contacts of which it owns the first disc to the ranks that will hold
-    both discs, and every rank splits again: a disc that crossed a strip
-    edge changes owner with its contacts, and the loads of the grains in
-    flight are set again on their new owners.
+    the owned discs' centres are gathered on every rank (one double per
+    disc; every rank derives the new owners and lists from them), each rank
+    sends the contacts of which it owns the first disc to the ranks that
+    will hold both discs and the discs it owned to the other ranks that
+    hold them now, and builds its new World from its old one and the discs
+    received, in increasing global id: a disc that crossed a strip edge
+    changes owner with its contacts, and the loads of the grains in flight
+    are set again on their new owners.
 
     Exposure (envelope): each rank computes the bed's envelope over its
     strip from the discs its World holds, owned and halo, clipped to the
@@ -81,8 +86,8 @@ Description
     (g_j >= e_j): the reach rule that keeps the contacts keeps the
     envelope too, and no wider halo is needed. The halo discs' positions
     are their owners' to the bit (the kick above). This needs the bed
-    tangent along +-x (s = +-x exactly); another bed normal, or the first
-    fluid step (no split yet), takes the envelope of the whole scene.
+    tangent along +-x (s = +-x exactly); another bed normal takes the
+    envelope of the whole scene.
 
     Flight rule: each rank applies the rule (dda::BedMembership) to the
     discs its World holds, from their entries of the scene's membership,
@@ -96,15 +101,18 @@ Description
     along +-x (the clearance looks along -n); else the rule runs over the
     whole scene with the merge's touching discs (touching()).
 
-    The rest of the coupling reads the whole scene (bodyScene::world()) on
-    every rank for its discs only: after the sub-steps of a fluid step each rank sends
-    every rank its owned discs' states, its share of the energy and, for
-    the flight rule, its owned discs that touch neither a wall nor a disc
+    After the sub-steps of a fluid step each rank sends every rank its
+    share of the energy (no disc): between writes a rank holds its own
+    World, and of the whole scene (bodyScene::world()) the per-disc values
+    the coupling sets on its owned discs (loads) or reads (diameters).
+    With a bed tangent not along +-x the coupling reads the whole scene's
+    discs, and every merge sends besides the owned discs' states and, for
+    the flight rule, the owned discs that touch neither a wall nor a disc
     of the bed (its World holds every contact of its owned discs; the
     others, most of the scene, touch: touching() gives them as wall
-    contacts); the scene keeps no contacts. completeScene gathers them to the
-    master before it writes, in key order: the files are those of a serial
-    or replicated run. Each rank's guard looks at the rank's own World
+    contacts). The scene keeps no contacts. completeScene gathers the owned
+    discs' states and the contacts to the master before it writes, in key
+    order: the files are those of a serial or replicated run. Each rank's guard looks at the rank's own World
     (owned and halo discs, their contacts) with the scene's budget, time and
     overlap in it (guardView), the verdicts reduced over the ranks
     (bodyScene::look); the last good state is each rank's copy of that
@@ -209,8 +217,10 @@ private:
         //  from N/P by more than this fraction
         double maxImbalance_;
 
-        //- Per disc of the scene: its owner at the last split
+        //- Per disc of the scene: its owner at the last split, and whether
+        //  it is fixed
         std::vector<int> owner_;
+        std::vector<char> fixed_;
 
         //- This rank's discs (global ids, increasing), and per global id
         //  its index here (-1: not held)
@@ -306,21 +316,30 @@ private:
         //  scene; none: every disc) for the fluid step being advanced
         const std::vector<char>* inBed_;
 
+        //- The coupling reads the whole scene's discs between writes (a bed
+        //  tangent not along +-x): every merge gathers them on every rank
+        bool wholeScene_;
+
 
     // Private Member Functions
 
         //- The rank whose strip holds x
         int ownerOf(double x) const;
 
-        //- Strip edges at equal counts of the discs' centres of scene
-        void setEdges(const dda::World& scene);
+        //- Strip edges at equal counts of the discs' centres xs
+        void setEdges(std::vector<double> xs);
 
-        //- Some strip's count of scene's centres departs from N/P by more
-        //  than maxImbalance_ of it
-        bool imbalanced(const dda::World& scene) const;
+        //- Some strip's count of the discs' centres departs from N/P by
+        //  more than maxImbalance_ of it: each rank counts its owned discs
+        //  (collective)
+        bool imbalanced() const;
 
-        //- A new split of scene (the discs' states current), with new
-        //  edges when imbalanced (collective)
+        //- Every disc's centre x [m] in the scene's order, on every rank,
+        //  from its owner's World (collective)
+        std::vector<double> gatherCentres() const;
+
+        //- A new split from the ranks' Worlds (the discs' states current
+        //  there), with new edges when imbalanced (collective)
         void resplit(const dda::World& scene);
 
         //- Distance [m] from x to strip p (0 inside; through the period
@@ -331,22 +350,53 @@ private:
         //  the period when there is one, whose ends are an edge then)
         double edgeDistance(const dda::World& scene, double x) const;
 
-        //- Whether rank p holds disc i of scene (owned or halo) when split
-        //  from the discs' positions now
-        bool heldBy(const dda::World& scene, int i, int p) const;
+        //- Whether rank p holds a disc centred at x (owned or halo) when
+        //  split now (scene: the settings, the period)
+        bool heldBy(const dda::World& scene, double x, int p) const;
 
-        //- Splits scene: owners, lists, this rank's World and integrator;
-        //  contacts: those of the discs held here, global ids, key order
-        //  (more may be given)
+        //- The first split, of the whole scene: owners, lists, this rank's
+        //  World and integrator; contacts: those of the discs held here,
+        //  global ids, key order (more may be given)
         void split
         (
             const dda::World& scene,
             const std::vector<dda::Contact>& contacts
         );
 
+        //- The owners and the lists of a split of the discs centred at xs
+        void assign(const dda::World& scene, const std::vector<double>& xs);
+
+        //- The discs this rank holds after assign, in its lists' order:
+        //  its own from its World, the others from their owners before
+        //  (before, beforeLocal, beforeIndex: owner_, local_, localIndex_
+        //  of the split before; collective)
+        std::vector<dda::Disc> handOverDiscs
+        (
+            const dda::World& scene,
+            const std::vector<double>& xs,
+            const std::vector<int>& before,
+            const std::vector<int>& beforeLocal,
+            const std::vector<int>& beforeIndex
+        ) const;
+
+        //- This rank's new World of discs (the lists' order, halo flags
+        //  set) with the contacts between them, and its integrator (scene:
+        //  the settings, walls, time)
+        void build
+        (
+            const dda::World& scene,
+            std::vector<dda::Disc> discs,
+            const std::vector<dda::Contact>& contacts
+        );
+
         //- The hand-over: the contacts this rank will hold at a split of
-        //  scene now, from the ranks that own their first discs (collective)
-        std::vector<dda::Contact> handOverContacts(const dda::World& scene) const;
+        //  the discs centred at xs, from the ranks that own their first
+        //  discs (collective)
+        std::vector<dda::Contact> handOverContacts
+        (
+            const dda::World& scene,
+            const std::vector<double>& xs
+        ) const;
 
         //- The loads the coupling set on the whole scene's discs into this
         //  rank's owned discs, and the scene's time and step count
@@ -374,10 +424,10 @@ private:
         //  the bed (*inBed_) in a contact with gN < 0
         std::vector<char> untouched() const;
 
-        //- Every rank's owned discs into scene, with the energy budget
-        //  and the flight rule's touching discs (collective); the scene's contacts are
-        //  dropped. failed: this rank's last sub-step failed; whether any
-        //  rank's did
+        //- The energy budget of every rank into scene, and with
+        //  wholeScene_ every rank's owned discs and the flight rule's
+        //  touching discs (collective); the scene's contacts are dropped.
+        //  failed: this rank's last sub-step failed; whether any rank's did
         bool merge(dda::World& scene, label nSub, bool failed = false);
 
         //- One sub-step of w by h; empty, or why it failed (this rank, the
@@ -400,6 +450,19 @@ private:
         //  key order
         std::vector<dda::Contact> ownedContacts() const;
 
+        //- The states of the owned discs of every rank's w (ids: their
+        //  global ids by index in w) into target on the master (collective)
+        void gatherStates
+        (
+            const dda::World& w,
+            const std::vector<int>& ids,
+            dda::World& target
+        ) const;
+
+        //- The states of this rank's owned discs into the whole scene's
+        //  (the caller's loads read them there)
+        void ownedIntoScene(dda::World& whole) const;
+
         //- The contacts of every rank (mine: this rank's, global ids) into
         //  target on the master, in key order (collective)
         void gatherContacts
@@ -418,12 +481,22 @@ public:
 
     // Member Functions
 
+        //- The first split, of the whole scene as read (its contacts
+        //  included), each rank's World the guard's last good state until
+        //  the guard keeps one; before the first fluid step, after
+        //  keepLastGood (collective). wholeScene: the coupling reads the
+        //  whole scene's discs between writes (a bed tangent not along
+        //  +-x), so every merge gathers them on every rank; else the
+        //  master gathers them before it writes (completeScene)
+        void start(const dda::World& whole, bool wholeScene);
+
         //- Advances scene.world() by dt in nSub sub-steps, every rank its
-        //  strip; the whole scene's discs gathered at the end (collective).
+        //  strip; the energy budget (and with a bed tangent not along +-x
+        //  the whole scene's discs) gathered at the end (collective).
         //  beforeStep(h) sets before each sub-step the loads of the discs
         //  this rank owns (owns(i)) in scene.world() from their state, which
-        //  is current there for them (the other discs' are of the last
-        //  merge: their owners set their loads). inBed: the flight rule's
+        //  is current there for them (the other discs' are stale: their
+        //  owners set their loads). inBed: the flight rule's
         //  mask of the bed's discs (BedMembership::inBed), for touching().
         //  afterSplit: after a new split, before beforeStep, sets the loads
         //  of the discs this rank owns now in scene.world() (the caller's
@@ -479,7 +552,8 @@ public:
         //  applies it over the whole scene with touching())
         bool flightRule(dda::BedMembership& membership, double dt);
 
-        //- The contacts of the scene on the master, before it writes
+        //- The discs' states (unless every merge gathers them) and the
+        //  contacts of the scene on the master, before it writes
         //  (collective)
         void completeScene(bodyScene& scene) const;
 
