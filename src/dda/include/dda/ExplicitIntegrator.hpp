@@ -404,6 +404,25 @@ private:
     std::vector<char>          blockOwned_;    // per block of pairs: no pair needs a slot
     std::vector<std::size_t>   ownedFirst_, ownedLast_;   // per thread: its discs within
     int                        ownedThreads_ = 0;         // T of owner_ (0: not built)
+    //! The pass's split (ForceSum::owned): thread t takes the blocks of pairs
+    //! [passFirst_[t], passFirst_[t + 1]), chosen so that their estimated cost (passCost)
+    //! is even. Which thread takes a block changes no sum (every block sums on its own).
+    std::vector<std::size_t>   passFirst_;
+    //! per block of pairs: the slots of its last 6a (the pairs 6b evaluated), the estimate
+    //! of its 6b's cost in the next step
+    std::vector<std::uint32_t> blockSlots_;
+    long                       passesSinceSplit_ = 0;     // passes on the current split
+    //! Thread t's blocks of pairs in the pass on T threads
+    std::pair<std::size_t, std::size_t> passShare(int t, int T) const;
+    //! The estimated cost of the pass's block blk [instructions] (ExplicitIntegrator.cpp)
+    double passCost(std::size_t blk) const;
+    //! A split of the pass's blocks for T threads (T + 1 firsts) whose shares' passCost is as
+    //! even as whole blocks allow, and the largest share's cost of a split
+    std::vector<std::size_t> evenSplit(int T) const;
+    double largestShare(const std::vector<std::size_t>& split) const;
+    //! Whether the last pass's slots make an even split cheaper than the current one by
+    //! enough to pay for a new ownership (buildOwnership)
+    bool splitWorthRedoing(int T) const;
     std::vector<LawSums>       lawSums_;       // per block of pairs
     std::vector<double>        workSums_;      // per block of discs: external work
     std::vector<double>        energySums_;    // per block of discs: kinetic, gravitational

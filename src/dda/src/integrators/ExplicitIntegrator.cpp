@@ -428,6 +428,73 @@ void ExplicitIntegrator::buildGatherLists()
     }
 }
 
+namespace {
+
+// The pass's cost [instructions] per pair of 6a and per slot of 6b (a pair that touches or
+// touched), to split its blocks evenly between the threads: callgrind of the 20,100-disc heap
+// on one thread (peerComparisonBench nBase=200, steps 100 - 300: 2.89 M instructions a step
+// in 6a over 59,501 pairs, 4.66 M in 6b over 33,000 - 36,700 slots).
+constexpr double gapCostPerPair = 49.0, lawCostPerSlot = 135.0;
+// A heap's contacts change between two pair-list builds (the 20,100-disc heap goes from 21,900
+// to 49,100 touching pairs in 2,000 steps on one list, most of them in its lower rows): the
+// split is looked at again every splitInterval passes and redone when an even one takes
+// unevenShare of a share off its largest. A new split builds the ownership again, about a
+// fifth of a step's instructions on one thread at 20k discs: at most 0.5 % of the steps'.
+constexpr long splitInterval = 50;
+constexpr double unevenShare = 0.02;
+
+} // namespace
+
+double ExplicitIntegrator::passCost(std::size_t blk) const
+{
+    const std::size_t q0 = blk*pairBlock, q1 = std::min(pairs_.size(), q0 + pairBlock);
+    return gapCostPerPair*double(q1 - q0) + lawCostPerSlot*double(blockSlots_[blk]);
+}
+
+std::vector<std::size_t> ExplicitIntegrator::evenSplit(int T) const
+{
+    const std::size_t nBlocks = blocksFor(pairs_.size(), pairBlock);
+    std::vector<double> before(nBlocks + 1, 0.0);   // cost of the blocks before blk
+    for (std::size_t blk = 0; blk < nBlocks; ++blk) before[blk + 1] = before[blk] + passCost(blk);
+    std::vector<std::size_t> split(T + 1, nBlocks);
+    split[0] = 0;
+    std::size_t blk = 0;
+    for (int t = 1; t < T; ++t)
+    {
+        // the boundary nearest to t/T of the whole cost
+        const double target = before[nBlocks]*double(t)/double(T);
+        while (blk < nBlocks && before[blk + 1] <= target) ++blk;
+        if (blk < nBlocks && before[blk + 1] - target < target - before[blk]) ++blk;
+        split[t] = blk;
+    }
+    return split;
+}
+
+double ExplicitIntegrator::largestShare(const std::vector<std::size_t>& split) const
+{
+    double largest = 0.0;
+    for (std::size_t t = 0; t + 1 < split.size(); ++t)
+    {
+        double cost = 0.0;
+        for (std::size_t blk = split[t]; blk < split[t + 1]; ++blk) cost += passCost(blk);
+        largest = std::max(largest, cost);
+    }
+    return largest;
+}
+
+bool ExplicitIntegrator::splitWorthRedoing(int T) const
+{
+    if (passesSinceSplit_ < splitInterval) return false;
+    const double now = largestShare(passFirst_);
+    return now - largestShare(evenSplit(T)) > unevenShare*now;
+}
+
+std::pair<std::size_t, std::size_t> ExplicitIntegrator::passShare(int t, int T) const
+{
+    if (T > 1 && ownedThreads_ == T) return {passFirst_[t], passFirst_[t + 1]};
+    return shareOf(blocksFor(pairs_.size(), pairBlock), t, T);
+}
+
 // Which discs each of T threads owns in the pass (ForceSum::owned): those whose pairs (in
 // increasing index: the gather list's first and last) all fall into the thread's share of
 // the pass's blocks. In a heap numbered row by row a disc's pairs are a few rows of indices
@@ -436,8 +503,9 @@ void ExplicitIntegrator::buildOwnership(int T)
 {
     const std::size_t n = bodies_.size(), nPairs = pairs_.size();
     const std::size_t nBlocks = blocksFor(nPairs, pairBlock);
-    std::vector<std::size_t> firstBlock(T + 1);
-    for (int t = 0; t <= T; ++t) firstBlock[t] = t < T ? shareOf(nBlocks, t, T).first : nBlocks;
+    passFirst_ = evenSplit(T);
+    passesSinceSplit_ = 0;
+    const std::vector<std::size_t>& firstBlock = passFirst_;
     const auto threadOf = [&](std::size_t q)
     {
         const std::size_t blk = q/pairBlock;
@@ -555,6 +623,7 @@ void ExplicitIntegrator::prepareRegion(const World& world)
     regionThreads_ = 1;
     touching_.resize(nPairs);
     lawSums_.resize(blocksFor(nPairs, pairBlock));
+    blockSlots_.resize(blocksFor(nPairs, pairBlock));
     if (gapScratch_.size() < std::size_t(threads)) gapScratch_.resize(threads);
     for (std::vector<Gap>& g : gapScratch_)
         if (g.size() < pairBlock + 2) g.resize(pairBlock + 2);
@@ -571,10 +640,18 @@ void ExplicitIntegrator::prepareRegion(const World& world)
         {
             buildGatherLists();
             ownedThreads_ = 0;
+            // a new list: its pairs with flags are those its first 6b evaluates, bar the
+            // pairs that close in that step
+            for (std::size_t blk = 0; blk < blockSlots_.size(); ++blk)
+            {
+                const std::size_t q0 = blk*pairBlock, q1 = std::min(nPairs, q0 + pairBlock);
+                blockSlots_[blk] = std::uint32_t(std::count_if(touching_.begin() + q0,
+                    touching_.begin() + q1, [](char f) { return f != 0; }));
+            }
         }
         gatherBuilt_ = true;
         pairForce_.resize(nPairs);
-        if (ownedThreads_ != T) buildOwnership(T);
+        if (ownedThreads_ != T || splitWorthRedoing(T)) buildOwnership(T);
     }
 }
 
@@ -861,7 +938,6 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Pair* pairs, 
 void ExplicitIntegrator::contactPassPart(const World& world, double dt, int t, int T)
 {
     const std::size_t nPairs = pairs_.size();
-    const std::size_t nBlocks = blocksFor(nPairs, pairBlock);
     const bool periodic = world.settings.period.has_value();
     // on one thread the forces are summed per disc as the pairs go (the same order as the
     // gather, without the per-pair slots' memory traffic); on several, so are those of the
@@ -871,6 +947,7 @@ void ExplicitIntegrator::contactPassPart(const World& world, double dt, int t, i
     {
         summedInPass_ = T == 1;
         ownedInPass_ = owned;
+        ++passesSinceSplit_;
     }
     Gap* scratch = gapScratch_[t].data();
     if (T == 1) std::fill(contactForce_.begin(), contactForce_.end(), Load{});
@@ -889,12 +966,14 @@ void ExplicitIntegrator::contactPassPart(const World& world, double dt, int t, i
     KickCursor kick;
     const bool weightOnly = fromBodies_ && !anyExt_;
     const std::size_t n = bodies_.size();
-    const auto share = shareOf(nBlocks, t, T);
+    const auto share = passShare(t, T);
+    std::uint32_t* blockSlots = blockSlots_.data();
     for (std::size_t blk = share.first; blk < share.second; ++blk)
     {
         const std::size_t q0 = blk*pairBlock, q1 = std::min(nPairs, q0 + pairBlock);
         const std::size_t m = periodic ? gapPass<true>(world, q0, q1, scratch)
                                        : gapPass<false>(world, q0, q1, scratch);
+        blockSlots[blk] = std::uint32_t(m);
         // (a block whose pairs' discs are all the thread's: the one-thread loop, no test per
         // pair; most blocks are, all but those at a share's ends)
         if (T == 1 || (owned && blockOwned_[blk]))
