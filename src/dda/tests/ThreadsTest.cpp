@@ -73,6 +73,25 @@ dda::World runOnThreads(int T, bool periodic, long steps, long* builds)
     return world;
 }
 
+//! A triangular pile of base 120 (7,260 discs, its base row fixed) set down in touch, after
+//! 300 explicit steps on T threads: it compresses under its weight on one pair list, the
+//! touching pairs growing most in its lower rows, the first pairs of the list (the splits
+//! of the pass between the threads redone on that list)
+dda::World compressingPile(int T, long* builds, long* splits)
+{
+    ThreadCount threads(T);
+    dda::SceneSettings s;
+    s.shape = dda::ParticleShape::sphere;
+    s.gy = -9.81;
+    s.contact = {1e6, 1e6, 0.5, 0.3};
+    dda::World world(s, dda::makeHexPile(120, 120, 0.01, 2650));
+    dda::ExplicitIntegrator verlet;
+    run(world, verlet, 0.8*verlet.stableStep(world), 300);
+    *builds = verlet.pairListBuilds();
+    *splits = verlet.passSplits();
+    return world;
+}
+
 void expectBitIdentical(const dda::World& a, const dda::World& b, int T)
 {
     ASSERT_EQ(a.discs.size(), b.discs.size());
@@ -156,6 +175,24 @@ TEST(Threads, ExplicitHeapIsBitIdenticalOnOneTwoAndThreeThreads)
 TEST(Threads, PeriodicExplicitHeapIsBitIdenticalOnOneTwoAndThreeThreads)
 {
     expectSameOnEveryThreadCount(true);
+}
+
+TEST(Threads, PassSplitAgainAsThePileCompressesIsBitIdentical)
+{
+    long builds1 = 0, splits1 = 0;
+    const dda::World one = compressingPile(1, &builds1, &splits1);
+    EXPECT_EQ(builds1, 1);   // (the first step's)
+    EXPECT_EQ(splits1, 0);
+    for (int T : {2, 3})
+    {
+        long builds = 0, splits = 0;
+        const dda::World many = compressingPile(T, &builds, &splits);
+        EXPECT_EQ(builds, 1);
+        // the lower rows' new contacts made the first split uneven: the blocks of pairs were
+        // given to the threads again, which changes no sum
+        EXPECT_GT(splits, 0) << T << " threads";
+        expectBitIdentical(one, many, T);
+    }
 }
 
 TEST(Threads, CountComesFromOmpNumThreads)

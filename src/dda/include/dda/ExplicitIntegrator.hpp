@@ -144,6 +144,10 @@ public:
     //! Pair-list builds since construction (diagnostics, benchmarks).
     long pairListBuilds() const { return builds_; }
 
+    //! Splits of the pass between the threads redone on one pair list since construction,
+    //! because its contacts changed (diagnostics, tests)
+    long passSplits() const { return passSplits_; }
+
     //! The contact forces the second half kick of the last step added to disc a (Integrator.hpp)
     bool lastContactLoad(const World& world, std::size_t a, double& fx, double& fy,
                          double& torque) const override;
@@ -412,6 +416,7 @@ private:
     //! of its 6b's cost in the next step
     std::vector<std::uint32_t> blockSlots_;
     long                       passesSinceSplit_ = 0;     // passes on the current split
+    long                       passSplits_ = 0;
     //! Thread t's blocks of pairs in the pass on T threads
     std::pair<std::size_t, std::size_t> passShare(int t, int T) const;
     //! The estimated cost of the pass's block blk [instructions] (ExplicitIntegrator.cpp)

@@ -651,7 +651,12 @@ void ExplicitIntegrator::prepareRegion(const World& world)
         }
         gatherBuilt_ = true;
         pairForce_.resize(nPairs);
-        if (ownedThreads_ != T || splitWorthRedoing(T)) buildOwnership(T);
+        if (ownedThreads_ != T) buildOwnership(T);
+        else if (splitWorthRedoing(T))
+        {
+            ++passSplits_;
+            buildOwnership(T);
+        }
     }
 }
 
