@@ -3,6 +3,7 @@
 #include "io/CsvTable.hpp"
 #include "io/OutputFile.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -12,13 +13,17 @@ void writeContactsCsv(const std::string& path, const ContactList& list)
 {
     const output::File f = output::open(path, "dda::writeContactsCsv");
     std::fputs("i,k,wall,gT,gN,nx,ny,li,lk,fN,fT,slipping\n", f.get());
-    for (const Contact& c : list.contacts)
+    const std::vector<Contact>& contacts = list.contacts.vec();
+    // (the disc contacts come first; PolygonIo.hpp)
+    const std::size_t discContacts = std::size_t(std::find_if(contacts.begin(), contacts.end(),
+        [](const Contact& c) { return polygonKind(c.kind); }) - contacts.begin());
+    output::writeRows(f.get(), discContacts, [&](std::string& s, std::size_t q)
     {
-        if (polygonKind(c.kind)) break;   // (the disc contacts come first; PolygonIo.hpp)
-        std::fprintf(f.get(), "%d,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n",
-                     c.i, c.k, c.wall ? 1 : 0, c.gT, c.gN, c.nx, c.ny, c.li, c.lk, c.fN, c.fT,
-                     c.slipping ? 1 : 0);
-    }
+        const Contact& c = contacts[q];
+        output::append(s, "%d,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n",
+                       c.i, c.k, c.wall ? 1 : 0, c.gT, c.gN, c.nx, c.ny, c.li, c.lk, c.fN, c.fT,
+                       c.slipping ? 1 : 0);
+    });
     if (std::ferror(f.get())) throw Error("dda::writeContactsCsv: error writing " + path);
 }
 

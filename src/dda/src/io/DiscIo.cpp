@@ -58,12 +58,12 @@ void writeDiscsCsv(const std::string& path, const std::vector<Disc>& discs)
 {
     const output::File f = output::open(path, "dda::writeDiscsCsv");
     std::fputs("id,x,y,theta,vx,vy,omega,d,fixed,rho\n", f.get());
-    for (std::size_t a = 0; a < discs.size(); ++a)
+    output::writeRows(f.get(), discs.size(), [&](std::string& s, std::size_t a)
     {
         const Disc& d = discs[a];
-        std::fprintf(f.get(), "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g\n",
-                     a, d.x, d.y, d.theta, d.vx, d.vy, d.omega, d.d, d.fixed ? 1 : 0, d.rho);
-    }
+        output::append(s, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g\n",
+                       a, d.x, d.y, d.theta, d.vx, d.vy, d.omega, d.d, d.fixed ? 1 : 0, d.rho);
+    });
     if (std::ferror(f.get())) throw Error("dda::writeDiscsCsv: error writing " + path);
 }
 

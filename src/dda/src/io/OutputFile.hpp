@@ -3,7 +3,10 @@
 // the body fields both VTK writers (discs: points, polygons: cells) put in a file.
 
 #include "dda/Error.hpp"
+#include "dda/Threads.hpp"
 
+#include <algorithm>
+#include <cstdarg>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -22,21 +25,80 @@ inline File open(const std::string& path, const char* who)
     return f;
 }
 
+//! printf's format and arguments appended to text (a row of an output file)
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
+inline void append(std::string& text, const char* format, ...)
+{
+    char row[512];
+    va_list args;
+    va_start(args, format);
+    const int length = std::vsnprintf(row, sizeof row, format, args);
+    va_end(args);
+    if (length < 0) throw Error("dda output: a row could not be formatted");
+    if (std::size_t(length) < sizeof row)
+    {
+        text.append(row, std::size_t(length));
+        return;
+    }
+    // (longer than the buffer: formatted again, into text)
+    const std::size_t at = text.size();
+    text.resize(at + std::size_t(length) + 1);
+    va_start(args, format);
+    std::vsnprintf(&text[at], std::size_t(length) + 1, format, args);
+    va_end(args);
+    text.resize(at + std::size_t(length));
+}
+
+//! Rows 0 .. n-1 written to o in order, row r appended to a text by format(text, r) (with
+//! append). Converting doubles to 17 digits is most of an output's time (the final write of
+//! the 20,100-disc heap, discs, contacts and VTK, is ~1.5 G instructions, a tenth of the 5,000
+//! steps' on two threads), so the rows are formatted on the library's threads (Threads.hpp):
+//! in rounds of at most rowsPerThread rows a thread, each thread a contiguous run of the
+//! round's rows into a text of its own, the texts written in thread order by the caller. The
+//! file is byte for byte the one-thread loop's for every T; the texts hold one round (~1 MB
+//! a thread), whatever the file's size. format must only read.
+template<class Format>
+void writeRows(std::FILE* o, std::size_t n, const Format& format)
+{
+    constexpr std::size_t rowsPerThread = 4096;
+    constexpr std::size_t fewestRowsPerThread = 256;   // (a thread's hand-over: microseconds)
+    std::vector<std::string> text(std::size_t(std::max(1, threadCount())));
+    for (std::size_t r0 = 0; r0 < n; )
+    {
+        const std::size_t rows = std::min(n - r0, rowsPerThread*text.size());
+        int parts = 1;
+        runOnThreads([&](int t, int T)
+        {
+            if (t == 0) parts = T;
+            std::string& s = text[std::size_t(t)];
+            s.clear();
+            const auto share = shareOf(rows, t, T);
+            for (std::size_t r = share.first; r < share.second; ++r) format(s, r0 + r);
+        }, rows, fewestRowsPerThread);
+        for (int t = 0; t < parts; ++t) std::fwrite(text[t].data(), 1, text[t].size(), o);
+        r0 += rows;
+    }
+}
+
 //! The legacy-VTK data of each body (Disc, PolygonBody) in the order of bodies: velocity,
 //! omega, theta, fixed and the body's index as id
 template<class Body>
 void writeVtkBodyFields(std::FILE* o, const std::vector<Body>& bodies)
 {
+    const std::size_t n = bodies.size();
     std::fputs("VECTORS velocity double\n", o);
-    for (const Body& b : bodies) std::fprintf(o, "%.17g %.17g 0\n", b.vx, b.vy);
+    writeRows(o, n, [&](std::string& s, std::size_t a)
+              { append(s, "%.17g %.17g 0\n", bodies[a].vx, bodies[a].vy); });
     std::fputs("SCALARS omega double 1\nLOOKUP_TABLE default\n", o);
-    for (const Body& b : bodies) std::fprintf(o, "%.17g\n", b.omega);
+    writeRows(o, n, [&](std::string& s, std::size_t a) { append(s, "%.17g\n", bodies[a].omega); });
     std::fputs("SCALARS theta double 1\nLOOKUP_TABLE default\n", o);
-    for (const Body& b : bodies) std::fprintf(o, "%.17g\n", b.theta);
+    writeRows(o, n, [&](std::string& s, std::size_t a) { append(s, "%.17g\n", bodies[a].theta); });
     std::fputs("SCALARS fixed int 1\nLOOKUP_TABLE default\n", o);
     for (const Body& b : bodies) std::fprintf(o, "%d\n", b.fixed ? 1 : 0);
     std::fputs("SCALARS id int 1\nLOOKUP_TABLE default\n", o);
-    for (std::size_t a = 0; a < bodies.size(); ++a) std::fprintf(o, "%zu\n", a);
+    for (std::size_t a = 0; a < n; ++a) std::fprintf(o, "%zu\n", a);
 }
 
 } // namespace output

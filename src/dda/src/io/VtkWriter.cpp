@@ -41,12 +41,14 @@ void writeVtk(const std::string& path, const World& world)
     std::fprintf(o, "# vtk DataFile Version 3.0\nddaFoam discs, time %.17g\nASCII\nDATASET POLYDATA\n",
                  world.time);
     std::fprintf(o, "POINTS %zu double\n", n);
-    for (const Disc& d : discs) std::fprintf(o, "%.17g %.17g 0\n", d.x, d.y);
+    output::writeRows(o, n, [&](std::string& s, std::size_t a)
+                      { output::append(s, "%.17g %.17g 0\n", discs[a].x, discs[a].y); });
     std::fprintf(o, "VERTICES %zu %zu\n", n, 2*n);
     for (std::size_t a = 0; a < n; ++a) std::fprintf(o, "1 %zu\n", a);
     std::fprintf(o, "POINT_DATA %zu\n", n);
     std::fputs("SCALARS radius double 1\nLOOKUP_TABLE default\n", o);
-    for (const Disc& d : discs) std::fprintf(o, "%.17g\n", d.radius());
+    output::writeRows(o, n, [&](std::string& s, std::size_t a)
+                      { output::append(s, "%.17g\n", discs[a].radius()); });
     output::writeVtkBodyFields(o, discs);
     if (std::ferror(o)) throw Error("dda::writeVtk: error writing " + path);
 }
