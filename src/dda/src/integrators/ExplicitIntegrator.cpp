@@ -366,34 +366,50 @@ double ExplicitIntegrator::buildPairList(const World& world)
     broadPhase_.findPairs(world, x_, y_, candidates_);
     oldPairs_.swap(pairs_);
     oldHistory_.swap(history_);
-    pairs_.clear();
-    pairs_.reserve(candidates_.size());
-    history_.clear();
-    history_.reserve(candidates_.size());
-    touching_.clear();
-    touching_.reserve(candidates_.size());
-    double released = 0.0;   // spring energy of contacts no longer among the candidates
-    std::size_t o = 0;
-    const auto release = [&](std::size_t old)
-    { released += 0.5*law.kt*oldHistory_[old].gT*oldHistory_[old].gT; };
-    for (const CandidatePair& cp : candidates_)
+    const std::size_t nCandidates = candidates_.size(), nOld = oldPairs_.size();
+    pairs_.resize(nCandidates);
+    history_.resize(nCandidates);
+    touching_.resize(nCandidates);
+    std::vector<char> kept(nOld, 0);   // per old pair: carried over to a candidate
+    // The history carried over by key, on the step's threads: each a contiguous run of the
+    // candidates (sorted by key, as the old pairs are), merged with the old pairs from the
+    // first whose key is not below its run's first; every candidate written by one thread
+    // alone, so the list is the same for every T.
+    runOnThreads([&](int t, int T)
     {
-        const std::uint64_t k = Contact::makeKey(cp.i, cp.k, cp.wall);
-        while (o < oldPairs_.size() && oldPairs_[o].key() < k) release(o++);
-        History h;
-        if (o < oldPairs_.size() && oldPairs_[o].key() == k) h = oldHistory_[o++];
-        Pair p;
-        p.i = cp.i;
-        p.k = cp.wall ? ~cp.k : cp.k;
-        pairs_.push_back(p);
+        const auto share = shareOf(nCandidates, t, T);
+        if (share.first == share.second) return;
+        const auto keyOf = [](const CandidatePair& cp) { return Contact::makeKey(cp.i, cp.k, cp.wall); };
+        const std::uint64_t first = keyOf(candidates_[share.first]);
+        std::size_t o = std::size_t(std::partition_point(oldPairs_.begin(), oldPairs_.end(),
+            [first](const Pair& p) { return p.key() < first; }) - oldPairs_.begin());
         const std::vector<Disc>& d = world.discs.records();   // (masses: never owed)
-        h.c = dampingCoefficient(law, world.models,
-                                 contactEffectiveMass(d[cp.i], cp.wall ? nullptr : &d[cp.k]));
-        history_.push_back(h);
-        // (6a gives a slot to the pairs with flags: those whose history 6b reads)
-        touching_.push_back(h.gN != 0.0 ? touchingFlag : 0);
-    }
-    for (; o < oldPairs_.size(); ++o) release(o);
+        for (std::size_t c = share.first; c < share.second; ++c)
+        {
+            const CandidatePair& cp = candidates_[c];
+            const std::uint64_t k = keyOf(cp);
+            while (o < nOld && oldPairs_[o].key() < k) ++o;
+            History h;
+            if (o < nOld && oldPairs_[o].key() == k)
+            {
+                h = oldHistory_[o];
+                kept[o++] = 1;
+            }
+            Pair& p = pairs_[c];
+            p.i = cp.i;
+            p.k = cp.wall ? ~cp.k : cp.k;
+            h.c = dampingCoefficient(law, world.models,
+                                     contactEffectiveMass(d[cp.i], cp.wall ? nullptr : &d[cp.k]));
+            history_[c] = h;
+            // (6a gives a slot to the pairs with flags: those whose history 6b reads)
+            touching_[c] = h.gN != 0.0 ? touchingFlag : 0;
+        }
+    }, bodies_.size(), discsPerThread());
+    // spring energy of the contacts no longer among the candidates, summed in the old list's
+    // order (one thread's: the same bits for every T)
+    double released = 0.0;
+    for (std::size_t o = 0; o < nOld; ++o)
+        if (!kept[o]) released += 0.5*law.kt*oldHistory_[o].gT*oldHistory_[o].gT;
     // the old list and the candidates are not kept between builds (a few per run): 60 bytes
     // a pair less memory for the run
     std::vector<Pair>().swap(oldPairs_);
