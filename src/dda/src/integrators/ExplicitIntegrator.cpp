@@ -529,35 +529,64 @@ void ExplicitIntegrator::buildOwnership(int T)
         while (t + 1 < T && firstBlock[t + 1] <= blk) ++t;
         return t;
     };
-    owner_.assign(n, -1);
+    // (on the step's threads: the discs, then the blocks of pairs, each in contiguous runs;
+    // every entry written by one thread)
+    owner_.resize(n);
+    pairOwned_.resize(nPairs);
+    blockOwned_.resize(nBlocks);
+    const int threads = threadCount();
+    std::vector<std::size_t> first(std::size_t(threads)*T, n), last(std::size_t(threads)*T, 0);
+    int parts = 1;
+    runOnThreads([&](int s, int S)
+    {
+        if (s == 0) parts = S;
+        std::size_t* f = &first[std::size_t(s)*T];
+        std::size_t* l = &last[std::size_t(s)*T];
+        const auto share = shareOf(n, s, S);
+        for (std::size_t a = share.first; a < share.second; ++a)
+        {
+            owner_[a] = -1;
+            const std::uint32_t e0 = gatherStart_[a], e1 = gatherStart_[a + 1];
+            if (e0 == e1) continue;   // no pairs: its sum, 0, comes from the (empty) gather
+            const int t = threadOf(gather_[e0] >> 1);
+            if (threadOf(gather_[e1 - 1] >> 1) != t) continue;
+            owner_[a] = t;
+            f[t] = std::min(f[t], a);
+            l[t] = a + 1;
+        }
+    }, n, discsPerThread());
     ownedFirst_.assign(T, n);
     ownedLast_.assign(T, 0);
-    for (std::size_t a = 0; a < n; ++a)
-    {
-        const std::uint32_t e0 = gatherStart_[a], e1 = gatherStart_[a + 1];
-        if (e0 == e1) continue;   // no pairs: its sum, 0, comes from the (empty) gather
-        const int t = threadOf(gather_[e0] >> 1);
-        if (threadOf(gather_[e1 - 1] >> 1) != t) continue;
-        owner_[a] = t;
-        ownedFirst_[t] = std::min(ownedFirst_[t], a);
-        ownedLast_[t] = a + 1;
-    }
-    pairOwned_.assign(nPairs, 0);
-    blockOwned_.assign(nBlocks, 1);
-    for (std::size_t q = 0; q < nPairs; ++q)
-    {
-        const Pair& p = pairs_[q];
-        const int t = threadOf(q);
-        char own = owner_[p.i] == t ? ownI : 0;
-        if (!p.wall() && owner_[p.k] == t) own |= ownK;
-        const char all = p.wall() ? ownI : char(ownI | ownK);
-        if (own != all)
+    for (int s = 0; s < parts; ++s)
+        for (int t = 0; t < T; ++t)
         {
-            own |= needsSlot;
-            blockOwned_[q/pairBlock] = 0;
+            ownedFirst_[t] = std::min(ownedFirst_[t], first[std::size_t(s)*T + t]);
+            ownedLast_[t] = std::max(ownedLast_[t], last[std::size_t(s)*T + t]);
         }
-        pairOwned_[q] = own;
-    }
+    runOnThreads([&](int s, int S)
+    {
+        const auto share = shareOf(nBlocks, s, S);
+        for (std::size_t blk = share.first; blk < share.second; ++blk)
+        {
+            char blockOwned = 1;
+            const std::size_t q1 = std::min(nPairs, (blk + 1)*pairBlock);
+            for (std::size_t q = blk*pairBlock; q < q1; ++q)
+            {
+                const Pair& p = pairs_[q];
+                const int t = threadOf(q);
+                char own = owner_[p.i] == t ? ownI : 0;
+                if (!p.wall() && owner_[p.k] == t) own |= ownK;
+                const char all = p.wall() ? ownI : char(ownI | ownK);
+                if (own != all)
+                {
+                    own |= needsSlot;
+                    blockOwned = 0;
+                }
+                pairOwned_[q] = own;
+            }
+            blockOwned_[blk] = blockOwned;
+        }
+    }, n, discsPerThread());
     ownedThreads_ = T;
 }
 
