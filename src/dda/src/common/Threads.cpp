@@ -34,6 +34,8 @@ inline void pause()
 #endif
 }
 
+constexpr int workerSpins = 3000;
+
 class Pool
 {
 public:
@@ -155,8 +157,17 @@ private:
         unsigned long seen = 0;
         for (;;)
         {
-            for (int spin = 0; spin < 4000; ++spin)
+            // Spin about 85 us (workerSpins pauses of ~30 ns: 28 ns measured on the Xeon VM)
+            // before sleeping: longer than what an application does on one thread between
+            // two steps (ddaSolver: ~90,000 instructions, 30 - 45 us, the guard's and the energy
+            // row's tests and OpenFOAM's time loop), so that the worker is not put to sleep
+            // and woken with a system call at every step, and short enough that an idle
+            // library hardly holds a core another process wants.
+            for (int spin = 0; spin < workerSpins; ++spin)
+            {
                 if (generation_.load(std::memory_order_acquire) != seen) break;
+                pause();
+            }
             // the generation and its work read together, under the lock: a worker that
             // skipped a generation (t >= its T) must not mix it with the next one's
             void (*body)(void*, int, int);
