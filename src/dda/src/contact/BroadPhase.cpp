@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace dda {
 
@@ -185,14 +186,31 @@ void BroadPhase::gridDiscPairs(const World& world, const Centres& centres, const
     // Dense row-major grid over the discs' bounding box when it has at most 4N cells
     // (neighbouring cells are neighbours in memory); otherwise (a few discs far apart) a
     // hashed grid of 2N..4N buckets. Either way O(N) memory and work.
-    std::int64_t cx0 = 0, cy0 = 0, cx1 = 0, cy1 = 0;
-    for (std::size_t a = 0; a < n; ++a)
+    // (the discs' cells, here and below, on the step's threads: each a contiguous run of
+    // discs; the bounds are minima and maxima, the same for every T)
+    const int threads = threadCount();
+    constexpr std::int64_t below = std::numeric_limits<std::int64_t>::min();
+    constexpr std::int64_t above = std::numeric_limits<std::int64_t>::max();
+    struct Bounds { std::int64_t cx0 = above, cy0 = above, cx1 = below, cy1 = below; };
+    std::vector<Bounds> bounds(static_cast<std::size_t>(threads), Bounds{});
+    runOnThreads([&](int t, int T)
     {
-        const std::int64_t cx = xs.cellX(centres.x(a), invCell);
-        const std::int64_t cy = cellCoord(centres.y(a), invCell);
-        if (a == 0) { cx0 = cx1 = cx; cy0 = cy1 = cy; }
-        cx0 = std::min(cx0, cx); cx1 = std::max(cx1, cx);
-        cy0 = std::min(cy0, cy); cy1 = std::max(cy1, cy);
+        Bounds b;
+        const auto share = shareOf(n, t, T);
+        for (std::size_t a = share.first; a < share.second; ++a)
+        {
+            const std::int64_t cx = xs.cellX(centres.x(a), invCell);
+            const std::int64_t cy = cellCoord(centres.y(a), invCell);
+            b.cx0 = std::min(b.cx0, cx); b.cx1 = std::max(b.cx1, cx);
+            b.cy0 = std::min(b.cy0, cy); b.cy1 = std::max(b.cy1, cy);
+        }
+        bounds[std::size_t(t)] = b;
+    }, n, discsPerThread());
+    std::int64_t cx0 = above, cy0 = above, cx1 = below, cy1 = below;
+    for (const Bounds& b : bounds)
+    {
+        cx0 = std::min(cx0, b.cx0); cx1 = std::max(cx1, b.cx1);
+        cy0 = std::min(cy0, b.cy0); cy1 = std::max(cy1, b.cy1);
     }
     const double denseCells = double(cx1 - cx0 + 1)*double(cy1 - cy0 + 1);
     const bool dense = denseCells <= 4.0*double(n) + 16.0;
@@ -216,11 +234,13 @@ void BroadPhase::gridDiscPairs(const World& world, const Centres& centres, const
     cellOfDisc_.resize(n);
     cellStart_.assign(std::size_t(tableSize) + 2, 0);
     sortedDiscs_.resize(n);
-    for (std::size_t a = 0; a < n; ++a)
+    runOnThreads([&](int t, int T)
     {
-        cellOfDisc_[a] = cellIndex(xs.cellX(centres.x(a), invCell), cellCoord(centres.y(a), invCell));
-        ++cellStart_[cellOfDisc_[a] + 1];
-    }
+        const auto share = shareOf(n, t, T);
+        for (std::size_t a = share.first; a < share.second; ++a)
+            cellOfDisc_[a] = cellIndex(xs.cellX(centres.x(a), invCell), cellCoord(centres.y(a), invCell));
+    }, n, discsPerThread());
+    for (std::size_t a = 0; a < n; ++a) ++cellStart_[cellOfDisc_[a] + 1];
     for (std::uint32_t c = 0; c <= tableSize; ++c) cellStart_[c + 1] += cellStart_[c];
     {
         // fill, using the start of the next bucket as running cursor, then shift back
@@ -234,7 +254,6 @@ void BroadPhase::gridDiscPairs(const World& world, const Centres& centres, const
     // The queries of the discs on T threads (Threads.hpp), each over a contiguous run of
     // discs into its own list, the lists joined in thread order: the pairs come in the order
     // of one thread's loop, for every T.
-    const int threads = threadCount();
     threadPairs_.resize(threads);
     threadNeighbours_.resize(threads);
     int parts = 1;
