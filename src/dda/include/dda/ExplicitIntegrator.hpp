@@ -67,7 +67,8 @@
 // (there: per disc as it goes, no slots). The step's sums are formed per block and then over
 // the blocks in order, so nothing depends on T: the output is bit-identical for every T, and
 // so is the trajectory to the serial step's. At a pair-list build the broad phase's disc
-// queries run on the threads too (BroadPhase.cpp); the history is carried over on one.
+// queries run on the threads too (BroadPhase.cpp), and so do the carrying over of the
+// history and the ownership (below).
 //
 // Cache (what does not change from step to step, computed once per scene): the stable step,
 // inverse masses, effective weights, damping coefficients of the pairs, and the pair list, a

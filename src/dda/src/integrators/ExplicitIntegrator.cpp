@@ -454,8 +454,8 @@ constexpr double gapCostPerPair = 49.0, lawCostPerSlot = 135.0;
 // A heap's contacts change between two pair-list builds (the 20,100-disc heap goes from 21,900
 // to 49,100 touching pairs in 2,000 steps on one list, most of them in its lower rows): the
 // split is looked at again every splitInterval passes and redone when an even one takes
-// unevenShare of a share off its largest. A new split builds the ownership again, about a
-// fifth of a step's instructions on one thread at 20k discs: at most 0.5 % of the steps'.
+// unevenShare of a share off its largest. A new split builds the ownership again (on the
+// threads), about a tenth of a step's instructions at 20k discs: at most 0.2 % of the steps'.
 constexpr long splitInterval = 50;
 constexpr double unevenShare = 0.02;
 

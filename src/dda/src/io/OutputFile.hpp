@@ -53,7 +53,7 @@ inline void append(std::string& text, const char* format, ...)
 
 //! Rows 0 .. n-1 written to o in order, row r appended to a text by format(text, r) (with
 //! append). Converting doubles to 17 digits is most of an output's time (the final write of
-//! the 20,100-disc heap, discs, contacts and VTK, is ~1.5 G instructions, a tenth of the 5,000
+//! the 20,100-disc heap, discs, contacts and VTK, is ~1.5 G instructions, a twentieth of 5,000
 //! steps' on two threads), so the rows are formatted on the library's threads (Threads.hpp):
 //! in rounds of at most rowsPerThread rows a thread, each thread a contiguous run of the
 //! round's rows into a text of its own, the texts written in thread order by the caller. The
