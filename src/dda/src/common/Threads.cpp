@@ -159,10 +159,10 @@ private:
         {
             // Spin about 85 us (workerSpins pauses of ~30 ns: 28 ns measured on the Xeon VM)
             // before sleeping: longer than what an application does on one thread between
-            // two steps (ddaSolver: ~90,000 instructions, 30 - 45 us, the guard's and the energy
-            // row's tests and OpenFOAM's time loop), so that the worker is not put to sleep
-            // and woken with a system call at every step, and short enough that an idle
-            // library hardly holds a core another process wants.
+            // most of its steps (ddaSolver: 90,000 instructions a step on average, 30 - 45 us,
+            // most of them at the guard's checks; OpenFOAM's time loop, the energy row), so
+            // that the worker is not put to sleep and woken with a system call at every step,
+            // and short enough that an idle library hardly holds a core another process wants.
             for (int spin = 0; spin < workerSpins; ++spin)
             {
                 if (generation_.load(std::memory_order_acquire) != seen) break;
