@@ -427,21 +427,56 @@ void ExplicitIntegrator::buildGatherLists()
     const std::size_t n = bodies_.size(), nPairs = pairs_.size();
     if (2*nPairs >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
         throw Error("dda::ExplicitIntegrator: more than 2^31 candidate pairs");
-    gatherStart_.assign(n + 1, 0);
-    for (const Pair& p : pairs_)
+    // A counting sort on the step's threads, each a contiguous run of the pairs: the thread
+    // counts its run's pairs per disc, a disc's entries from run s go after those of the runs
+    // before it, and each thread then fills its own entries in pair order: every list in
+    // increasing pair index, as one thread's loop fills it.
+    const int threads = threadCount();
+    std::vector<std::uint32_t> count(std::size_t(threads)*n);   // per run, per disc
+    int parts = 1;
+    runOnThreads([&](int t, int T)
     {
-        ++gatherStart_[p.i + 1];
-        if (!p.wall()) ++gatherStart_[p.k + 1];
-    }
-    for (std::size_t a = 0; a < n; ++a) gatherStart_[a + 1] += gatherStart_[a];
-    gather_.resize(gatherStart_[n]);
-    std::vector<std::uint32_t> fill(gatherStart_.begin(), gatherStart_.end() - 1);
-    for (std::size_t q = 0; q < nPairs; ++q)
+        if (t == 0) parts = T;
+        std::uint32_t* c = &count[std::size_t(t)*n];
+        const auto share = shareOf(nPairs, t, T);
+        for (std::size_t q = share.first; q < share.second; ++q)
+        {
+            const Pair& p = pairs_[q];
+            ++c[p.i];
+            if (!p.wall()) ++c[p.k];
+        }
+    }, n, discsPerThread());
+    // each run's first entry per disc, in place of its count
+    gatherStart_.resize(n + 1);
+    std::uint32_t next = 0;
+    for (std::size_t a = 0; a < n; ++a)
     {
-        const Pair& p = pairs_[q];
-        gather_[fill[p.i]++] = std::uint32_t(2*q);
-        if (!p.wall()) gather_[fill[p.k]++] = std::uint32_t(2*q + 1);
+        gatherStart_[a] = next;
+        for (int t = 0; t < parts; ++t)
+        {
+            std::uint32_t& c = count[std::size_t(t)*n + a];
+            const std::uint32_t entries = c;
+            c = next;
+            next += entries;
+        }
     }
+    gatherStart_[n] = next;
+    gather_.resize(next);
+    // (the runs of the count, shared out again: this region may get another T)
+    runOnThreads([&](int t, int T)
+    {
+        for (int run = t; run < parts; run += T)
+        {
+            std::uint32_t* fill = &count[std::size_t(run)*n];
+            const auto share = shareOf(nPairs, run, parts);
+            for (std::size_t q = share.first; q < share.second; ++q)
+            {
+                const Pair& p = pairs_[q];
+                gather_[fill[p.i]++] = std::uint32_t(2*q);
+                if (!p.wall()) gather_[fill[p.k]++] = std::uint32_t(2*q + 1);
+            }
+        }
+    }, n, discsPerThread());
 }
 
 namespace {
