@@ -366,34 +366,50 @@ double ExplicitIntegrator::buildPairList(const World& world)
     broadPhase_.findPairs(world, x_, y_, candidates_);
     oldPairs_.swap(pairs_);
     oldHistory_.swap(history_);
-    pairs_.clear();
-    pairs_.reserve(candidates_.size());
-    history_.clear();
-    history_.reserve(candidates_.size());
-    touching_.clear();
-    touching_.reserve(candidates_.size());
-    double released = 0.0;   // spring energy of contacts no longer among the candidates
-    std::size_t o = 0;
-    const auto release = [&](std::size_t old)
-    { released += 0.5*law.kt*oldHistory_[old].gT*oldHistory_[old].gT; };
-    for (const CandidatePair& cp : candidates_)
+    const std::size_t nCandidates = candidates_.size(), nOld = oldPairs_.size();
+    pairs_.resize(nCandidates);
+    history_.resize(nCandidates);
+    touching_.resize(nCandidates);
+    std::vector<char> kept(nOld, 0);   // per old pair: carried over to a candidate
+    // The history carried over by key, on the step's threads: each a contiguous run of the
+    // candidates (sorted by key, as the old pairs are), merged with the old pairs from the
+    // first whose key is not below its run's first; every candidate written by one thread
+    // alone, so the list is the same for every T.
+    runOnThreads([&](int t, int T)
     {
-        const std::uint64_t k = Contact::makeKey(cp.i, cp.k, cp.wall);
-        while (o < oldPairs_.size() && oldPairs_[o].key() < k) release(o++);
-        History h;
-        if (o < oldPairs_.size() && oldPairs_[o].key() == k) h = oldHistory_[o++];
-        Pair p;
-        p.i = cp.i;
-        p.k = cp.wall ? ~cp.k : cp.k;
-        pairs_.push_back(p);
+        const auto share = shareOf(nCandidates, t, T);
+        if (share.first == share.second) return;
+        const auto keyOf = [](const CandidatePair& cp) { return Contact::makeKey(cp.i, cp.k, cp.wall); };
+        const std::uint64_t first = keyOf(candidates_[share.first]);
+        std::size_t o = std::size_t(std::partition_point(oldPairs_.begin(), oldPairs_.end(),
+            [first](const Pair& p) { return p.key() < first; }) - oldPairs_.begin());
         const std::vector<Disc>& d = world.discs.records();   // (masses: never owed)
-        h.c = dampingCoefficient(law, world.models,
-                                 contactEffectiveMass(d[cp.i], cp.wall ? nullptr : &d[cp.k]));
-        history_.push_back(h);
-        // (6a gives a slot to the pairs with flags: those whose history 6b reads)
-        touching_.push_back(h.gN != 0.0 ? touchingFlag : 0);
-    }
-    for (; o < oldPairs_.size(); ++o) release(o);
+        for (std::size_t c = share.first; c < share.second; ++c)
+        {
+            const CandidatePair& cp = candidates_[c];
+            const std::uint64_t k = keyOf(cp);
+            while (o < nOld && oldPairs_[o].key() < k) ++o;
+            History h;
+            if (o < nOld && oldPairs_[o].key() == k)
+            {
+                h = oldHistory_[o];
+                kept[o++] = 1;
+            }
+            Pair& p = pairs_[c];
+            p.i = cp.i;
+            p.k = cp.wall ? ~cp.k : cp.k;
+            h.c = dampingCoefficient(law, world.models,
+                                     contactEffectiveMass(d[cp.i], cp.wall ? nullptr : &d[cp.k]));
+            history_[c] = h;
+            // (6a gives a slot to the pairs with flags: those whose history 6b reads)
+            touching_[c] = h.gN != 0.0 ? touchingFlag : 0;
+        }
+    }, bodies_.size(), discsPerThread());
+    // spring energy of the contacts no longer among the candidates, summed in the old list's
+    // order (one thread's: the same bits for every T)
+    double released = 0.0;
+    for (std::size_t o = 0; o < nOld; ++o)
+        if (!kept[o]) released += 0.5*law.kt*oldHistory_[o].gT*oldHistory_[o].gT;
     // the old list and the candidates are not kept between builds (a few per run): 60 bytes
     // a pair less memory for the run
     std::vector<Pair>().swap(oldPairs_);
@@ -411,21 +427,123 @@ void ExplicitIntegrator::buildGatherLists()
     const std::size_t n = bodies_.size(), nPairs = pairs_.size();
     if (2*nPairs >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
         throw Error("dda::ExplicitIntegrator: more than 2^31 candidate pairs");
-    gatherStart_.assign(n + 1, 0);
-    for (const Pair& p : pairs_)
+    // A counting sort on the step's threads, each a contiguous run of the pairs: the thread
+    // counts its run's pairs per disc, a disc's entries from run s go after those of the runs
+    // before it, and each thread then fills its own entries in pair order: every list in
+    // increasing pair index, as one thread's loop fills it.
+    const int threads = threadCount();
+    std::vector<std::uint32_t> count(std::size_t(threads)*n);   // per run, per disc
+    int parts = 1;
+    runOnThreads([&](int t, int T)
     {
-        ++gatherStart_[p.i + 1];
-        if (!p.wall()) ++gatherStart_[p.k + 1];
-    }
-    for (std::size_t a = 0; a < n; ++a) gatherStart_[a + 1] += gatherStart_[a];
-    gather_.resize(gatherStart_[n]);
-    std::vector<std::uint32_t> fill(gatherStart_.begin(), gatherStart_.end() - 1);
-    for (std::size_t q = 0; q < nPairs; ++q)
+        if (t == 0) parts = T;
+        std::uint32_t* c = &count[std::size_t(t)*n];
+        const auto share = shareOf(nPairs, t, T);
+        for (std::size_t q = share.first; q < share.second; ++q)
+        {
+            const Pair& p = pairs_[q];
+            ++c[p.i];
+            if (!p.wall()) ++c[p.k];
+        }
+    }, n, discsPerThread());
+    // each run's first entry per disc, in place of its count
+    gatherStart_.resize(n + 1);
+    std::uint32_t next = 0;
+    for (std::size_t a = 0; a < n; ++a)
     {
-        const Pair& p = pairs_[q];
-        gather_[fill[p.i]++] = std::uint32_t(2*q);
-        if (!p.wall()) gather_[fill[p.k]++] = std::uint32_t(2*q + 1);
+        gatherStart_[a] = next;
+        for (int t = 0; t < parts; ++t)
+        {
+            std::uint32_t& c = count[std::size_t(t)*n + a];
+            const std::uint32_t entries = c;
+            c = next;
+            next += entries;
+        }
     }
+    gatherStart_[n] = next;
+    gather_.resize(next);
+    // (the runs of the count, shared out again: this region may get another T)
+    runOnThreads([&](int t, int T)
+    {
+        for (int run = t; run < parts; run += T)
+        {
+            std::uint32_t* fill = &count[std::size_t(run)*n];
+            const auto share = shareOf(nPairs, run, parts);
+            for (std::size_t q = share.first; q < share.second; ++q)
+            {
+                const Pair& p = pairs_[q];
+                gather_[fill[p.i]++] = std::uint32_t(2*q);
+                if (!p.wall()) gather_[fill[p.k]++] = std::uint32_t(2*q + 1);
+            }
+        }
+    }, n, discsPerThread());
+}
+
+namespace {
+
+// The pass's cost [instructions] per pair of 6a and per slot of 6b (a pair that touches or
+// touched), to split its blocks evenly between the threads: callgrind of the 20,100-disc heap
+// on one thread (peerComparisonBench nBase=200, steps 100 - 300: 2.89 M instructions a step
+// in 6a over 59,501 pairs, 4.66 M in 6b over 33,000 - 36,700 slots).
+constexpr double gapCostPerPair = 49.0, lawCostPerSlot = 135.0;
+// A heap's contacts change between two pair-list builds (the 20,100-disc heap goes from 21,900
+// to 49,100 touching pairs in 2,000 steps on one list, most of them in its lower rows): the
+// split is looked at again every splitInterval passes and redone when an even one takes
+// unevenShare of a share off its largest. A new split builds the ownership again (on the
+// threads), about a tenth of a step's instructions at 20k discs: at most 0.2 % of the steps'.
+constexpr long splitInterval = 50;
+constexpr double unevenShare = 0.02;
+
+} // namespace
+
+double ExplicitIntegrator::passCost(std::size_t blk) const
+{
+    const std::size_t q0 = blk*pairBlock, q1 = std::min(pairs_.size(), q0 + pairBlock);
+    return gapCostPerPair*double(q1 - q0) + lawCostPerSlot*double(blockSlots_[blk]);
+}
+
+std::vector<std::size_t> ExplicitIntegrator::evenSplit(int T) const
+{
+    const std::size_t nBlocks = blocksFor(pairs_.size(), pairBlock);
+    std::vector<double> before(nBlocks + 1, 0.0);   // cost of the blocks before blk
+    for (std::size_t blk = 0; blk < nBlocks; ++blk) before[blk + 1] = before[blk] + passCost(blk);
+    std::vector<std::size_t> split(T + 1, nBlocks);
+    split[0] = 0;
+    std::size_t blk = 0;
+    for (int t = 1; t < T; ++t)
+    {
+        // the boundary nearest to t/T of the whole cost
+        const double target = before[nBlocks]*double(t)/double(T);
+        while (blk < nBlocks && before[blk + 1] <= target) ++blk;
+        if (blk < nBlocks && before[blk + 1] - target < target - before[blk]) ++blk;
+        split[t] = blk;
+    }
+    return split;
+}
+
+double ExplicitIntegrator::largestShare(const std::vector<std::size_t>& split) const
+{
+    double largest = 0.0;
+    for (std::size_t t = 0; t + 1 < split.size(); ++t)
+    {
+        double cost = 0.0;
+        for (std::size_t blk = split[t]; blk < split[t + 1]; ++blk) cost += passCost(blk);
+        largest = std::max(largest, cost);
+    }
+    return largest;
+}
+
+bool ExplicitIntegrator::splitWorthRedoing(int T) const
+{
+    if (passesSinceSplit_ < splitInterval) return false;
+    const double now = largestShare(passFirst_);
+    return now - largestShare(evenSplit(T)) > unevenShare*now;
+}
+
+std::pair<std::size_t, std::size_t> ExplicitIntegrator::passShare(int t, int T) const
+{
+    if (T > 1 && ownedThreads_ == T) return {passFirst_[t], passFirst_[t + 1]};
+    return shareOf(blocksFor(pairs_.size(), pairBlock), t, T);
 }
 
 // Which discs each of T threads owns in the pass (ForceSum::owned): those whose pairs (in
@@ -436,8 +554,9 @@ void ExplicitIntegrator::buildOwnership(int T)
 {
     const std::size_t n = bodies_.size(), nPairs = pairs_.size();
     const std::size_t nBlocks = blocksFor(nPairs, pairBlock);
-    std::vector<std::size_t> firstBlock(T + 1);
-    for (int t = 0; t <= T; ++t) firstBlock[t] = t < T ? shareOf(nBlocks, t, T).first : nBlocks;
+    passFirst_ = evenSplit(T);
+    passesSinceSplit_ = 0;
+    const std::vector<std::size_t>& firstBlock = passFirst_;
     const auto threadOf = [&](std::size_t q)
     {
         const std::size_t blk = q/pairBlock;
@@ -445,35 +564,64 @@ void ExplicitIntegrator::buildOwnership(int T)
         while (t + 1 < T && firstBlock[t + 1] <= blk) ++t;
         return t;
     };
-    owner_.assign(n, -1);
+    // (on the step's threads: the discs, then the blocks of pairs, each in contiguous runs;
+    // every entry written by one thread)
+    owner_.resize(n);
+    pairOwned_.resize(nPairs);
+    blockOwned_.resize(nBlocks);
+    const int threads = threadCount();
+    std::vector<std::size_t> first(std::size_t(threads)*T, n), last(std::size_t(threads)*T, 0);
+    int parts = 1;
+    runOnThreads([&](int s, int S)
+    {
+        if (s == 0) parts = S;
+        std::size_t* f = &first[std::size_t(s)*T];
+        std::size_t* l = &last[std::size_t(s)*T];
+        const auto share = shareOf(n, s, S);
+        for (std::size_t a = share.first; a < share.second; ++a)
+        {
+            owner_[a] = -1;
+            const std::uint32_t e0 = gatherStart_[a], e1 = gatherStart_[a + 1];
+            if (e0 == e1) continue;   // no pairs: its sum, 0, comes from the (empty) gather
+            const int t = threadOf(gather_[e0] >> 1);
+            if (threadOf(gather_[e1 - 1] >> 1) != t) continue;
+            owner_[a] = t;
+            f[t] = std::min(f[t], a);
+            l[t] = a + 1;
+        }
+    }, n, discsPerThread());
     ownedFirst_.assign(T, n);
     ownedLast_.assign(T, 0);
-    for (std::size_t a = 0; a < n; ++a)
-    {
-        const std::uint32_t e0 = gatherStart_[a], e1 = gatherStart_[a + 1];
-        if (e0 == e1) continue;   // no pairs: its sum, 0, comes from the (empty) gather
-        const int t = threadOf(gather_[e0] >> 1);
-        if (threadOf(gather_[e1 - 1] >> 1) != t) continue;
-        owner_[a] = t;
-        ownedFirst_[t] = std::min(ownedFirst_[t], a);
-        ownedLast_[t] = a + 1;
-    }
-    pairOwned_.assign(nPairs, 0);
-    blockOwned_.assign(nBlocks, 1);
-    for (std::size_t q = 0; q < nPairs; ++q)
-    {
-        const Pair& p = pairs_[q];
-        const int t = threadOf(q);
-        char own = owner_[p.i] == t ? ownI : 0;
-        if (!p.wall() && owner_[p.k] == t) own |= ownK;
-        const char all = p.wall() ? ownI : char(ownI | ownK);
-        if (own != all)
+    for (int s = 0; s < parts; ++s)
+        for (int t = 0; t < T; ++t)
         {
-            own |= needsSlot;
-            blockOwned_[q/pairBlock] = 0;
+            ownedFirst_[t] = std::min(ownedFirst_[t], first[std::size_t(s)*T + t]);
+            ownedLast_[t] = std::max(ownedLast_[t], last[std::size_t(s)*T + t]);
         }
-        pairOwned_[q] = own;
-    }
+    runOnThreads([&](int s, int S)
+    {
+        const auto share = shareOf(nBlocks, s, S);
+        for (std::size_t blk = share.first; blk < share.second; ++blk)
+        {
+            char blockOwned = 1;
+            const std::size_t q1 = std::min(nPairs, (blk + 1)*pairBlock);
+            for (std::size_t q = blk*pairBlock; q < q1; ++q)
+            {
+                const Pair& p = pairs_[q];
+                const int t = threadOf(q);
+                char own = owner_[p.i] == t ? ownI : 0;
+                if (!p.wall() && owner_[p.k] == t) own |= ownK;
+                const char all = p.wall() ? ownI : char(ownI | ownK);
+                if (own != all)
+                {
+                    own |= needsSlot;
+                    blockOwned = 0;
+                }
+                pairOwned_[q] = own;
+            }
+            blockOwned_[blk] = blockOwned;
+        }
+    }, n, discsPerThread());
     ownedThreads_ = T;
 }
 
@@ -555,6 +703,7 @@ void ExplicitIntegrator::prepareRegion(const World& world)
     regionThreads_ = 1;
     touching_.resize(nPairs);
     lawSums_.resize(blocksFor(nPairs, pairBlock));
+    blockSlots_.resize(blocksFor(nPairs, pairBlock));
     if (gapScratch_.size() < std::size_t(threads)) gapScratch_.resize(threads);
     for (std::vector<Gap>& g : gapScratch_)
         if (g.size() < pairBlock + 2) g.resize(pairBlock + 2);
@@ -571,10 +720,23 @@ void ExplicitIntegrator::prepareRegion(const World& world)
         {
             buildGatherLists();
             ownedThreads_ = 0;
+            // a new list: its pairs with flags are those its first 6b evaluates, bar the
+            // pairs that close in that step
+            for (std::size_t blk = 0; blk < blockSlots_.size(); ++blk)
+            {
+                const std::size_t q0 = blk*pairBlock, q1 = std::min(nPairs, q0 + pairBlock);
+                blockSlots_[blk] = std::uint32_t(std::count_if(touching_.begin() + q0,
+                    touching_.begin() + q1, [](char f) { return f != 0; }));
+            }
         }
         gatherBuilt_ = true;
         pairForce_.resize(nPairs);
         if (ownedThreads_ != T) buildOwnership(T);
+        else if (splitWorthRedoing(T))
+        {
+            ++passSplits_;
+            buildOwnership(T);
+        }
     }
 }
 
@@ -861,7 +1023,6 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Pair* pairs, 
 void ExplicitIntegrator::contactPassPart(const World& world, double dt, int t, int T)
 {
     const std::size_t nPairs = pairs_.size();
-    const std::size_t nBlocks = blocksFor(nPairs, pairBlock);
     const bool periodic = world.settings.period.has_value();
     // on one thread the forces are summed per disc as the pairs go (the same order as the
     // gather, without the per-pair slots' memory traffic); on several, so are those of the
@@ -871,6 +1032,7 @@ void ExplicitIntegrator::contactPassPart(const World& world, double dt, int t, i
     {
         summedInPass_ = T == 1;
         ownedInPass_ = owned;
+        ++passesSinceSplit_;
     }
     Gap* scratch = gapScratch_[t].data();
     if (T == 1) std::fill(contactForce_.begin(), contactForce_.end(), Load{});
@@ -889,12 +1051,14 @@ void ExplicitIntegrator::contactPassPart(const World& world, double dt, int t, i
     KickCursor kick;
     const bool weightOnly = fromBodies_ && !anyExt_;
     const std::size_t n = bodies_.size();
-    const auto share = shareOf(nBlocks, t, T);
+    const auto share = passShare(t, T);
+    std::uint32_t* blockSlots = blockSlots_.data();
     for (std::size_t blk = share.first; blk < share.second; ++blk)
     {
         const std::size_t q0 = blk*pairBlock, q1 = std::min(nPairs, q0 + pairBlock);
         const std::size_t m = periodic ? gapPass<true>(world, q0, q1, scratch)
                                        : gapPass<false>(world, q0, q1, scratch);
+        blockSlots[blk] = std::uint32_t(m);
         // (a block whose pairs' discs are all the thread's: the one-thread loop, no test per
         // pair; most blocks are, all but those at a share's ends)
         if (T == 1 || (owned && blockOwned_[blk]))
