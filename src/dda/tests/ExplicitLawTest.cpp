@@ -2,16 +2,20 @@
 // disc by disc with the scalar law (penaltyCoulomb, PenaltyCoulombContact.hpp) and the
 // scalar narrow phase (NarrowPhase.hpp): every contact's gap, normal, lever arms, forces and
 // elongation, every disc's state, the elastic energies and the largest overlap, to the bit.
-// The integrator evaluates the law two contacts per SSE2 instruction and the kicks with x, y
-// in the lanes of one register: they must do exactly the scalar IEEE operations.
+// The integrator evaluates the law four contacts per AVX2 instruction or two per SSE2
+// instruction (DDA_SIMD chooses; each is run here) and the kicks with x, y in the lanes of
+// one register: they must do exactly the scalar IEEE operations.
 #include "TestScenes.hpp"
+#include "dda/Error.hpp"
 #include "dda/HexPile.hpp"
 #include "dda/NarrowPhase.hpp"
 #include "dda/PenaltyCoulombContact.hpp"
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <map>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -172,14 +176,40 @@ StepCounts checkStep(dda::World& world, dda::ExplicitIntegrator& integrator, dou
     return StepCounts{int(after.size()), slipping, walls, closed, opened};
 }
 
+// DDA_SIMD = value while it lives (the integrator reads it when constructed), then as it was
+class SimdChoice
+{
+public:
+    explicit SimdChoice(const char* value)
+    {
+        const char* old = std::getenv("DDA_SIMD");
+        had_ = old != nullptr;
+        if (had_) old_ = old;
+        setenv("DDA_SIMD", value, 1);
+    }
+    ~SimdChoice()
+    {
+        if (had_) setenv("DDA_SIMD", old_.c_str(), 1);
+        else unsetenv("DDA_SIMD");
+    }
+    SimdChoice(const SimdChoice&) = delete;
+    SimdChoice& operator=(const SimdChoice&) = delete;
+private:
+    bool had_ = false;
+    std::string old_;
+};
+
 // 200 checked steps of a pile of 33 free discs falling onto a floor against a wall, gravity
-// tilted (sliding contacts, wall contacts), with the contact law's settings s
-StepCounts checkPile(const dda::SceneSettings& s)
+// tilted (sliding contacts, wall contacts), with the contact law's settings s, the law pass
+// run with the instructions simd (DDA_SIMD)
+StepCounts checkPile(const dda::SceneSettings& s, const char* simd)
 {
     std::vector<dda::Disc> pile = dda::makeHexPile(8, 6, 0.01, 2650, false);
     for (std::size_t a = 0; a < pile.size(); ++a) pile[a].vy = -0.05*double(a % 3);
     dda::World world(s, pile, {wall(-0.1, 0.0, 0.15, 0.0), wall(0.15, 0.0, 0.15, 0.2)});
+    const SimdChoice choice(simd);
     dda::ExplicitIntegrator integrator;
+    EXPECT_EQ(std::string(simd), integrator.lawLanes());
     const double dt = 0.5*integrator.stableStep(world);
     run(world, integrator, dt, 300);
     StepCounts all;
@@ -202,12 +232,38 @@ StepCounts checkPile(const dda::SceneSettings& s)
     return all;
 }
 
+bool cpuHasAvx2()
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+    return __builtin_cpu_supports("avx2");
+#else
+    return false;
+#endif
+}
+
+// The law pass with the instructions of the test's parameter, when this build and CPU run
+// them (a build with -DDDA_EXPLICIT_SCALAR runs the scalar law alone: the cases then check
+// it twice)
+class ExplicitLaw : public ::testing::TestWithParam<const char*>
+{
+protected:
+    void SetUp() override
+    {
+        const std::string simd = GetParam();
+        if (simd == "avx2" && !cpuHasAvx2())
+            GTEST_SKIP() << "this CPU has no AVX2: the four-lane law is not run";
+        const SimdChoice choice(GetParam());
+        if (std::string(dda::ExplicitIntegrator().lawLanes()) == "scalar")
+            GTEST_SKIP() << "built with -DDDA_EXPLICIT_SCALAR: the law pass is scalar only";
+    }
+};
+
 } // namespace
 
 // friction and damping: slipping and sticking contacts
-TEST(ExplicitLaw, StepIsTheScalarLawPairByPair)
+TEST_P(ExplicitLaw, StepIsTheScalarLawPairByPair)
 {
-    const StepCounts all = checkPile(slidingPile());
+    const StepCounts all = checkPile(slidingPile(), GetParam());
     EXPECT_GT(all.slipping, 0);
     EXPECT_LT(all.slipping, 200*all.contacts);
     RecordProperty("slippingContactSteps", all.slipping);
@@ -216,7 +272,7 @@ TEST(ExplicitLaw, StepIsTheScalarLawPairByPair)
 }
 
 // the law's other instances: without friction, without damping, without either
-TEST(ExplicitLaw, StepIsTheScalarLawWithoutFrictionOrDamping)
+TEST_P(ExplicitLaw, StepIsTheScalarLawWithoutFrictionOrDamping)
 {
     for (int models = 0; models < 3; ++models)
     {
@@ -224,9 +280,31 @@ TEST(ExplicitLaw, StepIsTheScalarLawWithoutFrictionOrDamping)
         if (models != 1) s.contact.mu = 0.0;
         if (models != 0) s.contact.normalDamping = 0.0;
         SCOPED_TRACE(models == 0 ? "no friction" : models == 1 ? "no damping" : "neither");
-        const StepCounts all = checkPile(s);
+        const StepCounts all = checkPile(s, GetParam());
         if (models == 1) EXPECT_GT(all.slipping, 0);
         else EXPECT_EQ(all.slipping, 0);
         if (HasFailure()) break;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Lanes, ExplicitLaw, ::testing::Values("avx2", "sse2"),
+                         [](const ::testing::TestParamInfo<const char*>& info)
+                         { return std::string(info.param); });
+
+// a value of DDA_SIMD the library does not know is refused, naming the variable and value
+TEST(ExplicitLawChoice, UnknownSimdIsRefused)
+{
+    const SimdChoice choice("avx9");
+    try
+    {
+        dda::ExplicitIntegrator integrator;
+        ADD_FAILURE() << "DDA_SIMD = avx9 accepted";
+    }
+    catch (const dda::Error& e)
+    {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("DDA_SIMD"), std::string::npos) << what;
+        EXPECT_NE(what.find("'avx9'"), std::string::npos) << what;
+        EXPECT_NE(what.find("sse2, avx2"), std::string::npos) << what;
     }
 }

@@ -148,6 +148,12 @@ public:
     bool lastContactLoad(const World& world, std::size_t a, double& fx, double& fy,
                          double& torque) const override;
 
+    //! The instructions the law pass (6b) runs its common contacts with: "avx2" (four per
+    //! instruction), "sse2" (two) or "scalar" (a build with -DDDA_EXPLICIT_SCALAR or for a
+    //! CPU without SSE2), every one bit-identical to the scalar law. Chosen at construction:
+    //! the environment variable DDA_SIMD (sse2 or avx2) if set, else avx2 when the CPU has it.
+    const char* lawLanes() const;
+
 private:
     //! A candidate pair of the Verlet list: what stage 6a streams over every pair (8 bytes;
     //! the wall flag is the sign of k). Its history is a record of its own (History, at the
@@ -291,6 +297,19 @@ private:
     template<bool damping, bool friction, ForceSum sum>
     void contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k, const LawLanes& c,
                        LawSums& s);
+    //! The same for four such pairs (slots c[0] - c[3]) in AVX2 registers: built for any
+    //! x86-64 (the functions alone carry the target), run only on a CPU that has AVX2
+    enum class LawSimd { scalar, sse2, avx2 };
+    //! DDA_SIMD, else the widest the CPU runs (throws dda::Error for a value not known or
+    //! not run by this CPU)
+    static LawSimd chosenLawSimd();
+    LawSimd simd_ = chosenLawSimd();
+    struct LawLanes4;
+    template<bool damping, bool friction, ForceSum sum, bool halos>
+    void lawPairsAvx2(const World& world, double dt, std::size_t blk, const Gap* slot,
+                      std::size_t m);
+    template<bool damping, bool friction, ForceSum sum>
+    void contactLawFour(const Gap* c, const LawPass& k, const LawLanes4& l, LawSums& s);
     //! F_{n+1} of pair q (on i: fx, fy, ti; on k: -fx, -fy, tk) handed to its discs
     template<ForceSum sum>
     static void addPairForce(const LawPass& k, std::size_t q, int i, int o, bool wall,

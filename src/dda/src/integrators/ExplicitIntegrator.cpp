@@ -6,8 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdlib>
 #ifdef __SSE2__
 #include <emmintrin.h>
+#endif
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
 #endif
 #include <limits>
 #include <sstream>
@@ -975,6 +980,51 @@ void ExplicitIntegrator::passSums(StepSums& sums) const
     sums.overlap = s.overlap;
 }
 
+// The four-lane law: AVX2 instructions in the functions that carry the target attribute
+// alone (the rest of the library stays generic x86-64), run when chosenLawSimd says so. No
+// FMA among them: a fused a*b + c rounds once, the scalar law twice.
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR) && defined(__x86_64__) \
+ && defined(__GNUC__)
+#define DDA_LAW_AVX2 1
+#define DDA_AVX2 __attribute__((target("avx2")))
+#endif
+
+ExplicitIntegrator::LawSimd ExplicitIntegrator::chosenLawSimd()
+{
+    bool avx2 = false;
+#ifdef DDA_LAW_AVX2
+    __builtin_cpu_init();
+    avx2 = __builtin_cpu_supports("avx2");
+#endif
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+    const LawSimd widest = avx2 ? LawSimd::avx2 : LawSimd::sse2;
+#else
+    const LawSimd widest = LawSimd::scalar;
+#endif
+    const char* env = std::getenv("DDA_SIMD");
+    if (!env || !*env) return widest;
+    const std::string value(env);
+    if (value == "sse2") return widest == LawSimd::scalar ? widest : LawSimd::sse2;
+    if (value == "avx2")
+    {
+        if (avx2 || widest == LawSimd::scalar) return widest;
+        throw Error("dda explicit integrator: environment variable DDA_SIMD = 'avx2', but "
+                    "this CPU has no AVX2 (set sse2, or leave DDA_SIMD unset)");
+    }
+    throw Error("dda explicit integrator: environment variable DDA_SIMD = '" + value
+                + "' is not one of sse2, avx2 (the instructions of the law pass)");
+}
+
+const char* ExplicitIntegrator::lawLanes() const
+{
+    switch (simd_)
+    {
+        case LawSimd::avx2: return "avx2";
+        case LawSimd::sse2: return "sse2";
+        default: return "scalar";
+    }
+}
+
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
 namespace {
 
@@ -1063,6 +1113,13 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
     };
     std::size_t j = 0;
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+#ifdef DDA_LAW_AVX2
+    if (simd_ == LawSimd::avx2)
+    {
+        lawPairsAvx2<damping, friction, sum, halos>(world, dt, blk, slot, m);
+        return;
+    }
+#endif
     // Two slots at a time when both are the common case (Gap::common) and, in a scene with
     // halo discs, of discs this process owns. Any other slot goes alone through the scalar
     // law, in order.
@@ -1316,6 +1373,261 @@ ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k
     touching_[q0] = char(touchingFlag | (slipping & 1 ? slippingFlag : 0));
     touching_[q1] = char(touchingFlag | (slipping & 2 ? slippingFlag : 0));
 }
+#ifdef DDA_LAW_AVX2
+namespace {
+
+// [a[0], a[1], b[0], b[1]]: two adjacent doubles of one record in the low half, of another
+// in the high half (then unpacklo/unpackhi of two such registers gives four lanes)
+DDA_AVX2 [[gnu::always_inline]] inline __m256d halves(const double* a, const double* b)
+{
+    return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(a)), _mm_loadu_pd(b), 1);
+}
+
+// lanes 0, 2 in one register's halves and 1, 3 in another's, unpacked into lane order
+DDA_AVX2 [[gnu::always_inline]] inline void lanes(__m256d a02, __m256d a13, __m256d& lo,
+                                                  __m256d& hi)
+{
+    lo = _mm256_unpacklo_pd(a02, a13);
+    hi = _mm256_unpackhi_pd(a02, a13);
+}
+
+} // namespace
+
+// the law's constants in four lanes, formed once per block
+struct ExplicitIntegrator::LawLanes4
+{
+    __m256d kn, kt, dt, mu, half, halfKn, halfKt, two, sign;
+};
+
+// lawPairs with four common slots in a row through contactLawFour (else two through
+// contactLawTwo, else one through the scalar law, in order): the whole loop compiled for
+// AVX2 (the scalar law inlined into it too, in VEX encoding: the same IEEE operations)
+template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum, bool halos>
+DDA_AVX2 void ExplicitIntegrator::lawPairsAvx2(const World& world, double dt, std::size_t blk,
+                                               const Gap* slot, std::size_t m)
+{
+    LawPass k{world.settings.contact, world.models, world.settings.contact.kn,
+              world.settings.contact.kt, dt, bodies_.data(), pairForce_.data(),
+              contactForce_.data(), pairOwned_.data()};
+    k.active.damping = damping;
+    k.active.friction = friction;
+    char* touching = touching_.data();
+    const Pair* pairs = pairs_.data();
+    LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
+    LawSums owners{0.0, 0.0, 0.0, 0.0, 0.0};   // halo pairs' sums (lawPairs)
+    History* history = history_.data();
+    const auto one = [&](const Gap& c)
+    {
+        const std::size_t q = c.q();
+        const Pair& p = pairs[q];
+        LawSums& sums = halos && halo_[p.i] ? owners : s;
+        if (c.gN < 0.0)
+            touching[q] = contactLaw<damping, friction, sum>(world, p, history[q], c, q, k, sums);
+        else
+        {
+            pairOpened<damping>(world, p, history[q], k, sums);
+            touching[q] = 0;
+        }
+    };
+    const auto common = [&](const Gap& c)
+    {
+        return (c.tag & 1) && !(halos && halo_[pairs[c.q()].i]);
+    };
+    const LawLanes lanes(k);
+    LawLanes4 l;
+    l.kn = _mm256_set1_pd(k.kn);
+    l.kt = _mm256_set1_pd(k.kt);
+    l.dt = _mm256_set1_pd(k.dt);
+    l.mu = _mm256_set1_pd(k.law.mu);
+    l.half = _mm256_set1_pd(0.5);
+    l.halfKn = _mm256_set1_pd(0.5*k.kn);
+    l.halfKt = _mm256_set1_pd(0.5*k.kt);
+    l.two = _mm256_set1_pd(2.0);
+    l.sign = _mm256_set1_pd(-0.0);
+    std::size_t j = 0;
+    while (j + 1 < m)
+    {
+        if (j + 3 < m && common(slot[j]) && common(slot[j + 1]) && common(slot[j + 2])
+         && common(slot[j + 3]))
+        {
+            contactLawFour<damping, friction, sum>(slot + j, k, l, s);
+            j += 4;
+        }
+        else if (common(slot[j]) && common(slot[j + 1]))
+        {
+            contactLawTwo<damping, friction, sum>(slot[j], slot[j + 1], k, lanes, s);
+            j += 2;
+        }
+        else one(slot[j++]);
+    }
+    for (; j < m; ++j) one(slot[j]);
+    if constexpr (halos)
+    {
+        s.elasticN += owners.elasticN;
+        s.elasticT += owners.elasticT;
+        s.overlap = std::max(s.overlap, owners.overlap);
+    }
+    lawSums_[blk] = s;
+}
+
+// contactLawTwo in four lanes (slots c[0] - c[3]): the same operations in the same
+// association lane by lane, so the same bits as the scalar law. Each record's fields are
+// read two at a time (halves) and sorted into lanes by unpacking; the four budget terms of
+// a lane go into one register (a 4 x 4 transpose) added to the four sums at once, lane 0
+// first: each sum gets the additions of the scalar loop in its order (a damping term is
+// added negated: x - y is x + (-y) in IEEE arithmetic; a model that is off adds -0, which
+// leaves every sum as it is).
+template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum>
+DDA_AVX2 [[gnu::always_inline]] inline void
+ExplicitIntegrator::contactLawFour(const Gap* c, const LawPass& k, const LawLanes4& l,
+                                   LawSums& s)
+{
+    static_assert(offsetof(LawSums, damping) == offsetof(LawSums, friction) + 8
+               && offsetof(LawSums, elasticN) == offsetof(LawSums, friction) + 16
+               && offsetof(LawSums, elasticT) == offsetof(LawSums, friction) + 24,
+                  "the four sums adjacent, in this order");
+    static_assert(offsetof(History, gT) == offsetof(History, c) + 8
+               && offsetof(History, fN) == offsetof(History, gN) + 8,
+                  "History: c, g_T and g_N, f_N adjacent");
+    static_assert(offsetof(Body, vy) == offsetof(Body, vx) + 8
+               && offsetof(Body, r) == offsetof(Body, w) + 8, "Body: vx, vy and w, r adjacent");
+    static_assert(offsetof(Gap, nx) == offsetof(Gap, gN) + 8, "Gap: g_N, n_x adjacent");
+    static_assert(offsetof(Load, y) == offsetof(Load, x) + 8, "Load: x, y adjacent");
+    std::size_t q[4];
+    const Body* bi[4];
+    const Body* bk[4];
+    History* h[4];
+    for (int j = 0; j < 4; ++j)
+    {
+        q[j] = c[j].q();
+        const Pair& p = pairs_[q[j]];
+        bi[j] = k.b + p.i;
+        bk[j] = k.b + p.k;
+        h[j] = history_.data() + q[j];
+    }
+    __m256d gN, nx, ny, unused, vxi, vyi, vxk, vyk, wi, ri, wk, rk;
+    lanes(halves(&c[0].gN, &c[2].gN), halves(&c[1].gN, &c[3].gN), gN, nx);
+    lanes(halves(&c[0].ny, &c[2].ny), halves(&c[1].ny, &c[3].ny), ny, unused);
+    lanes(halves(&bi[0]->vx, &bi[2]->vx), halves(&bi[1]->vx, &bi[3]->vx), vxi, vyi);
+    lanes(halves(&bk[0]->vx, &bk[2]->vx), halves(&bk[1]->vx, &bk[3]->vx), vxk, vyk);
+    lanes(halves(&bi[0]->w, &bi[2]->w), halves(&bi[1]->w, &bi[3]->w), wi, ri);
+    lanes(halves(&bk[0]->w, &bk[2]->w), halves(&bk[1]->w, &bk[3]->w), wk, rk);
+    __m256d cd, gTold, gNold, fNold;
+    lanes(halves(&h[0]->c, &h[2]->c), halves(&h[1]->c, &h[3]->c), cd, gTold);
+    if constexpr (damping)
+        lanes(halves(&h[0]->gN, &h[2]->gN), halves(&h[1]->gN, &h[3]->gN), gNold, fNold);
+    const __m256d zero = _mm256_setzero_pd(), sign = l.sign;
+    const __m256d kn = l.kn, kt = l.kt;
+    const __m256d halfGN = _mm256_mul_pd(l.half, gN);
+    const __m256d li = _mm256_add_pd(ri, halfGN), lk = _mm256_add_pd(rk, halfGN);
+
+    // relative velocity of the contact points at v_{n+1/2}
+    const __m256d tx = _mm256_xor_pd(ny, sign), ty = nx;
+    const __m256d dvx = _mm256_sub_pd(vxk, vxi), dvy = _mm256_sub_pd(vyk, vyi);
+    const __m256d spin = _mm256_add_pd(_mm256_mul_pd(li, wi), _mm256_mul_pd(lk, wk));
+    const __m256d vn = _mm256_add_pd(_mm256_mul_pd(dvx, nx), _mm256_mul_pd(dvy, ny));
+    const __m256d vt = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(dvx, tx),
+                                                   _mm256_mul_pd(dvy, ty)), spin);
+
+    // the law (penaltyCoulomb)
+    __m256d fN = _mm256_mul_pd(_mm256_xor_pd(kn, sign), gN);
+    if constexpr (damping) fN = _mm256_sub_pd(fN, _mm256_mul_pd(cd, vn));
+    __m256d gT = zero, fT = zero, frictionTerm = sign, dampingTerm = sign;
+    int slipping = 0;
+    if constexpr (friction)
+    {
+        const __m256d trial = _mm256_add_pd(gTold, _mm256_mul_pd(vt, l.dt));
+        const __m256d cap = _mm256_mul_pd(l.mu, _mm256_max_pd(zero, fN));
+        const __m256d slip = _mm256_cmp_pd(_mm256_mul_pd(kt, _mm256_andnot_pd(sign, trial)),
+                                           cap, _CMP_GT_OQ);
+        const __m256d onCone = _mm256_or_pd(_mm256_andnot_pd(sign, _mm256_div_pd(cap, kt)),
+                                            _mm256_and_pd(sign, trial));
+        gT = _mm256_blendv_pd(trial, onCone, slip);
+        fT = _mm256_mul_pd(kt, gT);
+        slipping = _mm256_movemask_pd(slip);
+        const __m256d work = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(l.half, _mm256_add_pd(
+                                 _mm256_mul_pd(kt, gTold), fT)), vt), l.dt);
+        const __m256d spring = _mm256_mul_pd(l.halfKt, _mm256_sub_pd(
+                                 _mm256_mul_pd(gT, gT), _mm256_mul_pd(gTold, gTold)));
+        frictionTerm = _mm256_sub_pd(work, spring);
+    }
+    if constexpr (damping)
+    {
+        const __m256d fDold = _mm256_add_pd(fNold, _mm256_mul_pd(kn, gNold));
+        const __m256d fD = _mm256_add_pd(fN, _mm256_mul_pd(kn, gN));
+        dampingTerm = _mm256_xor_pd(sign, _mm256_mul_pd(
+            _mm256_mul_pd(l.half, _mm256_add_pd(fDold, fD)), _mm256_sub_pd(gN, gNold)));
+    }
+    const __m256d eN = _mm256_mul_pd(_mm256_mul_pd(l.halfKn, gN), gN);
+    const __m256d eT = _mm256_mul_pd(_mm256_mul_pd(l.halfKt, gT), gT);
+    {
+        const __m256d fd02 = _mm256_unpacklo_pd(frictionTerm, dampingTerm);
+        const __m256d fd13 = _mm256_unpackhi_pd(frictionTerm, dampingTerm);
+        const __m256d ee02 = _mm256_unpacklo_pd(eN, eT);
+        const __m256d ee13 = _mm256_unpackhi_pd(eN, eT);
+        __m256d sums = _mm256_loadu_pd(&s.friction);
+        sums = _mm256_add_pd(sums, _mm256_permute2f128_pd(fd02, ee02, 0x20));
+        sums = _mm256_add_pd(sums, _mm256_permute2f128_pd(fd13, ee13, 0x20));
+        sums = _mm256_add_pd(sums, _mm256_permute2f128_pd(fd02, ee02, 0x31));
+        sums = _mm256_add_pd(sums, _mm256_permute2f128_pd(fd13, ee13, 0x31));
+        _mm256_storeu_pd(&s.friction, sums);
+    }
+
+    // F_{n+1}: on i -fN n + fT t, torque l_i fT; on k the opposite, torque l_k fT
+    const __m256d minusFN = _mm256_xor_pd(fN, sign);
+    const __m256d fx = _mm256_sub_pd(_mm256_mul_pd(minusFN, nx), _mm256_mul_pd(fT, ny));
+    const __m256d fy = _mm256_add_pd(_mm256_mul_pd(minusFN, ny), _mm256_mul_pd(fT, nx));
+    const __m256d ti = _mm256_mul_pd(li, fT), tk = _mm256_mul_pd(lk, fT);
+    alignas(32) double tiL[4], tkL[4];
+    _mm256_store_pd(tiL, ti);
+    _mm256_store_pd(tkL, tk);
+    const __m256d xy02 = _mm256_unpacklo_pd(fx, fy), xy13 = _mm256_unpackhi_pd(fx, fy);
+    const __m128d xy[4] = {_mm256_castpd256_pd128(xy02), _mm256_castpd256_pd128(xy13),
+                           _mm256_extractf128_pd(xy02, 1), _mm256_extractf128_pd(xy13, 1)};
+    for (int j = 0; j < 4; ++j)
+    {
+        const Pair& p = pairs_[q[j]];
+        if constexpr (sum == ForceSum::direct)
+        {
+            // (x and y in one addition: each lane is the scalar addition)
+            Load& fi = k.fc[p.i];
+            _mm_storeu_pd(&fi.x, _mm_add_pd(_mm_loadu_pd(&fi.x), xy[j]));
+            fi.t += tiL[j];
+            Load& fk = k.fc[p.k];
+            _mm_storeu_pd(&fk.x, _mm_sub_pd(_mm_loadu_pd(&fk.x), xy[j]));
+            fk.t += tkL[j];
+        }
+        else
+            addPairForce<sum>(k, q[j], p.i, p.k, false, _mm_cvtsd_f64(xy[j]),
+                              _mm_cvtsd_f64(_mm_unpackhi_pd(xy[j], xy[j])), tiL[j], tkL[j]);
+    }
+
+    // history in place (g_T, g_N adjacent: one store for both)
+    const __m256d tn02 = _mm256_unpacklo_pd(gT, gN), tn13 = _mm256_unpackhi_pd(gT, gN);
+    _mm_storeu_pd(&h[0]->gT, _mm256_castpd256_pd128(tn02));
+    _mm_storeu_pd(&h[1]->gT, _mm256_castpd256_pd128(tn13));
+    _mm_storeu_pd(&h[2]->gT, _mm256_extractf128_pd(tn02, 1));
+    _mm_storeu_pd(&h[3]->gT, _mm256_extractf128_pd(tn13, 1));
+    const __m128d fN01 = _mm256_castpd256_pd128(fN), fN23 = _mm256_extractf128_pd(fN, 1);
+    _mm_storel_pd(&h[0]->fN, fN01);
+    _mm_storeh_pd(&h[1]->fN, fN01);
+    _mm_storel_pd(&h[2]->fN, fN23);
+    _mm_storeh_pd(&h[3]->fN, fN23);
+
+    // largest overlap: lane by lane only when some lane may grow it (contactLawTwo)
+    const __m256d dRef = _mm256_mul_pd(l.two, _mm256_min_pd(rk, ri));
+    if (_mm256_movemask_pd(_mm256_cmp_pd(_mm256_xor_pd(gN, sign),
+                                         _mm256_mul_pd(_mm256_set1_pd(s.overlap), dRef),
+                                         _CMP_GT_OQ)))
+    {
+        alignas(32) double d[4];
+        _mm256_store_pd(d, dRef);
+        for (int j = 0; j < 4; ++j) addOverlap(c[j].gN, d[j], s);
+    }
+    for (int j = 0; j < 4; ++j)
+        touching_[q[j]] = char(touchingFlag | ((slipping >> j) & 1 ? slippingFlag : 0));
+}
+#endif
 #endif
 
 // 7. each disc's contact forces F_{n+1}, summed from its pairs' slots in the order of its
