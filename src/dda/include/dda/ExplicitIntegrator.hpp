@@ -247,8 +247,24 @@ private:
     template<bool fromBodies, bool ext>
     void kickDrift(const World& world, double dt, int t, int T);
     void passKickCommitPart(World& world, double dt, int t, int T);
+    //! What 6a reads, as local pointers (the slot stores cannot alias them)
+    struct GapPass
+    {
+        const char* touching;
+        const Pair* pairs;
+        const Body* b;
+        const Wall* walls;
+        double periodL;   //!< [m], 0 without a period
+    };
+    GapPass gapArrays(const World& world) const;
+    template<bool periodic>
+    static std::size_t gapOne(const GapPass& a, std::size_t q, Gap* slot, std::size_t m);
+    //! gapPass without a period in AVX2 registers, four disc-disc pairs at a time
+    std::size_t gapPassAvx2(const World& world, std::size_t q0, std::size_t q1, Gap* slot);
     static std::size_t gapTwo(std::size_t q, const Pair* pairs, const Body* b, Gap* slot,
                               std::size_t m, const char* touching);
+    static std::size_t gapFour(std::size_t q, const Pair* pairs, const Body* b, Gap* slot,
+                               std::size_t m, const char* touching);
     void contactPassPart(const World& world, double dt, int t, int T);
     void passSums(StepSums& sums) const;
     //! How the law pass hands each pair's forces to its discs: into the pair's slot (summed
@@ -309,7 +325,8 @@ private:
     void lawPairsAvx2(const World& world, double dt, std::size_t blk, const Gap* slot,
                       std::size_t m);
     template<bool damping, bool friction, ForceSum sum>
-    void contactLawFour(const Gap* c, const LawPass& k, const LawLanes4& l, LawSums& s);
+    void contactLawFour(const Gap* c, const LawPass& k, const LawLanes4& l, const Pair* pairs,
+                        History* history, char* touching, LawSums& s);
     //! F_{n+1} of pair q (on i: fx, fy, ti; on k: -fx, -fy, tk) handed to its discs
     template<ForceSum sum>
     static void addPairForce(const LawPass& k, std::size_t q, int i, int o, bool wall,

@@ -18,6 +18,15 @@
 #include <sstream>
 #include <type_traits>
 
+// The four-lane contact pass (6a, 6b): AVX2 instructions in the functions that carry the
+// target attribute alone (the rest of the library stays generic x86-64), run when
+// chosenLawSimd says so. No FMA among them: a fused a*b + c rounds once, the scalar law twice.
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR) && defined(__x86_64__) \
+ && defined(__GNUC__)
+#define DDA_LAW_AVX2 1
+#define DDA_AVX2 __attribute__((target("avx2")))
+#endif
+
 namespace dda {
 
 namespace {
@@ -774,46 +783,57 @@ template<bool periodic>
 std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std::size_t q1,
                                         Gap* slot)
 {
-    const char* touching = touching_.data();
-    const Pair* pairs = pairs_.data();
-    const Body* b = bodies_.data();
-    const Wall* walls = world.walls.data();
-    const double periodL = world.settings.period ? world.settings.period->length : 0.0;
+#ifdef DDA_LAW_AVX2
+    if constexpr (!periodic)
+        if (simd_ == LawSimd::avx2) return gapPassAvx2(world, q0, q1, slot);
+#endif
+    const GapPass a = gapArrays(world);
     std::size_t m = 0;   // slots filled
-    auto gapOne = [&](std::size_t q)
-    {
-        const Pair& p = pairs[q];
-        const int i = p.i, k = p.other();
-        Gap& c = slot[m];
-        ContactGeometry g;
-        if (p.wall()) g = discWallGeometry(b[i].x, b[i].y, b[i].r, walls[k]);
-        else
-        {
-            double dx = b[k].x - b[i].x;
-            if constexpr (periodic) dx = nearestImage(dx, periodL);
-            const double dy = b[k].y - b[i].y;
-            if (discsApart(dx, dy, b[i].r, b[k].r)) g.gN = 1.0;   // open, no sqrt
-            else g = discDiscGeometry(dx, dy, b[i].r, b[k].r);
-        }
-        c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
-        const bool touches = g.gN < 0.0, was = touching[q] != 0;
-        c.tag = Gap::tagOf(q, touches && was && !p.wall());
-        m += touches | was;   // (no branch: whether a pair touches flickers)
-    };
     std::size_t q = q0;
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
     if constexpr (!periodic)
     {
         for (; q + 1 < q1; )
         {
-            if (pairs[q].wall() || pairs[q + 1].wall()) { gapOne(q); ++q; continue; }
-            m = gapTwo(q, pairs, b, slot, m, touching);
+            if (a.pairs[q].wall() || a.pairs[q + 1].wall()) { m = gapOne<false>(a, q, slot, m); ++q; continue; }
+            m = gapTwo(q, a.pairs, a.b, slot, m, a.touching);
             q += 2;
         }
     }
 #endif
-    for (; q < q1; ++q) gapOne(q);
+    for (; q < q1; ++q) m = gapOne<periodic>(a, q, slot, m);
     return m;
+}
+
+ExplicitIntegrator::GapPass ExplicitIntegrator::gapArrays(const World& world) const
+{
+    return GapPass{touching_.data(), pairs_.data(), bodies_.data(), world.walls.data(),
+                   world.settings.period ? world.settings.period->length : 0.0};
+}
+
+// one pair q of 6a into slot m; returns the slots filled after it
+template<bool periodic>
+inline std::size_t ExplicitIntegrator::gapOne(const GapPass& a, std::size_t q, Gap* slot,
+                                              std::size_t m)
+{
+    const Body* b = a.b;
+    const Pair& p = a.pairs[q];
+    const int i = p.i, k = p.other();
+    Gap& c = slot[m];
+    ContactGeometry g;
+    if (p.wall()) g = discWallGeometry(b[i].x, b[i].y, b[i].r, a.walls[k]);
+    else
+    {
+        double dx = b[k].x - b[i].x;
+        if constexpr (periodic) dx = nearestImage(dx, a.periodL);
+        const double dy = b[k].y - b[i].y;
+        if (discsApart(dx, dy, b[i].r, b[k].r)) g.gN = 1.0;   // open, no sqrt
+        else g = discDiscGeometry(dx, dy, b[i].r, b[k].r);
+    }
+    c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
+    const bool touches = g.gN < 0.0, was = a.touching[q] != 0;
+    c.tag = Gap::tagOf(q, touches && was && !p.wall());
+    return m + (touches | was);   // (no branch: whether a pair touches flickers)
 }
 
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
@@ -854,6 +874,103 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Pair* pairs, 
     _mm_storeh_pd(&c1.gN, gN); _mm_storeh_pd(&c1.nx, nx); _mm_storeh_pd(&c1.ny, ny);
     c1.tag = Gap::tagOf(q + 1, (t >> 1) && w1);
     m += (t >> 1) | w1;
+    return m;
+}
+#endif
+
+#ifdef DDA_LAW_AVX2
+namespace {
+
+// [a[0], a[1], b[0], b[1]]: two adjacent doubles of one record in the low half, of another
+// in the high half (then unpacklo/unpackhi of two such registers gives four lanes)
+DDA_AVX2 [[gnu::always_inline]] inline __m256d halves(const double* a, const double* b)
+{
+    return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(a)), _mm_loadu_pd(b), 1);
+}
+
+// lanes 0, 2 in one register's halves and 1, 3 in another's, unpacked into lane order
+DDA_AVX2 [[gnu::always_inline]] inline void lanes(__m256d a02, __m256d a13, __m256d& lo,
+                                                  __m256d& hi)
+{
+    lo = _mm256_unpacklo_pd(a02, a13);
+    hi = _mm256_unpackhi_pd(a02, a13);
+}
+
+} // namespace
+#endif
+
+#ifdef DDA_LAW_AVX2
+// 6a without a period, four disc-disc pairs in a row at a time (gapFour), else two (gapTwo),
+// else one (a wall among them: gapOne), in pair order
+DDA_AVX2 std::size_t ExplicitIntegrator::gapPassAvx2(const World& world, std::size_t q0,
+                                                     std::size_t q1, Gap* slot)
+{
+    const GapPass a = gapArrays(world);
+    std::size_t m = 0;
+    std::size_t q = q0;
+    while (q + 1 < q1)
+    {
+        // (a wall pair has k < 0: four pairs without one have no sign bit among their k)
+        if (q + 3 < q1 && (a.pairs[q].k | a.pairs[q + 1].k | a.pairs[q + 2].k
+                           | a.pairs[q + 3].k) >= 0)
+        {
+            m = gapFour(q, a.pairs, a.b, slot, m, a.touching);
+            q += 4;
+        }
+        else if (!a.pairs[q].wall() && !a.pairs[q + 1].wall())
+        {
+            m = gapTwo(q, a.pairs, a.b, slot, m, a.touching);
+            q += 2;
+        }
+        else m = gapOne<false>(a, q++, slot, m);
+    }
+    for (; q < q1; ++q) m = gapOne<false>(a, q, slot, m);
+    return m;
+}
+
+// gapTwo in four lanes, pairs q to q + 3: the same operations lane by lane (slots m to
+// m + 3 must be writable)
+DDA_AVX2 [[gnu::always_inline]] inline std::size_t
+ExplicitIntegrator::gapFour(std::size_t q, const Pair* pairs, const Body* b, Gap* slot,
+                            std::size_t m, const char* touching)
+{
+    const Pair* p = pairs + q;
+    const Body &i0 = b[p[0].i], &i1 = b[p[1].i], &i2 = b[p[2].i], &i3 = b[p[3].i];
+    const Body &k0 = b[p[0].k], &k1 = b[p[1].k], &k2 = b[p[2].k], &k3 = b[p[3].k];
+    // x_k - x_i, y_k - y_i of each pair in one subtraction, pairs 0 and 2 in one register's
+    // halves, 1 and 3 in another's; unpacked: dx and dy in lane order
+    const __m256d d02 = _mm256_sub_pd(halves(&k0.x, &k2.x), halves(&i0.x, &i2.x));
+    const __m256d d13 = _mm256_sub_pd(halves(&k1.x, &k3.x), halves(&i1.x, &i3.x));
+    __m256d dx, dy;
+    lanes(d02, d13, dx, dy);
+    const __m256d ri = _mm256_set_pd(i3.r, i2.r, i1.r, i0.r);
+    const __m256d rk = _mm256_set_pd(k3.r, k2.r, k1.r, k0.r);
+    const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
+    const __m256d dist = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx),
+                                                      _mm256_mul_pd(dy, dy)));
+    const __m256d inv = _mm256_div_pd(one, dist);
+    const __m256d apart = _mm256_cmp_pd(dist, zero, _CMP_GT_OQ);   // else n = (0, 1)
+    const __m256d nx = _mm256_and_pd(apart, _mm256_mul_pd(dx, inv));
+    const __m256d ny = _mm256_or_pd(_mm256_and_pd(apart, _mm256_mul_pd(dy, inv)),
+                                    _mm256_andnot_pd(apart, one));
+    const __m256d gN = _mm256_sub_pd(dist, _mm256_add_pd(ri, rk));
+    const int t = _mm256_movemask_pd(_mm256_cmp_pd(gN, zero, _CMP_LT_OQ));   // touching
+    // g_N, n_x of a pair in one store: lanes 0, 2 in gx02's halves, 1, 3 in gx13's
+    const __m256d gx02 = _mm256_unpacklo_pd(gN, nx), gx13 = _mm256_unpackhi_pd(gN, nx);
+    const __m128d gx[4] = {_mm256_castpd256_pd128(gx02), _mm256_castpd256_pd128(gx13),
+                           _mm256_extractf128_pd(gx02, 1), _mm256_extractf128_pd(gx13, 1)};
+    const __m128d ny01 = _mm256_castpd256_pd128(ny), ny23 = _mm256_extractf128_pd(ny, 1);
+    const __m128d nyL[4] = {ny01, _mm_unpackhi_pd(ny01, ny01), ny23,
+                            _mm_unpackhi_pd(ny23, ny23)};
+    for (int j = 0; j < 4; ++j)
+    {
+        const bool was = touching[q + j] != 0, touches = (t >> j) & 1;
+        Gap& c = slot[m];
+        _mm_storeu_pd(&c.gN, gx[j]);
+        _mm_storel_pd(&c.ny, nyL[j]);
+        c.tag = Gap::tagOf(q + j, touches && was);
+        m += touches | was;
+    }
     return m;
 }
 #endif
@@ -979,15 +1096,6 @@ void ExplicitIntegrator::passSums(StepSums& sums) const
     sums.elasticT = s.elasticT;
     sums.overlap = s.overlap;
 }
-
-// The four-lane law: AVX2 instructions in the functions that carry the target attribute
-// alone (the rest of the library stays generic x86-64), run when chosenLawSimd says so. No
-// FMA among them: a fused a*b + c rounds once, the scalar law twice.
-#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR) && defined(__x86_64__) \
- && defined(__GNUC__)
-#define DDA_LAW_AVX2 1
-#define DDA_AVX2 __attribute__((target("avx2")))
-#endif
 
 ExplicitIntegrator::LawSimd ExplicitIntegrator::chosenLawSimd()
 {
@@ -1374,24 +1482,6 @@ ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k
     touching_[q1] = char(touchingFlag | (slipping & 2 ? slippingFlag : 0));
 }
 #ifdef DDA_LAW_AVX2
-namespace {
-
-// [a[0], a[1], b[0], b[1]]: two adjacent doubles of one record in the low half, of another
-// in the high half (then unpacklo/unpackhi of two such registers gives four lanes)
-DDA_AVX2 [[gnu::always_inline]] inline __m256d halves(const double* a, const double* b)
-{
-    return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(a)), _mm_loadu_pd(b), 1);
-}
-
-// lanes 0, 2 in one register's halves and 1, 3 in another's, unpacked into lane order
-DDA_AVX2 [[gnu::always_inline]] inline void lanes(__m256d a02, __m256d a13, __m256d& lo,
-                                                  __m256d& hi)
-{
-    lo = _mm256_unpacklo_pd(a02, a13);
-    hi = _mm256_unpackhi_pd(a02, a13);
-}
-
-} // namespace
 
 // the law's constants in four lanes, formed once per block
 struct ExplicitIntegrator::LawLanes4
@@ -1450,7 +1540,7 @@ DDA_AVX2 void ExplicitIntegrator::lawPairsAvx2(const World& world, double dt, st
         if (j + 3 < m && common(slot[j]) && common(slot[j + 1]) && common(slot[j + 2])
          && common(slot[j + 3]))
         {
-            contactLawFour<damping, friction, sum>(slot + j, k, l, s);
+            contactLawFour<damping, friction, sum>(slot + j, k, l, pairs, history, touching, s);
             j += 4;
         }
         else if (common(slot[j]) && common(slot[j + 1]))
@@ -1480,6 +1570,7 @@ DDA_AVX2 void ExplicitIntegrator::lawPairsAvx2(const World& world, double dt, st
 template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum>
 DDA_AVX2 [[gnu::always_inline]] inline void
 ExplicitIntegrator::contactLawFour(const Gap* c, const LawPass& k, const LawLanes4& l,
+                                   const Pair* pairs, History* history, char* touching,
                                    LawSums& s)
 {
     static_assert(offsetof(LawSums, damping) == offsetof(LawSums, friction) + 8
@@ -1494,16 +1585,19 @@ ExplicitIntegrator::contactLawFour(const Gap* c, const LawPass& k, const LawLane
     static_assert(offsetof(Gap, nx) == offsetof(Gap, gN) + 8, "Gap: g_N, n_x adjacent");
     static_assert(offsetof(Load, y) == offsetof(Load, x) + 8, "Load: x, y adjacent");
     std::size_t q[4];
+    int ii[4], kk[4];
     const Body* bi[4];
     const Body* bk[4];
     History* h[4];
     for (int j = 0; j < 4; ++j)
     {
         q[j] = c[j].q();
-        const Pair& p = pairs_[q[j]];
+        const Pair& p = pairs[q[j]];
+        ii[j] = p.i;
+        kk[j] = p.k;
         bi[j] = k.b + p.i;
         bk[j] = k.b + p.k;
-        h[j] = history_.data() + q[j];
+        h[j] = history + q[j];
     }
     __m256d gN, nx, ny, unused, vxi, vyi, vxk, vyk, wi, ri, wk, rk;
     lanes(halves(&c[0].gN, &c[2].gN), halves(&c[1].gN, &c[3].gN), gN, nx);
@@ -1586,19 +1680,18 @@ ExplicitIntegrator::contactLawFour(const Gap* c, const LawPass& k, const LawLane
                            _mm256_extractf128_pd(xy02, 1), _mm256_extractf128_pd(xy13, 1)};
     for (int j = 0; j < 4; ++j)
     {
-        const Pair& p = pairs_[q[j]];
         if constexpr (sum == ForceSum::direct)
         {
             // (x and y in one addition: each lane is the scalar addition)
-            Load& fi = k.fc[p.i];
+            Load& fi = k.fc[ii[j]];
             _mm_storeu_pd(&fi.x, _mm_add_pd(_mm_loadu_pd(&fi.x), xy[j]));
             fi.t += tiL[j];
-            Load& fk = k.fc[p.k];
+            Load& fk = k.fc[kk[j]];
             _mm_storeu_pd(&fk.x, _mm_sub_pd(_mm_loadu_pd(&fk.x), xy[j]));
             fk.t += tkL[j];
         }
         else
-            addPairForce<sum>(k, q[j], p.i, p.k, false, _mm_cvtsd_f64(xy[j]),
+            addPairForce<sum>(k, q[j], ii[j], kk[j], false, _mm_cvtsd_f64(xy[j]),
                               _mm_cvtsd_f64(_mm_unpackhi_pd(xy[j], xy[j])), tiL[j], tkL[j]);
     }
 
@@ -1625,7 +1718,7 @@ ExplicitIntegrator::contactLawFour(const Gap* c, const LawPass& k, const LawLane
         for (int j = 0; j < 4; ++j) addOverlap(c[j].gN, d[j], s);
     }
     for (int j = 0; j < 4; ++j)
-        touching_[q[j]] = char(touchingFlag | ((slipping >> j) & 1 ? slippingFlag : 0));
+        touching[q[j]] = char(touchingFlag | ((slipping >> j) & 1 ? slippingFlag : 0));
 }
 #endif
 #endif
