@@ -199,13 +199,21 @@ private:
     std::string old_;
 };
 
-// 200 checked steps of a pile of 33 free discs falling onto a floor against a wall, gravity
-// tilted (sliding contacts, wall contacts), with the contact law's settings s, the law pass
+// 200 checked steps of a pile of 33 free discs of three sizes falling onto a floor against a
+// wall, gravity tilted (sliding contacts, wall contacts), with the contact law's settings s, the law pass
 // run with the instructions simd (DDA_SIMD)
 StepCounts checkPile(const dda::SceneSettings& s, const char* simd)
 {
     std::vector<dda::Disc> pile = dda::makeHexPile(8, 6, 0.01, 2650, false);
-    for (std::size_t a = 0; a < pile.size(); ++a) pile[a].vy = -0.05*double(a % 3);
+    for (std::size_t a = 0; a < pile.size(); ++a)
+    {
+        pile[a].vy = -0.05*double(a % 3);
+        // three sizes: r_i + r_k, min(r_i, r_k) and the lever arms then differ by pair
+        const double f = 1.0 - 0.04*double(a % 3);
+        pile[a].d *= f;
+        pile[a].mass *= f*f;
+        pile[a].inertia *= f*f*f*f;
+    }
     dda::World world(s, pile, {wall(-0.1, 0.0, 0.15, 0.0), wall(0.15, 0.0, 0.15, 0.2)});
     const SimdChoice choice(simd);
     dda::ExplicitIntegrator integrator;
