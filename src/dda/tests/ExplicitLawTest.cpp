@@ -217,7 +217,8 @@ StepCounts checkPile(const dda::SceneSettings& s, const char* simd)
     dda::World world(s, pile, {wall(-0.1, 0.0, 0.15, 0.0), wall(0.15, 0.0, 0.15, 0.2)});
     const SimdChoice choice(simd);
     dda::ExplicitIntegrator integrator;
-    EXPECT_EQ(std::string(simd), integrator.lawLanes());
+    const std::string lanes = integrator.lawLanes();
+    EXPECT_TRUE(lanes == simd || lanes == "scalar") << lanes;
     const double dt = 0.5*integrator.stableStep(world);
     run(world, integrator, dt, 300);
     StepCounts all;
@@ -250,8 +251,8 @@ bool cpuHasAvx2()
 }
 
 // The law pass with the instructions of the test's parameter, when this build and CPU run
-// them (a build with -DDDA_EXPLICIT_SCALAR runs the scalar law alone: the cases then check
-// it twice)
+// them (a build with -DDDA_EXPLICIT_SCALAR runs the scalar law alone: the sse2 case then
+// checks it, the avx2 case is skipped)
 class ExplicitLaw : public ::testing::TestWithParam<const char*>
 {
 protected:
@@ -261,8 +262,9 @@ protected:
         if (simd == "avx2" && !cpuHasAvx2())
             GTEST_SKIP() << "this CPU has no AVX2: the four-lane law is not run";
         const SimdChoice choice(GetParam());
-        if (std::string(dda::ExplicitIntegrator().lawLanes()) == "scalar")
-            GTEST_SKIP() << "built with -DDDA_EXPLICIT_SCALAR: the law pass is scalar only";
+        if (simd == "avx2" && std::string(dda::ExplicitIntegrator().lawLanes()) == "scalar")
+            GTEST_SKIP() << "built with -DDDA_EXPLICIT_SCALAR: the scalar law alone (the sse2 "
+                            "case checks it)";
     }
 };
 
