@@ -38,6 +38,9 @@ target_compile_options(dda PRIVATE -Wall -Wextra)
 # 20,100 discs, cmp). Measured no faster (docs/performance.md: the AVX-512 + FMA build ran 4 %
 # faster but its trajectories differ after one step), and a library built so runs only on
 # CPUs like this one: off by default.
+# The explicit integrator's contact pass does not need it: its AVX2 functions carry their own
+# target attribute (no FMA either) and run when the CPU has AVX2, chosen at run time
+# (ExplicitIntegrator.cpp; DDA_SIMD=sse2 in the environment forces the two-lane path).
 option(DDA_NATIVE "Build the library for this CPU (-march=native, no FMA: same results)" OFF)
 if(DDA_NATIVE)
   target_compile_options(dda PRIVATE -march=native -mno-avx512f -mno-fma -ffp-contract=off)

@@ -200,8 +200,8 @@ private:
 };
 
 // 200 checked steps of a pile of 33 free discs of three sizes falling onto a floor against a
-// wall, gravity tilted (sliding contacts, wall contacts), with the contact law's settings s, the law pass
-// run with the instructions simd (DDA_SIMD)
+// wall, gravity tilted (sliding contacts, wall contacts), with the contact law's settings s,
+// the law pass run with the instructions simd (DDA_SIMD)
 StepCounts checkPile(const dda::SceneSettings& s, const char* simd)
 {
     std::vector<dda::Disc> pile = dda::makeHexPile(8, 6, 0.01, 2650, false);

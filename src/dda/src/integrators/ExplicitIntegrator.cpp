@@ -795,7 +795,12 @@ std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std:
     {
         for (; q + 1 < q1; )
         {
-            if (a.pairs[q].wall() || a.pairs[q + 1].wall()) { m = gapOne<false>(a, q, slot, m); ++q; continue; }
+            if (a.pairs[q].wall() || a.pairs[q + 1].wall())
+            {
+                m = gapOne<false>(a, q, slot, m);
+                ++q;
+                continue;
+            }
             m = gapTwo(q, a.pairs, a.b, slot, m, a.touching);
             q += 2;
         }
