@@ -948,8 +948,10 @@ ExplicitIntegrator::gapFour(std::size_t q, const Pair* pairs, const Body* b, Gap
     const __m256d d13 = _mm256_sub_pd(halves(&k1.x, &k3.x), halves(&i1.x, &i3.x));
     __m256d dx, dy;
     lanes(d02, d13, dx, dy);
-    const __m256d ri = _mm256_set_pd(i3.r, i2.r, i1.r, i0.r);
-    const __m256d rk = _mm256_set_pd(k3.r, k2.r, k1.r, k0.r);
+    // (the radii from the (w, r) halves of each Body)
+    __m256d wi, ri, wk, rk;
+    lanes(halves(&i0.w, &i2.w), halves(&i1.w, &i3.w), wi, ri);
+    lanes(halves(&k0.w, &k2.w), halves(&k1.w, &k3.w), wk, rk);
     const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
     const __m256d dist = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx),
                                                       _mm256_mul_pd(dy, dy)));
@@ -1524,9 +1526,14 @@ DDA_AVX2 void ExplicitIntegrator::lawPairsAvx2(const World& world, double dt, st
             touching[q] = 0;
         }
     };
-    const auto common = [&](const Gap& c)
+    // (the common bits of slots in one test: whether a slot is common varies from slot to
+    // slot, a branch per slot would be mispredicted)
+    const auto own = [&](const Gap& c) { return !(halos && halo_[pairs[c.q()].i]); };
+    const auto common = [&](const Gap& c) { return (c.tag & 1) && own(c); };
+    const auto common4 = [&](const Gap* c)
     {
-        return (c.tag & 1) && !(halos && halo_[pairs[c.q()].i]);
+        return (c[0].tag & c[1].tag & c[2].tag & c[3].tag & 1)
+            && own(c[0]) && own(c[1]) && own(c[2]) && own(c[3]);
     };
     const LawLanes lanes(k);
     LawLanes4 l;
@@ -1542,8 +1549,7 @@ DDA_AVX2 void ExplicitIntegrator::lawPairsAvx2(const World& world, double dt, st
     std::size_t j = 0;
     while (j + 1 < m)
     {
-        if (j + 3 < m && common(slot[j]) && common(slot[j + 1]) && common(slot[j + 2])
-         && common(slot[j + 3]))
+        if (j + 3 < m && common4(slot + j))
         {
             contactLawFour<damping, friction, sum>(slot + j, k, l, pairs, history, touching, s);
             j += 4;
@@ -1722,8 +1728,16 @@ ExplicitIntegrator::contactLawFour(const Gap* c, const LawPass& k, const LawLane
         _mm256_store_pd(d, dRef);
         for (int j = 0; j < 4; ++j) addOverlap(c[j].gN, d[j], s);
     }
-    for (int j = 0; j < 4; ++j)
-        touching[q[j]] = char(touchingFlag | ((slipping >> j) & 1 ? slippingFlag : 0));
+    // the four flags, byte j lane j's (touchingFlag, with slippingFlag when capped)
+    static constexpr std::uint32_t flagsOf[16] =
+    {
+        0x01010101, 0x01010103, 0x01010301, 0x01010303, 0x01030101, 0x01030103, 0x01030301,
+        0x01030303, 0x03010101, 0x03010103, 0x03010301, 0x03010303, 0x03030101, 0x03030103,
+        0x03030301, 0x03030303
+    };
+    static_assert(touchingFlag == 1 && slippingFlag == 2, "flagsOf: 1 touching, 3 slipping");
+    const std::uint32_t flags = flagsOf[slipping];
+    for (int j = 0; j < 4; ++j) touching[q[j]] = char(flags >> (8*j));
 }
 #endif
 #endif
