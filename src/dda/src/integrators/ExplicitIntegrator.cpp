@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
@@ -969,14 +971,19 @@ ExplicitIntegrator::gapFour(std::size_t q, const Pair* pairs, const Body* b, Gap
     const __m128d ny01 = _mm256_castpd256_pd128(ny), ny23 = _mm256_extractf128_pd(ny, 1);
     const __m128d nyL[4] = {ny01, _mm_unpackhi_pd(ny01, ny01), ny23,
                             _mm_unpackhi_pd(ny23, ny23)};
+    // the four pairs' flags not 0 (touched at their last evaluation) as four bits
+    std::int32_t flags;
+    std::memcpy(&flags, touching + q, 4);
+    const int was = ~_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_cvtsi32_si128(flags),
+                                                      _mm_setzero_si128())) & 0xF;
+    const int keep = t | was, common = t & was;
     for (int j = 0; j < 4; ++j)
     {
-        const bool was = touching[q + j] != 0, touches = (t >> j) & 1;
         Gap& c = slot[m];
         _mm_storeu_pd(&c.gN, gx[j]);
         _mm_storel_pd(&c.ny, nyL[j]);
-        c.tag = Gap::tagOf(q + j, touches && was);
-        m += touches | was;
+        c.tag = Gap::tagOf(q + j, (common >> j) & 1);
+        m += (keep >> j) & 1;
     }
     return m;
 }
