@@ -148,10 +148,11 @@ public:
     bool lastContactLoad(const World& world, std::size_t a, double& fx, double& fy,
                          double& torque) const override;
 
-    //! The instructions the law pass (6b) runs its common contacts with: "avx2" (four per
-    //! instruction), "sse2" (two) or "scalar" (a build with -DDDA_EXPLICIT_SCALAR or for a
-    //! CPU without SSE2), every one bit-identical to the scalar law. Chosen at construction:
-    //! the environment variable DDA_SIMD (sse2 or avx2) if set, else avx2 when the CPU has it.
+    //! The instructions the disc path's contact pass (6a gaps, 6b law) takes its common
+    //! pairs with: "avx2" (four per instruction), "sse2" (two) or "scalar" (a build with
+    //! -DDDA_EXPLICIT_SCALAR, or not for x86-64), every one bit-identical to the scalar
+    //! operations. Chosen at construction: the environment variable DDA_SIMD (sse2 or avx2)
+    //! if set, else avx2 when the CPU has it (a build for x86-64 runs on any such CPU).
     const char* lawLanes() const;
 
 private:
@@ -313,17 +314,19 @@ private:
     template<bool damping, bool friction, ForceSum sum>
     void contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k, const LawLanes& c,
                        LawSums& s);
-    //! The same for four such pairs (slots c[0] - c[3]) in AVX2 registers: built for any
-    //! x86-64 (the functions alone carry the target), run only on a CPU that has AVX2
+    //! The contact pass's instructions (lawLanes)
     enum class LawSimd { scalar, sse2, avx2 };
     //! DDA_SIMD, else the widest the CPU runs (throws dda::Error for a value not known or
     //! not run by this CPU)
     static LawSimd chosenLawSimd();
     LawSimd simd_ = chosenLawSimd();
-    struct LawLanes4;
+    //! lawPairs on the AVX2 path: four common slots in a row through contactLawFour
     template<bool damping, bool friction, ForceSum sum, bool halos>
     void lawPairsAvx2(const World& world, double dt, std::size_t blk, const Gap* slot,
                       std::size_t m);
+    //! contactLawTwo for four such pairs (slots c[0] - c[3]) in AVX2 registers: compiled for
+    //! AVX2 alone (the library stays generic x86-64), run only on a CPU that has it
+    struct LawLanes4;
     template<bool damping, bool friction, ForceSum sum>
     void contactLawFour(const Gap* c, const LawPass& k, const LawLanes4& l, const Pair* pairs,
                         History* history, char* touching, LawSums& s);
