@@ -153,6 +153,13 @@ public:
     bool lastContactLoad(const World& world, std::size_t a, double& fx, double& fy,
                          double& torque) const override;
 
+    //! The instructions the disc path's contact pass (6a gaps, 6b law) takes its common
+    //! pairs with: "avx2" (four per instruction), "sse2" (two) or "scalar" (a build with
+    //! -DDDA_EXPLICIT_SCALAR, or not for x86-64), every one bit-identical to the scalar
+    //! operations. Chosen at construction: the environment variable DDA_SIMD (sse2 or avx2)
+    //! if set, else avx2 when the CPU has it (a build for x86-64 runs on any such CPU).
+    const char* lawLanes() const;
+
 private:
     //! A candidate pair of the Verlet list: what stage 6a streams over every pair (8 bytes;
     //! the wall flag is the sign of k). Its history is a record of its own (History, at the
@@ -246,8 +253,24 @@ private:
     template<bool fromBodies, bool ext>
     void kickDrift(const World& world, double dt, int t, int T);
     void passKickCommitPart(World& world, double dt, int t, int T);
+    //! What 6a reads, as local pointers (the slot stores cannot alias them)
+    struct GapPass
+    {
+        const char* touching;
+        const Pair* pairs;
+        const Body* b;
+        const Wall* walls;
+        double periodL;   //!< [m], 0 without a period
+    };
+    GapPass gapArrays(const World& world) const;
+    template<bool periodic>
+    static std::size_t gapOne(const GapPass& a, std::size_t q, Gap* slot, std::size_t m);
+    //! gapPass without a period in AVX2 registers, four disc-disc pairs at a time
+    std::size_t gapPassAvx2(const World& world, std::size_t q0, std::size_t q1, Gap* slot);
     static std::size_t gapTwo(std::size_t q, const Pair* pairs, const Body* b, Gap* slot,
                               std::size_t m, const char* touching);
+    static std::size_t gapFour(std::size_t q, const Pair* pairs, const Body* b, Gap* slot,
+                               std::size_t m, const char* touching);
     void contactPassPart(const World& world, double dt, int t, int T);
     void passSums(StepSums& sums) const;
     //! How the law pass hands each pair's forces to its discs: into the pair's slot (summed
@@ -296,6 +319,22 @@ private:
     template<bool damping, bool friction, ForceSum sum>
     void contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k, const LawLanes& c,
                        LawSums& s);
+    //! The contact pass's instructions (lawLanes)
+    enum class LawSimd { scalar, sse2, avx2 };
+    //! DDA_SIMD, else the widest the CPU runs (throws dda::Error for a value not known or
+    //! not run by this CPU)
+    static LawSimd chosenLawSimd();
+    LawSimd simd_ = chosenLawSimd();
+    //! lawPairs on the AVX2 path: four common slots in a row through contactLawFour
+    template<bool damping, bool friction, ForceSum sum, bool halos>
+    void lawPairsAvx2(const World& world, double dt, std::size_t blk, const Gap* slot,
+                      std::size_t m);
+    //! contactLawTwo for four such pairs (slots c[0] - c[3]) in AVX2 registers: compiled for
+    //! AVX2 alone (the library stays generic x86-64), run only on a CPU that has it
+    struct LawLanes4;
+    template<bool damping, bool friction, ForceSum sum>
+    void contactLawFour(const Gap* c, const LawPass& k, const LawLanes4& l, const Pair* pairs,
+                        History* history, char* touching, LawSums& s);
     //! F_{n+1} of pair q (on i: fx, fy, ti; on k: -fx, -fy, tk) handed to its discs
     template<ForceSum sum>
     static void addPairForce(const LawPass& k, std::size_t q, int i, int o, bool wall,

@@ -6,12 +6,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #ifdef __SSE2__
 #include <emmintrin.h>
+#endif
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
 #endif
 #include <limits>
 #include <sstream>
 #include <type_traits>
+
+// The four-lane contact pass (6a, 6b): AVX2 instructions in the functions that carry the
+// target attribute alone (the rest of the library stays generic x86-64), run when
+// chosenLawSimd says so. No FMA among them: a fused a*b + c rounds once, the scalar law twice.
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR) && defined(__x86_64__) \
+ && defined(__GNUC__)
+#define DDA_LAW_AVX2 1
+#define DDA_AVX2 __attribute__((target("avx2")))
+#endif
 
 namespace dda {
 
@@ -931,46 +947,62 @@ template<bool periodic>
 std::size_t ExplicitIntegrator::gapPass(const World& world, std::size_t q0, std::size_t q1,
                                         Gap* slot)
 {
-    const char* touching = touching_.data();
-    const Pair* pairs = pairs_.data();
-    const Body* b = bodies_.data();
-    const Wall* walls = world.walls.data();
-    const double periodL = world.settings.period ? world.settings.period->length : 0.0;
+#ifdef DDA_LAW_AVX2
+    if constexpr (!periodic)
+        if (simd_ == LawSimd::avx2) return gapPassAvx2(world, q0, q1, slot);
+#endif
+    const GapPass a = gapArrays(world);
     std::size_t m = 0;   // slots filled
-    auto gapOne = [&](std::size_t q)
-    {
-        const Pair& p = pairs[q];
-        const int i = p.i, k = p.other();
-        Gap& c = slot[m];
-        ContactGeometry g;
-        if (p.wall()) g = discWallGeometry(b[i].x, b[i].y, b[i].r, walls[k]);
-        else
-        {
-            double dx = b[k].x - b[i].x;
-            if constexpr (periodic) dx = nearestImage(dx, periodL);
-            const double dy = b[k].y - b[i].y;
-            if (discsApart(dx, dy, b[i].r, b[k].r)) g.gN = 1.0;   // open, no sqrt
-            else g = discDiscGeometry(dx, dy, b[i].r, b[k].r);
-        }
-        c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
-        const bool touches = g.gN < 0.0, was = touching[q] != 0;
-        c.tag = Gap::tagOf(q, touches && was && !p.wall());
-        m += touches | was;   // (no branch: whether a pair touches flickers)
-    };
     std::size_t q = q0;
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
     if constexpr (!periodic)
     {
         for (; q + 1 < q1; )
         {
-            if (pairs[q].wall() || pairs[q + 1].wall()) { gapOne(q); ++q; continue; }
-            m = gapTwo(q, pairs, b, slot, m, touching);
+            if (a.pairs[q].wall() || a.pairs[q + 1].wall())
+            {
+                m = gapOne<false>(a, q, slot, m);
+                ++q;
+                continue;
+            }
+            m = gapTwo(q, a.pairs, a.b, slot, m, a.touching);
             q += 2;
         }
     }
 #endif
-    for (; q < q1; ++q) gapOne(q);
+    for (; q < q1; ++q) m = gapOne<periodic>(a, q, slot, m);
     return m;
+}
+
+ExplicitIntegrator::GapPass ExplicitIntegrator::gapArrays(const World& world) const
+{
+    return GapPass{touching_.data(), pairs_.data(), bodies_.data(), world.walls.data(),
+                   world.settings.period ? world.settings.period->length : 0.0};
+}
+
+// one pair q of 6a into slot m; returns the slots filled after it
+template<bool periodic>
+inline std::size_t ExplicitIntegrator::gapOne(const GapPass& a, std::size_t q, Gap* slot,
+                                              std::size_t m)
+{
+    const Body* b = a.b;
+    const Pair& p = a.pairs[q];
+    const int i = p.i, k = p.other();
+    Gap& c = slot[m];
+    ContactGeometry g;
+    if (p.wall()) g = discWallGeometry(b[i].x, b[i].y, b[i].r, a.walls[k]);
+    else
+    {
+        double dx = b[k].x - b[i].x;
+        if constexpr (periodic) dx = nearestImage(dx, a.periodL);
+        const double dy = b[k].y - b[i].y;
+        if (discsApart(dx, dy, b[i].r, b[k].r)) g.gN = 1.0;   // open, no sqrt
+        else g = discDiscGeometry(dx, dy, b[i].r, b[k].r);
+    }
+    c.gN = g.gN; c.nx = g.nx; c.ny = g.ny; c.li = g.li; c.lk = g.lk;
+    const bool touches = g.gN < 0.0, was = a.touching[q] != 0;
+    c.tag = Gap::tagOf(q, touches && was && !p.wall());
+    return m + (touches | was);   // (no branch: whether a pair touches flickers)
 }
 
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
@@ -1011,6 +1043,110 @@ inline std::size_t ExplicitIntegrator::gapTwo(std::size_t q, const Pair* pairs, 
     _mm_storeh_pd(&c1.gN, gN); _mm_storeh_pd(&c1.nx, nx); _mm_storeh_pd(&c1.ny, ny);
     c1.tag = Gap::tagOf(q + 1, (t >> 1) && w1);
     m += (t >> 1) | w1;
+    return m;
+}
+#endif
+
+#ifdef DDA_LAW_AVX2
+namespace {
+
+// [a[0], a[1], b[0], b[1]]: two adjacent doubles of one record in the low half, of another
+// in the high half (then unpacklo/unpackhi of two such registers gives four lanes)
+DDA_AVX2 [[gnu::always_inline]] inline __m256d halves(const double* a, const double* b)
+{
+    return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(a)), _mm_loadu_pd(b), 1);
+}
+
+// lanes 0, 2 in one register's halves and 1, 3 in another's, unpacked into lane order
+DDA_AVX2 [[gnu::always_inline]] inline void lanes(__m256d a02, __m256d a13, __m256d& lo,
+                                                  __m256d& hi)
+{
+    lo = _mm256_unpacklo_pd(a02, a13);
+    hi = _mm256_unpackhi_pd(a02, a13);
+}
+
+} // namespace
+#endif
+
+#ifdef DDA_LAW_AVX2
+// 6a without a period, four disc-disc pairs in a row at a time (gapFour), else two (gapTwo),
+// else one (a wall among them: gapOne), in pair order
+DDA_AVX2 std::size_t ExplicitIntegrator::gapPassAvx2(const World& world, std::size_t q0,
+                                                     std::size_t q1, Gap* slot)
+{
+    const GapPass a = gapArrays(world);
+    std::size_t m = 0;
+    std::size_t q = q0;
+    while (q + 1 < q1)
+    {
+        // (a wall pair has k < 0: four pairs without one have no sign bit among their k)
+        if (q + 3 < q1 && (a.pairs[q].k | a.pairs[q + 1].k | a.pairs[q + 2].k
+                           | a.pairs[q + 3].k) >= 0)
+        {
+            m = gapFour(q, a.pairs, a.b, slot, m, a.touching);
+            q += 4;
+        }
+        else if (!a.pairs[q].wall() && !a.pairs[q + 1].wall())
+        {
+            m = gapTwo(q, a.pairs, a.b, slot, m, a.touching);
+            q += 2;
+        }
+        else m = gapOne<false>(a, q++, slot, m);
+    }
+    for (; q < q1; ++q) m = gapOne<false>(a, q, slot, m);
+    return m;
+}
+
+// gapTwo in four lanes, pairs q to q + 3: the same operations lane by lane (slots m to
+// m + 3 must be writable)
+DDA_AVX2 [[gnu::always_inline]] inline std::size_t
+ExplicitIntegrator::gapFour(std::size_t q, const Pair* pairs, const Body* b, Gap* slot,
+                            std::size_t m, const char* touching)
+{
+    const Pair* p = pairs + q;
+    const Body &i0 = b[p[0].i], &i1 = b[p[1].i], &i2 = b[p[2].i], &i3 = b[p[3].i];
+    const Body &k0 = b[p[0].k], &k1 = b[p[1].k], &k2 = b[p[2].k], &k3 = b[p[3].k];
+    // x_k - x_i, y_k - y_i of each pair in one subtraction, pairs 0 and 2 in one register's
+    // halves, 1 and 3 in another's; unpacked: dx and dy in lane order
+    const __m256d d02 = _mm256_sub_pd(halves(&k0.x, &k2.x), halves(&i0.x, &i2.x));
+    const __m256d d13 = _mm256_sub_pd(halves(&k1.x, &k3.x), halves(&i1.x, &i3.x));
+    __m256d dx, dy;
+    lanes(d02, d13, dx, dy);
+    // (the radii from the (w, r) halves of each Body)
+    __m256d wi, ri, wk, rk;
+    lanes(halves(&i0.w, &i2.w), halves(&i1.w, &i3.w), wi, ri);
+    lanes(halves(&k0.w, &k2.w), halves(&k1.w, &k3.w), wk, rk);
+    const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
+    const __m256d dist = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx),
+                                                      _mm256_mul_pd(dy, dy)));
+    const __m256d inv = _mm256_div_pd(one, dist);
+    const __m256d apart = _mm256_cmp_pd(dist, zero, _CMP_GT_OQ);   // else n = (0, 1)
+    const __m256d nx = _mm256_and_pd(apart, _mm256_mul_pd(dx, inv));
+    const __m256d ny = _mm256_or_pd(_mm256_and_pd(apart, _mm256_mul_pd(dy, inv)),
+                                    _mm256_andnot_pd(apart, one));
+    const __m256d gN = _mm256_sub_pd(dist, _mm256_add_pd(ri, rk));
+    const int t = _mm256_movemask_pd(_mm256_cmp_pd(gN, zero, _CMP_LT_OQ));   // touching
+    // g_N, n_x of a pair in one store: lanes 0, 2 in gx02's halves, 1, 3 in gx13's
+    const __m256d gx02 = _mm256_unpacklo_pd(gN, nx), gx13 = _mm256_unpackhi_pd(gN, nx);
+    const __m128d gx[4] = {_mm256_castpd256_pd128(gx02), _mm256_castpd256_pd128(gx13),
+                           _mm256_extractf128_pd(gx02, 1), _mm256_extractf128_pd(gx13, 1)};
+    const __m128d ny01 = _mm256_castpd256_pd128(ny), ny23 = _mm256_extractf128_pd(ny, 1);
+    const __m128d nyL[4] = {ny01, _mm_unpackhi_pd(ny01, ny01), ny23,
+                            _mm_unpackhi_pd(ny23, ny23)};
+    // the four pairs' flags not 0 (touched at their last evaluation) as four bits
+    std::int32_t flags;
+    std::memcpy(&flags, touching + q, 4);
+    const int was = ~_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_cvtsi32_si128(flags),
+                                                      _mm_setzero_si128())) & 0xF;
+    const int keep = t | was, common = t & was;
+    for (int j = 0; j < 4; ++j)
+    {
+        Gap& c = slot[m];
+        _mm_storeu_pd(&c.gN, gx[j]);
+        _mm_storel_pd(&c.ny, nyL[j]);
+        c.tag = Gap::tagOf(q + j, (common >> j) & 1);
+        m += (keep >> j) & 1;
+    }
     return m;
 }
 #endif
@@ -1139,6 +1275,42 @@ void ExplicitIntegrator::passSums(StepSums& sums) const
     sums.overlap = s.overlap;
 }
 
+ExplicitIntegrator::LawSimd ExplicitIntegrator::chosenLawSimd()
+{
+    bool avx2 = false;
+#ifdef DDA_LAW_AVX2
+    __builtin_cpu_init();
+    avx2 = __builtin_cpu_supports("avx2");
+#endif
+#if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+    const LawSimd widest = avx2 ? LawSimd::avx2 : LawSimd::sse2;
+#else
+    const LawSimd widest = LawSimd::scalar;
+#endif
+    const char* env = std::getenv("DDA_SIMD");
+    if (!env || !*env) return widest;
+    const std::string value(env);
+    if (value == "sse2") return widest == LawSimd::scalar ? widest : LawSimd::sse2;
+    if (value == "avx2")
+    {
+        if (avx2 || widest == LawSimd::scalar) return widest;
+        throw Error("dda explicit integrator: environment variable DDA_SIMD = 'avx2', but "
+                    "this CPU has no AVX2 (set sse2, or leave DDA_SIMD unset)");
+    }
+    throw Error("dda explicit integrator: environment variable DDA_SIMD = '" + value
+                + "' is not one of sse2, avx2 (the instructions of the law pass)");
+}
+
+const char* ExplicitIntegrator::lawLanes() const
+{
+    switch (simd_)
+    {
+        case LawSimd::avx2: return "avx2";
+        case LawSimd::sse2: return "sse2";
+        default: return "scalar";
+    }
+}
+
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
 namespace {
 
@@ -1227,6 +1399,13 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
     };
     std::size_t j = 0;
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
+#ifdef DDA_LAW_AVX2
+    if (simd_ == LawSimd::avx2)
+    {
+        lawPairsAvx2<damping, friction, sum, halos>(world, dt, blk, slot, m);
+        return;
+    }
+#endif
     // Two slots at a time when both are the common case (Gap::common) and, in a scene with
     // halo discs, of discs this process owns. Any other slot goes alone through the scalar
     // law, in order.
@@ -1480,6 +1659,258 @@ ExplicitIntegrator::contactLawTwo(const Gap& c0, const Gap& c1, const LawPass& k
     touching_[q0] = char(touchingFlag | (slipping & 1 ? slippingFlag : 0));
     touching_[q1] = char(touchingFlag | (slipping & 2 ? slippingFlag : 0));
 }
+#ifdef DDA_LAW_AVX2
+
+// the law's constants in four lanes, formed once per block
+struct ExplicitIntegrator::LawLanes4
+{
+    __m256d kn, kt, dt, mu, half, halfKn, halfKt, two, sign;
+};
+
+// lawPairs with four common slots in a row through contactLawFour (else two through
+// contactLawTwo, else one through the scalar law, in order): the whole loop compiled for
+// AVX2 (the scalar law inlined into it too, in VEX encoding: the same IEEE operations)
+template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum, bool halos>
+DDA_AVX2 void ExplicitIntegrator::lawPairsAvx2(const World& world, double dt, std::size_t blk,
+                                               const Gap* slot, std::size_t m)
+{
+    LawPass k{world.settings.contact, world.models, world.settings.contact.kn,
+              world.settings.contact.kt, dt, bodies_.data(), pairForce_.data(),
+              contactForce_.data(), pairOwned_.data()};
+    k.active.damping = damping;
+    k.active.friction = friction;
+    char* touching = touching_.data();
+    const Pair* pairs = pairs_.data();
+    LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
+    LawSums owners{0.0, 0.0, 0.0, 0.0, 0.0};   // halo pairs' sums (lawPairs)
+    History* history = history_.data();
+    const auto one = [&](const Gap& c)
+    {
+        const std::size_t q = c.q();
+        const Pair& p = pairs[q];
+        LawSums& sums = halos && halo_[p.i] ? owners : s;
+        if (c.gN < 0.0)
+            touching[q] = contactLaw<damping, friction, sum>(world, p, history[q], c, q, k, sums);
+        else
+        {
+            pairOpened<damping>(world, p, history[q], k, sums);
+            touching[q] = 0;
+        }
+    };
+    // (the common bits of slots in one test: whether a slot is common varies from slot to
+    // slot, a branch per slot would be mispredicted)
+    const auto own = [&](const Gap& c) { return !(halos && halo_[pairs[c.q()].i]); };
+    const auto common = [&](const Gap& c) { return (c.tag & 1) && own(c); };
+    const auto common4 = [&](const Gap* c)
+    {
+        return (c[0].tag & c[1].tag & c[2].tag & c[3].tag & 1)
+            && own(c[0]) && own(c[1]) && own(c[2]) && own(c[3]);
+    };
+    const LawLanes lanes(k);
+    LawLanes4 l;
+    l.kn = _mm256_set1_pd(k.kn);
+    l.kt = _mm256_set1_pd(k.kt);
+    l.dt = _mm256_set1_pd(k.dt);
+    l.mu = _mm256_set1_pd(k.law.mu);
+    l.half = _mm256_set1_pd(0.5);
+    l.halfKn = _mm256_set1_pd(0.5*k.kn);
+    l.halfKt = _mm256_set1_pd(0.5*k.kt);
+    l.two = _mm256_set1_pd(2.0);
+    l.sign = _mm256_set1_pd(-0.0);
+    std::size_t j = 0;
+    while (j + 1 < m)
+    {
+        if (j + 3 < m && common4(slot + j))
+        {
+            contactLawFour<damping, friction, sum>(slot + j, k, l, pairs, history, touching, s);
+            j += 4;
+        }
+        else if (common(slot[j]) && common(slot[j + 1]))
+        {
+            contactLawTwo<damping, friction, sum>(slot[j], slot[j + 1], k, lanes, s);
+            j += 2;
+        }
+        else one(slot[j++]);
+    }
+    for (; j < m; ++j) one(slot[j]);
+    if constexpr (halos)
+    {
+        s.elasticN += owners.elasticN;
+        s.elasticT += owners.elasticT;
+        s.overlap = std::max(s.overlap, owners.overlap);
+    }
+    lawSums_[blk] = s;
+}
+
+// contactLawTwo in four lanes (slots c[0] - c[3]): the same operations in the same
+// association lane by lane, so the same bits as the scalar law. Each record's fields are
+// read two at a time (halves) and sorted into lanes by unpacking; the four budget terms of
+// a lane go into one register (a 4 x 4 transpose) added to the four sums at once, lane 0
+// first: each sum gets the additions of the scalar loop in its order (a damping term is
+// added negated: x - y is x + (-y) in IEEE arithmetic; a model that is off adds -0, which
+// leaves every sum as it is).
+template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum>
+DDA_AVX2 [[gnu::always_inline]] inline void
+ExplicitIntegrator::contactLawFour(const Gap* c, const LawPass& k, const LawLanes4& l,
+                                   const Pair* pairs, History* history, char* touching,
+                                   LawSums& s)
+{
+    static_assert(offsetof(LawSums, damping) == offsetof(LawSums, friction) + 8
+               && offsetof(LawSums, elasticN) == offsetof(LawSums, friction) + 16
+               && offsetof(LawSums, elasticT) == offsetof(LawSums, friction) + 24,
+                  "the four sums adjacent, in this order");
+    static_assert(offsetof(History, gT) == offsetof(History, c) + 8
+               && offsetof(History, fN) == offsetof(History, gN) + 8,
+                  "History: c, g_T and g_N, f_N adjacent");
+    static_assert(offsetof(Body, vy) == offsetof(Body, vx) + 8
+               && offsetof(Body, r) == offsetof(Body, w) + 8, "Body: vx, vy and w, r adjacent");
+    static_assert(offsetof(Gap, nx) == offsetof(Gap, gN) + 8, "Gap: g_N, n_x adjacent");
+    static_assert(offsetof(Load, y) == offsetof(Load, x) + 8, "Load: x, y adjacent");
+    std::size_t q[4];
+    int ii[4], kk[4];
+    const Body* bi[4];
+    const Body* bk[4];
+    History* h[4];
+    for (int j = 0; j < 4; ++j)
+    {
+        q[j] = c[j].q();
+        const Pair& p = pairs[q[j]];
+        ii[j] = p.i;
+        kk[j] = p.k;
+        bi[j] = k.b + p.i;
+        bk[j] = k.b + p.k;
+        h[j] = history + q[j];
+    }
+    __m256d gN, nx, ny, unused, vxi, vyi, vxk, vyk, wi, ri, wk, rk;
+    lanes(halves(&c[0].gN, &c[2].gN), halves(&c[1].gN, &c[3].gN), gN, nx);
+    lanes(halves(&c[0].ny, &c[2].ny), halves(&c[1].ny, &c[3].ny), ny, unused);
+    lanes(halves(&bi[0]->vx, &bi[2]->vx), halves(&bi[1]->vx, &bi[3]->vx), vxi, vyi);
+    lanes(halves(&bk[0]->vx, &bk[2]->vx), halves(&bk[1]->vx, &bk[3]->vx), vxk, vyk);
+    lanes(halves(&bi[0]->w, &bi[2]->w), halves(&bi[1]->w, &bi[3]->w), wi, ri);
+    lanes(halves(&bk[0]->w, &bk[2]->w), halves(&bk[1]->w, &bk[3]->w), wk, rk);
+    __m256d cd, gTold, gNold, fNold;
+    lanes(halves(&h[0]->c, &h[2]->c), halves(&h[1]->c, &h[3]->c), cd, gTold);
+    if constexpr (damping)
+        lanes(halves(&h[0]->gN, &h[2]->gN), halves(&h[1]->gN, &h[3]->gN), gNold, fNold);
+    const __m256d zero = _mm256_setzero_pd(), sign = l.sign;
+    const __m256d kn = l.kn, kt = l.kt;
+    const __m256d halfGN = _mm256_mul_pd(l.half, gN);
+    const __m256d li = _mm256_add_pd(ri, halfGN), lk = _mm256_add_pd(rk, halfGN);
+
+    // relative velocity of the contact points at v_{n+1/2}
+    const __m256d tx = _mm256_xor_pd(ny, sign), ty = nx;
+    const __m256d dvx = _mm256_sub_pd(vxk, vxi), dvy = _mm256_sub_pd(vyk, vyi);
+    const __m256d spin = _mm256_add_pd(_mm256_mul_pd(li, wi), _mm256_mul_pd(lk, wk));
+    const __m256d vn = _mm256_add_pd(_mm256_mul_pd(dvx, nx), _mm256_mul_pd(dvy, ny));
+    const __m256d vt = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(dvx, tx),
+                                                   _mm256_mul_pd(dvy, ty)), spin);
+
+    // the law (penaltyCoulomb)
+    __m256d fN = _mm256_mul_pd(_mm256_xor_pd(kn, sign), gN);
+    if constexpr (damping) fN = _mm256_sub_pd(fN, _mm256_mul_pd(cd, vn));
+    __m256d gT = zero, fT = zero, frictionTerm = sign, dampingTerm = sign;
+    int slipping = 0;
+    if constexpr (friction)
+    {
+        const __m256d trial = _mm256_add_pd(gTold, _mm256_mul_pd(vt, l.dt));
+        const __m256d cap = _mm256_mul_pd(l.mu, _mm256_max_pd(zero, fN));
+        const __m256d slip = _mm256_cmp_pd(_mm256_mul_pd(kt, _mm256_andnot_pd(sign, trial)),
+                                           cap, _CMP_GT_OQ);
+        const __m256d onCone = _mm256_or_pd(_mm256_andnot_pd(sign, _mm256_div_pd(cap, kt)),
+                                            _mm256_and_pd(sign, trial));
+        gT = _mm256_blendv_pd(trial, onCone, slip);
+        fT = _mm256_mul_pd(kt, gT);
+        slipping = _mm256_movemask_pd(slip);
+        const __m256d work = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(l.half, _mm256_add_pd(
+                                 _mm256_mul_pd(kt, gTold), fT)), vt), l.dt);
+        const __m256d spring = _mm256_mul_pd(l.halfKt, _mm256_sub_pd(
+                                 _mm256_mul_pd(gT, gT), _mm256_mul_pd(gTold, gTold)));
+        frictionTerm = _mm256_sub_pd(work, spring);
+    }
+    if constexpr (damping)
+    {
+        const __m256d fDold = _mm256_add_pd(fNold, _mm256_mul_pd(kn, gNold));
+        const __m256d fD = _mm256_add_pd(fN, _mm256_mul_pd(kn, gN));
+        dampingTerm = _mm256_xor_pd(sign, _mm256_mul_pd(
+            _mm256_mul_pd(l.half, _mm256_add_pd(fDold, fD)), _mm256_sub_pd(gN, gNold)));
+    }
+    const __m256d eN = _mm256_mul_pd(_mm256_mul_pd(l.halfKn, gN), gN);
+    const __m256d eT = _mm256_mul_pd(_mm256_mul_pd(l.halfKt, gT), gT);
+    {
+        const __m256d fd02 = _mm256_unpacklo_pd(frictionTerm, dampingTerm);
+        const __m256d fd13 = _mm256_unpackhi_pd(frictionTerm, dampingTerm);
+        const __m256d ee02 = _mm256_unpacklo_pd(eN, eT);
+        const __m256d ee13 = _mm256_unpackhi_pd(eN, eT);
+        __m256d sums = _mm256_loadu_pd(&s.friction);
+        sums = _mm256_add_pd(sums, _mm256_permute2f128_pd(fd02, ee02, 0x20));
+        sums = _mm256_add_pd(sums, _mm256_permute2f128_pd(fd13, ee13, 0x20));
+        sums = _mm256_add_pd(sums, _mm256_permute2f128_pd(fd02, ee02, 0x31));
+        sums = _mm256_add_pd(sums, _mm256_permute2f128_pd(fd13, ee13, 0x31));
+        _mm256_storeu_pd(&s.friction, sums);
+    }
+
+    // F_{n+1}: on i -fN n + fT t, torque l_i fT; on k the opposite, torque l_k fT
+    const __m256d minusFN = _mm256_xor_pd(fN, sign);
+    const __m256d fx = _mm256_sub_pd(_mm256_mul_pd(minusFN, nx), _mm256_mul_pd(fT, ny));
+    const __m256d fy = _mm256_add_pd(_mm256_mul_pd(minusFN, ny), _mm256_mul_pd(fT, nx));
+    const __m256d ti = _mm256_mul_pd(li, fT), tk = _mm256_mul_pd(lk, fT);
+    alignas(32) double tiL[4], tkL[4];
+    _mm256_store_pd(tiL, ti);
+    _mm256_store_pd(tkL, tk);
+    const __m256d xy02 = _mm256_unpacklo_pd(fx, fy), xy13 = _mm256_unpackhi_pd(fx, fy);
+    const __m128d xy[4] = {_mm256_castpd256_pd128(xy02), _mm256_castpd256_pd128(xy13),
+                           _mm256_extractf128_pd(xy02, 1), _mm256_extractf128_pd(xy13, 1)};
+    for (int j = 0; j < 4; ++j)
+    {
+        if constexpr (sum == ForceSum::direct)
+        {
+            // (x and y in one addition: each lane is the scalar addition)
+            Load& fi = k.fc[ii[j]];
+            _mm_storeu_pd(&fi.x, _mm_add_pd(_mm_loadu_pd(&fi.x), xy[j]));
+            fi.t += tiL[j];
+            Load& fk = k.fc[kk[j]];
+            _mm_storeu_pd(&fk.x, _mm_sub_pd(_mm_loadu_pd(&fk.x), xy[j]));
+            fk.t += tkL[j];
+        }
+        else
+            addPairForce<sum>(k, q[j], ii[j], kk[j], false, _mm_cvtsd_f64(xy[j]),
+                              _mm_cvtsd_f64(_mm_unpackhi_pd(xy[j], xy[j])), tiL[j], tkL[j]);
+    }
+
+    // history in place (g_T, g_N adjacent: one store for both)
+    const __m256d tn02 = _mm256_unpacklo_pd(gT, gN), tn13 = _mm256_unpackhi_pd(gT, gN);
+    _mm_storeu_pd(&h[0]->gT, _mm256_castpd256_pd128(tn02));
+    _mm_storeu_pd(&h[1]->gT, _mm256_castpd256_pd128(tn13));
+    _mm_storeu_pd(&h[2]->gT, _mm256_extractf128_pd(tn02, 1));
+    _mm_storeu_pd(&h[3]->gT, _mm256_extractf128_pd(tn13, 1));
+    const __m128d fN01 = _mm256_castpd256_pd128(fN), fN23 = _mm256_extractf128_pd(fN, 1);
+    _mm_storel_pd(&h[0]->fN, fN01);
+    _mm_storeh_pd(&h[1]->fN, fN01);
+    _mm_storel_pd(&h[2]->fN, fN23);
+    _mm_storeh_pd(&h[3]->fN, fN23);
+
+    // largest overlap: lane by lane only when some lane may grow it (contactLawTwo)
+    const __m256d dRef = _mm256_mul_pd(l.two, _mm256_min_pd(rk, ri));
+    if (_mm256_movemask_pd(_mm256_cmp_pd(_mm256_xor_pd(gN, sign),
+                                         _mm256_mul_pd(_mm256_set1_pd(s.overlap), dRef),
+                                         _CMP_GT_OQ)))
+    {
+        alignas(32) double d[4];
+        _mm256_store_pd(d, dRef);
+        for (int j = 0; j < 4; ++j) addOverlap(c[j].gN, d[j], s);
+    }
+    // the four flags, byte j lane j's (touchingFlag, with slippingFlag when capped)
+    static constexpr std::uint32_t flagsOf[16] =
+    {
+        0x01010101, 0x01010103, 0x01010301, 0x01010303, 0x01030101, 0x01030103, 0x01030301,
+        0x01030303, 0x03010101, 0x03010103, 0x03010301, 0x03010303, 0x03030101, 0x03030103,
+        0x03030301, 0x03030303
+    };
+    static_assert(touchingFlag == 1 && slippingFlag == 2, "flagsOf: 1 touching, 3 slipping");
+    const std::uint32_t flags = flagsOf[slipping];
+    for (int j = 0; j < 4; ++j) touching[q[j]] = char(flags >> (8*j));
+}
+#endif
 #endif
 
 // 7. each disc's contact forces F_{n+1}, summed from its pairs' slots in the order of its
