@@ -38,6 +38,7 @@ SourceFiles
 #include "integratorModel.H"
 
 #include "dda/EnergyConsistentIntegrator.hpp"
+#include "dda/Error.hpp"
 #include "dda/ExplicitIntegrator.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -77,9 +78,20 @@ public:
         return entryList();
     }
 
+    //- The library refuses a bad DDA_SIMD environment variable at
+    //  construction; it stops here as a FatalError, before any output
     std::unique_ptr<dda::Integrator> newIntegrator() const override
     {
-        return std::make_unique<Integrator>(settings_);
+        try
+        {
+            return std::make_unique<Integrator>(settings_);
+        }
+        catch (const dda::Error& e)
+        {
+            FatalErrorInFunction
+                << e.what() << exit(FatalError);
+        }
+        return nullptr;
     }
 
     integratorSettings settings() const override
