@@ -20,9 +20,8 @@ void writeContactsCsv(const std::string& path, const ContactList& list)
     output::writeRows(f.get(), discContacts, [&](std::string& s, std::size_t q)
     {
         const Contact& c = contacts[q];
-        output::append(s, "%d,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n",
-                       c.i, c.k, c.wall ? 1 : 0, c.gT, c.gN, c.nx, c.ny, c.li, c.lk, c.fN, c.fT,
-                       c.slipping ? 1 : 0);
+        output::row(s, ',', c.i, c.k, c.wall ? 1 : 0, c.gT, c.gN, c.nx, c.ny, c.li, c.lk, c.fN,
+                    c.fT, c.slipping ? 1 : 0);
     });
     if (std::ferror(f.get())) throw Error("dda::writeContactsCsv: error writing " + path);
 }

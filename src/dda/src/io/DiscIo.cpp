@@ -61,8 +61,7 @@ void writeDiscsCsv(const std::string& path, const std::vector<Disc>& discs)
     output::writeRows(f.get(), discs.size(), [&](std::string& s, std::size_t a)
     {
         const Disc& d = discs[a];
-        output::append(s, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g\n",
-                       a, d.x, d.y, d.theta, d.vx, d.vy, d.omega, d.d, d.fixed ? 1 : 0, d.rho);
+        output::row(s, ',', a, d.x, d.y, d.theta, d.vx, d.vy, d.omega, d.d, d.fixed ? 1 : 0, d.rho);
     });
     if (std::ferror(f.get())) throw Error("dda::writeDiscsCsv: error writing " + path);
 }

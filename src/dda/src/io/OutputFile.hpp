@@ -6,10 +6,11 @@
 #include "dda/Threads.hpp"
 
 #include <algorithm>
-#include <cstdarg>
+#include <charconv>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace dda {
@@ -25,34 +26,40 @@ inline File open(const std::string& path, const char* who)
     return f;
 }
 
-//! printf's format and arguments appended to text (a row of an output file)
-#if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
-#endif
-inline void append(std::string& text, const char* format, ...)
+//! v appended to text as printf's "%.17g" writes it (17 significant digits: every double reads
+//! back exactly). std::to_chars with a precision formats "as if by printf in the C locale"
+//! (C++17 [utility.to.chars]), byte for byte the same text, in about a fifth of glibc's
+//! instructions: glibc's printf converts through multi-precision integers, libstdc++'s
+//! to_chars through Ryu printf's tables (Adams 2019, "Ryu revisited", OOPSLA).
+inline void field(std::string& text, double v)
 {
-    char row[512];
-    va_list args;
-    va_start(args, format);
-    const int length = std::vsnprintf(row, sizeof row, format, args);
-    va_end(args);
-    if (length < 0) throw Error("dda output: a row could not be formatted");
-    if (std::size_t(length) < sizeof row)
-    {
-        text.append(row, std::size_t(length));
-        return;
-    }
-    // (longer than the buffer: formatted again, into text)
-    const std::size_t at = text.size();
-    text.resize(at + std::size_t(length) + 1);
-    va_start(args, format);
-    std::vsnprintf(&text[at], std::size_t(length) + 1, format, args);
-    va_end(args);
-    text.resize(at + std::size_t(length));
+    char digits[32];
+    const std::to_chars_result r =
+        std::to_chars(digits, digits + sizeof digits, v, std::chars_format::general, 17);
+    text.append(digits, r.ptr);
+}
+
+//! n appended to text in decimal, as printf's "%d" / "%zu" write it
+template<class Int, typename std::enable_if<std::is_integral<Int>::value, int>::type = 0>
+void field(std::string& text, Int n)
+{
+    char digits[24];
+    const std::to_chars_result r = std::to_chars(digits, digits + sizeof digits, n);
+    text.append(digits, r.ptr);
+}
+
+//! A row of an output file appended to text: the fields (doubles as "%.17g", integers in
+//! decimal) separated by separator, then a newline
+template<class First, class... Rest>
+void row(std::string& text, char separator, First first, Rest... rest)
+{
+    field(text, first);
+    ((text += separator, field(text, rest)), ...);
+    text += '\n';
 }
 
 //! Rows 0 .. n-1 written to o in order, row r appended to a text by format(text, r) (with
-//! append). Converting doubles to 17 digits is most of an output's time (the final write of
+//! row). Converting doubles to 17 digits is most of an output's time (the final write of
 //! the 20,100-disc heap, discs, contacts and VTK, is ~1.5 G instructions, a twentieth of 5,000
 //! steps' on two threads), so the rows are formatted on the library's threads (Threads.hpp):
 //! in rounds of at most rowsPerThread rows a thread, each thread a contiguous run of the
@@ -89,16 +96,15 @@ void writeVtkBodyFields(std::FILE* o, const std::vector<Body>& bodies)
 {
     const std::size_t n = bodies.size();
     std::fputs("VECTORS velocity double\n", o);
-    writeRows(o, n, [&](std::string& s, std::size_t a)
-              { append(s, "%.17g %.17g 0\n", bodies[a].vx, bodies[a].vy); });
+    writeRows(o, n, [&](std::string& s, std::size_t a) { row(s, ' ', bodies[a].vx, bodies[a].vy, 0); });
     std::fputs("SCALARS omega double 1\nLOOKUP_TABLE default\n", o);
-    writeRows(o, n, [&](std::string& s, std::size_t a) { append(s, "%.17g\n", bodies[a].omega); });
+    writeRows(o, n, [&](std::string& s, std::size_t a) { row(s, ' ', bodies[a].omega); });
     std::fputs("SCALARS theta double 1\nLOOKUP_TABLE default\n", o);
-    writeRows(o, n, [&](std::string& s, std::size_t a) { append(s, "%.17g\n", bodies[a].theta); });
+    writeRows(o, n, [&](std::string& s, std::size_t a) { row(s, ' ', bodies[a].theta); });
     std::fputs("SCALARS fixed int 1\nLOOKUP_TABLE default\n", o);
-    for (const Body& b : bodies) std::fprintf(o, "%d\n", b.fixed ? 1 : 0);
+    writeRows(o, n, [&](std::string& s, std::size_t a) { row(s, ' ', bodies[a].fixed ? 1 : 0); });
     std::fputs("SCALARS id int 1\nLOOKUP_TABLE default\n", o);
-    for (std::size_t a = 0; a < n; ++a) std::fprintf(o, "%zu\n", a);
+    writeRows(o, n, [&](std::string& s, std::size_t a) { row(s, ' ', a); });
 }
 
 } // namespace output

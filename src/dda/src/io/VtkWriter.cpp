@@ -42,13 +42,13 @@ void writeVtk(const std::string& path, const World& world)
                  world.time);
     std::fprintf(o, "POINTS %zu double\n", n);
     output::writeRows(o, n, [&](std::string& s, std::size_t a)
-                      { output::append(s, "%.17g %.17g 0\n", discs[a].x, discs[a].y); });
+                      { output::row(s, ' ', discs[a].x, discs[a].y, 0); });
     std::fprintf(o, "VERTICES %zu %zu\n", n, 2*n);
-    for (std::size_t a = 0; a < n; ++a) std::fprintf(o, "1 %zu\n", a);
+    output::writeRows(o, n, [&](std::string& s, std::size_t a) { output::row(s, ' ', 1, a); });
     std::fprintf(o, "POINT_DATA %zu\n", n);
     std::fputs("SCALARS radius double 1\nLOOKUP_TABLE default\n", o);
     output::writeRows(o, n, [&](std::string& s, std::size_t a)
-                      { output::append(s, "%.17g\n", discs[a].radius()); });
+                      { output::row(s, ' ', discs[a].radius()); });
     output::writeVtkBodyFields(o, discs);
     if (std::ferror(o)) throw Error("dda::writeVtk: error writing " + path);
 }
