@@ -1,36 +1,52 @@
 #include "io/CsvTable.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <string_view>
+#include <system_error>
 
 namespace dda {
 namespace csv {
 
 namespace {
 
-std::string trim(const std::string& s)
+// s without the blanks (space, tab, CR, LF) at either end
+std::string_view trim(std::string_view s)
 {
     const auto b = s.find_first_not_of(" \t\r\n");
-    if (b == std::string::npos) return "";
+    if (b == std::string_view::npos) return {};
     const auto e = s.find_last_not_of(" \t\r\n");
     return s.substr(b, e - b + 1);
 }
 
-std::vector<std::string> split(const std::string& line)
+// the comma-separated fields of line, each trimmed
+std::vector<std::string> split(std::string_view line)
 {
     std::vector<std::string> f;
     std::size_t start = 0;
     for (;;)
     {
         const auto comma = line.find(',', start);
-        f.push_back(trim(line.substr(start, comma - start)));
-        if (comma == std::string::npos) break;
+        const std::string_view field = trim(line.substr(start, comma - start));
+        f.emplace_back(field.data(), field.size());
+        if (comma == std::string_view::npos) break;
         start = comma + 1;
     }
     return f;
+}
+
+// the whole of in (a file that cannot be read, such as a folder, reads as empty)
+std::string wholeFile(std::ifstream& in)
+{
+    std::string text;
+    char chunk[1 << 16];
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0)
+        text.append(chunk, std::size_t(in.gcount()));
+    return text;
 }
 
 std::string joined(const std::vector<std::string>& names)
@@ -48,12 +64,18 @@ Table read(const std::string& path)
     if (!in) throw CsvError(path, 0, "", "", "cannot open file");
     Table t;
     t.path = path;
-    std::string line;
+    // the file read whole and cut at its newlines (lines as std::getline gives them): one
+    // read instead of a stream's per-line calls and copies
+    const std::string text = wholeFile(in);
+    const std::string_view all(text);
     int lineNo = 0;
-    while (std::getline(in, line))
+    for (std::size_t at = 0; at < all.size(); )
     {
+        const std::size_t newline = all.find('\n', at);
+        const std::size_t lineEnd = newline == std::string_view::npos ? all.size() : newline;
+        const std::string_view s = trim(all.substr(at, lineEnd - at));
+        at = lineEnd + 1;
         ++lineNo;
-        const std::string s = trim(line);
         if (s.empty() || s[0] == '#') continue;
         if (t.headerLine == 0)
         {
@@ -65,7 +87,7 @@ Table read(const std::string& path)
         r.line = lineNo;
         r.fields = split(s);
         if (r.fields.size() != t.header.size())
-            throw CsvError(path, lineNo, "", s,
+            throw CsvError(path, lineNo, "", std::string(s),
                 "expected " + std::to_string(t.header.size()) + " fields ("
                 + joined(t.header) + "), found " + std::to_string(r.fields.size()));
         t.rows.push_back(std::move(r));
@@ -122,6 +144,13 @@ T parsedField(const Table& t, const Row& r, int col, Parse parse, const char* wh
 
 double number(const Table& t, const Row& r, int col)
 {
+    // std::from_chars (correctly rounded, as glibc's strtod) for the common field, a plain
+    // normal number; strtod for the rest (zeros, subnormals, a leading '+', hexadecimal,
+    // out of range, bad text), so that what is accepted or refused and why stays strtod's
+    const std::string& s = r.fields[col];
+    double fast = 0.0;
+    const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), fast);
+    if (error == std::errc() && end == s.data() + s.size() && std::isnormal(fast)) return fast;
     const char* what = "not a finite number";
     const double v = parsedField<double>(
         t, r, col, [](const char* c, char** e) { return std::strtod(c, e); }, what);

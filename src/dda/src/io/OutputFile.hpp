@@ -26,26 +26,21 @@ inline File open(const std::string& path, const char* who)
     return f;
 }
 
-//! v appended to text as printf's "%.17g" writes it (17 significant digits: every double reads
-//! back exactly). std::to_chars with a precision formats "as if by printf in the C locale"
-//! (C++17 [utility.to.chars]), byte for byte the same text, in about a fifth of glibc's
-//! instructions: glibc's printf converts through multi-precision integers, libstdc++'s
-//! to_chars through Ryu printf's tables (Adams 2019, "Ryu revisited", OOPSLA).
-inline void field(std::string& text, double v)
+//! v written at at as printf's "%.17g" writes it (17 significant digits: every double reads
+//! back exactly); the end of the text. std::to_chars with a precision formats "as if by printf
+//! in the C locale" (C++17 [utility.to.chars]), the same bytes as glibc's printf, which
+//! converts through multi-precision integers where libstdc++ uses Ryu printf's tables
+//! (Adams 2019, "Ryu revisited: printf floating point conversion", OOPSLA).
+inline char* field(char* at, char* end, double v)
 {
-    char digits[32];
-    const std::to_chars_result r =
-        std::to_chars(digits, digits + sizeof digits, v, std::chars_format::general, 17);
-    text.append(digits, r.ptr);
+    return std::to_chars(at, end, v, std::chars_format::general, 17).ptr;
 }
 
-//! n appended to text in decimal, as printf's "%d" / "%zu" write it
+//! n written at at in decimal, as printf's "%d" / "%zu" write it; the end of the text
 template<class Int, typename std::enable_if<std::is_integral<Int>::value, int>::type = 0>
-void field(std::string& text, Int n)
+char* field(char* at, char* end, Int n)
 {
-    char digits[24];
-    const std::to_chars_result r = std::to_chars(digits, digits + sizeof digits, n);
-    text.append(digits, r.ptr);
+    return std::to_chars(at, end, n).ptr;
 }
 
 //! A row of an output file appended to text: the fields (doubles as "%.17g", integers in
@@ -53,9 +48,15 @@ void field(std::string& text, Int n)
 template<class First, class... Rest>
 void row(std::string& text, char separator, First first, Rest... rest)
 {
-    field(text, first);
-    ((text += separator, field(text, rest)), ...);
-    text += '\n';
+    // a "%.17g" double is at most 24 characters ("-1.2345678901234567e-308"), a 64-bit
+    // integer 20, so a field and its separator fit 25
+    constexpr std::size_t widest = 25*(1 + sizeof...(Rest)) + 1;
+    char line[widest];
+    char* const end = line + widest;
+    char* at = field(line, end, first);
+    ((*at++ = separator, at = field(at, end, rest)), ...);
+    *at++ = '\n';
+    text.append(line, std::size_t(at - line));
 }
 
 //! Rows 0 .. n-1 written to o in order, row r appended to a text by format(text, r) (with
