@@ -7,8 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <unistd.h>
 
@@ -124,6 +131,123 @@ TEST(DiscCsv, BadFilesNameLineColumnAndValue)
     catch (const dda::CsvError& e) { EXPECT_TRUE(has(e.what(), "/nonexistent/discs.csv")); }
 }
 
+namespace {
+
+//! The bits of v (so that -0 and 0 differ)
+std::uint64_t bitsOf(double v)
+{
+    std::uint64_t u;
+    std::memcpy(&u, &v, sizeof u);
+    return u;
+}
+
+//! printf's "%.17g" of v
+std::string g17(double v)
+{
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+//! Doubles across the whole range, by their bits (finite only), and the awkward ones
+std::vector<double> testDoubles()
+{
+    std::vector<double> v = {0.0, -0.0, 1.0, -1.0, 0.1, 1.0/3.0, 5e-324, -4.9406564584124654e-324,
+        2.2250738585072009e-308, 2.2250738585072014e-308, 1.7976931348623157e308, 1e16, 1e17,
+        9007199254740993.0, 0.0050000000000000001, 123456789012345678.0, 1e-5, 1e-4, 1e21};
+    std::mt19937_64 random(14);
+    while (v.size() < 20000)
+    {
+        const std::uint64_t u = random();
+        double d;
+        std::memcpy(&d, &u, sizeof d);
+        if (std::isfinite(d)) v.push_back(d);
+        v.push_back(std::ldexp(double(random() % 1000003) - 500001.0, int(random() % 120) - 80));
+    }
+    return v;
+}
+
+} // namespace
+
+// The reader's numbers are strtod's to the bit (the fast path and the fallback), in every
+// spelling a user may write: the writer's %.17g, shorter ones, exponents, a '+', hexadecimal,
+// zeros of both signs, blanks and CR line ends
+TEST(DiscCsv, NumbersAreStrtodsToTheBit)
+{
+    std::vector<std::string> spelt = {"+1.5", "0x1.8p1", "-0", "0", "0.000", "1e-310", "-4.9e-324",
+        "2.2250738585072014e-308", ".5", "5.", "1E5", "  2.5\t", "007", "1e+02", "-1.7976931348623157e308"};
+    const std::vector<double> values = testDoubles();
+    const char* formats[] = {"%.17g", "%.15g", "%.3e", "%a"};
+    for (std::size_t a = 0; a < values.size(); ++a)
+    {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, formats[a % 4], values[a]);
+        spelt.push_back(buf);
+    }
+    // (strtod's ERANGE, a subnormal, is refused: the reader takes no numbers strtod does not)
+    const auto strtodRefuses = [](const std::string& y)
+    {
+        errno = 0;
+        std::strtod(y.c_str(), nullptr);
+        return errno == ERANGE;
+    };
+    for (const char* y : {"1e-310", "-4.9e-324", "1e999"})
+    {
+        ASSERT_TRUE(strtodRefuses(y));
+        EXPECT_NE(csvError(std::string("x,y,d\n0,") + y + ",1\n").find("finite number"),
+                  std::string::npos) << y;
+    }
+    spelt.erase(std::remove_if(spelt.begin(), spelt.end(), strtodRefuses), spelt.end());
+    ASSERT_GT(spelt.size(), 19000u);
+    std::string text = "# every spelling in column y\r\nx,y,d\r\n";
+    for (const std::string& y : spelt) text += "0," + y + ",1\r\n";
+    text.resize(text.size() - 2);   // (the last line without its end)
+    const std::string p = writeFile("spellings.csv", text);
+    const std::vector<dda::Disc> discs = dda::readDiscsCsv(p);
+    std::remove(p.c_str());
+    ASSERT_EQ(discs.size(), spelt.size());
+    int differ = 0;
+    for (std::size_t a = 0; a < spelt.size(); ++a)
+    {
+        const double expected = std::strtod(spelt[a].c_str(), nullptr);
+        if (bitsOf(discs[a].y) != bitsOf(expected) && differ++ < 5)
+            ADD_FAILURE() << "'" << spelt[a] << "' read as " << g17(discs[a].y) << ", strtod "
+                          << g17(expected);
+    }
+    EXPECT_EQ(differ, 0);
+}
+
+// The writers' text is printf's: every double as "%.17g", integers as "%d" / "%zu"
+TEST(DiscCsv, WritersPrintAsPrintf)
+{
+    const std::vector<double> v = testDoubles();
+    std::vector<dda::Disc> discs;
+    for (std::size_t a = 0; a + 8 <= v.size(); a += 8)
+    {
+        dda::Disc c = disc(v[a], v[a + 1], std::fabs(v[a + 2]), std::fabs(v[a + 3]), v[a + 4],
+                           v[a + 5]);
+        c.omega = v[a + 6];
+        c.theta = v[a + 7];
+        c.fixed = a % 24 == 0;
+        discs.push_back(c);
+    }
+    std::string expected = "id,x,y,theta,vx,vy,omega,d,fixed,rho\n";
+    for (std::size_t a = 0; a < discs.size(); ++a)
+    {
+        const dda::Disc& d = discs[a];
+        char row[512];
+        std::snprintf(row, sizeof row, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g\n",
+                      a, d.x, d.y, d.theta, d.vx, d.vy, d.omega, d.d, d.fixed ? 1 : 0, d.rho);
+        expected += row;
+    }
+    const std::string p = tempPath("printf.csv");
+    dda::writeDiscsCsv(p, discs);
+    const std::string written = readFile(p);
+    std::remove(p.c_str());
+    EXPECT_EQ(written.size(), expected.size());
+    EXPECT_TRUE(written == expected);
+}
+
 TEST(ContactCsv, RoundTripIsExactAndIndicesAreChecked)
 {
     dda::SceneSettings s;
@@ -162,6 +286,15 @@ TEST(VtkOutput, PolyDataAndSeriesFiles)
     EXPECT_NE(vtk.find("POINTS 2 double\n1 2 0\n5 6 0\n"), std::string::npos);
     EXPECT_NE(vtk.find("SCALARS radius double 1\nLOOKUP_TABLE default\n0.25\n0.5\n"), std::string::npos);
     EXPECT_NE(vtk.find("VECTORS velocity double\n3 4 0\n0 0 0\n"), std::string::npos);
+    EXPECT_EQ(vtk,
+        "# vtk DataFile Version 3.0\nddaFoam discs, time 0\nASCII\nDATASET POLYDATA\n"
+        "POINTS 2 double\n1 2 0\n5 6 0\nVERTICES 2 4\n1 0\n1 1\nPOINT_DATA 2\n"
+        "SCALARS radius double 1\nLOOKUP_TABLE default\n0.25\n0.5\n"
+        "VECTORS velocity double\n3 4 0\n0 0 0\n"
+        "SCALARS omega double 1\nLOOKUP_TABLE default\n0\n0\n"
+        "SCALARS theta double 1\nLOOKUP_TABLE default\n0\n0\n"
+        "SCALARS fixed int 1\nLOOKUP_TABLE default\n0\n0\n"
+        "SCALARS id int 1\nLOOKUP_TABLE default\n0\n1\n");
     dda::writeVtkSeries(q, {{"discs_0.vtk", 0.0}, {"discs_1.vtk", 0.5}});
     EXPECT_EQ(readFile(q),
         "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n"
