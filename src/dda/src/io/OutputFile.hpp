@@ -158,9 +158,9 @@ void row(std::string& text, char separator, First first, Rest... rest)
 }
 
 //! Rows 0 .. n-1 written to o in order, row r appended to a text by format(text, r) (with
-//! row). Converting doubles to 17 digits is most of an output's time (the final write of
-//! the 20,100-disc heap, discs, contacts and VTK, is ~1.5 G instructions, a twentieth of 5,000
-//! steps' on two threads), so the rows are formatted on the library's threads (Threads.hpp):
+//! row). Converting doubles to 17 digits is most of an output's time (a write of the
+//! 20,100-disc heap, discs, contacts and VTK, is ~0.27 G instructions, 24 steps' worth), so
+//! the rows are formatted on the library's threads (Threads.hpp):
 //! in rounds of at most rowsPerThread rows a thread, each thread a contiguous run of the
 //! round's rows into a text of its own, the texts written in thread order by the caller. The
 //! file is byte for byte the one-thread loop's for every T; the texts hold one round (~1 MB
