@@ -39,6 +39,13 @@ constexpr int contactValues = 15;
 //  fixed Fx Fy T (the World computes mass, inertia, volume from d, rho)
 constexpr int handOverValues = 12;
 
+//- Contacts a rank sends the master in one round of the gather before a
+//  write (contactValues doubles each: 1.9 MiB a message, as much again in
+//  the Pstream buffer that sends it): what a rank's
+//  message and the master's received buffers hold at a time, whatever the
+//  scene's size
+constexpr std::size_t contactChunk = 16384;
+
 double cpuNow()
 {
     return double(std::clock())/CLOCKS_PER_SEC;
@@ -70,11 +77,24 @@ void unpackState(const Foam::scalar* v, dda::World& scene)
     d.vx = v[4]; d.vy = v[5]; d.omega = v[6];
 }
 
-//- The contacts of a strip's World whose first disc it owns, their discs
-//  numbered as in the scene (ids: a disc's id in the scene by its index)
-std::vector<dda::Contact> contactsOfOwned(const dda::World& w, const std::vector<int>& ids)
+//- The number of contacts of a strip's World whose first disc it owns
+std::size_t countOwnedContacts(const dda::World& w)
 {
-    std::vector<dda::Contact> mine;
+    std::size_t n = 0;
+    for (const dda::Contact& c : w.contacts.contacts) n += w.discs[c.i].halo ? 0 : 1;
+    return n;
+}
+
+//- The contacts of a strip's World whose first disc it owns, their discs
+//  numbered as in the scene (ids: a disc's id in the scene by its index),
+//  appended to mine
+void appendContactsOfOwned
+(
+    const dda::World& w,
+    const std::vector<int>& ids,
+    std::vector<dda::Contact>& mine
+)
+{
     for (const dda::Contact& c : w.contacts.contacts)
     {
         if (w.discs[c.i].halo) continue;
@@ -83,7 +103,32 @@ std::vector<dda::Contact> contactsOfOwned(const dda::World& w, const std::vector
         g.k = c.wall ? c.k : ids[c.k];
         mine.push_back(g);
     }
-    return mine;
+}
+
+//- The next at most contactChunk contacts appendContactsOfOwned gives, from
+//  index from of the World's list on, packed straight into buf (the message
+//  of one round of the gather: no copy of the rank's contacts besides);
+//  returns the index where the next round starts
+std::size_t packContactsOfOwned
+(
+    const dda::World& w,
+    const std::vector<int>& ids,
+    const std::size_t from,
+    Foam::scalarList& buf
+)
+{
+    const std::vector<dda::Contact>& all = w.contacts.contacts;
+    std::size_t to = from, m = 0;
+    for (; to < all.size() && m < contactChunk; ++to) m += w.discs[all[to].i].halo ? 0 : 1;
+    buf.setSize(contactValues*Foam::label(m));
+    Foam::label n = 0;
+    for (std::size_t j = from; j < to; ++j)
+    {
+        const dda::Contact& c = all[j];
+        if (w.discs[c.i].halo) continue;
+        packContact(c, ids[c.i], c.wall ? c.k : ids[c.k], buf, n);
+    }
+    return to;
 }
 
 dda::Contact unpackContact(const Foam::scalar* v)
@@ -959,44 +1004,46 @@ Foam::ddaFoam::discDecomposition::handOverContacts
 }
 
 
-std::vector<dda::Contact>
-Foam::ddaFoam::discDecomposition::ownedContacts() const
-{
-    return contactsOfOwned(*world_, local_);
-}
-
-
 void Foam::ddaFoam::discDecomposition::gatherContacts
 (
-    std::vector<dda::Contact> mine,
+    const dda::World& w,
+    const std::vector<int>& ids,
     dda::World& target
 ) const
 {
-    // the other ranks' contacts to the master (the peak memory: one rank's
-    // buffer at a time), which adds its own
-    List<scalarList> all(nProcs_);
-    if (!Pstream::master())
+    // the other ranks' contacts to the master in rounds of at most
+    // contactChunk a rank, into the whole list's room reserved at once; the
+    // master adds its own
+    const std::size_t own = countOwnedContacts(w);
+    const label total = returnReduce(label(own), sumOp<label>());
+    const label most =
+        returnReduce(Pstream::master() ? 0 : label(own), maxOp<label>());
+    const label rounds = (most + label(contactChunk) - 1)/label(contactChunk);
+    std::vector<dda::Contact> mine;
+    if (Pstream::master())
     {
-        scalarList& buf = all[myProc_];
-        buf.setSize(contactValues*label(mine.size()));
-        label m = 0;
-        for (const dda::Contact& c : mine) packContact(c, c.i, c.k, buf, m);
-        std::vector<dda::Contact>().swap(mine);
+        mine.reserve(std::size_t(total));
+        appendContactsOfOwned(w, ids, mine);
     }
-    Pstream::gatherList(all);
-    if (!Pstream::master()) return;
-
-    label n = label(mine.size());
-    for (const scalarList& buf : all) n += buf.size()/contactValues;
-    mine.reserve(n);
-    for (scalarList& buf : all)
+    std::size_t next = 0;
+    for (label round = 0; round < rounds; ++round)
     {
-        for (label j = 0; j + contactValues <= buf.size(); j += contactValues)
+        List<scalarList> all(nProcs_);
+        if (!Pstream::master())
         {
-            mine.push_back(unpackContact(buf.cdata() + j));
+            next = packContactsOfOwned(w, ids, next, all[myProc_]);
         }
-        buf.clear();
+        Pstream::gatherList(all);
+        if (!Pstream::master()) continue;
+        for (const scalarList& buf : all)
+        {
+            for (label j = 0; j + contactValues <= buf.size(); j += contactValues)
+            {
+                mine.push_back(unpackContact(buf.cdata() + j));
+            }
+        }
     }
+    if (!Pstream::master()) return;
     std::sort(mine.begin(), mine.end());
     target.contacts.contacts.swap(mine);
     target.contactsCurrent = true;
@@ -1181,7 +1228,7 @@ bool Foam::ddaFoam::discDecomposition::flightRule
 void Foam::ddaFoam::discDecomposition::completeScene(bodyScene& scene) const
 {
     if (!wholeScene_) gatherStates(*world_, local_, scene.world());
-    gatherContacts(ownedContacts(), scene.world());
+    gatherContacts(*world_, local_, scene.world());
 }
 
 
@@ -1254,6 +1301,10 @@ void Foam::ddaFoam::discDecomposition::guardLooked(const bool kept)
     dda::World& w = *world_;
     if (kept && keepGood_)
     {
+        // the old copy released before the new one is made: a copy
+        // assignment whose contacts outgrew the old list's room would
+        // hold both (a rank's largest transient at a look)
+        good_.reset();
         good_ = w;
         goodLocal_ = local_;
     }
@@ -1272,16 +1323,15 @@ bool Foam::ddaFoam::discDecomposition::restoreLastGood(dda::World& scene)
     const dda::World& g = *good_;
     label nOwned = 0;
     for (const dda::Disc& d : g.discs) nOwned += d.halo ? 0 : 1;
-    std::vector<dda::Contact> contacts = contactsOfOwned(g, goodLocal_);
     Pout<< "discDecomposition: rank " << myProc_ << " restores its part of"
         << " the last good state at time " << g.time << ": "
         << label(g.discs.size()) << " discs held, " << nOwned << " owned, "
-        << label(contacts.size()) << " contacts" << endl;
+        << label(countOwnedContacts(g)) << " contacts" << endl;
     gatherStates(g, goodLocal_, scene);
     scene.energy = g.energy;
     scene.time = g.time;
     scene.diagnostics = g.diagnostics;
-    gatherContacts(std::move(contacts), scene);
+    gatherContacts(g, goodLocal_, scene);
     return true;
 }
 
@@ -1290,7 +1340,7 @@ bool Foam::ddaFoam::discDecomposition::restoreLastGood(dda::World& scene)
 
 void Foam::ddaFoam::discDecomposition::start
 (
-    const dda::World& whole,
+    dda::World& whole,
     const bool wholeScene
 )
 {
@@ -1302,6 +1352,13 @@ void Foam::ddaFoam::discDecomposition::start
     // last good state until the guard keeps one
     guardView(whole);
     guardLooked(true);
+    // no reader of the whole scene's contacts is left (the rank's World
+    // and its last good state hold those of its discs, a write gathers
+    // them): through the first fluid step they would be a rank's largest
+    // holder, 96 bytes a contact of the whole scene, and its peak
+    // (docs/coupling.md)
+    std::vector<dda::Contact>().swap(whole.contacts.contacts);
+    whole.contactsCurrent = false;
 }
 
 

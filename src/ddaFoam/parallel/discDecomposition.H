@@ -446,10 +446,6 @@ private:
         //- A disc owned here moved further than its reach since the split
         bool movedTooFar() const;
 
-        //- The contacts of which this rank owns the first disc, global ids,
-        //  key order
-        std::vector<dda::Contact> ownedContacts() const;
-
         //- The states of the owned discs of every rank's w (ids: their
         //  global ids by index in w) into target on the master (collective)
         void gatherStates
@@ -463,11 +459,15 @@ private:
         //  (the caller's loads read them there)
         void ownedIntoScene(dda::World& whole) const;
 
-        //- The contacts of every rank (mine: this rank's, global ids) into
-        //  target on the master, in key order (collective)
+        //- The contacts of which every rank's w owns the first disc (ids:
+        //  their global ids by index in w) into target on the master, in
+        //  key order (collective), in rounds of a bounded number a rank;
+        //  a rank that does not write packs them into its message straight
+        //  from w, with no copy besides
         void gatherContacts
         (
-            std::vector<dda::Contact> mine,
+            const dda::World& w,
+            const std::vector<int>& ids,
             dda::World& target
         ) const;
 
@@ -484,11 +484,13 @@ public:
         //- The first split, of the whole scene as read (its contacts
         //  included), each rank's World the guard's last good state until
         //  the guard keeps one; before the first fluid step, after
-        //  keepLastGood (collective). wholeScene: the coupling reads the
+        //  keepLastGood (collective). The whole scene's contacts are
+        //  released then (each rank's World holds its discs' ones; the
+        //  master gathers them all before it writes). wholeScene: the coupling reads the
         //  whole scene's discs between writes (a bed tangent not along
         //  +-x), so every merge gathers them on every rank; else the
         //  master gathers them before it writes (completeScene)
-        void start(const dda::World& whole, bool wholeScene);
+        void start(dda::World& whole, bool wholeScene);
 
         //- Advances scene.world() by dt in nSub sub-steps, every rank its
         //  strip; the energy budget (and with a bed tangent not along +-x
