@@ -41,9 +41,8 @@ constexpr int handOverValues = 12;
 
 //- Contacts a rank sends the master in one round of the gather before a
 //  write (contactValues doubles each: 1.9 MiB a message, as much again in
-//  the Pstream buffer that sends it): what a rank's
-//  message and the master's received buffers hold at a time, whatever the
-//  scene's size
+//  the Pstream buffer that sends it): what a rank's message and the
+//  master's received buffers hold at a time, whatever the scene's size
 constexpr std::size_t contactChunk = 16384;
 
 double cpuNow()

@@ -486,10 +486,11 @@ public:
         //  the guard keeps one; before the first fluid step, after
         //  keepLastGood (collective). The whole scene's contacts are
         //  released then (each rank's World holds its discs' ones; the
-        //  master gathers them all before it writes). wholeScene: the coupling reads the
-        //  whole scene's discs between writes (a bed tangent not along
-        //  +-x), so every merge gathers them on every rank; else the
-        //  master gathers them before it writes (completeScene)
+        //  master gathers them all before it writes). wholeScene: the
+        //  coupling reads the whole scene's discs between writes (a bed
+        //  tangent not along +-x), so every merge gathers them on every
+        //  rank; else the master gathers them before it writes
+        //  (completeScene)
         void start(dda::World& whole, bool wholeScene);
 
         //- Advances scene.world() by dt in nSub sub-steps, every rank its
