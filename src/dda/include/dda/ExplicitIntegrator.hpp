@@ -302,9 +302,20 @@ private:
         PairForce* f;   //!< per pair (the pass on several threads), and/or
         Load* fc;       //!< per disc, summed in the pass (on one thread; owned discs)
         const char* own;   //!< per pair: ownI, ownK, needsSlot (ForceSum::owned)
+        char* touching;    //!< per pair: the flags the pass writes
+        const Pair* pairs;
+        History* history;
     };
     //! What it sums [J], and the largest overlap ratio [-]
     struct LawSums { double friction, damping, elasticN, elasticT, overlap; };
+    template<bool damping, bool friction>
+    LawPass lawPass(const World& world, double dt);
+    //! (one slot through the scalar law, among the slots taken in lanes)
+    template<bool damping, bool friction, ForceSum sum, bool halos>
+    void lawOne(const World& world, const Gap& c, const LawPass& k, LawSums& s,
+                LawSums& owners) const;
+    template<bool halos>
+    void lawBlockSums(std::size_t blk, LawSums s, const LawSums& owners);
     template<bool damping>
     void pairOpened(const World& world, const Pair& p, History& h, const LawPass& k,
                     LawSums& s) const;

@@ -1362,41 +1362,69 @@ void ExplicitIntegrator::lawModels(const World& world, double dt, std::size_t bl
     }
 }
 
+// The law pass's copies of the settings and raw pointers: the stores into the force
+// arrays then cannot alias them, and the compiler keeps them in registers
+template<bool damping, bool friction>
+ExplicitIntegrator::LawPass ExplicitIntegrator::lawPass(const World& world, double dt)
+{
+    LawPass k{world.settings.contact, world.models, world.settings.contact.kn,
+              world.settings.contact.kt, dt, bodies_.data(), pairForce_.data(),
+              contactForce_.data(), pairOwned_.data(), touching_.data(), pairs_.data(),
+              history_.data()};
+    k.active.damping = damping;
+    k.active.friction = friction;
+    return k;
+}
+
+// One slot through the scalar law, in its place among the slots taken in lanes (a new
+// contact, a wall pair, an opening pair, a halo pair, an odd slot). A pair whose first disc
+// is a halo copy (Disc.hpp) adds to `owners`: the process that owns that disc counts the
+// pair's dissipation.
+template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum, bool halos>
+[[gnu::always_inline]] inline void
+ExplicitIntegrator::lawOne(const World& world, const Gap& c, const LawPass& k, LawSums& s,
+                           LawSums& owners) const
+{
+    const std::size_t q = c.q();
+    const Pair& p = k.pairs[q];
+    LawSums& sums = halos && halo_[p.i] ? owners : s;
+    if (c.gN < 0.0)
+        k.touching[q] = contactLaw<damping, friction, sum>(world, p, k.history[q], c, q, k, sums);
+    else
+    {
+        pairOpened<damping>(world, p, k.history[q], k, sums);
+        k.touching[q] = 0;
+    }
+}
+
+// The block's sums stored; the halo pairs' elastic energy and overlap are state, the same
+// on every process, and join the block's
+template<bool halos>
+void ExplicitIntegrator::lawBlockSums(std::size_t blk, LawSums s, const LawSums& owners)
+{
+    if constexpr (halos)
+    {
+        s.elasticN += owners.elasticN;
+        s.elasticT += owners.elasticT;
+        s.overlap = std::max(s.overlap, owners.overlap);
+    }
+    lawSums_[blk] = s;
+}
+
 template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum, bool halos>
 void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk,
                                   const Gap* slot, std::size_t m)
 {
-    // local copies of the settings and raw pointers: the stores into the force arrays then
-    // cannot alias them, and the compiler keeps them in registers
-    LawPass k{world.settings.contact, world.models, world.settings.contact.kn,
-              world.settings.contact.kt, dt, bodies_.data(), pairForce_.data(),
-              contactForce_.data(), pairOwned_.data()};
-    k.active.damping = damping;
-    k.active.friction = friction;
-    char* touching = touching_.data();
-    const Pair* pairs = pairs_.data();
+    const LawPass k = lawPass<damping, friction>(world, dt);
+    const Pair* pairs = k.pairs;
     // the block's sums in locals (kept in registers: the force stores cannot alias them)
     LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
-    // a pair whose first disc is a halo copy (Disc.hpp): the process that owns that disc
-    // counts the pair's dissipation, so here it goes to a sum of its own
-    LawSums owners{0.0, 0.0, 0.0, 0.0, 0.0};
-    History* history = history_.data();
+    LawSums owners{0.0, 0.0, 0.0, 0.0, 0.0};   // the halo pairs' (lawOne)
     // A pair open already (no slot: g_N = 0 stored, all its history 0 but c) is left as it
     // is, its history not even read: about half the pairs of a heap stay open, and reading
     // or rewriting their records every step would only cost traffic.
     const auto one = [&](const Gap& c)
-    {
-        const std::size_t q = c.q();
-        const Pair& p = pairs[q];
-        LawSums& sums = halos && halo_[p.i] ? owners : s;
-        if (c.gN < 0.0)
-            touching[q] = contactLaw<damping, friction, sum>(world, p, history[q], c, q, k, sums);
-        else
-        {
-            pairOpened<damping>(world, p, history[q], k, sums);
-            touching[q] = 0;
-        }
-    };
+    { lawOne<damping, friction, sum, halos>(world, c, k, s, owners); };
     std::size_t j = 0;
 #if defined(__SSE2__) && !defined(DDA_EXPLICIT_SCALAR)
 #ifdef DDA_LAW_AVX2
@@ -1422,14 +1450,7 @@ void ExplicitIntegrator::lawPairs(const World& world, double dt, std::size_t blk
     }
 #endif
     for (; j < m; ++j) one(slot[j]);
-    if constexpr (halos)
-    {
-        // its elastic energy and overlap are state, the same on every process
-        s.elasticN += owners.elasticN;
-        s.elasticT += owners.elasticT;
-        s.overlap = std::max(s.overlap, owners.overlap);
-    }
-    lawSums_[blk] = s;
+    lawBlockSums<halos>(blk, s, owners);
 }
 // gap of a pair at x_{n+1} (the integrator's arrays) and at x_n (world.discs, not yet
 // committed), for the damping work of contacts that open or close (NarrowPhase.hpp)
@@ -1674,29 +1695,14 @@ template<bool damping, bool friction, ExplicitIntegrator::ForceSum sum, bool hal
 DDA_AVX2 void ExplicitIntegrator::lawPairsAvx2(const World& world, double dt, std::size_t blk,
                                                const Gap* slot, std::size_t m)
 {
-    LawPass k{world.settings.contact, world.models, world.settings.contact.kn,
-              world.settings.contact.kt, dt, bodies_.data(), pairForce_.data(),
-              contactForce_.data(), pairOwned_.data()};
-    k.active.damping = damping;
-    k.active.friction = friction;
-    char* touching = touching_.data();
-    const Pair* pairs = pairs_.data();
+    const LawPass k = lawPass<damping, friction>(world, dt);
+    char* touching = k.touching;
+    const Pair* pairs = k.pairs;
+    History* history = k.history;
     LawSums s{0.0, 0.0, 0.0, 0.0, 0.0};
-    LawSums owners{0.0, 0.0, 0.0, 0.0, 0.0};   // halo pairs' sums (lawPairs)
-    History* history = history_.data();
+    LawSums owners{0.0, 0.0, 0.0, 0.0, 0.0};   // the halo pairs' (lawOne)
     const auto one = [&](const Gap& c)
-    {
-        const std::size_t q = c.q();
-        const Pair& p = pairs[q];
-        LawSums& sums = halos && halo_[p.i] ? owners : s;
-        if (c.gN < 0.0)
-            touching[q] = contactLaw<damping, friction, sum>(world, p, history[q], c, q, k, sums);
-        else
-        {
-            pairOpened<damping>(world, p, history[q], k, sums);
-            touching[q] = 0;
-        }
-    };
+    { lawOne<damping, friction, sum, halos>(world, c, k, s, owners); };
     // (the common bits of slots in one test: whether a slot is common varies from slot to
     // slot, a branch per slot would be mispredicted)
     const auto own = [&](const Gap& c) { return !(halos && halo_[pairs[c.q()].i]); };
@@ -1733,13 +1739,7 @@ DDA_AVX2 void ExplicitIntegrator::lawPairsAvx2(const World& world, double dt, st
         else one(slot[j++]);
     }
     for (; j < m; ++j) one(slot[j]);
-    if constexpr (halos)
-    {
-        s.elasticN += owners.elasticN;
-        s.elasticT += owners.elasticT;
-        s.overlap = std::max(s.overlap, owners.overlap);
-    }
-    lawSums_[blk] = s;
+    lawBlockSums<halos>(blk, s, owners);
 }
 
 // contactLawTwo in four lanes (slots c[0] - c[3]): the same operations in the same
