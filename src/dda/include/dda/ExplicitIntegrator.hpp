@@ -250,8 +250,12 @@ private:
     void kickDriftPart(const World& world, double dt, int t, int T);
     //! (from the arrays or from the records; with the external loads or without: all +0,
     //! the load then the weight alone, taken from constants_ instead of load_)
+    //! (inlined into each caller, so that the AVX2 twin compiles it for AVX2)
     template<bool fromBodies, bool ext>
-    void kickDrift(const World& world, double dt, int t, int T);
+    [[gnu::always_inline]] void kickDrift(const World& world, double dt, int t, int T);
+    //! kickDrift compiled for AVX2 (taken when simd_ is avx2)
+    template<bool fromBodies, bool ext>
+    void kickDriftAvx2(const World& world, double dt, int t, int T);
     void passKickCommitPart(World& world, double dt, int t, int T);
     //! What 6a reads, as local pointers (the slot stores cannot alias them)
     struct GapPass
@@ -354,7 +358,10 @@ private:
     void gatherKickPart(double dt, int t, int T);
     //! (weightOnly: the load is the weight alone, kd's, not load_'s: see kickDrift)
     template<bool weightOnly>
-    void gatherKick(double dt, int t, int T);
+    [[gnu::always_inline]] void gatherKick(double dt, int t, int T);
+    //! gatherKick compiled for AVX2 (taken when simd_ is avx2)
+    template<bool weightOnly>
+    void gatherKickAvx2(double dt, int t, int T);
     //! Where stage 7 on one thread stands, run block by block with the pass: the next disc,
     //! its block's sums so far [J], whether all kicked discs are finite
     struct KickCursor
@@ -365,6 +372,11 @@ private:
     };
     template<bool weightOnly>
     void kickSummed(double dt, std::size_t a1, KickCursor& cursor);
+    //! kickSummed's loop, and the loop compiled for AVX2 (taken when simd_ is avx2)
+    template<bool weightOnly>
+    [[gnu::always_inline]] void kickSummedLoop(double dt, std::size_t a1, KickCursor& cursor);
+    template<bool weightOnly>
+    void kickSummedAvx2(double dt, std::size_t a1, KickCursor& cursor);
     template<bool weightOnly>
     bool kickDisc(std::size_t a, const Load& f, double h, double& kinetic,
                   double& gravitational);

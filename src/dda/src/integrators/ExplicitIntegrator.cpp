@@ -806,18 +806,6 @@ bool ExplicitIntegrator::startForces(World& world)
     return continued;
 }
 
-// 3.-4. half kick and drift of thread t's share, into the integrator's arrays (world.discs
-//       stays x_n, v_n until the commit); per thread the square of the largest displacement
-//       since the pair list was built and whether the state is finite, per block the
-//       external work
-void ExplicitIntegrator::kickDriftPart(const World& world, double dt, int t, int T)
-{
-    if (t == 0) bodiesAtEnd_ = false;   // (the deferred contacts' positions: world.discs')
-    if (!fromBodies_) kickDrift<false, true>(world, dt, t, T);
-    else if (anyExt_) kickDrift<true, true>(world, dt, t, T);
-    else kickDrift<true, false>(world, dt, t, T);
-}
-
 // From the records (fromBodies false): x_n, v_n and the loads of world.discs, the loads kept
 // (load_, ext_) for the steps that start from the arrays. From the arrays: x_n, v_n of
 // start_, the loads as kept. The same operations on the same operands either way. Without
@@ -825,7 +813,8 @@ void ExplicitIntegrator::kickDriftPart(const World& world, double dt, int t, int
 // left out, and the load is the weight + 0 (load_ holds weight + (+0): the same bits), formed
 // from constants_ instead of read from load_ (24 bytes a disc less to read).
 template<bool fromBodies, bool ext>
-void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
+[[gnu::always_inline]] inline void ExplicitIntegrator::kickDrift(const World& world, double dt,
+                                                                 int t, int T)
 {
     const Disc* discs = world.discs.records().data();   // (filled by chooseStart when read)
     const std::size_t n = world.discs.size();
@@ -930,6 +919,37 @@ void ExplicitIntegrator::kickDrift(const World& world, double dt, int t, int T)
     moved_[t] = moved2;
     kickFinite_[t] = ok;
     extSeen_[t] = extSeen;
+}
+
+#ifdef DDA_LAW_AVX2
+// kickDrift compiled for AVX2: the same IEEE operations in the same order (no FMA), in VEX's
+// three-operand forms, which need no register copies
+template<bool fromBodies, bool ext>
+DDA_AVX2 void ExplicitIntegrator::kickDriftAvx2(const World& world, double dt, int t, int T)
+{
+    kickDrift<fromBodies, ext>(world, dt, t, T);
+}
+#endif
+
+// 3.-4. half kick and drift of thread t's share, into the integrator's arrays (world.discs
+//       stays x_n, v_n until the commit); per thread the square of the largest displacement
+//       since the pair list was built and whether the state is finite, per block the
+//       external work
+void ExplicitIntegrator::kickDriftPart(const World& world, double dt, int t, int T)
+{
+    if (t == 0) bodiesAtEnd_ = false;   // (the deferred contacts' positions: world.discs')
+#ifdef DDA_LAW_AVX2
+    if (simd_ == LawSimd::avx2)
+    {
+        if (!fromBodies_) kickDriftAvx2<false, true>(world, dt, t, T);
+        else if (anyExt_) kickDriftAvx2<true, true>(world, dt, t, T);
+        else kickDriftAvx2<true, false>(world, dt, t, T);
+        return;
+    }
+#endif
+    if (!fromBodies_) kickDrift<false, true>(world, dt, t, T);
+    else if (anyExt_) kickDrift<true, true>(world, dt, t, T);
+    else kickDrift<true, false>(world, dt, t, T);
 }
 
 // 6a. the gaps and normals of a block's pairs at x_{n+1}, first: a short loop whose square
@@ -1221,6 +1241,29 @@ void ExplicitIntegrator::contactPassPart(const World& world, double dt, int t, i
 template<bool weightOnly>
 void ExplicitIntegrator::kickSummed(double dt, std::size_t a1, KickCursor& cursor)
 {
+#ifdef DDA_LAW_AVX2
+    if (simd_ == LawSimd::avx2)
+    {
+        kickSummedAvx2<weightOnly>(dt, a1, cursor);
+        return;
+    }
+#endif
+    kickSummedLoop<weightOnly>(dt, a1, cursor);
+}
+
+#ifdef DDA_LAW_AVX2
+// kickSummed compiled for AVX2 (the same operations in the same order, no FMA)
+template<bool weightOnly>
+DDA_AVX2 void ExplicitIntegrator::kickSummedAvx2(double dt, std::size_t a1, KickCursor& cursor)
+{
+    kickSummedLoop<weightOnly>(dt, a1, cursor);
+}
+#endif
+
+template<bool weightOnly>
+[[gnu::always_inline]] inline void ExplicitIntegrator::kickSummedLoop(double dt, std::size_t a1,
+                                                                      KickCursor& cursor)
+{
     const double h = 0.5*dt;
     const std::size_t n = bodies_.size();
     for (std::size_t a = cursor.next; a < a1; ++a)
@@ -1240,8 +1283,9 @@ void ExplicitIntegrator::kickSummed(double dt, std::size_t a1, KickCursor& curso
 // Disc a's second half kick with its contact forces f (stage 7), its kinetic and
 // gravitational energy added to the sums; false when its state is not finite
 template<bool weightOnly>
-inline bool ExplicitIntegrator::kickDisc(std::size_t a, const Load& f, double h,
-                                         double& kinetic, double& gravitational)
+[[gnu::always_inline]] inline bool ExplicitIntegrator::kickDisc(std::size_t a, const Load& f,
+                                                                 double h, double& kinetic,
+                                                                 double& gravitational)
 {
     // (fixed discs: invM = invI = 0 and zero loads, so their velocity stays 0)
     const DiscConstants& k = constants_[a];
@@ -1913,18 +1957,8 @@ ExplicitIntegrator::contactLawFour(const Gap* c, const LawPass& k, const LawLane
 #endif
 #endif
 
-// 7. each disc's contact forces F_{n+1}, summed from its pairs' slots in the order of its
-//    gather list (the serial order), the second half kick, and the kinetic and gravitational
-//    energy as World::updateEnergy sums them (fixed discs add exactly 0: zero mass, inertia
-//    and weight in these arrays), per block of discs; false when the state is not finite
-void ExplicitIntegrator::gatherKickPart(double dt, int t, int T)
-{
-    if (fromBodies_ && !anyExt_) gatherKick<true>(dt, t, T);
-    else gatherKick<false>(dt, t, T);
-}
-
 template<bool weightOnly>
-void ExplicitIntegrator::gatherKick(double dt, int t, int T)
+[[gnu::always_inline]] inline void ExplicitIntegrator::gatherKick(double dt, int t, int T)
 {
     const double h = 0.5*dt;
     const std::size_t n = bodies_.size();
@@ -1966,6 +2000,33 @@ void ExplicitIntegrator::gatherKick(double dt, int t, int T)
         }
         gatherFinite_[t] = ok;
     }
+}
+
+#ifdef DDA_LAW_AVX2
+// gatherKick compiled for AVX2 (the same operations in the same order, no FMA)
+template<bool weightOnly>
+DDA_AVX2 void ExplicitIntegrator::gatherKickAvx2(double dt, int t, int T)
+{
+    gatherKick<weightOnly>(dt, t, T);
+}
+#endif
+
+// 7. each disc's contact forces F_{n+1}, summed from its pairs' slots in the order of its
+//    gather list (the serial order), the second half kick, and the kinetic and gravitational
+//    energy as World::updateEnergy sums them (fixed discs add exactly 0: zero mass, inertia
+//    and weight in these arrays), per block of discs; false when the state is not finite
+void ExplicitIntegrator::gatherKickPart(double dt, int t, int T)
+{
+#ifdef DDA_LAW_AVX2
+    if (simd_ == LawSimd::avx2)
+    {
+        if (fromBodies_ && !anyExt_) gatherKickAvx2<true>(dt, t, T);
+        else gatherKickAvx2<false>(dt, t, T);
+        return;
+    }
+#endif
+    if (fromBodies_ && !anyExt_) gatherKick<true>(dt, t, T);
+    else gatherKick<false>(dt, t, T);
 }
 
 void ExplicitIntegrator::throwNonFinite(const World& world, double dt)
