@@ -864,9 +864,24 @@ template<bool fromBodies, bool ext>
                     _mm_set1_pd(h), _mm_add_pd(load, _mm_set_pd(c.y, c.x))),
                     _mm_set1_pd(kd[a].invM)));
                 _mm_store_pd(&q.vx, v);
-                q.w = p.w + h*(0.0 + c.t)*kd[a].invI;
-                _mm_store_pd(&q.x, _mm_add_pd(_mm_load_pd(&p.x), _mm_mul_pd(_mm_set1_pd(dt), v)));
-                q.theta = p.theta + dt*q.w;
+                const double w = p.w + h*(0.0 + c.t)*kd[a].invI;
+                q.w = w;
+                const __m128d xy = _mm_add_pd(_mm_load_pd(&p.x), _mm_mul_pd(_mm_set1_pd(dt), v));
+                _mm_store_pd(&q.x, xy);
+                const double theta = p.theta + dt*w;
+                q.theta = theta;
+                // the loop's tail (below) on the values in the registers, the same operations
+                // (the load's torque, +0, changes no sum's finiteness and is left out)
+                const __m128d d = _mm_sub_pd(xy, _mm_loadu_pd(&built[a].x));
+                const __m128d d2 = _mm_mul_pd(d, d);
+                moved2 = std::max(moved2, _mm_cvtsd_f64(d2)
+                                          + _mm_cvtsd_f64(_mm_unpackhi_pd(d2, d2)));
+                const double sum = _mm_cvtsd_f64(xy) + _mm_cvtsd_f64(_mm_unpackhi_pd(xy, xy))
+                                 + theta + _mm_cvtsd_f64(v) + _mm_cvtsd_f64(_mm_unpackhi_pd(v, v))
+                                 + w + _mm_cvtsd_f64(load)
+                                 + _mm_cvtsd_f64(_mm_unpackhi_pd(load, load));
+                ok &= std::isfinite(sum);
+                continue;
             }
 #endif
             else
@@ -1266,17 +1281,26 @@ template<bool weightOnly>
 {
     const double h = 0.5*dt;
     const std::size_t n = bodies_.size();
-    for (std::size_t a = cursor.next; a < a1; ++a)
+    // (the sums in locals: through the cursor, every store of the kick could change them, and
+    // they would be stored and read again for each disc)
+    double kinetic = cursor.kinetic, gravitational = cursor.gravitational;
+    bool ok = cursor.ok;
+    std::size_t a = cursor.next;
+    while (a < a1)
     {
-        if (a % discBlock == 0) cursor.kinetic = cursor.gravitational = 0.0;
-        cursor.ok &= kickDisc<weightOnly>(a, contactForce_[a], h, cursor.kinetic,
-                                          cursor.gravitational);
-        if ((a + 1) % discBlock == 0 || a + 1 == n)
+        if (a % discBlock == 0) kinetic = gravitational = 0.0;
+        const std::size_t blockEnd = std::min(n, (a/discBlock + 1)*discBlock);
+        for (const std::size_t end = std::min(a1, blockEnd); a < end; ++a)
+            ok &= kickDisc<weightOnly>(a, contactForce_[a], h, kinetic, gravitational);
+        if (a == blockEnd)
         {
-            energySums_[2*(a/discBlock)] = cursor.kinetic;
-            energySums_[2*(a/discBlock) + 1] = cursor.gravitational;
+            energySums_[2*((a - 1)/discBlock)] = kinetic;
+            energySums_[2*((a - 1)/discBlock) + 1] = gravitational;
         }
     }
+    cursor.kinetic = kinetic;
+    cursor.gravitational = gravitational;
+    cursor.ok = ok;
     cursor.next = std::max(cursor.next, a1);
 }
 
