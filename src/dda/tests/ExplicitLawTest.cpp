@@ -1,10 +1,12 @@
 // One explicit step of a sliding pile, against its definition written out pair by pair and
 // disc by disc with the scalar law (penaltyCoulomb, PenaltyCoulombContact.hpp) and the
 // scalar narrow phase (NarrowPhase.hpp): every contact's gap, normal, lever arms, forces and
-// elongation, every disc's state, the elastic energies and the largest overlap, to the bit.
+// elongation, every disc's state, the kinetic, gravitational and elastic energies and the
+// largest overlap, to the bit.
 // The integrator evaluates the law four contacts per AVX2 instruction or two per SSE2
 // instruction (DDA_SIMD chooses; each is run here) and the kicks with x, y in the lanes of
-// one register: they must do exactly the scalar IEEE operations.
+// one register, compiled for the same instructions: they must do exactly the scalar IEEE
+// operations.
 #include "TestScenes.hpp"
 #include "dda/Error.hpp"
 #include "dda/HexPile.hpp"
@@ -173,6 +175,16 @@ StepCounts checkStep(dda::World& world, dda::ExplicitIntegrator& integrator, dou
         EXPECT_EQ(end[a].vy, q.vy) << "disc " << a;
         EXPECT_EQ(end[a].omega, q.omega) << "disc " << a;
     }
+    // 7's energies at x_{n+1}, v_{n+1}, as World::updateEnergy sums them: disc by disc in
+    // index order from 0 (the pile's discs are one of the integrator's blocks of discs)
+    double kinetic = 0.0, gravitational = 0.0;
+    for (const dda::Disc& q : end)
+    {
+        kinetic += 0.5*q.mass*(q.vx*q.vx + q.vy*q.vy) + 0.5*q.inertia*q.omega*q.omega;
+        gravitational -= world.weightX(q)*q.x + world.weightY(q)*q.y;
+    }
+    EXPECT_EQ(world.energy.kinetic, 0.0 + kinetic);
+    EXPECT_EQ(world.energy.gravitational, 0.0 + gravitational);
     return StepCounts{int(after.size()), slipping, walls, closed, opened};
 }
 
