@@ -938,7 +938,9 @@ template<bool fromBodies, bool ext>
 
 #ifdef DDA_LAW_AVX2
 // kickDrift compiled for AVX2: the same IEEE operations in the same order (no FMA), in VEX's
-// three-operand forms, which need no register copies
+// three-operand forms, which need no register copies. (The twins are defined before the
+// functions that call them: met first at the call, GCC instantiates them for the generic
+// target and ignores the attributes given later.)
 template<bool fromBodies, bool ext>
 DDA_AVX2 void ExplicitIntegrator::kickDriftAvx2(const World& world, double dt, int t, int T)
 {
@@ -1981,6 +1983,7 @@ ExplicitIntegrator::contactLawFour(const Gap* c, const LawPass& k, const LawLane
 #endif
 #endif
 
+// the loop of 7 (gatherKickPart, below)
 template<bool weightOnly>
 [[gnu::always_inline]] inline void ExplicitIntegrator::gatherKick(double dt, int t, int T)
 {
