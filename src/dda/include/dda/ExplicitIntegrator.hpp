@@ -410,12 +410,12 @@ private:
     bool                sceneValid_ = false;
     double              stableStep_ = 0.0;
     //! Per disc, read together by the kick loops (one stream, not four); the masses, read by
-    //! the second kick's energy sums only, in an array of their own (the first kick then
-    //! reads 32 bytes a disc, not 48). Fixed discs: all 0 (they neither move nor add kinetic
-    //! or gravitational energy).
+    //! the second kick's energy sums only, in an array of their own, and 1/m in Body's line
+    //! (the first kick then reads 24 bytes a disc here, not 48). Fixed discs: all 0 (they
+    //! neither move nor add kinetic or gravitational energy).
     struct DiscConstants
     {
-        double invM = 0.0, invI = 0.0;        //!< [1/kg], [1/(kg m^2)]
+        double invI = 0.0;                    //!< [1/(kg m^2)]
         double weightX = 0.0, weightY = 0.0;  //!< effective weight [N]
     };
     struct Masses { double mass = 0.0, inertia = 0.0; };   //!< [kg], [kg m^2]
@@ -423,11 +423,14 @@ private:
     struct Point { double x = 0.0, y = 0.0; };          //!< [m]
     //! State of a disc inside a step (stages 3 - 7) with its radius: one cache line, so that
     //! the pair loops' gathers of i and k and the disc loops each touch one line per disc.
+    //! r and invM are constants of the scene, set in bodies_ and start_ alike and never
+    //! written by a step; invM fills the line's last 8 bytes, which the kicks load anyway.
     struct alignas(64) Body
     {
         double x = 0.0, y = 0.0, vx = 0.0, vy = 0.0, w = 0.0;   //!< [m], [m/s], [rad/s]
         double r = 0.0;                                          //!< radius [m]
         double theta = 0.0;                                      //!< [rad]
+        double invM = 0.0;                                       //!< [1/kg], 0 when fixed
     };
     std::vector<DiscConstants> constants_;
     std::vector<Masses> masses_;

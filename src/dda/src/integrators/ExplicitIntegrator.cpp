@@ -194,7 +194,7 @@ void ExplicitIntegrator::setUpScene(const World& world)
         fixed_[a] = d.fixed;
         if (anyHalo_) halo_[a] = d.halo;
         DiscConstants& k = constants_[a];
-        k.invM = d.fixed ? 0.0 : 1.0/d.mass;
+        bodies_[a].invM = d.fixed ? 0.0 : 1.0/d.mass;
         k.invI = d.fixed ? 0.0 : 1.0/d.inertia;
         // (for the kinetic energy of stage 7; a halo disc's is its owner's)
         const bool counted = !d.fixed && !d.halo;
@@ -862,7 +862,7 @@ template<bool fromBodies, bool ext>
                 const __m128d load = _mm_add_pd(_mm_loadu_pd(&kd[a].weightX), _mm_setzero_pd());
                 const __m128d v = _mm_add_pd(_mm_load_pd(&p.vx), _mm_mul_pd(_mm_mul_pd(
                     _mm_set1_pd(h), _mm_add_pd(load, _mm_set_pd(c.y, c.x))),
-                    _mm_set1_pd(kd[a].invM)));
+                    _mm_set1_pd(p.invM)));
                 _mm_store_pd(&q.vx, v);
                 const double w = p.w + h*(0.0 + c.t)*kd[a].invI;
                 q.w = w;
@@ -914,8 +914,8 @@ template<bool fromBodies, bool ext>
                 const Load l = ext ? load[a] : Load{kd[a].weightX + 0.0, kd[a].weightY + 0.0, 0.0};
                 // a halo disc: extFx.. is its owner's whole F_n (Disc.hpp)
                 const Load c = isHalo ? Load{} : fc[a];
-                q.vx = vx + h*(l.x + c.x)*kd[a].invM;
-                q.vy = vy + h*(l.y + c.y)*kd[a].invM;
+                q.vx = vx + h*(l.x + c.x)*q.invM;
+                q.vy = vy + h*(l.y + c.y)*q.invM;
                 q.w  = w + h*(l.t + c.t)*kd[a].invI;
                 q.x = x + dt*q.vx;
                 q.y = y + dt*q.vy;
@@ -1318,8 +1318,8 @@ template<bool weightOnly>
     // (weight + 0 and 0: the bits of load_, kickDrift; fixed discs' are 0 + 0)
     const Load l = weightOnly ? Load{k.weightX + 0.0, k.weightY + 0.0, 0.0} : load_[a];
     Body& q = bodies_[a];
-    q.vx += h*(l.x + f.x)*k.invM;
-    q.vy += h*(l.y + f.y)*k.invM;
+    q.vx += h*(l.x + f.x)*q.invM;
+    q.vy += h*(l.y + f.y)*q.invM;
     q.w  += h*(l.t + f.t)*k.invI;
     const Masses& mi = masses_[a];
     kinetic += 0.5*mi.mass*(q.vx*q.vx + q.vy*q.vy) + 0.5*mi.inertia*q.w*q.w;
