@@ -411,8 +411,8 @@ private:
     double              stableStep_ = 0.0;
     //! Per disc, read together by the kick loops (one stream, not four); the masses, read by
     //! the second kick's energy sums only, in an array of their own, and 1/m in Body's line
-    //! (the first kick then reads 24 bytes a disc here, not 48). Fixed discs: all 0 (they
-    //! neither move nor add kinetic or gravitational energy).
+    //! (so the first kick reads 24 bytes a disc here). Fixed discs: all 0 (they neither move
+    //! nor add kinetic or gravitational energy).
     struct DiscConstants
     {
         double invI = 0.0;                    //!< [1/(kg m^2)]
