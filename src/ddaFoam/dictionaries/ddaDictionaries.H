@@ -217,7 +217,7 @@ const validEntries& guardEntries();
 const validEntries& polygonEntries();
 const validEntries& polygonsFileEntries();
 
-//- coupling { } (bedCoupling.C) and its meshQuality { } (bedMotion.C)
+//- coupling { }, its flight { } and meshQuality { } (couplingEntries.C)
 const validEntries& couplingEntries();
 const validEntries& flightEntries();
 

@@ -11,8 +11,9 @@ Description
     (the -entries option of every application) are made.
 
     Where the lists are: next to the reader of the dictionary, in the same
-    file (contactEntries() above readContactSettings(), couplingEntries() in
-    bedCoupling.C, the shieldsCurveDict list in shieldsCurve.C, ...). A
+    file (contactEntries() above readContactSettings(), the shieldsCurveDict
+    list in shieldsCurve.C, ...); the coupling's lists are in
+    couplingEntries.C, in the mesh-free library, apart from their readers. A
     list names every key its reader may read, also those read only in some
     cases (moveBed's keys, the entries of the integrator not chosen): a key
     is valid when some run reads it, whether or not this run does.

@@ -13,24 +13,6 @@
 
 #include <cmath>
 
-// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * //
-
-const Foam::ddaFoam::validEntries& Foam::ddaFoam::meshQualityEntries()
-{
-    static const validEntries list
-    (
-        "meshQuality",
-        {
-            {"minVolumeRatio", "0.1", "-",
-                "smallest cell volume / its volume at the start, in (0, 1)"},
-            {"maxNonOrthogonality", "75", "deg",
-                "largest non-orthogonality of the internal faces, in (0, 90)"},
-        }
-    );
-    return list;
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
 
 Foam::ddaFoam::bedMotion::bedMotion
