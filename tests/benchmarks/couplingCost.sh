@@ -41,13 +41,13 @@ trap 'rm -rf "$work"' EXIT
 end=$("$py" -c "print(round($spin + $window, 9))")
 # a snapshot of the binaries, so that a rebuild during the runs changes nothing
 mkdir -p "$work/bin"
-cp "$FOAM_USER_APPBIN/ddaPisoFoam" "$FOAM_USER_APPBIN/createLandform" "$FOAM_USER_LIBBIN/libddaFoam.so" "$work/bin/" \
+cp "$FOAM_USER_APPBIN/ddaPisoFoam" "$FOAM_USER_APPBIN/createLandform" "$FOAM_USER_LIBBIN"/libddaFoam*.so "$work/bin/" \
     || { echo "couplingCost.sh: build first (./Allwmake)"; exit 1; }
 builds=(after)
 if [ -n "$before" ]; then
     platform="$before/platforms/$(basename "$(dirname "$FOAM_USER_APPBIN")")"
     mkdir -p "$work/bin-before"
-    cp "$platform/bin/ddaPisoFoam" "$platform/lib/libddaFoam.so" "$work/bin-before/" \
+    cp "$platform/bin/ddaPisoFoam" "$platform"/lib/libddaFoam*.so "$work/bin-before/" \
         || { echo "couplingCost.sh: no build in $platform"; exit 1; }
     builds=(before after)
 fi

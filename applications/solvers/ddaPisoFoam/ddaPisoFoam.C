@@ -35,7 +35,7 @@ Description
     solver is pisoFoam (nothing of the coupling is built).  The mesh is a
     dynamicFvMesh: without constant/dynamicMeshDict a staticFvMesh, i.e. the
     plain fvMesh; only 'moveBed yes' moves it (a dynamicMotionSolverFvMesh
-    with a displacement motion solver, see src/ddaFoam/bedMotion).
+    with a displacement motion solver, see src/ddaFoamCoupling/bedMotion).
 
     Each time step, in this order:
       0. moveBed yes: bed patch pointDisplacement = the change of the discs'

@@ -1,6 +1,6 @@
 #pragma once
 // Which grains the flow acts on, and the bed shear each one receives. Pure
-// geometry: no mesh, no OpenFOAM; the adapter (src/ddaFoam/coupling) feeds it
+// geometry: no mesh, no OpenFOAM; the adapter (src/ddaFoamCoupling/coupling) feeds it
 // the bed faces.
 //
 // Frame. The bed has a unit normal n = (nx, ny) in the disc plane, pointing into the fluid

@@ -1,7 +1,7 @@
 #pragma once
 // Sediment flux through gates across the bed: the counting of a disc's crossings from its
 // centre's bed coordinate before and after a step, and the test of whether it is still in the
-// domain. Pure arithmetic: the adapter (src/ddaFoam/coupling/sedimentFlux) feeds it the
+// domain. Pure arithmetic: the adapter (src/ddaFoamCoupling/coupling/sedimentFlux) feeds it the
 // discs' positions along the bed tangent t (Exposure.hpp: s = p.t, h = p.n).
 //
 // Gates. A gate is the line s = g across the bed, g along t [m]. A centre at s is downstream of
